@@ -1,0 +1,64 @@
+"""Benchmark of the numerical continuation (issue 4): ``python -m derive.bench.bench_continuation``.
+
+Times, for point M at the DDE-BIFTOOL resolution (40 intervals x degree 4):
+  * the Hopf point (spectral scan + Newton on (8)), goal <= 0.1 s;
+  * the periodic-orbit branch from tau_c to the period blow-up, with Floquet multipliers of
+    every point, goal <= 3 s for the 75-point branch DDE-BIFTOOL took 67 s for.
+The one-off construction of the CasADi functions from the SymPy expression is timed separately
+(it is shared by everything and is not part of either computation).
+"""
+
+from __future__ import annotations
+
+import time
+
+from derive.numeric.collocation import CollocationOptions
+from derive.numeric.continuation import ContinuationOptions, continue_branch
+from derive.numeric.linear import hopf_point
+from derive.numeric.rhs import model_functions
+from derive.parameters import POINT_M
+
+#: DDE-BIFTOOL on Octave, same machine kind (../shared/reference/ddebiftool_point_M.json)
+DDEBIFTOOL_BRANCH_S = 67.1141
+DDEBIFTOOL_HOPF_S = 3.16398
+DDEBIFTOOL_POINTS = 75
+
+
+def _best_of(repeats: int, fn):  # noqa: ANN001, ANN202
+    best, out = float("inf"), None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def main() -> int:
+    t0 = time.perf_counter()
+    model_functions(POINT_M)
+    t_setup = time.perf_counter() - t0
+    hopf_point(POINT_M)  # warm-up (caches the CasADi linearisation)
+    t_hopf, hopf = _best_of(5, lambda: hopf_point(POINT_M))
+    options = ContinuationOptions(collocation=CollocationOptions(intervals=40, degree=4))
+    continue_branch(POINT_M, options, hopf=hopf)  # warm-up (CasADi maps)
+    t_branch, branch = _best_of(3, lambda: continue_branch(POINT_M, options, hopf=hopf))
+    n = len(branch.points)
+    per_point = t_branch / n
+    print("point M, 40 intervals x degree 4")
+    print(f"  CasADi functions from SymPy (once): {t_setup:8.3f} s")
+    print(f"  Hopf point:                         {t_hopf * 1e3:8.2f} ms  "
+          f"(goal <= 100 ms; DDE-BIFTOOL {DDEBIFTOOL_HOPF_S:.2f} s)  "
+          f"tau_c={hopf.tau_c:.12f} s omega_c={hopf.omega_c:.12f} rad/s")
+    print(f"  branch to the period blow-up:       {t_branch:8.3f} s  "
+          f"({n} points, {per_point * 1e3:.1f} ms/point incl. Floquet; "
+          f"75-point equivalent {per_point * DDEBIFTOOL_POINTS:.3f} s; goal <= 3 s; "
+          f"DDE-BIFTOOL {DDEBIFTOOL_BRANCH_S:.1f} s)")
+    print(f"  end: {branch.end.reason}, period passes {options.period_max:g} s at "
+          f"tau={branch.end.tau_blowup}, saddles phi*=+-{branch.end.saddles}")
+    print(f"  speed-up vs DDE-BIFTOOL: branch x{DDEBIFTOOL_BRANCH_S / (per_point * 75):.0f}, "
+          f"Hopf x{DDEBIFTOOL_HOPF_S / t_hopf:.0f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

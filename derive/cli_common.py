@@ -1,0 +1,68 @@
+"""Argument handling shared by every subcommand: model-parameter flags and one-line errors."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import NoReturn
+
+from derive.parameters import ParameterError, PhysicalParameters
+
+#: flag -> (field of PhysicalParameters, help text with units)
+PARAMETER_FLAGS: dict[str, tuple[str, str]] = {
+    "--kt": ("kt", "ankle stiffness k_t in Nm (default 471)"),
+    "--mg": ("mg", "body weight m g in N (default 600)"),
+    "--l": ("l", "heel to centre-of-mass distance l in m (default 1)"),
+    "--JA": ("JA", "inertia about the ankle J_A in kg m^2 (default 60)"),
+    "--kf": ("kf", "foot torsional stiffness k_f in Nm (default 500, point M)"),
+    "--F": ("F", "foot-pressure gain F = K_f/J_A in kg^-1 m^-2 (default 0.0083)"),
+    "--P": ("P", "position gain P = K_p/J_A in s^-2 (default 10)"),
+    "--D": ("D", "velocity gain D = K_d/J_A in s^-1 (default 3)"),
+    "--alpha": ("alpha", "active torque limit alpha in Nm (default 15)"),
+}
+
+
+def finite_float(text: str) -> float:
+    """argparse type: a finite real number."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    value = finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text!r}")
+    return value
+
+
+def add_parameter_flags(parser: argparse.ArgumentParser) -> None:
+    """Add the model-parameter flags (all optional; defaults are the paper's point M)."""
+    group = parser.add_argument_group("model parameters (defaults: Table 1 and point M)")
+    for flag, (dest, help_text) in PARAMETER_FLAGS.items():
+        group.add_argument(flag, dest=f"param_{dest}", type=finite_float, default=None,
+                           metavar="X", help=help_text)
+
+
+def parameters_from_args(args: argparse.Namespace) -> PhysicalParameters:
+    """Build (and validate) the parameter set from parsed flags; exits 2 on bad input."""
+    changes = {
+        dest: getattr(args, f"param_{dest}")
+        for dest, _ in PARAMETER_FLAGS.values()
+        if getattr(args, f"param_{dest}", None) is not None
+    }
+    try:
+        return PhysicalParameters(**changes)
+    except ParameterError as exc:
+        fail(str(exc))
+
+
+def fail(message: str) -> NoReturn:
+    """One line on stderr, exit status 2, no traceback."""
+    print(f"error: {message}", file=sys.stderr)
+    sys.exit(2)

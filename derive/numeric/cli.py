@@ -1,0 +1,184 @@
+"""Subcommands ``continue`` and ``roots`` of the command line (issue 4).
+
+The main CLI imports :func:`register` and calls :func:`run`; :func:`main` runs the two
+subcommands on their own (``python -m derive.numeric.cli continue --json``) for tests.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from typing import NoReturn
+
+from derive.cli_common import add_parameter_flags, fail, parameters_from_args, positive_float
+
+COMMANDS = ("continue", "roots")
+
+
+def _int_in(lo: int, hi: int):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be in {lo}..{hi}, got {value}")
+        return value
+
+    return parse
+
+
+def _one_line_error(message: str) -> NoReturn:
+    """argparse errors as one line on stderr with exit status 2 (no usage block)."""
+    fail(message)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``continue`` and ``roots`` subcommands to a subparsers object."""
+    p = subparsers.add_parser(
+        "continue", help="Hopf point and periodic-orbit branch in tau (collocation)",
+        description="Numerical continuation of the periodic orbits born at the Hopf point of "
+                    "the full nonlinear model, with Floquet stability.")
+    add_parameter_flags(p)
+    p.add_argument("--tau-max", type=positive_float, default=None, metavar="T",
+                   help="stop when tau exceeds T s (default: follow to the period blow-up)")
+    p.add_argument("--period-max", type=positive_float, default=30.0, metavar="P",
+                   help="report the branch end once the period exceeds P s (default 30)")
+    p.add_argument("--intervals", type=_int_in(2, 2000), default=40, metavar="N",
+                   help="collocation mesh intervals (default 40)")
+    p.add_argument("--degree", type=_int_in(1, 10), default=4, metavar="M",
+                   help="polynomial degree per interval (default 4)")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.set_defaults(numeric_command="continue", func=run)
+    p.error = _one_line_error  # type: ignore[method-assign]
+
+    r = subparsers.add_parser(
+        "roots", help="rightmost characteristic roots of the linearisation at a delay",
+        description="Rightmost roots of (8) by spectral discretisation + Newton.")
+    add_parameter_flags(r)
+    r.add_argument("--tau", type=positive_float, required=True, metavar="T",
+                   help="the delay tau in s (delays tau and 2 tau)")
+    r.add_argument("--count", type=_int_in(1, 100), default=8, metavar="K",
+                   help="how many roots (default 8)")
+    r.add_argument("--json", action="store_true", help="print JSON on stdout")
+    r.set_defaults(numeric_command="roots", func=run)
+    r.error = _one_line_error  # type: ignore[method-assign]
+
+
+def _finite(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+class _Progress:
+    """A one-line progress display on stderr (only on a terminal)."""
+
+    def __init__(self, enabled: bool) -> None:
+        self.enabled = enabled
+        self.count = 0
+
+    def __call__(self, point) -> None:  # noqa: ANN001 - BranchPoint
+        self.count += 1
+        if self.enabled:
+            bar = "#" * min(40, self.count // 2)
+            sys.stderr.write(f"\r[{bar:<40}] {self.count:4d} points  tau={point.tau:.8f} s  "
+                             f"period={point.period:8.3f} s")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled and self.count:
+            sys.stderr.write("\n")
+
+
+def _run_continue(args: argparse.Namespace) -> int:
+    from derive.numeric.collocation import CollocationOptions
+    from derive.numeric.continuation import ContinuationOptions, continue_branch
+    from derive.numeric.linear import NoHopfError, hopf_point
+
+    params = parameters_from_args(args)
+    try:
+        hopf = hopf_point(params)
+    except NoHopfError as exc:
+        fail(str(exc))
+    if args.tau_max is not None and args.tau_max <= hopf.tau_c:
+        fail(f"--tau-max {args.tau_max:g} s is not above tau_c = {hopf.tau_c:.9g} s")
+    options = ContinuationOptions(
+        collocation=CollocationOptions(intervals=args.intervals, degree=args.degree),
+        tau_max=args.tau_max, period_max=args.period_max)
+    progress = _Progress(sys.stderr.isatty())
+    try:
+        branch = continue_branch(params, options, hopf=hopf, progress=progress)
+    finally:
+        progress.close()
+    if args.json:
+        out = {
+            "hopf": {"tau_c": hopf.tau_c, "omega_c": hopf.omega_c,
+                     "residual": hopf.residual, "crossing_speed": hopf.crossing_speed},
+            "branch": [{"tau": p.tau, "amplitude": p.amplitude, "period": p.period,
+                        "floquet_max": _finite(p.floquet_max), "stable": bool(p.stable),
+                        "trivial_multiplier_error": _finite(p.trivial_error)}
+                       for p in branch.points],
+            "end": branch.end.as_dict(),
+            "options": {"intervals": args.intervals, "degree": args.degree,
+                        "tau_max": args.tau_max, "period_max": args.period_max},
+        }
+        print(json.dumps(out, indent=2, allow_nan=False))
+        return 0
+    print(f"Hopf point: tau_c = {hopf.tau_c:.12g} s, omega_c = {hopf.omega_c:.12g} rad/s "
+          f"(|chi| = {hopf.residual:.1e})")
+    print(f"{'tau (s)':>16} {'amplitude (rad)':>16} {'period (s)':>12} {'|mu|max':>10} stable")
+    for p in branch.points:
+        print(f"{p.tau:16.10f} {p.amplitude:16.10f} {p.period:12.6f} {p.floquet_max:10.6f} "
+              f"{'yes' if p.stable else 'no'}")
+    end = branch.end
+    print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s; "
+          f"{end.detail}")
+    if end.tau_blowup is not None:
+        print(f"period passes {args.period_max:g} s at tau = {end.tau_blowup:.10f} s")
+    print("saddle equilibria phi* = +-" + ", ".join(f"{x:.10f}" for x in end.saddles) + " rad")
+    return 0
+
+
+def _run_roots(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from derive.numeric.linear import SpectralOptions, rightmost_roots
+
+    params = parameters_from_args(args)
+    roots = rightmost_roots(params, args.tau, SpectralOptions(count=args.count))
+    unstable = int(np.count_nonzero(roots.real > 0))
+    if args.json:
+        print(json.dumps({"tau": args.tau, "unstable": unstable,
+                          "roots": [{"re": float(z.real), "im": float(z.imag)} for z in roots]},
+                         indent=2, allow_nan=False))
+        return 0
+    print(f"tau = {args.tau:g} s: {unstable} root(s) with Re > 0")
+    for z in roots:
+        print(f"  {z.real:+.12f} {z.imag:+.12f}i")
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand selected by :func:`register`'s parsers; returns the exit status."""
+    command = getattr(args, "numeric_command", None)
+    if command == "continue":
+        return _run_continue(args)
+    if command == "roots":
+        return _run_roots(args)
+    fail(f"unknown numeric command {command!r}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Stand-alone entry point with only the numeric subcommands."""
+    parser = argparse.ArgumentParser(prog="derive-numeric", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    register(sub)
+    parser.error = _one_line_error  # type: ignore[method-assign]
+    args = parser.parse_args(argv)
+    return run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,325 @@
+"""Pseudo-arclength continuation in tau of the periodic orbits born at the Hopf point.
+
+The branch starts at the Hopf point (tau_c, omega_c) of :func:`derive.numeric.linear.hopf_point`
+with the critical eigenvector as the initial tangent, and is followed until tau passes
+``tau_max``, the period passes ``period_max`` (the orbit approaches the saddle equilibria
+phi* != 0 created by the torque saturation and the period diverges: the delay at which small
+sway becomes a fall), or Newton fails at the minimum step.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse.linalg as spla
+
+from derive.numeric.collocation import (
+    CollocationOptions,
+    CollocationSystem,
+    Mesh,
+    Orbit,
+    adapted_mesh,
+    floquet_multipliers,
+    remesh_vector,
+    summarise_multipliers,
+)
+from derive.numeric.linear import HopfOptions, HopfPoint, hopf_point
+from derive.numeric.rhs import RhsSource, model_functions, saddle_equilibria, sympy_source
+from derive.parameters import PhysicalParameters
+
+
+class NoConvergence(RuntimeError):
+    """Newton's method did not converge on the collocation system."""
+
+
+@dataclass(frozen=True)
+class ContinuationOptions:
+    """Options of the branch continuation.
+
+    Attributes:
+        collocation: mesh intervals and degree.
+        tau_max: stop when tau exceeds this (s); None: no bound.
+        period_max: stop when the period exceeds this (s) -- the period blow-up.
+        max_points: at most this many points (including the Hopf point).
+        initial_step: first pseudo-arclength step (weighted norm, see ``period_weight``).
+        min_step, max_step: step-size bounds.
+        growth: step multiplier after an easy (<= 3 Newton iterations) correction.
+        period_weight: weight (1/s) of the period in the arclength norm; the profile is
+            measured by its rms value (phi in rad, phi'/omega_c in rad) and tau in s.
+        newton_tol: Newton stops when the weighted step is below this.
+        newton_maxiter: Newton iterations per correction.
+        floquet: compute Floquet multipliers of every point.
+        adapt_every: re-distribute the mesh (same N, m) after every this many points, as
+            DDE-BIFTOOL does; 0 keeps the uniform mesh.
+        adapt_above: adapt only once the period exceeds this multiple of the Hopf period
+            (near the Hopf point the orbit is nearly harmonic and the uniform mesh is best).
+    """
+
+    collocation: CollocationOptions = CollocationOptions()
+    tau_max: float | None = None
+    period_max: float = 30.0
+    max_points: int = 400
+    initial_step: float = 2e-4
+    min_step: float = 1e-7
+    max_step: float = 1e-3
+    growth: float = 1.4
+    period_weight: float = 1e-3
+    newton_tol: float = 1e-11
+    newton_maxiter: int = 10
+    floquet: bool = True
+    adapt_every: int = 1
+    adapt_above: float = 3.0
+
+
+@dataclass(frozen=True)
+class BranchPoint:
+    """One periodic orbit of the branch.
+
+    Attributes:
+        tau: delay tau (s).
+        amplitude: max |phi| over the orbit (rad).
+        period: period (s).
+        floquet_max: largest modulus of the non-trivial Floquet multipliers (NaN if skipped).
+        stable: floquet_max < 1.
+        trivial_error: |trivial multiplier - 1|.
+        newton_iterations: iterations of the correction.
+        orbit: the discrete solution.
+    """
+
+    tau: float
+    amplitude: float
+    period: float
+    floquet_max: float
+    stable: bool
+    trivial_error: float
+    newton_iterations: int
+    orbit: Orbit = field(repr=False)
+
+    def as_dict(self) -> dict[str, float | bool]:
+        return {"tau": self.tau, "amplitude": self.amplitude, "period": self.period,
+                "floquet_max": self.floquet_max, "stable": self.stable,
+                "trivial_multiplier_error": self.trivial_error}
+
+
+@dataclass(frozen=True)
+class BranchEnd:
+    """Why the continuation stopped.
+
+    Attributes:
+        reason: "tau_max reached", "period diverging", "no convergence" or "max_points".
+        tau: tau of the last point (s).
+        period: period of the last point (s).
+        tau_blowup: for "period diverging", tau (s) where the period passes ``period_max``
+            (linear interpolation between the last two points), else None.
+        saddles: the non-zero equilibria phi* (rad) the orbit approaches.
+        detail: a human-readable sentence.
+    """
+
+    reason: str
+    tau: float
+    period: float
+    tau_blowup: float | None
+    saddles: tuple[float, ...]
+    detail: str
+
+    def as_dict(self) -> dict[str, object]:
+        return {"reason": self.reason, "tau": self.tau, "period": self.period,
+                "tau_blowup": self.tau_blowup, "saddle_equilibria": list(self.saddles),
+                "detail": self.detail}
+
+
+@dataclass(frozen=True)
+class Branch:
+    """The Hopf point, the branch of periodic orbits and why it ended."""
+
+    hopf: HopfPoint
+    points: tuple[BranchPoint, ...]
+    end: BranchEnd
+
+    def as_dict(self) -> dict[str, object]:
+        return {"hopf": {"tau_c": self.hopf.tau_c, "omega_c": self.hopf.omega_c,
+                         "residual": self.hopf.residual},
+                "branch": [p.as_dict() for p in self.points], "end": self.end.as_dict()}
+
+
+def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
+    n = mesh.size
+    return np.concatenate([np.full(n, 1.0 / n), np.full(n, 1.0 / (n * omega**2)),
+                           [period_weight**2, 1.0]])
+
+
+def newton_correct(system: CollocationSystem, guess: np.ndarray, phase_ref: np.ndarray,
+                   extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
+                   tol: float = 1e-11, maxiter: int = 10) -> tuple[np.ndarray, int]:
+    """Newton on [collocation; phase condition; extra_row . u = extra_rhs].
+
+    Returns (u, iterations); raises :class:`NoConvergence`.
+    """
+    u = guess.copy()
+    phase = system.phase_row(phase_ref)
+    sqrt_w = np.sqrt(weights)
+    prev = math.inf
+    for it in range(1, maxiter + 1):
+        res, mat = system.collocation(u, extra_rows=(phase, extra_row))
+        full = np.concatenate([res, [phase @ u, extra_row @ u - extra_rhs]])
+        step = spla.spsolve(mat, full)
+        if not np.all(np.isfinite(step)):
+            raise NoConvergence("singular Jacobian")
+        u -= step
+        if u[-2] <= 0 or u[-1] <= 0:
+            raise NoConvergence("period or delay became non-positive")
+        size = float(np.linalg.norm(sqrt_w * step))
+        if size <= tol or (it >= 3 and size <= 1e3 * tol and size > 0.3 * prev):
+            return u, it  # converged, or stagnating at rounding level
+        prev = size
+    raise NoConvergence(f"no convergence in {maxiter} Newton iterations")
+
+
+def tangent(system: CollocationSystem, u: np.ndarray, phase_ref: np.ndarray,
+            previous: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Unit tangent (weighted norm) of the branch at u, oriented along ``previous``."""
+    phase = system.phase_row(phase_ref)
+    _, mat = system.collocation(u, extra_rows=(phase, weights * previous))
+    rhs = np.zeros(mat.shape[0])
+    rhs[-1] = 1.0
+    t = spla.spsolve(mat, rhs)
+    return t / math.sqrt(float(np.sum(weights * t * t)))
+
+
+def hopf_start(mesh: Mesh, hopf: HopfPoint) -> tuple[np.ndarray, np.ndarray]:
+    """The Hopf point as a (zero-amplitude) orbit vector and the eigenvector tangent direction.
+
+    The critical eigenfunction is Re(v e^{2 pi i s}) with v = (1, i omega_c) for (phi, phi').
+    """
+    s = mesh.points[:-1]
+    v0, v1 = hopf.eigenvector
+    z = np.exp(2j * np.pi * s)
+    n = mesh.size
+    u0 = np.concatenate([np.zeros(2 * n), [hopf.period, hopf.tau_c]])
+    t0 = np.concatenate([(v0 * z).real, (v1 * z).real, [0.0, 0.0]])
+    return u0, t0
+
+
+def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
+           floquet: bool) -> BranchPoint:
+    orbit = Orbit.from_vector(system.mesh, u)
+    if floquet:
+        summ = summarise_multipliers(floquet_multipliers(system, u))
+        fmax, stable, terr = summ.max_nontrivial, summ.stable, summ.trivial_error
+    else:
+        fmax, stable, terr = float("nan"), False, float("nan")
+    return BranchPoint(tau=orbit.tau, amplitude=orbit.amplitude, period=orbit.period,
+                       floquet_max=fmax, stable=stable, trivial_error=terr,
+                       newton_iterations=iterations, orbit=orbit)
+
+
+def continue_branch(params: PhysicalParameters,
+                    options: ContinuationOptions = ContinuationOptions(),
+                    hopf: HopfPoint | None = None,
+                    source: RhsSource = sympy_source,
+                    progress: Callable[[BranchPoint], None] | None = None) -> Branch:
+    """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength)."""
+    if hopf is None:
+        hopf = hopf_point(params, HopfOptions(), source)
+    model = model_functions(params, source)
+    mesh = Mesh.uniform(options.collocation)
+    system = CollocationSystem(model, mesh)
+    w = _weights(mesh, hopf.omega_c, options.period_weight)
+    u, t = hopf_start(mesh, hopf)
+    t = t / math.sqrt(float(np.sum(w * t * t)))
+    ref = t.copy()  # phase reference for the first step: the eigenfunction
+    points = [_point(system, u, 0, options.floquet)]
+    if progress:
+        progress(points[-1])
+    h = options.initial_step
+    reason, detail = "max_points", f"stopped after {options.max_points} points"
+    while len(points) < options.max_points:
+        pred = u + h * t
+        try:
+            new, its = newton_correct(system, pred, ref, w * t, float((w * t) @ pred), w,
+                                      options.newton_tol, options.newton_maxiter)
+        except (NoConvergence, RuntimeError, ValueError):
+            h *= 0.5
+            if h < options.min_step:
+                reason, detail = "no convergence", (f"Newton failed at the minimum step near "
+                                                    f"tau={u[-1]:.9g} s, period={u[-2]:.6g} s")
+                break
+            continue
+        if options.tau_max is not None and new[-1] >= options.tau_max:
+            # land exactly on tau_max: correct at fixed tau from the secant between the points
+            frac = (options.tau_max - u[-1]) / (new[-1] - u[-1])
+            guess = u + frac * (new - u)
+            try:
+                new, its = orbit_at_tau(system, guess, options.tau_max)
+            except (NoConvergence, RuntimeError, ValueError):
+                pass
+            points.append(_point(system, new, its, options.floquet))
+            if progress:
+                progress(points[-1])
+            reason, detail = "tau_max reached", f"tau reached tau_max={options.tau_max:g} s"
+            break
+        if (options.adapt_every and len(points) % options.adapt_every == 0
+                and new[-2] > options.adapt_above * hopf.period):
+            old_mesh = system.mesh
+            o = Orbit.from_vector(old_mesh, new)
+            new_mesh = adapted_mesh(old_mesh, o.phi, o.psi, 2 * np.pi / o.period)
+            trial = CollocationSystem(model, new_mesh)
+            try:
+                moved, _ = orbit_at_tau(trial, remesh_vector(old_mesh, new_mesh, new), new[-1])
+            except (NoConvergence, RuntimeError, ValueError):
+                pass
+            else:
+                system, new = trial, moved
+                t = remesh_vector(old_mesh, new_mesh, t)
+        t_new = tangent(system, new, new, t, w)
+        u, t, ref = new, t_new, new
+        points.append(_point(system, u, its, options.floquet))
+        if progress:
+            progress(points[-1])
+        if u[-2] > options.period_max:
+            reason = "period diverging"
+            detail = (f"period passed {options.period_max:g} s: the orbit approaches the "
+                      "saddle equilibria created by the torque saturation")
+            break
+        if its <= 3:
+            h = min(h * options.growth, options.max_step)
+        elif its >= 6:
+            h = max(h * 0.6, options.min_step)
+    last = points[-1]
+    tau_blowup = None
+    if reason == "period diverging" and len(points) >= 2:
+        a, b = points[-2], points[-1]
+        frac = (options.period_max - a.period) / (b.period - a.period)
+        tau_blowup = a.tau + frac * (b.tau - a.tau)
+    saddles = tuple(x for x in saddle_equilibria(params, source) if x > 0)
+    end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
+                    saddles=saddles, detail=detail)
+    return Branch(hopf=hopf, points=tuple(points), end=end)
+
+
+def orbit_at_tau(system: CollocationSystem, guess: np.ndarray, tau: float,
+                 tol: float = 1e-12, maxiter: int = 20) -> tuple[np.ndarray, int]:
+    """Correct a guess to the periodic orbit at fixed tau (phase reference: the guess)."""
+    g = guess.copy()
+    g[-1] = tau
+    row = np.zeros(g.size)
+    row[-1] = 1.0
+    w = _weights(system.mesh, 2 * np.pi / guess[-2], 1e-3)
+    return newton_correct(system, g, guess, row, tau, w, tol, maxiter)
+
+
+def orbit_at_amplitude(system: CollocationSystem, hopf: HopfPoint, amplitude: float,
+                       tol: float = 1e-13, maxiter: int = 20) -> tuple[np.ndarray, int]:
+    """The small orbit whose projection on the critical eigenfunction has size ``amplitude``.
+
+    Well conditioned arbitrarily close to the Hopf point (tau is an unknown), unlike fixing
+    tau; used to measure the amplitude law near tau_c.
+    """
+    u0, t0 = hopf_start(system.mesh, hopf)
+    row = t0 / float(t0 @ t0)
+    guess = u0 + amplitude * t0
+    w = _weights(system.mesh, hopf.omega_c, 1e-3)
+    return newton_correct(system, guess, guess, row, amplitude, w, tol, maxiter)
