@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import cmath
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from functools import cache
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -32,8 +33,13 @@ def evaluators() -> dict[str, Callable[..., Any]]:
 
 
 def evaluate(name: str, params: PhysicalParameters, *args: Any) -> Any:
+    """Evaluate a derived quantity with numpy semantics (division by zero gives inf/nan,
+    which the callers check, instead of raising)."""
     p = params
-    return evaluators()[name](p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha, *args)
+    values = [np.float64(v) for v in (p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha)]
+    extra = [np.complex128(a) if isinstance(a, complex) else np.float64(a) for a in args]
+    with np.errstate(all="ignore"):
+        return evaluators()[name](*values, *extra)
 
 
 @dataclass(frozen=True)
@@ -113,29 +119,55 @@ def unstable_roots_at_zero_delay(params: PhysicalParameters) -> int:
 
 
 def frequency_roots(params: PhysicalParameters) -> list[float]:
-    """Positive omega with F(omega) = 0 (17): positive real roots s of the quartic in omega^2."""
+    """Positive omega with F(omega) = 0 (17): positive real roots s of the quartic in omega^2.
+
+    Nearly real roots are accepted (a double root, as when F_r = 0, comes out of the companion
+    matrix with an imaginary part of order sqrt(eps)); each is polished by Newton on the
+    quartic, and every crossing built from it is verified on (8) after polishing.
+    """
     coeffs = [1.0] + [float(evaluate(f"alpha_{i}", params)) for i in range(1, 5)]
+    if not all(math.isfinite(c) for c in coeffs):
+        raise ArithmeticError("the frequency polynomial (17) has non-finite coefficients")
     s_roots = np.roots(coeffs)
     scale = max(1.0, float(np.max(np.abs(s_roots)))) if len(s_roots) else 1.0
-    out = []
+    out: list[float] = []
     for r in s_roots:
-        if abs(r.imag) <= 1e-9 * scale and r.real > 0:
-            out.append(math.sqrt(_polish_quartic(coeffs, r.real)))
-    return sorted(set(out))
+        if abs(r.imag) <= 1e-6 * scale and r.real > 0:
+            w = math.sqrt(_polish_quartic(coeffs, r.real))
+            if all(abs(w - u) > 1e-9 * max(1.0, w) for u in out):
+                out.append(w)
+    return sorted(out)
+
+
+def _phases(params: PhysicalParameters, w: float) -> list[float]:
+    """omega tau mod 2 pi at which +-i omega is a root: from (15), (16), or, where their common
+    denominator vanishes (then F_r = 0 and (10), (11) are homogeneous), from the null vector of
+    (10), (11) -- two phases pi apart."""
+    c = float(evaluate("cos_omega_tau", params, w))
+    s = float(evaluate("sin_omega_tau", params, w))
+    if math.isfinite(c) and math.isfinite(s) and abs(math.hypot(c, s) - 1) < 1e-6:
+        return [math.atan2(s, c) % (2 * math.pi)]
+    ab = float(evaluate("a", params) + evaluate("b", params))
+    m = np.array([[-(w**2 - params.P + ab), params.D * w], [params.D * w, -(w**2 + params.P + ab)]])
+    _, _, vh = np.linalg.svd(m)
+    th = math.atan2(vh[-1, 1], vh[-1, 0]) % (2 * math.pi)
+    return [th, (th + math.pi) % (2 * math.pi)]
 
 
 def _polish_quartic(coeffs: list[float], s0: float) -> float:
-    s = s0
-    for _ in range(4):
-        p = np.polyval(coeffs, s)
-        dp = np.polyval(np.polyder(coeffs), s)
+    """Newton on the quartic, each step kept only if it lowers |F| (safe at double roots)."""
+    s, p = s0, abs(np.polyval(coeffs, s0))
+    dcoeffs = np.polyder(coeffs)
+    for _ in range(8):
+        dp = np.polyval(dcoeffs, s)
         if dp == 0:
             break
-        step = p / dp
-        s -= step
-        if abs(step) <= 1e-15 * abs(s):
+        trial = s - np.polyval(coeffs, s) / dp
+        p_trial = abs(np.polyval(coeffs, trial))
+        if not p_trial < p:
             break
-    return s
+        s, p = trial, p_trial
+    return float(s)
 
 
 def _polish_hopf(params: PhysicalParameters, omega: float, tau: float) -> tuple[float, float]:
@@ -159,22 +191,17 @@ def crossings(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> l
     """All (tau, omega, direction) with 0 < tau <= tau_max at which +-i omega is a root (18)."""
     out: list[Crossing] = []
     for w in frequency_roots(params):
-        c = float(evaluate("cos_omega_tau", params, w))
-        s = float(evaluate("sin_omega_tau", params, w))
-        if not (math.isfinite(c) and math.isfinite(s)):
-            continue
-        theta = math.atan2(s, c) % (2 * math.pi)
-        k = 0
-        while True:
-            tau = (theta + 2 * k * math.pi) / w
-            if tau > tau_max:
-                break
-            if tau > 0:
-                w_p, tau_p = _polish_hopf(params, w, tau)
-                sens = complex(evaluate("root_sensitivity", params, 1j * w_p, tau_p))
-                direction = int(np.sign(sens.real))
-                out.append(Crossing(tau_p, w_p, direction, k, sens.real))
-            k += 1
+        for theta in _phases(params, w):
+            k = 0
+            while (tau := (theta + 2 * k * math.pi) / w) <= tau_max:
+                if tau > 0:
+                    w_p, tau_p = _polish_hopf(params, w, tau)
+                    residual = abs(complex(evaluate("characteristic", params, 1j * w_p, tau_p)))
+                    if residual <= 1e-8 * (1 + w_p**2):
+                        sens = complex(evaluate("root_sensitivity", params, 1j * w_p, tau_p))
+                        direction = int(np.sign(sens.real))
+                        out.append(Crossing(tau_p, w_p, direction, k, sens.real))
+                k += 1
     return sorted(out, key=lambda x: x.tau)
 
 

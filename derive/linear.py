@@ -114,7 +114,8 @@ def exponential_ansatz() -> dict[sp.Symbol, sp.Expr]:
 
 @cache
 def characteristic_function() -> sp.Expr:
-    """(8): D(lambda) = lambda^2 - a - b + (P + D lambda) e^{-2 lambda tau} + F k_f r_0 e^{-lambda tau}."""
+    """(8): D(lambda) = lambda^2 - a - b + (P + D lambda) e^{-2 lambda tau}
+    + F k_f r_0 e^{-lambda tau}."""
     return sp.expand(named_normalised_equation().subs(exponential_ansatz()))
 
 

@@ -46,6 +46,9 @@ class PhysicalParameters:
                 raise ParameterError(f"{label} must be > 0, got {getattr(self, name)}")
         if self.kt < 0 or self.kf < 0:
             raise ParameterError(f"stiffnesses must be >= 0, got k_t={self.kt}, k_f={self.kf}")
+        for name in ("P", "D", "F"):
+            if getattr(self, name) < 0:
+                raise ParameterError(f"gain {name} must be >= 0, got {getattr(self, name)}")
         if self.kt + self.kf == 0:
             raise ParameterError("k_t + k_f must be > 0 (r_0 = k_t/(k_f + k_t) is undefined)")
 

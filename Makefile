@@ -1,0 +1,35 @@
+# Every target bootstraps what it needs: a .venv in the repo root with pinned dependencies.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: derive test lint bench setup clean-venv
+
+$(STAMP): pyproject.toml constraints.txt
+	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python >= 3.11 needed)"; exit 1; }
+	@command -v cc >/dev/null || { echo "error: no C compiler 'cc' found (install gcc)"; exit 1; }
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -c constraints.txt -e '.[dev]'
+	@touch $(STAMP)
+
+setup: $(STAMP)
+
+## derive: set up, run the derivation and print the analysis of the paper's point M
+derive: $(STAMP)
+	$(PY) -m derive analyze
+
+## test: the whole test suite
+test: $(STAMP)
+	$(PY) -m pytest
+
+lint: $(STAMP)
+	$(PY) -m ruff check derive tests
+
+## bench: speed goals (not timed tests)
+bench: $(STAMP)
+	$(PY) -m derive.bench.bench_derivation
+
+clean-venv:
+	rm -rf $(VENV)
