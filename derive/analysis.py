@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from derive import expressions as E
+from derive.cache import cached_quantities
 from derive import symbols as S
 from derive.parameters import PhysicalParameters
 
@@ -27,7 +27,7 @@ DEFAULT_TAU_MAX = 1.0  #: s
 def evaluators() -> dict[str, Callable[..., Any]]:
     """name -> numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, *args)."""
     out = {}
-    for name, q in E.quantities().items():
+    for name, q in cached_quantities().items():
         out[name] = sp.lambdify((*S.PHYSICAL, *q.args), q.expr, modules="numpy", cse=True)
     return out
 
