@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench setup clean-venv
+.PHONY: derive test lint bench audit setup clean-venv
 
 $(STAMP): pyproject.toml constraints.txt
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python >= 3.11 needed)"; exit 1; }
@@ -26,6 +26,10 @@ test: $(STAMP)
 
 lint: $(STAMP)
 	$(PY) -m ruff check derive tests
+
+## audit: regenerate docs/audit.md (printed formulas vs derivation)
+audit: $(STAMP)
+	$(PY) -m derive audit
 
 ## bench: speed goals (not timed tests)
 bench: $(STAMP)

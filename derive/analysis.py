@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from derive.cache import cached_quantities
 from derive import symbols as S
+from derive.cache import cached_quantities
 from derive.parameters import PhysicalParameters
 
 DEFAULT_TAU_MAX = 1.0  #: s

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import pathlib
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
@@ -75,6 +76,23 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_audit(args: argparse.Namespace) -> int:
+    import os
+    import tempfile
+
+    from derive.audit import build_report
+
+    out = pathlib.Path(args.output)
+    if not out.parent.is_dir():
+        fail(f"output directory does not exist: {out.parent}")
+    report = build_report(pathlib.Path(args.reference) if args.reference else None)
+    with tempfile.NamedTemporaryFile("w", dir=out.parent, delete=False, suffix=".tmp") as fh:
+        fh.write(report)
+    os.replace(fh.name, out)
+    print(f"wrote {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="python -m derive",
@@ -94,6 +112,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="largest foot-pressure delay tau searched for crossings, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_analyze)
+
+    root = pathlib.Path(__file__).resolve().parents[1]
+    p = sub.add_parser(
+        "audit",
+        help="write the audit report (printed formulas vs derivation) as markdown",
+        description="Run every derived-vs-printed check, Table 2, the two-route agreement and "
+        "the DDE-BIFTOOL Hopf-point comparison, and write the report.",
+    )
+    p.add_argument("--output", default=str(root / "docs" / "audit.md"),
+                   help="markdown file to write (default docs/audit.md)")
+    default_ref = root.parent / "shared" / "reference" / "ddebiftool_point_M.json"
+    p.add_argument("--reference", default=str(default_ref) if default_ref.exists() else None,
+                   help="DDE-BIFTOOL reference JSON (default ../shared/reference/...)")
+    p.set_defaults(func=_cmd_audit)
     return parser
 
 
