@@ -9,7 +9,7 @@ from __future__ import annotations
 import cmath
 import math
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from functools import cache
 from typing import Any
 
@@ -71,7 +71,7 @@ class HopfAnalysis:
     criticality: str | None = None
     amplitude_coefficient: float | None = None  #: rho = coefficient * sqrt(tau - tau_c)
     message: str = ""
-    extra: dict[str, Any] = field(default_factory=dict)
+    on_static_boundary: bool = False  #: lambda = 0 is a root for every delay (12)
 
     def amplitude(self, tau: float) -> float:
         """(36) at delay tau (0 below tau_c); NaN-free: raises if there is no Hopf point."""
@@ -103,6 +103,7 @@ class HopfAnalysis:
                 for x in self.crossings
             ],
             "stable_intervals": [list(iv) for iv in self.stable_intervals],
+            "on_static_boundary": self.on_static_boundary,
             "message": self.message,
         }
 
@@ -132,7 +133,7 @@ def frequency_roots(params: PhysicalParameters) -> list[float]:
     scale = max(1.0, float(np.max(np.abs(s_roots)))) if len(s_roots) else 1.0
     out: list[float] = []
     for r in s_roots:
-        if abs(r.imag) <= 1e-6 * scale and r.real > 0:
+        if abs(r.imag) <= 1e-6 * scale and r.real > 1e-12 * scale:
             w = math.sqrt(_polish_quartic(coeffs, r.real))
             if all(abs(w - u) > 1e-9 * max(1.0, w) for u in out):
                 out.append(w)
@@ -210,6 +211,15 @@ def analyze(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> Hop
     if not (math.isfinite(tau_max) and tau_max > 0):
         raise ValueError(f"tau_max must be a finite number > 0, got {tau_max}")
     n0 = unstable_roots_at_zero_delay(params)
+    c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
+    if abs(c0) <= 1e-12 * (abs(params.P) + abs(evaluate("a", params) + evaluate("b", params))):
+        return HopfAnalysis(
+            params=params.as_dict(), tau_max=tau_max, stable_at_zero_delay=False,
+            unstable_roots_at_zero_delay=n0, crossings=[], stable_intervals=[],
+            on_static_boundary=True,
+            message="on the static boundary (12), P = a + b - F_r: lambda = 0 is a root for "
+            "every delay (no Hopf point)",
+        )
     xs = crossings(params, tau_max)
     n, start = n0, (0.0 if n0 == 0 else None)
     intervals: list[tuple[float, float | None]] = []
@@ -254,3 +264,65 @@ def analyze(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> Hop
 
 __all__ = ["Crossing", "HopfAnalysis", "analyze", "crossings", "evaluate", "frequency_roots",
            "unstable_roots_at_zero_delay", "asdict", "cmath"]
+
+
+# --- vectorised path: root counts on parameter grids ------------------------------------------
+_PARAM_NAMES = ("kt", "mg", "l", "JA", "kf", "F", "P", "D", "alpha")
+
+
+def _evaluate_arrays(name: str, values: list[np.ndarray], *args: Any) -> np.ndarray:
+    with np.errstate(all="ignore"):
+        return np.asarray(evaluators()[name](*values, *args))
+
+
+def unstable_root_counts(tau: float | np.ndarray, base: PhysicalParameters | None = None,
+                         **arrays: Any) -> np.ndarray:
+    """Number of characteristic roots of (8) with Re > 0 at delay ``tau``, on whole arrays.
+
+    ``arrays`` holds broadcastable arrays for any of kt, mg, l, JA, kf, F, P, D, alpha; the
+    others come from ``base`` (point M by default).  The count is N(0) (the delay-free
+    quadratic) plus 2 x (direction) for every crossing (18) below tau; the direction of a
+    frequency's crossings does not depend on the branch k, because e^{i omega tau_k} is the
+    same for all k and Re(i omega tau |G|^2) = 0 in (19).  Parameter sets whose frequency
+    equation is degenerate (F_r = 0) give -1 (use :func:`analyze`).
+    """
+    base = base or PhysicalParameters()
+    unknown = set(arrays) - set(_PARAM_NAMES)
+    if unknown:
+        raise ValueError(f"unknown parameter names: {sorted(unknown)}")
+    shape = np.broadcast_shapes(np.shape(tau), *(np.shape(v) for v in arrays.values()))
+    vals = [np.broadcast_to(np.asarray(arrays.get(n, getattr(base, n)), dtype=float), shape)
+            .ravel() for n in _PARAM_NAMES]
+    taus = np.broadcast_to(np.asarray(tau, dtype=float), shape).ravel()
+    n = taus.size
+    # delay-free count: lambda^2 + D lambda + c0
+    c0 = vals[6] + _evaluate_arrays("F_r", vals) - _evaluate_arrays("a", vals) \
+        - _evaluate_arrays("b", vals)
+    d = vals[7]
+    count = np.where(c0 < 0, 1, np.where(d < 0, 2, 0)).astype(int)
+    # frequencies: eigenvalues of the companion matrices of the quartic in s = omega^2
+    coeffs = np.stack([np.broadcast_to(_evaluate_arrays(f"alpha_{i}", vals), (n,))
+                       for i in range(1, 5)], axis=1)
+    comp = np.zeros((n, 4, 4))
+    comp[:, 0, :] = -coeffs
+    comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
+    finite = np.all(np.isfinite(coeffs), axis=1)
+    comp[~finite] = 0.0
+    s_roots = np.linalg.eigvals(comp)
+    scale = np.maximum(1.0, np.max(np.abs(s_roots), axis=1, keepdims=True))
+    real_pos = (np.abs(s_roots.imag) <= 1e-6 * scale) & (s_roots.real > 0)
+    degenerate = ~finite | (np.abs(_evaluate_arrays("F_r", vals)) <= 1e-300)
+    for j in range(4):
+        ok = real_pos[:, j]
+        if not np.any(ok):
+            continue
+        w = np.sqrt(np.where(ok, s_roots[:, j].real, 1.0))
+        c = _evaluate_arrays("cos_omega_tau", vals, w)
+        s = _evaluate_arrays("sin_omega_tau", vals, w)
+        theta = np.mod(np.arctan2(s, c), 2 * np.pi)
+        branches = np.where(w * taus >= theta, np.floor((w * taus - theta) / (2 * np.pi)) + 1, 0)
+        sens = _evaluate_arrays("root_sensitivity", vals, 1j * w, theta / np.where(w > 0, w, 1))
+        direction = np.sign(np.real(sens)).astype(int)
+        count = count + np.where(ok, 2 * direction * branches.astype(int), 0)
+    count = np.where(degenerate, -1, count)
+    return count.reshape(shape)

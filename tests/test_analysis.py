@@ -65,3 +65,26 @@ def test_amplitude_law_point_m():
 def test_bad_tau_max():
     with pytest.raises(ValueError):
         A.analyze(POINT_M, tau_max=0.0)
+
+
+def test_on_static_boundary_is_reported_not_crossed():
+    """k_f = 0 puts point M exactly on (12) (P = a + b): lambda = 0 for every delay."""
+    r = A.analyze(POINT_M.replace(kf=0.0))
+    assert r.on_static_boundary and r.tau_c is None and r.crossings == []
+
+
+def test_vectorised_counts_match_crossing_walk_and_spectral():
+    from derive.numeric.linear import unstable_root_count
+
+    rng = np.random.default_rng(11)
+    P = rng.uniform(0, 40, 60)
+    D = rng.uniform(0, 15, 60)
+    tau = rng.uniform(0.02, 0.6, 60)
+    counts = A.unstable_root_counts(tau, P=P, D=D)
+    for i in range(60):
+        p = POINT_M.replace(P=float(P[i]), D=float(D[i]))
+        r = A.analyze(p, tau_max=float(tau[i]))
+        walk = r.unstable_roots_at_zero_delay + 2 * sum(x.direction for x in r.crossings)
+        assert counts[i] == walk
+        if i < 25:
+            assert counts[i] == unstable_root_count(p, float(tau[i])), (p, tau[i])

@@ -1,0 +1,80 @@
+"""Stability charts of the paper (Figs. 2-5): data only, no plotting.
+
+* (P, D) plane at a fixed delay (Figs. 2, 3): the static boundary (12), the D-subdivision
+  curves (13), (14) as functions of omega, and the number of unstable roots on a grid.
+* Critical delay and frequency against k_f (Fig. 4) and against F (Fig. 5).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from derive.analysis import analyze, evaluate, unstable_root_counts
+from derive.parameters import PhysicalParameters
+
+
+@dataclass(frozen=True)
+class PDChart:
+    """(P, D) chart at delay tau: grid counts and boundary curves."""
+
+    params: PhysicalParameters
+    tau: float
+    P: np.ndarray  #: grid axis (s^-2)
+    D: np.ndarray  #: grid axis (s^-1)
+    counts: np.ndarray  #: unstable roots, shape (len(D), len(P))
+    static_P: float  #: (12): the vertical line P = a + b - F_r
+    curve_omega: np.ndarray  #: omega along (13), (14)
+    curve_P: np.ndarray
+    curve_D: np.ndarray
+
+
+def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
+                  points: int = 2000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(13), (14): (P(omega), D(omega)) for 0 < omega <= omega_max."""
+    w = np.linspace(omega_max / points, omega_max, points)
+    return (w, np.asarray(evaluate("d_subdivision_P", params, w, tau), dtype=float),
+            np.asarray(evaluate("d_subdivision_D", params, w, tau), dtype=float))
+
+
+def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float] = (0, 40),
+             d_range: tuple[float, float] = (0, 15), resolution: int = 200,
+             omega_max: float = 40.0) -> PDChart:
+    """The (P, D) stability chart of Figs. 2, 3 at delay tau (s)."""
+    if not (np.isfinite(tau) and tau > 0):
+        raise ValueError(f"tau must be a finite number > 0, got {tau}")
+    if resolution < 2:
+        raise ValueError("resolution must be at least 2")
+    P = np.linspace(*p_range, resolution)
+    D = np.linspace(*d_range, resolution)
+    PP, DD = np.meshgrid(P, D)
+    counts = unstable_root_counts(tau, base=params, P=PP, D=DD)
+    w, cp, cd = d_subdivision(params, tau, omega_max)
+    static = float(evaluate("static_boundary_P", params))
+    return PDChart(params, tau, P, D, counts, static, w, cp, cd)
+
+
+@dataclass(frozen=True)
+class DelaySweep:
+    """tau_c and omega_c against one parameter (Figs. 4, 5)."""
+
+    name: str  #: "kf" or "F"
+    values: np.ndarray
+    tau_c: np.ndarray  #: s (NaN where there is no loss of stability up to tau_max)
+    omega_c: np.ndarray  #: rad/s
+    freq_hz: np.ndarray
+
+
+def delay_sweep(params: PhysicalParameters, name: str, values: np.ndarray,
+                tau_max: float = 1.0) -> DelaySweep:
+    """Critical delay and frequency for each value of parameter ``name`` (kf or F)."""
+    if name not in ("kf", "F"):
+        raise ValueError(f"sweep parameter must be kf or F, got {name!r}")
+    tc, wc = [], []
+    for v in np.asarray(values, dtype=float):
+        r = analyze(params.replace(**{name: float(v)}), tau_max=tau_max)
+        tc.append(np.nan if r.tau_c is None else r.tau_c)
+        wc.append(np.nan if r.omega_c is None else r.omega_c)
+    tc_a, wc_a = np.array(tc), np.array(wc)
+    return DelaySweep(name, np.asarray(values, dtype=float), tc_a, wc_a, wc_a / (2 * np.pi))
