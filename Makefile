@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench audit setup clean-venv
+.PHONY: derive test lint bench audit figures setup clean-venv
 
 $(STAMP): pyproject.toml constraints.txt
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python >= 3.11 needed)"; exit 1; }
@@ -31,9 +31,14 @@ lint: $(STAMP)
 audit: $(STAMP)
 	$(PY) -m derive audit
 
+## figures: regenerate docs/figures (Figs. 2-8)
+figures: $(STAMP)
+	$(PY) -m derive figures
+
 ## bench: speed goals (not timed tests)
 bench: $(STAMP)
 	$(PY) -m derive.bench.bench_derivation
+	$(PY) -m derive.bench.bench_continuation
 
 clean-venv:
 	rm -rf $(VENV)

@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -67,12 +68,15 @@ class DelaySweep:
 
 
 def delay_sweep(params: PhysicalParameters, name: str, values: np.ndarray,
-                tau_max: float = 1.0) -> DelaySweep:
+                tau_max: float = 1.0,
+                progress: Callable[[Iterable[float]], Iterable[float]] | None = None,
+                ) -> DelaySweep:
     """Critical delay and frequency for each value of parameter ``name`` (kf or F)."""
     if name not in ("kf", "F"):
         raise ValueError(f"sweep parameter must be kf or F, got {name!r}")
     tc, wc = [], []
-    for v in np.asarray(values, dtype=float):
+    vals = [float(v) for v in np.asarray(values, dtype=float)]
+    for v in (progress(vals) if progress else vals):
         r = analyze(params.replace(**{name: float(v)}), tau_max=tau_max)
         tc.append(np.nan if r.tau_c is None else r.tau_c)
         wc.append(np.nan if r.omega_c is None else r.omega_c)

@@ -93,6 +93,148 @@ def _cmd_audit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _write_atomic(path: pathlib.Path, text: str | None = None, writer=None) -> None:
+    """Write a file via a temporary file in the same folder: no partial file is left."""
+    import os
+    import tempfile
+
+    if not path.parent.is_dir():
+        fail(f"output directory does not exist: {path.parent}")
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False,
+                                     suffix=path.suffix) as fh:
+        tmp = pathlib.Path(fh.name)
+        if text is not None:
+            fh.write(text)
+    try:
+        if writer is not None:
+            writer(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _cmd_crossings(args: argparse.Namespace) -> int:
+    params = parameters_from_args(args)
+    from derive.analysis import analyze
+
+    result = analyze(params, tau_max=args.tau_max).to_json()
+    rows = result["crossings"]
+    if args.json:
+        print(json.dumps({"params": result["params"], "tau_max": args.tau_max,
+                          "stable_at_zero_delay": result["stable_at_zero_delay"],
+                          "crossings": rows, "message": result["message"]}, indent=2))
+    else:
+        print("tau_s,omega_rad_s,freq_hz,direction,branch")
+        for x in rows:
+            print(f"{x['tau']:.12g},{x['omega']:.12g},{x['omega'] / (2 * math.pi):.12g},"
+                  f"{x['direction']},{x['branch']}")
+    return 0
+
+
+def _cmd_chart(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from derive import charts, progress
+
+    params = parameters_from_args(args)
+    if args.format == "png" and not args.output:
+        fail("--format png needs --output FILE.png")
+    quiet = args.format != "png" and not args.output
+    if args.kind == "pd":
+        lo_p, hi_p = args.P_range
+        lo_d, hi_d = args.D_range
+        if not (lo_p < hi_p and lo_d < hi_d):
+            fail("--P-range and --D-range need LOW < HIGH")
+        with progress.status("computing the (P, D) chart", quiet=quiet):
+            chart = charts.pd_chart(params, args.tau, (lo_p, hi_p), (lo_d, hi_d),
+                                    args.resolution)
+        data = {"kind": "pd", "tau": args.tau, "params": params.as_dict(),
+                "static_boundary_P": chart.static_P, "P": chart.P.tolist(),
+                "D": chart.D.tolist(), "unstable_roots": chart.counts.tolist()}
+        header = "P,D,unstable_roots"
+        csv_rows = [f"{p:.10g},{d:.10g},{int(n)}" for (i, d) in enumerate(chart.D)
+                    for (p, n) in zip(chart.P, chart.counts[i], strict=True)]
+    else:
+        name = "kf" if args.kind == "kf-tau" else "F"
+        lo, hi = args.range if args.range else ((0.0, 5000.0) if name == "kf" else (0.0, 0.05))
+        if not lo < hi:
+            fail("--range needs LOW < HIGH")
+        values = np.linspace(lo, hi, args.points)
+        sweep = charts.delay_sweep(
+            params, name, values, tau_max=args.tau_max,
+            progress=lambda v: progress.track(v, f"sweeping {name}", len(values), quiet=quiet))
+
+        def fin(x: float) -> float | None:
+            return float(x) if np.isfinite(x) else None
+
+        data = {"kind": args.kind, "params": params.as_dict(), name: values.tolist(),
+                "tau_c": [fin(x) for x in sweep.tau_c],
+                "omega_c": [fin(x) for x in sweep.omega_c],
+                "freq_hz": [fin(x) for x in sweep.freq_hz]}
+        header = f"{name},tau_c_s,omega_c_rad_s,freq_hz"
+        csv_rows = [",".join("" if not np.isfinite(v) else f"{v:.12g}" for v in row)
+                    for row in zip(values, sweep.tau_c, sweep.omega_c, sweep.freq_hz,
+                                   strict=True)]
+    if args.format == "json":
+        text = json.dumps(data) + "\n"
+    elif args.format == "csv":
+        text = "\n".join([header, *csv_rows]) + "\n"
+    else:
+        text = None
+    if args.output:
+        out = pathlib.Path(args.output)
+        if text is not None:
+            _write_atomic(out, text)
+        else:
+            from derive.figures import chart_png
+
+            _write_atomic(out, writer=lambda tmp: chart_png(args.kind, data, tmp))
+        print(f"wrote {out}", file=sys.stderr)
+    else:
+        sys.stdout.write(text or "")
+    return 0
+
+
+def _cmd_figures(args: argparse.Namespace) -> int:
+    from derive import figures, progress
+
+    which = [w.strip() for w in args.only.split(",")] if args.only else list(figures.ALL_FIGURES)
+    bad = [w for w in which if w not in figures.ALL_FIGURES]
+    if bad:
+        fail(f"--only: no figure {', '.join(bad)}; figures are "
+             f"{', '.join(figures.ALL_FIGURES)}")
+    out = pathlib.Path(args.output_dir)
+    if not out.is_dir():
+        fail(f"output directory does not exist: {out}")
+    show = progress.enabled()
+    results = figures.write_figures(
+        out, which, progress=(lambda m: print(m, file=sys.stderr)) if show else None)
+    for r in results:
+        print(f"wrote {out / r.name}.png/.svg" + (f"  CHECK: {'; '.join(r.checks)}"
+                                                   if r.checks else ""))
+    return 0
+
+
+def _range(text: str) -> tuple[float, float]:
+    from derive.cli_common import finite_float
+
+    parts = text.replace(":", ",").split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected LOW,HIGH, got {text!r}")
+    return finite_float(parts[0]), finite_float(parts[1])
+
+
+def _resolution(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if not 2 <= n <= 4000:
+        raise argparse.ArgumentTypeError(f"must be in 2..4000, got {n}")
+    return n
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="python -m derive",
@@ -113,7 +255,55 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_analyze)
 
+    p = sub.add_parser(
+        "crossings", help="all imaginary-axis crossings (tau, omega, direction) up to --tau-max",
+        description="Crossings of the imaginary axis from (17), (18), directions from (19); CSV "
+        "(tau in s, omega in rad/s) or --json.")
+    add_parameter_flags(p)
+    p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
+                   help="largest tau searched, s (default 1)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_cmd_crossings)
+
+    p = sub.add_parser(
+        "chart", help="stability chart data: pd | kf-tau | F-tau (CSV, JSON or PNG)",
+        description="pd: number of unstable roots on a (P, D) grid at delay --tau (Figs. 2, 3; "
+        "P in s^-2, D in s^-1). kf-tau / F-tau: tau_c (s), omega_c (rad/s) and f_c (Hz) "
+        "against k_f (Nm) or F (kg^-1 m^-2) (Figs. 4, 5).")
+    p.add_argument("kind", choices=("pd", "kf-tau", "F-tau"))
+    add_parameter_flags(p)
+    p.add_argument("--tau", type=positive_float, default=0.1, metavar="S",
+                   help="pd: the delay tau, s (default 0.1, Table 1)")
+    p.add_argument("--P-range", type=_range, default=(0.0, 40.0), metavar="LOW,HIGH",
+                   help="pd: P axis, s^-2 (default 0,40)")
+    p.add_argument("--D-range", type=_range, default=(0.0, 15.0), metavar="LOW,HIGH",
+                   help="pd: D axis, s^-1 (default 0,15)")
+    p.add_argument("--resolution", type=_resolution, default=200, metavar="N",
+                   help="pd: grid points per axis (default 200)")
+    p.add_argument("--range", type=_range, default=None, metavar="LOW,HIGH",
+                   help="kf-tau / F-tau: sweep range (default 0,5000 Nm or 0,0.05)")
+    p.add_argument("--points", type=_resolution, default=101, metavar="N",
+                   help="kf-tau / F-tau: sweep points (default 101)")
+    p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
+                   help="kf-tau / F-tau: largest tau searched, s (default 1)")
+    p.add_argument("--format", choices=("csv", "json", "png"), default="csv")
+    p.add_argument("--output", default=None, metavar="FILE",
+                   help="write to FILE (default: stdout; png needs it)")
+    p.set_defaults(func=_cmd_chart)
+
+    from derive.numeric.cli import register as register_numeric
+
+    register_numeric(sub)
+
     root = pathlib.Path(__file__).resolve().parents[1]
+    p = sub.add_parser(
+        "figures", help="reproduce Figs. 2-8 as PNG and SVG",
+        description="Figures 2-8 of the paper from the derivation, the spectral root counts "
+        "and the continuation, into --output-dir (default docs/figures).")
+    p.add_argument("--output-dir", default=str(root / "docs" / "figures"), metavar="DIR")
+    p.add_argument("--only", default=None, metavar="LIST", help="e.g. 2,4,6")
+    p.set_defaults(func=_cmd_figures)
+
     p = sub.add_parser(
         "audit",
         help="write the audit report (printed formulas vs derivation) as markdown",

@@ -42,16 +42,55 @@ def positive_float(text: str) -> float:
 
 
 def add_parameter_flags(parser: argparse.ArgumentParser) -> None:
-    """Add the model-parameter flags (all optional; defaults are the paper's point M)."""
+    """Add the model-parameter flags (all optional; defaults are the paper's point M) and
+    ``--config FILE.toml`` (flags override the file)."""
     group = parser.add_argument_group("model parameters (defaults: Table 1 and point M)")
+    group.add_argument("--config", metavar="FILE.toml", default=None,
+                       help="read parameters from a TOML file (keys kt, mg, l, JA, kf, F, P, D, "
+                       "alpha, at top level or under [parameters]); flags override it")
     for flag, (dest, help_text) in PARAMETER_FLAGS.items():
         group.add_argument(flag, dest=f"param_{dest}", type=finite_float, default=None,
                            metavar="X", help=help_text)
 
 
+def load_config(path: str) -> dict[str, float]:
+    """Parameters from a TOML file; exits 2 with one line if it is missing or malformed."""
+    import tomllib
+
+    try:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    except FileNotFoundError:
+        fail(f"config file not found: {path}")
+    except OSError as exc:
+        fail(f"cannot read config file {path}: {exc.strerror}")
+    except tomllib.TOMLDecodeError as exc:
+        fail(f"malformed TOML in {path}: {exc}")
+    table = data.get("parameters", data)
+    if not isinstance(table, dict):
+        fail(f"{path}: [parameters] must be a table")
+    allowed = {dest for dest, _ in PARAMETER_FLAGS.values()}
+    unknown = sorted(set(table) - allowed - {"parameters"})
+    if unknown:
+        fail(f"{path}: unknown parameter(s) {', '.join(unknown)}; allowed: "
+             f"{', '.join(sorted(allowed))}")
+    out = {}
+    for key, value in table.items():
+        if key == "parameters":
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            fail(f"{path}: parameter {key} must be a number, got {value!r}")
+        if not math.isfinite(value):
+            fail(f"{path}: parameter {key} must be finite, got {value}")
+        out[key] = float(value)
+    return out
+
+
 def parameters_from_args(args: argparse.Namespace) -> PhysicalParameters:
-    """Build (and validate) the parameter set from parsed flags; exits 2 on bad input."""
-    changes = {
+    """Build (and validate) the parameter set from the TOML file (if any) and the flags
+    (which override it); exits 2 on bad input."""
+    changes = load_config(args.config) if getattr(args, "config", None) else {}
+    changes |= {
         dest: getattr(args, f"param_{dest}")
         for dest, _ in PARAMETER_FLAGS.values()
         if getattr(args, f"param_{dest}", None) is not None

@@ -118,7 +118,8 @@ def _run_continue(args: argparse.Namespace) -> int:
                      "residual": hopf.residual, "crossing_speed": hopf.crossing_speed},
             "branch": [{"tau": p.tau, "amplitude": p.amplitude, "period": p.period,
                         "floquet_max": _finite(p.floquet_max), "stable": bool(p.stable),
-                        "trivial_multiplier_error": _finite(p.trivial_error)}
+                        "trivial_multiplier_error": _finite(p.trivial_error),
+                        "floquet_reliable": bool(p.floquet_reliable)}
                        for p in branch.points],
             "end": branch.end.as_dict(),
             "options": {"intervals": args.intervals, "degree": args.degree,
@@ -128,16 +129,21 @@ def _run_continue(args: argparse.Namespace) -> int:
         return 0
     print(f"Hopf point: tau_c = {hopf.tau_c:.12g} s, omega_c = {hopf.omega_c:.12g} rad/s "
           f"(|chi| = {hopf.residual:.1e})")
-    print(f"{'tau (s)':>16} {'amplitude (rad)':>16} {'period (s)':>12} {'|mu|max':>10} stable")
+    print(f"{'tau (s)':>16} {'amplitude (rad)':>16} {'period (s)':>12} {'|mu|max':>10} "
+          f"{'|mu_1-1|':>9} stable")
     for p in branch.points:
-        print(f"{p.tau:16.10f} {p.amplitude:16.10f} {p.period:12.6f} {p.floquet_max:10.6f} "
-              f"{'yes' if p.stable else 'no'}")
+        flag = ("yes" if p.stable else "no") + ("" if p.floquet_reliable else " (unresolved)")
+        print(f"{p.tau:16.10f} {p.amplitude:16.10f} {p.period:12.6f} {p.floquet_max:10.4g} "
+              f"{p.trivial_error:9.1e} {flag}")
     end = branch.end
     print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s; "
           f"{end.detail}")
     if end.tau_blowup is not None:
         print(f"period passes {args.period_max:g} s at tau = {end.tau_blowup:.10f} s")
     print("saddle equilibria phi* = +-" + ", ".join(f"{x:.10f}" for x in end.saddles) + " rad")
+    if end.saddle_roots:
+        print("rightmost roots at phi*: " + ", ".join(f"{z.real:+.6f}{z.imag:+.6f}i"
+                                                       for z in end.saddle_roots))
     return 0
 
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
@@ -203,10 +203,11 @@ def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
     n_int = mesh.intervals
     idx = np.arange(n_int)[:, None] * m + np.arange(m + 1)[None, :]
     local = values[idx % mesh.size] @ coef.T  # (N, m+1) monomial coefficients in c
-    best = np.max(np.abs(values))
-    # candidate intervals: those whose end values are near the maximum
-    ends = np.maximum(np.abs(values[idx[:, 0] % mesh.size]), np.abs(values[idx[:, -1] % mesh.size]))
-    for i in np.nonzero(ends >= 0.5 * best)[0]:
+    samples = np.abs(values[idx % mesh.size])  # (N, m+1)
+    best = float(samples.max())
+    # candidate intervals: those with a sample near the maximum (the profile between samples
+    # cannot exceed them by more than a few per cent for a resolved orbit)
+    for i in np.nonzero(samples.max(axis=1) >= 0.9 * best)[0]:
         poly = np.polynomial.Polynomial(local[i])
         crit = poly.deriv().roots()
         crit = crit[np.abs(crit.imag) < 1e-9].real
@@ -226,7 +227,6 @@ class CollocationSystem:
 
     model: ModelFunctions
     mesh: Mesh
-    _cache: dict = field(default_factory=dict)
 
     def _split(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
         n = self.mesh.size
@@ -329,6 +329,8 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray) -> np.ndarray:
     cols0, w0, dw0, _ = mesh.stencil(s)
     c1, w1, _, k1 = mesh.stencil(s, d1)
     c2, w2, _, k2 = mesh.stencil(s, d2)
+    if max(k1.max(), k2.max()) > 1:
+        raise ValueError("the delay 2 tau exceeds the period: history longer than one period")
     ph1 = np.sum(phi[c1 % n] * w1, axis=1)
     ph2 = np.sum(phi[c2 % n] * w2, axis=1)
     ps2 = np.sum(psi[c2 % n] * w2, axis=1)

@@ -10,6 +10,7 @@ sway becomes a fall), or Newton fails at the minimum step.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -19,6 +20,7 @@ import scipy.sparse.linalg as spla
 from derive.numeric.collocation import (
     CollocationOptions,
     CollocationSystem,
+    FloquetSummary,
     Mesh,
     Orbit,
     adapted_mesh,
@@ -26,7 +28,14 @@ from derive.numeric.collocation import (
     remesh_vector,
     summarise_multipliers,
 )
-from derive.numeric.linear import HopfOptions, HopfPoint, hopf_point
+from derive.numeric.linear import (
+    HopfOptions,
+    HopfPoint,
+    SpectralOptions,
+    characteristic_function,
+    hopf_point,
+    rightmost_roots,
+)
 from derive.numeric.rhs import RhsSource, model_functions, saddle_equilibria, sympy_source
 from derive.parameters import PhysicalParameters
 
@@ -52,6 +61,9 @@ class ContinuationOptions:
         newton_tol: Newton stops when the weighted step is below this.
         newton_maxiter: Newton iterations per correction.
         floquet: compute Floquet multipliers of every point.
+        floquet_trust: multipliers count as resolved while |trivial multiplier - 1| is below
+            this and, on the adapted (long-period) part, a mesh with twice the intervals gives
+            the same stability and max |mu| to within 10 floquet_trust.
         adapt_every: re-distribute the mesh (same N, m) after every this many points, as
             DDE-BIFTOOL does; 0 keeps the uniform mesh.
         adapt_above: adapt only once the period exceeds this multiple of the Hopf period
@@ -70,6 +82,7 @@ class ContinuationOptions:
     newton_tol: float = 1e-11
     newton_maxiter: int = 10
     floquet: bool = True
+    floquet_trust: float = 1e-2
     adapt_every: int = 1
     adapt_above: float = 3.0
 
@@ -87,6 +100,8 @@ class BranchPoint:
         trivial_error: |trivial multiplier - 1|.
         newton_iterations: iterations of the correction.
         orbit: the discrete solution.
+        floquet_reliable: trivial_error <= ContinuationOptions.floquet_trust; near the
+            heteroclinic end (long periods) a fixed mesh no longer resolves the multipliers.
     """
 
     tau: float
@@ -97,11 +112,13 @@ class BranchPoint:
     trivial_error: float
     newton_iterations: int
     orbit: Orbit = field(repr=False)
+    floquet_reliable: bool = True
 
     def as_dict(self) -> dict[str, float | bool]:
         return {"tau": self.tau, "amplitude": self.amplitude, "period": self.period,
                 "floquet_max": self.floquet_max, "stable": self.stable,
-                "trivial_multiplier_error": self.trivial_error}
+                "trivial_multiplier_error": self.trivial_error,
+                "floquet_reliable": self.floquet_reliable}
 
 
 @dataclass(frozen=True)
@@ -116,6 +133,9 @@ class BranchEnd:
             (linear interpolation between the last two points), else None.
         saddles: the non-zero equilibria phi* (rad) the orbit approaches.
         detail: a human-readable sentence.
+        saddle_roots: the two rightmost characteristic roots (1/s) of the linearisation at
+            phi* for the last tau: one unstable real root and the leading stable one.  Their
+            sum (the saddle quantity) < 0 means the long-period orbits stay attracting.
     """
 
     reason: str
@@ -124,10 +144,12 @@ class BranchEnd:
     tau_blowup: float | None
     saddles: tuple[float, ...]
     detail: str
+    saddle_roots: tuple[complex, ...] = ()
 
     def as_dict(self) -> dict[str, object]:
         return {"reason": self.reason, "tau": self.tau, "period": self.period,
                 "tau_blowup": self.tau_blowup, "saddle_equilibria": list(self.saddles),
+                "saddle_roots": [[z.real, z.imag] for z in self.saddle_roots],
                 "detail": self.detail}
 
 
@@ -151,6 +173,19 @@ def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
                            [period_weight**2, 1.0]])
 
 
+def _solve(mat: object, rhs: np.ndarray) -> np.ndarray:
+    """Sparse LU solve; a singular matrix raises :class:`NoConvergence` (no warning spam)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", spla.MatrixRankWarning)
+        try:
+            x = spla.spsolve(mat, rhs)
+        except (spla.MatrixRankWarning, RuntimeError) as exc:
+            raise NoConvergence(f"singular Jacobian ({exc})") from None
+    if not np.all(np.isfinite(x)):
+        raise NoConvergence("singular Jacobian")
+    return x
+
+
 def newton_correct(system: CollocationSystem, guess: np.ndarray, phase_ref: np.ndarray,
                    extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
                    tol: float = 1e-11, maxiter: int = 10) -> tuple[np.ndarray, int]:
@@ -165,9 +200,7 @@ def newton_correct(system: CollocationSystem, guess: np.ndarray, phase_ref: np.n
     for it in range(1, maxiter + 1):
         res, mat = system.collocation(u, extra_rows=(phase, extra_row))
         full = np.concatenate([res, [phase @ u, extra_row @ u - extra_rhs]])
-        step = spla.spsolve(mat, full)
-        if not np.all(np.isfinite(step)):
-            raise NoConvergence("singular Jacobian")
+        step = _solve(mat, full)
         u -= step
         if u[-2] <= 0 or u[-1] <= 0:
             raise NoConvergence("period or delay became non-positive")
@@ -185,7 +218,7 @@ def tangent(system: CollocationSystem, u: np.ndarray, phase_ref: np.ndarray,
     _, mat = system.collocation(u, extra_rows=(phase, weights * previous))
     rhs = np.zeros(mat.shape[0])
     rhs[-1] = 1.0
-    t = spla.spsolve(mat, rhs)
+    t = _solve(mat, rhs)
     return t / math.sqrt(float(np.sum(weights * t * t)))
 
 
@@ -204,16 +237,41 @@ def hopf_start(mesh: Mesh, hopf: HopfPoint) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
-           floquet: bool) -> BranchPoint:
+           floquet: bool, trust: float = 1e-2, cross_check: bool = False) -> BranchPoint:
     orbit = Orbit.from_vector(system.mesh, u)
-    if floquet:
-        summ = summarise_multipliers(floquet_multipliers(system, u))
+    reliable = False
+    try:
+        summ = summarise_multipliers(floquet_multipliers(system, u)) if floquet else None
+    except (ValueError, RuntimeError):
+        summ = None
+    if summ is not None:
         fmax, stable, terr = summ.max_nontrivial, summ.stable, summ.trivial_error
+        reliable = bool(terr <= trust)
+        if reliable and cross_check:
+            reliable = _floquet_confirmed(system, u, summ, trust)
     else:
         fmax, stable, terr = float("nan"), False, float("nan")
     return BranchPoint(tau=orbit.tau, amplitude=orbit.amplitude, period=orbit.period,
                        floquet_max=fmax, stable=stable, trivial_error=terr,
-                       newton_iterations=iterations, orbit=orbit)
+                       newton_iterations=iterations, orbit=orbit, floquet_reliable=reliable)
+
+
+def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSummary,
+                       trust: float) -> bool:
+    """Re-solve on a mesh with twice the intervals; the multipliers must agree."""
+    mesh = system.mesh
+    fine_breaks = np.sort(np.concatenate([mesh.breaks, 0.5 * (mesh.breaks[1:] + mesh.breaks[:-1])]))
+    fine = Mesh(fine_breaks, mesh.degree)
+    fine_system = CollocationSystem(system.model, fine)
+    try:
+        v, _ = orbit_at_tau(fine_system, remesh_vector(mesh, fine, u), float(u[-1]), tol=1e-11)
+        check = summarise_multipliers(floquet_multipliers(fine_system, v))
+    except (NoConvergence, RuntimeError, ValueError):
+        return False
+    if abs(v[-2] / u[-2] - 1) > 0.5:
+        return False
+    return bool(check.trivial_error <= trust and check.stable == summ.stable
+                and abs(check.max_nontrivial - summ.max_nontrivial) <= 10 * trust)
 
 
 def continue_branch(params: PhysicalParameters,
@@ -231,7 +289,7 @@ def continue_branch(params: PhysicalParameters,
     u, t = hopf_start(mesh, hopf)
     t = t / math.sqrt(float(np.sum(w * t * t)))
     ref = t.copy()  # phase reference for the first step: the eigenfunction
-    points = [_point(system, u, 0, options.floquet)]
+    points = [_point(system, u, 0, options.floquet, options.floquet_trust)]
     if progress:
         progress(points[-1])
     h = options.initial_step
@@ -241,6 +299,11 @@ def continue_branch(params: PhysicalParameters,
         try:
             new, its = newton_correct(system, pred, ref, w * t, float((w * t) @ pred), w,
                                       options.newton_tol, options.newton_maxiter)
+            # the corrector must stay near the predictor: no jump to another solution (the
+            # zero solution solves the collocation equations for every period)
+            jump = math.sqrt(float(np.sum(w * (new - pred) ** 2)))
+            if jump > 5.0 * h or abs(new[-2] - u[-2]) > 0.5 * u[-2]:
+                raise NoConvergence(f"corrector jumped by {jump:.3g} for a step {h:.3g}")
         except (NoConvergence, RuntimeError, ValueError):
             h *= 0.5
             if h < options.min_step:
@@ -253,10 +316,11 @@ def continue_branch(params: PhysicalParameters,
             frac = (options.tau_max - u[-1]) / (new[-1] - u[-1])
             guess = u + frac * (new - u)
             try:
-                new, its = orbit_at_tau(system, guess, options.tau_max)
+                new, its = orbit_at_tau(system, guess, options.tau_max, tol=options.newton_tol)
             except (NoConvergence, RuntimeError, ValueError):
                 pass
-            points.append(_point(system, new, its, options.floquet))
+            points.append(_point(system, new, its, options.floquet, options.floquet_trust,
+                                     new[-2] > options.adapt_above * hopf.period))
             if progress:
                 progress(points[-1])
             reason, detail = "tau_max reached", f"tau reached tau_max={options.tau_max:g} s"
@@ -268,15 +332,20 @@ def continue_branch(params: PhysicalParameters,
             new_mesh = adapted_mesh(old_mesh, o.phi, o.psi, 2 * np.pi / o.period)
             trial = CollocationSystem(model, new_mesh)
             try:
-                moved, _ = orbit_at_tau(trial, remesh_vector(old_mesh, new_mesh, new), new[-1])
+                moved, _ = orbit_at_tau(trial, remesh_vector(old_mesh, new_mesh, new), new[-1],
+                                        tol=options.newton_tol)
             except (NoConvergence, RuntimeError, ValueError):
                 pass
             else:
-                system, new = trial, moved
-                t = remesh_vector(old_mesh, new_mesh, t)
+                same = (abs(Orbit.from_vector(new_mesh, moved).amplitude / o.amplitude - 1) < 0.1
+                        and abs(moved[-2] / o.period - 1) < 0.5)
+                if same:
+                    system, new = trial, moved
+                    t = remesh_vector(old_mesh, new_mesh, t)
         t_new = tangent(system, new, new, t, w)
         u, t, ref = new, t_new, new
-        points.append(_point(system, u, its, options.floquet))
+        points.append(_point(system, u, its, options.floquet, options.floquet_trust,
+                             u[-2] > options.adapt_above * hopf.period))
         if progress:
             progress(points[-1])
         if u[-2] > options.period_max:
@@ -295,8 +364,13 @@ def continue_branch(params: PhysicalParameters,
         frac = (options.period_max - a.period) / (b.period - a.period)
         tau_blowup = a.tau + frac * (b.tau - a.tau)
     saddles = tuple(x for x in saddle_equilibria(params, source) if x > 0)
+    saddle_roots: tuple[complex, ...] = ()
+    if saddles:
+        chi = characteristic_function(params, last.tau, source, equilibrium=saddles[0])
+        roots = rightmost_roots(params, last.tau, SpectralOptions(count=4), source, chi=chi)
+        saddle_roots = tuple(complex(z) for z in roots[:2])
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
-                    saddles=saddles, detail=detail)
+                    saddles=saddles, detail=detail, saddle_roots=saddle_roots)
     return Branch(hopf=hopf, points=tuple(points), end=end)
 
 

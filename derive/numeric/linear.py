@@ -98,9 +98,13 @@ class CharacteristicFunction:
 
 
 def characteristic_function(params: PhysicalParameters, tau: float,
-                            source: RhsSource = sympy_source) -> CharacteristicFunction:
-    """The characteristic function (8) of the linearisation at phi = 0 for delay tau."""
-    c, dc = linear_coefficients(params, tau, source)
+                            source: RhsSource = sympy_source,
+                            equilibrium: float = 0.0) -> CharacteristicFunction:
+    """The characteristic function (8) of the linearisation at phi = 0 for delay tau.
+
+    With ``equilibrium`` = phi* != 0 the same for the linearisation at that equilibrium.
+    """
+    c, dc = linear_coefficients(params, tau, source, equilibrium)
     return CharacteristicFunction(tau=float(tau), c=tuple(float(x) for x in c),
                                   dc_dtau=tuple(float(x) for x in dc))
 
@@ -202,6 +206,14 @@ def unstable_root_count(params: PhysicalParameters, tau: float,
     """Number of characteristic roots with positive real part (with multiplicity 1 each)."""
     roots = rightmost_roots(params, tau, options, source)
     return int(np.count_nonzero(roots.real > 0))
+
+
+def unstable_root_counts(params: PhysicalParameters, taus: np.ndarray,
+                         options: SpectralOptions = SpectralOptions(),
+                         source: RhsSource = sympy_source) -> np.ndarray:
+    """:func:`unstable_root_count` on a grid of delays (for stability charts)."""
+    return np.array([unstable_root_count(params, float(t), options, source)
+                     for t in np.asarray(taus, dtype=float).ravel()], dtype=int)
 
 
 @dataclass(frozen=True)

@@ -124,15 +124,17 @@ def _model_functions_cached(params: PhysicalParameters, source: RhsSource) -> Mo
 
 
 def linear_coefficients(params: PhysicalParameters, tau: float,
-                        source: RhsSource = sympy_source) -> tuple[np.ndarray, np.ndarray]:
-    """Exact Jacobian of g at the zero equilibrium and its tau-derivative.
+                        source: RhsSource = sympy_source,
+                        equilibrium: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Exact Jacobian of g at an equilibrium (default the upright phi = 0) and its tau-derivative.
 
-    Returns ``(c, dc_dtau)`` with c = (dg/dphi0, dg/dphi1, dg/dphi2, dg/dpsi2) at zero, so that
+    Returns ``(c, dc_dtau)`` with c = (dg/dphi0, dg/dphi1, dg/dphi2, dg/dpsi2) there, so that
     the linearisation (7) reads phi'' = c0 phi + c1 phi(t-tau) + c2 phi(t-2tau) + c3 phi'(t-2tau).
     """
     mf = model_functions(params, source)
-    c = np.asarray(mf.accel_jac(0.0, 0.0, 0.0, 0.0, tau)).ravel()[1:5]
-    h = np.asarray(mf.accel_hess(0.0, 0.0, 0.0, 0.0, tau))
+    e = float(equilibrium)
+    c = np.asarray(mf.accel_jac(e, e, e, 0.0, tau)).ravel()[1:5]
+    h = np.asarray(mf.accel_hess(e, e, e, 0.0, tau))
     return c, h[4, :4].copy()
 
 

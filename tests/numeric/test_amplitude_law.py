@@ -56,15 +56,22 @@ def _coefficients(result):
 
 
 def test_amplitude_law_36_from_the_derivation(params, small_orbits):
+    """(36) with gamma, Delta from derive.hopf_analytic or else derive.analysis.analyze."""
     import derive
 
     fn = getattr(derive, "hopf_analytic", None)
-    if fn is None:
-        pytest.skip("derive.hopf_analytic(params) (gamma, Delta of (32)-(33)) does not exist yet")
-    coeffs = _coefficients(fn(params))
+    if fn is not None:
+        coeffs = _coefficients(fn(params))
+    else:
+        try:
+            from derive.analysis import analyze
+        except ImportError:
+            pytest.skip("neither derive.hopf_analytic nor derive.analysis.analyze exists yet")
+        coeffs = _coefficients(analyze(params))
     if coeffs is None:
-        pytest.skip("derive.hopf_analytic returned no recognisable gamma/Delta")
+        pytest.skip("the derivation returned no recognisable gamma/Delta")
     _check(_ratio_errors(small_orbits, *coeffs))
+    assert abs(coeffs[0] / RE_GAMMA_M - 1) < 1e-9 and abs(coeffs[1] / RE_DELTA_M - 1) < 1e-9
 
 
 def test_amplitude_law_36_point_M(small_orbits):

@@ -40,7 +40,8 @@ def test_jacobian_is_exact(model, branch):
         step = 1e-6 * max(1.0, abs(u[k]))
         e = np.zeros(u.size)
         e[k] = step
-        fd = (system.collocation(u + e, False)[0] - system.collocation(u - e, False)[0]) / (2 * step)
+        plus, minus = system.collocation(u + e, False)[0], system.collocation(u - e, False)[0]
+        fd = (plus - minus) / (2 * step)
         assert np.allclose(jac[:, k], fd, rtol=1e-6, atol=1e-6 * np.abs(jac).max()), k
 
 

@@ -68,7 +68,8 @@ def test_hopf_point_is_exact_on_equation_8(params, hopf):
     assert abs(_paper_char(params, 1j * hopf.omega_c, hopf.tau_c)) <= 1e-12 * scale
     assert hopf.residual <= 1e-12 * scale
     # and Newton really converged: a relative shift of 1e-10 in tau_c is seen clearly
-    assert abs(_paper_char(params, 1j * hopf.omega_c, hopf.tau_c * (1 + 1e-10))) > 10 * hopf.residual
+    shifted = _paper_char(params, 1j * hopf.omega_c, hopf.tau_c * (1 + 1e-10))
+    assert abs(shifted) > 10 * hopf.residual
 
 
 def test_hopf_point_matches_the_crossing_formula(params, hopf):
@@ -121,6 +122,14 @@ def test_unstable_count_switches_exactly_at_the_predicted_delays(params, rel):
         assert after == expected
 
 
+def test_unstable_counts_on_a_grid(params, hopf):
+    from derive.numeric.linear import unstable_root_counts
+
+    taus = np.linspace(0.01, 0.6, 60)
+    counts = unstable_root_counts(params, taus)
+    assert np.array_equal(counts, np.where(taus < hopf.tau_c, 0, 2))
+
+
 def test_stability_crossings_scan(params):
     predicted = [c for c in _paper_crossings(params) if c[0] < 0.7]
     found = stability_crossings(params, 0.005, 0.7, scan_points=140)
@@ -130,9 +139,35 @@ def test_stability_crossings_scan(params):
         assert h.crossing_speed > 0
 
 
-def test_lead_crossing_list_if_available(params, hopf):
-    derive = pytest.importorskip("derive")
-    fn = getattr(derive, "critical_delay", None)
-    if fn is None:
-        pytest.skip("derive.critical_delay (the symbolic/C (18)) is not available yet")
-    assert abs(float(fn(params)) / hopf.tau_c - 1) <= 1e-10
+def _lead_analysis(params, tau_max):
+    """The lead's symbolic/C analysis (derive.analysis.analyze), or skip if not available."""
+    try:
+        from derive.analysis import analyze
+    except ImportError as exc:
+        pytest.skip(f"derive.analysis.analyze is not available: {exc}")
+    result = analyze(params, tau_max=tau_max)
+    if getattr(result, "tau_c", None) is None or not hasattr(result, "crossings"):
+        pytest.skip("derive.analysis.analyze gave no tau_c / crossings")
+    if not all(hasattr(x, "tau") and hasattr(x, "direction") for x in result.crossings):
+        pytest.skip("derive.analysis crossings have no tau/direction fields")
+    return result
+
+
+def test_hopf_point_agrees_with_the_symbolic_result(params, hopf):
+    lead = _lead_analysis(params, 0.7)
+    assert abs(lead.tau_c / hopf.tau_c - 1) <= 1e-10
+    assert abs(lead.omega_c / hopf.omega_c - 1) <= 1e-10
+
+
+def test_unstable_count_switches_at_the_lead_crossings(params):
+    """Spectral count vs the symbolic crossing list (18)-(19), including the k = 1 crossing."""
+    lead = _lead_analysis(params, 2.5)
+    assert len(lead.crossings) >= 2
+    count = 0
+    for x in lead.crossings:
+        assert unstable_root_count(params, x.tau * (1 - 1e-9)) == count
+        count += 2 * x.direction
+        assert unstable_root_count(params, x.tau * (1 + 1e-9)) == count
+        found = stability_crossings(params, x.tau * (1 - 1e-3), x.tau * (1 + 1e-3), scan_points=3)
+        assert len(found) == 1 and abs(found[0].tau_c / x.tau - 1) <= 1e-10
+        assert np.sign(found[0].crossing_speed) == x.direction

@@ -64,3 +64,23 @@ def test_amplitude_deviation_is_the_reference_sampling(deviations):
     # 1 - cos(pi / 160) for 160 points/period, the uniform 40 x 4 sampling bound
     bound = 1 - np.cos(np.pi / 160)
     assert np.median(dev) <= bound
+
+
+def test_branch_ends_at_the_saddles_like_ddebiftool(branch, reference):
+    """Period blow-up: the orbit reaches the saddle equilibria +-phi* near the same tau."""
+    end = branch.end
+    assert end.reason == "period diverging"
+    phi_star = end.saddles[0]
+    last = branch.points[-1]
+    assert abs(last.amplitude / phi_star - 1) < 1e-5
+    tail = [r for r in reference["psol_branch"] if r["period_s"] > 20.0]
+    ref_tau = np.mean([r["tau"] for r in tail])
+    ref_spread = np.ptp([r["tau"] for r in tail])
+    assert abs(end.tau_blowup - ref_tau) <= max(ref_spread, 1e-7)
+    # the amplitude DDE-BIFTOOL converges to is the same saddle
+    assert abs(tail[-1]["amplitude_rad"] / phi_star - 1) < 1e-6
+    # one unstable real root and a slightly stronger stable one: the saddle quantity is
+    # negative, so the long-period orbits are attracting up to the end
+    lam_u, lam_s = end.saddle_roots
+    assert lam_u.imag == 0 and lam_u.real > 0 > lam_s.real
+    assert lam_u.real + lam_s.real < 0
