@@ -17,6 +17,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -139,7 +140,9 @@ def _delay_figure(name: str, sweep, xlabel: str, caption: str) -> FigureResult:
 
 def figure_4(points: int = 201) -> FigureResult:
     """Critical frequency and delay against k_f, F = 0.0083 (Fig. 4)."""
-    sweep = delay_sweep(POINT_M, "kf", np.linspace(0.0, 5000.0, points))
+    values = np.unique(np.concatenate([np.geomspace(0.5, 200.0, 60),
+                                       np.linspace(0.0, 5000.0, points)]))
+    sweep = delay_sweep(POINT_M, "kf", values)
     cap = ("Fig. 4: (a) critical frequency and (b) critical delay tau_c against the foot "
            "stiffness k_f (0-5000 Nm), F = 0.0083 kg^-1 m^-2, P = 10 s^-2, D = 3 s^-1; shaded: "
            "stable (tau < tau_c). At k_f = 0 point M lies on the static boundary (12).")
@@ -181,6 +184,8 @@ def _amplitude_figure(name: str, variants: list[tuple[str, PhysicalParameters]],
         ax_far.plot(taus, amps, "-", color=color, lw=1.0, label=label)
         if branch.end.tau_blowup is not None:
             ax_far.axvline(branch.end.tau_blowup, color=color, lw=0.6, ls=":")
+    for a in (ax, ax_far):
+        a.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(5))
     ax.set_xlabel("$\\tau$ (s)")
     ax.set_ylabel("amplitude max$|\\varphi|$ (rad)")
     ax.set_title("near $\\tau_c$: (36) lines, continuation circles")
