@@ -39,6 +39,7 @@ figures: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m derive.bench.bench_derivation
 	$(PY) -m derive.bench.bench_continuation
+	$(PY) -m derive.bench.bench_charts
 
 clean-venv:
 	rm -rf $(VENV)

@@ -1,9 +1,7 @@
 """Continuation amplitude vs the multiple-scales amplitude law (36) near tau_c.
 
-(36): rho = 2 sqrt(-Re gamma / Re Delta (tau - tau_c)).  The coefficients come from
-``derive.hopf_analytic(params)`` (the lead's symbolic derivation) when it exists; the point-M
-values Re gamma = 2.3154560091, Re Delta = -360.3645772 computed by that derivation are also
-used directly as the documented expected numbers.
+(36): rho = 2 sqrt(-Re gamma / Re Delta (tau - tau_c)), with gamma and Delta from the symbolic
+derivation (``derive.analysis.analyze``) -- the continuation is the independent check.
 """
 
 from __future__ import annotations
@@ -13,20 +11,25 @@ import math
 import numpy as np
 import pytest
 
+from derive.analysis import analyze
 from derive.numeric.collocation import CollocationOptions, CollocationSystem, Mesh, Orbit
 from derive.numeric.continuation import orbit_at_amplitude
 
-RE_GAMMA_M = 2.3154560091
-RE_DELTA_M = -360.3645772
 #: target distances tau - tau_c (s), decreasing towards the Hopf point
 DTAUS = (1e-4, 3e-5, 1e-5, 3e-6)
 
 
 @pytest.fixture(scope="module")
-def small_orbits(model, hopf):
+def derived(params):
+    r = analyze(params)
+    return r.gamma.real, r.delta.real
+
+
+@pytest.fixture(scope="module")
+def small_orbits(model, hopf, derived):
     """(tau - tau_c, amplitude) of 40 x 4 orbits at roughly the DTAUS distances."""
     system = CollocationSystem(model, Mesh.uniform(CollocationOptions()))
-    c = 4 * RE_GAMMA_M / -RE_DELTA_M  # only to aim at the DTAUS; results use the real tau
+    c = 4 * derived[0] / -derived[1]  # only to aim at the DTAUS; results use the real tau
     out = []
     for dt in DTAUS:
         u, _ = orbit_at_amplitude(system, hopf, math.sqrt(c * dt))
@@ -40,46 +43,14 @@ def _ratio_errors(small_orbits, re_gamma, re_delta):
     return np.abs(small_orbits[:, 1] / rho - 1)
 
 
-def _check(errors):
+def test_amplitude_law_36(small_orbits, derived):
+    """Ratio continuation/(36) -> 1: <= 1% for tau - tau_c <= 1e-4 s, decreasing to tau_c."""
+    errors = _ratio_errors(small_orbits, *derived)
     assert np.all(errors <= 0.01), errors
     assert np.all(np.diff(errors) < 0), f"not decreasing towards tau_c: {errors}"
 
 
-def _coefficients(result):
-    """Re gamma, Re Delta from whatever derive.hopf_analytic returns (mapping or object)."""
-    for g_name, d_name in (("gamma", "Delta"), ("gamma", "delta"), ("re_gamma", "re_delta")):
-        if isinstance(result, dict) and g_name in result and d_name in result:
-            return complex(result[g_name]).real, complex(result[d_name]).real
-        if hasattr(result, g_name) and hasattr(result, d_name):
-            return complex(getattr(result, g_name)).real, complex(getattr(result, d_name)).real
-    return None
-
-
-def test_amplitude_law_36_from_the_derivation(params, small_orbits):
-    """(36) with gamma, Delta from derive.hopf_analytic or else derive.analysis.analyze."""
-    import derive
-
-    fn = getattr(derive, "hopf_analytic", None)
-    if fn is not None:
-        coeffs = _coefficients(fn(params))
-    else:
-        try:
-            from derive.analysis import analyze
-        except ImportError:
-            pytest.skip("neither derive.hopf_analytic nor derive.analysis.analyze exists yet")
-        coeffs = _coefficients(analyze(params))
-    if coeffs is None:
-        pytest.skip("the derivation returned no recognisable gamma/Delta")
-    _check(_ratio_errors(small_orbits, *coeffs))
-    assert abs(coeffs[0] / RE_GAMMA_M - 1) < 1e-9 and abs(coeffs[1] / RE_DELTA_M - 1) < 1e-9
-
-
-def test_amplitude_law_36_point_M(small_orbits):
-    """Ratio continuation/(36) -> 1: <= 1% for tau - tau_c <= 1e-4 s, decreasing to tau_c."""
-    _check(_ratio_errors(small_orbits, RE_GAMMA_M, RE_DELTA_M))
-
-
-def test_small_amplitude_slope_without_normal_form(model, hopf):
+def test_small_amplitude_slope_without_normal_form(model, hopf, derived):
     """tau - tau_c = A^2 / c + O(A^4) fitted on collocation orbits alone, vs (36).
 
     Re gamma is our own crossing speed tau_c Re dlambda/dtau; the fitted c gives
@@ -97,4 +68,4 @@ def test_small_amplitude_slope_without_normal_form(model, hopf):
     assert abs(fit[-1]) < 1e-9  # the branch starts at our Hopf point
     re_gamma = hopf.tau_c * hopf.crossing_speed
     re_delta = -4 * re_gamma * fit[-2]
-    assert abs(re_delta / RE_DELTA_M - 1) <= 2e-4, re_delta
+    assert abs(re_delta / derived[1] - 1) <= 2e-4, re_delta

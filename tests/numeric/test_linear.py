@@ -78,10 +78,14 @@ def test_hopf_point_matches_the_crossing_formula(params, hopf):
     assert abs(hopf.omega_c / w0 - 1) <= 1e-12
 
 
-def test_crossing_direction_is_re_gamma(hopf):
-    """(19) in scaled time: Re gamma = tau_c Re dlambda/dtau (the paper's 2.315 at point M)."""
+def test_crossing_direction_is_re_gamma(params, hopf):
+    """(19) in scaled time: Re gamma = tau_c Re dlambda/dtau (the paper's 2.315 at point M),
+    numeric crossing speed vs the symbolic multiple-scales gamma."""
+    from derive.analysis import analyze
+
     assert hopf.crossing_speed > 0
-    assert abs(hopf.tau_c * hopf.crossing_speed / 2.3154560091 - 1) <= 1e-8
+    assert abs(hopf.tau_c * hopf.crossing_speed / analyze(params).gamma.real - 1) <= 1e-8
+    assert abs(hopf.tau_c * hopf.crossing_speed - 2.315) <= 0.001  # Table 2, printed
 
 
 def test_polished_roots_are_roots(params):
