@@ -99,6 +99,55 @@ def _ddebiftool(path: pathlib.Path | None) -> list[str]:
     return [*out, ""]
 
 
+def _continuation_section(reference: pathlib.Path | None) -> list[str]:
+    """The full nonlinear model by collocation (derive.numeric) against (36) and DDE-BIFTOOL."""
+    from derive.numeric import checks
+    from derive.numeric.continuation import ContinuationOptions, continue_branch
+    from derive.numeric.linear import hopf_point
+    from derive.numeric.rhs import model_functions
+
+    r = analyze(POINT_M)
+    model = model_functions(POINT_M)
+    hopf = hopf_point(POINT_M)
+    orbits = checks.small_orbits(model, hopf, 4 * r.gamma.real / -r.delta.real)
+    lines = [
+        "## Continuation of the full model (sin, tanh) against (36)",
+        "",
+        "Periodic orbits by Gauss–Legendre collocation (40 intervals × degree 4,",
+        "`derive/numeric`), amplitude max |φ| against ρ of (36) with the derived γ, Δ:",
+        "",
+        "| τ − τ_c (s) | amplitude (rad) | (36) (rad) | ratio − 1 |",
+        "|---|---|---|---|",
+    ]
+    for dt, amp in orbits:
+        rho = 2 * math.sqrt(-r.gamma.real / r.delta.real * dt)
+        lines.append(f"| {dt:.3e} | {amp:.6e} | {rho:.6e} | {amp / rho - 1:+.2e} |")
+    lines += ["", f"Numeric Hopf point: τ_c = {hopf.tau_c:.12f} s, ω_c = {hopf.omega_c:.10f} "
+              f"rad/s (derived: {r.tau_c:.12f} s, {r.omega_c:.10f} rad/s).", ""]
+    if reference is None or not reference.exists():
+        return lines
+    ref = json.loads(reference.read_text())
+    branch = continue_branch(POINT_M, hopf=hopf)
+    dev = checks.reference_deviations(model, hopf, branch, ref)
+    end = branch.end
+    lines += [
+        "### The branch against DDE-BIFTOOL (point M, period < 5 s)",
+        "",
+        f"{len(dev)} reference points compared at equal τ − τ_c from each tool's own Hopf point:",
+        f"largest |period ratio − 1| = {np.max(np.abs(dev[:, 2])):.1e}; amplitude ratio − 1 from",
+        f"{np.min(dev[:, 1]):+.1e} to {np.max(dev[:, 1]):+.1e} (ours is the maximum of the",
+        "polynomial profile; DDE-BIFTOOL's is the largest mesh value, which lies below it by up",
+        "to 1 − cos(π/160) ≈ 1.9e-4 on 160 points per period).",
+        "",
+        f"End of the branch: {end.reason}; {end.detail}. The period passes "
+        f"{ContinuationOptions().period_max:g} s at τ ≈ {end.tau_blowup:.7f} s; saddle equilibria "
+        f"φ* = ±{end.saddles[0]:.10f} rad." if end.tau_blowup is not None else
+        f"End of the branch: {end.reason}; {end.detail}.",
+        "",
+    ]
+    return lines
+
+
 def build_report(reference: pathlib.Path | None = None) -> str:
     """The whole audit as markdown."""
     comps = C.compare_all()
@@ -206,6 +255,7 @@ def build_report(reference: pathlib.Path | None = None) -> str:
         "## DDE-BIFTOOL (point M)",
         "",
         *_ddebiftool(reference),
+        *_continuation_section(reference),
         "## Conventions",
         "",
         "* γ and Δ are in the scaled time T = t/τ of (22), as in Table 2; γ is per second of",

@@ -6,17 +6,13 @@ derivation (``derive.analysis.analyze``) -- the continuation is the independent 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from derive.analysis import analyze
+from derive.numeric import checks
 from derive.numeric.collocation import CollocationOptions, CollocationSystem, Mesh, Orbit
 from derive.numeric.continuation import orbit_at_amplitude
-
-#: target distances tau - tau_c (s), decreasing towards the Hopf point
-DTAUS = (1e-4, 3e-5, 1e-5, 3e-6)
 
 
 @pytest.fixture(scope="module")
@@ -27,15 +23,8 @@ def derived(params):
 
 @pytest.fixture(scope="module")
 def small_orbits(model, hopf, derived):
-    """(tau - tau_c, amplitude) of 40 x 4 orbits at roughly the DTAUS distances."""
-    system = CollocationSystem(model, Mesh.uniform(CollocationOptions()))
-    c = 4 * derived[0] / -derived[1]  # only to aim at the DTAUS; results use the real tau
-    out = []
-    for dt in DTAUS:
-        u, _ = orbit_at_amplitude(system, hopf, math.sqrt(c * dt))
-        o = Orbit.from_vector(system.mesh, u)
-        out.append((o.tau - hopf.tau_c, o.amplitude))
-    return np.array(out)
+    """(tau - tau_c, amplitude) of 40 x 4 orbits at roughly AMPLITUDE_LAW_DTAUS."""
+    return checks.small_orbits(model, hopf, 4 * derived[0] / -derived[1])
 
 
 def _ratio_errors(small_orbits, re_gamma, re_delta):

@@ -11,31 +11,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from derive.numeric.collocation import CollocationSystem, Orbit
-from derive.numeric.continuation import orbit_at_tau
-
-
-def _deviations(model, hopf, branch, reference, tau_c_ref=None):
-    tau_c_ref = reference["hopf"]["tau_c"] if tau_c_ref is None else tau_c_ref
-    taus = np.array([p.tau for p in branch.points])
-    rows = []
-    for r in reference["psol_branch"]:
-        if r["amplitude_rad"] == 0.0:
-            continue
-        if r["period_s"] >= 5.0:
-            break
-        target = hopf.tau_c + (r["tau"] - tau_c_ref)
-        p = branch.points[int(np.argmin(np.abs(taus - target)))]
-        u, _ = orbit_at_tau(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(), target)
-        o = Orbit.from_vector(p.orbit.mesh, u)
-        rows.append((r["tau"] - tau_c_ref, o.amplitude / r["amplitude_rad"] - 1,
-                     o.period / r["period_s"] - 1))
-    return np.array(rows)
+from derive.numeric.checks import reference_deviations
 
 
 @pytest.fixture(scope="module")
 def deviations(model, hopf, branch, reference):
-    return _deviations(model, hopf, branch, reference)
+    return reference_deviations(model, hopf, branch, reference)
 
 
 def test_branch_reaches_past_the_compared_part(branch):
