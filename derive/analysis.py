@@ -326,3 +326,22 @@ def unstable_root_counts(tau: float | np.ndarray, base: PhysicalParameters | Non
         count = count + np.where(ok, 2 * direction * branches.astype(int), 0)
     count = np.where(degenerate, -1, count)
     return count.reshape(shape)
+
+
+def random_hopf_points(n: int, seed: int = 7,
+                       tau_max: float = 2.0) -> list[tuple[PhysicalParameters, Crossing]]:
+    """n random physical parameter sets around point M that have a crossing below tau_max,
+    each with its first crossing (for checks at many points: two routes, C vs Python, ...)."""
+    rng = np.random.default_rng(seed)
+    out: list[tuple[PhysicalParameters, Crossing]] = []
+    while len(out) < n:
+        p = PhysicalParameters(
+            kt=rng.uniform(300, 700), mg=rng.uniform(400, 900), l=rng.uniform(0.8, 1.2),
+            JA=rng.uniform(40, 90), kf=float(np.exp(rng.uniform(np.log(50), np.log(5000)))),
+            F=rng.uniform(0.001, 0.02), P=rng.uniform(5, 25), D=rng.uniform(1, 6),
+            alpha=rng.uniform(5, 50),
+        )
+        xs = crossings(p, tau_max=tau_max)
+        if xs:
+            out.append((p, xs[0]))
+    return out

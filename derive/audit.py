@@ -19,10 +19,10 @@ import sympy as sp
 from derive import comparison as C
 from derive import paper
 from derive import symbols as S
-from derive.analysis import analyze, crossings, evaluate
+from derive.analysis import analyze, evaluate, random_hopf_points
 from derive.expressions import nonlinear_coefficients
 from derive.linear import derived_parameters
-from derive.parameters import POINT_M, PhysicalParameters
+from derive.parameters import POINT_M
 
 
 @dataclass(frozen=True)
@@ -34,28 +34,15 @@ class TwoRouteResult:
 
 def two_route_agreement(n: int = 200, seed: int = 7) -> TwoRouteResult:
     """gamma, Delta by multiple scales vs the independent route at n random parameter points
-    (each at its first crossing)."""
-    rng = np.random.default_rng(seed)
+    (each at its first crossing): the largest relative differences."""
     worst_g = worst_d = 0.0
-    done = 0
-    while done < n:
-        p = PhysicalParameters(
-            kt=rng.uniform(300, 700), mg=rng.uniform(400, 900), l=rng.uniform(0.8, 1.2),
-            JA=rng.uniform(40, 90), kf=float(np.exp(rng.uniform(np.log(50), np.log(5000)))),
-            F=rng.uniform(0.001, 0.02), P=rng.uniform(5, 25), D=rng.uniform(1, 6),
-            alpha=rng.uniform(5, 50),
-        )
-        xs = crossings(p, tau_max=2.0)
-        if not xs:
-            continue
-        x = xs[0]
+    for p, x in random_hopf_points(n, seed):
         g = complex(evaluate("gamma", p, x.omega, x.tau))
         gd = complex(evaluate("gamma_direct", p, x.omega, x.tau))
         d = complex(evaluate("Delta", p, x.omega, x.tau))
         dd = complex(evaluate("Delta_direct", p, x.omega, x.tau))
         worst_g = max(worst_g, abs(g - gd) / abs(g))
         worst_d = max(worst_d, abs(d - dd) / abs(d))
-        done += 1
     return TwoRouteResult(n, worst_g, worst_d)
 
 
