@@ -4,7 +4,10 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench audit figures setup clean-venv
+.PHONY: derive test lint bench audit figures setup clean-venv c check-generated
+
+C_STRICT := -std=c99 -Wall -Wextra -Werror -pedantic -O2
+BUILD_C := build/c
 
 $(STAMP): pyproject.toml constraints.txt
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python >= 3.11 needed)"; exit 1; }
@@ -18,7 +21,25 @@ setup: $(STAMP)
 
 ## derive: set up, run the derivation and print the analysis of the paper's point M
 derive: $(STAMP)
+	$(PY) -m derive derive
 	$(PY) -m derive analyze
+
+## check-generated: fail with a diff if generated/ is stale
+check-generated: $(STAMP)
+	$(PY) -m derive derive --check
+
+## c: static library and example program from generated/c
+c: $(BUILD_C)/libbalance.a $(BUILD_C)/example_control_loop
+
+$(BUILD_C)/%.o: generated/c/%.c generated/c/balance.h
+	@mkdir -p $(BUILD_C)
+	cc $(C_STRICT) -c $< -o $@
+
+$(BUILD_C)/libbalance.a: $(BUILD_C)/balance.o $(BUILD_C)/balance_roots.o
+	ar rcs $@ $^
+
+$(BUILD_C)/example_control_loop: generated/c/example_control_loop.c $(BUILD_C)/libbalance.a
+	cc $(C_STRICT) -Igenerated/c $< $(BUILD_C)/libbalance.a -o $@ -lm
 
 ## test: the whole test suite
 test: $(STAMP)
@@ -40,6 +61,7 @@ bench: $(STAMP)
 	$(PY) -m derive.bench.bench_derivation
 	$(PY) -m derive.bench.bench_continuation
 	$(PY) -m derive.bench.bench_charts
+	$(PY) -m derive.bench.bench_codegen
 
 clean-venv:
 	rm -rf $(VENV)

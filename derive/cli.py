@@ -61,9 +61,14 @@ def _summary(result: dict) -> str:
 
 def _cmd_analyze(args: argparse.Namespace) -> int:
     params = parameters_from_args(args)
-    from derive.analysis import analyze
+    if args.backend == "python":
+        from derive.analysis import analyze
 
-    result = analyze(params, tau_max=args.tau_max).to_json()
+        result = analyze(params, tau_max=args.tau_max).to_json()
+    else:
+        from derive.codegen.cli import analyze_with_backend
+
+        result = analyze_with_backend(params, args.backend, args.tau_max)
     if not all(
         v is None or math.isfinite(v)
         for v in (result["tau_c"], result["omega_c"], result["re_gamma"], result["re_delta"])
@@ -236,6 +241,10 @@ def _resolution(text: str) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from derive.codegen.cli import add_backend_option
+    from derive.codegen.cli import register as register_codegen
+    from derive.numeric.cli import register as register_numeric
+
     parser = _Parser(
         prog="python -m derive",
         description="Symbolic stability and Hopf-bifurcation analysis of the delayed "
@@ -253,6 +262,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="largest foot-pressure delay tau searched for crossings, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_backend_option(p)
     p.set_defaults(func=_cmd_analyze)
 
     p = sub.add_parser(
@@ -291,9 +301,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="write to FILE (default: stdout; png needs it)")
     p.set_defaults(func=_cmd_chart)
 
-    from derive.numeric.cli import register as register_numeric
-
     register_numeric(sub)
+    register_codegen(sub)
 
     root = pathlib.Path(__file__).resolve().parents[1]
     p = sub.add_parser(

@@ -1,0 +1,202 @@
+"""Function specifications and their translation into plain template data (CSE + printing).
+
+A :class:`FunctionSpec` says, in SymPy terms, what one generated function computes: its scalar
+arguments with their domains, named intermediate stages (e.g. a, b, r_0 first, then rho_g and
+p_ijk, then gamma), the outputs and the conditions the result requires.  :func:`c_function_data`
+does the mathematics of code generation -- common-subexpression elimination per stage and
+printing with :mod:`derive.codegen.c_printer` -- and returns dictionaries of strings that the
+templates only lay out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from derive import symbols as S
+from derive.codegen.c_printer import c_code
+
+#: C names of the physical parameters, in struct order (the order of symbols.PHYSICAL)
+PARAMETER_FIELDS: tuple[tuple[str, sp.Symbol, str], ...] = (
+    ("k_t", S.k_t, "ankle stiffness k_t (Nm)"),
+    ("mg", S.mg, "body weight m g (N)"),
+    ("l", S.l, "heel to centre-of-mass distance l (m)"),
+    ("J_A", S.J_A, "inertia about the ankle J_A (kg m^2)"),
+    ("k_f", S.k_f, "foot torsional stiffness k_f (Nm)"),
+    ("F", S.F, "foot-pressure gain F = K_f/J_A (kg^-1 m^-2)"),
+    ("P", S.P, "position gain P = K_p/J_A (s^-2)"),
+    ("D", S.D, "velocity gain D = K_d/J_A (s^-1)"),
+    ("alpha", S.alpha, "active torque limit alpha (Nm)"),
+)
+
+#: domain name -> C condition that is true when the argument is *invalid*
+DOMAINS: dict[str, Callable[[str], str]] = {
+    "finite": lambda n: f"!isfinite({n})",
+    "positive": lambda n: f"!(isfinite({n}) && {n} > 0.0)",
+    "nonnegative": lambda n: f"!(isfinite({n}) && {n} >= 0.0)",
+}
+
+
+@dataclass(frozen=True)
+class Argument:
+    """A scalar ``const double`` input: C name, the SymPy symbol it binds, its domain."""
+
+    name: str
+    symbol: sp.Symbol
+    domain: str
+    doc: str
+
+
+@dataclass(frozen=True)
+class Output:
+    """One double output: C name (struct field or pointer argument), expression, description."""
+
+    name: str
+    expr: sp.Expr
+    doc: str
+
+
+@dataclass(frozen=True)
+class Stage:
+    """Named intermediate values, computed in order; later stages and outputs may use them."""
+
+    comment: str
+    values: tuple[tuple[sp.Symbol, sp.Expr], ...]
+
+
+@dataclass(frozen=True)
+class Requirement:
+    """A condition on intermediate values; if it is false the function returns ``status``."""
+
+    condition: sp.Basic
+    status: str
+    doc: str
+
+
+@dataclass(frozen=True)
+class FunctionSpec:
+    """What a generated function computes, in SymPy terms (see the module docstring)."""
+
+    name: str
+    equation: str
+    brief: str
+    details: str
+    arguments: tuple[Argument, ...]
+    outputs: tuple[Output, ...]
+    stages: tuple[Stage, ...] = ()
+    requirements: tuple[Requirement, ...] = ()
+    uses_parameters: bool = True
+    #: if set, the outputs are fields of this struct, passed as one pointer ``out``
+    output_struct: str | None = None
+    #: docstring of the SymPy function the expression comes from (carried into the header)
+    source: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+def _cse_block(
+    assignments: Sequence[tuple[str, sp.Expr]], prefix: str, printer: Callable[[sp.Expr], str]
+) -> tuple[list[tuple[str, str]], list[tuple[str, str]], int]:
+    """CSE over one block; returns (intermediate lines, named lines, op count)."""
+    exprs = [e for _, e in assignments]
+    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="canonical")
+    inter = [(str(sym), printer(val)) for sym, val in repl]
+    named = [(name, printer(e)) for (name, _), e in zip(assignments, reduced, strict=True)]
+    ops = sum(int(sp.count_ops(v)) for _, v in repl) + sum(int(sp.count_ops(e)) for e in reduced)
+    return inter, named, ops
+
+
+def _free_names(exprs: Sequence[sp.Basic]) -> set[sp.Symbol]:
+    out: set[sp.Symbol] = set()
+    for e in exprs:
+        out |= e.free_symbols
+    return out
+
+
+def _prune(spec: FunctionSpec) -> list[Stage]:
+    """Drop stage values nothing downstream uses (the C is compiled with -Werror)."""
+    needed = _free_names([o.expr for o in spec.outputs] + [r.condition for r in spec.requirements])
+    kept: list[Stage] = []
+    for st in reversed(spec.stages):
+        values = tuple((s, e) for s, e in st.values if s in needed)
+        for _, e in values:
+            needed |= e.free_symbols
+        if values:
+            kept.append(Stage(st.comment, values))
+    return kept[::-1]
+
+
+def c_function_data(spec: FunctionSpec,
+                    printer: Callable[[sp.Expr], str] = c_code) -> dict:
+    """Plain data for the templates: signature pieces, checks, CSE'd stages, outputs.
+
+    ``printer`` prints one expression (C by default; the CasADi target passes its own).
+    """
+    stages = _prune(spec)
+    defined = {a.symbol for a in spec.arguments}
+    for st in stages:
+        defined |= {s for s, _ in st.values}
+    all_exprs = [e for st in stages for _, e in st.values] + [o.expr for o in spec.outputs]
+    all_exprs += [r.condition for r in spec.requirements]
+    free = _free_names(all_exprs)
+    params = [(name, sym) for name, sym, _ in PARAMETER_FIELDS if sym in free]
+    unknown = free - defined - {sym for _, sym in params}
+    if unknown:
+        raise ValueError(f"{spec.name}: unbound symbols {sorted(map(str, unknown))}")
+    if params and not spec.uses_parameters:
+        raise ValueError(f"{spec.name}: uses parameters {params} but takes none")
+
+    # rename every symbol to its C name (argument names may differ from SymPy names)
+    rename: dict[sp.Symbol, sp.Symbol] = {}
+    for a in spec.arguments:
+        rename[a.symbol] = sp.Symbol(a.name, real=True)
+    for name, sym in params:
+        rename[sym] = sp.Symbol(name, real=True)
+
+    def r(e: sp.Basic) -> sp.Basic:
+        return e.xreplace(rename)
+
+    blocks = []
+    ops = 0
+    for i, st in enumerate(stages):
+        inter, named, n = _cse_block([(str(s), r(e)) for s, e in st.values], f"t{i}_", printer)
+        blocks.append({"comment": st.comment, "intermediates": inter, "named": named, "ops": n})
+        ops += n
+    inter, named, n = _cse_block([(f"r_{o.name}", r(o.expr)) for o in spec.outputs], "u",
+                                  printer)
+    ops += n
+    requirements = [
+        {"condition": c_code(r(q.condition)), "status": q.status, "doc": q.doc}
+        for q in spec.requirements
+    ]
+    return {
+        "name": spec.name,
+        "equation": spec.equation,
+        "brief": spec.brief,
+        "details": [ln for ln in spec.details.strip().splitlines()],
+        "source": [ln.strip() for ln in spec.source.strip().splitlines() if ln.strip()],
+        "uses_parameters": spec.uses_parameters,
+        "parameters": [{"name": n, "field": n,
+                        "index": [f for f, _, _ in PARAMETER_FIELDS].index(n)}
+                       for n, _ in params],
+        "arguments": [
+            {"name": a.name, "doc": a.doc, "invalid": DOMAINS[a.domain](a.name),
+             "domain": a.domain}
+            for a in spec.arguments
+        ],
+        "output_struct": spec.output_struct,
+        "outputs": [
+            {"name": o.name, "local": f"r_{o.name}", "doc": o.doc} for o in spec.outputs
+        ],
+        "blocks": blocks,
+        "output_intermediates": inter,
+        "output_values": named,
+        "requirements": requirements,
+        "ops": ops,
+    }
+
+
+def struct_fields(spec: FunctionSpec) -> list[dict]:
+    """Fields of the output struct of ``spec`` (all doubles)."""
+    return [{"type": "double", "name": o.name, "doc": o.doc} for o in spec.outputs]

@@ -1,0 +1,264 @@
+"""Compile the generated C on first use and call it through ctypes.
+
+The shared library is built from ``generated/c/*.c`` into a cache directory outside the source
+tree (``$DERIVE_CODEGEN_CACHE``, else ``$XDG_CACHE_HOME/derive-codegen``, else
+``~/.cache/derive-codegen``), in a subdirectory named by a hash of the sources and the flags,
+so a stale build is never loaded.  The ABI (struct layouts, signatures) is read from the
+generated ``balance_abi.py``, so loading needs no SymPy work.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from types import ModuleType
+
+from derive.parameters import PhysicalParameters
+
+#: generated/c of the repository this package runs from
+C_DIR = Path(__file__).resolve().parents[2] / "generated" / "c"
+#: the C sources of the library (the example program is separate)
+LIBRARY_SOURCES = ("balance.c", "balance_roots.c")
+#: the warning flags every build uses (issue 3)
+STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2")
+SANITIZE_FLAGS = ("-fsanitize=address,undefined", "-fno-omit-frame-pointer",
+                  "-fno-sanitize-recover=all")
+
+
+class BuildError(ValueError):
+    """The C compiler failed (the message's first line is the command, then its output)."""
+
+
+def cache_dir() -> Path:
+    """Where compiled libraries are kept (never inside the repository)."""
+    env = os.environ.get("DERIVE_CODEGEN_CACHE")
+    if env:
+        return Path(env)
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    base = Path(xdg) if xdg else Path.home() / ".cache"
+    return base / "derive-codegen"
+
+
+def compiler() -> str:
+    return os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or "cc"
+
+
+def build_shared_library(
+    flags: Sequence[str] = STRICT_FLAGS, extra: Sequence[str] = (), source_dir: Path = C_DIR
+) -> Path:
+    """Compile the library into the cache (once per content hash); return the .so path."""
+    sources = [source_dir / s for s in LIBRARY_SOURCES]
+    cmd_flags = [*flags, *extra, "-fPIC", "-shared"]
+    h = hashlib.sha256()
+    for src in [*sources, source_dir / "balance.h"]:
+        h.update(src.name.encode())
+        h.update(src.read_bytes())
+    h.update("\0".join([compiler(), *cmd_flags]).encode())
+    out_dir = cache_dir() / h.hexdigest()[:20]
+    lib = out_dir / "libbalance.so"
+    if lib.exists():
+        return lib
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
+        tmp_lib = Path(tmp) / "libbalance.so"
+        cmd = [compiler(), *cmd_flags, "-I", str(source_dir), *map(str, sources), "-o",
+               str(tmp_lib), "-lm"]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if res.returncode != 0:
+            raise BuildError(f"{' '.join(cmd)}\n{res.stdout}{res.stderr}")
+        os.replace(tmp_lib, lib)
+    return lib
+
+
+def module_from_path(path: Path, name: str) -> ModuleType:
+    """Execute a generated Python file as a module without writing __pycache__ into
+    generated/ (which must hold only what the generator writes)."""
+    mod = ModuleType(name)
+    mod.__file__ = str(path)
+    exec(compile(path.read_text("utf-8"), str(path), "exec"), mod.__dict__)  # noqa: S102
+    return mod
+
+
+@cache
+def abi(source_dir: Path = C_DIR) -> ModuleType:
+    """The generated ABI description (generated/c/balance_abi.py)."""
+    return module_from_path(source_dir / "balance_abi.py", "balance_abi")
+
+
+_CTYPES = {"double": ctypes.c_double, "int": ctypes.c_int}
+
+
+class BalanceError(ArithmeticError):
+    """A C function returned a status other than BALANCE_OK (one-line message)."""
+
+    def __init__(self, function: str, status: int, name: str) -> None:
+        super().__init__(f"{function}: status {status} ({name})")
+        self.function, self.status, self.name = function, status, name
+
+
+@dataclass(frozen=True)
+class Result:
+    status: int
+    name: str
+    values: dict[str, float]
+
+    @property
+    def ok(self) -> bool:
+        return self.status == 0
+
+
+class BalanceLibrary:
+    """ctypes view of the generated C library."""
+
+    def __init__(self, path: Path, source_dir: Path = C_DIR) -> None:
+        self.path = path
+        self.abi = abi(source_dir)
+        self.lib = ctypes.CDLL(str(path))
+        self.Params = type("balance_params", (ctypes.Structure,),
+                           {"_fields_": [(f, ctypes.c_double) for f in self.abi.PARAMETER_FIELDS]})
+        self.structs = {
+            name: type(name, (ctypes.Structure,),
+                       {"_fields_": [(f, _CTYPES[t]) for f, t in fields]})
+            for name, fields in self.abi.STRUCTS.items()
+        }
+        pp = ctypes.POINTER(self.Params)
+        for name, (uses_p, args, struct, outputs) in self.abi.FUNCTIONS.items():
+            fn = getattr(self.lib, name)
+            argtypes = ([pp] if uses_p else []) + [ctypes.c_double] * len(args)
+            if struct:
+                argtypes.append(ctypes.POINTER(self.structs[struct]))
+            else:
+                argtypes += [ctypes.POINTER(ctypes.c_double)] * len(outputs)
+            fn.argtypes, fn.restype = argtypes, ctypes.c_int
+        cr = self.structs["balance_crossing"]
+        sig = {
+            "balance_check_parameters": [pp],
+            "balance_frequency_roots": [pp, ctypes.POINTER(ctypes.c_double),
+                                        ctypes.POINTER(ctypes.c_int)],
+            "balance_unstable_roots_at_zero_delay": [pp, ctypes.POINTER(ctypes.c_int)],
+            "balance_crossings": [pp, ctypes.c_double, ctypes.POINTER(cr), ctypes.c_int,
+                                  ctypes.POINTER(ctypes.c_int)],
+            "balance_critical_delay": [pp, ctypes.c_double, ctypes.POINTER(cr)],
+            "balance_hopf_point": [pp, ctypes.c_double,
+                                   ctypes.POINTER(self.structs["balance_hopf_result"])],
+        }
+        sig["balance_hopf_point_batch"] = [
+            pp, ctypes.c_int, ctypes.c_double,
+            ctypes.POINTER(self.structs["balance_hopf_result"]), ctypes.POINTER(ctypes.c_int)]
+        for name, argtypes in sig.items():
+            fn = getattr(self.lib, name)
+            fn.argtypes, fn.restype = argtypes, ctypes.c_int
+        self.lib.balance_status_message.argtypes = [ctypes.c_int]
+        self.lib.balance_status_message.restype = ctypes.c_char_p
+
+    # --- helpers ---------------------------------------------------------------------------
+    def params(self, p: PhysicalParameters | Sequence[float]) -> ctypes.Structure:
+        if isinstance(p, PhysicalParameters):
+            values = (p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha)
+        else:
+            values = tuple(float(v) for v in p)
+        return self.Params(*values)
+
+    def status_name(self, status: int) -> str:
+        return self.abi.STATUSES.get(status, ("UNKNOWN", ""))[0]
+
+    def call(self, name: str, p: PhysicalParameters | Sequence[float] | None,
+             *args: float) -> Result:
+        """Call a closed-form function; outputs by name (empty unless status is OK)."""
+        uses_p, arg_names, struct, outputs = self.abi.FUNCTIONS[name]
+        if len(args) != len(arg_names):
+            raise TypeError(f"{name} takes {arg_names}, got {len(args)} values")
+        cargs: list = []
+        if uses_p:
+            cargs.append(ctypes.byref(self.params(p)))  # type: ignore[arg-type]
+        cargs += [float(a) for a in args]
+        if struct:
+            out = self.structs[struct]()
+            status = getattr(self.lib, name)(*cargs, ctypes.byref(out))
+            values = {o: getattr(out, o) for o in outputs}
+        else:
+            cells = [ctypes.c_double(math.nan) for _ in outputs]
+            status = getattr(self.lib, name)(*cargs, *[ctypes.byref(c) for c in cells])
+            values = {o: c.value for o, c in zip(outputs, cells, strict=True)}
+        return Result(status, self.status_name(status), values if status == 0 else {})
+
+    def check_parameters(self, p: PhysicalParameters | Sequence[float]) -> int:
+        return self.lib.balance_check_parameters(ctypes.byref(self.params(p)))
+
+    def frequency_roots(self, p: PhysicalParameters | Sequence[float]) -> tuple[int, list[float]]:
+        w = (ctypes.c_double * 4)()
+        n = ctypes.c_int(0)
+        st = self.lib.balance_frequency_roots(ctypes.byref(self.params(p)), w, ctypes.byref(n))
+        return st, list(w[: n.value]) if st == 0 else []
+
+    def unstable_roots_at_zero_delay(self, p: PhysicalParameters | Sequence[float]) -> int:
+        n = ctypes.c_int(0)
+        st = self.lib.balance_unstable_roots_at_zero_delay(ctypes.byref(self.params(p)),
+                                                           ctypes.byref(n))
+        if st != 0:
+            raise BalanceError("balance_unstable_roots_at_zero_delay", st, self.status_name(st))
+        return n.value
+
+    def crossings(self, p: PhysicalParameters | Sequence[float], tau_max: float,
+                  capacity: int = 256) -> tuple[int, list[dict]]:
+        """All crossings up to tau_max (grows the buffer as needed)."""
+        cr = self.structs["balance_crossing"]
+        pp = ctypes.byref(self.params(p))
+        while True:
+            buf = (cr * capacity)()
+            n = ctypes.c_int(0)
+            st = self.lib.balance_crossings(pp, float(tau_max), buf, capacity, ctypes.byref(n))
+            if st == 6 and n.value > capacity:  # BUFFER_TOO_SMALL
+                capacity = n.value
+                continue
+            rows = [{f: getattr(buf[i], f) for f, _ in cr._fields_}
+                    for i in range(min(n.value, capacity))]
+            return st, rows
+
+    def hopf_point(self, p: PhysicalParameters | Sequence[float],
+                   tau_max: float) -> tuple[int, dict]:
+        st_t = self.structs["balance_hopf_result"]
+        out = st_t()
+        st = self.lib.balance_hopf_point(ctypes.byref(self.params(p)), float(tau_max),
+                                         ctypes.byref(out))
+        return st, ({f: getattr(out, f) for f, _ in st_t._fields_} if st == 0 else {})
+
+
+    def hopf_point_batch(self, params: Sequence[Sequence[float]], tau_max: float):
+        """balance_hopf_point for many points in one C call: (statuses, results array).
+
+        ``params`` is an (n, 9) array-like in struct order; results come back as a numpy
+        structured array with the fields of balance_hopf_result.
+        """
+        import numpy as np
+
+        arr = np.ascontiguousarray(params, dtype=np.float64)
+        n = arr.shape[0]
+        res_t = self.structs["balance_hopf_result"]
+        out = (res_t * n)()
+        status = (ctypes.c_int * n)()
+        self.lib.balance_hopf_point_batch(
+            arr.ctypes.data_as(ctypes.POINTER(self.Params)), n, float(tau_max), out, status)
+        dtype = np.dtype([(f, np.float64 if t is ctypes.c_double else np.intc)
+                          for f, t in res_t._fields_], align=True)
+        if dtype.itemsize != ctypes.sizeof(res_t):
+            raise TypeError("balance_hopf_result layout differs from its numpy dtype")
+        return (np.frombuffer(status, dtype=np.intc).copy(),
+                np.frombuffer(out, dtype=dtype).copy())
+
+
+@cache
+def load(sanitize: bool = False) -> BalanceLibrary:
+    """Build (if needed) and load the generated library; cached per process."""
+    if sanitize:
+        raise ValueError("sanitizer builds cannot be loaded into Python; run them as programs")
+    return BalanceLibrary(build_shared_library())
