@@ -206,6 +206,34 @@ def crossings(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> l
     return sorted(out, key=lambda x: x.tau)
 
 
+def stability_walk(n0: int, xs: list[Crossing]
+                   ) -> tuple[list[tuple[float, float | None]], Crossing | None]:
+    """Stable delay intervals and the first loss of stability, from the number of unstable
+    roots at zero delay and the crossings (each changes the count by 2 x direction)."""
+    n, start = n0, (0.0 if n0 == 0 else None)
+    intervals: list[tuple[float, float | None]] = []
+    first_loss: Crossing | None = None
+    for x in xs:
+        n_new = n + 2 * x.direction
+        if n == 0 and n_new > 0:
+            intervals.append((start if start is not None else 0.0, x.tau))
+            if first_loss is None:
+                first_loss = x
+        if n > 0 and n_new == 0:
+            start = x.tau
+        n = n_new
+    if n == 0:
+        intervals.append((start if start is not None else 0.0, None))
+    return intervals, first_loss
+
+
+def _no_loss_message(n0: int, intervals: list, tau_max: float) -> str:
+    if n0 == 0 or intervals:
+        return f"no loss of stability for 0 < tau <= {tau_max} s"
+    return (f"unstable at zero delay ({n0} unstable roots) and no stable interval up to "
+            f"{tau_max} s")
+
+
 def analyze(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> HopfAnalysis:
     """Crossings up to tau_max, the first loss of stability tau_c, gamma, Delta, criticality."""
     if not (math.isfinite(tau_max) and tau_max > 0):
@@ -221,32 +249,13 @@ def analyze(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> Hop
             "every delay (no Hopf point)",
         )
     xs = crossings(params, tau_max)
-    n, start = n0, (0.0 if n0 == 0 else None)
-    intervals: list[tuple[float, float | None]] = []
-    first_loss: Crossing | None = None
-    for x in xs:
-        n_new = n + 2 * x.direction
-        if n == 0 and n_new > 0:
-            intervals.append((start if start is not None else 0.0, x.tau))
-            if first_loss is None:
-                first_loss = x
-        if n > 0 and n_new == 0:
-            start = x.tau
-        n = n_new
-    if n == 0:
-        intervals.append((start if start is not None else 0.0, None))
+    intervals, first_loss = stability_walk(n0, xs)
     base = dict(
         params=params.as_dict(), tau_max=tau_max, stable_at_zero_delay=n0 == 0,
         unstable_roots_at_zero_delay=n0, crossings=xs, stable_intervals=intervals,
     )
     if first_loss is None:
-        msg = (
-            f"no loss of stability for 0 < tau <= {tau_max} s"
-            if n0 == 0 or intervals
-            else f"unstable at zero delay ({n0} unstable roots) and no stable interval up to "
-            f"{tau_max} s"
-        )
-        return HopfAnalysis(**base, message=msg)
+        return HopfAnalysis(**base, message=_no_loss_message(n0, intervals, tau_max))
     tc, wc = first_loss.tau, first_loss.omega
     gamma = complex(evaluate("gamma", params, wc, tc))
     delta = complex(evaluate("Delta", params, wc, tc))

@@ -14,7 +14,7 @@ import json
 import os
 import pathlib
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from functools import cache
 from types import MappingProxyType
 
@@ -60,14 +60,19 @@ def _load(text: str) -> dict[str, Quantity]:
 @cache
 def cached_quantities() -> Mapping[str, Quantity]:
     """:func:`derive.expressions.quantities`, from the disk cache when it is current."""
+    return cached("quantities", quantities)
+
+
+def cached(name: str, build: Callable[[], Mapping[str, Quantity]]) -> Mapping[str, Quantity]:
+    """Quantities built by ``build``, kept on disk under ``name`` (keyed by the sources)."""
     if os.environ.get("DERIVE_NO_CACHE") == "1":
-        return quantities()
-    path = cache_dir() / f"quantities-{source_key()}.json"
+        return build()
+    path = cache_dir() / f"{name}-{source_key()}.json"
     try:
         return MappingProxyType(_load(path.read_text()))
     except (OSError, ValueError, KeyError, TypeError, SyntaxError, sp.SympifyError):
         pass
-    q = quantities()
+    q = build()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False,

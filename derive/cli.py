@@ -14,7 +14,13 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-from derive.cli_common import add_parameter_flags, fail, parameters_from_args, positive_float
+from derive.cli_common import (
+    add_parameter_flags,
+    fail,
+    finite_float,
+    parameters_from_args,
+    positive_float,
+)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -27,6 +33,7 @@ class _Parser(argparse.ArgumentParser):
 def _summary(result: dict) -> str:
     p = result["params"]
     lines = [
+        f"model {result['model']}" if "model" in result else
         "Inverted pendulum with foot-pressure feedback, delays tau (foot) : 2 tau (position,"
         " velocity)",
         "parameters: " + ", ".join(f"{k}={v:g}" for k, v in p.items()),
@@ -42,8 +49,9 @@ def _summary(result: dict) -> str:
         lines.append(result["message"])
         return "\n".join(lines)
     lines += [
-        f"critical delay       tau_c  = {result['tau_c']:.8f} s   (2 tau_c = "
-        f"{2 * result['tau_c']:.6f} s position/velocity delay)",
+        f"critical delay       tau_c  = {result['tau_c']:.8f} s"
+        + ("" if "model" in result else
+           f"   (2 tau_c = {2 * result['tau_c']:.6f} s position/velocity delay)"),
         f"critical frequency   omega_c = {result['omega_c']:.6f} rad/s  "
         f"(f_c = {result['freq_hz']:.5f} Hz)",
         "Hopf coefficients in scaled time T = t/tau (Table 2 convention):",
@@ -59,9 +67,46 @@ def _summary(result: dict) -> str:
     return "\n".join(lines)
 
 
+def _analyze_described(args: argparse.Namespace, params) -> dict:
+    from derive import description
+    from derive.model_analysis import analyze_model
+
+    if args.backend != "python":
+        fail("--model works with --backend python only (generated code exists for the paper's "
+             "model)")
+    try:
+        desc = description.load(args.model)
+    except description.DescriptionError as exc:
+        fail(str(exc))
+    defaults = desc.default_values()
+    given = {dest for dest in ("kt", "mg", "l", "JA", "kf", "F", "P", "D", "alpha")
+             if getattr(args, f"param_{dest}", None) is not None}
+    if args.config:
+        from derive.cli_common import load_config
+
+        given |= set(load_config(args.config))
+    from derive.parameters import ParameterError
+
+    try:
+        params = params.replace(**{k: v for k, v in defaults.items()
+                                   if k != "A" and k not in given})
+    except ParameterError as exc:
+        fail(str(exc))
+    if args.A is not None and not desc.neutral:
+        fail(f"--A: model {desc.name} has no acceleration channel")
+    accel = args.A if args.A is not None else defaults.get("A", 0.0)
+    out = analyze_model(desc, params, accel, args.tau_max).to_json()
+    out["model"] = desc.name
+    return out
+
+
 def _cmd_analyze(args: argparse.Namespace) -> int:
     params = parameters_from_args(args)
-    if args.backend == "python":
+    if args.model is not None:
+        result = _analyze_described(args, params)
+    elif args.A is not None:
+        fail("--A (acceleration gain) needs a --model with an acceleration channel")
+    elif args.backend == "python":
         from derive.analysis import analyze
 
         result = analyze(params, tau_max=args.tau_max).to_json()
@@ -263,6 +308,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="largest foot-pressure delay tau searched for crossings, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_backend_option(p)
+    p.add_argument("--model", default=None, metavar="NAME|FILE.toml",
+                   help="a shipped model description (paper, delays_1_1_1, delays_1_3_3, "
+                   "delays_2_3_3, paper_acceleration) or a TOML file; default: the paper's "
+                   "own pipeline")
+    p.add_argument("--A", type=finite_float, default=None, metavar="X",
+                   help="acceleration gain A = K_a/J_A (models with acceleration feedback, "
+                   "|A| < 1)")
     p.set_defaults(func=_cmd_analyze)
 
     p = sub.add_parser(

@@ -1,0 +1,152 @@
+"""Model descriptions (issue 6): the paper as one description, other delay ratios, and
+delayed acceleration feedback (neutral)."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from derive import description as Dm
+from derive import frequency as Fq
+from derive import generalised as G
+from derive import reduction as R
+from derive import symbols as S
+from derive.analysis import analyze
+from derive.model_analysis import _ev, analyze_model, crossings
+from derive.parameters import POINT_M
+
+MODELS = Dm.shipped_models()
+
+
+def test_shipped_models():
+    assert set(MODELS) == {"paper", "delays_1_1_1", "delays_1_3_3", "delays_2_3_3",
+                           "paper_acceleration"}
+
+
+def test_paper_description_reproduces_the_paper_pipeline():
+    d = Dm.load("paper")
+    assert sp.simplify(G.scaled_acceleration(d) - R.scaled_acceleration()) == 0
+    assert sp.expand(G.frequency_polynomial(d) - Fq.frequency_polynomial()) == 0  # (17)
+    r, ref = analyze_model(d, POINT_M, 0.0, 2.0), analyze(POINT_M, tau_max=2.0)
+    assert abs(r.tau_c / ref.tau_c - 1) < 1e-12 and abs(r.omega_c / ref.omega_c - 1) < 1e-12
+    assert abs(r.gamma - ref.gamma) < 1e-10 * abs(ref.gamma)
+    assert abs(r.delta - ref.delta) < 1e-10 * abs(ref.delta)
+    assert [(c.direction, c.branch) for c in r.crossings] == \
+        [(c.direction, c.branch) for c in ref.crossings]
+
+
+def _direct_imaginary_axis_roots(desc, accel):
+    """All (omega, theta = omega tau mod 2 pi) with D(i omega) = 0, by a grid search of |D|
+    over (omega, theta) and Newton -- no frequency polynomial involved."""
+    def dval(w, th):
+        tau = th / w
+        return complex(_ev(desc, "characteristic", POINT_M, accel, 1j * w, tau))
+
+    ws = np.linspace(0.05, 12.0, 240)
+    ths = np.linspace(1e-3, 2 * np.pi, 360)
+    W, TH = np.meshgrid(ws, ths, indexing="ij")
+    vals = np.abs(_ev(desc, "characteristic", POINT_M, accel, 1j * W, TH / W))
+    found = []
+    for i in range(1, len(ws) - 1):
+        for j in range(len(ths)):
+            v = vals[i, j]
+            nb = vals[i - 1:i + 2, [(j - 1) % len(ths), j, (j + 1) % len(ths)]]
+            if v > nb.min() or v > 3.0:
+                continue
+            w, th = ws[i], ths[j]
+            for _ in range(40):
+                d = dval(w, th)
+                h = 1e-7
+                jw = (dval(w + h, th) - d) / h
+                jt = (dval(w, th + h) - d) / h
+                m = np.array([[jw.real, jt.real], [jw.imag, jt.imag]])
+                step = np.linalg.solve(m, [-d.real, -d.imag])
+                w, th = w + step[0], (th + step[1]) % (2 * np.pi)
+            if w > 0 and abs(dval(w, th)) < 1e-10 and all(abs(w - u) > 1e-6 for u, _ in found):
+                found.append((w, th))
+    return sorted(found)
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_frequency_polynomial_vs_direct_solve(name):
+    d = Dm.load(name)
+    accel = d.default_values().get("A", 0.0)
+    direct = _direct_imaginary_axis_roots(d, accel)
+    cab = float(_ev(d, "a", POINT_M, accel) + _ev(d, "b", POINT_M, accel))
+    fr = float(_ev(d, "F_r", POINT_M, accel))
+    deg = int(_ev(d, "frequency_degree", POINT_M, accel))
+    coeffs = [float(_ev(d, f"frequency_coefficient_{i}", POINT_M, accel, cab, fr))
+              for i in range(deg + 1)]
+    poly_roots = sorted(r.real for r in np.roots(coeffs)
+                        if abs(r.imag) < 1e-7 * max(1, abs(r)) and r.real > 0)
+    assert len(direct) >= 1
+    assert len(poly_roots) == len(direct), (poly_roots, direct)
+    for (w, _), u in zip(direct, poly_roots, strict=True):
+        assert abs(w - u) < 1e-8 * w
+    # and the crossing list contains every branch of every direct root below tau_max
+    xs = crossings(d, POINT_M, accel, 3.0)
+    for w, th in direct:
+        taus = [(th + 2 * np.pi * k) / w for k in range(10) if (th + 2 * np.pi * k) / w <= 3.0]
+        for t in taus:
+            assert any(abs(c.tau - t) < 1e-8 and abs(c.omega - w) < 1e-8 for c in xs), (w, t)
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_direction_matches_root_motion(name):
+    d = Dm.load(name)
+    accel = d.default_values().get("A", 0.0)
+
+    def root_near(lam, tau):
+        for _ in range(60):
+            v = complex(_ev(d, "characteristic", POINT_M, accel, complex(lam), tau))
+            h = 1e-7
+            dv = (complex(_ev(d, "characteristic", POINT_M, accel, complex(lam + h), tau))
+                  - v) / h
+            lam = lam - v / dv
+        return lam
+
+    for c in crossings(d, POINT_M, accel, 2.0):
+        before = root_near(1j * c.omega, c.tau - 1e-5)
+        after = root_near(1j * c.omega, c.tau + 1e-5)
+        assert np.sign(after.real - before.real) == c.direction
+
+
+def test_acceleration_gain_changes_tau_c_and_is_bounded():
+    d = Dm.load("paper_acceleration")
+    r0 = analyze_model(d, POINT_M, 0.0)
+    ref = analyze(POINT_M)
+    assert abs(r0.tau_c / ref.tau_c - 1) < 1e-12  # A = 0 is the paper's model
+    r1 = analyze_model(d, POINT_M, 0.1)
+    assert r1.tau_c > r0.tau_c  # reference [12]: acceleration feedback raises tau_c
+    with pytest.raises(Dm.DescriptionError):
+        analyze_model(d, POINT_M, 1.0)
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "derive", *args], capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_cli_model_name_and_file(tmp_path):
+    r = run("analyze", "--model", "delays_1_1_1", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["model"] == "delays_1_1_1"
+    f = tmp_path / "m.toml"
+    f.write_text((Dm.MODELS_DIR / "delays_1_1_1.toml").read_text())
+    r2 = run("analyze", "--model", str(f), "--json")
+    assert r2.returncode == 0 and json.loads(r2.stdout)["tau_c"] == json.loads(r.stdout)["tau_c"]
+    f.write_text("[model]\nname='x'\n[[channels]]\nsignal='gyro'\ndelay=1\n")
+    r3 = run("analyze", "--model", str(f))
+    assert r3.returncode == 2 and "unknown signal" in r3.stderr
+    assert run("analyze", "--model", "paper_acceleration", "--A", "1.5").returncode == 2
+
+
+def test_description_validation():
+    with pytest.raises(Dm.DescriptionError):
+        Dm.ModelDescription("x", (Dm.Channel("position", 0),))
+    with pytest.raises(Dm.DescriptionError):
+        Dm.from_toml_text("[[channels]]\nsignal='foot'\n", "x")
+    assert S.omega in G.frequency_polynomial(Dm.load("delays_1_1_1")).free_symbols
