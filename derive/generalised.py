@@ -199,9 +199,10 @@ def frequency_polynomial(desc: ModelDescription) -> sp.Expr:
 @cache
 def frequency_polynomial_grouped(desc: ModelDescription) -> sp.Expr:
     """The frequency polynomial (analogue of (17)) in c_ab = a + b and F_r: the product of
-    the genuine factors of the resultant, monic in omega.  A factor is genuine when its positive roots give roots of D
-    on the imaginary axis (tested at parameter points around the description's defaults);
-    spurious factors (e.g. |P + i D omega|^2) have complex common roots x only."""
+    the genuine factors of the resultant, monic in omega.  A factor is genuine when its
+    positive roots give roots of D on the imaginary axis (tested at parameter points around
+    the description's defaults); spurious factors (e.g. |P + i D omega|^2) have complex
+    common roots x only."""
     rng = np.random.default_rng(0)
     base = desc.default_values()
     keep = []
