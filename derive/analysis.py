@@ -113,10 +113,18 @@ def _dummy() -> PhysicalParameters:
 
 
 def unstable_roots_at_zero_delay(params: PhysicalParameters) -> int:
-    """Roots with Re > 0 of (8) at tau = 0: lambda^2 + D lambda + P + F_r - a - b."""
+    """Roots with Re > 0 of (8) just above tau = 0: lambda^2 + D lambda + P + F_r - a - b.
+
+    With D = 0 and P + F_r > a + b the pair +-i sqrt(c0) sits on the imaginary axis at
+    tau = 0; it is counted as unstable when (19) moves it to the right as tau grows from 0.
+    """
     c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
     roots = np.roots([1.0, params.D, c0])
-    return int(np.sum(roots.real > 0))
+    n = int(np.sum(roots.real > 0))
+    if params.D == 0 and c0 > 0:
+        sens = complex(evaluate("root_sensitivity", params, 1j * math.sqrt(c0), 0.0))
+        n += 2 if sens.real > 0 else 0
+    return n
 
 
 def frequency_roots(params: PhysicalParameters) -> list[float]:
@@ -309,6 +317,11 @@ def unstable_root_counts(tau: float | np.ndarray, base: PhysicalParameters | Non
         - _evaluate_arrays("b", vals)
     d = vals[7]
     count = np.where(c0 < 0, 1, np.where(d < 0, 2, 0)).astype(int)
+    marginal = (d == 0) & (c0 > 0)  # +-i sqrt(c0) on the axis at tau = 0: see (19) at 0+
+    if np.any(marginal):
+        sens = _evaluate_arrays("root_sensitivity", vals, 1j * np.sqrt(np.where(marginal, c0, 1)),
+                                np.zeros(n))
+        count = count + np.where(marginal & (np.real(sens) > 0), 2, 0)
     # frequencies: eigenvalues of the companion matrices of the quartic in s = omega^2
     coeffs = np.stack([np.broadcast_to(_evaluate_arrays(f"alpha_{i}", vals), (n,))
                        for i in range(1, 5)], axis=1)
@@ -329,7 +342,10 @@ def unstable_root_counts(tau: float | np.ndarray, base: PhysicalParameters | Non
         c = _evaluate_arrays("cos_omega_tau", vals, w)
         s = _evaluate_arrays("sin_omega_tau", vals, w)
         theta = np.mod(np.arctan2(s, c), 2 * np.pi)
+        # a phase of 0 is the tau = 0 crossing, counted with the delay-free roots above
+        first = np.where(theta <= 1e-12, 1, 0)
         branches = np.where(w * taus >= theta, np.floor((w * taus - theta) / (2 * np.pi)) + 1, 0)
+        branches = np.maximum(branches - first, 0)
         sens = _evaluate_arrays("root_sensitivity", vals, 1j * w, theta / np.where(w > 0, w, 1))
         direction = np.sign(np.real(sens)).astype(int)
         count = count + np.where(ok, 2 * direction * branches.astype(int), 0)

@@ -41,8 +41,9 @@ def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
 
 def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float] = (0, 40),
              d_range: tuple[float, float] = (0, 15), resolution: int = 200,
-             omega_max: float = 40.0) -> PDChart:
-    """The (P, D) stability chart of Figs. 2, 3 at delay tau (s)."""
+             omega_max: float = 40.0, backend: str = "python") -> PDChart:
+    """The (P, D) stability chart of Figs. 2, 3 at delay tau (s); the counts through the
+    vectorised numpy path (``backend="python"``) or the generated C (``"c"``)."""
     if not (np.isfinite(tau) and tau > 0):
         raise ValueError(f"tau must be a finite number > 0, got {tau}")
     if resolution < 2:
@@ -50,7 +51,18 @@ def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float
     P = np.linspace(*p_range, resolution)
     D = np.linspace(*d_range, resolution)
     PP, DD = np.meshgrid(P, D)
-    counts = unstable_root_counts(tau, base=params, P=PP, D=DD)
+    if backend == "c":
+        from derive.codegen.loader import load
+
+        p = params
+        arr = np.tile([p.kt, p.mg, p.l, p.JA, p.kf, p.F, 0.0, 0.0, p.alpha], (PP.size, 1))
+        arr[:, 6], arr[:, 7] = PP.ravel(), DD.ravel()
+        status, flat = load().unstable_root_counts(arr, tau)
+        counts = np.where(status == 0, flat, -1).reshape(PP.shape)
+    elif backend == "python":
+        counts = unstable_root_counts(tau, base=params, P=PP, D=DD)
+    else:
+        raise ValueError(f"backend must be python or c, got {backend!r}")
     w, cp, cd = d_subdivision(params, tau, omega_max)
     static = float(evaluate("static_boundary_P", params))
     return PDChart(params, tau, P, D, counts, static, w, cp, cd)

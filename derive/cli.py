@@ -198,7 +198,7 @@ def _cmd_chart(args: argparse.Namespace) -> int:
             fail("--P-range and --D-range need LOW < HIGH")
         with progress.status("computing the (P, D) chart", quiet=quiet):
             chart = charts.pd_chart(params, args.tau, (lo_p, hi_p), (lo_d, hi_d),
-                                    args.resolution)
+                                    args.resolution, backend=args.backend)
         data = {"kind": "pd", "tau": args.tau, "params": params.as_dict(),
                 "static_boundary_P": chart.static_P, "P": chart.P.tolist(),
                 "D": chart.D.tolist(), "unstable_roots": chart.counts.tolist()}
@@ -348,6 +348,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="kf-tau / F-tau: sweep points (default 101)")
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="kf-tau / F-tau: largest tau searched, s (default 1)")
+    p.add_argument("--backend", choices=("python", "c"), default="python",
+                   help="pd: count roots through numpy or the generated C (default python)")
     p.add_argument("--format", choices=("csv", "json", "png"), default="csv")
     p.add_argument("--output", default=None, metavar="FILE",
                    help="write to FILE (default: stdout; png needs it)")

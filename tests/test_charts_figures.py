@@ -109,3 +109,9 @@ def test_malformed_toml(tmp_path):
     cfg.write_text("kf = 'x'\n")
     r = run("analyze", "--config", str(cfg))
     assert r.returncode == 2 and "must be a number" in r.stderr
+
+
+def test_chart_cli_c_backend_equals_python():
+    a = run("chart", "pd", "--resolution", "40", "--backend", "c")
+    b = run("chart", "pd", "--resolution", "40")
+    assert a.returncode == 0 and a.stdout == b.stdout

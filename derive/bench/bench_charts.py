@@ -1,5 +1,5 @@
 """Benchmark: a 500 x 500 (P, D) chart with unstable-root counts (issue 5 goal: < 1 s through
-the generated C; this measures the vectorised numpy path)."""
+the generated C), through the vectorised numpy path and through the generated C."""
 
 from __future__ import annotations
 
@@ -21,6 +21,22 @@ def main() -> int:
         best = min(best, time.perf_counter() - t0)
     print(f"500 x 500 (P, D) chart, unstable-root counts, vectorised numpy: {best:.2f} s "
           "(best of 3)")
+
+    from derive.codegen.loader import load
+    from derive.parameters import POINT_M
+
+    lib = load()
+    base = np.array([POINT_M.kt, POINT_M.mg, POINT_M.l, POINT_M.JA, POINT_M.kf, POINT_M.F,
+                     0.0, 0.0, POINT_M.alpha])
+    best_c = float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        arr = np.tile(base, (P.size, 1))
+        arr[:, 6], arr[:, 7] = P.ravel(), D.ravel()
+        lib.unstable_root_counts(arr, 0.1)
+        best_c = min(best_c, time.perf_counter() - t0)
+    print(f"500 x 500 (P, D) chart through the generated C (one call): {best_c:.2f} s "
+          "(best of 3; goal < 1 s)")
     return 0
 
 

@@ -151,6 +151,9 @@ class BalanceLibrary:
             "balance_hopf_point": [pp, ctypes.c_double,
                                    ctypes.POINTER(self.structs["balance_hopf_result"])],
         }
+        sig["balance_unstable_root_count_batch"] = [
+            pp, ctypes.POINTER(ctypes.c_double), ctypes.c_int, ctypes.POINTER(ctypes.c_int),
+            ctypes.POINTER(ctypes.c_int)]
         sig["balance_hopf_point_batch"] = [
             pp, ctypes.c_int, ctypes.c_double,
             ctypes.POINTER(self.structs["balance_hopf_result"]), ctypes.POINTER(ctypes.c_int)]
@@ -254,6 +257,26 @@ class BalanceLibrary:
             raise TypeError("balance_hopf_result layout differs from its numpy dtype")
         return (np.frombuffer(status, dtype=np.intc).copy(),
                 np.frombuffer(out, dtype=dtype).copy())
+
+    def unstable_root_counts(self, params, tau):
+        """Unstable-root counts for n (parameter set, delay) pairs in one C call.
+
+        ``params`` is an (n, 9) array-like in struct order, ``tau`` n delays; returns
+        (statuses, counts) as numpy arrays.
+        """
+        import numpy as np
+
+        arr = np.ascontiguousarray(params, dtype=np.float64)
+        taus = np.ascontiguousarray(np.broadcast_to(tau, (arr.shape[0],)), dtype=np.float64)
+        n = arr.shape[0]
+        count = np.zeros(n, dtype=np.intc)
+        status = np.zeros(n, dtype=np.intc)
+        ip = ctypes.POINTER(ctypes.c_int)
+        self.lib.balance_unstable_root_count_batch(
+            arr.ctypes.data_as(ctypes.POINTER(self.Params)),
+            taus.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), n,
+            count.ctypes.data_as(ip), status.ctypes.data_as(ip))
+        return status, count
 
 
 @cache

@@ -657,6 +657,20 @@ balance_status balance_hopf_point(const balance_params *p, double tau_max,
 balance_status balance_hopf_point_batch(const balance_params *p, int n, double tau_max,
                                         balance_hopf_result *out, balance_status *status);
 
+/**
+ * @brief Number of roots of (8) with Re > 0 at delay tau: the delay-free count plus
+ *        2 x (direction (19)) for every crossing (18) with tau_k <= tau (stability charts).
+ */
+balance_status balance_unstable_root_count(const balance_params *p, double tau, int *count);
+
+/**
+ * @brief balance_unstable_root_count for n (parameter set, delay) pairs, e.g. a (P, D) grid.
+ * @param[out] count n counts (valid where status[i] == BALANCE_OK)
+ * @param[out] status n statuses
+ */
+balance_status balance_unstable_root_count_batch(const balance_params *p, const double *tau,
+                                                 int n, int *count, balance_status *status);
+
 #ifdef __cplusplus
 }
 #endif

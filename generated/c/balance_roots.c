@@ -202,6 +202,16 @@ balance_status balance_unstable_roots_at_zero_delay(const balance_params *p, int
         *count = 1;
     } else if (q.c_0 == 0.0) {
         *count = q.c_1 < 0.0 ? 1 : 0;
+    } else if (q.c_1 == 0.0) {
+        /* +-i sqrt(c_0) on the imaginary axis at tau = 0: unstable if (19) moves the pair to
+         * the right as tau grows from 0 (evaluated just above 0, where (19) is continuous) */
+        double re, im;
+        const double w = sqrt(q.c_0);
+        status = balance_crossing_direction(p, w, 1e-9 / w, &re, &im);
+        if (status != BALANCE_OK) {
+            return status;
+        }
+        *count = re > 0.0 ? 2 : 0;
     } else {
         *count = q.c_1 < 0.0 ? 2 : 0;
     }
@@ -431,6 +441,55 @@ balance_status balance_hopf_point(const balance_params *p, double tau_max,
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;
     return BALANCE_OK;
+}
+
+balance_status balance_unstable_root_count(const balance_params *p, double tau, int *count)
+{
+    branch_state b[4];
+    int i, nb, n;
+    balance_status status;
+    if (p == NULL || count == NULL || !(isfinite(tau) && tau > 0.0)) {
+        return BALANCE_INVALID_ARGUMENT;
+    }
+    status = balance_unstable_roots_at_zero_delay(p, &n);
+    if (status != BALANCE_OK) {
+        return status;
+    }
+    status = branches(p, b, &nb);
+    if (status != BALANCE_OK) {
+        return status;
+    }
+    for (i = 0; i < nb; ++i) {
+        /* crossings of one frequency all have the direction of its first one: e^{i omega
+         * tau_k} is the same for every k, and Re(i omega tau |G|^2) = 0 in (19) */
+        const double t0 = (b[i].theta + BALANCE_TWO_PI * (double)b[i].k) / b[i].omega;
+        double re, im, k_max;
+        if (t0 > tau) {
+            continue;
+        }
+        status = balance_crossing_direction(p, b[i].omega, t0, &re, &im);
+        if (status != BALANCE_OK) {
+            return status;
+        }
+        k_max = floor((tau * b[i].omega - b[i].theta) / BALANCE_TWO_PI);
+        n += 2 * ((re > 0.0) - (re < 0.0)) * (int)(k_max - (double)b[i].k + 1.0);
+    }
+    *count = n;
+    return BALANCE_OK;
+}
+
+balance_status balance_unstable_root_count_batch(const balance_params *p, const double *tau,
+                                                 int n, int *count, balance_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
+        return BALANCE_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = balance_unstable_root_count(&p[i], tau[i], &count[i]);
+        failed += status[i] != BALANCE_OK;
+    }
+    return failed ? BALANCE_INVALID_PARAMETER : BALANCE_OK;
 }
 
 balance_status balance_hopf_point_batch(const balance_params *p, int n, double tau_max,

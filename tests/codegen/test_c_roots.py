@@ -142,3 +142,26 @@ def test_batch_equals_single_calls(lib, points):
         assert st == status[i]
         if st == 0:
             assert res["tau_c"][i] == h["tau_c"] and res["re_delta"][i] == h["re_delta"]
+
+
+def test_unstable_root_counts_c_vs_numpy_grid():
+    """Chart counts through the generated C equal the vectorised numpy ones on a (P, D) grid
+    that includes the degenerate row D = 0 (roots on the axis at tau = 0)."""
+    import numpy as np
+
+    from derive.analysis import unstable_root_counts
+    from derive.codegen.loader import load
+    from derive.numeric.linear import unstable_root_count
+    from derive.parameters import POINT_M
+
+    P, D = np.meshgrid(np.linspace(0, 40, 120), np.linspace(0, 15, 90))
+    base = np.array([POINT_M.kt, POINT_M.mg, POINT_M.l, POINT_M.JA, POINT_M.kf, POINT_M.F,
+                     0.0, 0.0, POINT_M.alpha])
+    arr = np.tile(base, (P.size, 1))
+    arr[:, 6], arr[:, 7] = P.ravel(), D.ravel()
+    status, counts = load().unstable_root_counts(arr, 0.1)
+    assert np.all(status == 0)
+    assert np.array_equal(counts, unstable_root_counts(0.1, P=P, D=D).ravel())
+    for i in (0, 5, 57, 3000, 7000, 10799):  # includes D = 0 points
+        p = POINT_M.replace(P=float(arr[i, 6]), D=float(arr[i, 7]))
+        assert counts[i] == unstable_root_count(p, 0.1), (arr[i, 6], arr[i, 7])
