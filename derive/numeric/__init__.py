@@ -40,6 +40,7 @@ _EXPORTS = {
     "model_functions": "rhs",
     "saddle_equilibria": "rhs",
     "sympy_source": "rhs",
+    "generated_source": "rhs",
     "SimulationOptions": "simulate",
     "simulate": "simulate",
     "simulated_amplitude": "simulate",
@@ -71,6 +72,7 @@ __all__ = [
     "simulate",
     "simulated_amplitude",
     "sympy_source",
+    "generated_source",
     "unstable_root_count",
     "unstable_root_counts",
 ]

@@ -36,7 +36,12 @@ from derive.numeric.linear import (
     hopf_point,
     rightmost_roots,
 )
-from derive.numeric.rhs import RhsSource, model_functions, saddle_equilibria, sympy_source
+from derive.numeric.rhs import (
+    RhsSource,
+    generated_source,
+    model_functions,
+    saddle_equilibria,
+)
 from derive.parameters import PhysicalParameters
 
 
@@ -277,7 +282,7 @@ def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSu
 def continue_branch(params: PhysicalParameters,
                     options: ContinuationOptions = ContinuationOptions(),
                     hopf: HopfPoint | None = None,
-                    source: RhsSource = sympy_source,
+                    source: RhsSource = generated_source,
                     progress: Callable[[BranchPoint], None] | None = None) -> Branch:
     """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength)."""
     if hopf is None:

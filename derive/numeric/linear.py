@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from derive.numeric.rhs import RhsSource, linear_coefficients, sympy_source
+from derive.numeric.rhs import RhsSource, generated_source, linear_coefficients
 from derive.parameters import PhysicalParameters
 
 
@@ -98,7 +98,7 @@ class CharacteristicFunction:
 
 
 def characteristic_function(params: PhysicalParameters, tau: float,
-                            source: RhsSource = sympy_source,
+                            source: RhsSource = generated_source,
                             equilibrium: float = 0.0) -> CharacteristicFunction:
     """The characteristic function (8) of the linearisation at phi = 0 for delay tau.
 
@@ -175,7 +175,7 @@ def polish_root(chi: CharacteristicFunction, lam0: complex, tol: float = 1e-14,
 
 def rightmost_roots(params: PhysicalParameters, tau: float,
                     options: SpectralOptions = SpectralOptions(),
-                    source: RhsSource = sympy_source,
+                    source: RhsSource = generated_source,
                     chi: CharacteristicFunction | None = None) -> np.ndarray:
     """Rightmost characteristic roots at delay tau, spectral estimate + Newton on (8).
 
@@ -202,7 +202,7 @@ def rightmost_roots(params: PhysicalParameters, tau: float,
 
 def unstable_root_count(params: PhysicalParameters, tau: float,
                         options: SpectralOptions = SpectralOptions(),
-                        source: RhsSource = sympy_source) -> int:
+                        source: RhsSource = generated_source) -> int:
     """Number of characteristic roots with positive real part (with multiplicity 1 each)."""
     roots = rightmost_roots(params, tau, options, source)
     return int(np.count_nonzero(roots.real > 0))
@@ -210,7 +210,7 @@ def unstable_root_count(params: PhysicalParameters, tau: float,
 
 def unstable_root_counts(params: PhysicalParameters, taus: np.ndarray,
                          options: SpectralOptions = SpectralOptions(),
-                         source: RhsSource = sympy_source) -> np.ndarray:
+                         source: RhsSource = generated_source) -> np.ndarray:
     """:func:`unstable_root_count` on a grid of delays (for stability charts)."""
     return np.array([unstable_root_count(params, float(t), options, source)
                      for t in np.asarray(taus, dtype=float).ravel()], dtype=int)
@@ -262,7 +262,7 @@ class HopfOptions:
 
 
 def newton_hopf(params: PhysicalParameters, omega0: float, tau0: float,
-                source: RhsSource = sympy_source, tol: float = 1e-15,
+                source: RhsSource = generated_source, tol: float = 1e-15,
                 maxiter: int = 40) -> HopfPoint:
     """Newton's method on chi(i omega; tau) = 0 (real and imaginary parts) in (omega, tau)."""
     omega, tau = float(omega0), float(tau0)
@@ -300,7 +300,7 @@ def _rightmost(params: PhysicalParameters, tau: float, nodes: int,
 
 
 def hopf_point(params: PhysicalParameters, options: HopfOptions = HopfOptions(),
-               source: RhsSource = sympy_source) -> HopfPoint:
+               source: RhsSource = generated_source) -> HopfPoint:
     """The first Hopf point along tau: scan for the first delay where the rightmost root pair
     crosses into Re lambda > 0, then Newton on (8) at lambda = i omega in (omega, tau).
 
@@ -328,7 +328,7 @@ def hopf_point(params: PhysicalParameters, options: HopfOptions = HopfOptions(),
 
 def stability_crossings(params: PhysicalParameters, tau_min: float, tau_max: float,
                         scan_points: int = 200, nodes: int = 30,
-                        source: RhsSource = sympy_source) -> list[HopfPoint]:
+                        source: RhsSource = generated_source) -> list[HopfPoint]:
     """All delays in [tau_min, tau_max] where a root pair crosses the imaginary axis.
 
     The unstable-root count is scanned; in each interval where it changes, the root pair

@@ -57,6 +57,22 @@ def sympy_source(params: PhysicalParameters) -> ca.Function:
 
 
 @functools.lru_cache(maxsize=32)
+def generated_source(params: PhysicalParameters) -> ca.Function:
+    """CasADi function ``f(x_0, x_1, x_2, v_2, tau)`` from the generated CasADi module
+    (``generated/casadi/balance_casadi.py``, function ``scaled_rhs``), parameters fixed.
+
+    The default source: the code generated from the derivation, with no SymPy work at run time.
+    """
+    from derive.codegen.casadi_backend import function, pvec
+
+    f = function("scaled_rhs")
+    names = ("x_0", "x_1", "x_2", "v_2", "tau")
+    sx = [ca.SX.sym(n) for n in names]
+    return ca.Function("scaled_acceleration", sx, [f(ca.DM(pvec(params)), *sx)],
+                       list(names), ["acc"])
+
+
+@functools.lru_cache(maxsize=32)
 def sympy_math_function(params: PhysicalParameters) -> Callable[..., float]:
     """Plain-float ``f(x_0, x_1, x_2, v_2, tau)`` from the same SymPy expression (for stepping)."""
     expr = _scaled_acceleration_expr().subs(params.subs())
@@ -102,7 +118,7 @@ class ModelFunctions:
 
 
 def model_functions(params: PhysicalParameters,
-                    source: RhsSource = sympy_source) -> ModelFunctions:
+                    source: RhsSource = generated_source) -> ModelFunctions:
     """Build g(phi0, phi1, phi2, psi2; tau) = f(phi0, phi1, phi2, tau psi2; tau)/tau^2 in CasADi."""
     return _model_functions_cached(params, source)
 
@@ -124,7 +140,7 @@ def _model_functions_cached(params: PhysicalParameters, source: RhsSource) -> Mo
 
 
 def linear_coefficients(params: PhysicalParameters, tau: float,
-                        source: RhsSource = sympy_source,
+                        source: RhsSource = generated_source,
                         equilibrium: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Exact Jacobian of g at an equilibrium (default the upright phi = 0) and its tau-derivative.
 
@@ -139,13 +155,13 @@ def linear_coefficients(params: PhysicalParameters, tau: float,
 
 
 def equilibrium_residual(params: PhysicalParameters, phi: float,
-                         source: RhsSource = sympy_source, tau: float = 0.1) -> float:
+                         source: RhsSource = generated_source, tau: float = 0.1) -> float:
     """g(phi*, phi*, phi*, 0): zero at an equilibrium phi(t) = phi* (for any tau)."""
     mf = model_functions(params, source)
     return float(mf.accel(phi, phi, phi, 0.0, tau))
 
 
-def saddle_equilibria(params: PhysicalParameters, source: RhsSource = sympy_source,
+def saddle_equilibria(params: PhysicalParameters, source: RhsSource = generated_source,
                       phi_max: float = 1.5, samples: int = 3000) -> tuple[float, ...]:
     """Non-zero equilibria phi* of the full model: roots of g(phi*, phi*, phi*, 0) = 0.
 

@@ -63,3 +63,19 @@ def test_saddle_equilibria(params):
     # saddles move out
     stronger = saddle_equilibria(params.replace(alpha=30.0))
     assert abs(stronger[0]) > phi_star
+
+
+def test_generated_casadi_source_equals_the_sympy_expression():
+    """The continuation's default right-hand side (generated CasADi) vs the SymPy one."""
+    import numpy as np
+
+    from derive.numeric.rhs import generated_source, sympy_source
+    from derive.parameters import POINT_M
+
+    g, s = generated_source(POINT_M), sympy_source(POINT_M)
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        x = rng.uniform(-0.2, 0.2, 4)
+        tau = rng.uniform(0.05, 0.3)
+        a, b = float(g(*x, tau)), float(s(*x, tau))
+        assert abs(a - b) <= 1e-13 * max(1.0, abs(b))
