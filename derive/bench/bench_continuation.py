@@ -45,7 +45,7 @@ def main() -> int:
     n = len(branch.points)
     per_point = t_branch / n
     print("point M, 40 intervals x degree 4")
-    print(f"  CasADi functions from SymPy (once): {t_setup:8.3f} s")
+    print(f"  CasADi functions (generated, once):{t_setup:8.3f} s")
     print(f"  Hopf point:                         {t_hopf * 1e3:8.2f} ms  "
           f"(goal <= 100 ms; DDE-BIFTOOL {DDEBIFTOOL_HOPF_S:.2f} s)  "
           f"tau_c={hopf.tau_c:.12f} s omega_c={hopf.omega_c:.12f} rad/s")
