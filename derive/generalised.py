@@ -14,7 +14,9 @@ foot moment (4) from :mod:`derive.reduction`, the control law of the description
   x^2 + y^2 = 1 gives E1 = R0 I1 - I0 R1 and E2 = (R1^2 + I1^2)(1 - x^2) - (R0^2 + I0^2),
   and the resultant in x is a polynomial in omega.  For the paper's model its genuine factor
   is exactly the octic (17);
-* :func:`hopf_coefficients_direct` -- gamma and Delta by the route of
+* :func:`hopf_coefficients_multiple_scales` -- gamma and Delta by the multiple scales of
+  (24)-(32) on the description's small-amplitude equation, and
+  :func:`hopf_coefficients_direct` -- the same two numbers by the route of
   :mod:`derive.normal_form` (implicit differentiation; centre-manifold projection of the
   third derivative of the full right-hand side).
 """
@@ -265,6 +267,7 @@ def quantities(desc: ModelDescription) -> dict:
 
     par = dict(L.derived_parameters())
     gamma, delta = hopf_coefficients_direct(desc)
+    gamma_ms, delta_ms = hopf_coefficients_multiple_scales(desc)
     fpoly = sp.Poly(frequency_polynomial_grouped(desc), S.omega)
     e1, _ = elimination_polynomials(desc)
     grouped = (a_plus_b, S.F_r)
@@ -281,6 +284,58 @@ def quantities(desc: ModelDescription) -> dict:
                                    "(8)-like", "D(lambda)"),
         "root_sensitivity": Quantity(root_sensitivity(desc).subs(par), (S.lam, S.tau),
                                      "(19)-like", "d lambda / d tau"),
+        "gamma": Quantity(gamma_ms, (S.omega_c, S.tau_c), "(33)", "gamma (multiple scales)"),
+        "Delta": Quantity(delta_ms, (S.omega_c, S.tau_c), "(33)", "Delta (multiple scales)"),
         "gamma_direct": Quantity(gamma, (S.omega_c, S.tau_c), "(19)", "gamma"),
         "Delta_direct": Quantity(delta, (S.omega_c, S.tau_c), "(8)", "Delta"),
     }
+
+
+# --- multiple scales for a description (the paper's (24)-(33), generalised) ------------------
+_eps_h = sp.Symbol("h", positive=True)
+
+
+@cache
+def small_amplitude_equation(desc: ModelDescription) -> sp.Expr:
+    """The analogue of (25) for a description: w_0 - f with f = L(x; tau_c) + eps mu_1
+    dL/dtau(x; tau_c) + eps C_3(x; tau_c), L the linear and C_3 the cubic part of the full
+    right-hand side (its quadratic part vanishes: sin and tanh are odd)."""
+    f = scaled_acceleration(desc)
+    sts = [x for x in states(desc) if x != state("w", 0)]
+    scaled = f.subs({x: _eps_h * x for x in sts}, simultaneous=True)
+    lin = sp.expand(sp.diff(scaled, _eps_h).subs(_eps_h, 0))
+    quad = sp.simplify(sp.diff(scaled, _eps_h, 2).subs(_eps_h, 0))
+    if quad != 0:
+        raise ArithmeticError(f"model {desc.name}: unexpected quadratic terms")
+    cub = sp.expand(sp.diff(scaled, _eps_h, 3).subs(_eps_h, 0) / 6)
+    at_c = {S.tau: S.tau_c}
+    return sp.expand(state("w", 0) - lin.subs(at_c)
+                     - S.epsilon * S.mu_1 * sp.diff(lin, S.tau).subs(at_c)
+                     - S.epsilon * cub.subs(at_c))
+
+
+@cache
+def hopf_coefficients_multiple_scales(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """(gamma, Delta) of R'(T_1) = gamma R mu_1 + Delta R^2 Rbar by the method of multiple
+    scales of :mod:`derive.multiple_scales` ((26)-(32)), applied to the description's
+    small-amplitude equation; the acceleration states w_n become d^2/dT^2 of the two-scale
+    expansion at T - n."""
+    from derive import multiple_scales as MS
+
+    ansatz = {}
+    for st in (*states(desc), state("w", 0)):
+        n = int(st.name[2:])
+        base = MS._two_scale(n)
+        ansatz[st] = {"x": base, "v": MS._d_dt(base), "w": MS._d_dt(MS._d_dt(base))}[st.name[0]]
+    expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+    first = MS._order(expr, 1)
+    u, v = sp.symbols("u v", real=True)
+    first = first.subs(MS.X1, sp.Lambda((u, v), 0)).doit()
+    sec = sp.expand(MS._placeholders(MS._split_exponentials(first))).coeff(MS._z, 1)
+    rdot = sec.coeff(MS._Rd)
+    mu = sec.coeff(S.mu_1).coeff(MS._R)
+    cubic = sec.coeff(MS._R, 2).coeff(MS._Rb)
+    rest = sp.expand(sec - rdot * MS._Rd - mu * S.mu_1 * MS._R - cubic * MS._R**2 * MS._Rb)
+    if rest != 0:
+        raise ArithmeticError(f"model {desc.name}: secular terms beyond R', mu_1 R, R^2 Rbar")
+    return -mu / rdot, -cubic / rdot

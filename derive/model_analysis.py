@@ -1,10 +1,9 @@
 """Numbers for a described model (:mod:`derive.description`): crossings from the frequency
 polynomial of :mod:`derive.generalised`, the first loss of stability, gamma, Delta.
 
-Same conventions and result type as :func:`derive.analysis.analyze` (which remains the
-paper's own pipeline, with the multiple-scales coefficients); for a description gamma and
-Delta come from the independent route, which holds for any delays and for the neutral
-(acceleration) case.
+Same conventions and result type as :func:`derive.analysis.analyze` (the paper's own
+pipeline): gamma and Delta by multiple scales, gamma_direct and delta_direct by the
+independent route; both hold for any delays and for the neutral (acceleration) case.
 """
 
 from __future__ import annotations
@@ -130,13 +129,15 @@ def analyze_model(desc: ModelDescription, params: PhysicalParameters, accel: flo
                 unstable_roots_at_zero_delay=n0, crossings=xs, stable_intervals=intervals)
     if first is None:
         return HopfAnalysis(**base, message=_no_loss_message(n0, intervals, tau_max))
-    g = complex(_ev(desc, "gamma_direct", params, accel, first.omega, first.tau))
-    d = complex(_ev(desc, "Delta_direct", params, accel, first.omega, first.tau))
+    g = complex(_ev(desc, "gamma", params, accel, first.omega, first.tau))
+    d = complex(_ev(desc, "Delta", params, accel, first.omega, first.tau))
+    gd = complex(_ev(desc, "gamma_direct", params, accel, first.omega, first.tau))
+    dd = complex(_ev(desc, "Delta_direct", params, accel, first.omega, first.tau))
     kind = "supercritical" if d.real < 0 else "subcritical"
     coeff = 2 * math.sqrt(-g.real / d.real) if g.real * d.real < 0 else None
     return HopfAnalysis(**base, tau_c=first.tau, omega_c=first.omega,
                         freq_hz=first.omega / (2 * math.pi), gamma=g, delta=d,
-                        gamma_direct=g, delta_direct=d, criticality=kind,
+                        gamma_direct=gd, delta_direct=dd, criticality=kind,
                         amplitude_coefficient=coeff,
                         message=f"model {desc.name}: first loss of stability at tau_c = "
                         f"{first.tau:.6f} s ({kind} Hopf)")

@@ -150,3 +150,25 @@ def test_description_validation():
     with pytest.raises(Dm.DescriptionError):
         Dm.from_toml_text("[[channels]]\nsignal='foot'\n", "x")
     assert S.omega in G.frequency_polynomial(Dm.load("delays_1_1_1")).free_symbols
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_multiple_scales_vs_independent_route(name):
+    """gamma, Delta by multiple scales on the description's equation vs the independent
+    route, at the default point and at 10 random parameter points of each model."""
+    d = Dm.load(name)
+    accel0 = d.default_values().get("A", 0.0)
+    rng = np.random.default_rng(3)
+    checked = 0
+    for k in range(11):
+        p = POINT_M if k == 0 else POINT_M.replace(
+            kf=float(rng.uniform(100, 3000)), P=float(rng.uniform(8, 14)),
+            D=float(rng.uniform(2, 4)), alpha=float(rng.uniform(5, 40)))
+        accel = accel0 if k == 0 else accel0 * float(rng.uniform(0.5, 1.5))
+        r = analyze_model(d, p, accel, 2.0)
+        if r.tau_c is None:
+            continue
+        assert abs(r.gamma - r.gamma_direct) <= 1e-12 * abs(r.gamma)
+        assert abs(r.delta - r.delta_direct) <= 1e-12 * abs(r.delta)
+        checked += 1
+    assert checked >= 6
