@@ -79,6 +79,9 @@ def cached(name: str, build: Callable[[], Mapping[str, Quantity]]) -> Mapping[st
                                          suffix=".tmp") as fh:
             fh.write(_dump(q))
         os.replace(fh.name, path)
+        for old in path.parent.glob(f"{name}-*.json"):  # entries of older sources
+            if old != path and len(old.stem) == len(path.stem):
+                old.unlink(missing_ok=True)
     except OSError:
         pass
     return q

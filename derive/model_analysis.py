@@ -8,6 +8,7 @@ independent route; both hold for any delays and for the neutral (acceleration) c
 
 from __future__ import annotations
 
+import hashlib
 import math
 from functools import cache
 from typing import Any
@@ -27,7 +28,8 @@ ARGS = (*S.PHYSICAL, A_gain)
 
 @cache
 def evaluators(desc: ModelDescription) -> dict[str, Any]:
-    q = cached(f"model-{desc.name}-{abs(hash(desc)) % 10**12}", lambda: G.quantities(desc))
+    key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]  # stable across processes
+    q = cached(f"model-{desc.name}-{key}", lambda: G.quantities(desc))
     return {name: sp.lambdify((*ARGS, *v.args), v.expr, modules="numpy", cse=True)
             for name, v in q.items()}
 
