@@ -179,21 +179,34 @@ def _polish_quartic(coeffs: list[float], s0: float) -> float:
     return float(s)
 
 
-def _polish_hopf(params: PhysicalParameters, omega: float, tau: float) -> tuple[float, float]:
-    """Newton on D(i omega, tau) = 0 (8) in (omega, tau)."""
-    for _ in range(6):
-        d = complex(evaluate("characteristic", params, 1j * omega, tau))
-        if abs(d) < 1e-15 * (1 + omega**2):
+def newton_on_axis(d: Callable[[complex, float], complex], omega: float, tau: float,
+                   iterations: int = 6, tol: float = 1e-15,
+                   stay_positive: bool = False) -> tuple[float, float]:
+    """Newton on Re, Im of d(i omega, tau) = 0 in the unknowns (omega, tau) (forward-difference
+    Jacobian); stops when |d| < tol (1 + omega^2) or the Jacobian is singular.  With
+    ``stay_positive`` an iterate with omega <= 0 or tau <= 0 ends the search with (nan, nan)
+    (it would otherwise wander to an unrelated root)."""
+    for _ in range(iterations):
+        val = d(1j * omega, tau)
+        if abs(val) < tol * (1 + omega**2):
             break
         h = 1e-7
-        d_w = (complex(evaluate("characteristic", params, 1j * (omega + h), tau)) - d) / h
-        d_t = (complex(evaluate("characteristic", params, 1j * omega, tau + h)) - d) / h
+        d_w = (d(1j * (omega + h), tau) - val) / h
+        d_t = (d(1j * omega, tau + h) - val) / h
         jac = np.array([[d_w.real, d_t.real], [d_w.imag, d_t.imag]])
         if abs(np.linalg.det(jac)) < 1e-300:
             break
-        dw, dt = np.linalg.solve(jac, [-d.real, -d.imag])
+        dw, dt = np.linalg.solve(jac, [-val.real, -val.imag])
         omega, tau = omega + dw, tau + dt
+        if stay_positive and not (omega > 0 and tau > 0):
+            return math.nan, math.nan
     return omega, tau
+
+
+def _polish_hopf(params: PhysicalParameters, omega: float, tau: float) -> tuple[float, float]:
+    """Newton on D(i omega, tau) = 0 (8) in (omega, tau)."""
+    return newton_on_axis(
+        lambda lam, t: complex(evaluate("characteristic", params, lam, t)), omega, tau)
 
 
 def crossings(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> list[Crossing]:

@@ -18,7 +18,13 @@ import sympy as sp
 
 from derive import generalised as G
 from derive import symbols as S
-from derive.analysis import Crossing, HopfAnalysis, _no_loss_message, stability_walk
+from derive.analysis import (
+    Crossing,
+    HopfAnalysis,
+    _no_loss_message,
+    newton_on_axis,
+    stability_walk,
+)
 from derive.cache import cached
 from derive.description import A_gain, DescriptionError, ModelDescription
 from derive.parameters import PhysicalParameters
@@ -79,7 +85,7 @@ def crossings(desc: ModelDescription, params: PhysicalParameters, accel: float,
                 while (tau := (theta + 2 * k * math.pi) / w) <= tau_max:
                     if tau > 0:
                         res = _newton(desc, params, accel, w, tau)
-                        if res is not None and all(
+                        if res is not None and res[1] <= tau_max and all(
                             abs(res[1] - c.tau) > 1e-9 or abs(res[0] - c.omega) > 1e-7
                             for c in out
                         ):
@@ -92,22 +98,14 @@ def crossings(desc: ModelDescription, params: PhysicalParameters, accel: float,
 
 
 def _newton(desc, params, accel, w, tau):
-    for _ in range(30):
-        d = complex(_ev(desc, "characteristic", params, accel, 1j * w, tau))
-        if abs(d) < 1e-13 * (1 + w * w):
-            return w, tau
-        h = 1e-7
-        dw = (complex(_ev(desc, "characteristic", params, accel, 1j * (w + h), tau)) - d) / h
-        dt = (complex(_ev(desc, "characteristic", params, accel, 1j * w, tau + h)) - d) / h
-        jac = np.array([[dw.real, dt.real], [dw.imag, dt.imag]])
-        if abs(np.linalg.det(jac)) < 1e-300:
-            return None
-        sw, st = np.linalg.solve(jac, [-d.real, -d.imag])
-        w, tau = w + sw, tau + st
-        if not (w > 0 and tau > 0):
-            return None
-    d = complex(_ev(desc, "characteristic", params, accel, 1j * w, tau))
-    return (w, tau) if abs(d) < 1e-9 * (1 + w * w) else None
+    """Newton on D(i omega, tau) of the description; None unless it converges to a root."""
+    def d(lam: complex, t: float) -> complex:
+        return complex(_ev(desc, "characteristic", params, accel, lam, t))
+
+    w, tau = newton_on_axis(d, w, tau, iterations=30, tol=1e-13, stay_positive=True)
+    if not (w > 0 and tau > 0):  # also false for nan
+        return None
+    return (w, tau) if abs(d(1j * w, tau)) < 1e-9 * (1 + w * w) else None
 
 
 def analyze_model(desc: ModelDescription, params: PhysicalParameters, accel: float = 0.0,
