@@ -112,19 +112,24 @@ def _dummy() -> PhysicalParameters:
     return PhysicalParameters()
 
 
-def unstable_roots_at_zero_delay(params: PhysicalParameters) -> int:
-    """Roots with Re > 0 of (8) just above tau = 0: lambda^2 + D lambda + P + F_r - a - b.
-
-    With D = 0 and P + F_r > a + b the pair +-i sqrt(c0) sits on the imaginary axis at
-    tau = 0; it is counted as unstable when (19) moves it to the right as tau grows from 0.
-    """
-    c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
-    roots = np.roots([1.0, params.D, c0])
-    n = int(np.sum(roots.real > 0))
-    if params.D == 0 and c0 > 0:
-        sens = complex(evaluate("root_sensitivity", params, 1j * math.sqrt(c0), 0.0))
-        n += 2 if sens.real > 0 else 0
+def delay_free_unstable_count(a2: float, c1: float, c0: float,
+                              re_sensitivity: Callable[[float], float]) -> int:
+    """Roots with Re > 0 of a2 lambda^2 + c1 lambda + c0 (the characteristic equation at
+    tau = 0), as they are just above tau = 0: with c1 = 0 and c0 > 0 the pair
+    +-i sqrt(c0/a2) sits on the imaginary axis and is counted as unstable when
+    ``re_sensitivity(omega)`` (Re d lambda/d tau there, (19) at tau = 0) is positive."""
+    n = int(np.sum(np.roots([a2, c1, c0]).real > 0))
+    if c1 == 0 and c0 > 0 and a2 > 0:
+        n += 2 if re_sensitivity(math.sqrt(c0 / a2)) > 0 else 0
     return n
+
+
+def unstable_roots_at_zero_delay(params: PhysicalParameters) -> int:
+    """Roots with Re > 0 of (8) just above tau = 0: lambda^2 + D lambda + P + F_r - a - b."""
+    c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
+    return delay_free_unstable_count(
+        1.0, params.D, c0,
+        lambda w: complex(evaluate("root_sensitivity", params, 1j * w, 0.0)).real)
 
 
 def frequency_roots(params: PhysicalParameters) -> list[float]:

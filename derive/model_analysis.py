@@ -22,6 +22,7 @@ from derive.analysis import (
     Crossing,
     HopfAnalysis,
     _no_loss_message,
+    delay_free_unstable_count,
     newton_on_axis,
     stability_walk,
 )
@@ -53,11 +54,12 @@ def _ev(desc: ModelDescription, name: str, params: PhysicalParameters, accel: fl
 
 def _zero_delay_count(desc: ModelDescription, params: PhysicalParameters, accel: float,
                       c0: float) -> int:
-    """Unstable roots of the delay-free equation (1 + A) lambda^2 + D lambda + c0."""
+    """Unstable roots just above tau = 0 of (1 + A) lambda^2 + D lambda + c0."""
     a2 = 1.0 + (accel if desc.neutral else 0.0)
     d = params.D if desc.delay_of("velocity") else 0.0
-    roots = np.roots([a2, d, c0])
-    return int(np.sum(roots.real > 0))
+    return delay_free_unstable_count(
+        a2, d, c0,
+        lambda w: complex(_ev(desc, "root_sensitivity", params, accel, 1j * w, 0.0)).real)
 
 
 def crossings(desc: ModelDescription, params: PhysicalParameters, accel: float,

@@ -149,19 +149,14 @@ def test_unstable_root_counts_c_vs_numpy_grid():
     that includes the degenerate row D = 0 (roots on the axis at tau = 0)."""
     import numpy as np
 
-    from derive.analysis import unstable_root_counts
-    from derive.codegen.loader import load
+    from derive.charts import pd_chart
     from derive.numeric.linear import unstable_root_count
     from derive.parameters import POINT_M
 
-    P, D = np.meshgrid(np.linspace(0, 40, 120), np.linspace(0, 15, 90))
-    base = np.array([POINT_M.kt, POINT_M.mg, POINT_M.l, POINT_M.JA, POINT_M.kf, POINT_M.F,
-                     0.0, 0.0, POINT_M.alpha])
-    arr = np.tile(base, (P.size, 1))
-    arr[:, 6], arr[:, 7] = P.ravel(), D.ravel()
-    status, counts = load().unstable_root_counts(arr, 0.1)
-    assert np.all(status == 0)
-    assert np.array_equal(counts, unstable_root_counts(0.1, P=P, D=D).ravel())
-    for i in (0, 5, 57, 3000, 7000, 10799):  # includes D = 0 points
-        p = POINT_M.replace(P=float(arr[i, 6]), D=float(arr[i, 7]))
-        assert counts[i] == unstable_root_count(p, 0.1), (arr[i, 6], arr[i, 7])
+    c = pd_chart(POINT_M, 0.1, resolution=100, backend="c")
+    assert np.all(c.counts >= 0)  # every point solved (status OK)
+    assert np.array_equal(c.counts,
+                          pd_chart(POINT_M, 0.1, resolution=100, backend="python").counts)
+    for i, j in ((0, 0), (0, 57), (30, 3), (70, 99), (99, 99), (45, 12)):  # row 0 is D = 0
+        p = POINT_M.replace(P=float(c.P[j]), D=float(c.D[i]))
+        assert c.counts[i, j] == unstable_root_count(p, 0.1), (c.P[j], c.D[i])
