@@ -15,9 +15,10 @@ from collections.abc import Sequence
 from typing import NoReturn
 
 from derive.cli_common import (
+    add_model_flags,
     add_parameter_flags,
     fail,
-    finite_float,
+    model_from_args,
     parameters_from_args,
     positive_float,
 )
@@ -68,33 +69,12 @@ def _summary(result: dict) -> str:
 
 
 def _analyze_described(args: argparse.Namespace, params) -> dict:
-    from derive import description
     from derive.model_analysis import analyze_model
 
     if args.backend != "python":
         fail("--model works with --backend python only (generated code exists for the paper's "
              "model)")
-    try:
-        desc = description.load(args.model)
-    except description.DescriptionError as exc:
-        fail(str(exc))
-    defaults = desc.default_values()
-    given = {dest for dest in ("kt", "mg", "l", "JA", "kf", "F", "P", "D", "alpha")
-             if getattr(args, f"param_{dest}", None) is not None}
-    if args.config:
-        from derive.cli_common import load_config
-
-        given |= set(load_config(args.config))
-    from derive.parameters import ParameterError
-
-    try:
-        params = params.replace(**{k: v for k, v in defaults.items()
-                                   if k != "A" and k not in given})
-    except ParameterError as exc:
-        fail(str(exc))
-    if args.A is not None and not desc.neutral:
-        fail(f"--A: model {desc.name} has no acceleration channel")
-    accel = args.A if args.A is not None else defaults.get("A", 0.0)
+    desc, params, accel = model_from_args(args, params)
     out = analyze_model(desc, params, accel, args.tau_max).to_json()
     out["model"] = desc.name
     return out
@@ -308,13 +288,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="largest foot-pressure delay tau searched for crossings, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_backend_option(p)
-    p.add_argument("--model", default=None, metavar="NAME|FILE.toml",
-                   help="a shipped model description (paper, delays_1_1_1, delays_1_3_3, "
-                   "delays_2_3_3, paper_acceleration) or a TOML file; default: the paper's "
-                   "own pipeline")
-    p.add_argument("--A", type=finite_float, default=None, metavar="X",
-                   help="acceleration gain A = K_a/J_A (models with acceleration feedback, "
-                   "|A| < 1)")
+    add_model_flags(p)
     p.set_defaults(func=_cmd_analyze)
 
     p = sub.add_parser(

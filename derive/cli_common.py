@@ -105,3 +105,44 @@ def fail(message: str) -> NoReturn:
     """One line on stderr, exit status 2, no traceback."""
     print(f"error: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+def add_model_flags(parser: argparse.ArgumentParser) -> None:
+    """``--model NAME|FILE.toml`` and ``--A`` (acceleration gain of a neutral model)."""
+    from derive.description import shipped_models
+
+    parser.add_argument("--model", default=None, metavar="NAME|FILE.toml",
+                        help="a model description: a shipped one ("
+                        + ", ".join(shipped_models()) + ") or a TOML file; its defaults "
+                        "replace point M's, the parameter flags override them")
+    parser.add_argument("--A", type=finite_float, default=None, metavar="X",
+                        help="acceleration gain A = K_a/J_A of a model with acceleration "
+                        "feedback (|A| < 1)")
+
+
+def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # noqa: ANN201
+    """(description, parameters, acceleration gain) for ``--model``: the description's
+    defaults, overridden by the --config file and the flags; exits 2 on bad input."""
+    from derive import description
+
+    try:
+        desc = description.load(args.model)
+    except description.DescriptionError as exc:
+        fail(str(exc))
+    defaults = desc.default_values()
+    given = {dest for dest, _ in PARAMETER_FLAGS.values()
+             if getattr(args, f"param_{dest}", None) is not None}
+    if getattr(args, "config", None):
+        given |= set(load_config(args.config))
+    try:
+        params = params.replace(**{k: v for k, v in defaults.items()
+                                   if k != "A" and k not in given})
+    except ParameterError as exc:
+        fail(str(exc))
+    if args.A is not None and not desc.neutral:
+        fail(f"--A: model {desc.name} has no acceleration channel")
+    accel = args.A if args.A is not None else defaults.get("A", 0.0)
+    if desc.neutral and not abs(accel) < 1:
+        fail(f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
+             "essential spectrum of the neutral equation unstable at every delay")
+    return desc, params, accel

@@ -288,6 +288,8 @@ def quantities(desc: ModelDescription) -> dict:
         "Delta": Quantity(delta_ms, (S.omega_c, S.tau_c), "(33)", "Delta (multiple scales)"),
         "gamma_direct": Quantity(gamma, (S.omega_c, S.tau_c), "(19)", "gamma"),
         "Delta_direct": Quantity(delta, (S.omega_c, S.tau_c), "(8)", "Delta"),
+        "scaled_rhs": Quantity(scaled_acceleration(desc), (*states(desc), S.tau), "(3)-like",
+                               "d^2 phi/dT^2 of the full model, scaled time T = t/tau"),
     }
 
 

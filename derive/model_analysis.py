@@ -34,11 +34,17 @@ ARGS = (*S.PHYSICAL, A_gain)
 
 
 @cache
+def model_quantities(desc: ModelDescription) -> dict[str, Any]:
+    """:func:`derive.generalised.quantities` of a description, cached on disk (key: the
+    description itself, stable across processes, and the derive sources)."""
+    key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]
+    return cached(f"model-{desc.name}-{key}", lambda: G.quantities(desc))
+
+
+@cache
 def evaluators(desc: ModelDescription) -> dict[str, Any]:
-    key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]  # stable across processes
-    q = cached(f"model-{desc.name}-{key}", lambda: G.quantities(desc))
     return {name: sp.lambdify((*ARGS, *v.args), v.expr, modules="numpy", cse=True)
-            for name, v in q.items()}
+            for name, v in model_quantities(desc).items()}
 
 
 def _values(params: PhysicalParameters, accel: float) -> list[np.float64]:

@@ -172,35 +172,3 @@ def test_multiple_scales_vs_independent_route(name):
         assert abs(r.delta - r.delta_direct) <= 1e-12 * abs(r.delta)
         checked += 1
     assert checked >= 6
-
-
-@pytest.mark.parametrize("name", [m for m in MODELS if not Dm.load(m).neutral])
-def test_spectral_counts_change_exactly_at_the_crossings(name):
-    """Unstable roots from the spectral method of the description = the crossing walk, just
-    before and just after every crossing below 2 s."""
-    from derive.numeric import described
-
-    d = Dm.load(name)
-    r = analyze_model(d, POINT_M, 0.0, 2.0)
-    n = r.unstable_roots_at_zero_delay
-    assert described.unstable_root_count(d, POINT_M, 0.01) == n
-    for c in r.crossings:
-        assert described.unstable_root_count(d, POINT_M, c.tau * (1 - 1e-6)) == n
-        n += 2 * c.direction
-        assert described.unstable_root_count(d, POINT_M, c.tau * (1 + 1e-6)) == n
-
-
-def test_spectral_method_refuses_neutral_models():
-    from derive.numeric import described
-
-    with pytest.raises(Dm.DescriptionError, match="neutral"):
-        described.rightmost_roots(Dm.load("paper_acceleration"), POINT_M, 0.1)
-
-
-def test_spectral_paper_description_matches_the_paper_spectral_method():
-    from derive.numeric import described
-    from derive.numeric.linear import rightmost_roots
-
-    a = described.rightmost_roots(Dm.load("paper"), POINT_M, 0.15, count=6)
-    b = rightmost_roots(POINT_M, 0.15)[:6]
-    assert np.allclose(a, b, rtol=1e-10, atol=1e-10)

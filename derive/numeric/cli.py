@@ -13,7 +13,14 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-from derive.cli_common import add_parameter_flags, fail, parameters_from_args, positive_float
+from derive.cli_common import (
+    add_model_flags,
+    add_parameter_flags,
+    fail,
+    model_from_args,
+    parameters_from_args,
+    positive_float,
+)
 
 COMMANDS = ("continue", "roots")
 
@@ -52,6 +59,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--degree", type=_int_in(1, 10), default=4, metavar="M",
                    help="polynomial degree per interval (default 4)")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    add_model_flags(p)
     p.set_defaults(numeric_command="continue", func=run)
     p.error = _one_line_error  # type: ignore[method-assign]
 
@@ -60,10 +68,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Rightmost roots of (8) by spectral discretisation + Newton.")
     add_parameter_flags(r)
     r.add_argument("--tau", type=positive_float, required=True, metavar="T",
-                   help="the delay tau in s (delays tau and 2 tau)")
+                   help="the base delay tau in s (the paper's delays tau and 2 tau)")
     r.add_argument("--count", type=_int_in(1, 100), default=8, metavar="K",
                    help="how many roots (default 8)")
     r.add_argument("--json", action="store_true", help="print JSON on stdout")
+    add_model_flags(r)
     r.set_defaults(numeric_command="roots", func=run)
     r.error = _one_line_error  # type: ignore[method-assign]
 
@@ -92,12 +101,25 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def _model(args: argparse.Namespace):  # noqa: ANN202 - PhysicalParameters | ModelFunctions
+    """The paper's parameters, or with --model the numeric model of that description."""
+    params = parameters_from_args(args)
+    if args.model is None:
+        if args.A is not None:
+            fail("--A (acceleration gain) needs a --model with an acceleration channel")
+        return params
+    from derive.numeric.described import described_functions
+
+    desc, params, accel = model_from_args(args, params)
+    return described_functions(desc, params, accel)
+
+
 def _run_continue(args: argparse.Namespace) -> int:
     from derive.numeric.collocation import CollocationOptions
     from derive.numeric.continuation import ContinuationOptions, continue_branch
     from derive.numeric.linear import NoHopfError, hopf_point
 
-    params = parameters_from_args(args)
+    params = _model(args)
     try:
         hopf = hopf_point(params)
     except NoHopfError as exc:
@@ -114,6 +136,7 @@ def _run_continue(args: argparse.Namespace) -> int:
         progress.close()
     if args.json:
         out = {
+            "model": args.model or "paper",
             "hopf": {"tau_c": hopf.tau_c, "omega_c": hopf.omega_c,
                      "residual": hopf.residual, "crossing_speed": hopf.crossing_speed},
             "branch": [{"tau": p.tau, "amplitude": p.amplitude, "period": p.period,
@@ -152,11 +175,11 @@ def _run_roots(args: argparse.Namespace) -> int:
 
     from derive.numeric.linear import SpectralOptions, rightmost_roots
 
-    params = parameters_from_args(args)
+    params = _model(args)
     roots = rightmost_roots(params, args.tau, SpectralOptions(count=args.count))
     unstable = int(np.count_nonzero(roots.real > 0))
     if args.json:
-        print(json.dumps({"tau": args.tau, "unstable": unstable,
+        print(json.dumps({"model": args.model or "paper", "tau": args.tau, "unstable": unstable,
                           "roots": [{"re": float(z.real), "im": float(z.imag)} for z in roots]},
                          indent=2, allow_nan=False))
         return 0

@@ -1,25 +1,30 @@
 """Periodic orbits of the full nonlinear DDE by piecewise-polynomial orthogonal collocation.
 
-Time is rescaled to s = t / T_p in [0, 1] with the period T_p (s) an unknown, so the delays are
-d_1 = tau / T_p and d_2 = 2 tau / T_p.  With y = (phi, psi), psi = phi' (rad/s), the periodic
+Time is rescaled to s = t / T_p in [0, 1] with the period T_p (s) an unknown, so a delay n tau
+becomes d_n = n tau / T_p.  With y = (phi, psi), psi = phi' (rad/s), the periodic
 boundary-value problem is
 
     phi'(s) = T_p psi(s),
-    psi'(s) = T_p g(phi(s), phi(s - d_1), phi(s - d_2), psi(s - d_2); tau),
+    psi'(s) = T_p g(y_1(s), ..., y_k(s); tau),
 
-(:mod:`derive.numeric.rhs` for g).  The profile is continuous and piecewise polynomial of degree
-m on N intervals (m + 1 equidistant representation points per interval, the last point of the
-period identified with the first), the equations are imposed at the m Gauss-Legendre points
-of every interval, and one integral phase condition
+with the inputs y_j of the model's layout (:mod:`derive.numeric.rhs`): phi(s - d_n),
+psi(s - d_n) or, for delayed acceleration feedback (neutral), psi'(s - d_n)/T_p; for the
+paper's model g(phi(s), phi(s - d_1), phi(s - d_2), psi(s - d_2); tau).  The profile is
+continuous and piecewise polynomial of degree m on N intervals (m + 1 equidistant
+representation points per interval, the last point of the period identified with the first),
+the equations are imposed at the m Gauss-Legendre points of every interval, and one integral
+phase condition
 
     int_0^1 <y(s), y_ref'(s)> ds = 0
 
 removes the time-shift invariance.  Delayed values y(s - d) are interpolated on the periodic
 mesh (s - d taken modulo 1).  The dependence of the delayed values on T_p and tau through
-d = tau/T_p, 2 tau/T_p enters the Jacobian exactly (via y'(s - d)); the model and all its
-derivatives come from CasADi, the (linear) interpolation and differentiation operators are
-sparse matrices.  This is the discretisation of DDE-BIFTOOL's ``psol`` with Gauss-Legendre
-collocation points, so at equal mesh the two give the same discrete solution.
+d_n = n tau/T_p enters the Jacobian exactly (via y'(s - d), and psi'' for a neutral input); the
+model and all its derivatives come from CasADi, the (linear) interpolation and differentiation
+operators are sparse matrices.  This is the discretisation of DDE-BIFTOOL's ``psol`` with
+Gauss-Legendre collocation points, so at equal mesh the two give the same discrete solution.
+For a neutral input the derivative of the piecewise polynomial is taken inside its interval
+(the profile is only continuous at the breaks), as in collocation codes for neutral DDEs.
 """
 
 from __future__ import annotations
@@ -67,15 +72,18 @@ def _reference_basis(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return coef, 0.5 * (g + 1.0), 0.5 * w
 
 
-def _basis(m: int, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Lagrange basis values and c-derivatives at local coordinates c: two (n, m+1) arrays."""
+def _basis(m: int, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Lagrange basis values, first and second c-derivatives at local coordinates c: three
+    (n, m+1) arrays."""
     coef, _, _ = _reference_basis(m)
-    powers = c[:, None] ** np.arange(m + 1)[None, :]
-    values = powers @ coef
-    k = np.arange(1, m + 1)
+    k = np.arange(m + 1)
+    powers = c[:, None] ** k[None, :]
     dpowers = np.zeros_like(powers)
-    dpowers[:, 1:] = k[None, :] * c[:, None] ** (k - 1)[None, :]
-    return values, dpowers @ coef
+    dpowers[:, 1:] = k[None, 1:] * c[:, None] ** (k[1:] - 1)[None, :]
+    ddpowers = np.zeros_like(powers)
+    if m >= 2:
+        ddpowers[:, 2:] = (k[2:] * (k[2:] - 1))[None, :] * c[:, None] ** (k[2:] - 2)[None, :]
+    return powers @ coef, dpowers @ coef, ddpowers @ coef
 
 
 @dataclass(frozen=True)
@@ -128,14 +136,15 @@ class Mesh:
         i = np.clip(np.searchsorted(self.breaks, sigma, side="right") - 1, 0, self.intervals - 1)
         return i, (sigma - self.breaks[i]) / self.widths[i]
 
-    def stencil(self, s: np.ndarray, delay: float = 0.0
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def stencil(self, s: np.ndarray, delay: float = 0.0, second: bool = False
+                ) -> tuple[np.ndarray, ...]:
         """Interpolation at s - delay on the periodic mesh.
 
         Returns (cols, values, slopes, periods): cols (n, m+1) point indices in 0..N m
         (not yet reduced modulo N m), Lagrange weights for y(s - delay) and for its
         s-derivative, and the integer number of periods the argument was shifted back by
-        (0 inside [0, 1), 1 if s - delay < 0, ...).
+        (0 inside [0, 1), 1 if s - delay < 0, ...).  With ``second`` the weights of the
+        second s-derivative are appended.
         """
         raw = s - delay
         shift = np.floor(raw)
@@ -143,8 +152,10 @@ class Mesh:
         i, c = self.locate(sigma)
         m = self.degree
         cols = i[:, None] * m + np.arange(m + 1)[None, :]
-        values, dvalues = _basis(m, c)
-        return cols, values, dvalues / self.widths[i][:, None], (-shift).astype(int)
+        values, dvalues, ddvalues = _basis(m, c)
+        h = self.widths[i][:, None]
+        out = (cols, values, dvalues / h, (-shift).astype(int))
+        return (*out, ddvalues / h**2) if second else out
 
     def periodic_matrix(self, cols: np.ndarray, weights: np.ndarray) -> sps.csr_matrix:
         """Sparse (n, N m) matrix of a stencil on the periodic mesh."""
@@ -232,6 +243,26 @@ class CollocationSystem:
         n = self.mesh.size
         return u[:n], u[n:2 * n], float(u[2 * n]), float(u[2 * n + 1])
 
+    def _inputs(self, period: float, tau: float) -> list[tuple[int, np.ndarray, np.ndarray,
+                                                             np.ndarray, np.ndarray, float]]:
+        """Per input of the layout: (component 0 = phi / 1 = psi, cols, weights of the value,
+        weights of its s-derivative, of its second s-derivative, delay d = n tau / T_p).
+
+        An input phi''(t - n tau) is psi'(s - d)/T_p: its value weights are the slope weights
+        of psi divided by T_p (its derivative weights are then those of psi''/T_p).
+        """
+        s, _, _ = self.mesh.collocation
+        out = []
+        for kind, n in self.model.layout:
+            d = n * tau / period
+            cols, w, dw, _, ddw = self.mesh.stencil(s, d, second=True)
+            cols = cols % self.mesh.size
+            if kind == "w":
+                out.append((1, cols, dw / period, ddw / period, ddw, d))
+            else:
+                out.append((0 if kind == "x" else 1, cols, w, dw, ddw, d))
+        return out
+
     def collocation(self, u: np.ndarray, jacobian: bool = True,
                     extra_rows: tuple[np.ndarray, ...] = ()
                     ) -> tuple[np.ndarray, sps.csc_matrix | None]:
@@ -241,41 +272,43 @@ class CollocationSystem:
         condition, arclength or fixed-tau equation) and 2 N m + 2 columns, assembled once
         from COO triplets.
         """
-        mesh = self.mesh
+        n = self.mesh.size
         phi, psi, period, tau = self._split(u)
-        s, _, _ = mesh.collocation
-        d1, d2 = tau / period, 2.0 * tau / period
+        comp = (phi, psi)
         c0, w0, dw0 = self._stencil0
-        c1, w1, dw1, _ = mesh.stencil(s, d1)
-        c2, w2, dw2, _ = mesh.stencil(s, d2)
-        n = mesh.size
-        c1 %= n
-        c2 %= n
-        ph0 = np.sum(phi[c0] * w0, axis=1)
+        inputs = self._inputs(period, tau)
+        values = [np.sum(comp[k][cols] * w, axis=1) for k, cols, w, _, _, _ in inputs]
+        out = self.model.eval_with_derivatives(*values, tau)
+        g, grads, gt = out[0], out[1:-1], out[-1]
         ps0 = np.sum(psi[c0] * w0, axis=1)
-        ph1 = np.sum(phi[c1] * w1, axis=1)
-        ph2 = np.sum(phi[c2] * w2, axis=1)
-        ps2 = np.sum(psi[c2] * w2, axis=1)
-        g, g0, g1, g2, gv, gt = self.model.eval_with_derivatives(ph0, ph1, ph2, ps2, tau)
         r0 = np.sum(phi[c0] * dw0, axis=1) - period * ps0
         r1 = np.sum(psi[c0] * dw0, axis=1) - period * g
         res = np.concatenate([r0, r1])
         if not jacobian:
             return res, None
-        dph1 = np.sum(phi[c1] * dw1, axis=1)
-        dph2 = np.sum(phi[c2] * dw2, axis=1)
-        dps2 = np.sum(psi[c2] * dw2, axis=1)
-        delayed_slope = g1 * dph1 * d1 + (g2 * dph2 + gv * dps2) * d2  # sum g_k y'(s-d_k) d_k
-        # d/dT of -T g(..y(s - d_k)..): -g - T sum_k g_k y'(s-d_k) (-dd_k/dT), dd_k/dT = -d_k/T
-        dr1_dT = -g - delayed_slope
-        # d/dtau: -T (g_tau + sum_k g_k y'(s-d_k) (-dd_k/dtau)), dd_k/dtau = d_k / tau
-        dr1_dtau = -period * gt + period * delayed_slope / tau
+        # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
+        # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
+        dv_dT = np.zeros((len(inputs), n))
+        dv_dtau = np.zeros((len(inputs), n))
+        for j, (k, cols, _, dw, _, d) in enumerate(inputs):
+            if d == 0.0:
+                continue
+            slope = np.sum(comp[k][cols] * dw, axis=1)
+            dv_dT[j] = slope * d / period
+            dv_dtau[j] = -slope * d / tau
+            if self.model.layout[j][0] == "w":
+                dv_dT[j] -= values[j] / period
+        dr1_dT = -g - period * np.sum(grads * dv_dT, axis=0)
+        dr1_dtau = -period * (gt + np.sum(grads * dv_dtau, axis=0))
         rows = self._rows
         mT = -period
-        blocks_r = [rows, rows, n + rows, n + rows, n + rows, n + rows, n + rows]
-        blocks_c = [c0, n + c0, c0, c1, c2, n + c0, n + c2]
-        blocks_d = [dw0, mT * w0, mT * g0[:, None] * w0, mT * g1[:, None] * w1,
-                    mT * g2[:, None] * w2, dw0, mT * gv[:, None] * w2]
+        blocks_r = [rows, rows, n + rows]
+        blocks_c = [c0, n + c0, n + c0]
+        blocks_d = [dw0, mT * w0, dw0]
+        for j, (k, cols, w, _, _, _) in enumerate(inputs):
+            blocks_r.append(n + rows)
+            blocks_c.append(k * n + cols)
+            blocks_d.append(mT * grads[j][:, None] * w)
         ar = np.arange(2 * n)
         full = np.arange(2 * n + 2)
         r_all = np.concatenate([b.ravel() for b in blocks_r] + [ar, n + ar[:n]]
@@ -315,7 +348,7 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray) -> np.ndarray:
     """Floquet multipliers of a periodic orbit from the collocation system (monodromy).
 
     The linearised (variational) collocation equations on one period [0, 1] are written with
-    the unknown profile on [0, 1] and the initial function on [-d_2, 0], represented on the
+    the unknown profile on [0, 1] and the initial function on [-d_max, 0], represented on the
     previous period's mesh points.  Eliminating the profile gives the discretised monodromy
     operator, a square matrix mapping the initial function to the solution segment one
     period later; its eigenvalues are returned sorted by decreasing modulus.
@@ -325,18 +358,19 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray) -> np.ndarray:
     n = mesh.size
     m = mesh.degree
     s, _, _ = mesh.collocation
-    d1, d2 = tau / period, 2.0 * tau / period
     cols0, w0, dw0, _ = mesh.stencil(s)
-    c1, w1, _, k1 = mesh.stencil(s, d1)
-    c2, w2, _, k2 = mesh.stencil(s, d2)
-    if max(k1.max(), k2.max()) > 1:
-        raise ValueError("the delay 2 tau exceeds the period: history longer than one period")
-    ph1 = np.sum(phi[c1 % n] * w1, axis=1)
-    ph2 = np.sum(phi[c2 % n] * w2, axis=1)
-    ps2 = np.sum(psi[c2 % n] * w2, axis=1)
-    e0, _ = mesh.operators
-    gd = system.model.eval_with_derivatives(e0 @ phi, ph1, ph2, ps2, tau)
-    _, g0, g1, g2, gv, _ = gd
+    comp = (phi, psi)
+    delayed = []  # (component, cols, value weights, periods back) per input
+    for kind, k in system.model.layout:
+        c, w, dw, back = mesh.stencil(s, k * tau / period)
+        if kind == "w":
+            delayed.append((1, c, dw / period, back))
+        else:
+            delayed.append((0 if kind == "x" else 1, c, w, back))
+    if max(int(b.max()) for _, _, _, b in delayed) > 1:
+        raise ValueError("the largest delay exceeds the period: history longer than one period")
+    values = [np.sum(comp[k][c % n] * w, axis=1) for k, c, w, _ in delayed]
+    grads = system.model.eval_with_derivatives(*values, tau)[1:-1]
     # extended point index: previous period 0..n, current period n..2n (n shared: s = 0)
     nz = 2 * n + 1
 
@@ -351,14 +385,14 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray) -> np.ndarray:
 
     ce0 = ext(cols0, zero)
     E0, D0 = mat(ce0, w0), mat(ce0, dw0)
-    E1 = mat(ext(c1, k1), w1)
-    E2 = mat(ext(c2, k2), w2)
+    lin = [sps.csr_matrix((n, nz)), sps.csr_matrix((n, nz))]  # sum_j g_j E_j on phi, psi
+    for (k, c, w, back), gj in zip(delayed, grads, strict=True):
+        lin[k] = lin[k] + sps.diags(gj) @ mat(ext(c, back), w)
     top = sps.hstack([D0, -period * E0])
-    bot = sps.hstack([-period * (sps.diags(g0) @ E0 + sps.diags(g1) @ E1 + sps.diags(g2) @ E2),
-                      D0 - period * (sps.diags(gv) @ E2)])
+    bot = sps.hstack([-period * lin[0], D0 - period * lin[1]])
     big = sps.vstack([top, bot]).tocsc()
     # history points: from the first referenced previous-period interval start to point n
-    hist_cols = np.concatenate([ext(c1, k1).ravel(), ext(c2, k2).ravel()])
+    hist_cols = np.concatenate([ext(c, b).ravel() for _, c, _, b in delayed])
     hist_cols = hist_cols[hist_cols <= n]
     first = int(hist_cols.min()) if hist_cols.size else n
     first -= first % m

@@ -4,7 +4,9 @@ The branch starts at the Hopf point (tau_c, omega_c) of :func:`derive.numeric.li
 with the critical eigenvector as the initial tangent, and is followed until tau passes
 ``tau_max``, the period passes ``period_max`` (the orbit approaches the saddle equilibria
 phi* != 0 created by the torque saturation and the period diverges: the delay at which small
-sway becomes a fall), or Newton fails at the minimum step.
+sway becomes a fall), or Newton fails at the minimum step.  ``params`` is the paper's
+parameters or the :class:`~derive.numeric.rhs.ModelFunctions` of any description
+(:func:`derive.numeric.described.described_functions`).
 """
 
 from __future__ import annotations
@@ -37,9 +39,10 @@ from derive.numeric.linear import (
     rightmost_roots,
 )
 from derive.numeric.rhs import (
+    ModelFunctions,
     RhsSource,
+    as_functions,
     generated_source,
-    model_functions,
     saddle_equilibria,
 )
 from derive.parameters import PhysicalParameters
@@ -279,7 +282,7 @@ def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSu
                 and abs(check.max_nontrivial - summ.max_nontrivial) <= 10 * trust)
 
 
-def continue_branch(params: PhysicalParameters,
+def continue_branch(params: PhysicalParameters | ModelFunctions,
                     options: ContinuationOptions = ContinuationOptions(),
                     hopf: HopfPoint | None = None,
                     source: RhsSource = generated_source,
@@ -287,7 +290,7 @@ def continue_branch(params: PhysicalParameters,
     """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength)."""
     if hopf is None:
         hopf = hopf_point(params, HopfOptions(), source)
-    model = model_functions(params, source)
+    model = as_functions(params, source)
     mesh = Mesh.uniform(options.collocation)
     system = CollocationSystem(model, mesh)
     w = _weights(mesh, hopf.omega_c, options.period_weight)
@@ -368,11 +371,11 @@ def continue_branch(params: PhysicalParameters,
         a, b = points[-2], points[-1]
         frac = (options.period_max - a.period) / (b.period - a.period)
         tau_blowup = a.tau + frac * (b.tau - a.tau)
-    saddles = tuple(x for x in saddle_equilibria(params, source) if x > 0)
+    saddles = tuple(x for x in saddle_equilibria(model) if x > 0)
     saddle_roots: tuple[complex, ...] = ()
     if saddles:
-        chi = characteristic_function(params, last.tau, source, equilibrium=saddles[0])
-        roots = rightmost_roots(params, last.tau, SpectralOptions(count=4), source, chi=chi)
+        chi = characteristic_function(model, last.tau, equilibrium=saddles[0])
+        roots = rightmost_roots(model, last.tau, SpectralOptions(count=4), chi=chi)
         saddle_roots = tuple(complex(z) for z in roots[:2])
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
                     saddles=saddles, detail=detail, saddle_roots=saddle_roots)

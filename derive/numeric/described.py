@@ -1,93 +1,106 @@
-"""Spectral roots for a described model (:mod:`derive.description`), retarded case.
+"""The numerical checks for a described model (:mod:`derive.description`), any delays.
 
-The characteristic function of a description, D(lambda) = lambda^2 - (a + b) +
-sum_n (p_n + d_n lambda) e^{-n lambda tau} (:func:`derive.generalised.characteristic_function`,
-checked there against the full model's linearisation), is det(lambda I - A_0 -
-sum_n A_n e^{-n lambda tau}) of the first-order system y = (phi, phi') with
-A_0 = [[0, 1], [a + b, 0]] and A_n = [[0, 0], [-p_n, -d_n]].  Its rightmost roots come from the
-Chebyshev collocation of the infinitesimal generator on [-N tau, 0] (N the largest delay
-multiple), polished by Newton on D.  Neutral descriptions (acceleration feedback) are refused:
-this discretisation is for retarded equations.
+:func:`described_functions` builds the :class:`~derive.numeric.rhs.ModelFunctions` of a
+description from its derived full right-hand side (``scaled_rhs`` of
+:func:`derive.generalised.quantities`, d^2 phi/dT^2 in scaled time with the description's own
+inputs x_n, v_n, w_n); everything in :mod:`~derive.numeric.linear`,
+:mod:`~derive.numeric.collocation` and :mod:`~derive.numeric.continuation` then runs on it
+unchanged: spectral roots, the Hopf point, collocation, Floquet multipliers, continuation.
+
+Delayed acceleration feedback A phi''(t - n tau) makes the equation neutral.  Its essential
+spectrum is the chain Re lambda -> ln|A| / (n tau) (reference [12] of the paper): stable only
+for |A| < 1, which :func:`described_functions` demands.  The spectral discretisation then
+holds phi''(-n tau) through the derivative of the interpolant, and the collocation uses the
+derivative of the piecewise polynomial at s - d_n.
 """
 
 from __future__ import annotations
 
-import numpy as np
+import functools
+import math
 
-from derive.description import DescriptionError, ModelDescription
-from derive.model_analysis import _ev
-from derive.numeric.linear import _barycentric_row, _cheb
+import casadi as ca
+import numpy as np
+import sympy as sp
+
+from derive.description import A_gain, DescriptionError, ModelDescription
+from derive.numeric.linear import SpectralOptions
+from derive.numeric.linear import rightmost_roots as _rightmost_roots
+from derive.numeric.rhs import _CASADI_MODULE, ModelFunctions, functions_from_scaled, layout_of
 from derive.parameters import PhysicalParameters
 
 
-def delay_matrices(desc: ModelDescription, params: PhysicalParameters,
-                   ) -> tuple[np.ndarray, dict[int, np.ndarray]]:
-    """A_0 and {n: A_n} of the first-order form of the description's linearisation."""
-    if desc.neutral:
-        raise DescriptionError(f"model {desc.name}: the spectral method here is for retarded "
-                               "equations; acceleration feedback makes it neutral")
-    ab = float(_ev(desc, "a", params, 0.0) + _ev(desc, "b", params, 0.0))
-    fr = float(_ev(desc, "F_r", params, 0.0))
-    a0 = np.array([[0.0, 1.0], [ab, 0.0]])
-    mats: dict[int, np.ndarray] = {}
-    for ch in desc.channels:
-        m = mats.setdefault(ch.delay, np.zeros((2, 2)))
-        if ch.signal == "position":
-            m[1, 0] -= params.P
-        elif ch.signal == "foot":
-            m[1, 0] -= fr
-        elif ch.signal == "velocity":
-            m[1, 1] -= params.D
-    return a0, mats
+def _parameter_subs(params: PhysicalParameters, accel: float) -> dict[sp.Symbol, float]:
+    return {**params.subs(), A_gain: float(accel)}
 
 
-def generator_matrix(desc: ModelDescription, params: PhysicalParameters, tau: float,
-                     nodes: int = 40) -> np.ndarray:
-    """Spectral discretisation of the infinitesimal generator on [-N tau, 0]."""
-    a0, mats = delay_matrices(desc, params)
-    big_n = desc.max_delay
-    x, d = _cheb(nodes)
-    m = np.kron(d * (2.0 / (big_n * tau)), np.eye(2))
-    row0 = np.zeros((2, 2 * (nodes + 1)))
-    row0[:, 0:2] += a0
-    for n, an in mats.items():
-        ell = _barycentric_row(x, 1.0 - 2.0 * n / big_n)  # theta = -n tau
-        row0 += np.kron(ell[None, :], an)
-    m[0:2, :] = row0
-    return m
+@functools.lru_cache(maxsize=64)
+def sympy_source(desc: ModelDescription, params: PhysicalParameters,
+                 accel: float) -> ca.Function:
+    """CasADi ``f(x..., tau)`` lambdified from the description's derived ``scaled_rhs``
+    (cached on disk by :func:`derive.model_analysis.model_quantities`)."""
+    from derive.model_analysis import model_quantities
+
+    q = model_quantities(desc)["scaled_rhs"]
+    expr = q.expr.subs(_parameter_subs(params, accel))
+    fn = sp.lambdify(q.args, expr, modules=[_CASADI_MODULE])
+    sx = [ca.SX.sym(str(a)) for a in q.args]
+    return ca.Function("scaled_acceleration", sx, [fn(*sx)], [str(a) for a in q.args], ["acc"])
 
 
-def _polish(desc: ModelDescription, params: PhysicalParameters, tau: float,
-            lam: complex) -> complex:
-    for _ in range(30):
-        f = complex(_ev(desc, "characteristic", params, 0.0, lam, tau))
-        h = 1e-7 * (1.0 + abs(lam))
-        df = (complex(_ev(desc, "characteristic", params, 0.0, lam + h, tau)) - f) / h
-        if df == 0:
-            break
-        step = f / df
-        lam -= step
-        if abs(step) <= 1e-14 * (1.0 + abs(lam)):
-            break
-    return lam
+def check_acceleration_gain(desc: ModelDescription, accel: float) -> None:
+    """Refuse |A| >= 1 for a neutral description (unstable essential spectrum)."""
+    if not math.isfinite(accel):
+        raise DescriptionError(f"model {desc.name}: acceleration gain must be finite")
+    if desc.neutral and not abs(accel) < 1:
+        raise DescriptionError(
+            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
+            "essential spectrum of the neutral equation unstable at every delay")
+
+
+def described_functions(desc: ModelDescription, params: PhysicalParameters,
+                        accel: float = 0.0, source: str = "generated") -> ModelFunctions:
+    """The numeric model of a description: original-time acceleration and its derivatives.
+
+    ``source`` is ``generated`` (the generated CasADi module of the model, when the model is
+    shipped and its module exists) or ``sympy`` (lambdified from the derivation).
+    """
+    check_acceleration_gain(desc, accel)
+    if source not in ("generated", "sympy"):
+        raise ValueError(f"source must be 'generated' or 'sympy', got {source!r}")
+    return _functions(desc, params, float(accel) if desc.neutral else 0.0, source)
+
+
+@functools.lru_cache(maxsize=64)
+def _functions(desc: ModelDescription, params: PhysicalParameters, accel: float,
+               source: str) -> ModelFunctions:
+    f = None
+    if source == "generated":
+        f = _generated_source(desc, params, accel)
+    if f is None:
+        f = sympy_source(desc, params, accel)
+    return functions_from_scaled(f, layout_of(tuple(f.name_in())[:-1]), desc.name)
+
+
+def _generated_source(desc: ModelDescription, params: PhysicalParameters,
+                      accel: float) -> ca.Function | None:
+    """``scaled_rhs`` of generated/<model>/ with the parameters fixed, if it is there."""
+    try:
+        from derive.codegen import model_backend
+    except ImportError:
+        return None
+    return model_backend.scaled_rhs_function(desc, params, accel)
 
 
 def rightmost_roots(desc: ModelDescription, params: PhysicalParameters, tau: float,
-                    count: int = 8, nodes: int = 40) -> np.ndarray:
+                    count: int = 8, nodes: int = 40, accel: float = 0.0) -> np.ndarray:
     """The ``count`` rightmost characteristic roots at delay tau (spectral + Newton)."""
     if not (np.isfinite(tau) and tau > 0):
         raise ValueError(f"tau must be a finite number > 0, got {tau}")
-    eig = np.linalg.eigvals(generator_matrix(desc, params, tau, nodes))
-    eig = eig[np.argsort(-eig.real)][: 2 * count + 2]
-    roots: list[complex] = []
-    for lam0 in eig:
-        lam = _polish(desc, params, tau, complex(lam0))
-        if abs(lam - lam0) > 0.1 * (1.0 + abs(lam0)):
-            lam = complex(lam0)
-        if all(abs(lam - r) > 1e-8 * (1.0 + abs(lam)) for r in roots):
-            roots.append(lam)
-    return np.array(sorted(roots, key=lambda z: (-z.real, -z.imag))[:count])
+    mf = described_functions(desc, params, accel)
+    return _rightmost_roots(mf, tau, SpectralOptions(nodes=nodes, count=count))
 
 
-def unstable_root_count(desc: ModelDescription, params: PhysicalParameters, tau: float) -> int:
-    return int(np.count_nonzero(rightmost_roots(desc, params, tau).real > 0))
+def unstable_root_count(desc: ModelDescription, params: PhysicalParameters, tau: float,
+                        accel: float = 0.0) -> int:
+    return int(np.count_nonzero(rightmost_roots(desc, params, tau, accel=accel).real > 0))

@@ -2,16 +2,22 @@
 
 The linearisation is taken from the CasADi right-hand side (exact Jacobian at phi = 0,
 :func:`derive.numeric.rhs.linear_coefficients`), written as the first-order system
-y = (phi, phi'), y' = A0 y(t) + A1 y(t - tau) + A2 y(t - 2 tau), whose characteristic
-function is the determinant
+y = (phi, phi'), y'(t) = sum_n A_n y(t - n tau) [+ sum_n B_n y'(t - n tau) when the model
+feeds back the delayed acceleration], whose characteristic function is the determinant
 
-    chi(lambda) = det(lambda I - A0 - A1 e^{-lambda tau} - A2 e^{-2 lambda tau})
-                = lambda^2 - c0 - c1 e^{-lambda tau} - (c2 + c3 lambda) e^{-2 lambda tau},
+    chi(lambda) = det(lambda I - sum_n (A_n + lambda B_n) e^{-n lambda tau}).
 
-equation (8) of the paper with c0 = a + b, c1 = -F k_f r_0, c2 = -P, c3 = -D (here obtained
-numerically, not typed in).  Rightmost roots come from the spectral (Chebyshev collocation)
-discretisation of the infinitesimal generator (Breda, Maset & Vermiglio, SIAM J. Sci. Comput.
-27 (2005)) and are then polished by Newton's method on chi.
+For the paper's model (delays tau and 2 tau) it is
+
+    chi(lambda) = lambda^2 - c0 - c1 e^{-lambda tau} - (c2 + c3 lambda) e^{-2 lambda tau},
+
+equation (8) with c0 = a + b, c1 = -F k_f r_0, c2 = -P, c3 = -D (here obtained numerically,
+not typed in).  Rightmost roots come from the spectral (Chebyshev collocation) discretisation
+of the infinitesimal generator (Breda, Maset & Vermiglio, SIAM J. Sci. Comput. 27 (2005)),
+polished by Newton's method on chi.  Every function takes either the paper's parameters or
+the :class:`~derive.numeric.rhs.ModelFunctions` of any model description
+(:mod:`derive.numeric.described`); for a neutral model the generator's domain condition holds
+the derivative of the interpolant at -n tau.
 """
 
 from __future__ import annotations
@@ -20,7 +26,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from derive.numeric.rhs import RhsSource, generated_source, linear_coefficients
+from derive.numeric.rhs import (
+    KIND_ORDER,
+    PAPER_LAYOUT,
+    Input,
+    ModelFunctions,
+    RhsSource,
+    as_functions,
+    generated_source,
+    linear_coefficients,
+)
 from derive.parameters import PhysicalParameters
 
 
@@ -51,62 +66,101 @@ class SpectralOptions:
 class CharacteristicFunction:
     """chi(lambda; tau) of the linearised DDE with its exact partial derivatives.
 
+    chi(lambda) = lambda^2 - sum_j c_j lambda^{p_j} e^{-n_j lambda tau}, one term per input
+    (kind, n_j) of the layout (p = 0, 1, 2 for phi, phi', phi''); for the paper's layout
+
+        chi = lambda^2 - c0 - c1 e^{-lambda tau} - (c2 + c3 lambda) e^{-2 lambda tau},
+
+    equation (8) with c0 = a + b, c1 = -F k_f r_0, c2 = -P, c3 = -D.
+
     Attributes:
-        tau: the delay tau (s); delays tau and 2 tau.
-        c: (c0, c1, c2, c3), coefficients of phi, phi(t - tau), phi(t - 2tau), phi'(t - 2tau).
-        dc_dtau: their derivatives with respect to tau (zero for this model).
+        tau: the base delay tau (s).
+        c: coefficients of the inputs (layout order).
+        dc_dtau: their derivatives with respect to tau.
+        layout: the inputs (kind, n) (default: the paper's).
     """
 
     tau: float
-    c: tuple[float, float, float, float]
-    dc_dtau: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    c: tuple[float, ...]
+    dc_dtau: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)
+    layout: tuple[Input, ...] = PAPER_LAYOUT
+
+    def _terms(self) -> list[tuple[float, float, int, int]]:
+        return [(c, d, KIND_ORDER[k], n)
+                for c, d, (k, n) in zip(self.c, self.dc_dtau, self.layout, strict=True)]
 
     def value(self, lam: complex) -> complex:
-        c0, c1, c2, c3 = self.c
-        e1 = np.exp(-lam * self.tau)
-        return lam * lam - c0 - c1 * e1 - (c2 + c3 * lam) * e1 * e1
+        out = lam * lam
+        for c, _, p, n in self._terms():
+            out = out - c * lam**p * np.exp(-n * lam * self.tau)
+        return out
 
     def d_lambda(self, lam: complex) -> complex:
-        c0, c1, c2, c3 = self.c
         t = self.tau
-        e1 = np.exp(-lam * t)
-        return 2 * lam + t * c1 * e1 - c3 * e1 * e1 + 2 * t * (c2 + c3 * lam) * e1 * e1
+        out = 2 * lam
+        for c, _, p, n in self._terms():
+            e = np.exp(-n * lam * t)
+            out = out - c * ((p * lam ** (p - 1) if p else 0.0) - n * t * lam**p) * e
+        return out
 
     def d_tau(self, lam: complex) -> complex:
-        c1, c2, c3 = self.c[1:]
-        d0, d1, d2, d3 = self.dc_dtau
-        e1 = np.exp(-lam * self.tau)
-        explicit = lam * c1 * e1 + 2 * lam * (c2 + c3 * lam) * e1 * e1
-        return explicit - d0 - d1 * e1 - (d2 + d3 * lam) * e1 * e1
+        out = 0.0
+        for c, d, p, n in self._terms():
+            e = np.exp(-n * lam * self.tau)
+            out = out + (c * n * lam - d) * lam**p * e
+        return out
 
-    def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """A0, A1, A2 of the first-order system y = (phi, phi')."""
-        c0, c1, c2, c3 = self.c
-        a0 = np.array([[0.0, 1.0], [c0, 0.0]])
-        a1 = np.array([[0.0, 0.0], [c1, 0.0]])
-        a2 = np.array([[0.0, 0.0], [c2, c3]])
-        return a0, a1, a2
+    @property
+    def neutral(self) -> bool:
+        return any(k == "w" for k, _ in self.layout)
+
+    @property
+    def max_delay(self) -> int:
+        return max(n for _, n in self.layout)
+
+    @property
+    def neutral_coefficient(self) -> float:
+        """Sum of the phi''(t - n tau) coefficients (one neutral delay: the A of [12] up to
+        sign); the essential spectrum sits at Re lambda = ln|c| / (n tau)."""
+        return float(sum(c for c, (k, _) in zip(self.c, self.layout, strict=True) if k == "w"))
+
+    def delay_matrices(self) -> tuple[dict[int, np.ndarray], dict[int, np.ndarray]]:
+        """({n: A_n}, {n: B_n}) of the first-order system y = (phi, phi'),
+        y'(t) = sum_n A_n y(t - n tau) + sum_n B_n y'(t - n tau); A_0 includes phi' = psi."""
+        a: dict[int, np.ndarray] = {0: np.array([[0.0, 1.0], [0.0, 0.0]])}
+        b: dict[int, np.ndarray] = {}
+        for c, _, p, n in self._terms():
+            if p == 2:
+                b.setdefault(n, np.zeros((2, 2)))[1, 1] += c
+            else:
+                a.setdefault(n, np.zeros((2, 2)))[1, p] += c
+        return a, b
 
     def null_vector(self, lam: complex) -> np.ndarray:
         """Right null vector v of the characteristic matrix at a root, normalised v[0] = 1."""
-        a0, a1, a2 = self.matrices()
-        e1 = np.exp(-lam * self.tau)
-        m = lam * np.eye(2) - a0 - a1 * e1 - a2 * e1 * e1
+        a, b = self.delay_matrices()
+        m = lam * np.eye(2, dtype=complex)
+        for n, an in a.items():
+            m = m - an * np.exp(-n * lam * self.tau)
+        for n, bn in b.items():
+            m = m - lam * bn * np.exp(-n * lam * self.tau)
         _, _, vh = np.linalg.svd(m)
         v = vh.conj()[-1]
         return v / v[0]
 
 
-def characteristic_function(params: PhysicalParameters, tau: float,
+def characteristic_function(params: PhysicalParameters | ModelFunctions, tau: float,
                             source: RhsSource = generated_source,
                             equilibrium: float = 0.0) -> CharacteristicFunction:
-    """The characteristic function (8) of the linearisation at phi = 0 for delay tau.
+    """The characteristic function of the linearisation at phi = 0 for delay tau ((8) for the
+    paper's model; ``params`` may also be the :class:`ModelFunctions` of any description).
 
     With ``equilibrium`` = phi* != 0 the same for the linearisation at that equilibrium.
     """
-    c, dc = linear_coefficients(params, tau, source, equilibrium)
+    mf = as_functions(params, source)
+    c, dc = linear_coefficients(mf, tau, source, equilibrium)
     return CharacteristicFunction(tau=float(tau), c=tuple(float(x) for x in c),
-                                  dc_dtau=tuple(float(x) for x in dc))
+                                  dc_dtau=tuple(float(x) for x in dc), layout=mf.layout)
 
 
 def _cheb(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -138,21 +192,23 @@ def _barycentric_row(x: np.ndarray, xi: float) -> np.ndarray:
 
 
 def generator_matrix(chi: CharacteristicFunction, nodes: int) -> np.ndarray:
-    """Spectral discretisation of the infinitesimal generator on [-2 tau, 0] (size 2(N+1)).
+    """Spectral discretisation of the infinitesimal generator on [-N tau, 0] (size 2(N+1)),
+    N the largest delay multiple.
 
-    Node j carries u(theta_j), theta_j = tau (x_j - 1), x_j = cos(j pi/N); rows j >= 1 are
-    u'(theta_j) (Chebyshev differentiation), row 0 is the DDE (the domain condition).
+    Node j carries u(theta_j), theta_j = N tau (x_j - 1)/2, x_j = cos(j pi/N); rows j >= 1 are
+    u'(theta_j) (Chebyshev differentiation), row 0 is the DDE (the domain condition).  In the
+    neutral case the condition holds u'(-n tau), the derivative of the interpolant there.
     """
     x, d = _cheb(nodes)
-    h = 2.0 * chi.tau
-    d = d * (2.0 / h)
-    a0, a1, a2 = chi.matrices()
-    ell = _barycentric_row(x, 0.0)  # theta = -tau  <->  x = 0
+    big_n = chi.max_delay
+    d = d * (2.0 / (big_n * chi.tau))
+    a, b = chi.delay_matrices()
     m = np.kron(d, np.eye(2))
     row0 = np.zeros((2, 2 * (nodes + 1)))
-    row0[:, 0:2] += a0
-    row0 += np.kron(ell[None, :], a1)
-    row0[:, 2 * nodes:] += a2
+    for n, an in a.items():
+        row0 += np.kron(_barycentric_row(x, 1.0 - 2.0 * n / big_n)[None, :], an)
+    for n, bn in b.items():
+        row0 += np.kron((_barycentric_row(x, 1.0 - 2.0 * n / big_n) @ d)[None, :], bn)
     m[0:2, :] = row0
     return m
 
@@ -173,11 +229,11 @@ def polish_root(chi: CharacteristicFunction, lam0: complex, tol: float = 1e-14,
     return lam, abs(chi.value(lam)) <= 1e3 * tol * max(1.0, abs(lam) ** 2)
 
 
-def rightmost_roots(params: PhysicalParameters, tau: float,
+def rightmost_roots(params: PhysicalParameters | ModelFunctions, tau: float,
                     options: SpectralOptions = SpectralOptions(),
                     source: RhsSource = generated_source,
                     chi: CharacteristicFunction | None = None) -> np.ndarray:
-    """Rightmost characteristic roots at delay tau, spectral estimate + Newton on (8).
+    """Rightmost characteristic roots at delay tau, spectral estimate + Newton on chi ((8)).
 
     Returns distinct polished roots with Re > ``real_part_floor``, sorted by decreasing real
     part; each complex pair appears as both members.
@@ -200,7 +256,7 @@ def rightmost_roots(params: PhysicalParameters, tau: float,
     return out[: options.count]
 
 
-def unstable_root_count(params: PhysicalParameters, tau: float,
+def unstable_root_count(params: PhysicalParameters | ModelFunctions, tau: float,
                         options: SpectralOptions = SpectralOptions(),
                         source: RhsSource = generated_source) -> int:
     """Number of characteristic roots with positive real part (with multiplicity 1 each)."""
@@ -208,7 +264,7 @@ def unstable_root_count(params: PhysicalParameters, tau: float,
     return int(np.count_nonzero(roots.real > 0))
 
 
-def unstable_root_counts(params: PhysicalParameters, taus: np.ndarray,
+def unstable_root_counts(params: PhysicalParameters | ModelFunctions, taus: np.ndarray,
                          options: SpectralOptions = SpectralOptions(),
                          source: RhsSource = generated_source) -> np.ndarray:
     """:func:`unstable_root_count` on a grid of delays (for stability charts)."""
@@ -261,7 +317,7 @@ class HopfOptions:
     maxiter: int = 40
 
 
-def newton_hopf(params: PhysicalParameters, omega0: float, tau0: float,
+def newton_hopf(params: PhysicalParameters | ModelFunctions, omega0: float, tau0: float,
                 source: RhsSource = generated_source, tol: float = 1e-15,
                 maxiter: int = 40) -> HopfPoint:
     """Newton's method on chi(i omega; tau) = 0 (real and imaginary parts) in (omega, tau)."""
@@ -293,13 +349,13 @@ def newton_hopf(params: PhysicalParameters, omega0: float, tau0: float,
                      iterations=it)
 
 
-def _rightmost(params: PhysicalParameters, tau: float, nodes: int,
+def _rightmost(params: PhysicalParameters | ModelFunctions, tau: float, nodes: int,
                source: RhsSource) -> complex:
     roots = rightmost_roots(params, tau, SpectralOptions(nodes=nodes, count=2), source)
     return complex(roots[0]) if roots[0].imag >= 0 else complex(roots[0]).conjugate()
 
 
-def hopf_point(params: PhysicalParameters, options: HopfOptions = HopfOptions(),
+def hopf_point(params: PhysicalParameters | ModelFunctions, options: HopfOptions = HopfOptions(),
                source: RhsSource = generated_source) -> HopfPoint:
     """The first Hopf point along tau: scan for the first delay where the rightmost root pair
     crosses into Re lambda > 0, then Newton on (8) at lambda = i omega in (omega, tau).
@@ -326,7 +382,7 @@ def hopf_point(params: PhysicalParameters, options: HopfOptions = HopfOptions(),
                       f"[{options.tau_min:g}, {options.tau_max:g}] s")
 
 
-def stability_crossings(params: PhysicalParameters, tau_min: float, tau_max: float,
+def stability_crossings(params: PhysicalParameters | ModelFunctions, tau_min: float, tau_max: float,
                         scan_points: int = 200, nodes: int = 30,
                         source: RhsSource = generated_source) -> list[HopfPoint]:
     """All delays in [tau_min, tau_max] where a root pair crosses the imaginary axis.

@@ -79,42 +79,81 @@ def sympy_math_function(params: PhysicalParameters) -> Callable[..., float]:
     return sp.lambdify((R.x_0, R.x_1, R.x_2, R.v_2, S.tau), expr, modules="math")
 
 
+#: One input of the right-hand side: (kind, n) with kind "x" (phi), "v" (phi') or "w" (phi'')
+#: at t - n tau; the names follow :func:`derive.generalised.state` (x_n, v_n, w_n).
+Input = tuple[str, int]
+#: the inputs of the paper's model (3) + (5): phi, phi(t - tau), phi(t - 2 tau), phi'(t - 2 tau)
+PAPER_LAYOUT: tuple[Input, ...] = (("x", 0), ("x", 1), ("x", 2), ("v", 2))
+#: power of d/dt of each kind, and the factor tau^power from original to scaled time
+KIND_ORDER = {"x": 0, "v": 1, "w": 2}
+
+
+def layout_of(names: tuple[str, ...]) -> tuple[Input, ...]:
+    """("x_0", "v_2", ...) -> (("x", 0), ("v", 2), ...)."""
+    out = []
+    for name in names:
+        kind, _, n = name.partition("_")
+        if kind not in KIND_ORDER or not n.isdigit():
+            raise ValueError(f"not a state name: {name!r}")
+        out.append((kind, int(n)))
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class ModelFunctions:
     """CasADi functions of the original-time acceleration g and its exact derivatives.
 
     Attributes:
-        accel: ``g(phi0, phi1, phi2, psi2, tau)`` (rad/s^2), phi1 = phi(t - tau),
-            phi2 = phi(t - 2 tau), psi2 = phi'(t - 2 tau).
-        accel_jac: same inputs -> ``[g, dg/dphi0, dg/dphi1, dg/dphi2, dg/dpsi2, dg/dtau]``
-            stacked as a 6 x 1 column.
-        accel_hess: same inputs -> the 5 x 5 Hessian of g in (phi0, phi1, phi2, psi2, tau).
+        accel: ``g(y_1, ..., y_k, tau)`` (rad/s^2), the inputs y_j in the order of ``layout``
+            (phi, phi' or phi'' at t - n tau; for the paper phi0, phi1, phi2, psi2).
+        accel_jac: same inputs -> ``[g, dg/dy_1, ..., dg/dy_k, dg/dtau]`` as a (k+2) x 1
+            column.
+        accel_hess: same inputs -> the (k+1) x (k+1) Hessian of g in (y_1, ..., y_k, tau).
         scaled: the source function f in scaled time.
+        layout: the inputs, (kind, n) each (:data:`PAPER_LAYOUT` for the paper's model).
+        name: which model (for messages).
     """
 
     accel: ca.Function
     accel_jac: ca.Function
     accel_hess: ca.Function
     scaled: ca.Function
+    layout: tuple[Input, ...] = PAPER_LAYOUT
+    name: str = "paper"
+
+    @property
+    def neutral(self) -> bool:
+        """An input phi''(t - n tau) makes the DDE neutral."""
+        return any(kind == "w" for kind, _ in self.layout)
+
+    @property
+    def max_delay(self) -> int:
+        return max(n for _, n in self.layout)
 
     @functools.cached_property
     def _maps(self) -> dict[int, ca.Function]:
         return {}
 
     def jac_map(self, n: int) -> ca.Function:
-        """``accel_jac`` mapped over ``n`` points (inputs 1 x n rows, output 6 x n)."""
+        """``accel_jac`` mapped over ``n`` points (inputs 1 x n rows, output (k+2) x n)."""
         maps = self._maps
         if n not in maps:
             maps[n] = self.accel_jac.map(n)
         return maps[n]
 
-    def eval_with_derivatives(self, phi0: np.ndarray, phi1: np.ndarray, phi2: np.ndarray,
-                              psi2: np.ndarray, tau: float) -> np.ndarray:
-        """g and its five first derivatives at many points: a (6, n) array."""
-        n = phi0.size
-        out = self.jac_map(n)(phi0[None, :], phi1[None, :], phi2[None, :], psi2[None, :],
-                              np.full((1, n), tau))
-        return np.asarray(out)
+    def eval_with_derivatives(self, *args: np.ndarray | float) -> np.ndarray:
+        """g and its k + 1 first derivatives at many points: a (k+2, n) array.
+
+        Arguments: the k input arrays in layout order, then tau (a float).
+        """
+        *inputs, tau = args
+        n = np.asarray(inputs[0]).size
+        rows = [np.asarray(y, dtype=float).reshape(1, n) for y in inputs]
+        return np.asarray(self.jac_map(n)(*rows, np.full((1, n), float(tau))))
+
+    def at_equilibrium(self, phi: float) -> list[float]:
+        """The inputs at a constant solution phi(t) = phi* (derivatives zero)."""
+        return [float(phi) if kind == "x" else 0.0 for kind, _ in self.layout]
 
 
 def model_functions(params: PhysicalParameters,
@@ -125,43 +164,63 @@ def model_functions(params: PhysicalParameters,
 
 @functools.lru_cache(maxsize=32)
 def _model_functions_cached(params: PhysicalParameters, source: RhsSource) -> ModelFunctions:
-    f = source(params)
-    p0, p1, p2, q2, tau = (ca.SX.sym(n) for n in ("phi0", "phi1", "phi2", "psi2", "tau"))
-    g = f(p0, p1, p2, tau * q2, tau) / tau**2
-    z = ca.vertcat(p0, p1, p2, q2, tau)
+    return functions_from_scaled(source(params), PAPER_LAYOUT, "paper")
+
+
+def functions_from_scaled(f: ca.Function, layout: tuple[Input, ...],
+                          name: str) -> ModelFunctions:
+    """g(y; tau) = f(tau^p y; tau)/tau^2 (p = 0, 1, 2 for phi, phi', phi'': x_n = phi, v_n =
+    tau phi', w_n = tau^2 phi'') with its exact gradient and Hessian, from a scaled-time
+    function ``f(x..., tau)`` whose inputs follow ``layout``."""
+    names = [f"{'phi' if k == 'x' else 'psi' if k == 'v' else 'acc'}{n}" for k, n in layout]
+    ys = [ca.SX.sym(nm) for nm in names]
+    tau = ca.SX.sym("tau")
+    g = f(*[y * tau ** KIND_ORDER[k] for y, (k, _) in zip(ys, layout, strict=True)], tau) / tau**2
+    z = ca.vertcat(*ys, tau)
     grad = ca.jacobian(g, z)
-    names = ["phi0", "phi1", "phi2", "psi2", "tau"]
-    accel = ca.Function("accel", [p0, p1, p2, q2, tau], [g], names, ["g"])
-    jac = ca.Function("accel_jac", [p0, p1, p2, q2, tau], [ca.vertcat(g, grad.T)], names,
-                      ["g_and_grad"])
-    hess = ca.Function("accel_hess", [p0, p1, p2, q2, tau], [ca.hessian(g, z)[0]], names,
-                       ["hess"])
-    return ModelFunctions(accel=accel, accel_jac=jac, accel_hess=hess, scaled=f)
+    args = [*ys, tau]
+    names = [*names, "tau"]
+    accel = ca.Function("accel", args, [g], names, ["g"])
+    jac = ca.Function("accel_jac", args, [ca.vertcat(g, grad.T)], names, ["g_and_grad"])
+    hess = ca.Function("accel_hess", args, [ca.hessian(g, z)[0]], names, ["hess"])
+    return ModelFunctions(accel=accel, accel_jac=jac, accel_hess=hess, scaled=f,
+                          layout=tuple(layout), name=name)
 
 
-def linear_coefficients(params: PhysicalParameters, tau: float,
+def as_functions(model: PhysicalParameters | ModelFunctions,
+                 source: RhsSource = generated_source) -> ModelFunctions:
+    """The paper's model at these parameters, or an already built (described) model."""
+    if isinstance(model, ModelFunctions):
+        return model
+    return model_functions(model, source)
+
+
+def linear_coefficients(params: PhysicalParameters | ModelFunctions, tau: float,
                         source: RhsSource = generated_source,
                         equilibrium: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Exact Jacobian of g at an equilibrium (default the upright phi = 0) and its tau-derivative.
 
-    Returns ``(c, dc_dtau)`` with c = (dg/dphi0, dg/dphi1, dg/dphi2, dg/dpsi2) there, so that
-    the linearisation (7) reads phi'' = c0 phi + c1 phi(t-tau) + c2 phi(t-2tau) + c3 phi'(t-2tau).
+    Returns ``(c, dc_dtau)`` with c_j = dg/dy_j there (layout order), so that the
+    linearisation reads phi'' = sum_j c_j y_j; for the paper's model c = (dg/dphi0, dg/dphi1,
+    dg/dphi2, dg/dpsi2), the linearisation (7).
     """
-    mf = model_functions(params, source)
-    e = float(equilibrium)
-    c = np.asarray(mf.accel_jac(e, e, e, 0.0, tau)).ravel()[1:5]
-    h = np.asarray(mf.accel_hess(e, e, e, 0.0, tau))
-    return c, h[4, :4].copy()
+    mf = as_functions(params, source)
+    k = len(mf.layout)
+    pt = mf.at_equilibrium(equilibrium)
+    c = np.asarray(mf.accel_jac(*pt, tau)).ravel()[1:k + 1]
+    h = np.asarray(mf.accel_hess(*pt, tau))
+    return c, h[k, :k].copy()
 
 
-def equilibrium_residual(params: PhysicalParameters, phi: float,
+def equilibrium_residual(params: PhysicalParameters | ModelFunctions, phi: float,
                          source: RhsSource = generated_source, tau: float = 0.1) -> float:
     """g(phi*, phi*, phi*, 0): zero at an equilibrium phi(t) = phi* (for any tau)."""
-    mf = model_functions(params, source)
-    return float(mf.accel(phi, phi, phi, 0.0, tau))
+    mf = as_functions(params, source)
+    return float(mf.accel(*mf.at_equilibrium(phi), tau))
 
 
-def saddle_equilibria(params: PhysicalParameters, source: RhsSource = generated_source,
+def saddle_equilibria(params: PhysicalParameters | ModelFunctions,
+                      source: RhsSource = generated_source,
                       phi_max: float = 1.5, samples: int = 3000) -> tuple[float, ...]:
     """Non-zero equilibria phi* of the full model: roots of g(phi*, phi*, phi*, 0) = 0.
 
