@@ -62,6 +62,10 @@ def test_continue_to_the_period_blowup(capsys, params):
     (["continue", "--intervals", "1"], "intervals"),
     (["continue", "--tau-max", "0.05"], "not above tau_c"),
     (["continue", "--P", "1"], "unstable"),
+    (["continue", "--model", "nosuch"], "no shipped model"),
+    (["roots", "--tau", "0.1", "--model", "paper_acceleration", "--A", "1"], "essential"),
+    (["roots", "--tau", "0.1", "--model", "delays_1_3_3", "--A", "0.2"], "no acceleration"),
+    (["roots", "--tau", "0.1", "--A", "0.2"], "needs a --model"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, argv, fragment):
     with pytest.raises(SystemExit) as exc:
@@ -80,3 +84,33 @@ def test_register_on_a_foreign_parser(capsys):
     args = parser.parse_args(["roots", "--tau", "0.11", "--json"])
     assert args.func(args) == 0
     assert json.loads(capsys.readouterr().out)["unstable"] == 0
+
+
+def test_continue_on_a_model_description(capsys):
+    """continue --model: the Hopf point is the description's analytic tau_c (frequency
+    polynomial), and the branch starts there."""
+    from derive import description as Dm
+    from derive.model_analysis import analyze_model
+    from derive.parameters import POINT_M
+
+    r = analyze_model(Dm.load("delays_1_3_3"), POINT_M, 0.0, 1.0)
+    code, out, _ = _run(capsys, ["continue", "--model", "delays_1_3_3", "--tau-max", "0.0768",
+                                 "--intervals", "20", "--json"])
+    assert code == 0
+    data = json.loads(out)
+    assert data["model"] == "delays_1_3_3"
+    assert abs(data["hopf"]["tau_c"] / r.tau_c - 1) < 1e-12
+    assert data["end"]["reason"] == "tau_max reached"
+
+
+def test_roots_of_the_neutral_model_with_flag_override(capsys):
+    """--A and a parameter flag override the description's defaults; the deep roots sit on
+    the essential spectrum Re lambda = ln|A| / (2 tau)."""
+    import math
+
+    code, out, _ = _run(capsys, ["roots", "--model", "paper_acceleration", "--A", "0.2",
+                                 "--P", "12", "--tau", "0.1", "--count", "12", "--json"])
+    assert code == 0
+    roots = json.loads(out)["roots"]
+    deep = [z for z in roots if abs(z["im"]) > 100]
+    assert deep and all(abs(z["re"] - math.log(0.2) / 0.2) < 0.05 for z in deep)
