@@ -30,6 +30,7 @@ import sympy as sp
 
 from derive import linear as L
 from derive import model as M
+from derive import normal_form as NF
 from derive import reduction as R
 from derive import symbols as S
 from derive.description import A_gain, ModelDescription
@@ -38,8 +39,7 @@ x_cos = sp.Symbol("x", real=True)  #: cos(omega tau)
 #: a + b as one symbol while eliminating (fewer symbols make the resultant much cheaper)
 a_plus_b = sp.Symbol("c_ab", real=True)
 _NAMED = {a_plus_b: S.a + S.b, S.F_r: S.F * S.k_f * S.r_0}
-_s = sp.Symbol("s_T")  # exponent in scaled time
-_h1, _h3 = sp.symbols("h_1 h_3")
+_s = NF.s_T  # exponent in scaled time
 _KIND = {"position": "x", "foot": "x", "velocity": "v", "acceleration": "w"}
 
 
@@ -91,22 +91,10 @@ def states(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
     return tuple(sorted(syms, key=lambda x: ("xvw".index(x.name[0]), int(x.name[2:]))))
 
 
-def _eigenfunction(desc: ModelDescription, sv: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
-    out = {}
-    for st in states(desc):
-        n = int(st.name[2:])
-        power = {"x": 0, "v": 1, "w": 2}[st.name[0]]
-        out[st] = sv**power * sp.exp(-n * sv)
-    return out
-
-
 @cache
 def scaled_characteristic_function(desc: ModelDescription) -> sp.Expr:
     """chi(s) = s^2 - sum (df/dx)(0) q(s) from the linearisation of the full model."""
-    f = scaled_acceleration(desc)
-    zero = {x: 0 for x in states(desc)}
-    lin = sum(sp.diff(f, x).subs(zero) * q for x, q in _eigenfunction(desc, _s).items())
-    return sp.simplify(_s**2 - lin)
+    return NF.characteristic_from_linearisation(scaled_acceleration(desc), states(desc))
 
 
 @cache
@@ -249,14 +237,8 @@ def hopf_coefficients_direct(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
     par = dict(L.derived_parameters())
     dl = root_sensitivity(desc).subs(par).subs({S.lam: sp.I * S.omega_c, S.tau: S.tau_c})
     gamma = sp.I * S.omega_c + S.tau_c * dl
-    f = scaled_acceleration(desc).subs(S.tau, S.tau_c)
-    sv = sp.I * S.omega_c * S.tau_c
-    q, qb = _eigenfunction(desc, sv), _eigenfunction(desc, -sv)
-    g = f.subs({x: _h1 * q[x] + _h3 * qb[x] for x in q}, simultaneous=True)
-    c = sp.diff(g, _h1, 2, _h3, 1).subs({_h1: 0, _h3: 0})
-    chi_p = sp.diff(scaled_characteristic_function(desc), _s).subs(
-        {S.tau: S.tau_c, _s: sv})
-    return gamma, c / (2 * chi_p)
+    cubic = NF.resonant_cubic_of(scaled_acceleration(desc), states(desc))
+    return gamma, NF.cubic_coefficient(cubic, scaled_characteristic_function(desc))
 
 
 def quantities(desc: ModelDescription) -> dict:

@@ -24,39 +24,61 @@ from derive import frequency as Fq
 from derive import reduction as R
 from derive import symbols as S
 
-_s = sp.Symbol("s_T")  # characteristic exponent in scaled time
+s_T = sp.Symbol("s_T")  # characteristic exponent in scaled time
 _h1, _h3 = sp.symbols("h_1 h_3")
 
 
-def _eigenfunction(sv: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
-    """x(T) = e^{s T}: the states of the scaled DDE as multiples of e^{s T}."""
-    return {R.x_0: sp.Integer(1), R.x_1: sp.exp(-sv), R.x_2: sp.exp(-2 * sv),
-            R.v_2: sv * sp.exp(-2 * sv)}
+def eigenfunction(states: tuple[sp.Symbol, ...], sv: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
+    """x(T) = e^{s T}: each state x_n, v_n, w_n (x, dx/dT, d^2x/dT^2 at T - n) as a multiple
+    of e^{s T}: s^p e^{-n s} (p = 0, 1, 2).  Any model description's states, not only (22)'s."""
+    out = {}
+    for st in states:
+        kind, _, n = st.name.partition("_")
+        out[st] = sv ** {"x": 0, "v": 1, "w": 2}[kind] * sp.exp(-int(n) * sv)
+    return out
+
+
+def characteristic_from_linearisation(f: sp.Expr, states: tuple[sp.Symbol, ...]) -> sp.Expr:
+    """chi(s) = s^2 - sum_i (df/dx_i)(0) q_i(s) for the scaled DDE x'' = f(states)."""
+    zero = {x: 0 for x in states}
+    lin = sum(sp.diff(f, x).subs(zero) * qx for x, qx in eigenfunction(states, s_T).items())
+    return sp.simplify(s_T**2 - lin)
+
+
+def resonant_cubic_of(f: sp.Expr, states: tuple[sp.Symbol, ...]) -> sp.Expr:
+    """C(q, q, conj q) = d^3 f(h1 q + h3 conj q) / dh1^2 dh3 at 0, s = i omega_c tau_c, for the
+    scaled right-hand side f (with tau) of any model.
+
+    The conjugate eigenfunction is taken as the same expression at s -> -s (all parameters
+    are real), so no complex conjugation of symbols is needed.
+    """
+    f = f.subs(S.tau, S.tau_c)
+    sv = sp.I * S.omega_c * S.tau_c
+    q, qb = eigenfunction(states, sv), eigenfunction(states, -sv)
+    g = f.subs({x: _h1 * q[x] + _h3 * qb[x] for x in q}, simultaneous=True)
+    return sp.diff(g, _h1, 2, _h3, 1).subs({_h1: 0, _h3: 0})
+
+
+def cubic_coefficient(cubic: sp.Expr, chi: sp.Expr) -> sp.Expr:
+    """Delta = C(q, q, conj q) / (2 chi'(i Omega)), Omega = omega_c tau_c."""
+    chi_prime = sp.diff(chi, s_T).subs({S.tau: S.tau_c, s_T: sp.I * S.omega_c * S.tau_c})
+    return cubic / (2 * chi_prime)
+
+
+_STATES = (R.x_0, R.x_1, R.x_2, R.v_2)  # the states of (22)
 
 
 @cache
 def scaled_characteristic_function() -> sp.Expr:
     """chi(s) = s^2 - sum_i (df/dx_i)(0) q_i(s), the characteristic function of the scaled DDE
     from the linearisation of the full right-hand side f (physical parameters, delay tau)."""
-    f = R.scaled_acceleration()
-    zero = {x: 0 for x in _eigenfunction(_s)}
-    lin = sum(sp.diff(f, x).subs(zero) * qx for x, qx in _eigenfunction(_s).items())
-    return sp.simplify(_s**2 - lin)
+    return characteristic_from_linearisation(R.scaled_acceleration(), _STATES)
 
 
 @cache
 def resonant_cubic() -> sp.Expr:
-    """C(q, q, conj q) = d^3 f(h1 q + h3 conj q) / dh1^2 dh3 at 0, with s = i omega_c tau_c.
-
-    The conjugate eigenfunction is taken as the same expression at s -> -s (all parameters
-    are real), so no complex conjugation of symbols is needed.
-    """
-    f = R.scaled_acceleration().subs(S.tau, S.tau_c)
-    sv = sp.I * S.omega_c * S.tau_c
-    q, qb = _eigenfunction(sv), _eigenfunction(-sv)
-    g = f.subs({x: _h1 * q[x] + _h3 * qb[x] for x in q}, simultaneous=True)
-    c = sp.diff(g, _h1, 2, _h3, 1).subs({_h1: 0, _h3: 0})
-    return sp.simplify(c)
+    """C(q, q, conj q) of the full right-hand side (22) (:func:`resonant_cubic_of`)."""
+    return sp.simplify(resonant_cubic_of(R.scaled_acceleration(), _STATES))
 
 
 @cache
@@ -68,8 +90,4 @@ def hopf_coefficients_direct() -> tuple[sp.Expr, sp.Expr]:
     par = L.derived_parameters()
     dl_dtau = Fq.root_sensitivity().subs(par).subs({S.lam: sp.I * S.omega_c, S.tau: S.tau_c})
     gamma = sp.I * S.omega_c + S.tau_c * dl_dtau
-    chi_prime = sp.diff(scaled_characteristic_function(), _s).subs(
-        {S.tau: S.tau_c, _s: sp.I * S.omega_c * S.tau_c}
-    )
-    delta = resonant_cubic() / (2 * chi_prime)
-    return gamma, delta
+    return gamma, cubic_coefficient(resonant_cubic(), scaled_characteristic_function())

@@ -33,6 +33,6 @@ def test_zeroth_order_operator_is_scaled_characteristic_function():
 
 def test_normal_form_characteristic_function_matches_8():
     """chi(s) built from the full right-hand side = tau^2 D(s/tau) with D from (8)."""
-    s = NF._s
+    s = NF.s_T
     d = L.characteristic_function_physical().subs(S.lam, s / S.tau)
     assert sp.simplify(NF.scaled_characteristic_function() - S.tau**2 * d) == 0
