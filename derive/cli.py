@@ -71,10 +71,11 @@ def _summary(result: dict) -> str:
 def _analyze_described(args: argparse.Namespace, params) -> dict:
     from derive.model_analysis import analyze_model
 
-    if args.backend != "python":
-        fail("--model works with --backend python only (generated code exists for the paper's "
-             "model)")
     desc, params, accel = model_from_args(args, params)
+    if args.backend != "python":  # the model's generated C or CasADi (derive.codegen.models)
+        from derive.codegen.cli import analyze_model_with_backend
+
+        return analyze_model_with_backend(desc, params, accel, args.backend, args.tau_max)
     out = analyze_model(desc, params, accel, args.tau_max).to_json()
     out["model"] = desc.name
     return out

@@ -2,7 +2,10 @@
 
 * :func:`register` adds the ``derive`` subcommand to the main parser: regenerate generated/
   next to the package (``--output DIR`` writes elsewhere, ``--check`` compares instead and
-  fails with a diff and the command to run).
+  fails with a diff and the command to run; ``--model NAME|FILE.toml`` only one model's
+  folder).
+* :func:`analyze_model_with_backend` does ``analyze --model`` through a model's generated C
+  or CasADi.
 * :func:`analyze_with_backend` computes the ``analyze`` JSON through the generated C
   (``"c"``) or the generated CasADi functions (``"casadi"``).
 * ``python -m derive.codegen`` runs the ``derive`` subcommand on its own.
@@ -34,6 +37,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--check", action="store_true",
                    help="do not write: regenerate into a temporary directory and fail with a "
                         "diff if generated/ (or --output DIR) is stale")
+    p.add_argument("--model", default=None, metavar="NAME|FILE.toml",
+                   help="only the folder <name>/ of one model description (a shipped name or a "
+                        "TOML file, see derive/models/), under --output DIR or generated/")
     p.set_defaults(func=run_derive)
 
 
@@ -60,10 +66,41 @@ def compare_trees(expected: Path, actual: Path) -> list[str]:
     return out
 
 
+def _run_derive_model(args: argparse.Namespace, target: Path) -> int:
+    """``derive --model``: write (or --check) one model's folder under ``target``."""
+    from derive import description
+    from derive.codegen.generate import model_files, write_files
+    from derive.codegen.models import c_prefix
+
+    if not Path(target).is_dir():
+        raise ValueError(f"output directory does not exist: {target}")
+    desc = description.load(args.model)
+    prefix = c_prefix(desc)
+    files = model_files([desc])
+    if not args.check:
+        write_files(files, Path(target))
+        print(f"wrote {len(files)} files under {Path(target) / prefix}")
+        return 0
+    with tempfile.TemporaryDirectory() as tmp:
+        write_files(files, Path(tmp))
+        problems = compare_trees(Path(tmp) / prefix, Path(target) / prefix) \
+            if (Path(target) / prefix).is_dir() else [f"missing: {Path(target) / prefix}"]
+    if problems:
+        sys.stdout.write("\n".join(problems) + "\n")
+        print(f"error: {Path(target) / prefix} is stale; run: python -m derive derive --model "
+              f"{args.model}" + (f" --output {args.output}" if args.output else ""),
+              file=sys.stderr)
+        return 1
+    print(f"{Path(target) / prefix} is up to date")
+    return 0
+
+
 def run_derive(args: argparse.Namespace) -> int:
     from derive.codegen.generate import GENERATED_DIR, generate
 
     target = args.output if args.output is not None else GENERATED_DIR
+    if getattr(args, "model", None) is not None:
+        return _run_derive_model(args, target)
     if not args.check:
         files = generate(target)
         print(f"wrote {len(files)} files under {target}")
@@ -196,6 +233,71 @@ def analyze_with_backend(params: PhysicalParameters, backend: str,
     if backend == "casadi":
         return _analyze_casadi(params, tau_max)
     raise ValueError(f"unknown backend {backend!r} (expected 'c' or 'casadi')")
+
+
+def analyze_model_with_backend(desc: Any, params: PhysicalParameters, accel: float,
+                               backend: str, tau_max: float = 1.0) -> dict[str, Any]:
+    """``analyze --model`` through a model's generated C (``"c"``) or CasADi (``"casadi"``):
+    the JSON of :func:`derive.model_analysis.analyze_model` (same keys, the same stability
+    walk and messages) plus ``model`` and ``backend``, and ``gamma_direct``/``delta_direct``
+    (re, im) of the direct route."""
+    from derive.analysis import Crossing, HopfAnalysis, _no_loss_message, stability_walk
+    from derive.description import DescriptionError
+
+    if not (math.isfinite(tau_max) and tau_max > 0):
+        raise ValueError(f"tau_max must be a finite number > 0, got {tau_max}")
+    if desc.neutral and not abs(accel) < 1:
+        raise DescriptionError(
+            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
+            "essential spectrum of the neutral equation unstable at every delay")
+    if backend == "c":
+        from derive.codegen.loader import BalanceError, BuildError, load_model
+
+        try:
+            lib = load_model(desc)
+        except BuildError as exc:
+            raise BuildError("cannot build the C backend: " + str(exc).splitlines()[0]) from exc
+        n0 = lib.unstable_roots_at_zero_delay(params, accel)
+        st, rows = lib.crossings(params, tau_max, A=accel)
+        if st != 0:
+            raise BalanceError(f"{lib.prefix}_crossings", st, lib.status_name(st))
+        st, hopf = lib.hopf_point(params, tau_max, A=accel)
+        if st not in (0, 5):  # 5: NO_CROSSING
+            raise BalanceError(f"{lib.prefix}_hopf_point", st, lib.status_name(st))
+    elif backend == "casadi":
+        from derive.codegen.casadi_backend import model_functions
+
+        n0, rows, hopf = model_functions(desc).hopf_analysis(params, accel, tau_max)
+        st = 0 if hopf is not None else 5
+    else:
+        raise ValueError(f"unknown backend {backend!r} (expected 'c' or 'casadi')")
+    xs = [Crossing(x["tau"], x["omega"], int(x["direction"]), int(x["branch"]),
+                   x["re_dlambda_dtau"]) for x in rows]
+    intervals, first = stability_walk(n0, xs)
+    base: dict[str, Any] = dict(
+        params={**params.as_dict(), **({"A": accel} if desc.neutral else {})},
+        tau_max=tau_max, stable_at_zero_delay=n0 == 0, unstable_roots_at_zero_delay=n0,
+        crossings=xs, stable_intervals=intervals)
+    extra: dict[str, Any] = {}
+    if first is None or st != 0:
+        result = HopfAnalysis(**base, message=_no_loss_message(n0, intervals, tau_max))
+    else:
+        g = complex(hopf["re_gamma"], hopf["im_gamma"])
+        d = complex(hopf["re_delta"], hopf["im_delta"])
+        gd = complex(hopf["re_gamma_direct"], hopf["im_gamma_direct"])
+        dd = complex(hopf["re_delta_direct"], hopf["im_delta_direct"])
+        kind = "supercritical" if d.real < 0 else "subcritical"
+        coeff = 2 * math.sqrt(-g.real / d.real) if g.real * d.real < 0 else None
+        result = HopfAnalysis(**base, tau_c=hopf["tau_c"], omega_c=hopf["omega_c"],
+                              freq_hz=hopf["omega_c"] / (2 * math.pi), gamma=g, delta=d,
+                              gamma_direct=gd, delta_direct=dd, criticality=kind,
+                              amplitude_coefficient=coeff,
+                              message=f"model {desc.name}: first loss of stability at tau_c = "
+                              f"{hopf['tau_c']:.6f} s ({kind} Hopf)")
+        extra = {"gamma_direct": [gd.real, gd.imag], "delta_direct": [dd.real, dd.imag]}
+    out = result.to_json()
+    out.update(extra, model=desc.name, backend=backend)
+    return out
 
 
 BACKENDS = ("python", "c", "casadi")

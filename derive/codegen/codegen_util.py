@@ -90,6 +90,9 @@ class FunctionSpec:
     uses_parameters: bool = True
     #: if set, the outputs are fields of this struct, passed as one pointer ``out``
     output_struct: str | None = None
+    #: if set (and no output_struct), the outputs are the entries of one array argument of
+    #: this name, in order
+    output_array: str | None = None
     #: docstring of the SymPy function the expression comes from (carried into the header)
     source: str = ""
     extra: dict = field(default_factory=dict)
@@ -128,10 +131,14 @@ def _prune(spec: FunctionSpec) -> list[Stage]:
 
 
 def c_function_data(spec: FunctionSpec,
-                    printer: Callable[[sp.Expr], str] = c_code) -> dict:
+                    printer: Callable[[sp.Expr], str] = c_code,
+                    parameter_fields: Sequence[tuple[str, sp.Symbol, str]] = PARAMETER_FIELDS
+                    ) -> dict:
     """Plain data for the templates: signature pieces, checks, CSE'd stages, outputs.
 
     ``printer`` prints one expression (C by default; the CasADi target passes its own).
+    ``parameter_fields`` are the fields of the parameter struct (C name, symbol, doc); the
+    paper's nine by default, a described model adds e.g. its acceleration gain.
     """
     stages = _prune(spec)
     defined = {a.symbol for a in spec.arguments}
@@ -140,7 +147,7 @@ def c_function_data(spec: FunctionSpec,
     all_exprs = [e for st in stages for _, e in st.values] + [o.expr for o in spec.outputs]
     all_exprs += [r.condition for r in spec.requirements]
     free = _free_names(all_exprs)
-    params = [(name, sym) for name, sym, _ in PARAMETER_FIELDS if sym in free]
+    params = [(name, sym) for name, sym, _ in parameter_fields if sym in free]
     unknown = free - defined - {sym for _, sym in params}
     if unknown:
         raise ValueError(f"{spec.name}: unbound symbols {sorted(map(str, unknown))}")
@@ -178,7 +185,7 @@ def c_function_data(spec: FunctionSpec,
         "source": [ln.strip() for ln in spec.source.strip().splitlines() if ln.strip()],
         "uses_parameters": spec.uses_parameters,
         "parameters": [{"name": n, "field": n,
-                        "index": [f for f, _, _ in PARAMETER_FIELDS].index(n)}
+                        "index": [f for f, _, _ in parameter_fields].index(n)}
                        for n, _ in params],
         "arguments": [
             {"name": a.name, "doc": a.doc, "invalid": DOMAINS[a.domain](a.name),
@@ -186,6 +193,7 @@ def c_function_data(spec: FunctionSpec,
             for a in spec.arguments
         ],
         "output_struct": spec.output_struct,
+        "output_array": spec.output_array,
         "outputs": [
             {"name": o.name, "local": f"r_{o.name}", "doc": o.doc} for o in spec.outputs
         ],
@@ -200,3 +208,91 @@ def c_function_data(spec: FunctionSpec,
 def struct_fields(spec: FunctionSpec) -> list[dict]:
     """Fields of the output struct of ``spec`` (all doubles)."""
     return [{"type": "double", "name": o.name, "doc": o.doc} for o in spec.outputs]
+
+
+class ComplexLowering:
+    """Split complex arithmetic into real arithmetic, one named intermediate per complex node.
+
+    :meth:`split` maps a SymPy expression built from real symbols, ``I``, ``+``, ``*``,
+    integer powers and ``exp`` to a pair (re, im) of real expressions.  Every complex
+    sum, product, power and exponential becomes two real intermediates (``<tag>_<n>_re``,
+    ``<tag>_<n>_im``), so the size stays linear in that of the expression; real
+    subexpressions are kept whole.  :meth:`resolve` substitutes the intermediates back (the
+    result shares its subexpressions, so it is a DAG of the same linear size, which the CSE
+    of :func:`c_function_data` turns into straight-line code).
+    """
+
+    def __init__(self, tag: str) -> None:
+        self.tag = tag
+        self.values: list[tuple[sp.Symbol, sp.Expr]] = []
+        self._memo: dict[sp.Basic, tuple[sp.Expr, sp.Expr]] = {}
+
+    @staticmethod
+    def _is_real(e: sp.Basic) -> bool:
+        return not e.has(sp.I) and all(s.is_real for s in e.free_symbols)
+
+    def _name(self, re: sp.Expr, im: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        if im == 0 or re.is_Atom and im.is_Atom:
+            return re, im
+        n = len(self.values) // 2
+        s_re, s_im = sp.symbols(f"{self.tag}_{n}_re {self.tag}_{n}_im", real=True)
+        self.values += [(s_re, re), (s_im, im)]
+        return s_re, s_im
+
+    def _mul(self, u: tuple[sp.Expr, sp.Expr], v: tuple[sp.Expr, sp.Expr]
+             ) -> tuple[sp.Expr, sp.Expr]:
+        return self._name(u[0] * v[0] - u[1] * v[1], u[0] * v[1] + u[1] * v[0])
+
+    def _power(self, z: tuple[sp.Expr, sp.Expr], n: int) -> tuple[sp.Expr, sp.Expr]:
+        if n < 0:
+            zr, zi = self._power(z, -n)
+            mod2 = self._name(zr**2 + zi**2, sp.Integer(0))[0]
+            return self._name(zr / mod2, -zi / mod2)
+        result: tuple[sp.Expr, sp.Expr] | None = None
+        base = z
+        while n:
+            if n & 1:
+                result = base if result is None else self._mul(result, base)
+            n >>= 1
+            if n:
+                base = self._mul(base, base)
+        return result if result is not None else (sp.Integer(1), sp.Integer(0))
+
+    def split(self, e: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        """(re, im) of ``e`` in terms of real expressions and the stage's intermediates."""
+        if e in self._memo:
+            return self._memo[e]
+        out: tuple[sp.Expr, sp.Expr]
+        if self._is_real(e):
+            out = (e, sp.Integer(0))
+        elif e.is_Number or e is sp.I:
+            re, im = e.as_real_imag()
+            out = (re, im)
+        elif e.is_Add:
+            parts = [self.split(a) for a in e.args]
+            out = self._name(sp.Add(*[p[0] for p in parts]), sp.Add(*[p[1] for p in parts]))
+        elif e.is_Mul:
+            real = [a for a in e.args if self._is_real(a)]
+            cplx = [a for a in e.args if not self._is_real(a)]
+            acc = self.split(cplx[0])
+            for a in cplx[1:]:
+                acc = self._mul(acc, self.split(a))
+            factor = sp.Mul(*real)
+            out = self._name(factor * acc[0], factor * acc[1])
+        elif e.is_Pow and e.exp.is_Integer:
+            out = self._power(self.split(e.base), int(e.exp))
+        elif isinstance(e, sp.exp):
+            ar, ai = self.split(e.args[0])
+            mag = sp.exp(ar) if ar != 0 else sp.Integer(1)
+            out = self._name(mag * sp.cos(ai), mag * sp.sin(ai))
+        else:
+            raise NotImplementedError(f"cannot split {type(e).__name__} into re/im: {e}")
+        self._memo[e] = out
+        return out
+
+    def resolve(self, e: sp.Expr) -> sp.Expr:
+        """``e`` with every intermediate replaced by its value (recursively)."""
+        full: dict[sp.Symbol, sp.Expr] = {}
+        for sym, val in self.values:
+            full[sym] = val.xreplace(full)  # val holds earlier intermediates only
+        return e.xreplace(full)

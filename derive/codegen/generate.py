@@ -1,18 +1,22 @@
 """Write generated/ from the templates: ``python -m derive derive [--output DIR]``.
 
 :func:`generate` renders every target into a directory (the repository's ``generated/`` by
-default) and returns the relative paths written.  Running it twice gives identical bytes.
+default) and returns the relative paths written: the paper's library (``c/``, ``casadi/``)
+and one folder ``<model>/`` per shipped model description (:mod:`.models`).  Running it
+twice gives identical bytes.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
 
-from derive.codegen import casadi_gen
+from derive.codegen import casadi_gen, models
 from derive.codegen import functions as FN
 from derive.codegen.codegen_util import PARAMETER_FIELDS, c_function_data, struct_fields
 from derive.codegen.render import render
+from derive.description import ModelDescription
 
 #: the repository's generated/ directory (next to the derive package)
 GENERATED_DIR = Path(__file__).resolve().parents[2] / "generated"
@@ -57,21 +61,42 @@ C_TARGETS: dict[str, str] = {
 }
 
 
+def model_files(descriptions: Sequence[ModelDescription] | None = None) -> dict[str, str]:
+    """``<model>/<model>.h`` etc. -> text for model descriptions (default: every shipped
+    model of derive/models/), see :mod:`.models`."""
+    from derive import description
+
+    if descriptions is None:
+        descriptions = [description.load(n) for n in description.shipped_models()]
+    out: dict[str, str] = {}
+    for desc in descriptions:
+        out.update(models.rendered_files(desc))
+    return out
+
+
 def rendered_files() -> dict[str, str]:
-    """Relative path -> file text, for every generated file."""
+    """Relative path -> file text, for every generated file: the paper's library (c/,
+    casadi/) and one folder per shipped model description."""
     ctx = c_context()
     out = {path: render(tpl, **ctx) for path, tpl in C_TARGETS.items()}
     out.update(casadi_gen.rendered_files())
+    out.update(model_files())
     return out
+
+
+def write_files(files: dict[str, str], output: Path) -> list[str]:
+    """Write ``files`` (relative path -> text) under ``output``, rewriting only changed files;
+    return the sorted relative paths."""
+    for rel, text in sorted(files.items()):
+        path = Path(output) / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.exists() or path.read_bytes() != text.encode("utf-8"):
+            path.write_bytes(text.encode("utf-8"))
+    return sorted(files)
 
 
 def generate(output: Path | None = None) -> list[str]:
     """Write every generated file under ``output`` (default generated/); return the paths."""
     root = Path(output) if output is not None else GENERATED_DIR
     files = rendered_files()
-    for rel, text in sorted(files.items()):
-        path = root / rel
-        path.parent.mkdir(parents=True, exist_ok=True)
-        if not path.exists() or path.read_bytes() != text.encode("utf-8"):
-            path.write_bytes(text.encode("utf-8"))
-    return sorted(files)
+    return write_files(files, root)

@@ -53,24 +53,28 @@ def compiler() -> str:
 
 
 def build_shared_library(
-    flags: Sequence[str] = STRICT_FLAGS, extra: Sequence[str] = (), source_dir: Path = C_DIR
+    flags: Sequence[str] = STRICT_FLAGS, extra: Sequence[str] = (), source_dir: Path = C_DIR,
+    sources: Sequence[str] = LIBRARY_SOURCES, headers: Sequence[str] = ("balance.h",),
+    library: str = "libbalance.so",
 ) -> Path:
-    """Compile the library into the cache (once per content hash); return the .so path."""
-    sources = [source_dir / s for s in LIBRARY_SOURCES]
+    """Compile ``sources`` of ``source_dir`` into the cache (once per content hash of the
+    sources, ``headers`` and flags); return the .so path.  The defaults are the paper's
+    library; a model's library passes its own folder and file names (:func:`load_model`)."""
+    paths = [source_dir / s for s in sources]
     cmd_flags = [*flags, *extra, "-fPIC", "-shared"]
     h = hashlib.sha256()
-    for src in [*sources, source_dir / "balance.h"]:
+    for src in [*paths, *(source_dir / n for n in headers)]:
         h.update(src.name.encode())
         h.update(src.read_bytes())
     h.update("\0".join([compiler(), *cmd_flags]).encode())
     out_dir = cache_dir() / h.hexdigest()[:20]
-    lib = out_dir / "libbalance.so"
+    lib = out_dir / library
     if lib.exists():
         return lib
     out_dir.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
-        tmp_lib = Path(tmp) / "libbalance.so"
-        cmd = [compiler(), *cmd_flags, "-I", str(source_dir), *map(str, sources), "-o",
+        tmp_lib = Path(tmp) / library
+        cmd = [compiler(), *cmd_flags, "-I", str(source_dir), *map(str, paths), "-o",
                str(tmp_lib), "-lm"]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode != 0:
@@ -89,9 +93,9 @@ def module_from_path(path: Path, name: str) -> ModuleType:
 
 
 @cache
-def abi(source_dir: Path = C_DIR) -> ModuleType:
-    """The generated ABI description (generated/c/balance_abi.py)."""
-    return module_from_path(source_dir / "balance_abi.py", "balance_abi")
+def abi(source_dir: Path = C_DIR, filename: str = "balance_abi.py") -> ModuleType:
+    """The generated ABI description (generated/c/balance_abi.py, or a model's)."""
+    return module_from_path(source_dir / filename, filename.removesuffix(".py"))
 
 
 _CTYPES = {"double": ctypes.c_double, "int": ctypes.c_int}
@@ -285,3 +289,197 @@ def load(sanitize: bool = False) -> BalanceLibrary:
     if sanitize:
         raise ValueError("sanitizer builds cannot be loaded into Python; run them as programs")
     return BalanceLibrary(build_shared_library())
+
+
+# --- per-model libraries (generated/<model>/, derive.codegen.models) ---------------------------
+#: the repository's generated/ directory
+GENERATED_DIR = C_DIR.parent
+
+
+def model_files(prefix: str) -> tuple[tuple[str, ...], tuple[str, ...], str, str]:
+    """(C sources, headers, shared-library name, ABI file) of a model's generated folder."""
+    return ((f"{prefix}.c", f"{prefix}_roots.c"), (f"{prefix}.h",), f"lib{prefix}.so",
+            f"{prefix}_abi.py")
+
+
+def model_source_dir(desc: object) -> Path:
+    """The folder with a model's generated files: ``generated/<name>/`` for a shipped model
+    (the golden test keeps it current), else rendered on first use into the cache
+    (``<cache>/models/<hash of the description>/<name>/``, needs the SymPy derivation)."""
+    from derive import description
+    from derive.codegen.models import c_prefix
+
+    prefix = c_prefix(desc)  # type: ignore[arg-type]
+    if prefix in description.shipped_models() and description.load(prefix) == desc \
+            and (GENERATED_DIR / prefix / f"{prefix}.h").exists():
+        return GENERATED_DIR / prefix
+    key = hashlib.sha256(repr(desc).encode()).hexdigest()[:20]
+    root = cache_dir() / "models" / key
+    if not (root / prefix / f"{prefix}_casadi.py").exists():
+        from derive.codegen.generate import model_files as render_models
+        from derive.codegen.generate import write_files
+
+        root.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=root) as tmp:
+            write_files(render_models([desc]), Path(tmp))  # type: ignore[list-item]
+            if not (root / prefix).exists():
+                os.replace(Path(tmp) / prefix, root / prefix)
+    return root / prefix
+
+
+class ModelLibrary:
+    """ctypes view of one model's generated C library (``<prefix>_*`` functions).
+
+    Parameters are a :class:`PhysicalParameters` or a sequence of the nine values in struct
+    order; ``A`` (the acceleration gain) is appended for a model with an acceleration channel
+    and ignored otherwise.  Closed forms are called by their name without the prefix, e.g.
+    ``lib.call("hopf_coefficients", p, omega_c, tau_c)``.
+    """
+
+    def __init__(self, path: Path, source_dir: Path, prefix: str) -> None:
+        self.path, self.prefix = path, prefix
+        self.abi = abi(source_dir, model_files(prefix)[3])
+        self.lib = ctypes.CDLL(str(path))
+        self.fields = tuple(self.abi.PARAMETER_FIELDS)
+        self.neutral = "A" in self.fields
+        self.Params = type(f"{prefix}_params", (ctypes.Structure,),
+                           {"_fields_": [(f, ctypes.c_double) for f in self.fields]})
+        self.structs = {
+            name: type(name, (ctypes.Structure,),
+                       {"_fields_": [(f, _CTYPES[t]) for f, t in fields]})
+            for name, fields in self.abi.STRUCTS.items()
+        }
+        pp = ctypes.POINTER(self.Params)
+        dp = ctypes.POINTER(ctypes.c_double)
+        ip = ctypes.POINTER(ctypes.c_int)
+        for name, (uses_p, args, struct, array, outputs) in self.abi.FUNCTIONS.items():
+            fn = getattr(self.lib, name)
+            argtypes = ([pp] if uses_p else []) + [ctypes.c_double] * len(args)
+            if struct:
+                argtypes.append(ctypes.POINTER(self.structs[struct]))
+            elif array:
+                argtypes.append(dp)
+            else:
+                argtypes += [dp] * len(outputs)
+            fn.argtypes, fn.restype = argtypes, ctypes.c_int
+        cr = ctypes.POINTER(self.structs[f"{prefix}_crossing"])
+        sig = {
+            "check_parameters": [pp],
+            "frequency_roots": [pp, dp, ip],
+            "unstable_roots_at_zero_delay": [pp, ip],
+            "crossings": [pp, ctypes.c_double, cr, ctypes.c_int, ip],
+            "critical_delay": [pp, ctypes.c_double, cr],
+            "hopf_point": [pp, ctypes.c_double,
+                           ctypes.POINTER(self.structs[f"{prefix}_hopf_result"])],
+        }
+        for name, argtypes in sig.items():
+            fn = self._fn(name)
+            fn.argtypes, fn.restype = argtypes, ctypes.c_int
+        self._fn("status_message").argtypes = [ctypes.c_int]
+        self._fn("status_message").restype = ctypes.c_char_p
+
+    def _fn(self, name: str):  # noqa: ANN202 -- a ctypes function pointer
+        return getattr(self.lib, f"{self.prefix}_{name}")
+
+    def params(self, p: PhysicalParameters | Sequence[float], A: float = 0.0
+               ) -> ctypes.Structure:
+        if isinstance(p, PhysicalParameters):
+            values = [p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha]
+        else:
+            values = [float(v) for v in p]
+        if len(values) != 9:
+            raise TypeError(f"expected 9 parameters, got {len(values)}")
+        if self.neutral:
+            values.append(float(A))
+        return self.Params(*values)
+
+    def status_name(self, status: int) -> str:
+        return self.abi.STATUSES.get(status, ("UNKNOWN", ""))[0]
+
+    def call(self, name: str, p: PhysicalParameters | Sequence[float] | None, *args: float,
+             A: float = 0.0) -> Result:
+        """Call closed form ``<prefix>_<name>``; outputs by name (empty unless status is OK)."""
+        full = f"{self.prefix}_{name}"
+        uses_p, arg_names, struct, array, outputs = self.abi.FUNCTIONS[full]
+        if len(args) != len(arg_names):
+            raise TypeError(f"{full} takes {arg_names}, got {len(args)} values")
+        cargs: list = [ctypes.byref(self.params(p, A))] if uses_p else []  # type: ignore[arg-type]
+        cargs += [float(a) for a in args]
+        fn = getattr(self.lib, full)
+        if struct:
+            out = self.structs[struct]()
+            status = fn(*cargs, ctypes.byref(out))
+            values = {o: getattr(out, o) for o in outputs}
+        elif array:
+            buf = (ctypes.c_double * len(outputs))(*([math.nan] * len(outputs)))
+            status = fn(*cargs, buf)
+            values = dict(zip(outputs, list(buf), strict=True))
+        else:
+            cells = [ctypes.c_double(math.nan) for _ in outputs]
+            status = fn(*cargs, *[ctypes.byref(c) for c in cells])
+            values = {o: c.value for o, c in zip(outputs, cells, strict=True)}
+        return Result(status, self.status_name(status), values if status == 0 else {})
+
+    def check_parameters(self, p: PhysicalParameters | Sequence[float], A: float = 0.0) -> int:
+        return self._fn("check_parameters")(ctypes.byref(self.params(p, A)))
+
+    def frequency_roots(self, p: PhysicalParameters | Sequence[float], A: float = 0.0
+                        ) -> tuple[int, list[float]]:
+        w = (ctypes.c_double * max(1, self.abi.MAX_FREQUENCIES))()
+        n = ctypes.c_int(0)
+        st = self._fn("frequency_roots")(ctypes.byref(self.params(p, A)), w, ctypes.byref(n))
+        return st, list(w[: n.value]) if st == 0 else []
+
+    def unstable_roots_at_zero_delay(self, p: PhysicalParameters | Sequence[float],
+                                     A: float = 0.0) -> int:
+        n = ctypes.c_int(0)
+        st = self._fn("unstable_roots_at_zero_delay")(ctypes.byref(self.params(p, A)),
+                                                      ctypes.byref(n))
+        if st != 0:
+            raise BalanceError(f"{self.prefix}_unstable_roots_at_zero_delay", st,
+                               self.status_name(st))
+        return n.value
+
+    def crossings(self, p: PhysicalParameters | Sequence[float], tau_max: float,
+                  A: float = 0.0, capacity: int = 256) -> tuple[int, list[dict]]:
+        """All crossings up to tau_max as dicts of the crossing struct (grows the buffer)."""
+        cr = self.structs[f"{self.prefix}_crossing"]
+        pp = ctypes.byref(self.params(p, A))
+        while True:
+            buf = (cr * capacity)()
+            n = ctypes.c_int(0)
+            st = self._fn("crossings")(pp, float(tau_max), buf, capacity, ctypes.byref(n))
+            if st == 6 and n.value > capacity:  # BUFFER_TOO_SMALL
+                capacity = n.value
+                continue
+            rows = [{f: getattr(buf[i], f) for f, _ in cr._fields_}
+                    for i in range(min(n.value, capacity))]
+            return st, rows
+
+    def hopf_point(self, p: PhysicalParameters | Sequence[float], tau_max: float,
+                   A: float = 0.0) -> tuple[int, dict]:
+        """(status, the hopf_result struct as a dict, empty unless status is OK)."""
+        st_t = self.structs[f"{self.prefix}_hopf_result"]
+        out = st_t()
+        st = self._fn("hopf_point")(ctypes.byref(self.params(p, A)), float(tau_max),
+                                    ctypes.byref(out))
+        return st, ({f: getattr(out, f) for f, _ in st_t._fields_} if st == 0 else {})
+
+    def scaled_rhs(self, p: PhysicalParameters | Sequence[float], A: float,
+                   *states_and_tau: float) -> float:
+        """d^2phi/dT^2 of the full model (states in abi.STATES order, then tau)."""
+        r = self.call("scaled_rhs", p, *states_and_tau, A=A)
+        if not r.ok:
+            raise BalanceError(f"{self.prefix}_scaled_rhs", r.status, r.name)
+        return r.values["x_ddot"]
+
+
+@cache
+def load_model(desc: object, flags: tuple[str, ...] = STRICT_FLAGS) -> ModelLibrary:
+    """Build (if needed) and load the C library of a model description; cached per process."""
+    source_dir = model_source_dir(desc)
+    prefix = source_dir.name
+    sources, headers, library, _ = model_files(prefix)
+    path = build_shared_library(flags, source_dir=source_dir, sources=sources,
+                                headers=headers, library=library)
+    return ModelLibrary(path, source_dir, prefix)

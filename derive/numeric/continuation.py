@@ -317,6 +317,11 @@ def continue_branch(params: PhysicalParameters | ModelFunctions,
             if h < options.min_step:
                 reason, detail = "no convergence", (f"Newton failed at the minimum step near "
                                                     f"tau={u[-1]:.9g} s, period={u[-2]:.6g} s")
+                if u[-2] > options.adapt_above * hopf.period:
+                    # near the homoclinic orbit tau hardly moves: step in the period instead
+                    more, reason, detail = _period_steps(system, u, options, hopf, progress,
+                                                         options.max_points - len(points))
+                    points += more
                 break
             continue
         if options.tau_max is not None and new[-1] >= options.tau_max:
@@ -380,6 +385,60 @@ def continue_branch(params: PhysicalParameters | ModelFunctions,
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
                     saddles=saddles, detail=detail, saddle_roots=saddle_roots)
     return Branch(hopf=hopf, points=tuple(points), end=end)
+
+
+def _adapted(system: CollocationSystem, u: np.ndarray, tol: float
+             ) -> tuple[CollocationSystem, np.ndarray]:
+    """The orbit u re-solved on a mesh adapted to it (same tau), or unchanged if that fails."""
+    o = Orbit.from_vector(system.mesh, u)
+    mesh = adapted_mesh(system.mesh, o.phi, o.psi, 2 * np.pi / o.period)
+    trial = CollocationSystem(system.model, mesh)
+    try:
+        moved, _ = orbit_at_tau(trial, remesh_vector(system.mesh, mesh, u), float(u[-1]), tol=tol)
+    except (NoConvergence, RuntimeError, ValueError):
+        return system, u
+    same = (abs(Orbit.from_vector(mesh, moved).amplitude / o.amplitude - 1) < 0.1
+            and abs(moved[-2] / o.period - 1) < 0.5)
+    return (trial, moved) if same else (system, u)
+
+
+def _period_steps(system: CollocationSystem, u: np.ndarray, options: ContinuationOptions,
+                  hopf: HopfPoint, progress: Callable[[BranchPoint], None] | None,
+                  budget: int) -> tuple[list[BranchPoint], str, str]:
+    """Continue with the period as the parameter (tau free) once the arclength steps stall
+    near the homoclinic orbit, where tau is nearly constant and the period grows without
+    bound; the mesh is re-adapted at every point.  Returns (points, end reason, detail)."""
+    points: list[BranchPoint] = []
+    row = np.zeros(u.size)
+    row[-2] = 1.0
+    q = 0.02
+    while len(points) < budget:
+        target = u[-2] * (1.0 + q)
+        guess = u.copy()
+        guess[-2] = target
+        w = _weights(system.mesh, 2 * np.pi / target, options.period_weight)
+        try:
+            new, its = newton_correct(system, guess, u, row, target, w, options.newton_tol,
+                                      options.newton_maxiter)
+            if abs(new[-1] / u[-1] - 1) > 1e-2:
+                raise NoConvergence("tau jumped")
+        except (NoConvergence, RuntimeError, ValueError):
+            q *= 0.5
+            if q < 1e-4:
+                return points, "no convergence", (
+                    f"Newton failed at fixed period near tau={u[-1]:.9g} s, "
+                    f"period={u[-2]:.6g} s")
+            continue
+        system, u = _adapted(system, new, options.newton_tol)
+        points.append(_point(system, u, its, options.floquet, options.floquet_trust, True))
+        if progress:
+            progress(points[-1])
+        if u[-2] > options.period_max:
+            return points, "period diverging", (
+                f"period passed {options.period_max:g} s: the orbit approaches the saddle "
+                "equilibria created by the torque saturation (last part stepped in the period)")
+        q = min(2 * q, 0.1) if its <= 3 else q
+    return points, "max_points", f"stopped after {options.max_points} points"
 
 
 def orbit_at_tau(system: CollocationSystem, guess: np.ndarray, tau: float,

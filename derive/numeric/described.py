@@ -62,8 +62,9 @@ def described_functions(desc: ModelDescription, params: PhysicalParameters,
                         accel: float = 0.0, source: str = "generated") -> ModelFunctions:
     """The numeric model of a description: original-time acceleration and its derivatives.
 
-    ``source`` is ``generated`` (the generated CasADi module of the model, when the model is
-    shipped and its module exists) or ``sympy`` (lambdified from the derivation).
+    ``source`` is ``generated`` (the generated CasADi module generated/<model>/, for a
+    shipped model; other descriptions fall back to SymPy) or ``sympy`` (lambdified from the
+    derivation).
     """
     check_acceleration_gain(desc, accel)
     if source not in ("generated", "sympy"):
@@ -84,12 +85,22 @@ def _functions(desc: ModelDescription, params: PhysicalParameters, accel: float,
 
 def _generated_source(desc: ModelDescription, params: PhysicalParameters,
                       accel: float) -> ca.Function | None:
-    """``scaled_rhs`` of generated/<model>/ with the parameters fixed, if it is there."""
-    try:
-        from derive.codegen import model_backend
-    except ImportError:
+    """``scaled_rhs`` of generated/<model>/ (shipped models only) with p and A fixed."""
+    from derive import description
+
+    if desc.name not in description.shipped_models() or description.load(desc.name) != desc:
         return None
-    return model_backend.scaled_rhs_function(desc, params, accel)
+    from derive.codegen.casadi_backend import model_functions, pvec
+    from derive.codegen.loader import model_source_dir
+
+    if not (model_source_dir(desc) / f"{desc.name}_casadi.py").exists():
+        return None
+    mod = model_functions(desc)
+    f = mod.function("scaled_rhs")
+    names = list(f.name_in())[2:]  # after p and A: the states, then tau
+    sx = [ca.SX.sym(n) for n in names]
+    return ca.Function("scaled_acceleration", sx, [f(ca.DM(pvec(params)), accel, *sx)],
+                       names, ["acc"])
 
 
 def rightmost_roots(desc: ModelDescription, params: PhysicalParameters, tau: float,

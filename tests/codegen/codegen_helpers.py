@@ -79,3 +79,73 @@ class References:
         self.mp_harmonic = (f(c15, S.omega, modules="mpmath"),
                             f(s16, S.omega, modules="mpmath"))
         self.mp_sensitivity = f(Fq.root_sensitivity(), S.lam, S.tau, modules="mpmath")
+
+
+# --- per-model code (tests/codegen/test_model_codegen.py) -----------------------------------
+#: relative tolerance of the model closed forms (C and CasADi vs lambdified SymPy)
+MODEL_RTOL = 1e-12
+
+
+def model_points(desc, n: int, seed: int) -> list[tuple[PhysicalParameters, float]]:
+    """n random (parameters, acceleration gain A) for a model; A = 0 without an acceleration
+    channel, else uniform in [-0.4, 0.4]."""
+    rng = np.random.default_rng(seed)
+    accel = rng.uniform(-0.4, 0.4, n) if desc.neutral else np.zeros(n)
+    return list(zip(random_parameters(n, seed), (float(a) for a in accel), strict=True))
+
+
+def rel_error(got, want) -> float:
+    """Normwise relative difference max |got - want| / max |want| (scalars, complex, arrays)."""
+    g = np.ravel(np.asarray(got, dtype=complex))
+    w = np.ravel(np.asarray(want, dtype=complex))
+    return float(np.max(np.abs(g - w)) / max(float(np.max(np.abs(w))), 1e-300))
+
+
+class ModelReferences:
+    """Lambdified SymPy of a model's quantities (derive.model_analysis.model_quantities), with
+    the few derived forms the generated functions also output (derivatives of D, D on the
+    imaginary axis, the coefficients of E1 in x, D at tau = 0)."""
+
+    def __init__(self, desc) -> None:
+        import sympy as sp
+
+        from derive import generalised as G
+        from derive import symbols as S
+        from derive.model_analysis import ARGS, evaluators, model_quantities
+
+        self.desc = desc
+        self.evaluators = evaluators(desc)
+        q = model_quantities(desc)
+        d = q["characteristic"].expr
+
+        def f(expr, *args):
+            return sp.lambdify((*ARGS, *args), expr, modules="numpy", cse=True)
+
+        self.d_lambda = f(sp.diff(d, S.lam), S.lam, S.tau)
+        self.d_tau = f(sp.diff(d, S.tau), S.lam, S.tau)
+        on_axis = d.subs(S.lam, sp.I * S.omega)
+        self.on_axis = f((on_axis, sp.diff(on_axis, S.omega), sp.diff(on_axis, S.tau)),
+                         S.omega, S.tau)
+        self.e1_coefficients = [f(c, S.omega, G.a_plus_b, S.F_r)
+                                for c in sp.Poly(q["E1"].expr, G.x_cos).all_coeffs()]
+        poly = sp.Poly(sp.expand(d.subs(S.tau, 0)), S.lam)
+        self.zero_delay = f(tuple(poly.coeff_monomial(m) for m in (S.lam**2, S.lam, 1)))
+
+    def at(self, p: PhysicalParameters, A: float):
+        """ev(name, *args): the lambdified quantity ``name`` at (p, A)."""
+        values = [np.float64(v) for v in (*pvec(p), A)]
+
+        def ev(name: str, *args):
+            with np.errstate(all="ignore"):
+                return self.evaluators[name](*values, *args)
+
+        return ev
+
+
+_MODEL_REFS: dict = {}
+
+
+def model_references(desc) -> ModelReferences:
+    if desc not in _MODEL_REFS:
+        _MODEL_REFS[desc] = ModelReferences(desc)
+    return _MODEL_REFS[desc]

@@ -59,3 +59,18 @@ def test_check_mode_reports_a_stale_tree(tmp_path):
     (tmp_path / "c" / "balance.c").write_text("stale\n")
     (tmp_path / "c" / "extra.c").write_text("extra\n")
     assert main(["derive", "--check", "--output", str(tmp_path)]) == 1
+
+
+def test_every_shipped_model_has_a_folder_and_stale_ones_are_reported(tmp_path):
+    from derive import description
+    from derive.codegen.cli import main
+
+    generate(tmp_path)
+    suffixes = (".h", ".c", "_roots.c", "_abi.py", "_casadi.py")
+    for name in description.shipped_models():
+        assert sorted(f.name for f in (tmp_path / name).iterdir()) == \
+            sorted(f"{name}{s}" for s in suffixes)
+        assert main(["derive", "--check", "--model", name, "--output", str(tmp_path)]) == 0
+    (tmp_path / "paper" / "paper_roots.c").write_text("stale\n")
+    assert main(["derive", "--check", "--model", "paper", "--output", str(tmp_path)]) == 1
+    assert main(["derive", "--check", "--output", str(tmp_path)]) == 1

@@ -1,0 +1,276 @@
+# generated from templates/model/MODEL_abi.py.jinja — do not edit
+"""The ABI of delays_1_1_1.h as plain data, for the ctypes loader (derive.codegen.loader)."""
+
+PREFIX = "delays_1_1_1"
+
+#: status value -> (name, meaning)
+STATUSES = {
+    0: (
+        "OK",
+        "success; every output is finite",
+    ),
+    1: (
+        "INVALID_ARGUMENT",
+        "a NULL pointer, or a scalar argument outside its domain",
+    ),
+    2: (
+        "INVALID_PARAMETER",
+        "the physical parameters have no meaning (delays_1_1_1_check_parameters)",
+    ),
+    3: (
+        "NONFINITE",
+        "the result overflowed or is undefined (division by zero) at this point",
+    ),
+    4: (
+        "NO_SOLUTION",
+        "the requested quantity does not exist here (e.g. (36) below tau_c)",
+    ),
+    5: (
+        "NO_CROSSING",
+        "no loss of stability for 0 < tau <= tau_max",
+    ),
+    6: (
+        "BUFFER_TOO_SMALL",
+        "more crossings than the buffer holds (count says how many)",
+    ),
+    7: (
+        "LIMIT_REACHED",
+        "more than DELAYS_1_1_1_MAX_CROSSINGS crossings below tau_max",
+    ),
+}
+
+PARAMETER_FIELDS = (
+    "k_t",
+    "mg",
+    "l",
+    "J_A",
+    "k_f",
+    "F",
+    "P",
+    "D",
+    "alpha",
+)
+
+#: the states of delays_1_1_1_scaled_rhs, in argument order (then tau)
+STATES = (
+    "x_0",
+    "x_1",
+    "v_1",
+)
+
+#: struct name -> ((field, C type), ...)
+STRUCTS = {
+    "delays_1_1_1_derived": (
+        ("a", "double"),
+        ("b", "double"),
+        ("F_r", "double"),
+    ),
+    "delays_1_1_1_characteristic": (
+        ("value_re", "double"),
+        ("value_im", "double"),
+        ("d_lambda_re", "double"),
+        ("d_lambda_im", "double"),
+        ("d_tau_re", "double"),
+        ("d_tau_im", "double"),
+    ),
+    "delays_1_1_1_on_axis": (
+        ("value_re", "double"),
+        ("value_im", "double"),
+        ("d_omega_re", "double"),
+        ("d_omega_im", "double"),
+        ("d_tau_re", "double"),
+        ("d_tau_im", "double"),
+    ),
+    "delays_1_1_1_quadratic": (
+        ("c_2", "double"),
+        ("c_1", "double"),
+        ("c_0", "double"),
+    ),
+    "delays_1_1_1_hopf": (
+        ("re_gamma", "double"),
+        ("im_gamma", "double"),
+        ("re_delta", "double"),
+        ("im_delta", "double"),
+    ),
+    "delays_1_1_1_hopf_direct": (
+        ("re_gamma", "double"),
+        ("im_gamma", "double"),
+        ("re_delta", "double"),
+        ("im_delta", "double"),
+    ),
+    "delays_1_1_1_crossing": (
+        ("tau", "double"),
+        ("omega", "double"),
+        ("re_dlambda_dtau", "double"),
+        ("direction", "int"),
+        ("branch", "int"),
+    ),
+    "delays_1_1_1_hopf_result": (
+        ("tau_c", "double"),
+        ("omega_c", "double"),
+        ("re_gamma", "double"),
+        ("im_gamma", "double"),
+        ("re_delta", "double"),
+        ("im_delta", "double"),
+        ("re_gamma_direct", "double"),
+        ("im_gamma_direct", "double"),
+        ("re_delta_direct", "double"),
+        ("im_delta_direct", "double"),
+        ("supercritical", "int"),
+        ("branch", "int"),
+        ("unstable_roots_at_zero_delay", "int"),
+    ),
+}
+
+#: closed-form function -> (takes parameters, scalar arguments, output struct or None,
+#: output array or None, outputs)
+FUNCTIONS = {
+    "delays_1_1_1_derived_parameters": (
+        True,
+        (
+        ),
+        "delays_1_1_1_derived",
+        None,
+        (
+            "a",
+            "b",
+            "F_r",
+        ),
+    ),
+    "delays_1_1_1_frequency_coefficients": (
+        True,
+        (
+        ),
+        None,
+        "coefficients",
+        (
+            "c_0",
+            "c_1",
+            "c_2",
+            "c_3",
+            "c_4",
+        ),
+    ),
+    "delays_1_1_1_elimination_coefficients": (
+        True,
+        (
+            "omega",
+        ),
+        None,
+        "coefficients",
+        (
+            "e_0",
+            "e_1",
+        ),
+    ),
+    "delays_1_1_1_characteristic_function": (
+        True,
+        (
+            "tau",
+            "lambda_re",
+            "lambda_im",
+        ),
+        "delays_1_1_1_characteristic",
+        None,
+        (
+            "value_re",
+            "value_im",
+            "d_lambda_re",
+            "d_lambda_im",
+            "d_tau_re",
+            "d_tau_im",
+        ),
+    ),
+    "delays_1_1_1_characteristic_on_axis": (
+        True,
+        (
+            "omega",
+            "tau",
+        ),
+        "delays_1_1_1_on_axis",
+        None,
+        (
+            "value_re",
+            "value_im",
+            "d_omega_re",
+            "d_omega_im",
+            "d_tau_re",
+            "d_tau_im",
+        ),
+    ),
+    "delays_1_1_1_root_sensitivity": (
+        True,
+        (
+            "tau",
+            "lambda_re",
+            "lambda_im",
+        ),
+        None,
+        None,
+        (
+            "re_dlambda_dtau",
+            "im_dlambda_dtau",
+        ),
+    ),
+    "delays_1_1_1_zero_delay_polynomial": (
+        True,
+        (
+        ),
+        "delays_1_1_1_quadratic",
+        None,
+        (
+            "c_2",
+            "c_1",
+            "c_0",
+        ),
+    ),
+    "delays_1_1_1_hopf_coefficients": (
+        True,
+        (
+            "omega_c",
+            "tau_c",
+        ),
+        "delays_1_1_1_hopf",
+        None,
+        (
+            "re_gamma",
+            "im_gamma",
+            "re_delta",
+            "im_delta",
+        ),
+    ),
+    "delays_1_1_1_hopf_coefficients_direct": (
+        True,
+        (
+            "omega_c",
+            "tau_c",
+        ),
+        "delays_1_1_1_hopf_direct",
+        None,
+        (
+            "re_gamma",
+            "im_gamma",
+            "re_delta",
+            "im_delta",
+        ),
+    ),
+    "delays_1_1_1_scaled_rhs": (
+        True,
+        (
+            "x_0",
+            "x_1",
+            "v_1",
+            "tau",
+        ),
+        None,
+        None,
+        (
+            "x_ddot",
+        ),
+    ),
+}
+
+MAX_CROSSINGS = 100000
+FREQUENCY_DEGREE = 4
+ELIMINATION_DEGREE = 1
+MAX_FREQUENCIES = 2
