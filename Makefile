@@ -28,8 +28,18 @@ derive: $(STAMP)
 check-generated: $(STAMP)
 	$(PY) -m derive derive --check
 
-## c: static library and example program from generated/c
-c: $(BUILD_C)/libbalance.a $(BUILD_C)/example_control_loop
+MODELS := $(basename $(notdir $(wildcard derive/models/*.toml)))
+
+## c: static library and example program from generated/c, and one library per shipped model
+c: $(BUILD_C)/libbalance.a $(BUILD_C)/example_control_loop $(MODELS:%=$(BUILD_C)/lib%.a)
+
+$(BUILD_C)/models/%.o: generated/%.c
+	@mkdir -p $(dir $@)
+	cc $(C_STRICT) -c $< -o $@
+
+.SECONDEXPANSION:
+$(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/models/%/$$*_roots.o
+	ar rcs $@ $^
 
 $(BUILD_C)/%.o: generated/c/%.c generated/c/balance.h
 	@mkdir -p $(BUILD_C)
