@@ -315,4 +315,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     register(sub)
     args = parser.parse_args(argv)
-    return int(args.func(args))
+    try:
+        return int(args.func(args))
+    except ValueError as exc:  # DescriptionError, BuildError, bad output directory
+        print(f"error: {str(exc).splitlines()[0]}", file=sys.stderr)
+        return 2
