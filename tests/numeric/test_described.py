@@ -107,7 +107,7 @@ def test_cubic_coefficient_from_orbits_alone(case):
         dts.append(o.tau - hopf.tau_c)
     fit = np.polyfit(np.array(amps) ** 2, np.array(dts), 3)
     re_delta = -4 * hopf.tau_c * hopf.crossing_speed * fit[-2]
-    assert abs(re_delta / r.delta.real - 1) <= 2e-4, (re_delta, r.delta.real)
+    assert abs(re_delta / r.delta.real - 1) <= 2e-6, (re_delta, r.delta.real)  # measured <= 4.3e-7
 
 
 def test_branch_ends_at_the_saddles(case):
