@@ -62,7 +62,7 @@ lint: $(STAMP)
 audit: $(STAMP)
 	$(PY) -m derive audit
 
-## figures: regenerate docs/figures (Figs. 2-8)
+## figures: regenerate docs/figures (Figs. 2-8 and the model comparison)
 figures: $(STAMP)
 	$(PY) -m derive figures
 

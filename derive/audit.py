@@ -1,16 +1,20 @@
 """The audit report: for every printed formula of the paper, does it agree with the derivation?
 
 ``build_report()`` runs the checks (the same functions the tests run: derive.comparison, the
-two-route comparison, Table 2, the DDE-BIFTOOL Hopf point) and returns the report as markdown.
+two-route comparison, Table 2, the DDE-BIFTOOL Hopf point, the continuation, every shipped
+model description) and returns the report as markdown.
 It lists every check it made, including those that passed.  Deterministic: no dates, fixed
 number formats.  Writing the file is the command line's job (``python -m derive audit``).
 """
 
 from __future__ import annotations
 
+import functools
+import itertools
 import json
 import math
 import pathlib
+import textwrap
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +23,7 @@ import sympy as sp
 from derive import comparison as C
 from derive import paper
 from derive import symbols as S
-from derive.analysis import analyze, evaluate, random_hopf_points
+from derive.analysis import HopfAnalysis, analyze, evaluate, random_hopf_points
 from derive.expressions import nonlinear_coefficients
 from derive.linear import derived_parameters
 from derive.parameters import POINT_M
@@ -127,12 +131,216 @@ def _continuation_section(reference: pathlib.Path | None) -> list[str]:
         "to 1 − cos(π/160) ≈ 1.9e-4 on 160 points per period).",
         "",
         f"End of the branch: {end.reason}; {end.detail}. The period passes "
-        f"{ContinuationOptions().period_max:g} s at τ ≈ {end.tau_blowup:.7f} s; saddle equilibria "
+        f"{ContinuationOptions().period_max:g} s at τ ≈ {end.tau_blowup:.6f} s (its last digits "
+        "depend on the step sequence); saddle equilibria "
         f"φ* = ±{end.saddles[0]:.10f} rad." if end.tau_blowup is not None else
         f"End of the branch: {end.reason}; {end.detail}.",
         "",
     ]
     return lines
+
+
+@dataclass(frozen=True)
+class ModelRow:
+    """One shipped model description at point M: the symbolic analysis, the numeric Hopf
+    point, the amplitude law against collocation and the end of the branch."""
+
+    name: str
+    delays: str  #: foot:position:velocity[:acceleration], multiples of tau
+    neutral: bool
+    accel: float  #: acceleration gain A (0 for retarded models)
+    position_delay: int  #: n of the position feedback delay n tau
+    frequency_degree: int
+    analysis: HopfAnalysis
+    numeric_tau_c: float
+    law_dtau: float  #: tau - tau_c (s) of the orbit closest to tau_c
+    law_error: float  #: collocation amplitude / (36) - 1 there
+    saddle: float  #: the saddle equilibrium phi* > 0 (rad) of the saturated torque
+    saddle_tau: float  #: tau (s) where the amplitude reaches SADDLE_LEVEL phi*
+    last_amplitude: float  #: amplitude (rad) of the last orbit of the branch
+    end_reason: str  #: why the continuation stopped (not tabulated: see _models_section)
+    end_tau: float  #: tau (s) of the period blow-up, else of the last point
+    end_period: float  #: period (s) of the last point
+
+    @property
+    def tau_c_difference(self) -> float:
+        """|numeric tau_c / analytic tau_c - 1|."""
+        return abs(self.numeric_tau_c / self.analysis.tau_c - 1)
+
+    @property
+    def route_difference(self) -> float:
+        """|Delta (multiple scales) - Delta (independent route)| / |Delta|."""
+        a = self.analysis
+        return abs(a.delta - a.delta_direct) / abs(a.delta)
+
+
+CHANNEL_ORDER = ("foot", "position", "velocity", "acceleration")
+#: the branch "ends" (for the table) where max|phi| reaches this fraction of phi*: there the
+#: period is ~10 s and tau agrees to ~1e-8 between right-hand-side sources, while how and
+#: where beyond it the continuation stops changes with the last bits of the arithmetic
+SADDLE_LEVEL = 0.99
+
+
+def _tau_at_amplitude(branch, level: float) -> float:
+    """tau (s) where the branch's amplitude first reaches ``level`` (linear in between)."""
+    taus = np.array([p.tau for p in branch.points])
+    amps = np.array([p.amplitude for p in branch.points])
+    i = int(np.argmax(amps >= level))
+    if amps[i] < level or i == 0:
+        return math.nan
+    return float(taus[i - 1] + (level - amps[i - 1]) / (amps[i] - amps[i - 1])
+                 * (taus[i] - taus[i - 1]))
+
+
+@functools.cache
+def model_rows() -> tuple[ModelRow, ...]:
+    """Every shipped description (:mod:`derive.description`) at point M, its default A."""
+    from derive import description as Dm
+    from derive.model_analysis import analyze_model, model_quantities
+    from derive.numeric import checks
+    from derive.numeric.continuation import ContinuationOptions, continue_branch
+    from derive.numeric.described import described_functions
+    from derive.numeric.linear import hopf_point
+
+    rows = []
+    for name in Dm.shipped_models():
+        desc = Dm.load(name)
+        accel = desc.default_values().get("A", 0.0)
+        r = analyze_model(desc, POINT_M, accel, 2.0)
+        model = described_functions(desc, POINT_M, accel)
+        hopf = hopf_point(model)
+        orbits = checks.small_orbits(model, hopf, 4 * r.gamma.real / -r.delta.real)
+        dt, amp = orbits[-1]
+        # Floquet multipliers skipped: stability is not in the table, and ~15 % faster
+        branch = continue_branch(model, ContinuationOptions(floquet=False), hopf=hopf)
+        end = branch.end
+        rows.append(ModelRow(
+            name=name,
+            delays=":".join(str(desc.delay_of(s)) for s in CHANNEL_ORDER if desc.delay_of(s)),
+            neutral=desc.neutral, accel=accel if desc.neutral else 0.0,
+            position_delay=desc.delay_of("position") or 0,
+            frequency_degree=int(model_quantities(desc)["frequency_degree"].expr),
+            analysis=r, numeric_tau_c=hopf.tau_c, law_dtau=float(dt),
+            law_error=float(amp / (r.amplitude_coefficient * math.sqrt(dt)) - 1),
+            saddle=end.saddles[0],
+            saddle_tau=_tau_at_amplitude(branch, SADDLE_LEVEL * end.saddles[0]),
+            last_amplitude=branch.points[-1].amplitude,
+            end_reason=end.reason,
+            end_tau=end.tau_blowup if end.tau_blowup is not None else end.tau,
+            end_period=end.period))
+    return tuple(rows)
+
+
+def _small(x: float, floor: float = 1e-12) -> str:
+    """A relative difference: below ``floor`` (round-off) as a bucket, else two digits, so
+    the report does not change with the last bits of a machine's arithmetic."""
+    return f"< {floor:.0e}" if x < floor else f"{x:.1e}"
+
+
+def _branch_end(row: ModelRow) -> str:
+    at_saddle = abs(row.last_amplitude / row.saddle - 1) <= 1e-3
+    return f"{row.saddle_tau:.4f}" + (" (→ φ*)" if at_saddle else " (**not at φ***)")
+
+
+def _models_section(rows: tuple[ModelRow, ...]) -> list[str]:
+    from derive.numeric.continuation import ContinuationOptions
+
+    lines = [
+        "## Model descriptions (other delay ratios, acceleration feedback)",
+        "",
+        "Every shipped description of `derive/models/` at point M (body of Table 1, P = 10,",
+        "D = 3, F = 0.0083, α = 15 Nm; A its default), delays as multiples of the base delay",
+        "τ. Symbolic route (`derive/generalised.py`): τ_c from the frequency polynomial",
+        "(degree: that of its polynomial, the analogue of the octic (17)), γ, Δ by multiple",
+        "scales, compared with the independent route for Δ. Numeric route (`derive/numeric`):",
+        "the Hopf point from spectral roots and Newton on the characteristic function of the",
+        "linearised full model, the collocation orbit nearest τ_c against (36), and the branch",
+        "to its end.",
+        "",
+        "| model | delays foot:pos:vel[:acc] | neutral | degree | τ_c (s) | ω_c (rad/s) | f (Hz)"
+        " | Re γ | Re Δ | type | Δ two routes | τ_c numeric | (36) ratio − 1 | branch end τ (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for row in rows:
+        r = row.analysis
+        name = f"`{row.name}`" + (f" (A = {row.accel:g})" if row.neutral else "")
+        lines.append(
+            f"| {name} | {row.delays} | {'yes' if row.neutral else 'no'} | "
+            f"{row.frequency_degree} | {r.tau_c:.6f} | {r.omega_c:.4f} | {r.freq_hz:.4f} | "
+            f"{r.gamma.real:.4f} | {r.delta.real:.2f} | {r.criticality} | "
+            f"{_small(row.route_difference)} | {_small(row.tau_c_difference)} | "
+            f"{row.law_error:+.1e} | {_branch_end(row)} |")
+    dts = sorted({f"{row.law_dtau:.0e}" for row in rows})
+    saddles = ", ".join(sorted({f"{row.saddle:.6f}" for row in rows})) + " rad"
+    if "," not in saddles:
+        saddles += " (every model)"
+    lines += [
+        "",
+        *textwrap.wrap(
+            "Δ two routes: |Δ_ms − Δ_direct| / |Δ|; τ_c numeric: |τ_c numeric / τ_c − 1|; "
+            "(36) ratio − 1: collocation amplitude / ρ of (36) − 1 at τ − τ_c ≈ "
+            f"{', '.join(dts)} s; branch end: τ where the amplitude max|φ| of the branch reaches "
+            f"{SADDLE_LEVEL:g} φ*, with φ* = {saddles} the saddle equilibria of the "
+            "saturated torque; → φ*: the last orbit lies within "
+            "1e-3 of φ*. Beyond that the period grows without bound while τ hardly moves; the "
+            f"continuation stops when the period passes {ContinuationOptions().period_max:g} s "
+            "or when Newton fails at a long period, and which of the two, and τ there in the "
+            "fifth digit, change with the last bits of the arithmetic (e.g. the generated "
+            "CasADi against the lambdified SymPy right-hand side), so they are not tabulated.",
+            92),
+        "",
+        *_models_discussion(rows),
+        "",
+    ]
+    return lines
+
+
+def _verb(before: float, after: float) -> str:
+    return "raises" if after > before else "lowers"
+
+
+def _rel(a: float, b: float) -> str:
+    return f"{(a / b - 1) * 100:+.1f} %"
+
+
+def _models_discussion(rows: tuple[ModelRow, ...]) -> list[str]:
+    """What the table shows about the foot-pressure delay ratio and acceleration feedback
+    (the paper's discussion proposes both); every number and comparison word comes from the
+    rows."""
+    retarded = sorted((r for r in rows if not r.neutral),
+                      key=lambda r: int(r.delays.split(":")[0]) / r.position_delay)
+    pd_delay = [r.position_delay * r.analysis.tau_c for r in retarded]
+    pairs = list(itertools.pairwise(pd_delay))
+    trend = ("decreases" if all(b < a for a, b in pairs) else
+             "increases" if all(b > a for a, b in pairs) else "changes non-monotonically")
+    freqs = [r.analysis.freq_hz for r in retarded]
+    kinds = " or ".join(sorted({str(r.analysis.criticality) for r in rows}))
+    ratios = ", ".join(f"{r.delays.split(':')[0]}:{r.position_delay}" for r in retarded)
+    text = (
+        f"Foot-pressure delay ratio (the retarded models, foot : position delay {ratios}): the "
+        "position and velocity feedback delay at the loss of stability, n_pos τ_c, is "
+        + ", ".join(f"{p:.3f}" for p in pd_delay)
+        + f" s; it {trend} as the foot-pressure delay approaches the position delay. The "
+        f"frequency stays within {min(freqs):.3f}–{max(freqs):.3f} Hz, and all "
+        f"{len(rows)} Hopf points are {kinds}."
+    )
+    base = {r.name: r for r in rows}
+    neutral = [r for r in rows if r.neutral]
+    if "paper" in base and neutral:
+        pr, ar = base["paper"], neutral[0]
+        p, q = pr.analysis, ar.analysis
+        text += (
+            f" Acceleration feedback A = {ar.accel:g} (`{ar.name}`, the paper's delays) "
+            f"{_verb(p.tau_c, q.tau_c)} τ_c from {p.tau_c:.4f} to {q.tau_c:.4f} s "
+            f"({_rel(q.tau_c, p.tau_c)}), {_verb(p.freq_hz, q.freq_hz)} f from "
+            f"{p.freq_hz:.3f} to {q.freq_hz:.3f} Hz and {_verb(-p.delta.real, -q.delta.real)} "
+            f"|Re Δ| from {-p.delta.real:.0f} to {-q.delta.real:.0f}; the coefficient of (36) "
+            f"thus goes from {p.amplitude_coefficient:.3f} to {q.amplitude_coefficient:.3f} "
+            f"rad/√s, and its branch reaches {SADDLE_LEVEL:g} φ* "
+            f"{1e3 * (ar.saddle_tau - q.tau_c):.1f} ms above τ_c (paper: "
+            f"{1e3 * (pr.saddle_tau - p.tau_c):.1f} ms)."
+        )
+    return textwrap.wrap(text, 92)
 
 
 def build_report(reference: pathlib.Path | None = None) -> str:
@@ -243,6 +451,7 @@ def build_report(reference: pathlib.Path | None = None) -> str:
         "",
         *_ddebiftool(reference),
         *_continuation_section(reference),
+        *_models_section(model_rows()),
         "## Conventions",
         "",
         "* γ and Δ are in the scaled time T = t/τ of (22), as in Table 2; γ is per second of",

@@ -335,11 +335,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     root = pathlib.Path(__file__).resolve().parents[1]
     p = sub.add_parser(
-        "figures", help="reproduce Figs. 2-8 as PNG and SVG",
+        "figures", help="reproduce Figs. 2-8 (and the model comparison) as PNG and SVG",
         description="Figures 2-8 of the paper from the derivation, the spectral root counts "
-        "and the continuation, into --output-dir (default docs/figures).")
+        "and the continuation, and the amplitude branches of every shipped model ('models'), "
+        "into --output-dir (default docs/figures).")
     p.add_argument("--output-dir", default=str(root / "docs" / "figures"), metavar="DIR")
-    p.add_argument("--only", default=None, metavar="LIST", help="e.g. 2,4,6")
+    p.add_argument("--only", default=None, metavar="LIST", help="e.g. 2,4,6 or models")
     p.set_defaults(func=_cmd_figures)
 
     p = sub.add_parser(

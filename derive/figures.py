@@ -1,4 +1,5 @@
-"""Figures 2-8 of the paper, reproduced from the derivation and the continuation.
+"""Figures 2-8 of the paper, reproduced from the derivation and the continuation, and the
+amplitude of every shipped model description (``models``: docs/figures/models_amplitude).
 
 Each ``figure_N`` returns a matplotlib Figure plus the data it shows; :func:`write_figures`
 saves PNG and SVG with fixed metadata, so regenerating does not churn the files.  The number
@@ -225,9 +226,84 @@ def figure_8(branch_fn=None) -> FigureResult:
     return _amplitude_figure("fig8_amplitude_alpha", variants, cap, branch_fn or _default_branch)
 
 
+def _model_branch(name: str):
+    """Analysis (frequency polynomial, gamma, Delta) and continuation of a shipped model
+    description at point M with its default A."""
+    from derive import description as Dm
+    from derive.model_analysis import analyze_model
+    from derive.numeric.continuation import ContinuationOptions, continue_branch
+    from derive.numeric.described import described_functions
+    from derive.numeric.linear import hopf_point
+
+    desc = Dm.load(name)
+    accel = desc.default_values().get("A", 0.0)
+    model = described_functions(desc, POINT_M, accel)
+    branch = continue_branch(model, ContinuationOptions(floquet=False), hopf=hopf_point(model))
+    return analyze_model(desc, POINT_M, accel, 2.0), branch
+
+
+def figure_models(branch_fn=None) -> FigureResult:
+    """Amplitude of the periodic orbit against tau for every shipped model description:
+    continuation of the full model and the amplitude law (36) of its own gamma, Delta."""
+    from derive.description import shipped_models
+
+    branch_fn = branch_fn or _model_branch
+    names = shipped_models()
+    fig, (ax, ax_near) = plt.subplots(1, 2, figsize=(8.0, 3.4), layout="constrained")
+    colors = plt.get_cmap("tab10")(np.arange(len(names)) % 10)
+    checks: list[str] = []
+    saddle = None
+    near = 0.004
+    top = 0.0
+    for name, color in zip(names, colors, strict=True):
+        r, branch = branch_fn(name)
+        if r.tau_c is None or r.amplitude_coefficient is None:
+            checks.append(f"{name}: no supercritical or subcritical Hopf point")
+            continue
+        taus = np.array([p.tau for p in branch.points])
+        amps = np.array([p.amplitude for p in branch.points])
+        if branch.end.saddles:
+            saddle = branch.end.saddles[0]
+        t_law = r.tau_c + np.linspace(0.0, float(np.max(taus)) - r.tau_c, 400)
+        law = r.amplitude_coefficient * np.sqrt(t_law - r.tau_c)
+        keep = law <= 1.15 * float(np.max(amps))
+        ax.plot(taus, amps, "-", color=color, lw=1.2, label=name)
+        ax.plot(t_law[keep], law[keep], "--", color=color, lw=0.9)
+        ax.plot([r.tau_c], [0.0], "^", color=color, ms=5, clip_on=False)
+        sel = taus <= r.tau_c + 1.5 * near
+        d_law = np.linspace(0.0, near, 200)
+        ax_near.plot(1e3 * (taus[sel] - r.tau_c), amps[sel], "-", color=color, lw=1.2,
+                     label=name)
+        top = max(top, float(np.max(amps[taus <= r.tau_c + near])),
+                  r.amplitude_coefficient * math.sqrt(near))
+        ax_near.plot(1e3 * d_law, r.amplitude_coefficient * np.sqrt(d_law), "--",
+                     color=color, lw=0.9)
+    if saddle is not None:
+        ax.axhline(saddle, color="0.4", lw=0.6, ls=":")
+        ax.text(0.62, saddle, "saddle equilibria $\\varphi^*$", va="top", ha="center",
+                fontsize=7, color="0.3", transform=ax.get_yaxis_transform())
+    ax.set_ylim(bottom=0.0)
+    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(6))
+    ax.set_xlabel("$\\tau$ (s)")
+    ax.set_ylabel("amplitude max$|\\varphi|$ (rad)")
+    ax.set_title("whole branch ($\\blacktriangle$: $\\tau_c$)")
+    ax_near.legend(frameon=False, fontsize=7, loc="upper left")
+    ax_near.set_xlim(0.0, 1e3 * near)
+    ax_near.set_ylim(0.0, 1.25 * top)
+    ax_near.set_xlabel("$\\tau - \\tau_c$ (ms)")
+    ax_near.set_title("near $\\tau_c$: continuation solid, (36) dashed")
+    cap = ("Amplitude of the periodic orbit against tau for every shipped model description "
+           "(derive/models: " + ", ".join(names) + "; point M, alpha = 15 Nm, A = 0.1 for "
+           "paper_acceleration): solid the collocation continuation of the full model "
+           "(40 intervals x degree 4), dashed the amplitude law (36) with the model's own "
+           "gamma, Delta; triangles tau_c; dotted the saddle equilibria of the torque "
+           "saturation where the branches end.")
+    return FigureResult("models_amplitude", fig, cap, checks)
+
+
 ALL_FIGURES: dict[str, Callable[[], FigureResult]] = {
     "2": figure_2, "3": figure_3, "4": figure_4, "5": figure_5,
-    "6": figure_6, "7": figure_7, "8": figure_8,
+    "6": figure_6, "7": figure_7, "8": figure_8, "models": figure_models,
 }
 
 

@@ -26,3 +26,25 @@ def test_resonant_cubic_coefficient_is_real_at_the_hopf_point():
 
     z = audit._num(C.compare("secular_31_cubic").derived, audit._point_m_substitution())
     assert abs(z.imag) <= 1e-12 * abs(z.real)
+
+
+def test_model_table_has_one_row_per_shipped_model():
+    """The model-description section: one row per shipped description, and the numbers in it
+    (computed, not parsed back) within their tolerances: numeric vs analytic tau_c, the two
+    routes to Delta, continuation vs (36) near tau_c, a branch that ends at the saddles."""
+    from derive import audit
+    from derive.description import shipped_models
+
+    text = (ROOT / "docs" / "audit.md").read_text()
+    section = text.split("## Model descriptions", 1)[1].split("\n## ", 1)[0]
+    table = [line for line in section.splitlines() if line.startswith("| `")]
+    names = shipped_models()
+    assert [line.split("`")[1] for line in table] == list(names)
+    rows = audit.model_rows()  # cached: shared with build_report above
+    assert tuple(r.name for r in rows) == names
+    for r in rows:
+        assert r.tau_c_difference <= 1e-12, (r.name, r.tau_c_difference)
+        assert r.route_difference <= 1e-12, (r.name, r.route_difference)
+        assert 0 < r.law_dtau <= 1e-5 and abs(r.law_error) <= 1e-3, (r.name, r.law_error)
+        assert abs(r.last_amplitude / r.saddle - 1) <= 1e-3, (r.name, r.last_amplitude)
+        assert r.analysis.tau_c < r.saddle_tau < r.analysis.tau_c + 0.05, (r.name, r.saddle_tau)

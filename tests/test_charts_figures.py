@@ -2,6 +2,7 @@
 
 import hashlib
 import json
+import pathlib
 import subprocess
 import sys
 
@@ -60,6 +61,39 @@ def test_figures_are_byte_reproducible(tmp_path):
         digests.append({f.name: hashlib.sha256(f.read_bytes()).hexdigest()
                         for f in sorted(d.iterdir())})
     assert digests[0] == digests[1] and len(digests[0]) == 2
+
+
+def test_models_figure_is_registered_and_reproducible(tmp_path):
+    """figure_models on stand-in branches (the real ones take ~20 s): byte-reproducible, one
+    curve pair per shipped model; the committed files exist."""
+    from types import SimpleNamespace
+
+    import matplotlib.pyplot as plt
+
+    from derive.description import shipped_models
+
+    def fake(name):
+        tau_c = 0.07 + 0.01 * (len(name) % 7)
+        pts = [SimpleNamespace(tau=tau_c + d, amplitude=0.2 * d ** 0.5)
+               for d in np.linspace(0.0, 0.01, 30)]
+        return (SimpleNamespace(tau_c=tau_c, amplitude_coefficient=0.2),
+                SimpleNamespace(points=pts, end=SimpleNamespace(saddles=(0.02,))))
+
+    assert figures.ALL_FIGURES["models"] is figures.figure_models
+    digests = []
+    for k in range(2):
+        d = tmp_path / str(k)
+        d.mkdir()
+        with plt.rc_context(figures.RC):
+            res = figures.figure_models(branch_fn=fake)
+            assert res.checks == [] and len(res.figure.axes[1].lines) == 2 * len(shipped_models())
+            figures.save(res, d)
+        digests.append({f.name: hashlib.sha256(f.read_bytes()).hexdigest()
+                        for f in sorted(d.iterdir())})
+    assert digests[0] == digests[1] and set(digests[0]) == {"models_amplitude.png",
+                                                            "models_amplitude.svg"}
+    committed = pathlib.Path(__file__).resolve().parents[1] / "docs" / "figures"
+    assert all((committed / name).is_file() for name in digests[0])
 
 
 def test_chart_cli_csv_json(tmp_path):
