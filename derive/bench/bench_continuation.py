@@ -5,7 +5,8 @@ Times, for point M at the DDE-BIFTOOL resolution (40 intervals x degree 4):
   * the periodic-orbit branch from tau_c to the period blow-up, with Floquet multipliers of
     every point, goal <= 3 s for the 75-point branch DDE-BIFTOOL took 67 s for.
 The one-off construction of the CasADi functions from the SymPy expression is timed separately
-(it is shared by everything and is not part of either computation).
+(it is shared by everything and is not part of either computation).  Then the same two timings
+for every shipped model description (generated CasADi right-hand side of generated/<model>/).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from derive.numeric.collocation import CollocationOptions
 from derive.numeric.continuation import ContinuationOptions, continue_branch
 from derive.numeric.linear import hopf_point
 from derive.numeric.rhs import model_functions
-from derive.parameters import POINT_M
+from derive.parameters import POINT_M, PhysicalParameters
 
 #: DDE-BIFTOOL on Octave, same machine kind (../shared/reference/ddebiftool_point_M.json)
 DDEBIFTOOL_BRANCH_S = 67.1141
@@ -57,7 +58,28 @@ def main() -> int:
           f"tau={branch.end.tau_blowup}, saddles phi*=+-{branch.end.saddles}")
     print(f"  speed-up vs DDE-BIFTOOL: branch x{DDEBIFTOOL_BRANCH_S / (per_point * 75):.0f}, "
           f"Hopf x{DDEBIFTOOL_HOPF_S / t_hopf:.0f}")
+    _models(options)
     return 0
+
+
+def _models(options: ContinuationOptions) -> None:
+    from derive import description
+    from derive.numeric.described import described_functions
+
+    print("shipped model descriptions at point M (generated CasADi rhs), 40 x 4:")
+    for name in description.shipped_models():
+        desc = description.load(name)
+        params = PhysicalParameters().replace(**{k: v for k, v in desc.default_values().items()
+                                                 if k != "A"})
+        model = described_functions(desc, params, desc.default_values().get("A", 0.0))
+        hopf_point(model)
+        t_hopf, hopf = _best_of(3, lambda m=model: hopf_point(m))
+        t_branch, branch = _best_of(1, lambda m=model, h=hopf: continue_branch(m, options,
+                                                                               hopf=h))
+        far = max(p.period for p in branch.points)
+        print(f"  {name:20s} Hopf {t_hopf * 1e3:6.2f} ms (tau_c={hopf.tau_c:.9f} s)  branch "
+              f"{t_branch:6.2f} s, {len(branch.points)} points, longest period {far:5.1f} s, "
+              f"end: {branch.end.reason}")
 
 
 if __name__ == "__main__":
