@@ -169,6 +169,14 @@ def _cmd_chart(args: argparse.Namespace) -> int:
     from derive import charts, progress
 
     params = parameters_from_args(args)
+    model, accel = None, 0.0
+    if args.model is not None:
+        model, params, accel = model_from_args(args, params)
+        if args.kind == "pd" and None in (model.delay_of("position"),
+                                          model.delay_of("velocity")):
+            fail(f"model {model.name} lacks a position or velocity channel: no (P, D) chart")
+    elif args.A is not None:
+        fail("--A (acceleration gain) needs a --model with an acceleration channel")
     if args.format == "png" and not args.output:
         fail("--format png needs --output FILE.png")
     quiet = args.format != "png" and not args.output
@@ -179,7 +187,8 @@ def _cmd_chart(args: argparse.Namespace) -> int:
             fail("--P-range and --D-range need LOW < HIGH")
         with progress.status("computing the (P, D) chart", quiet=quiet):
             chart = charts.pd_chart(params, args.tau, (lo_p, hi_p), (lo_d, hi_d),
-                                    args.resolution, backend=args.backend)
+                                    args.resolution, backend=args.backend, model=model,
+                                    accel=accel)
         data = {"kind": "pd", "tau": args.tau, "params": params.as_dict(),
                 "static_boundary_P": chart.static_P, "P": chart.P.tolist(),
                 "D": chart.D.tolist(), "unstable_roots": chart.counts.tolist()}
@@ -194,7 +203,8 @@ def _cmd_chart(args: argparse.Namespace) -> int:
         values = np.linspace(lo, hi, args.points)
         sweep = charts.delay_sweep(
             params, name, values, tau_max=args.tau_max,
-            progress=lambda v: progress.track(v, f"sweeping {name}", len(values), quiet=quiet))
+            progress=lambda v: progress.track(v, f"sweeping {name}", len(values), quiet=quiet),
+            model=model, accel=accel)
 
         def fin(x: float) -> float | None:
             return float(x) if np.isfinite(x) else None
@@ -207,6 +217,9 @@ def _cmd_chart(args: argparse.Namespace) -> int:
         csv_rows = [",".join("" if not np.isfinite(v) else f"{v:.12g}" for v in row)
                     for row in zip(values, sweep.tau_c, sweep.omega_c, sweep.freq_hz,
                                    strict=True)]
+    if model is not None:
+        data["model"] = model.name
+        data["params"] = {**data["params"], **({"A": accel} if model.neutral else {})}
     if args.format == "json":
         text = json.dumps(data) + "\n"
     elif args.format == "csv":
@@ -324,7 +337,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="kf-tau / F-tau: largest tau searched, s (default 1)")
     p.add_argument("--backend", choices=("python", "c"), default="python",
-                   help="pd: count roots through numpy or the generated C (default python)")
+                   help="pd: count roots through numpy or the generated C (default python; "
+                   "with --model always the model's generated C)")
+    add_model_flags(p)
     p.add_argument("--format", choices=("csv", "json", "png"), default="csv")
     p.add_argument("--output", default=None, metavar="FILE",
                    help="write to FILE (default: stdout; png needs it)")

@@ -355,7 +355,8 @@ def chart_png(kind: str, data: dict, path: pathlib.Path) -> None:
             fig.colorbar(m, ax=ax, label="unstable roots")
             ax.set_xlabel("P (s$^{-2}$)")
             ax.set_ylabel("D (s$^{-1}$)")
-            ax.set_title(f"tau = {data['tau']:g} s")
+            ax.set_title(f"tau = {data['tau']:g} s"
+                         + (f" ({data['model']})" if data.get("model") else ""))
         else:
             name = "kf" if kind == "kf-tau" else "F"
             x = np.array(data[name], dtype=float)
@@ -364,5 +365,7 @@ def chart_png(kind: str, data: dict, path: pathlib.Path) -> None:
             ax.plot(x, y, color="#1f4e79")
             ax.set_xlabel("$k_f$ (Nm)" if name == "kf" else "F (kg$^{-1}$m$^{-2}$)")
             ax.set_ylabel("$\\tau_c$ (s)")
+            if data.get("model"):
+                ax.set_title(data["model"])
         fig.savefig(path, format="png", dpi=120, metadata={"Software": None})
         plt.close(fig)

@@ -114,6 +114,29 @@ def characteristic_function(desc: ModelDescription) -> sp.Expr:
 
 
 @cache
+def static_boundary(desc: ModelDescription) -> sp.Expr | None:
+    """The analogue of (12): the P at which lambda = 0 is a root (None without a position
+    channel)."""
+    if desc.delay_of("position") is None:
+        return None
+    (sol,) = sp.solve(characteristic_function(desc).subs(S.lam, 0), S.P)
+    return sol
+
+
+@cache
+def d_subdivision_curves(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr] | None:
+    """The analogue of (13), (14): (P, D) where lambda = i omega, omega != 0, is a root; D is
+    linear in P and D, its real and imaginary parts at lambda = i omega are solved for them
+    (None unless the description has position and velocity channels)."""
+    if desc.delay_of("position") is None or desc.delay_of("velocity") is None:
+        return None
+    expr = sp.expand_complex(characteristic_function(desc).subs(S.lam, sp.I * S.omega))
+    re, im = expr.as_real_imag()
+    sol = sp.solve([re, im], [S.P, S.D], dict=True)[0]
+    return sp.simplify(sol[S.P]), sp.simplify(sol[S.D])
+
+
+@cache
 def imaginary_axis_polynomials(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     """(R0, R1, I0, I1): D(i omega) = R0 + y R1 + i (I0 + y I1), polynomials in x and omega,
     written with c_ab = a + b and F_r = F k_f r_0 (the foot gain enters only through F_r)."""
@@ -270,9 +293,27 @@ def quantities(desc: ModelDescription) -> dict:
         "Delta": Quantity(delta_ms, (S.omega_c, S.tau_c), "(33)", "Delta (multiple scales)"),
         "gamma_direct": Quantity(gamma, (S.omega_c, S.tau_c), "(19)", "gamma"),
         "Delta_direct": Quantity(delta, (S.omega_c, S.tau_c), "(8)", "Delta"),
+        **_d_subdivision_quantities(desc),
         "scaled_rhs": Quantity(scaled_acceleration(desc), (*states(desc), S.tau), "(3)-like",
                                "d^2 phi/dT^2 of the full model, scaled time T = t/tau"),
     }
+
+
+def _d_subdivision_quantities(desc: ModelDescription) -> dict:
+    from derive.expressions import Quantity
+
+    par = dict(L.derived_parameters())
+    out = {}
+    static = static_boundary(desc)
+    if static is not None:
+        out["static_boundary_P"] = Quantity(static.subs(par), (), "(12)-like",
+                                            "P of the static boundary")
+    curves = d_subdivision_curves(desc)
+    if curves is not None:
+        for name, expr in zip(("P", "D"), curves, strict=True):
+            out[f"d_subdivision_{name}"] = Quantity(expr.subs(par), (S.omega, S.tau),
+                                                    "(13), (14)-like", f"{name}(omega)")
+    return out
 
 
 # --- multiple scales for a description (the paper's (24)-(33), generalised) ------------------
