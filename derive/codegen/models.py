@@ -286,13 +286,40 @@ class ModelSpecs:
             outputs=(Output("x_ddot", q.expr, "d^2phi/dT^2 (rad)"),),
             source=self._doc("scaled_rhs"))
 
+    def static_boundary(self) -> FunctionSpec | None:
+        if "static_boundary_P" not in self.quantities:
+            return None
+        return FunctionSpec(
+            name=self._name("static_boundary"), equation="analogue of (12)",
+            brief="Static boundary: the P at which lambda = 0 is a root (any D).",
+            details="", arguments=(),
+            outputs=(Output("P_static", self.quantities["static_boundary_P"].expr,
+                            "P of the static boundary (s^-2)"),),
+            source=self._doc("static_boundary_P"))
+
+    def d_subdivision(self) -> FunctionSpec | None:
+        if "d_subdivision_P" not in self.quantities:
+            return None
+        return FunctionSpec(
+            name=self._name("d_subdivision"), equation="analogue of (13), (14)",
+            brief="D-subdivision point: (P, D) for which lambda = i omega is a root.",
+            details="", arguments=(_arg("omega", S.omega, "positive", "frequency omega (rad/s)"),
+                                   _arg("tau", S.tau, "positive", "delay tau (s)")),
+            outputs=(Output("P_boundary", self.quantities["d_subdivision_P"].expr,
+                            "P(omega, tau) (s^-2)"),
+                     Output("D_boundary", self.quantities["d_subdivision_D"].expr,
+                            "D(omega, tau) (s^-1)")),
+            output_struct=self._name("pd_point"), source=self._doc("d_subdivision_P"))
+
     @cache  # noqa: B019 -- one instance per description (see specs())
     def all(self) -> tuple[FunctionSpec, ...]:
         """Every closed-form function of the model's C library, in header order."""
+        optional = (self.static_boundary(), self.d_subdivision())
         return (self.derived_parameters(), self.frequency_polynomial(),
                 self.elimination_polynomial(), self.characteristic(), self.on_axis(),
-                self.root_sensitivity(), self.zero_delay(), self.hopf(False), self.hopf(True),
-                self.scaled_rhs())
+                self.root_sensitivity(), self.zero_delay(),
+                *(f for f in optional if f is not None),
+                self.hopf(False), self.hopf(True), self.scaled_rhs())
 
 
 @cache

@@ -435,6 +435,79 @@ delays_1_1_1_status delays_1_1_1_zero_delay_polynomial(
     return DELAYS_1_1_1_OK;
 }
 
+delays_1_1_1_status delays_1_1_1_static_boundary(const delays_1_1_1_params *p, double *P_static)
+{
+    delays_1_1_1_status status;
+    if (p == NULL || P_static == NULL) {
+        return DELAYS_1_1_1_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != DELAYS_1_1_1_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = (1.0/J_A);
+    const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
+    if (!(isfinite(r_P_static))) {
+        return DELAYS_1_1_1_NONFINITE;
+    }
+    *P_static = r_P_static;
+    return DELAYS_1_1_1_OK;
+}
+
+delays_1_1_1_status delays_1_1_1_d_subdivision(
+    const delays_1_1_1_params *p,
+    double omega,
+    double tau,
+    delays_1_1_1_pd_point *out)
+{
+    delays_1_1_1_status status;
+    if (p == NULL || out == NULL) {
+        return DELAYS_1_1_1_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return DELAYS_1_1_1_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return DELAYS_1_1_1_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != DELAYS_1_1_1_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 7 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = omega*tau;
+    const double u2 = cos(u1);
+    const double u3 = (1.0/(k_f + k_t));
+    const double u4 = (1.0/J_A);
+    const double u5 = u4*(-k_t + l*mg);
+    const double u6 = (k_t*k_t)*u3*u4;
+    const double r_P_boundary = -F*k_f*k_t*u3 + u0*u2 + u2*u5 + u2*u6;
+    const double r_D_boundary = (u0 + u5 + u6)*sin(u1)/omega;
+    if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
+        return DELAYS_1_1_1_NONFINITE;
+    }
+    out->P_boundary = r_P_boundary;
+    out->D_boundary = r_D_boundary;
+    return DELAYS_1_1_1_OK;
+}
+
 delays_1_1_1_status delays_1_1_1_hopf_coefficients(
     const delays_1_1_1_params *p,
     double omega_c,

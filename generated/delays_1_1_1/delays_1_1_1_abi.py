@@ -86,6 +86,10 @@ STRUCTS = {
         ("c_1", "double"),
         ("c_0", "double"),
     ),
+    "delays_1_1_1_pd_point": (
+        ("P_boundary", "double"),
+        ("D_boundary", "double"),
+    ),
     "delays_1_1_1_hopf": (
         ("re_gamma", "double"),
         ("im_gamma", "double"),
@@ -222,6 +226,29 @@ FUNCTIONS = {
             "c_2",
             "c_1",
             "c_0",
+        ),
+    ),
+    "delays_1_1_1_static_boundary": (
+        True,
+        (
+        ),
+        None,
+        None,
+        (
+            "P_static",
+        ),
+    ),
+    "delays_1_1_1_d_subdivision": (
+        True,
+        (
+            "omega",
+            "tau",
+        ),
+        "delays_1_1_1_pd_point",
+        None,
+        (
+            "P_boundary",
+            "D_boundary",
         ),
     ),
     "delays_1_1_1_hopf_coefficients": (

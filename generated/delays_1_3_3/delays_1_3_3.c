@@ -505,6 +505,83 @@ delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
     return DELAYS_1_3_3_OK;
 }
 
+delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static)
+{
+    delays_1_3_3_status status;
+    if (p == NULL || P_static == NULL) {
+        return DELAYS_1_3_3_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != DELAYS_1_3_3_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = (1.0/J_A);
+    const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
+    if (!(isfinite(r_P_static))) {
+        return DELAYS_1_3_3_NONFINITE;
+    }
+    *P_static = r_P_static;
+    return DELAYS_1_3_3_OK;
+}
+
+delays_1_3_3_status delays_1_3_3_d_subdivision(
+    const delays_1_3_3_params *p,
+    double omega,
+    double tau,
+    delays_1_3_3_pd_point *out)
+{
+    delays_1_3_3_status status;
+    if (p == NULL || out == NULL) {
+        return DELAYS_1_3_3_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return DELAYS_1_3_3_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return DELAYS_1_3_3_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != DELAYS_1_3_3_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 11 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = omega*tau;
+    const double u2 = 3.0*u1;
+    const double u3 = cos(u2);
+    const double u4 = 2.0*u1;
+    const double u5 = (1.0/(k_f + k_t));
+    const double u6 = F*k_f*k_t*u5;
+    const double u7 = (1.0/J_A);
+    const double u8 = u7*(-k_t + l*mg);
+    const double u9 = (k_t*k_t)*u5*u7;
+    const double u10 = sin(u2);
+    const double r_P_boundary = u0*u3 + u3*u8 + u3*u9 - u6*cos(u4);
+    const double r_D_boundary = (u0*u10 + u10*u8 + u10*u9 - u6*sin(u4))/omega;
+    if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
+        return DELAYS_1_3_3_NONFINITE;
+    }
+    out->P_boundary = r_P_boundary;
+    out->D_boundary = r_D_boundary;
+    return DELAYS_1_3_3_OK;
+}
+
 delays_1_3_3_status delays_1_3_3_hopf_coefficients(
     const delays_1_3_3_params *p,
     double omega_c,

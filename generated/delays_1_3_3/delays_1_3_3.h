@@ -89,6 +89,12 @@ typedef struct delays_1_3_3_quadratic {
     double c_0; /**< constant term */
 } delays_1_3_3_quadratic;
 
+/** D-subdivision point: (P, D) for which lambda = i omega is a root. */
+typedef struct delays_1_3_3_pd_point {
+    double P_boundary; /**< P(omega, tau) (s^-2) */
+    double D_boundary; /**< D(omega, tau) (s^-1) */
+} delays_1_3_3_pd_point;
+
 /** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation). */
 typedef struct delays_1_3_3_hopf {
     double re_gamma; /**< Re gamma (per unit of mu, s^-1) */
@@ -308,6 +314,42 @@ delays_1_3_3_status delays_1_3_3_root_sensitivity(
 delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
     const delays_1_3_3_params *p,
     delays_1_3_3_quadratic *out);
+
+/**
+ * @brief Static boundary: the P at which lambda = 0 is a root (any D).
+ *
+ * Paper equation analogue of (12).
+ *
+ * Derived by SymPy (14 operations after CSE):
+ *   P of the static boundary ((12)-like), from generalised.quantities of delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[out] P_static P of the static boundary (s^-2) (written only on success)
+ * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
+ *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ */
+delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static);
+
+/**
+ * @brief D-subdivision point: (P, D) for which lambda = i omega is a root.
+ *
+ * Paper equation analogue of (13), (14).
+ *
+ * Derived by SymPy (35 operations after CSE):
+ *   P(omega) ((13), (14)-like), from generalised.quantities of delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out P_boundary, D_boundary (written only on success)
+ * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
+ *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ */
+delays_1_3_3_status delays_1_3_3_d_subdivision(
+    const delays_1_3_3_params *p,
+    double omega,
+    double tau,
+    delays_1_3_3_pd_point *out);
 
 /**
  * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).

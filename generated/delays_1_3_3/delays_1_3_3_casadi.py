@@ -391,6 +391,74 @@ def zero_delay_polynomial() -> ca.Function:
     )
 
 
+def static_boundary() -> ca.Function:
+    """Static boundary: the P at which lambda = 0 is a root (any D).
+
+    Equation: analogue of (12).
+
+    Inputs: p, A.  Outputs: P_static.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    # output terms: 2 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = 1/J_A
+    r_P_static = -F*k_f*k_t*u0 + k_t**2*u0*u1 + u1*(-k_t + l*mg)
+    return ca.Function(
+        "static_boundary",
+        [p, A],
+        [r_P_static],
+        ["p", "A"],
+        ["P_static"],
+    )
+
+
+def d_subdivision() -> ca.Function:
+    """D-subdivision point: (P, D) for which lambda = i omega is a root.
+
+    Equation: analogue of (13), (14).
+
+    Inputs: p, A, omega, tau.  Outputs: P_boundary, D_boundary.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega = ca.SX.sym("omega")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    # output terms: 11 intermediate terms
+    u0 = omega**2
+    u1 = omega*tau
+    u2 = 3*u1
+    u3 = ca.cos(u2)
+    u4 = 2*u1
+    u5 = 1/(k_f + k_t)
+    u6 = F*k_f*k_t*u5
+    u7 = 1/J_A
+    u8 = u7*(-k_t + l*mg)
+    u9 = k_t**2*u5*u7
+    u10 = ca.sin(u2)
+    r_P_boundary = u0*u3 + u3*u8 + u3*u9 - u6*ca.cos(u4)
+    r_D_boundary = (u0*u10 + u10*u8 + u10*u9 - u6*ca.sin(u4))/omega
+    return ca.Function(
+        "d_subdivision",
+        [p, A, omega, tau],
+        [r_P_boundary, r_D_boundary],
+        ["p", "A", "omega", "tau"],
+        ["P_boundary", "D_boundary"],
+    )
+
+
 def hopf_coefficients() -> ca.Function:
     """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
 
@@ -818,6 +886,8 @@ BUILDERS = {
     "characteristic_on_axis": characteristic_on_axis,
     "root_sensitivity": root_sensitivity,
     "zero_delay_polynomial": zero_delay_polynomial,
+    "static_boundary": static_boundary,
+    "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "scaled_rhs": scaled_rhs,

@@ -515,6 +515,82 @@ delays_2_3_3_status delays_2_3_3_zero_delay_polynomial(
     return DELAYS_2_3_3_OK;
 }
 
+delays_2_3_3_status delays_2_3_3_static_boundary(const delays_2_3_3_params *p, double *P_static)
+{
+    delays_2_3_3_status status;
+    if (p == NULL || P_static == NULL) {
+        return DELAYS_2_3_3_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != DELAYS_2_3_3_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = (1.0/J_A);
+    const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
+    if (!(isfinite(r_P_static))) {
+        return DELAYS_2_3_3_NONFINITE;
+    }
+    *P_static = r_P_static;
+    return DELAYS_2_3_3_OK;
+}
+
+delays_2_3_3_status delays_2_3_3_d_subdivision(
+    const delays_2_3_3_params *p,
+    double omega,
+    double tau,
+    delays_2_3_3_pd_point *out)
+{
+    delays_2_3_3_status status;
+    if (p == NULL || out == NULL) {
+        return DELAYS_2_3_3_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return DELAYS_2_3_3_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return DELAYS_2_3_3_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != DELAYS_2_3_3_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 10 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = omega*tau;
+    const double u2 = 3.0*u1;
+    const double u3 = cos(u2);
+    const double u4 = (1.0/(k_f + k_t));
+    const double u5 = F*k_f*k_t*u4;
+    const double u6 = (1.0/J_A);
+    const double u7 = u6*(-k_t + l*mg);
+    const double u8 = (k_t*k_t)*u4*u6;
+    const double u9 = sin(u2);
+    const double r_P_boundary = u0*u3 + u3*u7 + u3*u8 - u5*cos(u1);
+    const double r_D_boundary = (u0*u9 - u5*sin(u1) + u7*u9 + u8*u9)/omega;
+    if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
+        return DELAYS_2_3_3_NONFINITE;
+    }
+    out->P_boundary = r_P_boundary;
+    out->D_boundary = r_D_boundary;
+    return DELAYS_2_3_3_OK;
+}
+
 delays_2_3_3_status delays_2_3_3_hopf_coefficients(
     const delays_2_3_3_params *p,
     double omega_c,

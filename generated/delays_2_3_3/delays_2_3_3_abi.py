@@ -87,6 +87,10 @@ STRUCTS = {
         ("c_1", "double"),
         ("c_0", "double"),
     ),
+    "delays_2_3_3_pd_point": (
+        ("P_boundary", "double"),
+        ("D_boundary", "double"),
+    ),
     "delays_2_3_3_hopf": (
         ("re_gamma", "double"),
         ("im_gamma", "double"),
@@ -235,6 +239,29 @@ FUNCTIONS = {
             "c_2",
             "c_1",
             "c_0",
+        ),
+    ),
+    "delays_2_3_3_static_boundary": (
+        True,
+        (
+        ),
+        None,
+        None,
+        (
+            "P_static",
+        ),
+    ),
+    "delays_2_3_3_d_subdivision": (
+        True,
+        (
+            "omega",
+            "tau",
+        ),
+        "delays_2_3_3_pd_point",
+        None,
+        (
+            "P_boundary",
+            "D_boundary",
         ),
     ),
     "delays_2_3_3_hopf_coefficients": (

@@ -474,6 +474,84 @@ paper_status paper_zero_delay_polynomial(const paper_params *p, paper_quadratic 
     return PAPER_OK;
 }
 
+paper_status paper_static_boundary(const paper_params *p, double *P_static)
+{
+    paper_status status;
+    if (p == NULL || P_static == NULL) {
+        return PAPER_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != PAPER_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = (1.0/J_A);
+    const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
+    if (!(isfinite(r_P_static))) {
+        return PAPER_NONFINITE;
+    }
+    *P_static = r_P_static;
+    return PAPER_OK;
+}
+
+paper_status paper_d_subdivision(
+    const paper_params *p,
+    double omega,
+    double tau,
+    paper_pd_point *out)
+{
+    paper_status status;
+    if (p == NULL || out == NULL) {
+        return PAPER_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return PAPER_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return PAPER_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != PAPER_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 12 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = omega*tau;
+    const double u2 = sin(u1);
+    const double u3 = 2.0*(u2*u2);
+    const double u4 = (1.0/J_A);
+    const double u5 = -k_t + l*mg;
+    const double u6 = (k_t*k_t);
+    const double u7 = (1.0/(k_f + k_t));
+    const double u8 = F*k_f*k_t*u7;
+    const double u9 = u4*u5;
+    const double u10 = u4*u6*u7;
+    const double u11 = sin(2.0*u1);
+    const double r_P_boundary = -u0*u3 + u0 - u10*u3 - u3*u9 + u4*u5 + u4*u6*u7 - u8*cos(u1);
+    const double r_D_boundary = (u0*u11 + u10*u11 + u11*u9 - u2*u8)/omega;
+    if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
+        return PAPER_NONFINITE;
+    }
+    out->P_boundary = r_P_boundary;
+    out->D_boundary = r_D_boundary;
+    return PAPER_OK;
+}
+
 paper_status paper_hopf_coefficients(
     const paper_params *p,
     double omega_c,

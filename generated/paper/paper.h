@@ -89,6 +89,12 @@ typedef struct paper_quadratic {
     double c_0; /**< constant term */
 } paper_quadratic;
 
+/** D-subdivision point: (P, D) for which lambda = i omega is a root. */
+typedef struct paper_pd_point {
+    double P_boundary; /**< P(omega, tau) (s^-2) */
+    double D_boundary; /**< D(omega, tau) (s^-1) */
+} paper_pd_point;
+
 /** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation). */
 typedef struct paper_hopf {
     double re_gamma; /**< Re gamma (per unit of mu, s^-1) */
@@ -296,6 +302,42 @@ paper_status paper_root_sensitivity(
  *         PAPER_NONFINITE if a result is not finite.
  */
 paper_status paper_zero_delay_polynomial(const paper_params *p, paper_quadratic *out);
+
+/**
+ * @brief Static boundary: the P at which lambda = 0 is a root (any D).
+ *
+ * Paper equation analogue of (12).
+ *
+ * Derived by SymPy (14 operations after CSE):
+ *   P of the static boundary ((12)-like), from generalised.quantities of paper
+ *
+ * @param[in] p physical parameters (checked by paper_check_parameters)
+ * @param[out] P_static P of the static boundary (s^-2) (written only on success)
+ * @return PAPER_OK; PAPER_INVALID_ARGUMENT, PAPER_INVALID_PARAMETER,
+ *         PAPER_NONFINITE if a result is not finite.
+ */
+paper_status paper_static_boundary(const paper_params *p, double *P_static);
+
+/**
+ * @brief D-subdivision point: (P, D) for which lambda = i omega is a root.
+ *
+ * Paper equation analogue of (13), (14).
+ *
+ * Derived by SymPy (41 operations after CSE):
+ *   P(omega) ((13), (14)-like), from generalised.quantities of paper
+ *
+ * @param[in] p physical parameters (checked by paper_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out P_boundary, D_boundary (written only on success)
+ * @return PAPER_OK; PAPER_INVALID_ARGUMENT, PAPER_INVALID_PARAMETER,
+ *         PAPER_NONFINITE if a result is not finite.
+ */
+paper_status paper_d_subdivision(
+    const paper_params *p,
+    double omega,
+    double tau,
+    paper_pd_point *out);
 
 /**
  * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).

@@ -87,6 +87,10 @@ STRUCTS = {
         ("c_1", "double"),
         ("c_0", "double"),
     ),
+    "paper_pd_point": (
+        ("P_boundary", "double"),
+        ("D_boundary", "double"),
+    ),
     "paper_hopf": (
         ("re_gamma", "double"),
         ("im_gamma", "double"),
@@ -229,6 +233,29 @@ FUNCTIONS = {
             "c_2",
             "c_1",
             "c_0",
+        ),
+    ),
+    "paper_static_boundary": (
+        True,
+        (
+        ),
+        None,
+        None,
+        (
+            "P_static",
+        ),
+    ),
+    "paper_d_subdivision": (
+        True,
+        (
+            "omega",
+            "tau",
+        ),
+        "paper_pd_point",
+        None,
+        (
+            "P_boundary",
+            "D_boundary",
         ),
     ),
     "paper_hopf_coefficients": (

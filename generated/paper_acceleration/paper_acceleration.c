@@ -517,6 +517,85 @@ paper_acceleration_status paper_acceleration_zero_delay_polynomial(
     return PAPER_ACCELERATION_OK;
 }
 
+paper_acceleration_status paper_acceleration_static_boundary(
+    const paper_acceleration_params *p,
+    double *P_static)
+{
+    paper_acceleration_status status;
+    if (p == NULL || P_static == NULL) {
+        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != PAPER_ACCELERATION_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = (1.0/J_A);
+    const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
+    if (!(isfinite(r_P_static))) {
+        return PAPER_ACCELERATION_NONFINITE;
+    }
+    *P_static = r_P_static;
+    return PAPER_ACCELERATION_OK;
+}
+
+paper_acceleration_status paper_acceleration_d_subdivision(
+    const paper_acceleration_params *p,
+    double omega,
+    double tau,
+    paper_acceleration_pd_point *out)
+{
+    paper_acceleration_status status;
+    if (p == NULL || out == NULL) {
+        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != PAPER_ACCELERATION_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double A = p->A;
+
+    /* output terms: 10 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = (1.0/J_A);
+    const double u2 = u1*(-k_t + l*mg);
+    const double u3 = omega*tau;
+    const double u4 = sin(u3);
+    const double u5 = 2.0*(u4*u4);
+    const double u6 = (1.0/(k_f + k_t));
+    const double u7 = (k_t*k_t)*u1*u6;
+    const double u8 = F*k_f*k_t*u6;
+    const double u9 = sin(2.0*u3);
+    const double r_P_boundary = A*u0 - u0*u5 + u0 - u2*u5 + u2 - u5*u7 + u7 - u8*cos(u3);
+    const double r_D_boundary = (u0*u9 + u2*u9 - u4*u8 + u7*u9)/omega;
+    if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
+        return PAPER_ACCELERATION_NONFINITE;
+    }
+    out->P_boundary = r_P_boundary;
+    out->D_boundary = r_D_boundary;
+    return PAPER_ACCELERATION_OK;
+}
+
 paper_acceleration_status paper_acceleration_hopf_coefficients(
     const paper_acceleration_params *p,
     double omega_c,

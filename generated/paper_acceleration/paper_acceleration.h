@@ -91,6 +91,12 @@ typedef struct paper_acceleration_quadratic {
     double c_0; /**< constant term */
 } paper_acceleration_quadratic;
 
+/** D-subdivision point: (P, D) for which lambda = i omega is a root. */
+typedef struct paper_acceleration_pd_point {
+    double P_boundary; /**< P(omega, tau) (s^-2) */
+    double D_boundary; /**< D(omega, tau) (s^-1) */
+} paper_acceleration_pd_point;
+
 /** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation). */
 typedef struct paper_acceleration_hopf {
     double re_gamma; /**< Re gamma (per unit of mu, s^-1) */
@@ -305,6 +311,44 @@ paper_acceleration_status paper_acceleration_root_sensitivity(
 paper_acceleration_status paper_acceleration_zero_delay_polynomial(
     const paper_acceleration_params *p,
     paper_acceleration_quadratic *out);
+
+/**
+ * @brief Static boundary: the P at which lambda = 0 is a root (any D).
+ *
+ * Paper equation analogue of (12).
+ *
+ * Derived by SymPy (14 operations after CSE):
+ *   P of the static boundary ((12)-like), from generalised.quantities of paper_acceleration
+ *
+ * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
+ * @param[out] P_static P of the static boundary (s^-2) (written only on success)
+ * @return PAPER_ACCELERATION_OK; PAPER_ACCELERATION_INVALID_ARGUMENT, PAPER_ACCELERATION_INVALID_PARAMETER,
+ *         PAPER_ACCELERATION_NONFINITE if a result is not finite.
+ */
+paper_acceleration_status paper_acceleration_static_boundary(
+    const paper_acceleration_params *p,
+    double *P_static);
+
+/**
+ * @brief D-subdivision point: (P, D) for which lambda = i omega is a root.
+ *
+ * Paper equation analogue of (13), (14).
+ *
+ * Derived by SymPy (40 operations after CSE):
+ *   P(omega) ((13), (14)-like), from generalised.quantities of paper_acceleration
+ *
+ * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out P_boundary, D_boundary (written only on success)
+ * @return PAPER_ACCELERATION_OK; PAPER_ACCELERATION_INVALID_ARGUMENT, PAPER_ACCELERATION_INVALID_PARAMETER,
+ *         PAPER_ACCELERATION_NONFINITE if a result is not finite.
+ */
+paper_acceleration_status paper_acceleration_d_subdivision(
+    const paper_acceleration_params *p,
+    double omega,
+    double tau,
+    paper_acceleration_pd_point *out);
 
 /**
  * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).

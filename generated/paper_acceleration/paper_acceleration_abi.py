@@ -89,6 +89,10 @@ STRUCTS = {
         ("c_1", "double"),
         ("c_0", "double"),
     ),
+    "paper_acceleration_pd_point": (
+        ("P_boundary", "double"),
+        ("D_boundary", "double"),
+    ),
     "paper_acceleration_hopf": (
         ("re_gamma", "double"),
         ("im_gamma", "double"),
@@ -231,6 +235,29 @@ FUNCTIONS = {
             "c_2",
             "c_1",
             "c_0",
+        ),
+    ),
+    "paper_acceleration_static_boundary": (
+        True,
+        (
+        ),
+        None,
+        None,
+        (
+            "P_static",
+        ),
+    ),
+    "paper_acceleration_d_subdivision": (
+        True,
+        (
+            "omega",
+            "tau",
+        ),
+        "paper_acceleration_pd_point",
+        None,
+        (
+            "P_boundary",
+            "D_boundary",
         ),
     ),
     "paper_acceleration_hopf_coefficients": (

@@ -398,6 +398,73 @@ def zero_delay_polynomial() -> ca.Function:
     )
 
 
+def static_boundary() -> ca.Function:
+    """Static boundary: the P at which lambda = 0 is a root (any D).
+
+    Equation: analogue of (12).
+
+    Inputs: p, A.  Outputs: P_static.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    # output terms: 2 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = 1/J_A
+    r_P_static = -F*k_f*k_t*u0 + k_t**2*u0*u1 + u1*(-k_t + l*mg)
+    return ca.Function(
+        "static_boundary",
+        [p, A],
+        [r_P_static],
+        ["p", "A"],
+        ["P_static"],
+    )
+
+
+def d_subdivision() -> ca.Function:
+    """D-subdivision point: (P, D) for which lambda = i omega is a root.
+
+    Equation: analogue of (13), (14).
+
+    Inputs: p, A, omega, tau.  Outputs: P_boundary, D_boundary.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega = ca.SX.sym("omega")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    # output terms: 10 intermediate terms
+    u0 = omega**2
+    u1 = 1/J_A
+    u2 = u1*(-k_t + l*mg)
+    u3 = omega*tau
+    u4 = ca.sin(u3)
+    u5 = 2*u4**2
+    u6 = 1/(k_f + k_t)
+    u7 = k_t**2*u1*u6
+    u8 = F*k_f*k_t*u6
+    u9 = ca.sin(2*u3)
+    r_P_boundary = A*u0 - u0*u5 + u0 - u2*u5 + u2 - u5*u7 + u7 - u8*ca.cos(u3)
+    r_D_boundary = (u0*u9 + u2*u9 - u4*u8 + u7*u9)/omega
+    return ca.Function(
+        "d_subdivision",
+        [p, A, omega, tau],
+        [r_P_boundary, r_D_boundary],
+        ["p", "A", "omega", "tau"],
+        ["P_boundary", "D_boundary"],
+    )
+
+
 def hopf_coefficients() -> ca.Function:
     """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
 
@@ -941,6 +1008,8 @@ BUILDERS = {
     "characteristic_on_axis": characteristic_on_axis,
     "root_sensitivity": root_sensitivity,
     "zero_delay_polynomial": zero_delay_polynomial,
+    "static_boundary": static_boundary,
+    "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "scaled_rhs": scaled_rhs,

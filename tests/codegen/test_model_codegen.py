@@ -116,6 +116,13 @@ def test_closed_forms_against_sympy(model):
         r = lib.call("zero_delay_polynomial", p, A=A)
         for key, f in zip(("c_2", "c_1", "c_0"), ref.zero_delay(*pv, A), strict=True):
             assert record(name, "zero delay", rel_error(r.values[key], f)) <= MODEL_RTOL
+        r = lib.call("static_boundary", p, A=A)
+        assert record(name, "static boundary",
+                      rel_error(r.values["P_static"], ev("static_boundary_P"))) <= MODEL_RTOL
+        r = lib.call("d_subdivision", p, w, tau, A=A)
+        for key, q in (("P_boundary", "d_subdivision_P"), ("D_boundary", "d_subdivision_D")):
+            assert record(name, "D-subdivision",
+                          rel_error(r.values[key], ev(q, w, tau))) <= MODEL_RTOL, key
         # gamma, Delta at (omega_c, tau_c) near the model's Hopf points
         wc, tc = rng.uniform(2.0, 4.5), rng.uniform(0.05, 0.25)
         for fn, keys in (("hopf_coefficients", ("gamma", "Delta")),
@@ -189,7 +196,8 @@ def test_casadi_against_c(model):
         cases = [("derived_parameters", ()), ("frequency_coefficients", ()),
                  ("elimination_coefficients", (w,)), ("characteristic_function", (tau, *lam)),
                  ("characteristic_on_axis", (w, tau)), ("root_sensitivity", (tau, *lam)),
-                 ("zero_delay_polynomial", ()), ("hopf_coefficients", (3.0, 0.1)),
+                 ("zero_delay_polynomial", ()), ("static_boundary", ()),
+                 ("d_subdivision", (w, tau)), ("hopf_coefficients", (3.0, 0.1)),
                  ("hopf_coefficients_direct", (3.0, 0.1)), ("scaled_rhs", (*states, tau))]
         for fn, args in cases:
             r = lib.call(fn, p, *args, A=A)
