@@ -147,12 +147,21 @@ def _write_atomic(path: pathlib.Path, text: str | None = None, writer=None) -> N
 
 def _cmd_crossings(args: argparse.Namespace) -> int:
     params = parameters_from_args(args)
-    from derive.analysis import analyze
+    if args.model is not None:
+        from derive.model_analysis import analyze_model
 
-    result = analyze(params, tau_max=args.tau_max).to_json()
+        desc, params, accel = model_from_args(args, params)
+        result = analyze_model(desc, params, accel, args.tau_max).to_json()
+    elif args.A is not None:
+        fail("--A (acceleration gain) needs a --model with an acceleration channel")
+    else:
+        from derive.analysis import analyze
+
+        result = analyze(params, tau_max=args.tau_max).to_json()
     rows = result["crossings"]
     if args.json:
-        print(json.dumps({"params": result["params"], "tau_max": args.tau_max,
+        extra = {"model": args.model} if args.model is not None else {}
+        print(json.dumps({**extra, "params": result["params"], "tau_max": args.tau_max,
                           "stable_at_zero_delay": result["stable_at_zero_delay"],
                           "crossings": rows, "message": result["message"]}, indent=2))
     else:
@@ -313,6 +322,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="largest tau searched, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_model_flags(p)
     p.set_defaults(func=_cmd_crossings)
 
     p = sub.add_parser(

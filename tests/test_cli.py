@@ -48,3 +48,22 @@ def test_no_crossing_and_unstable_at_zero_exit_0():
     r = run("analyze", "--json", "--P", "1")
     out = json.loads(r.stdout)
     assert r.returncode == 0 and out["stable_at_zero_delay"] is False and out["tau_c"] is None
+
+
+def test_crossings_of_a_model_description():
+    """crossings --model: the same crossings as the model's analysis; --A and the parameter
+    flags override the description's defaults."""
+    from derive import description as Dm
+    from derive.model_analysis import analyze_model
+    from derive.parameters import POINT_M
+
+    r = run("crossings", "--model", "paper_acceleration", "--A", "0.3", "--P", "12",
+            "--tau-max", "1", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["model"] == "paper_acceleration" and out["params"]["A"] == 0.3
+    ref = analyze_model(Dm.load("paper_acceleration"), POINT_M.replace(P=12.0), 0.3, 1.0)
+    assert [x["tau"] for x in out["crossings"]] == pytest.approx(
+        [c.tau for c in ref.crossings], rel=1e-12)
+    r = run("crossings", "--A", "0.3")
+    assert r.returncode == 2 and "needs a --model" in r.stderr
