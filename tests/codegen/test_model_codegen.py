@@ -323,3 +323,23 @@ def test_report_measured_accuracies():
     """Not a check: prints the measured maxima (run with -s) after the tests above."""
     for (m, what), err in sorted(MEASURED.items()):
         print(f"{m:20s} {what:28s} {err:.2e}")
+
+
+def test_paper_description_library_equals_the_papers_library():
+    """generated/paper/ (built from the description) and generated/c/ (built from the paper's
+    own stages (8)-(19), (33)) give the same tau_c, omega_c, gamma and Delta."""
+    from derive.codegen.loader import load
+
+    paper = load()
+    lib = load_model(description.load("paper"))
+    n = 0
+    for p, _ in model_points(description.load("paper"), 40, seed=21):
+        st_a, a = paper.hopf_point(p, 1.5)
+        st_b, b = lib.hopf_point(p, 1.5)
+        assert st_a == st_b
+        if st_a != OK:
+            continue
+        n += 1
+        for k in ("tau_c", "omega_c", "re_gamma", "im_gamma", "re_delta", "im_delta"):
+            assert rel_error(a[k], b[k]) <= 1e-12, (k, a[k], b[k])
+    assert n >= 20
