@@ -142,7 +142,8 @@ def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # no
     if args.A is not None and not desc.neutral:
         fail(f"--A: model {desc.name} has no acceleration channel")
     accel = args.A if args.A is not None else defaults.get("A", 0.0)
-    if desc.neutral and not abs(accel) < 1:
-        fail(f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
-             "essential spectrum of the neutral equation unstable at every delay")
+    try:
+        description.check_acceleration_gain(desc, accel)
+    except description.DescriptionError as exc:
+        fail(str(exc))
     return desc, params, accel

@@ -109,6 +109,18 @@ class ModelDescription:
         return {k: float(v) for k, v in self.defaults}
 
 
+def check_acceleration_gain(desc: ModelDescription, accel: float) -> None:
+    """Refuse a non-finite gain, and |A| >= 1 for a neutral description: the essential
+    spectrum Re lambda -> ln|A| / (n tau) of the neutral equation is then unstable at every
+    delay (reference [12] of the paper)."""
+    if not math.isfinite(accel):
+        raise DescriptionError(f"model {desc.name}: acceleration gain must be finite")
+    if desc.neutral and not abs(accel) < 1:
+        raise DescriptionError(
+            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
+            "essential spectrum of the neutral equation unstable at every delay")
+
+
 def from_toml_text(text: str, name: str) -> ModelDescription:
     """Parse a description; the format is that of ``derive/models/paper.toml``."""
     try:

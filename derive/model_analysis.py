@@ -27,7 +27,7 @@ from derive.analysis import (
     stability_walk,
 )
 from derive.cache import cached
-from derive.description import A_gain, DescriptionError, ModelDescription
+from derive.description import A_gain, ModelDescription, check_acceleration_gain
 from derive.parameters import PhysicalParameters
 
 ARGS = (*S.PHYSICAL, A_gain)
@@ -121,10 +121,7 @@ def analyze_model(desc: ModelDescription, params: PhysicalParameters, accel: flo
     """Crossings up to tau_max, tau_c, omega_c, gamma and Delta for a described model."""
     if not (math.isfinite(tau_max) and tau_max > 0):
         raise ValueError(f"tau_max must be a finite number > 0, got {tau_max}")
-    if desc.neutral and not abs(accel) < 1:
-        raise DescriptionError(
-            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
-            "essential spectrum of the neutral equation unstable at every delay")
+    check_acceleration_gain(desc, accel)
     a = float(_ev(desc, "a", params, accel))
     b = float(_ev(desc, "b", params, accel))
     fr = float(_ev(desc, "F_r", params, accel)) if desc.delay_of("foot") else 0.0

@@ -242,14 +242,11 @@ def analyze_model_with_backend(desc: Any, params: PhysicalParameters, accel: flo
     walk and messages) plus ``model`` and ``backend``, and ``gamma_direct``/``delta_direct``
     (re, im) of the direct route."""
     from derive.analysis import Crossing, HopfAnalysis, _no_loss_message, stability_walk
-    from derive.description import DescriptionError
+    from derive.description import check_acceleration_gain
 
     if not (math.isfinite(tau_max) and tau_max > 0):
         raise ValueError(f"tau_max must be a finite number > 0, got {tau_max}")
-    if desc.neutral and not abs(accel) < 1:
-        raise DescriptionError(
-            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
-            "essential spectrum of the neutral equation unstable at every delay")
+    check_acceleration_gain(desc, accel)
     if backend == "c":
         from derive.codegen.loader import BalanceError, BuildError, load_model
 

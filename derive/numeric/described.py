@@ -17,13 +17,12 @@ derivative of the piecewise polynomial at s - d_n.
 from __future__ import annotations
 
 import functools
-import math
 
 import casadi as ca
 import numpy as np
 import sympy as sp
 
-from derive.description import A_gain, DescriptionError, ModelDescription
+from derive.description import A_gain, ModelDescription, check_acceleration_gain
 from derive.numeric.linear import SpectralOptions
 from derive.numeric.linear import rightmost_roots as _rightmost_roots
 from derive.numeric.rhs import _CASADI_MODULE, ModelFunctions, functions_from_scaled, layout_of
@@ -46,16 +45,6 @@ def sympy_source(desc: ModelDescription, params: PhysicalParameters,
     fn = sp.lambdify(q.args, expr, modules=[_CASADI_MODULE])
     sx = [ca.SX.sym(str(a)) for a in q.args]
     return ca.Function("scaled_acceleration", sx, [fn(*sx)], [str(a) for a in q.args], ["acc"])
-
-
-def check_acceleration_gain(desc: ModelDescription, accel: float) -> None:
-    """Refuse |A| >= 1 for a neutral description (unstable essential spectrum)."""
-    if not math.isfinite(accel):
-        raise DescriptionError(f"model {desc.name}: acceleration gain must be finite")
-    if desc.neutral and not abs(accel) < 1:
-        raise DescriptionError(
-            f"model {desc.name}: acceleration gain |A| = {abs(accel):g} >= 1 makes the "
-            "essential spectrum of the neutral equation unstable at every delay")
 
 
 def described_functions(desc: ModelDescription, params: PhysicalParameters,
