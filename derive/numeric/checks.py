@@ -3,6 +3,7 @@
 * :func:`reference_deviations`: the branch against DDE-BIFTOOL at equal tau - tau_c from each
   tool's own Hopf point (our orbit solved exactly at the reference's distance).
 * :func:`small_orbits`: 40 x 4 orbits near tau_c, for the ratio continuation / (36).
+* :func:`orbit_fitted_re_delta`: Re Delta from collocation orbits alone (no normal form).
 """
 
 from __future__ import annotations
@@ -54,3 +55,23 @@ def small_orbits(model: ModelFunctions, hopf: HopfPoint, aim_coefficient: float,
         o = Orbit.from_vector(system.mesh, u)
         out.append((o.tau - hopf.tau_c, o.amplitude))
     return np.array(out)
+
+
+#: orbit amplitudes (rad) of the fit in :func:`orbit_fitted_re_delta`
+FIT_AMPLITUDES = (2e-3, 1.5e-3, 1e-3, 7e-4, 5e-4, 3e-4, 2e-4)
+
+
+def orbit_fitted_re_delta(model: ModelFunctions, hopf: HopfPoint) -> tuple[float, float]:
+    """(Re Delta, tau-intercept) from 40 x 4 orbits alone: tau - tau_c = A^2 / c + O(A^4)
+    fitted on orbits of amplitude ``FIT_AMPLITUDES``; Re Delta = -4 Re gamma / c with
+    Re gamma = tau_c Re dlambda/dtau, the numeric crossing speed (the intercept is the
+    branch's start, 0 at the Hopf point)."""
+    system = CollocationSystem(model, Mesh.uniform(CollocationOptions()))
+    amps, dts = [], []
+    for a in FIT_AMPLITUDES:
+        u, _ = orbit_at_amplitude(system, hopf, a)
+        o = Orbit.from_vector(system.mesh, u)
+        amps.append(o.amplitude)
+        dts.append(o.tau - hopf.tau_c)
+    fit = np.polyfit(np.array(amps) ** 2, np.array(dts), 3)
+    return -4 * hopf.tau_c * hopf.crossing_speed * fit[-2], float(fit[-1])

@@ -11,8 +11,6 @@ import pytest
 
 from derive.analysis import analyze
 from derive.numeric import checks
-from derive.numeric.collocation import CollocationOptions, CollocationSystem, Mesh, Orbit
-from derive.numeric.continuation import orbit_at_amplitude
 
 
 @pytest.fixture(scope="module")
@@ -45,16 +43,6 @@ def test_small_amplitude_slope_without_normal_form(model, hopf, derived):
     Re gamma is our own crossing speed tau_c Re dlambda/dtau; the fitted c gives
     Re Delta = -4 Re gamma / c, compared with the derivation's value.
     """
-    system = CollocationSystem(model, Mesh.uniform(CollocationOptions()))
-    amps, dts = [], []
-    for a in (2e-3, 1.5e-3, 1e-3, 7e-4, 5e-4, 3e-4, 2e-4):
-        u, _ = orbit_at_amplitude(system, hopf, a)
-        o = Orbit.from_vector(system.mesh, u)
-        amps.append(o.amplitude)
-        dts.append(o.tau - hopf.tau_c)
-    amps, dts = np.array(amps), np.array(dts)
-    fit = np.polyfit(amps**2, dts, 3)
-    assert abs(fit[-1]) < 1e-9  # the branch starts at our Hopf point
-    re_gamma = hopf.tau_c * hopf.crossing_speed
-    re_delta = -4 * re_gamma * fit[-2]
-    assert abs(re_delta / derived[1] - 1) <= 2e-4, re_delta
+    re_delta, start = checks.orbit_fitted_re_delta(model, hopf)
+    assert abs(start) < 1e-9  # the branch starts at our Hopf point
+    assert abs(re_delta / derived[1] - 1) <= 2e-6, re_delta  # measured 4.6e-8

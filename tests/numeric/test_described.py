@@ -17,8 +17,7 @@ import pytest
 from derive import description as Dm
 from derive.model_analysis import analyze_model
 from derive.numeric import checks
-from derive.numeric.collocation import CollocationOptions, CollocationSystem, Mesh, Orbit
-from derive.numeric.continuation import continue_branch, orbit_at_amplitude
+from derive.numeric.continuation import continue_branch
 from derive.numeric.described import described_functions, sympy_source
 from derive.numeric.linear import characteristic_function, hopf_point, rightmost_roots
 from derive.parameters import POINT_M
@@ -98,15 +97,8 @@ def test_cubic_coefficient_from_orbits_alone(case):
     """tau - tau_c = A^2 / c + O(A^4) fitted on collocation orbits; Re Delta = -4 Re gamma / c
     (Re gamma from the numeric crossing speed) vs multiple scales."""
     desc, model, hopf, r = case
-    system = CollocationSystem(model, Mesh.uniform(CollocationOptions()))
-    amps, dts = [], []
-    for a in (2e-3, 1.5e-3, 1e-3, 7e-4, 5e-4, 3e-4, 2e-4):
-        u, _ = orbit_at_amplitude(system, hopf, a)
-        o = Orbit.from_vector(system.mesh, u)
-        amps.append(o.amplitude)
-        dts.append(o.tau - hopf.tau_c)
-    fit = np.polyfit(np.array(amps) ** 2, np.array(dts), 3)
-    re_delta = -4 * hopf.tau_c * hopf.crossing_speed * fit[-2]
+    re_delta, start = checks.orbit_fitted_re_delta(model, hopf)
+    assert abs(start) < 1e-9  # the branch starts at the numeric Hopf point
     assert abs(re_delta / r.delta.real - 1) <= 2e-6, (re_delta, r.delta.real)  # measured <= 4.3e-7
 
 
