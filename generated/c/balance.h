@@ -626,8 +626,9 @@ balance_status balance_unstable_roots_at_zero_delay(const balance_params *p, int
  * For each root omega of (17): cos and sin of omega tau from (15), (16), the branch by atan2
  * (never acos), tau_k = (theta + 2 k pi)/omega (18); (omega, tau) polished by Newton on (8);
  * the direction is the sign of (19).  Sorted by tau.
- * @param[out] out buffer of capacity entries
- * @param[out] count number of crossings (may exceed capacity: then BALANCE_BUFFER_TOO_SMALL)
+ * @param[out] out buffer of capacity entries (scratch: entries may change also on failure)
+ * @param[out] count number of crossings (may exceed capacity: then BALANCE_BUFFER_TOO_SMALL;
+ *             with BALANCE_LIMIT_REACHED the number scanned); not written on other failures
  */
 balance_status balance_crossings(const balance_params *p, double tau_max,
                                  balance_crossing *out, int capacity, int *count);

@@ -378,6 +378,9 @@ balance_status balance_crossings(const balance_params *p, double tau_max,
         return status;
     }
     status = scan(p, tau_max, out, capacity, &total, NULL, NULL);
+    if (status != BALANCE_OK && status != BALANCE_LIMIT_REACHED) {
+        return status;
+    }
     *count = total;
     if (status != BALANCE_OK) {
         return status;

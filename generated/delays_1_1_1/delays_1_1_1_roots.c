@@ -470,6 +470,9 @@ delays_1_1_1_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double 
         return status;
     }
     status = scan(p, tau_max, out, capacity, &total, NULL, NULL);
+    if (status != DELAYS_1_1_1_OK && status != DELAYS_1_1_1_LIMIT_REACHED) {
+        return status;
+    }
     *count = total;
     if (status != DELAYS_1_1_1_OK) {
         return status;

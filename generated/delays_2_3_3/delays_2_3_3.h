@@ -452,8 +452,9 @@ delays_2_3_3_status delays_2_3_3_unstable_roots_at_zero_delay(const delays_2_3_3
  * of E1(x; omega) in [-1, 1], the sign of sin(omega tau) from D itself, theta = atan2 in
  * [0, 2 pi), tau_k = (theta + 2 k pi)/omega; (omega, tau) polished by Newton on D(i omega;
  * tau) = 0 and verified; the direction is the sign of Re d lambda/d tau.  Sorted by tau.
- * @param[out] out buffer of capacity entries
- * @param[out] count number of crossings (may exceed capacity: then DELAYS_2_3_3_BUFFER_TOO_SMALL)
+ * @param[out] out buffer of capacity entries (scratch: entries may change also on failure)
+ * @param[out] count number of crossings (may exceed capacity: then DELAYS_2_3_3_BUFFER_TOO_SMALL;
+ *             with DELAYS_2_3_3_LIMIT_REACHED the number scanned); not written on other failures
  */
 delays_2_3_3_status delays_2_3_3_crossings(const delays_2_3_3_params *p, double tau_max,
     delays_2_3_3_crossing *out, int capacity, int *count);

@@ -470,6 +470,9 @@ delays_2_3_3_status delays_2_3_3_crossings(const delays_2_3_3_params *p, double 
         return status;
     }
     status = scan(p, tau_max, out, capacity, &total, NULL, NULL);
+    if (status != DELAYS_2_3_3_OK && status != DELAYS_2_3_3_LIMIT_REACHED) {
+        return status;
+    }
     *count = total;
     if (status != DELAYS_2_3_3_OK) {
         return status;

@@ -470,6 +470,9 @@ paper_status paper_crossings(const paper_params *p, double tau_max,
         return status;
     }
     status = scan(p, tau_max, out, capacity, &total, NULL, NULL);
+    if (status != PAPER_OK && status != PAPER_LIMIT_REACHED) {
+        return status;
+    }
     *count = total;
     if (status != PAPER_OK) {
         return status;

@@ -453,8 +453,9 @@ paper_acceleration_status paper_acceleration_unstable_roots_at_zero_delay(const 
  * of E1(x; omega) in [-1, 1], the sign of sin(omega tau) from D itself, theta = atan2 in
  * [0, 2 pi), tau_k = (theta + 2 k pi)/omega; (omega, tau) polished by Newton on D(i omega;
  * tau) = 0 and verified; the direction is the sign of Re d lambda/d tau.  Sorted by tau.
- * @param[out] out buffer of capacity entries
- * @param[out] count number of crossings (may exceed capacity: then PAPER_ACCELERATION_BUFFER_TOO_SMALL)
+ * @param[out] out buffer of capacity entries (scratch: entries may change also on failure)
+ * @param[out] count number of crossings (may exceed capacity: then PAPER_ACCELERATION_BUFFER_TOO_SMALL;
+ *             with PAPER_ACCELERATION_LIMIT_REACHED the number scanned); not written on other failures
  */
 paper_acceleration_status paper_acceleration_crossings(const paper_acceleration_params *p, double tau_max,
     paper_acceleration_crossing *out, int capacity, int *count);

@@ -470,6 +470,9 @@ paper_acceleration_status paper_acceleration_crossings(const paper_acceleration_
         return status;
     }
     status = scan(p, tau_max, out, capacity, &total, NULL, NULL);
+    if (status != PAPER_ACCELERATION_OK && status != PAPER_ACCELERATION_LIMIT_REACHED) {
+        return status;
+    }
     *count = total;
     if (status != PAPER_ACCELERATION_OK) {
         return status;

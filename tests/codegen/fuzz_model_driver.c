@@ -1,0 +1,850 @@
+/* Fuzz driver for one model's generated C library (tests/codegen/test_model_fuzz.py).
+ *
+ * One source for every model of generated/<model>/: the model is chosen on the command line,
+ *
+ *   cc ... -DFUZZ_MODEL=paper -DFUZZ_MODEL_UPPER=PAPER '-DFUZZ_MODEL_HEADER="paper.h"'
+ *          -DFUZZ_STATES=4 -DFUZZ_HAS_A=0 -DFUZZ_TAU_C=0.112786 fuzz_model_driver.c ...
+ *
+ * FUZZ_MODEL is the C prefix of functions and types (paper_crossings, paper_params),
+ * FUZZ_MODEL_UPPER that of enumerators and macros (PAPER_OK), FUZZ_STATES the number of state
+ * arguments of <prefix>_scaled_rhs before tau, FUZZ_HAS_A 1 if the parameter struct has the
+ * acceleration gain A, FUZZ_TAU_C the critical delay at the model's default point (point M;
+ * A = 0.1) to 6 decimals.
+ *
+ * Usage: fuzz_model_driver N_CLOSED N_ROOTS SEED.  Draws N_CLOSED input sets mixing plausible
+ * values with NaN, +-Inf, zeros, negative, tiny and huge numbers and calls every closed form,
+ * <prefix>_frequency_roots and <prefix>_unstable_roots_at_zero_delay on each; on N_ROOTS of
+ * them (evenly spread) also the crossing walk (<prefix>_crossings with a large and a tiny or
+ * NULL buffer, <prefix>_critical_delay, <prefix>_hopf_point).  The contract checked:
+ *   - every status is one the header documents for that function;
+ *   - OK -> every output finite; not OK -> the outputs untouched (the header's "written only
+ *     on success"; the count of <prefix>_crossings is also written with BUFFER_TOO_SMALL and
+ *     LIMIT_REACHED, its buffer is scratch); the parameters are never modified;
+ *   - NULL pointers and scalar arguments outside their documented domain -> INVALID_ARGUMENT;
+ *     parameters outside the domain of <prefix>_check_parameters -> INVALID_PARAMETER
+ *     (either of the two when both are wrong); plausible inputs -> OK;
+ *   - the root solvers agree with each other (counts, buffers, the critical crossing, the
+ *     Hopf point) and their results lie where the header says (0 < tau <= tau_max, sorted, ...).
+ * Prints the status messages, per function the calls and how many of the fuzzed ones gave
+ * each status (0 .. LIMIT_REACHED, then any other value), and a summary; exit 1 on a breach.
+ * Every breach is printed with the whole input (%.17g) so that it can be reproduced.
+ */
+#if !defined(FUZZ_MODEL) || !defined(FUZZ_MODEL_UPPER) || !defined(FUZZ_MODEL_HEADER) \
+    || !defined(FUZZ_STATES) || !defined(FUZZ_HAS_A) || !defined(FUZZ_TAU_C)
+#error "compile with -DFUZZ_MODEL, -DFUZZ_MODEL_UPPER, -DFUZZ_MODEL_HEADER, -DFUZZ_STATES, -DFUZZ_HAS_A, -DFUZZ_TAU_C"
+#endif
+
+#include FUZZ_MODEL_HEADER
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FZ_PASTE_(a, b) a##_##b
+#define FZ_PASTE(a, b) FZ_PASTE_(a, b)
+#define FZ_STR_(x) #x
+#define FZ_STR(x) FZ_STR_(x)
+/* FN(crossings) -> paper_crossings, FN(params) -> paper_params; ST(OK) -> PAPER_OK */
+#define FN(name) FZ_PASTE(FUZZ_MODEL, name)
+#define ST(name) FZ_PASTE(FUZZ_MODEL_UPPER, name)
+
+typedef FN(status) status_t;
+typedef FN(params) params_t;
+typedef FN(crossing) crossing_t;
+typedef FN(hopf_result) hopf_result_t;
+
+#if FUZZ_STATES == 3
+#define STATE_ARGS(s) (s)[0], (s)[1], (s)[2]
+#elif FUZZ_STATES == 4
+#define STATE_ARGS(s) (s)[0], (s)[1], (s)[2], (s)[3]
+#elif FUZZ_STATES == 5
+#define STATE_ARGS(s) (s)[0], (s)[1], (s)[2], (s)[3], (s)[4]
+#elif FUZZ_STATES == 6
+#define STATE_ARGS(s) (s)[0], (s)[1], (s)[2], (s)[3], (s)[4], (s)[5]
+#else
+#error "FUZZ_STATES: 3 to 6 state arguments of scaled_rhs are supported"
+#endif
+
+#define N_FREQ_COEFFS (ST(FREQUENCY_DEGREE) + 1)
+#define N_ELIM_COEFFS (ST(ELIMINATION_DEGREE) + 1)
+/* the large crossing buffer; plausible inputs have far fewer crossings below tau_max <= 2 */
+#define BIG_CAPACITY 256
+/* A crossing walk with omega_max tau_max above LONG_WALK (about 1600 crossings per phase;
+ * plausible inputs have below 50) mostly ends in LIMIT_REACHED after MAX_CROSSINGS polished
+ * crossings, some 50 ms under the sanitizers: such input sets (about 2 % of the fuzzed ones,
+ * from huge gains) are given to the root solvers once in LONG_WALK_SAMPLE. */
+#define LONG_WALK 1e4
+#define LONG_WALK_SAMPLE 16
+/* the byte every output is filled with before a call ("written only on success") */
+#define SENTINEL 0xA5
+
+/* ---- the public functions, for the call counts the test compares with the header ---- */
+enum {
+    F_CHECK, F_MESSAGE, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_CHARACTERISTIC, F_ON_AXIS,
+    F_SENSITIVITY, F_ZERO_DELAY, F_STATIC, F_D_SUBDIVISION, F_HOPF, F_HOPF_DIRECT, F_RHS,
+    F_FREQ_ROOTS, F_UNSTABLE, F_CROSSINGS, F_CRITICAL, F_HOPF_POINT, F_COUNT
+};
+static const char *const fn_names[F_COUNT] = {
+    FZ_STR(FN(check_parameters)), FZ_STR(FN(status_message)), FZ_STR(FN(derived_parameters)),
+    FZ_STR(FN(frequency_coefficients)), FZ_STR(FN(elimination_coefficients)),
+    FZ_STR(FN(characteristic_function)), FZ_STR(FN(characteristic_on_axis)),
+    FZ_STR(FN(root_sensitivity)), FZ_STR(FN(zero_delay_polynomial)),
+    FZ_STR(FN(static_boundary)), FZ_STR(FN(d_subdivision)), FZ_STR(FN(hopf_coefficients)),
+    FZ_STR(FN(hopf_coefficients_direct)), FZ_STR(FN(scaled_rhs)), FZ_STR(FN(frequency_roots)),
+    FZ_STR(FN(unstable_roots_at_zero_delay)), FZ_STR(FN(crossings)), FZ_STR(FN(critical_delay)),
+    FZ_STR(FN(hopf_point))};
+static long ncalls[F_COUNT];
+/* statuses of the fuzzed calls (NULL-pointer calls not included), per function */
+#define N_STATUS (ST(LIMIT_REACHED) + 2)
+static long nstatus[F_COUNT][N_STATUS];
+
+static void tally(int fn, int st)
+{
+    ++ncalls[fn];
+    ++nstatus[fn][st >= 0 && st < N_STATUS - 1 ? st : N_STATUS - 1];
+}
+
+/* ---- statuses: the documented sets, as bit masks ---- */
+#define BIT(s) (1u << (unsigned)(s))
+#define M_OK BIT(ST(OK))
+#define M_ARG BIT(ST(INVALID_ARGUMENT))
+#define M_PAR BIT(ST(INVALID_PARAMETER))
+#define M_NONFINITE BIT(ST(NONFINITE))
+#define M_NO_CROSSING BIT(ST(NO_CROSSING))
+#define M_SMALL BIT(ST(BUFFER_TOO_SMALL))
+#define M_LIMIT BIT(ST(LIMIT_REACHED))
+/* closed forms, frequency_roots, unstable_roots_at_zero_delay: "@return OK; INVALID_ARGUMENT,
+ * INVALID_PARAMETER, NONFINITE" */
+#define DOC_CLOSED (M_OK | M_ARG | M_PAR | M_NONFINITE)
+#define DOC_CHECK (M_OK | M_ARG | M_PAR)
+#define DOC_CROSSINGS (DOC_CLOSED | M_SMALL | M_LIMIT)
+#define DOC_CRITICAL (DOC_CLOSED | M_NO_CROSSING | M_LIMIT)
+
+/* status st is in the set mask (no shift by a negative or too large value) */
+static int in_set(int st, unsigned mask)
+{
+    return st >= 0 && st < 32 && ((mask >> st) & 1u) != 0;
+}
+
+/* ---- random inputs ---- */
+static unsigned long long state = 88172645463325252ULL;
+
+static double uniform(void)
+{
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return (double)(state >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static double special(void)
+{
+    static const double values[] = {0.0, -0.0, -1.0, 1.0, 1e-308, 5e-324, -5e-324, 1e308,
+                                    -1e308, 1e200, -1e200, 1e20, -1e20, 3.0, 0.999999999};
+    const int n = (int)(sizeof values / sizeof values[0]) + 3;
+    const int i = (int)(uniform() * n);
+    if (i == n - 3) {
+        return NAN;
+    }
+    if (i == n - 2) {
+        return INFINITY;
+    }
+    if (i == n - 1) {
+        return -INFINITY;
+    }
+    return values[i];
+}
+
+/* a plausible value in [lo, hi] with probability 0.8, else a special one (*plain = 0) */
+static double draw(double lo, double hi, int *plain)
+{
+    if (uniform() < 0.8) {
+        return lo + (hi - lo) * uniform();
+    }
+    *plain = 0;
+    return special();
+}
+
+/* ---- one input set, kept for the breach messages ---- */
+typedef struct input {
+    long i;
+    params_t p;
+    double tau, omega, lre, lim, tau_s, states[FUZZ_STATES], tau_max;
+    int capacity;
+} input;
+
+static long breaches = 0;
+
+static void print_input(const input *in)
+{
+    fprintf(stderr, "  params {k_t %.17g, mg %.17g, l %.17g, J_A %.17g, k_f %.17g, F %.17g, "
+            "P %.17g, D %.17g, alpha %.17g", in->p.k_t, in->p.mg, in->p.l, in->p.J_A,
+            in->p.k_f, in->p.F, in->p.P, in->p.D, in->p.alpha);
+#if FUZZ_HAS_A
+    fprintf(stderr, ", A %.17g", in->p.A);
+#endif
+    fprintf(stderr, "}\n  tau %.17g omega %.17g lambda %.17g%+.17gi tau(sensitivity) %.17g "
+            "tau_max %.17g capacity %d states", in->tau, in->omega, in->lre, in->lim,
+            in->tau_s, in->tau_max, in->capacity);
+    {
+        int k;
+        for (k = 0; k < FUZZ_STATES; ++k) {
+            fprintf(stderr, " %.17g", in->states[k]);
+        }
+    }
+    fprintf(stderr, "\n");
+}
+
+static void breach(const input *in, int fn, const char *what, int status)
+{
+    if (breaches < 20) {
+        fprintf(stderr, "breach at input %ld: %s: %s (status %d)\n", in ? in->i : -1L,
+                fn_names[fn], what, status);
+        if (in != NULL) {
+            print_input(in);
+        }
+    }
+    ++breaches;
+}
+
+static int all_finite(const double *v, size_t n)
+{
+    size_t k;
+    for (k = 0; k < n; ++k) {
+        if (!isfinite(v[k])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int untouched(const void *mem, size_t size)
+{
+    const unsigned char *b = (const unsigned char *)mem;
+    size_t k;
+    for (k = 0; k < size; ++k) {
+        if (b[k] != SENTINEL) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* The expected statuses of a call whose pointers are valid: INVALID_ARGUMENT if a scalar
+ * argument is outside its domain, INVALID_PARAMETER if the parameters are, OK if everything
+ * is plausible; otherwise anything the header documents. */
+typedef struct verdict {
+    int params_valid, params_plain;
+} verdict;
+
+static unsigned expected(const verdict *v, int arg_bad, int arg_plain, unsigned plausible,
+                         unsigned doc)
+{
+    if (arg_bad) {
+        return v->params_valid ? M_ARG : (M_ARG | M_PAR);
+    }
+    if (!v->params_valid) {
+        return M_PAR;
+    }
+    if (v->params_plain && arg_plain) {
+        return plausible;
+    }
+    return doc;
+}
+
+/* The contract of one closed-form call: a documented status among the expected ones;
+ * OK -> every double of the output finite; not OK -> the output untouched. */
+static void closed(const input *in, int fn, status_t st, unsigned want, const void *out,
+                   size_t size)
+{
+    tally(fn, st);
+    if (!in_set(st, DOC_CLOSED)) {
+        breach(in, fn, "undocumented status", st);
+        return;
+    }
+    if (!in_set(st, want)) {
+        breach(in, fn, "unexpected status", st);
+    }
+    if (st == ST(OK)) {
+        double v[64];
+        if (size > sizeof v || size % sizeof(double) != 0) {
+            breach(in, fn, "driver: output is not an array of doubles", st);
+            return;
+        }
+        memcpy(v, out, size);
+        if (!all_finite(v, size / sizeof(double))) {
+            breach(in, fn, "status OK with a non-finite output", st);
+        }
+    } else if (!untouched(out, size)) {
+        breach(in, fn, "output written although the status is not OK", st);
+    }
+}
+
+/* NULL where an output pointer or the parameters belong (or a negative capacity) ->
+ * INVALID_ARGUMENT */
+static void rejected(const input *in, int fn, status_t st)
+{
+    ++ncalls[fn];
+    if (st != ST(INVALID_ARGUMENT)) {
+        breach(in, fn, "a NULL pointer or a negative capacity not rejected with "
+               "INVALID_ARGUMENT", st);
+    }
+}
+
+static int pos(double x)
+{
+    return isfinite(x) && x > 0.0;
+}
+
+/* the domain of check_parameters as the header documents it */
+static int documented_valid(const params_t *p)
+{
+    const double v[] = {p->k_t, p->mg, p->l, p->J_A, p->k_f, p->F, p->P, p->D, p->alpha
+#if FUZZ_HAS_A
+                        , p->A
+#endif
+    };
+    if (!all_finite(v, sizeof v / sizeof v[0])) {
+        return 0;
+    }
+#if FUZZ_HAS_A
+    if (!(fabs(p->A) < 1.0)) {
+        return 0;
+    }
+#endif
+    return p->J_A > 0.0 && p->alpha > 0.0 && p->mg > 0.0 && p->l > 0.0 && p->k_t >= 0.0
+           && p->k_f >= 0.0 && p->k_t + p->k_f > 0.0;
+}
+
+/* ---- the closed forms, frequency roots and zero-delay count on one input set ---- */
+static void fuzz_closed(const input *in, const verdict *v, int plain_tau, int plain_omega,
+                        int plain_lambda, int plain_tau_s, int plain_states, int *n0,
+                        status_t *st_n0, double *omega_max)
+{
+    const params_t *p = &in->p;
+    const int bad_tau = !pos(in->tau), bad_omega = !pos(in->omega);
+    const int bad_lambda = !(isfinite(in->lre) && isfinite(in->lim));
+    const int bad_tau_s = !(isfinite(in->tau_s) && in->tau_s >= 0.0);
+    int bad_states = 0, k;
+    status_t st;
+    for (k = 0; k < FUZZ_STATES; ++k) {
+        bad_states |= !isfinite(in->states[k]);
+    }
+
+    {
+        FN(derived) d;
+        memset(&d, SENTINEL, sizeof d);
+        st = FN(derived_parameters)(p, &d);
+        closed(in, F_DERIVED, st, expected(v, 0, 1, M_OK, DOC_CLOSED), &d, sizeof d);
+        rejected(in, F_DERIVED, FN(derived_parameters)(NULL, &d));
+        rejected(in, F_DERIVED, FN(derived_parameters)(p, NULL));
+    }
+    {
+        double c[N_FREQ_COEFFS];
+        memset(c, SENTINEL, sizeof c);
+        st = FN(frequency_coefficients)(p, c);
+        closed(in, F_FREQ_COEFFS, st, expected(v, 0, 1, M_OK, DOC_CLOSED), c, sizeof c);
+        rejected(in, F_FREQ_COEFFS, FN(frequency_coefficients)(NULL, c));
+        rejected(in, F_FREQ_COEFFS, FN(frequency_coefficients)(p, NULL));
+    }
+    {
+        double e[N_ELIM_COEFFS];
+        memset(e, SENTINEL, sizeof e);
+        st = FN(elimination_coefficients)(p, in->omega, e);
+        closed(in, F_ELIM_COEFFS, st,
+               expected(v, bad_omega, plain_omega, M_OK, DOC_CLOSED), e, sizeof e);
+        rejected(in, F_ELIM_COEFFS, FN(elimination_coefficients)(NULL, 1.0, e));
+        rejected(in, F_ELIM_COEFFS, FN(elimination_coefficients)(p, 1.0, NULL));
+    }
+    {
+        FN(characteristic) ch;
+        memset(&ch, SENTINEL, sizeof ch);
+        st = FN(characteristic_function)(p, in->tau, in->lre, in->lim, &ch);
+        closed(in, F_CHARACTERISTIC, st,
+               expected(v, bad_tau || bad_lambda, plain_tau && plain_lambda, M_OK, DOC_CLOSED),
+               &ch, sizeof ch);
+        rejected(in, F_CHARACTERISTIC,
+                      FN(characteristic_function)(NULL, 0.1, 0.0, 1.0, &ch));
+        rejected(in, F_CHARACTERISTIC,
+                      FN(characteristic_function)(p, 0.1, 0.0, 1.0, NULL));
+    }
+    {
+        FN(on_axis) ax;
+        memset(&ax, SENTINEL, sizeof ax);
+        st = FN(characteristic_on_axis)(p, in->omega, in->tau, &ax);
+        closed(in, F_ON_AXIS, st,
+               expected(v, bad_omega || bad_tau, plain_omega && plain_tau, M_OK, DOC_CLOSED),
+               &ax, sizeof ax);
+        rejected(in, F_ON_AXIS, FN(characteristic_on_axis)(NULL, 1.0, 0.1, &ax));
+        rejected(in, F_ON_AXIS, FN(characteristic_on_axis)(p, 1.0, 0.1, NULL));
+    }
+    {
+        double o[2];
+        memset(o, SENTINEL, sizeof o);
+        st = FN(root_sensitivity)(p, in->tau_s, in->lre, in->lim, &o[0], &o[1]);
+        closed(in, F_SENSITIVITY, st,
+               expected(v, bad_tau_s || bad_lambda, plain_tau_s && plain_lambda, M_OK,
+                        DOC_CLOSED), o, sizeof o);
+        rejected(in, F_SENSITIVITY, FN(root_sensitivity)(NULL, 0.1, 0.0, 1.0, &o[0], &o[1]));
+        rejected(in, F_SENSITIVITY, FN(root_sensitivity)(p, 0.1, 0.0, 1.0, NULL, &o[1]));
+        rejected(in, F_SENSITIVITY, FN(root_sensitivity)(p, 0.1, 0.0, 1.0, &o[0], NULL));
+    }
+    {
+        FN(quadratic) q;
+        memset(&q, SENTINEL, sizeof q);
+        st = FN(zero_delay_polynomial)(p, &q);
+        closed(in, F_ZERO_DELAY, st, expected(v, 0, 1, M_OK, DOC_CLOSED), &q, sizeof q);
+        rejected(in, F_ZERO_DELAY, FN(zero_delay_polynomial)(NULL, &q));
+        rejected(in, F_ZERO_DELAY, FN(zero_delay_polynomial)(p, NULL));
+    }
+    {
+        double o[1];
+        memset(o, SENTINEL, sizeof o);
+        st = FN(static_boundary)(p, &o[0]);
+        closed(in, F_STATIC, st, expected(v, 0, 1, M_OK, DOC_CLOSED), o, sizeof o);
+        rejected(in, F_STATIC, FN(static_boundary)(NULL, &o[0]));
+        rejected(in, F_STATIC, FN(static_boundary)(p, NULL));
+    }
+    {
+        FN(pd_point) pd;
+        memset(&pd, SENTINEL, sizeof pd);
+        st = FN(d_subdivision)(p, in->omega, in->tau, &pd);
+        closed(in, F_D_SUBDIVISION, st,
+               expected(v, bad_omega || bad_tau, plain_omega && plain_tau, M_OK, DOC_CLOSED),
+               &pd, sizeof pd);
+        rejected(in, F_D_SUBDIVISION, FN(d_subdivision)(NULL, 1.0, 0.1, &pd));
+        rejected(in, F_D_SUBDIVISION, FN(d_subdivision)(p, 1.0, 0.1, NULL));
+    }
+    {
+        FN(hopf) h;
+        memset(&h, SENTINEL, sizeof h);
+        st = FN(hopf_coefficients)(p, in->omega, in->tau, &h);
+        closed(in, F_HOPF, st,
+               expected(v, bad_omega || bad_tau, plain_omega && plain_tau, M_OK, DOC_CLOSED),
+               &h, sizeof h);
+        rejected(in, F_HOPF, FN(hopf_coefficients)(NULL, 1.0, 0.1, &h));
+        rejected(in, F_HOPF, FN(hopf_coefficients)(p, 1.0, 0.1, NULL));
+    }
+    {
+        FN(hopf_direct) h;
+        memset(&h, SENTINEL, sizeof h);
+        st = FN(hopf_coefficients_direct)(p, in->omega, in->tau, &h);
+        closed(in, F_HOPF_DIRECT, st,
+               expected(v, bad_omega || bad_tau, plain_omega && plain_tau, M_OK, DOC_CLOSED),
+               &h, sizeof h);
+        rejected(in, F_HOPF_DIRECT, FN(hopf_coefficients_direct)(NULL, 1.0, 0.1, &h));
+        rejected(in, F_HOPF_DIRECT, FN(hopf_coefficients_direct)(p, 1.0, 0.1, NULL));
+    }
+    {
+        double o[1];
+        const double zeros[FUZZ_STATES] = {0.0};
+        memset(o, SENTINEL, sizeof o);
+        st = FN(scaled_rhs)(p, STATE_ARGS(in->states), in->tau, &o[0]);
+        closed(in, F_RHS, st,
+               expected(v, bad_states || bad_tau, plain_states && plain_tau, M_OK, DOC_CLOSED),
+               o, sizeof o);
+        rejected(in, F_RHS, FN(scaled_rhs)(NULL, STATE_ARGS(zeros), 0.1, &o[0]));
+        rejected(in, F_RHS, FN(scaled_rhs)(p, STATE_ARGS(zeros), 0.1, NULL));
+    }
+
+    /* frequency_roots: up to MAX_FREQUENCIES positive frequencies, strictly ascending */
+    {
+        double w[ST(MAX_FREQUENCIES)];
+        int count;
+        memset(w, SENTINEL, sizeof w);
+        memset(&count, SENTINEL, sizeof count);
+        st = FN(frequency_roots)(p, w, &count);
+        tally(F_FREQ_ROOTS, st);
+        if (!in_set(st, DOC_CLOSED)) {
+            breach(in, F_FREQ_ROOTS, "undocumented status", st);
+        } else if (!in_set(st, expected(v, 0, 1, M_OK, DOC_CLOSED))) {
+            breach(in, F_FREQ_ROOTS, "unexpected status", st);
+        }
+        *omega_max = st == ST(OK) && count > 0 && count <= ST(MAX_FREQUENCIES)
+                         ? w[count - 1] : 0.0;
+        if (st == ST(OK)) {
+            if (count < 0 || count > ST(MAX_FREQUENCIES)) {
+                breach(in, F_FREQ_ROOTS, "count outside [0, MAX_FREQUENCIES]", st);
+            } else {
+                for (k = 0; k < count; ++k) {
+                    if (!(pos(w[k]) && (k == 0 || w[k] > w[k - 1]))) {
+                        breach(in, F_FREQ_ROOTS, "frequencies not positive, finite, ascending",
+                               st);
+                        break;
+                    }
+                }
+            }
+        } else if (!untouched(w, sizeof w) || !untouched(&count, sizeof count)) {
+            breach(in, F_FREQ_ROOTS, "output written although the status is not OK", st);
+        }
+        rejected(in, F_FREQ_ROOTS, FN(frequency_roots)(NULL, w, &count));
+        rejected(in, F_FREQ_ROOTS, FN(frequency_roots)(p, NULL, &count));
+        rejected(in, F_FREQ_ROOTS, FN(frequency_roots)(p, w, NULL));
+    }
+    /* unstable_roots_at_zero_delay: 0, 1 or 2 roots of a quadratic */
+    {
+        int count;
+        memset(&count, SENTINEL, sizeof count);
+        st = FN(unstable_roots_at_zero_delay)(p, &count);
+        tally(F_UNSTABLE, st);
+        if (!in_set(st, DOC_CLOSED)) {
+            breach(in, F_UNSTABLE, "undocumented status", st);
+        } else if (!in_set(st, expected(v, 0, 1, M_OK, DOC_CLOSED))) {
+            breach(in, F_UNSTABLE, "unexpected status", st);
+        }
+        if (st == ST(OK) && (count < 0 || count > 2)) {
+            breach(in, F_UNSTABLE, "count outside [0, 2]", st);
+        } else if (st != ST(OK) && !untouched(&count, sizeof count)) {
+            breach(in, F_UNSTABLE, "output written although the status is not OK", st);
+        }
+        *n0 = count;
+        *st_n0 = st;
+        rejected(in, F_UNSTABLE, FN(unstable_roots_at_zero_delay)(NULL, &count));
+        rejected(in, F_UNSTABLE, FN(unstable_roots_at_zero_delay)(p, NULL));
+    }
+}
+
+/* the stored crossings lie where the header says: 0 < tau <= tau_max, sorted by tau,
+ * omega > 0, direction = sign of Re d lambda/d tau, branch k >= 0 */
+static void check_crossing_list(const input *in, const crossing_t *c, int n)
+{
+    int k;
+    for (k = 0; k < n; ++k) {
+        const crossing_t *x = &c[k];
+        const double v[3] = {x->tau, x->omega, x->re_dlambda_dtau};
+        const int sign = (x->re_dlambda_dtau > 0.0) - (x->re_dlambda_dtau < 0.0);
+        if (!all_finite(v, 3)) {
+            breach(in, F_CROSSINGS, "status OK with a non-finite crossing", 0);
+        } else if (!(x->tau > 0.0 && x->tau <= in->tau_max && x->omega > 0.0)) {
+            breach(in, F_CROSSINGS, "crossing outside 0 < tau <= tau_max or omega <= 0", 0);
+        } else if (x->direction != sign || x->branch < 0) {
+            breach(in, F_CROSSINGS, "direction is not the sign of Re dlambda/dtau, or k < 0", 0);
+        } else if (k > 0 && x->tau < c[k - 1].tau * (1.0 - 1e-9)) {
+            breach(in, F_CROSSINGS, "crossings not sorted by tau", 0);
+        }
+    }
+}
+
+static int same_crossing(const crossing_t *a, const crossing_t *b)
+{
+    return a->tau == b->tau && a->omega == b->omega && a->re_dlambda_dtau == b->re_dlambda_dtau
+           && a->direction == b->direction && a->branch == b->branch;
+}
+
+/* ---- the crossing walk on one input set ---- */
+static void fuzz_roots(input *in, const verdict *v, int tm_plain, int n0, status_t st_n0)
+{
+    const params_t *p = &in->p;
+    const int tm_bad = !pos(in->tau_max);
+    crossing_t *big = (crossing_t *)malloc(BIG_CAPACITY * sizeof(crossing_t));
+    crossing_t *small = NULL, crit;
+    hopf_result_t hr;
+    status_t st_big, st_small, st_crit, st_hopf;
+    int n_big = -1, n_small = -1, k, cap;
+    const int r = (int)(uniform() * 5.0);
+
+    if (big == NULL) {
+        breach(in, F_CROSSINGS, "driver: out of memory", 0);
+        return;
+    }
+    /* the large buffer */
+    st_big = FN(crossings)(p, in->tau_max, big, BIG_CAPACITY, &n_big);
+    tally(F_CROSSINGS, st_big);
+    if (!in_set(st_big, DOC_CROSSINGS)) {
+        breach(in, F_CROSSINGS, "undocumented status", st_big);
+    } else if (!in_set(st_big, expected(v, tm_bad, tm_plain, M_OK, DOC_CROSSINGS))) {
+        breach(in, F_CROSSINGS, "unexpected status", st_big);
+    }
+    if (st_big == ST(OK) || st_big == ST(BUFFER_TOO_SMALL)) {
+        if (st_big == ST(OK) ? !(n_big >= 0 && n_big <= BIG_CAPACITY) : !(n_big > BIG_CAPACITY)) {
+            breach(in, F_CROSSINGS, "count does not match the status", st_big);
+        } else {
+            check_crossing_list(in, big, n_big < BIG_CAPACITY ? n_big : BIG_CAPACITY);
+        }
+    } else if (st_big == ST(LIMIT_REACHED)) {
+        if (n_big != ST(MAX_CROSSINGS)) {
+            breach(in, F_CROSSINGS, "LIMIT_REACHED with count != MAX_CROSSINGS", st_big);
+        }
+    } else if (n_big != -1) {
+        breach(in, F_CROSSINGS, "count written on a failure", st_big);
+    }
+
+    /* a tiny buffer (capacity 0 with NULL or a one-byte block, 1, 2, 3): the same count,
+     * the same first entries; ASan sees any write past the block */
+    cap = r < 2 ? 0 : r - 1;
+    in->capacity = cap;
+    if (r > 0) {
+        small = (crossing_t *)malloc(cap > 0 ? (size_t)cap * sizeof(crossing_t) : 1);
+        if (small == NULL) {
+            free(big);
+            breach(in, F_CROSSINGS, "driver: out of memory", 0);
+            return;
+        }
+        memset(small, SENTINEL, cap > 0 ? (size_t)cap * sizeof(crossing_t) : 1);
+    }
+    st_small = FN(crossings)(p, in->tau_max, small, cap, &n_small);
+    tally(F_CROSSINGS, st_small);
+    if (st_big == ST(OK) || st_big == ST(BUFFER_TOO_SMALL)) {
+        const status_t want = n_big > cap ? ST(BUFFER_TOO_SMALL) : ST(OK);
+        if (st_small != want || n_small != n_big) {
+            breach(in, F_CROSSINGS, "a tiny buffer changes the status or the count", st_small);
+        } else {
+            for (k = 0; k < cap && k < n_big && k < BIG_CAPACITY; ++k) {
+                if (!same_crossing(&small[k], &big[k])) {
+                    breach(in, F_CROSSINGS, "a tiny buffer holds other crossings", st_small);
+                    break;
+                }
+            }
+        }
+    } else if (st_small != st_big) {
+        breach(in, F_CROSSINGS, "a tiny buffer changes the status", st_small);
+    }
+    if (r == 1 && !untouched(small, 1)) {
+        breach(in, F_CROSSINGS, "written into a buffer of capacity 0", st_small);
+    }
+    free(small);
+    /* invalid buffers and counts */
+    {
+        int n;
+        crossing_t one[1];
+        rejected(in, F_CROSSINGS, FN(crossings)(NULL, 1.0, one, 1, &n));
+        rejected(in, F_CROSSINGS, FN(crossings)(p, 1.0, one, 1, NULL));
+        rejected(in, F_CROSSINGS, FN(crossings)(p, 1.0, NULL, 1, &n));
+        rejected(in, F_CROSSINGS, FN(crossings)(p, 1.0, one, -1, &n));
+    }
+
+    /* the first loss of stability: a crossing into the right half-plane, one of the list */
+    memset(&crit, SENTINEL, sizeof crit);
+    st_crit = FN(critical_delay)(p, in->tau_max, &crit);
+    tally(F_CRITICAL, st_crit);
+    if (!in_set(st_crit, DOC_CRITICAL)) {
+        breach(in, F_CRITICAL, "undocumented status", st_crit);
+    } else if (!in_set(st_crit, expected(v, tm_bad, tm_plain, M_OK | M_NO_CROSSING,
+                                        DOC_CRITICAL))) {
+        breach(in, F_CRITICAL, "unexpected status", st_crit);
+    }
+    if (st_crit == ST(OK)) {
+        const double c3[3] = {crit.tau, crit.omega, crit.re_dlambda_dtau};
+        if (!all_finite(c3, 3) || !(crit.tau > 0.0 && crit.tau <= in->tau_max)
+            || !(crit.omega > 0.0) || crit.direction != 1) {
+            breach(in, F_CRITICAL, "critical crossing not finite, outside (0, tau_max] or "
+                   "not into the right half-plane", st_crit);
+        }
+    } else if (!untouched(&crit, sizeof crit)) {
+        breach(in, F_CRITICAL, "output written although the status is not OK", st_crit);
+    }
+    if (st_big == ST(OK) && st_n0 == ST(OK)) {
+        /* the header's rule on the whole list: unstable roots counted from tau -> 0+,
+         * changed by 2 x direction at every crossing; the first that goes from 0 to > 0 */
+        int first = -1, unstable = n0;
+        for (k = 0; k < n_big && first < 0; ++k) {
+            const int next = unstable + 2 * big[k].direction;
+            if (unstable == 0 && next > 0) {
+                first = k;
+            }
+            unstable = next;
+        }
+        if (first < 0 ? st_crit != ST(NO_CROSSING)
+                      : !(st_crit == ST(OK) && same_crossing(&crit, &big[first]))) {
+            breach(in, F_CRITICAL, "not the first crossing from 0 to > 0 unstable roots of "
+                   "the crossing list", st_crit);
+        }
+    }
+    if ((st_big == ST(OK) || st_big == ST(BUFFER_TOO_SMALL))
+        && !(st_crit == ST(OK) || st_crit == ST(NO_CROSSING))) {
+        breach(in, F_CRITICAL, "fails where the crossings succeed", st_crit);
+    }
+    rejected(in, F_CRITICAL, FN(critical_delay)(NULL, 1.0, &crit));
+    rejected(in, F_CRITICAL, FN(critical_delay)(p, 1.0, NULL));
+
+    /* the Hopf point: the critical crossing with gamma, Delta of the closed forms there */
+    memset(&hr, SENTINEL, sizeof hr);
+    st_hopf = FN(hopf_point)(p, in->tau_max, &hr);
+    tally(F_HOPF_POINT, st_hopf);
+    if (!in_set(st_hopf, DOC_CRITICAL)) {
+        breach(in, F_HOPF_POINT, "undocumented status", st_hopf);
+    } else if (!in_set(st_hopf, expected(v, tm_bad, tm_plain, M_OK | M_NO_CROSSING,
+                                         DOC_CRITICAL))) {
+        breach(in, F_HOPF_POINT, "unexpected status", st_hopf);
+    } else if (st_crit == ST(OK) ? !(st_hopf == ST(OK) || st_hopf == ST(NONFINITE))
+                                 : st_hopf != st_crit) {
+        breach(in, F_HOPF_POINT, "status differs from that of critical_delay", st_hopf);
+    }
+    if (st_hopf == ST(OK)) {
+        const double h[10] = {hr.tau_c, hr.omega_c, hr.re_gamma, hr.im_gamma, hr.re_delta,
+                              hr.im_delta, hr.re_gamma_direct, hr.im_gamma_direct,
+                              hr.re_delta_direct, hr.im_delta_direct};
+        FN(hopf) hc;
+        if (!all_finite(h, 10)) {
+            breach(in, F_HOPF_POINT, "status OK with a non-finite output", st_hopf);
+        }
+        if (st_crit == ST(OK) && !(hr.tau_c == crit.tau && hr.omega_c == crit.omega
+                                   && hr.branch == crit.branch)) {
+            breach(in, F_HOPF_POINT, "tau_c, omega_c, k differ from critical_delay", st_hopf);
+        }
+        if (hr.supercritical != (hr.re_delta < 0.0)
+            || st_n0 != ST(OK) || hr.unstable_roots_at_zero_delay != n0) {
+            breach(in, F_HOPF_POINT, "supercritical or unstable_roots_at_zero_delay wrong",
+                   st_hopf);
+        }
+        if (FN(hopf_coefficients)(p, hr.omega_c, hr.tau_c, &hc) != ST(OK)
+            || hc.re_gamma != hr.re_gamma || hc.im_gamma != hr.im_gamma
+            || hc.re_delta != hr.re_delta || hc.im_delta != hr.im_delta) {
+            breach(in, F_HOPF_POINT, "gamma, Delta differ from hopf_coefficients there",
+                   st_hopf);
+        }
+        ++ncalls[F_HOPF];
+    } else if (!untouched(&hr, sizeof hr)) {
+        breach(in, F_HOPF_POINT, "output written although the status is not OK", st_hopf);
+    }
+    rejected(in, F_HOPF_POINT, FN(hopf_point)(NULL, 1.0, &hr));
+    rejected(in, F_HOPF_POINT, FN(hopf_point)(p, 1.0, NULL));
+    free(big);
+}
+
+/* The default point of the model (point M; A = 0.1): tau_c as in the README's table, and
+ * LIMIT_REACHED with MAX_CROSSINGS crossings below a huge tau_max. */
+static void point_m(void)
+{
+    input in;
+    hopf_result_t hr;
+    int n = -1;
+    status_t st;
+    memset(&in, 0, sizeof in);
+    in.i = -1;
+    in.p.k_t = 471.0;
+    in.p.mg = 600.0;
+    in.p.l = 1.0;
+    in.p.J_A = 60.0;
+    in.p.k_f = 500.0;
+    in.p.F = 0.0083;
+    in.p.P = 10.0;
+    in.p.D = 3.0;
+    in.p.alpha = 15.0;
+#if FUZZ_HAS_A
+    in.p.A = 0.1;
+#endif
+    in.tau_max = 1.0;
+    st = FN(hopf_point)(&in.p, in.tau_max, &hr);
+    ++ncalls[F_HOPF_POINT];
+    if (st != ST(OK) || !(fabs(hr.tau_c - FUZZ_TAU_C) <= 6e-7) || !hr.supercritical) {
+        breach(&in, F_HOPF_POINT, "the default point: tau_c differs from FUZZ_TAU_C", st);
+    }
+    printf("default point tau_c %.10f omega_c %.8f Re gamma %.6f Re Delta %.4f\n", hr.tau_c,
+           hr.omega_c, hr.re_gamma, hr.re_delta);
+    in.tau_max = 1e6;
+    st = FN(crossings)(&in.p, in.tau_max, NULL, 0, &n);
+    ++ncalls[F_CROSSINGS];
+    if (st != ST(LIMIT_REACHED) || n != ST(MAX_CROSSINGS)) {
+        breach(&in, F_CROSSINGS, "tau_max = 1e6: not LIMIT_REACHED with MAX_CROSSINGS", st);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    const long n = argc > 1 ? atol(argv[1]) : 100000;
+    const long n_roots = argc > 2 ? atol(argv[2]) : 20000;
+    const long stride = n_roots > 0 ? (n + n_roots - 1) / n_roots : n + 1;
+    long i, valid = 0, root_sets = 0, pending = 0, walks = 0, long_walks = 0;
+    int k;
+    if (argc > 3) {
+        state ^= (unsigned long long)atoll(argv[3]) * 0x9E3779B97F4A7C15ULL;
+    }
+    printf("model %s\n", FZ_STR(FUZZ_MODEL));
+    /* status messages: never NULL, also for a value outside the enum */
+    for (k = 0; k <= ST(LIMIT_REACHED) + 1; ++k) {
+        const char *msg = FN(status_message)((status_t)k);
+        ++ncalls[F_MESSAGE];
+        if (msg == NULL || msg[0] == '\0') {
+            breach(NULL, F_MESSAGE, "NULL or empty message", k);
+        } else if (k <= ST(LIMIT_REACHED)) {
+            printf("status %d %s\n", k, msg);
+        }
+    }
+    /* the closed forms on every input set (at least n); the root solvers on one set in
+     * stride, deferred to the next set when the walk would be a long one that is sampled
+     * only once in LONG_WALK_SAMPLE */
+    for (i = 0; i < n || pending > 0; ++i) {
+        input in;
+        params_t copy;
+        verdict v;
+        int pp = 1, p_tau = 1, p_omega = 1, p_lambda = 1, p_tau_s = 1, p_states = 1, p_tm = 1;
+        int n0 = -1;
+        double omega_max = 0.0;
+        status_t st, st_n0 = ST(OK);
+
+        memset(&in, 0, sizeof in);
+        in.i = i;
+        in.p.k_t = draw(300.0, 650.0, &pp);
+        in.p.mg = draw(400.0, 900.0, &pp);
+        in.p.l = draw(0.8, 1.2, &pp);
+        in.p.J_A = draw(40.0, 90.0, &pp);
+        in.p.k_f = draw(100.0, 6000.0, &pp);
+        in.p.F = draw(0.002, 0.02, &pp);
+        in.p.P = draw(5.0, 25.0, &pp);
+        in.p.D = draw(1.0, 6.0, &pp);
+        in.p.alpha = draw(5.0, 50.0, &pp);
+#if FUZZ_HAS_A
+        in.p.A = draw(-0.8, 0.8, &pp);
+#endif
+        in.tau = draw(0.05, 0.5, &p_tau);
+        in.omega = draw(0.5, 10.0, &p_omega);
+        in.lre = draw(-2.0, 2.0, &p_lambda);
+        in.lim = draw(-10.0, 10.0, &p_lambda);
+        in.tau_s = draw(0.0, 0.5, &p_tau_s);
+        for (k = 0; k < FUZZ_STATES; ++k) {
+            in.states[k] = draw(-0.3, 0.3, &p_states);
+        }
+        in.tau_max = draw(0.05, 2.0, &p_tm);
+        if (isfinite(in.tau_max) && fabs(in.tau_max) > 1e3) {
+            in.tau_max = 5.0; /* huge tau_max: LIMIT_REACHED, tested once in point_m() */
+        }
+        copy = in.p;
+
+        st = FN(check_parameters)(&in.p);
+        tally(F_CHECK, st);
+        v.params_valid = st == ST(OK);
+        v.params_plain = pp;
+        if (!in_set(st, DOC_CHECK)) {
+            breach(&in, F_CHECK, "undocumented status", st);
+        } else if (v.params_valid != documented_valid(&in.p)) {
+            breach(&in, F_CHECK, "disagrees with the documented parameter domain", st);
+        } else if (!v.params_valid && st != ST(INVALID_PARAMETER)) {
+            breach(&in, F_CHECK, "invalid parameters without INVALID_PARAMETER", st);
+        }
+        rejected(&in, F_CHECK, FN(check_parameters)(NULL));
+        valid += v.params_valid;
+
+        fuzz_closed(&in, &v, p_tau, p_omega, p_lambda, p_tau_s, p_states, &n0, &st_n0,
+                    &omega_max);
+        if (i < n && i % stride == 0) {
+            ++pending;
+        }
+        if (pending > 0) {
+            const int long_walk = omega_max * in.tau_max > LONG_WALK;
+            if (!long_walk || long_walks++ % LONG_WALK_SAMPLE == 0) {
+                fuzz_roots(&in, &v, p_tm, n0, st_n0);
+                --pending;
+                ++root_sets;
+                walks += long_walk;
+            }
+        }
+        if (memcmp(&copy, &in.p, sizeof copy) != 0) {
+            breach(&in, F_CHECK, "the const parameters were modified", 0);
+        }
+    }
+    point_m();
+    for (k = 0; k < F_COUNT; ++k) {
+        int s;
+        printf("calls %s %ld statuses", fn_names[k], ncalls[k]);
+        for (s = 0; s < N_STATUS; ++s) {
+            printf(" %ld", nstatus[k][s]);
+        }
+        printf("\n");
+    }
+    printf("inputs %ld root-solver inputs %ld (long walks %ld of %ld) valid-parameter sets "
+           "%ld breaches %ld\n", i, root_sets, walks, long_walks, valid, breaches);
+    return breaches == 0 ? 0 : 1;
+}
