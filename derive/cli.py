@@ -68,10 +68,9 @@ def _summary(result: dict) -> str:
     return "\n".join(lines)
 
 
-def _analyze_described(args: argparse.Namespace, params) -> dict:
+def _analyze_described(args: argparse.Namespace, desc, params, accel: float) -> dict:
     from derive.model_analysis import analyze_model
 
-    desc, params, accel = model_from_args(args, params)
     if args.backend != "python":  # the model's generated C or CasADi (derive.codegen.models)
         from derive.codegen.cli import analyze_model_with_backend
 
@@ -82,11 +81,9 @@ def _analyze_described(args: argparse.Namespace, params) -> dict:
 
 
 def _cmd_analyze(args: argparse.Namespace) -> int:
-    params = parameters_from_args(args)
-    if args.model is not None:
-        result = _analyze_described(args, params)
-    elif args.A is not None:
-        fail("--A (acceleration gain) needs a --model with an acceleration channel")
+    desc, params, accel = model_from_args(args, parameters_from_args(args))
+    if desc is not None:
+        result = _analyze_described(args, desc, params, accel)
     elif args.backend == "python":
         from derive.analysis import analyze
 
@@ -146,14 +143,11 @@ def _write_atomic(path: pathlib.Path, text: str | None = None, writer=None) -> N
 
 
 def _cmd_crossings(args: argparse.Namespace) -> int:
-    params = parameters_from_args(args)
-    if args.model is not None:
+    desc, params, accel = model_from_args(args, parameters_from_args(args))
+    if desc is not None:
         from derive.model_analysis import analyze_model
 
-        desc, params, accel = model_from_args(args, params)
         result = analyze_model(desc, params, accel, args.tau_max).to_json()
-    elif args.A is not None:
-        fail("--A (acceleration gain) needs a --model with an acceleration channel")
     else:
         from derive.analysis import analyze
 
@@ -177,15 +171,10 @@ def _cmd_chart(args: argparse.Namespace) -> int:
 
     from derive import charts, progress
 
-    params = parameters_from_args(args)
-    model, accel = None, 0.0
-    if args.model is not None:
-        model, params, accel = model_from_args(args, params)
-        if args.kind == "pd" and None in (model.delay_of("position"),
-                                          model.delay_of("velocity")):
-            fail(f"model {model.name} lacks a position or velocity channel: no (P, D) chart")
-    elif args.A is not None:
-        fail("--A (acceleration gain) needs a --model with an acceleration channel")
+    model, params, accel = model_from_args(args, parameters_from_args(args))
+    if model is not None and args.kind == "pd" and None in (model.delay_of("position"),
+                                                            model.delay_of("velocity")):
+        fail(f"model {model.name} lacks a position or velocity channel: no (P, D) chart")
     if args.format == "png" and not args.output:
         fail("--format png needs --output FILE.png")
     quiet = args.format != "png" and not args.output

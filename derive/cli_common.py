@@ -122,9 +122,14 @@ def add_model_flags(parser: argparse.ArgumentParser) -> None:
 
 def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # noqa: ANN201
     """(description, parameters, acceleration gain) for ``--model``: the description's
-    defaults, overridden by the --config file and the flags; exits 2 on bad input."""
+    defaults, overridden by the --config file and the flags; without --model (None, params,
+    0.0), refusing --A there.  Exits 2 on bad input."""
     from derive import description
 
+    if args.model is None:
+        if args.A is not None:
+            fail("--A (acceleration gain) needs a --model with an acceleration channel")
+        return None, params, 0.0
     try:
         desc = description.load(args.model)
     except description.DescriptionError as exc:

@@ -128,6 +128,16 @@ def crossings(p: PhysicalParameters, tau_max: float) -> list[dict]:
             continue
         theta = math.atan2(s, c) % (2 * math.pi)
         branches.append([w, theta, 0 if theta > 0 else 1])
+    return crossing_walk(branches, tau_max, lambda w, t: _polish(pv, w, t),
+                         lambda w, t: call("crossing_direction", pv, w, t)[0])
+
+
+def crossing_walk(branches: list[list], tau_max: float,
+                  polish: Callable[[float, float], tuple[float, float] | None],
+                  sensitivity: Callable[[float, float], float]) -> list[dict]:
+    """The crossings up to tau_max in increasing tau, as the C libraries' scan: each branch
+    [omega, theta, next k] gives tau_k = (theta + 2 k pi)/omega; (omega, tau) is polished
+    (None: skipped) and the direction is the sign of Re d lambda/d tau = ``sensitivity``."""
     out: list[dict] = []
     while True:
         cand = [((th + 2 * math.pi * k) / w, i) for i, (w, th, k) in enumerate(branches)]
@@ -137,26 +147,38 @@ def crossings(p: PhysicalParameters, tau_max: float) -> list[dict]:
         if len(out) >= MAX_CROSSINGS:
             raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max")
         tau, i = min(cand)
-        w, t = _polish(pv, branches[i][0], tau)
-        re, _ = call("crossing_direction", pv, w, t)
-        out.append({"tau": t, "omega": w, "re_dlambda_dtau": re,
-                    "direction": int(np.sign(re)), "branch": branches[i][2]})
+        k = branches[i][2]
         branches[i][2] += 1
+        res = polish(branches[i][0], tau)
+        if res is None:
+            continue
+        w, t = res
+        re = sensitivity(w, t)
+        out.append({"tau": t, "omega": w, "re_dlambda_dtau": re,
+                    "direction": int(np.sign(re)), "branch": k})
+
+
+def first_loss(n0: int, xs: list[dict]) -> dict | None:
+    """The first crossing at which the unstable-root count goes from 0 to positive."""
+    n = n0
+    for x in xs:
+        n_new = n + 2 * x["direction"]
+        if n == 0 and n_new > 0:
+            return x
+        n = n_new
+    return None
 
 
 def hopf_analysis(p: PhysicalParameters, tau_max: float) -> tuple[int, list[dict], dict | None]:
     """(unstable roots at tau = 0, all crossings, Hopf point dict or None)."""
     n0 = unstable_roots_at_zero_delay(p)
     xs = crossings(p, tau_max)
-    n = n0
-    for x in xs:
-        n_new = n + 2 * x["direction"]
-        if n == 0 and n_new > 0:
-            g_re, g_im, d_re, d_im = call("hopf_coefficients", pvec(p), x["omega"], x["tau"])
-            return n0, xs, {"tau_c": x["tau"], "omega_c": x["omega"], "re_gamma": g_re,
-                            "im_gamma": g_im, "re_delta": d_re, "im_delta": d_im}
-        n = n_new
-    return n0, xs, None
+    x = first_loss(n0, xs)
+    if x is None:
+        return n0, xs, None
+    g_re, g_im, d_re, d_im = call("hopf_coefficients", pvec(p), x["omega"], x["tau"])
+    return n0, xs, {"tau_c": x["tau"], "omega_c": x["omega"], "re_gamma": g_re,
+                    "im_gamma": g_im, "re_delta": d_re, "im_delta": d_im}
 
 
 # --- per-model CasADi functions (generated/<model>/<model>_casadi.py) --------------------------
@@ -255,44 +277,27 @@ class ModelFunctions:
         return out
 
     def crossings(self, p: PhysicalParameters, A: float, tau_max: float) -> list[dict]:
-        branches = self.branches(p, A)
-        out: list[dict] = []
-        while True:
-            cand = [((th + 2 * math.pi * k) / w, i) for i, (w, th, k) in enumerate(branches)]
-            cand = [c for c in cand if c[0] <= tau_max]
-            if not cand:
-                return out
-            if len(out) >= MAX_CROSSINGS:
-                raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max")
-            tau, i = min(cand)
-            k = branches[i][2]
-            branches[i][2] += 1
-            res = self._polished(p, A, branches[i][0], tau)
-            if res is None or not res[1] <= tau_max:
-                continue
-            w, t = res
-            re, _ = self.call("root_sensitivity", p, A, t, 0.0, w)
-            out.append({"tau": t, "omega": w, "re_dlambda_dtau": re,
-                        "direction": int(np.sign(re)), "branch": k})
+        def polish(w: float, t: float) -> tuple[float, float] | None:
+            res = self._polished(p, A, w, t)
+            return res if res is not None and res[1] <= tau_max else None
+
+        return crossing_walk(self.branches(p, A), tau_max, polish,
+                             lambda w, t: self.call("root_sensitivity", p, A, t, 0.0, w)[0])
 
     def hopf_analysis(self, p: PhysicalParameters, A: float, tau_max: float
                       ) -> tuple[int, list[dict], dict | None]:
         """(unstable roots at tau -> 0+, all crossings, Hopf point dict or None)."""
         n0 = self.unstable_roots_at_zero_delay(p, A)
         xs = self.crossings(p, A, tau_max)
-        n = n0
-        for x in xs:
-            n_new = n + 2 * x["direction"]
-            if n == 0 and n_new > 0:
-                out = {"tau_c": x["tau"], "omega_c": x["omega"], "branch": x["branch"]}
-                for name, suffix in (("hopf_coefficients", ""),
-                                     ("hopf_coefficients_direct", "_direct")):
-                    g_re, g_im, d_re, d_im = self.call(name, p, A, x["omega"], x["tau"])
-                    out.update({f"re_gamma{suffix}": g_re, f"im_gamma{suffix}": g_im,
-                                f"re_delta{suffix}": d_re, f"im_delta{suffix}": d_im})
-                return n0, xs, out
-            n = n_new
-        return n0, xs, None
+        x = first_loss(n0, xs)
+        if x is None:
+            return n0, xs, None
+        out = {"tau_c": x["tau"], "omega_c": x["omega"], "branch": x["branch"]}
+        for name, suffix in (("hopf_coefficients", ""), ("hopf_coefficients_direct", "_direct")):
+            g_re, g_im, d_re, d_im = self.call(name, p, A, x["omega"], x["tau"])
+            out.update({f"re_gamma{suffix}": g_re, f"im_gamma{suffix}": g_im,
+                        f"re_delta{suffix}": d_re, f"im_delta{suffix}": d_im})
+        return n0, xs, out
 
 
 @cache

@@ -218,18 +218,10 @@ class BalanceLibrary:
     def crossings(self, p: PhysicalParameters | Sequence[float], tau_max: float,
                   capacity: int = 256) -> tuple[int, list[dict]]:
         """All crossings up to tau_max (grows the buffer as needed)."""
-        cr = self.structs["balance_crossing"]
         pp = ctypes.byref(self.params(p))
-        while True:
-            buf = (cr * capacity)()
-            n = ctypes.c_int(0)
-            st = self.lib.balance_crossings(pp, float(tau_max), buf, capacity, ctypes.byref(n))
-            if st == 6 and n.value > capacity:  # BUFFER_TOO_SMALL
-                capacity = n.value
-                continue
-            rows = [{f: getattr(buf[i], f) for f, _ in cr._fields_}
-                    for i in range(min(n.value, capacity))]
-            return st, rows
+        return _grown_crossings(self.structs["balance_crossing"], capacity,
+                                lambda buf, cap, n: self.lib.balance_crossings(
+                                    pp, float(tau_max), buf, cap, n))
 
     def hopf_point(self, p: PhysicalParameters | Sequence[float],
                    tau_max: float) -> tuple[int, dict]:
@@ -325,6 +317,20 @@ def model_source_dir(desc: object) -> Path:
             if not (root / prefix).exists():
                 os.replace(Path(tmp) / prefix, root / prefix)
     return root / prefix
+
+
+def _grown_crossings(struct: type, capacity: int, call) -> tuple[int, list[dict]]:  # noqa: ANN001
+    """Call a C crossing solver ``call(buffer, capacity, &count)``, growing the buffer while it
+    reports BUFFER_TOO_SMALL; (status, rows as dicts of the crossing struct)."""
+    while True:
+        buf = (struct * capacity)()
+        n = ctypes.c_int(0)
+        st = call(buf, capacity, ctypes.byref(n))
+        if st == 6 and n.value > capacity:  # BUFFER_TOO_SMALL
+            capacity = n.value
+            continue
+        return st, [{f: getattr(buf[i], f) for f, _ in struct._fields_}
+                    for i in range(min(n.value, capacity))]
 
 
 class ModelLibrary:
@@ -443,18 +449,10 @@ class ModelLibrary:
     def crossings(self, p: PhysicalParameters | Sequence[float], tau_max: float,
                   A: float = 0.0, capacity: int = 256) -> tuple[int, list[dict]]:
         """All crossings up to tau_max as dicts of the crossing struct (grows the buffer)."""
-        cr = self.structs[f"{self.prefix}_crossing"]
         pp = ctypes.byref(self.params(p, A))
-        while True:
-            buf = (cr * capacity)()
-            n = ctypes.c_int(0)
-            st = self._fn("crossings")(pp, float(tau_max), buf, capacity, ctypes.byref(n))
-            if st == 6 and n.value > capacity:  # BUFFER_TOO_SMALL
-                capacity = n.value
-                continue
-            rows = [{f: getattr(buf[i], f) for f, _ in cr._fields_}
-                    for i in range(min(n.value, capacity))]
-            return st, rows
+        return _grown_crossings(self.structs[f"{self.prefix}_crossing"], capacity,
+                                lambda buf, cap, n: self._fn("crossings")(
+                                    pp, float(tau_max), buf, cap, n))
 
     def hopf_point(self, p: PhysicalParameters | Sequence[float], tau_max: float,
                    A: float = 0.0) -> tuple[int, dict]:

@@ -103,14 +103,11 @@ class _Progress:
 
 def _model(args: argparse.Namespace):  # noqa: ANN202 - PhysicalParameters | ModelFunctions
     """The paper's parameters, or with --model the numeric model of that description."""
-    params = parameters_from_args(args)
-    if args.model is None:
-        if args.A is not None:
-            fail("--A (acceleration gain) needs a --model with an acceleration channel")
+    desc, params, accel = model_from_args(args, parameters_from_args(args))
+    if desc is None:
         return params
     from derive.numeric.described import described_functions
 
-    desc, params, accel = model_from_args(args, params)
     return described_functions(desc, params, accel)
 
 

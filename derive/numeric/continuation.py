@@ -341,20 +341,9 @@ def continue_branch(params: PhysicalParameters | ModelFunctions,
         if (options.adapt_every and len(points) % options.adapt_every == 0
                 and new[-2] > options.adapt_above * hopf.period):
             old_mesh = system.mesh
-            o = Orbit.from_vector(old_mesh, new)
-            new_mesh = adapted_mesh(old_mesh, o.phi, o.psi, 2 * np.pi / o.period)
-            trial = CollocationSystem(model, new_mesh)
-            try:
-                moved, _ = orbit_at_tau(trial, remesh_vector(old_mesh, new_mesh, new), new[-1],
-                                        tol=options.newton_tol)
-            except (NoConvergence, RuntimeError, ValueError):
-                pass
-            else:
-                same = (abs(Orbit.from_vector(new_mesh, moved).amplitude / o.amplitude - 1) < 0.1
-                        and abs(moved[-2] / o.period - 1) < 0.5)
-                if same:
-                    system, new = trial, moved
-                    t = remesh_vector(old_mesh, new_mesh, t)
+            system, new = _adapted(system, new, options.newton_tol)
+            if system.mesh is not old_mesh:
+                t = remesh_vector(old_mesh, system.mesh, t)
         t_new = tangent(system, new, new, t, w)
         u, t, ref = new, t_new, new
         points.append(_point(system, u, its, options.floquet, options.floquet_trust,

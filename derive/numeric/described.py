@@ -19,12 +19,9 @@ from __future__ import annotations
 import functools
 
 import casadi as ca
-import numpy as np
 import sympy as sp
 
 from derive.description import A_gain, ModelDescription, check_acceleration_gain
-from derive.numeric.linear import SpectralOptions
-from derive.numeric.linear import rightmost_roots as _rightmost_roots
 from derive.numeric.rhs import _CASADI_MODULE, ModelFunctions, functions_from_scaled, layout_of
 from derive.parameters import PhysicalParameters
 
@@ -90,17 +87,3 @@ def _generated_source(desc: ModelDescription, params: PhysicalParameters,
     sx = [ca.SX.sym(n) for n in names]
     return ca.Function("scaled_acceleration", sx, [f(ca.DM(pvec(params)), accel, *sx)],
                        names, ["acc"])
-
-
-def rightmost_roots(desc: ModelDescription, params: PhysicalParameters, tau: float,
-                    count: int = 8, nodes: int = 40, accel: float = 0.0) -> np.ndarray:
-    """The ``count`` rightmost characteristic roots at delay tau (spectral + Newton)."""
-    if not (np.isfinite(tau) and tau > 0):
-        raise ValueError(f"tau must be a finite number > 0, got {tau}")
-    mf = described_functions(desc, params, accel)
-    return _rightmost_roots(mf, tau, SpectralOptions(nodes=nodes, count=count))
-
-
-def unstable_root_count(desc: ModelDescription, params: PhysicalParameters, tau: float,
-                        accel: float = 0.0) -> int:
-    return int(np.count_nonzero(rightmost_roots(desc, params, tau, accel=accel).real > 0))
