@@ -29,27 +29,26 @@ check-generated: $(STAMP)
 	$(PY) -m derive derive --check
 
 MODELS := $(basename $(notdir $(wildcard derive/models/*.toml)))
+RUNTIME := generated/runtime
 
-## c: static library and example program from generated/c, and one library per shipped model
-c: $(BUILD_C)/libbalance.a $(BUILD_C)/example_control_loop $(MODELS:%=$(BUILD_C)/lib%.a)
+## c: one strict static library per shipped model (its generated C and the runtime), and the
+## 1 kHz example control loop on the paper's model
+c: $(MODELS:%=$(BUILD_C)/lib%.a) $(BUILD_C)/control_loop
+
+$(BUILD_C)/runtime/hb_runtime.o: $(RUNTIME)/hb_runtime.c $(RUNTIME)/hb_runtime.h
+	@mkdir -p $(dir $@)
+	cc $(C_STRICT) -I$(RUNTIME) -c $< -o $@
 
 $(BUILD_C)/models/%.o: generated/%.c
 	@mkdir -p $(dir $@)
-	cc $(C_STRICT) -c $< -o $@
+	cc $(C_STRICT) -I$(RUNTIME) -I$(dir $<) -c $< -o $@
 
 .SECONDEXPANSION:
-$(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/models/%/$$*_roots.o
+$(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/runtime/hb_runtime.o
 	ar rcs $@ $^
 
-$(BUILD_C)/%.o: generated/c/%.c generated/c/balance.h
-	@mkdir -p $(BUILD_C)
-	cc $(C_STRICT) -c $< -o $@
-
-$(BUILD_C)/libbalance.a: $(BUILD_C)/balance.o $(BUILD_C)/balance_roots.o
-	ar rcs $@ $^
-
-$(BUILD_C)/example_control_loop: generated/c/example_control_loop.c $(BUILD_C)/libbalance.a
-	cc $(C_STRICT) -Igenerated/c $< $(BUILD_C)/libbalance.a -o $@ -lm
+$(BUILD_C)/control_loop: examples/control_loop.c $(BUILD_C)/libpaper.a
+	cc $(C_STRICT) -Igenerated/paper -I$(RUNTIME) $< $(BUILD_C)/libpaper.a -o $@ -lm
 
 ## test: the whole test suite
 test: $(STAMP)

@@ -1,10 +1,12 @@
-"""Symbolic stability and Hopf-bifurcation analysis of a delayed human-balance model.
+"""Symbolic stability and Hopf-bifurcation analysis of delayed human-balance models.
 
-Stages (one module each, pure SymPy functions, equation numbers of the paper in docstrings):
-model (1), (2), (5) -> reduction (3), (4) -> linear (6)-(14) -> frequency (15)-(19) ->
-nonlinear (21)-(23) -> multiple_scales (24)-(36); normal_form is the independent route to
-gamma and Delta; paper holds the printed formulas; comparison sets them side by side;
-analysis evaluates the numbers (``derive.analyze(params)``).
+One path for every model: a description (:mod:`derive.models`, the paper's is ``paper``) ->
+its SymPy derivation (:mod:`derive.models.derivation`) -> function specifications and
+templates (:mod:`derive.codegen`) -> generated C (with the hand-written runtime) and CasADi
+-> one backend interface (:mod:`derive.backends`: python, casadi, c) -> the analysis
+(:func:`derive.analyze`), the numerics (:mod:`derive.numeric`), charts, figures and the
+command line.  The paper's own stage-by-stage derivation, its printed formulas and the audit
+live beside that path in :mod:`derive.paper`.
 """
 
 from __future__ import annotations

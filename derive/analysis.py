@@ -1,50 +1,45 @@
-"""Numbers: crossings, the critical delay, the Hopf coefficients and the amplitude law.
+"""Numbers for any model: crossings, the first loss of stability, gamma, Delta, the amplitude.
 
-The derived expressions of :mod:`derive.expressions` are lambdified once per process (cached)
-and evaluated with numpy; ``analyze`` does no SymPy work per call.
+One analysis for every model description (the paper's model is ``paper``, the default) and
+every backend (:mod:`derive.backends`: lambdified SymPy, the generated CasADi functions, the
+generated C).  The steps, in the paper's terms:
+
+* the number of unstable roots just above tau = 0, from D at tau = 0 (a quadratic) and, for
+  a pair on the imaginary axis, the sign of d lambda/d tau there ((19) at tau -> 0+);
+* the crossings of the imaginary axis up to tau_max: the positive roots omega of the
+  frequency polynomial (the analogue of (17)); for each, cos(omega tau) from the real roots of
+  E1 in [-1, 1] and the sign of sin(omega tau) from D itself, theta = atan2 in [0, 2 pi),
+  tau_k = (theta + 2 k pi)/omega (18), polished by Newton on D(i omega; tau) = 0 and verified;
+  the direction is the sign of Re d lambda/d tau (19) -- :func:`crossing_walk`, the one walk
+  of the Python side (the C side has its own in the hand-written runtime);
+* the stable intervals and the first loss of stability (:func:`stability_walk`): the count
+  starts from that at zero delay and changes by 2 x direction at every crossing;
+* gamma and Delta at the first loss, by multiple scales (33) and by the independent route.
 """
 
 from __future__ import annotations
 
-import cmath
 import math
-from collections.abc import Callable
-from dataclasses import asdict, dataclass
-from functools import cache
-from typing import Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
-import sympy as sp
 
-from derive import symbols as S
-from derive.cache import cached_quantities
+from derive.models import ModelDescription, check_acceleration_gain
+from derive.models import load as load_model
 from derive.parameters import PhysicalParameters
 
 DEFAULT_TAU_MAX = 1.0  #: s
-
-
-@cache
-def evaluators() -> dict[str, Callable[..., Any]]:
-    """name -> numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, *args)."""
-    out = {}
-    for name, q in cached_quantities().items():
-        out[name] = sp.lambdify((*S.PHYSICAL, *q.args), q.expr, modules="numpy", cse=True)
-    return out
-
-
-def evaluate(name: str, params: PhysicalParameters, *args: Any) -> Any:
-    """Evaluate a derived quantity with numpy semantics (division by zero gives inf/nan,
-    which the callers check, instead of raising)."""
-    p = params
-    values = [np.float64(v) for v in (p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha)]
-    extra = [np.complex128(a) if isinstance(a, complex) else np.float64(a) for a in args]
-    with np.errstate(all="ignore"):
-        return evaluators()[name](*values, *extra)
+#: |D(i omega; tau)| after polishing is at most this times (1 + omega^2) at a crossing
+RESIDUAL = 1e-9
+#: the crossing walk stops with an error after this many candidates (as the C runtime)
+MAX_CROSSINGS = 100000
 
 
 @dataclass(frozen=True)
 class Crossing:
-    """A pair of characteristic roots +-i omega at delay tau; direction = sign Re dlambda/dtau."""
+    """A pair of roots +-i omega at delay tau; direction = sign Re dlambda/dtau."""
 
     tau: float
     omega: float
@@ -55,6 +50,10 @@ class Crossing:
 
 @dataclass(frozen=True)
 class HopfAnalysis:
+    """The result of :func:`analyze`, the same for every model and backend."""
+
+    model: str
+    backend: str
     params: dict[str, float]
     tau_max: float
     stable_at_zero_delay: bool
@@ -64,9 +63,9 @@ class HopfAnalysis:
     tau_c: float | None = None
     omega_c: float | None = None
     freq_hz: float | None = None
-    gamma: complex | None = None
+    gamma: complex | None = None  #: multiple scales (33), scaled time
     delta: complex | None = None
-    gamma_direct: complex | None = None
+    gamma_direct: complex | None = None  #: the independent route
     delta_direct: complex | None = None
     criticality: str | None = None
     amplitude_coefficient: float | None = None  #: rho = coefficient * sqrt(tau - tau_c)
@@ -74,17 +73,18 @@ class HopfAnalysis:
     on_static_boundary: bool = False  #: lambda = 0 is a root for every delay (12)
 
     def amplitude(self, tau: float) -> float:
-        """(36) at delay tau (0 below tau_c); NaN-free: raises if there is no Hopf point."""
-        if self.tau_c is None or self.gamma is None or self.delta is None:
-            raise ValueError("no Hopf point: the amplitude law (36) is undefined")
-        value = evaluate("amplitude", _dummy(), self.gamma.real, self.delta.real, tau, self.tau_c)
-        return float(value)
+        """(36) at delay tau (0 below tau_c); raises if there is no Hopf point."""
+        if self.tau_c is None or self.amplitude_coefficient is None:
+            raise ValueError("no supercritical Hopf point: the amplitude law (36) is undefined")
+        return self.amplitude_coefficient * math.sqrt(max(0.0, tau - self.tau_c))
 
     def to_json(self) -> dict[str, Any]:
-        def c(z: complex | None, part: str) -> float | None:
-            return None if z is None else float(getattr(z, part))
+        def part(z: complex | None, name: str) -> float | None:
+            return None if z is None else float(getattr(z, name))
 
         return {
+            "model": self.model,
+            "backend": self.backend,
             "params": self.params,
             "tau_max": self.tau_max,
             "stable_at_zero_delay": self.stable_at_zero_delay,
@@ -92,10 +92,14 @@ class HopfAnalysis:
             "tau_c": self.tau_c,
             "omega_c": self.omega_c,
             "freq_hz": self.freq_hz,
-            "re_gamma": c(self.gamma, "real"),
-            "im_gamma": c(self.gamma, "imag"),
-            "re_delta": c(self.delta, "real"),
-            "im_delta": c(self.delta, "imag"),
+            "re_gamma": part(self.gamma, "real"),
+            "im_gamma": part(self.gamma, "imag"),
+            "re_delta": part(self.delta, "real"),
+            "im_delta": part(self.delta, "imag"),
+            "re_gamma_direct": part(self.gamma_direct, "real"),
+            "im_gamma_direct": part(self.gamma_direct, "imag"),
+            "re_delta_direct": part(self.delta_direct, "real"),
+            "im_delta_direct": part(self.delta_direct, "imag"),
             "criticality": self.criticality,
             "amplitude_coefficient": self.amplitude_coefficient,
             "crossings": [
@@ -108,128 +112,193 @@ class HopfAnalysis:
         }
 
 
-def _dummy() -> PhysicalParameters:
-    return PhysicalParameters()
+@dataclass(frozen=True)
+class HopfCoefficients:
+    """gamma and Delta at a crossing by both routes (scaled time T = t/tau)."""
+
+    gamma: complex
+    delta: complex
+    gamma_direct: complex
+    delta_direct: complex
 
 
-def delay_free_unstable_count(a2: float, c1: float, c0: float,
+class Backend(Protocol):
+    """What :func:`analyze` needs of a backend (:mod:`derive.backends`)."""
+
+    name: str
+    model: ModelDescription
+
+    def derived_parameters(self, p: PhysicalParameters, A: float
+                           ) -> tuple[float, float, float, float]:
+        """(a, b, r_0, F_r)."""
+
+    def unstable_roots_at_zero_delay(self, p: PhysicalParameters, A: float) -> int: ...
+
+    def crossings(self, p: PhysicalParameters, A: float, tau_max: float) -> list[Crossing]: ...
+
+    def hopf_coefficients(self, p: PhysicalParameters, A: float, omega_c: float,
+                          tau_c: float) -> HopfCoefficients: ...
+
+
+def delay_free_unstable_count(c2: float, c1: float, c0: float,
                               re_sensitivity: Callable[[float], float]) -> int:
-    """Roots with Re > 0 of a2 lambda^2 + c1 lambda + c0 (the characteristic equation at
-    tau = 0), as they are just above tau = 0: with c1 = 0 and c0 > 0 the pair
-    +-i sqrt(c0/a2) sits on the imaginary axis and is counted as unstable when
-    ``re_sensitivity(omega)`` (Re d lambda/d tau there, (19) at tau = 0) is positive."""
-    n = int(np.sum(np.roots([a2, c1, c0]).real > 0))
-    if c1 == 0 and c0 > 0 and a2 > 0:
-        n += 2 if re_sensitivity(math.sqrt(c0 / a2)) > 0 else 0
-    return n
+    """Roots with Re > 0 of c2 lambda^2 + c1 lambda + c0 (D at tau = 0, c2 > 0), as they are
+    just above tau = 0: with c1 = 0 and c0 > 0 the pair +-i sqrt(c0/c2) sits on the imaginary
+    axis and is counted as unstable when ``re_sensitivity(omega)`` (Re d lambda/d tau there,
+    (19) at tau = 0) is positive."""
+    if not c2 > 0:
+        raise ArithmeticError(f"D at tau = 0 has a leading coefficient {c2} <= 0")
+    if c0 < 0:
+        return 1
+    if c0 == 0:
+        return int(c1 < 0)
+    if c1 == 0:
+        return 2 if re_sensitivity(math.sqrt(c0 / c2)) > 0 else 0
+    return 2 if c1 < 0 else 0
 
 
-def unstable_roots_at_zero_delay(params: PhysicalParameters) -> int:
-    """Roots with Re > 0 of (8) just above tau = 0: lambda^2 + D lambda + P + F_r - a - b."""
-    c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
-    return delay_free_unstable_count(
-        1.0, params.D, c0,
-        lambda w: complex(evaluate("root_sensitivity", params, 1j * w, 0.0)).real)
+def polish_on_axis(on_axis: Callable[[float, float], Sequence[float]], w: float, t: float
+                   ) -> tuple[float, float]:
+    """Newton on Re, Im of D(i omega; tau) = 0 in (omega, tau), as the C runtime: ``on_axis``
+    gives (Re D, Im D, d Re/d omega, d Im/d omega, d Re/d tau, d Im/d tau); only small
+    corrections are accepted, and only while |D| decreases."""
+    vr, vi, wr, wi, tr, ti = on_axis(w, t)
+    best = math.hypot(vr, vi)
+    for _ in range(8):
+        det = wr * ti - tr * wi
+        if not (det != 0 and math.isfinite(det)) or best == 0:
+            break
+        dw = (-vr * ti + vi * tr) / det
+        dt = (-vi * wr + vr * wi) / det
+        if not (abs(dw) <= 1e-3 * w and abs(dt) <= 1e-3 * t and w + dw > 0 and t + dt > 0):
+            break
+        if abs(dw) <= 1e-8 * w and abs(dt) <= 1e-8 * t:
+            return w + dw, t + dt  # quadratic convergence: the rest is of order the step^2
+        nvr, nvi, nwr, nwi, ntr, nti = on_axis(w + dw, t + dt)
+        r = math.hypot(nvr, nvi)
+        if not r < best:
+            break
+        w, t, best = w + dw, t + dt, r
+        vr, vi, wr, wi, tr, ti = nvr, nvi, nwr, nwi, ntr, nti
+    return w, t
 
 
-def frequency_roots(params: PhysicalParameters) -> list[float]:
-    """Positive omega with F(omega) = 0 (17): positive real roots s of the quartic in omega^2.
-
-    Nearly real roots are accepted (a double root, as when F_r = 0, comes out of the companion
-    matrix with an imaginary part of order sqrt(eps)); each is polished by Newton on the
-    quartic, and every crossing built from it is verified on (8) after polishing.
-    """
-    coeffs = [1.0] + [float(evaluate(f"alpha_{i}", params)) for i in range(1, 5)]
-    if not all(math.isfinite(c) for c in coeffs):
-        raise ArithmeticError("the frequency polynomial (17) has non-finite coefficients")
-    s_roots = np.roots(coeffs)
-    scale = max(1.0, float(np.max(np.abs(s_roots)))) if len(s_roots) else 1.0
-    out: list[float] = []
-    for r in s_roots:
-        if abs(r.imag) <= 1e-6 * scale and r.real > 1e-12 * scale:
-            w = math.sqrt(_polish_quartic(coeffs, r.real))
-            if all(abs(w - u) > 1e-9 * max(1.0, w) for u in out):
-                out.append(w)
+def real_roots(coeffs: Sequence[float], lo: float, hi: float) -> list[float]:
+    """Real roots in [lo, hi] of a polynomial (highest power first), Newton-polished."""
+    c = np.trim_zeros(np.asarray(coeffs, dtype=float), "f")
+    if len(c) < 2 or not np.all(np.isfinite(c)):
+        return []
+    c = c / np.max(np.abs(c))
+    roots = np.roots(c)
+    scale = max(1.0, float(np.max(np.abs(roots)))) if len(roots) else 1.0
+    out = []
+    dc = np.polyder(c)
+    for r in roots:
+        if abs(r.imag) > 1e-7 * scale:
+            continue
+        x = float(r.real)
+        for _ in range(4):
+            d = np.polyval(dc, x)
+            if d == 0:
+                break
+            x -= np.polyval(c, x) / d
+        if lo <= x <= hi:
+            out.append(x)
     return sorted(out)
 
 
-def _phases(params: PhysicalParameters, w: float) -> list[float]:
-    """omega tau mod 2 pi at which +-i omega is a root: from (15), (16), or, where their common
-    denominator vanishes (then F_r = 0 and (10), (11) are homogeneous), from the null vector of
-    (10), (11) -- two phases pi apart."""
-    c = float(evaluate("cos_omega_tau", params, w))
-    s = float(evaluate("sin_omega_tau", params, w))
-    if math.isfinite(c) and math.isfinite(s) and abs(math.hypot(c, s) - 1) < 1e-6:
-        return [math.atan2(s, c) % (2 * math.pi)]
-    ab = float(evaluate("a", params) + evaluate("b", params))
-    m = np.array([[-(w**2 - params.P + ab), params.D * w], [params.D * w, -(w**2 + params.P + ab)]])
-    _, _, vh = np.linalg.svd(m)
-    th = math.atan2(vh[-1, 1], vh[-1, 0]) % (2 * math.pi)
-    return [th, (th + math.pi) % (2 * math.pi)]
+@dataclass
+class Branch:
+    """One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next k."""
+
+    omega: float
+    theta: float
+    k: int
+
+    @property
+    def tau(self) -> float:
+        return (self.theta + 2 * math.pi * self.k) / self.omega
 
 
-def _polish_quartic(coeffs: list[float], s0: float) -> float:
-    """Newton on the quartic, each step kept only if it lowers |F| (safe at double roots)."""
-    s, p = s0, abs(np.polyval(coeffs, s0))
-    dcoeffs = np.polyder(coeffs)
-    for _ in range(8):
-        dp = np.polyval(dcoeffs, s)
-        if dp == 0:
-            break
-        trial = s - np.polyval(coeffs, s) / dp
-        p_trial = abs(np.polyval(coeffs, trial))
-        if not p_trial < p:
-            break
-        s, p = trial, p_trial
-    return float(s)
+@dataclass
+class PolynomialCrossings:
+    """The crossings of a model from its frequency polynomial, E1 and D on the axis (the
+    Python side of every backend but C, which has the same walk in its runtime).
+
+    ``frequency_coefficients()`` (in omega, highest first), ``elimination_coefficients(w)``
+    (in x = cos(omega tau)), ``on_axis(w, t)`` (Re D, Im D, d/d omega, d/d tau of both) and
+    ``sensitivity(w, t)`` (Re d lambda/d tau at i omega) bind one parameter set.
+    """
+
+    frequency_coefficients: Callable[[], Sequence[float]]
+    elimination_coefficients: Callable[[float], Sequence[float]]
+    on_axis: Callable[[float, float], Sequence[float]]
+    sensitivity: Callable[[float, float], float]
+
+    def polished(self, w: float, t: float) -> tuple[float, float] | None:
+        """Polished (omega, tau), or None unless it is a root of D."""
+        w, t = polish_on_axis(self.on_axis, w, t)
+        vr, vi, *_ = self.on_axis(w, t)
+        ok = math.hypot(vr, vi) <= RESIDUAL * (1 + w * w)
+        return (w, t) if ok and w > 0 and t > 0 else None
+
+    def frequencies(self) -> list[float]:
+        c = list(self.frequency_coefficients())
+        if not all(math.isfinite(x) for x in c):
+            raise ArithmeticError("the frequency polynomial has non-finite coefficients")
+        return sorted({math.sqrt(s) for s in real_roots(c[::2], 0.0, math.inf) if s > 0})
+
+    def find_branches(self) -> list[Branch]:
+        """Every crossing phase: [omega, theta, first k] (as the C runtime's branches)."""
+        out: list[Branch] = []
+        for w in self.frequencies():
+            e = list(self.elimination_coefficients(w))
+            for x in real_roots(e, -1.0 - 1e-6, 1.0 + 1e-6):
+                xc = min(1.0, max(-1.0, x))
+                y = math.sqrt(1.0 - xc * xc)
+                for sy in ((y, -y) if y > 0 else (y,)):
+                    theta = math.atan2(sy, xc) % (2 * math.pi)
+                    k = 0 if theta > 0 else 1
+                    res = self.polished(w, (theta + 2 * math.pi * k) / w)
+                    if res is None:
+                        continue
+                    wp, tp = res
+                    theta = wp * tp - 2 * math.pi * k
+                    if not 0 <= theta < 2 * math.pi:
+                        continue
+                    if all(abs(b.omega - wp) > 1e-9 * wp or abs(b.theta - theta) > 1e-9
+                           for b in out):
+                        out.append(Branch(wp, theta, k))
+        return out
+
+    def walk(self, tau_max: float) -> list[Crossing]:
+        """:func:`crossing_walk` over :meth:`find_branches`."""
+        return crossing_walk(self.find_branches(), tau_max, self.polished, self.sensitivity)
 
 
-def newton_on_axis(d: Callable[[complex, float], complex], omega: float, tau: float,
-                   iterations: int = 6, tol: float = 1e-15,
-                   stay_positive: bool = False) -> tuple[float, float]:
-    """Newton on Re, Im of d(i omega, tau) = 0 in the unknowns (omega, tau) (forward-difference
-    Jacobian); stops when |d| < tol (1 + omega^2) or the Jacobian is singular.  With
-    ``stay_positive`` an iterate with omega <= 0 or tau <= 0 ends the search with (nan, nan)
-    (it would otherwise wander to an unrelated root)."""
-    for _ in range(iterations):
-        val = d(1j * omega, tau)
-        if abs(val) < tol * (1 + omega**2):
-            break
-        h = 1e-7
-        d_w = (d(1j * (omega + h), tau) - val) / h
-        d_t = (d(1j * omega, tau + h) - val) / h
-        jac = np.array([[d_w.real, d_t.real], [d_w.imag, d_t.imag]])
-        if abs(np.linalg.det(jac)) < 1e-300:
-            break
-        dw, dt = np.linalg.solve(jac, [-val.real, -val.imag])
-        omega, tau = omega + dw, tau + dt
-        if stay_positive and not (omega > 0 and tau > 0):
-            return math.nan, math.nan
-    return omega, tau
-
-
-def _polish_hopf(params: PhysicalParameters, omega: float, tau: float) -> tuple[float, float]:
-    """Newton on D(i omega, tau) = 0 (8) in (omega, tau)."""
-    return newton_on_axis(
-        lambda lam, t: complex(evaluate("characteristic", params, lam, t)), omega, tau)
-
-
-def crossings(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> list[Crossing]:
-    """All (tau, omega, direction) with 0 < tau <= tau_max at which +-i omega is a root (18)."""
+def crossing_walk(branches: list[Branch], tau_max: float,
+                  polish: Callable[[float, float], tuple[float, float] | None],
+                  sensitivity: Callable[[float, float], float]) -> list[Crossing]:
+    """The crossings up to tau_max in increasing tau: each branch gives tau_k = (theta +
+    2 k pi)/omega; (omega, tau) is polished (None: skipped) and the direction is the sign of
+    Re d lambda/d tau = ``sensitivity``."""
     out: list[Crossing] = []
-    for w in frequency_roots(params):
-        for theta in _phases(params, w):
-            k = 0
-            while (tau := (theta + 2 * k * math.pi) / w) <= tau_max:
-                if tau > 0:
-                    w_p, tau_p = _polish_hopf(params, w, tau)
-                    residual = abs(complex(evaluate("characteristic", params, 1j * w_p, tau_p)))
-                    if residual <= 1e-8 * (1 + w_p**2):
-                        sens = complex(evaluate("root_sensitivity", params, 1j * w_p, tau_p))
-                        direction = int(np.sign(sens.real))
-                        out.append(Crossing(tau_p, w_p, direction, k, sens.real))
-                k += 1
-    return sorted(out, key=lambda x: x.tau)
+    for _ in range(MAX_CROSSINGS):
+        cand = [(b.tau, i) for i, b in enumerate(branches) if b.tau <= tau_max]
+        if not cand:
+            return out
+        _, i = min(cand)
+        b = branches[i]
+        k, tau = b.k, b.tau
+        b.k += 1
+        res = polish(b.omega, tau)
+        if res is None or res[1] > tau_max:
+            continue
+        w, t = res
+        re = sensitivity(w, t)
+        out.append(Crossing(t, w, int(np.sign(re)), k, re))
+    raise ArithmeticError(f"more than {MAX_CROSSINGS} crossing candidates below tau_max = "
+                          f"{tau_max} s")
 
 
 def stability_walk(n0: int, xs: list[Crossing]
@@ -253,128 +322,77 @@ def stability_walk(n0: int, xs: list[Crossing]
     return intervals, first_loss
 
 
-def _no_loss_message(n0: int, intervals: list, tau_max: float) -> str:
+def no_loss_message(n0: int, intervals: list, tau_max: float) -> str:
     if n0 == 0 or intervals:
-        return f"no loss of stability for 0 < tau <= {tau_max} s"
+        return f"no loss of stability for 0 < tau <= {tau_max:g} s"
     return (f"unstable at zero delay ({n0} unstable roots) and no stable interval up to "
-            f"{tau_max} s")
+            f"{tau_max:g} s")
 
 
-def analyze(params: PhysicalParameters, tau_max: float = DEFAULT_TAU_MAX) -> HopfAnalysis:
-    """Crossings up to tau_max, the first loss of stability tau_c, gamma, Delta, criticality."""
+def model_parameters(desc: ModelDescription, params: PhysicalParameters | None,
+                     accel: float | None) -> tuple[PhysicalParameters, float]:
+    """(parameters, acceleration gain): the description's defaults where not given."""
+    defaults = desc.default_values()
+    if params is None:
+        params = PhysicalParameters().replace(**{k: v for k, v in defaults.items() if k != "A"})
+    if accel is None:
+        accel = defaults.get("A", 0.0)
+    check_acceleration_gain(desc, accel)
+    return params, float(accel) if desc.neutral else 0.0
+
+
+def analyze(params: PhysicalParameters | None = None, tau_max: float = DEFAULT_TAU_MAX, *,
+            model: str | ModelDescription = "paper", accel: float | None = None,
+            backend: str = "python") -> HopfAnalysis:
+    """Crossings up to tau_max, the first loss of stability tau_c, gamma, Delta, criticality.
+
+    ``model`` is a shipped description's name, a TOML path or a :class:`ModelDescription`;
+    ``params`` default to the description's defaults (point M for ``paper``), ``accel`` is
+    the acceleration gain A of a neutral description; ``backend`` is python, casadi or c.
+    """
+    from derive.backends import get_backend
+
     if not (math.isfinite(tau_max) and tau_max > 0):
         raise ValueError(f"tau_max must be a finite number > 0, got {tau_max}")
-    n0 = unstable_roots_at_zero_delay(params)
-    c0 = params.P + evaluate("F_r", params) - evaluate("a", params) - evaluate("b", params)
-    if abs(c0) <= 1e-12 * (abs(params.P) + abs(evaluate("a", params) + evaluate("b", params))):
+    desc = load_model(model) if isinstance(model, str) else model
+    params, accel = model_parameters(desc, params, accel)
+    be = get_backend(backend, desc)
+    shown = {**params.as_dict(), **({"A": accel} if desc.neutral else {})}
+    n0 = be.unstable_roots_at_zero_delay(params, accel)
+    base: dict[str, Any] = dict(model=desc.name, backend=be.name, params=shown,
+                                tau_max=tau_max, unstable_roots_at_zero_delay=n0)
+    a, b, _, f_r = be.derived_parameters(params, accel)
+    fr = f_r if desc.delay_of("foot") is not None else 0.0
+    p_gain = params.P if desc.delay_of("position") is not None else 0.0
+    if abs(p_gain + fr - a - b) <= 1e-12 * (abs(p_gain) + abs(fr) + abs(a + b)):
         return HopfAnalysis(
-            params=params.as_dict(), tau_max=tau_max, stable_at_zero_delay=False,
-            unstable_roots_at_zero_delay=n0, crossings=[], stable_intervals=[],
+            **base, stable_at_zero_delay=False, crossings=[], stable_intervals=[],
             on_static_boundary=True,
             message="on the static boundary (12), P = a + b - F_r: lambda = 0 is a root for "
-            "every delay (no Hopf point)",
-        )
-    xs = crossings(params, tau_max)
-    intervals, first_loss = stability_walk(n0, xs)
-    base = dict(
-        params=params.as_dict(), tau_max=tau_max, stable_at_zero_delay=n0 == 0,
-        unstable_roots_at_zero_delay=n0, crossings=xs, stable_intervals=intervals,
-    )
-    if first_loss is None:
-        return HopfAnalysis(**base, message=_no_loss_message(n0, intervals, tau_max))
-    tc, wc = first_loss.tau, first_loss.omega
-    gamma = complex(evaluate("gamma", params, wc, tc))
-    delta = complex(evaluate("Delta", params, wc, tc))
-    gamma_d = complex(evaluate("gamma_direct", params, wc, tc))
-    delta_d = complex(evaluate("Delta_direct", params, wc, tc))
-    kind = "supercritical" if delta.real < 0 else "subcritical"
-    coeff = 2 * math.sqrt(-gamma.real / delta.real) if gamma.real * delta.real < 0 else None
+            "every delay (no Hopf point)")
+    xs = be.crossings(params, accel, tau_max)
+    intervals, first = stability_walk(n0, xs)
+    base.update(stable_at_zero_delay=n0 == 0, crossings=xs, stable_intervals=intervals)
+    if first is None:
+        return HopfAnalysis(**base, message=no_loss_message(n0, intervals, tau_max))
+    h = be.hopf_coefficients(params, accel, first.omega, first.tau)
+    kind = "supercritical" if h.delta.real < 0 else "subcritical"
+    g_re, d_re = h.gamma.real, h.delta.real
+    coeff = 2 * math.sqrt(-g_re / d_re) if g_re * d_re < 0 else None
     return HopfAnalysis(
-        **base, tau_c=tc, omega_c=wc, freq_hz=wc / (2 * math.pi), gamma=gamma, delta=delta,
-        gamma_direct=gamma_d, delta_direct=delta_d, criticality=kind,
-        amplitude_coefficient=coeff,
-        message=f"first loss of stability at tau_c = {tc:.6f} s ({kind} Hopf)",
-    )
+        **base, tau_c=first.tau, omega_c=first.omega, freq_hz=first.omega / (2 * math.pi),
+        gamma=h.gamma, delta=h.delta, gamma_direct=h.gamma_direct, delta_direct=h.delta_direct,
+        criticality=kind, amplitude_coefficient=coeff,
+        message=f"first loss of stability at tau_c = {first.tau:.6f} s ({kind} Hopf)")
 
 
-__all__ = ["Crossing", "HopfAnalysis", "analyze", "crossings", "evaluate", "frequency_roots",
-           "unstable_roots_at_zero_delay", "asdict", "cmath"]
-
-
-# --- vectorised path: root counts on parameter grids ------------------------------------------
-_PARAM_NAMES = ("kt", "mg", "l", "JA", "kf", "F", "P", "D", "alpha")
-
-
-def _evaluate_arrays(name: str, values: list[np.ndarray], *args: Any) -> np.ndarray:
-    with np.errstate(all="ignore"):
-        return np.asarray(evaluators()[name](*values, *args))
-
-
-def unstable_root_counts(tau: float | np.ndarray, base: PhysicalParameters | None = None,
-                         **arrays: Any) -> np.ndarray:
-    """Number of characteristic roots of (8) with Re > 0 at delay ``tau``, on whole arrays.
-
-    ``arrays`` holds broadcastable arrays for any of kt, mg, l, JA, kf, F, P, D, alpha; the
-    others come from ``base`` (point M by default).  The count is N(0) (the delay-free
-    quadratic) plus 2 x (direction) for every crossing (18) below tau; the direction of a
-    frequency's crossings does not depend on the branch k, because e^{i omega tau_k} is the
-    same for all k and Re(i omega tau |G|^2) = 0 in (19).  Parameter sets whose frequency
-    equation is degenerate (F_r = 0) give -1 (use :func:`analyze`).
-    """
-    base = base or PhysicalParameters()
-    unknown = set(arrays) - set(_PARAM_NAMES)
-    if unknown:
-        raise ValueError(f"unknown parameter names: {sorted(unknown)}")
-    shape = np.broadcast_shapes(np.shape(tau), *(np.shape(v) for v in arrays.values()))
-    vals = [np.broadcast_to(np.asarray(arrays.get(n, getattr(base, n)), dtype=float), shape)
-            .ravel() for n in _PARAM_NAMES]
-    taus = np.broadcast_to(np.asarray(tau, dtype=float), shape).ravel()
-    n = taus.size
-    # delay-free count: lambda^2 + D lambda + c0
-    c0 = vals[6] + _evaluate_arrays("F_r", vals) - _evaluate_arrays("a", vals) \
-        - _evaluate_arrays("b", vals)
-    d = vals[7]
-    count = np.where(c0 < 0, 1, np.where(d < 0, 2, 0)).astype(int)
-    marginal = (d == 0) & (c0 > 0)  # +-i sqrt(c0) on the axis at tau = 0: see (19) at 0+
-    if np.any(marginal):
-        sens = _evaluate_arrays("root_sensitivity", vals, 1j * np.sqrt(np.where(marginal, c0, 1)),
-                                np.zeros(n))
-        count = count + np.where(marginal & (np.real(sens) > 0), 2, 0)
-    # frequencies: eigenvalues of the companion matrices of the quartic in s = omega^2
-    coeffs = np.stack([np.broadcast_to(_evaluate_arrays(f"alpha_{i}", vals), (n,))
-                       for i in range(1, 5)], axis=1)
-    comp = np.zeros((n, 4, 4))
-    comp[:, 0, :] = -coeffs
-    comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
-    finite = np.all(np.isfinite(coeffs), axis=1)
-    comp[~finite] = 0.0
-    s_roots = np.linalg.eigvals(comp)
-    scale = np.maximum(1.0, np.max(np.abs(s_roots), axis=1, keepdims=True))
-    real_pos = (np.abs(s_roots.imag) <= 1e-6 * scale) & (s_roots.real > 0)
-    degenerate = ~finite | (np.abs(_evaluate_arrays("F_r", vals)) <= 1e-300)
-    for j in range(4):
-        ok = real_pos[:, j]
-        if not np.any(ok):
-            continue
-        w = np.sqrt(np.where(ok, s_roots[:, j].real, 1.0))
-        c = _evaluate_arrays("cos_omega_tau", vals, w)
-        s = _evaluate_arrays("sin_omega_tau", vals, w)
-        theta = np.mod(np.arctan2(s, c), 2 * np.pi)
-        # a phase of 0 is the tau = 0 crossing, counted with the delay-free roots above
-        first = np.where(theta <= 1e-12, 1, 0)
-        branches = np.where(w * taus >= theta, np.floor((w * taus - theta) / (2 * np.pi)) + 1, 0)
-        branches = np.maximum(branches - first, 0)
-        sens = _evaluate_arrays("root_sensitivity", vals, 1j * w, theta / np.where(w > 0, w, 1))
-        direction = np.sign(np.real(sens)).astype(int)
-        count = count + np.where(ok, 2 * direction * branches.astype(int), 0)
-    count = np.where(degenerate, -1, count)
-    return count.reshape(shape)
-
-
-def random_hopf_points(n: int, seed: int = 7,
-                       tau_max: float = 2.0) -> list[tuple[PhysicalParameters, Crossing]]:
+def random_hopf_points(n: int, seed: int = 7, tau_max: float = 2.0, model: str = "paper",
+                       backend: str = "python") -> list[tuple[PhysicalParameters, Crossing]]:
     """n random physical parameter sets around point M that have a crossing below tau_max,
     each with its first crossing (for checks at many points: two routes, C vs Python, ...)."""
+    from derive.backends import get_backend
+
+    be = get_backend(backend, load_model(model))
     rng = np.random.default_rng(seed)
     out: list[tuple[PhysicalParameters, Crossing]] = []
     while len(out) < n:
@@ -384,7 +402,7 @@ def random_hopf_points(n: int, seed: int = 7,
             F=rng.uniform(0.001, 0.02), P=rng.uniform(5, 25), D=rng.uniform(1, 6),
             alpha=rng.uniform(5, 50),
         )
-        xs = crossings(p, tau_max=tau_max)
+        xs = be.crossings(p, 0.0, tau_max)
         if xs:
             out.append((p, xs[0]))
     return out

@@ -1,10 +1,16 @@
-"""On-disk cache of the derived expressions, so a command-line call does not redo the SymPy
-derivation (about 10 s) each time.
+"""The one cache folder of the project, and the on-disk cache of derived expressions.
 
-The cache file is keyed by a hash of the package's source files and the SymPy version, so any
-change of the derivation invalidates it.  It lives outside the source tree:
-``$DERIVE_CACHE_DIR``, else ``$XDG_CACHE_HOME/hopf-balance``, else ``~/.cache/hopf-balance``.
-``DERIVE_NO_CACHE=1`` bypasses it.  A cache that cannot be read or written is ignored.
+Everything the package keeps between runs lives under :func:`cache_root`
+(``$HOPF_BALANCE_CACHE``, else ``$XDG_CACHE_HOME/hopf-balance``, else
+``~/.cache/hopf-balance``), never inside the source tree:
+
+* ``derivation/``: the SymPy derivation of each model (about 10 s to 1 min per model), so a
+  command does not redo it; keyed by a hash of the derivation's sources and the SymPy version;
+* ``render/``: generated code rendered for a model description (:mod:`derive.codegen`);
+* ``c/``: compiled C libraries (:mod:`derive.backends.build`).
+
+``DERIVE_NO_CACHE=1`` bypasses the derivation cache.  A cache entry that cannot be read or
+written is ignored (recomputed).
 """
 
 from __future__ import annotations
@@ -13,34 +19,43 @@ import hashlib
 import json
 import os
 import pathlib
+import re
 import tempfile
-from collections.abc import Callable, Mapping
-from functools import cache
+from collections.abc import Callable, Iterable, Mapping
 from types import MappingProxyType
 
 import sympy as sp
 
-from derive.expressions import Quantity, quantities
-
-_PACKAGE = pathlib.Path(__file__).resolve().parent
+PACKAGE = pathlib.Path(__file__).resolve().parent
 
 
-def cache_dir() -> pathlib.Path:
-    if os.environ.get("DERIVE_CACHE_DIR"):
-        return pathlib.Path(os.environ["DERIVE_CACHE_DIR"])
+def cache_root() -> pathlib.Path:
+    if os.environ.get("HOPF_BALANCE_CACHE"):
+        return pathlib.Path(os.environ["HOPF_BALANCE_CACHE"])
     base = os.environ.get("XDG_CACHE_HOME") or str(pathlib.Path.home() / ".cache")
     return pathlib.Path(base) / "hopf-balance"
 
 
-def source_key() -> str:
-    h = hashlib.sha256(sp.__version__.encode())
-    for path in sorted(_PACKAGE.glob("*.py")):
-        h.update(path.name.encode())
+def safe_name(name: str) -> str:
+    """A file-name part made of [A-Za-z0-9_] only (at most 40 characters)."""
+    return re.sub(r"[^A-Za-z0-9_]", "_", name)[:40] or "_"
+
+
+def files_key(paths: Iterable[pathlib.Path], *extra: str) -> str:
+    """A hash of files (names relative to the package, contents) and extra strings."""
+    h = hashlib.sha256("\0".join(extra).encode())
+    for path in sorted(paths):
+        h.update(str(path.relative_to(PACKAGE)).encode())
         h.update(path.read_bytes())
     return h.hexdigest()[:20]
 
 
-def _dump(q: Mapping[str, Quantity]) -> str:
+def derivation_sources() -> list[pathlib.Path]:
+    """The sources every model's derivation depends on."""
+    return [PACKAGE / "symbols.py", *sorted((PACKAGE / "models").glob("*.py"))]
+
+
+def _dump(q: Mapping) -> str:
     return json.dumps({
         name: {"expr": sp.srepr(v.expr), "args": [sp.srepr(a) for a in v.args],
                "equation": v.equation, "description": v.description}
@@ -48,40 +63,56 @@ def _dump(q: Mapping[str, Quantity]) -> str:
     }, indent=0, sort_keys=True)
 
 
-def _load(text: str) -> dict[str, Quantity]:
+def _load(text: str, kind: type) -> dict:
     data = json.loads(text)
     return {
-        name: Quantity(sp.sympify(v["expr"]), tuple(sp.sympify(a) for a in v["args"]),
-                       v["equation"], v["description"])
+        name: kind(sp.sympify(v["expr"]), tuple(sp.sympify(a) for a in v["args"]),
+                   v["equation"], v["description"])
         for name, v in data.items()
     }
 
 
-@cache
-def cached_quantities() -> Mapping[str, Quantity]:
-    """:func:`derive.expressions.quantities`, from the disk cache when it is current."""
-    return cached("quantities", quantities)
-
-
-def cached(name: str, build: Callable[[], Mapping[str, Quantity]]) -> Mapping[str, Quantity]:
-    """Quantities built by ``build``, kept on disk under ``name`` (keyed by the sources)."""
+def cached(name: str, build: Callable[[], Mapping], sources: Iterable[pathlib.Path],
+           kind: type) -> Mapping:
+    """Quantities (``kind``: a NamedTuple expr, args, equation, description) built by
+    ``build``, kept under ``derivation/<name>-<key>.json``, the key a hash of ``sources`` and
+    the SymPy version; older entries of the same name are removed on write."""
     if os.environ.get("DERIVE_NO_CACHE") == "1":
         return build()
-    path = cache_dir() / f"{name}-{source_key()}.json"
+    key = files_key(sources, sp.__version__)
+    folder = cache_root() / "derivation"
+    path = folder / f"{safe_name(name)}-{key}.json"
     try:
-        return MappingProxyType(_load(path.read_text()))
-    except (OSError, ValueError, KeyError, TypeError, SyntaxError, sp.SympifyError):
+        return MappingProxyType(_load(path.read_text(), kind))
+    except (OSError, ValueError, KeyError, TypeError, SyntaxError, AttributeError,
+            sp.SympifyError):
         pass
     q = build()
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False,
-                                         suffix=".tmp") as fh:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp") as fh:
             fh.write(_dump(q))
         os.replace(fh.name, path)
-        for old in path.parent.glob(f"{name}-*.json"):  # entries of older sources
+        for old in folder.glob(f"{safe_name(name)}-*.json"):  # entries of older sources
             if old != path and len(old.stem) == len(path.stem):
                 old.unlink(missing_ok=True)
     except OSError:
         pass
     return q
+
+
+_model_quantities: dict = {}
+
+
+def model_quantities(desc) -> Mapping:  # noqa: ANN001 - a ModelDescription
+    """:func:`derive.models.derivation.quantities` of a description, from the derivation cache
+    when it is current (key: the description itself, stable across processes, and the
+    derivation's sources); one computation per process."""
+    if desc not in _model_quantities:
+        from derive.models.derivation import Quantity, quantities
+
+        key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]
+        _model_quantities[desc] = cached(f"model-{safe_name(desc.name)}-{key}",
+                                         lambda: quantities(desc), derivation_sources(),
+                                         Quantity)
+    return _model_quantities[desc]

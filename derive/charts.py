@@ -1,13 +1,10 @@
-"""Stability charts of the paper (Figs. 2-5): data only, no plotting.
+"""Stability charts of the paper (Figs. 2-5) for any model: data only, no plotting.
 
 * (P, D) plane at a fixed delay (Figs. 2, 3): the static boundary (12), the D-subdivision
-  curves (13), (14) as functions of omega, and the number of unstable roots on a grid.
+  curves (13), (14) as functions of omega (the model's analogues, from its derivation), and the
+  number of unstable roots on a grid, counted by the model's generated C (the runtime's
+  n(tau) = n(0+) + 2 sum of the directions of the crossings below tau) in one batch call.
 * Critical delay and frequency against k_f (Fig. 4) and against F (Fig. 5).
-
-Both also for any model description (``model=``, :mod:`derive.description`): the analogues
-of (12)-(14) from :func:`derive.generalised.d_subdivision_curves`, the counts from the
-crossings of the model's generated C library (n(tau) = n(0+) + 2 sum of the directions of the
-crossings below tau), tau_c from :func:`derive.model_analysis.analyze_model`.
 """
 
 from __future__ import annotations
@@ -17,7 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from derive.analysis import analyze, evaluate, unstable_root_counts
+from derive.analysis import analyze
+from derive.backends import get_backend
+from derive.models import ModelDescription
+from derive.models import load as load_model
 from derive.parameters import PhysicalParameters
 
 
@@ -36,57 +36,48 @@ class PDChart:
     curve_D: np.ndarray
 
 
-def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
-                  points: int = 2000, model=None, accel: float = 0.0,  # noqa: ANN001
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(13), (14): (P(omega), D(omega)) for 0 < omega <= omega_max (of a description's
-    characteristic function with ``model``; empty without position and velocity channels)."""
-    w = np.linspace(omega_max / points, omega_max, points)
-    if model is None:
-        return (w, np.asarray(evaluate("d_subdivision_P", params, w, tau), dtype=float),
-                np.asarray(evaluate("d_subdivision_D", params, w, tau), dtype=float))
-    from derive.model_analysis import _ev, evaluators
+def _model(model: str | ModelDescription) -> ModelDescription:
+    return load_model(model) if isinstance(model, str) else model
 
-    if "d_subdivision_P" not in evaluators(model):
+
+def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
+                  points: int = 2000, model: str | ModelDescription = "paper",
+                  accel: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(13), (14): (P(omega), D(omega)) for 0 < omega <= omega_max (empty without position
+    and velocity channels)."""
+    be = get_backend("python", _model(model))
+    if "d_subdivision_P" not in be.quantities:
         return np.array([]), np.array([]), np.array([])
-    with np.errstate(all="ignore"):
-        cp, cd = (np.broadcast_to(np.asarray(_ev(model, f"d_subdivision_{n}", params, accel, w,
-                                                 tau), dtype=float), w.shape).copy()
-                  for n in ("P", "D"))
+    w = np.linspace(omega_max / points, omega_max, points)
+    cp, cd = (np.broadcast_to(np.asarray(be.evaluate(f"d_subdivision_{n}", params, accel, w,
+                                                     tau), dtype=float), w.shape).copy()
+              for n in ("P", "D"))
     return w, cp, cd
 
 
-def model_unstable_root_counts(model, params: PhysicalParameters, accel: float,  # noqa: ANN001
-                               tau: float, P: np.ndarray, D: np.ndarray) -> np.ndarray:
-    """Unstable roots of a described model at delay tau on a (P, D) grid (-1 where the
-    generated C reports a failure), by the crossing walk through the model's C library."""
-    from derive.codegen.loader import BalanceError, load_model
-
-    lib = load_model(model)
-    out = np.empty(P.shape, dtype=int)
-    for idx in np.ndindex(P.shape):
-        p = params.replace(P=float(P[idx]), D=float(D[idx]))
-        try:
-            n = lib.unstable_roots_at_zero_delay(p, accel)
-        except BalanceError:
-            out[idx] = -1
-            continue
-        status, rows = lib.crossings(p, tau, accel)
-        if status not in (0, 5):  # OK, NO_CROSSING
-            out[idx] = -1
-            continue
-        out[idx] = n + 2 * sum(int(r["direction"]) for r in rows)
-    return out
+def unstable_root_counts(params: PhysicalParameters, tau: float, P: np.ndarray,
+                         D: np.ndarray, model: str | ModelDescription = "paper",
+                         accel: float = 0.0) -> np.ndarray:
+    """Unstable roots at delay tau on a (P, D) grid through the model's generated C (-1 where
+    it reports a failure), in one batch call."""
+    lib = get_backend("c", _model(model)).lib
+    p = params
+    arr = np.tile([p.kt, p.mg, p.l, p.JA, p.kf, p.F, 0.0, 0.0, p.alpha], (P.size, 1))
+    arr[:, 6], arr[:, 7] = np.ravel(P), np.ravel(D)
+    status, flat = lib.unstable_root_counts(arr, tau, accel)
+    return np.where(status == 0, flat, -1).reshape(np.shape(P))
 
 
 def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float] = (0, 40),
              d_range: tuple[float, float] = (0, 15), resolution: int = 200,
-             omega_max: float = 40.0, backend: str = "python", model=None,  # noqa: ANN001
+             omega_max: float = 40.0, model: str | ModelDescription = "paper",
              accel: float = 0.0) -> PDChart:
-    """The (P, D) stability chart of Figs. 2, 3 at delay tau (s); the counts through the
-    vectorised numpy path (``backend="python"``) or the generated C (``"c"``).  With a model
-    description ``model`` (acceleration gain ``accel``) the counts always come from its
-    generated C."""
+    """The (P, D) stability chart of Figs. 2, 3 at delay tau (s) of a model (acceleration gain
+    ``accel`` for a neutral one)."""
+    desc = _model(model)
+    if desc.delay_of("position") is None or desc.delay_of("velocity") is None:
+        raise ValueError(f"model {desc.name} lacks a position or velocity channel: no (P, D) "
+                         "chart")
     if not (np.isfinite(tau) and tau > 0):
         raise ValueError(f"tau must be a finite number > 0, got {tau}")
     if resolution < 2:
@@ -94,29 +85,9 @@ def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float
     P = np.linspace(*p_range, resolution)
     D = np.linspace(*d_range, resolution)
     PP, DD = np.meshgrid(P, D)
-    if model is not None:
-        counts = model_unstable_root_counts(model, params, accel, tau, PP, DD)
-        w, cp, cd = d_subdivision(params, tau, omega_max, model=model, accel=accel)
-        static = float("nan")
-        if model.delay_of("position") is not None:
-            from derive.model_analysis import _ev
-
-            static = float(_ev(model, "static_boundary_P", params, accel))
-        return PDChart(params, tau, P, D, counts, static, w, cp, cd)
-    if backend == "c":
-        from derive.codegen.loader import load
-
-        p = params
-        arr = np.tile([p.kt, p.mg, p.l, p.JA, p.kf, p.F, 0.0, 0.0, p.alpha], (PP.size, 1))
-        arr[:, 6], arr[:, 7] = PP.ravel(), DD.ravel()
-        status, flat = load().unstable_root_counts(arr, tau)
-        counts = np.where(status == 0, flat, -1).reshape(PP.shape)
-    elif backend == "python":
-        counts = unstable_root_counts(tau, base=params, P=PP, D=DD)
-    else:
-        raise ValueError(f"backend must be python or c, got {backend!r}")
-    w, cp, cd = d_subdivision(params, tau, omega_max)
-    static = float(evaluate("static_boundary_P", params))
+    counts = unstable_root_counts(params, tau, PP, DD, desc, accel)
+    w, cp, cd = d_subdivision(params, tau, omega_max, model=desc, accel=accel)
+    static = float(get_backend("python", desc).evaluate("static_boundary_P", params, accel))
     return PDChart(params, tau, P, D, counts, static, w, cp, cd)
 
 
@@ -134,20 +105,16 @@ class DelaySweep:
 def delay_sweep(params: PhysicalParameters, name: str, values: np.ndarray,
                 tau_max: float = 1.0,
                 progress: Callable[[Iterable[float]], Iterable[float]] | None = None,
-                model=None, accel: float = 0.0,  # noqa: ANN001
+                model: str | ModelDescription = "paper", accel: float = 0.0,
                 ) -> DelaySweep:
-    """Critical delay and frequency for each value of parameter ``name`` (kf or F), of the
-    paper's model or of a description ``model``."""
+    """Critical delay and frequency for each value of parameter ``name`` (kf or F)."""
     if name not in ("kf", "F"):
         raise ValueError(f"sweep parameter must be kf or F, got {name!r}")
-    if model is not None:
-        from derive.model_analysis import analyze_model
+    desc = _model(model)
     tc, wc = [], []
     vals = [float(v) for v in np.asarray(values, dtype=float)]
     for v in (progress(vals) if progress else vals):
-        p = params.replace(**{name: float(v)})
-        r = analyze(p, tau_max=tau_max) if model is None else \
-            analyze_model(model, p, accel, tau_max)
+        r = analyze(params.replace(**{name: float(v)}), tau_max, model=desc, accel=accel)
         tc.append(np.nan if r.tau_c is None else r.tau_c)
         wc.append(np.nan if r.omega_c is None else r.omega_c)
     tc_a, wc_a = np.array(tc), np.array(wc)

@@ -1,4 +1,5 @@
-"""Command line: ``python -m derive <subcommand>`` (console script ``hopfbal``).
+"""Command line: ``python -m derive <subcommand>`` (console script ``hopf-balance``, alias
+``hopfbal``).
 
 Every subcommand takes the model-parameter flags (defaults: Table 1 and point M).  Bad input of
 any kind gives one line on stderr and exit status 2, without a traceback.
@@ -31,12 +32,19 @@ class _Parser(argparse.ArgumentParser):
         fail(f"{self.prog}: {message}")
 
 
-def _summary(result: dict) -> str:
+def _describe(desc) -> str:  # noqa: ANN001 - a ModelDescription
+    def at(n: int) -> str:
+        return "tau" if n == 1 else f"{n} tau"
+
+    chans = ", ".join(f"{c.signal} at {at(c.delay)}" for c in desc.channels)
+    sat = "tanh saturation" if desc.saturation == "tanh" else "no saturation"
+    return f"model {desc.name}: feedback of {chans} ({sat})"
+
+
+def _summary(result: dict, desc) -> str:  # noqa: ANN001 - a ModelDescription
     p = result["params"]
     lines = [
-        f"model {result['model']}" if "model" in result else
-        "Inverted pendulum with foot-pressure feedback, delays tau (foot) : 2 tau (position,"
-        " velocity)",
+        _describe(desc),
         "parameters: " + ", ".join(f"{k}={v:g}" for k, v in p.items()),
         f"stable at zero delay: {'yes' if result['stable_at_zero_delay'] else 'no'}"
         f" ({result['unstable_roots_at_zero_delay']} unstable roots)",
@@ -50,9 +58,7 @@ def _summary(result: dict) -> str:
         lines.append(result["message"])
         return "\n".join(lines)
     lines += [
-        f"critical delay       tau_c  = {result['tau_c']:.8f} s"
-        + ("" if "model" in result else
-           f"   (2 tau_c = {2 * result['tau_c']:.6f} s position/velocity delay)"),
+        f"critical delay       tau_c  = {result['tau_c']:.8f} s (the base delay tau)",
         f"critical frequency   omega_c = {result['omega_c']:.6f} rad/s  "
         f"(f_c = {result['freq_hz']:.5f} Hz)",
         "Hopf coefficients in scaled time T = t/tau (Table 2 convention):",
@@ -68,30 +74,12 @@ def _summary(result: dict) -> str:
     return "\n".join(lines)
 
 
-def _analyze_described(args: argparse.Namespace, desc, params, accel: float) -> dict:
-    from derive.model_analysis import analyze_model
-
-    if args.backend != "python":  # the model's generated C or CasADi (derive.codegen.models)
-        from derive.codegen.cli import analyze_model_with_backend
-
-        return analyze_model_with_backend(desc, params, accel, args.backend, args.tau_max)
-    out = analyze_model(desc, params, accel, args.tau_max).to_json()
-    out["model"] = desc.name
-    return out
-
-
 def _cmd_analyze(args: argparse.Namespace) -> int:
+    from derive.analysis import analyze
+
     desc, params, accel = model_from_args(args, parameters_from_args(args))
-    if desc is not None:
-        result = _analyze_described(args, desc, params, accel)
-    elif args.backend == "python":
-        from derive.analysis import analyze
-
-        result = analyze(params, tau_max=args.tau_max).to_json()
-    else:
-        from derive.codegen.cli import analyze_with_backend
-
-        result = analyze_with_backend(params, args.backend, args.tau_max)
+    result = analyze(params, args.tau_max, model=desc, accel=accel,
+                     backend=args.backend).to_json()
     if not all(
         v is None or math.isfinite(v)
         for v in (result["tau_c"], result["omega_c"], result["re_gamma"], result["re_delta"])
@@ -100,23 +88,20 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result, indent=2))
     else:
-        print(_summary(result))
+        print(_summary(result, desc))
     return 0
 
 
 def _cmd_audit(args: argparse.Namespace) -> int:
-    import os
-    import tempfile
-
-    from derive.audit import build_report
+    from derive.paper.audit import REFERENCE, build_report
 
     out = pathlib.Path(args.output)
     if not out.parent.is_dir():
         fail(f"output directory does not exist: {out.parent}")
-    report = build_report(pathlib.Path(args.reference) if args.reference else None)
-    with tempfile.NamedTemporaryFile("w", dir=out.parent, delete=False, suffix=".tmp") as fh:
-        fh.write(report)
-    os.replace(fh.name, out)
+    reference = pathlib.Path(args.reference) if args.reference else REFERENCE
+    if not reference.is_file():
+        fail(f"reference file not found: {reference}")
+    _write_atomic(out, build_report(reference))
     print(f"wrote {out}")
     return 0
 
@@ -143,19 +128,14 @@ def _write_atomic(path: pathlib.Path, text: str | None = None, writer=None) -> N
 
 
 def _cmd_crossings(args: argparse.Namespace) -> int:
+    from derive.analysis import analyze
+
     desc, params, accel = model_from_args(args, parameters_from_args(args))
-    if desc is not None:
-        from derive.model_analysis import analyze_model
-
-        result = analyze_model(desc, params, accel, args.tau_max).to_json()
-    else:
-        from derive.analysis import analyze
-
-        result = analyze(params, tau_max=args.tau_max).to_json()
+    result = analyze(params, args.tau_max, model=desc, accel=accel).to_json()
     rows = result["crossings"]
     if args.json:
-        extra = {"model": args.model} if args.model is not None else {}
-        print(json.dumps({**extra, "params": result["params"], "tau_max": args.tau_max,
+        print(json.dumps({"model": desc.name, "params": result["params"],
+                          "tau_max": args.tau_max,
                           "stable_at_zero_delay": result["stable_at_zero_delay"],
                           "crossings": rows, "message": result["message"]}, indent=2))
     else:
@@ -172,8 +152,7 @@ def _cmd_chart(args: argparse.Namespace) -> int:
     from derive import charts, progress
 
     model, params, accel = model_from_args(args, parameters_from_args(args))
-    if model is not None and args.kind == "pd" and None in (model.delay_of("position"),
-                                                            model.delay_of("velocity")):
+    if args.kind == "pd" and None in (model.delay_of("position"), model.delay_of("velocity")):
         fail(f"model {model.name} lacks a position or velocity channel: no (P, D) chart")
     if args.format == "png" and not args.output:
         fail("--format png needs --output FILE.png")
@@ -185,8 +164,7 @@ def _cmd_chart(args: argparse.Namespace) -> int:
             fail("--P-range and --D-range need LOW < HIGH")
         with progress.status("computing the (P, D) chart", quiet=quiet):
             chart = charts.pd_chart(params, args.tau, (lo_p, hi_p), (lo_d, hi_d),
-                                    args.resolution, backend=args.backend, model=model,
-                                    accel=accel)
+                                    args.resolution, model=model, accel=accel)
         data = {"kind": "pd", "tau": args.tau, "params": params.as_dict(),
                 "static_boundary_P": chart.static_P, "P": chart.P.tolist(),
                 "D": chart.D.tolist(), "unstable_roots": chart.counts.tolist()}
@@ -215,9 +193,8 @@ def _cmd_chart(args: argparse.Namespace) -> int:
         csv_rows = [",".join("" if not np.isfinite(v) else f"{v:.12g}" for v in row)
                     for row in zip(values, sweep.tau_c, sweep.omega_c, sweep.freq_hz,
                                    strict=True)]
-    if model is not None:
-        data["model"] = model.name
-        data["params"] = {**data["params"], **({"A": accel} if model.neutral else {})}
+    data["model"] = model.name
+    data["params"] = {**data["params"], **({"A": accel} if model.neutral else {})}
     if args.format == "json":
         text = json.dumps(data) + "\n"
     elif args.format == "csv":
@@ -277,15 +254,24 @@ def _resolution(text: str) -> int:
     return n
 
 
+def add_backend_option(parser: argparse.ArgumentParser) -> None:
+    """``--backend python|c|casadi`` for the ``analyze`` subcommand."""
+    from derive.backends import BACKENDS
+
+    parser.add_argument("--backend", choices=BACKENDS, default="python",
+                        help="evaluate through the lambdified SymPy (python, default), the "
+                             "compiled generated C (c) or the generated CasADi functions")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    from derive.codegen.cli import add_backend_option
     from derive.codegen.cli import register as register_codegen
     from derive.numeric.cli import register as register_numeric
 
     parser = _Parser(
         prog="python -m derive",
-        description="Symbolic stability and Hopf-bifurcation analysis of the delayed "
-        "human-balance model with foot-pressure feedback (Li & Zhang). Units: s, rad, Nm.",
+        description="Symbolic stability and Hopf-bifurcation analysis of delayed human-balance "
+        "models (default: the paper's, Li & Zhang, with foot-pressure feedback). Units: s, rad, "
+        "Nm.",
     )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser(
@@ -335,9 +321,6 @@ def build_parser() -> argparse.ArgumentParser:
                    help="kf-tau / F-tau: sweep points (default 101)")
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="kf-tau / F-tau: largest tau searched, s (default 1)")
-    p.add_argument("--backend", choices=("python", "c"), default="python",
-                   help="pd: count roots through numpy or the generated C (default python; "
-                   "with --model always the model's generated C)")
     add_model_flags(p)
     p.add_argument("--format", choices=("csv", "json", "png"), default="csv")
     p.add_argument("--output", default=None, metavar="FILE",
@@ -347,13 +330,13 @@ def build_parser() -> argparse.ArgumentParser:
     register_numeric(sub)
     register_codegen(sub)
 
-    root = pathlib.Path(__file__).resolve().parents[1]
     p = sub.add_parser(
         "figures", help="reproduce Figs. 2-8 (and the model comparison) as PNG and SVG",
         description="Figures 2-8 of the paper from the derivation, the spectral root counts "
         "and the continuation, and the amplitude branches of every shipped model ('models'), "
         "into --output-dir (default docs/figures).")
-    p.add_argument("--output-dir", default=str(root / "docs" / "figures"), metavar="DIR")
+    p.add_argument("--output-dir", default=str(pathlib.Path("docs") / "figures"), metavar="DIR",
+                   help="where to write (default docs/figures in the working directory)")
     p.add_argument("--only", default=None, metavar="LIST", help="e.g. 2,4,6 or models")
     p.set_defaults(func=_cmd_figures)
 
@@ -363,11 +346,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run every derived-vs-printed check, Table 2, the two-route agreement and "
         "the DDE-BIFTOOL Hopf-point comparison, and write the report.",
     )
-    p.add_argument("--output", default=str(root / "docs" / "audit.md"),
-                   help="markdown file to write (default docs/audit.md)")
-    default_ref = root.parent / "shared" / "reference" / "ddebiftool_point_M.json"
-    p.add_argument("--reference", default=str(default_ref) if default_ref.exists() else None,
-                   help="DDE-BIFTOOL reference JSON (default ../shared/reference/...)")
+    p.add_argument("--output", default=str(pathlib.Path("docs") / "audit.md"),
+                   help="markdown file to write (default docs/audit.md in the working "
+                   "directory)")
+    p.add_argument("--reference", default=None, metavar="FILE.json",
+                   help="DDE-BIFTOOL reference JSON (default: the one shipped with the audit, "
+                   "derive/paper/reference/ddebiftool_point_M.json)")
     p.set_defaults(func=_cmd_audit)
     return parser
 

@@ -108,13 +108,14 @@ def fail(message: str) -> NoReturn:
 
 
 def add_model_flags(parser: argparse.ArgumentParser) -> None:
-    """``--model NAME|FILE.toml`` and ``--A`` (acceleration gain of a neutral model)."""
-    from derive.description import shipped_models
+    """``--model NAME|FILE.toml`` (default the paper's) and ``--A`` (acceleration gain of a
+    neutral model)."""
+    from derive.models import DEFAULT_MODEL, shipped_models
 
-    parser.add_argument("--model", default=None, metavar="NAME|FILE.toml",
+    parser.add_argument("--model", default=DEFAULT_MODEL, metavar="NAME|FILE.toml",
                         help="a model description: a shipped one ("
-                        + ", ".join(shipped_models()) + ") or a TOML file; its defaults "
-                        "replace point M's, the parameter flags override them")
+                        + ", ".join(shipped_models()) + f"; default {DEFAULT_MODEL}) or a TOML "
+                        "file; its defaults replace point M's, the parameter flags override them")
     parser.add_argument("--A", type=finite_float, default=None, metavar="X",
                         help="acceleration gain A = K_a/J_A of a model with acceleration "
                         "feedback (|A| < 1)")
@@ -122,17 +123,12 @@ def add_model_flags(parser: argparse.ArgumentParser) -> None:
 
 def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # noqa: ANN201
     """(description, parameters, acceleration gain) for ``--model``: the description's
-    defaults, overridden by the --config file and the flags; without --model (None, params,
-    0.0), refusing --A there.  Exits 2 on bad input."""
-    from derive import description
+    defaults, overridden by the --config file and the flags.  Exits 2 on bad input."""
+    from derive import models
 
-    if args.model is None:
-        if args.A is not None:
-            fail("--A (acceleration gain) needs a --model with an acceleration channel")
-        return None, params, 0.0
     try:
-        desc = description.load(args.model)
-    except description.DescriptionError as exc:
+        desc = models.load(args.model)
+    except models.DescriptionError as exc:
         fail(str(exc))
     defaults = desc.default_values()
     given = {dest for dest, _ in PARAMETER_FLAGS.values()
@@ -148,7 +144,7 @@ def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # no
         fail(f"--A: model {desc.name} has no acceleration channel")
     accel = args.A if args.A is not None else defaults.get("A", 0.0)
     try:
-        description.check_acceleration_gain(desc, accel)
-    except description.DescriptionError as exc:
+        models.check_acceleration_gain(desc, accel)
+    except models.DescriptionError as exc:
         fail(str(exc))
     return desc, params, accel

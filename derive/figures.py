@@ -161,8 +161,9 @@ def figure_5(points: int = 201) -> FigureResult:
 
 def _spectral_count(params: PhysicalParameters, tau: float) -> int:
     from derive.numeric.linear import unstable_root_count
+    from derive.numeric.rhs import model_functions
 
-    return unstable_root_count(params, tau)
+    return unstable_root_count(model_functions("paper", params), tau)
 
 
 def _amplitude_figure(name: str, variants: list[tuple[str, PhysicalParameters]],
@@ -198,8 +199,9 @@ def _amplitude_figure(name: str, variants: list[tuple[str, PhysicalParameters]],
 
 def _default_branch(params: PhysicalParameters):
     from derive.numeric.continuation import continue_branch
+    from derive.numeric.rhs import model_functions
 
-    return continue_branch(params)
+    return continue_branch(model_functions("paper", params))
 
 
 def figure_6(branch_fn=None) -> FigureResult:
@@ -229,23 +231,19 @@ def figure_8(branch_fn=None) -> FigureResult:
 def _model_branch(name: str):
     """Analysis (frequency polynomial, gamma, Delta) and continuation of a shipped model
     description at point M with its default A."""
-    from derive import description as Dm
-    from derive.model_analysis import analyze_model
     from derive.numeric.continuation import ContinuationOptions, continue_branch
-    from derive.numeric.described import described_functions
     from derive.numeric.linear import hopf_point
+    from derive.numeric.rhs import model_functions
 
-    desc = Dm.load(name)
-    accel = desc.default_values().get("A", 0.0)
-    model = described_functions(desc, POINT_M, accel)
+    model = model_functions(name, POINT_M)
     branch = continue_branch(model, ContinuationOptions(floquet=False), hopf=hopf_point(model))
-    return analyze_model(desc, POINT_M, accel, 2.0), branch
+    return analyze(POINT_M, 2.0, model=name), branch
 
 
 def figure_models(branch_fn=None) -> FigureResult:
     """Amplitude of the periodic orbit against tau for every shipped model description:
     continuation of the full model and the amplitude law (36) of its own gamma, Delta."""
-    from derive.description import shipped_models
+    from derive.models import shipped_models
 
     branch_fn = branch_fn or _model_branch
     names = shipped_models()

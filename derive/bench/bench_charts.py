@@ -1,5 +1,5 @@
-"""Benchmark: a 500 x 500 (P, D) chart with unstable-root counts (issue 5 goal: < 1 s through
-the generated C), through the vectorised numpy path and through the generated C."""
+"""Benchmark: a 500 x 500 (P, D) chart with unstable-root counts through the generated C of
+every shipped model with position and velocity feedback (goal: < 1 s)."""
 
 from __future__ import annotations
 
@@ -9,17 +9,20 @@ import time
 
 def main() -> int:
     from derive.charts import pd_chart
+    from derive.models import load, shipped_models
     from derive.parameters import POINT_M
 
-    for backend, label in (("python", "vectorised numpy"), ("c", "the generated C")):
-        pd_chart(POINT_M, 0.1, resolution=500, backend=backend)  # warm-up (lambdify, build)
+    for name in shipped_models():
+        desc = load(name)
+        accel = desc.default_values().get("A", 0.0)
+        pd_chart(POINT_M, 0.1, resolution=20, model=desc, accel=accel)  # warm-up: build
         best = float("inf")
         for _ in range(3):
             t0 = time.perf_counter()
-            pd_chart(POINT_M, 0.1, resolution=500, backend=backend)
+            pd_chart(POINT_M, 0.1, resolution=500, model=desc, accel=accel)
             best = min(best, time.perf_counter() - t0)
-        print(f"500 x 500 (P, D) chart with unstable-root counts through {label}: "
-              f"{best:.2f} s (best of 3; goal < 1 s through the C)")
+        print(f"{name:20s} 500 x 500 (P, D) chart with unstable-root counts through the "
+              f"generated C: {best:.2f} s (best of 3; goal < 1 s)")
     return 0
 
 

@@ -4,9 +4,9 @@ Times, for point M at the DDE-BIFTOOL resolution (40 intervals x degree 4):
   * the Hopf point (spectral scan + Newton on (8)), goal <= 0.1 s;
   * the periodic-orbit branch from tau_c to the period blow-up, with Floquet multipliers of
     every point, goal <= 3 s for the 75-point branch DDE-BIFTOOL took 67 s for.
-The one-off construction of the CasADi functions from the SymPy expression is timed separately
-(it is shared by everything and is not part of either computation).  Then the same two timings
-for every shipped model description (generated CasADi right-hand side of generated/<model>/).
+The one-off construction of the CasADi functions is timed separately (it is shared by
+everything and is not part of either computation).  Then the same two timings for every
+shipped model description (its generated CasADi right-hand side).
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ from derive.numeric.collocation import CollocationOptions
 from derive.numeric.continuation import ContinuationOptions, continue_branch
 from derive.numeric.linear import hopf_point
 from derive.numeric.rhs import model_functions
-from derive.parameters import POINT_M, PhysicalParameters
+from derive.parameters import POINT_M
 
-#: DDE-BIFTOOL on Octave, same machine kind (../shared/reference/ddebiftool_point_M.json)
+#: DDE-BIFTOOL on Octave, same machine kind (derive/paper/reference/ddebiftool_point_M.json)
 DDEBIFTOOL_BRANCH_S = 67.1141
 DDEBIFTOOL_HOPF_S = 3.16398
 DDEBIFTOOL_POINTS = 75
@@ -36,13 +36,13 @@ def _best_of(repeats: int, fn):  # noqa: ANN001, ANN202
 
 def main() -> int:
     t0 = time.perf_counter()
-    model_functions(POINT_M)
+    model = model_functions("paper", POINT_M)
     t_setup = time.perf_counter() - t0
-    hopf_point(POINT_M)  # warm-up (caches the CasADi linearisation)
-    t_hopf, hopf = _best_of(5, lambda: hopf_point(POINT_M))
+    hopf_point(model)  # warm-up (caches the CasADi linearisation)
+    t_hopf, hopf = _best_of(5, lambda: hopf_point(model))
     options = ContinuationOptions(collocation=CollocationOptions(intervals=40, degree=4))
-    continue_branch(POINT_M, options, hopf=hopf)  # warm-up (CasADi maps)
-    t_branch, branch = _best_of(3, lambda: continue_branch(POINT_M, options, hopf=hopf))
+    continue_branch(model, options, hopf=hopf)  # warm-up (CasADi maps)
+    t_branch, branch = _best_of(3, lambda: continue_branch(model, options, hopf=hopf))
     n = len(branch.points)
     per_point = t_branch / n
     print("point M, 40 intervals x degree 4")
@@ -63,15 +63,11 @@ def main() -> int:
 
 
 def _models(options: ContinuationOptions) -> None:
-    from derive import description
-    from derive.numeric.described import described_functions
+    from derive.models import shipped_models
 
     print("shipped model descriptions at point M (generated CasADi rhs), 40 x 4:")
-    for name in description.shipped_models():
-        desc = description.load(name)
-        params = PhysicalParameters().replace(**{k: v for k, v in desc.default_values().items()
-                                                 if k != "A"})
-        model = described_functions(desc, params, desc.default_values().get("A", 0.0))
+    for name in shipped_models():
+        model = model_functions(name)
         hopf_point(model)
         t_hopf, hopf = _best_of(3, lambda m=model: hopf_point(m))
         t_branch, branch = _best_of(1, lambda m=model, h=hopf: continue_branch(m, options,

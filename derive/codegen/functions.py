@@ -1,378 +1,59 @@
-"""Which derived quantities become which generated functions (the generator's data model).
+"""Which derived quantity of a model becomes which generated function (the generator's data).
 
-Each :class:`~derive.codegen.codegen_util.FunctionSpec` is built from the stage modules of the
-derivation (never typed in): the closed forms of the linear analysis, (8), (12)-(19), the cubic
-coefficients of (23), gamma and Delta of (33), the amplitude (36), the control torque (5) and
-the right-hand side of the full nonlinear model (3).  Complex quantities are split into real
-and imaginary parts with real symbols here, so the C needs no complex.h.
+One set of :class:`~derive.codegen.specs.FunctionSpec` per model description, built from its
+derivation (:func:`derive.cache.model_quantities`, never typed in): the derived parameters,
+the frequency polynomial (the analogue of (17)) and E1, the characteristic function (the
+analogue of (8)) with its derivatives, on the imaginary axis with the Jacobian of Newton's
+method, d lambda/d tau (19), D at tau = 0, the static boundary and D-subdivision (12)-(14),
+gamma and Delta by multiple scales (33) and by the independent route, both by named stages,
+the steady amplitude (36), the control torque (5), the foot moment (4), the plant (3) and
+the full right-hand side in original and in scaled time with their Jacobians.  Complex
+quantities are split into real and imaginary parts
+(:class:`~derive.codegen.specs.ComplexLowering`), so the C needs no complex.h.
+
+C identifiers start with the model name (a C identifier); the algorithms (roots, the crossing
+walk) are the hand-written runtime's (``runtime/hb_runtime.c``), which the generated
+``<name>.c`` wires to the closed forms.
 """
 
 from __future__ import annotations
 
+import keyword
+import re
 from functools import cache
 
 import sympy as sp
 
-from derive import frequency as Fq
-from derive import linear as L
-from derive import model as M
-from derive import multiple_scales as MS
-from derive import nonlinear as N
-from derive import reduction as R
 from derive import symbols as S
-from derive.codegen.codegen_util import Argument, FunctionSpec, Output, Requirement, Stage
+from derive.cache import model_quantities
+from derive.codegen.specs import (
+    CASADI_TARGET,
+    PARAMETER_FIELDS,
+    Argument,
+    ComplexLowering,
+    FunctionSpec,
+    Output,
+    Requirement,
+    Stage,
+    c_function_data,
+    struct_fields,
+)
+from derive.models.derivation import a_plus_b
+from derive.models.description import A_gain, DescriptionError, ModelDescription
 
-#: status codes of every generated C function: (enumerator suffix, value, meaning)
+#: status codes of every generated C function (the runtime's hb_status): (suffix, value, doc)
 STATUSES: tuple[tuple[str, int, str], ...] = (
     ("OK", 0, "success; every output is finite"),
     ("INVALID_ARGUMENT", 1, "a NULL pointer, or a scalar argument outside its domain"),
-    ("INVALID_PARAMETER", 2, "the physical parameters have no meaning (balance_check_parameters)"),
+    ("INVALID_PARAMETER", 2, "the physical parameters have no meaning (<prefix>_check_parameters)"),
     ("NONFINITE", 3, "the result overflowed or is undefined (division by zero) at this point"),
     ("NO_SOLUTION", 4, "the requested quantity does not exist here (e.g. (36) below tau_c)"),
     ("NO_CROSSING", 5, "no loss of stability for 0 < tau <= tau_max"),
     ("BUFFER_TOO_SMALL", 6, "more crossings than the buffer holds (count says how many)"),
-    ("LIMIT_REACHED", 7, "more than BALANCE_MAX_CROSSINGS crossings below tau_max"),
+    ("LIMIT_REACHED", 7, "more than HB_MAX_CROSSINGS crossings below tau_max"),
 )
-
-lam_re, lam_im = sp.symbols("lambda_re lambda_im", real=True)
-
-_DERIVED_DOC = {
-    S.a: "a = (m g l - k_t)/J_A, after (7) (s^-2)",
-    S.b: "b = k_t^2/(J_A (k_f + k_t)), after (7) (s^-2)",
-    S.r_0: "r_0 = k_t/(k_f + k_t), after (3)",
-    S.F_r: "F_r = F k_f r_0, after (23) (s^-2)",
-}
-
-
-def _doc(fn: object) -> str:
-    return (getattr(fn, "__doc__", None) or "").strip()
-
-
-def _derived_stage(*names: sp.Symbol) -> Stage:
-    par = L.derived_parameters()
-    return Stage("derived parameters (after (3), (7), (23))", tuple((n, par[n]) for n in names))
-
-
-def _arg(name: str, symbol: sp.Symbol, domain: str, doc: str) -> Argument:
-    return Argument(name, symbol, domain, doc)
-
-
-def _split(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    re, im = sp.expand_complex(expr).as_real_imag()
-    return re, im
-
-
-def _complex_ratio(expr: sp.Expr, tag: str) -> tuple[Stage, sp.Expr, sp.Expr]:
-    """A stage with Re/Im of numerator and denominator of ``expr``, and (re, im) of the ratio."""
-    num, den = sp.fraction(sp.together(expr))
-    nr, ni = _split(sp.expand(num))
-    dr, di = _split(sp.expand(den))
-    s_nr, s_ni, s_dr, s_di = sp.symbols(f"{tag}_num_re {tag}_num_im {tag}_den_re {tag}_den_im",
-                                        real=True)
-    stage = Stage(f"{tag}: numerator and denominator split into real and imaginary parts",
-                  ((s_nr, nr), (s_ni, ni), (s_dr, dr), (s_di, di)))
-    mod2 = s_dr**2 + s_di**2
-    return stage, (s_nr * s_dr + s_ni * s_di) / mod2, (s_ni * s_dr - s_nr * s_di) / mod2
-
-
-@cache
-def derived_parameters_spec() -> FunctionSpec:
-    par = L.derived_parameters()
-    return FunctionSpec(
-        name="balance_derived_parameters", equation="(3), (7), (23)",
-        brief="Derived parameters a, b, r_0 and F_r of the normalised equation (7).",
-        details="", arguments=(),
-        outputs=tuple(Output(str(s), par[s], _DERIVED_DOC[s]) for s in (S.a, S.b, S.r_0, S.F_r)),
-        output_struct="balance_derived", source=_doc(L.derived_parameters))
-
-
-@cache
-def characteristic_spec() -> FunctionSpec:
-    d = L.characteristic_function()
-    lam = lam_re + sp.I * lam_im
-    parts = []
-    for name, e, doc in (("value", d, "D(lambda)"),
-                         ("d_lambda", sp.diff(d, S.lam), "dD/dlambda"),
-                         ("d_tau", sp.diff(d, S.tau), "dD/dtau")):
-        re, im = _split(e.subs(S.lam, lam))
-        parts += [Output(f"{name}_re", re, f"Re {doc}"), Output(f"{name}_im", im, f"Im {doc}")]
-    return FunctionSpec(
-        name="balance_characteristic_function", equation="(8)",
-        brief="Characteristic function (8) and its lambda- and tau-derivatives at complex lambda.",
-        details="D(lambda) = lambda^2 - a - b + (P + D lambda) e^{-2 lambda tau}\n"
-                "            + F k_f r_0 e^{-lambda tau}",
-        arguments=(_arg("tau", S.tau, "positive", "delay tau (s)"),
-                   _arg("lambda_re", lam_re, "finite", "Re lambda (s^-1)"),
-                   _arg("lambda_im", lam_im, "finite", "Im lambda (s^-1)")),
-        stages=(_derived_stage(S.a, S.b, S.r_0),), outputs=tuple(parts),
-        output_struct="balance_characteristic", source=_doc(L.characteristic_function))
-
-
-@cache
-def characteristic_on_axis_spec() -> FunctionSpec:
-    d = L.characteristic_function().subs(S.lam, sp.I * S.omega)
-    re, im = _split(d)
-    outs = [Output("value_re", re, "Re D(i omega)"), Output("value_im", im, "Im D(i omega)")]
-    for var, name in ((S.omega, "omega"), (S.tau, "tau")):
-        outs += [Output(f"d_{name}_re", sp.diff(re, var), f"d Re D(i omega) / d {name}"),
-                 Output(f"d_{name}_im", sp.diff(im, var), f"d Im D(i omega) / d {name}")]
-    return FunctionSpec(
-        name="balance_characteristic_on_axis", equation="(8), (10), (11)",
-        brief="(8) at lambda = i omega split into real and imaginary parts, with their "
-              "omega- and tau-derivatives (the Jacobian of Newton's method on (8)).",
-        details="", arguments=(_arg("omega", S.omega, "positive", "frequency omega (rad/s)"),
-                               _arg("tau", S.tau, "positive", "delay tau (s)")),
-        stages=(_derived_stage(S.a, S.b, S.r_0),), outputs=tuple(outs),
-        output_struct="balance_on_axis", source=_doc(L.characteristic_function))
-
-
-@cache
-def zero_delay_spec() -> FunctionSpec:
-    poly = sp.Poly(sp.expand(L.characteristic_function().subs(S.tau, 0)), S.lam)
-    if poly.degree() != 2 or poly.LC() != 1:
-        raise ArithmeticError("(8) at tau = 0 is not a monic quadratic in lambda")
-    return FunctionSpec(
-        name="balance_zero_delay_polynomial", equation="(8)",
-        brief="(8) at tau = 0: lambda^2 + c_1 lambda + c_0.",
-        details="", arguments=(), stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=(Output("c_1", poly.coeff_monomial(S.lam), "coefficient of lambda"),
-                 Output("c_0", poly.coeff_monomial(1), "constant term")),
-        output_struct="balance_quadratic", source=_doc(L.characteristic_function))
-
-
-@cache
-def static_boundary_spec() -> FunctionSpec:
-    return FunctionSpec(
-        name="balance_static_boundary", equation="(12)",
-        brief="Static boundary (12): the P at which lambda = 0 is a root of (8) (any D).",
-        details="", arguments=(), stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=(Output("P_boundary", L.static_boundary(), "P on the static boundary (s^-2)"),),
-        source=_doc(L.static_boundary))
-
-
-@cache
-def d_subdivision_spec() -> FunctionSpec:
-    p13, d14 = L.d_subdivision_curves()
-    return FunctionSpec(
-        name="balance_d_subdivision", equation="(13), (14)",
-        brief="D-subdivision point (13), (14): (P, D) for which lambda = i omega is a root.",
-        details="", arguments=(_arg("omega", S.omega, "positive", "frequency omega (rad/s)"),
-                               _arg("tau", S.tau, "positive", "delay tau (s)")),
-        stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=(Output("P_boundary", p13, "P(omega, tau), (13) (s^-2)"),
-                 Output("D_boundary", d14, "D(omega, tau), (14) (s^-1)")),
-        source=_doc(L.d_subdivision_curves))
-
-
-@cache
-def octic_spec() -> FunctionSpec:
-    al = Fq.octic_coefficients()
-    return FunctionSpec(
-        name="balance_octic_coefficients", equation="(17)",
-        brief="alpha_1 ... alpha_4 of the frequency equation (17).",
-        details="omega^8 + alpha_1 omega^6 + alpha_2 omega^4 + alpha_3 omega^2 + alpha_4 = 0,\n"
-                "a quartic in s = omega^2.",
-        arguments=(), stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=tuple(Output(f"alpha_{i + 1}", e, f"alpha_{i + 1} of (17)")
-                      for i, e in enumerate(al)),
-        output_struct="balance_octic", source=_doc(Fq.octic_coefficients))
-
-
-@cache
-def harmonic_spec() -> FunctionSpec:
-    c, s = Fq.harmonic_terms()
-    return FunctionSpec(
-        name="balance_harmonic_terms", equation="(15), (16)",
-        brief="cos(omega tau) (15) and sin(omega tau) (16) on the imaginary axis.",
-        details="", arguments=(_arg("omega", S.omega, "positive", "frequency omega (rad/s)"),),
-        stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=(Output("cos_omega_tau", c, "cos(omega tau), (15)"),
-                 Output("sin_omega_tau", s, "sin(omega tau), (16)")),
-        source=_doc(Fq.harmonic_terms))
-
-
-@cache
-def crossing_direction_spec() -> FunctionSpec:
-    re = Fq.crossing_direction()
-    _, im = Fq.crossing_sensitivity_re_im()
-    return FunctionSpec(
-        name="balance_crossing_direction", equation="(19)",
-        brief="Crossing direction (19): d lambda/d tau at lambda = i omega.",
-        details="Re > 0: the root pair moves into the right half-plane as tau grows.",
-        arguments=(_arg("omega", S.omega, "positive", "frequency omega (rad/s)"),
-                   _arg("tau", S.tau, "positive", "delay tau (s)")),
-        stages=(_derived_stage(S.a, S.b, S.r_0),),
-        outputs=(Output("re_dlambda_dtau", re, "Re d lambda/d tau, (19) (s^-2)"),
-                 Output("im_dlambda_dtau", im, "Im d lambda/d tau (s^-2)")),
-        source=_doc(Fq.crossing_direction))
-
-
-def _cubic_stage() -> Stage:
-    vals = [(S.rho_g, N.geometric_coefficient())]
-    vals += [(S.p_ijk[idx], e) for idx, e in N.saturation_coefficients().items()]
-    return Stage("cubic coefficients rho_g and p_ijk of (23)", tuple(vals))
-
-
-@cache
-def cubic_spec() -> FunctionSpec:
-    vals = _cubic_stage().values
-    docs = {S.rho_g: "rho_g of (23), coefficient of x^3(T)"}
-    return FunctionSpec(
-        name="balance_cubic_coefficients", equation="(23)",
-        brief="rho_g and the ten p_ijk of the cubic equation (23) at tau = tau_c.",
-        details="p_ijk multiplies x^i(T-2) x'^j(T-2) x^k(T-1), in scaled time T = t/tau.",
-        arguments=(_arg("tau_c", S.tau_c, "positive", "critical delay tau_c (s)"),),
-        stages=(_derived_stage(S.F_r),),
-        outputs=tuple(Output(str(s), e, docs.get(s, f"{s} of (23)")) for s, e in vals),
-        output_struct="balance_cubic", source=_doc(N.saturation_coefficients))
-
-
-@cache
-def hopf_spec() -> FunctionSpec:
-    gamma, delta = MS.hopf_coefficients()
-    sg, g_re, g_im = _complex_ratio(gamma, "gamma")
-    sd, d_re, d_im = _complex_ratio(delta, "Delta")
-    return FunctionSpec(
-        name="balance_hopf_coefficients", equation="(32), (33)",
-        brief="gamma and Delta of the amplitude equation (32), (33), scaled time T = t/tau.",
-        details="R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.",
-        arguments=(_arg("omega_c", S.omega_c, "positive", "critical frequency omega_c (rad/s)"),
-                   _arg("tau_c", S.tau_c, "positive", "critical delay tau_c (s)")),
-        stages=(_derived_stage(S.a, S.b, S.F_r), _cubic_stage(), sg, sd),
-        outputs=(Output("re_gamma", g_re, "Re gamma (per unit of mu, s^-1)"),
-                 Output("im_gamma", g_im, "Im gamma"),
-                 Output("re_delta", d_re, "Re Delta"),
-                 Output("im_delta", d_im, "Im Delta")),
-        output_struct="balance_hopf", source=_doc(MS.hopf_coefficients))
-
-
-@cache
-def amplitude_spec() -> FunctionSpec:
-    rho = MS.steady_amplitude()
-    (radicand,) = [p.base for p in rho.atoms(sp.Pow) if p.exp == sp.Rational(1, 2)]
-    return FunctionSpec(
-        name="balance_steady_amplitude", equation="(36)",
-        brief="Steady amplitude (36) of the bifurcating periodic solution.",
-        details="rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).",
-        arguments=(_arg("re_gamma", MS.re_gamma, "finite", "Re gamma of (33)"),
-                   _arg("re_delta", MS.re_delta, "finite", "Re Delta of (33)"),
-                   _arg("tau", S.tau, "positive", "delay tau (s)"),
-                   _arg("tau_c", S.tau_c, "positive", "critical delay tau_c (s)")),
-        requirements=(Requirement(sp.Ne(MS.re_delta, 0), "INVALID_ARGUMENT",
-                                  "Re Delta = 0: degenerate Hopf point"),
-                      Requirement(radicand >= 0, "NO_SOLUTION",
-                                  "no periodic solution on this side of tau_c")),
-        outputs=(Output("rho", rho, "amplitude rho of phi (rad)"),),
-        uses_parameters=False, source=_doc(MS.steady_amplitude))
-
-
-@cache
-def control_torque_spec() -> FunctionSpec:
-    q = M.control_torque().subs(M.gain_normalisation())
-    return FunctionSpec(
-        name="balance_control_torque", equation="(5)",
-        brief="Saturated delayed control torque Q of (5).",
-        details="Q = alpha tanh[(K_p phi(t-2tau) + K_d phi'(t-2tau) + K_f M_f(t-tau))/alpha],\n"
-                "K_p = J_A P, K_d = J_A D, K_f = J_A F.",
-        arguments=(_arg("phi_tau1", M.phi_tau1, "finite", "phi(t - tau_1), tau_1 = 2 tau (rad)"),
-                   _arg("dphi_tau2", M.phi_dot_tau2, "finite",
-                        "phi'(t - tau_2), tau_2 = 2 tau (rad/s)"),
-                   _arg("M_tau3", M.M_tau3, "finite", "M_f(t - tau_3), tau_3 = tau (Nm)")),
-        outputs=(Output("Q", q, "control torque Q (Nm)"),), source=_doc(M.control_torque))
-
-
-@cache
-def rhs_spec() -> FunctionSpec:
-    acc = R.angular_acceleration_in_phi().subs(M.gain_normalisation())
-    return FunctionSpec(
-        name="balance_rhs", equation="(3), (4), (5)",
-        brief="Right-hand side phi'' of the full nonlinear model (3) with (4), (5).",
-        details="For simulation on a controller: current and delayed states in, phi'' out.",
-        arguments=(_arg("phi", M.phi, "finite", "phi(t) (rad)"),
-                   _arg("phi_tau3", R.phi_tau3, "finite", "phi(t - tau) (rad)"),
-                   _arg("phi_tau1", M.phi_tau1, "finite", "phi(t - 2 tau) (rad)"),
-                   _arg("dphi_tau2", M.phi_dot_tau2, "finite", "phi'(t - 2 tau) (rad/s)")),
-        outputs=(Output("phi_ddot", acc, "phi''(t) (rad/s^2)"),),
-        source=_doc(R.angular_acceleration_in_phi))
-
-
-@cache
-def scaled_rhs_spec() -> FunctionSpec:
-    return FunctionSpec(
-        name="balance_scaled_rhs", equation="(22)",
-        brief="Right-hand side of the full model in scaled time T = t/tau (22).",
-        details="Delays 1 (foot pressure) and 2 (position, velocity) in T.",
-        arguments=(_arg("x_0", R.x_0, "finite", "x(T) (rad)"),
-                   _arg("x_1", R.x_1, "finite", "x(T - 1) (rad)"),
-                   _arg("x_2", R.x_2, "finite", "x(T - 2) (rad)"),
-                   _arg("v_2", R.v_2, "finite", "dx/dT (T - 2) (rad)"),
-                   _arg("tau", S.tau, "positive", "delay tau (s)")),
-        outputs=(Output("x_ddot", R.scaled_acceleration(), "d^2x/dT^2 (rad)"),),
-        source=_doc(R.scaled_acceleration))
-
-
-@cache
-def plant_acceleration_spec() -> FunctionSpec:
-    (acc,) = sp.solve(R.reduced_equation(), M.phi_ddot)
-    return FunctionSpec(
-        name="balance_plant_acceleration", equation="(3)",
-        brief="phi'' of the pendulum (3) for a given active torque Q (the plant alone).",
-        details="For a sampled controller that computes Q itself (balance_control_torque).",
-        arguments=(_arg("phi", M.phi, "finite", "phi(t) (rad)"),
-                   _arg("Q", M.Q, "finite", "active control torque Q(t) (Nm)")),
-        outputs=(Output("phi_ddot", acc, "phi''(t) (rad/s^2)"),),
-        source=_doc(R.reduced_equation))
-
-
-@cache
-def foot_moment_spec() -> FunctionSpec:
-    return FunctionSpec(
-        name="balance_foot_moment", equation="(4)",
-        brief="Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal of (5).",
-        details="", arguments=(_arg("phi", M.phi, "finite", "phi(t) (rad)"),),
-        outputs=(Output("M_f", R.foot_moment(), "M_f(t) (Nm)"),), source=_doc(R.foot_moment))
-
-
-def _jacobian_spec(base: FunctionSpec, name: str, struct: str, wrt: tuple[str, ...],
-                   brief: str) -> FunctionSpec:
-    (value,) = base.outputs
-    by_name = {a.name: a.symbol for a in base.arguments}
-    outs = (value,) + tuple(
-        Output(f"d_{w}", sp.diff(value.expr, by_name[w]), f"d {value.name} / d {w}") for w in wrt
-    )
-    return FunctionSpec(
-        name=name, equation=base.equation, brief=brief,
-        details="The value and its exact partial derivatives (SymPy).",
-        arguments=base.arguments, outputs=outs, output_struct=struct, source=base.source)
-
-
-@cache
-def rhs_jacobian_spec() -> FunctionSpec:
-    return _jacobian_spec(rhs_spec(), "balance_rhs_jacobian", "balance_rhs_derivatives",
-                          ("phi", "phi_tau3", "phi_tau1", "dphi_tau2"),
-                          "phi'' of (3) and its Jacobian in the current and delayed states.")
-
-
-@cache
-def scaled_rhs_jacobian_spec() -> FunctionSpec:
-    return _jacobian_spec(scaled_rhs_spec(), "balance_scaled_rhs_jacobian",
-                          "balance_scaled_rhs_derivatives", ("x_0", "x_1", "x_2", "v_2", "tau"),
-                          "d^2x/dT^2 in scaled time (22) and its Jacobian in states and tau.")
-
-
-@cache
-def c_specs() -> tuple[FunctionSpec, ...]:
-    """Every closed-form function of the C library, in header order."""
-    return (
-        derived_parameters_spec(), characteristic_spec(), characteristic_on_axis_spec(),
-        zero_delay_spec(), static_boundary_spec(),
-        d_subdivision_spec(), octic_spec(), harmonic_spec(), crossing_direction_spec(),
-        cubic_spec(), hopf_spec(), amplitude_spec(), control_torque_spec(),
-        foot_moment_spec(), plant_acceleration_spec(), rhs_spec(),
-        rhs_jacobian_spec(), scaled_rhs_spec(), scaled_rhs_jacobian_spec(),
-    )
-
-
+#: the acceleration gain as a parameter-struct field (models with an acceleration channel)
+ACCELERATION_FIELD = ("A", A_gain, "acceleration gain A = K_a/J_A (dimensionless), |A| < 1")
 #: validity of a parameter set (beyond every field finite); mirrors PhysicalParameters
 PARAMETER_CHECKS: tuple[tuple[str, str], ...] = (
     ("p->J_A > 0.0", "J_A > 0"),
@@ -382,25 +63,522 @@ PARAMETER_CHECKS: tuple[tuple[str, str], ...] = (
     ("p->k_t >= 0.0 && p->k_f >= 0.0", "k_t >= 0 and k_f >= 0"),
     ("p->k_t + p->k_f > 0.0", "k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined)"),
 )
+#: output file suffix -> template, for one model's folder
+TARGETS: tuple[tuple[str, str], ...] = (
+    (".h", "model/MODEL.h.jinja"),
+    (".c", "model/MODEL.c.jinja"),
+    ("_abi.py", "model/MODEL_abi.py.jinja"),
+    ("_casadi.py", "model/MODEL_casadi.py.jinja"),
+)
+#: names that cannot be a model's C prefix or folder under generated/
+_RESERVED = frozenset({
+    "hb", "runtime", "auto", "break", "case", "char", "const", "continue", "default", "do",
+    "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long",
+    "register", "restrict", "return", "short", "signed", "sizeof", "static", "struct",
+    "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
+})
 
-#: structs of the root solvers: (name, doc, ((type, field, doc), ...))
-SOLVER_STRUCTS: tuple[tuple[str, str, tuple[tuple[str, str, str], ...]], ...] = (
-    ("balance_crossing", "A pair of roots +-i omega of (8) at delay tau, (18), (19).", (
-        ("double", "tau", "delay tau at which +-i omega is a root (s)"),
-        ("double", "omega", "frequency omega (rad/s)"),
-        ("double", "re_dlambda_dtau", "Re d lambda/d tau there, (19) (s^-2)"),
-        ("int", "direction", "sign of (19): +1 into the right half-plane, -1 out, 0 tangent"),
-        ("int", "branch", "k of (18): tau = (theta + 2 k pi)/omega"),
-    )),
-    ("balance_hopf_result", "The first loss of stability and its Hopf coefficients (33).", (
+lam_re, lam_im = sp.symbols("lambda_re lambda_im", real=True)
+_DERIVED_DOC = {
+    "a": "a = (m g l - k_t)/J_A, after (7) (s^-2)",
+    "b": "b = k_t^2/(J_A (k_f + k_t)), after (7) (s^-2)",
+    "r_0": "r_0 = k_t/(k_f + k_t), after (3)",
+    "F_r": "F_r = F k_f r_0, after (23) (s^-2)",
+}
+_KIND_DOC = {"phi": "phi(t - {n} tau) (rad)", "dphi": "phi'(t - {n} tau) (rad/s)",
+             "ddphi": "phi''(t - {n} tau) (rad/s^2)", "M_f": "M_f(t - {n} tau) (Nm)",
+             "x": "phi(T - {n}) (rad)", "v": "dphi/dT (T - {n}) (rad)",
+             "w": "d^2phi/dT^2 (T - {n}) (rad)"}
+
+
+def c_prefix(desc: ModelDescription) -> str:
+    """The C prefix (and folder name) of a model: its name, which must be a C identifier."""
+    name = desc.name
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,39}", name) or name.lower() in _RESERVED \
+            or keyword.iskeyword(name) or name.lower().startswith("hb_"):
+        raise DescriptionError(
+            f"model name {name!r} cannot name generated code: it must be a C identifier "
+            "(letters, digits, _; not starting with a digit; at most 40 characters; not a C "
+            "keyword, 'runtime', 'hb' or starting with 'hb_')")
+    return name
+
+
+def parameter_fields(desc: ModelDescription) -> tuple[tuple[str, sp.Symbol, str], ...]:
+    """Fields of ``<prefix>_params``: the paper's nine, plus A with an acceleration channel."""
+    return PARAMETER_FIELDS + ((ACCELERATION_FIELD,) if desc.neutral else ())
+
+
+def parameter_checks(desc: ModelDescription) -> tuple[tuple[str, str], ...]:
+    """Validity of a parameter set (beyond finite fields): the paper's, and |A| < 1 for a
+    neutral model (its essential spectrum is unstable otherwise)."""
+    extra = (("fabs(p->A) < 1.0", "|A| < 1 (stable essential spectrum)"),) if desc.neutral \
+        else ()
+    return PARAMETER_CHECKS + extra
+
+
+def _arg(symbol: sp.Symbol, domain: str = "finite", doc: str | None = None) -> Argument:
+    if doc is None:
+        kind, _, n = symbol.name.rpartition("_")
+        doc = _KIND_DOC[kind].format(n=n)
+    return Argument(symbol.name, symbol, domain, doc)
+
+
+def _lowered(outputs: list[tuple[str, sp.Expr, str]]) -> tuple[Output, ...]:
+    """Outputs ``name_re``, ``name_im`` of complex expressions (real arithmetic only)."""
+    low = ComplexLowering("z")
+    parts = [(name, low.split(expr), doc) for name, expr, doc in outputs]
+    outs: list[Output] = []
+    for name, (re_, im_), doc in parts:
+        outs += [Output(f"{name}_re", low.resolve(re_), f"Re {doc}"),
+                 Output(f"{name}_im", low.resolve(im_), f"Im {doc}")]
+    return tuple(outs)
+
+
+def _harmonics(exprs: list[sp.Expr]) -> tuple[Stage, list[sp.Expr]]:
+    """The exponentials e^{i k Omega}, Omega = omega_c tau_c, of ``exprs`` as cos(k Omega) +
+    i sin(k Omega) of named values: the stage of those values and the rewritten exprs."""
+    omega = S.omega_c * S.tau_c
+    exprs = [sp.factor_terms(e) for e in exprs]  # exponentials out of the denominators
+    ks: set[int] = set()
+    for e in exprs:
+        for ex in e.atoms(sp.exp):
+            k = sp.simplify(ex.args[0] / (sp.I * omega))
+            if not k.is_integer:
+                raise ArithmeticError(f"unexpected exponential {ex}")
+            ks.add(abs(int(k)))
+    values, subs = [], {}
+    for k in sorted(ks):
+        c, s = sp.symbols(f"cos_{k}Omega sin_{k}Omega", real=True)
+        values += [(c, sp.cos(k * omega)), (s, sp.sin(k * omega))]
+        subs[k] = (c, s)
+
+    def rewrite(arg: sp.Expr) -> sp.Expr:
+        k = int(sp.simplify(arg / (sp.I * omega)))
+        c, s = subs[abs(k)]
+        return c + sp.sign(k) * sp.I * s
+
+    out = [e.replace(sp.exp, rewrite) for e in exprs]
+    return Stage("harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c", tuple(values)), out
+
+
+def _complex_stage(comment: str, named: list[tuple[str, sp.Expr]]
+                   ) -> tuple[Stage, dict[str, tuple[sp.Symbol, sp.Symbol]]]:
+    """A stage holding Re and Im of complex expressions, and the symbols naming them."""
+    low = ComplexLowering("c")
+    values, syms = [], {}
+    for name, e in named:
+        re_, im_ = low.split(sp.expand(e))
+        s_re, s_im = sp.symbols(f"{name}_re {name}_im", real=True)
+        values += [(s_re, low.resolve(re_)), (s_im, low.resolve(im_))]
+        syms[name] = (s_re, s_im)
+    return Stage(comment, tuple(values)), syms
+
+
+def _ratio(num: tuple[sp.Symbol, sp.Symbol], den: tuple[sp.Symbol, sp.Symbol],
+           mod2: sp.Symbol, sign: int = 1) -> tuple[sp.Expr, sp.Expr]:
+    """Re and Im of sign * num / den, with mod2 = |den|^2 named."""
+    (nr, ni), (dr, di) = num, den
+    return sign * (nr * dr + ni * di) / mod2, sign * (ni * dr - nr * di) / mod2
+
+
+class ModelSpecs:
+    """The function specifications of one model (names prefixed by its C prefix)."""
+
+    def __init__(self, desc: ModelDescription) -> None:
+        self.desc = desc
+        self.prefix = c_prefix(desc)
+        self.quantities = model_quantities(desc)
+
+    def _name(self, suffix: str) -> str:
+        return f"{self.prefix}_{suffix}"
+
+    def _q(self, key: str) -> sp.Expr:
+        return self.quantities[key].expr
+
+    def _doc(self, key: str) -> str:
+        q = self.quantities[key]
+        return f"{q.description} ({q.equation}), derivation of model {self.desc.name}"
+
+    def _grouped_stage(self) -> Stage:
+        """c_ab = a + b and F_r, the two groups the frequency polynomial and E1 are in."""
+        return Stage("derived parameters c_ab = a + b and F_r (after (7), (23))",
+                     ((a_plus_b, self._q("a") + self._q("b")), (S.F_r, self._q("F_r"))))
+
+    def derived_parameters(self) -> FunctionSpec:
+        return FunctionSpec(
+            name=self._name("derived_parameters"), equation="after (3), (7), (23)",
+            brief="Derived parameters a, b, r_0 and F_r of the normalised equation.",
+            details="", arguments=(),
+            outputs=tuple(Output(n, self._q(n), _DERIVED_DOC[n]) for n in ("a", "b", "r_0", "F_r")),
+            output_struct=self._name("derived"), source=self._doc("a"))
+
+    def frequency_coefficients(self) -> tuple[sp.Expr, ...]:
+        """Coefficients of the frequency polynomial in omega, highest power first (monic)."""
+        deg = int(self._q("frequency_degree"))
+        coeffs = tuple(self._q(f"frequency_coefficient_{i}") for i in range(deg + 1))
+        if deg % 2 or any(sp.simplify(c) != 0 for c in coeffs[1::2]) or coeffs[0] != 1:
+            raise ArithmeticError(f"model {self.desc.name}: the frequency polynomial is not "
+                                  "monic and even in omega")
+        return coeffs
+
+    def frequency_polynomial(self) -> FunctionSpec:
+        coeffs = self.frequency_coefficients()
+        deg = len(coeffs) - 1
+        return FunctionSpec(
+            name=self._name("frequency_coefficients"), equation="analogue of (17)",
+            brief=f"Coefficients of the frequency polynomial (degree {deg} in omega, even).",
+            details="sum_i coefficients[i] omega^(degree - i) = 0 at every crossing frequency;\n"
+                    "odd powers vanish identically: a polynomial in s = omega^2.",
+            arguments=(), stages=(self._grouped_stage(),),
+            outputs=tuple(Output(f"c_{i}", c, f"coefficient of omega^{deg - i}")
+                          for i, c in enumerate(coeffs)),
+            output_array="coefficients", source=self._doc("frequency_coefficient_0"))
+
+    def elimination_polynomial(self) -> FunctionSpec:
+        deg = int(self._q("elimination_degree"))
+        coeffs = [self._q(f"elimination_coefficient_{i}") for i in range(deg + 1)]
+        return FunctionSpec(
+            name=self._name("elimination_coefficients"), equation="E1 of the elimination",
+            brief=f"Coefficients of E1(x; omega) = R0 I1 - I0 R1 in x = cos(omega tau) "
+                  f"(degree {deg}).",
+            details="D(i omega) = R0 + y R1 + i (I0 + y I1), y = sin(omega tau): at a crossing\n"
+                    "x is a real root of E1 in [-1, 1].",
+            arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),),
+            stages=(self._grouped_stage(),),
+            outputs=tuple(Output(f"e_{i}", c, f"coefficient of x^{deg - i}")
+                          for i, c in enumerate(coeffs)),
+            output_array="coefficients", source=self._doc("elimination_coefficient_0"))
+
+    def characteristic(self) -> FunctionSpec:
+        lam = lam_re + sp.I * lam_im
+        outs = _lowered([(n, self._q(k).subs(S.lam, lam), doc) for n, k, doc in (
+            ("value", "characteristic", "D(lambda)"),
+            ("d_lambda", "characteristic_d_lambda", "dD/dlambda"),
+            ("d_tau", "characteristic_d_tau", "dD/dtau"))])
+        return FunctionSpec(
+            name=self._name("characteristic_function"), equation="analogue of (8)",
+            brief="Characteristic function D(lambda; tau) and its lambda- and "
+                  "tau-derivatives at complex lambda.",
+            details="", arguments=(_arg(S.tau, "positive", "delay tau (s)"),
+                                   _arg(lam_re, doc="Re lambda (s^-1)"),
+                                   _arg(lam_im, doc="Im lambda (s^-1)")),
+            outputs=outs, output_struct=self._name("characteristic"),
+            source=self._doc("characteristic"))
+
+    def on_axis(self) -> FunctionSpec:
+        d = self._q("characteristic").subs(S.lam, sp.I * S.omega)
+        outs = _lowered([("value", d, "D(i omega)"),
+                         ("d_omega", sp.diff(d, S.omega), "dD(i omega)/d omega"),
+                         ("d_tau", sp.diff(d, S.tau), "dD(i omega)/d tau")])
+        return FunctionSpec(
+            name=self._name("characteristic_on_axis"), equation="analogue of (8), (10), (11)",
+            brief="D(i omega; tau) split into real and imaginary parts, with their omega- and "
+                  "tau-derivatives (the Jacobian of Newton's method on D = 0).",
+            details="", arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),
+                                   _arg(S.tau, "positive", "delay tau (s)")),
+            outputs=outs, output_struct="hb_on_axis", source=self._doc("characteristic"))
+
+    def root_sensitivity(self) -> FunctionSpec:
+        e = self._q("root_sensitivity").subs(S.lam, lam_re + sp.I * lam_im)
+        o_re, o_im = _lowered([("dlambda_dtau", e, "d lambda/d tau")])
+        return FunctionSpec(
+            name=self._name("root_sensitivity"), equation="analogue of (19)",
+            brief="d lambda/d tau of a simple root lambda of D at delay tau.",
+            details="At lambda = i omega: Re > 0 means the pair moves into the right "
+                    "half-plane as tau grows.",
+            arguments=(_arg(S.tau, "nonnegative", "delay tau (s)"),
+                       _arg(lam_re, doc="Re lambda (s^-1)"),
+                       _arg(lam_im, doc="Im lambda (s^-1)")),
+            outputs=(Output("re_dlambda_dtau", o_re.expr, "Re d lambda/d tau (s^-2)"),
+                     Output("im_dlambda_dtau", o_im.expr, "Im d lambda/d tau (s^-2)")),
+            source=self._doc("root_sensitivity"))
+
+    def zero_delay(self) -> FunctionSpec:
+        return FunctionSpec(
+            name=self._name("zero_delay_polynomial"), equation="analogue of (8)",
+            brief="D at tau = 0: c_2 lambda^2 + c_1 lambda + c_0.",
+            details="", arguments=(),
+            outputs=tuple(Output(f"c_{k}", self._q(f"zero_delay_c{k}"),
+                                 f"coefficient of lambda^{k}") for k in (2, 1, 0)),
+            output_struct=self._name("quadratic"), source=self._doc("zero_delay_c2"))
+
+    def static_boundary(self) -> FunctionSpec | None:
+        if "static_boundary_P" not in self.quantities:
+            return None
+        return FunctionSpec(
+            name=self._name("static_boundary"), equation="analogue of (12)",
+            brief="Static boundary: the P at which lambda = 0 is a root (any D).",
+            details="", arguments=(),
+            outputs=(Output("P_static", self._q("static_boundary_P"),
+                            "P of the static boundary (s^-2)"),),
+            source=self._doc("static_boundary_P"))
+
+    def d_subdivision(self) -> FunctionSpec | None:
+        if "d_subdivision_P" not in self.quantities:
+            return None
+        return FunctionSpec(
+            name=self._name("d_subdivision"), equation="analogue of (13), (14)",
+            brief="D-subdivision point: (P, D) for which lambda = i omega is a root.",
+            details="", arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),
+                                   _arg(S.tau, "positive", "delay tau (s)")),
+            outputs=(Output("P_boundary", self._q("d_subdivision_P"), "P(omega, tau) (s^-2)"),
+                     Output("D_boundary", self._q("d_subdivision_D"), "D(omega, tau) (s^-1)")),
+            output_struct=self._name("pd_point"), source=self._doc("d_subdivision_P"))
+
+    def _hopf_arguments(self) -> tuple[Argument, ...]:
+        return (_arg(S.omega_c, "positive", "critical frequency omega_c (rad/s)"),
+                _arg(S.tau_c, "positive", "critical delay tau_c (s)"))
+
+    def hopf_multiple_scales(self) -> FunctionSpec:
+        """gamma = -(mu_1 R coefficient)/(R' coefficient), Delta = -(R^2 Rbar coefficient)/
+        (R' coefficient) of the secular terms (31), by stages."""
+        harm, (rdot, mu, cubic) = _harmonics(
+            [self._q("secular_rdot"), self._q("secular_mu"), self._q("secular_cubic")])
+        s_rdot, n_rdot = _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
+                                        [("rdot", rdot)])
+        s_mu, n_mu = _complex_stage("coefficient of mu_1 R (the linear part)", [("mu", mu)])
+        s_cub, n_cub = _complex_stage("coefficient of R^2 conj(R) (the cubic form)",
+                                      [("cubic", cubic)])
+        mod2 = sp.Symbol("rdot_mod2", real=True)
+        den = Stage("denominator |R' coefficient|^2",
+                    ((mod2, n_rdot["rdot"][0] ** 2 + n_rdot["rdot"][1] ** 2),))
+        g_re, g_im = _ratio(n_mu["mu"], n_rdot["rdot"], mod2, -1)
+        d_re, d_im = _ratio(n_cub["cubic"], n_rdot["rdot"], mod2, -1)
+        return self._hopf_spec(
+            "hopf_coefficients", "analogue of (32), (33)",
+            "multiple scales ((24)-(32) on the model's equation)",
+            (harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im), "secular_rdot")
+
+    def hopf_direct(self) -> FunctionSpec:
+        """gamma = i omega_c + tau_c d lambda/d tau, Delta = C(q, q, conj q)/(2 chi'(i Omega)),
+        by stages."""
+        lam = {S.lam: sp.I * S.omega_c, S.tau: S.tau_c}
+        harm, (d_lam, d_tau, cubic, den) = _harmonics(
+            [self._q("characteristic_d_lambda").subs(lam), self._q("characteristic_d_tau")
+             .subs(lam), self._q("resonant_cubic"), self._q("projection_denominator")])
+        s_d, n_d = _complex_stage("dD/dlambda and dD/dtau at lambda = i omega_c (for (19))",
+                                  [("D_lambda", d_lam), ("D_tau", d_tau)])
+        s_c, n_c = _complex_stage("resonant cubic C(q, q, conj q), q the critical eigenfunction",
+                                  [("cubic", cubic)])
+        s_p, n_p = _complex_stage("projection denominator 2 chi'(i Omega)",
+                                  [("denominator", den)])
+        m_l, m_p = sp.symbols("D_lambda_mod2 denominator_mod2", real=True)
+        mods = Stage("moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2", (
+            (m_l, n_d["D_lambda"][0] ** 2 + n_d["D_lambda"][1] ** 2),
+            (m_p, n_p["denominator"][0] ** 2 + n_p["denominator"][1] ** 2)))
+        s_re, s_im = _ratio(n_d["D_tau"], n_d["D_lambda"], m_l, -1)  # d lambda/d tau (19)
+        d_re, d_im = _ratio(n_c["cubic"], n_p["denominator"], m_p)
+        return self._hopf_spec(
+            "hopf_coefficients_direct", "(19) and the centre-manifold projection",
+            "the direct route (implicit differentiation, centre-manifold projection)",
+            (harm, s_d, s_c, s_p, mods),
+            (S.tau_c * s_re, S.omega_c + S.tau_c * s_im, d_re, d_im), "resonant_cubic")
+
+    def _hopf_spec(self, suffix: str, equation: str, route: str, stages: tuple[Stage, ...],
+                   values: tuple[sp.Expr, ...], source: str) -> FunctionSpec:
+        names = (("re_gamma", "Re gamma (per unit of mu, s^-1)"), ("im_gamma", "Im gamma"),
+                 ("re_delta", "Re Delta"), ("im_delta", "Im Delta"))
+        return FunctionSpec(
+            name=self._name(suffix), equation=equation,
+            brief=f"gamma and Delta of the amplitude equation, scaled time T = t/tau, by {route}.",
+            details="R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.",
+            arguments=self._hopf_arguments(), stages=stages,
+            outputs=tuple(Output(n, v, d) for (n, d), v in zip(names, values, strict=True)),
+            output_struct=self._name("hopf"), source=self._doc(source))
+
+    def steady_amplitude(self) -> FunctionSpec:
+        q = self.quantities["amplitude"]
+        re_g, re_d, tau, tau_c = q.args
+        (radicand,) = [p.base for p in q.expr.atoms(sp.Pow) if p.exp == sp.Rational(1, 2)]
+        return FunctionSpec(
+            name=self._name("steady_amplitude"), equation="(36)",
+            brief="Steady amplitude (36) of the bifurcating periodic solution.",
+            details="rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).",
+            arguments=(_arg(re_g, doc="Re gamma"), _arg(re_d, doc="Re Delta"),
+                       _arg(tau, "positive", "delay tau (s)"),
+                       _arg(tau_c, "positive", "critical delay tau_c (s)")),
+            requirements=(Requirement(sp.Ne(re_d, 0), "INVALID_ARGUMENT",
+                                      "Re Delta = 0: degenerate Hopf point"),
+                          Requirement(radicand >= 0, "NO_SOLUTION",
+                                      "no periodic solution on this side of tau_c")),
+            outputs=(Output("rho", q.expr, "amplitude rho of phi (rad)"),),
+            uses_parameters=False, source=self._doc("amplitude"))
+
+    def control_torque(self) -> FunctionSpec:
+        q = self.quantities["control_torque"]
+        return FunctionSpec(
+            name=self._name("control_torque"), equation="analogue of (5)",
+            brief="Delayed control torque Q of the model (saturated: " + self.desc.saturation
+                  + ").",
+            details="The delayed signals in, Q out: the control law of a sampled controller.",
+            arguments=tuple(_arg(a) for a in q.args),
+            outputs=(Output("Q", q.expr, "control torque Q (Nm)"),),
+            source=self._doc("control_torque"))
+
+    def foot_moment(self) -> FunctionSpec:
+        q = self.quantities["foot_moment"]
+        return FunctionSpec(
+            name=self._name("foot_moment"), equation="(4)",
+            brief="Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.",
+            details="", arguments=(_arg(q.args[0], doc="phi(t) (rad)"),),
+            outputs=(Output("M_f", q.expr, "M_f(t) (Nm)"),), source=self._doc("foot_moment"))
+
+    def plant_acceleration(self) -> FunctionSpec:
+        q = self.quantities["plant_acceleration"]
+        phi, torque = q.args
+        return FunctionSpec(
+            name=self._name("plant_acceleration"), equation="(3)",
+            brief="phi'' of the pendulum (3) for a given active torque Q (the plant alone).",
+            details="For a sampled controller that computes Q itself.",
+            arguments=(_arg(phi, doc="phi(t) (rad)"),
+                       _arg(torque, doc="active control torque Q(t) (Nm)")),
+            outputs=(Output("phi_ddot", q.expr, "phi''(t) (rad/s^2)"),),
+            source=self._doc("plant_acceleration"))
+
+    def rhs(self) -> FunctionSpec:
+        q = self.quantities["rhs"]
+        return FunctionSpec(
+            name=self._name("rhs"), equation="analogue of (3) with (4), (5)",
+            brief="Right-hand side phi'' of the full nonlinear model in original time t.",
+            details="For simulation: current and delayed states in, phi'' out.",
+            arguments=tuple(_arg(a) for a in q.args),
+            outputs=(Output("phi_ddot", q.expr, "phi''(t) (rad/s^2)"),), source=self._doc("rhs"))
+
+    def scaled_rhs(self) -> FunctionSpec:
+        q = self.quantities["scaled_rhs"]
+        return FunctionSpec(
+            name=self._name("scaled_rhs"), equation="analogue of (22)",
+            brief="Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time "
+                  "T = t/tau.",
+            details="x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).",
+            arguments=(*(_arg(s) for s in q.args[:-1]), _arg(S.tau, "positive", "delay tau (s)")),
+            outputs=(Output("x_ddot", q.expr, "d^2phi/dT^2 (rad)"),),
+            source=self._doc("scaled_rhs"))
+
+    def jacobian(self, base: FunctionSpec, suffix: str, brief: str) -> FunctionSpec:
+        (value,) = base.outputs
+        outs = (value,) + tuple(Output(f"d_{a.name}", sp.diff(value.expr, a.symbol),
+                                       f"d {value.name} / d {a.name}") for a in base.arguments)
+        return FunctionSpec(
+            name=self._name(suffix), equation=base.equation, brief=brief,
+            details="The value and its exact partial derivatives (SymPy).",
+            arguments=base.arguments, outputs=outs,
+            output_struct=self._name(suffix.replace("jacobian", "derivatives")),
+            source=base.source)
+
+    @cache  # noqa: B019 -- one instance per description (see specs())
+    def all(self) -> tuple[FunctionSpec, ...]:
+        """Every closed-form function of the model's C library, in header order."""
+        optional = (self.static_boundary(), self.d_subdivision())
+        rhs, srhs = self.rhs(), self.scaled_rhs()
+        return (self.derived_parameters(), self.frequency_polynomial(),
+                self.elimination_polynomial(), self.characteristic(), self.on_axis(),
+                self.root_sensitivity(), self.zero_delay(),
+                *(f for f in optional if f is not None),
+                self.hopf_multiple_scales(), self.hopf_direct(), self.steady_amplitude(),
+                self.control_torque(), self.foot_moment(), self.plant_acceleration(), rhs,
+                self.jacobian(rhs, "rhs_jacobian", "phi'' and its Jacobian in the current and "
+                              "delayed states."),
+                srhs,
+                self.jacobian(srhs, "scaled_rhs_jacobian", "d^2phi/dT^2 in scaled time and its "
+                              "Jacobian in the states and tau."))
+
+
+@cache
+def specs(desc: ModelDescription) -> ModelSpecs:
+    return ModelSpecs(desc)
+
+
+def solver_structs(prefix: str) -> tuple[tuple[str, str, tuple[tuple[str, str, str], ...]], ...]:
+    """The struct of the Hopf point: the first loss of stability and gamma, Delta (both
+    routes)."""
+    return ((f"{prefix}_hopf_result", "The first loss of stability and its Hopf coefficients.", (
         ("double", "tau_c", "critical delay tau_c (s)"),
         ("double", "omega_c", "critical frequency omega_c (rad/s)"),
-        ("double", "re_gamma", "Re gamma (scaled time)"),
-        ("double", "im_gamma", "Im gamma"),
-        ("double", "re_delta", "Re Delta (scaled time)"),
-        ("double", "im_delta", "Im Delta"),
+        ("double", "re_gamma", "Re gamma (multiple scales, scaled time)"),
+        ("double", "im_gamma", "Im gamma (multiple scales)"),
+        ("double", "re_delta", "Re Delta (multiple scales, scaled time)"),
+        ("double", "im_delta", "Im Delta (multiple scales)"),
+        ("double", "re_gamma_direct", "Re gamma (direct route)"),
+        ("double", "im_gamma_direct", "Im gamma (direct route)"),
+        ("double", "re_delta_direct", "Re Delta (direct route)"),
+        ("double", "im_delta_direct", "Im Delta (direct route)"),
         ("int", "supercritical", "1 if Re Delta < 0 (supercritical), else 0"),
-        ("int", "branch", "k of (18) of the critical crossing"),
-        ("int", "unstable_roots_at_zero_delay", "roots of (8) with Re > 0 at tau = 0"),
-    )),
+        ("int", "branch", "k of the critical crossing: tau = (theta + 2 k pi)/omega"),
+        ("int", "unstable_roots_at_zero_delay", "roots of D with Re > 0 just above tau = 0"))),)
+
+
+#: the runtime's structs, as the ABI sees them (layouts of hb_runtime.h)
+RUNTIME_STRUCTS: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (
+    ("hb_crossing", (("tau", "double"), ("omega", "double"), ("re_dlambda_dtau", "double"),
+                     ("direction", "int"), ("branch", "int"))),
+    ("hb_on_axis", tuple((f"{n}_{p}", "double") for n in ("value", "d_omega", "d_tau")
+                         for p in ("re", "im"))),
 )
+
+
+@cache
+def c_context(desc: ModelDescription) -> dict:
+    """Plain data for templates/model/*: statuses, parameters, structs, functions (CSE done,
+    printed, wrapped), the sizes the runtime needs."""
+    sp_ = specs(desc)
+    prefix = sp_.prefix
+    fields = parameter_fields(desc)
+    fns = sp_.all()
+    structs, seen = [], {"hb_on_axis"}
+    for s in fns:
+        if s.output_struct and s.output_struct not in seen:
+            seen.add(s.output_struct)
+            structs.append({"name": s.output_struct, "doc": s.brief, "fields": struct_fields(s)})
+    structs += [{"name": n, "doc": d, "fields": [{"type": t, "name": f, "doc": fd}
+                                                for t, f, fd in fl]}
+                for n, d, fl in solver_structs(prefix)]
+    freq_deg = len(sp_.frequency_coefficients()) - 1
+    e_deg = int(sp_._q("elimination_degree"))
+    functions = [c_function_data(s, parameter_fields=fields) for s in fns]
+    by_name = {f["name"]: f for f in functions}
+    return {
+        "prefix": prefix,
+        "PREFIX": prefix.upper(),
+        "model": {"name": desc.name, "saturation": desc.saturation,
+                  "channels": [{"signal": c.signal, "delay": c.delay} for c in desc.channels]},
+        "statuses": [{"name": n, "value": v, "doc": d.replace("<prefix>", prefix)}
+                     for n, v, d in STATUSES],
+        "parameter_fields": [{"name": n, "doc": d} for n, _, d in fields],
+        "parameter_checks": [{"condition": c, "doc": d} for c, d in parameter_checks(desc)],
+        "structs": structs,
+        "runtime_structs": [{"name": n, "fields": [{"name": f, "type": t} for f, t in fl]}
+                            for n, fl in RUNTIME_STRUCTS],
+        "functions": functions,
+        "frequency_degree": freq_deg,
+        "s_degree": freq_deg // 2,
+        "elimination_degree": e_deg,
+        "max_degree": max(freq_deg // 2, e_deg, 2),
+        "max_branches": freq_deg // 2 * e_deg * 2,
+        "states": [a["name"] for a in by_name[f"{prefix}_scaled_rhs"]["arguments"][:-1]],
+        "rhs_inputs": [a["name"] for a in by_name[f"{prefix}_rhs"]["arguments"]],
+        "control_inputs": [a["name"] for a in by_name[f"{prefix}_control_torque"]["arguments"]],
+    }
+
+
+@cache
+def casadi_context(desc: ModelDescription) -> dict:
+    """Plain data for templates/model/MODEL_casadi.py.jinja: every closed form as a builder
+    with inputs (p, A, arguments...): p the paper's nine parameters, A the acceleration gain
+    (ignored by a model without an acceleration channel)."""
+    sp_ = specs(desc)
+    fields = parameter_fields(desc)
+    entries = []
+    for s in sp_.all():
+        data = c_function_data(s, target=CASADI_TARGET, parameter_fields=fields)
+        params = [{"name": p["name"], "binding": f"p[{p['index']}]"}
+                  for p in data["parameters"] if p["name"] != "A"]
+        inputs = (["p", "A"] if s.uses_parameters else []) + [a["name"] for a in data["arguments"]]
+        entries.append({**data, "py_name": s.name.removeprefix(sp_.prefix + "_"),
+                        "inputs": inputs, "bindings": params,
+                        "output_names": [o["name"] for o in data["outputs"]],
+                        "output_locals": [o["local"] for o in data["outputs"]]})
+    ctx = c_context(desc)
+    return {"prefix": sp_.prefix, "model": ctx["model"], "states": ctx["states"],
+            "parameter_fields": [{"name": n, "doc": d} for n, _, d in PARAMETER_FIELDS],
+            "functions": entries}

@@ -1,102 +1,112 @@
-"""Write generated/ from the templates: ``python -m derive derive [--output DIR]``.
+"""Write generated code: one folder per model description, and the runtime.
 
-:func:`generate` renders every target into a directory (the repository's ``generated/`` by
-default) and returns the relative paths written: the paper's library (``c/``, ``casadi/``)
-and one folder ``<model>/`` per shipped model description (:mod:`.models`).  Running it
-twice gives identical bytes.
+:func:`model_files` renders one model's folder (``<name>/<name>.h``, ``.c``, ``_abi.py``,
+``_casadi.py``); :func:`runtime_files` is the hand-written runtime (``runtime/hb_runtime.h``,
+``.c``, package data of :mod:`derive.codegen`) copied as it is; :func:`generate` writes every
+shipped model and the runtime (``python -m derive derive``: generated/).  The same bytes every
+time.  :func:`model_folder` keeps a rendered model (any description, shipped or not) in the
+cache folder, for the backends to load.
 """
 
 from __future__ import annotations
 
+import hashlib
+import importlib.metadata
+import importlib.resources
+import os
+import tempfile
 from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
 
-from derive.codegen import casadi_gen, models
-from derive.codegen import functions as FN
-from derive.codegen.codegen_util import PARAMETER_FIELDS, c_function_data, struct_fields
-from derive.codegen.render import render
-from derive.description import ModelDescription
+from derive.cache import PACKAGE, cache_root, files_key, safe_name
+from derive.codegen.functions import TARGETS, c_context, c_prefix, casadi_context
+from derive.codegen.render import TEMPLATE_DIR, render
+from derive.models import ModelDescription, load, shipped_models
 
-#: the repository's generated/ directory (next to the derive package)
-GENERATED_DIR = Path(__file__).resolve().parents[2] / "generated"
+#: the hand-written C runtime (package data)
+RUNTIME_DIR = Path(str(importlib.resources.files("derive.codegen") / "runtime"))
+RUNTIME_FILES = ("hb_runtime.h", "hb_runtime.c")
+#: the folder ``python -m derive derive`` writes by default (relative to the working directory)
+DEFAULT_OUTPUT = Path("generated")
 
-#: hard bound on the crossings scanned by the C root solvers
-MAX_CROSSINGS = 100000
+
+def runtime_files() -> dict[str, str]:
+    """``runtime/<file>`` -> text of the hand-written runtime."""
+    return {f"runtime/{n}": (RUNTIME_DIR / n).read_text("utf-8") for n in RUNTIME_FILES}
 
 
 @cache
-def c_context() -> dict:
-    """Plain data for templates/c/*: statuses, structs, functions (CSE done, printed)."""
-    specs = FN.c_specs()
-    structs = [
-        {"name": s.output_struct, "doc": s.brief, "fields": struct_fields(s)}
-        for s in specs if s.output_struct
-    ]
-    structs += [
-        {"name": name, "doc": doc,
-         "fields": [{"type": t, "name": n, "doc": d} for t, n, d in fields]}
-        for name, doc, fields in FN.SOLVER_STRUCTS
-    ]
-    clash = {s["name"] for s in structs} & {s.name for s in specs}
-    if clash:
-        raise ValueError(f"struct and function names collide: {sorted(clash)}")
-    return {
-        "statuses": [{"name": n, "value": v, "doc": d} for n, v, d in FN.STATUSES],
-        "parameter_fields": [{"name": n, "doc": d} for n, _, d in PARAMETER_FIELDS],
-        "parameter_checks": [{"condition": c, "doc": d} for c, d in FN.PARAMETER_CHECKS],
-        "structs": structs,
-        "functions": [c_function_data(s) for s in specs],
-        "max_crossings": MAX_CROSSINGS,
-    }
-
-
-#: output file (relative to generated/) -> template (relative to templates/)
-C_TARGETS: dict[str, str] = {
-    "c/balance.h": "c/balance.h.jinja",
-    "c/balance.c": "c/balance.c.jinja",
-    "c/balance_roots.c": "c/balance_roots.c.jinja",
-    "c/example_control_loop.c": "c/example_control_loop.c.jinja",
-    "c/balance_abi.py": "c/balance_abi.py.jinja",
-}
-
-
-def model_files(descriptions: Sequence[ModelDescription] | None = None) -> dict[str, str]:
-    """``<model>/<model>.h`` etc. -> text for model descriptions (default: every shipped
-    model of derive/models/), see :mod:`.models`."""
-    from derive import description
-
-    if descriptions is None:
-        descriptions = [description.load(n) for n in description.shipped_models()]
-    out: dict[str, str] = {}
-    for desc in descriptions:
-        out.update(models.rendered_files(desc))
+def model_files(desc: ModelDescription) -> dict[str, str]:
+    """``<prefix>/<prefix><suffix>`` -> text, for every file of one model."""
+    prefix = c_prefix(desc)
+    out = {}
+    for suffix, template in TARGETS:
+        context = casadi_context(desc) if suffix == "_casadi.py" else c_context(desc)
+        out[f"{prefix}/{prefix}{suffix}"] = render(template, **context)
     return out
 
 
-def rendered_files() -> dict[str, str]:
-    """Relative path -> file text, for every generated file: the paper's library (c/,
-    casadi/) and one folder per shipped model description."""
-    ctx = c_context()
-    out = {path: render(tpl, **ctx) for path, tpl in C_TARGETS.items()}
-    out.update(casadi_gen.rendered_files())
-    out.update(model_files())
+def rendered_files(descriptions: Sequence[ModelDescription] | None = None) -> dict[str, str]:
+    """Relative path -> text of every generated file: one folder per description (default:
+    every shipped one) and the runtime."""
+    if descriptions is None:
+        descriptions = [load(n) for n in shipped_models()]
+    out = runtime_files()
+    for desc in descriptions:
+        out.update(model_files(desc))
     return out
 
 
 def write_files(files: dict[str, str], output: Path) -> list[str]:
-    """Write ``files`` (relative path -> text) under ``output``, rewriting only changed files;
-    return the sorted relative paths."""
+    """Write ``files`` (relative path -> text) under ``output``, each through a temporary file
+    renamed into place, rewriting only changed files; return the sorted relative paths."""
     for rel, text in sorted(files.items()):
         path = Path(output) / rel
+        data = text.encode("utf-8")
+        if path.is_file() and path.read_bytes() == data:
+            continue
         path.parent.mkdir(parents=True, exist_ok=True)
-        if not path.exists() or path.read_bytes() != text.encode("utf-8"):
-            path.write_bytes(text.encode("utf-8"))
+        with tempfile.NamedTemporaryFile("wb", dir=path.parent, delete=False,
+                                         suffix=".tmp") as fh:
+            fh.write(data)
+        os.replace(fh.name, path)
     return sorted(files)
 
 
-def generate(output: Path | None = None) -> list[str]:
-    """Write every generated file under ``output`` (default generated/); return the paths."""
-    root = Path(output) if output is not None else GENERATED_DIR
-    files = rendered_files()
-    return write_files(files, root)
+def generate(output: Path = DEFAULT_OUTPUT,
+             descriptions: Sequence[ModelDescription] | None = None) -> list[str]:
+    """Write every generated file under ``output``; return the relative paths."""
+    return write_files(rendered_files(descriptions), Path(output))
+
+
+def generator_key() -> str:
+    """A hash of everything rendered code depends on: the derivation, the generator, the
+    templates, the runtime and the versions of SymPy and Jinja2."""
+    paths = [PACKAGE / "symbols.py", PACKAGE / "cache.py",
+             *(PACKAGE / "models").glob("*.py"), *(PACKAGE / "codegen").glob("*.py"),
+             *TEMPLATE_DIR.rglob("*.jinja"), *(RUNTIME_DIR / n for n in RUNTIME_FILES)]
+    versions = [importlib.metadata.version(d) for d in ("sympy", "jinja2")]
+    return files_key(paths, *versions)
+
+
+def model_folder(desc: ModelDescription) -> Path:
+    """A folder holding ``<prefix>/`` (the model's generated files) and ``runtime/``, rendered
+    on first use into the cache (``render/<name>-<key>/``, the key a hash of the description
+    and :func:`generator_key`); written through a temporary folder, so it is complete or
+    absent."""
+    prefix = c_prefix(desc)
+    key = hashlib.sha256(f"{desc!r}\0{generator_key()}".encode()).hexdigest()[:20]
+    root = cache_root() / "render" / f"{safe_name(desc.name)}-{key}"
+    if (root / prefix / f"{prefix}_casadi.py").is_file():
+        return root
+    root.parent.mkdir(parents=True, exist_ok=True)
+    files = {**runtime_files(), **model_files(desc)}
+    with tempfile.TemporaryDirectory(dir=root.parent) as tmp:
+        write_files(files, Path(tmp) / "folder")
+        try:
+            os.replace(Path(tmp) / "folder", root)
+        except OSError:  # another process was quicker: its folder is the same
+            if not (root / prefix / f"{prefix}_casadi.py").is_file():
+                raise
+    return root

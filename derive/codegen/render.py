@@ -1,19 +1,21 @@
 """The one Jinja environment of the project and the rendering function.
 
-Templates live in ``templates/<target>/<NAME>.<ext>.jinja``; the extension before ``.jinja``
-picks the comment style of the "generated from ... -- do not edit" banner that every generated
-file starts with (no dates, no tool versions, so regeneration is byte-reproducible).
+Templates are package data: ``derive/codegen/templates/<kind>/<NAME>.<ext>.jinja``; the
+extension before ``.jinja`` picks the comment style of the "generated from ... -- do not
+edit" banner that every generated file starts with (no dates, no tool versions, so
+regeneration is byte-reproducible).
 """
 
 from __future__ import annotations
 
+import importlib.resources
 from functools import cache
 from pathlib import Path
 
 import jinja2
 
-#: the repository's templates/ directory (next to the derive package)
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+#: the templates (package data of derive.codegen)
+TEMPLATE_DIR = Path(str(importlib.resources.files("derive.codegen") / "templates"))
 
 _COMMENT = {".c": ("/* ", " */"), ".h": ("/* ", " */"), ".py": ("# ", "")}
 
@@ -36,7 +38,8 @@ def banner(template: str) -> str:
     """First line of a generated file: where it comes from, in the file's comment syntax."""
     suffix = Path(template).with_suffix("").suffix
     start, end = _COMMENT[suffix]
-    return f"{start}generated from templates/{template} \N{EM DASH} do not edit{end}"
+    return (f"{start}generated from derive/codegen/templates/{template} \N{EM DASH} do not "
+            f"edit{end}")
 
 
 def render(template: str, **context: object) -> str:

@@ -2,9 +2,9 @@
 
 Stages, one module each:
 
-* :mod:`~derive.numeric.rhs` -- the DDE right-hand side as CasADi functions, built from the
-  SymPy expression of :func:`derive.reduction.scaled_acceleration` (swappable source), with
-  exact derivatives; the saddle equilibria phi* != 0 created by the torque saturation.
+* :mod:`~derive.numeric.rhs` -- the DDE right-hand side of a model as CasADi functions, from
+  its generated CasADi code (or its derivation), with exact derivatives; the saddle
+  equilibria phi* != 0 created by the torque saturation.
 * :mod:`~derive.numeric.linear` -- characteristic function (8) of the linearisation, rightmost
   roots by spectral discretisation of the infinitesimal generator + Newton, unstable-root
   count, the Hopf point by Newton in (omega, tau), all stability crossings in a tau range.
@@ -13,6 +13,7 @@ Stages, one module each:
 * :mod:`~derive.numeric.continuation` -- pseudo-arclength continuation in tau from the Hopf
   point to the period blow-up near the saddles.
 * :mod:`~derive.numeric.simulate` -- method-of-steps RK4 simulation with Hermite dense output.
+* :mod:`~derive.numeric.branch_measures` -- the branch against DDE-BIFTOOL and against (36).
 * :mod:`~derive.numeric.cli` -- the ``continue`` and ``roots`` subcommands.
 """
 
@@ -36,11 +37,9 @@ _EXPORTS = {
     "rightmost_roots": "linear",
     "unstable_root_count": "linear",
     "unstable_root_counts": "linear",
-    "RhsSource": "rhs",
+    "ModelFunctions": "rhs",
     "model_functions": "rhs",
     "saddle_equilibria": "rhs",
-    "sympy_source": "rhs",
-    "generated_source": "rhs",
     "SimulationOptions": "simulate",
     "simulate": "simulate",
     "simulated_amplitude": "simulate",
@@ -61,7 +60,7 @@ __all__ = [
     "HopfOptions",
     "HopfPoint",
     "NoHopfError",
-    "RhsSource",
+    "ModelFunctions",
     "SimulationOptions",
     "SpectralOptions",
     "continue_branch",
@@ -71,8 +70,6 @@ __all__ = [
     "saddle_equilibria",
     "simulate",
     "simulated_amplitude",
-    "sympy_source",
-    "generated_source",
     "unstable_root_count",
     "unstable_root_counts",
 ]

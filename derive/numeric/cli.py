@@ -101,14 +101,12 @@ class _Progress:
             sys.stderr.write("\n")
 
 
-def _model(args: argparse.Namespace):  # noqa: ANN202 - PhysicalParameters | ModelFunctions
-    """The paper's parameters, or with --model the numeric model of that description."""
-    desc, params, accel = model_from_args(args, parameters_from_args(args))
-    if desc is None:
-        return params
-    from derive.numeric.described import described_functions
+def _model(args: argparse.Namespace):  # noqa: ANN202 - ModelFunctions
+    """The numeric model of --model (default the paper's) at the given parameters."""
+    from derive.numeric.rhs import model_functions
 
-    return described_functions(desc, params, accel)
+    desc, params, accel = model_from_args(args, parameters_from_args(args))
+    return model_functions(desc, params, accel)
 
 
 def _run_continue(args: argparse.Namespace) -> int:
@@ -116,9 +114,9 @@ def _run_continue(args: argparse.Namespace) -> int:
     from derive.numeric.continuation import ContinuationOptions, continue_branch
     from derive.numeric.linear import NoHopfError, hopf_point
 
-    params = _model(args)
+    model = _model(args)
     try:
-        hopf = hopf_point(params)
+        hopf = hopf_point(model)
     except NoHopfError as exc:
         fail(str(exc))
     if args.tau_max is not None and args.tau_max <= hopf.tau_c:
@@ -128,12 +126,12 @@ def _run_continue(args: argparse.Namespace) -> int:
         tau_max=args.tau_max, period_max=args.period_max)
     progress = _Progress(sys.stderr.isatty())
     try:
-        branch = continue_branch(params, options, hopf=hopf, progress=progress)
+        branch = continue_branch(model, options, hopf=hopf, progress=progress)
     finally:
         progress.close()
     if args.json:
         out = {
-            "model": args.model or "paper",
+            "model": model.name,
             "hopf": {"tau_c": hopf.tau_c, "omega_c": hopf.omega_c,
                      "residual": hopf.residual, "crossing_speed": hopf.crossing_speed},
             "branch": [{"tau": p.tau, "amplitude": p.amplitude, "period": p.period,
@@ -172,11 +170,11 @@ def _run_roots(args: argparse.Namespace) -> int:
 
     from derive.numeric.linear import SpectralOptions, rightmost_roots
 
-    params = _model(args)
-    roots = rightmost_roots(params, args.tau, SpectralOptions(count=args.count))
+    model = _model(args)
+    roots = rightmost_roots(model, args.tau, SpectralOptions(count=args.count))
     unstable = int(np.count_nonzero(roots.real > 0))
     if args.json:
-        print(json.dumps({"model": args.model or "paper", "tau": args.tau, "unstable": unstable,
+        print(json.dumps({"model": model.name, "tau": args.tau, "unstable": unstable,
                           "roots": [{"re": float(z.real), "im": float(z.imag)} for z in roots]},
                          indent=2, allow_nan=False))
         return 0

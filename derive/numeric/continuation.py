@@ -4,9 +4,9 @@ The branch starts at the Hopf point (tau_c, omega_c) of :func:`derive.numeric.li
 with the critical eigenvector as the initial tangent, and is followed until tau passes
 ``tau_max``, the period passes ``period_max`` (the orbit approaches the saddle equilibria
 phi* != 0 created by the torque saturation and the period diverges: the delay at which small
-sway becomes a fall), or Newton fails at the minimum step.  ``params`` is the paper's
-parameters or the :class:`~derive.numeric.rhs.ModelFunctions` of any description
-(:func:`derive.numeric.described.described_functions`).
+sway becomes a fall), or Newton fails at the minimum step.  ``model`` is the
+:class:`~derive.numeric.rhs.ModelFunctions` of any model description
+(:func:`derive.numeric.rhs.model_functions`).
 """
 
 from __future__ import annotations
@@ -38,14 +38,7 @@ from derive.numeric.linear import (
     hopf_point,
     rightmost_roots,
 )
-from derive.numeric.rhs import (
-    ModelFunctions,
-    RhsSource,
-    as_functions,
-    generated_source,
-    saddle_equilibria,
-)
-from derive.parameters import PhysicalParameters
+from derive.numeric.rhs import ModelFunctions, saddle_equilibria
 
 
 class NoConvergence(RuntimeError):
@@ -282,15 +275,13 @@ def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSu
                 and abs(check.max_nontrivial - summ.max_nontrivial) <= 10 * trust)
 
 
-def continue_branch(params: PhysicalParameters | ModelFunctions,
+def continue_branch(model: ModelFunctions,
                     options: ContinuationOptions = ContinuationOptions(),
                     hopf: HopfPoint | None = None,
-                    source: RhsSource = generated_source,
                     progress: Callable[[BranchPoint], None] | None = None) -> Branch:
     """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength)."""
     if hopf is None:
-        hopf = hopf_point(params, HopfOptions(), source)
-    model = as_functions(params, source)
+        hopf = hopf_point(model, HopfOptions())
     mesh = Mesh.uniform(options.collocation)
     system = CollocationSystem(model, mesh)
     w = _weights(mesh, hopf.omega_c, options.period_weight)

@@ -14,10 +14,10 @@ For the paper's model (delays tau and 2 tau) it is
 equation (8) with c0 = a + b, c1 = -F k_f r_0, c2 = -P, c3 = -D (here obtained numerically,
 not typed in).  Rightmost roots come from the spectral (Chebyshev collocation) discretisation
 of the infinitesimal generator (Breda, Maset & Vermiglio, SIAM J. Sci. Comput. 27 (2005)),
-polished by Newton's method on chi.  Every function takes either the paper's parameters or
-the :class:`~derive.numeric.rhs.ModelFunctions` of any model description
-(:mod:`derive.numeric.described`); for a neutral model the generator's domain condition holds
-the derivative of the interpolant at -n tau.
+polished by Newton's method on chi.  Every function takes the
+:class:`~derive.numeric.rhs.ModelFunctions` of a model description
+(:func:`derive.numeric.rhs.model_functions`); for a neutral model the generator's domain
+condition holds the derivative of the interpolant at -n tau.
 """
 
 from __future__ import annotations
@@ -31,12 +31,8 @@ from derive.numeric.rhs import (
     PAPER_LAYOUT,
     Input,
     ModelFunctions,
-    RhsSource,
-    as_functions,
-    generated_source,
     linear_coefficients,
 )
-from derive.parameters import PhysicalParameters
 
 
 class NoHopfError(RuntimeError):
@@ -149,18 +145,16 @@ class CharacteristicFunction:
         return v / v[0]
 
 
-def characteristic_function(params: PhysicalParameters | ModelFunctions, tau: float,
-                            source: RhsSource = generated_source,
+def characteristic_function(model: ModelFunctions, tau: float,
                             equilibrium: float = 0.0) -> CharacteristicFunction:
     """The characteristic function of the linearisation at phi = 0 for delay tau ((8) for the
-    paper's model; ``params`` may also be the :class:`ModelFunctions` of any description).
+    paper's model).
 
     With ``equilibrium`` = phi* != 0 the same for the linearisation at that equilibrium.
     """
-    mf = as_functions(params, source)
-    c, dc = linear_coefficients(mf, tau, source, equilibrium)
+    c, dc = linear_coefficients(model, tau, equilibrium)
     return CharacteristicFunction(tau=float(tau), c=tuple(float(x) for x in c),
-                                  dc_dtau=tuple(float(x) for x in dc), layout=mf.layout)
+                                  dc_dtau=tuple(float(x) for x in dc), layout=model.layout)
 
 
 def _cheb(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -229,9 +223,8 @@ def polish_root(chi: CharacteristicFunction, lam0: complex, tol: float = 1e-14,
     return lam, abs(chi.value(lam)) <= 1e3 * tol * max(1.0, abs(lam) ** 2)
 
 
-def rightmost_roots(params: PhysicalParameters | ModelFunctions, tau: float,
+def rightmost_roots(model: ModelFunctions, tau: float,
                     options: SpectralOptions = SpectralOptions(),
-                    source: RhsSource = generated_source,
                     chi: CharacteristicFunction | None = None) -> np.ndarray:
     """Rightmost characteristic roots at delay tau, spectral estimate + Newton on chi ((8)).
 
@@ -239,7 +232,7 @@ def rightmost_roots(params: PhysicalParameters | ModelFunctions, tau: float,
     part; each complex pair appears as both members.
     """
     if chi is None:
-        chi = characteristic_function(params, tau, source)
+        chi = characteristic_function(model, tau)
     eig = np.linalg.eigvals(generator_matrix(chi, options.nodes))
     eig = eig[eig.real > options.real_part_floor]
     eig = eig[np.argsort(-eig.real)][: 2 * options.count + 2]
@@ -256,19 +249,17 @@ def rightmost_roots(params: PhysicalParameters | ModelFunctions, tau: float,
     return out[: options.count]
 
 
-def unstable_root_count(params: PhysicalParameters | ModelFunctions, tau: float,
-                        options: SpectralOptions = SpectralOptions(),
-                        source: RhsSource = generated_source) -> int:
+def unstable_root_count(model: ModelFunctions, tau: float,
+                        options: SpectralOptions = SpectralOptions()) -> int:
     """Number of characteristic roots with positive real part (with multiplicity 1 each)."""
-    roots = rightmost_roots(params, tau, options, source)
+    roots = rightmost_roots(model, tau, options)
     return int(np.count_nonzero(roots.real > 0))
 
 
-def unstable_root_counts(params: PhysicalParameters | ModelFunctions, taus: np.ndarray,
-                         options: SpectralOptions = SpectralOptions(),
-                         source: RhsSource = generated_source) -> np.ndarray:
+def unstable_root_counts(model: ModelFunctions, taus: np.ndarray,
+                         options: SpectralOptions = SpectralOptions()) -> np.ndarray:
     """:func:`unstable_root_count` on a grid of delays (for stability charts)."""
-    return np.array([unstable_root_count(params, float(t), options, source)
+    return np.array([unstable_root_count(model, float(t), options)
                      for t in np.asarray(taus, dtype=float).ravel()], dtype=int)
 
 
@@ -317,15 +308,14 @@ class HopfOptions:
     maxiter: int = 40
 
 
-def newton_hopf(params: PhysicalParameters | ModelFunctions, omega0: float, tau0: float,
-                source: RhsSource = generated_source, tol: float = 1e-15,
+def newton_hopf(model: ModelFunctions, omega0: float, tau0: float, tol: float = 1e-15,
                 maxiter: int = 40) -> HopfPoint:
     """Newton's method on chi(i omega; tau) = 0 (real and imaginary parts) in (omega, tau)."""
     omega, tau = float(omega0), float(tau0)
-    chi = characteristic_function(params, tau, source)
+    chi = characteristic_function(model, tau)
     it = 0
     for it in range(1, maxiter + 1):
-        chi = characteristic_function(params, tau, source)
+        chi = characteristic_function(model, tau)
         lam = 1j * omega
         f = chi.value(lam)
         j_omega = 1j * chi.d_lambda(lam)
@@ -340,7 +330,7 @@ def newton_hopf(params: PhysicalParameters | ModelFunctions, omega0: float, tau0
             break
     else:
         raise NoHopfError(f"Newton on (8) did not converge from omega={omega0}, tau={tau0}")
-    chi = characteristic_function(params, tau, source)
+    chi = characteristic_function(model, tau)
     lam = 1j * omega
     speed = -chi.d_tau(lam) / chi.d_lambda(lam)
     v = chi.null_vector(lam)
@@ -349,14 +339,12 @@ def newton_hopf(params: PhysicalParameters | ModelFunctions, omega0: float, tau0
                      iterations=it)
 
 
-def _rightmost(params: PhysicalParameters | ModelFunctions, tau: float, nodes: int,
-               source: RhsSource) -> complex:
-    roots = rightmost_roots(params, tau, SpectralOptions(nodes=nodes, count=2), source)
+def _rightmost(model: ModelFunctions, tau: float, nodes: int) -> complex:
+    roots = rightmost_roots(model, tau, SpectralOptions(nodes=nodes, count=2))
     return complex(roots[0]) if roots[0].imag >= 0 else complex(roots[0]).conjugate()
 
 
-def hopf_point(params: PhysicalParameters | ModelFunctions, options: HopfOptions = HopfOptions(),
-               source: RhsSource = generated_source) -> HopfPoint:
+def hopf_point(model: ModelFunctions, options: HopfOptions = HopfOptions()) -> HopfPoint:
     """The first Hopf point along tau: scan for the first delay where the rightmost root pair
     crosses into Re lambda > 0, then Newton on (8) at lambda = i omega in (omega, tau).
 
@@ -364,11 +352,11 @@ def hopf_point(params: PhysicalParameters | ModelFunctions, options: HopfOptions
     the first crossing is a real root, or nothing crosses in the range.
     """
     taus = np.linspace(options.tau_min, options.tau_max, options.scan_points)
-    prev_tau, prev = taus[0], _rightmost(params, taus[0], options.spectral_nodes, source)
+    prev_tau, prev = taus[0], _rightmost(model, taus[0], options.spectral_nodes)
     if prev.real > 0:
         raise NoHopfError(f"the upright equilibrium is already unstable at tau={prev_tau:g} s")
     for tau in taus[1:]:
-        cur = _rightmost(params, tau, options.spectral_nodes, source)
+        cur = _rightmost(model, tau, options.spectral_nodes)
         if cur.real > 0:
             frac = -prev.real / (cur.real - prev.real)
             tau0 = prev_tau + frac * (tau - prev_tau)
@@ -376,15 +364,14 @@ def hopf_point(params: PhysicalParameters | ModelFunctions, options: HopfOptions
             if omega0 <= 1e-9:
                 raise NoHopfError(f"the first crossing near tau={tau0:g} s is a real root "
                                   "(static instability, no Hopf point)")
-            return newton_hopf(params, omega0, tau0, source, options.tol, options.maxiter)
+            return newton_hopf(model, omega0, tau0, options.tol, options.maxiter)
         prev_tau, prev = tau, cur
     raise NoHopfError(f"no root crosses the imaginary axis for tau in "
                       f"[{options.tau_min:g}, {options.tau_max:g}] s")
 
 
-def stability_crossings(params: PhysicalParameters | ModelFunctions, tau_min: float, tau_max: float,
-                        scan_points: int = 200, nodes: int = 30,
-                        source: RhsSource = generated_source) -> list[HopfPoint]:
+def stability_crossings(model: ModelFunctions, tau_min: float, tau_max: float,
+                        scan_points: int = 200, nodes: int = 30) -> list[HopfPoint]:
     """All delays in [tau_min, tau_max] where a root pair crosses the imaginary axis.
 
     The unstable-root count is scanned; in each interval where it changes, the root pair
@@ -395,7 +382,7 @@ def stability_crossings(params: PhysicalParameters | ModelFunctions, tau_min: fl
     counts = []
     root_sets = []
     for tau in taus:
-        r = rightmost_roots(params, tau, opts, source)
+        r = rightmost_roots(model, tau, opts)
         root_sets.append(r)
         counts.append(int(np.count_nonzero(r.real > 0)))
     out: list[HopfPoint] = []
@@ -403,10 +390,10 @@ def stability_crossings(params: PhysicalParameters | ModelFunctions, tau_min: fl
         if counts[k] == counts[k + 1]:
             continue
         mid = 0.5 * (taus[k] + taus[k + 1])
-        r = rightmost_roots(params, mid, opts, source)
+        r = rightmost_roots(model, mid, opts)
         r = r[r.imag > 1e-9]
         if r.size == 0:
             continue
         lam = r[np.argmin(np.abs(r.real))]
-        out.append(newton_hopf(params, lam.imag, mid, source))
+        out.append(newton_hopf(model, lam.imag, mid))
     return out

@@ -1,22 +1,22 @@
-"""The right-hand side of the full nonlinear DDE (3) + (5) as CasADi functions.
+"""The right-hand side of the full nonlinear DDE of a model as CasADi functions.
 
-The model is never typed in here: the acceleration comes from the SymPy expression
-:func:`derive.reduction.scaled_acceleration` (scaled time T = t/tau, delays 1 and 2), turned
-into a CasADi SX expression by :func:`sympy.lambdify` with ``sin``/``tanh`` mapped onto CasADi.
-A *source* is any callable ``params -> casadi.Function`` with scalar inputs
-``(x_0, x_1, x_2, v_2, tau)`` and one scalar output, d^2 phi/dT^2; a later code-generation stage
-can pass a generated function instead of :func:`sympy_source`.
+The model is never typed in here: the scaled-time acceleration f (d^2 phi/dT^2, T = t/tau,
+the states x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n) of the model's
+channels) is the model's generated CasADi function ``scaled_rhs`` (the ``casadi`` backend,
+:mod:`derive.backends.casadi`), or the same expression of the derivation lambdified into
+CasADi (``source="python"``).  :func:`model_functions` turns it into the original-time
+acceleration the numerics use, with its exact gradient and Hessian:
 
-In original time t the numeric code uses the first-order state y = (phi, psi), psi = phi', and
+    phi'' = g(y_1, ..., y_k; tau) = f(x_n = phi_n, v_n = tau psi_n, w_n = tau^2 psi'_n; tau)
+            / tau^2,
 
-    phi'' = g(phi(t), phi(t - tau), phi(t - 2 tau), psi(t - 2 tau); tau)
-          = f(x_0, x_1, x_2, v_2 = tau psi(t - 2 tau); tau) / tau^2,
-
-since phi' = (dphi/dT)/tau and phi'' = (d^2phi/dT^2)/tau^2.
+psi = phi', since phi' = (dphi/dT)/tau and phi'' = (d^2phi/dT^2)/tau^2.  For the paper's model
+the inputs are phi(t), phi(t - tau), phi(t - 2 tau), psi(t - 2 tau).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -25,58 +25,14 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
-from derive import reduction as R
-from derive import symbols as S
+from derive.analysis import model_parameters
+from derive.models import ModelDescription
+from derive.models import load as load_model
 from derive.parameters import PhysicalParameters
-
-#: A source of the scaled acceleration f(x_0, x_1, x_2, v_2, tau) for one parameter set.
-RhsSource = Callable[[PhysicalParameters], ca.Function]
 
 _CASADI_MODULE = {"sin": ca.sin, "cos": ca.cos, "tanh": ca.tanh, "exp": ca.exp,
                   "sqrt": ca.sqrt, "cosh": ca.cosh, "sinh": ca.sinh, "log": ca.log}
-
-
-@functools.lru_cache(maxsize=1)
-def _scaled_acceleration_expr() -> sp.Expr:
-    """The SymPy expression of d^2phi/dT^2 (22), computed once per process."""
-    return R.scaled_acceleration()
-
-
-@functools.lru_cache(maxsize=32)
-def sympy_source(params: PhysicalParameters) -> ca.Function:
-    """CasADi function ``f(x_0, x_1, x_2, v_2, tau)`` lambdified from the SymPy expression (22).
-
-    The physical parameters are substituted numerically; ``tau`` stays an input.
-    """
-    expr = _scaled_acceleration_expr().subs(params.subs())
-    args = (R.x_0, R.x_1, R.x_2, R.v_2, S.tau)
-    fn = sp.lambdify(args, expr, modules=[_CASADI_MODULE])
-    sx = [ca.SX.sym(str(a)) for a in args]
-    return ca.Function("scaled_acceleration", sx, [fn(*sx)],
-                       ["x_0", "x_1", "x_2", "v_2", "tau"], ["acc"])
-
-
-@functools.lru_cache(maxsize=32)
-def generated_source(params: PhysicalParameters) -> ca.Function:
-    """CasADi function ``f(x_0, x_1, x_2, v_2, tau)`` from the generated CasADi module
-    (``generated/casadi/balance_casadi.py``, function ``scaled_rhs``), parameters fixed.
-
-    The default source: the code generated from the derivation, with no SymPy work at run time.
-    """
-    from derive.codegen.casadi_backend import function, pvec
-
-    f = function("scaled_rhs")
-    names = ("x_0", "x_1", "x_2", "v_2", "tau")
-    sx = [ca.SX.sym(n) for n in names]
-    return ca.Function("scaled_acceleration", sx, [f(ca.DM(pvec(params)), *sx)],
-                       list(names), ["acc"])
-
-
-@functools.lru_cache(maxsize=32)
-def sympy_math_function(params: PhysicalParameters) -> Callable[..., float]:
-    """Plain-float ``f(x_0, x_1, x_2, v_2, tau)`` from the same SymPy expression (for stepping)."""
-    expr = _scaled_acceleration_expr().subs(params.subs())
-    return sp.lambdify((R.x_0, R.x_1, R.x_2, R.v_2, S.tau), expr, modules="math")
+SOURCES = ("casadi", "python")
 
 
 #: One input of the right-hand side: (kind, n) with kind "x" (phi), "v" (phi') or "w" (phi'')
@@ -112,6 +68,8 @@ class ModelFunctions:
         scaled: the source function f in scaled time.
         layout: the inputs, (kind, n) each (:data:`PAPER_LAYOUT` for the paper's model).
         name: which model (for messages).
+        description, params, accel_gain: the model description and the parameters the
+            functions were built for (None for functions built from a bare ``f``).
     """
 
     accel: ca.Function
@@ -120,6 +78,9 @@ class ModelFunctions:
     scaled: ca.Function
     layout: tuple[Input, ...] = PAPER_LAYOUT
     name: str = "paper"
+    description: ModelDescription | None = None
+    params: PhysicalParameters | None = None
+    accel_gain: float = 0.0
 
     @property
     def neutral(self) -> bool:
@@ -156,15 +117,62 @@ class ModelFunctions:
         return [float(phi) if kind == "x" else 0.0 for kind, _ in self.layout]
 
 
-def model_functions(params: PhysicalParameters,
-                    source: RhsSource = generated_source) -> ModelFunctions:
-    """Build g(phi0, phi1, phi2, psi2; tau) = f(phi0, phi1, phi2, tau psi2; tau)/tau^2 in CasADi."""
-    return _model_functions_cached(params, source)
+def scaled_source(desc: ModelDescription, params: PhysicalParameters, accel: float,
+                  source: str = "casadi") -> ca.Function:
+    """f(states..., tau) of a model with the parameters fixed: the generated CasADi
+    ``scaled_rhs`` (``casadi``), or the derivation's expression lambdified into CasADi
+    (``python``)."""
+    from derive.backends import get_backend
+
+    if source == "casadi":
+        from derive.backends.casadi import pvec
+
+        f = get_backend("casadi", desc).function("scaled_rhs")
+        names = list(f.name_in())[2:]  # after p and A: the states, then tau
+        sx = [ca.SX.sym(n) for n in names]
+        return ca.Function("scaled_acceleration", sx, [f(ca.DM(pvec(params)), accel, *sx)],
+                           names, ["acc"])
+    if source == "python":
+        from derive.backends.python import ARGS, values
+
+        q = get_backend("python", desc).quantities["scaled_rhs"]
+        expr = q.expr.subs(dict(zip(ARGS, map(float, values(params, accel)), strict=True)))
+        fn = sp.lambdify(q.args, expr, modules=[_CASADI_MODULE])
+        sx = [ca.SX.sym(str(a)) for a in q.args]
+        return ca.Function("scaled_acceleration", sx, [fn(*sx)], [str(a) for a in q.args],
+                           ["acc"])
+    raise ValueError(f"source must be one of {', '.join(SOURCES)}, got {source!r}")
+
+
+def model_functions(model: str | ModelDescription = "paper",
+                    params: PhysicalParameters | None = None, accel: float | None = None,
+                    source: str = "casadi") -> ModelFunctions:
+    """The numeric model of a description (default the paper's at point M): the original-time
+    acceleration and its derivatives.  ``params`` and ``accel`` (the acceleration gain A of a
+    neutral model, refused for |A| >= 1) default to the description's defaults."""
+    desc = load_model(model) if isinstance(model, str) else model
+    params, accel = model_parameters(desc, params, accel)
+    return _model_functions(desc, params, accel, source)
+
+
+@functools.lru_cache(maxsize=64)
+def _model_functions(desc: ModelDescription, params: PhysicalParameters, accel: float,
+                     source: str) -> ModelFunctions:
+    f = scaled_source(desc, params, accel, source)
+    mf = functions_from_scaled(f, layout_of(tuple(f.name_in())[:-1]), desc.name)
+    return dataclasses.replace(mf, description=desc, params=params, accel_gain=accel)
 
 
 @functools.lru_cache(maxsize=32)
-def _model_functions_cached(params: PhysicalParameters, source: RhsSource) -> ModelFunctions:
-    return functions_from_scaled(source(params), PAPER_LAYOUT, "paper")
+def plain_scaled_function(desc: ModelDescription, params: PhysicalParameters,
+                          accel: float) -> Callable[..., float]:
+    """Plain-float f(states..., tau) from the derivation (for time stepping)."""
+    from derive.backends import get_backend
+    from derive.backends.python import ARGS, values
+
+    q = get_backend("python", desc).quantities["scaled_rhs"]
+    expr = q.expr.subs(dict(zip(ARGS, map(float, values(params, accel)), strict=True)))
+    return sp.lambdify(q.args, expr, modules="math")
 
 
 def functions_from_scaled(f: ca.Function, layout: tuple[Input, ...],
@@ -187,16 +195,7 @@ def functions_from_scaled(f: ca.Function, layout: tuple[Input, ...],
                           layout=tuple(layout), name=name)
 
 
-def as_functions(model: PhysicalParameters | ModelFunctions,
-                 source: RhsSource = generated_source) -> ModelFunctions:
-    """The paper's model at these parameters, or an already built (described) model."""
-    if isinstance(model, ModelFunctions):
-        return model
-    return model_functions(model, source)
-
-
-def linear_coefficients(params: PhysicalParameters | ModelFunctions, tau: float,
-                        source: RhsSource = generated_source,
+def linear_coefficients(mf: ModelFunctions, tau: float,
                         equilibrium: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Exact Jacobian of g at an equilibrium (default the upright phi = 0) and its tau-derivative.
 
@@ -204,7 +203,6 @@ def linear_coefficients(params: PhysicalParameters | ModelFunctions, tau: float,
     linearisation reads phi'' = sum_j c_j y_j; for the paper's model c = (dg/dphi0, dg/dphi1,
     dg/dphi2, dg/dpsi2), the linearisation (7).
     """
-    mf = as_functions(params, source)
     k = len(mf.layout)
     pt = mf.at_equilibrium(equilibrium)
     c = np.asarray(mf.accel_jac(*pt, tau)).ravel()[1:k + 1]
@@ -212,16 +210,13 @@ def linear_coefficients(params: PhysicalParameters | ModelFunctions, tau: float,
     return c, h[k, :k].copy()
 
 
-def equilibrium_residual(params: PhysicalParameters | ModelFunctions, phi: float,
-                         source: RhsSource = generated_source, tau: float = 0.1) -> float:
+def equilibrium_residual(mf: ModelFunctions, phi: float, tau: float = 0.1) -> float:
     """g(phi*, phi*, phi*, 0): zero at an equilibrium phi(t) = phi* (for any tau)."""
-    mf = as_functions(params, source)
     return float(mf.accel(*mf.at_equilibrium(phi), tau))
 
 
-def saddle_equilibria(params: PhysicalParameters | ModelFunctions,
-                      source: RhsSource = generated_source,
-                      phi_max: float = 1.5, samples: int = 3000) -> tuple[float, ...]:
+def saddle_equilibria(mf: ModelFunctions, phi_max: float = 1.5,
+                      samples: int = 3000) -> tuple[float, ...]:
     """Non-zero equilibria phi* of the full model: roots of g(phi*, phi*, phi*, 0) = 0.
 
     They exist because the torque saturation alpha tanh caps the restoring moment while the
@@ -231,7 +226,7 @@ def saddle_equilibria(params: PhysicalParameters | ModelFunctions,
     from scipy.optimize import brentq
 
     def res(x: float) -> float:
-        return equilibrium_residual(params, x, source)
+        return equilibrium_residual(mf, x)
 
     grid = np.linspace(phi_max / samples, phi_max, samples)
     vals = np.array([res(x) for x in grid])

@@ -5,20 +5,19 @@ attracting cycle with the continuation's amplitude.  The step is h = tau / K, so
 tau and 2 tau are multiples of h; every RK4 stage needs the history at a past grid point or at
 the midpoint of a past step, and the midpoint comes from the cubic Hermite interpolant of that
 step (values and slopes at both ends) -- the dense output, of the same order as RK4.
-The acceleration is the plain-float lambdified form of the same SymPy expression (22) the
-CasADi functions come from.
+The acceleration is the plain-float lambdified form of the model's derived right-hand side
+(the expression its CasADi functions come from); any retarded model (no delayed acceleration
+feedback), the paper's by default.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from derive.numeric.rhs import sympy_math_function
-from derive.parameters import PhysicalParameters
+from derive.numeric.rhs import ModelFunctions, plain_scaled_function
 
 
 @dataclass(frozen=True)
@@ -49,14 +48,17 @@ class Trajectory:
     h: float
 
 
-def simulate(params: PhysicalParameters, tau: float,
-             options: SimulationOptions = SimulationOptions(),
-             accel: Callable[..., float] | None = None) -> Trajectory:
+def simulate(model: ModelFunctions, tau: float,
+             options: SimulationOptions = SimulationOptions()) -> Trajectory:
     """Integrate the DDE from a harmonic initial function by the method of steps (RK4)."""
-    f = accel if accel is not None else sympy_math_function(params)
+    if model.neutral or model.description is None or model.params is None:
+        raise ValueError("simulate needs a retarded model built by model_functions (no "
+                         "delayed acceleration feedback)")
+    f = plain_scaled_function(model.description, model.params, model.accel_gain)
+    layout = model.layout  # ("x", 0) first: phi(t) itself
     k = int(options.steps_per_delay)
     h = tau / k
-    n_hist = 2 * k  # grid points on [-2 tau, 0) before t = 0
+    n_hist = model.max_delay * k  # grid points on [-N tau, 0) before t = 0
     n_steps = int(math.ceil(options.duration / h))
     total = n_hist + n_steps + 1
     phi = np.empty(total)
@@ -73,32 +75,37 @@ def simulate(params: PhysicalParameters, tau: float,
     tm = th[:-1] + 0.5 * h
     phim[:n_hist] = a0 * np.cos(w0 * tm)
     psim[:n_hist] = -a0 * w0 * np.sin(w0 * tm)
-    inv_t2 = 1.0 / (tau * tau)
+    delayed = [(kind == "v", n * k) for kind, n in layout[1:]]
 
-    def g(p0: float, p1: float, p2: float, q2: float) -> float:
-        return f(p0, p1, p2, tau * q2, tau) * inv_t2
+    def g(p0: float, hist: list[float]) -> float:
+        return f(p0, *hist, tau) / (tau * tau)
+
+    def at_grid(j: int) -> list[float]:
+        return [tau * psi[j - lag] if vel else phi[j - lag] for vel, lag in delayed]
+
+    def at_mid(j: int) -> list[float]:
+        return [tau * psim[j - lag] if vel else phim[j - lag] for vel, lag in delayed]
 
     hh = 0.5 * h
     h8 = h / 8.0
     for n in range(n_hist, total - 1):
         p, q = phi[n], psi[n]
-        i1, i2 = n - k, n - 2 * k
         # stage 1 (t_n): history at grid points; phi'' there is stored once accepted
-        k1p, k1q = q, g(p, phi[i1], phi[i2], psi[i2])
+        k1p, k1q = q, g(p, at_grid(n))
         acc[n] = k1q
-        if n - 1 >= 0 and n - 1 >= n_hist:
+        if n - 1 >= n_hist:
             j = n - 1  # midpoint of the step just completed (needs acc[n])
             phim[j] = 0.5 * (phi[j] + phi[n]) + h8 * (psi[j] - psi[n])
             psim[j] = 0.5 * (psi[j] + psi[n]) + h8 * (acc[j] - acc[n])
-        m1, m2, mv = phim[i1], phim[i2], psim[i2]
-        k2p, k2q = q + hh * k1q, g(p + hh * k1p, m1, m2, mv)
-        k3p, k3q = q + hh * k2q, g(p + hh * k2p, m1, m2, mv)
+        mid = at_mid(n)
+        k2p, k2q = q + hh * k1q, g(p + hh * k1p, mid)
+        k3p, k3q = q + hh * k2q, g(p + hh * k2p, mid)
         pe, qe = p + h * k3p, q + h * k3q
-        k4p, k4q = qe, g(pe, phi[i1 + 1], phi[i2 + 1], psi[i2 + 1])
+        k4p, k4q = qe, g(pe, at_grid(n + 1))
         phi[n + 1] = p + h / 6.0 * (k1p + 2 * k2p + 2 * k3p + k4p)
         psi[n + 1] = q + h / 6.0 * (k1q + 2 * k2q + 2 * k3q + k4q)
     n = total - 1
-    acc[n] = g(phi[n], phi[n - k], phi[n - 2 * k], psi[n - 2 * k])
+    acc[n] = g(phi[n], at_grid(n))
     return Trajectory(t=tt, phi=phi, psi=psi, accel=acc, h=h)
 
 
@@ -135,13 +142,13 @@ def limit_amplitude(peaks: np.ndarray) -> float:
     return float(x2 - (x2 - x1) ** 2 / den)
 
 
-def simulated_amplitude(params: PhysicalParameters, tau: float,
+def simulated_amplitude(model: ModelFunctions, tau: float,
                         options: SimulationOptions = SimulationOptions()) -> tuple[float, float]:
     """(amplitude, raw last peak) of the attracting cycle from a simulation.
 
     The amplitude is max phi over a cycle (max |phi| for the odd model), extrapolated from the
     last three peaks by Aitken's process to remove the remaining slow transient.
     """
-    traj = simulate(params, tau, options)
+    traj = simulate(model, tau, options)
     peaks = peak_values(traj, 0.5 * options.duration)
     return limit_amplitude(peaks), float(peaks[-1])

@@ -1,99 +1,77 @@
-/* generated from templates/model/MODEL.c.jinja — do not edit */
+/* generated from derive/codegen/templates/model/MODEL.c.jinja — do not edit */
 /**
  * @file delays_1_1_1.c
- * @brief Closed forms of the balance model "delays_1_1_1", printed from SymPy after CSE.
+ * @brief Closed forms of the balance model "delays_1_1_1", printed from SymPy after CSE,
+ *        and the binding of the runtime's root solving (hb_runtime.c) to them.
  */
 #include "delays_1_1_1.h"
 
 #include <math.h>
 #include <stddef.h>
 
-delays_1_1_1_status delays_1_1_1_check_parameters(const delays_1_1_1_params *p)
+hb_status delays_1_1_1_check_parameters(const delays_1_1_1_params *p)
 {
     if (p == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(p->k_t)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->mg)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->l)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->J_A)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->k_f)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->F)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->P)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->D)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->alpha)) {
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->alpha > 0.0)) { /* alpha > 0 */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->mg > 0.0)) { /* m g > 0 */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->l > 0.0)) { /* l > 0 */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t >= 0.0 && p->k_f >= 0.0)) { /* k_t >= 0 and k_f >= 0 */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t + p->k_f > 0.0)) { /* k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined) */
-        return DELAYS_1_1_1_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-const char *delays_1_1_1_status_message(delays_1_1_1_status status)
-{
-    switch (status) {
-    case DELAYS_1_1_1_OK:
-        return "success; every output is finite";
-    case DELAYS_1_1_1_INVALID_ARGUMENT:
-        return "a NULL pointer, or a scalar argument outside its domain";
-    case DELAYS_1_1_1_INVALID_PARAMETER:
-        return "the physical parameters have no meaning (delays_1_1_1_check_parameters)";
-    case DELAYS_1_1_1_NONFINITE:
-        return "the result overflowed or is undefined (division by zero) at this point";
-    case DELAYS_1_1_1_NO_SOLUTION:
-        return "the requested quantity does not exist here (e.g. (36) below tau_c)";
-    case DELAYS_1_1_1_NO_CROSSING:
-        return "no loss of stability for 0 < tau <= tau_max";
-    case DELAYS_1_1_1_BUFFER_TOO_SMALL:
-        return "more crossings than the buffer holds (count says how many)";
-    case DELAYS_1_1_1_LIMIT_REACHED:
-        return "more than DELAYS_1_1_1_MAX_CROSSINGS crossings below tau_max";
-    }
-    return "unknown status";
-}
-
-delays_1_1_1_status delays_1_1_1_derived_parameters(
+hb_status delays_1_1_1_derived_parameters(
     const delays_1_1_1_params *p,
     delays_1_1_1_derived *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -103,31 +81,34 @@ delays_1_1_1_status delays_1_1_1_derived_parameters(
     const double k_f = p->k_f;
     const double F = p->F;
 
-    /* output terms: 2 intermediate terms */
+    /* output terms: 3 intermediate terms */
     const double u0 = (1.0/J_A);
     const double u1 = (1.0/(k_f + k_t));
+    const double u2 = k_t*u1;
     const double r_a = u0*(-k_t + l*mg);
     const double r_b = (k_t*k_t)*u0*u1;
-    const double r_F_r = F*k_f*k_t*u1;
-    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_F_r))) {
-        return DELAYS_1_1_1_NONFINITE;
+    const double r_r_0 = u2;
+    const double r_F_r = F*k_f*u2;
+    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_r_0) && isfinite(r_F_r))) {
+        return HB_NONFINITE;
     }
     out->a = r_a;
     out->b = r_b;
+    out->r_0 = r_r_0;
     out->F_r = r_F_r;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_frequency_coefficients(
+hb_status delays_1_1_1_frequency_coefficients(
     const delays_1_1_1_params *p,
     double coefficients[5])
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -152,30 +133,30 @@ delays_1_1_1_status delays_1_1_1_frequency_coefficients(
     const double r_c_3 = 0.0;
     const double r_c_4 = -(F_r*F_r) - 2.0*F_r*P - (P*P) + (c_ab*c_ab);
     if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     coefficients[0] = r_c_0;
     coefficients[1] = r_c_1;
     coefficients[2] = r_c_2;
     coefficients[3] = r_c_3;
     coefficients[4] = r_c_4;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_elimination_coefficients(
+hb_status delays_1_1_1_elimination_coefficients(
     const delays_1_1_1_params *p,
     double omega,
     double coefficients[2])
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -198,35 +179,35 @@ delays_1_1_1_status delays_1_1_1_elimination_coefficients(
     const double r_e_0 = -(D*D)*u0 - (F_r*F_r) - 2.0*F_r*P - (P*P);
     const double r_e_1 = F_r*c_ab + F_r*u0 + P*c_ab + P*u0;
     if (!(isfinite(r_e_0) && isfinite(r_e_1))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     coefficients[0] = r_e_0;
     coefficients[1] = r_e_1;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_characteristic_function(
+hb_status delays_1_1_1_characteristic_function(
     const delays_1_1_1_params *p,
     double tau,
     double lambda_re,
     double lambda_im,
     delays_1_1_1_characteristic *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -269,8 +250,9 @@ delays_1_1_1_status delays_1_1_1_characteristic_function(
     const double r_d_lambda_im = -D*u17 + 2.0*lambda_im + tau*u18 + tau*u19 - tau*u22;
     const double r_d_tau_re = -D*(u13*u16 + u23*u5) - P*u14 - u14*u9;
     const double r_d_tau_im = -D*(u16*u20 - u17*u23) - P*u21 - u21*u9;
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return DELAYS_1_1_1_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -278,27 +260,27 @@ delays_1_1_1_status delays_1_1_1_characteristic_function(
     out->d_lambda_im = r_d_lambda_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_characteristic_on_axis(
+hb_status delays_1_1_1_characteristic_on_axis(
     const delays_1_1_1_params *p,
     double omega,
     double tau,
-    delays_1_1_1_on_axis *out)
+    hb_on_axis *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -329,8 +311,9 @@ delays_1_1_1_status delays_1_1_1_characteristic_on_axis(
     const double r_d_omega_im = D*u2 - tau*u3 - tau*u9 - u1*u5;
     const double r_d_tau_re = D*u0*u2 - omega*u10 - omega*u11;
     const double r_d_tau_im = -omega*u3 - omega*u9 - u0*u5;
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return DELAYS_1_1_1_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -338,10 +321,10 @@ delays_1_1_1_status delays_1_1_1_characteristic_on_axis(
     out->d_omega_im = r_d_omega_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_root_sensitivity(
+hb_status delays_1_1_1_root_sensitivity(
     const delays_1_1_1_params *p,
     double tau,
     double lambda_re,
@@ -349,21 +332,21 @@ delays_1_1_1_status delays_1_1_1_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau >= 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -391,23 +374,23 @@ delays_1_1_1_status delays_1_1_1_root_sensitivity(
     const double r_re_dlambda_dtau = u11*u12 + u13*u14;
     const double r_im_dlambda_dtau = u11*u13 - u12*u14;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     *re_dlambda_dtau = r_re_dlambda_dtau;
     *im_dlambda_dtau = r_im_dlambda_dtau;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_zero_delay_polynomial(
+hb_status delays_1_1_1_zero_delay_polynomial(
     const delays_1_1_1_params *p,
     delays_1_1_1_quadratic *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -427,22 +410,22 @@ delays_1_1_1_status delays_1_1_1_zero_delay_polynomial(
     const double r_c_1 = D;
     const double r_c_0 = (F*k_t*u0 + P*u0 + P*u1 + k_f*k_t - k_f*u2 - k_t*u2)/(u0 + u1);
     if (!(isfinite(r_c_2) && isfinite(r_c_1) && isfinite(r_c_0))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     out->c_2 = r_c_2;
     out->c_1 = r_c_1;
     out->c_0 = r_c_0;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_static_boundary(const delays_1_1_1_params *p, double *P_static)
+hb_status delays_1_1_1_static_boundary(const delays_1_1_1_params *p, double *P_static)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || P_static == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -457,30 +440,30 @@ delays_1_1_1_status delays_1_1_1_static_boundary(const delays_1_1_1_params *p, d
     const double u1 = (1.0/J_A);
     const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
     if (!(isfinite(r_P_static))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     *P_static = r_P_static;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_d_subdivision(
+hb_status delays_1_1_1_d_subdivision(
     const delays_1_1_1_params *p,
     double omega,
     double tau,
     delays_1_1_1_pd_point *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -501,31 +484,31 @@ delays_1_1_1_status delays_1_1_1_d_subdivision(
     const double r_P_boundary = -F*k_f*k_t*u3 + u0*u2 + u2*u5 + u2*u6;
     const double r_D_boundary = (u0 + u5 + u6)*sin(u1)/omega;
     if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     out->P_boundary = r_P_boundary;
     out->D_boundary = r_D_boundary;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_hopf_coefficients(
+hb_status delays_1_1_1_hopf_coefficients(
     const delays_1_1_1_params *p,
     double omega_c,
     double tau_c,
     delays_1_1_1_hopf *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -538,231 +521,222 @@ delays_1_1_1_status delays_1_1_1_hopf_coefficients(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 192 intermediate terms */
-    const double u0 = (tau_c*tau_c);
-    const double u1 = J_A*tau_c;
-    const double u2 = (k_f*k_f);
-    const double u3 = omega_c*tau_c;
-    const double u4 = sin(u3);
-    const double u5 = u2*u4;
-    const double u6 = (k_t*k_t);
-    const double u7 = u1*u6;
-    const double u8 = J_A*k_f;
-    const double u9 = 2.0*k_t;
-    const double u10 = tau_c*u9;
-    const double u11 = u10*u8;
-    const double u12 = u1*u5 + u11*u4 + u4*u7;
-    const double u13 = cos(u3);
-    const double u14 = u13*u2;
-    const double u15 = u1*u14 + u11*u13 + u13*u7;
-    const double u16 = (1.0/((u12*u12) + (u15*u15)));
-    const double u17 = u16*u8;
-    const double u18 = u15*u17;
-    const double u19 = D*u0;
-    const double u20 = 4.0*k_t*omega_c*u19;
-    const double u21 = D*u2;
-    const double u22 = J_A*u16;
-    const double u23 = u15*u22;
-    const double u24 = u0*u23;
-    const double u25 = 2.0*omega_c;
-    const double u26 = D*u6;
-    const double u27 = (k_f*k_f*k_f*k_f);
-    const double u28 = (J_A*J_A);
-    const double u29 = u0*u28;
-    const double u30 = u29*u4;
-    const double u31 = (k_t*k_t*k_t*k_t);
-    const double u32 = u29*u31;
-    const double u33 = 4.0*u30;
-    const double u34 = (k_t*k_t*k_t);
-    const double u35 = k_f*u34;
-    const double u36 = (k_f*k_f*k_f);
-    const double u37 = k_t*u36;
-    const double u38 = 6.0*u29;
-    const double u39 = u5*u6;
-    const double u40 = u27*u30 + u32*u4 + u33*u35 + u33*u37 + u38*u39;
-    const double u41 = (tau_c*tau_c*tau_c);
-    const double u42 = P*u41;
-    const double u43 = u13*u27;
-    const double u44 = u13*u34;
-    const double u45 = 4.0*u29;
-    const double u46 = u14*u6;
-    const double u47 = k_f*u44*u45 + u13*u32 + u13*u37*u45 + u29*u43 + u38*u46;
-    const double u48 = (1.0/((u40*u40) + (u47*u47)));
-    const double u49 = u28*u48;
-    const double u50 = u42*u49;
-    const double u51 = u40*u50;
-    const double u52 = F*u41;
-    const double u53 = u31*u49;
-    const double u54 = k_f*u53;
-    const double u55 = u27*u49;
-    const double u56 = u40*u55;
-    const double u57 = 4.0*u51;
-    const double u58 = u2*u52;
-    const double u59 = u34*u58;
-    const double u60 = u40*u49;
-    const double u61 = 3.0*u60;
-    const double u62 = u52*u6;
-    const double u63 = u36*u62;
-    const double u64 = 6.0*u6;
-    const double u65 = u2*u42*u64;
-    const double u66 = 4.0*D*k_f*omega_c*u28*u34*u41*u47*u48 + 4.0*D*k_t*omega_c*u28*u36*u41*u47*u48 + 6.0*D*omega_c*u2*u28*u41*u47*u48*u6 + D*omega_c*u27*u28*u41*u47*u48 + D*omega_c*u28*u31*u41*u47*u48 + 3.0*F*J_A*k_f*u0*u12*u16*u6 + 3.0*F*J_A*k_t*u0*u12*u16*u2 + 6.0*J_A*P*k_f*k_t*u0*u12*u16 + 3.0*J_A*P*u0*u12*u16*u2 + 3.0*J_A*P*u0*u12*u16*u6 - k_t*u52*u56 - u18*u20 - u21*u24*u25 - u24*u25*u26 - u27*u51 - u31*u51 - u35*u57 - u37*u57 - u40*u52*u54 - u59*u61 - u60*u65 - u61*u63;
-    const double u67 = u23*u42;
-    const double u68 = u18*u9;
-    const double u69 = u12*u22;
-    const double u70 = omega_c*u41;
-    const double u71 = u69*u70;
-    const double u72 = u15*u16;
-    const double u73 = J_A*k_t;
-    const double u74 = D*u70;
-    const double u75 = u12*u17;
-    const double u76 = u75*u9;
-    const double u77 = 2.0*D*J_A*k_f*k_t*u0*u15*u16 + D*J_A*u0*u15*u16*u2 + D*J_A*u0*u15*u16*u6 - u18*u62 - u2*u67 - u21*u71 - u26*u71 - u42*u68 - u58*u72*u73 - u6*u67 - u74*u76;
-    const double u78 = u0*u69;
-    const double u79 = u21*u78;
-    const double u80 = u26*u78;
-    const double u81 = u23*u70;
-    const double u82 = F*J_A*k_f*u12*u16*u41*u6 + F*J_A*k_t*u12*u16*u2*u41 + 2.0*J_A*P*k_f*k_t*u12*u16*u41 + J_A*P*u12*u16*u2*u41 + J_A*P*u12*u16*u41*u6 + 2.0*omega_c*tau_c - u19*u76 - u21*u81 - u26*u81 - u68*u74 - u79 - u80;
-    const double u83 = (1.0/((u77*u77) + (u82*u82)));
-    const double u84 = u82*u83;
-    const double u85 = (1.0/(u73 + u8));
-    const double u86 = k_f*u85;
-    const double u87 = l*mg;
-    const double u88 = 6.0*u8;
-    const double u89 = P*k_t;
-    const double u90 = P*u2;
-    const double u91 = 3.0*u24;
-    const double u92 = P*u6;
-    const double u93 = 3.0*u0;
-    const double u94 = F*u93;
-    const double u95 = u47*u50;
-    const double u96 = u47*u52;
-    const double u97 = 4.0*u95;
-    const double u98 = u60*u74;
-    const double u99 = u47*u49;
-    const double u100 = 3.0*u99;
-    const double u101 = k_t*u55*u96 + 2.0*tau_c*u86*u87 - u0*u72*u88*u89 + u10*u85*u87 - u10*u86 + u100*u59 + u100*u63 - u18*u6*u94 - u2*u72*u73*u94 - u20*u75 + u21*u60*u64*u70 - u25*u79 - u25*u80 + u27*u95 + u31*u95 + u35*u97 + 4.0*u35*u98 + u37*u97 + 4.0*u37*u98 + u40*u53*u74 + u54*u96 + u56*u74 + u65*u99 - u90*u91 - u91*u92;
-    const double u102 = u77*u83;
-    const double u103 = (P*P*P);
-    const double u104 = (J_A*J_A*J_A);
-    const double u105 = (tau_c*tau_c*tau_c*tau_c*tau_c);
-    const double u106 = (alpha*alpha)*u41;
-    const double u107 = J_A*u106;
-    const double u108 = 6.0*u107;
-    const double u109 = u108*u31;
-    const double u110 = 24.0*u106;
-    const double u111 = u110*u8;
-    const double u112 = u110*u36*u73;
-    const double u113 = 36.0*u107;
-    const double u114 = u108*u27*u4 + u109*u4 + u111*u34*u4 + u112*u4 + u113*u39;
-    const double u115 = u108*u43 + u109*u13 + u111*u44 + u112*u13 + u113*u46;
-    const double u116 = (1.0/((u114*u114) + (u115*u115)));
-    const double u117 = u104*u105*u116;
-    const double u118 = 6.0*u117;
-    const double u119 = u103*u118;
-    const double u120 = u114*u27;
-    const double u121 = u119*u31;
-    const double u122 = 24.0*u35;
-    const double u123 = u103*u117;
-    const double u124 = u114*u123;
-    const double u125 = 24.0*u37;
-    const double u126 = (P*P);
-    const double u127 = F*k_f;
-    const double u128 = 18.0*u117;
-    const double u129 = u128*u31;
-    const double u130 = u127*u129;
-    const double u131 = F*u126;
-    const double u132 = k_t*u131;
-    const double u133 = u120*u128;
-    const double u134 = (D*D*D);
-    const double u135 = (omega_c*omega_c*omega_c);
-    const double u136 = (F*F*F);
-    const double u137 = u136*u36;
-    const double u138 = u118*u31;
-    const double u139 = u114*u138;
-    const double u140 = u118*u120;
-    const double u141 = u136*u34;
-    const double u142 = 36.0*u6;
-    const double u143 = u142*u2;
-    const double u144 = (D*D)*(omega_c*omega_c);
-    const double u145 = P*u144;
-    const double u146 = u117*u34;
-    const double u147 = u114*u146;
-    const double u148 = 54.0*u131;
-    const double u149 = u36*u6;
-    const double u150 = u114*u117;
-    const double u151 = u129*u90;
-    const double u152 = (F*F);
-    const double u153 = u114*u152;
-    const double u154 = 36.0*P;
-    const double u155 = u146*u36;
-    const double u156 = u153*u155;
-    const double u157 = u152*u92;
-    const double u158 = u127*u144;
-    const double u159 = F*u144;
-    const double u160 = k_t*u159;
-    const double u161 = u145*u150;
-    const double u162 = F*u2;
-    const double u163 = u144*u162*u34;
-    const double u164 = u114*u128;
-    const double u165 = u149*u159;
-    const double u166 = u142*u150;
-    const double u167 = u144*u90;
-    const double u168 = 12.0*D*F*P*k_f*omega_c*u104*u105*u115*u116*u31 + 12.0*D*F*P*k_t*omega_c*u104*u105*u115*u116*u27 + 36.0*D*F*P*omega_c*u104*u105*u115*u116*u2*u34 + 36.0*D*F*P*omega_c*u104*u105*u115*u116*u36*u6 + 24.0*D*k_f*omega_c*u104*u105*u115*u116*u126*u34 + 24.0*D*k_t*omega_c*u104*u105*u115*u116*u126*u36 + 36.0*D*omega_c*u104*u105*u115*u116*u126*u2*u6 + 6.0*D*omega_c*u104*u105*u115*u116*u126*u27 + 6.0*D*omega_c*u104*u105*u115*u116*u126*u31 + 6.0*D*omega_c*u104*u105*u115*u116*u152*u2*u31 + 6.0*D*omega_c*u104*u105*u115*u116*u152*u27*u6 + 12.0*D*omega_c*u104*u105*u115*u116*u152*u34*u36 + 24.0*k_f*u104*u105*u115*u116*u134*u135*u34 + 24.0*k_t*u104*u105*u115*u116*u134*u135*u36 + 36.0*u104*u105*u115*u116*u134*u135*u2*u6 + 6.0*u104*u105*u115*u116*u134*u135*u27 + 6.0*u104*u105*u115*u116*u134*u135*u31 - u114*u121 - u114*u126*u130 - u119*u120 - u122*u124 - u122*u161 - u124*u125 - u124*u143 - u125*u161 - u132*u133 - u133*u157 - u137*u139 - u139*u145 - u139*u158 - u140*u141 - u140*u145 - u140*u160 - u147*u148*u2 - u148*u149*u150 - u151*u153 - u154*u156 - u163*u164 - u164*u165 - u166*u167;
-    const double u169 = u87*u93/(6.0*u73 + u88);
-    const double u170 = u115*u27;
-    const double u171 = u115*u123;
-    const double u172 = omega_c*u140;
-    const double u173 = D*u126;
-    const double u174 = omega_c*u173;
-    const double u175 = u115*u126;
-    const double u176 = u128*u170;
-    const double u177 = 12.0*D*omega_c;
-    const double u178 = F*u117;
-    const double u179 = u134*u135;
-    const double u180 = u114*u179;
-    const double u181 = u115*u138;
-    const double u182 = u118*u170;
-    const double u183 = u150*u174;
-    const double u184 = u117*u180;
-    const double u185 = 54.0*u175;
-    const double u186 = u115*u152;
-    const double u187 = omega_c*u21;
-    const double u188 = u115*u117;
-    const double u189 = u145*u188;
-    const double u190 = u115*u128;
-    const double u191 = F*u147*u154*u187 + P*u127*u150*u177*u31 - k_f*u169 - k_t*u169 + omega_c*u114*u154*u178*u26*u36 + u115*u121 + u119*u170 + u120*u177*u178*u89 + u122*u171 + u122*u183 + u122*u184 + u122*u189 + u125*u171 + u125*u183 + u125*u184 + u125*u189 + u126*u166*u187 + u130*u175 + u132*u176 + u137*u181 + u138*u180 + u139*u152*u187 + u139*u174 + u140*u179 + u141*u182 + u142*u167*u188 + u143*u171 + u143*u184 + u145*u181 + u145*u182 + u146*u162*u185 + u149*u178*u185 + u151*u186 + u152*u172*u26 + u154*u155*u186 + u156*u177 + u157*u176 + u158*u181 + u160*u182 + u163*u190 + u165*u190 + u172*u173;
-    const double r_re_gamma = u101*u102 + u66*u84;
-    const double r_im_gamma = -u101*u84 + u102*u66;
-    const double r_re_delta = u102*u191 + u168*u84;
-    const double r_im_delta = u102*u168 - u191*u84;
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 16 intermediate terms */
+    const double t1_0 = (k_f*k_f);
+    const double t1_1 = (k_t*k_t);
+    const double t1_2 = 2.0*k_f*k_t;
+    const double t1_3 = (1.0/(t1_0 + t1_1 + t1_2));
+    const double t1_4 = cos_1Omega*t1_3;
+    const double t1_5 = t1_0*t1_4;
+    const double t1_6 = (tau_c*tau_c);
+    const double t1_7 = P*t1_6;
+    const double t1_8 = t1_1*t1_4;
+    const double t1_9 = t1_2*t1_4;
+    const double t1_10 = sin_1Omega*t1_3;
+    const double t1_11 = t1_10*t1_6;
+    const double t1_12 = D*omega_c;
+    const double t1_13 = F*t1_6;
+    const double t1_14 = D*t1_10*tau_c;
+    const double t1_15 = t1_12*t1_6;
+    const double rdot_re = 2.0*D*cos_1Omega*k_f*k_t*t1_3*tau_c + D*cos_1Omega*t1_0*t1_3*tau_c
+        + D*cos_1Omega*t1_1*t1_3*tau_c - k_f*t1_13*t1_8 - k_t*t1_13*t1_5 - t1_0*t1_11*t1_12 - t1_1*t1_11*t1_12
+        - t1_11*t1_12*t1_2 - t1_5*t1_7 - t1_7*t1_8 - t1_7*t1_9;
+    const double rdot_im = F*k_f*sin_1Omega*t1_1*t1_3*t1_6 + F*k_t*sin_1Omega*t1_0*t1_3*t1_6
+        + 2.0*P*k_f*k_t*sin_1Omega*t1_3*t1_6 + P*sin_1Omega*t1_0*t1_3*t1_6 + P*sin_1Omega*t1_1*t1_3*t1_6
+        + 2.0*omega_c*tau_c - t1_0*t1_14 - t1_1*t1_14 - t1_14*t1_2 - t1_15*t1_5 - t1_15*t1_8 - t1_15*t1_9;
+
+    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
+    const double t2_0 = (1.0/(J_A*k_f + J_A*k_t));
+    const double t2_1 = 2.0*k_f;
+    const double t2_2 = l*mg*t2_0*tau_c;
+    const double t2_3 = (k_f*k_f);
+    const double t2_4 = (k_t*k_t);
+    const double t2_5 = (1.0/(k_t*t2_1 + t2_3 + t2_4));
+    const double t2_6 = (k_f*k_f*k_f*k_f);
+    const double t2_7 = (k_t*k_t*k_t*k_t);
+    const double t2_8 = (k_t*k_t*k_t);
+    const double t2_9 = 4.0*k_f;
+    const double t2_10 = t2_8*t2_9;
+    const double t2_11 = (k_f*k_f*k_f);
+    const double t2_12 = 4.0*k_t*t2_11;
+    const double t2_13 = 6.0*t2_3*t2_4;
+    const double t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7);
+    const double t2_15 = P*t2_14;
+    const double t2_16 = cos_1Omega*t2_15;
+    const double t2_17 = D*omega_c;
+    const double t2_18 = t2_14*t2_6;
+    const double t2_19 = sin_1Omega*t2_18;
+    const double t2_20 = t2_14*t2_7;
+    const double t2_21 = sin_1Omega*t2_17;
+    const double t2_22 = F*cos_1Omega;
+    const double t2_23 = k_f*t2_20;
+    const double t2_24 = t2_14*t2_21;
+    const double t2_25 = 3.0*cos_1Omega;
+    const double t2_26 = F*t2_14;
+    const double t2_27 = t2_26*t2_8;
+    const double t2_28 = t2_11*t2_26;
+    const double t2_29 = t2_5*tau_c;
+    const double t2_30 = P*t2_29;
+    const double t2_31 = 3.0*sin_1Omega;
+    const double t2_32 = t2_3*t2_31;
+    const double t2_33 = cos_1Omega*t2_17;
+    const double t2_34 = 2.0*t2_29*t2_33;
+    const double t2_35 = t2_31*t2_4;
+    const double t2_36 = F*k_t;
+    const double t2_37 = sin_1Omega*t2_15;
+    const double t2_38 = t2_14*t2_33;
+    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_1Omega*t2_5*tau_c + 2.0*D*omega_c*sin_1Omega*t2_3*t2_5*tau_c
+        + 2.0*D*omega_c*sin_1Omega*t2_4*t2_5*tau_c + 3.0*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3.0*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6.0*P*cos_1Omega*k_f*k_t*t2_5*tau_c + 3.0*P*cos_1Omega*t2_3*t2_5*tau_c
+        + 3.0*P*cos_1Omega*t2_4*t2_5*tau_c + 2.0*k_f*k_t*t2_0*tau_c - k_t*t2_18*t2_22 - 2.0*k_t*t2_2 - t2_1*t2_2
+        - t2_10*t2_16 - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7
+        - t2_17*t2_19 - t2_20*t2_21 - t2_22*t2_23 - t2_25*t2_27*t2_3 - t2_25*t2_28*t2_4;
+    const double mu_im = -F*k_f*t2_29*t2_35 + F*sin_1Omega*t2_23 - 6.0*k_f*k_t*sin_1Omega*t2_30 + k_t*t2_29*t2_33*t2_9
+        + t2_10*t2_37 - t2_10*t2_38 + t2_12*t2_37 - t2_12*t2_38 + t2_13*t2_37 - t2_13*t2_38 - t2_18*t2_33 + t2_19*t2_36
+        - t2_20*t2_33 + t2_27*t2_32 + t2_28*t2_35 - t2_29*t2_32*t2_36 + t2_3*t2_34 - t2_30*t2_31*t2_4 - t2_30*t2_32
+        + t2_34*t2_4 + t2_37*t2_6 + t2_37*t2_7;
+
+    /* coefficient of R^2 conj(R) (the cubic form): 85 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 2.0*J_A;
+    const double t3_2 = (1.0/(k_f*t3_1 + k_t*t3_1));
+    const double t3_3 = (alpha*alpha);
+    const double t3_4 = (k_f*k_f*k_f*k_f);
+    const double t3_5 = (k_t*k_t*k_t*k_t);
+    const double t3_6 = 4.0*t3_3;
+    const double t3_7 = (k_t*k_t*k_t);
+    const double t3_8 = k_f*t3_7;
+    const double t3_9 = (k_f*k_f*k_f);
+    const double t3_10 = k_t*t3_9;
+    const double t3_11 = (k_t*k_t);
+    const double t3_12 = (k_f*k_f);
+    const double t3_13 = 6.0*t3_12;
+    const double t3_14 = t3_11*t3_13;
+    const double t3_15 = (J_A*J_A)/(t3_10*t3_6 + t3_14*t3_3 + t3_3*t3_4 + t3_3*t3_5 + t3_6*t3_8);
+    const double t3_16 = t3_0*t3_15;
+    const double t3_17 = (P*P*P)*t3_16;
+    const double t3_18 = cos_1Omega*t3_4;
+    const double t3_19 = t3_17*t3_5;
+    const double t3_20 = cos_1Omega*t3_17;
+    const double t3_21 = 4.0*t3_20;
+    const double t3_22 = sin_1Omega*t3_4;
+    const double t3_23 = t3_16*t3_22;
+    const double t3_24 = (P*P);
+    const double t3_25 = D*omega_c;
+    const double t3_26 = t3_24*t3_25;
+    const double t3_27 = sin_1Omega*t3_5;
+    const double t3_28 = t3_16*t3_27;
+    const double t3_29 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t3_30 = t3_16*t3_29;
+    const double t3_31 = cos_1Omega*t3_5;
+    const double t3_32 = (F*F*F)*t3_16;
+    const double t3_33 = t3_32*t3_9;
+    const double t3_34 = t3_32*t3_7;
+    const double t3_35 = F*t3_24;
+    const double t3_36 = 3.0*t3_35;
+    const double t3_37 = k_f*t3_0*t3_15;
+    const double t3_38 = t3_31*t3_37;
+    const double t3_39 = k_t*t3_0*t3_15;
+    const double t3_40 = t3_18*t3_39;
+    const double t3_41 = t3_27*t3_37;
+    const double t3_42 = F*P*t3_25;
+    const double t3_43 = 2.0*t3_42;
+    const double t3_44 = t3_22*t3_39;
+    const double t3_45 = t3_16*t3_18;
+    const double t3_46 = (D*D)*(omega_c*omega_c);
+    const double t3_47 = P*t3_46;
+    const double t3_48 = t3_16*t3_31;
+    const double t3_49 = 4.0*t3_8;
+    const double t3_50 = sin_1Omega*t3_16;
+    const double t3_51 = t3_26*t3_50;
+    const double t3_52 = 4.0*t3_10;
+    const double t3_53 = sin_1Omega*t3_30;
+    const double t3_54 = 9.0*t3_35;
+    const double t3_55 = t3_16*t3_7;
+    const double t3_56 = cos_1Omega*t3_55;
+    const double t3_57 = t3_12*t3_56;
+    const double t3_58 = cos_1Omega*t3_16;
+    const double t3_59 = t3_11*t3_9;
+    const double t3_60 = t3_54*t3_59;
+    const double t3_61 = (F*F);
+    const double t3_62 = P*t3_61;
+    const double t3_63 = 3.0*t3_62;
+    const double t3_64 = t3_12*t3_48;
+    const double t3_65 = t3_56*t3_9;
+    const double t3_66 = 6.0*t3_62;
+    const double t3_67 = t3_11*t3_63;
+    const double t3_68 = t3_25*t3_61;
+    const double t3_69 = t3_12*t3_28;
+    const double t3_70 = t3_11*t3_68;
+    const double t3_71 = F*t3_46;
+    const double t3_72 = sin_1Omega*t3_55;
+    const double t3_73 = t3_13*t3_42;
+    const double t3_74 = 6.0*t3_42*t3_59;
+    const double t3_75 = t3_72*t3_9;
+    const double t3_76 = 2.0*t3_68;
+    const double t3_77 = t3_47*t3_58;
+    const double t3_78 = 3.0*t3_71;
+    const double t3_79 = t3_59*t3_78;
+    const double t3_80 = sin_1Omega*t3_17;
+    const double t3_81 = t3_26*t3_58;
+    const double t3_82 = cos_1Omega*t3_30;
+    const double t3_83 = t3_12*t3_72;
+    const double t3_84 = t3_47*t3_50;
+    const double cubic_re = -cos_1Omega*t3_19 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_14*t3_20
+        - t3_14*t3_51 - t3_14*t3_53 - t3_14*t3_77 - t3_17*t3_18 - t3_18*t3_34 - t3_21*t3_8 - t3_23*t3_26 - t3_23*t3_29
+        - t3_23*t3_70 - t3_26*t3_28 - t3_27*t3_30 - t3_31*t3_33 - t3_36*t3_38 - t3_36*t3_40 - t3_38*t3_71 - t3_40*t3_71
+        - t3_41*t3_43 - t3_43*t3_44 - t3_45*t3_47 - t3_45*t3_67 - t3_47*t3_48 - t3_49*t3_51 - t3_49*t3_53 - t3_49*t3_77
+        - t3_50*t3_74 - t3_51*t3_52 - t3_52*t3_53 - t3_52*t3_77 - t3_54*t3_57 - t3_57*t3_78 - t3_58*t3_60 - t3_58*t3_79
+        - t3_63*t3_64 - t3_65*t3_66 - t3_68*t3_69 - t3_72*t3_73 - t3_75*t3_76;
+    const double cubic_im = sin_1Omega*t3_19 + t3_14*t3_80 - t3_14*t3_81 - t3_14*t3_82 + t3_14*t3_84 + t3_17*t3_22
+        - t3_18*t3_30 + t3_22*t3_34 + t3_23*t3_47 + t3_23*t3_67 - t3_26*t3_45 - t3_26*t3_48 + t3_27*t3_33 + t3_28*t3_47
+        - t3_30*t3_31 + t3_36*t3_41 + t3_36*t3_44 - t3_38*t3_43 - t3_40*t3_43 + t3_41*t3_71 + t3_44*t3_71 - t3_45*t3_70
+        + t3_49*t3_80 - t3_49*t3_81 - t3_49*t3_82 + t3_49*t3_84 + t3_50*t3_60 + t3_50*t3_79 + t3_52*t3_80 - t3_52*t3_81
+        - t3_52*t3_82 + t3_52*t3_84 + t3_54*t3_83 - t3_56*t3_73 - t3_58*t3_74 + t3_63*t3_69 - t3_64*t3_68 - t3_65*t3_76
+        + t3_66*t3_75 + t3_78*t3_83;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re);
+    const double r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im);
+    const double r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re);
+    const double r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_hopf_coefficients_direct(
+hb_status delays_1_1_1_hopf_coefficients_direct(
     const delays_1_1_1_params *p,
     double omega_c,
     double tau_c,
-    delays_1_1_1_hopf_direct *out)
+    delays_1_1_1_hopf *out)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -775,74 +749,440 @@ delays_1_1_1_status delays_1_1_1_hopf_coefficients_direct(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 52 intermediate terms */
-    const double u0 = omega_c*tau_c;
-    const double u1 = cos(u0);
-    const double u2 = 2.0*omega_c;
-    const double u3 = D*u0 - u1*u2;
-    const double u4 = sin(u0);
-    const double u5 = k_f + k_t;
-    const double u6 = (1.0/u5);
-    const double u7 = F*k_f*k_t;
-    const double u8 = u6*u7;
-    const double u9 = -D + P*tau_c + tau_c*u8 + u2*u4;
-    const double u10 = (1.0/((u3*u3) + (u9*u9)));
-    const double u11 = -P - u8;
-    const double u12 = D*omega_c;
-    const double u13 = u10*u12;
-    const double u14 = P*u5 + u7;
-    const double u15 = (u14*u14);
-    const double u16 = (omega_c*omega_c);
-    const double u17 = (D*D)*u16*(u5*u5);
-    const double u18 = u15 - u17;
-    const double u19 = u12*u5;
-    const double u20 = 2.0*D*omega_c*u15*u5 - u18*u19;
-    const double u21 = 2.0*u14*u17 + u14*u18;
-    const double u22 = 2.0*(J_A*J_A*J_A)/((alpha*alpha)*(u5*u5*u5));
-    const double u23 = u22*(u1*u20 - u21*u4);
-    const double u24 = k_f*u23 + k_t*u23;
-    const double u25 = (tau_c*tau_c);
-    const double u26 = J_A*u25;
-    const double u27 = l*mg;
-    const double u28 = k_f*u27;
-    const double u29 = k_t*u27;
-    const double u30 = u25*(k_f*k_t - u28 - u29);
-    const double u31 = u16*u26;
-    const double u32 = u4*u5;
-    const double u33 = u30*u4 - u31*u32;
-    const double u34 = u19*u26 + u33;
-    const double u35 = u1*u5;
-    const double u36 = u1*u30 - u31*u35;
-    const double u37 = u14*u26 + u36;
-    const double u38 = (1.0/J_A);
-    const double u39 = u38*u6;
-    const double u40 = 2.0*u39;
-    const double u41 = 2.0*J_A*u0;
-    const double u42 = u33 + u35*u41;
-    const double u43 = D*J_A*tau_c*u5 - u32*u41 + u36;
-    const double u44 = 2.0*u38*u6*(u1*u43 + u4*u42) - u40*(u1*u37 + u34*u4);
-    const double u45 = 2.0*u38*u6*(u1*u42 - u4*u43) - u40*(u1*u34 - u37*u4);
-    const double u46 = (1.0/((u44*u44) + (u45*u45)));
-    const double u47 = u45*u46;
-    const double u48 = u22*(u1*u21 + u20*u4);
-    const double u49 = k_f*u48 + k_t*u48 - u28 - u29;
-    const double u50 = u44*u46;
-    const double u51 = u25*u39;
-    const double r_re_gamma = u0*(u10*u11*u3 + u13*u9);
-    const double r_im_gamma = omega_c + u0*(u10*u11*u9 - u13*u3);
-    const double r_re_delta = u51*(u24*u47 + u49*u50);
-    const double r_im_delta = u51*(u24*u50 - u47*u49);
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 8 intermediate terms */
+    const double t1_0 = P*tau_c;
+    const double t1_1 = D*sin_1Omega;
+    const double t1_2 = omega_c*tau_c;
+    const double t1_3 = F*k_f*k_t/(k_f + k_t);
+    const double t1_4 = t1_3*tau_c;
+    const double t1_5 = P*omega_c;
+    const double t1_6 = (omega_c*omega_c);
+    const double t1_7 = omega_c*t1_3;
+    const double D_lambda_re = D*cos_1Omega - cos_1Omega*t1_0 - cos_1Omega*t1_4 - t1_1*t1_2;
+    const double D_lambda_im = -D*cos_1Omega*t1_2 + 2.0*omega_c + sin_1Omega*t1_0 + sin_1Omega*t1_4 - t1_1;
+    const double D_tau_re = D*cos_1Omega*t1_6 - sin_1Omega*t1_5 - sin_1Omega*t1_7;
+    const double D_tau_im = -cos_1Omega*t1_5 - cos_1Omega*t1_7 - t1_1*t1_6;
+
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 90 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = k_f*t2_0;
+    const double t2_2 = J_A*k_f;
+    const double t2_3 = J_A*k_t;
+    const double t2_4 = l*mg/(t2_2 + t2_3);
+    const double t2_5 = k_t*t2_0;
+    const double t2_6 = (J_A*J_A*J_A);
+    const double t2_7 = (k_f*k_f*k_f*k_f);
+    const double t2_8 = (alpha*alpha);
+    const double t2_9 = J_A*t2_8;
+    const double t2_10 = (k_t*k_t*k_t*k_t);
+    const double t2_11 = (k_t*k_t*k_t);
+    const double t2_12 = 4.0*t2_8;
+    const double t2_13 = (k_f*k_f*k_f);
+    const double t2_14 = (k_f*k_f);
+    const double t2_15 = (k_t*k_t);
+    const double t2_16 = t2_14*t2_15;
+    const double t2_17 = (1.0/(t2_10*t2_9 + t2_11*t2_12*t2_2 + t2_12*t2_13*t2_3 + 6.0*t2_16*t2_9 + t2_7*t2_9));
+    const double t2_18 = t2_17*t2_6;
+    const double t2_19 = (P*P*P)*t2_18;
+    const double t2_20 = cos_1Omega*t2_19;
+    const double t2_21 = 2.0*t2_0;
+    const double t2_22 = t2_21*t2_7;
+    const double t2_23 = t2_10*t2_21;
+    const double t2_24 = 8.0*t2_20;
+    const double t2_25 = t2_1*t2_11;
+    const double t2_26 = t2_13*t2_5;
+    const double t2_27 = t2_18*t2_22;
+    const double t2_28 = sin_1Omega*t2_27;
+    const double t2_29 = (P*P);
+    const double t2_30 = D*omega_c;
+    const double t2_31 = t2_29*t2_30;
+    const double t2_32 = t2_18*t2_23;
+    const double t2_33 = sin_1Omega*t2_32;
+    const double t2_34 = cos_1Omega*t2_18;
+    const double t2_35 = 6.0*t2_34;
+    const double t2_36 = t2_10*t2_35;
+    const double t2_37 = F*t2_29;
+    const double t2_38 = t2_1*t2_37;
+    const double t2_39 = t2_35*t2_7;
+    const double t2_40 = t2_37*t2_5;
+    const double t2_41 = t2_1*t2_10;
+    const double t2_42 = sin_1Omega*t2_18;
+    const double t2_43 = F*P*t2_30;
+    const double t2_44 = t2_42*t2_43;
+    const double t2_45 = 4.0*t2_44;
+    const double t2_46 = t2_5*t2_7;
+    const double t2_47 = (D*D*D);
+    const double t2_48 = (omega_c*omega_c*omega_c);
+    const double t2_49 = t2_47*t2_48;
+    const double t2_50 = (F*F*F);
+    const double t2_51 = cos_1Omega*t2_50;
+    const double t2_52 = t2_13*t2_32;
+    const double t2_53 = t2_11*t2_27;
+    const double t2_54 = 12.0*t2_0;
+    const double t2_55 = t2_16*t2_54;
+    const double t2_56 = 8.0*t2_25;
+    const double t2_57 = t2_31*t2_42;
+    const double t2_58 = 8.0*t2_26;
+    const double t2_59 = (D*D)*(omega_c*omega_c);
+    const double t2_60 = P*t2_59;
+    const double t2_61 = 8.0*t2_49;
+    const double t2_62 = t2_11*t2_34;
+    const double t2_63 = t2_0*t2_14;
+    const double t2_64 = 18.0*t2_37;
+    const double t2_65 = t2_63*t2_64;
+    const double t2_66 = t2_0*t2_15;
+    const double t2_67 = t2_13*t2_66;
+    const double t2_68 = t2_64*t2_67;
+    const double t2_69 = (F*F);
+    const double t2_70 = P*t2_69;
+    const double t2_71 = t2_63*t2_70;
+    const double t2_72 = t2_13*t2_54;
+    const double t2_73 = t2_70*t2_72;
+    const double t2_74 = t2_66*t2_70;
+    const double t2_75 = t2_11*t2_42;
+    const double t2_76 = t2_30*t2_69;
+    const double t2_77 = F*t2_59;
+    const double t2_78 = 2.0*t2_77;
+    const double t2_79 = t2_34*t2_78;
+    const double t2_80 = t2_34*t2_60;
+    const double t2_81 = t2_35*t2_77;
+    const double t2_82 = sin_1Omega*t2_19;
+    const double t2_83 = 8.0*t2_82;
+    const double t2_84 = 6.0*t2_42;
+    const double t2_85 = t2_10*t2_84;
+    const double t2_86 = t2_7*t2_84;
+    const double t2_87 = sin_1Omega*t2_50;
+    const double t2_88 = t2_42*t2_78;
+    const double t2_89 = t2_42*t2_60;
+    const double cubic_re = cos_1Omega*t2_27*t2_60 + cos_1Omega*t2_32*t2_60 + sin_1Omega*t2_32*t2_49
+        + 4.0*t2_0*t2_13*t2_75*t2_76 - t2_1*t2_4 + t2_11*t2_63*t2_81 + t2_14*t2_33*t2_76 + t2_14*t2_43*t2_54*t2_75
+        + t2_15*t2_28*t2_76 + t2_15*t2_44*t2_72 + t2_20*t2_22 + t2_20*t2_23 + t2_20*t2_55 + t2_24*t2_25 + t2_24*t2_26
+        + t2_25*t2_42*t2_61 + t2_26*t2_42*t2_61 + t2_28*t2_31 + t2_28*t2_49 + t2_31*t2_33 + t2_34*t2_68 + t2_36*t2_38
+        + t2_36*t2_71 + t2_39*t2_40 + t2_39*t2_74 - t2_4*t2_5 + t2_41*t2_45 + t2_41*t2_79 + t2_42*t2_49*t2_55
+        + t2_45*t2_46 + t2_46*t2_79 + t2_51*t2_52 + t2_51*t2_53 + t2_55*t2_57 + t2_55*t2_80 + t2_56*t2_57 + t2_56*t2_80
+        + t2_57*t2_58 + t2_58*t2_80 + t2_62*t2_65 + t2_62*t2_73 + t2_67*t2_81;
+    const double cubic_im = 4.0*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_10*t2_17*t2_6
+        + 4.0*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_17*t2_6*t2_7
+        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_14*t2_17*t2_6
+        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_13*t2_15*t2_17*t2_6
+        + 8.0*D*cos_1Omega*k_f*omega_c*t2_0*t2_11*t2_17*t2_29*t2_6
+        + 8.0*D*cos_1Omega*k_t*omega_c*t2_0*t2_13*t2_17*t2_29*t2_6
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_10*t2_14*t2_17*t2_6*t2_69
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_10*t2_17*t2_29*t2_6
+        + 4.0*D*cos_1Omega*omega_c*t2_0*t2_11*t2_13*t2_17*t2_6*t2_69
+        + 12.0*D*cos_1Omega*omega_c*t2_0*t2_14*t2_15*t2_17*t2_29*t2_6
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_15*t2_17*t2_6*t2_69*t2_7
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_17*t2_29*t2_6*t2_7 + 8.0*cos_1Omega*k_f*t2_0*t2_11*t2_17*t2_47*t2_48*t2_6
+        + 8.0*cos_1Omega*k_t*t2_0*t2_13*t2_17*t2_47*t2_48*t2_6 + 2.0*cos_1Omega*t2_0*t2_10*t2_17*t2_47*t2_48*t2_6
+        + 12.0*cos_1Omega*t2_0*t2_14*t2_15*t2_17*t2_47*t2_48*t2_6 + 2.0*cos_1Omega*t2_0*t2_17*t2_47*t2_48*t2_6*t2_7
+        - t2_22*t2_82 - t2_23*t2_82 - t2_25*t2_83 - t2_26*t2_83 - t2_28*t2_60 - t2_33*t2_60 - t2_38*t2_85 - t2_40*t2_86
+        - t2_41*t2_88 - t2_42*t2_68 - t2_46*t2_88 - t2_52*t2_87 - t2_53*t2_87 - t2_55*t2_82 - t2_55*t2_89 - t2_56*t2_89
+        - t2_58*t2_89 - 6.0*t2_63*t2_75*t2_77 - t2_65*t2_75 - t2_67*t2_77*t2_84 - t2_71*t2_85 - t2_73*t2_75
+        - t2_74*t2_86;
+
+    /* projection denominator 2 chi'(i Omega): 23 intermediate terms */
+    const double t3_0 = J_A*k_f;
+    const double t3_1 = J_A*k_t;
+    const double t3_2 = (1.0/(t3_0 + t3_1));
+    const double t3_3 = 2.0*t3_2;
+    const double t3_4 = cos_1Omega*t3_3;
+    const double t3_5 = t3_0*t3_4;
+    const double t3_6 = (tau_c*tau_c);
+    const double t3_7 = P*t3_6;
+    const double t3_8 = t3_1*t3_4;
+    const double t3_9 = omega_c*t3_0;
+    const double t3_10 = sin_1Omega*t3_3;
+    const double t3_11 = D*t3_6;
+    const double t3_12 = t3_10*t3_11;
+    const double t3_13 = omega_c*t3_1;
+    const double t3_14 = F*k_t*t3_6;
+    const double t3_15 = D*t3_10*tau_c;
+    const double t3_16 = t3_10*t3_7;
+    const double t3_17 = (cos_1Omega*cos_1Omega);
+    const double t3_18 = 4.0*t3_2*tau_c;
+    const double t3_19 = t3_18*t3_9;
+    const double t3_20 = t3_13*t3_18;
+    const double t3_21 = (sin_1Omega*sin_1Omega);
+    const double t3_22 = omega_c*t3_11;
+    const double denominator_re = 2.0*D*J_A*cos_1Omega*k_f*t3_2*tau_c + 2.0*D*J_A*cos_1Omega*k_t*t3_2*tau_c
+        - t3_12*t3_13 - t3_12*t3_9 - t3_14*t3_5 - t3_5*t3_7 - t3_7*t3_8;
+    const double denominator_im = t3_0*t3_10*t3_14 - t3_0*t3_15 + t3_0*t3_16 - t3_1*t3_15 + t3_1*t3_16 + t3_17*t3_19
+        + t3_17*t3_20 + t3_19*t3_21 + t3_20*t3_21 - t3_22*t3_5 - t3_22*t3_8;
+
+    /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
+    const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);
+    const double denominator_mod2 = (denominator_im*denominator_im) + (denominator_re*denominator_re);
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = tau_c/D_lambda_mod2;
+    const double u1 = (1.0/denominator_mod2);
+    const double r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re);
+    const double r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im);
+    const double r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re);
+    const double r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
 }
 
-delays_1_1_1_status delays_1_1_1_scaled_rhs(
+hb_status delays_1_1_1_steady_amplitude(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+    if (rho == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_gamma)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_control_torque(
+    const delays_1_1_1_params *p,
+    double M_f_1,
+    double phi_1,
+    double dphi_1,
+    double *Q)
+{
+    hb_status status;
+    if (p == NULL || Q == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(M_f_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 0 intermediate terms */
+    const double r_Q = alpha*tanh(J_A*(D*dphi_1 + F*M_f_1 + P*phi_1)/alpha);
+    if (!(isfinite(r_Q))) {
+        return HB_NONFINITE;
+    }
+    *Q = r_Q;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_foot_moment(const delays_1_1_1_params *p, double varphi, double *M_f)
+{
+    hb_status status;
+    if (p == NULL || M_f == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
+
+    /* output terms: 0 intermediate terms */
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
+        return HB_NONFINITE;
+    }
+    *M_f = r_M_f;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_plant_acceleration(
+    const delays_1_1_1_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Q)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_rhs(
+    const delays_1_1_1_params *p,
+    double phi_0,
+    double phi_1,
+    double dphi_1,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(D*dphi_1 + F*phi_1*u0*u1 + P*phi_1)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_rhs_jacobian(
+    const delays_1_1_1_params *p,
+    double phi_0,
+    double phi_1,
+    double dphi_1,
+    delays_1_1_1_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 11 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = sin(phi_0);
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = F*u0*u2;
+    const double u4 = tanh(J_A*(D*dphi_1 + P*phi_1 + phi_1*u3)/alpha);
+    const double u5 = alpha*u4;
+    const double u6 = u2/J_A;
+    const double u7 = l*mg*cos(phi_0);
+    const double u8 = J_A*(1.0 - (u4*u4));
+    const double u9 = u8*(P + u3);
+    const double u10 = D*u8;
+    const double r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0);
+    const double r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0);
+    const double r_d_phi_1 = u6*(-k_f*u9 - k_t*u9);
+    const double r_d_dphi_1 = u6*(-k_f*u10 - k_t*u10);
+    if (!(isfinite(r_phi_ddot) && isfinite(r_d_phi_0) && isfinite(r_d_phi_1) && isfinite(r_d_dphi_1))) {
+        return HB_NONFINITE;
+    }
+    out->phi_ddot = r_phi_ddot;
+    out->d_phi_0 = r_d_phi_0;
+    out->d_phi_1 = r_d_phi_1;
+    out->d_dphi_1 = r_d_dphi_1;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_scaled_rhs(
     const delays_1_1_1_params *p,
     double x_0,
     double x_1,
@@ -850,24 +1190,24 @@ delays_1_1_1_status delays_1_1_1_scaled_rhs(
     double tau,
     double *x_ddot)
 {
-    delays_1_1_1_status status;
+    hb_status status;
     if (p == NULL || x_ddot == NULL) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_1)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(v_1)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_1_1_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_1_1_check_parameters(p);
-    if (status != DELAYS_1_1_1_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -889,8 +1229,254 @@ delays_1_1_1_status delays_1_1_1_scaled_rhs(
     const double u5 = alpha*tanh(J_A*u1*(D*u0*v_1 + F*u2*u4 + P*u0*u4)/(alpha*tau));
     const double r_x_ddot = -(tau*tau)*u1*(-k_f*u3 + k_f*u5 - k_t*u3 + k_t*u5 + u2*x_0)/J_A;
     if (!(isfinite(r_x_ddot))) {
-        return DELAYS_1_1_1_NONFINITE;
+        return HB_NONFINITE;
     }
     *x_ddot = r_x_ddot;
-    return DELAYS_1_1_1_OK;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_scaled_rhs_jacobian(
+    const delays_1_1_1_params *p,
+    double x_0,
+    double x_1,
+    double v_1,
+    double tau,
+    delays_1_1_1_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 27 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = l*mg;
+    const double u2 = u1*sin(x_0);
+    const double u3 = k_f + k_t;
+    const double u4 = F*u0;
+    const double u5 = tau*u4;
+    const double u6 = P*u3;
+    const double u7 = tau*u6;
+    const double u8 = D*u3*v_1 + u5*x_1 + u7*x_1;
+    const double u9 = (1.0/alpha);
+    const double u10 = (1.0/u3);
+    const double u11 = J_A/tau;
+    const double u12 = u10*u11;
+    const double u13 = u12*u9;
+    const double u14 = tanh(u13*u8);
+    const double u15 = alpha*u14;
+    const double u16 = k_f*u15 - k_f*u2 + k_t*u15 - k_t*u2 + u0*x_0;
+    const double u17 = (1.0/J_A);
+    const double u18 = (tau*tau);
+    const double u19 = u10*u17*u18;
+    const double u20 = u1*cos(x_0);
+    const double u21 = 1.0 - (u14*u14);
+    const double u22 = k_f*u21;
+    const double u23 = u12*(u5 + u7);
+    const double u24 = k_t*u21;
+    const double u25 = D*u11;
+    const double u26 = alpha*(-J_A*u10*u8*u9/u18 + u13*(u4*x_1 + u6*x_1));
+    const double r_x_ddot = -u16*u19;
+    const double r_d_x_0 = -u19*(k_f*k_t - k_f*u20 - k_t*u20);
+    const double r_d_x_1 = -u19*(u22*u23 + u23*u24);
+    const double r_d_v_1 = -u19*(u22*u25 + u24*u25);
+    const double r_d_tau = -2.0*tau*u10*u16*u17 - u19*(u22*u26 + u24*u26);
+    if (!(isfinite(r_x_ddot) && isfinite(r_d_x_0) && isfinite(r_d_x_1) && isfinite(r_d_v_1) && isfinite(r_d_tau))) {
+        return HB_NONFINITE;
+    }
+    out->x_ddot = r_x_ddot;
+    out->d_x_0 = r_d_x_0;
+    out->d_x_1 = r_d_x_1;
+    out->d_v_1 = r_d_v_1;
+    out->d_tau = r_d_tau;
+    return HB_OK;
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+
+static hb_status model_frequency_coefficients(const void *p, double *c)
+{
+    return delays_1_1_1_frequency_coefficients((const delays_1_1_1_params *)p, c);
+}
+
+static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
+{
+    return delays_1_1_1_elimination_coefficients((const delays_1_1_1_params *)p, omega, e);
+}
+
+static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
+{
+    return delays_1_1_1_characteristic_on_axis((const delays_1_1_1_params *)p, omega, tau, out);
+}
+
+static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
+                                        double lambda_im, double *re, double *im)
+{
+    return delays_1_1_1_root_sensitivity((const delays_1_1_1_params *)p, tau, lambda_re,
+        lambda_im, re, im);
+}
+
+static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
+{
+    delays_1_1_1_quadratic q;
+    const hb_status status = delays_1_1_1_zero_delay_polynomial((const delays_1_1_1_params *)p, &q);
+    if (status == HB_OK) {
+        *c2 = q.c_2;
+        *c1 = q.c_1;
+        *c0 = q.c_0;
+    }
+    return status;
+}
+
+void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m)
+{
+    m->params = p;
+    m->frequency_degree = DELAYS_1_1_1_FREQUENCY_DEGREE;
+    m->elimination_degree = DELAYS_1_1_1_ELIMINATION_DEGREE;
+    m->frequency_coefficients = model_frequency_coefficients;
+    m->elimination_coefficients = model_elimination_coefficients;
+    m->on_axis = model_on_axis;
+    m->root_sensitivity = model_root_sensitivity;
+    m->zero_delay = model_zero_delay;
+}
+
+/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
+static hb_status bound(const delays_1_1_1_params *p, hb_model *m)
+{
+    const hb_status status = delays_1_1_1_check_parameters(p);
+    if (status == HB_OK) {
+        delays_1_1_1_model(p, m);
+    }
+    return status;
+}
+
+hb_status delays_1_1_1_frequency_roots(const delays_1_1_1_params *p,
+    double omega[DELAYS_1_1_1_MAX_FREQUENCIES], int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status
+        : hb_frequency_roots(&m, omega, DELAYS_1_1_1_MAX_FREQUENCIES, count);
+}
+
+hb_status delays_1_1_1_unstable_roots_at_zero_delay(const delays_1_1_1_params *p, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
+}
+
+hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
+    hb_crossing *out, int capacity, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
+}
+
+hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_max,
+    hb_crossing *critical)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
+}
+
+hb_status delays_1_1_1_unstable_root_count(const delays_1_1_1_params *p, double tau, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
+}
+
+hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
+    delays_1_1_1_hopf_result *out)
+{
+    hb_crossing x;
+    delays_1_1_1_hopf h, hd;
+    hb_status status;
+    int n0;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_critical_delay(p, tau_max, &x);
+    if (status == HB_OK) {
+        status = delays_1_1_1_hopf_coefficients(p, x.omega, x.tau, &h);
+    }
+    if (status == HB_OK) {
+        status = delays_1_1_1_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
+    }
+    if (status == HB_OK) {
+        status = delays_1_1_1_unstable_roots_at_zero_delay(p, &n0);
+    }
+    if (status != HB_OK) {
+        return status;
+    }
+    out->tau_c = x.tau;
+    out->omega_c = x.omega;
+    out->re_gamma = h.re_gamma;
+    out->im_gamma = h.im_gamma;
+    out->re_delta = h.re_delta;
+    out->im_delta = h.im_delta;
+    out->re_gamma_direct = hd.re_gamma;
+    out->im_gamma_direct = hd.im_gamma;
+    out->re_delta_direct = hd.re_delta;
+    out->im_delta_direct = hd.im_delta;
+    out->supercritical = h.re_delta < 0.0;
+    out->branch = x.branch;
+    out->unstable_roots_at_zero_delay = n0;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_unstable_root_count_batch(const delays_1_1_1_params *p, const double *tau,
+    int n, int *count, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = delays_1_1_1_unstable_root_count(&p[i], tau[i], &count[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_INVALID_PARAMETER : HB_OK;
+}
+
+hb_status delays_1_1_1_hopf_point_batch(const delays_1_1_1_params *p, int n, double tau_max,
+    delays_1_1_1_hopf_result *out, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = delays_1_1_1_hopf_point(&p[i], tau_max, &out[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_NO_CROSSING : HB_OK;
 }

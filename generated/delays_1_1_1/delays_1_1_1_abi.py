@@ -1,5 +1,5 @@
-# generated from templates/model/MODEL_abi.py.jinja — do not edit
-"""The ABI of delays_1_1_1.h as plain data, for the ctypes loader (derive.codegen.loader)."""
+# generated from derive/codegen/templates/model/MODEL_abi.py.jinja — do not edit
+"""The ABI of delays_1_1_1.h as plain data, for the ctypes loader (derive.backends.c)."""
 
 PREFIX = "delays_1_1_1"
 
@@ -35,7 +35,7 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "more than DELAYS_1_1_1_MAX_CROSSINGS crossings below tau_max",
+        "more than HB_MAX_CROSSINGS crossings below tau_max",
     ),
 }
 
@@ -58,11 +58,41 @@ STATES = (
     "v_1",
 )
 
-#: struct name -> ((field, C type), ...)
+#: the arguments of delays_1_1_1_rhs (phi(t) and the delayed signals, original time)
+RHS_INPUTS = (
+    "phi_0",
+    "phi_1",
+    "dphi_1",
+)
+
+#: the arguments of delays_1_1_1_control_torque (the delayed signals of the channels)
+CONTROL_INPUTS = (
+    "M_f_1",
+    "phi_1",
+    "dphi_1",
+)
+
+#: struct name -> ((field, C type), ...): the runtime's, then this model's
 STRUCTS = {
+    "hb_crossing": (
+        ("tau", "double"),
+        ("omega", "double"),
+        ("re_dlambda_dtau", "double"),
+        ("direction", "int"),
+        ("branch", "int"),
+    ),
+    "hb_on_axis": (
+        ("value_re", "double"),
+        ("value_im", "double"),
+        ("d_omega_re", "double"),
+        ("d_omega_im", "double"),
+        ("d_tau_re", "double"),
+        ("d_tau_im", "double"),
+    ),
     "delays_1_1_1_derived": (
         ("a", "double"),
         ("b", "double"),
+        ("r_0", "double"),
         ("F_r", "double"),
     ),
     "delays_1_1_1_characteristic": (
@@ -70,14 +100,6 @@ STRUCTS = {
         ("value_im", "double"),
         ("d_lambda_re", "double"),
         ("d_lambda_im", "double"),
-        ("d_tau_re", "double"),
-        ("d_tau_im", "double"),
-    ),
-    "delays_1_1_1_on_axis": (
-        ("value_re", "double"),
-        ("value_im", "double"),
-        ("d_omega_re", "double"),
-        ("d_omega_im", "double"),
         ("d_tau_re", "double"),
         ("d_tau_im", "double"),
     ),
@@ -96,18 +118,18 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
-    "delays_1_1_1_hopf_direct": (
-        ("re_gamma", "double"),
-        ("im_gamma", "double"),
-        ("re_delta", "double"),
-        ("im_delta", "double"),
+    "delays_1_1_1_rhs_derivatives": (
+        ("phi_ddot", "double"),
+        ("d_phi_0", "double"),
+        ("d_phi_1", "double"),
+        ("d_dphi_1", "double"),
     ),
-    "delays_1_1_1_crossing": (
-        ("tau", "double"),
-        ("omega", "double"),
-        ("re_dlambda_dtau", "double"),
-        ("direction", "int"),
-        ("branch", "int"),
+    "delays_1_1_1_scaled_rhs_derivatives": (
+        ("x_ddot", "double"),
+        ("d_x_0", "double"),
+        ("d_x_1", "double"),
+        ("d_v_1", "double"),
+        ("d_tau", "double"),
     ),
     "delays_1_1_1_hopf_result": (
         ("tau_c", "double"),
@@ -138,6 +160,7 @@ FUNCTIONS = {
         (
             "a",
             "b",
+            "r_0",
             "F_r",
         ),
     ),
@@ -191,7 +214,7 @@ FUNCTIONS = {
             "omega",
             "tau",
         ),
-        "delays_1_1_1_on_axis",
+        "hb_on_axis",
         None,
         (
             "value_re",
@@ -272,13 +295,92 @@ FUNCTIONS = {
             "omega_c",
             "tau_c",
         ),
-        "delays_1_1_1_hopf_direct",
+        "delays_1_1_1_hopf",
         None,
         (
             "re_gamma",
             "im_gamma",
             "re_delta",
             "im_delta",
+        ),
+    ),
+    "delays_1_1_1_steady_amplitude": (
+        False,
+        (
+            "Re_gamma",
+            "Re_Delta",
+            "tau",
+            "tau_c",
+        ),
+        None,
+        None,
+        (
+            "rho",
+        ),
+    ),
+    "delays_1_1_1_control_torque": (
+        True,
+        (
+            "M_f_1",
+            "phi_1",
+            "dphi_1",
+        ),
+        None,
+        None,
+        (
+            "Q",
+        ),
+    ),
+    "delays_1_1_1_foot_moment": (
+        True,
+        (
+            "varphi",
+        ),
+        None,
+        None,
+        (
+            "M_f",
+        ),
+    ),
+    "delays_1_1_1_plant_acceleration": (
+        True,
+        (
+            "varphi",
+            "Q",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "delays_1_1_1_rhs": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "dphi_1",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "delays_1_1_1_rhs_jacobian": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "dphi_1",
+        ),
+        "delays_1_1_1_rhs_derivatives",
+        None,
+        (
+            "phi_ddot",
+            "d_phi_0",
+            "d_phi_1",
+            "d_dphi_1",
         ),
     ),
     "delays_1_1_1_scaled_rhs": (
@@ -295,9 +397,26 @@ FUNCTIONS = {
             "x_ddot",
         ),
     ),
+    "delays_1_1_1_scaled_rhs_jacobian": (
+        True,
+        (
+            "x_0",
+            "x_1",
+            "v_1",
+            "tau",
+        ),
+        "delays_1_1_1_scaled_rhs_derivatives",
+        None,
+        (
+            "x_ddot",
+            "d_x_0",
+            "d_x_1",
+            "d_v_1",
+            "d_tau",
+        ),
+    ),
 }
 
-MAX_CROSSINGS = 100000
 FREQUENCY_DEGREE = 4
 ELIMINATION_DEGREE = 1
 MAX_FREQUENCIES = 2

@@ -1,9 +1,9 @@
-# generated from templates/model/MODEL_casadi.py.jinja — do not edit
-"""CasADi (SX) functions of the balance model "delays_1_1_1" (foot-pressure feedback at 1 tau, position and velocity feedback at 1 tau).
+# generated from derive/codegen/templates/model/MODEL_casadi.py.jinja — do not edit
+"""CasADi (SX) functions of the balance model "delays_1_1_1".
 
 Every builder returns a ``casadi.Function``.  Functions of the physical parameters take
 ``p``, a 9-vector in the order of :data:`PARAMETERS` (k_t, mg, l, J_A, k_f, F, P, D, alpha,
-as ``derive.codegen.casadi_backend.pvec``), then ``A``, the acceleration gain K_a/J_A (a
+as ``derive.backends.casadi.pvec``), then ``A``, the acceleration gain K_a/J_A (a
 scalar, ignored unless the model has an acceleration channel), then the scalars named as in
 the C library (delays_1_1_1.h).  Complex quantities are split into real and imaginary parts.
 
@@ -13,7 +13,7 @@ The right-hand side of the full nonlinear model in scaled time T = t/tau is
 
 with inputs named ``p``, ``A``, ``x_0``, ``x_1``, ``v_1``, ``tau``
 (x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n); the states in the
-order of :data:`STATES`, which is ``derive.generalised.states``) and the one output
+order of :data:`STATES`, which is ``derive.models.derivation.states``) and the one output
 ``x_ddot`` = d^2phi/dT^2 (T), all scalars except ``p``.
 """
 
@@ -41,11 +41,11 @@ STATES = (
 
 
 def derived_parameters() -> ca.Function:
-    """Derived parameters a, b and F_r of the normalised equation.
+    """Derived parameters a, b, r_0 and F_r of the normalised equation.
 
-    Equation: after (7), (23).
+    Equation: after (3), (7), (23).
 
-    Inputs: p, A.  Outputs: a, b, F_r.
+    Inputs: p, A.  Outputs: a, b, r_0, F_r.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -55,18 +55,20 @@ def derived_parameters() -> ca.Function:
     J_A = p[3]
     k_f = p[4]
     F = p[5]
-    # output terms: 2 intermediate terms
+    # output terms: 3 intermediate terms
     u0 = 1/J_A
     u1 = 1/(k_f + k_t)
+    u2 = k_t*u1
     r_a = u0*(-k_t + l*mg)
     r_b = k_t**2*u0*u1
-    r_F_r = F*k_f*k_t*u1
+    r_r_0 = u2
+    r_F_r = F*k_f*u2
     return ca.Function(
         "derived_parameters",
         [p, A],
-        [r_a, r_b, r_F_r],
+        [r_a, r_b, r_r_0, r_F_r],
         ["p", "A"],
-        ["a", "b", "F_r"],
+        ["a", "b", "r_0", "F_r"],
     )
 
 
@@ -208,7 +210,8 @@ def characteristic_function() -> ca.Function:
 
 
 def characteristic_on_axis() -> ca.Function:
-    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+    Jacobian of Newton's method on D = 0).
 
     Equation: analogue of (8), (10), (11).
 
@@ -397,9 +400,10 @@ def d_subdivision() -> ca.Function:
 
 
 def hopf_coefficients() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+    the model's equation).
 
-    Equation: analogue of (33).
+    Equation: analogue of (32), (33).
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -417,203 +421,189 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 192 intermediate terms
-    u0 = tau_c**2
-    u1 = J_A*tau_c
-    u2 = k_f**2
-    u3 = omega_c*tau_c
-    u4 = ca.sin(u3)
-    u5 = u2*u4
-    u6 = k_t**2
-    u7 = u1*u6
-    u8 = J_A*k_f
-    u9 = 2*k_t
-    u10 = tau_c*u9
-    u11 = u10*u8
-    u12 = u1*u5 + u11*u4 + u4*u7
-    u13 = ca.cos(u3)
-    u14 = u13*u2
-    u15 = u1*u14 + u11*u13 + u13*u7
-    u16 = 1/(u12**2 + u15**2)
-    u17 = u16*u8
-    u18 = u15*u17
-    u19 = D*u0
-    u20 = 4*k_t*omega_c*u19
-    u21 = D*u2
-    u22 = J_A*u16
-    u23 = u15*u22
-    u24 = u0*u23
-    u25 = 2*omega_c
-    u26 = D*u6
-    u27 = k_f**4
-    u28 = J_A**2
-    u29 = u0*u28
-    u30 = u29*u4
-    u31 = k_t**4
-    u32 = u29*u31
-    u33 = 4*u30
-    u34 = k_t**3
-    u35 = k_f*u34
-    u36 = k_f**3
-    u37 = k_t*u36
-    u38 = 6*u29
-    u39 = u5*u6
-    u40 = u27*u30 + u32*u4 + u33*u35 + u33*u37 + u38*u39
-    u41 = tau_c**3
-    u42 = P*u41
-    u43 = u13*u27
-    u44 = u13*u34
-    u45 = 4*u29
-    u46 = u14*u6
-    u47 = k_f*u44*u45 + u13*u32 + u13*u37*u45 + u29*u43 + u38*u46
-    u48 = 1/(u40**2 + u47**2)
-    u49 = u28*u48
-    u50 = u42*u49
-    u51 = u40*u50
-    u52 = F*u41
-    u53 = u31*u49
-    u54 = k_f*u53
-    u55 = u27*u49
-    u56 = u40*u55
-    u57 = 4*u51
-    u58 = u2*u52
-    u59 = u34*u58
-    u60 = u40*u49
-    u61 = 3*u60
-    u62 = u52*u6
-    u63 = u36*u62
-    u64 = 6*u6
-    u65 = u2*u42*u64
-    u66 = 4*D*k_f*omega_c*u28*u34*u41*u47*u48 + 4*D*k_t*omega_c*u28*u36*u41*u47*u48 + 6*D*omega_c*u2*u28*u41*u47*u48*u6 + D*omega_c*u27*u28*u41*u47*u48 + D*omega_c*u28*u31*u41*u47*u48 + 3*F*J_A*k_f*u0*u12*u16*u6 + 3*F*J_A*k_t*u0*u12*u16*u2 + 6*J_A*P*k_f*k_t*u0*u12*u16 + 3*J_A*P*u0*u12*u16*u2 + 3*J_A*P*u0*u12*u16*u6 - k_t*u52*u56 - u18*u20 - u21*u24*u25 - u24*u25*u26 - u27*u51 - u31*u51 - u35*u57 - u37*u57 - u40*u52*u54 - u59*u61 - u60*u65 - u61*u63
-    u67 = u23*u42
-    u68 = u18*u9
-    u69 = u12*u22
-    u70 = omega_c*u41
-    u71 = u69*u70
-    u72 = u15*u16
-    u73 = J_A*k_t
-    u74 = D*u70
-    u75 = u12*u17
-    u76 = u75*u9
-    u77 = 2*D*J_A*k_f*k_t*u0*u15*u16 + D*J_A*u0*u15*u16*u2 + D*J_A*u0*u15*u16*u6 - u18*u62 - u2*u67 - u21*u71 - u26*u71 - u42*u68 - u58*u72*u73 - u6*u67 - u74*u76
-    u78 = u0*u69
-    u79 = u21*u78
-    u80 = u26*u78
-    u81 = u23*u70
-    u82 = F*J_A*k_f*u12*u16*u41*u6 + F*J_A*k_t*u12*u16*u2*u41 + 2*J_A*P*k_f*k_t*u12*u16*u41 + J_A*P*u12*u16*u2*u41 + J_A*P*u12*u16*u41*u6 + 2*omega_c*tau_c - u19*u76 - u21*u81 - u26*u81 - u68*u74 - u79 - u80
-    u83 = 1/(u77**2 + u82**2)
-    u84 = u82*u83
-    u85 = 1/(u73 + u8)
-    u86 = k_f*u85
-    u87 = l*mg
-    u88 = 6*u8
-    u89 = P*k_t
-    u90 = P*u2
-    u91 = 3*u24
-    u92 = P*u6
-    u93 = 3*u0
-    u94 = F*u93
-    u95 = u47*u50
-    u96 = u47*u52
-    u97 = 4*u95
-    u98 = u60*u74
-    u99 = u47*u49
-    u100 = 3*u99
-    u101 = k_t*u55*u96 + 2*tau_c*u86*u87 - u0*u72*u88*u89 + u10*u85*u87 - u10*u86 + u100*u59 + u100*u63 - u18*u6*u94 - u2*u72*u73*u94 - u20*u75 + u21*u60*u64*u70 - u25*u79 - u25*u80 + u27*u95 + u31*u95 + u35*u97 + 4*u35*u98 + u37*u97 + 4*u37*u98 + u40*u53*u74 + u54*u96 + u56*u74 + u65*u99 - u90*u91 - u91*u92
-    u102 = u77*u83
-    u103 = P**3
-    u104 = J_A**3
-    u105 = tau_c**5
-    u106 = alpha**2*u41
-    u107 = J_A*u106
-    u108 = 6*u107
-    u109 = u108*u31
-    u110 = 24*u106
-    u111 = u110*u8
-    u112 = u110*u36*u73
-    u113 = 36*u107
-    u114 = u108*u27*u4 + u109*u4 + u111*u34*u4 + u112*u4 + u113*u39
-    u115 = u108*u43 + u109*u13 + u111*u44 + u112*u13 + u113*u46
-    u116 = 1/(u114**2 + u115**2)
-    u117 = u104*u105*u116
-    u118 = 6*u117
-    u119 = u103*u118
-    u120 = u114*u27
-    u121 = u119*u31
-    u122 = 24*u35
-    u123 = u103*u117
-    u124 = u114*u123
-    u125 = 24*u37
-    u126 = P**2
-    u127 = F*k_f
-    u128 = 18*u117
-    u129 = u128*u31
-    u130 = u127*u129
-    u131 = F*u126
-    u132 = k_t*u131
-    u133 = u120*u128
-    u134 = D**3
-    u135 = omega_c**3
-    u136 = F**3
-    u137 = u136*u36
-    u138 = u118*u31
-    u139 = u114*u138
-    u140 = u118*u120
-    u141 = u136*u34
-    u142 = 36*u6
-    u143 = u142*u2
-    u144 = D**2*omega_c**2
-    u145 = P*u144
-    u146 = u117*u34
-    u147 = u114*u146
-    u148 = 54*u131
-    u149 = u36*u6
-    u150 = u114*u117
-    u151 = u129*u90
-    u152 = F**2
-    u153 = u114*u152
-    u154 = 36*P
-    u155 = u146*u36
-    u156 = u153*u155
-    u157 = u152*u92
-    u158 = u127*u144
-    u159 = F*u144
-    u160 = k_t*u159
-    u161 = u145*u150
-    u162 = F*u2
-    u163 = u144*u162*u34
-    u164 = u114*u128
-    u165 = u149*u159
-    u166 = u142*u150
-    u167 = u144*u90
-    u168 = 12*D*F*P*k_f*omega_c*u104*u105*u115*u116*u31 + 12*D*F*P*k_t*omega_c*u104*u105*u115*u116*u27 + 36*D*F*P*omega_c*u104*u105*u115*u116*u2*u34 + 36*D*F*P*omega_c*u104*u105*u115*u116*u36*u6 + 24*D*k_f*omega_c*u104*u105*u115*u116*u126*u34 + 24*D*k_t*omega_c*u104*u105*u115*u116*u126*u36 + 36*D*omega_c*u104*u105*u115*u116*u126*u2*u6 + 6*D*omega_c*u104*u105*u115*u116*u126*u27 + 6*D*omega_c*u104*u105*u115*u116*u126*u31 + 6*D*omega_c*u104*u105*u115*u116*u152*u2*u31 + 6*D*omega_c*u104*u105*u115*u116*u152*u27*u6 + 12*D*omega_c*u104*u105*u115*u116*u152*u34*u36 + 24*k_f*u104*u105*u115*u116*u134*u135*u34 + 24*k_t*u104*u105*u115*u116*u134*u135*u36 + 36*u104*u105*u115*u116*u134*u135*u2*u6 + 6*u104*u105*u115*u116*u134*u135*u27 + 6*u104*u105*u115*u116*u134*u135*u31 - u114*u121 - u114*u126*u130 - u119*u120 - u122*u124 - u122*u161 - u124*u125 - u124*u143 - u125*u161 - u132*u133 - u133*u157 - u137*u139 - u139*u145 - u139*u158 - u140*u141 - u140*u145 - u140*u160 - u147*u148*u2 - u148*u149*u150 - u151*u153 - u154*u156 - u163*u164 - u164*u165 - u166*u167
-    u169 = u87*u93/(6*u73 + u88)
-    u170 = u115*u27
-    u171 = u115*u123
-    u172 = omega_c*u140
-    u173 = D*u126
-    u174 = omega_c*u173
-    u175 = u115*u126
-    u176 = u128*u170
-    u177 = 12*D*omega_c
-    u178 = F*u117
-    u179 = u134*u135
-    u180 = u114*u179
-    u181 = u115*u138
-    u182 = u118*u170
-    u183 = u150*u174
-    u184 = u117*u180
-    u185 = 54*u175
-    u186 = u115*u152
-    u187 = omega_c*u21
-    u188 = u115*u117
-    u189 = u145*u188
-    u190 = u115*u128
-    u191 = F*u147*u154*u187 + P*u127*u150*u177*u31 - k_f*u169 - k_t*u169 + omega_c*u114*u154*u178*u26*u36 + u115*u121 + u119*u170 + u120*u177*u178*u89 + u122*u171 + u122*u183 + u122*u184 + u122*u189 + u125*u171 + u125*u183 + u125*u184 + u125*u189 + u126*u166*u187 + u130*u175 + u132*u176 + u137*u181 + u138*u180 + u139*u152*u187 + u139*u174 + u140*u179 + u141*u182 + u142*u167*u188 + u143*u171 + u143*u184 + u145*u181 + u145*u182 + u146*u162*u185 + u149*u178*u185 + u151*u186 + u152*u172*u26 + u154*u155*u186 + u156*u177 + u157*u176 + u158*u181 + u160*u182 + u163*u190 + u165*u190 + u172*u173
-    r_re_gamma = u101*u102 + u66*u84
-    r_im_gamma = -u101*u84 + u102*u66
-    r_re_delta = u102*u191 + u168*u84
-    r_im_delta = u102*u168 - u191*u84
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms
+    t0_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    # coefficient of R'(T_1) in the secular terms (31): 16 intermediate terms
+    t1_0 = k_f**2
+    t1_1 = k_t**2
+    t1_2 = 2*k_f*k_t
+    t1_3 = 1/(t1_0 + t1_1 + t1_2)
+    t1_4 = cos_1Omega*t1_3
+    t1_5 = t1_0*t1_4
+    t1_6 = tau_c**2
+    t1_7 = P*t1_6
+    t1_8 = t1_1*t1_4
+    t1_9 = t1_2*t1_4
+    t1_10 = sin_1Omega*t1_3
+    t1_11 = t1_10*t1_6
+    t1_12 = D*omega_c
+    t1_13 = F*t1_6
+    t1_14 = D*t1_10*tau_c
+    t1_15 = t1_12*t1_6
+    rdot_re = (2*D*cos_1Omega*k_f*k_t*t1_3*tau_c + D*cos_1Omega*t1_0*t1_3*tau_c + D*cos_1Omega*t1_1*t1_3*tau_c
+        - k_f*t1_13*t1_8 - k_t*t1_13*t1_5 - t1_0*t1_11*t1_12 - t1_1*t1_11*t1_12 - t1_11*t1_12*t1_2 - t1_5*t1_7
+        - t1_7*t1_8 - t1_7*t1_9)
+    rdot_im = (F*k_f*sin_1Omega*t1_1*t1_3*t1_6 + F*k_t*sin_1Omega*t1_0*t1_3*t1_6 + 2*P*k_f*k_t*sin_1Omega*t1_3*t1_6
+        + P*sin_1Omega*t1_0*t1_3*t1_6 + P*sin_1Omega*t1_1*t1_3*t1_6 + 2*omega_c*tau_c - t1_0*t1_14 - t1_1*t1_14
+        - t1_14*t1_2 - t1_15*t1_5 - t1_15*t1_8 - t1_15*t1_9)
+    # coefficient of mu_1 R (the linear part): 39 intermediate terms
+    t2_0 = 1/(J_A*k_f + J_A*k_t)
+    t2_1 = 2*k_f
+    t2_2 = l*mg*t2_0*tau_c
+    t2_3 = k_f**2
+    t2_4 = k_t**2
+    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
+    t2_6 = k_f**4
+    t2_7 = k_t**4
+    t2_8 = k_t**3
+    t2_9 = 4*k_f
+    t2_10 = t2_8*t2_9
+    t2_11 = k_f**3
+    t2_12 = 4*k_t*t2_11
+    t2_13 = 6*t2_3*t2_4
+    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
+    t2_15 = P*t2_14
+    t2_16 = cos_1Omega*t2_15
+    t2_17 = D*omega_c
+    t2_18 = t2_14*t2_6
+    t2_19 = sin_1Omega*t2_18
+    t2_20 = t2_14*t2_7
+    t2_21 = sin_1Omega*t2_17
+    t2_22 = F*cos_1Omega
+    t2_23 = k_f*t2_20
+    t2_24 = t2_14*t2_21
+    t2_25 = 3*cos_1Omega
+    t2_26 = F*t2_14
+    t2_27 = t2_26*t2_8
+    t2_28 = t2_11*t2_26
+    t2_29 = t2_5*tau_c
+    t2_30 = P*t2_29
+    t2_31 = 3*sin_1Omega
+    t2_32 = t2_3*t2_31
+    t2_33 = cos_1Omega*t2_17
+    t2_34 = 2*t2_29*t2_33
+    t2_35 = t2_31*t2_4
+    t2_36 = F*k_t
+    t2_37 = sin_1Omega*t2_15
+    t2_38 = t2_14*t2_33
+    mu_re = (4*D*k_f*k_t*omega_c*sin_1Omega*t2_5*tau_c + 2*D*omega_c*sin_1Omega*t2_3*t2_5*tau_c
+        + 2*D*omega_c*sin_1Omega*t2_4*t2_5*tau_c + 3*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_1Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_1Omega*t2_3*t2_5*tau_c
+        + 3*P*cos_1Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - k_t*t2_18*t2_22 - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16
+        - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19
+        - t2_20*t2_21 - t2_22*t2_23 - t2_25*t2_27*t2_3 - t2_25*t2_28*t2_4)
+    mu_im = (-F*k_f*t2_29*t2_35 + F*sin_1Omega*t2_23 - 6*k_f*k_t*sin_1Omega*t2_30 + k_t*t2_29*t2_33*t2_9 + t2_10*t2_37
+        - t2_10*t2_38 + t2_12*t2_37 - t2_12*t2_38 + t2_13*t2_37 - t2_13*t2_38 - t2_18*t2_33 + t2_19*t2_36 - t2_20*t2_33
+        + t2_27*t2_32 + t2_28*t2_35 - t2_29*t2_32*t2_36 + t2_3*t2_34 - t2_30*t2_31*t2_4 - t2_30*t2_32 + t2_34*t2_4
+        + t2_37*t2_6 + t2_37*t2_7)
+    # coefficient of R^2 conj(R) (the cubic form): 85 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 2*J_A
+    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
+    t3_3 = alpha**2
+    t3_4 = k_f**4
+    t3_5 = k_t**4
+    t3_6 = 4*t3_3
+    t3_7 = k_t**3
+    t3_8 = k_f*t3_7
+    t3_9 = k_f**3
+    t3_10 = k_t*t3_9
+    t3_11 = k_t**2
+    t3_12 = k_f**2
+    t3_13 = 6*t3_12
+    t3_14 = t3_11*t3_13
+    t3_15 = J_A**2/(t3_10*t3_6 + t3_14*t3_3 + t3_3*t3_4 + t3_3*t3_5 + t3_6*t3_8)
+    t3_16 = t3_0*t3_15
+    t3_17 = P**3*t3_16
+    t3_18 = cos_1Omega*t3_4
+    t3_19 = t3_17*t3_5
+    t3_20 = cos_1Omega*t3_17
+    t3_21 = 4*t3_20
+    t3_22 = sin_1Omega*t3_4
+    t3_23 = t3_16*t3_22
+    t3_24 = P**2
+    t3_25 = D*omega_c
+    t3_26 = t3_24*t3_25
+    t3_27 = sin_1Omega*t3_5
+    t3_28 = t3_16*t3_27
+    t3_29 = D**3*omega_c**3
+    t3_30 = t3_16*t3_29
+    t3_31 = cos_1Omega*t3_5
+    t3_32 = F**3*t3_16
+    t3_33 = t3_32*t3_9
+    t3_34 = t3_32*t3_7
+    t3_35 = F*t3_24
+    t3_36 = 3*t3_35
+    t3_37 = k_f*t3_0*t3_15
+    t3_38 = t3_31*t3_37
+    t3_39 = k_t*t3_0*t3_15
+    t3_40 = t3_18*t3_39
+    t3_41 = t3_27*t3_37
+    t3_42 = F*P*t3_25
+    t3_43 = 2*t3_42
+    t3_44 = t3_22*t3_39
+    t3_45 = t3_16*t3_18
+    t3_46 = D**2*omega_c**2
+    t3_47 = P*t3_46
+    t3_48 = t3_16*t3_31
+    t3_49 = 4*t3_8
+    t3_50 = sin_1Omega*t3_16
+    t3_51 = t3_26*t3_50
+    t3_52 = 4*t3_10
+    t3_53 = sin_1Omega*t3_30
+    t3_54 = 9*t3_35
+    t3_55 = t3_16*t3_7
+    t3_56 = cos_1Omega*t3_55
+    t3_57 = t3_12*t3_56
+    t3_58 = cos_1Omega*t3_16
+    t3_59 = t3_11*t3_9
+    t3_60 = t3_54*t3_59
+    t3_61 = F**2
+    t3_62 = P*t3_61
+    t3_63 = 3*t3_62
+    t3_64 = t3_12*t3_48
+    t3_65 = t3_56*t3_9
+    t3_66 = 6*t3_62
+    t3_67 = t3_11*t3_63
+    t3_68 = t3_25*t3_61
+    t3_69 = t3_12*t3_28
+    t3_70 = t3_11*t3_68
+    t3_71 = F*t3_46
+    t3_72 = sin_1Omega*t3_55
+    t3_73 = t3_13*t3_42
+    t3_74 = 6*t3_42*t3_59
+    t3_75 = t3_72*t3_9
+    t3_76 = 2*t3_68
+    t3_77 = t3_47*t3_58
+    t3_78 = 3*t3_71
+    t3_79 = t3_59*t3_78
+    t3_80 = sin_1Omega*t3_17
+    t3_81 = t3_26*t3_58
+    t3_82 = cos_1Omega*t3_30
+    t3_83 = t3_12*t3_72
+    t3_84 = t3_47*t3_50
+    cubic_re = (-cos_1Omega*t3_19 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_14*t3_20 - t3_14*t3_51
+        - t3_14*t3_53 - t3_14*t3_77 - t3_17*t3_18 - t3_18*t3_34 - t3_21*t3_8 - t3_23*t3_26 - t3_23*t3_29 - t3_23*t3_70
+        - t3_26*t3_28 - t3_27*t3_30 - t3_31*t3_33 - t3_36*t3_38 - t3_36*t3_40 - t3_38*t3_71 - t3_40*t3_71 - t3_41*t3_43
+        - t3_43*t3_44 - t3_45*t3_47 - t3_45*t3_67 - t3_47*t3_48 - t3_49*t3_51 - t3_49*t3_53 - t3_49*t3_77 - t3_50*t3_74
+        - t3_51*t3_52 - t3_52*t3_53 - t3_52*t3_77 - t3_54*t3_57 - t3_57*t3_78 - t3_58*t3_60 - t3_58*t3_79 - t3_63*t3_64
+        - t3_65*t3_66 - t3_68*t3_69 - t3_72*t3_73 - t3_75*t3_76)
+    cubic_im = (sin_1Omega*t3_19 + t3_14*t3_80 - t3_14*t3_81 - t3_14*t3_82 + t3_14*t3_84 + t3_17*t3_22 - t3_18*t3_30
+        + t3_22*t3_34 + t3_23*t3_47 + t3_23*t3_67 - t3_26*t3_45 - t3_26*t3_48 + t3_27*t3_33 + t3_28*t3_47 - t3_30*t3_31
+        + t3_36*t3_41 + t3_36*t3_44 - t3_38*t3_43 - t3_40*t3_43 + t3_41*t3_71 + t3_44*t3_71 - t3_45*t3_70 + t3_49*t3_80
+        - t3_49*t3_81 - t3_49*t3_82 + t3_49*t3_84 + t3_50*t3_60 + t3_50*t3_79 + t3_52*t3_80 - t3_52*t3_81 - t3_52*t3_82
+        + t3_52*t3_84 + t3_54*t3_83 - t3_56*t3_73 - t3_58*t3_74 + t3_63*t3_69 - t3_64*t3_68 - t3_65*t3_76 + t3_66*t3_75
+        + t3_78*t3_83)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re)
+    r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im)
+    r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re)
+    r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im)
     return ca.Function(
         "hopf_coefficients",
         [p, A, omega_c, tau_c],
@@ -624,9 +614,10 @@ def hopf_coefficients() -> ca.Function:
 
 
 def hopf_coefficients_direct() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+    differentiation, centre-manifold projection).
 
-    Equation: (19), (8)-like.
+    Equation: (19) and the centre-manifold projection.
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -644,63 +635,174 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 52 intermediate terms
-    u0 = omega_c*tau_c
-    u1 = ca.cos(u0)
-    u2 = 2*omega_c
-    u3 = D*u0 - u1*u2
-    u4 = ca.sin(u0)
-    u5 = k_f + k_t
-    u6 = 1/u5
-    u7 = F*k_f*k_t
-    u8 = u6*u7
-    u9 = -D + P*tau_c + tau_c*u8 + u2*u4
-    u10 = 1/(u3**2 + u9**2)
-    u11 = -P - u8
-    u12 = D*omega_c
-    u13 = u10*u12
-    u14 = P*u5 + u7
-    u15 = u14**2
-    u16 = omega_c**2
-    u17 = D**2*u16*u5**2
-    u18 = u15 - u17
-    u19 = u12*u5
-    u20 = 2*D*omega_c*u15*u5 - u18*u19
-    u21 = 2*u14*u17 + u14*u18
-    u22 = 2*J_A**3/(alpha**2*u5**3)
-    u23 = u22*(u1*u20 - u21*u4)
-    u24 = k_f*u23 + k_t*u23
-    u25 = tau_c**2
-    u26 = J_A*u25
-    u27 = l*mg
-    u28 = k_f*u27
-    u29 = k_t*u27
-    u30 = u25*(k_f*k_t - u28 - u29)
-    u31 = u16*u26
-    u32 = u4*u5
-    u33 = u30*u4 - u31*u32
-    u34 = u19*u26 + u33
-    u35 = u1*u5
-    u36 = u1*u30 - u31*u35
-    u37 = u14*u26 + u36
-    u38 = 1/J_A
-    u39 = u38*u6
-    u40 = 2*u39
-    u41 = 2*J_A*u0
-    u42 = u33 + u35*u41
-    u43 = D*J_A*tau_c*u5 - u32*u41 + u36
-    u44 = 2*u38*u6*(u1*u43 + u4*u42) - u40*(u1*u37 + u34*u4)
-    u45 = 2*u38*u6*(u1*u42 - u4*u43) - u40*(u1*u34 - u37*u4)
-    u46 = 1/(u44**2 + u45**2)
-    u47 = u45*u46
-    u48 = u22*(u1*u21 + u20*u4)
-    u49 = k_f*u48 + k_t*u48 - u28 - u29
-    u50 = u44*u46
-    u51 = u25*u39
-    r_re_gamma = u0*(u10*u11*u3 + u13*u9)
-    r_im_gamma = omega_c + u0*(u10*u11*u9 - u13*u3)
-    r_re_delta = u51*(u24*u47 + u49*u50)
-    r_im_delta = u51*(u24*u50 - u47*u49)
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms
+    t0_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 8 intermediate terms
+    t1_0 = P*tau_c
+    t1_1 = D*sin_1Omega
+    t1_2 = omega_c*tau_c
+    t1_3 = F*k_f*k_t/(k_f + k_t)
+    t1_4 = t1_3*tau_c
+    t1_5 = P*omega_c
+    t1_6 = omega_c**2
+    t1_7 = omega_c*t1_3
+    D_lambda_re = D*cos_1Omega - cos_1Omega*t1_0 - cos_1Omega*t1_4 - t1_1*t1_2
+    D_lambda_im = -D*cos_1Omega*t1_2 + 2*omega_c + sin_1Omega*t1_0 + sin_1Omega*t1_4 - t1_1
+    D_tau_re = D*cos_1Omega*t1_6 - sin_1Omega*t1_5 - sin_1Omega*t1_7
+    D_tau_im = -cos_1Omega*t1_5 - cos_1Omega*t1_7 - t1_1*t1_6
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 90 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = k_f*t2_0
+    t2_2 = J_A*k_f
+    t2_3 = J_A*k_t
+    t2_4 = l*mg/(t2_2 + t2_3)
+    t2_5 = k_t*t2_0
+    t2_6 = J_A**3
+    t2_7 = k_f**4
+    t2_8 = alpha**2
+    t2_9 = J_A*t2_8
+    t2_10 = k_t**4
+    t2_11 = k_t**3
+    t2_12 = 4*t2_8
+    t2_13 = k_f**3
+    t2_14 = k_f**2
+    t2_15 = k_t**2
+    t2_16 = t2_14*t2_15
+    t2_17 = 1/(t2_10*t2_9 + t2_11*t2_12*t2_2 + t2_12*t2_13*t2_3 + 6*t2_16*t2_9 + t2_7*t2_9)
+    t2_18 = t2_17*t2_6
+    t2_19 = P**3*t2_18
+    t2_20 = cos_1Omega*t2_19
+    t2_21 = 2*t2_0
+    t2_22 = t2_21*t2_7
+    t2_23 = t2_10*t2_21
+    t2_24 = 8*t2_20
+    t2_25 = t2_1*t2_11
+    t2_26 = t2_13*t2_5
+    t2_27 = t2_18*t2_22
+    t2_28 = sin_1Omega*t2_27
+    t2_29 = P**2
+    t2_30 = D*omega_c
+    t2_31 = t2_29*t2_30
+    t2_32 = t2_18*t2_23
+    t2_33 = sin_1Omega*t2_32
+    t2_34 = cos_1Omega*t2_18
+    t2_35 = 6*t2_34
+    t2_36 = t2_10*t2_35
+    t2_37 = F*t2_29
+    t2_38 = t2_1*t2_37
+    t2_39 = t2_35*t2_7
+    t2_40 = t2_37*t2_5
+    t2_41 = t2_1*t2_10
+    t2_42 = sin_1Omega*t2_18
+    t2_43 = F*P*t2_30
+    t2_44 = t2_42*t2_43
+    t2_45 = 4*t2_44
+    t2_46 = t2_5*t2_7
+    t2_47 = D**3
+    t2_48 = omega_c**3
+    t2_49 = t2_47*t2_48
+    t2_50 = F**3
+    t2_51 = cos_1Omega*t2_50
+    t2_52 = t2_13*t2_32
+    t2_53 = t2_11*t2_27
+    t2_54 = 12*t2_0
+    t2_55 = t2_16*t2_54
+    t2_56 = 8*t2_25
+    t2_57 = t2_31*t2_42
+    t2_58 = 8*t2_26
+    t2_59 = D**2*omega_c**2
+    t2_60 = P*t2_59
+    t2_61 = 8*t2_49
+    t2_62 = t2_11*t2_34
+    t2_63 = t2_0*t2_14
+    t2_64 = 18*t2_37
+    t2_65 = t2_63*t2_64
+    t2_66 = t2_0*t2_15
+    t2_67 = t2_13*t2_66
+    t2_68 = t2_64*t2_67
+    t2_69 = F**2
+    t2_70 = P*t2_69
+    t2_71 = t2_63*t2_70
+    t2_72 = t2_13*t2_54
+    t2_73 = t2_70*t2_72
+    t2_74 = t2_66*t2_70
+    t2_75 = t2_11*t2_42
+    t2_76 = t2_30*t2_69
+    t2_77 = F*t2_59
+    t2_78 = 2*t2_77
+    t2_79 = t2_34*t2_78
+    t2_80 = t2_34*t2_60
+    t2_81 = t2_35*t2_77
+    t2_82 = sin_1Omega*t2_19
+    t2_83 = 8*t2_82
+    t2_84 = 6*t2_42
+    t2_85 = t2_10*t2_84
+    t2_86 = t2_7*t2_84
+    t2_87 = sin_1Omega*t2_50
+    t2_88 = t2_42*t2_78
+    t2_89 = t2_42*t2_60
+    cubic_re = (cos_1Omega*t2_27*t2_60 + cos_1Omega*t2_32*t2_60 + sin_1Omega*t2_32*t2_49 + 4*t2_0*t2_13*t2_75*t2_76
+        - t2_1*t2_4 + t2_11*t2_63*t2_81 + t2_14*t2_33*t2_76 + t2_14*t2_43*t2_54*t2_75 + t2_15*t2_28*t2_76
+        + t2_15*t2_44*t2_72 + t2_20*t2_22 + t2_20*t2_23 + t2_20*t2_55 + t2_24*t2_25 + t2_24*t2_26 + t2_25*t2_42*t2_61
+        + t2_26*t2_42*t2_61 + t2_28*t2_31 + t2_28*t2_49 + t2_31*t2_33 + t2_34*t2_68 + t2_36*t2_38 + t2_36*t2_71
+        + t2_39*t2_40 + t2_39*t2_74 - t2_4*t2_5 + t2_41*t2_45 + t2_41*t2_79 + t2_42*t2_49*t2_55 + t2_45*t2_46
+        + t2_46*t2_79 + t2_51*t2_52 + t2_51*t2_53 + t2_55*t2_57 + t2_55*t2_80 + t2_56*t2_57 + t2_56*t2_80 + t2_57*t2_58
+        + t2_58*t2_80 + t2_62*t2_65 + t2_62*t2_73 + t2_67*t2_81)
+    cubic_im = (4*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_10*t2_17*t2_6
+        + 4*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_17*t2_6*t2_7 + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_14*t2_17*t2_6
+        + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_13*t2_15*t2_17*t2_6
+        + 8*D*cos_1Omega*k_f*omega_c*t2_0*t2_11*t2_17*t2_29*t2_6
+        + 8*D*cos_1Omega*k_t*omega_c*t2_0*t2_13*t2_17*t2_29*t2_6
+        + 2*D*cos_1Omega*omega_c*t2_0*t2_10*t2_14*t2_17*t2_6*t2_69 + 2*D*cos_1Omega*omega_c*t2_0*t2_10*t2_17*t2_29*t2_6
+        + 4*D*cos_1Omega*omega_c*t2_0*t2_11*t2_13*t2_17*t2_6*t2_69
+        + 12*D*cos_1Omega*omega_c*t2_0*t2_14*t2_15*t2_17*t2_29*t2_6
+        + 2*D*cos_1Omega*omega_c*t2_0*t2_15*t2_17*t2_6*t2_69*t2_7 + 2*D*cos_1Omega*omega_c*t2_0*t2_17*t2_29*t2_6*t2_7
+        + 8*cos_1Omega*k_f*t2_0*t2_11*t2_17*t2_47*t2_48*t2_6 + 8*cos_1Omega*k_t*t2_0*t2_13*t2_17*t2_47*t2_48*t2_6
+        + 2*cos_1Omega*t2_0*t2_10*t2_17*t2_47*t2_48*t2_6 + 12*cos_1Omega*t2_0*t2_14*t2_15*t2_17*t2_47*t2_48*t2_6
+        + 2*cos_1Omega*t2_0*t2_17*t2_47*t2_48*t2_6*t2_7 - t2_22*t2_82 - t2_23*t2_82 - t2_25*t2_83 - t2_26*t2_83
+        - t2_28*t2_60 - t2_33*t2_60 - t2_38*t2_85 - t2_40*t2_86 - t2_41*t2_88 - t2_42*t2_68 - t2_46*t2_88 - t2_52*t2_87
+        - t2_53*t2_87 - t2_55*t2_82 - t2_55*t2_89 - t2_56*t2_89 - t2_58*t2_89 - 6*t2_63*t2_75*t2_77 - t2_65*t2_75
+        - t2_67*t2_77*t2_84 - t2_71*t2_85 - t2_73*t2_75 - t2_74*t2_86)
+    # projection denominator 2 chi'(i Omega): 23 intermediate terms
+    t3_0 = J_A*k_f
+    t3_1 = J_A*k_t
+    t3_2 = 1/(t3_0 + t3_1)
+    t3_3 = 2*t3_2
+    t3_4 = cos_1Omega*t3_3
+    t3_5 = t3_0*t3_4
+    t3_6 = tau_c**2
+    t3_7 = P*t3_6
+    t3_8 = t3_1*t3_4
+    t3_9 = omega_c*t3_0
+    t3_10 = sin_1Omega*t3_3
+    t3_11 = D*t3_6
+    t3_12 = t3_10*t3_11
+    t3_13 = omega_c*t3_1
+    t3_14 = F*k_t*t3_6
+    t3_15 = D*t3_10*tau_c
+    t3_16 = t3_10*t3_7
+    t3_17 = cos_1Omega**2
+    t3_18 = 4*t3_2*tau_c
+    t3_19 = t3_18*t3_9
+    t3_20 = t3_13*t3_18
+    t3_21 = sin_1Omega**2
+    t3_22 = omega_c*t3_11
+    denominator_re = (2*D*J_A*cos_1Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_1Omega*k_t*t3_2*tau_c - t3_12*t3_13 - t3_12*t3_9
+        - t3_14*t3_5 - t3_5*t3_7 - t3_7*t3_8)
+    denominator_im = (t3_0*t3_10*t3_14 - t3_0*t3_15 + t3_0*t3_16 - t3_1*t3_15 + t3_1*t3_16 + t3_17*t3_19 + t3_17*t3_20
+        + t3_19*t3_21 + t3_20*t3_21 - t3_22*t3_5 - t3_22*t3_8)
+    # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
+    D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
+    denominator_mod2 = denominator_im**2 + denominator_re**2
+    # output terms: 2 intermediate terms
+    u0 = tau_c/D_lambda_mod2
+    u1 = 1/denominator_mod2
+    r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re)
+    r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im)
+    r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re)
+    r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im)
     return ca.Function(
         "hopf_coefficients_direct",
         [p, A, omega_c, tau_c],
@@ -710,10 +812,198 @@ def hopf_coefficients_direct() -> ca.Function:
     )
 
 
+def steady_amplitude() -> ca.Function:
+    """Steady amplitude (36) of the bifurcating periodic solution.
+
+    Equation: (36).
+    rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+
+    Inputs: Re_gamma, Re_Delta, tau, tau_c.  Outputs: rho.
+    """
+    Re_gamma = ca.SX.sym("Re_gamma")
+    Re_Delta = ca.SX.sym("Re_Delta")
+    tau = ca.SX.sym("tau")
+    tau_c = ca.SX.sym("tau_c")
+    # output terms: 0 intermediate terms
+    r_rho = 2*ca.sqrt(-Re_gamma*(tau - tau_c)/Re_Delta)
+    return ca.Function(
+        "steady_amplitude",
+        [Re_gamma, Re_Delta, tau, tau_c],
+        [r_rho],
+        ["Re_gamma", "Re_Delta", "tau", "tau_c"],
+        ["rho"],
+    )
+
+
+def control_torque() -> ca.Function:
+    """Delayed control torque Q of the model (saturated: tanh).
+
+    Equation: analogue of (5).
+    The delayed signals in, Q out: the control law of a sampled controller.
+
+    Inputs: p, A, M_f_1, phi_1, dphi_1.  Outputs: Q.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    M_f_1 = ca.SX.sym("M_f_1")
+    phi_1 = ca.SX.sym("phi_1")
+    dphi_1 = ca.SX.sym("dphi_1")
+    J_A = p[3]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 0 intermediate terms
+    r_Q = alpha*ca.tanh(J_A*(D*dphi_1 + F*M_f_1 + P*phi_1)/alpha)
+    return ca.Function(
+        "control_torque",
+        [p, A, M_f_1, phi_1, dphi_1],
+        [r_Q],
+        ["p", "A", "M_f_1", "phi_1", "dphi_1"],
+        ["Q"],
+    )
+
+
+def foot_moment() -> ca.Function:
+    """Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+
+    Equation: (4).
+
+    Inputs: p, A, varphi.  Outputs: M_f.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    k_t = p[0]
+    k_f = p[4]
+    # output terms: 0 intermediate terms
+    r_M_f = k_f*k_t*varphi/(k_f + k_t)
+    return ca.Function(
+        "foot_moment",
+        [p, A, varphi],
+        [r_M_f],
+        ["p", "A", "varphi"],
+        ["M_f"],
+    )
+
+
+def plant_acceleration() -> ca.Function:
+    """phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+
+    Equation: (3).
+    For a sampled controller that computes Q itself.
+
+    Inputs: p, A, varphi, Q.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    Q = ca.SX.sym("Q")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    # output terms: 1 intermediate terms
+    u0 = ca.sin(varphi)
+    r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t))
+    return ca.Function(
+        "plant_acceleration",
+        [p, A, varphi, Q],
+        [r_phi_ddot],
+        ["p", "A", "varphi", "Q"],
+        ["phi_ddot"],
+    )
+
+
+def rhs() -> ca.Function:
+    """Right-hand side phi'' of the full nonlinear model in original time t.
+
+    Equation: analogue of (3) with (4), (5).
+    For simulation: current and delayed states in, phi'' out.
+
+    Inputs: p, A, phi_0, phi_1, dphi_1.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    dphi_1 = ca.SX.sym("dphi_1")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 4 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = k_f*k_t
+    u2 = ca.sin(phi_0)
+    u3 = alpha*ca.tanh(J_A*(D*dphi_1 + F*phi_1*u0*u1 + P*phi_1)/alpha)
+    r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A
+    return ca.Function(
+        "rhs",
+        [p, A, phi_0, phi_1, dphi_1],
+        [r_phi_ddot],
+        ["p", "A", "phi_0", "phi_1", "dphi_1"],
+        ["phi_ddot"],
+    )
+
+
+def rhs_jacobian() -> ca.Function:
+    """phi'' and its Jacobian in the current and delayed states.
+
+    Equation: analogue of (3) with (4), (5).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, phi_0, phi_1, dphi_1.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_dphi_1.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    dphi_1 = ca.SX.sym("dphi_1")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 11 intermediate terms
+    u0 = k_f*k_t
+    u1 = ca.sin(phi_0)
+    u2 = 1/(k_f + k_t)
+    u3 = F*u0*u2
+    u4 = ca.tanh(J_A*(D*dphi_1 + P*phi_1 + phi_1*u3)/alpha)
+    u5 = alpha*u4
+    u6 = u2/J_A
+    u7 = l*mg*ca.cos(phi_0)
+    u8 = J_A*(1 - u4**2)
+    u9 = u8*(P + u3)
+    u10 = D*u8
+    r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0)
+    r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0)
+    r_d_phi_1 = u6*(-k_f*u9 - k_t*u9)
+    r_d_dphi_1 = u6*(-k_f*u10 - k_t*u10)
+    return ca.Function(
+        "rhs_jacobian",
+        [p, A, phi_0, phi_1, dphi_1],
+        [r_phi_ddot, r_d_phi_0, r_d_phi_1, r_d_dphi_1],
+        ["p", "A", "phi_0", "phi_1", "dphi_1"],
+        ["phi_ddot", "d_phi_0", "d_phi_1", "d_dphi_1"],
+    )
+
+
 def scaled_rhs() -> ca.Function:
     """Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
 
-    Equation: full model in scaled time.
+    Equation: analogue of (22).
     x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
 
     Inputs: p, A, x_0, x_1, v_1, tau.  Outputs: x_ddot.
@@ -750,6 +1040,71 @@ def scaled_rhs() -> ca.Function:
     )
 
 
+def scaled_rhs_jacobian() -> ca.Function:
+    """d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+
+    Equation: analogue of (22).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, x_0, x_1, v_1, tau.  Outputs: x_ddot, d_x_0, d_x_1, d_v_1, d_tau.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    x_0 = ca.SX.sym("x_0")
+    x_1 = ca.SX.sym("x_1")
+    v_1 = ca.SX.sym("v_1")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 27 intermediate terms
+    u0 = k_f*k_t
+    u1 = l*mg
+    u2 = u1*ca.sin(x_0)
+    u3 = k_f + k_t
+    u4 = F*u0
+    u5 = tau*u4
+    u6 = P*u3
+    u7 = tau*u6
+    u8 = D*u3*v_1 + u5*x_1 + u7*x_1
+    u9 = 1/alpha
+    u10 = 1/u3
+    u11 = J_A/tau
+    u12 = u10*u11
+    u13 = u12*u9
+    u14 = ca.tanh(u13*u8)
+    u15 = alpha*u14
+    u16 = k_f*u15 - k_f*u2 + k_t*u15 - k_t*u2 + u0*x_0
+    u17 = 1/J_A
+    u18 = tau**2
+    u19 = u10*u17*u18
+    u20 = u1*ca.cos(x_0)
+    u21 = 1 - u14**2
+    u22 = k_f*u21
+    u23 = u12*(u5 + u7)
+    u24 = k_t*u21
+    u25 = D*u11
+    u26 = alpha*(-J_A*u10*u8*u9/u18 + u13*(u4*x_1 + u6*x_1))
+    r_x_ddot = -u16*u19
+    r_d_x_0 = -u19*(k_f*k_t - k_f*u20 - k_t*u20)
+    r_d_x_1 = -u19*(u22*u23 + u23*u24)
+    r_d_v_1 = -u19*(u22*u25 + u24*u25)
+    r_d_tau = -2*tau*u10*u16*u17 - u19*(u22*u26 + u24*u26)
+    return ca.Function(
+        "scaled_rhs_jacobian",
+        [p, A, x_0, x_1, v_1, tau],
+        [r_x_ddot, r_d_x_0, r_d_x_1, r_d_v_1, r_d_tau],
+        ["p", "A", "x_0", "x_1", "v_1", "tau"],
+        ["x_ddot", "d_x_0", "d_x_1", "d_v_1", "d_tau"],
+    )
+
+
 #: every builder by name
 BUILDERS = {
     "derived_parameters": derived_parameters,
@@ -763,5 +1118,12 @@ BUILDERS = {
     "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
+    "steady_amplitude": steady_amplitude,
+    "control_torque": control_torque,
+    "foot_moment": foot_moment,
+    "plant_acceleration": plant_acceleration,
+    "rhs": rhs,
+    "rhs_jacobian": rhs_jacobian,
     "scaled_rhs": scaled_rhs,
+    "scaled_rhs_jacobian": scaled_rhs_jacobian,
 }

@@ -1,99 +1,77 @@
-/* generated from templates/model/MODEL.c.jinja — do not edit */
+/* generated from derive/codegen/templates/model/MODEL.c.jinja — do not edit */
 /**
  * @file delays_1_3_3.c
- * @brief Closed forms of the balance model "delays_1_3_3", printed from SymPy after CSE.
+ * @brief Closed forms of the balance model "delays_1_3_3", printed from SymPy after CSE,
+ *        and the binding of the runtime's root solving (hb_runtime.c) to them.
  */
 #include "delays_1_3_3.h"
 
 #include <math.h>
 #include <stddef.h>
 
-delays_1_3_3_status delays_1_3_3_check_parameters(const delays_1_3_3_params *p)
+hb_status delays_1_3_3_check_parameters(const delays_1_3_3_params *p)
 {
     if (p == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(p->k_t)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->mg)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->l)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->J_A)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->k_f)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->F)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->P)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->D)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->alpha)) {
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->alpha > 0.0)) { /* alpha > 0 */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->mg > 0.0)) { /* m g > 0 */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->l > 0.0)) { /* l > 0 */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t >= 0.0 && p->k_f >= 0.0)) { /* k_t >= 0 and k_f >= 0 */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t + p->k_f > 0.0)) { /* k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined) */
-        return DELAYS_1_3_3_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-const char *delays_1_3_3_status_message(delays_1_3_3_status status)
-{
-    switch (status) {
-    case DELAYS_1_3_3_OK:
-        return "success; every output is finite";
-    case DELAYS_1_3_3_INVALID_ARGUMENT:
-        return "a NULL pointer, or a scalar argument outside its domain";
-    case DELAYS_1_3_3_INVALID_PARAMETER:
-        return "the physical parameters have no meaning (delays_1_3_3_check_parameters)";
-    case DELAYS_1_3_3_NONFINITE:
-        return "the result overflowed or is undefined (division by zero) at this point";
-    case DELAYS_1_3_3_NO_SOLUTION:
-        return "the requested quantity does not exist here (e.g. (36) below tau_c)";
-    case DELAYS_1_3_3_NO_CROSSING:
-        return "no loss of stability for 0 < tau <= tau_max";
-    case DELAYS_1_3_3_BUFFER_TOO_SMALL:
-        return "more crossings than the buffer holds (count says how many)";
-    case DELAYS_1_3_3_LIMIT_REACHED:
-        return "more than DELAYS_1_3_3_MAX_CROSSINGS crossings below tau_max";
-    }
-    return "unknown status";
-}
-
-delays_1_3_3_status delays_1_3_3_derived_parameters(
+hb_status delays_1_3_3_derived_parameters(
     const delays_1_3_3_params *p,
     delays_1_3_3_derived *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -103,31 +81,34 @@ delays_1_3_3_status delays_1_3_3_derived_parameters(
     const double k_f = p->k_f;
     const double F = p->F;
 
-    /* output terms: 2 intermediate terms */
+    /* output terms: 3 intermediate terms */
     const double u0 = (1.0/J_A);
     const double u1 = (1.0/(k_f + k_t));
+    const double u2 = k_t*u1;
     const double r_a = u0*(-k_t + l*mg);
     const double r_b = (k_t*k_t)*u0*u1;
-    const double r_F_r = F*k_f*k_t*u1;
-    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_F_r))) {
-        return DELAYS_1_3_3_NONFINITE;
+    const double r_r_0 = u2;
+    const double r_F_r = F*k_f*u2;
+    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_r_0) && isfinite(r_F_r))) {
+        return HB_NONFINITE;
     }
     out->a = r_a;
     out->b = r_b;
+    out->r_0 = r_r_0;
     out->F_r = r_F_r;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_frequency_coefficients(
+hb_status delays_1_3_3_frequency_coefficients(
     const delays_1_3_3_params *p,
     double coefficients[13])
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -174,13 +155,18 @@ delays_1_3_3_status delays_1_3_3_frequency_coefficients(
     const double r_c_5 = 0.0;
     const double r_c_6 = -(D*D*D*D*D*D) + 6.0*c_ab*u3 - c_ab*u9 - u0*u11 + 6.0*u0*u4 - u10 - u4*u7 + 20.0*u8;
     const double r_c_7 = 0.0;
-    const double r_c_8 = 12.0*c_ab*u0*u4 - u0*u17 - u10*u18 - u11*u4 + 3.0*u12 + 15.0*u13 - u15 - u16 + 2.0*u2*u3 - 6.0*u2*u6 - u3*u5 + 3.0*u3*u6;
+    const double r_c_8 = 12.0*c_ab*u0*u4 - u0*u17 - u10*u18 - u11*u4 + 3.0*u12 + 15.0*u13 - u15 - u16 + 2.0*u2*u3
+        - 6.0*u2*u6 - u3*u5 + 3.0*u3*u6;
     const double r_c_9 = 0.0;
-    const double r_c_10 = 6.0*(c_ab*c_ab*c_ab*c_ab*c_ab) + 6.0*c_ab*u12 - 4.0*c_ab*u14 - u0*u19 + 4.0*u0*u2*u4 + 6.0*u0*u4*u6 - u1*u12 - u1*u13 - u10*u6 - u16*u18 - u17*u4 - u8*u9;
+    const double r_c_10 = 6.0*(c_ab*c_ab*c_ab*c_ab*c_ab) + 6.0*c_ab*u12 - 4.0*c_ab*u14 - u0*u19 + 4.0*u0*u2*u4
+        + 6.0*u0*u4*u6 - u1*u12 - u1*u13 - u10*u6 - u16*u18 - u17*u4 - u8*u9;
     const double r_c_11 = 0.0;
-    const double r_c_12 = -(P*P*P*P*P*P) + (c_ab*c_ab*c_ab*c_ab*c_ab*c_ab) + 2.0*u12*u2 + 3.0*u12*u6 - u13*u2 - u13*u5 - u15*u6 - u16*u6 - u19*u4;
-    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4) && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8) && isfinite(r_c_9) && isfinite(r_c_10) && isfinite(r_c_11) && isfinite(r_c_12))) {
-        return DELAYS_1_3_3_NONFINITE;
+    const double r_c_12 = -(P*P*P*P*P*P) + (c_ab*c_ab*c_ab*c_ab*c_ab*c_ab) + 2.0*u12*u2 + 3.0*u12*u6 - u13*u2 - u13*u5
+        - u15*u6 - u16*u6 - u19*u4;
+    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4)
+          && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8) && isfinite(r_c_9)
+          && isfinite(r_c_10) && isfinite(r_c_11) && isfinite(r_c_12))) {
+        return HB_NONFINITE;
     }
     coefficients[0] = r_c_0;
     coefficients[1] = r_c_1;
@@ -195,23 +181,23 @@ delays_1_3_3_status delays_1_3_3_frequency_coefficients(
     coefficients[10] = r_c_10;
     coefficients[11] = r_c_11;
     coefficients[12] = r_c_12;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_elimination_coefficients(
+hb_status delays_1_3_3_elimination_coefficients(
     const delays_1_3_3_params *p,
     double omega,
     double coefficients[6])
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -242,8 +228,9 @@ delays_1_3_3_status delays_1_3_3_elimination_coefficients(
     const double r_e_3 = 4.0*u4 + 4.0*u5;
     const double r_e_4 = -(F_r*F_r) + 4.0*F_r*P - 3.0*u0 - 3.0*u2;
     const double r_e_5 = F_r*c_ab + F_r*u1 - u4 - u5;
-    if (!(isfinite(r_e_0) && isfinite(r_e_1) && isfinite(r_e_2) && isfinite(r_e_3) && isfinite(r_e_4) && isfinite(r_e_5))) {
-        return DELAYS_1_3_3_NONFINITE;
+    if (!(isfinite(r_e_0) && isfinite(r_e_1) && isfinite(r_e_2) && isfinite(r_e_3) && isfinite(r_e_4)
+          && isfinite(r_e_5))) {
+        return HB_NONFINITE;
     }
     coefficients[0] = r_e_0;
     coefficients[1] = r_e_1;
@@ -251,31 +238,31 @@ delays_1_3_3_status delays_1_3_3_elimination_coefficients(
     coefficients[3] = r_e_3;
     coefficients[4] = r_e_4;
     coefficients[5] = r_e_5;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_characteristic_function(
+hb_status delays_1_3_3_characteristic_function(
     const delays_1_3_3_params *p,
     double tau,
     double lambda_re,
     double lambda_im,
     delays_1_3_3_characteristic *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -329,8 +316,9 @@ delays_1_3_3_status delays_1_3_3_characteristic_function(
     const double r_d_lambda_im = -D*u22 + 2.0*lambda_im + tau*u25 + u23*u29 - u28*u29;
     const double r_d_tau_re = -u13*(u11*u32 + u24*u31) - u19*u30 - u34*(u18*u21 + u33*u8);
     const double r_d_tau_im = -u13*(u11*u31 - u24*u32) - u27*u30 - u34*(u21*u26 - u22*u33);
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return DELAYS_1_3_3_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -338,27 +326,27 @@ delays_1_3_3_status delays_1_3_3_characteristic_function(
     out->d_lambda_im = r_d_lambda_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
+hb_status delays_1_3_3_characteristic_on_axis(
     const delays_1_3_3_params *p,
     double omega,
     double tau,
-    delays_1_3_3_on_axis *out)
+    hb_on_axis *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -392,8 +380,9 @@ delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
     const double r_d_omega_im = D*u3 - tau*u10 - u13*u4 - u2*u6;
     const double r_d_tau_re = 3.0*D*u0*u3 - omega*u12 - u11*u14;
     const double r_d_tau_im = -omega*u10 - 3.0*u0*u6 - u14*u4;
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return DELAYS_1_3_3_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -401,10 +390,10 @@ delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
     out->d_omega_im = r_d_omega_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_root_sensitivity(
+hb_status delays_1_3_3_root_sensitivity(
     const delays_1_3_3_params *p,
     double tau,
     double lambda_re,
@@ -412,21 +401,21 @@ delays_1_3_3_status delays_1_3_3_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau >= 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -461,23 +450,23 @@ delays_1_3_3_status delays_1_3_3_root_sensitivity(
     const double r_re_dlambda_dtau = -u19*u5 + u20*u21;
     const double r_im_dlambda_dtau = u19*u20 + u21*u5;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     *re_dlambda_dtau = r_re_dlambda_dtau;
     *im_dlambda_dtau = r_im_dlambda_dtau;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
+hb_status delays_1_3_3_zero_delay_polynomial(
     const delays_1_3_3_params *p,
     delays_1_3_3_quadratic *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -497,22 +486,22 @@ delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
     const double r_c_1 = D;
     const double r_c_0 = (F*k_t*u0 + P*u0 + P*u1 + k_f*k_t - k_f*u2 - k_t*u2)/(u0 + u1);
     if (!(isfinite(r_c_2) && isfinite(r_c_1) && isfinite(r_c_0))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     out->c_2 = r_c_2;
     out->c_1 = r_c_1;
     out->c_0 = r_c_0;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static)
+hb_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || P_static == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -527,30 +516,30 @@ delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, d
     const double u1 = (1.0/J_A);
     const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
     if (!(isfinite(r_P_static))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     *P_static = r_P_static;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_d_subdivision(
+hb_status delays_1_3_3_d_subdivision(
     const delays_1_3_3_params *p,
     double omega,
     double tau,
     delays_1_3_3_pd_point *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -575,31 +564,31 @@ delays_1_3_3_status delays_1_3_3_d_subdivision(
     const double r_P_boundary = u0*u3 + u3*u8 + u3*u9 - u6*cos(u4);
     const double r_D_boundary = (u0*u10 + u10*u8 + u10*u9 - u6*sin(u4))/omega;
     if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     out->P_boundary = r_P_boundary;
     out->D_boundary = r_D_boundary;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_hopf_coefficients(
+hb_status delays_1_3_3_hopf_coefficients(
     const delays_1_3_3_params *p,
     double omega_c,
     double tau_c,
     delays_1_3_3_hopf *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -612,280 +601,270 @@ delays_1_3_3_status delays_1_3_3_hopf_coefficients(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 241 intermediate terms */
-    const double u0 = (k_t*k_t);
-    const double u1 = (tau_c*tau_c);
-    const double u2 = omega_c*tau_c;
-    const double u3 = sin(u2);
-    const double u4 = (k_f*k_f);
-    const double u5 = J_A*tau_c;
-    const double u6 = u4*u5;
-    const double u7 = u0*u5;
-    const double u8 = J_A*k_f;
-    const double u9 = 2.0*k_t;
-    const double u10 = tau_c*u9;
-    const double u11 = u10*u8;
-    const double u12 = u11*u3 + u3*u6 + u3*u7;
-    const double u13 = cos(u2);
-    const double u14 = u11*u13 + u13*u6 + u13*u7;
-    const double u15 = (1.0/((u12*u12) + (u14*u14)));
-    const double u16 = 3.0*u2;
-    const double u17 = sin(u16);
-    const double u18 = u11*u17 + u17*u6 + u17*u7;
-    const double u19 = cos(u16);
-    const double u20 = u19*u4;
-    const double u21 = u11*u19 + u19*u7 + u20*u5;
-    const double u22 = (1.0/((u18*u18) + (u21*u21)));
-    const double u23 = u21*u22;
-    const double u24 = u1*u23;
-    const double u25 = D*omega_c;
-    const double u26 = k_t*u25;
-    const double u27 = 4.0*u26;
-    const double u28 = u1*u4;
-    const double u29 = J_A*u22;
-    const double u30 = u21*u29;
-    const double u31 = D*u30;
-    const double u32 = 2.0*omega_c;
-    const double u33 = u0*u1;
-    const double u34 = (k_t*k_t*k_t*k_t);
-    const double u35 = (tau_c*tau_c*tau_c);
-    const double u36 = u34*u35;
-    const double u37 = F*k_f;
-    const double u38 = u36*u37;
-    const double u39 = (k_f*k_f*k_f*k_f);
-    const double u40 = (J_A*J_A);
-    const double u41 = u1*u40;
-    const double u42 = u39*u41;
-    const double u43 = u34*u41;
-    const double u44 = (k_t*k_t*k_t);
-    const double u45 = 4.0*u41;
-    const double u46 = k_f*u45;
-    const double u47 = u44*u46;
-    const double u48 = (k_f*k_f*k_f);
-    const double u49 = k_t*u45;
-    const double u50 = u48*u49;
-    const double u51 = 6.0*u41;
-    const double u52 = u0*u4;
-    const double u53 = u51*u52;
-    const double u54 = u3*u42 + u3*u43 + u3*u47 + u3*u50 + u3*u53;
-    const double u55 = u13*u42 + u13*u43 + u13*u47 + u13*u50 + u13*u53;
-    const double u56 = u40/((u54*u54) + (u55*u55));
-    const double u57 = u54*u56;
-    const double u58 = u35*u39;
-    const double u59 = k_t*u58;
-    const double u60 = F*u57;
-    const double u61 = u4*u44;
-    const double u62 = 3.0*u35;
-    const double u63 = u60*u62;
-    const double u64 = u0*u48;
-    const double u65 = u17*u42 + u17*u43 + u17*u47 + u17*u50 + u17*u53;
-    const double u66 = u19*u39;
-    const double u67 = u19*u44;
-    const double u68 = u19*u48;
-    const double u69 = u0*u20;
-    const double u70 = u19*u43 + u41*u66 + u46*u67 + u49*u68 + u51*u69;
-    const double u71 = (1.0/((u65*u65) + (u70*u70)));
-    const double u72 = u40*u71;
-    const double u73 = P*u72;
-    const double u74 = u65*u73;
-    const double u75 = k_f*u35*u44;
-    const double u76 = 4.0*u74;
-    const double u77 = k_t*u35;
-    const double u78 = u48*u77;
-    const double u79 = u35*u52;
-    const double u80 = 6.0*u79;
-    const double u81 = 4.0*D*k_f*omega_c*u35*u40*u44*u70*u71 + 4.0*D*k_t*omega_c*u35*u40*u48*u70*u71 + 6.0*D*omega_c*u0*u35*u4*u40*u70*u71 + D*omega_c*u34*u35*u40*u70*u71 + D*omega_c*u35*u39*u40*u70*u71 + 3.0*F*J_A*k_f*u0*u1*u12*u15 + 3.0*F*J_A*k_t*u1*u12*u15*u4 + 6.0*J_A*P*k_f*k_t*u1*u18*u22 + 3.0*J_A*P*u0*u1*u18*u22 + 3.0*J_A*P*u1*u18*u22*u4 - u24*u27*u8 - u28*u31*u32 - u31*u32*u33 - u36*u74 - u38*u57 - u58*u74 - u59*u60 - u61*u63 - u63*u64 - u74*u80 - u75*u76 - u76*u78;
-    const double u82 = F*u14*u15;
-    const double u83 = u35*u8;
-    const double u84 = J_A*k_t;
-    const double u85 = u35*u84;
-    const double u86 = 6.0*u8;
-    const double u87 = P*u86;
-    const double u88 = 3.0*P;
-    const double u89 = u30*u35*u88;
-    const double u90 = u18*u22;
-    const double u91 = u25*u77*u86;
-    const double u92 = D*u18*u29;
-    const double u93 = omega_c*u62;
-    const double u94 = u92*u93;
-    const double u95 = 2.0*D*J_A*k_f*k_t*u1*u21*u22 + D*J_A*u0*u1*u21*u22 + D*J_A*u1*u21*u22*u4 - u0*u82*u83 - u0*u89 - u0*u94 - u23*u77*u87 - u4*u82*u85 - u4*u89 - u4*u94 - u90*u91;
-    const double u96 = u28*u92;
-    const double u97 = u33*u92;
-    const double u98 = u1*u8*u90;
-    const double u99 = u31*u93;
-    const double u100 = -D*u9*u98 + F*J_A*k_f*u0*u12*u15*u35 + F*J_A*k_t*u12*u15*u35*u4 + 6.0*J_A*P*k_f*k_t*u18*u22*u35 + 3.0*J_A*P*u0*u18*u22*u35 + 3.0*J_A*P*u18*u22*u35*u4 + 2.0*omega_c*tau_c - u0*u99 - u23*u91 - u4*u99 - u96 - u97;
-    const double u101 = (1.0/((u100*u100) + (u95*u95)));
-    const double u102 = u100*u101;
-    const double u103 = (1.0/(u8 + u84));
-    const double u104 = k_f*u103;
-    const double u105 = l*mg;
-    const double u106 = 3.0*u82;
-    const double u107 = u30*u88;
-    const double u108 = u55*u56;
-    const double u109 = F*u108;
-    const double u110 = u109*u62;
-    const double u111 = u70*u73;
-    const double u112 = u25*u65*u72;
-    const double u113 = 4.0*u111;
-    const double u114 = 4.0*u112;
-    const double u115 = -k_t*u24*u87 + 2.0*tau_c*u104*u105 + u10*u103*u105 - u10*u104 - u106*u28*u84 - u106*u33*u8 - u107*u28 - u107*u33 + u108*u38 + u109*u59 + u110*u61 + u110*u64 + u111*u36 + u111*u58 + u111*u80 + u112*u36 + u112*u58 + u112*u80 + u113*u75 + u113*u78 + u114*u75 + u114*u78 - u27*u98 - u32*u96 - u32*u97;
-    const double u116 = u101*u95;
-    const double u117 = (F*F);
-    const double u118 = (J_A*J_A*J_A);
-    const double u119 = (tau_c*tau_c*tau_c*tau_c*tau_c);
-    const double u120 = (alpha*alpha);
-    const double u121 = J_A*u120;
-    const double u122 = 6.0*u121;
-    const double u123 = u122*u58;
-    const double u124 = u122*u36;
-    const double u125 = 24.0*u44;
-    const double u126 = u120*u83;
-    const double u127 = u125*u126;
-    const double u128 = 24.0*u48;
-    const double u129 = u120*u85;
-    const double u130 = u128*u129;
-    const double u131 = 36.0*u121;
-    const double u132 = u131*u79;
-    const double u133 = (1.0/(u123 + u124 + u127 + u130 + u132));
-    const double u134 = u118*u119;
-    const double u135 = 6.0*u134;
-    const double u136 = u135*u34;
-    const double u137 = u117*u4;
-    const double u138 = u136*u137;
-    const double u139 = u13*u133;
-    const double u140 = u139*u25;
-    const double u141 = 12.0*u134;
-    const double u142 = u117*u48;
-    const double u143 = u141*u142*u44;
-    const double u144 = u135*u39;
-    const double u145 = u0*u117;
-    const double u146 = u144*u145;
-    const double u147 = (P*P);
-    const double u148 = u147*u37;
-    const double u149 = u148*u34;
-    const double u150 = u123*u3 + u124*u3 + u127*u3 + u130*u3 + u132*u3;
-    const double u151 = u123*u13 + u124*u13 + u127*u13 + u13*u130 + u13*u132;
-    const double u152 = (1.0/((u150*u150) + (u151*u151)));
-    const double u153 = u150*u152;
-    const double u154 = u141*u153;
-    const double u155 = F*u147;
-    const double u156 = k_t*u155;
-    const double u157 = u156*u39;
-    const double u158 = u136*u48;
-    const double u159 = (F*F*F);
-    const double u160 = u153*u159;
-    const double u161 = u144*u44;
-    const double u162 = u134*u155;
-    const double u163 = u162*u61;
-    const double u164 = 36.0*u153;
-    const double u165 = u162*u64;
-    const double u166 = (D*D);
-    const double u167 = (omega_c*omega_c);
-    const double u168 = u166*u167;
-    const double u169 = u168*u37;
-    const double u170 = u169*u34;
-    const double u171 = F*u168;
-    const double u172 = k_t*u171;
-    const double u173 = u172*u39;
-    const double u174 = u134*u171;
-    const double u175 = u164*u174;
-    const double u176 = (P*P*P);
-    const double u177 = u123*u17 + u124*u17 + u127*u17 + u130*u17 + u132*u17;
-    const double u178 = u122*u35*u66 + u124*u19 + 24.0*u126*u67 + 24.0*u129*u68 + u131*u35*u69;
-    const double u179 = (1.0/((u177*u177) + (u178*u178)));
-    const double u180 = u135*u179;
-    const double u181 = u176*u180;
-    const double u182 = u177*u39;
-    const double u183 = u181*u34;
-    const double u184 = k_f*u125;
-    const double u185 = u134*u179;
-    const double u186 = u176*u185;
-    const double u187 = u177*u186;
-    const double u188 = k_t*u128;
-    const double u189 = u136*u148;
-    const double u190 = 5.0*u2;
-    const double u191 = sin(u190);
-    const double u192 = u123*u191 + u124*u191 + u127*u191 + u130*u191 + u132*u191;
-    const double u193 = cos(u190);
-    const double u194 = u123*u193 + u124*u193 + u127*u193 + u130*u193 + u132*u193;
-    const double u195 = (1.0/((u192*u192) + (u194*u194)));
-    const double u196 = u192*u195;
-    const double u197 = u144*u156;
-    const double u198 = (D*D*D);
-    const double u199 = (omega_c*omega_c*omega_c);
-    const double u200 = 36.0*u52;
-    const double u201 = u180*u182;
-    const double u202 = P*u168;
-    const double u203 = u177*u34;
-    const double u204 = u180*u203;
-    const double u205 = 18.0*u196;
-    const double u206 = P*u137;
-    const double u207 = 12.0*u185;
-    const double u208 = u125*u142;
-    const double u209 = u177*u185;
-    const double u210 = u208*u209;
-    const double u211 = u145*u207;
-    const double u212 = u182*u211;
-    const double u213 = u202*u209;
-    const double u214 = 12.0*D*F*P*k_f*omega_c*u118*u119*u194*u195*u34 + 12.0*D*F*P*k_t*omega_c*u118*u119*u194*u195*u39 + 36.0*D*F*P*omega_c*u0*u118*u119*u194*u195*u48 + 36.0*D*F*P*omega_c*u118*u119*u194*u195*u4*u44 + 24.0*D*k_f*omega_c*u118*u119*u147*u178*u179*u44 + 24.0*D*k_t*omega_c*u118*u119*u147*u178*u179*u48 + 12.0*D*omega_c*u0*u117*u118*u119*u178*u179*u39 + 36.0*D*omega_c*u0*u118*u119*u147*u178*u179*u4 + 12.0*D*omega_c*u117*u118*u119*u178*u179*u34*u4 + 24.0*D*omega_c*u117*u118*u119*u178*u179*u44*u48 + 6.0*D*omega_c*u118*u119*u147*u178*u179*u34 + 6.0*D*omega_c*u118*u119*u147*u178*u179*u39 + 6.0*F*k_f*u118*u119*u166*u167*u192*u195*u34 + 6.0*F*k_t*u118*u119*u166*u167*u192*u195*u39 + 18.0*F*u0*u118*u119*u166*u167*u192*u195*u48 + 18.0*F*u118*u119*u166*u167*u192*u195*u4*u44 + 6.0*P*u0*u117*u118*u119*u133*u3*u39 + 6.0*P*u117*u118*u119*u133*u3*u34*u4 + 12.0*P*u117*u118*u119*u133*u3*u44*u48 - P*u210 - P*u212 + 24.0*k_f*u118*u119*u178*u179*u198*u199*u44 + 24.0*k_t*u118*u119*u178*u179*u198*u199*u48 + 36.0*u0*u118*u119*u178*u179*u198*u199*u4 + 6.0*u118*u119*u178*u179*u198*u199*u34 + 6.0*u118*u119*u178*u179*u198*u199*u39 - u138*u140 - u140*u143 - u140*u146 - u149*u154 - u154*u157 - u154*u170 - u154*u173 - u158*u160 - u160*u161 - u163*u164 - u163*u205 - u164*u165 - u165*u205 - u175*u61 - u175*u64 - u177*u183 - u181*u182 - u184*u187 - u184*u213 - u187*u188 - u187*u200 - u188*u213 - u189*u196 - u196*u197 - u200*u213 - u201*u202 - u202*u204 - u203*u206*u207;
-    const double u215 = 3.0*u1*u105/(6.0*u84 + u86);
-    const double u216 = P*u139;
-    const double u217 = u133*u25*u3;
-    const double u218 = u151*u152;
-    const double u219 = u141*u218;
-    const double u220 = u159*u218;
-    const double u221 = 36.0*u218;
-    const double u222 = u174*u221;
-    const double u223 = u178*u39;
-    const double u224 = u178*u186;
-    const double u225 = u147*u25;
-    const double u226 = u194*u195;
-    const double u227 = P*u141*u196;
-    const double u228 = u198*u199;
-    const double u229 = u209*u225;
-    const double u230 = P*u223;
-    const double u231 = u168*u180;
-    const double u232 = P*u178*u34;
-    const double u233 = u209*u228;
-    const double u234 = 18.0*u226;
-    const double u235 = u137*u207;
-    const double u236 = P*u178*u185;
-    const double u237 = 36.0*F*P*u134*u196*u25;
-    const double u238 = u168*u236;
-    const double u239 = u174*u234;
-    const double u240 = F*u227*u26*u39 - k_f*u215 - k_t*u215 + u136*u139*u206 - u136*u169*u226 + u138*u217 + u143*u216 + u143*u217 - u144*u172*u226 + u146*u216 + u146*u217 + u149*u219 + u157*u219 + u158*u220 + u161*u220 + u163*u221 + u163*u234 + u165*u221 + u165*u234 + u170*u219 + u173*u219 + u178*u183 + u180*u203*u228 + u181*u223 + u184*u209*u228 + u184*u224 + u184*u229 + u184*u238 + u188*u224 + u188*u229 + u188*u233 + u188*u238 + u189*u226 + u197*u226 + u200*u224 + u200*u229 + u200*u233 + u200*u238 + u201*u225 + u201*u228 + u203*u235*u25 + u204*u225 + u208*u236 + u210*u25 + u211*u230 + u212*u25 + u222*u61 + u222*u64 + u227*u25*u34*u37 + u230*u231 + u231*u232 + u232*u235 + u237*u61 + u237*u64 - u239*u61 - u239*u64;
-    const double r_re_gamma = u102*u81 + u115*u116;
-    const double r_im_gamma = -u102*u115 + u116*u81;
-    const double r_re_delta = u102*u214 + u116*u240;
-    const double r_im_delta = -u102*u240 + u116*u214;
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 3.0*t0_0;
+    const double t0_2 = 5.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_3Omega = cos(t0_1);
+    const double sin_3Omega = sin(t0_1);
+    const double cos_5Omega = cos(t0_2);
+    const double sin_5Omega = sin(t0_2);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms */
+    const double t1_0 = (k_f*k_f);
+    const double t1_1 = (k_t*k_t);
+    const double t1_2 = k_f*k_t;
+    const double t1_3 = 2.0*t1_2;
+    const double t1_4 = (1.0/(t1_0 + t1_1 + t1_3));
+    const double t1_5 = cos_3Omega*t1_4;
+    const double t1_6 = (tau_c*tau_c);
+    const double t1_7 = P*t1_6;
+    const double t1_8 = 6.0*t1_2;
+    const double t1_9 = t1_0*t1_5;
+    const double t1_10 = 3.0*t1_7;
+    const double t1_11 = F*cos_1Omega*t1_4;
+    const double t1_12 = t1_1*t1_6;
+    const double t1_13 = sin_3Omega*t1_4;
+    const double t1_14 = D*omega_c*t1_6*t1_8;
+    const double t1_15 = t1_0*t1_13;
+    const double t1_16 = 3.0*D*omega_c;
+    const double t1_17 = t1_16*t1_6;
+    const double t1_18 = t1_12*t1_16;
+    const double t1_19 = D*tau_c;
+    const double rdot_re = 2.0*D*cos_3Omega*k_f*k_t*t1_4*tau_c + D*cos_3Omega*t1_0*t1_4*tau_c
+        + D*cos_3Omega*t1_1*t1_4*tau_c - k_f*t1_11*t1_12 - k_t*t1_0*t1_11*t1_6 - t1_1*t1_10*t1_5 - t1_10*t1_9
+        - t1_13*t1_14 - t1_13*t1_18 - t1_15*t1_17 - t1_5*t1_7*t1_8;
+    const double rdot_im = F*k_f*sin_1Omega*t1_1*t1_4*t1_6 + F*k_t*sin_1Omega*t1_0*t1_4*t1_6
+        + 6.0*P*k_f*k_t*sin_3Omega*t1_4*t1_6 + 3.0*P*sin_3Omega*t1_0*t1_4*t1_6 + 3.0*P*sin_3Omega*t1_1*t1_4*t1_6
+        + 2.0*omega_c*tau_c - t1_1*t1_13*t1_19 - t1_13*t1_19*t1_3 - t1_14*t1_5 - t1_15*t1_19 - t1_17*t1_9 - t1_18*t1_5;
+
+    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
+    const double t2_0 = (1.0/(J_A*k_f + J_A*k_t));
+    const double t2_1 = 2.0*k_f;
+    const double t2_2 = l*mg*t2_0*tau_c;
+    const double t2_3 = (k_f*k_f);
+    const double t2_4 = (k_t*k_t);
+    const double t2_5 = (1.0/(k_t*t2_1 + t2_3 + t2_4));
+    const double t2_6 = (k_f*k_f*k_f*k_f);
+    const double t2_7 = (k_t*k_t*k_t*k_t);
+    const double t2_8 = (k_t*k_t*k_t);
+    const double t2_9 = 4.0*k_f;
+    const double t2_10 = t2_8*t2_9;
+    const double t2_11 = (k_f*k_f*k_f);
+    const double t2_12 = 4.0*k_t*t2_11;
+    const double t2_13 = 6.0*t2_3*t2_4;
+    const double t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7);
+    const double t2_15 = P*t2_14;
+    const double t2_16 = cos_3Omega*t2_15;
+    const double t2_17 = t2_14*t2_6;
+    const double t2_18 = D*omega_c;
+    const double t2_19 = sin_3Omega*t2_18;
+    const double t2_20 = t2_14*t2_7;
+    const double t2_21 = F*cos_1Omega;
+    const double t2_22 = k_f*t2_20;
+    const double t2_23 = k_t*t2_17;
+    const double t2_24 = t2_14*t2_19;
+    const double t2_25 = t2_14*t2_21;
+    const double t2_26 = 3.0*t2_3;
+    const double t2_27 = t2_26*t2_8;
+    const double t2_28 = 3.0*t2_4;
+    const double t2_29 = t2_11*t2_28;
+    const double t2_30 = t2_5*tau_c;
+    const double t2_31 = P*sin_3Omega*t2_30;
+    const double t2_32 = cos_3Omega*t2_18;
+    const double t2_33 = 2.0*t2_30*t2_32;
+    const double t2_34 = F*sin_1Omega;
+    const double t2_35 = t2_30*t2_34;
+    const double t2_36 = sin_3Omega*t2_15;
+    const double t2_37 = t2_14*t2_32;
+    const double t2_38 = t2_14*t2_34;
+    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_3Omega*t2_5*tau_c + 2.0*D*omega_c*sin_3Omega*t2_3*t2_5*tau_c
+        + 2.0*D*omega_c*sin_3Omega*t2_4*t2_5*tau_c + 3.0*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3.0*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6.0*P*cos_3Omega*k_f*k_t*t2_5*tau_c + 3.0*P*cos_3Omega*t2_3*t2_5*tau_c
+        + 3.0*P*cos_3Omega*t2_4*t2_5*tau_c + 2.0*k_f*k_t*t2_0*tau_c - 2.0*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16
+        - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19
+        - t2_19*t2_20 - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29;
+    const double mu_im = -6.0*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36
+        - t2_10*t2_37 + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34
+        + t2_23*t2_34 - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6
+        + t2_36*t2_7;
+
+    /* coefficient of R^2 conj(R) (the cubic form): 117 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 2.0*J_A;
+    const double t3_2 = (1.0/(k_f*t3_1 + k_t*t3_1));
+    const double t3_3 = (k_f*k_f*k_f*k_f);
+    const double t3_4 = (J_A*J_A);
+    const double t3_5 = (alpha*alpha);
+    const double t3_6 = (k_t*k_t*k_t*k_t);
+    const double t3_7 = 4.0*t3_5;
+    const double t3_8 = (k_t*k_t*k_t);
+    const double t3_9 = k_f*t3_8;
+    const double t3_10 = (k_f*k_f*k_f);
+    const double t3_11 = k_t*t3_10;
+    const double t3_12 = (k_t*k_t);
+    const double t3_13 = (k_f*k_f);
+    const double t3_14 = 6.0*t3_13;
+    const double t3_15 = t3_12*t3_14;
+    const double t3_16 = (1.0/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9));
+    const double t3_17 = t3_16*t3_4;
+    const double t3_18 = t3_0*t3_17;
+    const double t3_19 = (P*P*P)*t3_18;
+    const double t3_20 = cos_3Omega*t3_19;
+    const double t3_21 = 4.0*t3_20;
+    const double t3_22 = t3_18*t3_3;
+    const double t3_23 = sin_3Omega*t3_22;
+    const double t3_24 = (P*P);
+    const double t3_25 = D*omega_c;
+    const double t3_26 = t3_24*t3_25;
+    const double t3_27 = t3_18*t3_6;
+    const double t3_28 = sin_3Omega*t3_27;
+    const double t3_29 = F*t3_24;
+    const double t3_30 = t3_17*t3_29;
+    const double t3_31 = cos_5Omega*t3_30;
+    const double t3_32 = k_f*t3_0*t3_6;
+    const double t3_33 = k_t*t3_0*t3_3;
+    const double t3_34 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t3_35 = t3_27*t3_34;
+    const double t3_36 = (F*F*F);
+    const double t3_37 = cos_1Omega*t3_36;
+    const double t3_38 = t3_10*t3_27;
+    const double t3_39 = t3_22*t3_8;
+    const double t3_40 = 2.0*t3_30;
+    const double t3_41 = cos_1Omega*t3_40;
+    const double t3_42 = F*P*t3_25;
+    const double t3_43 = sin_5Omega*t3_42;
+    const double t3_44 = 2.0*t3_17;
+    const double t3_45 = t3_43*t3_44;
+    const double t3_46 = (D*D);
+    const double t3_47 = (omega_c*omega_c);
+    const double t3_48 = t3_46*t3_47;
+    const double t3_49 = cos_3Omega*t3_22;
+    const double t3_50 = P*t3_49;
+    const double t3_51 = P*t3_27;
+    const double t3_52 = cos_3Omega*t3_48;
+    const double t3_53 = (F*F);
+    const double t3_54 = cos_1Omega*t3_53;
+    const double t3_55 = t3_13*t3_51;
+    const double t3_56 = P*t3_54;
+    const double t3_57 = t3_12*t3_22;
+    const double t3_58 = t3_18*t3_9;
+    const double t3_59 = sin_3Omega*t3_26;
+    const double t3_60 = 4.0*t3_59;
+    const double t3_61 = t3_11*t3_18;
+    const double t3_62 = t3_18*t3_34;
+    const double t3_63 = sin_3Omega*t3_62;
+    const double t3_64 = 4.0*t3_63;
+    const double t3_65 = cos_1Omega*t3_29;
+    const double t3_66 = t3_18*t3_8;
+    const double t3_67 = t3_14*t3_66;
+    const double t3_68 = t3_10*t3_12*t3_18;
+    const double t3_69 = 6.0*t3_68;
+    const double t3_70 = 3.0*t3_29;
+    const double t3_71 = cos_5Omega*t3_70;
+    const double t3_72 = t3_13*t3_66;
+    const double t3_73 = t3_10*t3_66;
+    const double t3_74 = 2.0*t3_73;
+    const double t3_75 = cos_3Omega*t3_53;
+    const double t3_76 = 2.0*t3_75;
+    const double t3_77 = 4.0*P;
+    const double t3_78 = t3_73*t3_77;
+    const double t3_79 = 2.0*t3_53;
+    const double t3_80 = t3_12*t3_79;
+    const double t3_81 = sin_1Omega*t3_53;
+    const double t3_82 = t3_25*t3_81;
+    const double t3_83 = t3_13*t3_27;
+    const double t3_84 = t3_57*t3_81;
+    const double t3_85 = t3_13*t3_28*t3_79;
+    const double t3_86 = sin_3Omega*t3_53;
+    const double t3_87 = 4.0*t3_25*t3_73;
+    const double t3_88 = t3_23*t3_80;
+    const double t3_89 = t3_15*t3_18;
+    const double t3_90 = F*t3_48;
+    const double t3_91 = t3_17*t3_90;
+    const double t3_92 = 2.0*t3_91;
+    const double t3_93 = cos_1Omega*t3_92;
+    const double t3_94 = t3_52*t3_77;
+    const double t3_95 = cos_1Omega*t3_90;
+    const double t3_96 = sin_3Omega*t3_19;
+    const double t3_97 = 4.0*t3_96;
+    const double t3_98 = sin_5Omega*t3_30;
+    const double t3_99 = sin_1Omega*t3_36;
+    const double t3_100 = cos_3Omega*t3_26;
+    const double t3_101 = sin_1Omega*t3_40;
+    const double t3_102 = cos_5Omega*t3_42;
+    const double t3_103 = t3_102*t3_44;
+    const double t3_104 = P*t3_48;
+    const double t3_105 = 4.0*t3_100;
+    const double t3_106 = cos_3Omega*t3_62;
+    const double t3_107 = 4.0*t3_106;
+    const double t3_108 = sin_1Omega*t3_29;
+    const double t3_109 = sin_5Omega*t3_70;
+    const double t3_110 = t3_25*t3_54;
+    const double t3_111 = sin_1Omega*t3_92;
+    const double t3_112 = sin_5Omega*t3_91;
+    const double t3_113 = sin_3Omega*t3_104;
+    const double t3_114 = 4.0*t3_113;
+    const double t3_115 = sin_1Omega*t3_90;
+    const double t3_116 = 3.0*sin_5Omega*t3_90;
+    const double cubic_re = F*cos_5Omega*k_f*t3_0*t3_16*t3_4*t3_46*t3_47*t3_6
+        + F*cos_5Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_46*t3_47 + 3.0*F*cos_5Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_46*t3_47
+        + 3.0*F*cos_5Omega*t3_0*t3_13*t3_16*t3_4*t3_46*t3_47*t3_8 - P*t3_52*t3_89 + k_f*l*mg*t3_0*t3_2
+        + k_t*l*mg*t3_0*t3_2 - sin_3Omega*t3_35 - t3_11*t3_21 - t3_11*t3_64 - t3_15*t3_20 - t3_15*t3_63 - t3_20*t3_3
+        - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34 - t3_25*t3_84 - t3_25*t3_85 - t3_25*t3_88 - t3_26*t3_28
+        - t3_31*t3_32 - t3_31*t3_33 - t3_32*t3_41 - t3_32*t3_45 - t3_32*t3_93 - t3_33*t3_41 - t3_33*t3_45 - t3_33*t3_93
+        - t3_37*t3_38 - t3_37*t3_39 - t3_43*t3_67 - t3_43*t3_69 - t3_48*t3_50 - t3_50*t3_80 - t3_51*t3_52 - t3_54*t3_55
+        - t3_55*t3_76 - t3_56*t3_57 - t3_56*t3_74 - t3_58*t3_60 - t3_58*t3_94 - t3_59*t3_89 - t3_60*t3_61 - t3_61*t3_94
+        - t3_64*t3_9 - t3_65*t3_67 - t3_65*t3_69 - t3_67*t3_95 - t3_68*t3_71 - t3_69*t3_95 - t3_71*t3_72 - t3_74*t3_82
+        - t3_75*t3_78 - t3_82*t3_83 - t3_86*t3_87;
+    const double cubic_im = -P*t3_74*t3_81 - P*t3_84 + P*t3_85 + P*t3_88 - cos_3Omega*t3_35 - t3_100*t3_27
+        - t3_100*t3_89 + t3_101*t3_32 + t3_101*t3_33 - t3_102*t3_67 - t3_102*t3_69 - t3_103*t3_32 - t3_103*t3_33
+        + t3_104*t3_23 + t3_104*t3_28 - t3_105*t3_58 - t3_105*t3_61 - t3_106*t3_15 - t3_107*t3_11 - t3_107*t3_9
+        + t3_108*t3_67 + t3_108*t3_69 + t3_109*t3_68 + t3_109*t3_72 + t3_11*t3_97 + t3_110*t3_57 + t3_110*t3_74
+        + t3_110*t3_83 + t3_111*t3_32 + t3_111*t3_33 - t3_112*t3_32 - t3_112*t3_33 + t3_113*t3_89 + t3_114*t3_58
+        + t3_114*t3_61 + t3_115*t3_67 + t3_115*t3_69 - t3_116*t3_68 - t3_116*t3_72 + t3_15*t3_96 - t3_25*t3_49*t3_80
+        - t3_25*t3_76*t3_83 - t3_26*t3_49 + t3_3*t3_96 + t3_32*t3_98 + t3_33*t3_98 - t3_34*t3_49 + t3_38*t3_99
+        + t3_39*t3_99 - t3_55*t3_81 + t3_6*t3_96 - t3_75*t3_87 + t3_78*t3_86 + t3_9*t3_97;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re);
+    const double r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im);
+    const double r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re);
+    const double r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_hopf_coefficients_direct(
+hb_status delays_1_3_3_hopf_coefficients_direct(
     const delays_1_3_3_params *p,
     double omega_c,
     double tau_c,
-    delays_1_3_3_hopf_direct *out)
+    delays_1_3_3_hopf *out)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -898,89 +877,630 @@ delays_1_3_3_status delays_1_3_3_hopf_coefficients_direct(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 67 intermediate terms */
-    const double u0 = 3.0*P;
-    const double u1 = omega_c*tau_c;
-    const double u2 = 2.0*u1;
-    const double u3 = cos(u2);
-    const double u4 = k_f + k_t;
-    const double u5 = (1.0/u4);
-    const double u6 = F*k_f*k_t;
-    const double u7 = u5*u6;
-    const double u8 = u3*u7;
-    const double u9 = -u0 - u8;
-    const double u10 = 3.0*u1;
-    const double u11 = cos(u10);
-    const double u12 = 2.0*omega_c;
-    const double u13 = sin(u2);
-    const double u14 = u13*u7;
-    const double u15 = D*u10 + tau_c*u14 - u11*u12;
-    const double u16 = sin(u10);
-    const double u17 = -D + tau_c*u0 + tau_c*u8 + u12*u16;
-    const double u18 = (1.0/((u15*u15) + (u17*u17)));
-    const double u19 = D*omega_c;
-    const double u20 = u18*(-u14 - 3.0*u19);
-    const double u21 = cos(u1);
-    const double u22 = P*u4;
-    const double u23 = u19*u4;
-    const double u24 = u13*u23 + u22*u3 + u6;
-    const double u25 = (u24*u24);
-    const double u26 = -u13*u22 + u23*u3;
-    const double u27 = 2.0*u26;
-    const double u28 = -u26;
-    const double u29 = u25 - (u26*u26);
-    const double u30 = u25*u27 + u28*u29;
-    const double u31 = sin(u1);
-    const double u32 = -u24*u27*u28 + u24*u29;
-    const double u33 = 2.0*(J_A*J_A*J_A)/((alpha*alpha)*(u4*u4*u4));
-    const double u34 = u33*(u21*u30 - u31*u32);
-    const double u35 = k_f*u34 + k_t*u34;
-    const double u36 = (tau_c*tau_c);
-    const double u37 = J_A*u36;
-    const double u38 = u37*u6;
-    const double u39 = u3*u38;
-    const double u40 = (omega_c*omega_c)*u37*u4;
-    const double u41 = u11*u40;
-    const double u42 = l*mg;
-    const double u43 = k_f*u42;
-    const double u44 = k_t*u42;
-    const double u45 = u36*(k_f*k_t - u43 - u44);
-    const double u46 = u11*u45;
-    const double u47 = u22*u37 + u39 - u41 + u46;
-    const double u48 = u13*u38;
-    const double u49 = u16*u40;
-    const double u50 = u16*u45;
-    const double u51 = u23*u37 + u48 - u49 + u50;
-    const double u52 = (1.0/J_A);
-    const double u53 = u5*u52;
-    const double u54 = 6.0*u53;
-    const double u55 = J_A*u4;
-    const double u56 = u2*u55;
-    const double u57 = u11*u56 + 2.0*u48 - 3.0*u49 + 3.0*u50;
-    const double u58 = D*tau_c*u55 - u16*u56 + 2.0*u39 - 3.0*u41 + 3.0*u46;
-    const double u59 = 2.0*u5*u52*(u11*u58 + u16*u57) - u54*(u11*u47 + u16*u51);
-    const double u60 = 2.0*u5*u52*(u11*u57 - u16*u58) - u54*(u11*u51 - u16*u47);
-    const double u61 = (1.0/((u59*u59) + (u60*u60)));
-    const double u62 = u60*u61;
-    const double u63 = u33*(u21*u32 + u30*u31);
-    const double u64 = k_f*u63 + k_t*u63 - u43 - u44;
-    const double u65 = u59*u61;
-    const double u66 = u36*u53;
-    const double r_re_gamma = u1*(u15*u18*u9 - u17*u20);
-    const double r_im_gamma = omega_c + u1*(u15*u20 + u17*u18*u9);
-    const double r_re_delta = u66*(u35*u62 + u64*u65);
-    const double r_im_delta = u66*(u35*u65 - u62*u64);
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 2.0*t0_0;
+    const double t0_2 = 3.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_2Omega = cos(t0_1);
+    const double sin_2Omega = sin(t0_1);
+    const double cos_3Omega = cos(t0_2);
+    const double sin_3Omega = sin(t0_2);
+
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 14 intermediate terms */
+    const double t1_0 = 3.0*tau_c;
+    const double t1_1 = P*t1_0;
+    const double t1_2 = D*sin_3Omega;
+    const double t1_3 = omega_c*t1_0;
+    const double t1_4 = F*k_f*k_t/(k_f + k_t);
+    const double t1_5 = t1_4*tau_c;
+    const double t1_6 = P*omega_c;
+    const double t1_7 = 3.0*sin_2Omega;
+    const double t1_8 = cos_1Omega*t1_7;
+    const double t1_9 = 3.0*cos_2Omega;
+    const double t1_10 = sin_1Omega*t1_9;
+    const double t1_11 = (omega_c*omega_c);
+    const double t1_12 = D*t1_11;
+    const double t1_13 = omega_c*t1_4;
+    const double D_lambda_re = D*cos_3Omega - cos_1Omega*t1_5 - cos_3Omega*t1_1 - t1_2*t1_3;
+    const double D_lambda_im = -D*cos_3Omega*t1_3 + 2.0*omega_c + sin_1Omega*t1_5 + sin_3Omega*t1_1 - t1_2;
+    const double D_tau_re = 3.0*D*cos_1Omega*cos_2Omega*t1_11 - sin_1Omega*t1_12*t1_7 - sin_1Omega*t1_13 - t1_10*t1_6
+        - t1_6*t1_8;
+    const double D_tau_im = 3.0*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t1_13 - cos_1Omega*t1_6*t1_9 - t1_10*t1_12
+        - t1_12*t1_8;
+
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 210 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = k_f*t2_0;
+    const double t2_2 = J_A*k_f;
+    const double t2_3 = J_A*k_t;
+    const double t2_4 = l*mg/(t2_2 + t2_3);
+    const double t2_5 = k_t*t2_0;
+    const double t2_6 = (k_t*k_t*k_t*k_t);
+    const double t2_7 = 2.0*t2_0;
+    const double t2_8 = cos_1Omega*t2_7;
+    const double t2_9 = t2_6*t2_8;
+    const double t2_10 = (F*F*F);
+    const double t2_11 = (k_f*k_f*k_f);
+    const double t2_12 = (J_A*J_A*J_A);
+    const double t2_13 = (k_f*k_f*k_f*k_f);
+    const double t2_14 = (alpha*alpha);
+    const double t2_15 = J_A*t2_14;
+    const double t2_16 = (k_t*k_t*k_t);
+    const double t2_17 = 4.0*t2_14;
+    const double t2_18 = (k_f*k_f);
+    const double t2_19 = (k_t*k_t);
+    const double t2_20 = t2_18*t2_19;
+    const double t2_21 = (1.0/(t2_11*t2_17*t2_3 + t2_13*t2_15 + 6.0*t2_15*t2_20 + t2_15*t2_6 + t2_16*t2_17*t2_2));
+    const double t2_22 = t2_12*t2_21;
+    const double t2_23 = t2_11*t2_22;
+    const double t2_24 = t2_10*t2_23;
+    const double t2_25 = t2_13*t2_8;
+    const double t2_26 = t2_16*t2_22;
+    const double t2_27 = t2_10*t2_26;
+    const double t2_28 = (cos_2Omega*cos_2Omega*cos_2Omega);
+    const double t2_29 = (P*P*P)*t2_22;
+    const double t2_30 = t2_28*t2_29;
+    const double t2_31 = sin_1Omega*t2_13;
+    const double t2_32 = (sin_2Omega*sin_2Omega*sin_2Omega);
+    const double t2_33 = t2_29*t2_32;
+    const double t2_34 = t2_33*t2_7;
+    const double t2_35 = t2_34*t2_6;
+    const double t2_36 = (sin_2Omega*sin_2Omega);
+    const double t2_37 = cos_2Omega*t2_36;
+    const double t2_38 = t2_29*t2_37;
+    const double t2_39 = cos_1Omega*t2_30;
+    const double t2_40 = t2_1*t2_16;
+    const double t2_41 = 8.0*t2_40;
+    const double t2_42 = t2_11*t2_5;
+    const double t2_43 = 8.0*t2_42;
+    const double t2_44 = t2_31*t2_7;
+    const double t2_45 = t2_29*t2_44;
+    const double t2_46 = (cos_2Omega*cos_2Omega);
+    const double t2_47 = sin_2Omega*t2_46;
+    const double t2_48 = sin_1Omega*t2_6;
+    const double t2_49 = t2_48*t2_7;
+    const double t2_50 = t2_29*t2_47;
+    const double t2_51 = sin_1Omega*t2_33;
+    const double t2_52 = 8.0*t2_51;
+    const double t2_53 = t2_1*t2_48;
+    const double t2_54 = (P*P);
+    const double t2_55 = F*t2_54;
+    const double t2_56 = cos_2Omega*t2_55;
+    const double t2_57 = sin_2Omega*t2_22;
+    const double t2_58 = 4.0*t2_57;
+    const double t2_59 = t2_56*t2_58;
+    const double t2_60 = t2_31*t2_5;
+    const double t2_61 = cos_1Omega*t2_1;
+    const double t2_62 = t2_6*t2_61;
+    const double t2_63 = D*omega_c;
+    const double t2_64 = cos_2Omega*t2_63;
+    const double t2_65 = F*P;
+    const double t2_66 = t2_64*t2_65;
+    const double t2_67 = t2_57*t2_66;
+    const double t2_68 = 8.0*t2_67;
+    const double t2_69 = cos_1Omega*t2_13;
+    const double t2_70 = t2_5*t2_69;
+    const double t2_71 = t2_22*t2_32;
+    const double t2_72 = t2_25*t2_71;
+    const double t2_73 = t2_54*t2_63;
+    const double t2_74 = t2_71*t2_73;
+    const double t2_75 = t2_22*t2_44;
+    const double t2_76 = t2_28*t2_73;
+    const double t2_77 = t2_22*t2_49;
+    const double t2_78 = t2_46*t2_62;
+    const double t2_79 = t2_22*t2_55;
+    const double t2_80 = 6.0*t2_79;
+    const double t2_81 = t2_46*t2_80;
+    const double t2_82 = 2.0*t2_36*t2_79;
+    const double t2_83 = cos_1Omega*cos_2Omega;
+    const double t2_84 = 6.0*t2_0;
+    const double t2_85 = t2_6*t2_84;
+    const double t2_86 = (F*F);
+    const double t2_87 = P*t2_86;
+    const double t2_88 = t2_22*t2_87;
+    const double t2_89 = t2_18*t2_88;
+    const double t2_90 = t2_16*t2_86;
+    const double t2_91 = 12.0*t2_0;
+    const double t2_92 = t2_23*t2_91;
+    const double t2_93 = P*t2_92;
+    const double t2_94 = t2_19*t2_69;
+    const double t2_95 = cos_2Omega*t2_84;
+    const double t2_96 = t2_88*t2_95;
+    const double t2_97 = P*t2_49;
+    const double t2_98 = t2_57*t2_86;
+    const double t2_99 = t2_18*t2_98;
+    const double t2_100 = sin_1Omega*sin_2Omega;
+    const double t2_101 = t2_100*t2_90;
+    const double t2_102 = t2_0*t2_23;
+    const double t2_103 = 4.0*P;
+    const double t2_104 = t2_102*t2_103;
+    const double t2_105 = sin_2Omega*t2_19;
+    const double t2_106 = cos_1Omega*t2_38;
+    const double t2_107 = sin_1Omega*t2_50;
+    const double t2_108 = t2_103*t2_22;
+    const double t2_109 = F*t2_63;
+    const double t2_110 = t2_109*t2_46;
+    const double t2_111 = t2_108*t2_110;
+    const double t2_112 = t2_109*t2_36;
+    const double t2_113 = t2_108*t2_112;
+    const double t2_114 = (D*D*D);
+    const double t2_115 = (omega_c*omega_c*omega_c);
+    const double t2_116 = t2_114*t2_115;
+    const double t2_117 = t2_116*t2_71;
+    const double t2_118 = t2_116*t2_28;
+    const double t2_119 = t2_118*t2_22;
+    const double t2_120 = t2_20*t2_91;
+    const double t2_121 = t2_63*t2_99;
+    const double t2_122 = sin_2Omega*t2_90;
+    const double t2_123 = cos_1Omega*t2_23;
+    const double t2_124 = t2_63*t2_91;
+    const double t2_125 = t2_123*t2_124;
+    const double t2_126 = t2_63*t2_84*t2_98;
+    const double t2_127 = t2_64*t2_86;
+    const double t2_128 = cos_2Omega*t2_90;
+    const double t2_129 = sin_1Omega*t2_63;
+    const double t2_130 = t2_22*t2_25;
+    const double t2_131 = t2_47*t2_73;
+    const double t2_132 = t2_22*t2_9;
+    const double t2_133 = 8.0*t2_26;
+    const double t2_134 = t2_133*t2_61;
+    const double t2_135 = t2_32*t2_73;
+    const double t2_136 = 8.0*t2_5;
+    const double t2_137 = t2_123*t2_136;
+    const double t2_138 = t2_37*t2_73;
+    const double t2_139 = t2_1*t2_133;
+    const double t2_140 = sin_1Omega*t2_139;
+    const double t2_141 = t2_136*t2_23;
+    const double t2_142 = sin_1Omega*t2_141;
+    const double t2_143 = t2_18*t2_26;
+    const double t2_144 = t2_143*t2_91;
+    const double t2_145 = t2_100*t2_56;
+    const double t2_146 = t2_19*t2_92;
+    const double t2_147 = 24.0*t2_0*t2_143;
+    const double t2_148 = t2_63*t2_65*t2_83;
+    const double t2_149 = (D*D);
+    const double t2_150 = (omega_c*omega_c);
+    const double t2_151 = t2_149*t2_150;
+    const double t2_152 = P*t2_151;
+    const double t2_153 = t2_152*t2_28;
+    const double t2_154 = t2_44*t2_71;
+    const double t2_155 = t2_151*t2_97;
+    const double t2_156 = t2_116*t2_47;
+    const double t2_157 = t2_116*t2_32;
+    const double t2_158 = t2_136*t2_157;
+    const double t2_159 = t2_116*t2_37;
+    const double t2_160 = sin_1Omega*t2_118;
+    const double t2_161 = cos_1Omega*t2_55;
+    const double t2_162 = t2_143*t2_161;
+    const double t2_163 = 18.0*t2_46;
+    const double t2_164 = t2_0*t2_163;
+    const double t2_165 = t2_102*t2_19;
+    const double t2_166 = t2_161*t2_165;
+    const double t2_167 = t2_143*t2_36;
+    const double t2_168 = t2_167*t2_84;
+    const double t2_169 = 6.0*t2_36;
+    const double t2_170 = t2_129*t2_65;
+    const double t2_171 = sin_1Omega*t2_93;
+    const double t2_172 = t2_171*t2_19;
+    const double t2_173 = F*t2_151;
+    const double t2_174 = cos_2Omega*t2_173;
+    const double t2_175 = t2_174*t2_58;
+    const double t2_176 = cos_1Omega*t2_120;
+    const double t2_177 = sin_1Omega*t2_120;
+    const double t2_178 = t2_177*t2_22;
+    const double t2_179 = t2_173*t2_22;
+    const double t2_180 = 2.0*t2_179;
+    const double t2_181 = t2_180*t2_46;
+    const double t2_182 = t2_169*t2_179;
+    const double t2_183 = t2_152*t2_37;
+    const double t2_184 = t2_47*t2_75;
+    const double t2_185 = t2_155*t2_22;
+    const double t2_186 = t2_152*t2_32;
+    const double t2_187 = t2_176*t2_22;
+    const double t2_188 = t2_100*t2_174;
+    const double t2_189 = t2_152*t2_47;
+    const double t2_190 = cos_1Omega*t2_173;
+    const double t2_191 = t2_190*t2_46;
+    const double t2_192 = t2_143*t2_84;
+    const double t2_193 = 6.0*t2_165;
+    const double t2_194 = 18.0*t2_190;
+    const double t2_195 = t2_0*t2_167;
+    const double t2_196 = t2_165*t2_36;
+    const double t2_197 = t2_152*t2_71;
+    const double t2_198 = cos_1Omega*t2_33;
+    const double t2_199 = sin_1Omega*t2_30;
+    const double t2_200 = P*t2_19;
+    const double t2_201 = t2_19*t2_31;
+    const double t2_202 = cos_1Omega*t2_50;
+    const double t2_203 = sin_1Omega*t2_38;
+    const double t2_204 = t2_100*t2_66;
+    const double t2_205 = sin_1Omega*t2_55;
+    const double t2_206 = t2_165*t2_205;
+    const double t2_207 = sin_1Omega*t2_173;
+    const double t2_208 = t2_207*t2_46;
+    const double t2_209 = 18.0*t2_207;
+    const double cubic_re = cos_1Omega*t2_121*t2_85 - sin_1Omega*t2_35 + sin_2Omega*t2_147*t2_148 - t2_1*t2_4
+        - t2_101*t2_104 + 24.0*t2_102*t2_105*t2_148 + 4.0*t2_102*t2_128*t2_129 - t2_105*t2_75*t2_87 + t2_106*t2_120
+        + t2_106*t2_41 + t2_106*t2_43 - t2_107*t2_120 - t2_107*t2_41 - t2_107*t2_43 + t2_110*t2_172 + t2_111*t2_53
+        + t2_111*t2_60 - t2_112*t2_172 - t2_113*t2_53 - t2_113*t2_60 + t2_116*t2_72 + t2_117*t2_176 + t2_117*t2_9
+        + t2_118*t2_75 + t2_119*t2_177 + t2_119*t2_49 + t2_120*t2_39 - t2_120*t2_51 + t2_122*t2_125 + t2_123*t2_158
+        + t2_126*t2_94 + t2_127*t2_18*t2_77 + t2_127*t2_19*t2_75 + t2_130*t2_131 + t2_130*t2_153 + t2_130*t2_156
+        + t2_130*t2_183 + t2_131*t2_132 + t2_131*t2_134 + t2_131*t2_137 + t2_131*t2_187 + t2_132*t2_153 + t2_132*t2_156
+        + t2_132*t2_183 + t2_134*t2_135 + t2_134*t2_153 + t2_134*t2_156 + t2_134*t2_157 + t2_134*t2_183 + t2_135*t2_137
+        + t2_137*t2_153 + t2_137*t2_156 + t2_137*t2_183 + t2_138*t2_140 + t2_138*t2_142 + t2_138*t2_178 + t2_138*t2_75
+        + t2_138*t2_77 + t2_139*t2_160 + t2_140*t2_159 - t2_140*t2_186 - t2_140*t2_189 + t2_140*t2_76 + t2_141*t2_160
+        + t2_142*t2_159 - t2_142*t2_186 - t2_142*t2_189 + t2_142*t2_76 - t2_144*t2_145 + t2_144*t2_170*t2_46
+        + t2_144*t2_188 - t2_145*t2_146 + t2_146*t2_188 - t2_152*t2_154 - t2_152*t2_184 + t2_153*t2_187 - t2_155*t2_71
+        + t2_156*t2_187 + t2_159*t2_178 + t2_159*t2_75 + t2_159*t2_77 + t2_161*t2_168 + t2_162*t2_164 + t2_163*t2_166
+        + t2_166*t2_169 - t2_167*t2_170*t2_91 + t2_175*t2_53 + t2_175*t2_60 + t2_176*t2_74 - t2_177*t2_197
+        - t2_178*t2_189 + t2_178*t2_76 + t2_180*t2_78 + t2_181*t2_70 + t2_182*t2_62 + t2_182*t2_70 + t2_183*t2_187
+        - t2_185*t2_47 + t2_191*t2_192 + t2_191*t2_193 + t2_194*t2_195 + t2_194*t2_196 + t2_24*t2_9 + t2_25*t2_27
+        + t2_25*t2_30 + t2_25*t2_38 + t2_30*t2_9 - t2_31*t2_34 + t2_38*t2_9 + t2_39*t2_41 + t2_39*t2_43 - t2_4*t2_5
+        - t2_40*t2_52 - t2_42*t2_52 - t2_45*t2_47 - t2_49*t2_50 - t2_53*t2_59 - t2_59*t2_60 + t2_62*t2_68 + t2_62*t2_82
+        + t2_68*t2_70 + t2_70*t2_81 + t2_70*t2_82 + t2_72*t2_73 + t2_74*t2_9 + t2_75*t2_76 + t2_76*t2_77 + t2_78*t2_80
+        + t2_83*t2_85*t2_89 + t2_83*t2_90*t2_93 + t2_94*t2_96 - t2_97*t2_99;
+    const double cubic_im = 4.0*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_12*t2_21*t2_46*t2_6
+        + 4.0*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_12*t2_13*t2_21*t2_46
+        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_12*t2_19*t2_21*t2_46
+        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_12*t2_16*t2_18*t2_21*t2_46
+        + 8.0*D*cos_1Omega*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_36*t2_54
+        + 8.0*D*cos_1Omega*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_36*t2_54
+        + 4.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_16*t2_21*t2_86
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_19*t2_21*t2_86
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_36*t2_54
+        + 12.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_36*t2_54
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_21*t2_6*t2_86
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_36*t2_54*t2_6
+        + 8.0*D*cos_1Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_28*t2_54
+        + 8.0*D*cos_1Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_28*t2_54
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_28*t2_54
+        + 12.0*D*cos_1Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_28*t2_54
+        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_12*t2_21*t2_28*t2_54*t2_6
+        + 4.0*F*cos_1Omega*cos_2Omega*k_f*sin_2Omega*t2_0*t2_12*t2_149*t2_150*t2_21*t2_6
+        + 4.0*F*cos_1Omega*cos_2Omega*k_t*sin_2Omega*t2_0*t2_12*t2_13*t2_149*t2_150*t2_21
+        + 12.0*F*cos_1Omega*cos_2Omega*sin_2Omega*t2_0*t2_11*t2_12*t2_149*t2_150*t2_19*t2_21
+        + 12.0*F*cos_1Omega*cos_2Omega*sin_2Omega*t2_0*t2_12*t2_149*t2_150*t2_16*t2_18*t2_21 - F*t2_125*t2_200*t2_36
+        - P*t2_9*t2_99 + 8.0*cos_1Omega*cos_2Omega*k_f*t2_0*t2_114*t2_115*t2_12*t2_16*t2_21*t2_36
+        + 8.0*cos_1Omega*cos_2Omega*k_t*t2_0*t2_11*t2_114*t2_115*t2_12*t2_21*t2_36
+        + 2.0*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_13*t2_21*t2_36
+        + 12.0*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_18*t2_19*t2_21*t2_36
+        + 2.0*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_21*t2_36*t2_6
+        + 8.0*cos_1Omega*k_f*t2_0*t2_114*t2_115*t2_12*t2_16*t2_21*t2_28
+        + 8.0*cos_1Omega*k_t*t2_0*t2_11*t2_114*t2_115*t2_12*t2_21*t2_28
+        + 2.0*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_13*t2_21*t2_28
+        + 12.0*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_18*t2_19*t2_21*t2_28
+        + 2.0*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_21*t2_28*t2_6 - cos_1Omega*t2_104*t2_122
+        - cos_1Omega*t2_124*t2_167*t2_65 - cos_1Omega*t2_35 - cos_2Omega*sin_2Omega*t2_162*t2_91
+        - cos_2Omega*t2_105*t2_161*t2_92 - sin_1Omega*t2_158*t2_23 - t2_101*t2_63*t2_92 - t2_113*t2_62 - t2_113*t2_70
+        - t2_117*t2_177 - t2_117*t2_44 - t2_117*t2_49 - t2_120*t2_198 - t2_120*t2_199 - t2_121*t2_48*t2_84
+        - t2_126*t2_201 - t2_128*t2_171 - t2_130*t2_189 - t2_131*t2_140 - t2_131*t2_142 - t2_131*t2_178 - t2_131*t2_77
+        - t2_132*t2_189 - t2_134*t2_186 - t2_134*t2_189 - t2_135*t2_140 - t2_135*t2_142 - t2_136*t2_31*t2_67
+        - t2_137*t2_186 - t2_137*t2_189 - t2_140*t2_153 - t2_140*t2_156 - t2_140*t2_157 - t2_140*t2_183 - t2_142*t2_153
+        - t2_142*t2_156 - t2_142*t2_183 - t2_143*t2_164*t2_205 - t2_147*t2_204 - t2_152*t2_72 - t2_153*t2_178
+        - t2_153*t2_75 - t2_154*t2_73 - t2_156*t2_178 - t2_156*t2_75 - t2_156*t2_77 - t2_163*t2_206
+        - 24.0*t2_165*t2_204 - t2_168*t2_205 - t2_169*t2_206 - t2_176*t2_197 - t2_176*t2_50 - t2_177*t2_38
+        - t2_177*t2_74 - t2_178*t2_183 - t2_181*t2_53 - t2_181*t2_60 - t2_182*t2_53 - t2_182*t2_60 - t2_183*t2_75
+        - t2_184*t2_73 - t2_185*t2_28 - t2_185*t2_37 - t2_187*t2_189 - t2_192*t2_208 - t2_193*t2_208 - t2_195*t2_209
+        - t2_196*t2_209 - t2_197*t2_9 - t2_198*t2_41 - t2_198*t2_43 - t2_199*t2_41 - t2_199*t2_43 - t2_200*t2_25*t2_98
+        - t2_201*t2_96 - t2_202*t2_41 - t2_202*t2_43 - t2_203*t2_41 - t2_203*t2_43 - t2_24*t2_49 - t2_25*t2_50
+        - t2_27*t2_44 - t2_30*t2_44 - t2_30*t2_49 - t2_34*t2_69 - t2_37*t2_45 - t2_38*t2_49 - t2_48*t2_89*t2_95
+        - t2_49*t2_74 - t2_50*t2_9 - t2_53*t2_68 - t2_53*t2_81 - t2_53*t2_82 - t2_59*t2_62 - t2_59*t2_70 - t2_60*t2_81
+        - t2_60*t2_82;
+
+    /* projection denominator 2 chi'(i Omega): 25 intermediate terms */
+    const double t3_0 = J_A*k_f;
+    const double t3_1 = J_A*k_t;
+    const double t3_2 = (1.0/(t3_0 + t3_1));
+    const double t3_3 = cos_3Omega*t3_2;
+    const double t3_4 = t3_0*t3_3;
+    const double t3_5 = (tau_c*tau_c);
+    const double t3_6 = 6.0*t3_5;
+    const double t3_7 = P*t3_6;
+    const double t3_8 = t3_1*t3_3;
+    const double t3_9 = t3_0*t3_2;
+    const double t3_10 = omega_c*t3_9;
+    const double t3_11 = D*t3_6;
+    const double t3_12 = sin_3Omega*t3_11;
+    const double t3_13 = t3_1*t3_2;
+    const double t3_14 = omega_c*t3_13;
+    const double t3_15 = 2.0*F*k_t*t3_5;
+    const double t3_16 = t3_15*t3_4;
+    const double t3_17 = sin_3Omega*t3_15*t3_9;
+    const double t3_18 = 2.0*D*sin_3Omega*tau_c;
+    const double t3_19 = sin_3Omega*t3_7;
+    const double t3_20 = (cos_3Omega*cos_3Omega);
+    const double t3_21 = 4.0*tau_c;
+    const double t3_22 = t3_10*t3_21;
+    const double t3_23 = t3_14*t3_21;
+    const double t3_24 = (sin_3Omega*sin_3Omega);
+    const double denominator_re = 2.0*D*J_A*cos_3Omega*k_f*t3_2*tau_c + 2.0*D*J_A*cos_3Omega*k_t*t3_2*tau_c
+        - cos_2Omega*t3_16 - sin_2Omega*t3_17 - t3_10*t3_12 - t3_12*t3_14 - t3_4*t3_7 - t3_7*t3_8;
+    const double denominator_im = -D*omega_c*t3_4*t3_6 + cos_2Omega*t3_17 - omega_c*t3_11*t3_8 - sin_2Omega*t3_16
+        - t3_13*t3_18 + t3_13*t3_19 - t3_18*t3_9 + t3_19*t3_9 + t3_20*t3_22 + t3_20*t3_23 + t3_22*t3_24 + t3_23*t3_24;
+
+    /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
+    const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);
+    const double denominator_mod2 = (denominator_im*denominator_im) + (denominator_re*denominator_re);
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = tau_c/D_lambda_mod2;
+    const double u1 = (1.0/denominator_mod2);
+    const double r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re);
+    const double r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im);
+    const double r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re);
+    const double r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
 }
 
-delays_1_3_3_status delays_1_3_3_scaled_rhs(
+hb_status delays_1_3_3_steady_amplitude(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+    if (rho == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_gamma)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_control_torque(
+    const delays_1_3_3_params *p,
+    double M_f_1,
+    double phi_3,
+    double dphi_3,
+    double *Q)
+{
+    hb_status status;
+    if (p == NULL || Q == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(M_f_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 0 intermediate terms */
+    const double r_Q = alpha*tanh(J_A*(D*dphi_3 + F*M_f_1 + P*phi_3)/alpha);
+    if (!(isfinite(r_Q))) {
+        return HB_NONFINITE;
+    }
+    *Q = r_Q;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_foot_moment(const delays_1_3_3_params *p, double varphi, double *M_f)
+{
+    hb_status status;
+    if (p == NULL || M_f == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
+
+    /* output terms: 0 intermediate terms */
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
+        return HB_NONFINITE;
+    }
+    *M_f = r_M_f;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_plant_acceleration(
+    const delays_1_3_3_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Q)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_rhs(
+    const delays_1_3_3_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_3,
+    double dphi_3,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(D*dphi_3 + F*phi_1*u0*u1 + P*phi_3)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_rhs_jacobian(
+    const delays_1_3_3_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_3,
+    double dphi_3,
+    delays_1_3_3_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 12 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = sin(phi_0);
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = F*u2;
+    const double u4 = tanh(J_A*(D*dphi_3 + P*phi_3 + phi_1*u0*u3)/alpha);
+    const double u5 = alpha*u4;
+    const double u6 = u2/J_A;
+    const double u7 = l*mg*cos(phi_0);
+    const double u8 = J_A*(1.0 - (u4*u4));
+    const double u9 = u3*u8;
+    const double u10 = P*u8;
+    const double u11 = D*u8;
+    const double r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0);
+    const double r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0);
+    const double r_d_phi_1 = u6*(-(k_f*k_f)*k_t*u9 - k_f*(k_t*k_t)*u9);
+    const double r_d_phi_3 = u6*(-k_f*u10 - k_t*u10);
+    const double r_d_dphi_3 = u6*(-k_f*u11 - k_t*u11);
+    if (!(isfinite(r_phi_ddot) && isfinite(r_d_phi_0) && isfinite(r_d_phi_1) && isfinite(r_d_phi_3)
+          && isfinite(r_d_dphi_3))) {
+        return HB_NONFINITE;
+    }
+    out->phi_ddot = r_phi_ddot;
+    out->d_phi_0 = r_d_phi_0;
+    out->d_phi_1 = r_d_phi_1;
+    out->d_phi_3 = r_d_phi_3;
+    out->d_dphi_3 = r_d_dphi_3;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_scaled_rhs(
     const delays_1_3_3_params *p,
     double x_0,
     double x_1,
@@ -989,27 +1509,27 @@ delays_1_3_3_status delays_1_3_3_scaled_rhs(
     double tau,
     double *x_ddot)
 {
-    delays_1_3_3_status status;
+    hb_status status;
     if (p == NULL || x_ddot == NULL) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_1)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_3)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(v_3)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return DELAYS_1_3_3_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = delays_1_3_3_check_parameters(p);
-    if (status != DELAYS_1_3_3_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -1030,8 +1550,260 @@ delays_1_3_3_status delays_1_3_3_scaled_rhs(
     const double u4 = alpha*tanh(J_A*u1*(D*u0*v_3 + F*tau*u2*x_1 + P*tau*u0*x_3)/(alpha*tau));
     const double r_x_ddot = -(tau*tau)*u1*(-k_f*u3 + k_f*u4 - k_t*u3 + k_t*u4 + u2*x_0)/J_A;
     if (!(isfinite(r_x_ddot))) {
-        return DELAYS_1_3_3_NONFINITE;
+        return HB_NONFINITE;
     }
     *x_ddot = r_x_ddot;
-    return DELAYS_1_3_3_OK;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_scaled_rhs_jacobian(
+    const delays_1_3_3_params *p,
+    double x_0,
+    double x_1,
+    double x_3,
+    double v_3,
+    double tau,
+    delays_1_3_3_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 26 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = l*mg;
+    const double u2 = u1*sin(x_0);
+    const double u3 = k_f + k_t;
+    const double u4 = F*u0*x_1;
+    const double u5 = P*u3*x_3;
+    const double u6 = D*u3*v_3 + tau*u4 + tau*u5;
+    const double u7 = (1.0/u3);
+    const double u8 = (1.0/alpha);
+    const double u9 = J_A/tau;
+    const double u10 = u7*u8*u9;
+    const double u11 = tanh(u10*u6);
+    const double u12 = alpha*u11;
+    const double u13 = k_f*u12 - k_f*u2 + k_t*u12 - k_t*u2 + u0*x_0;
+    const double u14 = (1.0/J_A);
+    const double u15 = (tau*tau);
+    const double u16 = u14*u15*u7;
+    const double u17 = u1*cos(x_0);
+    const double u18 = 1.0 - (u11*u11);
+    const double u19 = k_f*u18;
+    const double u20 = J_A*u7;
+    const double u21 = F*u20;
+    const double u22 = k_t*u18;
+    const double u23 = J_A*P;
+    const double u24 = D*u9;
+    const double u25 = alpha*(u10*(u4 + u5) - u20*u6*u8/u15);
+    const double r_x_ddot = -u13*u16;
+    const double r_d_x_0 = -u16*(k_f*k_t - k_f*u17 - k_t*u17);
+    const double r_d_x_1 = -u16*((k_f*k_f)*u21*u22 + (k_t*k_t)*u19*u21);
+    const double r_d_x_3 = -u16*(u19*u23 + u22*u23);
+    const double r_d_v_3 = -u16*(u19*u24 + u22*u24);
+    const double r_d_tau = -2.0*tau*u13*u14*u7 - u16*(u19*u25 + u22*u25);
+    if (!(isfinite(r_x_ddot) && isfinite(r_d_x_0) && isfinite(r_d_x_1) && isfinite(r_d_x_3) && isfinite(r_d_v_3)
+          && isfinite(r_d_tau))) {
+        return HB_NONFINITE;
+    }
+    out->x_ddot = r_x_ddot;
+    out->d_x_0 = r_d_x_0;
+    out->d_x_1 = r_d_x_1;
+    out->d_x_3 = r_d_x_3;
+    out->d_v_3 = r_d_v_3;
+    out->d_tau = r_d_tau;
+    return HB_OK;
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+
+static hb_status model_frequency_coefficients(const void *p, double *c)
+{
+    return delays_1_3_3_frequency_coefficients((const delays_1_3_3_params *)p, c);
+}
+
+static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
+{
+    return delays_1_3_3_elimination_coefficients((const delays_1_3_3_params *)p, omega, e);
+}
+
+static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
+{
+    return delays_1_3_3_characteristic_on_axis((const delays_1_3_3_params *)p, omega, tau, out);
+}
+
+static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
+                                        double lambda_im, double *re, double *im)
+{
+    return delays_1_3_3_root_sensitivity((const delays_1_3_3_params *)p, tau, lambda_re,
+        lambda_im, re, im);
+}
+
+static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
+{
+    delays_1_3_3_quadratic q;
+    const hb_status status = delays_1_3_3_zero_delay_polynomial((const delays_1_3_3_params *)p, &q);
+    if (status == HB_OK) {
+        *c2 = q.c_2;
+        *c1 = q.c_1;
+        *c0 = q.c_0;
+    }
+    return status;
+}
+
+void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m)
+{
+    m->params = p;
+    m->frequency_degree = DELAYS_1_3_3_FREQUENCY_DEGREE;
+    m->elimination_degree = DELAYS_1_3_3_ELIMINATION_DEGREE;
+    m->frequency_coefficients = model_frequency_coefficients;
+    m->elimination_coefficients = model_elimination_coefficients;
+    m->on_axis = model_on_axis;
+    m->root_sensitivity = model_root_sensitivity;
+    m->zero_delay = model_zero_delay;
+}
+
+/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
+static hb_status bound(const delays_1_3_3_params *p, hb_model *m)
+{
+    const hb_status status = delays_1_3_3_check_parameters(p);
+    if (status == HB_OK) {
+        delays_1_3_3_model(p, m);
+    }
+    return status;
+}
+
+hb_status delays_1_3_3_frequency_roots(const delays_1_3_3_params *p,
+    double omega[DELAYS_1_3_3_MAX_FREQUENCIES], int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status
+        : hb_frequency_roots(&m, omega, DELAYS_1_3_3_MAX_FREQUENCIES, count);
+}
+
+hb_status delays_1_3_3_unstable_roots_at_zero_delay(const delays_1_3_3_params *p, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
+}
+
+hb_status delays_1_3_3_crossings(const delays_1_3_3_params *p, double tau_max,
+    hb_crossing *out, int capacity, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
+}
+
+hb_status delays_1_3_3_critical_delay(const delays_1_3_3_params *p, double tau_max,
+    hb_crossing *critical)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
+}
+
+hb_status delays_1_3_3_unstable_root_count(const delays_1_3_3_params *p, double tau, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
+}
+
+hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
+    delays_1_3_3_hopf_result *out)
+{
+    hb_crossing x;
+    delays_1_3_3_hopf h, hd;
+    hb_status status;
+    int n0;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_critical_delay(p, tau_max, &x);
+    if (status == HB_OK) {
+        status = delays_1_3_3_hopf_coefficients(p, x.omega, x.tau, &h);
+    }
+    if (status == HB_OK) {
+        status = delays_1_3_3_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
+    }
+    if (status == HB_OK) {
+        status = delays_1_3_3_unstable_roots_at_zero_delay(p, &n0);
+    }
+    if (status != HB_OK) {
+        return status;
+    }
+    out->tau_c = x.tau;
+    out->omega_c = x.omega;
+    out->re_gamma = h.re_gamma;
+    out->im_gamma = h.im_gamma;
+    out->re_delta = h.re_delta;
+    out->im_delta = h.im_delta;
+    out->re_gamma_direct = hd.re_gamma;
+    out->im_gamma_direct = hd.im_gamma;
+    out->re_delta_direct = hd.re_delta;
+    out->im_delta_direct = hd.im_delta;
+    out->supercritical = h.re_delta < 0.0;
+    out->branch = x.branch;
+    out->unstable_roots_at_zero_delay = n0;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_unstable_root_count_batch(const delays_1_3_3_params *p, const double *tau,
+    int n, int *count, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = delays_1_3_3_unstable_root_count(&p[i], tau[i], &count[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_INVALID_PARAMETER : HB_OK;
+}
+
+hb_status delays_1_3_3_hopf_point_batch(const delays_1_3_3_params *p, int n, double tau_max,
+    delays_1_3_3_hopf_result *out, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = delays_1_3_3_hopf_point(&p[i], tau_max, &out[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_NO_CROSSING : HB_OK;
 }

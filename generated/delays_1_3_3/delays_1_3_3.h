@@ -1,46 +1,42 @@
-/* generated from templates/model/MODEL.h.jinja — do not edit */
+/* generated from derive/codegen/templates/model/MODEL.h.jinja — do not edit */
 /**
  * @file delays_1_3_3.h
  * @brief Delayed balance model "delays_1_3_3": closed forms and Hopf analysis in C99.
  *
- * foot-pressure feedback at 1 tau, position and velocity feedback at 3 tau.
- * Feedback channels (delay in units of the base delay tau):
+ * Feedback channels of the control torque (delay in units of the base delay tau):
  *   foot at 1 tau
  *   position at 3 tau
  *   velocity at 3 tau
  * Saturation: tanh.
  *
  * Every function takes const inputs, writes its outputs through pointers only on success,
- * returns a delays_1_3_3_status, allocates no memory, has no global state and does no I/O.
- * Link with -lm.
+ * returns an hb_status (hb_runtime.h), allocates no memory, has no global state and does no
+ * I/O.  The root solving is the hand-written runtime (hb_runtime.c), bound to this model's
+ * closed forms by delays_1_3_3_model.  Build from generated/:
+ *   cc -std=c99 -Iruntime -Idelays_1_3_3 delays_1_3_3/delays_1_3_3.c runtime/hb_runtime.c -lm
  */
 #ifndef DELAYS_1_3_3_H
 #define DELAYS_1_3_3_H
+
+#include "hb_runtime.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/** Status returned by every function of the library. */
-typedef enum delays_1_3_3_status {
-    DELAYS_1_3_3_OK = 0, /**< success; every output is finite */
-    DELAYS_1_3_3_INVALID_ARGUMENT = 1, /**< a NULL pointer, or a scalar argument outside its domain */
-    DELAYS_1_3_3_INVALID_PARAMETER = 2, /**< the physical parameters have no meaning (delays_1_3_3_check_parameters) */
-    DELAYS_1_3_3_NONFINITE = 3, /**< the result overflowed or is undefined (division by zero) at this point */
-    DELAYS_1_3_3_NO_SOLUTION = 4, /**< the requested quantity does not exist here (e.g. (36) below tau_c) */
-    DELAYS_1_3_3_NO_CROSSING = 5, /**< no loss of stability for 0 < tau <= tau_max */
-    DELAYS_1_3_3_BUFFER_TOO_SMALL = 6, /**< more crossings than the buffer holds (count says how many) */
-    DELAYS_1_3_3_LIMIT_REACHED = 7 /**< more than DELAYS_1_3_3_MAX_CROSSINGS crossings below tau_max */
-} delays_1_3_3_status;
-
-/** Upper bound on the number of crossings the root solvers scan below tau_max. */
-#define DELAYS_1_3_3_MAX_CROSSINGS 100000
 /** Degree of the frequency polynomial in omega (delays_1_3_3_frequency_coefficients). */
 #define DELAYS_1_3_3_FREQUENCY_DEGREE 12
 /** Degree of E1 in x = cos(omega tau) (delays_1_3_3_elimination_coefficients). */
 #define DELAYS_1_3_3_ELIMINATION_DEGREE 5
 /** Most crossing frequencies: positive roots of the frequency polynomial in s = omega^2. */
 #define DELAYS_1_3_3_MAX_FREQUENCIES 6
+
+#if HB_MAX_DEGREE < 6
+#error "this model needs a runtime built with HB_MAX_DEGREE >= 6"
+#endif
+#if HB_MAX_BRANCHES < 60
+#error "this model needs a runtime built with HB_MAX_BRANCHES >= 60"
+#endif
 
 /** Physical parameters of the model. */
 typedef struct delays_1_3_3_params {
@@ -55,10 +51,11 @@ typedef struct delays_1_3_3_params {
     double alpha; /**< active torque limit alpha (Nm) */
 } delays_1_3_3_params;
 
-/** Derived parameters a, b and F_r of the normalised equation. */
+/** Derived parameters a, b, r_0 and F_r of the normalised equation. */
 typedef struct delays_1_3_3_derived {
     double a; /**< a = (m g l - k_t)/J_A, after (7) (s^-2) */
     double b; /**< b = k_t^2/(J_A (k_f + k_t)), after (7) (s^-2) */
+    double r_0; /**< r_0 = k_t/(k_f + k_t), after (3) */
     double F_r; /**< F_r = F k_f r_0, after (23) (s^-2) */
 } delays_1_3_3_derived;
 
@@ -72,21 +69,11 @@ typedef struct delays_1_3_3_characteristic {
     double d_tau_im; /**< Im dD/dtau */
 } delays_1_3_3_characteristic;
 
-/** D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0). */
-typedef struct delays_1_3_3_on_axis {
-    double value_re; /**< Re D(i omega) */
-    double value_im; /**< Im D(i omega) */
-    double d_omega_re; /**< Re dD(i omega)/d omega */
-    double d_omega_im; /**< Im dD(i omega)/d omega */
-    double d_tau_re; /**< Re dD(i omega)/d tau */
-    double d_tau_im; /**< Im dD(i omega)/d tau */
-} delays_1_3_3_on_axis;
-
 /** D at tau = 0: c_2 lambda^2 + c_1 lambda + c_0. */
 typedef struct delays_1_3_3_quadratic {
     double c_2; /**< coefficient of lambda^2 */
-    double c_1; /**< coefficient of lambda */
-    double c_0; /**< constant term */
+    double c_1; /**< coefficient of lambda^1 */
+    double c_0; /**< coefficient of lambda^0 */
 } delays_1_3_3_quadratic;
 
 /** D-subdivision point: (P, D) for which lambda = i omega is a root. */
@@ -95,7 +82,8 @@ typedef struct delays_1_3_3_pd_point {
     double D_boundary; /**< D(omega, tau) (s^-1) */
 } delays_1_3_3_pd_point;
 
-/** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation). */
+/** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+ * the model's equation). */
 typedef struct delays_1_3_3_hopf {
     double re_gamma; /**< Re gamma (per unit of mu, s^-1) */
     double im_gamma; /**< Im gamma */
@@ -103,22 +91,24 @@ typedef struct delays_1_3_3_hopf {
     double im_delta; /**< Im Delta */
 } delays_1_3_3_hopf;
 
-/** gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection). */
-typedef struct delays_1_3_3_hopf_direct {
-    double re_gamma; /**< Re gamma (per unit of mu, s^-1) */
-    double im_gamma; /**< Im gamma */
-    double re_delta; /**< Re Delta */
-    double im_delta; /**< Im Delta */
-} delays_1_3_3_hopf_direct;
+/** phi'' and its Jacobian in the current and delayed states. */
+typedef struct delays_1_3_3_rhs_derivatives {
+    double phi_ddot; /**< phi''(t) (rad/s^2) */
+    double d_phi_0; /**< d phi_ddot / d phi_0 */
+    double d_phi_1; /**< d phi_ddot / d phi_1 */
+    double d_phi_3; /**< d phi_ddot / d phi_3 */
+    double d_dphi_3; /**< d phi_ddot / d dphi_3 */
+} delays_1_3_3_rhs_derivatives;
 
-/** A pair of roots +-i omega of D at delay tau. */
-typedef struct delays_1_3_3_crossing {
-    double tau; /**< delay tau at which +-i omega is a root (s) */
-    double omega; /**< frequency omega (rad/s) */
-    double re_dlambda_dtau; /**< Re d lambda/d tau there (s^-2) */
-    int direction; /**< sign of Re d lambda/d tau: +1 into the right half-plane */
-    int branch; /**< k: tau = (theta + 2 k pi)/omega, theta in [0, 2 pi) */
-} delays_1_3_3_crossing;
+/** d^2phi/dT^2 in scaled time and its Jacobian in the states and tau. */
+typedef struct delays_1_3_3_scaled_rhs_derivatives {
+    double x_ddot; /**< d^2phi/dT^2 (rad) */
+    double d_x_0; /**< d x_ddot / d x_0 */
+    double d_x_1; /**< d x_ddot / d x_1 */
+    double d_x_3; /**< d x_ddot / d x_3 */
+    double d_v_3; /**< d x_ddot / d v_3 */
+    double d_tau; /**< d x_ddot / d tau */
+} delays_1_3_3_scaled_rhs_derivatives;
 
 /** The first loss of stability and its Hopf coefficients. */
 typedef struct delays_1_3_3_hopf_result {
@@ -145,27 +135,24 @@ typedef struct delays_1_3_3_hopf_result {
  *        l > 0,
  *        k_t >= 0 and k_f >= 0,
  *        k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined).
- * @return DELAYS_1_3_3_OK, DELAYS_1_3_3_INVALID_ARGUMENT (NULL) or DELAYS_1_3_3_INVALID_PARAMETER.
+ * @return HB_OK, HB_INVALID_ARGUMENT (NULL) or HB_INVALID_PARAMETER.
  */
-delays_1_3_3_status delays_1_3_3_check_parameters(const delays_1_3_3_params *p);
-
-/** @brief A static, human-readable description of a status code (never NULL). */
-const char *delays_1_3_3_status_message(delays_1_3_3_status status);
+hb_status delays_1_3_3_check_parameters(const delays_1_3_3_params *p);
 
 /**
- * @brief Derived parameters a, b and F_r of the normalised equation.
+ * @brief Derived parameters a, b, r_0 and F_r of the normalised equation.
  *
- * Paper equation after (7), (23).
+ * Paper equation after (3), (7), (23).
  *
  * Derived by SymPy (12 operations after CSE):
- *   a (after (7)), from generalised.quantities of delays_1_3_3
+ *   a (after (3), (7), (23)), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
- * @param[out] out a, b, F_r (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @param[out] out a, b, r_0, F_r (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_derived_parameters(
+hb_status delays_1_3_3_derived_parameters(
     const delays_1_3_3_params *p,
     delays_1_3_3_derived *out);
 
@@ -177,7 +164,7 @@ delays_1_3_3_status delays_1_3_3_derived_parameters(
  * odd powers vanish identically: a polynomial in s = omega^2.
  *
  * Derived by SymPy (134 operations after CSE):
- *   coefficient 0 of the frequency polynomial ((17)-like), from generalised.quantities of delays_1_3_3
+ *   coefficient 0 of the frequency polynomial ((17)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[out] coefficients 13 entries (written only on success):
@@ -194,10 +181,10 @@ delays_1_3_3_status delays_1_3_3_derived_parameters(
  *             [10] coefficient of omega^2
  *             [11] coefficient of omega^1
  *             [12] coefficient of omega^0
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_frequency_coefficients(
+hb_status delays_1_3_3_frequency_coefficients(
     const delays_1_3_3_params *p,
     double coefficients[13]);
 
@@ -209,7 +196,7 @@ delays_1_3_3_status delays_1_3_3_frequency_coefficients(
  * x is a real root of E1 in [-1, 1].
  *
  * Derived by SymPy (42 operations after CSE):
- *   R0 I1 - I0 R1 (elimination), from generalised.quantities of delays_1_3_3
+ *   coefficient 0 of E1 in x (elimination), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] omega frequency omega (rad/s); must be positive
@@ -220,10 +207,10 @@ delays_1_3_3_status delays_1_3_3_frequency_coefficients(
  *             [3] coefficient of x^2
  *             [4] coefficient of x^1
  *             [5] coefficient of x^0
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_elimination_coefficients(
+hb_status delays_1_3_3_elimination_coefficients(
     const delays_1_3_3_params *p,
     double omega,
     double coefficients[6]);
@@ -234,17 +221,17 @@ delays_1_3_3_status delays_1_3_3_elimination_coefficients(
  * Paper equation analogue of (8).
  *
  * Derived by SymPy (102 operations after CSE):
- *   D(lambda) ((8)-like), from generalised.quantities of delays_1_3_3
+ *   D(lambda) ((8)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] tau delay tau (s); must be positive
  * @param[in] lambda_re Re lambda (s^-1); must be finite
  * @param[in] lambda_im Im lambda (s^-1); must be finite
  * @param[out] out value_re, value_im, d_lambda_re, d_lambda_im, d_tau_re, d_tau_im (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_characteristic_function(
+hb_status delays_1_3_3_characteristic_function(
     const delays_1_3_3_params *p,
     double tau,
     double lambda_re,
@@ -252,25 +239,26 @@ delays_1_3_3_status delays_1_3_3_characteristic_function(
     delays_1_3_3_characteristic *out);
 
 /**
- * @brief D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+ * @brief D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+ *        Jacobian of Newton's method on D = 0).
  *
  * Paper equation analogue of (8), (10), (11).
  *
  * Derived by SymPy (69 operations after CSE):
- *   D(lambda) ((8)-like), from generalised.quantities of delays_1_3_3
+ *   D(lambda) ((8)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] omega frequency omega (rad/s); must be positive
  * @param[in] tau delay tau (s); must be positive
  * @param[out] out value_re, value_im, d_omega_re, d_omega_im, d_tau_re, d_tau_im (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
+hb_status delays_1_3_3_characteristic_on_axis(
     const delays_1_3_3_params *p,
     double omega,
     double tau,
-    delays_1_3_3_on_axis *out);
+    hb_on_axis *out);
 
 /**
  * @brief d lambda/d tau of a simple root lambda of D at delay tau.
@@ -279,7 +267,7 @@ delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
  * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
  *
  * Derived by SymPy (66 operations after CSE):
- *   d lambda / d tau ((19)-like), from generalised.quantities of delays_1_3_3
+ *   d lambda / d tau ((19)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] tau delay tau (s); must be nonnegative
@@ -287,10 +275,10 @@ delays_1_3_3_status delays_1_3_3_characteristic_on_axis(
  * @param[in] lambda_im Im lambda (s^-1); must be finite
  * @param[out] re_dlambda_dtau Re d lambda/d tau (s^-2) (written only on success)
  * @param[out] im_dlambda_dtau Im d lambda/d tau (s^-2) (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_root_sensitivity(
+hb_status delays_1_3_3_root_sensitivity(
     const delays_1_3_3_params *p,
     double tau,
     double lambda_re,
@@ -304,14 +292,14 @@ delays_1_3_3_status delays_1_3_3_root_sensitivity(
  * Paper equation analogue of (8).
  *
  * Derived by SymPy (17 operations after CSE):
- *   D(lambda) ((8)-like), from generalised.quantities of delays_1_3_3
+ *   coefficient of lambda^2 of D at tau = 0 ((8)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[out] out c_2, c_1, c_0 (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
+hb_status delays_1_3_3_zero_delay_polynomial(
     const delays_1_3_3_params *p,
     delays_1_3_3_quadratic *out);
 
@@ -321,14 +309,14 @@ delays_1_3_3_status delays_1_3_3_zero_delay_polynomial(
  * Paper equation analogue of (12).
  *
  * Derived by SymPy (14 operations after CSE):
- *   P of the static boundary ((12)-like), from generalised.quantities of delays_1_3_3
+ *   P of the static boundary ((12)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[out] P_static P of the static boundary (s^-2) (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static);
+hb_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, double *P_static);
 
 /**
  * @brief D-subdivision point: (P, D) for which lambda = i omega is a root.
@@ -336,73 +324,215 @@ delays_1_3_3_status delays_1_3_3_static_boundary(const delays_1_3_3_params *p, d
  * Paper equation analogue of (13), (14).
  *
  * Derived by SymPy (35 operations after CSE):
- *   P(omega) ((13), (14)-like), from generalised.quantities of delays_1_3_3
+ *   P(omega) ((13), (14)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] omega frequency omega (rad/s); must be positive
  * @param[in] tau delay tau (s); must be positive
  * @param[out] out P_boundary, D_boundary (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_d_subdivision(
+hb_status delays_1_3_3_d_subdivision(
     const delays_1_3_3_params *p,
     double omega,
     double tau,
     delays_1_3_3_pd_point *out);
 
 /**
- * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+ * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+ *        the model's equation).
  *
- * Paper equation analogue of (33).
+ * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1056 operations after CSE):
- *   gamma (multiple scales) ((33)), from generalised.quantities of delays_1_3_3
+ * Derived by SymPy (734 operations after CSE):
+ *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
  * @param[in] tau_c critical delay tau_c (s); must be positive
  * @param[out] out re_gamma, im_gamma, re_delta, im_delta (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_hopf_coefficients(
+hb_status delays_1_3_3_hopf_coefficients(
     const delays_1_3_3_params *p,
     double omega_c,
     double tau_c,
     delays_1_3_3_hopf *out);
 
 /**
- * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+ * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+ *        differentiation, centre-manifold projection).
  *
- * Paper equation (19), (8)-like.
+ * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (180 operations after CSE):
- *   gamma ((19)), from generalised.quantities of delays_1_3_3
+ * Derived by SymPy (1237 operations after CSE):
+ *   C(q, q, conj q) (centre manifold), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
  * @param[in] tau_c critical delay tau_c (s); must be positive
  * @param[out] out re_gamma, im_gamma, re_delta, im_delta (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_hopf_coefficients_direct(
+hb_status delays_1_3_3_hopf_coefficients_direct(
     const delays_1_3_3_params *p,
     double omega_c,
     double tau_c,
-    delays_1_3_3_hopf_direct *out);
+    delays_1_3_3_hopf *out);
+
+/**
+ * @brief Steady amplitude (36) of the bifurcating periodic solution.
+ *
+ * Paper equation (36).
+ * rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+ *
+ * Derived by SymPy (7 operations after CSE):
+ *   steady amplitude rho of phi (rad) ((36)), derivation of model delays_1_3_3
+ *
+ * @param[in] Re_gamma Re gamma; must be finite
+ * @param[in] Re_Delta Re Delta; must be finite
+ * @param[in] tau delay tau (s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] rho amplitude rho of phi (rad) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_INVALID_ARGUMENT (Re Delta = 0: degenerate Hopf point),
+ *         HB_NO_SOLUTION (no periodic solution on this side of tau_c),
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_steady_amplitude(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho);
+
+/**
+ * @brief Delayed control torque Q of the model (saturated: tanh).
+ *
+ * Paper equation analogue of (5).
+ * The delayed signals in, Q out: the control law of a sampled controller.
+ *
+ * Derived by SymPy (9 operations after CSE):
+ *   control torque Q ((5)-like), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] M_f_1 M_f(t - 1 tau) (Nm); must be finite
+ * @param[in] phi_3 phi(t - 3 tau) (rad); must be finite
+ * @param[in] dphi_3 phi'(t - 3 tau) (rad/s); must be finite
+ * @param[out] Q control torque Q (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_control_torque(
+    const delays_1_3_3_params *p,
+    double M_f_1,
+    double phi_3,
+    double dphi_3,
+    double *Q);
+
+/**
+ * @brief Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+ *
+ * Paper equation (4).
+ *
+ * Derived by SymPy (4 operations after CSE):
+ *   foot moment M_f ((4)), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] varphi phi(t) (rad); must be finite
+ * @param[out] M_f M_f(t) (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_foot_moment(const delays_1_3_3_params *p, double varphi, double *M_f);
+
+/**
+ * @brief phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+ *
+ * Paper equation (3).
+ * For a sampled controller that computes Q itself.
+ *
+ * Derived by SymPy (18 operations after CSE):
+ *   phi'' of the plant for a torque Q ((3)), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] varphi phi(t) (rad); must be finite
+ * @param[in] Q active control torque Q(t) (Nm); must be finite
+ * @param[out] phi_ddot phi''(t) (rad/s^2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_plant_acceleration(
+    const delays_1_3_3_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot);
+
+/**
+ * @brief Right-hand side phi'' of the full nonlinear model in original time t.
+ *
+ * Paper equation analogue of (3) with (4), (5).
+ * For simulation: current and delayed states in, phi'' out.
+ *
+ * Derived by SymPy (30 operations after CSE):
+ *   phi'' of the full model, original time t ((3)-like), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] phi_0 phi(t - 0 tau) (rad); must be finite
+ * @param[in] phi_1 phi(t - 1 tau) (rad); must be finite
+ * @param[in] phi_3 phi(t - 3 tau) (rad); must be finite
+ * @param[in] dphi_3 phi'(t - 3 tau) (rad/s); must be finite
+ * @param[out] phi_ddot phi''(t) (rad/s^2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_rhs(
+    const delays_1_3_3_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_3,
+    double dphi_3,
+    double *phi_ddot);
+
+/**
+ * @brief phi'' and its Jacobian in the current and delayed states.
+ *
+ * Paper equation analogue of (3) with (4), (5).
+ * The value and its exact partial derivatives (SymPy).
+ *
+ * Derived by SymPy (63 operations after CSE):
+ *   phi'' of the full model, original time t ((3)-like), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] phi_0 phi(t - 0 tau) (rad); must be finite
+ * @param[in] phi_1 phi(t - 1 tau) (rad); must be finite
+ * @param[in] phi_3 phi(t - 3 tau) (rad); must be finite
+ * @param[in] dphi_3 phi'(t - 3 tau) (rad/s); must be finite
+ * @param[out] out phi_ddot, d_phi_0, d_phi_1, d_phi_3, d_dphi_3 (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_rhs_jacobian(
+    const delays_1_3_3_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_3,
+    double dphi_3,
+    delays_1_3_3_rhs_derivatives *out);
 
 /**
  * @brief Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
  *
- * Paper equation full model in scaled time.
+ * Paper equation analogue of (22).
  * x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
  *
  * Derived by SymPy (36 operations after CSE):
- *   d^2 phi/dT^2 of the full model, scaled time T = t/tau ((3)-like), from generalised.quantities of delays_1_3_3
+ *   d^2 phi/dT^2 of the full model, scaled time T = t/tau ((22)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
  * @param[in] x_0 phi(T - 0) (rad); must be finite
@@ -411,10 +541,10 @@ delays_1_3_3_status delays_1_3_3_hopf_coefficients_direct(
  * @param[in] v_3 dphi/dT (T - 3) (rad); must be finite
  * @param[in] tau delay tau (s); must be positive
  * @param[out] x_ddot d^2phi/dT^2 (rad) (written only on success)
- * @return DELAYS_1_3_3_OK; DELAYS_1_3_3_INVALID_ARGUMENT, DELAYS_1_3_3_INVALID_PARAMETER,
- *         DELAYS_1_3_3_NONFINITE if a result is not finite.
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
  */
-delays_1_3_3_status delays_1_3_3_scaled_rhs(
+hb_status delays_1_3_3_scaled_rhs(
     const delays_1_3_3_params *p,
     double x_0,
     double x_1,
@@ -423,57 +553,87 @@ delays_1_3_3_status delays_1_3_3_scaled_rhs(
     double tau,
     double *x_ddot);
 
-/* ---- root solving: crossings of the imaginary axis and the first loss of stability ---- */
+/**
+ * @brief d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+ *
+ * Paper equation analogue of (22).
+ * The value and its exact partial derivatives (SymPy).
+ *
+ * Derived by SymPy (91 operations after CSE):
+ *   d^2 phi/dT^2 of the full model, scaled time T = t/tau ((22)-like), derivation of model delays_1_3_3
+ *
+ * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
+ * @param[in] x_0 phi(T - 0) (rad); must be finite
+ * @param[in] x_1 phi(T - 1) (rad); must be finite
+ * @param[in] x_3 phi(T - 3) (rad); must be finite
+ * @param[in] v_3 dphi/dT (T - 3) (rad); must be finite
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out x_ddot, d_x_0, d_x_1, d_x_3, d_v_3, d_tau (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status delays_1_3_3_scaled_rhs_jacobian(
+    const delays_1_3_3_params *p,
+    double x_0,
+    double x_1,
+    double x_3,
+    double v_3,
+    double tau,
+    delays_1_3_3_scaled_rhs_derivatives *out);
+
+/* ---- root solving: the runtime (hb_runtime.c) on this model's closed forms ---- */
+
+/**
+ * @brief Bind the runtime's model interface to this model and one parameter set.
+ * @param[in] p parameters (not copied: they must outlive m)
+ * @param[out] m the closed forms of this file as the runtime calls them
+ */
+void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
 
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending.
- *
- * Positive real roots s = omega^2 of the polynomial in s (degree 6), isolated by
- * the real roots of its derivatives (recursively) and refined by safeguarded Newton/bisection.
- * @param[out] omega up to DELAYS_1_3_3_MAX_FREQUENCIES frequencies (rad/s)
- * @param[out] count how many were found
+ * @return as hb_frequency_roots; HB_INVALID_PARAMETER for a parameter set that fails
+ *         delays_1_3_3_check_parameters.
  */
-delays_1_3_3_status delays_1_3_3_frequency_roots(const delays_1_3_3_params *p,
+hb_status delays_1_3_3_frequency_roots(const delays_1_3_3_params *p,
     double omega[DELAYS_1_3_3_MAX_FREQUENCIES], int *count);
 
-/**
- * @brief Number of roots of D with Re lambda > 0 just above tau = 0.
- *
- * At tau = 0, D is c_2 lambda^2 + c_1 lambda + c_0 (delays_1_3_3_zero_delay_polynomial); a
- * pair on the imaginary axis counts as unstable if d lambda/d tau moves it to the right.
- */
-delays_1_3_3_status delays_1_3_3_unstable_roots_at_zero_delay(const delays_1_3_3_params *p,
-    int *count);
+/** @brief Roots of D with Re lambda > 0 just above tau = 0 (hb_unstable_roots_at_zero_delay). */
+hb_status delays_1_3_3_unstable_roots_at_zero_delay(const delays_1_3_3_params *p, int *count);
 
-/**
- * @brief Every crossing (tau, omega, direction) of the imaginary axis with 0 < tau <= tau_max.
- *
- * For each root omega of the frequency polynomial: cos(omega tau) = x from the real roots
- * of E1(x; omega) in [-1, 1], the sign of sin(omega tau) from D itself, theta = atan2 in
- * [0, 2 pi), tau_k = (theta + 2 k pi)/omega; (omega, tau) polished by Newton on D(i omega;
- * tau) = 0 and verified; the direction is the sign of Re d lambda/d tau.  Sorted by tau.
- * @param[out] out buffer of capacity entries (scratch: entries may change also on failure)
- * @param[out] count number of crossings (may exceed capacity: then DELAYS_1_3_3_BUFFER_TOO_SMALL;
- *             with DELAYS_1_3_3_LIMIT_REACHED the number scanned); not written on other failures
- */
-delays_1_3_3_status delays_1_3_3_crossings(const delays_1_3_3_params *p, double tau_max,
-    delays_1_3_3_crossing *out, int capacity, int *count);
+/** @brief Every crossing of the imaginary axis with 0 < tau <= tau_max (hb_crossings). */
+hb_status delays_1_3_3_crossings(const delays_1_3_3_params *p, double tau_max,
+    hb_crossing *out, int capacity, int *count);
 
-/**
- * @brief The first loss of stability: the first crossing at which the number of unstable
- *        roots (counted from tau -> 0+, changed by 2 x direction at every crossing) goes
- *        from zero to positive.
- * @return DELAYS_1_3_3_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
- */
-delays_1_3_3_status delays_1_3_3_critical_delay(const delays_1_3_3_params *p, double tau_max,
-    delays_1_3_3_crossing *critical);
+/** @brief The first loss of stability up to tau_max (hb_critical_delay). */
+hb_status delays_1_3_3_critical_delay(const delays_1_3_3_params *p, double tau_max,
+    hb_crossing *critical);
 
 /**
  * @brief tau_c, omega_c and gamma, Delta (both routes) at the first loss of stability.
- * @return DELAYS_1_3_3_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
+ * @return HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
  */
-delays_1_3_3_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
+hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
     delays_1_3_3_hopf_result *out);
+
+/** @brief Number of roots of D with Re lambda > 0 at delay tau (hb_unstable_root_count). */
+hb_status delays_1_3_3_unstable_root_count(const delays_1_3_3_params *p, double tau, int *count);
+
+/**
+ * @brief delays_1_3_3_unstable_root_count for n (parameter set, delay) pairs.
+ * @param[out] status one status per pair
+ * @return HB_OK if every pair succeeded, else HB_INVALID_PARAMETER (see status).
+ */
+hb_status delays_1_3_3_unstable_root_count_batch(const delays_1_3_3_params *p, const double *tau,
+    int n, int *count, hb_status *status);
+
+/**
+ * @brief delays_1_3_3_hopf_point for n parameter sets.
+ * @param[out] status one status per parameter set
+ * @return HB_OK if every set has a Hopf point, else HB_NO_CROSSING (see status).
+ */
+hb_status delays_1_3_3_hopf_point_batch(const delays_1_3_3_params *p, int n, double tau_max,
+    delays_1_3_3_hopf_result *out, hb_status *status);
 
 #ifdef __cplusplus
 }

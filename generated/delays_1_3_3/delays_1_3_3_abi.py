@@ -1,5 +1,5 @@
-# generated from templates/model/MODEL_abi.py.jinja — do not edit
-"""The ABI of delays_1_3_3.h as plain data, for the ctypes loader (derive.codegen.loader)."""
+# generated from derive/codegen/templates/model/MODEL_abi.py.jinja — do not edit
+"""The ABI of delays_1_3_3.h as plain data, for the ctypes loader (derive.backends.c)."""
 
 PREFIX = "delays_1_3_3"
 
@@ -35,7 +35,7 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "more than DELAYS_1_3_3_MAX_CROSSINGS crossings below tau_max",
+        "more than HB_MAX_CROSSINGS crossings below tau_max",
     ),
 }
 
@@ -59,11 +59,42 @@ STATES = (
     "v_3",
 )
 
-#: struct name -> ((field, C type), ...)
+#: the arguments of delays_1_3_3_rhs (phi(t) and the delayed signals, original time)
+RHS_INPUTS = (
+    "phi_0",
+    "phi_1",
+    "phi_3",
+    "dphi_3",
+)
+
+#: the arguments of delays_1_3_3_control_torque (the delayed signals of the channels)
+CONTROL_INPUTS = (
+    "M_f_1",
+    "phi_3",
+    "dphi_3",
+)
+
+#: struct name -> ((field, C type), ...): the runtime's, then this model's
 STRUCTS = {
+    "hb_crossing": (
+        ("tau", "double"),
+        ("omega", "double"),
+        ("re_dlambda_dtau", "double"),
+        ("direction", "int"),
+        ("branch", "int"),
+    ),
+    "hb_on_axis": (
+        ("value_re", "double"),
+        ("value_im", "double"),
+        ("d_omega_re", "double"),
+        ("d_omega_im", "double"),
+        ("d_tau_re", "double"),
+        ("d_tau_im", "double"),
+    ),
     "delays_1_3_3_derived": (
         ("a", "double"),
         ("b", "double"),
+        ("r_0", "double"),
         ("F_r", "double"),
     ),
     "delays_1_3_3_characteristic": (
@@ -71,14 +102,6 @@ STRUCTS = {
         ("value_im", "double"),
         ("d_lambda_re", "double"),
         ("d_lambda_im", "double"),
-        ("d_tau_re", "double"),
-        ("d_tau_im", "double"),
-    ),
-    "delays_1_3_3_on_axis": (
-        ("value_re", "double"),
-        ("value_im", "double"),
-        ("d_omega_re", "double"),
-        ("d_omega_im", "double"),
         ("d_tau_re", "double"),
         ("d_tau_im", "double"),
     ),
@@ -97,18 +120,20 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
-    "delays_1_3_3_hopf_direct": (
-        ("re_gamma", "double"),
-        ("im_gamma", "double"),
-        ("re_delta", "double"),
-        ("im_delta", "double"),
+    "delays_1_3_3_rhs_derivatives": (
+        ("phi_ddot", "double"),
+        ("d_phi_0", "double"),
+        ("d_phi_1", "double"),
+        ("d_phi_3", "double"),
+        ("d_dphi_3", "double"),
     ),
-    "delays_1_3_3_crossing": (
-        ("tau", "double"),
-        ("omega", "double"),
-        ("re_dlambda_dtau", "double"),
-        ("direction", "int"),
-        ("branch", "int"),
+    "delays_1_3_3_scaled_rhs_derivatives": (
+        ("x_ddot", "double"),
+        ("d_x_0", "double"),
+        ("d_x_1", "double"),
+        ("d_x_3", "double"),
+        ("d_v_3", "double"),
+        ("d_tau", "double"),
     ),
     "delays_1_3_3_hopf_result": (
         ("tau_c", "double"),
@@ -139,6 +164,7 @@ FUNCTIONS = {
         (
             "a",
             "b",
+            "r_0",
             "F_r",
         ),
     ),
@@ -204,7 +230,7 @@ FUNCTIONS = {
             "omega",
             "tau",
         ),
-        "delays_1_3_3_on_axis",
+        "hb_on_axis",
         None,
         (
             "value_re",
@@ -285,13 +311,95 @@ FUNCTIONS = {
             "omega_c",
             "tau_c",
         ),
-        "delays_1_3_3_hopf_direct",
+        "delays_1_3_3_hopf",
         None,
         (
             "re_gamma",
             "im_gamma",
             "re_delta",
             "im_delta",
+        ),
+    ),
+    "delays_1_3_3_steady_amplitude": (
+        False,
+        (
+            "Re_gamma",
+            "Re_Delta",
+            "tau",
+            "tau_c",
+        ),
+        None,
+        None,
+        (
+            "rho",
+        ),
+    ),
+    "delays_1_3_3_control_torque": (
+        True,
+        (
+            "M_f_1",
+            "phi_3",
+            "dphi_3",
+        ),
+        None,
+        None,
+        (
+            "Q",
+        ),
+    ),
+    "delays_1_3_3_foot_moment": (
+        True,
+        (
+            "varphi",
+        ),
+        None,
+        None,
+        (
+            "M_f",
+        ),
+    ),
+    "delays_1_3_3_plant_acceleration": (
+        True,
+        (
+            "varphi",
+            "Q",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "delays_1_3_3_rhs": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "phi_3",
+            "dphi_3",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "delays_1_3_3_rhs_jacobian": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "phi_3",
+            "dphi_3",
+        ),
+        "delays_1_3_3_rhs_derivatives",
+        None,
+        (
+            "phi_ddot",
+            "d_phi_0",
+            "d_phi_1",
+            "d_phi_3",
+            "d_dphi_3",
         ),
     ),
     "delays_1_3_3_scaled_rhs": (
@@ -309,9 +417,28 @@ FUNCTIONS = {
             "x_ddot",
         ),
     ),
+    "delays_1_3_3_scaled_rhs_jacobian": (
+        True,
+        (
+            "x_0",
+            "x_1",
+            "x_3",
+            "v_3",
+            "tau",
+        ),
+        "delays_1_3_3_scaled_rhs_derivatives",
+        None,
+        (
+            "x_ddot",
+            "d_x_0",
+            "d_x_1",
+            "d_x_3",
+            "d_v_3",
+            "d_tau",
+        ),
+    ),
 }
 
-MAX_CROSSINGS = 100000
 FREQUENCY_DEGREE = 12
 ELIMINATION_DEGREE = 5
 MAX_FREQUENCIES = 6

@@ -1,9 +1,9 @@
-# generated from templates/model/MODEL_casadi.py.jinja — do not edit
-"""CasADi (SX) functions of the balance model "delays_1_3_3" (foot-pressure feedback at 1 tau, position and velocity feedback at 3 tau).
+# generated from derive/codegen/templates/model/MODEL_casadi.py.jinja — do not edit
+"""CasADi (SX) functions of the balance model "delays_1_3_3".
 
 Every builder returns a ``casadi.Function``.  Functions of the physical parameters take
 ``p``, a 9-vector in the order of :data:`PARAMETERS` (k_t, mg, l, J_A, k_f, F, P, D, alpha,
-as ``derive.codegen.casadi_backend.pvec``), then ``A``, the acceleration gain K_a/J_A (a
+as ``derive.backends.casadi.pvec``), then ``A``, the acceleration gain K_a/J_A (a
 scalar, ignored unless the model has an acceleration channel), then the scalars named as in
 the C library (delays_1_3_3.h).  Complex quantities are split into real and imaginary parts.
 
@@ -13,7 +13,7 @@ The right-hand side of the full nonlinear model in scaled time T = t/tau is
 
 with inputs named ``p``, ``A``, ``x_0``, ``x_1``, ``x_3``, ``v_3``, ``tau``
 (x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n); the states in the
-order of :data:`STATES`, which is ``derive.generalised.states``) and the one output
+order of :data:`STATES`, which is ``derive.models.derivation.states``) and the one output
 ``x_ddot`` = d^2phi/dT^2 (T), all scalars except ``p``.
 """
 
@@ -42,11 +42,11 @@ STATES = (
 
 
 def derived_parameters() -> ca.Function:
-    """Derived parameters a, b and F_r of the normalised equation.
+    """Derived parameters a, b, r_0 and F_r of the normalised equation.
 
-    Equation: after (7), (23).
+    Equation: after (3), (7), (23).
 
-    Inputs: p, A.  Outputs: a, b, F_r.
+    Inputs: p, A.  Outputs: a, b, r_0, F_r.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -56,18 +56,20 @@ def derived_parameters() -> ca.Function:
     J_A = p[3]
     k_f = p[4]
     F = p[5]
-    # output terms: 2 intermediate terms
+    # output terms: 3 intermediate terms
     u0 = 1/J_A
     u1 = 1/(k_f + k_t)
+    u2 = k_t*u1
     r_a = u0*(-k_t + l*mg)
     r_b = k_t**2*u0*u1
-    r_F_r = F*k_f*k_t*u1
+    r_r_0 = u2
+    r_F_r = F*k_f*u2
     return ca.Function(
         "derived_parameters",
         [p, A],
-        [r_a, r_b, r_F_r],
+        [r_a, r_b, r_r_0, r_F_r],
         ["p", "A"],
-        ["a", "b", "F_r"],
+        ["a", "b", "r_0", "F_r"],
     )
 
 
@@ -124,9 +126,11 @@ def frequency_coefficients() -> ca.Function:
     r_c_5 = 0
     r_c_6 = -D**6 + 6*c_ab*u3 - c_ab*u9 - u0*u11 + 6*u0*u4 - u10 - u4*u7 + 20*u8
     r_c_7 = 0
-    r_c_8 = 12*c_ab*u0*u4 - u0*u17 - u10*u18 - u11*u4 + 3*u12 + 15*u13 - u15 - u16 + 2*u2*u3 - 6*u2*u6 - u3*u5 + 3*u3*u6
+    r_c_8 = (12*c_ab*u0*u4 - u0*u17 - u10*u18 - u11*u4 + 3*u12 + 15*u13 - u15 - u16 + 2*u2*u3 - 6*u2*u6 - u3*u5
+        + 3*u3*u6)
     r_c_9 = 0
-    r_c_10 = 6*c_ab**5 + 6*c_ab*u12 - 4*c_ab*u14 - u0*u19 + 4*u0*u2*u4 + 6*u0*u4*u6 - u1*u12 - u1*u13 - u10*u6 - u16*u18 - u17*u4 - u8*u9
+    r_c_10 = (6*c_ab**5 + 6*c_ab*u12 - 4*c_ab*u14 - u0*u19 + 4*u0*u2*u4 + 6*u0*u4*u6 - u1*u12 - u1*u13 - u10*u6
+        - u16*u18 - u17*u4 - u8*u9)
     r_c_11 = 0
     r_c_12 = -P**6 + c_ab**6 + 2*u12*u2 + 3*u12*u6 - u13*u2 - u13*u5 - u15*u6 - u16*u6 - u19*u4
     return ca.Function(
@@ -257,7 +261,8 @@ def characteristic_function() -> ca.Function:
 
 
 def characteristic_on_axis() -> ca.Function:
-    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+    Jacobian of Newton's method on D = 0).
 
     Equation: analogue of (8), (10), (11).
 
@@ -460,9 +465,10 @@ def d_subdivision() -> ca.Function:
 
 
 def hopf_coefficients() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+    the model's equation).
 
-    Equation: analogue of (33).
+    Equation: analogue of (32), (33).
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -480,252 +486,235 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 241 intermediate terms
-    u0 = k_t**2
-    u1 = tau_c**2
-    u2 = omega_c*tau_c
-    u3 = ca.sin(u2)
-    u4 = k_f**2
-    u5 = J_A*tau_c
-    u6 = u4*u5
-    u7 = u0*u5
-    u8 = J_A*k_f
-    u9 = 2*k_t
-    u10 = tau_c*u9
-    u11 = u10*u8
-    u12 = u11*u3 + u3*u6 + u3*u7
-    u13 = ca.cos(u2)
-    u14 = u11*u13 + u13*u6 + u13*u7
-    u15 = 1/(u12**2 + u14**2)
-    u16 = 3*u2
-    u17 = ca.sin(u16)
-    u18 = u11*u17 + u17*u6 + u17*u7
-    u19 = ca.cos(u16)
-    u20 = u19*u4
-    u21 = u11*u19 + u19*u7 + u20*u5
-    u22 = 1/(u18**2 + u21**2)
-    u23 = u21*u22
-    u24 = u1*u23
-    u25 = D*omega_c
-    u26 = k_t*u25
-    u27 = 4*u26
-    u28 = u1*u4
-    u29 = J_A*u22
-    u30 = u21*u29
-    u31 = D*u30
-    u32 = 2*omega_c
-    u33 = u0*u1
-    u34 = k_t**4
-    u35 = tau_c**3
-    u36 = u34*u35
-    u37 = F*k_f
-    u38 = u36*u37
-    u39 = k_f**4
-    u40 = J_A**2
-    u41 = u1*u40
-    u42 = u39*u41
-    u43 = u34*u41
-    u44 = k_t**3
-    u45 = 4*u41
-    u46 = k_f*u45
-    u47 = u44*u46
-    u48 = k_f**3
-    u49 = k_t*u45
-    u50 = u48*u49
-    u51 = 6*u41
-    u52 = u0*u4
-    u53 = u51*u52
-    u54 = u3*u42 + u3*u43 + u3*u47 + u3*u50 + u3*u53
-    u55 = u13*u42 + u13*u43 + u13*u47 + u13*u50 + u13*u53
-    u56 = u40/(u54**2 + u55**2)
-    u57 = u54*u56
-    u58 = u35*u39
-    u59 = k_t*u58
-    u60 = F*u57
-    u61 = u4*u44
-    u62 = 3*u35
-    u63 = u60*u62
-    u64 = u0*u48
-    u65 = u17*u42 + u17*u43 + u17*u47 + u17*u50 + u17*u53
-    u66 = u19*u39
-    u67 = u19*u44
-    u68 = u19*u48
-    u69 = u0*u20
-    u70 = u19*u43 + u41*u66 + u46*u67 + u49*u68 + u51*u69
-    u71 = 1/(u65**2 + u70**2)
-    u72 = u40*u71
-    u73 = P*u72
-    u74 = u65*u73
-    u75 = k_f*u35*u44
-    u76 = 4*u74
-    u77 = k_t*u35
-    u78 = u48*u77
-    u79 = u35*u52
-    u80 = 6*u79
-    u81 = 4*D*k_f*omega_c*u35*u40*u44*u70*u71 + 4*D*k_t*omega_c*u35*u40*u48*u70*u71 + 6*D*omega_c*u0*u35*u4*u40*u70*u71 + D*omega_c*u34*u35*u40*u70*u71 + D*omega_c*u35*u39*u40*u70*u71 + 3*F*J_A*k_f*u0*u1*u12*u15 + 3*F*J_A*k_t*u1*u12*u15*u4 + 6*J_A*P*k_f*k_t*u1*u18*u22 + 3*J_A*P*u0*u1*u18*u22 + 3*J_A*P*u1*u18*u22*u4 - u24*u27*u8 - u28*u31*u32 - u31*u32*u33 - u36*u74 - u38*u57 - u58*u74 - u59*u60 - u61*u63 - u63*u64 - u74*u80 - u75*u76 - u76*u78
-    u82 = F*u14*u15
-    u83 = u35*u8
-    u84 = J_A*k_t
-    u85 = u35*u84
-    u86 = 6*u8
-    u87 = P*u86
-    u88 = 3*P
-    u89 = u30*u35*u88
-    u90 = u18*u22
-    u91 = u25*u77*u86
-    u92 = D*u18*u29
-    u93 = omega_c*u62
-    u94 = u92*u93
-    u95 = 2*D*J_A*k_f*k_t*u1*u21*u22 + D*J_A*u0*u1*u21*u22 + D*J_A*u1*u21*u22*u4 - u0*u82*u83 - u0*u89 - u0*u94 - u23*u77*u87 - u4*u82*u85 - u4*u89 - u4*u94 - u90*u91
-    u96 = u28*u92
-    u97 = u33*u92
-    u98 = u1*u8*u90
-    u99 = u31*u93
-    u100 = -D*u9*u98 + F*J_A*k_f*u0*u12*u15*u35 + F*J_A*k_t*u12*u15*u35*u4 + 6*J_A*P*k_f*k_t*u18*u22*u35 + 3*J_A*P*u0*u18*u22*u35 + 3*J_A*P*u18*u22*u35*u4 + 2*omega_c*tau_c - u0*u99 - u23*u91 - u4*u99 - u96 - u97
-    u101 = 1/(u100**2 + u95**2)
-    u102 = u100*u101
-    u103 = 1/(u8 + u84)
-    u104 = k_f*u103
-    u105 = l*mg
-    u106 = 3*u82
-    u107 = u30*u88
-    u108 = u55*u56
-    u109 = F*u108
-    u110 = u109*u62
-    u111 = u70*u73
-    u112 = u25*u65*u72
-    u113 = 4*u111
-    u114 = 4*u112
-    u115 = -k_t*u24*u87 + 2*tau_c*u104*u105 + u10*u103*u105 - u10*u104 - u106*u28*u84 - u106*u33*u8 - u107*u28 - u107*u33 + u108*u38 + u109*u59 + u110*u61 + u110*u64 + u111*u36 + u111*u58 + u111*u80 + u112*u36 + u112*u58 + u112*u80 + u113*u75 + u113*u78 + u114*u75 + u114*u78 - u27*u98 - u32*u96 - u32*u97
-    u116 = u101*u95
-    u117 = F**2
-    u118 = J_A**3
-    u119 = tau_c**5
-    u120 = alpha**2
-    u121 = J_A*u120
-    u122 = 6*u121
-    u123 = u122*u58
-    u124 = u122*u36
-    u125 = 24*u44
-    u126 = u120*u83
-    u127 = u125*u126
-    u128 = 24*u48
-    u129 = u120*u85
-    u130 = u128*u129
-    u131 = 36*u121
-    u132 = u131*u79
-    u133 = 1/(u123 + u124 + u127 + u130 + u132)
-    u134 = u118*u119
-    u135 = 6*u134
-    u136 = u135*u34
-    u137 = u117*u4
-    u138 = u136*u137
-    u139 = u13*u133
-    u140 = u139*u25
-    u141 = 12*u134
-    u142 = u117*u48
-    u143 = u141*u142*u44
-    u144 = u135*u39
-    u145 = u0*u117
-    u146 = u144*u145
-    u147 = P**2
-    u148 = u147*u37
-    u149 = u148*u34
-    u150 = u123*u3 + u124*u3 + u127*u3 + u130*u3 + u132*u3
-    u151 = u123*u13 + u124*u13 + u127*u13 + u13*u130 + u13*u132
-    u152 = 1/(u150**2 + u151**2)
-    u153 = u150*u152
-    u154 = u141*u153
-    u155 = F*u147
-    u156 = k_t*u155
-    u157 = u156*u39
-    u158 = u136*u48
-    u159 = F**3
-    u160 = u153*u159
-    u161 = u144*u44
-    u162 = u134*u155
-    u163 = u162*u61
-    u164 = 36*u153
-    u165 = u162*u64
-    u166 = D**2
-    u167 = omega_c**2
-    u168 = u166*u167
-    u169 = u168*u37
-    u170 = u169*u34
-    u171 = F*u168
-    u172 = k_t*u171
-    u173 = u172*u39
-    u174 = u134*u171
-    u175 = u164*u174
-    u176 = P**3
-    u177 = u123*u17 + u124*u17 + u127*u17 + u130*u17 + u132*u17
-    u178 = u122*u35*u66 + u124*u19 + 24*u126*u67 + 24*u129*u68 + u131*u35*u69
-    u179 = 1/(u177**2 + u178**2)
-    u180 = u135*u179
-    u181 = u176*u180
-    u182 = u177*u39
-    u183 = u181*u34
-    u184 = k_f*u125
-    u185 = u134*u179
-    u186 = u176*u185
-    u187 = u177*u186
-    u188 = k_t*u128
-    u189 = u136*u148
-    u190 = 5*u2
-    u191 = ca.sin(u190)
-    u192 = u123*u191 + u124*u191 + u127*u191 + u130*u191 + u132*u191
-    u193 = ca.cos(u190)
-    u194 = u123*u193 + u124*u193 + u127*u193 + u130*u193 + u132*u193
-    u195 = 1/(u192**2 + u194**2)
-    u196 = u192*u195
-    u197 = u144*u156
-    u198 = D**3
-    u199 = omega_c**3
-    u200 = 36*u52
-    u201 = u180*u182
-    u202 = P*u168
-    u203 = u177*u34
-    u204 = u180*u203
-    u205 = 18*u196
-    u206 = P*u137
-    u207 = 12*u185
-    u208 = u125*u142
-    u209 = u177*u185
-    u210 = u208*u209
-    u211 = u145*u207
-    u212 = u182*u211
-    u213 = u202*u209
-    u214 = 12*D*F*P*k_f*omega_c*u118*u119*u194*u195*u34 + 12*D*F*P*k_t*omega_c*u118*u119*u194*u195*u39 + 36*D*F*P*omega_c*u0*u118*u119*u194*u195*u48 + 36*D*F*P*omega_c*u118*u119*u194*u195*u4*u44 + 24*D*k_f*omega_c*u118*u119*u147*u178*u179*u44 + 24*D*k_t*omega_c*u118*u119*u147*u178*u179*u48 + 12*D*omega_c*u0*u117*u118*u119*u178*u179*u39 + 36*D*omega_c*u0*u118*u119*u147*u178*u179*u4 + 12*D*omega_c*u117*u118*u119*u178*u179*u34*u4 + 24*D*omega_c*u117*u118*u119*u178*u179*u44*u48 + 6*D*omega_c*u118*u119*u147*u178*u179*u34 + 6*D*omega_c*u118*u119*u147*u178*u179*u39 + 6*F*k_f*u118*u119*u166*u167*u192*u195*u34 + 6*F*k_t*u118*u119*u166*u167*u192*u195*u39 + 18*F*u0*u118*u119*u166*u167*u192*u195*u48 + 18*F*u118*u119*u166*u167*u192*u195*u4*u44 + 6*P*u0*u117*u118*u119*u133*u3*u39 + 6*P*u117*u118*u119*u133*u3*u34*u4 + 12*P*u117*u118*u119*u133*u3*u44*u48 - P*u210 - P*u212 + 24*k_f*u118*u119*u178*u179*u198*u199*u44 + 24*k_t*u118*u119*u178*u179*u198*u199*u48 + 36*u0*u118*u119*u178*u179*u198*u199*u4 + 6*u118*u119*u178*u179*u198*u199*u34 + 6*u118*u119*u178*u179*u198*u199*u39 - u138*u140 - u140*u143 - u140*u146 - u149*u154 - u154*u157 - u154*u170 - u154*u173 - u158*u160 - u160*u161 - u163*u164 - u163*u205 - u164*u165 - u165*u205 - u175*u61 - u175*u64 - u177*u183 - u181*u182 - u184*u187 - u184*u213 - u187*u188 - u187*u200 - u188*u213 - u189*u196 - u196*u197 - u200*u213 - u201*u202 - u202*u204 - u203*u206*u207
-    u215 = 3*u1*u105/(6*u84 + u86)
-    u216 = P*u139
-    u217 = u133*u25*u3
-    u218 = u151*u152
-    u219 = u141*u218
-    u220 = u159*u218
-    u221 = 36*u218
-    u222 = u174*u221
-    u223 = u178*u39
-    u224 = u178*u186
-    u225 = u147*u25
-    u226 = u194*u195
-    u227 = P*u141*u196
-    u228 = u198*u199
-    u229 = u209*u225
-    u230 = P*u223
-    u231 = u168*u180
-    u232 = P*u178*u34
-    u233 = u209*u228
-    u234 = 18*u226
-    u235 = u137*u207
-    u236 = P*u178*u185
-    u237 = 36*F*P*u134*u196*u25
-    u238 = u168*u236
-    u239 = u174*u234
-    u240 = F*u227*u26*u39 - k_f*u215 - k_t*u215 + u136*u139*u206 - u136*u169*u226 + u138*u217 + u143*u216 + u143*u217 - u144*u172*u226 + u146*u216 + u146*u217 + u149*u219 + u157*u219 + u158*u220 + u161*u220 + u163*u221 + u163*u234 + u165*u221 + u165*u234 + u170*u219 + u173*u219 + u178*u183 + u180*u203*u228 + u181*u223 + u184*u209*u228 + u184*u224 + u184*u229 + u184*u238 + u188*u224 + u188*u229 + u188*u233 + u188*u238 + u189*u226 + u197*u226 + u200*u224 + u200*u229 + u200*u233 + u200*u238 + u201*u225 + u201*u228 + u203*u235*u25 + u204*u225 + u208*u236 + u210*u25 + u211*u230 + u212*u25 + u222*u61 + u222*u64 + u227*u25*u34*u37 + u230*u231 + u231*u232 + u232*u235 + u237*u61 + u237*u64 - u239*u61 - u239*u64
-    r_re_gamma = u102*u81 + u115*u116
-    r_im_gamma = -u102*u115 + u116*u81
-    r_re_delta = u102*u214 + u116*u240
-    r_im_delta = -u102*u240 + u116*u214
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 3*t0_0
+    t0_2 = 5*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_3Omega = ca.cos(t0_1)
+    sin_3Omega = ca.sin(t0_1)
+    cos_5Omega = ca.cos(t0_2)
+    sin_5Omega = ca.sin(t0_2)
+    # coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms
+    t1_0 = k_f**2
+    t1_1 = k_t**2
+    t1_2 = k_f*k_t
+    t1_3 = 2*t1_2
+    t1_4 = 1/(t1_0 + t1_1 + t1_3)
+    t1_5 = cos_3Omega*t1_4
+    t1_6 = tau_c**2
+    t1_7 = P*t1_6
+    t1_8 = 6*t1_2
+    t1_9 = t1_0*t1_5
+    t1_10 = 3*t1_7
+    t1_11 = F*cos_1Omega*t1_4
+    t1_12 = t1_1*t1_6
+    t1_13 = sin_3Omega*t1_4
+    t1_14 = D*omega_c*t1_6*t1_8
+    t1_15 = t1_0*t1_13
+    t1_16 = 3*D*omega_c
+    t1_17 = t1_16*t1_6
+    t1_18 = t1_12*t1_16
+    t1_19 = D*tau_c
+    rdot_re = (2*D*cos_3Omega*k_f*k_t*t1_4*tau_c + D*cos_3Omega*t1_0*t1_4*tau_c + D*cos_3Omega*t1_1*t1_4*tau_c
+        - k_f*t1_11*t1_12 - k_t*t1_0*t1_11*t1_6 - t1_1*t1_10*t1_5 - t1_10*t1_9 - t1_13*t1_14 - t1_13*t1_18 - t1_15*t1_17
+        - t1_5*t1_7*t1_8)
+    rdot_im = (F*k_f*sin_1Omega*t1_1*t1_4*t1_6 + F*k_t*sin_1Omega*t1_0*t1_4*t1_6 + 6*P*k_f*k_t*sin_3Omega*t1_4*t1_6
+        + 3*P*sin_3Omega*t1_0*t1_4*t1_6 + 3*P*sin_3Omega*t1_1*t1_4*t1_6 + 2*omega_c*tau_c - t1_1*t1_13*t1_19
+        - t1_13*t1_19*t1_3 - t1_14*t1_5 - t1_15*t1_19 - t1_17*t1_9 - t1_18*t1_5)
+    # coefficient of mu_1 R (the linear part): 39 intermediate terms
+    t2_0 = 1/(J_A*k_f + J_A*k_t)
+    t2_1 = 2*k_f
+    t2_2 = l*mg*t2_0*tau_c
+    t2_3 = k_f**2
+    t2_4 = k_t**2
+    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
+    t2_6 = k_f**4
+    t2_7 = k_t**4
+    t2_8 = k_t**3
+    t2_9 = 4*k_f
+    t2_10 = t2_8*t2_9
+    t2_11 = k_f**3
+    t2_12 = 4*k_t*t2_11
+    t2_13 = 6*t2_3*t2_4
+    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
+    t2_15 = P*t2_14
+    t2_16 = cos_3Omega*t2_15
+    t2_17 = t2_14*t2_6
+    t2_18 = D*omega_c
+    t2_19 = sin_3Omega*t2_18
+    t2_20 = t2_14*t2_7
+    t2_21 = F*cos_1Omega
+    t2_22 = k_f*t2_20
+    t2_23 = k_t*t2_17
+    t2_24 = t2_14*t2_19
+    t2_25 = t2_14*t2_21
+    t2_26 = 3*t2_3
+    t2_27 = t2_26*t2_8
+    t2_28 = 3*t2_4
+    t2_29 = t2_11*t2_28
+    t2_30 = t2_5*tau_c
+    t2_31 = P*sin_3Omega*t2_30
+    t2_32 = cos_3Omega*t2_18
+    t2_33 = 2*t2_30*t2_32
+    t2_34 = F*sin_1Omega
+    t2_35 = t2_30*t2_34
+    t2_36 = sin_3Omega*t2_15
+    t2_37 = t2_14*t2_32
+    t2_38 = t2_14*t2_34
+    mu_re = (4*D*k_f*k_t*omega_c*sin_3Omega*t2_5*tau_c + 2*D*omega_c*sin_3Omega*t2_3*t2_5*tau_c
+        + 2*D*omega_c*sin_3Omega*t2_4*t2_5*tau_c + 3*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_3Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_3Omega*t2_3*t2_5*tau_c
+        + 3*P*cos_3Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16 - t2_10*t2_24
+        - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19 - t2_19*t2_20
+        - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29)
+    mu_im = (-6*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36 - t2_10*t2_37
+        + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34 + t2_23*t2_34
+        - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6 + t2_36*t2_7)
+    # coefficient of R^2 conj(R) (the cubic form): 117 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 2*J_A
+    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
+    t3_3 = k_f**4
+    t3_4 = J_A**2
+    t3_5 = alpha**2
+    t3_6 = k_t**4
+    t3_7 = 4*t3_5
+    t3_8 = k_t**3
+    t3_9 = k_f*t3_8
+    t3_10 = k_f**3
+    t3_11 = k_t*t3_10
+    t3_12 = k_t**2
+    t3_13 = k_f**2
+    t3_14 = 6*t3_13
+    t3_15 = t3_12*t3_14
+    t3_16 = 1/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9)
+    t3_17 = t3_16*t3_4
+    t3_18 = t3_0*t3_17
+    t3_19 = P**3*t3_18
+    t3_20 = cos_3Omega*t3_19
+    t3_21 = 4*t3_20
+    t3_22 = t3_18*t3_3
+    t3_23 = sin_3Omega*t3_22
+    t3_24 = P**2
+    t3_25 = D*omega_c
+    t3_26 = t3_24*t3_25
+    t3_27 = t3_18*t3_6
+    t3_28 = sin_3Omega*t3_27
+    t3_29 = F*t3_24
+    t3_30 = t3_17*t3_29
+    t3_31 = cos_5Omega*t3_30
+    t3_32 = k_f*t3_0*t3_6
+    t3_33 = k_t*t3_0*t3_3
+    t3_34 = D**3*omega_c**3
+    t3_35 = t3_27*t3_34
+    t3_36 = F**3
+    t3_37 = cos_1Omega*t3_36
+    t3_38 = t3_10*t3_27
+    t3_39 = t3_22*t3_8
+    t3_40 = 2*t3_30
+    t3_41 = cos_1Omega*t3_40
+    t3_42 = F*P*t3_25
+    t3_43 = sin_5Omega*t3_42
+    t3_44 = 2*t3_17
+    t3_45 = t3_43*t3_44
+    t3_46 = D**2
+    t3_47 = omega_c**2
+    t3_48 = t3_46*t3_47
+    t3_49 = cos_3Omega*t3_22
+    t3_50 = P*t3_49
+    t3_51 = P*t3_27
+    t3_52 = cos_3Omega*t3_48
+    t3_53 = F**2
+    t3_54 = cos_1Omega*t3_53
+    t3_55 = t3_13*t3_51
+    t3_56 = P*t3_54
+    t3_57 = t3_12*t3_22
+    t3_58 = t3_18*t3_9
+    t3_59 = sin_3Omega*t3_26
+    t3_60 = 4*t3_59
+    t3_61 = t3_11*t3_18
+    t3_62 = t3_18*t3_34
+    t3_63 = sin_3Omega*t3_62
+    t3_64 = 4*t3_63
+    t3_65 = cos_1Omega*t3_29
+    t3_66 = t3_18*t3_8
+    t3_67 = t3_14*t3_66
+    t3_68 = t3_10*t3_12*t3_18
+    t3_69 = 6*t3_68
+    t3_70 = 3*t3_29
+    t3_71 = cos_5Omega*t3_70
+    t3_72 = t3_13*t3_66
+    t3_73 = t3_10*t3_66
+    t3_74 = 2*t3_73
+    t3_75 = cos_3Omega*t3_53
+    t3_76 = 2*t3_75
+    t3_77 = 4*P
+    t3_78 = t3_73*t3_77
+    t3_79 = 2*t3_53
+    t3_80 = t3_12*t3_79
+    t3_81 = sin_1Omega*t3_53
+    t3_82 = t3_25*t3_81
+    t3_83 = t3_13*t3_27
+    t3_84 = t3_57*t3_81
+    t3_85 = t3_13*t3_28*t3_79
+    t3_86 = sin_3Omega*t3_53
+    t3_87 = 4*t3_25*t3_73
+    t3_88 = t3_23*t3_80
+    t3_89 = t3_15*t3_18
+    t3_90 = F*t3_48
+    t3_91 = t3_17*t3_90
+    t3_92 = 2*t3_91
+    t3_93 = cos_1Omega*t3_92
+    t3_94 = t3_52*t3_77
+    t3_95 = cos_1Omega*t3_90
+    t3_96 = sin_3Omega*t3_19
+    t3_97 = 4*t3_96
+    t3_98 = sin_5Omega*t3_30
+    t3_99 = sin_1Omega*t3_36
+    t3_100 = cos_3Omega*t3_26
+    t3_101 = sin_1Omega*t3_40
+    t3_102 = cos_5Omega*t3_42
+    t3_103 = t3_102*t3_44
+    t3_104 = P*t3_48
+    t3_105 = 4*t3_100
+    t3_106 = cos_3Omega*t3_62
+    t3_107 = 4*t3_106
+    t3_108 = sin_1Omega*t3_29
+    t3_109 = sin_5Omega*t3_70
+    t3_110 = t3_25*t3_54
+    t3_111 = sin_1Omega*t3_92
+    t3_112 = sin_5Omega*t3_91
+    t3_113 = sin_3Omega*t3_104
+    t3_114 = 4*t3_113
+    t3_115 = sin_1Omega*t3_90
+    t3_116 = 3*sin_5Omega*t3_90
+    cubic_re = (F*cos_5Omega*k_f*t3_0*t3_16*t3_4*t3_46*t3_47*t3_6 + F*cos_5Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_46*t3_47
+        + 3*F*cos_5Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_46*t3_47 + 3*F*cos_5Omega*t3_0*t3_13*t3_16*t3_4*t3_46*t3_47*t3_8
+        - P*t3_52*t3_89 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - sin_3Omega*t3_35 - t3_11*t3_21 - t3_11*t3_64
+        - t3_15*t3_20 - t3_15*t3_63 - t3_20*t3_3 - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34 - t3_25*t3_84
+        - t3_25*t3_85 - t3_25*t3_88 - t3_26*t3_28 - t3_31*t3_32 - t3_31*t3_33 - t3_32*t3_41 - t3_32*t3_45 - t3_32*t3_93
+        - t3_33*t3_41 - t3_33*t3_45 - t3_33*t3_93 - t3_37*t3_38 - t3_37*t3_39 - t3_43*t3_67 - t3_43*t3_69 - t3_48*t3_50
+        - t3_50*t3_80 - t3_51*t3_52 - t3_54*t3_55 - t3_55*t3_76 - t3_56*t3_57 - t3_56*t3_74 - t3_58*t3_60 - t3_58*t3_94
+        - t3_59*t3_89 - t3_60*t3_61 - t3_61*t3_94 - t3_64*t3_9 - t3_65*t3_67 - t3_65*t3_69 - t3_67*t3_95 - t3_68*t3_71
+        - t3_69*t3_95 - t3_71*t3_72 - t3_74*t3_82 - t3_75*t3_78 - t3_82*t3_83 - t3_86*t3_87)
+    cubic_im = (-P*t3_74*t3_81 - P*t3_84 + P*t3_85 + P*t3_88 - cos_3Omega*t3_35 - t3_100*t3_27 - t3_100*t3_89
+        + t3_101*t3_32 + t3_101*t3_33 - t3_102*t3_67 - t3_102*t3_69 - t3_103*t3_32 - t3_103*t3_33 + t3_104*t3_23
+        + t3_104*t3_28 - t3_105*t3_58 - t3_105*t3_61 - t3_106*t3_15 - t3_107*t3_11 - t3_107*t3_9 + t3_108*t3_67
+        + t3_108*t3_69 + t3_109*t3_68 + t3_109*t3_72 + t3_11*t3_97 + t3_110*t3_57 + t3_110*t3_74 + t3_110*t3_83
+        + t3_111*t3_32 + t3_111*t3_33 - t3_112*t3_32 - t3_112*t3_33 + t3_113*t3_89 + t3_114*t3_58 + t3_114*t3_61
+        + t3_115*t3_67 + t3_115*t3_69 - t3_116*t3_68 - t3_116*t3_72 + t3_15*t3_96 - t3_25*t3_49*t3_80
+        - t3_25*t3_76*t3_83 - t3_26*t3_49 + t3_3*t3_96 + t3_32*t3_98 + t3_33*t3_98 - t3_34*t3_49 + t3_38*t3_99
+        + t3_39*t3_99 - t3_55*t3_81 + t3_6*t3_96 - t3_75*t3_87 + t3_78*t3_86 + t3_9*t3_97)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re)
+    r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im)
+    r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re)
+    r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im)
     return ca.Function(
         "hopf_coefficients",
         [p, A, omega_c, tau_c],
@@ -736,9 +725,10 @@ def hopf_coefficients() -> ca.Function:
 
 
 def hopf_coefficients_direct() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+    differentiation, centre-manifold projection).
 
-    Equation: (19), (8)-like.
+    Equation: (19) and the centre-manifold projection.
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -756,78 +746,352 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 67 intermediate terms
-    u0 = 3*P
-    u1 = omega_c*tau_c
-    u2 = 2*u1
-    u3 = ca.cos(u2)
-    u4 = k_f + k_t
-    u5 = 1/u4
-    u6 = F*k_f*k_t
-    u7 = u5*u6
-    u8 = u3*u7
-    u9 = -u0 - u8
-    u10 = 3*u1
-    u11 = ca.cos(u10)
-    u12 = 2*omega_c
-    u13 = ca.sin(u2)
-    u14 = u13*u7
-    u15 = D*u10 + tau_c*u14 - u11*u12
-    u16 = ca.sin(u10)
-    u17 = -D + tau_c*u0 + tau_c*u8 + u12*u16
-    u18 = 1/(u15**2 + u17**2)
-    u19 = D*omega_c
-    u20 = u18*(-u14 - 3*u19)
-    u21 = ca.cos(u1)
-    u22 = P*u4
-    u23 = u19*u4
-    u24 = u13*u23 + u22*u3 + u6
-    u25 = u24**2
-    u26 = -u13*u22 + u23*u3
-    u27 = 2*u26
-    u28 = -u26
-    u29 = u25 - u26**2
-    u30 = u25*u27 + u28*u29
-    u31 = ca.sin(u1)
-    u32 = -u24*u27*u28 + u24*u29
-    u33 = 2*J_A**3/(alpha**2*u4**3)
-    u34 = u33*(u21*u30 - u31*u32)
-    u35 = k_f*u34 + k_t*u34
-    u36 = tau_c**2
-    u37 = J_A*u36
-    u38 = u37*u6
-    u39 = u3*u38
-    u40 = omega_c**2*u37*u4
-    u41 = u11*u40
-    u42 = l*mg
-    u43 = k_f*u42
-    u44 = k_t*u42
-    u45 = u36*(k_f*k_t - u43 - u44)
-    u46 = u11*u45
-    u47 = u22*u37 + u39 - u41 + u46
-    u48 = u13*u38
-    u49 = u16*u40
-    u50 = u16*u45
-    u51 = u23*u37 + u48 - u49 + u50
-    u52 = 1/J_A
-    u53 = u5*u52
-    u54 = 6*u53
-    u55 = J_A*u4
-    u56 = u2*u55
-    u57 = u11*u56 + 2*u48 - 3*u49 + 3*u50
-    u58 = D*tau_c*u55 - u16*u56 + 2*u39 - 3*u41 + 3*u46
-    u59 = 2*u5*u52*(u11*u58 + u16*u57) - u54*(u11*u47 + u16*u51)
-    u60 = 2*u5*u52*(u11*u57 - u16*u58) - u54*(u11*u51 - u16*u47)
-    u61 = 1/(u59**2 + u60**2)
-    u62 = u60*u61
-    u63 = u33*(u21*u32 + u30*u31)
-    u64 = k_f*u63 + k_t*u63 - u43 - u44
-    u65 = u59*u61
-    u66 = u36*u53
-    r_re_gamma = u1*(u15*u18*u9 - u17*u20)
-    r_im_gamma = omega_c + u1*(u15*u20 + u17*u18*u9)
-    r_re_delta = u66*(u35*u62 + u64*u65)
-    r_im_delta = u66*(u35*u65 - u62*u64)
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    t0_2 = 3*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    cos_3Omega = ca.cos(t0_2)
+    sin_3Omega = ca.sin(t0_2)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 14 intermediate terms
+    t1_0 = 3*tau_c
+    t1_1 = P*t1_0
+    t1_2 = D*sin_3Omega
+    t1_3 = omega_c*t1_0
+    t1_4 = F*k_f*k_t/(k_f + k_t)
+    t1_5 = t1_4*tau_c
+    t1_6 = P*omega_c
+    t1_7 = 3*sin_2Omega
+    t1_8 = cos_1Omega*t1_7
+    t1_9 = 3*cos_2Omega
+    t1_10 = sin_1Omega*t1_9
+    t1_11 = omega_c**2
+    t1_12 = D*t1_11
+    t1_13 = omega_c*t1_4
+    D_lambda_re = D*cos_3Omega - cos_1Omega*t1_5 - cos_3Omega*t1_1 - t1_2*t1_3
+    D_lambda_im = -D*cos_3Omega*t1_3 + 2*omega_c + sin_1Omega*t1_5 + sin_3Omega*t1_1 - t1_2
+    D_tau_re = 3*D*cos_1Omega*cos_2Omega*t1_11 - sin_1Omega*t1_12*t1_7 - sin_1Omega*t1_13 - t1_10*t1_6 - t1_6*t1_8
+    D_tau_im = 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t1_13 - cos_1Omega*t1_6*t1_9 - t1_10*t1_12 - t1_12*t1_8
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 210 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = k_f*t2_0
+    t2_2 = J_A*k_f
+    t2_3 = J_A*k_t
+    t2_4 = l*mg/(t2_2 + t2_3)
+    t2_5 = k_t*t2_0
+    t2_6 = k_t**4
+    t2_7 = 2*t2_0
+    t2_8 = cos_1Omega*t2_7
+    t2_9 = t2_6*t2_8
+    t2_10 = F**3
+    t2_11 = k_f**3
+    t2_12 = J_A**3
+    t2_13 = k_f**4
+    t2_14 = alpha**2
+    t2_15 = J_A*t2_14
+    t2_16 = k_t**3
+    t2_17 = 4*t2_14
+    t2_18 = k_f**2
+    t2_19 = k_t**2
+    t2_20 = t2_18*t2_19
+    t2_21 = 1/(t2_11*t2_17*t2_3 + t2_13*t2_15 + 6*t2_15*t2_20 + t2_15*t2_6 + t2_16*t2_17*t2_2)
+    t2_22 = t2_12*t2_21
+    t2_23 = t2_11*t2_22
+    t2_24 = t2_10*t2_23
+    t2_25 = t2_13*t2_8
+    t2_26 = t2_16*t2_22
+    t2_27 = t2_10*t2_26
+    t2_28 = cos_2Omega**3
+    t2_29 = P**3*t2_22
+    t2_30 = t2_28*t2_29
+    t2_31 = sin_1Omega*t2_13
+    t2_32 = sin_2Omega**3
+    t2_33 = t2_29*t2_32
+    t2_34 = t2_33*t2_7
+    t2_35 = t2_34*t2_6
+    t2_36 = sin_2Omega**2
+    t2_37 = cos_2Omega*t2_36
+    t2_38 = t2_29*t2_37
+    t2_39 = cos_1Omega*t2_30
+    t2_40 = t2_1*t2_16
+    t2_41 = 8*t2_40
+    t2_42 = t2_11*t2_5
+    t2_43 = 8*t2_42
+    t2_44 = t2_31*t2_7
+    t2_45 = t2_29*t2_44
+    t2_46 = cos_2Omega**2
+    t2_47 = sin_2Omega*t2_46
+    t2_48 = sin_1Omega*t2_6
+    t2_49 = t2_48*t2_7
+    t2_50 = t2_29*t2_47
+    t2_51 = sin_1Omega*t2_33
+    t2_52 = 8*t2_51
+    t2_53 = t2_1*t2_48
+    t2_54 = P**2
+    t2_55 = F*t2_54
+    t2_56 = cos_2Omega*t2_55
+    t2_57 = sin_2Omega*t2_22
+    t2_58 = 4*t2_57
+    t2_59 = t2_56*t2_58
+    t2_60 = t2_31*t2_5
+    t2_61 = cos_1Omega*t2_1
+    t2_62 = t2_6*t2_61
+    t2_63 = D*omega_c
+    t2_64 = cos_2Omega*t2_63
+    t2_65 = F*P
+    t2_66 = t2_64*t2_65
+    t2_67 = t2_57*t2_66
+    t2_68 = 8*t2_67
+    t2_69 = cos_1Omega*t2_13
+    t2_70 = t2_5*t2_69
+    t2_71 = t2_22*t2_32
+    t2_72 = t2_25*t2_71
+    t2_73 = t2_54*t2_63
+    t2_74 = t2_71*t2_73
+    t2_75 = t2_22*t2_44
+    t2_76 = t2_28*t2_73
+    t2_77 = t2_22*t2_49
+    t2_78 = t2_46*t2_62
+    t2_79 = t2_22*t2_55
+    t2_80 = 6*t2_79
+    t2_81 = t2_46*t2_80
+    t2_82 = 2*t2_36*t2_79
+    t2_83 = cos_1Omega*cos_2Omega
+    t2_84 = 6*t2_0
+    t2_85 = t2_6*t2_84
+    t2_86 = F**2
+    t2_87 = P*t2_86
+    t2_88 = t2_22*t2_87
+    t2_89 = t2_18*t2_88
+    t2_90 = t2_16*t2_86
+    t2_91 = 12*t2_0
+    t2_92 = t2_23*t2_91
+    t2_93 = P*t2_92
+    t2_94 = t2_19*t2_69
+    t2_95 = cos_2Omega*t2_84
+    t2_96 = t2_88*t2_95
+    t2_97 = P*t2_49
+    t2_98 = t2_57*t2_86
+    t2_99 = t2_18*t2_98
+    t2_100 = sin_1Omega*sin_2Omega
+    t2_101 = t2_100*t2_90
+    t2_102 = t2_0*t2_23
+    t2_103 = 4*P
+    t2_104 = t2_102*t2_103
+    t2_105 = sin_2Omega*t2_19
+    t2_106 = cos_1Omega*t2_38
+    t2_107 = sin_1Omega*t2_50
+    t2_108 = t2_103*t2_22
+    t2_109 = F*t2_63
+    t2_110 = t2_109*t2_46
+    t2_111 = t2_108*t2_110
+    t2_112 = t2_109*t2_36
+    t2_113 = t2_108*t2_112
+    t2_114 = D**3
+    t2_115 = omega_c**3
+    t2_116 = t2_114*t2_115
+    t2_117 = t2_116*t2_71
+    t2_118 = t2_116*t2_28
+    t2_119 = t2_118*t2_22
+    t2_120 = t2_20*t2_91
+    t2_121 = t2_63*t2_99
+    t2_122 = sin_2Omega*t2_90
+    t2_123 = cos_1Omega*t2_23
+    t2_124 = t2_63*t2_91
+    t2_125 = t2_123*t2_124
+    t2_126 = t2_63*t2_84*t2_98
+    t2_127 = t2_64*t2_86
+    t2_128 = cos_2Omega*t2_90
+    t2_129 = sin_1Omega*t2_63
+    t2_130 = t2_22*t2_25
+    t2_131 = t2_47*t2_73
+    t2_132 = t2_22*t2_9
+    t2_133 = 8*t2_26
+    t2_134 = t2_133*t2_61
+    t2_135 = t2_32*t2_73
+    t2_136 = 8*t2_5
+    t2_137 = t2_123*t2_136
+    t2_138 = t2_37*t2_73
+    t2_139 = t2_1*t2_133
+    t2_140 = sin_1Omega*t2_139
+    t2_141 = t2_136*t2_23
+    t2_142 = sin_1Omega*t2_141
+    t2_143 = t2_18*t2_26
+    t2_144 = t2_143*t2_91
+    t2_145 = t2_100*t2_56
+    t2_146 = t2_19*t2_92
+    t2_147 = 24*t2_0*t2_143
+    t2_148 = t2_63*t2_65*t2_83
+    t2_149 = D**2
+    t2_150 = omega_c**2
+    t2_151 = t2_149*t2_150
+    t2_152 = P*t2_151
+    t2_153 = t2_152*t2_28
+    t2_154 = t2_44*t2_71
+    t2_155 = t2_151*t2_97
+    t2_156 = t2_116*t2_47
+    t2_157 = t2_116*t2_32
+    t2_158 = t2_136*t2_157
+    t2_159 = t2_116*t2_37
+    t2_160 = sin_1Omega*t2_118
+    t2_161 = cos_1Omega*t2_55
+    t2_162 = t2_143*t2_161
+    t2_163 = 18*t2_46
+    t2_164 = t2_0*t2_163
+    t2_165 = t2_102*t2_19
+    t2_166 = t2_161*t2_165
+    t2_167 = t2_143*t2_36
+    t2_168 = t2_167*t2_84
+    t2_169 = 6*t2_36
+    t2_170 = t2_129*t2_65
+    t2_171 = sin_1Omega*t2_93
+    t2_172 = t2_171*t2_19
+    t2_173 = F*t2_151
+    t2_174 = cos_2Omega*t2_173
+    t2_175 = t2_174*t2_58
+    t2_176 = cos_1Omega*t2_120
+    t2_177 = sin_1Omega*t2_120
+    t2_178 = t2_177*t2_22
+    t2_179 = t2_173*t2_22
+    t2_180 = 2*t2_179
+    t2_181 = t2_180*t2_46
+    t2_182 = t2_169*t2_179
+    t2_183 = t2_152*t2_37
+    t2_184 = t2_47*t2_75
+    t2_185 = t2_155*t2_22
+    t2_186 = t2_152*t2_32
+    t2_187 = t2_176*t2_22
+    t2_188 = t2_100*t2_174
+    t2_189 = t2_152*t2_47
+    t2_190 = cos_1Omega*t2_173
+    t2_191 = t2_190*t2_46
+    t2_192 = t2_143*t2_84
+    t2_193 = 6*t2_165
+    t2_194 = 18*t2_190
+    t2_195 = t2_0*t2_167
+    t2_196 = t2_165*t2_36
+    t2_197 = t2_152*t2_71
+    t2_198 = cos_1Omega*t2_33
+    t2_199 = sin_1Omega*t2_30
+    t2_200 = P*t2_19
+    t2_201 = t2_19*t2_31
+    t2_202 = cos_1Omega*t2_50
+    t2_203 = sin_1Omega*t2_38
+    t2_204 = t2_100*t2_66
+    t2_205 = sin_1Omega*t2_55
+    t2_206 = t2_165*t2_205
+    t2_207 = sin_1Omega*t2_173
+    t2_208 = t2_207*t2_46
+    t2_209 = 18*t2_207
+    cubic_re = (cos_1Omega*t2_121*t2_85 - sin_1Omega*t2_35 + sin_2Omega*t2_147*t2_148 - t2_1*t2_4 - t2_101*t2_104
+        + 24*t2_102*t2_105*t2_148 + 4*t2_102*t2_128*t2_129 - t2_105*t2_75*t2_87 + t2_106*t2_120 + t2_106*t2_41
+        + t2_106*t2_43 - t2_107*t2_120 - t2_107*t2_41 - t2_107*t2_43 + t2_110*t2_172 + t2_111*t2_53 + t2_111*t2_60
+        - t2_112*t2_172 - t2_113*t2_53 - t2_113*t2_60 + t2_116*t2_72 + t2_117*t2_176 + t2_117*t2_9 + t2_118*t2_75
+        + t2_119*t2_177 + t2_119*t2_49 + t2_120*t2_39 - t2_120*t2_51 + t2_122*t2_125 + t2_123*t2_158 + t2_126*t2_94
+        + t2_127*t2_18*t2_77 + t2_127*t2_19*t2_75 + t2_130*t2_131 + t2_130*t2_153 + t2_130*t2_156 + t2_130*t2_183
+        + t2_131*t2_132 + t2_131*t2_134 + t2_131*t2_137 + t2_131*t2_187 + t2_132*t2_153 + t2_132*t2_156 + t2_132*t2_183
+        + t2_134*t2_135 + t2_134*t2_153 + t2_134*t2_156 + t2_134*t2_157 + t2_134*t2_183 + t2_135*t2_137 + t2_137*t2_153
+        + t2_137*t2_156 + t2_137*t2_183 + t2_138*t2_140 + t2_138*t2_142 + t2_138*t2_178 + t2_138*t2_75 + t2_138*t2_77
+        + t2_139*t2_160 + t2_140*t2_159 - t2_140*t2_186 - t2_140*t2_189 + t2_140*t2_76 + t2_141*t2_160 + t2_142*t2_159
+        - t2_142*t2_186 - t2_142*t2_189 + t2_142*t2_76 - t2_144*t2_145 + t2_144*t2_170*t2_46 + t2_144*t2_188
+        - t2_145*t2_146 + t2_146*t2_188 - t2_152*t2_154 - t2_152*t2_184 + t2_153*t2_187 - t2_155*t2_71 + t2_156*t2_187
+        + t2_159*t2_178 + t2_159*t2_75 + t2_159*t2_77 + t2_161*t2_168 + t2_162*t2_164 + t2_163*t2_166 + t2_166*t2_169
+        - t2_167*t2_170*t2_91 + t2_175*t2_53 + t2_175*t2_60 + t2_176*t2_74 - t2_177*t2_197 - t2_178*t2_189
+        + t2_178*t2_76 + t2_180*t2_78 + t2_181*t2_70 + t2_182*t2_62 + t2_182*t2_70 + t2_183*t2_187 - t2_185*t2_47
+        + t2_191*t2_192 + t2_191*t2_193 + t2_194*t2_195 + t2_194*t2_196 + t2_24*t2_9 + t2_25*t2_27 + t2_25*t2_30
+        + t2_25*t2_38 + t2_30*t2_9 - t2_31*t2_34 + t2_38*t2_9 + t2_39*t2_41 + t2_39*t2_43 - t2_4*t2_5 - t2_40*t2_52
+        - t2_42*t2_52 - t2_45*t2_47 - t2_49*t2_50 - t2_53*t2_59 - t2_59*t2_60 + t2_62*t2_68 + t2_62*t2_82 + t2_68*t2_70
+        + t2_70*t2_81 + t2_70*t2_82 + t2_72*t2_73 + t2_74*t2_9 + t2_75*t2_76 + t2_76*t2_77 + t2_78*t2_80
+        + t2_83*t2_85*t2_89 + t2_83*t2_90*t2_93 + t2_94*t2_96 - t2_97*t2_99)
+    cubic_im = (4*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_12*t2_21*t2_46*t2_6
+        + 4*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_12*t2_13*t2_21*t2_46
+        + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_12*t2_19*t2_21*t2_46
+        + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_12*t2_16*t2_18*t2_21*t2_46
+        + 8*D*cos_1Omega*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_36*t2_54
+        + 8*D*cos_1Omega*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_36*t2_54
+        + 4*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_16*t2_21*t2_86
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_19*t2_21*t2_86
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_36*t2_54
+        + 12*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_36*t2_54
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_21*t2_6*t2_86
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_36*t2_54*t2_6
+        + 8*D*cos_1Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_28*t2_54
+        + 8*D*cos_1Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_28*t2_54
+        + 2*D*cos_1Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_28*t2_54
+        + 12*D*cos_1Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_28*t2_54
+        + 2*D*cos_1Omega*omega_c*t2_0*t2_12*t2_21*t2_28*t2_54*t2_6
+        + 4*F*cos_1Omega*cos_2Omega*k_f*sin_2Omega*t2_0*t2_12*t2_149*t2_150*t2_21*t2_6
+        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_2Omega*t2_0*t2_12*t2_13*t2_149*t2_150*t2_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_2Omega*t2_0*t2_11*t2_12*t2_149*t2_150*t2_19*t2_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_2Omega*t2_0*t2_12*t2_149*t2_150*t2_16*t2_18*t2_21 - F*t2_125*t2_200*t2_36
+        - P*t2_9*t2_99 + 8*cos_1Omega*cos_2Omega*k_f*t2_0*t2_114*t2_115*t2_12*t2_16*t2_21*t2_36
+        + 8*cos_1Omega*cos_2Omega*k_t*t2_0*t2_11*t2_114*t2_115*t2_12*t2_21*t2_36
+        + 2*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_13*t2_21*t2_36
+        + 12*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_18*t2_19*t2_21*t2_36
+        + 2*cos_1Omega*cos_2Omega*t2_0*t2_114*t2_115*t2_12*t2_21*t2_36*t2_6
+        + 8*cos_1Omega*k_f*t2_0*t2_114*t2_115*t2_12*t2_16*t2_21*t2_28
+        + 8*cos_1Omega*k_t*t2_0*t2_11*t2_114*t2_115*t2_12*t2_21*t2_28
+        + 2*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_13*t2_21*t2_28
+        + 12*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_18*t2_19*t2_21*t2_28
+        + 2*cos_1Omega*t2_0*t2_114*t2_115*t2_12*t2_21*t2_28*t2_6 - cos_1Omega*t2_104*t2_122
+        - cos_1Omega*t2_124*t2_167*t2_65 - cos_1Omega*t2_35 - cos_2Omega*sin_2Omega*t2_162*t2_91
+        - cos_2Omega*t2_105*t2_161*t2_92 - sin_1Omega*t2_158*t2_23 - t2_101*t2_63*t2_92 - t2_113*t2_62 - t2_113*t2_70
+        - t2_117*t2_177 - t2_117*t2_44 - t2_117*t2_49 - t2_120*t2_198 - t2_120*t2_199 - t2_121*t2_48*t2_84
+        - t2_126*t2_201 - t2_128*t2_171 - t2_130*t2_189 - t2_131*t2_140 - t2_131*t2_142 - t2_131*t2_178 - t2_131*t2_77
+        - t2_132*t2_189 - t2_134*t2_186 - t2_134*t2_189 - t2_135*t2_140 - t2_135*t2_142 - t2_136*t2_31*t2_67
+        - t2_137*t2_186 - t2_137*t2_189 - t2_140*t2_153 - t2_140*t2_156 - t2_140*t2_157 - t2_140*t2_183 - t2_142*t2_153
+        - t2_142*t2_156 - t2_142*t2_183 - t2_143*t2_164*t2_205 - t2_147*t2_204 - t2_152*t2_72 - t2_153*t2_178
+        - t2_153*t2_75 - t2_154*t2_73 - t2_156*t2_178 - t2_156*t2_75 - t2_156*t2_77 - t2_163*t2_206 - 24*t2_165*t2_204
+        - t2_168*t2_205 - t2_169*t2_206 - t2_176*t2_197 - t2_176*t2_50 - t2_177*t2_38 - t2_177*t2_74 - t2_178*t2_183
+        - t2_181*t2_53 - t2_181*t2_60 - t2_182*t2_53 - t2_182*t2_60 - t2_183*t2_75 - t2_184*t2_73 - t2_185*t2_28
+        - t2_185*t2_37 - t2_187*t2_189 - t2_192*t2_208 - t2_193*t2_208 - t2_195*t2_209 - t2_196*t2_209 - t2_197*t2_9
+        - t2_198*t2_41 - t2_198*t2_43 - t2_199*t2_41 - t2_199*t2_43 - t2_200*t2_25*t2_98 - t2_201*t2_96 - t2_202*t2_41
+        - t2_202*t2_43 - t2_203*t2_41 - t2_203*t2_43 - t2_24*t2_49 - t2_25*t2_50 - t2_27*t2_44 - t2_30*t2_44
+        - t2_30*t2_49 - t2_34*t2_69 - t2_37*t2_45 - t2_38*t2_49 - t2_48*t2_89*t2_95 - t2_49*t2_74 - t2_50*t2_9
+        - t2_53*t2_68 - t2_53*t2_81 - t2_53*t2_82 - t2_59*t2_62 - t2_59*t2_70 - t2_60*t2_81 - t2_60*t2_82)
+    # projection denominator 2 chi'(i Omega): 25 intermediate terms
+    t3_0 = J_A*k_f
+    t3_1 = J_A*k_t
+    t3_2 = 1/(t3_0 + t3_1)
+    t3_3 = cos_3Omega*t3_2
+    t3_4 = t3_0*t3_3
+    t3_5 = tau_c**2
+    t3_6 = 6*t3_5
+    t3_7 = P*t3_6
+    t3_8 = t3_1*t3_3
+    t3_9 = t3_0*t3_2
+    t3_10 = omega_c*t3_9
+    t3_11 = D*t3_6
+    t3_12 = sin_3Omega*t3_11
+    t3_13 = t3_1*t3_2
+    t3_14 = omega_c*t3_13
+    t3_15 = 2*F*k_t*t3_5
+    t3_16 = t3_15*t3_4
+    t3_17 = sin_3Omega*t3_15*t3_9
+    t3_18 = 2*D*sin_3Omega*tau_c
+    t3_19 = sin_3Omega*t3_7
+    t3_20 = cos_3Omega**2
+    t3_21 = 4*tau_c
+    t3_22 = t3_10*t3_21
+    t3_23 = t3_14*t3_21
+    t3_24 = sin_3Omega**2
+    denominator_re = (2*D*J_A*cos_3Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_3Omega*k_t*t3_2*tau_c - cos_2Omega*t3_16
+        - sin_2Omega*t3_17 - t3_10*t3_12 - t3_12*t3_14 - t3_4*t3_7 - t3_7*t3_8)
+    denominator_im = (-D*omega_c*t3_4*t3_6 + cos_2Omega*t3_17 - omega_c*t3_11*t3_8 - sin_2Omega*t3_16 - t3_13*t3_18
+        + t3_13*t3_19 - t3_18*t3_9 + t3_19*t3_9 + t3_20*t3_22 + t3_20*t3_23 + t3_22*t3_24 + t3_23*t3_24)
+    # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
+    D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
+    denominator_mod2 = denominator_im**2 + denominator_re**2
+    # output terms: 2 intermediate terms
+    u0 = tau_c/D_lambda_mod2
+    u1 = 1/denominator_mod2
+    r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re)
+    r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im)
+    r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re)
+    r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im)
     return ca.Function(
         "hopf_coefficients_direct",
         [p, A, omega_c, tau_c],
@@ -837,10 +1101,202 @@ def hopf_coefficients_direct() -> ca.Function:
     )
 
 
+def steady_amplitude() -> ca.Function:
+    """Steady amplitude (36) of the bifurcating periodic solution.
+
+    Equation: (36).
+    rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+
+    Inputs: Re_gamma, Re_Delta, tau, tau_c.  Outputs: rho.
+    """
+    Re_gamma = ca.SX.sym("Re_gamma")
+    Re_Delta = ca.SX.sym("Re_Delta")
+    tau = ca.SX.sym("tau")
+    tau_c = ca.SX.sym("tau_c")
+    # output terms: 0 intermediate terms
+    r_rho = 2*ca.sqrt(-Re_gamma*(tau - tau_c)/Re_Delta)
+    return ca.Function(
+        "steady_amplitude",
+        [Re_gamma, Re_Delta, tau, tau_c],
+        [r_rho],
+        ["Re_gamma", "Re_Delta", "tau", "tau_c"],
+        ["rho"],
+    )
+
+
+def control_torque() -> ca.Function:
+    """Delayed control torque Q of the model (saturated: tanh).
+
+    Equation: analogue of (5).
+    The delayed signals in, Q out: the control law of a sampled controller.
+
+    Inputs: p, A, M_f_1, phi_3, dphi_3.  Outputs: Q.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    M_f_1 = ca.SX.sym("M_f_1")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    J_A = p[3]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 0 intermediate terms
+    r_Q = alpha*ca.tanh(J_A*(D*dphi_3 + F*M_f_1 + P*phi_3)/alpha)
+    return ca.Function(
+        "control_torque",
+        [p, A, M_f_1, phi_3, dphi_3],
+        [r_Q],
+        ["p", "A", "M_f_1", "phi_3", "dphi_3"],
+        ["Q"],
+    )
+
+
+def foot_moment() -> ca.Function:
+    """Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+
+    Equation: (4).
+
+    Inputs: p, A, varphi.  Outputs: M_f.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    k_t = p[0]
+    k_f = p[4]
+    # output terms: 0 intermediate terms
+    r_M_f = k_f*k_t*varphi/(k_f + k_t)
+    return ca.Function(
+        "foot_moment",
+        [p, A, varphi],
+        [r_M_f],
+        ["p", "A", "varphi"],
+        ["M_f"],
+    )
+
+
+def plant_acceleration() -> ca.Function:
+    """phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+
+    Equation: (3).
+    For a sampled controller that computes Q itself.
+
+    Inputs: p, A, varphi, Q.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    Q = ca.SX.sym("Q")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    # output terms: 1 intermediate terms
+    u0 = ca.sin(varphi)
+    r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t))
+    return ca.Function(
+        "plant_acceleration",
+        [p, A, varphi, Q],
+        [r_phi_ddot],
+        ["p", "A", "varphi", "Q"],
+        ["phi_ddot"],
+    )
+
+
+def rhs() -> ca.Function:
+    """Right-hand side phi'' of the full nonlinear model in original time t.
+
+    Equation: analogue of (3) with (4), (5).
+    For simulation: current and delayed states in, phi'' out.
+
+    Inputs: p, A, phi_0, phi_1, phi_3, dphi_3.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 4 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = k_f*k_t
+    u2 = ca.sin(phi_0)
+    u3 = alpha*ca.tanh(J_A*(D*dphi_3 + F*phi_1*u0*u1 + P*phi_3)/alpha)
+    r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A
+    return ca.Function(
+        "rhs",
+        [p, A, phi_0, phi_1, phi_3, dphi_3],
+        [r_phi_ddot],
+        ["p", "A", "phi_0", "phi_1", "phi_3", "dphi_3"],
+        ["phi_ddot"],
+    )
+
+
+def rhs_jacobian() -> ca.Function:
+    """phi'' and its Jacobian in the current and delayed states.
+
+    Equation: analogue of (3) with (4), (5).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, phi_0, phi_1, phi_3, dphi_3.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_phi_3, d_dphi_3.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 12 intermediate terms
+    u0 = k_f*k_t
+    u1 = ca.sin(phi_0)
+    u2 = 1/(k_f + k_t)
+    u3 = F*u2
+    u4 = ca.tanh(J_A*(D*dphi_3 + P*phi_3 + phi_1*u0*u3)/alpha)
+    u5 = alpha*u4
+    u6 = u2/J_A
+    u7 = l*mg*ca.cos(phi_0)
+    u8 = J_A*(1 - u4**2)
+    u9 = u3*u8
+    u10 = P*u8
+    u11 = D*u8
+    r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0)
+    r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0)
+    r_d_phi_1 = u6*(-k_f**2*k_t*u9 - k_f*k_t**2*u9)
+    r_d_phi_3 = u6*(-k_f*u10 - k_t*u10)
+    r_d_dphi_3 = u6*(-k_f*u11 - k_t*u11)
+    return ca.Function(
+        "rhs_jacobian",
+        [p, A, phi_0, phi_1, phi_3, dphi_3],
+        [r_phi_ddot, r_d_phi_0, r_d_phi_1, r_d_phi_3, r_d_dphi_3],
+        ["p", "A", "phi_0", "phi_1", "phi_3", "dphi_3"],
+        ["phi_ddot", "d_phi_0", "d_phi_1", "d_phi_3", "d_dphi_3"],
+    )
+
+
 def scaled_rhs() -> ca.Function:
     """Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
 
-    Equation: full model in scaled time.
+    Equation: analogue of (22).
     x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
 
     Inputs: p, A, x_0, x_1, x_3, v_3, tau.  Outputs: x_ddot.
@@ -877,6 +1333,72 @@ def scaled_rhs() -> ca.Function:
     )
 
 
+def scaled_rhs_jacobian() -> ca.Function:
+    """d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+
+    Equation: analogue of (22).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, x_0, x_1, x_3, v_3, tau.  Outputs: x_ddot, d_x_0, d_x_1, d_x_3, d_v_3, d_tau.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    x_0 = ca.SX.sym("x_0")
+    x_1 = ca.SX.sym("x_1")
+    x_3 = ca.SX.sym("x_3")
+    v_3 = ca.SX.sym("v_3")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 26 intermediate terms
+    u0 = k_f*k_t
+    u1 = l*mg
+    u2 = u1*ca.sin(x_0)
+    u3 = k_f + k_t
+    u4 = F*u0*x_1
+    u5 = P*u3*x_3
+    u6 = D*u3*v_3 + tau*u4 + tau*u5
+    u7 = 1/u3
+    u8 = 1/alpha
+    u9 = J_A/tau
+    u10 = u7*u8*u9
+    u11 = ca.tanh(u10*u6)
+    u12 = alpha*u11
+    u13 = k_f*u12 - k_f*u2 + k_t*u12 - k_t*u2 + u0*x_0
+    u14 = 1/J_A
+    u15 = tau**2
+    u16 = u14*u15*u7
+    u17 = u1*ca.cos(x_0)
+    u18 = 1 - u11**2
+    u19 = k_f*u18
+    u20 = J_A*u7
+    u21 = F*u20
+    u22 = k_t*u18
+    u23 = J_A*P
+    u24 = D*u9
+    u25 = alpha*(u10*(u4 + u5) - u20*u6*u8/u15)
+    r_x_ddot = -u13*u16
+    r_d_x_0 = -u16*(k_f*k_t - k_f*u17 - k_t*u17)
+    r_d_x_1 = -u16*(k_f**2*u21*u22 + k_t**2*u19*u21)
+    r_d_x_3 = -u16*(u19*u23 + u22*u23)
+    r_d_v_3 = -u16*(u19*u24 + u22*u24)
+    r_d_tau = -2*tau*u13*u14*u7 - u16*(u19*u25 + u22*u25)
+    return ca.Function(
+        "scaled_rhs_jacobian",
+        [p, A, x_0, x_1, x_3, v_3, tau],
+        [r_x_ddot, r_d_x_0, r_d_x_1, r_d_x_3, r_d_v_3, r_d_tau],
+        ["p", "A", "x_0", "x_1", "x_3", "v_3", "tau"],
+        ["x_ddot", "d_x_0", "d_x_1", "d_x_3", "d_v_3", "d_tau"],
+    )
+
+
 #: every builder by name
 BUILDERS = {
     "derived_parameters": derived_parameters,
@@ -890,5 +1412,12 @@ BUILDERS = {
     "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
+    "steady_amplitude": steady_amplitude,
+    "control_torque": control_torque,
+    "foot_moment": foot_moment,
+    "plant_acceleration": plant_acceleration,
+    "rhs": rhs,
+    "rhs_jacobian": rhs_jacobian,
     "scaled_rhs": scaled_rhs,
+    "scaled_rhs_jacobian": scaled_rhs_jacobian,
 }

@@ -1,9 +1,9 @@
-# generated from templates/model/MODEL_casadi.py.jinja — do not edit
-"""CasADi (SX) functions of the balance model "delays_2_3_3" (foot-pressure feedback at 2 tau, position and velocity feedback at 3 tau).
+# generated from derive/codegen/templates/model/MODEL_casadi.py.jinja — do not edit
+"""CasADi (SX) functions of the balance model "delays_2_3_3".
 
 Every builder returns a ``casadi.Function``.  Functions of the physical parameters take
 ``p``, a 9-vector in the order of :data:`PARAMETERS` (k_t, mg, l, J_A, k_f, F, P, D, alpha,
-as ``derive.codegen.casadi_backend.pvec``), then ``A``, the acceleration gain K_a/J_A (a
+as ``derive.backends.casadi.pvec``), then ``A``, the acceleration gain K_a/J_A (a
 scalar, ignored unless the model has an acceleration channel), then the scalars named as in
 the C library (delays_2_3_3.h).  Complex quantities are split into real and imaginary parts.
 
@@ -13,7 +13,7 @@ The right-hand side of the full nonlinear model in scaled time T = t/tau is
 
 with inputs named ``p``, ``A``, ``x_0``, ``x_2``, ``x_3``, ``v_3``, ``tau``
 (x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n); the states in the
-order of :data:`STATES`, which is ``derive.generalised.states``) and the one output
+order of :data:`STATES`, which is ``derive.models.derivation.states``) and the one output
 ``x_ddot`` = d^2phi/dT^2 (T), all scalars except ``p``.
 """
 
@@ -42,11 +42,11 @@ STATES = (
 
 
 def derived_parameters() -> ca.Function:
-    """Derived parameters a, b and F_r of the normalised equation.
+    """Derived parameters a, b, r_0 and F_r of the normalised equation.
 
-    Equation: after (7), (23).
+    Equation: after (3), (7), (23).
 
-    Inputs: p, A.  Outputs: a, b, F_r.
+    Inputs: p, A.  Outputs: a, b, r_0, F_r.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -56,18 +56,20 @@ def derived_parameters() -> ca.Function:
     J_A = p[3]
     k_f = p[4]
     F = p[5]
-    # output terms: 2 intermediate terms
+    # output terms: 3 intermediate terms
     u0 = 1/J_A
     u1 = 1/(k_f + k_t)
+    u2 = k_t*u1
     r_a = u0*(-k_t + l*mg)
     r_b = k_t**2*u0*u1
-    r_F_r = F*k_f*k_t*u1
+    r_r_0 = u2
+    r_F_r = F*k_f*u2
     return ca.Function(
         "derived_parameters",
         [p, A],
-        [r_a, r_b, r_F_r],
+        [r_a, r_b, r_r_0, r_F_r],
         ["p", "A"],
-        ["a", "b", "F_r"],
+        ["a", "b", "r_0", "F_r"],
     )
 
 
@@ -130,7 +132,8 @@ def frequency_coefficients() -> ca.Function:
     r_c_7 = 0
     r_c_8 = -u0*u20 + u0*u21 - u12*u5 + u13 + u15 + 15*u16 + u17 + u19 + u2*u3 - u2*u6 + 3*u2*u7 - 12*u3*u7 + u5*u9
     r_c_9 = 0
-    r_c_10 = 6*c_ab**5 + 2*c_ab*u13 + 6*c_ab*u14 + c_ab*u19 + u0*u3*u7 - u1*u14 - u1*u16 - u10*u11 - u20*u5 + u21*u5 - u22 + u23*u4 + 6*u23*u7
+    r_c_10 = (6*c_ab**5 + 2*c_ab*u13 + 6*c_ab*u14 + c_ab*u19 + u0*u3*u7 - u1*u14 - u1*u16 - u10*u11 - u20*u5 + u21*u5
+        - u22 + u23*u4 + 6*u23*u7)
     r_c_11 = 0
     r_c_12 = -P**6 + c_ab**6 - c_ab*u22 + u13*u7 + u14*u3 + u15*u7 - u16*u4 - u16*u6 + u17*u7
     return ca.Function(
@@ -266,7 +269,8 @@ def characteristic_function() -> ca.Function:
 
 
 def characteristic_on_axis() -> ca.Function:
-    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+    Jacobian of Newton's method on D = 0).
 
     Equation: analogue of (8), (10), (11).
 
@@ -469,9 +473,10 @@ def d_subdivision() -> ca.Function:
 
 
 def hopf_coefficients() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+    the model's equation).
 
-    Equation: analogue of (33).
+    Equation: analogue of (32), (33).
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -489,266 +494,238 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 255 intermediate terms
-    u0 = tau_c**2
-    u1 = omega_c*tau_c
-    u2 = 3*u1
-    u3 = ca.sin(u2)
-    u4 = k_f**2
-    u5 = J_A*tau_c
-    u6 = u4*u5
-    u7 = k_t**2
-    u8 = u5*u7
-    u9 = J_A*k_f
-    u10 = 2*k_t
-    u11 = tau_c*u10
-    u12 = u11*u9
-    u13 = u12*u3 + u3*u6 + u3*u8
-    u14 = ca.cos(u2)
-    u15 = u14*u4
-    u16 = u12*u14 + u14*u8 + u15*u5
-    u17 = 1/(u13**2 + u16**2)
-    u18 = u16*u17
-    u19 = u0*u18
-    u20 = D*omega_c
-    u21 = k_t*u20
-    u22 = 4*u21
-    u23 = u0*u4
-    u24 = J_A*u17
-    u25 = u16*u24
-    u26 = D*u25
-    u27 = 2*omega_c
-    u28 = u0*u7
-    u29 = 2*u1
-    u30 = ca.sin(u29)
-    u31 = u12*u30 + u30*u6 + u30*u8
-    u32 = ca.cos(u29)
-    u33 = u12*u32 + u32*u6 + u32*u8
-    u34 = 1/(u31**2 + u33**2)
-    u35 = k_f**4
-    u36 = tau_c**3
-    u37 = u35*u36
-    u38 = J_A**2
-    u39 = u0*u38
-    u40 = u35*u39
-    u41 = k_t**4
-    u42 = u39*u41
-    u43 = k_t**3
-    u44 = 4*u39
-    u45 = k_f*u44
-    u46 = u43*u45
-    u47 = k_f**3
-    u48 = k_t*u44
-    u49 = u47*u48
-    u50 = 6*u39
-    u51 = u4*u7
-    u52 = u50*u51
-    u53 = u3*u40 + u3*u42 + u3*u46 + u3*u49 + u3*u52
-    u54 = u14*u35
-    u55 = u14*u43
-    u56 = u14*u47
-    u57 = u15*u7
-    u58 = u14*u42 + u39*u54 + u45*u55 + u48*u56 + u50*u57
-    u59 = 1/(u53**2 + u58**2)
-    u60 = u38*u59
-    u61 = P*u60
-    u62 = u53*u61
-    u63 = u36*u41
-    u64 = F*k_f
-    u65 = u63*u64
-    u66 = u30*u40 + u30*u42 + u30*u46 + u30*u49 + u30*u52
-    u67 = u32*u40 + u32*u42 + u32*u46 + u32*u49 + u32*u52
-    u68 = u38/(u66**2 + u67**2)
-    u69 = u66*u68
-    u70 = k_t*u37
-    u71 = F*u69
-    u72 = k_f*u43
-    u73 = u36*u72
-    u74 = 4*u62
-    u75 = k_t*u36
-    u76 = u47*u75
-    u77 = u36*u4
-    u78 = u43*u77
-    u79 = 3*u71
-    u80 = u36*u7
-    u81 = u47*u80
-    u82 = 6*u36*u51
-    u83 = 4*D*k_f*omega_c*u36*u38*u43*u58*u59 + 4*D*k_t*omega_c*u36*u38*u47*u58*u59 + D*omega_c*u35*u36*u38*u58*u59 + 6*D*omega_c*u36*u38*u4*u58*u59*u7 + D*omega_c*u36*u38*u41*u58*u59 + 3*F*J_A*k_f*u0*u31*u34*u7 + 3*F*J_A*k_t*u0*u31*u34*u4 + 6*J_A*P*k_f*k_t*u0*u13*u17 + 3*J_A*P*u0*u13*u17*u4 + 3*J_A*P*u0*u13*u17*u7 - u19*u22*u9 - u23*u26*u27 - u26*u27*u28 - u37*u62 - u62*u63 - u62*u82 - u65*u69 - u70*u71 - u73*u74 - u74*u76 - u78*u79 - u79*u81
-    u84 = 6*u9
-    u85 = P*u84
-    u86 = 3*P*u25
-    u87 = u13*u17
-    u88 = u20*u75*u84
-    u89 = D*u13*u24
-    u90 = 3*omega_c
-    u91 = u89*u90
-    u92 = F*u34
-    u93 = 2*u33*u92
-    u94 = J_A*k_t
-    u95 = 2*D*J_A*k_f*k_t*u0*u16*u17 + D*J_A*u0*u16*u17*u4 + D*J_A*u0*u16*u17*u7 - u18*u75*u85 - u77*u86 - u77*u91 - u77*u93*u94 - u80*u86 - u80*u9*u93 - u80*u91 - u87*u88
-    u96 = u23*u89
-    u97 = u28*u89
-    u98 = u0*u87*u9
-    u99 = u26*u90
-    u100 = -D*u10*u98 + 2*F*J_A*k_f*u31*u34*u36*u7 + 2*F*J_A*k_t*u31*u34*u36*u4 + 6*J_A*P*k_f*k_t*u13*u17*u36 + 3*J_A*P*u13*u17*u36*u4 + 3*J_A*P*u13*u17*u36*u7 + 2*omega_c*tau_c - u18*u88 - u77*u99 - u80*u99 - u96 - u97
-    u101 = 1/(u100**2 + u95**2)
-    u102 = u100*u101
-    u103 = 1/(u9 + u94)
-    u104 = k_f*u103
-    u105 = l*mg
-    u106 = 3*u33*u92
-    u107 = u58*u61
-    u108 = u20*u53*u60
-    u109 = u67*u68
-    u110 = F*u109
-    u111 = 4*u107
-    u112 = 4*u108
-    u113 = 3*u110
-    u114 = -k_t*u19*u85 + 2*tau_c*u104*u105 + u103*u105*u11 - u104*u11 - u106*u23*u94 - u106*u28*u9 + u107*u37 + u107*u63 + u107*u82 + u108*u37 + u108*u63 + u108*u82 + u109*u65 + u110*u70 + u111*u73 + u111*u76 + u112*u73 + u112*u76 + u113*u78 + u113*u81 - u22*u98 - u23*u86 - u27*u96 - u27*u97 - u28*u86
-    u115 = u101*u95
-    u116 = J_A**3
-    u117 = tau_c**5
-    u118 = u116*u117
-    u119 = 6*u118
-    u120 = u119*u41
-    u121 = F**2
-    u122 = u121*u4
-    u123 = P*u122
-    u124 = u120*u123
-    u125 = ca.sin(u1)
-    u126 = alpha**2
-    u127 = 6*J_A
-    u128 = u126*u127
-    u129 = u128*u37
-    u130 = u128*u63
-    u131 = u126*u36
-    u132 = 24*u131
-    u133 = u132*u9
-    u134 = u133*u43
-    u135 = u132*u94
-    u136 = u135*u47
-    u137 = 36*J_A*u131
-    u138 = u137*u51
-    u139 = u125*u129 + u125*u130 + u125*u134 + u125*u136 + u125*u138
-    u140 = ca.cos(u1)
-    u141 = u129*u140 + u130*u140 + u134*u140 + u136*u140 + u138*u140
-    u142 = 1/(u139**2 + u141**2)
-    u143 = u139*u142
-    u144 = 12*u118
-    u145 = u121*u43
-    u146 = u144*u145*u47
-    u147 = P*u143
-    u148 = u119*u35
-    u149 = u121*u7
-    u150 = u148*u149
-    u151 = u120*u122
-    u152 = u141*u142
-    u153 = u152*u20
-    u154 = P**3
-    u155 = u129*u3 + u130*u3 + u134*u3 + u136*u3 + u138*u3
-    u156 = u127*u131*u54 + u130*u14 + u133*u55 + u135*u56 + u137*u57
-    u157 = 1/(u155**2 + u156**2)
-    u158 = u119*u157
-    u159 = u154*u158
-    u160 = u155*u35
-    u161 = u159*u41
-    u162 = 24*u72
-    u163 = u118*u157
-    u164 = u154*u163
-    u165 = u155*u164
-    u166 = 24*u47
-    u167 = k_t*u166
-    u168 = P**2
-    u169 = u168*u64
-    u170 = u169*u41
-    u171 = u129*u30 + u130*u30 + u134*u30 + u136*u30 + u138*u30
-    u172 = u129*u32 + u130*u32 + u134*u32 + u136*u32 + u138*u32
-    u173 = 1/(u171**2 + u172**2)
-    u174 = u171*u173
-    u175 = u144*u174
-    u176 = u120*u169
-    u177 = 4*u1
-    u178 = ca.sin(u177)
-    u179 = u129*u178 + u130*u178 + u134*u178 + u136*u178 + u138*u178
-    u180 = ca.cos(u177)
-    u181 = u129*u180 + u130*u180 + u134*u180 + u136*u180 + u138*u180
-    u182 = 1/(u179**2 + u181**2)
-    u183 = u179*u182
-    u184 = F*u168
-    u185 = k_t*u184
-    u186 = u185*u35
-    u187 = u148*u185
-    u188 = D**3
-    u189 = omega_c**3
-    u190 = F**3
-    u191 = u120*u190
-    u192 = u174*u47
-    u193 = u148*u190
-    u194 = u174*u43
-    u195 = 36*u51
-    u196 = u158*u160
-    u197 = D**2
-    u198 = omega_c**2
-    u199 = u197*u198
-    u200 = P*u199
-    u201 = u155*u41
-    u202 = u158*u201
-    u203 = u118*u184
-    u204 = u203*u4
-    u205 = 36*u204
-    u206 = u204*u43
-    u207 = 18*u183
-    u208 = u203*u7
-    u209 = 36*u208
-    u210 = u208*u47
-    u211 = 12*u163
-    u212 = u145*u166
-    u213 = u155*u163
-    u214 = u212*u213
-    u215 = u149*u211
-    u216 = u160*u215
-    u217 = u199*u64
-    u218 = u217*u41
-    u219 = F*u199
-    u220 = k_t*u219
-    u221 = u220*u35
-    u222 = u200*u213
-    u223 = u118*u219
-    u224 = 36*u223
-    u225 = u224*u4
-    u226 = u224*u7
-    u227 = 12*D*F*P*k_f*omega_c*u116*u117*u181*u182*u41 + 12*D*F*P*k_t*omega_c*u116*u117*u181*u182*u35 + 36*D*F*P*omega_c*u116*u117*u181*u182*u4*u43 + 36*D*F*P*omega_c*u116*u117*u181*u182*u47*u7 + 24*D*k_f*omega_c*u116*u117*u156*u157*u168*u43 + 24*D*k_t*omega_c*u116*u117*u156*u157*u168*u47 + 12*D*omega_c*u116*u117*u121*u156*u157*u35*u7 + 12*D*omega_c*u116*u117*u121*u156*u157*u4*u41 + 24*D*omega_c*u116*u117*u121*u156*u157*u43*u47 + 6*D*omega_c*u116*u117*u156*u157*u168*u35 + 36*D*omega_c*u116*u117*u156*u157*u168*u4*u7 + 6*D*omega_c*u116*u117*u156*u157*u168*u41 + 6*F*k_f*u116*u117*u179*u182*u197*u198*u41 + 6*F*k_t*u116*u117*u179*u182*u197*u198*u35 + 18*F*u116*u117*u179*u182*u197*u198*u4*u43 + 18*F*u116*u117*u179*u182*u197*u198*u47*u7 - P*u214 - P*u216 + 24*k_f*u116*u117*u156*u157*u188*u189*u43 + 24*k_t*u116*u117*u156*u157*u188*u189*u47 + 6*u116*u117*u156*u157*u188*u189*u35 + 36*u116*u117*u156*u157*u188*u189*u4*u7 + 6*u116*u117*u156*u157*u188*u189*u41 - u123*u201*u211 - u124*u143 - u146*u147 - u146*u153 - u147*u150 - u150*u153 - u151*u153 - u155*u161 - u159*u160 - u162*u165 - u162*u222 - u165*u167 - u165*u195 - u167*u222 - u170*u175 - u175*u186 - u175*u218 - u175*u221 - u176*u183 - u183*u187 - u191*u192 - u192*u209 - u192*u226 - u193*u194 - u194*u205 - u194*u225 - u195*u222 - u196*u200 - u200*u202 - u206*u207 - u207*u210
-    u228 = 3*u0*u105/(u84 + 6*u94)
-    u229 = P*u152
-    u230 = u143*u20
-    u231 = u156*u35
-    u232 = u156*u164
-    u233 = u168*u20
-    u234 = u172*u173
-    u235 = u144*u234
-    u236 = u181*u182
-    u237 = P*u144*u183
-    u238 = u188*u189
-    u239 = u234*u47
-    u240 = u234*u43
-    u241 = u213*u233
-    u242 = P*u231
-    u243 = u158*u199
-    u244 = P*u156*u41
-    u245 = u213*u238
-    u246 = 18*u236
-    u247 = u122*u211
-    u248 = P*u156*u163
-    u249 = u4*u43
-    u250 = 36*F*P*u118*u183*u20
-    u251 = u47*u7
-    u252 = u199*u248
-    u253 = u223*u246
-    u254 = F*u21*u237*u35 - k_f*u228 - k_t*u228 - u120*u217*u236 + u124*u152 + u146*u229 - u146*u230 - u148*u220*u236 + u150*u229 - u150*u230 - u151*u230 + u156*u161 + u158*u201*u238 + u159*u231 + u162*u213*u238 + u162*u232 + u162*u241 + u162*u252 + u167*u232 + u167*u241 + u167*u245 + u167*u252 + u170*u235 + u176*u236 + u186*u235 + u187*u236 + u191*u239 + u193*u240 + u195*u232 + u195*u241 + u195*u245 + u195*u252 + u196*u233 + u196*u238 + u20*u201*u247 + u20*u214 + u20*u216 + u20*u237*u41*u64 + u202*u233 + u205*u240 + u206*u246 + u209*u239 + u210*u246 + u212*u248 + u215*u242 + u218*u235 + u221*u235 + u225*u240 + u226*u239 + u242*u243 + u243*u244 + u244*u247 + u249*u250 - u249*u253 + u250*u251 - u251*u253
-    r_re_gamma = u102*u83 + u114*u115
-    r_im_gamma = -u102*u114 + u115*u83
-    r_re_delta = u102*u227 + u115*u254
-    r_im_delta = -u102*u254 + u115*u227
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 4 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    t0_2 = 3*t0_0
+    t0_3 = 4*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    cos_3Omega = ca.cos(t0_2)
+    sin_3Omega = ca.sin(t0_2)
+    cos_4Omega = ca.cos(t0_3)
+    sin_4Omega = ca.sin(t0_3)
+    # coefficient of R'(T_1) in the secular terms (31): 19 intermediate terms
+    t1_0 = k_f**2
+    t1_1 = k_t**2
+    t1_2 = k_f*k_t
+    t1_3 = 2*t1_2
+    t1_4 = 1/(t1_0 + t1_1 + t1_3)
+    t1_5 = cos_3Omega*t1_4
+    t1_6 = tau_c**2
+    t1_7 = P*t1_6
+    t1_8 = 6*t1_2
+    t1_9 = t1_0*t1_5
+    t1_10 = 3*t1_7
+    t1_11 = sin_3Omega*t1_4
+    t1_12 = D*omega_c*t1_6
+    t1_13 = t1_12*t1_8
+    t1_14 = t1_0*t1_11
+    t1_15 = 3*t1_12
+    t1_16 = t1_1*t1_15
+    t1_17 = 2*F*cos_2Omega*t1_4*t1_6
+    t1_18 = D*tau_c
+    rdot_re = (2*D*cos_3Omega*k_f*k_t*t1_4*tau_c + D*cos_3Omega*t1_0*t1_4*tau_c + D*cos_3Omega*t1_1*t1_4*tau_c
+        - k_f*t1_1*t1_17 - k_t*t1_0*t1_17 - t1_1*t1_10*t1_5 - t1_10*t1_9 - t1_11*t1_13 - t1_11*t1_16 - t1_14*t1_15
+        - t1_5*t1_7*t1_8)
+    rdot_im = (2*F*k_f*sin_2Omega*t1_1*t1_4*t1_6 + 2*F*k_t*sin_2Omega*t1_0*t1_4*t1_6 + 6*P*k_f*k_t*sin_3Omega*t1_4*t1_6
+        + 3*P*sin_3Omega*t1_0*t1_4*t1_6 + 3*P*sin_3Omega*t1_1*t1_4*t1_6 + 2*omega_c*tau_c - t1_1*t1_11*t1_18
+        - t1_11*t1_18*t1_3 - t1_13*t1_5 - t1_14*t1_18 - t1_15*t1_9 - t1_16*t1_5)
+    # coefficient of mu_1 R (the linear part): 39 intermediate terms
+    t2_0 = 1/(J_A*k_f + J_A*k_t)
+    t2_1 = 2*k_f
+    t2_2 = l*mg*t2_0*tau_c
+    t2_3 = k_f**2
+    t2_4 = k_t**2
+    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
+    t2_6 = k_f**4
+    t2_7 = k_t**4
+    t2_8 = k_t**3
+    t2_9 = 4*k_f
+    t2_10 = t2_8*t2_9
+    t2_11 = k_f**3
+    t2_12 = 4*k_t*t2_11
+    t2_13 = 6*t2_3*t2_4
+    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
+    t2_15 = P*t2_14
+    t2_16 = cos_3Omega*t2_15
+    t2_17 = t2_14*t2_6
+    t2_18 = D*omega_c
+    t2_19 = sin_3Omega*t2_18
+    t2_20 = t2_14*t2_7
+    t2_21 = F*cos_2Omega
+    t2_22 = k_f*t2_20
+    t2_23 = k_t*t2_17
+    t2_24 = t2_14*t2_19
+    t2_25 = t2_14*t2_21
+    t2_26 = 3*t2_3
+    t2_27 = t2_26*t2_8
+    t2_28 = 3*t2_4
+    t2_29 = t2_11*t2_28
+    t2_30 = t2_5*tau_c
+    t2_31 = P*sin_3Omega*t2_30
+    t2_32 = cos_3Omega*t2_18
+    t2_33 = 2*t2_30*t2_32
+    t2_34 = F*sin_2Omega
+    t2_35 = t2_30*t2_34
+    t2_36 = sin_3Omega*t2_15
+    t2_37 = t2_14*t2_32
+    t2_38 = t2_14*t2_34
+    mu_re = (4*D*k_f*k_t*omega_c*sin_3Omega*t2_5*tau_c + 2*D*omega_c*sin_3Omega*t2_3*t2_5*tau_c
+        + 2*D*omega_c*sin_3Omega*t2_4*t2_5*tau_c + 3*F*cos_2Omega*k_f*t2_4*t2_5*tau_c
+        + 3*F*cos_2Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_3Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_3Omega*t2_3*t2_5*tau_c
+        + 3*P*cos_3Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16 - t2_10*t2_24
+        - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19 - t2_19*t2_20
+        - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29)
+    mu_im = (-6*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36 - t2_10*t2_37
+        + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34 + t2_23*t2_34
+        - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6 + t2_36*t2_7)
+    # coefficient of R^2 conj(R) (the cubic form): 116 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 2*J_A
+    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
+    t3_3 = k_f**4
+    t3_4 = J_A**2
+    t3_5 = alpha**2
+    t3_6 = k_t**4
+    t3_7 = 4*t3_5
+    t3_8 = k_t**3
+    t3_9 = k_f*t3_8
+    t3_10 = k_f**3
+    t3_11 = k_t*t3_10
+    t3_12 = k_t**2
+    t3_13 = k_f**2
+    t3_14 = 6*t3_13
+    t3_15 = t3_12*t3_14
+    t3_16 = 1/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9)
+    t3_17 = t3_16*t3_4
+    t3_18 = t3_0*t3_17
+    t3_19 = P**3*t3_18
+    t3_20 = cos_3Omega*t3_19
+    t3_21 = 4*t3_20
+    t3_22 = t3_18*t3_3
+    t3_23 = sin_3Omega*t3_22
+    t3_24 = P**2
+    t3_25 = D*omega_c
+    t3_26 = t3_24*t3_25
+    t3_27 = t3_18*t3_6
+    t3_28 = sin_3Omega*t3_27
+    t3_29 = F*t3_24
+    t3_30 = t3_17*t3_29
+    t3_31 = cos_4Omega*t3_30
+    t3_32 = k_f*t3_0*t3_6
+    t3_33 = k_t*t3_0*t3_3
+    t3_34 = D**3*omega_c**3
+    t3_35 = t3_27*t3_34
+    t3_36 = F**3
+    t3_37 = cos_2Omega*t3_36
+    t3_38 = t3_10*t3_27
+    t3_39 = t3_22*t3_8
+    t3_40 = 2*t3_30
+    t3_41 = cos_2Omega*t3_40
+    t3_42 = F*P*t3_25
+    t3_43 = sin_4Omega*t3_42
+    t3_44 = 2*t3_17
+    t3_45 = t3_43*t3_44
+    t3_46 = D**2
+    t3_47 = omega_c**2
+    t3_48 = t3_46*t3_47
+    t3_49 = cos_3Omega*t3_22
+    t3_50 = P*t3_49
+    t3_51 = P*t3_27
+    t3_52 = cos_3Omega*t3_48
+    t3_53 = F**2
+    t3_54 = cos_1Omega*t3_53
+    t3_55 = t3_13*t3_51
+    t3_56 = P*t3_54
+    t3_57 = t3_12*t3_22
+    t3_58 = t3_18*t3_9
+    t3_59 = sin_3Omega*t3_26
+    t3_60 = 4*t3_59
+    t3_61 = t3_11*t3_18
+    t3_62 = t3_18*t3_34
+    t3_63 = sin_3Omega*t3_62
+    t3_64 = 4*t3_63
+    t3_65 = cos_2Omega*t3_29
+    t3_66 = t3_18*t3_8
+    t3_67 = t3_14*t3_66
+    t3_68 = t3_10*t3_12*t3_18
+    t3_69 = 6*t3_68
+    t3_70 = 3*t3_29
+    t3_71 = cos_4Omega*t3_70
+    t3_72 = t3_13*t3_66
+    t3_73 = t3_10*t3_66
+    t3_74 = 2*t3_73
+    t3_75 = cos_3Omega*t3_53
+    t3_76 = 2*t3_75
+    t3_77 = 4*P
+    t3_78 = t3_73*t3_77
+    t3_79 = 2*t3_53
+    t3_80 = t3_12*t3_79
+    t3_81 = t3_13*t3_25
+    t3_82 = t3_28*t3_79
+    t3_83 = sin_3Omega*t3_53
+    t3_84 = 4*t3_25*t3_73
+    t3_85 = t3_23*t3_80
+    t3_86 = t3_15*t3_18
+    t3_87 = F*t3_48
+    t3_88 = t3_17*t3_87
+    t3_89 = 2*t3_88
+    t3_90 = cos_2Omega*t3_89
+    t3_91 = t3_52*t3_77
+    t3_92 = cos_2Omega*t3_87
+    t3_93 = sin_3Omega*t3_19
+    t3_94 = 4*t3_93
+    t3_95 = sin_4Omega*t3_30
+    t3_96 = sin_2Omega*t3_36
+    t3_97 = cos_3Omega*t3_26
+    t3_98 = sin_2Omega*t3_40
+    t3_99 = cos_4Omega*t3_42
+    t3_100 = t3_44*t3_99
+    t3_101 = P*t3_48
+    t3_102 = sin_1Omega*t3_53
+    t3_103 = 4*t3_97
+    t3_104 = cos_3Omega*t3_62
+    t3_105 = 4*t3_104
+    t3_106 = sin_2Omega*t3_29
+    t3_107 = sin_4Omega*t3_70
+    t3_108 = t3_27*t3_81
+    t3_109 = t3_25*t3_54
+    t3_110 = sin_2Omega*t3_89
+    t3_111 = sin_4Omega*t3_88
+    t3_112 = sin_3Omega*t3_101
+    t3_113 = 4*t3_112
+    t3_114 = sin_2Omega*t3_87
+    t3_115 = 3*sin_4Omega*t3_87
+    cubic_re = (2*D*omega_c*sin_1Omega*t3_0*t3_10*t3_16*t3_4*t3_53*t3_8
+        + D*omega_c*sin_1Omega*t3_0*t3_12*t3_16*t3_3*t3_4*t3_53 + D*omega_c*sin_1Omega*t3_0*t3_13*t3_16*t3_4*t3_53*t3_6
+        + F*cos_4Omega*k_f*t3_0*t3_16*t3_4*t3_46*t3_47*t3_6 + F*cos_4Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_46*t3_47
+        + 3*F*cos_4Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_46*t3_47 + 3*F*cos_4Omega*t3_0*t3_13*t3_16*t3_4*t3_46*t3_47*t3_8
+        - P*t3_52*t3_86 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - sin_3Omega*t3_35 - t3_11*t3_21 - t3_11*t3_64
+        - t3_15*t3_20 - t3_15*t3_63 - t3_20*t3_3 - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34 - t3_25*t3_85
+        - t3_26*t3_28 - t3_31*t3_32 - t3_31*t3_33 - t3_32*t3_41 - t3_32*t3_45 - t3_32*t3_90 - t3_33*t3_41 - t3_33*t3_45
+        - t3_33*t3_90 - t3_37*t3_38 - t3_37*t3_39 - t3_43*t3_67 - t3_43*t3_69 - t3_48*t3_50 - t3_50*t3_80 - t3_51*t3_52
+        - t3_54*t3_55 - t3_55*t3_76 - t3_56*t3_57 - t3_56*t3_74 - t3_58*t3_60 - t3_58*t3_91 - t3_59*t3_86 - t3_60*t3_61
+        - t3_61*t3_91 - t3_64*t3_9 - t3_65*t3_67 - t3_65*t3_69 - t3_67*t3_92 - t3_68*t3_71 - t3_69*t3_92 - t3_71*t3_72
+        - t3_75*t3_78 - t3_81*t3_82 - t3_83*t3_84)
+    cubic_im = (P*t3_102*t3_57 + P*t3_102*t3_74 + P*t3_13*t3_82 + P*t3_85 - cos_3Omega*t3_35 - t3_100*t3_32
+        - t3_100*t3_33 + t3_101*t3_23 + t3_101*t3_28 + t3_102*t3_55 - t3_103*t3_58 - t3_103*t3_61 - t3_104*t3_15
+        - t3_105*t3_11 - t3_105*t3_9 + t3_106*t3_67 + t3_106*t3_69 + t3_107*t3_68 + t3_107*t3_72 + t3_108*t3_54
+        - t3_108*t3_76 + t3_109*t3_57 + t3_109*t3_74 + t3_11*t3_94 + t3_110*t3_32 + t3_110*t3_33 - t3_111*t3_32
+        - t3_111*t3_33 + t3_112*t3_86 + t3_113*t3_58 + t3_113*t3_61 + t3_114*t3_67 + t3_114*t3_69 - t3_115*t3_68
+        - t3_115*t3_72 + t3_15*t3_93 - t3_25*t3_49*t3_80 - t3_26*t3_49 - t3_27*t3_97 + t3_3*t3_93 + t3_32*t3_95
+        + t3_32*t3_98 + t3_33*t3_95 + t3_33*t3_98 - t3_34*t3_49 + t3_38*t3_96 + t3_39*t3_96 + t3_6*t3_93 - t3_67*t3_99
+        - t3_69*t3_99 - t3_75*t3_84 + t3_78*t3_83 - t3_86*t3_97 + t3_9*t3_94)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re)
+    r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im)
+    r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re)
+    r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im)
     return ca.Function(
         "hopf_coefficients",
         [p, A, omega_c, tau_c],
@@ -759,9 +736,10 @@ def hopf_coefficients() -> ca.Function:
 
 
 def hopf_coefficients_direct() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+    differentiation, centre-manifold projection).
 
-    Equation: (19), (8)-like.
+    Equation: (19) and the centre-manifold projection.
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -779,79 +757,370 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 68 intermediate terms
-    u0 = 3*P
-    u1 = omega_c*tau_c
-    u2 = ca.cos(u1)
-    u3 = F*k_f*k_t
-    u4 = u2*u3
-    u5 = k_f + k_t
-    u6 = 1/u5
-    u7 = 2*u6
-    u8 = u4*u7
-    u9 = -u0 - u8
-    u10 = 3*u1
-    u11 = ca.cos(u10)
-    u12 = 2*omega_c
-    u13 = ca.sin(u1)
-    u14 = u13*u3
-    u15 = u14*u7
-    u16 = D*u10 + tau_c*u15 - u11*u12
-    u17 = ca.sin(u10)
-    u18 = -D + tau_c*u0 + tau_c*u8 + u12*u17
-    u19 = 1/(u16**2 + u18**2)
-    u20 = D*omega_c
-    u21 = u19*(-u15 - 3*u20)
-    u22 = 2*u1
-    u23 = ca.cos(u22)
-    u24 = P*u5
-    u25 = u20*u5
-    u26 = u13*u25 + u2*u24 + u3
-    u27 = u26**2
-    u28 = -u13*u24 + u2*u25
-    u29 = 2*u28
-    u30 = -u28
-    u31 = u27 - u28**2
-    u32 = u27*u29 + u30*u31
-    u33 = ca.sin(u22)
-    u34 = -u26*u29*u30 + u26*u31
-    u35 = 2*J_A**3/(alpha**2*u5**3)
-    u36 = u35*(u23*u32 - u33*u34)
-    u37 = k_f*u36 + k_t*u36
-    u38 = tau_c**2
-    u39 = J_A*u38
-    u40 = u39*u4
-    u41 = omega_c**2*u39*u5
-    u42 = u11*u41
-    u43 = l*mg
-    u44 = k_f*u43
-    u45 = k_t*u43
-    u46 = u38*(k_f*k_t - u44 - u45)
-    u47 = u11*u46
-    u48 = u24*u39 + u40 - u42 + u47
-    u49 = u14*u39
-    u50 = u17*u41
-    u51 = u17*u46
-    u52 = u25*u39 + u49 - u50 + u51
-    u53 = 1/J_A
-    u54 = u53*u6
-    u55 = 6*u54
-    u56 = J_A*u5
-    u57 = u22*u56
-    u58 = u11*u57 + u49 - 3*u50 + 3*u51
-    u59 = D*tau_c*u56 - u17*u57 + u40 - 3*u42 + 3*u47
-    u60 = 2*u53*u6*(u11*u59 + u17*u58) - u55*(u11*u48 + u17*u52)
-    u61 = 2*u53*u6*(u11*u58 - u17*u59) - u55*(u11*u52 - u17*u48)
-    u62 = 1/(u60**2 + u61**2)
-    u63 = u61*u62
-    u64 = u35*(u23*u34 + u32*u33)
-    u65 = k_f*u64 + k_t*u64 - u44 - u45
-    u66 = u60*u62
-    u67 = u38*u54
-    r_re_gamma = u1*(u16*u19*u9 - u18*u21)
-    r_im_gamma = omega_c + u1*(u16*u21 + u18*u19*u9)
-    r_re_delta = u67*(u37*u63 + u65*u66)
-    r_im_delta = u67*(u37*u66 - u63*u65)
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    t0_2 = 3*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    cos_3Omega = ca.cos(t0_2)
+    sin_3Omega = ca.sin(t0_2)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 16 intermediate terms
+    t1_0 = 3*tau_c
+    t1_1 = P*t1_0
+    t1_2 = D*sin_3Omega
+    t1_3 = omega_c*t1_0
+    t1_4 = F*k_f*k_t/(k_f + k_t)
+    t1_5 = cos_2Omega*t1_4
+    t1_6 = 2*tau_c
+    t1_7 = 2*omega_c
+    t1_8 = sin_2Omega*t1_4
+    t1_9 = P*omega_c
+    t1_10 = 3*sin_2Omega
+    t1_11 = cos_1Omega*t1_10
+    t1_12 = 3*cos_2Omega
+    t1_13 = sin_1Omega*t1_12
+    t1_14 = omega_c**2
+    t1_15 = D*t1_14
+    D_lambda_re = D*cos_3Omega - cos_3Omega*t1_1 - t1_2*t1_3 - t1_5*t1_6
+    D_lambda_im = -D*cos_3Omega*t1_3 + sin_3Omega*t1_1 - t1_2 + t1_6*t1_8 + t1_7
+    D_tau_re = 3*D*cos_1Omega*cos_2Omega*t1_14 - sin_1Omega*t1_10*t1_15 - t1_11*t1_9 - t1_13*t1_9 - t1_7*t1_8
+    D_tau_im = 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t1_12*t1_9 - t1_11*t1_15 - t1_13*t1_15 - t1_5*t1_7
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 226 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = k_f*t2_0
+    t2_2 = J_A*k_f
+    t2_3 = J_A*k_t
+    t2_4 = l*mg/(t2_2 + t2_3)
+    t2_5 = k_t*t2_0
+    t2_6 = k_t**4
+    t2_7 = 2*t2_0
+    t2_8 = cos_2Omega*t2_7
+    t2_9 = t2_6*t2_8
+    t2_10 = F**3
+    t2_11 = k_f**3
+    t2_12 = J_A**3
+    t2_13 = k_f**4
+    t2_14 = alpha**2
+    t2_15 = J_A*t2_14
+    t2_16 = k_t**3
+    t2_17 = 4*t2_14
+    t2_18 = k_f**2
+    t2_19 = k_t**2
+    t2_20 = t2_18*t2_19
+    t2_21 = 1/(t2_11*t2_17*t2_3 + t2_13*t2_15 + 6*t2_15*t2_20 + t2_15*t2_6 + t2_16*t2_17*t2_2)
+    t2_22 = t2_12*t2_21
+    t2_23 = t2_11*t2_22
+    t2_24 = t2_10*t2_23
+    t2_25 = t2_13*t2_8
+    t2_26 = t2_16*t2_22
+    t2_27 = t2_10*t2_26
+    t2_28 = cos_1Omega**3
+    t2_29 = P**3*t2_22
+    t2_30 = t2_28*t2_29
+    t2_31 = sin_2Omega*t2_13
+    t2_32 = sin_1Omega**3
+    t2_33 = t2_29*t2_32
+    t2_34 = t2_33*t2_7
+    t2_35 = t2_34*t2_6
+    t2_36 = sin_1Omega**2
+    t2_37 = cos_1Omega*t2_36
+    t2_38 = t2_25*t2_29
+    t2_39 = t2_29*t2_9
+    t2_40 = t2_31*t2_7
+    t2_41 = t2_29*t2_40
+    t2_42 = cos_1Omega**2
+    t2_43 = sin_1Omega*t2_42
+    t2_44 = sin_2Omega*t2_6
+    t2_45 = t2_44*t2_7
+    t2_46 = t2_29*t2_45
+    t2_47 = cos_2Omega*t2_30
+    t2_48 = t2_1*t2_16
+    t2_49 = 8*t2_48
+    t2_50 = t2_11*t2_5
+    t2_51 = 8*t2_50
+    t2_52 = sin_2Omega*t2_33
+    t2_53 = 8*t2_52
+    t2_54 = t2_1*t2_44
+    t2_55 = P**2
+    t2_56 = F*t2_55
+    t2_57 = cos_1Omega*t2_56
+    t2_58 = sin_1Omega*t2_22
+    t2_59 = 4*t2_58
+    t2_60 = t2_57*t2_59
+    t2_61 = t2_31*t2_5
+    t2_62 = cos_2Omega*t2_1
+    t2_63 = t2_6*t2_62
+    t2_64 = D*omega_c
+    t2_65 = cos_1Omega*t2_64
+    t2_66 = F*P
+    t2_67 = t2_65*t2_66
+    t2_68 = t2_58*t2_67
+    t2_69 = 8*t2_68
+    t2_70 = cos_2Omega*t2_13
+    t2_71 = t2_5*t2_70
+    t2_72 = t2_22*t2_40
+    t2_73 = t2_55*t2_64
+    t2_74 = t2_28*t2_73
+    t2_75 = t2_22*t2_45
+    t2_76 = t2_22*t2_32
+    t2_77 = t2_25*t2_76
+    t2_78 = t2_73*t2_76
+    t2_79 = t2_42*t2_63
+    t2_80 = t2_22*t2_56
+    t2_81 = 6*t2_80
+    t2_82 = t2_42*t2_81
+    t2_83 = 2*t2_36*t2_80
+    t2_84 = cos_1Omega*cos_2Omega
+    t2_85 = 6*t2_0
+    t2_86 = t2_6*t2_85
+    t2_87 = F**2
+    t2_88 = P*t2_87
+    t2_89 = t2_22*t2_88
+    t2_90 = t2_18*t2_89
+    t2_91 = t2_16*t2_87
+    t2_92 = 12*t2_0
+    t2_93 = t2_23*t2_92
+    t2_94 = P*t2_93
+    t2_95 = t2_19*t2_70
+    t2_96 = cos_1Omega*t2_85
+    t2_97 = t2_89*t2_96
+    t2_98 = P*t2_45
+    t2_99 = t2_58*t2_87
+    t2_100 = t2_18*t2_99
+    t2_101 = sin_1Omega*sin_2Omega
+    t2_102 = t2_101*t2_91
+    t2_103 = t2_0*t2_23
+    t2_104 = 4*P
+    t2_105 = t2_103*t2_104
+    t2_106 = sin_1Omega*t2_19
+    t2_107 = cos_2Omega*t2_37
+    t2_108 = t2_107*t2_29
+    t2_109 = sin_2Omega*t2_43
+    t2_110 = t2_109*t2_29
+    t2_111 = t2_104*t2_22
+    t2_112 = F*t2_64
+    t2_113 = t2_112*t2_42
+    t2_114 = t2_111*t2_113
+    t2_115 = t2_112*t2_36
+    t2_116 = t2_111*t2_115
+    t2_117 = D**3
+    t2_118 = omega_c**3
+    t2_119 = t2_117*t2_118
+    t2_120 = t2_119*t2_28
+    t2_121 = t2_120*t2_22
+    t2_122 = t2_119*t2_76
+    t2_123 = t2_20*t2_92
+    t2_124 = t2_65*t2_87
+    t2_125 = cos_1Omega*t2_91
+    t2_126 = sin_2Omega*t2_64
+    t2_127 = t2_100*t2_64
+    t2_128 = sin_1Omega*t2_91
+    t2_129 = cos_2Omega*t2_23
+    t2_130 = t2_64*t2_92
+    t2_131 = t2_129*t2_130
+    t2_132 = t2_64*t2_85*t2_99
+    t2_133 = t2_37*t2_73
+    t2_134 = t2_22*t2_25
+    t2_135 = t2_43*t2_73
+    t2_136 = t2_22*t2_9
+    t2_137 = 8*t2_26
+    t2_138 = t2_1*t2_137
+    t2_139 = sin_2Omega*t2_138
+    t2_140 = 8*t2_5
+    t2_141 = t2_140*t2_23
+    t2_142 = sin_2Omega*t2_141
+    t2_143 = t2_137*t2_62
+    t2_144 = t2_32*t2_73
+    t2_145 = t2_129*t2_140
+    t2_146 = t2_18*t2_26
+    t2_147 = t2_146*t2_92
+    t2_148 = t2_101*t2_57
+    t2_149 = t2_19*t2_93
+    t2_150 = 24*t2_0*t2_146
+    t2_151 = t2_64*t2_66*t2_84
+    t2_152 = D**2
+    t2_153 = omega_c**2
+    t2_154 = t2_152*t2_153
+    t2_155 = P*t2_154
+    t2_156 = t2_155*t2_28
+    t2_157 = t2_40*t2_76
+    t2_158 = t2_154*t2_98
+    t2_159 = t2_119*t2_37
+    t2_160 = t2_119*t2_43
+    t2_161 = sin_2Omega*t2_120
+    t2_162 = t2_119*t2_32
+    t2_163 = t2_140*t2_162
+    t2_164 = cos_2Omega*t2_56
+    t2_165 = t2_146*t2_164
+    t2_166 = 18*t2_42
+    t2_167 = t2_0*t2_166
+    t2_168 = t2_103*t2_19
+    t2_169 = t2_164*t2_168
+    t2_170 = t2_146*t2_36
+    t2_171 = t2_170*t2_85
+    t2_172 = 6*t2_36
+    t2_173 = t2_123*t2_29
+    t2_174 = t2_126*t2_66
+    t2_175 = sin_2Omega*t2_94
+    t2_176 = t2_175*t2_19
+    t2_177 = sin_2Omega*t2_37
+    t2_178 = t2_177*t2_73
+    t2_179 = F*t2_154
+    t2_180 = cos_1Omega*t2_179
+    t2_181 = t2_180*t2_59
+    t2_182 = sin_2Omega*t2_123
+    t2_183 = t2_182*t2_22
+    t2_184 = cos_2Omega*t2_123
+    t2_185 = t2_179*t2_22
+    t2_186 = 2*t2_185
+    t2_187 = t2_186*t2_42
+    t2_188 = t2_172*t2_185
+    t2_189 = t2_155*t2_37
+    t2_190 = t2_43*t2_72
+    t2_191 = t2_158*t2_22
+    t2_192 = t2_155*t2_32
+    t2_193 = t2_122*t2_123
+    t2_194 = t2_123*t2_22
+    t2_195 = cos_2Omega*t2_43
+    t2_196 = t2_194*t2_73
+    t2_197 = t2_101*t2_180
+    t2_198 = t2_107*t2_155
+    t2_199 = t2_109*t2_155
+    t2_200 = cos_2Omega*t2_179
+    t2_201 = t2_200*t2_42
+    t2_202 = t2_146*t2_85
+    t2_203 = 6*t2_168
+    t2_204 = 18*t2_200
+    t2_205 = t2_0*t2_170
+    t2_206 = t2_168*t2_36
+    t2_207 = t2_184*t2_22
+    t2_208 = t2_155*t2_76
+    t2_209 = sin_2Omega*t2_30
+    t2_210 = cos_2Omega*t2_33
+    t2_211 = t2_19*t2_31
+    t2_212 = P*t2_19
+    t2_213 = t2_177*t2_29
+    t2_214 = t2_195*t2_29
+    t2_215 = t2_101*t2_67
+    t2_216 = sin_2Omega*t2_56
+    t2_217 = t2_168*t2_216
+    t2_218 = t2_109*t2_73
+    t2_219 = t2_155*t2_43
+    t2_220 = t2_109*t2_119
+    t2_221 = t2_155*t2_177
+    t2_222 = sin_2Omega*t2_179
+    t2_223 = t2_222*t2_42
+    t2_224 = 18*t2_222
+    t2_225 = t2_155*t2_194
+    cubic_re = (cos_2Omega*t2_127*t2_86 + cos_2Omega*t2_193 + sin_1Omega*t2_150*t2_151 + sin_2Omega*t2_121*t2_123
+        - sin_2Omega*t2_35 - t2_1*t2_4 - t2_100*t2_98 - t2_102*t2_105 + 24*t2_103*t2_106*t2_151 + 4*t2_103*t2_125*t2_126
+        - t2_106*t2_72*t2_88 + t2_107*t2_173 + t2_108*t2_49 + t2_108*t2_51 - t2_109*t2_173 - t2_110*t2_49 - t2_110*t2_51
+        + t2_113*t2_176 + t2_114*t2_54 + t2_114*t2_61 - t2_115*t2_176 - t2_116*t2_54 - t2_116*t2_61 + t2_119*t2_77
+        + t2_120*t2_72 + t2_121*t2_45 + t2_122*t2_9 + t2_123*t2_47 - t2_123*t2_52 + t2_124*t2_18*t2_75
+        + t2_124*t2_19*t2_72 + t2_128*t2_131 + t2_129*t2_163 + t2_132*t2_95 + t2_133*t2_72 + t2_133*t2_75
+        + t2_134*t2_135 + t2_134*t2_156 + t2_134*t2_160 + t2_134*t2_189 + t2_135*t2_136 + t2_135*t2_143 + t2_135*t2_145
+        + t2_136*t2_156 + t2_136*t2_160 + t2_136*t2_189 + t2_138*t2_161 + t2_138*t2_178 - t2_138*t2_199 + t2_139*t2_159
+        - t2_139*t2_192 + t2_139*t2_74 + t2_141*t2_161 + t2_141*t2_178 + t2_141*t2_198 - t2_141*t2_199 + t2_142*t2_159
+        - t2_142*t2_192 + t2_142*t2_74 + t2_143*t2_144 + t2_143*t2_156 + t2_143*t2_160 + t2_143*t2_162 + t2_143*t2_189
+        + t2_144*t2_145 + t2_145*t2_156 + t2_145*t2_160 - t2_147*t2_148 + t2_147*t2_174*t2_42 + t2_147*t2_197
+        - t2_148*t2_149 + t2_149*t2_197 - t2_155*t2_157 - t2_155*t2_190 + t2_156*t2_207 - t2_158*t2_76 + t2_159*t2_183
+        + t2_159*t2_72 + t2_159*t2_75 + t2_160*t2_207 + t2_164*t2_171 + t2_165*t2_167 + t2_166*t2_169 + t2_169*t2_172
+        - t2_170*t2_174*t2_92 + t2_178*t2_194 + t2_181*t2_54 + t2_181*t2_61 - t2_182*t2_208 + t2_183*t2_74
+        + t2_184*t2_78 + t2_186*t2_79 + t2_187*t2_71 + t2_188*t2_63 + t2_188*t2_71 - t2_191*t2_43 + t2_194*t2_198
+        - t2_194*t2_199 + t2_195*t2_196 + t2_201*t2_202 + t2_201*t2_203 + t2_204*t2_205 + t2_204*t2_206 + t2_24*t2_9
+        + t2_25*t2_27 + t2_25*t2_30 + t2_30*t2_9 - t2_31*t2_34 + t2_37*t2_38 + t2_37*t2_39 - t2_4*t2_5 - t2_41*t2_43
+        - t2_43*t2_46 + t2_47*t2_49 + t2_47*t2_51 - t2_48*t2_53 - t2_50*t2_53 - t2_54*t2_60 - t2_60*t2_61 + t2_63*t2_69
+        + t2_63*t2_83 + t2_69*t2_71 + t2_71*t2_82 + t2_71*t2_83 + t2_72*t2_74 + t2_73*t2_77 + t2_74*t2_75 + t2_78*t2_9
+        + t2_79*t2_81 + t2_84*t2_86*t2_90 + t2_84*t2_91*t2_94 + t2_95*t2_97)
+    cubic_im = (4*D*F*P*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_21*t2_42*t2_6
+        + 4*D*F*P*cos_2Omega*k_t*omega_c*t2_0*t2_12*t2_13*t2_21*t2_42
+        + 12*D*F*P*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_19*t2_21*t2_42
+        + 12*D*F*P*cos_2Omega*omega_c*t2_0*t2_12*t2_16*t2_18*t2_21*t2_42
+        + 8*D*cos_1Omega*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_36*t2_55
+        + 8*D*cos_1Omega*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_36*t2_55
+        + 4*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_16*t2_21*t2_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_19*t2_21*t2_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_36*t2_55
+        + 12*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_36*t2_55
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_21*t2_6*t2_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_36*t2_55*t2_6
+        + 8*D*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_28*t2_55
+        + 8*D*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_28*t2_55
+        + 2*D*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_28*t2_55
+        + 12*D*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_28*t2_55
+        + 2*D*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_28*t2_55*t2_6
+        + 4*F*cos_1Omega*cos_2Omega*k_f*sin_1Omega*t2_0*t2_12*t2_152*t2_153*t2_21*t2_6
+        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_1Omega*t2_0*t2_12*t2_13*t2_152*t2_153*t2_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t2_0*t2_11*t2_12*t2_152*t2_153*t2_19*t2_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t2_0*t2_12*t2_152*t2_153*t2_16*t2_18*t2_21 - F*t2_131*t2_212*t2_36
+        - P*t2_100*t2_9 + 8*cos_1Omega*cos_2Omega*k_f*t2_0*t2_117*t2_118*t2_12*t2_16*t2_21*t2_36
+        + 8*cos_1Omega*cos_2Omega*k_t*t2_0*t2_11*t2_117*t2_118*t2_12*t2_21*t2_36
+        + 2*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_13*t2_21*t2_36
+        + 12*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_18*t2_19*t2_21*t2_36
+        + 2*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_21*t2_36*t2_6 - cos_1Omega*sin_1Omega*t2_165*t2_92
+        - cos_1Omega*t2_106*t2_164*t2_93 + 8*cos_2Omega*k_f*t2_0*t2_117*t2_118*t2_12*t2_16*t2_21*t2_28
+        + 8*cos_2Omega*k_t*t2_0*t2_11*t2_117*t2_118*t2_12*t2_21*t2_28
+        + 2*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_13*t2_21*t2_28
+        + 12*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_18*t2_19*t2_21*t2_28
+        + 2*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_21*t2_28*t2_6 - cos_2Omega*t2_105*t2_128
+        - cos_2Omega*t2_130*t2_170*t2_66 - cos_2Omega*t2_35 - sin_2Omega*t2_163*t2_23 - sin_2Omega*t2_193
+        - t2_102*t2_64*t2_93 - t2_109*t2_196 - t2_116*t2_63 - t2_116*t2_71 - t2_122*t2_40 - t2_122*t2_45 - t2_123*t2_209
+        - t2_123*t2_210 - t2_125*t2_175 - t2_127*t2_44*t2_85 - t2_132*t2_211 - t2_134*t2_219 - t2_135*t2_75
+        - t2_136*t2_219 - t2_138*t2_218 - t2_138*t2_220 - t2_138*t2_221 - t2_139*t2_144 - t2_139*t2_156 - t2_139*t2_162
+        - t2_140*t2_31*t2_68 - t2_141*t2_218 - t2_141*t2_220 - t2_141*t2_221 - t2_142*t2_144 - t2_142*t2_156
+        - t2_143*t2_192 - t2_143*t2_219 - t2_145*t2_192 - t2_145*t2_219 - t2_146*t2_167*t2_216 - t2_150*t2_215
+        - t2_155*t2_77 - t2_156*t2_183 - t2_156*t2_72 - t2_157*t2_73 - t2_160*t2_72 - t2_160*t2_75 - t2_166*t2_217
+        - 24*t2_168*t2_215 - t2_171*t2_216 - t2_172*t2_217 - t2_173*t2_177 - t2_173*t2_195 - t2_177*t2_225
+        - t2_182*t2_78 - t2_184*t2_208 - t2_187*t2_54 - t2_187*t2_61 - t2_188*t2_54 - t2_188*t2_61 - t2_189*t2_72
+        - t2_190*t2_73 - t2_191*t2_28 - t2_191*t2_37 - t2_194*t2_220 - t2_195*t2_225 - t2_202*t2_223 - t2_203*t2_223
+        - t2_205*t2_224 - t2_206*t2_224 - t2_208*t2_9 - t2_209*t2_49 - t2_209*t2_51 - t2_210*t2_49 - t2_210*t2_51
+        - t2_211*t2_97 - t2_212*t2_25*t2_99 - t2_213*t2_49 - t2_213*t2_51 - t2_214*t2_49 - t2_214*t2_51 - t2_24*t2_45
+        - t2_27*t2_40 - t2_30*t2_40 - t2_30*t2_45 - t2_34*t2_70 - t2_37*t2_41 - t2_37*t2_46 - t2_38*t2_43 - t2_39*t2_43
+        - t2_44*t2_90*t2_96 - t2_45*t2_78 - t2_54*t2_69 - t2_54*t2_82 - t2_54*t2_83 - t2_60*t2_63 - t2_60*t2_71
+        - t2_61*t2_82 - t2_61*t2_83)
+    # projection denominator 2 chi'(i Omega): 25 intermediate terms
+    t3_0 = J_A*k_f
+    t3_1 = J_A*k_t
+    t3_2 = 1/(t3_0 + t3_1)
+    t3_3 = cos_3Omega*t3_2
+    t3_4 = t3_0*t3_3
+    t3_5 = tau_c**2
+    t3_6 = 6*t3_5
+    t3_7 = P*t3_6
+    t3_8 = t3_1*t3_3
+    t3_9 = t3_0*t3_2
+    t3_10 = omega_c*t3_9
+    t3_11 = D*t3_6
+    t3_12 = sin_3Omega*t3_11
+    t3_13 = t3_1*t3_2
+    t3_14 = omega_c*t3_13
+    t3_15 = 4*F*k_t*t3_5
+    t3_16 = t3_15*t3_4
+    t3_17 = sin_3Omega*t3_15*t3_9
+    t3_18 = 2*D*sin_3Omega*tau_c
+    t3_19 = sin_3Omega*t3_7
+    t3_20 = cos_3Omega**2
+    t3_21 = 4*tau_c
+    t3_22 = t3_10*t3_21
+    t3_23 = t3_14*t3_21
+    t3_24 = sin_3Omega**2
+    denominator_re = (2*D*J_A*cos_3Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_3Omega*k_t*t3_2*tau_c - cos_1Omega*t3_16
+        - sin_1Omega*t3_17 - t3_10*t3_12 - t3_12*t3_14 - t3_4*t3_7 - t3_7*t3_8)
+    denominator_im = (-D*omega_c*t3_4*t3_6 + cos_1Omega*t3_17 - omega_c*t3_11*t3_8 - sin_1Omega*t3_16 - t3_13*t3_18
+        + t3_13*t3_19 - t3_18*t3_9 + t3_19*t3_9 + t3_20*t3_22 + t3_20*t3_23 + t3_22*t3_24 + t3_23*t3_24)
+    # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
+    D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
+    denominator_mod2 = denominator_im**2 + denominator_re**2
+    # output terms: 2 intermediate terms
+    u0 = tau_c/D_lambda_mod2
+    u1 = 1/denominator_mod2
+    r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re)
+    r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im)
+    r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re)
+    r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im)
     return ca.Function(
         "hopf_coefficients_direct",
         [p, A, omega_c, tau_c],
@@ -861,10 +1130,202 @@ def hopf_coefficients_direct() -> ca.Function:
     )
 
 
+def steady_amplitude() -> ca.Function:
+    """Steady amplitude (36) of the bifurcating periodic solution.
+
+    Equation: (36).
+    rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+
+    Inputs: Re_gamma, Re_Delta, tau, tau_c.  Outputs: rho.
+    """
+    Re_gamma = ca.SX.sym("Re_gamma")
+    Re_Delta = ca.SX.sym("Re_Delta")
+    tau = ca.SX.sym("tau")
+    tau_c = ca.SX.sym("tau_c")
+    # output terms: 0 intermediate terms
+    r_rho = 2*ca.sqrt(-Re_gamma*(tau - tau_c)/Re_Delta)
+    return ca.Function(
+        "steady_amplitude",
+        [Re_gamma, Re_Delta, tau, tau_c],
+        [r_rho],
+        ["Re_gamma", "Re_Delta", "tau", "tau_c"],
+        ["rho"],
+    )
+
+
+def control_torque() -> ca.Function:
+    """Delayed control torque Q of the model (saturated: tanh).
+
+    Equation: analogue of (5).
+    The delayed signals in, Q out: the control law of a sampled controller.
+
+    Inputs: p, A, M_f_2, phi_3, dphi_3.  Outputs: Q.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    M_f_2 = ca.SX.sym("M_f_2")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    J_A = p[3]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 0 intermediate terms
+    r_Q = alpha*ca.tanh(J_A*(D*dphi_3 + F*M_f_2 + P*phi_3)/alpha)
+    return ca.Function(
+        "control_torque",
+        [p, A, M_f_2, phi_3, dphi_3],
+        [r_Q],
+        ["p", "A", "M_f_2", "phi_3", "dphi_3"],
+        ["Q"],
+    )
+
+
+def foot_moment() -> ca.Function:
+    """Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+
+    Equation: (4).
+
+    Inputs: p, A, varphi.  Outputs: M_f.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    k_t = p[0]
+    k_f = p[4]
+    # output terms: 0 intermediate terms
+    r_M_f = k_f*k_t*varphi/(k_f + k_t)
+    return ca.Function(
+        "foot_moment",
+        [p, A, varphi],
+        [r_M_f],
+        ["p", "A", "varphi"],
+        ["M_f"],
+    )
+
+
+def plant_acceleration() -> ca.Function:
+    """phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+
+    Equation: (3).
+    For a sampled controller that computes Q itself.
+
+    Inputs: p, A, varphi, Q.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    Q = ca.SX.sym("Q")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    # output terms: 1 intermediate terms
+    u0 = ca.sin(varphi)
+    r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t))
+    return ca.Function(
+        "plant_acceleration",
+        [p, A, varphi, Q],
+        [r_phi_ddot],
+        ["p", "A", "varphi", "Q"],
+        ["phi_ddot"],
+    )
+
+
+def rhs() -> ca.Function:
+    """Right-hand side phi'' of the full nonlinear model in original time t.
+
+    Equation: analogue of (3) with (4), (5).
+    For simulation: current and delayed states in, phi'' out.
+
+    Inputs: p, A, phi_0, phi_2, phi_3, dphi_3.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_2 = ca.SX.sym("phi_2")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 4 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = k_f*k_t
+    u2 = ca.sin(phi_0)
+    u3 = alpha*ca.tanh(J_A*(D*dphi_3 + F*phi_2*u0*u1 + P*phi_3)/alpha)
+    r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A
+    return ca.Function(
+        "rhs",
+        [p, A, phi_0, phi_2, phi_3, dphi_3],
+        [r_phi_ddot],
+        ["p", "A", "phi_0", "phi_2", "phi_3", "dphi_3"],
+        ["phi_ddot"],
+    )
+
+
+def rhs_jacobian() -> ca.Function:
+    """phi'' and its Jacobian in the current and delayed states.
+
+    Equation: analogue of (3) with (4), (5).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, phi_0, phi_2, phi_3, dphi_3.  Outputs: phi_ddot, d_phi_0, d_phi_2, d_phi_3, d_dphi_3.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_2 = ca.SX.sym("phi_2")
+    phi_3 = ca.SX.sym("phi_3")
+    dphi_3 = ca.SX.sym("dphi_3")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 12 intermediate terms
+    u0 = k_f*k_t
+    u1 = ca.sin(phi_0)
+    u2 = 1/(k_f + k_t)
+    u3 = F*u2
+    u4 = ca.tanh(J_A*(D*dphi_3 + P*phi_3 + phi_2*u0*u3)/alpha)
+    u5 = alpha*u4
+    u6 = u2/J_A
+    u7 = l*mg*ca.cos(phi_0)
+    u8 = J_A*(1 - u4**2)
+    u9 = u3*u8
+    u10 = P*u8
+    u11 = D*u8
+    r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0)
+    r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0)
+    r_d_phi_2 = u6*(-k_f**2*k_t*u9 - k_f*k_t**2*u9)
+    r_d_phi_3 = u6*(-k_f*u10 - k_t*u10)
+    r_d_dphi_3 = u6*(-k_f*u11 - k_t*u11)
+    return ca.Function(
+        "rhs_jacobian",
+        [p, A, phi_0, phi_2, phi_3, dphi_3],
+        [r_phi_ddot, r_d_phi_0, r_d_phi_2, r_d_phi_3, r_d_dphi_3],
+        ["p", "A", "phi_0", "phi_2", "phi_3", "dphi_3"],
+        ["phi_ddot", "d_phi_0", "d_phi_2", "d_phi_3", "d_dphi_3"],
+    )
+
+
 def scaled_rhs() -> ca.Function:
     """Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
 
-    Equation: full model in scaled time.
+    Equation: analogue of (22).
     x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
 
     Inputs: p, A, x_0, x_2, x_3, v_3, tau.  Outputs: x_ddot.
@@ -901,6 +1362,72 @@ def scaled_rhs() -> ca.Function:
     )
 
 
+def scaled_rhs_jacobian() -> ca.Function:
+    """d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+
+    Equation: analogue of (22).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, x_0, x_2, x_3, v_3, tau.  Outputs: x_ddot, d_x_0, d_x_2, d_x_3, d_v_3, d_tau.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    x_0 = ca.SX.sym("x_0")
+    x_2 = ca.SX.sym("x_2")
+    x_3 = ca.SX.sym("x_3")
+    v_3 = ca.SX.sym("v_3")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 26 intermediate terms
+    u0 = k_f*k_t
+    u1 = l*mg
+    u2 = u1*ca.sin(x_0)
+    u3 = k_f + k_t
+    u4 = F*u0*x_2
+    u5 = P*u3*x_3
+    u6 = D*u3*v_3 + tau*u4 + tau*u5
+    u7 = 1/u3
+    u8 = 1/alpha
+    u9 = J_A/tau
+    u10 = u7*u8*u9
+    u11 = ca.tanh(u10*u6)
+    u12 = alpha*u11
+    u13 = k_f*u12 - k_f*u2 + k_t*u12 - k_t*u2 + u0*x_0
+    u14 = 1/J_A
+    u15 = tau**2
+    u16 = u14*u15*u7
+    u17 = u1*ca.cos(x_0)
+    u18 = 1 - u11**2
+    u19 = k_f*u18
+    u20 = J_A*u7
+    u21 = F*u20
+    u22 = k_t*u18
+    u23 = J_A*P
+    u24 = D*u9
+    u25 = alpha*(u10*(u4 + u5) - u20*u6*u8/u15)
+    r_x_ddot = -u13*u16
+    r_d_x_0 = -u16*(k_f*k_t - k_f*u17 - k_t*u17)
+    r_d_x_2 = -u16*(k_f**2*u21*u22 + k_t**2*u19*u21)
+    r_d_x_3 = -u16*(u19*u23 + u22*u23)
+    r_d_v_3 = -u16*(u19*u24 + u22*u24)
+    r_d_tau = -2*tau*u13*u14*u7 - u16*(u19*u25 + u22*u25)
+    return ca.Function(
+        "scaled_rhs_jacobian",
+        [p, A, x_0, x_2, x_3, v_3, tau],
+        [r_x_ddot, r_d_x_0, r_d_x_2, r_d_x_3, r_d_v_3, r_d_tau],
+        ["p", "A", "x_0", "x_2", "x_3", "v_3", "tau"],
+        ["x_ddot", "d_x_0", "d_x_2", "d_x_3", "d_v_3", "d_tau"],
+    )
+
+
 #: every builder by name
 BUILDERS = {
     "derived_parameters": derived_parameters,
@@ -914,5 +1441,12 @@ BUILDERS = {
     "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
+    "steady_amplitude": steady_amplitude,
+    "control_torque": control_torque,
+    "foot_moment": foot_moment,
+    "plant_acceleration": plant_acceleration,
+    "rhs": rhs,
+    "rhs_jacobian": rhs_jacobian,
     "scaled_rhs": scaled_rhs,
+    "scaled_rhs_jacobian": scaled_rhs_jacobian,
 }

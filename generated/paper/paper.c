@@ -1,97 +1,75 @@
-/* generated from templates/model/MODEL.c.jinja — do not edit */
+/* generated from derive/codegen/templates/model/MODEL.c.jinja — do not edit */
 /**
  * @file paper.c
- * @brief Closed forms of the balance model "paper", printed from SymPy after CSE.
+ * @brief Closed forms of the balance model "paper", printed from SymPy after CSE,
+ *        and the binding of the runtime's root solving (hb_runtime.c) to them.
  */
 #include "paper.h"
 
 #include <math.h>
 #include <stddef.h>
 
-paper_status paper_check_parameters(const paper_params *p)
+hb_status paper_check_parameters(const paper_params *p)
 {
     if (p == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(p->k_t)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->mg)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->l)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->J_A)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->k_f)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->F)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->P)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->D)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->alpha)) {
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->alpha > 0.0)) { /* alpha > 0 */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->mg > 0.0)) { /* m g > 0 */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->l > 0.0)) { /* l > 0 */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t >= 0.0 && p->k_f >= 0.0)) { /* k_t >= 0 and k_f >= 0 */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t + p->k_f > 0.0)) { /* k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined) */
-        return PAPER_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
-    return PAPER_OK;
+    return HB_OK;
 }
 
-const char *paper_status_message(paper_status status)
+hb_status paper_derived_parameters(const paper_params *p, paper_derived *out)
 {
-    switch (status) {
-    case PAPER_OK:
-        return "success; every output is finite";
-    case PAPER_INVALID_ARGUMENT:
-        return "a NULL pointer, or a scalar argument outside its domain";
-    case PAPER_INVALID_PARAMETER:
-        return "the physical parameters have no meaning (paper_check_parameters)";
-    case PAPER_NONFINITE:
-        return "the result overflowed or is undefined (division by zero) at this point";
-    case PAPER_NO_SOLUTION:
-        return "the requested quantity does not exist here (e.g. (36) below tau_c)";
-    case PAPER_NO_CROSSING:
-        return "no loss of stability for 0 < tau <= tau_max";
-    case PAPER_BUFFER_TOO_SMALL:
-        return "more crossings than the buffer holds (count says how many)";
-    case PAPER_LIMIT_REACHED:
-        return "more than PAPER_MAX_CROSSINGS crossings below tau_max";
-    }
-    return "unknown status";
-}
-
-paper_status paper_derived_parameters(const paper_params *p, paper_derived *out)
-{
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -101,29 +79,32 @@ paper_status paper_derived_parameters(const paper_params *p, paper_derived *out)
     const double k_f = p->k_f;
     const double F = p->F;
 
-    /* output terms: 2 intermediate terms */
+    /* output terms: 3 intermediate terms */
     const double u0 = (1.0/J_A);
     const double u1 = (1.0/(k_f + k_t));
+    const double u2 = k_t*u1;
     const double r_a = u0*(-k_t + l*mg);
     const double r_b = (k_t*k_t)*u0*u1;
-    const double r_F_r = F*k_f*k_t*u1;
-    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_F_r))) {
-        return PAPER_NONFINITE;
+    const double r_r_0 = u2;
+    const double r_F_r = F*k_f*u2;
+    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_r_0) && isfinite(r_F_r))) {
+        return HB_NONFINITE;
     }
     out->a = r_a;
     out->b = r_b;
+    out->r_0 = r_r_0;
     out->F_r = r_F_r;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_frequency_coefficients(const paper_params *p, double coefficients[9])
+hb_status paper_frequency_coefficients(const paper_params *p, double coefficients[9])
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -160,8 +141,9 @@ paper_status paper_frequency_coefficients(const paper_params *p, double coeffici
     const double r_c_6 = 4.0*(c_ab*c_ab*c_ab) - c_ab*u7 - u0*u2 + 2.0*u0*u3 - u1*u5 - u3*u6 - u8;
     const double r_c_7 = 0.0;
     const double r_c_8 = (P*P*P*P) + (c_ab*c_ab*c_ab*c_ab) - c_ab*u8 - u2*u3 - u2*u5 - u4*u5;
-    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4) && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8))) {
-        return PAPER_NONFINITE;
+    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4)
+          && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8))) {
+        return HB_NONFINITE;
     }
     coefficients[0] = r_c_0;
     coefficients[1] = r_c_1;
@@ -172,23 +154,23 @@ paper_status paper_frequency_coefficients(const paper_params *p, double coeffici
     coefficients[6] = r_c_6;
     coefficients[7] = r_c_7;
     coefficients[8] = r_c_8;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_elimination_coefficients(
+hb_status paper_elimination_coefficients(
     const paper_params *p,
     double omega,
     double coefficients[4])
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -217,37 +199,37 @@ paper_status paper_elimination_coefficients(
     const double r_e_2 = -(F_r*F_r) + c_ab*u4 + 2.0*u0 + u1*u4 + 2.0*u2;
     const double r_e_3 = F_r*c_ab + F_r*u1 + u3;
     if (!(isfinite(r_e_0) && isfinite(r_e_1) && isfinite(r_e_2) && isfinite(r_e_3))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     coefficients[0] = r_e_0;
     coefficients[1] = r_e_1;
     coefficients[2] = r_e_2;
     coefficients[3] = r_e_3;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_characteristic_function(
+hb_status paper_characteristic_function(
     const paper_params *p,
     double tau,
     double lambda_re,
     double lambda_im,
     paper_characteristic *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -301,8 +283,9 @@ paper_status paper_characteristic_function(
     const double r_d_lambda_im = -D*u22 + 2.0*lambda_im + tau*u25 + u23*u29 - u28*u29;
     const double r_d_tau_re = -u13*(u11*u32 + u24*u31) - u19*u30 - u34*(u18*u21 + u33*u8);
     const double r_d_tau_im = -u13*(u11*u31 - u24*u32) - u27*u30 - u34*(u21*u26 - u22*u33);
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return PAPER_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -310,27 +293,27 @@ paper_status paper_characteristic_function(
     out->d_lambda_im = r_d_lambda_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_characteristic_on_axis(
+hb_status paper_characteristic_on_axis(
     const paper_params *p,
     double omega,
     double tau,
-    paper_on_axis *out)
+    hb_on_axis *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -364,8 +347,9 @@ paper_status paper_characteristic_on_axis(
     const double r_d_omega_im = D*u3 - tau*u10 - u14*u4 - u2*u6;
     const double r_d_tau_re = 2.0*D*u0*u3 - omega*u12 - u11*u13;
     const double r_d_tau_im = -omega*u10 - 2.0*u0*u6 - u13*u4;
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return PAPER_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -373,10 +357,10 @@ paper_status paper_characteristic_on_axis(
     out->d_omega_im = r_d_omega_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_root_sensitivity(
+hb_status paper_root_sensitivity(
     const paper_params *p,
     double tau,
     double lambda_re,
@@ -384,21 +368,21 @@ paper_status paper_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau >= 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -432,21 +416,21 @@ paper_status paper_root_sensitivity(
     const double r_re_dlambda_dtau = -u18*u5 + u19*u20;
     const double r_im_dlambda_dtau = u18*u19 + u20*u5;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     *re_dlambda_dtau = r_re_dlambda_dtau;
     *im_dlambda_dtau = r_im_dlambda_dtau;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_zero_delay_polynomial(const paper_params *p, paper_quadratic *out)
+hb_status paper_zero_delay_polynomial(const paper_params *p, paper_quadratic *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -466,22 +450,22 @@ paper_status paper_zero_delay_polynomial(const paper_params *p, paper_quadratic 
     const double r_c_1 = D;
     const double r_c_0 = (F*k_t*u0 + P*u0 + P*u1 + k_f*k_t - k_f*u2 - k_t*u2)/(u0 + u1);
     if (!(isfinite(r_c_2) && isfinite(r_c_1) && isfinite(r_c_0))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     out->c_2 = r_c_2;
     out->c_1 = r_c_1;
     out->c_0 = r_c_0;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_static_boundary(const paper_params *p, double *P_static)
+hb_status paper_static_boundary(const paper_params *p, double *P_static)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || P_static == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -496,30 +480,30 @@ paper_status paper_static_boundary(const paper_params *p, double *P_static)
     const double u1 = (1.0/J_A);
     const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
     if (!(isfinite(r_P_static))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     *P_static = r_P_static;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_d_subdivision(
+hb_status paper_d_subdivision(
     const paper_params *p,
     double omega,
     double tau,
     paper_pd_point *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -545,31 +529,31 @@ paper_status paper_d_subdivision(
     const double r_P_boundary = -u0*u3 + u0 - u10*u3 - u3*u9 + u4*u5 + u4*u6*u7 - u8*cos(u1);
     const double r_D_boundary = (u0*u11 + u10*u11 + u11*u9 - u2*u8)/omega;
     if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     out->P_boundary = r_P_boundary;
     out->D_boundary = r_D_boundary;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_hopf_coefficients(
+hb_status paper_hopf_coefficients(
     const paper_params *p,
     double omega_c,
     double tau_c,
     paper_hopf *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -582,274 +566,257 @@ paper_status paper_hopf_coefficients(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 235 intermediate terms */
-    const double u0 = (k_t*k_t);
-    const double u1 = (tau_c*tau_c);
-    const double u2 = omega_c*tau_c;
-    const double u3 = sin(u2);
-    const double u4 = (k_f*k_f);
-    const double u5 = J_A*tau_c;
-    const double u6 = u4*u5;
-    const double u7 = u0*u5;
-    const double u8 = J_A*k_f;
-    const double u9 = 2.0*k_t;
-    const double u10 = tau_c*u9;
-    const double u11 = u10*u8;
-    const double u12 = u11*u3 + u3*u6 + u3*u7;
-    const double u13 = cos(u2);
-    const double u14 = u11*u13 + u13*u6 + u13*u7;
-    const double u15 = (1.0/((u12*u12) + (u14*u14)));
-    const double u16 = 2.0*u2;
-    const double u17 = sin(u16);
-    const double u18 = u11*u17 + u17*u6 + u17*u7;
-    const double u19 = cos(u16);
-    const double u20 = u19*u4;
-    const double u21 = u11*u19 + u19*u7 + u20*u5;
-    const double u22 = (1.0/((u18*u18) + (u21*u21)));
-    const double u23 = u21*u22;
-    const double u24 = u1*u8;
-    const double u25 = D*omega_c;
-    const double u26 = 4.0*k_t;
-    const double u27 = u25*u26;
-    const double u28 = u1*u4;
-    const double u29 = J_A*u22;
-    const double u30 = u21*u29;
-    const double u31 = D*u30;
-    const double u32 = 2.0*omega_c;
-    const double u33 = u0*u1;
-    const double u34 = (k_t*k_t*k_t*k_t);
-    const double u35 = (tau_c*tau_c*tau_c);
-    const double u36 = u34*u35;
-    const double u37 = F*k_f;
-    const double u38 = u36*u37;
-    const double u39 = (k_f*k_f*k_f*k_f);
-    const double u40 = (J_A*J_A);
-    const double u41 = u1*u40;
-    const double u42 = u39*u41;
-    const double u43 = u34*u41;
-    const double u44 = (k_t*k_t*k_t);
-    const double u45 = 4.0*u41;
-    const double u46 = k_f*u45;
-    const double u47 = u44*u46;
-    const double u48 = (k_f*k_f*k_f);
-    const double u49 = k_t*u45;
-    const double u50 = u48*u49;
-    const double u51 = 6.0*u41;
-    const double u52 = u0*u4;
-    const double u53 = u51*u52;
-    const double u54 = u3*u42 + u3*u43 + u3*u47 + u3*u50 + u3*u53;
-    const double u55 = u13*u42 + u13*u43 + u13*u47 + u13*u50 + u13*u53;
-    const double u56 = u40/((u54*u54) + (u55*u55));
-    const double u57 = u54*u56;
-    const double u58 = u35*u39;
-    const double u59 = k_t*u58;
-    const double u60 = F*u57;
-    const double u61 = u35*u44;
-    const double u62 = u4*u61;
-    const double u63 = 3.0*u60;
-    const double u64 = u35*u48;
-    const double u65 = u0*u64;
-    const double u66 = u17*u42 + u17*u43 + u17*u47 + u17*u50 + u17*u53;
-    const double u67 = u19*u39;
-    const double u68 = u19*u44;
-    const double u69 = u19*u48;
-    const double u70 = u0*u20;
-    const double u71 = u19*u43 + u41*u67 + u46*u68 + u49*u69 + u51*u70;
-    const double u72 = (1.0/((u66*u66) + (u71*u71)));
-    const double u73 = u40*u72;
-    const double u74 = P*u73;
-    const double u75 = u66*u74;
-    const double u76 = 4.0*k_f*u61;
-    const double u77 = u26*u64;
-    const double u78 = u35*u52;
-    const double u79 = 6.0*u78;
-    const double u80 = 4.0*D*k_f*omega_c*u35*u40*u44*u71*u72 + 4.0*D*k_t*omega_c*u35*u40*u48*u71*u72 + 6.0*D*omega_c*u0*u35*u4*u40*u71*u72 + D*omega_c*u34*u35*u40*u71*u72 + D*omega_c*u35*u39*u40*u71*u72 + 3.0*F*J_A*k_f*u0*u1*u12*u15 + 3.0*F*J_A*k_t*u1*u12*u15*u4 + 6.0*J_A*P*k_f*k_t*u1*u18*u22 + 3.0*J_A*P*u0*u1*u18*u22 + 3.0*J_A*P*u1*u18*u22*u4 - u23*u24*u27 - u28*u31*u32 - u31*u32*u33 - u36*u75 - u38*u57 - u58*u75 - u59*u60 - u62*u63 - u63*u65 - u75*u76 - u75*u77 - u75*u79;
-    const double u81 = F*u14*u15;
-    const double u82 = u35*u8;
-    const double u83 = J_A*k_t;
-    const double u84 = u35*u83;
-    const double u85 = P*u23;
-    const double u86 = u26*u82;
-    const double u87 = P*u30;
-    const double u88 = 2.0*u35;
-    const double u89 = u4*u88;
-    const double u90 = u0*u88;
-    const double u91 = u18*u22;
-    const double u92 = u25*u86;
-    const double u93 = D*u18*u29;
-    const double u94 = omega_c*u93;
-    const double u95 = 2.0*D*J_A*k_f*k_t*u1*u21*u22 + D*J_A*u0*u1*u21*u22 + D*J_A*u1*u21*u22*u4 - u0*u81*u82 - u4*u81*u84 - u85*u86 - u87*u89 - u87*u90 - u89*u94 - u90*u94 - u91*u92;
-    const double u96 = u28*u93;
-    const double u97 = u33*u93;
-    const double u98 = u24*u91;
-    const double u99 = omega_c*u31;
-    const double u100 = -D*u9*u98 + F*J_A*k_f*u0*u12*u15*u35 + F*J_A*k_t*u12*u15*u35*u4 + 4.0*J_A*P*k_f*k_t*u18*u22*u35 + 2.0*J_A*P*u0*u18*u22*u35 + 2.0*J_A*P*u18*u22*u35*u4 + 2.0*omega_c*tau_c - u23*u92 - u89*u99 - u90*u99 - u96 - u97;
-    const double u101 = (1.0/((u100*u100) + (u95*u95)));
-    const double u102 = u100*u101;
-    const double u103 = (1.0/(u8 + u83));
-    const double u104 = k_f*u103;
-    const double u105 = l*mg;
-    const double u106 = 3.0*u81;
-    const double u107 = 6.0*u8;
-    const double u108 = 3.0*u87;
-    const double u109 = u55*u56;
-    const double u110 = F*u109;
-    const double u111 = 3.0*u110;
-    const double u112 = u71*u74;
-    const double u113 = u25*u66*u73;
-    const double u114 = -k_t*u1*u107*u85 + 2.0*tau_c*u104*u105 + u10*u103*u105 - u10*u104 - u106*u28*u83 - u106*u33*u8 - u108*u28 - u108*u33 + u109*u38 + u110*u59 + u111*u62 + u111*u65 + u112*u36 + u112*u58 + u112*u76 + u112*u77 + u112*u79 + u113*u36 + u113*u58 + u113*u76 + u113*u77 + u113*u79 - u27*u98 - u32*u96 - u32*u97;
-    const double u115 = u101*u95;
-    const double u116 = (J_A*J_A*J_A);
-    const double u117 = (tau_c*tau_c*tau_c*tau_c*tau_c);
-    const double u118 = u116*u117;
-    const double u119 = 6.0*u118;
-    const double u120 = u119*u34;
-    const double u121 = (F*F);
-    const double u122 = (alpha*alpha);
-    const double u123 = J_A*u122;
-    const double u124 = 6.0*u123;
-    const double u125 = u124*u58;
-    const double u126 = u124*u36;
-    const double u127 = 24.0*u44;
-    const double u128 = u122*u82;
-    const double u129 = u127*u128;
-    const double u130 = 24.0*u48;
-    const double u131 = u122*u84;
-    const double u132 = u130*u131;
-    const double u133 = 36.0*u123;
-    const double u134 = u133*u78;
-    const double u135 = u121/(u125 + u126 + u129 + u132 + u134);
-    const double u136 = u135*u4;
-    const double u137 = 12.0*u118;
-    const double u138 = u137*u44*u48;
-    const double u139 = u135*u25;
-    const double u140 = u119*u39;
-    const double u141 = u0*u140;
-    const double u142 = (P*P);
-    const double u143 = u142*u37;
-    const double u144 = u137*u34;
-    const double u145 = u143*u144;
-    const double u146 = u125*u3 + u126*u3 + u129*u3 + u132*u3 + u134*u3;
-    const double u147 = u125*u13 + u126*u13 + u129*u13 + u13*u132 + u13*u134;
-    const double u148 = (1.0/((u146*u146) + (u147*u147)));
-    const double u149 = u146*u148;
-    const double u150 = F*u142;
-    const double u151 = k_t*u150;
-    const double u152 = u137*u39;
-    const double u153 = u151*u152;
-    const double u154 = u120*u48;
-    const double u155 = (F*F*F)*u148;
-    const double u156 = u146*u155;
-    const double u157 = u140*u44;
-    const double u158 = u4*u44;
-    const double u159 = u118*u150;
-    const double u160 = 36.0*u159;
-    const double u161 = u149*u160;
-    const double u162 = u0*u48;
-    const double u163 = u144*u37;
-    const double u164 = (D*D);
-    const double u165 = (omega_c*omega_c);
-    const double u166 = u164*u165;
-    const double u167 = u149*u166;
-    const double u168 = F*k_t;
-    const double u169 = u152*u168;
-    const double u170 = F*u118;
-    const double u171 = u158*u170;
-    const double u172 = 36.0*u171;
-    const double u173 = u162*u170;
-    const double u174 = 36.0*u173;
-    const double u175 = u125*u17 + u126*u17 + u129*u17 + u132*u17 + u134*u17;
-    const double u176 = u124*u35*u67 + u126*u19 + 24.0*u128*u68 + 24.0*u131*u69 + u133*u35*u70;
-    const double u177 = (1.0/((u175*u175) + (u176*u176)));
-    const double u178 = (P*P*P)*u177;
-    const double u179 = u175*u178;
-    const double u180 = k_f*u127;
-    const double u181 = u118*u179;
-    const double u182 = k_t*u130;
-    const double u183 = u120*u143;
-    const double u184 = 3.0*u2;
-    const double u185 = sin(u184);
-    const double u186 = u125*u185 + u126*u185 + u129*u185 + u132*u185 + u134*u185;
-    const double u187 = cos(u184);
-    const double u188 = u125*u187 + u126*u187 + u129*u187 + u132*u187 + u134*u187;
-    const double u189 = (1.0/((u186*u186) + (u188*u188)));
-    const double u190 = u186*u189;
-    const double u191 = u140*u151;
-    const double u192 = (D*D*D);
-    const double u193 = (omega_c*omega_c*omega_c);
-    const double u194 = 36.0*u52;
-    const double u195 = u175*u177;
-    const double u196 = u140*u195;
-    const double u197 = P*u166;
-    const double u198 = P*u120;
-    const double u199 = u166*u198;
-    const double u200 = 18.0*u159;
-    const double u201 = u190*u200;
-    const double u202 = u144*u4;
-    const double u203 = P*u121;
-    const double u204 = u195*u203;
-    const double u205 = u118*u127*u48;
-    const double u206 = u0*u152;
-    const double u207 = u118*u180;
-    const double u208 = u195*u197;
-    const double u209 = u118*u182;
-    const double u210 = u118*u194;
-    const double u211 = 12.0*D*F*P*k_f*omega_c*u116*u117*u188*u189*u34 + 12.0*D*F*P*k_t*omega_c*u116*u117*u188*u189*u39 + 36.0*D*F*P*omega_c*u0*u116*u117*u188*u189*u48 + 36.0*D*F*P*omega_c*u116*u117*u188*u189*u4*u44 + 24.0*D*k_f*omega_c*u116*u117*u142*u176*u177*u44 + 24.0*D*k_t*omega_c*u116*u117*u142*u176*u177*u48 + 12.0*D*omega_c*u0*u116*u117*u121*u176*u177*u39 + 36.0*D*omega_c*u0*u116*u117*u142*u176*u177*u4 + 12.0*D*omega_c*u116*u117*u121*u176*u177*u34*u4 + 24.0*D*omega_c*u116*u117*u121*u176*u177*u44*u48 + 6.0*D*omega_c*u116*u117*u142*u176*u177*u34 + 6.0*D*omega_c*u116*u117*u142*u176*u177*u39 + 6.0*F*k_f*u116*u117*u164*u165*u186*u189*u34 + 6.0*F*k_t*u116*u117*u164*u165*u186*u189*u39 + 18.0*F*u0*u116*u117*u164*u165*u186*u189*u48 + 18.0*F*u116*u117*u164*u165*u186*u189*u4*u44 + 24.0*k_f*u116*u117*u176*u177*u192*u193*u44 + 24.0*k_t*u116*u117*u176*u177*u192*u193*u48 + 36.0*u0*u116*u117*u176*u177*u192*u193*u4 + 6.0*u116*u117*u176*u177*u192*u193*u34 + 6.0*u116*u117*u176*u177*u192*u193*u39 - u120*u136*u25 - u120*u179 - u138*u139 - u139*u141 - u140*u179 - u145*u149 - u149*u153 - u154*u156 - u156*u157 - u158*u161 - u158*u201 - u161*u162 - u162*u201 - u163*u167 - u167*u169 - u167*u172 - u167*u174 - u180*u181 - u181*u182 - u181*u194 - u183*u190 - u190*u191 - u195*u199 - u196*u197 - u202*u204 - u204*u205 - u204*u206 - u207*u208 - u208*u209 - u208*u210;
-    const double u212 = 3.0*u1*u105/(u107 + 6.0*u83);
-    const double u213 = P*u135;
-    const double u214 = u147*u148;
-    const double u215 = u147*u155;
-    const double u216 = u160*u214;
-    const double u217 = u166*u214;
-    const double u218 = 36.0*u217;
-    const double u219 = u176*u178;
-    const double u220 = u118*u219;
-    const double u221 = u142*u25;
-    const double u222 = u188*u189;
-    const double u223 = P*u190*u25;
-    const double u224 = u192*u193;
-    const double u225 = u195*u221;
-    const double u226 = u176*u177;
-    const double u227 = u118*u195*u224;
-    const double u228 = u200*u222;
-    const double u229 = u203*u226;
-    const double u230 = u121*u195*u25;
-    const double u231 = u166*u222;
-    const double u232 = u197*u226;
-    const double u233 = 18.0*u231;
-    const double u234 = -k_f*u212 - k_t*u212 + u120*u195*u221 + u120*u195*u224 + u120*u219 - u120*u231*u37 + u136*u198 + u138*u213 - u140*u168*u231 + u140*u197*u226 + u140*u219 + u141*u213 + u145*u214 + u153*u214 + u154*u215 + u157*u215 + u158*u216 + u158*u228 + u162*u216 + u162*u228 + u163*u217 + u163*u223 + u169*u217 + u169*u223 + u171*u218 - u171*u233 + u172*u223 + u173*u218 - u173*u233 + u174*u223 + u180*u220 + u180*u227 + u182*u220 + u182*u227 + u183*u222 + u191*u222 + u194*u220 + u194*u227 + u196*u221 + u196*u224 + u199*u226 + u202*u229 + u202*u230 + u205*u229 + u205*u230 + u206*u229 + u206*u230 + u207*u225 + u207*u232 + u209*u225 + u209*u232 + u210*u225 + u210*u232;
-    const double r_re_gamma = u102*u80 + u114*u115;
-    const double r_im_gamma = -u102*u114 + u115*u80;
-    const double r_re_delta = u102*u211 + u115*u234;
-    const double r_im_delta = -u102*u234 + u115*u211;
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 2.0*t0_0;
+    const double t0_2 = 3.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_2Omega = cos(t0_1);
+    const double sin_2Omega = sin(t0_1);
+    const double cos_3Omega = cos(t0_2);
+    const double sin_3Omega = sin(t0_2);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms */
+    const double t1_0 = (k_f*k_f);
+    const double t1_1 = (k_t*k_t);
+    const double t1_2 = k_f*k_t;
+    const double t1_3 = 2.0*t1_2;
+    const double t1_4 = (1.0/(t1_0 + t1_1 + t1_3));
+    const double t1_5 = cos_2Omega*t1_4;
+    const double t1_6 = (tau_c*tau_c);
+    const double t1_7 = P*t1_6;
+    const double t1_8 = 4.0*t1_2;
+    const double t1_9 = t1_0*t1_5;
+    const double t1_10 = 2.0*t1_7;
+    const double t1_11 = F*cos_1Omega*t1_4;
+    const double t1_12 = t1_1*t1_6;
+    const double t1_13 = sin_2Omega*t1_4;
+    const double t1_14 = D*omega_c*t1_6*t1_8;
+    const double t1_15 = t1_0*t1_13;
+    const double t1_16 = 2.0*D*omega_c;
+    const double t1_17 = t1_16*t1_6;
+    const double t1_18 = t1_12*t1_16;
+    const double t1_19 = D*tau_c;
+    const double rdot_re = 2.0*D*cos_2Omega*k_f*k_t*t1_4*tau_c + D*cos_2Omega*t1_0*t1_4*tau_c
+        + D*cos_2Omega*t1_1*t1_4*tau_c - k_f*t1_11*t1_12 - k_t*t1_0*t1_11*t1_6 - t1_1*t1_10*t1_5 - t1_10*t1_9
+        - t1_13*t1_14 - t1_13*t1_18 - t1_15*t1_17 - t1_5*t1_7*t1_8;
+    const double rdot_im = F*k_f*sin_1Omega*t1_1*t1_4*t1_6 + F*k_t*sin_1Omega*t1_0*t1_4*t1_6
+        + 4.0*P*k_f*k_t*sin_2Omega*t1_4*t1_6 + 2.0*P*sin_2Omega*t1_0*t1_4*t1_6 + 2.0*P*sin_2Omega*t1_1*t1_4*t1_6
+        + 2.0*omega_c*tau_c - t1_1*t1_13*t1_19 - t1_13*t1_19*t1_3 - t1_14*t1_5 - t1_15*t1_19 - t1_17*t1_9 - t1_18*t1_5;
+
+    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
+    const double t2_0 = (1.0/(J_A*k_f + J_A*k_t));
+    const double t2_1 = 2.0*k_f;
+    const double t2_2 = l*mg*t2_0*tau_c;
+    const double t2_3 = (k_f*k_f);
+    const double t2_4 = (k_t*k_t);
+    const double t2_5 = (1.0/(k_t*t2_1 + t2_3 + t2_4));
+    const double t2_6 = (k_f*k_f*k_f*k_f);
+    const double t2_7 = (k_t*k_t*k_t*k_t);
+    const double t2_8 = (k_t*k_t*k_t);
+    const double t2_9 = 4.0*k_f;
+    const double t2_10 = t2_8*t2_9;
+    const double t2_11 = (k_f*k_f*k_f);
+    const double t2_12 = 4.0*k_t*t2_11;
+    const double t2_13 = 6.0*t2_3*t2_4;
+    const double t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7);
+    const double t2_15 = P*t2_14;
+    const double t2_16 = cos_2Omega*t2_15;
+    const double t2_17 = t2_14*t2_6;
+    const double t2_18 = D*omega_c;
+    const double t2_19 = sin_2Omega*t2_18;
+    const double t2_20 = t2_14*t2_7;
+    const double t2_21 = F*cos_1Omega;
+    const double t2_22 = k_f*t2_20;
+    const double t2_23 = k_t*t2_17;
+    const double t2_24 = t2_14*t2_19;
+    const double t2_25 = t2_14*t2_21;
+    const double t2_26 = 3.0*t2_3;
+    const double t2_27 = t2_26*t2_8;
+    const double t2_28 = 3.0*t2_4;
+    const double t2_29 = t2_11*t2_28;
+    const double t2_30 = t2_5*tau_c;
+    const double t2_31 = P*sin_2Omega*t2_30;
+    const double t2_32 = cos_2Omega*t2_18;
+    const double t2_33 = 2.0*t2_30*t2_32;
+    const double t2_34 = F*sin_1Omega;
+    const double t2_35 = t2_30*t2_34;
+    const double t2_36 = sin_2Omega*t2_15;
+    const double t2_37 = t2_14*t2_32;
+    const double t2_38 = t2_14*t2_34;
+    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_2Omega*t2_5*tau_c + 2.0*D*omega_c*sin_2Omega*t2_3*t2_5*tau_c
+        + 2.0*D*omega_c*sin_2Omega*t2_4*t2_5*tau_c + 3.0*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3.0*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6.0*P*cos_2Omega*k_f*k_t*t2_5*tau_c + 3.0*P*cos_2Omega*t2_3*t2_5*tau_c
+        + 3.0*P*cos_2Omega*t2_4*t2_5*tau_c + 2.0*k_f*k_t*t2_0*tau_c - 2.0*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16
+        - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19
+        - t2_19*t2_20 - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29;
+    const double mu_im = -6.0*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36
+        - t2_10*t2_37 + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34
+        + t2_23*t2_34 - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6
+        + t2_36*t2_7;
+
+    /* coefficient of R^2 conj(R) (the cubic form): 106 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 2.0*J_A;
+    const double t3_2 = (1.0/(k_f*t3_1 + k_t*t3_1));
+    const double t3_3 = (k_f*k_f*k_f*k_f);
+    const double t3_4 = (J_A*J_A);
+    const double t3_5 = (alpha*alpha);
+    const double t3_6 = (k_t*k_t*k_t*k_t);
+    const double t3_7 = 4.0*t3_5;
+    const double t3_8 = (k_t*k_t*k_t);
+    const double t3_9 = k_f*t3_8;
+    const double t3_10 = (k_f*k_f*k_f);
+    const double t3_11 = k_t*t3_10;
+    const double t3_12 = (k_t*k_t);
+    const double t3_13 = (k_f*k_f);
+    const double t3_14 = 6.0*t3_13;
+    const double t3_15 = t3_12*t3_14;
+    const double t3_16 = (1.0/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9));
+    const double t3_17 = t3_16*t3_4;
+    const double t3_18 = t3_0*t3_17;
+    const double t3_19 = (P*P*P)*t3_18;
+    const double t3_20 = cos_2Omega*t3_19;
+    const double t3_21 = 4.0*t3_20;
+    const double t3_22 = t3_18*t3_3;
+    const double t3_23 = sin_2Omega*t3_22;
+    const double t3_24 = (P*P);
+    const double t3_25 = D*omega_c;
+    const double t3_26 = t3_24*t3_25;
+    const double t3_27 = t3_18*t3_6;
+    const double t3_28 = sin_2Omega*t3_27;
+    const double t3_29 = F*t3_24;
+    const double t3_30 = t3_17*t3_29;
+    const double t3_31 = cos_3Omega*t3_30;
+    const double t3_32 = k_f*t3_0*t3_6;
+    const double t3_33 = k_t*t3_0*t3_3;
+    const double t3_34 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t3_35 = t3_27*t3_34;
+    const double t3_36 = (F*F);
+    const double t3_37 = P*t3_36;
+    const double t3_38 = t3_13*t3_27;
+    const double t3_39 = t3_37*t3_38;
+    const double t3_40 = t3_12*t3_22;
+    const double t3_41 = t3_37*t3_40;
+    const double t3_42 = (F*F*F);
+    const double t3_43 = cos_1Omega*t3_42;
+    const double t3_44 = t3_10*t3_27;
+    const double t3_45 = t3_22*t3_8;
+    const double t3_46 = 2.0*t3_30;
+    const double t3_47 = cos_1Omega*t3_46;
+    const double t3_48 = F*P*t3_25;
+    const double t3_49 = sin_3Omega*t3_48;
+    const double t3_50 = 2.0*t3_17;
+    const double t3_51 = t3_49*t3_50;
+    const double t3_52 = t3_18*t3_8;
+    const double t3_53 = t3_10*t3_52;
+    const double t3_54 = t3_37*t3_53;
+    const double t3_55 = cos_2Omega*t3_22;
+    const double t3_56 = (D*D);
+    const double t3_57 = (omega_c*omega_c);
+    const double t3_58 = t3_56*t3_57;
+    const double t3_59 = P*t3_58;
+    const double t3_60 = cos_2Omega*t3_27;
+    const double t3_61 = 4.0*sin_2Omega;
+    const double t3_62 = t3_18*t3_26;
+    const double t3_63 = t3_61*t3_62;
+    const double t3_64 = t3_18*t3_34;
+    const double t3_65 = sin_2Omega*t3_64;
+    const double t3_66 = 4.0*t3_65;
+    const double t3_67 = cos_1Omega*t3_29;
+    const double t3_68 = t3_14*t3_52;
+    const double t3_69 = t3_10*t3_12*t3_18;
+    const double t3_70 = 6.0*t3_69;
+    const double t3_71 = 3.0*t3_29;
+    const double t3_72 = cos_3Omega*t3_71;
+    const double t3_73 = t3_13*t3_52;
+    const double t3_74 = 2.0*cos_2Omega;
+    const double t3_75 = 4.0*cos_2Omega;
+    const double t3_76 = t3_25*t3_36;
+    const double t3_77 = t3_38*t3_76;
+    const double t3_78 = 2.0*sin_2Omega;
+    const double t3_79 = t3_53*t3_76;
+    const double t3_80 = t3_40*t3_76;
+    const double t3_81 = sin_2Omega*t3_15;
+    const double t3_82 = F*t3_58;
+    const double t3_83 = t3_17*t3_82;
+    const double t3_84 = 2.0*t3_83;
+    const double t3_85 = cos_1Omega*t3_84;
+    const double t3_86 = t3_18*t3_59;
+    const double t3_87 = t3_75*t3_86;
+    const double t3_88 = cos_1Omega*t3_82;
+    const double t3_89 = cos_2Omega*t3_15;
+    const double t3_90 = sin_2Omega*t3_19;
+    const double t3_91 = 4.0*t3_90;
+    const double t3_92 = sin_3Omega*t3_30;
+    const double t3_93 = sin_1Omega*t3_42;
+    const double t3_94 = sin_1Omega*t3_46;
+    const double t3_95 = cos_3Omega*t3_48;
+    const double t3_96 = t3_50*t3_95;
+    const double t3_97 = t3_62*t3_75;
+    const double t3_98 = t3_64*t3_75;
+    const double t3_99 = sin_1Omega*t3_29;
+    const double t3_100 = sin_3Omega*t3_71;
+    const double t3_101 = sin_1Omega*t3_84;
+    const double t3_102 = sin_3Omega*t3_83;
+    const double t3_103 = t3_61*t3_86;
+    const double t3_104 = sin_1Omega*t3_82;
+    const double t3_105 = 3.0*sin_3Omega*t3_82;
+    const double cubic_re = F*cos_3Omega*k_f*t3_0*t3_16*t3_4*t3_56*t3_57*t3_6
+        + F*cos_3Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_56*t3_57 + 3.0*F*cos_3Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_56*t3_57
+        + 3.0*F*cos_3Omega*t3_0*t3_13*t3_16*t3_4*t3_56*t3_57*t3_8 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2
+        - sin_2Omega*t3_35 - t3_11*t3_21 - t3_11*t3_63 - t3_11*t3_66 - t3_11*t3_87 - t3_15*t3_20 - t3_15*t3_65
+        - t3_20*t3_3 - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34 - t3_26*t3_28 - t3_31*t3_32 - t3_31*t3_33
+        - t3_32*t3_47 - t3_32*t3_51 - t3_32*t3_85 - t3_33*t3_47 - t3_33*t3_51 - t3_33*t3_85 - t3_39*t3_74 - t3_39
+        - t3_41*t3_74 - t3_41 - t3_43*t3_44 - t3_43*t3_45 - t3_49*t3_68 - t3_49*t3_70 - t3_54*t3_75 - 2.0*t3_54
+        - t3_55*t3_59 - t3_59*t3_60 - t3_61*t3_79 - t3_62*t3_81 - t3_63*t3_9 - t3_66*t3_9 - t3_67*t3_68 - t3_67*t3_70
+        - t3_68*t3_88 - t3_69*t3_72 - t3_70*t3_88 - t3_72*t3_73 - t3_77*t3_78 - t3_78*t3_80 - t3_86*t3_89 - t3_87*t3_9;
+    const double cubic_im = -cos_2Omega*t3_35 + t3_100*t3_69 + t3_100*t3_73 + t3_101*t3_32 + t3_101*t3_33
+        - t3_102*t3_32 - t3_102*t3_33 + t3_103*t3_11 + t3_103*t3_9 + t3_104*t3_68 + t3_104*t3_70 - t3_105*t3_69
+        - t3_105*t3_73 + t3_11*t3_91 - t3_11*t3_97 - t3_11*t3_98 + t3_15*t3_90 + t3_23*t3_59 - t3_26*t3_55
+        - t3_26*t3_60 + t3_28*t3_59 + t3_3*t3_90 + t3_32*t3_92 + t3_32*t3_94 - t3_32*t3_96 + t3_33*t3_92 + t3_33*t3_94
+        - t3_33*t3_96 - t3_34*t3_55 + t3_39*t3_78 + t3_41*t3_78 + t3_44*t3_93 + t3_45*t3_93 + t3_54*t3_61 + t3_6*t3_90
+        - t3_62*t3_89 - t3_64*t3_89 - t3_68*t3_95 + t3_68*t3_99 - t3_70*t3_95 + t3_70*t3_99 - t3_74*t3_77 - t3_74*t3_80
+        - t3_75*t3_79 + t3_77 + 2.0*t3_79 + t3_80 + t3_81*t3_86 + t3_9*t3_91 - t3_9*t3_97 - t3_9*t3_98;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re);
+    const double r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im);
+    const double r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re);
+    const double r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_hopf_coefficients_direct(
+hb_status paper_hopf_coefficients_direct(
     const paper_params *p,
     double omega_c,
     double tau_c,
-    paper_hopf_direct *out)
+    paper_hopf *out)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -862,87 +829,548 @@ paper_status paper_hopf_coefficients_direct(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* output terms: 65 intermediate terms */
-    const double u0 = 2.0*P;
-    const double u1 = omega_c*tau_c;
-    const double u2 = cos(u1);
-    const double u3 = k_f + k_t;
-    const double u4 = (1.0/u3);
-    const double u5 = F*k_f*k_t;
-    const double u6 = u4*u5;
-    const double u7 = u2*u6;
-    const double u8 = -u0 - u7;
-    const double u9 = 2.0*u1;
-    const double u10 = cos(u9);
-    const double u11 = 2.0*omega_c;
-    const double u12 = sin(u1);
-    const double u13 = u12*u6;
-    const double u14 = D*u9 + tau_c*u13 - u10*u11;
-    const double u15 = sin(u9);
-    const double u16 = -D + tau_c*u0 + tau_c*u7 + u11*u15;
-    const double u17 = (1.0/((u14*u14) + (u16*u16)));
-    const double u18 = u17*(-D*u11 - u13);
-    const double u19 = P*u3;
-    const double u20 = D*u3;
-    const double u21 = omega_c*u20;
-    const double u22 = u12*u21 + u19*u2 + u5;
-    const double u23 = (u22*u22);
-    const double u24 = -u12*u19 + u2*u21;
-    const double u25 = 2.0*u24;
-    const double u26 = -u24;
-    const double u27 = u23 - (u24*u24);
-    const double u28 = u23*u25 + u26*u27;
-    const double u29 = -u22*u25*u26 + u22*u27;
-    const double u30 = 2.0*(J_A*J_A*J_A)/((alpha*alpha)*(u3*u3*u3));
-    const double u31 = u30*(-u12*u29 + u2*u28);
-    const double u32 = k_f*u31 + k_t*u31;
-    const double u33 = (tau_c*tau_c);
-    const double u34 = J_A*u33;
-    const double u35 = u34*u5;
-    const double u36 = u2*u35;
-    const double u37 = u10*u3;
-    const double u38 = (omega_c*omega_c)*u34;
-    const double u39 = u37*u38;
-    const double u40 = l*mg;
-    const double u41 = k_f*u40;
-    const double u42 = k_t*u40;
-    const double u43 = u33*(k_f*k_t - u41 - u42);
-    const double u44 = u10*u43;
-    const double u45 = u19*u34 + u36 - u39 + u44;
-    const double u46 = u12*u35;
-    const double u47 = u15*u3;
-    const double u48 = u38*u47;
-    const double u49 = u15*u43;
-    const double u50 = u21*u34 + u46 - u48 + u49;
-    const double u51 = (1.0/J_A);
-    const double u52 = u4*u51;
-    const double u53 = 4.0*u52;
-    const double u54 = J_A*u9;
-    const double u55 = u37*u54 + u46 - 2.0*u48 + 2.0*u49;
-    const double u56 = J_A*tau_c*u20 + u36 - 2.0*u39 + 2.0*u44 - u47*u54;
-    const double u57 = 2.0*u4*u51*(u10*u56 + u15*u55) - u53*(u10*u45 + u15*u50);
-    const double u58 = 2.0*u4*u51*(u10*u55 - u15*u56) - u53*(u10*u50 - u15*u45);
-    const double u59 = (1.0/((u57*u57) + (u58*u58)));
-    const double u60 = u58*u59;
-    const double u61 = u30*(u12*u28 + u2*u29);
-    const double u62 = k_f*u61 + k_t*u61 - u41 - u42;
-    const double u63 = u57*u59;
-    const double u64 = u33*u52;
-    const double r_re_gamma = u1*(u14*u17*u8 - u16*u18);
-    const double r_im_gamma = omega_c + u1*(u14*u18 + u16*u17*u8);
-    const double r_re_delta = u64*(u32*u60 + u62*u63);
-    const double r_im_delta = u64*(u32*u63 - u60*u62);
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 2 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 2.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_2Omega = cos(t0_1);
+    const double sin_2Omega = sin(t0_1);
+
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 12 intermediate terms */
+    const double t1_0 = 2.0*P*tau_c;
+    const double t1_1 = D*sin_2Omega;
+    const double t1_2 = 2.0*omega_c;
+    const double t1_3 = t1_2*tau_c;
+    const double t1_4 = F*k_f*k_t/(k_f + k_t);
+    const double t1_5 = t1_4*tau_c;
+    const double t1_6 = omega_c*sin_1Omega;
+    const double t1_7 = 4.0*cos_1Omega;
+    const double t1_8 = (cos_1Omega*cos_1Omega);
+    const double t1_9 = (omega_c*omega_c);
+    const double t1_10 = (sin_1Omega*sin_1Omega);
+    const double t1_11 = D*t1_9;
+    const double D_lambda_re = D*cos_2Omega - cos_1Omega*t1_5 - cos_2Omega*t1_0 - t1_1*t1_3;
+    const double D_lambda_im = -D*cos_2Omega*t1_3 + sin_1Omega*t1_5 + sin_2Omega*t1_0 - t1_1 + t1_2;
+    const double D_tau_re = 2.0*D*t1_8*t1_9 - P*t1_6*t1_7 - 2.0*t1_10*t1_11 - t1_4*t1_6;
+    const double D_tau_im = 2.0*P*omega_c*t1_10 - P*t1_2*t1_8 - cos_1Omega*omega_c*t1_4 - sin_1Omega*t1_11*t1_7;
+
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 169 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = k_f*t2_0;
+    const double t2_2 = J_A*k_f;
+    const double t2_3 = J_A*k_t;
+    const double t2_4 = l*mg/(t2_2 + t2_3);
+    const double t2_5 = k_t*t2_0;
+    const double t2_6 = (k_f*k_f*k_f*k_f);
+    const double t2_7 = 2.0*t2_0;
+    const double t2_8 = t2_6*t2_7;
+    const double t2_9 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_10 = (J_A*J_A*J_A);
+    const double t2_11 = (alpha*alpha);
+    const double t2_12 = J_A*t2_11;
+    const double t2_13 = (k_t*k_t*k_t*k_t);
+    const double t2_14 = (k_t*k_t*k_t);
+    const double t2_15 = 4.0*t2_11;
+    const double t2_16 = (k_f*k_f*k_f);
+    const double t2_17 = (k_f*k_f);
+    const double t2_18 = (k_t*k_t);
+    const double t2_19 = t2_17*t2_18;
+    const double t2_20 = (1.0/(t2_12*t2_13 + 6.0*t2_12*t2_19 + t2_12*t2_6 + t2_14*t2_15*t2_2 + t2_15*t2_16*t2_3));
+    const double t2_21 = t2_10*t2_20;
+    const double t2_22 = (P*P*P)*t2_21;
+    const double t2_23 = t2_22*t2_9;
+    const double t2_24 = t2_13*t2_7;
+    const double t2_25 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t2_26 = t2_22*t2_25;
+    const double t2_27 = (F*F*F)*t2_21;
+    const double t2_28 = cos_1Omega*t2_27;
+    const double t2_29 = t2_16*t2_24;
+    const double t2_30 = t2_14*t2_8;
+    const double t2_31 = t2_1*t2_14;
+    const double t2_32 = 8.0*t2_23;
+    const double t2_33 = t2_16*t2_5;
+    const double t2_34 = 8.0*t2_26;
+    const double t2_35 = 6.0*t2_13;
+    const double t2_36 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_37 = (P*P);
+    const double t2_38 = F*t2_21;
+    const double t2_39 = t2_37*t2_38;
+    const double t2_40 = t2_36*t2_39;
+    const double t2_41 = 6.0*t2_6;
+    const double t2_42 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t2_43 = t2_13*t2_42;
+    const double t2_44 = t2_1*t2_43;
+    const double t2_45 = D*omega_c;
+    const double t2_46 = P*t2_38*t2_45;
+    const double t2_47 = 4.0*t2_46;
+    const double t2_48 = t2_42*t2_6;
+    const double t2_49 = t2_48*t2_5;
+    const double t2_50 = 12.0*t2_0;
+    const double t2_51 = t2_19*t2_50;
+    const double t2_52 = 4.0*t2_0;
+    const double t2_53 = t2_21*t2_52;
+    const double t2_54 = t2_37*t2_45;
+    const double t2_55 = t2_53*t2_54;
+    const double t2_56 = cos_1Omega*t2_55;
+    const double t2_57 = sin_1Omega*t2_36;
+    const double t2_58 = t2_55*t2_57;
+    const double t2_59 = 2.0*t2_39;
+    const double t2_60 = (sin_1Omega*sin_1Omega);
+    const double t2_61 = cos_1Omega*t2_60;
+    const double t2_62 = t2_1*t2_13;
+    const double t2_63 = t2_61*t2_62;
+    const double t2_64 = t2_5*t2_59;
+    const double t2_65 = t2_6*t2_61;
+    const double t2_66 = (cos_1Omega*cos_1Omega);
+    const double t2_67 = t2_62*t2_66;
+    const double t2_68 = 12.0*t2_46;
+    const double t2_69 = t2_5*t2_6;
+    const double t2_70 = t2_66*t2_69;
+    const double t2_71 = t2_21*t2_9;
+    const double t2_72 = (D*D);
+    const double t2_73 = (omega_c*omega_c);
+    const double t2_74 = t2_72*t2_73;
+    const double t2_75 = P*t2_74;
+    const double t2_76 = t2_24*t2_75;
+    const double t2_77 = t2_21*t2_25;
+    const double t2_78 = t2_77*t2_8;
+    const double t2_79 = (D*D*D);
+    const double t2_80 = (omega_c*omega_c*omega_c);
+    const double t2_81 = t2_79*t2_80;
+    const double t2_82 = t2_53*t2_81;
+    const double t2_83 = cos_1Omega*t2_82;
+    const double t2_84 = t2_57*t2_82;
+    const double t2_85 = 18.0*t2_40;
+    const double t2_86 = t2_0*t2_17;
+    const double t2_87 = t2_14*t2_86;
+    const double t2_88 = t2_0*t2_18;
+    const double t2_89 = t2_16*t2_88;
+    const double t2_90 = (F*F);
+    const double t2_91 = P*t2_90;
+    const double t2_92 = t2_21*t2_91;
+    const double t2_93 = t2_66*t2_92;
+    const double t2_94 = t2_35*t2_86;
+    const double t2_95 = t2_16*t2_91;
+    const double t2_96 = t2_14*t2_66;
+    const double t2_97 = t2_21*t2_50;
+    const double t2_98 = t2_41*t2_88;
+    const double t2_99 = t2_60*t2_92;
+    const double t2_100 = t2_14*t2_60;
+    const double t2_101 = t2_42*t2_46*t2_50;
+    const double t2_102 = cos_1Omega*t2_86;
+    const double t2_103 = sin_1Omega*t2_102*t2_13;
+    const double t2_104 = t2_45*t2_90;
+    const double t2_105 = t2_104*t2_21;
+    const double t2_106 = 8.0*t2_105;
+    const double t2_107 = cos_1Omega*sin_1Omega;
+    const double t2_108 = 16.0*t2_21;
+    const double t2_109 = t2_0*t2_107*t2_108*t2_14;
+    const double t2_110 = t2_104*t2_16;
+    const double t2_111 = t2_107*t2_6*t2_88;
+    const double t2_112 = cos_1Omega*t2_42;
+    const double t2_113 = t2_108*t2_54;
+    const double t2_114 = t2_112*t2_113;
+    const double t2_115 = t2_113*t2_57;
+    const double t2_116 = t2_38*t2_74;
+    const double t2_117 = t2_116*t2_36;
+    const double t2_118 = 2.0*t2_117;
+    const double t2_119 = 8.0*t2_31;
+    const double t2_120 = t2_71*t2_75;
+    const double t2_121 = 8.0*t2_33;
+    const double t2_122 = t2_75*t2_77;
+    const double t2_123 = t2_21*t2_81;
+    const double t2_124 = 16.0*t2_123;
+    const double t2_125 = t2_112*t2_124;
+    const double t2_126 = t2_124*t2_57;
+    const double t2_127 = 6.0*t2_39;
+    const double t2_128 = t2_100*t2_102;
+    const double t2_129 = t2_127*t2_89;
+    const double t2_130 = t2_86*t2_96;
+    const double t2_131 = 36.0*t2_46;
+    const double t2_132 = sin_1Omega*t2_131;
+    const double t2_133 = t2_66*t2_89;
+    const double t2_134 = 24.0*t2_0*t2_19;
+    const double t2_135 = t2_134*t2_21;
+    const double t2_136 = t2_135*t2_54;
+    const double t2_137 = 10.0*t2_116;
+    const double t2_138 = t2_5*t2_65;
+    const double t2_139 = 6.0*t2_117;
+    const double t2_140 = t2_123*t2_134;
+    const double t2_141 = 30.0*t2_116;
+    const double t2_142 = t2_61*t2_89;
+    const double t2_143 = sin_1Omega*t2_27;
+    const double t2_144 = t2_22*t2_52;
+    const double t2_145 = cos_1Omega*t2_144;
+    const double t2_146 = t2_144*t2_57;
+    const double t2_147 = t2_112*t2_22;
+    const double t2_148 = 16.0*t2_147;
+    const double t2_149 = t2_22*t2_57;
+    const double t2_150 = 16.0*t2_149;
+    const double t2_151 = t2_54*t2_77;
+    const double t2_152 = sin_1Omega*t2_39;
+    const double t2_153 = 10.0*t2_152;
+    const double t2_154 = 8.0*t2_92;
+    const double t2_155 = t2_77*t2_81;
+    const double t2_156 = 8.0*t2_155;
+    const double t2_157 = t2_42*t2_87;
+    const double t2_158 = t2_105*t2_60;
+    const double t2_159 = 6.0*t2_116;
+    const double t2_160 = t2_53*t2_75;
+    const double t2_161 = cos_1Omega*t2_160;
+    const double t2_162 = t2_160*t2_57;
+    const double t2_163 = 30.0*t2_152;
+    const double t2_164 = t2_108*t2_75;
+    const double t2_165 = t2_112*t2_164;
+    const double t2_166 = t2_164*t2_57;
+    const double t2_167 = 18.0*t2_116;
+    const double t2_168 = t2_135*t2_75;
+    const double cubic_re = sin_1Omega*t2_67*t2_68 + sin_1Omega*t2_68*t2_70 + t2_1*t2_35*t2_40 - t2_1*t2_4
+        - t2_100*t2_53*t2_95 - t2_101*t2_14*t2_17 - t2_101*t2_16*t2_18 + t2_103*t2_106 + t2_106*t2_111 + t2_109*t2_110
+        + t2_112*t2_136 + t2_112*t2_140 + t2_114*t2_31 + t2_114*t2_33 + t2_115*t2_31 + t2_115*t2_33 + t2_118*t2_62
+        + t2_118*t2_69 + t2_119*t2_120 - t2_119*t2_122 + t2_120*t2_121 + t2_120*t2_51 - t2_121*t2_122 - t2_122*t2_51
+        + t2_125*t2_31 + t2_125*t2_33 + t2_126*t2_31 + t2_126*t2_33 - t2_127*t2_128 + t2_128*t2_141 - t2_129*t2_61
+        + t2_13*t2_58 + t2_13*t2_84 + t2_130*t2_132 + t2_132*t2_133 + t2_136*t2_57 + t2_137*t2_138 + t2_137*t2_63
+        + t2_139*t2_87 + t2_139*t2_89 + t2_140*t2_57 + t2_141*t2_142 - t2_17*t2_24*t2_99 - t2_18*t2_8*t2_99
+        + t2_23*t2_24 + t2_23*t2_51 + t2_23*t2_8 - t2_24*t2_26 - t2_26*t2_51 - t2_26*t2_8 + t2_28*t2_29 + t2_28*t2_30
+        + t2_31*t2_32 - t2_31*t2_34 + t2_32*t2_33 - t2_33*t2_34 - t2_4*t2_5 + t2_40*t2_41*t2_5 + t2_43*t2_56
+        + t2_43*t2_83 - t2_44*t2_47 - t2_47*t2_49 + t2_48*t2_56 + t2_48*t2_83 + t2_58*t2_6 - t2_59*t2_63 + t2_6*t2_84
+        - t2_64*t2_65 + t2_71*t2_75*t2_8 + t2_71*t2_76 - t2_75*t2_78 - t2_76*t2_77 + t2_85*t2_87 + t2_85*t2_89
+        + t2_93*t2_94 + t2_93*t2_98 + t2_95*t2_96*t2_97;
+    const double cubic_im = 4.0*D*F*P*k_f*omega_c*t2_0*t2_10*t2_13*t2_20*t2_36
+        + 4.0*D*F*P*k_t*omega_c*t2_0*t2_10*t2_20*t2_36*t2_6 + 12.0*D*F*P*omega_c*t2_0*t2_10*t2_14*t2_17*t2_20*t2_36
+        + 12.0*D*F*P*omega_c*t2_0*t2_10*t2_16*t2_18*t2_20*t2_36 + 8.0*D*k_f*omega_c*t2_0*t2_10*t2_14*t2_20*t2_37*t2_9
+        + 8.0*D*k_t*omega_c*t2_0*t2_10*t2_16*t2_20*t2_37*t2_9 + 2.0*D*omega_c*t2_0*t2_10*t2_13*t2_17*t2_20*t2_66*t2_90
+        + 2.0*D*omega_c*t2_0*t2_10*t2_13*t2_20*t2_37*t2_9 + 4.0*D*omega_c*t2_0*t2_10*t2_14*t2_16*t2_20*t2_66*t2_90
+        + 12.0*D*omega_c*t2_0*t2_10*t2_17*t2_18*t2_20*t2_37*t2_9
+        + 2.0*D*omega_c*t2_0*t2_10*t2_18*t2_20*t2_6*t2_66*t2_90 + 2.0*D*omega_c*t2_0*t2_10*t2_20*t2_37*t2_6*t2_9
+        + 2.0*F*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_66*t2_72*t2_73
+        + 2.0*F*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_66*t2_72*t2_73
+        + 6.0*F*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_66*t2_72*t2_73
+        + 6.0*F*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_66*t2_72*t2_73
+        + 8.0*k_f*t2_0*t2_10*t2_14*t2_20*t2_79*t2_80*t2_9 + 8.0*k_t*t2_0*t2_10*t2_16*t2_20*t2_79*t2_80*t2_9
+        + 2.0*t2_0*t2_10*t2_13*t2_20*t2_79*t2_80*t2_9 + 12.0*t2_0*t2_10*t2_17*t2_18*t2_20*t2_79*t2_80*t2_9
+        + 2.0*t2_0*t2_10*t2_20*t2_6*t2_79*t2_80*t2_9 - t2_100*t2_110*t2_97 - t2_103*t2_154 - t2_109*t2_95
+        - t2_111*t2_154 - t2_112*t2_168 - t2_119*t2_151 - t2_121*t2_151 - t2_127*t2_157 - t2_128*t2_131 - t2_129*t2_42
+        - t2_13*t2_146 - t2_13*t2_162 - t2_130*t2_163 - t2_131*t2_142 - t2_133*t2_163 - t2_134*t2_147 - t2_134*t2_149
+        - t2_138*t2_68 - t2_143*t2_29 - t2_143*t2_30 - t2_145*t2_43 - t2_145*t2_48 - t2_146*t2_6 - t2_148*t2_31
+        - t2_148*t2_33 - t2_150*t2_31 - t2_150*t2_33 - t2_151*t2_51 - t2_153*t2_67 - t2_153*t2_70 - t2_155*t2_51
+        - t2_156*t2_31 - t2_156*t2_33 - t2_157*t2_167 - t2_158*t2_94 - t2_158*t2_98 - t2_159*t2_44 - t2_159*t2_49
+        - t2_161*t2_43 - t2_161*t2_48 - t2_162*t2_6 - t2_165*t2_31 - t2_165*t2_33 - t2_166*t2_31 - t2_166*t2_33
+        - t2_167*t2_42*t2_89 - t2_168*t2_57 - t2_24*t2_54*t2_77 - t2_24*t2_77*t2_81 - t2_44*t2_59 - t2_48*t2_64
+        - t2_54*t2_78 - t2_63*t2_68 - t2_78*t2_81;
+
+    /* projection denominator 2 chi'(i Omega): 24 intermediate terms */
+    const double t3_0 = J_A*k_f;
+    const double t3_1 = J_A*k_t;
+    const double t3_2 = (1.0/(t3_0 + t3_1));
+    const double t3_3 = cos_2Omega*t3_2;
+    const double t3_4 = t3_0*t3_3;
+    const double t3_5 = (tau_c*tau_c);
+    const double t3_6 = 4.0*t3_5;
+    const double t3_7 = P*t3_6;
+    const double t3_8 = t3_1*t3_3;
+    const double t3_9 = omega_c*t3_0;
+    const double t3_10 = sin_2Omega*t3_2;
+    const double t3_11 = D*t3_6;
+    const double t3_12 = t3_10*t3_11;
+    const double t3_13 = omega_c*t3_1;
+    const double t3_14 = 2.0*F*k_t*t3_5;
+    const double t3_15 = t3_14*t3_4;
+    const double t3_16 = t3_0*t3_10*t3_14;
+    const double t3_17 = 2.0*D*t3_10*tau_c;
+    const double t3_18 = t3_10*t3_7;
+    const double t3_19 = (cos_2Omega*cos_2Omega);
+    const double t3_20 = 4.0*t3_2*tau_c;
+    const double t3_21 = t3_20*t3_9;
+    const double t3_22 = t3_13*t3_20;
+    const double t3_23 = (sin_2Omega*sin_2Omega);
+    const double denominator_re = 2.0*D*J_A*cos_2Omega*k_f*t3_2*tau_c + 2.0*D*J_A*cos_2Omega*k_t*t3_2*tau_c
+        - cos_1Omega*t3_15 - sin_1Omega*t3_16 - t3_12*t3_13 - t3_12*t3_9 - t3_4*t3_7 - t3_7*t3_8;
+    const double denominator_im = -D*omega_c*t3_4*t3_6 + cos_1Omega*t3_16 - omega_c*t3_11*t3_8 - sin_1Omega*t3_15
+        - t3_0*t3_17 + t3_0*t3_18 - t3_1*t3_17 + t3_1*t3_18 + t3_19*t3_21 + t3_19*t3_22 + t3_21*t3_23 + t3_22*t3_23;
+
+    /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
+    const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);
+    const double denominator_mod2 = (denominator_im*denominator_im) + (denominator_re*denominator_re);
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = tau_c/D_lambda_mod2;
+    const double u1 = (1.0/denominator_mod2);
+    const double r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re);
+    const double r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im);
+    const double r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re);
+    const double r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return PAPER_OK;
+    return HB_OK;
 }
 
-paper_status paper_scaled_rhs(
+hb_status paper_steady_amplitude(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+    if (rho == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_gamma)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
+hb_status paper_control_torque(
+    const paper_params *p,
+    double M_f_1,
+    double phi_2,
+    double dphi_2,
+    double *Q)
+{
+    hb_status status;
+    if (p == NULL || Q == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(M_f_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 0 intermediate terms */
+    const double r_Q = alpha*tanh(J_A*(D*dphi_2 + F*M_f_1 + P*phi_2)/alpha);
+    if (!(isfinite(r_Q))) {
+        return HB_NONFINITE;
+    }
+    *Q = r_Q;
+    return HB_OK;
+}
+
+hb_status paper_foot_moment(const paper_params *p, double varphi, double *M_f)
+{
+    hb_status status;
+    if (p == NULL || M_f == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
+
+    /* output terms: 0 intermediate terms */
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
+        return HB_NONFINITE;
+    }
+    *M_f = r_M_f;
+    return HB_OK;
+}
+
+hb_status paper_plant_acceleration(
+    const paper_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Q)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status paper_rhs(
+    const paper_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status paper_rhs_jacobian(
+    const paper_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    paper_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 12 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = sin(phi_0);
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = F*u2;
+    const double u4 = tanh(J_A*(D*dphi_2 + P*phi_2 + phi_1*u0*u3)/alpha);
+    const double u5 = alpha*u4;
+    const double u6 = u2/J_A;
+    const double u7 = l*mg*cos(phi_0);
+    const double u8 = J_A*(1.0 - (u4*u4));
+    const double u9 = u3*u8;
+    const double u10 = P*u8;
+    const double u11 = D*u8;
+    const double r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0);
+    const double r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0);
+    const double r_d_phi_1 = u6*(-(k_f*k_f)*k_t*u9 - k_f*(k_t*k_t)*u9);
+    const double r_d_phi_2 = u6*(-k_f*u10 - k_t*u10);
+    const double r_d_dphi_2 = u6*(-k_f*u11 - k_t*u11);
+    if (!(isfinite(r_phi_ddot) && isfinite(r_d_phi_0) && isfinite(r_d_phi_1) && isfinite(r_d_phi_2)
+          && isfinite(r_d_dphi_2))) {
+        return HB_NONFINITE;
+    }
+    out->phi_ddot = r_phi_ddot;
+    out->d_phi_0 = r_d_phi_0;
+    out->d_phi_1 = r_d_phi_1;
+    out->d_phi_2 = r_d_phi_2;
+    out->d_dphi_2 = r_d_dphi_2;
+    return HB_OK;
+}
+
+hb_status paper_scaled_rhs(
     const paper_params *p,
     double x_0,
     double x_1,
@@ -951,27 +1379,27 @@ paper_status paper_scaled_rhs(
     double tau,
     double *x_ddot)
 {
-    paper_status status;
+    hb_status status;
     if (p == NULL || x_ddot == NULL) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_1)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_2)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(v_2)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_check_parameters(p);
-    if (status != PAPER_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -992,8 +1420,260 @@ paper_status paper_scaled_rhs(
     const double u4 = alpha*tanh(J_A*u1*(D*u0*v_2 + F*tau*u2*x_1 + P*tau*u0*x_2)/(alpha*tau));
     const double r_x_ddot = -(tau*tau)*u1*(-k_f*u3 + k_f*u4 - k_t*u3 + k_t*u4 + u2*x_0)/J_A;
     if (!(isfinite(r_x_ddot))) {
-        return PAPER_NONFINITE;
+        return HB_NONFINITE;
     }
     *x_ddot = r_x_ddot;
-    return PAPER_OK;
+    return HB_OK;
+}
+
+hb_status paper_scaled_rhs_jacobian(
+    const paper_params *p,
+    double x_0,
+    double x_1,
+    double x_2,
+    double v_2,
+    double tau,
+    paper_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 26 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = l*mg;
+    const double u2 = u1*sin(x_0);
+    const double u3 = k_f + k_t;
+    const double u4 = F*u0*x_1;
+    const double u5 = P*u3*x_2;
+    const double u6 = D*u3*v_2 + tau*u4 + tau*u5;
+    const double u7 = (1.0/u3);
+    const double u8 = (1.0/alpha);
+    const double u9 = J_A/tau;
+    const double u10 = u7*u8*u9;
+    const double u11 = tanh(u10*u6);
+    const double u12 = alpha*u11;
+    const double u13 = k_f*u12 - k_f*u2 + k_t*u12 - k_t*u2 + u0*x_0;
+    const double u14 = (1.0/J_A);
+    const double u15 = (tau*tau);
+    const double u16 = u14*u15*u7;
+    const double u17 = u1*cos(x_0);
+    const double u18 = 1.0 - (u11*u11);
+    const double u19 = k_f*u18;
+    const double u20 = J_A*u7;
+    const double u21 = F*u20;
+    const double u22 = k_t*u18;
+    const double u23 = J_A*P;
+    const double u24 = D*u9;
+    const double u25 = alpha*(u10*(u4 + u5) - u20*u6*u8/u15);
+    const double r_x_ddot = -u13*u16;
+    const double r_d_x_0 = -u16*(k_f*k_t - k_f*u17 - k_t*u17);
+    const double r_d_x_1 = -u16*((k_f*k_f)*u21*u22 + (k_t*k_t)*u19*u21);
+    const double r_d_x_2 = -u16*(u19*u23 + u22*u23);
+    const double r_d_v_2 = -u16*(u19*u24 + u22*u24);
+    const double r_d_tau = -2.0*tau*u13*u14*u7 - u16*(u19*u25 + u22*u25);
+    if (!(isfinite(r_x_ddot) && isfinite(r_d_x_0) && isfinite(r_d_x_1) && isfinite(r_d_x_2) && isfinite(r_d_v_2)
+          && isfinite(r_d_tau))) {
+        return HB_NONFINITE;
+    }
+    out->x_ddot = r_x_ddot;
+    out->d_x_0 = r_d_x_0;
+    out->d_x_1 = r_d_x_1;
+    out->d_x_2 = r_d_x_2;
+    out->d_v_2 = r_d_v_2;
+    out->d_tau = r_d_tau;
+    return HB_OK;
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+
+static hb_status model_frequency_coefficients(const void *p, double *c)
+{
+    return paper_frequency_coefficients((const paper_params *)p, c);
+}
+
+static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
+{
+    return paper_elimination_coefficients((const paper_params *)p, omega, e);
+}
+
+static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
+{
+    return paper_characteristic_on_axis((const paper_params *)p, omega, tau, out);
+}
+
+static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
+                                        double lambda_im, double *re, double *im)
+{
+    return paper_root_sensitivity((const paper_params *)p, tau, lambda_re,
+        lambda_im, re, im);
+}
+
+static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
+{
+    paper_quadratic q;
+    const hb_status status = paper_zero_delay_polynomial((const paper_params *)p, &q);
+    if (status == HB_OK) {
+        *c2 = q.c_2;
+        *c1 = q.c_1;
+        *c0 = q.c_0;
+    }
+    return status;
+}
+
+void paper_model(const paper_params *p, hb_model *m)
+{
+    m->params = p;
+    m->frequency_degree = PAPER_FREQUENCY_DEGREE;
+    m->elimination_degree = PAPER_ELIMINATION_DEGREE;
+    m->frequency_coefficients = model_frequency_coefficients;
+    m->elimination_coefficients = model_elimination_coefficients;
+    m->on_axis = model_on_axis;
+    m->root_sensitivity = model_root_sensitivity;
+    m->zero_delay = model_zero_delay;
+}
+
+/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
+static hb_status bound(const paper_params *p, hb_model *m)
+{
+    const hb_status status = paper_check_parameters(p);
+    if (status == HB_OK) {
+        paper_model(p, m);
+    }
+    return status;
+}
+
+hb_status paper_frequency_roots(const paper_params *p,
+    double omega[PAPER_MAX_FREQUENCIES], int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status
+        : hb_frequency_roots(&m, omega, PAPER_MAX_FREQUENCIES, count);
+}
+
+hb_status paper_unstable_roots_at_zero_delay(const paper_params *p, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
+}
+
+hb_status paper_crossings(const paper_params *p, double tau_max,
+    hb_crossing *out, int capacity, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
+}
+
+hb_status paper_critical_delay(const paper_params *p, double tau_max,
+    hb_crossing *critical)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
+}
+
+hb_status paper_unstable_root_count(const paper_params *p, double tau, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
+}
+
+hb_status paper_hopf_point(const paper_params *p, double tau_max,
+    paper_hopf_result *out)
+{
+    hb_crossing x;
+    paper_hopf h, hd;
+    hb_status status;
+    int n0;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_critical_delay(p, tau_max, &x);
+    if (status == HB_OK) {
+        status = paper_hopf_coefficients(p, x.omega, x.tau, &h);
+    }
+    if (status == HB_OK) {
+        status = paper_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
+    }
+    if (status == HB_OK) {
+        status = paper_unstable_roots_at_zero_delay(p, &n0);
+    }
+    if (status != HB_OK) {
+        return status;
+    }
+    out->tau_c = x.tau;
+    out->omega_c = x.omega;
+    out->re_gamma = h.re_gamma;
+    out->im_gamma = h.im_gamma;
+    out->re_delta = h.re_delta;
+    out->im_delta = h.im_delta;
+    out->re_gamma_direct = hd.re_gamma;
+    out->im_gamma_direct = hd.im_gamma;
+    out->re_delta_direct = hd.re_delta;
+    out->im_delta_direct = hd.im_delta;
+    out->supercritical = h.re_delta < 0.0;
+    out->branch = x.branch;
+    out->unstable_roots_at_zero_delay = n0;
+    return HB_OK;
+}
+
+hb_status paper_unstable_root_count_batch(const paper_params *p, const double *tau,
+    int n, int *count, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = paper_unstable_root_count(&p[i], tau[i], &count[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_INVALID_PARAMETER : HB_OK;
+}
+
+hb_status paper_hopf_point_batch(const paper_params *p, int n, double tau_max,
+    paper_hopf_result *out, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = paper_hopf_point(&p[i], tau_max, &out[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_NO_CROSSING : HB_OK;
 }

@@ -1,9 +1,9 @@
-# generated from templates/model/MODEL_casadi.py.jinja — do not edit
-"""CasADi (SX) functions of the balance model "paper" (foot-pressure feedback at tau, position and velocity feedback at 2 tau (the paper)).
+# generated from derive/codegen/templates/model/MODEL_casadi.py.jinja — do not edit
+"""CasADi (SX) functions of the balance model "paper".
 
 Every builder returns a ``casadi.Function``.  Functions of the physical parameters take
 ``p``, a 9-vector in the order of :data:`PARAMETERS` (k_t, mg, l, J_A, k_f, F, P, D, alpha,
-as ``derive.codegen.casadi_backend.pvec``), then ``A``, the acceleration gain K_a/J_A (a
+as ``derive.backends.casadi.pvec``), then ``A``, the acceleration gain K_a/J_A (a
 scalar, ignored unless the model has an acceleration channel), then the scalars named as in
 the C library (paper.h).  Complex quantities are split into real and imaginary parts.
 
@@ -13,7 +13,7 @@ The right-hand side of the full nonlinear model in scaled time T = t/tau is
 
 with inputs named ``p``, ``A``, ``x_0``, ``x_1``, ``x_2``, ``v_2``, ``tau``
 (x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n); the states in the
-order of :data:`STATES`, which is ``derive.generalised.states``) and the one output
+order of :data:`STATES`, which is ``derive.models.derivation.states``) and the one output
 ``x_ddot`` = d^2phi/dT^2 (T), all scalars except ``p``.
 """
 
@@ -42,11 +42,11 @@ STATES = (
 
 
 def derived_parameters() -> ca.Function:
-    """Derived parameters a, b and F_r of the normalised equation.
+    """Derived parameters a, b, r_0 and F_r of the normalised equation.
 
-    Equation: after (7), (23).
+    Equation: after (3), (7), (23).
 
-    Inputs: p, A.  Outputs: a, b, F_r.
+    Inputs: p, A.  Outputs: a, b, r_0, F_r.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -56,18 +56,20 @@ def derived_parameters() -> ca.Function:
     J_A = p[3]
     k_f = p[4]
     F = p[5]
-    # output terms: 2 intermediate terms
+    # output terms: 3 intermediate terms
     u0 = 1/J_A
     u1 = 1/(k_f + k_t)
+    u2 = k_t*u1
     r_a = u0*(-k_t + l*mg)
     r_b = k_t**2*u0*u1
-    r_F_r = F*k_f*k_t*u1
+    r_r_0 = u2
+    r_F_r = F*k_f*u2
     return ca.Function(
         "derived_parameters",
         [p, A],
-        [r_a, r_b, r_F_r],
+        [r_a, r_b, r_r_0, r_F_r],
         ["p", "A"],
-        ["a", "b", "F_r"],
+        ["a", "b", "r_0", "F_r"],
     )
 
 
@@ -239,7 +241,8 @@ def characteristic_function() -> ca.Function:
 
 
 def characteristic_on_axis() -> ca.Function:
-    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+    Jacobian of Newton's method on D = 0).
 
     Equation: analogue of (8), (10), (11).
 
@@ -442,9 +445,10 @@ def d_subdivision() -> ca.Function:
 
 
 def hopf_coefficients() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+    the model's equation).
 
-    Equation: analogue of (33).
+    Equation: analogue of (32), (33).
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -462,246 +466,223 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 235 intermediate terms
-    u0 = k_t**2
-    u1 = tau_c**2
-    u2 = omega_c*tau_c
-    u3 = ca.sin(u2)
-    u4 = k_f**2
-    u5 = J_A*tau_c
-    u6 = u4*u5
-    u7 = u0*u5
-    u8 = J_A*k_f
-    u9 = 2*k_t
-    u10 = tau_c*u9
-    u11 = u10*u8
-    u12 = u11*u3 + u3*u6 + u3*u7
-    u13 = ca.cos(u2)
-    u14 = u11*u13 + u13*u6 + u13*u7
-    u15 = 1/(u12**2 + u14**2)
-    u16 = 2*u2
-    u17 = ca.sin(u16)
-    u18 = u11*u17 + u17*u6 + u17*u7
-    u19 = ca.cos(u16)
-    u20 = u19*u4
-    u21 = u11*u19 + u19*u7 + u20*u5
-    u22 = 1/(u18**2 + u21**2)
-    u23 = u21*u22
-    u24 = u1*u8
-    u25 = D*omega_c
-    u26 = 4*k_t
-    u27 = u25*u26
-    u28 = u1*u4
-    u29 = J_A*u22
-    u30 = u21*u29
-    u31 = D*u30
-    u32 = 2*omega_c
-    u33 = u0*u1
-    u34 = k_t**4
-    u35 = tau_c**3
-    u36 = u34*u35
-    u37 = F*k_f
-    u38 = u36*u37
-    u39 = k_f**4
-    u40 = J_A**2
-    u41 = u1*u40
-    u42 = u39*u41
-    u43 = u34*u41
-    u44 = k_t**3
-    u45 = 4*u41
-    u46 = k_f*u45
-    u47 = u44*u46
-    u48 = k_f**3
-    u49 = k_t*u45
-    u50 = u48*u49
-    u51 = 6*u41
-    u52 = u0*u4
-    u53 = u51*u52
-    u54 = u3*u42 + u3*u43 + u3*u47 + u3*u50 + u3*u53
-    u55 = u13*u42 + u13*u43 + u13*u47 + u13*u50 + u13*u53
-    u56 = u40/(u54**2 + u55**2)
-    u57 = u54*u56
-    u58 = u35*u39
-    u59 = k_t*u58
-    u60 = F*u57
-    u61 = u35*u44
-    u62 = u4*u61
-    u63 = 3*u60
-    u64 = u35*u48
-    u65 = u0*u64
-    u66 = u17*u42 + u17*u43 + u17*u47 + u17*u50 + u17*u53
-    u67 = u19*u39
-    u68 = u19*u44
-    u69 = u19*u48
-    u70 = u0*u20
-    u71 = u19*u43 + u41*u67 + u46*u68 + u49*u69 + u51*u70
-    u72 = 1/(u66**2 + u71**2)
-    u73 = u40*u72
-    u74 = P*u73
-    u75 = u66*u74
-    u76 = 4*k_f*u61
-    u77 = u26*u64
-    u78 = u35*u52
-    u79 = 6*u78
-    u80 = 4*D*k_f*omega_c*u35*u40*u44*u71*u72 + 4*D*k_t*omega_c*u35*u40*u48*u71*u72 + 6*D*omega_c*u0*u35*u4*u40*u71*u72 + D*omega_c*u34*u35*u40*u71*u72 + D*omega_c*u35*u39*u40*u71*u72 + 3*F*J_A*k_f*u0*u1*u12*u15 + 3*F*J_A*k_t*u1*u12*u15*u4 + 6*J_A*P*k_f*k_t*u1*u18*u22 + 3*J_A*P*u0*u1*u18*u22 + 3*J_A*P*u1*u18*u22*u4 - u23*u24*u27 - u28*u31*u32 - u31*u32*u33 - u36*u75 - u38*u57 - u58*u75 - u59*u60 - u62*u63 - u63*u65 - u75*u76 - u75*u77 - u75*u79
-    u81 = F*u14*u15
-    u82 = u35*u8
-    u83 = J_A*k_t
-    u84 = u35*u83
-    u85 = P*u23
-    u86 = u26*u82
-    u87 = P*u30
-    u88 = 2*u35
-    u89 = u4*u88
-    u90 = u0*u88
-    u91 = u18*u22
-    u92 = u25*u86
-    u93 = D*u18*u29
-    u94 = omega_c*u93
-    u95 = 2*D*J_A*k_f*k_t*u1*u21*u22 + D*J_A*u0*u1*u21*u22 + D*J_A*u1*u21*u22*u4 - u0*u81*u82 - u4*u81*u84 - u85*u86 - u87*u89 - u87*u90 - u89*u94 - u90*u94 - u91*u92
-    u96 = u28*u93
-    u97 = u33*u93
-    u98 = u24*u91
-    u99 = omega_c*u31
-    u100 = -D*u9*u98 + F*J_A*k_f*u0*u12*u15*u35 + F*J_A*k_t*u12*u15*u35*u4 + 4*J_A*P*k_f*k_t*u18*u22*u35 + 2*J_A*P*u0*u18*u22*u35 + 2*J_A*P*u18*u22*u35*u4 + 2*omega_c*tau_c - u23*u92 - u89*u99 - u90*u99 - u96 - u97
-    u101 = 1/(u100**2 + u95**2)
-    u102 = u100*u101
-    u103 = 1/(u8 + u83)
-    u104 = k_f*u103
-    u105 = l*mg
-    u106 = 3*u81
-    u107 = 6*u8
-    u108 = 3*u87
-    u109 = u55*u56
-    u110 = F*u109
-    u111 = 3*u110
-    u112 = u71*u74
-    u113 = u25*u66*u73
-    u114 = -k_t*u1*u107*u85 + 2*tau_c*u104*u105 + u10*u103*u105 - u10*u104 - u106*u28*u83 - u106*u33*u8 - u108*u28 - u108*u33 + u109*u38 + u110*u59 + u111*u62 + u111*u65 + u112*u36 + u112*u58 + u112*u76 + u112*u77 + u112*u79 + u113*u36 + u113*u58 + u113*u76 + u113*u77 + u113*u79 - u27*u98 - u32*u96 - u32*u97
-    u115 = u101*u95
-    u116 = J_A**3
-    u117 = tau_c**5
-    u118 = u116*u117
-    u119 = 6*u118
-    u120 = u119*u34
-    u121 = F**2
-    u122 = alpha**2
-    u123 = J_A*u122
-    u124 = 6*u123
-    u125 = u124*u58
-    u126 = u124*u36
-    u127 = 24*u44
-    u128 = u122*u82
-    u129 = u127*u128
-    u130 = 24*u48
-    u131 = u122*u84
-    u132 = u130*u131
-    u133 = 36*u123
-    u134 = u133*u78
-    u135 = u121/(u125 + u126 + u129 + u132 + u134)
-    u136 = u135*u4
-    u137 = 12*u118
-    u138 = u137*u44*u48
-    u139 = u135*u25
-    u140 = u119*u39
-    u141 = u0*u140
-    u142 = P**2
-    u143 = u142*u37
-    u144 = u137*u34
-    u145 = u143*u144
-    u146 = u125*u3 + u126*u3 + u129*u3 + u132*u3 + u134*u3
-    u147 = u125*u13 + u126*u13 + u129*u13 + u13*u132 + u13*u134
-    u148 = 1/(u146**2 + u147**2)
-    u149 = u146*u148
-    u150 = F*u142
-    u151 = k_t*u150
-    u152 = u137*u39
-    u153 = u151*u152
-    u154 = u120*u48
-    u155 = F**3*u148
-    u156 = u146*u155
-    u157 = u140*u44
-    u158 = u4*u44
-    u159 = u118*u150
-    u160 = 36*u159
-    u161 = u149*u160
-    u162 = u0*u48
-    u163 = u144*u37
-    u164 = D**2
-    u165 = omega_c**2
-    u166 = u164*u165
-    u167 = u149*u166
-    u168 = F*k_t
-    u169 = u152*u168
-    u170 = F*u118
-    u171 = u158*u170
-    u172 = 36*u171
-    u173 = u162*u170
-    u174 = 36*u173
-    u175 = u125*u17 + u126*u17 + u129*u17 + u132*u17 + u134*u17
-    u176 = u124*u35*u67 + u126*u19 + 24*u128*u68 + 24*u131*u69 + u133*u35*u70
-    u177 = 1/(u175**2 + u176**2)
-    u178 = P**3*u177
-    u179 = u175*u178
-    u180 = k_f*u127
-    u181 = u118*u179
-    u182 = k_t*u130
-    u183 = u120*u143
-    u184 = 3*u2
-    u185 = ca.sin(u184)
-    u186 = u125*u185 + u126*u185 + u129*u185 + u132*u185 + u134*u185
-    u187 = ca.cos(u184)
-    u188 = u125*u187 + u126*u187 + u129*u187 + u132*u187 + u134*u187
-    u189 = 1/(u186**2 + u188**2)
-    u190 = u186*u189
-    u191 = u140*u151
-    u192 = D**3
-    u193 = omega_c**3
-    u194 = 36*u52
-    u195 = u175*u177
-    u196 = u140*u195
-    u197 = P*u166
-    u198 = P*u120
-    u199 = u166*u198
-    u200 = 18*u159
-    u201 = u190*u200
-    u202 = u144*u4
-    u203 = P*u121
-    u204 = u195*u203
-    u205 = u118*u127*u48
-    u206 = u0*u152
-    u207 = u118*u180
-    u208 = u195*u197
-    u209 = u118*u182
-    u210 = u118*u194
-    u211 = 12*D*F*P*k_f*omega_c*u116*u117*u188*u189*u34 + 12*D*F*P*k_t*omega_c*u116*u117*u188*u189*u39 + 36*D*F*P*omega_c*u0*u116*u117*u188*u189*u48 + 36*D*F*P*omega_c*u116*u117*u188*u189*u4*u44 + 24*D*k_f*omega_c*u116*u117*u142*u176*u177*u44 + 24*D*k_t*omega_c*u116*u117*u142*u176*u177*u48 + 12*D*omega_c*u0*u116*u117*u121*u176*u177*u39 + 36*D*omega_c*u0*u116*u117*u142*u176*u177*u4 + 12*D*omega_c*u116*u117*u121*u176*u177*u34*u4 + 24*D*omega_c*u116*u117*u121*u176*u177*u44*u48 + 6*D*omega_c*u116*u117*u142*u176*u177*u34 + 6*D*omega_c*u116*u117*u142*u176*u177*u39 + 6*F*k_f*u116*u117*u164*u165*u186*u189*u34 + 6*F*k_t*u116*u117*u164*u165*u186*u189*u39 + 18*F*u0*u116*u117*u164*u165*u186*u189*u48 + 18*F*u116*u117*u164*u165*u186*u189*u4*u44 + 24*k_f*u116*u117*u176*u177*u192*u193*u44 + 24*k_t*u116*u117*u176*u177*u192*u193*u48 + 36*u0*u116*u117*u176*u177*u192*u193*u4 + 6*u116*u117*u176*u177*u192*u193*u34 + 6*u116*u117*u176*u177*u192*u193*u39 - u120*u136*u25 - u120*u179 - u138*u139 - u139*u141 - u140*u179 - u145*u149 - u149*u153 - u154*u156 - u156*u157 - u158*u161 - u158*u201 - u161*u162 - u162*u201 - u163*u167 - u167*u169 - u167*u172 - u167*u174 - u180*u181 - u181*u182 - u181*u194 - u183*u190 - u190*u191 - u195*u199 - u196*u197 - u202*u204 - u204*u205 - u204*u206 - u207*u208 - u208*u209 - u208*u210
-    u212 = 3*u1*u105/(u107 + 6*u83)
-    u213 = P*u135
-    u214 = u147*u148
-    u215 = u147*u155
-    u216 = u160*u214
-    u217 = u166*u214
-    u218 = 36*u217
-    u219 = u176*u178
-    u220 = u118*u219
-    u221 = u142*u25
-    u222 = u188*u189
-    u223 = P*u190*u25
-    u224 = u192*u193
-    u225 = u195*u221
-    u226 = u176*u177
-    u227 = u118*u195*u224
-    u228 = u200*u222
-    u229 = u203*u226
-    u230 = u121*u195*u25
-    u231 = u166*u222
-    u232 = u197*u226
-    u233 = 18*u231
-    u234 = -k_f*u212 - k_t*u212 + u120*u195*u221 + u120*u195*u224 + u120*u219 - u120*u231*u37 + u136*u198 + u138*u213 - u140*u168*u231 + u140*u197*u226 + u140*u219 + u141*u213 + u145*u214 + u153*u214 + u154*u215 + u157*u215 + u158*u216 + u158*u228 + u162*u216 + u162*u228 + u163*u217 + u163*u223 + u169*u217 + u169*u223 + u171*u218 - u171*u233 + u172*u223 + u173*u218 - u173*u233 + u174*u223 + u180*u220 + u180*u227 + u182*u220 + u182*u227 + u183*u222 + u191*u222 + u194*u220 + u194*u227 + u196*u221 + u196*u224 + u199*u226 + u202*u229 + u202*u230 + u205*u229 + u205*u230 + u206*u229 + u206*u230 + u207*u225 + u207*u232 + u209*u225 + u209*u232 + u210*u225 + u210*u232
-    r_re_gamma = u102*u80 + u114*u115
-    r_im_gamma = -u102*u114 + u115*u80
-    r_re_delta = u102*u211 + u115*u234
-    r_im_delta = -u102*u234 + u115*u211
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    t0_2 = 3*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    cos_3Omega = ca.cos(t0_2)
+    sin_3Omega = ca.sin(t0_2)
+    # coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms
+    t1_0 = k_f**2
+    t1_1 = k_t**2
+    t1_2 = k_f*k_t
+    t1_3 = 2*t1_2
+    t1_4 = 1/(t1_0 + t1_1 + t1_3)
+    t1_5 = cos_2Omega*t1_4
+    t1_6 = tau_c**2
+    t1_7 = P*t1_6
+    t1_8 = 4*t1_2
+    t1_9 = t1_0*t1_5
+    t1_10 = 2*t1_7
+    t1_11 = F*cos_1Omega*t1_4
+    t1_12 = t1_1*t1_6
+    t1_13 = sin_2Omega*t1_4
+    t1_14 = D*omega_c*t1_6*t1_8
+    t1_15 = t1_0*t1_13
+    t1_16 = 2*D*omega_c
+    t1_17 = t1_16*t1_6
+    t1_18 = t1_12*t1_16
+    t1_19 = D*tau_c
+    rdot_re = (2*D*cos_2Omega*k_f*k_t*t1_4*tau_c + D*cos_2Omega*t1_0*t1_4*tau_c + D*cos_2Omega*t1_1*t1_4*tau_c
+        - k_f*t1_11*t1_12 - k_t*t1_0*t1_11*t1_6 - t1_1*t1_10*t1_5 - t1_10*t1_9 - t1_13*t1_14 - t1_13*t1_18 - t1_15*t1_17
+        - t1_5*t1_7*t1_8)
+    rdot_im = (F*k_f*sin_1Omega*t1_1*t1_4*t1_6 + F*k_t*sin_1Omega*t1_0*t1_4*t1_6 + 4*P*k_f*k_t*sin_2Omega*t1_4*t1_6
+        + 2*P*sin_2Omega*t1_0*t1_4*t1_6 + 2*P*sin_2Omega*t1_1*t1_4*t1_6 + 2*omega_c*tau_c - t1_1*t1_13*t1_19
+        - t1_13*t1_19*t1_3 - t1_14*t1_5 - t1_15*t1_19 - t1_17*t1_9 - t1_18*t1_5)
+    # coefficient of mu_1 R (the linear part): 39 intermediate terms
+    t2_0 = 1/(J_A*k_f + J_A*k_t)
+    t2_1 = 2*k_f
+    t2_2 = l*mg*t2_0*tau_c
+    t2_3 = k_f**2
+    t2_4 = k_t**2
+    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
+    t2_6 = k_f**4
+    t2_7 = k_t**4
+    t2_8 = k_t**3
+    t2_9 = 4*k_f
+    t2_10 = t2_8*t2_9
+    t2_11 = k_f**3
+    t2_12 = 4*k_t*t2_11
+    t2_13 = 6*t2_3*t2_4
+    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
+    t2_15 = P*t2_14
+    t2_16 = cos_2Omega*t2_15
+    t2_17 = t2_14*t2_6
+    t2_18 = D*omega_c
+    t2_19 = sin_2Omega*t2_18
+    t2_20 = t2_14*t2_7
+    t2_21 = F*cos_1Omega
+    t2_22 = k_f*t2_20
+    t2_23 = k_t*t2_17
+    t2_24 = t2_14*t2_19
+    t2_25 = t2_14*t2_21
+    t2_26 = 3*t2_3
+    t2_27 = t2_26*t2_8
+    t2_28 = 3*t2_4
+    t2_29 = t2_11*t2_28
+    t2_30 = t2_5*tau_c
+    t2_31 = P*sin_2Omega*t2_30
+    t2_32 = cos_2Omega*t2_18
+    t2_33 = 2*t2_30*t2_32
+    t2_34 = F*sin_1Omega
+    t2_35 = t2_30*t2_34
+    t2_36 = sin_2Omega*t2_15
+    t2_37 = t2_14*t2_32
+    t2_38 = t2_14*t2_34
+    mu_re = (4*D*k_f*k_t*omega_c*sin_2Omega*t2_5*tau_c + 2*D*omega_c*sin_2Omega*t2_3*t2_5*tau_c
+        + 2*D*omega_c*sin_2Omega*t2_4*t2_5*tau_c + 3*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
+        + 3*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_2Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_2Omega*t2_3*t2_5*tau_c
+        + 3*P*cos_2Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16 - t2_10*t2_24
+        - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19 - t2_19*t2_20
+        - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29)
+    mu_im = (-6*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36 - t2_10*t2_37
+        + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34 + t2_23*t2_34
+        - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6 + t2_36*t2_7)
+    # coefficient of R^2 conj(R) (the cubic form): 106 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 2*J_A
+    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
+    t3_3 = k_f**4
+    t3_4 = J_A**2
+    t3_5 = alpha**2
+    t3_6 = k_t**4
+    t3_7 = 4*t3_5
+    t3_8 = k_t**3
+    t3_9 = k_f*t3_8
+    t3_10 = k_f**3
+    t3_11 = k_t*t3_10
+    t3_12 = k_t**2
+    t3_13 = k_f**2
+    t3_14 = 6*t3_13
+    t3_15 = t3_12*t3_14
+    t3_16 = 1/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9)
+    t3_17 = t3_16*t3_4
+    t3_18 = t3_0*t3_17
+    t3_19 = P**3*t3_18
+    t3_20 = cos_2Omega*t3_19
+    t3_21 = 4*t3_20
+    t3_22 = t3_18*t3_3
+    t3_23 = sin_2Omega*t3_22
+    t3_24 = P**2
+    t3_25 = D*omega_c
+    t3_26 = t3_24*t3_25
+    t3_27 = t3_18*t3_6
+    t3_28 = sin_2Omega*t3_27
+    t3_29 = F*t3_24
+    t3_30 = t3_17*t3_29
+    t3_31 = cos_3Omega*t3_30
+    t3_32 = k_f*t3_0*t3_6
+    t3_33 = k_t*t3_0*t3_3
+    t3_34 = D**3*omega_c**3
+    t3_35 = t3_27*t3_34
+    t3_36 = F**2
+    t3_37 = P*t3_36
+    t3_38 = t3_13*t3_27
+    t3_39 = t3_37*t3_38
+    t3_40 = t3_12*t3_22
+    t3_41 = t3_37*t3_40
+    t3_42 = F**3
+    t3_43 = cos_1Omega*t3_42
+    t3_44 = t3_10*t3_27
+    t3_45 = t3_22*t3_8
+    t3_46 = 2*t3_30
+    t3_47 = cos_1Omega*t3_46
+    t3_48 = F*P*t3_25
+    t3_49 = sin_3Omega*t3_48
+    t3_50 = 2*t3_17
+    t3_51 = t3_49*t3_50
+    t3_52 = t3_18*t3_8
+    t3_53 = t3_10*t3_52
+    t3_54 = t3_37*t3_53
+    t3_55 = cos_2Omega*t3_22
+    t3_56 = D**2
+    t3_57 = omega_c**2
+    t3_58 = t3_56*t3_57
+    t3_59 = P*t3_58
+    t3_60 = cos_2Omega*t3_27
+    t3_61 = 4*sin_2Omega
+    t3_62 = t3_18*t3_26
+    t3_63 = t3_61*t3_62
+    t3_64 = t3_18*t3_34
+    t3_65 = sin_2Omega*t3_64
+    t3_66 = 4*t3_65
+    t3_67 = cos_1Omega*t3_29
+    t3_68 = t3_14*t3_52
+    t3_69 = t3_10*t3_12*t3_18
+    t3_70 = 6*t3_69
+    t3_71 = 3*t3_29
+    t3_72 = cos_3Omega*t3_71
+    t3_73 = t3_13*t3_52
+    t3_74 = 2*cos_2Omega
+    t3_75 = 4*cos_2Omega
+    t3_76 = t3_25*t3_36
+    t3_77 = t3_38*t3_76
+    t3_78 = 2*sin_2Omega
+    t3_79 = t3_53*t3_76
+    t3_80 = t3_40*t3_76
+    t3_81 = sin_2Omega*t3_15
+    t3_82 = F*t3_58
+    t3_83 = t3_17*t3_82
+    t3_84 = 2*t3_83
+    t3_85 = cos_1Omega*t3_84
+    t3_86 = t3_18*t3_59
+    t3_87 = t3_75*t3_86
+    t3_88 = cos_1Omega*t3_82
+    t3_89 = cos_2Omega*t3_15
+    t3_90 = sin_2Omega*t3_19
+    t3_91 = 4*t3_90
+    t3_92 = sin_3Omega*t3_30
+    t3_93 = sin_1Omega*t3_42
+    t3_94 = sin_1Omega*t3_46
+    t3_95 = cos_3Omega*t3_48
+    t3_96 = t3_50*t3_95
+    t3_97 = t3_62*t3_75
+    t3_98 = t3_64*t3_75
+    t3_99 = sin_1Omega*t3_29
+    t3_100 = sin_3Omega*t3_71
+    t3_101 = sin_1Omega*t3_84
+    t3_102 = sin_3Omega*t3_83
+    t3_103 = t3_61*t3_86
+    t3_104 = sin_1Omega*t3_82
+    t3_105 = 3*sin_3Omega*t3_82
+    cubic_re = (F*cos_3Omega*k_f*t3_0*t3_16*t3_4*t3_56*t3_57*t3_6 + F*cos_3Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_56*t3_57
+        + 3*F*cos_3Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_56*t3_57 + 3*F*cos_3Omega*t3_0*t3_13*t3_16*t3_4*t3_56*t3_57*t3_8
+        + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - sin_2Omega*t3_35 - t3_11*t3_21 - t3_11*t3_63 - t3_11*t3_66
+        - t3_11*t3_87 - t3_15*t3_20 - t3_15*t3_65 - t3_20*t3_3 - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34
+        - t3_26*t3_28 - t3_31*t3_32 - t3_31*t3_33 - t3_32*t3_47 - t3_32*t3_51 - t3_32*t3_85 - t3_33*t3_47 - t3_33*t3_51
+        - t3_33*t3_85 - t3_39*t3_74 - t3_39 - t3_41*t3_74 - t3_41 - t3_43*t3_44 - t3_43*t3_45 - t3_49*t3_68
+        - t3_49*t3_70 - t3_54*t3_75 - 2*t3_54 - t3_55*t3_59 - t3_59*t3_60 - t3_61*t3_79 - t3_62*t3_81 - t3_63*t3_9
+        - t3_66*t3_9 - t3_67*t3_68 - t3_67*t3_70 - t3_68*t3_88 - t3_69*t3_72 - t3_70*t3_88 - t3_72*t3_73 - t3_77*t3_78
+        - t3_78*t3_80 - t3_86*t3_89 - t3_87*t3_9)
+    cubic_im = (-cos_2Omega*t3_35 + t3_100*t3_69 + t3_100*t3_73 + t3_101*t3_32 + t3_101*t3_33 - t3_102*t3_32
+        - t3_102*t3_33 + t3_103*t3_11 + t3_103*t3_9 + t3_104*t3_68 + t3_104*t3_70 - t3_105*t3_69 - t3_105*t3_73
+        + t3_11*t3_91 - t3_11*t3_97 - t3_11*t3_98 + t3_15*t3_90 + t3_23*t3_59 - t3_26*t3_55 - t3_26*t3_60 + t3_28*t3_59
+        + t3_3*t3_90 + t3_32*t3_92 + t3_32*t3_94 - t3_32*t3_96 + t3_33*t3_92 + t3_33*t3_94 - t3_33*t3_96 - t3_34*t3_55
+        + t3_39*t3_78 + t3_41*t3_78 + t3_44*t3_93 + t3_45*t3_93 + t3_54*t3_61 + t3_6*t3_90 - t3_62*t3_89 - t3_64*t3_89
+        - t3_68*t3_95 + t3_68*t3_99 - t3_70*t3_95 + t3_70*t3_99 - t3_74*t3_77 - t3_74*t3_80 - t3_75*t3_79 + t3_77
+        + 2*t3_79 + t3_80 + t3_81*t3_86 + t3_9*t3_91 - t3_9*t3_97 - t3_9*t3_98)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re)
+    r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im)
+    r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re)
+    r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im)
     return ca.Function(
         "hopf_coefficients",
         [p, A, omega_c, tau_c],
@@ -712,9 +693,10 @@ def hopf_coefficients() -> ca.Function:
 
 
 def hopf_coefficients_direct() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+    differentiation, centre-manifold projection).
 
-    Equation: (19), (8)-like.
+    Equation: (19) and the centre-manifold projection.
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -732,76 +714,271 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 65 intermediate terms
-    u0 = 2*P
-    u1 = omega_c*tau_c
-    u2 = ca.cos(u1)
-    u3 = k_f + k_t
-    u4 = 1/u3
-    u5 = F*k_f*k_t
-    u6 = u4*u5
-    u7 = u2*u6
-    u8 = -u0 - u7
-    u9 = 2*u1
-    u10 = ca.cos(u9)
-    u11 = 2*omega_c
-    u12 = ca.sin(u1)
-    u13 = u12*u6
-    u14 = D*u9 + tau_c*u13 - u10*u11
-    u15 = ca.sin(u9)
-    u16 = -D + tau_c*u0 + tau_c*u7 + u11*u15
-    u17 = 1/(u14**2 + u16**2)
-    u18 = u17*(-D*u11 - u13)
-    u19 = P*u3
-    u20 = D*u3
-    u21 = omega_c*u20
-    u22 = u12*u21 + u19*u2 + u5
-    u23 = u22**2
-    u24 = -u12*u19 + u2*u21
-    u25 = 2*u24
-    u26 = -u24
-    u27 = u23 - u24**2
-    u28 = u23*u25 + u26*u27
-    u29 = -u22*u25*u26 + u22*u27
-    u30 = 2*J_A**3/(alpha**2*u3**3)
-    u31 = u30*(-u12*u29 + u2*u28)
-    u32 = k_f*u31 + k_t*u31
-    u33 = tau_c**2
-    u34 = J_A*u33
-    u35 = u34*u5
-    u36 = u2*u35
-    u37 = u10*u3
-    u38 = omega_c**2*u34
-    u39 = u37*u38
-    u40 = l*mg
-    u41 = k_f*u40
-    u42 = k_t*u40
-    u43 = u33*(k_f*k_t - u41 - u42)
-    u44 = u10*u43
-    u45 = u19*u34 + u36 - u39 + u44
-    u46 = u12*u35
-    u47 = u15*u3
-    u48 = u38*u47
-    u49 = u15*u43
-    u50 = u21*u34 + u46 - u48 + u49
-    u51 = 1/J_A
-    u52 = u4*u51
-    u53 = 4*u52
-    u54 = J_A*u9
-    u55 = u37*u54 + u46 - 2*u48 + 2*u49
-    u56 = J_A*tau_c*u20 + u36 - 2*u39 + 2*u44 - u47*u54
-    u57 = 2*u4*u51*(u10*u56 + u15*u55) - u53*(u10*u45 + u15*u50)
-    u58 = 2*u4*u51*(u10*u55 - u15*u56) - u53*(u10*u50 - u15*u45)
-    u59 = 1/(u57**2 + u58**2)
-    u60 = u58*u59
-    u61 = u30*(u12*u28 + u2*u29)
-    u62 = k_f*u61 + k_t*u61 - u41 - u42
-    u63 = u57*u59
-    u64 = u33*u52
-    r_re_gamma = u1*(u14*u17*u8 - u16*u18)
-    r_im_gamma = omega_c + u1*(u14*u18 + u16*u17*u8)
-    r_re_delta = u64*(u32*u60 + u62*u63)
-    r_im_delta = u64*(u32*u63 - u60*u62)
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 2 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 12 intermediate terms
+    t1_0 = 2*P*tau_c
+    t1_1 = D*sin_2Omega
+    t1_2 = 2*omega_c
+    t1_3 = t1_2*tau_c
+    t1_4 = F*k_f*k_t/(k_f + k_t)
+    t1_5 = t1_4*tau_c
+    t1_6 = omega_c*sin_1Omega
+    t1_7 = 4*cos_1Omega
+    t1_8 = cos_1Omega**2
+    t1_9 = omega_c**2
+    t1_10 = sin_1Omega**2
+    t1_11 = D*t1_9
+    D_lambda_re = D*cos_2Omega - cos_1Omega*t1_5 - cos_2Omega*t1_0 - t1_1*t1_3
+    D_lambda_im = -D*cos_2Omega*t1_3 + sin_1Omega*t1_5 + sin_2Omega*t1_0 - t1_1 + t1_2
+    D_tau_re = 2*D*t1_8*t1_9 - P*t1_6*t1_7 - 2*t1_10*t1_11 - t1_4*t1_6
+    D_tau_im = 2*P*omega_c*t1_10 - P*t1_2*t1_8 - cos_1Omega*omega_c*t1_4 - sin_1Omega*t1_11*t1_7
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 169 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = k_f*t2_0
+    t2_2 = J_A*k_f
+    t2_3 = J_A*k_t
+    t2_4 = l*mg/(t2_2 + t2_3)
+    t2_5 = k_t*t2_0
+    t2_6 = k_f**4
+    t2_7 = 2*t2_0
+    t2_8 = t2_6*t2_7
+    t2_9 = cos_1Omega**4
+    t2_10 = J_A**3
+    t2_11 = alpha**2
+    t2_12 = J_A*t2_11
+    t2_13 = k_t**4
+    t2_14 = k_t**3
+    t2_15 = 4*t2_11
+    t2_16 = k_f**3
+    t2_17 = k_f**2
+    t2_18 = k_t**2
+    t2_19 = t2_17*t2_18
+    t2_20 = 1/(t2_12*t2_13 + 6*t2_12*t2_19 + t2_12*t2_6 + t2_14*t2_15*t2_2 + t2_15*t2_16*t2_3)
+    t2_21 = t2_10*t2_20
+    t2_22 = P**3*t2_21
+    t2_23 = t2_22*t2_9
+    t2_24 = t2_13*t2_7
+    t2_25 = sin_1Omega**4
+    t2_26 = t2_22*t2_25
+    t2_27 = F**3*t2_21
+    t2_28 = cos_1Omega*t2_27
+    t2_29 = t2_16*t2_24
+    t2_30 = t2_14*t2_8
+    t2_31 = t2_1*t2_14
+    t2_32 = 8*t2_23
+    t2_33 = t2_16*t2_5
+    t2_34 = 8*t2_26
+    t2_35 = 6*t2_13
+    t2_36 = cos_1Omega**3
+    t2_37 = P**2
+    t2_38 = F*t2_21
+    t2_39 = t2_37*t2_38
+    t2_40 = t2_36*t2_39
+    t2_41 = 6*t2_6
+    t2_42 = sin_1Omega**3
+    t2_43 = t2_13*t2_42
+    t2_44 = t2_1*t2_43
+    t2_45 = D*omega_c
+    t2_46 = P*t2_38*t2_45
+    t2_47 = 4*t2_46
+    t2_48 = t2_42*t2_6
+    t2_49 = t2_48*t2_5
+    t2_50 = 12*t2_0
+    t2_51 = t2_19*t2_50
+    t2_52 = 4*t2_0
+    t2_53 = t2_21*t2_52
+    t2_54 = t2_37*t2_45
+    t2_55 = t2_53*t2_54
+    t2_56 = cos_1Omega*t2_55
+    t2_57 = sin_1Omega*t2_36
+    t2_58 = t2_55*t2_57
+    t2_59 = 2*t2_39
+    t2_60 = sin_1Omega**2
+    t2_61 = cos_1Omega*t2_60
+    t2_62 = t2_1*t2_13
+    t2_63 = t2_61*t2_62
+    t2_64 = t2_5*t2_59
+    t2_65 = t2_6*t2_61
+    t2_66 = cos_1Omega**2
+    t2_67 = t2_62*t2_66
+    t2_68 = 12*t2_46
+    t2_69 = t2_5*t2_6
+    t2_70 = t2_66*t2_69
+    t2_71 = t2_21*t2_9
+    t2_72 = D**2
+    t2_73 = omega_c**2
+    t2_74 = t2_72*t2_73
+    t2_75 = P*t2_74
+    t2_76 = t2_24*t2_75
+    t2_77 = t2_21*t2_25
+    t2_78 = t2_77*t2_8
+    t2_79 = D**3
+    t2_80 = omega_c**3
+    t2_81 = t2_79*t2_80
+    t2_82 = t2_53*t2_81
+    t2_83 = cos_1Omega*t2_82
+    t2_84 = t2_57*t2_82
+    t2_85 = 18*t2_40
+    t2_86 = t2_0*t2_17
+    t2_87 = t2_14*t2_86
+    t2_88 = t2_0*t2_18
+    t2_89 = t2_16*t2_88
+    t2_90 = F**2
+    t2_91 = P*t2_90
+    t2_92 = t2_21*t2_91
+    t2_93 = t2_66*t2_92
+    t2_94 = t2_35*t2_86
+    t2_95 = t2_16*t2_91
+    t2_96 = t2_14*t2_66
+    t2_97 = t2_21*t2_50
+    t2_98 = t2_41*t2_88
+    t2_99 = t2_60*t2_92
+    t2_100 = t2_14*t2_60
+    t2_101 = t2_42*t2_46*t2_50
+    t2_102 = cos_1Omega*t2_86
+    t2_103 = sin_1Omega*t2_102*t2_13
+    t2_104 = t2_45*t2_90
+    t2_105 = t2_104*t2_21
+    t2_106 = 8*t2_105
+    t2_107 = cos_1Omega*sin_1Omega
+    t2_108 = 16*t2_21
+    t2_109 = t2_0*t2_107*t2_108*t2_14
+    t2_110 = t2_104*t2_16
+    t2_111 = t2_107*t2_6*t2_88
+    t2_112 = cos_1Omega*t2_42
+    t2_113 = t2_108*t2_54
+    t2_114 = t2_112*t2_113
+    t2_115 = t2_113*t2_57
+    t2_116 = t2_38*t2_74
+    t2_117 = t2_116*t2_36
+    t2_118 = 2*t2_117
+    t2_119 = 8*t2_31
+    t2_120 = t2_71*t2_75
+    t2_121 = 8*t2_33
+    t2_122 = t2_75*t2_77
+    t2_123 = t2_21*t2_81
+    t2_124 = 16*t2_123
+    t2_125 = t2_112*t2_124
+    t2_126 = t2_124*t2_57
+    t2_127 = 6*t2_39
+    t2_128 = t2_100*t2_102
+    t2_129 = t2_127*t2_89
+    t2_130 = t2_86*t2_96
+    t2_131 = 36*t2_46
+    t2_132 = sin_1Omega*t2_131
+    t2_133 = t2_66*t2_89
+    t2_134 = 24*t2_0*t2_19
+    t2_135 = t2_134*t2_21
+    t2_136 = t2_135*t2_54
+    t2_137 = 10*t2_116
+    t2_138 = t2_5*t2_65
+    t2_139 = 6*t2_117
+    t2_140 = t2_123*t2_134
+    t2_141 = 30*t2_116
+    t2_142 = t2_61*t2_89
+    t2_143 = sin_1Omega*t2_27
+    t2_144 = t2_22*t2_52
+    t2_145 = cos_1Omega*t2_144
+    t2_146 = t2_144*t2_57
+    t2_147 = t2_112*t2_22
+    t2_148 = 16*t2_147
+    t2_149 = t2_22*t2_57
+    t2_150 = 16*t2_149
+    t2_151 = t2_54*t2_77
+    t2_152 = sin_1Omega*t2_39
+    t2_153 = 10*t2_152
+    t2_154 = 8*t2_92
+    t2_155 = t2_77*t2_81
+    t2_156 = 8*t2_155
+    t2_157 = t2_42*t2_87
+    t2_158 = t2_105*t2_60
+    t2_159 = 6*t2_116
+    t2_160 = t2_53*t2_75
+    t2_161 = cos_1Omega*t2_160
+    t2_162 = t2_160*t2_57
+    t2_163 = 30*t2_152
+    t2_164 = t2_108*t2_75
+    t2_165 = t2_112*t2_164
+    t2_166 = t2_164*t2_57
+    t2_167 = 18*t2_116
+    t2_168 = t2_135*t2_75
+    cubic_re = (sin_1Omega*t2_67*t2_68 + sin_1Omega*t2_68*t2_70 + t2_1*t2_35*t2_40 - t2_1*t2_4 - t2_100*t2_53*t2_95
+        - t2_101*t2_14*t2_17 - t2_101*t2_16*t2_18 + t2_103*t2_106 + t2_106*t2_111 + t2_109*t2_110 + t2_112*t2_136
+        + t2_112*t2_140 + t2_114*t2_31 + t2_114*t2_33 + t2_115*t2_31 + t2_115*t2_33 + t2_118*t2_62 + t2_118*t2_69
+        + t2_119*t2_120 - t2_119*t2_122 + t2_120*t2_121 + t2_120*t2_51 - t2_121*t2_122 - t2_122*t2_51 + t2_125*t2_31
+        + t2_125*t2_33 + t2_126*t2_31 + t2_126*t2_33 - t2_127*t2_128 + t2_128*t2_141 - t2_129*t2_61 + t2_13*t2_58
+        + t2_13*t2_84 + t2_130*t2_132 + t2_132*t2_133 + t2_136*t2_57 + t2_137*t2_138 + t2_137*t2_63 + t2_139*t2_87
+        + t2_139*t2_89 + t2_140*t2_57 + t2_141*t2_142 - t2_17*t2_24*t2_99 - t2_18*t2_8*t2_99 + t2_23*t2_24 + t2_23*t2_51
+        + t2_23*t2_8 - t2_24*t2_26 - t2_26*t2_51 - t2_26*t2_8 + t2_28*t2_29 + t2_28*t2_30 + t2_31*t2_32 - t2_31*t2_34
+        + t2_32*t2_33 - t2_33*t2_34 - t2_4*t2_5 + t2_40*t2_41*t2_5 + t2_43*t2_56 + t2_43*t2_83 - t2_44*t2_47
+        - t2_47*t2_49 + t2_48*t2_56 + t2_48*t2_83 + t2_58*t2_6 - t2_59*t2_63 + t2_6*t2_84 - t2_64*t2_65
+        + t2_71*t2_75*t2_8 + t2_71*t2_76 - t2_75*t2_78 - t2_76*t2_77 + t2_85*t2_87 + t2_85*t2_89 + t2_93*t2_94
+        + t2_93*t2_98 + t2_95*t2_96*t2_97)
+    cubic_im = (4*D*F*P*k_f*omega_c*t2_0*t2_10*t2_13*t2_20*t2_36 + 4*D*F*P*k_t*omega_c*t2_0*t2_10*t2_20*t2_36*t2_6
+        + 12*D*F*P*omega_c*t2_0*t2_10*t2_14*t2_17*t2_20*t2_36 + 12*D*F*P*omega_c*t2_0*t2_10*t2_16*t2_18*t2_20*t2_36
+        + 8*D*k_f*omega_c*t2_0*t2_10*t2_14*t2_20*t2_37*t2_9 + 8*D*k_t*omega_c*t2_0*t2_10*t2_16*t2_20*t2_37*t2_9
+        + 2*D*omega_c*t2_0*t2_10*t2_13*t2_17*t2_20*t2_66*t2_90 + 2*D*omega_c*t2_0*t2_10*t2_13*t2_20*t2_37*t2_9
+        + 4*D*omega_c*t2_0*t2_10*t2_14*t2_16*t2_20*t2_66*t2_90 + 12*D*omega_c*t2_0*t2_10*t2_17*t2_18*t2_20*t2_37*t2_9
+        + 2*D*omega_c*t2_0*t2_10*t2_18*t2_20*t2_6*t2_66*t2_90 + 2*D*omega_c*t2_0*t2_10*t2_20*t2_37*t2_6*t2_9
+        + 2*F*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_66*t2_72*t2_73
+        + 2*F*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_66*t2_72*t2_73
+        + 6*F*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_66*t2_72*t2_73
+        + 6*F*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_66*t2_72*t2_73 + 8*k_f*t2_0*t2_10*t2_14*t2_20*t2_79*t2_80*t2_9
+        + 8*k_t*t2_0*t2_10*t2_16*t2_20*t2_79*t2_80*t2_9 + 2*t2_0*t2_10*t2_13*t2_20*t2_79*t2_80*t2_9
+        + 12*t2_0*t2_10*t2_17*t2_18*t2_20*t2_79*t2_80*t2_9 + 2*t2_0*t2_10*t2_20*t2_6*t2_79*t2_80*t2_9
+        - t2_100*t2_110*t2_97 - t2_103*t2_154 - t2_109*t2_95 - t2_111*t2_154 - t2_112*t2_168 - t2_119*t2_151
+        - t2_121*t2_151 - t2_127*t2_157 - t2_128*t2_131 - t2_129*t2_42 - t2_13*t2_146 - t2_13*t2_162 - t2_130*t2_163
+        - t2_131*t2_142 - t2_133*t2_163 - t2_134*t2_147 - t2_134*t2_149 - t2_138*t2_68 - t2_143*t2_29 - t2_143*t2_30
+        - t2_145*t2_43 - t2_145*t2_48 - t2_146*t2_6 - t2_148*t2_31 - t2_148*t2_33 - t2_150*t2_31 - t2_150*t2_33
+        - t2_151*t2_51 - t2_153*t2_67 - t2_153*t2_70 - t2_155*t2_51 - t2_156*t2_31 - t2_156*t2_33 - t2_157*t2_167
+        - t2_158*t2_94 - t2_158*t2_98 - t2_159*t2_44 - t2_159*t2_49 - t2_161*t2_43 - t2_161*t2_48 - t2_162*t2_6
+        - t2_165*t2_31 - t2_165*t2_33 - t2_166*t2_31 - t2_166*t2_33 - t2_167*t2_42*t2_89 - t2_168*t2_57
+        - t2_24*t2_54*t2_77 - t2_24*t2_77*t2_81 - t2_44*t2_59 - t2_48*t2_64 - t2_54*t2_78 - t2_63*t2_68 - t2_78*t2_81)
+    # projection denominator 2 chi'(i Omega): 24 intermediate terms
+    t3_0 = J_A*k_f
+    t3_1 = J_A*k_t
+    t3_2 = 1/(t3_0 + t3_1)
+    t3_3 = cos_2Omega*t3_2
+    t3_4 = t3_0*t3_3
+    t3_5 = tau_c**2
+    t3_6 = 4*t3_5
+    t3_7 = P*t3_6
+    t3_8 = t3_1*t3_3
+    t3_9 = omega_c*t3_0
+    t3_10 = sin_2Omega*t3_2
+    t3_11 = D*t3_6
+    t3_12 = t3_10*t3_11
+    t3_13 = omega_c*t3_1
+    t3_14 = 2*F*k_t*t3_5
+    t3_15 = t3_14*t3_4
+    t3_16 = t3_0*t3_10*t3_14
+    t3_17 = 2*D*t3_10*tau_c
+    t3_18 = t3_10*t3_7
+    t3_19 = cos_2Omega**2
+    t3_20 = 4*t3_2*tau_c
+    t3_21 = t3_20*t3_9
+    t3_22 = t3_13*t3_20
+    t3_23 = sin_2Omega**2
+    denominator_re = (2*D*J_A*cos_2Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_2Omega*k_t*t3_2*tau_c - cos_1Omega*t3_15
+        - sin_1Omega*t3_16 - t3_12*t3_13 - t3_12*t3_9 - t3_4*t3_7 - t3_7*t3_8)
+    denominator_im = (-D*omega_c*t3_4*t3_6 + cos_1Omega*t3_16 - omega_c*t3_11*t3_8 - sin_1Omega*t3_15 - t3_0*t3_17
+        + t3_0*t3_18 - t3_1*t3_17 + t3_1*t3_18 + t3_19*t3_21 + t3_19*t3_22 + t3_21*t3_23 + t3_22*t3_23)
+    # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
+    D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
+    denominator_mod2 = denominator_im**2 + denominator_re**2
+    # output terms: 2 intermediate terms
+    u0 = tau_c/D_lambda_mod2
+    u1 = 1/denominator_mod2
+    r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re)
+    r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im)
+    r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re)
+    r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im)
     return ca.Function(
         "hopf_coefficients_direct",
         [p, A, omega_c, tau_c],
@@ -811,10 +988,202 @@ def hopf_coefficients_direct() -> ca.Function:
     )
 
 
+def steady_amplitude() -> ca.Function:
+    """Steady amplitude (36) of the bifurcating periodic solution.
+
+    Equation: (36).
+    rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+
+    Inputs: Re_gamma, Re_Delta, tau, tau_c.  Outputs: rho.
+    """
+    Re_gamma = ca.SX.sym("Re_gamma")
+    Re_Delta = ca.SX.sym("Re_Delta")
+    tau = ca.SX.sym("tau")
+    tau_c = ca.SX.sym("tau_c")
+    # output terms: 0 intermediate terms
+    r_rho = 2*ca.sqrt(-Re_gamma*(tau - tau_c)/Re_Delta)
+    return ca.Function(
+        "steady_amplitude",
+        [Re_gamma, Re_Delta, tau, tau_c],
+        [r_rho],
+        ["Re_gamma", "Re_Delta", "tau", "tau_c"],
+        ["rho"],
+    )
+
+
+def control_torque() -> ca.Function:
+    """Delayed control torque Q of the model (saturated: tanh).
+
+    Equation: analogue of (5).
+    The delayed signals in, Q out: the control law of a sampled controller.
+
+    Inputs: p, A, M_f_1, phi_2, dphi_2.  Outputs: Q.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    M_f_1 = ca.SX.sym("M_f_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    J_A = p[3]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 0 intermediate terms
+    r_Q = alpha*ca.tanh(J_A*(D*dphi_2 + F*M_f_1 + P*phi_2)/alpha)
+    return ca.Function(
+        "control_torque",
+        [p, A, M_f_1, phi_2, dphi_2],
+        [r_Q],
+        ["p", "A", "M_f_1", "phi_2", "dphi_2"],
+        ["Q"],
+    )
+
+
+def foot_moment() -> ca.Function:
+    """Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+
+    Equation: (4).
+
+    Inputs: p, A, varphi.  Outputs: M_f.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    k_t = p[0]
+    k_f = p[4]
+    # output terms: 0 intermediate terms
+    r_M_f = k_f*k_t*varphi/(k_f + k_t)
+    return ca.Function(
+        "foot_moment",
+        [p, A, varphi],
+        [r_M_f],
+        ["p", "A", "varphi"],
+        ["M_f"],
+    )
+
+
+def plant_acceleration() -> ca.Function:
+    """phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+
+    Equation: (3).
+    For a sampled controller that computes Q itself.
+
+    Inputs: p, A, varphi, Q.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    Q = ca.SX.sym("Q")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    # output terms: 1 intermediate terms
+    u0 = ca.sin(varphi)
+    r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t))
+    return ca.Function(
+        "plant_acceleration",
+        [p, A, varphi, Q],
+        [r_phi_ddot],
+        ["p", "A", "varphi", "Q"],
+        ["phi_ddot"],
+    )
+
+
+def rhs() -> ca.Function:
+    """Right-hand side phi'' of the full nonlinear model in original time t.
+
+    Equation: analogue of (3) with (4), (5).
+    For simulation: current and delayed states in, phi'' out.
+
+    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 4 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = k_f*k_t
+    u2 = ca.sin(phi_0)
+    u3 = alpha*ca.tanh(J_A*(D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha)
+    r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A
+    return ca.Function(
+        "rhs",
+        [p, A, phi_0, phi_1, phi_2, dphi_2],
+        [r_phi_ddot],
+        ["p", "A", "phi_0", "phi_1", "phi_2", "dphi_2"],
+        ["phi_ddot"],
+    )
+
+
+def rhs_jacobian() -> ca.Function:
+    """phi'' and its Jacobian in the current and delayed states.
+
+    Equation: analogue of (3) with (4), (5).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_phi_2, d_dphi_2.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 12 intermediate terms
+    u0 = k_f*k_t
+    u1 = ca.sin(phi_0)
+    u2 = 1/(k_f + k_t)
+    u3 = F*u2
+    u4 = ca.tanh(J_A*(D*dphi_2 + P*phi_2 + phi_1*u0*u3)/alpha)
+    u5 = alpha*u4
+    u6 = u2/J_A
+    u7 = l*mg*ca.cos(phi_0)
+    u8 = J_A*(1 - u4**2)
+    u9 = u3*u8
+    u10 = P*u8
+    u11 = D*u8
+    r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0)
+    r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0)
+    r_d_phi_1 = u6*(-k_f**2*k_t*u9 - k_f*k_t**2*u9)
+    r_d_phi_2 = u6*(-k_f*u10 - k_t*u10)
+    r_d_dphi_2 = u6*(-k_f*u11 - k_t*u11)
+    return ca.Function(
+        "rhs_jacobian",
+        [p, A, phi_0, phi_1, phi_2, dphi_2],
+        [r_phi_ddot, r_d_phi_0, r_d_phi_1, r_d_phi_2, r_d_dphi_2],
+        ["p", "A", "phi_0", "phi_1", "phi_2", "dphi_2"],
+        ["phi_ddot", "d_phi_0", "d_phi_1", "d_phi_2", "d_dphi_2"],
+    )
+
+
 def scaled_rhs() -> ca.Function:
     """Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
 
-    Equation: full model in scaled time.
+    Equation: analogue of (22).
     x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
 
     Inputs: p, A, x_0, x_1, x_2, v_2, tau.  Outputs: x_ddot.
@@ -851,6 +1220,72 @@ def scaled_rhs() -> ca.Function:
     )
 
 
+def scaled_rhs_jacobian() -> ca.Function:
+    """d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+
+    Equation: analogue of (22).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, x_0, x_1, x_2, v_2, tau.  Outputs: x_ddot, d_x_0, d_x_1, d_x_2, d_v_2, d_tau.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    x_0 = ca.SX.sym("x_0")
+    x_1 = ca.SX.sym("x_1")
+    x_2 = ca.SX.sym("x_2")
+    v_2 = ca.SX.sym("v_2")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 26 intermediate terms
+    u0 = k_f*k_t
+    u1 = l*mg
+    u2 = u1*ca.sin(x_0)
+    u3 = k_f + k_t
+    u4 = F*u0*x_1
+    u5 = P*u3*x_2
+    u6 = D*u3*v_2 + tau*u4 + tau*u5
+    u7 = 1/u3
+    u8 = 1/alpha
+    u9 = J_A/tau
+    u10 = u7*u8*u9
+    u11 = ca.tanh(u10*u6)
+    u12 = alpha*u11
+    u13 = k_f*u12 - k_f*u2 + k_t*u12 - k_t*u2 + u0*x_0
+    u14 = 1/J_A
+    u15 = tau**2
+    u16 = u14*u15*u7
+    u17 = u1*ca.cos(x_0)
+    u18 = 1 - u11**2
+    u19 = k_f*u18
+    u20 = J_A*u7
+    u21 = F*u20
+    u22 = k_t*u18
+    u23 = J_A*P
+    u24 = D*u9
+    u25 = alpha*(u10*(u4 + u5) - u20*u6*u8/u15)
+    r_x_ddot = -u13*u16
+    r_d_x_0 = -u16*(k_f*k_t - k_f*u17 - k_t*u17)
+    r_d_x_1 = -u16*(k_f**2*u21*u22 + k_t**2*u19*u21)
+    r_d_x_2 = -u16*(u19*u23 + u22*u23)
+    r_d_v_2 = -u16*(u19*u24 + u22*u24)
+    r_d_tau = -2*tau*u13*u14*u7 - u16*(u19*u25 + u22*u25)
+    return ca.Function(
+        "scaled_rhs_jacobian",
+        [p, A, x_0, x_1, x_2, v_2, tau],
+        [r_x_ddot, r_d_x_0, r_d_x_1, r_d_x_2, r_d_v_2, r_d_tau],
+        ["p", "A", "x_0", "x_1", "x_2", "v_2", "tau"],
+        ["x_ddot", "d_x_0", "d_x_1", "d_x_2", "d_v_2", "d_tau"],
+    )
+
+
 #: every builder by name
 BUILDERS = {
     "derived_parameters": derived_parameters,
@@ -864,5 +1299,12 @@ BUILDERS = {
     "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
+    "steady_amplitude": steady_amplitude,
+    "control_torque": control_torque,
+    "foot_moment": foot_moment,
+    "plant_acceleration": plant_acceleration,
+    "rhs": rhs,
+    "rhs_jacobian": rhs_jacobian,
     "scaled_rhs": scaled_rhs,
+    "scaled_rhs_jacobian": scaled_rhs_jacobian,
 }

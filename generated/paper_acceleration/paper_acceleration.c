@@ -1,105 +1,83 @@
-/* generated from templates/model/MODEL.c.jinja — do not edit */
+/* generated from derive/codegen/templates/model/MODEL.c.jinja — do not edit */
 /**
  * @file paper_acceleration.c
- * @brief Closed forms of the balance model "paper_acceleration", printed from SymPy after CSE.
+ * @brief Closed forms of the balance model "paper_acceleration", printed from SymPy after CSE,
+ *        and the binding of the runtime's root solving (hb_runtime.c) to them.
  */
 #include "paper_acceleration.h"
 
 #include <math.h>
 #include <stddef.h>
 
-paper_acceleration_status paper_acceleration_check_parameters(const paper_acceleration_params *p)
+hb_status paper_acceleration_check_parameters(const paper_acceleration_params *p)
 {
     if (p == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(p->k_t)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->mg)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->l)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->J_A)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->k_f)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->F)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->P)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->D)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->alpha)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!isfinite(p->A)) {
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->alpha > 0.0)) { /* alpha > 0 */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->mg > 0.0)) { /* m g > 0 */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->l > 0.0)) { /* l > 0 */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t >= 0.0 && p->k_f >= 0.0)) { /* k_t >= 0 and k_f >= 0 */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(p->k_t + p->k_f > 0.0)) { /* k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined) */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
     if (!(fabs(p->A) < 1.0)) { /* |A| < 1 (stable essential spectrum) */
-        return PAPER_ACCELERATION_INVALID_PARAMETER;
+        return HB_INVALID_PARAMETER;
     }
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-const char *paper_acceleration_status_message(paper_acceleration_status status)
-{
-    switch (status) {
-    case PAPER_ACCELERATION_OK:
-        return "success; every output is finite";
-    case PAPER_ACCELERATION_INVALID_ARGUMENT:
-        return "a NULL pointer, or a scalar argument outside its domain";
-    case PAPER_ACCELERATION_INVALID_PARAMETER:
-        return "the physical parameters have no meaning (paper_acceleration_check_parameters)";
-    case PAPER_ACCELERATION_NONFINITE:
-        return "the result overflowed or is undefined (division by zero) at this point";
-    case PAPER_ACCELERATION_NO_SOLUTION:
-        return "the requested quantity does not exist here (e.g. (36) below tau_c)";
-    case PAPER_ACCELERATION_NO_CROSSING:
-        return "no loss of stability for 0 < tau <= tau_max";
-    case PAPER_ACCELERATION_BUFFER_TOO_SMALL:
-        return "more crossings than the buffer holds (count says how many)";
-    case PAPER_ACCELERATION_LIMIT_REACHED:
-        return "more than PAPER_ACCELERATION_MAX_CROSSINGS crossings below tau_max";
-    }
-    return "unknown status";
-}
-
-paper_acceleration_status paper_acceleration_derived_parameters(
+hb_status paper_acceleration_derived_parameters(
     const paper_acceleration_params *p,
     paper_acceleration_derived *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -109,31 +87,34 @@ paper_acceleration_status paper_acceleration_derived_parameters(
     const double k_f = p->k_f;
     const double F = p->F;
 
-    /* output terms: 2 intermediate terms */
+    /* output terms: 3 intermediate terms */
     const double u0 = (1.0/J_A);
     const double u1 = (1.0/(k_f + k_t));
+    const double u2 = k_t*u1;
     const double r_a = u0*(-k_t + l*mg);
     const double r_b = (k_t*k_t)*u0*u1;
-    const double r_F_r = F*k_f*k_t*u1;
-    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_F_r))) {
-        return PAPER_ACCELERATION_NONFINITE;
+    const double r_r_0 = u2;
+    const double r_F_r = F*k_f*u2;
+    if (!(isfinite(r_a) && isfinite(r_b) && isfinite(r_r_0) && isfinite(r_F_r))) {
+        return HB_NONFINITE;
     }
     out->a = r_a;
     out->b = r_b;
+    out->r_0 = r_r_0;
     out->F_r = r_F_r;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_frequency_coefficients(
+hb_status paper_acceleration_frequency_coefficients(
     const paper_acceleration_params *p,
     double coefficients[9])
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -170,13 +151,16 @@ paper_acceleration_status paper_acceleration_frequency_coefficients(
     const double r_c_1 = 0.0;
     const double r_c_2 = (-u1 - u3 + 2.0*u4)/(u0 - 1.0);
     const double r_c_3 = 0.0;
-    const double r_c_4 = u6*(8.0*A*P*c_ab + 2.0*A*u7 + (D*D*D*D) - u0*u7 + 6.0*u0*u8 - u1*u4 - u10*u5 + 6.0*u10 - u3*u4 - u7 - u9);
+    const double r_c_4 = u6*(8.0*A*P*c_ab + 2.0*A*u7 + (D*D*D*D) - u0*u7 + 6.0*u0*u8 - u1*u4 - u10*u5 + 6.0*u10 - u3*u4
+        - u7 - u9);
     const double r_c_5 = 0.0;
-    const double r_c_6 = u6*(4.0*A*P*u10 + 2.0*A*P*u7 + 2.0*A*c_ab*u7 - (P*P*P)*u2 + 4.0*(c_ab*c_ab*c_ab) - c_ab*u11 - u1*u8 - 2.0*u10*u4 - u12 - u4*u7 + 2.0*u4*u8);
+    const double r_c_6 = u6*(4.0*A*P*u10 + 2.0*A*P*u7 + 2.0*A*c_ab*u7 - (P*P*P)*u2 + 4.0*(c_ab*c_ab*c_ab) - c_ab*u11
+        - u1*u8 - 2.0*u10*u4 - u12 - u4*u7 + 2.0*u4*u8);
     const double r_c_7 = 0.0;
     const double r_c_8 = u6*((P*P*P*P) + (c_ab*c_ab*c_ab*c_ab) - c_ab*u12 - u10*u7 - u10*u9 - u7*u8);
-    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4) && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8))) {
-        return PAPER_ACCELERATION_NONFINITE;
+    if (!(isfinite(r_c_0) && isfinite(r_c_1) && isfinite(r_c_2) && isfinite(r_c_3) && isfinite(r_c_4)
+          && isfinite(r_c_5) && isfinite(r_c_6) && isfinite(r_c_7) && isfinite(r_c_8))) {
+        return HB_NONFINITE;
     }
     coefficients[0] = r_c_0;
     coefficients[1] = r_c_1;
@@ -187,23 +171,23 @@ paper_acceleration_status paper_acceleration_frequency_coefficients(
     coefficients[6] = r_c_6;
     coefficients[7] = r_c_7;
     coefficients[8] = r_c_8;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_elimination_coefficients(
+hb_status paper_acceleration_elimination_coefficients(
     const paper_acceleration_params *p,
     double omega,
     double coefficients[4])
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -238,37 +222,37 @@ paper_acceleration_status paper_acceleration_elimination_coefficients(
     const double r_e_2 = -4.0*A*P*u1 - (F_r*F_r) - c_ab*u1*u9 + c_ab*u8 + 2.0*u0 + u1*u8 - u2*u9 + 2.0*u3 + 2.0*u4;
     const double r_e_3 = F_r*c_ab + u5 + u6 - u7;
     if (!(isfinite(r_e_0) && isfinite(r_e_1) && isfinite(r_e_2) && isfinite(r_e_3))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     coefficients[0] = r_e_0;
     coefficients[1] = r_e_1;
     coefficients[2] = r_e_2;
     coefficients[3] = r_e_3;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_characteristic_function(
+hb_status paper_acceleration_characteristic_function(
     const paper_acceleration_params *p,
     double tau,
     double lambda_re,
     double lambda_im,
     paper_acceleration_characteristic *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -329,8 +313,9 @@ paper_acceleration_status paper_acceleration_characteristic_function(
     const double r_d_lambda_im = -D*u16 + tau*u26 + u24*u32 + u28*u34 - u29*u32 - u31*u32 + u33;
     const double r_d_tau_re = -u13*(u11*u37 + u25*u36) - u18*u35 - u22*u38 - u34*(u16*u39 + u40*u8);
     const double r_d_tau_im = -u13*(u11*u36 - u25*u37) - u28*u35 - u30*u38 - u34*(-u16*u40 + u39*u8);
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return PAPER_ACCELERATION_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_lambda_re) && isfinite(r_d_lambda_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -338,27 +323,27 @@ paper_acceleration_status paper_acceleration_characteristic_function(
     out->d_lambda_im = r_d_lambda_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_characteristic_on_axis(
+hb_status paper_acceleration_characteristic_on_axis(
     const paper_acceleration_params *p,
     double omega,
     double tau,
-    paper_acceleration_on_axis *out)
+    hb_on_axis *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -400,8 +385,9 @@ paper_acceleration_status paper_acceleration_characteristic_on_axis(
     const double r_d_omega_im = -tau*u19 + u11 + u15*u4 - u16*u17 + u16*u6 - u18*u2;
     const double r_d_tau_re = 2.0*A*u20*u4 - omega*u13 - u10*u14 + u11*u21;
     const double r_d_tau_im = 2.0*A*u20*u3 - omega*u19 - u14*u17 - u18*u21;
-    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im) && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
-        return PAPER_ACCELERATION_NONFINITE;
+    if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im)
+          && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
+        return HB_NONFINITE;
     }
     out->value_re = r_value_re;
     out->value_im = r_value_im;
@@ -409,10 +395,10 @@ paper_acceleration_status paper_acceleration_characteristic_on_axis(
     out->d_omega_im = r_d_omega_im;
     out->d_tau_re = r_d_tau_re;
     out->d_tau_im = r_d_tau_im;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_root_sensitivity(
+hb_status paper_acceleration_root_sensitivity(
     const paper_acceleration_params *p,
     double tau,
     double lambda_re,
@@ -420,21 +406,21 @@ paper_acceleration_status paper_acceleration_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau >= 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_re)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(lambda_im)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -472,23 +458,23 @@ paper_acceleration_status paper_acceleration_root_sensitivity(
     const double r_re_dlambda_dtau = -u21*u6 + u22*u23;
     const double r_im_dlambda_dtau = u21*u22 + u23*u6;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     *re_dlambda_dtau = r_re_dlambda_dtau;
     *im_dlambda_dtau = r_im_dlambda_dtau;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_zero_delay_polynomial(
+hb_status paper_acceleration_zero_delay_polynomial(
     const paper_acceleration_params *p,
     paper_acceleration_quadratic *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -509,24 +495,24 @@ paper_acceleration_status paper_acceleration_zero_delay_polynomial(
     const double r_c_1 = D;
     const double r_c_0 = (F*k_t*u0 + P*u0 + P*u1 + k_f*k_t - k_f*u2 - k_t*u2)/(u0 + u1);
     if (!(isfinite(r_c_2) && isfinite(r_c_1) && isfinite(r_c_0))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     out->c_2 = r_c_2;
     out->c_1 = r_c_1;
     out->c_0 = r_c_0;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_static_boundary(
+hb_status paper_acceleration_static_boundary(
     const paper_acceleration_params *p,
     double *P_static)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || P_static == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -541,30 +527,30 @@ paper_acceleration_status paper_acceleration_static_boundary(
     const double u1 = (1.0/J_A);
     const double r_P_static = -F*k_f*k_t*u0 + (k_t*k_t)*u0*u1 + u1*(-k_t + l*mg);
     if (!(isfinite(r_P_static))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     *P_static = r_P_static;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_d_subdivision(
+hb_status paper_acceleration_d_subdivision(
     const paper_acceleration_params *p,
     double omega,
     double tau,
     paper_acceleration_pd_point *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega) && omega > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -589,31 +575,31 @@ paper_acceleration_status paper_acceleration_d_subdivision(
     const double r_P_boundary = A*u0 - u0*u5 + u0 - u2*u5 + u2 - u5*u7 + u7 - u8*cos(u3);
     const double r_D_boundary = (u0*u9 + u2*u9 - u4*u8 + u7*u9)/omega;
     if (!(isfinite(r_P_boundary) && isfinite(r_D_boundary))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     out->P_boundary = r_P_boundary;
     out->D_boundary = r_D_boundary;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_hopf_coefficients(
+hb_status paper_acceleration_hopf_coefficients(
     const paper_acceleration_params *p,
     double omega_c,
     double tau_c,
     paper_acceleration_hopf *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -627,394 +613,386 @@ paper_acceleration_status paper_acceleration_hopf_coefficients(
     const double alpha = p->alpha;
     const double A = p->A;
 
-    /* output terms: 355 intermediate terms */
-    const double u0 = J_A*k_f;
-    const double u1 = (k_t*k_t);
-    const double u2 = (tau_c*tau_c*tau_c);
-    const double u3 = u1*u2;
-    const double u4 = u0*u3;
-    const double u5 = omega_c*tau_c;
-    const double u6 = sin(u5);
-    const double u7 = (k_f*k_f);
-    const double u8 = (tau_c*tau_c);
-    const double u9 = J_A*u8;
-    const double u10 = u7*u9;
-    const double u11 = u1*u9;
-    const double u12 = 2.0*k_t;
-    const double u13 = u12*u8;
-    const double u14 = u0*u13;
-    const double u15 = u10*u6 + u11*u6 + u14*u6;
-    const double u16 = cos(u5);
-    const double u17 = u10*u16 + u11*u16 + u14*u16;
-    const double u18 = (1.0/((u15*u15) + (u17*u17)));
-    const double u19 = F*u18;
-    const double u20 = 4.0*u15*u19;
-    const double u21 = J_A*k_t;
-    const double u22 = u2*u7;
-    const double u23 = u21*u22;
-    const double u24 = P*k_t;
-    const double u25 = 2.0*u5;
-    const double u26 = sin(u25);
-    const double u27 = u10*u26 + u11*u26 + u14*u26;
-    const double u28 = cos(u25);
-    const double u29 = u28*u7;
-    const double u30 = u0*u28;
-    const double u31 = u11*u28 + u13*u30 + u29*u9;
-    const double u32 = (1.0/((u27*u27) + (u31*u31)));
-    const double u33 = u0*u32;
-    const double u34 = u27*u33;
-    const double u35 = 8.0*u2;
-    const double u36 = J_A*u32;
-    const double u37 = u27*u36;
-    const double u38 = 4.0*P*u37;
-    const double u39 = 6.0*u0;
-    const double u40 = D*omega_c;
-    const double u41 = k_t*u40;
-    const double u42 = u2*u32*u39*u41;
-    const double u43 = u31*u36;
-    const double u44 = D*u43;
-    const double u45 = u22*u44;
-    const double u46 = 3.0*omega_c;
-    const double u47 = u3*u44;
-    const double u48 = 4.0*u2;
-    const double u49 = u34*u48;
-    const double u50 = (omega_c*omega_c);
-    const double u51 = A*u50;
-    const double u52 = k_t*u51;
-    const double u53 = A*u37;
-    const double u54 = 2.0*u50;
-    const double u55 = u53*u54;
-    const double u56 = (J_A*J_A);
-    const double u57 = (tau_c*tau_c*tau_c*tau_c*tau_c)*u56;
-    const double u58 = 2.0*u57;
-    const double u59 = (k_t*k_t*k_t*k_t);
-    const double u60 = k_f*u59;
-    const double u61 = u58*u60;
-    const double u62 = (k_f*k_f*k_f*k_f);
-    const double u63 = (tau_c*tau_c*tau_c*tau_c);
-    const double u64 = u56*u63;
-    const double u65 = u62*u64;
-    const double u66 = u59*u64;
-    const double u67 = (k_t*k_t*k_t);
-    const double u68 = k_f*u67;
-    const double u69 = 4.0*u64;
-    const double u70 = u6*u69;
-    const double u71 = (k_f*k_f*k_f);
-    const double u72 = k_t*u71;
-    const double u73 = 6.0*u64;
-    const double u74 = u1*u7;
-    const double u75 = u73*u74;
-    const double u76 = u6*u65 + u6*u66 + u6*u75 + u68*u70 + u70*u72;
-    const double u77 = u16*u69;
-    const double u78 = u16*u65 + u16*u66 + u16*u75 + u68*u77 + u72*u77;
-    const double u79 = F/((u76*u76) + (u78*u78));
-    const double u80 = u76*u79;
-    const double u81 = u12*u62;
-    const double u82 = u57*u80;
-    const double u83 = u67*u7;
-    const double u84 = 6.0*u82;
-    const double u85 = u1*u71;
-    const double u86 = P*u62;
-    const double u87 = u26*u69;
-    const double u88 = u26*u65 + u26*u66 + u26*u75 + u68*u87 + u72*u87;
-    const double u89 = u28*u62;
-    const double u90 = u28*u69;
-    const double u91 = u1*u29;
-    const double u92 = u28*u66 + u64*u89 + u68*u90 + u72*u90 + u73*u91;
-    const double u93 = (1.0/((u88*u88) + (u92*u92)));
-    const double u94 = u58*u93;
-    const double u95 = u88*u94;
-    const double u96 = P*u59;
-    const double u97 = u92*u94;
-    const double u98 = u62*u97;
-    const double u99 = u40*u59;
-    const double u100 = P*u68;
-    const double u101 = u57*u93;
-    const double u102 = u101*u88;
-    const double u103 = 8.0*u102;
-    const double u104 = P*u72;
-    const double u105 = u101*u92;
-    const double u106 = 8.0*u105;
-    const double u107 = u106*u40;
-    const double u108 = u62*u95;
-    const double u109 = u51*u59;
-    const double u110 = 12.0*P;
-    const double u111 = u110*u74;
-    const double u112 = u103*u51;
-    const double u113 = 12.0*u74;
-    const double u114 = u113*u40;
-    const double u115 = u113*u51;
-    const double u116 = -u100*u103 - u102*u111 + u102*u115 - u103*u104 + u105*u114 + u107*u68 + u107*u72 + u108*u51 + u109*u95 + u112*u68 + u112*u72 + u20*u23 + u20*u4 + u22*u38 - u22*u55 + u24*u34*u35 + u3*u38 - u3*u55 - u31*u42 + u40*u98 - u45*u46 - u46*u47 - u49*u52 - u61*u80 - u81*u82 - u83*u84 - u84*u85 - u86*u95 - u95*u96 + u97*u99;
-    const double u117 = u17*u19;
-    const double u118 = u1*u63;
-    const double u119 = u63*u7;
-    const double u120 = u31*u33;
-    const double u121 = D*u120;
-    const double u122 = u12*u2;
-    const double u123 = u120*u24;
-    const double u124 = 4.0*u63;
-    const double u125 = P*u43;
-    const double u126 = 2.0*u119;
-    const double u127 = 2.0*u118;
-    const double u128 = k_t*omega_c;
-    const double u129 = D*u34;
-    const double u130 = u124*u128;
-    const double u131 = 2.0*omega_c*u53;
-    const double u132 = D*u37;
-    const double u133 = omega_c*u132;
-    const double u134 = u124*u52;
-    const double u135 = u126*u50;
-    const double u136 = A*u43;
-    const double u137 = u127*u50;
-    const double u138 = A*u128*u49 - u0*u117*u118 - u117*u119*u21 + u120*u134 + u121*u122 - u123*u124 - u125*u126 - u125*u127 - u126*u133 - u127*u133 - u129*u130 + u131*u22 + u131*u3 + u135*u136 + u136*u137 + u45 + u47;
-    const double u139 = u132*u22;
-    const double u140 = u132*u3;
-    const double u141 = omega_c*u44;
-    const double u142 = 4.0*A*J_A*k_f*k_t*omega_c*u2*u31*u32 + 2.0*A*J_A*omega_c*u1*u2*u31*u32 + 2.0*A*J_A*omega_c*u2*u31*u32*u7 + F*J_A*k_f*u1*u15*u18*u63 + F*J_A*k_t*u15*u18*u63*u7 + 4.0*J_A*P*k_f*k_t*u27*u32*u63 + 2.0*J_A*P*u1*u27*u32*u63 + 2.0*J_A*P*u27*u32*u63*u7 + 2.0*omega_c*tau_c - u121*u130 - u122*u129 - u126*u141 - u127*u141 - u134*u34 - u135*u53 - u137*u53 - u139 - u140;
-    const double u143 = (1.0/((u138*u138) + (u142*u142)));
-    const double u144 = u142*u143;
-    const double u145 = (1.0/(u0 + u21));
-    const double u146 = k_f*tau_c*u145;
-    const double u147 = l*mg;
-    const double u148 = 4.0*u117;
-    const double u149 = 4.0*u125;
-    const double u150 = u136*u54;
-    const double u151 = u78*u79;
-    const double u152 = u151*u57;
-    const double u153 = 6.0*u152;
-    const double u154 = u103*u40;
-    const double u155 = u106*u51;
-    const double u156 = tau_c*u12*u145*u147 + u100*u106 + u102*u114 + u104*u106 + u105*u111 - u105*u115 + u108*u40 - u109*u97 - u12*u146 + u120*u48*u52 - u123*u35 - u139*u46 - u140*u46 + 2.0*u146*u147 - u148*u23 - u148*u4 - u149*u22 - u149*u3 + u150*u22 + u150*u3 + u151*u61 + u152*u81 + u153*u83 + u153*u85 + u154*u68 + u154*u72 - u155*u68 - u155*u72 - u27*u42 - u51*u98 + u86*u97 + u95*u99 + u96*u97;
-    const double u157 = u138*u143;
-    const double u158 = (J_A*J_A*J_A)*(tau_c*tau_c*tau_c*tau_c*tau_c*tau_c*tau_c*tau_c);
-    const double u159 = 6.0*u158;
-    const double u160 = u159*u59;
-    const double u161 = (F*F);
-    const double u162 = 6.0*u62;
-    const double u163 = (alpha*alpha)*(tau_c*tau_c*tau_c*tau_c*tau_c*tau_c);
-    const double u164 = J_A*u163;
-    const double u165 = u162*u164;
-    const double u166 = 6.0*u164;
-    const double u167 = u166*u59;
-    const double u168 = 24.0*u163;
-    const double u169 = u168*u67;
-    const double u170 = u0*u169;
-    const double u171 = u168*u21*u71;
-    const double u172 = 36.0*u164;
-    const double u173 = u172*u74;
-    const double u174 = u161/(u165 + u167 + u170 + u171 + u173);
-    const double u175 = u174*u7;
-    const double u176 = u160*u175;
-    const double u177 = u158*u67*u71;
-    const double u178 = u174*u177;
-    const double u179 = 12.0*u178;
-    const double u180 = u158*u162;
-    const double u181 = u1*u174*u180;
-    const double u182 = 12.0*u158;
-    const double u183 = u182*u60;
-    const double u184 = u165*u6 + u167*u6 + u170*u6 + u171*u6 + u173*u6;
-    const double u185 = u16*u165 + u16*u167 + u16*u170 + u16*u171 + u16*u173;
-    const double u186 = (1.0/((u184*u184) + (u185*u185)));
-    const double u187 = (P*P);
-    const double u188 = F*u187;
-    const double u189 = u186*u188;
-    const double u190 = u184*u189;
-    const double u191 = u187*u62;
-    const double u192 = k_t*u182;
-    const double u193 = u191*u192;
-    const double u194 = F*u186;
-    const double u195 = u184*u194;
-    const double u196 = u160*u71;
-    const double u197 = (F*F*F)*u186;
-    const double u198 = u184*u197;
-    const double u199 = u180*u67;
-    const double u200 = u158*u83;
-    const double u201 = 36.0*u200;
-    const double u202 = u158*u85;
-    const double u203 = 36.0*u202;
-    const double u204 = k_f*u96;
-    const double u205 = u204*u51;
-    const double u206 = 24.0*u158;
-    const double u207 = u195*u206;
-    const double u208 = u52*u86;
-    const double u209 = (omega_c*omega_c*omega_c*omega_c);
-    const double u210 = (A*A);
-    const double u211 = u209*u210;
-    const double u212 = u195*u211;
-    const double u213 = u192*u62;
-    const double u214 = (D*D);
-    const double u215 = u214*u50;
-    const double u216 = u195*u215;
-    const double u217 = P*u51;
-    const double u218 = 72.0*u217;
-    const double u219 = u195*u218;
-    const double u220 = u165*u26 + u167*u26 + u170*u26 + u171*u26 + u173*u26;
-    const double u221 = u166*u89 + u167*u28 + u169*u30 + u171*u28 + u172*u91;
-    const double u222 = (1.0/((u220*u220) + (u221*u221)));
-    const double u223 = (P*P*P)*u222;
-    const double u224 = u220*u223;
-    const double u225 = u158*u224;
-    const double u226 = 24.0*u225;
-    const double u227 = u180*u222;
-    const double u228 = u221*u227;
-    const double u229 = u187*u40;
-    const double u230 = u160*u222;
-    const double u231 = u221*u230;
-    const double u232 = k_f*u160;
-    const double u233 = 3.0*u5;
-    const double u234 = sin(u233);
-    const double u235 = u165*u234 + u167*u234 + u170*u234 + u171*u234 + u173*u234;
-    const double u236 = cos(u233);
-    const double u237 = u165*u236 + u167*u236 + u170*u236 + u171*u236 + u173*u236;
-    const double u238 = (1.0/((u235*u235) + (u237*u237)));
-    const double u239 = u188*u238;
-    const double u240 = u235*u239;
-    const double u241 = k_t*u180;
-    const double u242 = F*u238;
-    const double u243 = u237*u242;
-    const double u244 = u182*u243;
-    const double u245 = u204*u40;
-    const double u246 = u41*u86;
-    const double u247 = (A*A*A)*(omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
-    const double u248 = u220*u227;
-    const double u249 = u230*u247;
-    const double u250 = (omega_c*omega_c*omega_c);
-    const double u251 = (D*D*D)*u250;
-    const double u252 = u230*u251;
-    const double u253 = 36.0*u74;
-    const double u254 = u221*u222;
-    const double u255 = u158*u254;
-    const double u256 = 12.0*u255;
-    const double u257 = u256*u86;
-    const double u258 = A*D*u250;
-    const double u259 = u258*u96;
-    const double u260 = u255*u68;
-    const double u261 = 24.0*u260;
-    const double u262 = u255*u72;
-    const double u263 = 24.0*u262;
-    const double u264 = A*u209;
-    const double u265 = u214*u264;
-    const double u266 = u220*u230;
-    const double u267 = u191*u51;
-    const double u268 = u220*u222;
-    const double u269 = u158*u268;
-    const double u270 = 18.0*u269;
-    const double u271 = u109*u187;
-    const double u272 = D*(omega_c*omega_c*omega_c*omega_c*omega_c)*u210;
-    const double u273 = u211*u270;
-    const double u274 = 24.0*u247;
-    const double u275 = u269*u68;
-    const double u276 = u269*u72;
-    const double u277 = P*u50;
-    const double u278 = u214*u277;
-    const double u279 = u159*u96;
-    const double u280 = u215*u279;
-    const double u281 = 24.0*u251;
-    const double u282 = u281*u68;
-    const double u283 = 18.0*u200;
-    const double u284 = 18.0*u202;
-    const double u285 = u161*u7;
-    const double u286 = u285*u96;
-    const double u287 = u182*u268;
-    const double u288 = 24.0*u161*u177;
-    const double u289 = P*u288;
-    const double u290 = u1*u161;
-    const double u291 = u287*u86;
-    const double u292 = u243*u258;
-    const double u293 = u100*u255;
-    const double u294 = 48.0*u258;
-    const double u295 = u104*u255;
-    const double u296 = u235*u242;
-    const double u297 = u182*u296;
-    const double u298 = P*u40;
-    const double u299 = u243*u298;
-    const double u300 = 24.0*u265;
-    const double u301 = u187*u51;
-    const double u302 = 72.0*u301;
-    const double u303 = u211*u296;
-    const double u304 = 72.0*u211;
-    const double u305 = u269*u304;
-    const double u306 = u285*u99;
-    const double u307 = u288*u40;
-    const double u308 = u290*u62;
-    const double u309 = u308*u40;
-    const double u310 = u253*u255;
-    const double u311 = u215*u296;
-    const double u312 = 24.0*u215;
-    const double u313 = u269*u312;
-    const double u314 = u253*u269;
-    const double u315 = P*u255;
-    const double u316 = 72.0*u258*u74;
-    const double u317 = u201*u296;
-    const double u318 = u203*u296;
-    const double u319 = u109*u285;
-    const double u320 = u288*u51;
-    const double u321 = u308*u51;
-    const double u322 = 108.0*u74;
-    const double u323 = u211*u322;
-    const double u324 = P*u269;
-    const double u325 = -u100*u305 - u100*u313 - u104*u305 - u104*u313 - u160*u224 - u176*u40 - u179*u40 - u180*u224 - u181*u40 - u183*u190 - u183*u212 - u183*u216 - u183*u292 - u190*u201 - u190*u203 - u193*u195 - u196*u198 - u198*u199 + u200*u219 - u201*u212 - u201*u216 - u201*u292 + u201*u299 + u202*u219 - u203*u212 - u203*u216 - u203*u292 + u203*u299 + u205*u207 + u205*u297 + u207*u208 + u208*u297 - u212*u213 - u213*u216 - u213*u292 + u217*u317 + u217*u318 + u220*u249 + u221*u252 - u225*u253 - u226*u68 - u226*u72 + u228*u229 + u228*u251 + u228*u272 + u229*u231 + u229*u261 + u229*u263 + u229*u310 + u231*u272 - u232*u240 - u232*u303 + u232*u311 - u240*u241 - u240*u283 - u240*u284 - u241*u303 + u241*u311 + u244*u245 + u244*u246 + u247*u248 + u247*u314 + u248*u265 - u248*u278 + u251*u310 + u254*u307 + u255*u282 - u256*u259 + u256*u306 + u256*u309 - u257*u258 + u261*u272 + u262*u281 + u263*u272 + u265*u266 + u265*u314 + u267*u270 - u268*u280 - u268*u289 + u268*u320 + u269*u301*u322 + u270*u271 + u272*u310 - u273*u86 - u273*u96 + u274*u275 + u274*u276 + u275*u300 + u275*u302 + u276*u300 + u276*u302 - u278*u314 - u283*u303 + u283*u311 - u284*u303 + u284*u311 - u286*u287 + u287*u319 + u287*u321 - u290*u291 - u293*u294 - u294*u295 - u315*u316 - u323*u324;
-    const double u326 = 3.0*u147*u8/(6.0*u21 + u39);
-    const double u327 = u185*u189;
-    const double u328 = u185*u194;
-    const double u329 = u185*u197;
-    const double u330 = 36.0*u327;
-    const double u331 = u206*u328;
-    const double u332 = u183*u328;
-    const double u333 = u211*u328;
-    const double u334 = u215*u328;
-    const double u335 = u218*u328;
-    const double u336 = u221*u223;
-    const double u337 = u158*u336;
-    const double u338 = 24.0*u337;
-    const double u339 = u237*u239;
-    const double u340 = 24.0*u275;
-    const double u341 = 24.0*u276;
-    const double u342 = u214*u228;
-    const double u343 = 18.0*u255;
-    const double u344 = u211*u343;
-    const double u345 = u247*u255;
-    const double u346 = 24.0*u345;
-    const double u347 = 18.0*u339;
-    const double u348 = u258*u296;
-    const double u349 = u269*u294;
-    const double u350 = u255*u301;
-    const double u351 = u211*u243;
-    const double u352 = u215*u243;
-    const double u353 = u217*u243;
-    const double u354 = P*u181 - k_f*u326 - k_t*u326 - u100*u349 - u104*u349 + u110*u178 + u160*u336 + u175*u279 - u176*u51 - u179*u51 + u180*u336 - u181*u51 + u183*u327 - u183*u348 + u193*u328 + u196*u329 + u199*u329 + u200*u330 - u200*u335 + u200*u347 + u201*u333 + u201*u334 - u201*u348 - u201*u353 + u202*u330 - u202*u335 + u202*u347 + u203*u333 + u203*u334 - u203*u348 - u203*u353 - u205*u244 - u205*u331 - u208*u244 - u208*u331 + u211*u332 + u213*u333 + u213*u334 - u213*u348 + u215*u332 + u220*u252 - u221*u249 - u228*u247 + u229*u248 + u229*u266 + u229*u314 + u229*u340 + u229*u341 - u231*u265 + u232*u339 + u232*u351 - u232*u352 + u241*u339 + u241*u351 - u241*u352 + u245*u297 + u246*u297 + u248*u251 + u248*u272 + u251*u314 + u253*u337 - u253*u345 + u254*u280 + u254*u289 - u254*u320 + u256*u286 - u256*u319 - u256*u321 + u257*u290 - u258*u291 - u259*u287 - u260*u300 - u262*u300 - u262*u302 - u264*u342 - u265*u310 + u266*u272 - u267*u343 + u268*u307 + u269*u282 - u271*u343 + u272*u314 + u272*u340 + u272*u341 + u276*u281 + u277*u342 + u278*u310 + u283*u351 - u283*u352 + u284*u351 - u284*u352 + u287*u306 + u287*u309 + u293*u304 + u293*u312 + u295*u304 + u295*u312 + u298*u317 + u298*u318 + u315*u323 - u316*u324 - u322*u350 + u338*u68 + u338*u72 + u344*u86 + u344*u96 - u346*u68 - u346*u72 - 72.0*u350*u68;
-    const double r_re_gamma = u116*u144 + u156*u157;
-    const double r_im_gamma = u116*u157 - u144*u156;
-    const double r_re_delta = u144*u325 + u157*u354;
-    const double r_im_delta = -u144*u354 + u157*u325;
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 2.0*t0_0;
+    const double t0_2 = 3.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_2Omega = cos(t0_1);
+    const double sin_2Omega = sin(t0_1);
+    const double cos_3Omega = cos(t0_2);
+    const double sin_3Omega = sin(t0_2);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 41 intermediate terms */
+    const double t1_0 = D*tau_c;
+    const double t1_1 = (k_f*k_f);
+    const double t1_2 = (k_t*k_t);
+    const double t1_3 = k_f*k_t;
+    const double t1_4 = 2.0*t1_3;
+    const double t1_5 = (1.0/(t1_1 + t1_2 + t1_4));
+    const double t1_6 = cos_2Omega*t1_5;
+    const double t1_7 = t1_1*t1_6;
+    const double t1_8 = t1_0*t1_2;
+    const double t1_9 = t1_0*t1_4;
+    const double t1_10 = sin_2Omega*t1_5;
+    const double t1_11 = omega_c*t1_10;
+    const double t1_12 = 4.0*t1_3;
+    const double t1_13 = t1_12*tau_c;
+    const double t1_14 = t1_1*t1_10;
+    const double t1_15 = 2.0*omega_c;
+    const double t1_16 = t1_15*tau_c;
+    const double t1_17 = A*t1_16;
+    const double t1_18 = t1_17*t1_2;
+    const double t1_19 = (tau_c*tau_c);
+    const double t1_20 = P*t1_19;
+    const double t1_21 = t1_12*t1_20;
+    const double t1_22 = 2.0*t1_20;
+    const double t1_23 = t1_2*t1_22;
+    const double t1_24 = t1_12*t1_19;
+    const double t1_25 = D*t1_24;
+    const double t1_26 = D*t1_15;
+    const double t1_27 = t1_14*t1_19;
+    const double t1_28 = t1_19*t1_2;
+    const double t1_29 = t1_10*t1_28;
+    const double t1_30 = F*t1_5;
+    const double t1_31 = cos_1Omega*t1_30;
+    const double t1_32 = k_f*t1_28;
+    const double t1_33 = k_t*t1_1*t1_19;
+    const double t1_34 = A*t1_6;
+    const double t1_35 = (omega_c*omega_c);
+    const double t1_36 = t1_24*t1_35;
+    const double t1_37 = t1_19*t1_7;
+    const double t1_38 = 2.0*A*t1_35;
+    const double t1_39 = t1_28*t1_6;
+    const double t1_40 = sin_1Omega*t1_30;
+    const double rdot_re = A*t1_11*t1_13 + t1_0*t1_7 + t1_10*t1_18 - t1_11*t1_25 + t1_14*t1_17 - t1_21*t1_6
+        - t1_22*t1_7 - t1_23*t1_6 - t1_26*t1_27 - t1_26*t1_29 - t1_31*t1_32 - t1_31*t1_33 + t1_34*t1_36 + t1_37*t1_38
+        + t1_38*t1_39 + t1_6*t1_8 + t1_6*t1_9;
+    const double rdot_im = -A*t1_10*t1_36 + omega_c*t1_13*t1_34 - omega_c*t1_25*t1_6 - t1_0*t1_14 + t1_10*t1_21
+        + t1_10*t1_23 - t1_10*t1_8 - t1_10*t1_9 + t1_14*t1_22 + t1_16 + t1_17*t1_7 + t1_18*t1_6 - t1_26*t1_37
+        - t1_26*t1_39 - t1_27*t1_38 - t1_29*t1_38 + t1_32*t1_40 + t1_33*t1_40;
+
+    /* coefficient of mu_1 R (the linear part): 50 intermediate terms */
+    const double t2_0 = (1.0/(J_A*k_f + J_A*k_t));
+    const double t2_1 = 2.0*k_f;
+    const double t2_2 = l*mg*t2_0*tau_c;
+    const double t2_3 = (k_f*k_f);
+    const double t2_4 = (k_t*k_t);
+    const double t2_5 = (1.0/(k_t*t2_1 + t2_3 + t2_4));
+    const double t2_6 = (omega_c*omega_c);
+    const double t2_7 = A*t2_6;
+    const double t2_8 = cos_2Omega*t2_7;
+    const double t2_9 = 4.0*t2_5;
+    const double t2_10 = k_f*tau_c;
+    const double t2_11 = t2_3*tau_c;
+    const double t2_12 = 2.0*t2_8;
+    const double t2_13 = t2_4*tau_c;
+    const double t2_14 = P*tau_c;
+    const double t2_15 = cos_2Omega*t2_14;
+    const double t2_16 = (k_f*k_f*k_f*k_f);
+    const double t2_17 = (k_t*k_t*k_t*k_t);
+    const double t2_18 = (k_t*k_t*k_t);
+    const double t2_19 = k_f*t2_18;
+    const double t2_20 = (k_f*k_f*k_f);
+    const double t2_21 = k_t*t2_20;
+    const double t2_22 = t2_3*t2_4;
+    const double t2_23 = (1.0/(t2_16 + t2_17 + 4.0*t2_19 + 4.0*t2_21 + 6.0*t2_22));
+    const double t2_24 = 2.0*t2_23;
+    const double t2_25 = t2_16*t2_24;
+    const double t2_26 = t2_17*t2_24;
+    const double t2_27 = t2_25*tau_c;
+    const double t2_28 = D*omega_c;
+    const double t2_29 = sin_2Omega*t2_28;
+    const double t2_30 = t2_26*tau_c;
+    const double t2_31 = F*cos_1Omega;
+    const double t2_32 = t2_23*t2_31;
+    const double t2_33 = t2_15*t2_23;
+    const double t2_34 = 8.0*t2_33;
+    const double t2_35 = t2_23*tau_c;
+    const double t2_36 = t2_29*t2_35;
+    const double t2_37 = 8.0*t2_36;
+    const double t2_38 = 6.0*t2_32;
+    const double t2_39 = 12.0*t2_22;
+    const double t2_40 = sin_2Omega*t2_14;
+    const double t2_41 = t2_3*t2_9;
+    const double t2_42 = t2_4*t2_9;
+    const double t2_43 = F*sin_1Omega;
+    const double t2_44 = cos_2Omega*t2_28;
+    const double t2_45 = 8.0*t2_35;
+    const double t2_46 = t2_44*t2_45;
+    const double t2_47 = sin_2Omega*t2_7;
+    const double t2_48 = t2_45*t2_47;
+    const double t2_49 = t2_35*t2_39;
+    const double mu_re = 8.0*A*cos_2Omega*k_f*t2_18*t2_23*t2_6*tau_c + 8.0*A*cos_2Omega*k_t*t2_20*t2_23*t2_6*tau_c
+        + 2.0*A*cos_2Omega*t2_16*t2_23*t2_6*tau_c + 2.0*A*cos_2Omega*t2_17*t2_23*t2_6*tau_c
+        + 12.0*A*cos_2Omega*t2_23*t2_3*t2_4*t2_6*tau_c + 6.0*D*k_f*k_t*omega_c*sin_2Omega*t2_5*tau_c
+        + 3.0*D*omega_c*sin_2Omega*t2_3*t2_5*tau_c + 3.0*D*omega_c*sin_2Omega*t2_4*t2_5*tau_c
+        + 4.0*F*cos_1Omega*k_f*t2_4*t2_5*tau_c + 4.0*F*cos_1Omega*k_t*t2_3*t2_5*tau_c
+        + 8.0*P*cos_2Omega*k_f*k_t*t2_5*tau_c + 4.0*P*cos_2Omega*t2_3*t2_5*tau_c + 4.0*P*cos_2Omega*t2_4*t2_5*tau_c
+        + 2.0*k_f*k_t*t2_0*tau_c - k_t*t2_10*t2_8*t2_9 - 2.0*k_t*t2_2 - k_t*t2_27*t2_31 - t2_1*t2_17*t2_32*tau_c
+        - t2_1*t2_2 - t2_11*t2_12*t2_5 - t2_11*t2_18*t2_38 - t2_12*t2_13*t2_5 - t2_13*t2_20*t2_38 - t2_15*t2_25
+        - t2_15*t2_26 - t2_19*t2_34 - t2_19*t2_37 - t2_21*t2_34 - t2_21*t2_37 - t2_27*t2_29 - t2_29*t2_30 - t2_33*t2_39
+        - t2_36*t2_39;
+    const double mu_im = 4.0*A*k_f*k_t*sin_2Omega*t2_5*t2_6*tau_c + 2.0*A*sin_2Omega*t2_3*t2_5*t2_6*tau_c
+        + 2.0*A*sin_2Omega*t2_4*t2_5*t2_6*tau_c + 6.0*D*cos_2Omega*k_f*k_t*omega_c*t2_5*tau_c
+        + 3.0*D*cos_2Omega*omega_c*t2_3*t2_5*tau_c + 3.0*D*cos_2Omega*omega_c*t2_4*t2_5*tau_c
+        + 2.0*F*k_f*sin_1Omega*t2_17*t2_23*tau_c + 2.0*F*k_t*sin_1Omega*t2_16*t2_23*tau_c
+        + 6.0*F*sin_1Omega*t2_18*t2_23*t2_3*tau_c + 6.0*F*sin_1Omega*t2_20*t2_23*t2_4*tau_c
+        + 8.0*P*k_f*sin_2Omega*t2_18*t2_23*tau_c + 8.0*P*k_t*sin_2Omega*t2_20*t2_23*tau_c
+        + 2.0*P*sin_2Omega*t2_16*t2_23*tau_c + 2.0*P*sin_2Omega*t2_17*t2_23*tau_c
+        + 12.0*P*sin_2Omega*t2_23*t2_3*t2_4*tau_c - 8.0*k_f*k_t*t2_40*t2_5 - k_t*t2_41*t2_43*tau_c - t2_10*t2_42*t2_43
+        - t2_19*t2_46 - t2_19*t2_48 - t2_21*t2_46 - t2_21*t2_48 - t2_27*t2_44 - t2_27*t2_47 - t2_30*t2_44 - t2_30*t2_47
+        - t2_40*t2_41 - t2_40*t2_42 - t2_44*t2_49 - t2_47*t2_49;
+
+    /* coefficient of R^2 conj(R) (the cubic form): 133 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 2.0*J_A;
+    const double t3_2 = (1.0/(k_f*t3_1 + k_t*t3_1));
+    const double t3_3 = (k_f*k_f*k_f*k_f);
+    const double t3_4 = (P*P*P);
+    const double t3_5 = (J_A*J_A);
+    const double t3_6 = (alpha*alpha);
+    const double t3_7 = (k_t*k_t*k_t*k_t);
+    const double t3_8 = 4.0*t3_6;
+    const double t3_9 = (k_t*k_t*k_t);
+    const double t3_10 = k_f*t3_9;
+    const double t3_11 = (k_f*k_f*k_f);
+    const double t3_12 = k_t*t3_11;
+    const double t3_13 = (k_t*k_t);
+    const double t3_14 = (k_f*k_f);
+    const double t3_15 = 6.0*t3_14;
+    const double t3_16 = t3_13*t3_15;
+    const double t3_17 = (1.0/(t3_10*t3_8 + t3_12*t3_8 + t3_16*t3_6 + t3_3*t3_6 + t3_6*t3_7));
+    const double t3_18 = t3_17*t3_5;
+    const double t3_19 = t3_0*t3_18;
+    const double t3_20 = cos_2Omega*t3_19*t3_4;
+    const double t3_21 = 4.0*t3_20;
+    const double t3_22 = t3_19*t3_3;
+    const double t3_23 = sin_2Omega*t3_22;
+    const double t3_24 = D*t3_23;
+    const double t3_25 = (P*P);
+    const double t3_26 = omega_c*t3_25;
+    const double t3_27 = t3_19*t3_7;
+    const double t3_28 = sin_2Omega*t3_27;
+    const double t3_29 = D*t3_28;
+    const double t3_30 = F*t3_25;
+    const double t3_31 = t3_18*t3_30;
+    const double t3_32 = cos_3Omega*t3_31;
+    const double t3_33 = k_f*t3_0*t3_7;
+    const double t3_34 = k_t*t3_0*t3_3;
+    const double t3_35 = (omega_c*omega_c*omega_c);
+    const double t3_36 = (D*D*D)*t3_35;
+    const double t3_37 = (F*F);
+    const double t3_38 = P*t3_37;
+    const double t3_39 = t3_14*t3_27;
+    const double t3_40 = t3_13*t3_22;
+    const double t3_41 = (F*F*F);
+    const double t3_42 = cos_1Omega*t3_41;
+    const double t3_43 = 2.0*t3_31;
+    const double t3_44 = cos_1Omega*t3_33;
+    const double t3_45 = F*t3_18;
+    const double t3_46 = sin_3Omega*t3_45;
+    const double t3_47 = t3_33*t3_46;
+    const double t3_48 = D*omega_c;
+    const double t3_49 = 2.0*P*t3_48;
+    const double t3_50 = t3_34*t3_46;
+    const double t3_51 = (A*A*A);
+    const double t3_52 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t3_53 = 2.0*t3_38;
+    const double t3_54 = t3_19*t3_9;
+    const double t3_55 = t3_11*t3_54;
+    const double t3_56 = (A*A);
+    const double t3_57 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t3_56;
+    const double t3_58 = (D*D);
+    const double t3_59 = cos_2Omega*t3_22;
+    const double t3_60 = (omega_c*omega_c);
+    const double t3_61 = P*t3_60;
+    const double t3_62 = cos_2Omega*t3_27;
+    const double t3_63 = D*t3_26;
+    const double t3_64 = t3_10*t3_19;
+    const double t3_65 = 4.0*sin_2Omega;
+    const double t3_66 = t3_64*t3_65;
+    const double t3_67 = t3_12*t3_19;
+    const double t3_68 = t3_65*t3_67;
+    const double t3_69 = (omega_c*omega_c*omega_c*omega_c);
+    const double t3_70 = t3_56*t3_69;
+    const double t3_71 = P*t3_70;
+    const double t3_72 = sin_2Omega*t3_36;
+    const double t3_73 = 4.0*t3_72;
+    const double t3_74 = cos_1Omega*t3_30;
+    const double t3_75 = t3_15*t3_54;
+    const double t3_76 = t3_13*t3_19;
+    const double t3_77 = t3_11*t3_76;
+    const double t3_78 = 6.0*t3_77;
+    const double t3_79 = t3_14*t3_54;
+    const double t3_80 = 3.0*cos_3Omega*t3_30;
+    const double t3_81 = t3_14*t3_62;
+    const double t3_82 = 4.0*cos_2Omega;
+    const double t3_83 = t3_13*t3_59;
+    const double t3_84 = cos_3Omega*t3_45;
+    const double t3_85 = t3_33*t3_84;
+    const double t3_86 = t3_34*t3_84;
+    const double t3_87 = F*sin_3Omega;
+    const double t3_88 = t3_75*t3_87;
+    const double t3_89 = P*t3_48;
+    const double t3_90 = t3_78*t3_87;
+    const double t3_91 = D*t3_57;
+    const double t3_92 = 2.0*t3_45;
+    const double t3_93 = t3_44*t3_92;
+    const double t3_94 = cos_1Omega*t3_34;
+    const double t3_95 = cos_2Omega*t3_71;
+    const double t3_96 = 12.0*t3_95;
+    const double t3_97 = t3_37*t3_39;
+    const double t3_98 = 2.0*sin_2Omega;
+    const double t3_99 = t3_37*t3_55;
+    const double t3_100 = t3_48*t3_99;
+    const double t3_101 = t3_37*t3_40;
+    const double t3_102 = t3_16*t3_19;
+    const double t3_103 = sin_2Omega*t3_102;
+    const double t3_104 = t3_58*t3_60;
+    const double t3_105 = t3_58*t3_61;
+    const double t3_106 = t3_105*t3_82;
+    const double t3_107 = F*cos_1Omega;
+    const double t3_108 = t3_107*t3_70;
+    const double t3_109 = 3.0*F;
+    const double t3_110 = cos_3Omega*t3_109*t3_70;
+    const double t3_111 = 18.0*t3_14*t3_76;
+    const double t3_112 = t3_104*t3_107;
+    const double t3_113 = cos_2Omega*t3_102;
+    const double t3_114 = t3_51*t3_52;
+    const double t3_115 = A*t3_58*t3_69;
+    const double t3_116 = t3_64*t3_82;
+    const double t3_117 = t3_67*t3_82;
+    const double t3_118 = A*t3_60;
+    const double t3_119 = t3_118*t3_25;
+    const double t3_120 = 3.0*t3_119;
+    const double t3_121 = sin_2Omega*t3_114;
+    const double t3_122 = 4.0*t3_121;
+    const double t3_123 = t3_36*t3_82;
+    const double t3_124 = t3_104*t3_46;
+    const double t3_125 = P*t3_118;
+    const double t3_126 = 4.0*t3_125*t3_45;
+    const double t3_127 = 2.0*P*t3_118;
+    const double t3_128 = F*cos_3Omega*t3_89;
+    const double t3_129 = sin_2Omega*t3_119;
+    const double t3_130 = 2.0*t3_37*t3_48;
+    const double t3_131 = 12.0*F*sin_1Omega*t3_125;
+    const double t3_132 = sin_3Omega*t3_104*t3_109;
+    const double cubic_re = 2.0*A*D*F*k_f*sin_3Omega*t3_0*t3_17*t3_35*t3_5*t3_7
+        + 2.0*A*D*F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_35*t3_5 + 6.0*A*D*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5
+        + 6.0*A*D*F*sin_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9 + 8.0*A*D*P*k_f*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_9
+        + 8.0*A*D*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_35*t3_5
+        + 12.0*A*D*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2.0*A*D*P*sin_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 2.0*A*D*P*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 4.0*A*F*P*cos_1Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
+        + 4.0*A*F*P*cos_1Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 12.0*A*F*P*cos_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
+        + 12.0*A*F*P*cos_1Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9 + 2.0*A*F*P*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
+        + 2.0*A*F*P*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 6.0*A*F*P*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
+        + 6.0*A*F*P*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9
+        + 12.0*A*cos_2Omega*k_f*t3_0*t3_17*t3_25*t3_5*t3_60*t3_9
+        + 4.0*A*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_69*t3_9
+        + 12.0*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_25*t3_5*t3_60
+        + 4.0*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_58*t3_69
+        + 4.0*A*cos_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
+        + 18.0*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_25*t3_5*t3_60
+        + 6.0*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_69
+        + 2.0*A*cos_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60
+        + 2.0*A*cos_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7 + 3.0*A*cos_2Omega*t3_0*t3_17*t3_25*t3_3*t3_5*t3_60
+        + 3.0*A*cos_2Omega*t3_0*t3_17*t3_25*t3_5*t3_60*t3_7 + A*cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_69
+        + A*cos_2Omega*t3_0*t3_17*t3_5*t3_58*t3_69*t3_7 + 2.0*A*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
+        + A*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60 + A*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7
+        + F*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
+        + 3.0*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60
+        + 3.0*F*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9 - cos_1Omega*t3_34*t3_43
+        + 4.0*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_51*t3_52*t3_9 + 4.0*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_51*t3_52
+        + 6.0*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_51*t3_52 + cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_51*t3_52
+        + cos_2Omega*t3_0*t3_17*t3_5*t3_51*t3_52*t3_7 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21
+        - t3_100*t3_65 - t3_101*t3_48*t3_98 - t3_102*t3_72 - t3_103*t3_63 - t3_103*t3_91 - t3_104*t3_92*t3_94
+        - t3_104*t3_93 - t3_105*t3_113 - t3_106*t3_64 - t3_106*t3_67 - t3_108*t3_75 - t3_108*t3_78 - t3_11*t3_27*t3_42
+        - t3_110*t3_77 - t3_110*t3_79 - t3_111*t3_95 - t3_112*t3_75 - t3_112*t3_78 - t3_12*t3_21 - t3_16*t3_20
+        - t3_20*t3_3 - t3_20*t3_7 - t3_22*t3_42*t3_9 - t3_23*t3_36 - t3_24*t3_26 - t3_24*t3_57 - t3_26*t3_29
+        - t3_28*t3_36 - t3_29*t3_57 - t3_32*t3_33 - t3_32*t3_34 - t3_38*t3_39 - t3_38*t3_40 - t3_38*t3_55*t3_82
+        - t3_43*t3_44 - t3_47*t3_49 - t3_48*t3_97*t3_98 - t3_49*t3_50 - t3_53*t3_55 - t3_53*t3_81 - t3_53*t3_83
+        - t3_58*t3_59*t3_61 - t3_58*t3_61*t3_62 - 3.0*t3_59*t3_71 - 3.0*t3_62*t3_71 - t3_63*t3_66 - t3_63*t3_68
+        - t3_64*t3_73 - t3_64*t3_96 - t3_66*t3_91 - t3_67*t3_73 - t3_67*t3_96 - t3_68*t3_91 - t3_70*t3_85 - t3_70*t3_86
+        - t3_70*t3_92*t3_94 - t3_70*t3_93 - t3_74*t3_75 - t3_74*t3_78 - t3_77*t3_80 - t3_79*t3_80 - t3_88*t3_89
+        - t3_89*t3_90;
+    const double cubic_im = 2.0*A*D*F*cos_3Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_7
+        + 2.0*A*D*F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_35*t3_5 + 6.0*A*D*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5
+        + 6.0*A*D*F*cos_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9 + 8.0*A*D*P*cos_2Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_9
+        + 8.0*A*D*P*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_35*t3_5
+        + 12.0*A*D*P*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2.0*A*D*P*cos_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 2.0*A*D*P*cos_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 2.0*D*omega_c*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9
+        + D*omega_c*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5 + D*omega_c*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7
+        + 2.0*F*k_f*sin_1Omega*t3_0*t3_17*t3_25*t3_5*t3_7 + 2.0*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
+        + 2.0*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*k_f*sin_3Omega*t3_0*t3_17*t3_25*t3_5*t3_7
+        + F*k_f*sin_3Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7 + 2.0*F*k_t*sin_1Omega*t3_0*t3_17*t3_25*t3_3*t3_5
+        + 2.0*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69 + 2.0*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
+        + F*k_t*sin_3Omega*t3_0*t3_17*t3_25*t3_3*t3_5 + F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
+        + 6.0*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5 + 6.0*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69
+        + 6.0*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60 + 6.0*F*sin_1Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9
+        + 6.0*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9
+        + 6.0*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9 + 3.0*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5
+        + 3.0*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69 + 3.0*F*sin_3Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9
+        + 3.0*F*sin_3Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9
+        + 12.0*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_9
+        + 4.0*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_9
+        + 12.0*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_56*t3_69
+        + 4.0*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_58*t3_60 + 4.0*P*sin_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9
+        + 18.0*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_56*t3_69
+        + 6.0*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_60 + 2.0*P*sin_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5
+        + 2.0*P*sin_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7 + 3.0*P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
+        + P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60 + 3.0*P*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
+        + P*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + 4.0*k_f*sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_9
+        + 4.0*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_4*t3_5 + sin_1Omega*t3_0*t3_11*t3_17*t3_41*t3_5*t3_7
+        + sin_1Omega*t3_0*t3_17*t3_3*t3_41*t3_5*t3_9 - sin_1Omega*t3_126*t3_33 - sin_1Omega*t3_126*t3_34
+        + 6.0*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_4*t3_5 + sin_2Omega*t3_0*t3_17*t3_3*t3_4*t3_5
+        + sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_7 - t3_100*t3_82 - t3_101*t3_118*t3_98 - t3_102*t3_121 - t3_103*t3_115
+        - t3_111*t3_129 - t3_113*t3_36 - t3_113*t3_63 - t3_113*t3_91 - t3_114*t3_23 - t3_114*t3_28 - t3_115*t3_23
+        - t3_115*t3_28 - t3_115*t3_66 - t3_115*t3_68 - t3_116*t3_63 - t3_116*t3_91 - t3_117*t3_63 - t3_117*t3_91
+        - t3_118*t3_65*t3_99 - t3_118*t3_97*t3_98 - t3_120*t3_23 - t3_120*t3_28 - t3_122*t3_64 - t3_122*t3_67
+        - t3_123*t3_64 - t3_123*t3_67 - t3_124*t3_33 - t3_124*t3_34 - t3_125*t3_88 - t3_125*t3_90 - t3_127*t3_47
+        - t3_127*t3_50 - t3_128*t3_75 - t3_128*t3_78 - 12.0*t3_129*t3_64 - 12.0*t3_129*t3_67 - t3_130*t3_81
+        - t3_130*t3_83 - t3_131*t3_77 - t3_131*t3_79 - t3_132*t3_77 - t3_132*t3_79 - t3_36*t3_59 - t3_36*t3_62
+        - t3_49*t3_85 - t3_49*t3_86 - t3_59*t3_63 - t3_59*t3_91 - t3_62*t3_63 - t3_62*t3_91;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re);
+    const double r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im);
+    const double r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re);
+    const double r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_hopf_coefficients_direct(
+hb_status paper_acceleration_hopf_coefficients_direct(
     const paper_acceleration_params *p,
     double omega_c,
     double tau_c,
-    paper_acceleration_hopf_direct *out)
+    paper_acceleration_hopf *out)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || out == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(omega_c) && omega_c > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -1028,89 +1006,754 @@ paper_acceleration_status paper_acceleration_hopf_coefficients_direct(
     const double alpha = p->alpha;
     const double A = p->A;
 
-    /* output terms: 67 intermediate terms */
-    const double u0 = 2.0*omega_c;
-    const double u1 = omega_c*tau_c;
-    const double u2 = sin(u1);
-    const double u3 = k_f + k_t;
-    const double u4 = (1.0/u3);
-    const double u5 = F*k_f*k_t;
-    const double u6 = u4*u5;
-    const double u7 = -D*u0 - u2*u6;
-    const double u8 = 2.0*u1;
-    const double u9 = cos(u8);
-    const double u10 = -A*u0 + 2.0*D*omega_c*tau_c + F*k_f*k_t*tau_c*u2*u4 - u0*u9;
-    const double u11 = 2.0*P;
-    const double u12 = (omega_c*omega_c);
-    const double u13 = A*u12;
-    const double u14 = sin(u8);
-    const double u15 = cos(u1);
-    const double u16 = u15*u6;
-    const double u17 = -D + tau_c*u11 - 2.0*tau_c*u13 + tau_c*u16 + u0*u14;
-    const double u18 = (1.0/((u10*u10) + (u17*u17)));
-    const double u19 = u17*u18;
-    const double u20 = 2.0*A*u12 - u11 - u16;
-    const double u21 = P*u3;
-    const double u22 = D*omega_c;
-    const double u23 = u15*u3;
-    const double u24 = u2*u3;
-    const double u25 = u13*u24 - u2*u21 + u22*u23;
-    const double u26 = (u25*u25);
-    const double u27 = -u13*u23 + u15*u21 + u22*u24 + u5;
-    const double u28 = 2.0*u27;
-    const double u29 = -u27;
-    const double u30 = -u26 + (u27*u27);
-    const double u31 = -u26*u28 + u29*u30;
-    const double u32 = u25*u28*u29 + u25*u30;
-    const double u33 = 2.0*(J_A*J_A*J_A)/((alpha*alpha)*(u3*u3*u3));
-    const double u34 = u33*(u15*u32 - u2*u31);
-    const double u35 = k_f*u34 + k_t*u34;
-    const double u36 = (tau_c*tau_c);
-    const double u37 = J_A*u3;
-    const double u38 = D*u37;
-    const double u39 = J_A*u36*u5;
-    const double u40 = u2*u39;
-    const double u41 = u12*u36;
-    const double u42 = u14*u37;
-    const double u43 = u41*u42;
-    const double u44 = l*mg;
-    const double u45 = k_f*u44 + k_t*u44;
-    const double u46 = u36*(k_f*k_t - u45);
-    const double u47 = u14*u46;
-    const double u48 = omega_c*u36*u38 + u40 - u43 + u47;
-    const double u49 = u15*u39;
-    const double u50 = u37*u9;
-    const double u51 = u41*u50;
-    const double u52 = u46*u9;
-    const double u53 = u37*(P*u36 - u13*u36) + u49 - u51 + u52;
-    const double u54 = (1.0/J_A);
-    const double u55 = u4*u54;
-    const double u56 = 4.0*u55;
-    const double u57 = tau_c*u38 - u42*u8 + u49 - 2.0*u51 + 2.0*u52;
-    const double u58 = A*u37*u8 + u40 - 2.0*u43 + 2.0*u47 + u50*u8;
-    const double u59 = 2.0*u4*u54*(u14*u58 + u57*u9) - u56*(u14*u48 + u53*u9);
-    const double u60 = 2.0*u4*u54*(-u14*u57 + u58*u9) - u56*(-u14*u53 + u48*u9);
-    const double u61 = (1.0/((u59*u59) + (u60*u60)));
-    const double u62 = u60*u61;
-    const double u63 = u33*(u15*u31 + u2*u32);
-    const double u64 = k_f*u63 + k_t*u63 + u45;
-    const double u65 = u59*u61;
-    const double u66 = u36*u55;
-    const double r_re_gamma = u1*(u10*u18*u20 - u19*u7);
-    const double r_im_gamma = omega_c + u1*(u10*u18*u7 + u19*u20);
-    const double r_re_delta = -u66*(u35*u62 + u64*u65);
-    const double r_im_delta = -u66*(u35*u65 - u62*u64);
+    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 2 intermediate terms */
+    const double t0_0 = omega_c*tau_c;
+    const double t0_1 = 2.0*t0_0;
+    const double cos_1Omega = cos(t0_0);
+    const double sin_1Omega = sin(t0_0);
+    const double cos_2Omega = cos(t0_1);
+    const double sin_2Omega = sin(t0_1);
+
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 18 intermediate terms */
+    const double t1_0 = D*cos_2Omega;
+    const double t1_1 = 2.0*omega_c;
+    const double t1_2 = A*t1_1;
+    const double t1_3 = 2.0*tau_c;
+    const double t1_4 = P*t1_3;
+    const double t1_5 = D*sin_2Omega;
+    const double t1_6 = t1_1*tau_c;
+    const double t1_7 = (omega_c*omega_c);
+    const double t1_8 = A*t1_3*t1_7;
+    const double t1_9 = F*k_f*k_t/(k_f + k_t);
+    const double t1_10 = t1_9*tau_c;
+    const double t1_11 = omega_c*sin_1Omega;
+    const double t1_12 = 4.0*cos_1Omega;
+    const double t1_13 = (omega_c*omega_c*omega_c);
+    const double t1_14 = (cos_1Omega*cos_1Omega);
+    const double t1_15 = (sin_1Omega*sin_1Omega);
+    const double t1_16 = 2.0*t1_15;
+    const double t1_17 = D*t1_7;
+    const double D_lambda_re = -cos_1Omega*t1_10 - cos_2Omega*t1_4 + cos_2Omega*t1_8 + sin_2Omega*t1_2 + t1_0
+        - t1_5*t1_6;
+    const double D_lambda_im = cos_2Omega*t1_2 + sin_1Omega*t1_10 + sin_2Omega*t1_4 - sin_2Omega*t1_8 - t1_0*t1_6
+        + t1_1 - t1_5;
+    const double D_tau_re = 4.0*A*cos_1Omega*sin_1Omega*t1_13 + 2.0*D*t1_14*t1_7 - P*t1_11*t1_12 - t1_11*t1_9
+        - t1_16*t1_17;
+    const double D_tau_im = 2.0*A*t1_13*t1_14 - A*t1_13*t1_16 + 2.0*P*omega_c*t1_15 - P*t1_1*t1_14
+        - cos_1Omega*omega_c*t1_9 - sin_1Omega*t1_12*t1_17;
+
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 268 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = k_f*t2_0;
+    const double t2_2 = J_A*k_f;
+    const double t2_3 = J_A*k_t;
+    const double t2_4 = l*mg/(t2_2 + t2_3);
+    const double t2_5 = k_t*t2_0;
+    const double t2_6 = (k_f*k_f*k_f*k_f);
+    const double t2_7 = 2.0*t2_0;
+    const double t2_8 = t2_6*t2_7;
+    const double t2_9 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_10 = (J_A*J_A*J_A);
+    const double t2_11 = (alpha*alpha);
+    const double t2_12 = J_A*t2_11;
+    const double t2_13 = (k_t*k_t*k_t*k_t);
+    const double t2_14 = (k_t*k_t*k_t);
+    const double t2_15 = 4.0*t2_11;
+    const double t2_16 = (k_f*k_f*k_f);
+    const double t2_17 = (k_f*k_f);
+    const double t2_18 = (k_t*k_t);
+    const double t2_19 = t2_17*t2_18;
+    const double t2_20 = (1.0/(t2_12*t2_13 + 6.0*t2_12*t2_19 + t2_12*t2_6 + t2_14*t2_15*t2_2 + t2_15*t2_16*t2_3));
+    const double t2_21 = t2_10*t2_20;
+    const double t2_22 = (P*P*P)*t2_21;
+    const double t2_23 = t2_22*t2_9;
+    const double t2_24 = t2_13*t2_7;
+    const double t2_25 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t2_26 = t2_22*t2_25;
+    const double t2_27 = (F*F*F);
+    const double t2_28 = cos_1Omega*t2_27;
+    const double t2_29 = t2_21*t2_24;
+    const double t2_30 = t2_16*t2_29;
+    const double t2_31 = t2_21*t2_8;
+    const double t2_32 = t2_14*t2_31;
+    const double t2_33 = t2_1*t2_14;
+    const double t2_34 = 8.0*t2_23;
+    const double t2_35 = t2_16*t2_5;
+    const double t2_36 = 8.0*t2_26;
+    const double t2_37 = t2_1*t2_13;
+    const double t2_38 = (P*P);
+    const double t2_39 = t2_21*t2_38;
+    const double t2_40 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_41 = F*t2_40;
+    const double t2_42 = t2_39*t2_41;
+    const double t2_43 = 6.0*t2_42;
+    const double t2_44 = t2_5*t2_6;
+    const double t2_45 = P*t2_21;
+    const double t2_46 = 4.0*t2_45;
+    const double t2_47 = D*omega_c;
+    const double t2_48 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t2_49 = F*t2_48;
+    const double t2_50 = t2_47*t2_49;
+    const double t2_51 = t2_46*t2_50;
+    const double t2_52 = (A*A*A);
+    const double t2_53 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t2_54 = t2_52*t2_53;
+    const double t2_55 = t2_31*t2_9;
+    const double t2_56 = t2_29*t2_54;
+    const double t2_57 = t2_25*t2_31;
+    const double t2_58 = 12.0*t2_0;
+    const double t2_59 = t2_19*t2_58;
+    const double t2_60 = cos_1Omega*t2_48;
+    const double t2_61 = t2_0*t2_6;
+    const double t2_62 = 4.0*t2_61;
+    const double t2_63 = t2_60*t2_62;
+    const double t2_64 = t2_39*t2_47;
+    const double t2_65 = t2_0*t2_13;
+    const double t2_66 = 4.0*t2_65;
+    const double t2_67 = t2_60*t2_66;
+    const double t2_68 = sin_1Omega*t2_40;
+    const double t2_69 = t2_62*t2_68;
+    const double t2_70 = t2_66*t2_68;
+    const double t2_71 = F*t2_39;
+    const double t2_72 = (sin_1Omega*sin_1Omega);
+    const double t2_73 = cos_1Omega*t2_72;
+    const double t2_74 = t2_71*t2_73;
+    const double t2_75 = 2.0*t2_74;
+    const double t2_76 = 12.0*t2_37;
+    const double t2_77 = t2_45*t2_47;
+    const double t2_78 = (cos_1Omega*cos_1Omega);
+    const double t2_79 = sin_1Omega*t2_78;
+    const double t2_80 = F*t2_79;
+    const double t2_81 = t2_77*t2_80;
+    const double t2_82 = 12.0*t2_44;
+    const double t2_83 = (omega_c*omega_c*omega_c*omega_c);
+    const double t2_84 = (D*D);
+    const double t2_85 = A*t2_84;
+    const double t2_86 = t2_83*t2_85;
+    const double t2_87 = t2_29*t2_9;
+    const double t2_88 = t2_25*t2_83;
+    const double t2_89 = t2_85*t2_88;
+    const double t2_90 = 6.0*t2_61;
+    const double t2_91 = t2_21*t2_9;
+    const double t2_92 = A*t2_91;
+    const double t2_93 = (omega_c*omega_c);
+    const double t2_94 = t2_38*t2_93;
+    const double t2_95 = t2_92*t2_94;
+    const double t2_96 = 6.0*t2_65;
+    const double t2_97 = A*t2_90;
+    const double t2_98 = t2_21*t2_25;
+    const double t2_99 = t2_94*t2_98;
+    const double t2_100 = A*t2_96;
+    const double t2_101 = (A*A);
+    const double t2_102 = t2_101*t2_83;
+    const double t2_103 = P*t2_102*t2_91;
+    const double t2_104 = t2_45*t2_90;
+    const double t2_105 = t2_101*t2_88;
+    const double t2_106 = t2_45*t2_96;
+    const double t2_107 = t2_54*t2_91;
+    const double t2_108 = 8.0*t2_107;
+    const double t2_109 = t2_54*t2_98;
+    const double t2_110 = 8.0*t2_33;
+    const double t2_111 = 8.0*t2_35;
+    const double t2_112 = t2_84*t2_93;
+    const double t2_113 = P*t2_112;
+    const double t2_114 = t2_25*t2_29;
+    const double t2_115 = (D*D*D);
+    const double t2_116 = (omega_c*omega_c*omega_c);
+    const double t2_117 = t2_115*t2_116;
+    const double t2_118 = t2_117*t2_21;
+    const double t2_119 = t2_118*t2_60;
+    const double t2_120 = t2_118*t2_68;
+    const double t2_121 = 18.0*t2_42;
+    const double t2_122 = t2_0*t2_14;
+    const double t2_123 = t2_122*t2_17;
+    const double t2_124 = t2_0*t2_18;
+    const double t2_125 = t2_124*t2_16;
+    const double t2_126 = (F*F);
+    const double t2_127 = t2_126*t2_78;
+    const double t2_128 = t2_127*t2_17;
+    const double t2_129 = t2_16*t2_45;
+    const double t2_130 = t2_14*t2_58;
+    const double t2_131 = t2_127*t2_130;
+    const double t2_132 = t2_127*t2_18;
+    const double t2_133 = t2_126*t2_72;
+    const double t2_134 = P*t2_133;
+    const double t2_135 = t2_17*t2_29;
+    const double t2_136 = t2_133*t2_16;
+    const double t2_137 = t2_122*t2_136;
+    const double t2_138 = t2_18*t2_31;
+    const double t2_139 = t2_21*t2_49;
+    const double t2_140 = D*t2_116;
+    const double t2_141 = A*t2_140;
+    const double t2_142 = t2_139*t2_141;
+    const double t2_143 = 4.0*t2_142;
+    const double t2_144 = t2_45*t2_61;
+    const double t2_145 = 8.0*t2_141;
+    const double t2_146 = t2_145*t2_60;
+    const double t2_147 = t2_45*t2_65;
+    const double t2_148 = t2_145*t2_68;
+    const double t2_149 = A*t2_93;
+    const double t2_150 = t2_149*t2_41*t2_45;
+    const double t2_151 = 12.0*t2_150;
+    const double t2_152 = t2_17*t2_45;
+    const double t2_153 = t2_130*t2_152;
+    const double t2_154 = t2_18*t2_58;
+    const double t2_155 = t2_21*t2_47;
+    const double t2_156 = cos_1Omega*sin_1Omega*t2_126;
+    const double t2_157 = 8.0*t2_156;
+    const double t2_158 = t2_157*t2_65;
+    const double t2_159 = 16.0*t2_122*t2_156;
+    const double t2_160 = t2_157*t2_18;
+    const double t2_161 = t2_33*t2_60;
+    const double t2_162 = 16.0*t2_161;
+    const double t2_163 = 16.0*t2_64;
+    const double t2_164 = t2_35*t2_60;
+    const double t2_165 = t2_33*t2_68;
+    const double t2_166 = t2_35*t2_68;
+    const double t2_167 = t2_83*t2_84*t2_92;
+    const double t2_168 = t2_21*t2_89;
+    const double t2_169 = 24.0*t2_95;
+    const double t2_170 = 24.0*t2_33;
+    const double t2_171 = A*t2_99;
+    const double t2_172 = 24.0*t2_35;
+    const double t2_173 = (omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t2_174 = t2_101*t2_173;
+    const double t2_175 = D*t2_174;
+    const double t2_176 = t2_175*t2_21;
+    const double t2_177 = t2_21*t2_41;
+    const double t2_178 = t2_177*t2_37;
+    const double t2_179 = 6.0*t2_102;
+    const double t2_180 = t2_177*t2_44;
+    const double t2_181 = t2_105*t2_45;
+    const double t2_182 = 24.0*t2_181;
+    const double t2_183 = 2.0*t2_112;
+    const double t2_184 = t2_113*t2_91;
+    const double t2_185 = t2_112*t2_45;
+    const double t2_186 = t2_185*t2_25;
+    const double t2_187 = 16.0*t2_119;
+    const double t2_188 = 16.0*t2_120;
+    const double t2_189 = 6.0*t2_123;
+    const double t2_190 = 6.0*t2_125;
+    const double t2_191 = F*t2_21;
+    const double t2_192 = t2_191*t2_79;
+    const double t2_193 = t2_141*t2_192;
+    const double t2_194 = 12.0*t2_193;
+    const double t2_195 = t2_141*t2_45;
+    const double t2_196 = 32.0*t2_195;
+    const double t2_197 = F*t2_73;
+    const double t2_198 = t2_149*t2_197;
+    const double t2_199 = 36.0*t2_123;
+    const double t2_200 = 36.0*t2_124;
+    const double t2_201 = t2_129*t2_200*t2_47;
+    const double t2_202 = t2_130*t2_17;
+    const double t2_203 = t2_154*t2_16;
+    const double t2_204 = t2_129*t2_149;
+    const double t2_205 = 16.0*t2_176;
+    const double t2_206 = t2_191*t2_73;
+    const double t2_207 = t2_102*t2_206;
+    const double t2_208 = 2.0*t2_207;
+    const double t2_209 = t2_0*t2_19;
+    const double t2_210 = 24.0*t2_209;
+    const double t2_211 = t2_210*t2_60;
+    const double t2_212 = t2_210*t2_68;
+    const double t2_213 = t2_112*t2_206;
+    const double t2_214 = 10.0*t2_37;
+    const double t2_215 = 10.0*t2_44;
+    const double t2_216 = t2_21*t2_93;
+    const double t2_217 = A*t2_216;
+    const double t2_218 = t2_133*t2_149;
+    const double t2_219 = 36.0*t2_209;
+    const double t2_220 = 18.0*t2_123;
+    const double t2_221 = t2_102*t2_177;
+    const double t2_222 = 18.0*t2_125;
+    const double t2_223 = t2_112*t2_177;
+    const double t2_224 = 48.0*t2_195*t2_209;
+    const double t2_225 = 30.0*t2_123;
+    const double t2_226 = 30.0*t2_125;
+    const double t2_227 = sin_1Omega*t2_27;
+    const double t2_228 = 4.0*t2_22;
+    const double t2_229 = t2_228*t2_61;
+    const double t2_230 = t2_228*t2_65;
+    const double t2_231 = D*t2_57;
+    const double t2_232 = omega_c*t2_38;
+    const double t2_233 = D*t2_114;
+    const double t2_234 = t2_48*t2_71;
+    const double t2_235 = 2.0*t2_234;
+    const double t2_236 = t2_22*t2_60;
+    const double t2_237 = 16.0*t2_236;
+    const double t2_238 = t2_22*t2_68;
+    const double t2_239 = 16.0*t2_238;
+    const double t2_240 = P*t2_140*t2_92;
+    const double t2_241 = D*t2_232;
+    const double t2_242 = t2_110*t2_98;
+    const double t2_243 = t2_111*t2_98;
+    const double t2_244 = t2_71*t2_79;
+    const double t2_245 = 10.0*t2_244;
+    const double t2_246 = t2_197*t2_77;
+    const double t2_247 = t2_118*t2_25;
+    const double t2_248 = 4.0*t2_141;
+    const double t2_249 = 16.0*t2_240;
+    const double t2_250 = t2_102*t2_139;
+    const double t2_251 = 2.0*t2_250;
+    const double t2_252 = t2_102*t2_45;
+    const double t2_253 = t2_58*t2_60;
+    const double t2_254 = t2_13*t2_252;
+    const double t2_255 = t2_58*t2_68;
+    const double t2_256 = t2_133*t2_155;
+    const double t2_257 = t2_59*t2_98;
+    const double t2_258 = t2_112*t2_139;
+    const double t2_259 = 6.0*t2_258;
+    const double t2_260 = t2_112*t2_46;
+    const double t2_261 = t2_260*t2_60;
+    const double t2_262 = t2_260*t2_68;
+    const double t2_263 = t2_141*t2_177;
+    const double t2_264 = t2_102*t2_192;
+    const double t2_265 = 48.0*t2_252;
+    const double t2_266 = 16.0*t2_185;
+    const double t2_267 = 72.0*t2_209*t2_252;
+    const double cubic_re = -t2_1*t2_4 - t2_100*t2_128*t2_216 + t2_100*t2_99 + t2_103*t2_170 + t2_103*t2_172
+        + t2_103*t2_219 + t2_103*t2_90 + t2_103*t2_96 - t2_104*t2_105 + t2_104*t2_132 - t2_105*t2_106 + t2_106*t2_128
+        - t2_107*t2_59 - t2_108*t2_33 - t2_108*t2_35 + t2_109*t2_110 + t2_109*t2_111 + t2_109*t2_59 - t2_110*t2_167
+        + t2_110*t2_168 + t2_110*t2_184 - t2_110*t2_186 - t2_111*t2_167 + t2_111*t2_168 + t2_111*t2_184 - t2_111*t2_186
+        - t2_113*t2_114 + t2_113*t2_55 - t2_113*t2_57 + t2_113*t2_87 + t2_119*t2_210 + t2_119*t2_62 + t2_119*t2_66
+        + t2_120*t2_210 + t2_120*t2_62 + t2_120*t2_66 + t2_121*t2_123 + t2_121*t2_125 - 36.0*t2_125*t2_193
+        + t2_129*t2_131 - t2_129*t2_154*t2_50 - t2_131*t2_16*t2_217 - t2_132*t2_216*t2_97 - t2_134*t2_135
+        - t2_134*t2_138 + t2_135*t2_218 + 4.0*t2_137*t2_217 - t2_137*t2_46 + t2_138*t2_218 + t2_142*t2_202
+        + t2_142*t2_203 + t2_143*t2_37 + t2_143*t2_44 - t2_144*t2_146 - t2_144*t2_148 - t2_146*t2_147 - t2_147*t2_148
+        - t2_150*t2_199 - t2_151*t2_37 - t2_151*t2_44 + t2_153*t2_198 - t2_153*t2_50 + t2_154*t2_197*t2_204
+        + t2_155*t2_158*t2_17 + t2_155*t2_159*t2_16 + t2_155*t2_160*t2_61 - t2_161*t2_196 + t2_162*t2_176
+        + t2_162*t2_64 + t2_163*t2_164 + t2_163*t2_165 + t2_163*t2_166 - t2_164*t2_196 + t2_164*t2_205 - t2_165*t2_196
+        + t2_165*t2_205 - t2_166*t2_196 + t2_166*t2_205 - t2_167*t2_59 + t2_168*t2_59 - t2_169*t2_33 - t2_169*t2_35
+        + t2_170*t2_171 + t2_171*t2_172 + t2_171*t2_219 + t2_176*t2_211 + t2_176*t2_212 + t2_176*t2_63 + t2_176*t2_67
+        + t2_176*t2_69 + t2_176*t2_70 + t2_178*t2_179 + t2_178*t2_183 + t2_179*t2_180 + t2_180*t2_183 - t2_181*t2_219
+        - t2_182*t2_33 - t2_182*t2_35 + t2_184*t2_59 - t2_186*t2_59 + t2_187*t2_33 + t2_187*t2_35 + t2_188*t2_33
+        + t2_188*t2_35 - t2_189*t2_207 + t2_189*t2_223 - t2_189*t2_74 - t2_190*t2_207 + t2_190*t2_223 - t2_190*t2_74
+        - t2_193*t2_199 - t2_194*t2_37 - t2_194*t2_44 + t2_198*t2_37*t2_46 + t2_198*t2_44*t2_46 + t2_199*t2_81
+        - t2_200*t2_204*t2_41 + t2_201*t2_80 - t2_208*t2_37 - t2_208*t2_44 + t2_211*t2_64 + t2_212*t2_64
+        + t2_213*t2_214 + t2_213*t2_215 + t2_213*t2_225 + t2_213*t2_226 - t2_219*t2_95 + t2_220*t2_221 + t2_221*t2_222
+        - t2_224*t2_60 - t2_224*t2_68 + t2_23*t2_24 + t2_23*t2_59 + t2_23*t2_8 - t2_24*t2_26 + t2_25*t2_56
+        - t2_26*t2_59 - t2_26*t2_8 + t2_28*t2_30 + t2_28*t2_32 + t2_29*t2_89 + t2_33*t2_34 - t2_33*t2_36 + t2_34*t2_35
+        - t2_35*t2_36 + t2_37*t2_43 - t2_37*t2_51 - t2_37*t2_75 - t2_4*t2_5 + t2_43*t2_44 - t2_44*t2_51 - t2_44*t2_75
+        - t2_54*t2_55 + t2_54*t2_57 - t2_55*t2_86 - t2_56*t2_9 + t2_57*t2_86 + t2_63*t2_64 + t2_64*t2_67 + t2_64*t2_69
+        + t2_64*t2_70 + t2_76*t2_81 + t2_81*t2_82 - t2_86*t2_87 - t2_90*t2_95 - t2_95*t2_96 + t2_97*t2_99;
+    const double cubic_im = 12.0*A*D*F*cos_1Omega*k_f*t2_0*t2_10*t2_116*t2_13*t2_20*t2_72
+        + 12.0*A*D*F*cos_1Omega*k_t*t2_0*t2_10*t2_116*t2_20*t2_6*t2_72
+        + 36.0*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_14*t2_17*t2_20*t2_72
+        + 36.0*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_16*t2_18*t2_20*t2_72
+        + 16.0*A*D*P*k_f*t2_0*t2_10*t2_116*t2_14*t2_20*t2_25 + 16.0*A*D*P*k_t*t2_0*t2_10*t2_116*t2_16*t2_20*t2_25
+        + 4.0*A*D*P*t2_0*t2_10*t2_116*t2_13*t2_20*t2_25 + 24.0*A*D*P*t2_0*t2_10*t2_116*t2_17*t2_18*t2_20*t2_25
+        + 4.0*A*D*P*t2_0*t2_10*t2_116*t2_20*t2_25*t2_6 + 20.0*A*F*P*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_93
+        + 4.0*A*F*P*k_f*t2_0*t2_10*t2_13*t2_20*t2_48*t2_93
+        + 20.0*A*F*P*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_93 + 4.0*A*F*P*k_t*t2_0*t2_10*t2_20*t2_48*t2_6*t2_93
+        + 60.0*A*F*P*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_93
+        + 60.0*A*F*P*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_93
+        + 12.0*A*F*P*t2_0*t2_10*t2_14*t2_17*t2_20*t2_48*t2_93 + 12.0*A*F*P*t2_0*t2_10*t2_16*t2_18*t2_20*t2_48*t2_93
+        + 48.0*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_38*t2_48*t2_93
+        + 16.0*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_83*t2_84
+        + 48.0*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_38*t2_48*t2_93
+        + 16.0*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_83*t2_84
+        + 8.0*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_93
+        + 16.0*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_93
+        + 8.0*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_93
+        + 12.0*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_48*t2_93
+        + 4.0*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_83*t2_84
+        + 72.0*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_48*t2_93
+        + 24.0*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_83*t2_84
+        + 12.0*A*cos_1Omega*t2_0*t2_10*t2_20*t2_38*t2_48*t2_6*t2_93
+        + 4.0*A*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_6*t2_83*t2_84
+        + 48.0*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_38*t2_40*t2_93
+        + 16.0*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_83*t2_84
+        + 48.0*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_38*t2_40*t2_93
+        + 16.0*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_83*t2_84
+        + 12.0*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_40*t2_93
+        + 4.0*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_83*t2_84
+        + 72.0*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_40*t2_93
+        + 24.0*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_83*t2_84
+        + 12.0*A*sin_1Omega*t2_0*t2_10*t2_20*t2_38*t2_40*t2_6*t2_93
+        + 4.0*A*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_6*t2_83*t2_84 + 4.0*D*F*P*k_f*omega_c*t2_0*t2_10*t2_13*t2_20*t2_40
+        + 4.0*D*F*P*k_t*omega_c*t2_0*t2_10*t2_20*t2_40*t2_6 + 12.0*D*F*P*omega_c*t2_0*t2_10*t2_14*t2_17*t2_20*t2_40
+        + 12.0*D*F*P*omega_c*t2_0*t2_10*t2_16*t2_18*t2_20*t2_40 + 8.0*D*k_f*omega_c*t2_0*t2_10*t2_14*t2_20*t2_38*t2_9
+        + 8.0*D*k_f*t2_0*t2_10*t2_101*t2_14*t2_173*t2_20*t2_9 + 8.0*D*k_t*omega_c*t2_0*t2_10*t2_16*t2_20*t2_38*t2_9
+        + 8.0*D*k_t*t2_0*t2_10*t2_101*t2_16*t2_173*t2_20*t2_9 + 2.0*D*omega_c*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_78
+        + 4.0*D*omega_c*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_78
+        + 2.0*D*omega_c*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_78 + 2.0*D*omega_c*t2_0*t2_10*t2_13*t2_20*t2_38*t2_9
+        + 12.0*D*omega_c*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_9 + 2.0*D*omega_c*t2_0*t2_10*t2_20*t2_38*t2_6*t2_9
+        + 2.0*D*t2_0*t2_10*t2_101*t2_13*t2_173*t2_20*t2_9 + 12.0*D*t2_0*t2_10*t2_101*t2_17*t2_173*t2_18*t2_20*t2_9
+        + 2.0*D*t2_0*t2_10*t2_101*t2_173*t2_20*t2_6*t2_9
+        + 2.0*F*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_84*t2_93
+        + 2.0*F*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_84*t2_93
+        + 6.0*F*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_84*t2_93
+        + 6.0*F*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_84*t2_93
+        + 16.0*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_52*t2_53
+        + 16.0*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_52*t2_53
+        + 4.0*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_52*t2_53
+        + 24.0*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_52*t2_53
+        + 4.0*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_52*t2_53*t2_6
+        + 16.0*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_52*t2_53
+        + 8.0*k_f*t2_0*t2_10*t2_115*t2_116*t2_14*t2_20*t2_9
+        + 16.0*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_52*t2_53
+        + 8.0*k_t*t2_0*t2_10*t2_115*t2_116*t2_16*t2_20*t2_9 + 4.0*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_52*t2_53
+        + 24.0*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_52*t2_53
+        + 4.0*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_52*t2_53*t2_6 + 2.0*t2_0*t2_10*t2_115*t2_116*t2_13*t2_20*t2_9
+        + 12.0*t2_0*t2_10*t2_115*t2_116*t2_17*t2_18*t2_20*t2_9 + 2.0*t2_0*t2_10*t2_115*t2_116*t2_20*t2_6*t2_9
+        - t2_110*t2_247 - t2_111*t2_247 - t2_117*t2_25*t2_29 - t2_117*t2_57 - t2_129*t2_159 - t2_130*t2_136*t2_155
+        - t2_144*t2_160 - t2_152*t2_158 - t2_161*t2_265 - t2_162*t2_185 - t2_164*t2_265 - t2_164*t2_266 - t2_165*t2_265
+        - t2_165*t2_266 - t2_166*t2_265 - t2_166*t2_266 - t2_17*t2_256*t2_96 - t2_174*t2_231 - t2_174*t2_233
+        - t2_175*t2_242 - t2_175*t2_243 - t2_175*t2_257 - t2_178*t2_248 - t2_18*t2_256*t2_90 - t2_180*t2_248
+        - t2_185*t2_211 - t2_185*t2_212 - t2_189*t2_234 - t2_189*t2_250 - t2_190*t2_234 - t2_190*t2_250 - t2_197*t2_201
+        - t2_199*t2_246 - t2_202*t2_263 - t2_203*t2_263 - t2_210*t2_236 - t2_210*t2_238 - t2_210*t2_240 - t2_214*t2_264
+        - t2_215*t2_264 - t2_220*t2_258 - t2_222*t2_258 - t2_225*t2_244 - t2_225*t2_264 - t2_226*t2_244 - t2_226*t2_264
+        - t2_227*t2_30 - t2_227*t2_32 - t2_229*t2_60 - t2_229*t2_68 - t2_230*t2_60 - t2_230*t2_68 - t2_231*t2_232
+        - t2_232*t2_233 - t2_235*t2_37 - t2_235*t2_44 - t2_237*t2_33 - t2_237*t2_35 - t2_239*t2_33 - t2_239*t2_35
+        - t2_240*t2_62 - t2_240*t2_66 - t2_241*t2_242 - t2_241*t2_243 - t2_241*t2_257 - t2_245*t2_37 - t2_245*t2_44
+        - t2_246*t2_76 - t2_246*t2_82 - t2_247*t2_59 - t2_249*t2_33 - t2_249*t2_35 - t2_251*t2_37 - t2_251*t2_44
+        - t2_252*t2_253*t2_6 - t2_252*t2_255*t2_6 - t2_253*t2_254 - t2_254*t2_255 - t2_259*t2_37 - t2_259*t2_44
+        - t2_261*t2_61 - t2_261*t2_65 - t2_262*t2_61 - t2_262*t2_65 - t2_267*t2_60 - t2_267*t2_68;
+
+    /* projection denominator 2 chi'(i Omega): 35 intermediate terms */
+    const double t3_0 = J_A*k_f;
+    const double t3_1 = J_A*k_t;
+    const double t3_2 = (1.0/(t3_0 + t3_1));
+    const double t3_3 = cos_2Omega*t3_2;
+    const double t3_4 = t3_0*t3_3;
+    const double t3_5 = D*t3_4;
+    const double t3_6 = 2.0*tau_c;
+    const double t3_7 = t3_1*t3_3;
+    const double t3_8 = D*t3_6;
+    const double t3_9 = sin_2Omega*t3_2;
+    const double t3_10 = omega_c*t3_0;
+    const double t3_11 = t3_10*t3_9;
+    const double t3_12 = 4.0*tau_c;
+    const double t3_13 = A*t3_12;
+    const double t3_14 = omega_c*t3_1;
+    const double t3_15 = t3_14*t3_9;
+    const double t3_16 = (tau_c*tau_c);
+    const double t3_17 = 4.0*t3_16;
+    const double t3_18 = P*t3_17;
+    const double t3_19 = D*t3_17;
+    const double t3_20 = 2.0*F*k_t*t3_16;
+    const double t3_21 = t3_20*t3_4;
+    const double t3_22 = t3_0*t3_20*t3_9;
+    const double t3_23 = A*t3_4;
+    const double t3_24 = (omega_c*omega_c)*t3_17;
+    const double t3_25 = A*t3_24;
+    const double t3_26 = t3_8*t3_9;
+    const double t3_27 = omega_c*t3_7;
+    const double t3_28 = t3_18*t3_9;
+    const double t3_29 = (cos_2Omega*cos_2Omega);
+    const double t3_30 = t3_12*t3_2;
+    const double t3_31 = t3_10*t3_30;
+    const double t3_32 = t3_14*t3_30;
+    const double t3_33 = (sin_2Omega*sin_2Omega);
+    const double t3_34 = t3_25*t3_9;
+    const double denominator_re = -cos_1Omega*t3_21 - sin_1Omega*t3_22 + t3_11*t3_13 - t3_11*t3_19 + t3_13*t3_15
+        - t3_15*t3_19 - t3_18*t3_4 - t3_18*t3_7 + t3_23*t3_24 + t3_25*t3_7 + t3_5*t3_6 + t3_7*t3_8;
+    const double denominator_im = cos_1Omega*t3_22 + omega_c*t3_12*t3_23 - omega_c*t3_17*t3_5 - sin_1Omega*t3_21
+        - t3_0*t3_26 + t3_0*t3_28 - t3_0*t3_34 - t3_1*t3_26 + t3_1*t3_28 - t3_1*t3_34 + t3_13*t3_27 - t3_19*t3_27
+        + t3_29*t3_31 + t3_29*t3_32 + t3_31*t3_33 + t3_32*t3_33;
+
+    /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
+    const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);
+    const double denominator_mod2 = (denominator_im*denominator_im) + (denominator_re*denominator_re);
+
+    /* output terms: 2 intermediate terms */
+    const double u0 = tau_c/D_lambda_mod2;
+    const double u1 = (1.0/denominator_mod2);
+    const double r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re);
+    const double r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im);
+    const double r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re);
+    const double r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im);
     if (!(isfinite(r_re_gamma) && isfinite(r_im_gamma) && isfinite(r_re_delta) && isfinite(r_im_delta))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     out->re_gamma = r_re_gamma;
     out->im_gamma = r_im_gamma;
     out->re_delta = r_re_delta;
     out->im_delta = r_im_delta;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
 }
 
-paper_acceleration_status paper_acceleration_scaled_rhs(
+hb_status paper_acceleration_steady_amplitude(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+    if (rho == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_gamma)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_control_torque(
+    const paper_acceleration_params *p,
+    double M_f_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    double *Q)
+{
+    hb_status status;
+    if (p == NULL || Q == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(M_f_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(ddphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
+
+    /* output terms: 0 intermediate terms */
+    const double r_Q = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*M_f_1 + P*phi_2)/alpha);
+    if (!(isfinite(r_Q))) {
+        return HB_NONFINITE;
+    }
+    *Q = r_Q;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_foot_moment(
+    const paper_acceleration_params *p,
+    double varphi,
+    double *M_f)
+{
+    hb_status status;
+    if (p == NULL || M_f == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
+
+    /* output terms: 0 intermediate terms */
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
+        return HB_NONFINITE;
+    }
+    *M_f = r_M_f;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_plant_acceleration(
+    const paper_acceleration_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(varphi)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Q)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_rhs(
+    const paper_acceleration_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    double *phi_ddot)
+{
+    hb_status status;
+    if (p == NULL || phi_ddot == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(ddphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
+
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
+    if (!(isfinite(r_phi_ddot))) {
+        return HB_NONFINITE;
+    }
+    *phi_ddot = r_phi_ddot;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_rhs_jacobian(
+    const paper_acceleration_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    paper_acceleration_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(ddphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
+
+    /* output terms: 13 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = sin(phi_0);
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = F*u2;
+    const double u4 = tanh(J_A*(A*ddphi_2 + D*dphi_2 + P*phi_2 + phi_1*u0*u3)/alpha);
+    const double u5 = alpha*u4;
+    const double u6 = u2/J_A;
+    const double u7 = l*mg*cos(phi_0);
+    const double u8 = J_A*(1.0 - (u4*u4));
+    const double u9 = u3*u8;
+    const double u10 = P*u8;
+    const double u11 = D*u8;
+    const double u12 = A*u8;
+    const double r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0);
+    const double r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0);
+    const double r_d_phi_1 = u6*(-(k_f*k_f)*k_t*u9 - k_f*(k_t*k_t)*u9);
+    const double r_d_phi_2 = u6*(-k_f*u10 - k_t*u10);
+    const double r_d_dphi_2 = u6*(-k_f*u11 - k_t*u11);
+    const double r_d_ddphi_2 = u6*(-k_f*u12 - k_t*u12);
+    if (!(isfinite(r_phi_ddot) && isfinite(r_d_phi_0) && isfinite(r_d_phi_1) && isfinite(r_d_phi_2)
+          && isfinite(r_d_dphi_2) && isfinite(r_d_ddphi_2))) {
+        return HB_NONFINITE;
+    }
+    out->phi_ddot = r_phi_ddot;
+    out->d_phi_0 = r_d_phi_0;
+    out->d_phi_1 = r_d_phi_1;
+    out->d_phi_2 = r_d_phi_2;
+    out->d_dphi_2 = r_d_dphi_2;
+    out->d_ddphi_2 = r_d_ddphi_2;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_scaled_rhs(
     const paper_acceleration_params *p,
     double x_0,
     double x_1,
@@ -1120,30 +1763,30 @@ paper_acceleration_status paper_acceleration_scaled_rhs(
     double tau,
     double *x_ddot)
 {
-    paper_acceleration_status status;
+    hb_status status;
     if (p == NULL || x_ddot == NULL) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_1)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(x_2)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(v_2)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!isfinite(w_2)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     if (!(isfinite(tau) && tau > 0.0)) {
-        return PAPER_ACCELERATION_INVALID_ARGUMENT;
+        return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
-    if (status != PAPER_ACCELERATION_OK) {
+    if (status != HB_OK) {
         return status;
     }
     const double k_t = p->k_t;
@@ -1166,8 +1809,271 @@ paper_acceleration_status paper_acceleration_scaled_rhs(
     const double u5 = alpha*tanh(J_A*u2*(A*u1*w_2 + D*tau*u1*v_2 + F*u0*u3*x_1 + P*u0*u1*x_2)/(alpha*u0));
     const double r_x_ddot = -u0*u2*(-k_f*u4 + k_f*u5 - k_t*u4 + k_t*u5 + u3*x_0)/J_A;
     if (!(isfinite(r_x_ddot))) {
-        return PAPER_ACCELERATION_NONFINITE;
+        return HB_NONFINITE;
     }
     *x_ddot = r_x_ddot;
-    return PAPER_ACCELERATION_OK;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_scaled_rhs_jacobian(
+    const paper_acceleration_params *p,
+    double x_0,
+    double x_1,
+    double x_2,
+    double v_2,
+    double w_2,
+    double tau,
+    paper_acceleration_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(w_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
+
+    /* output terms: 30 intermediate terms */
+    const double u0 = k_f*k_t;
+    const double u1 = l*mg;
+    const double u2 = u1*sin(x_0);
+    const double u3 = k_f + k_t;
+    const double u4 = D*u3*v_2;
+    const double u5 = (tau*tau);
+    const double u6 = F*u0*x_1;
+    const double u7 = P*u3*x_2;
+    const double u8 = A*u3*w_2 + tau*u4 + u5*u6 + u5*u7;
+    const double u9 = (1.0/u3);
+    const double u10 = (1.0/alpha);
+    const double u11 = J_A/u5;
+    const double u12 = u10*u11*u9;
+    const double u13 = tanh(u12*u8);
+    const double u14 = alpha*u13;
+    const double u15 = k_f*u14 - k_f*u2 + k_t*u14 - k_t*u2 + u0*x_0;
+    const double u16 = (1.0/J_A);
+    const double u17 = u16*u5*u9;
+    const double u18 = u1*cos(x_0);
+    const double u19 = 1.0 - (u13*u13);
+    const double u20 = k_f*u19;
+    const double u21 = J_A*u20;
+    const double u22 = F*u9;
+    const double u23 = k_t*u19;
+    const double u24 = J_A*u23;
+    const double u25 = J_A*P;
+    const double u26 = D/tau;
+    const double u27 = A*u11;
+    const double u28 = 2.0*tau;
+    const double u29 = alpha*(-2.0*J_A*u10*u8*u9/(tau*tau*tau) + u12*(u28*u6 + u28*u7 + u4));
+    const double r_x_ddot = -u15*u17;
+    const double r_d_x_0 = -u17*(k_f*k_t - k_f*u18 - k_t*u18);
+    const double r_d_x_1 = -u17*((k_f*k_f)*u22*u24 + (k_t*k_t)*u21*u22);
+    const double r_d_x_2 = -u17*(u20*u25 + u23*u25);
+    const double r_d_v_2 = -u17*(u21*u26 + u24*u26);
+    const double r_d_w_2 = -u17*(u20*u27 + u23*u27);
+    const double r_d_tau = -u15*u16*u28*u9 - u17*(u20*u29 + u23*u29);
+    if (!(isfinite(r_x_ddot) && isfinite(r_d_x_0) && isfinite(r_d_x_1) && isfinite(r_d_x_2) && isfinite(r_d_v_2)
+          && isfinite(r_d_w_2) && isfinite(r_d_tau))) {
+        return HB_NONFINITE;
+    }
+    out->x_ddot = r_x_ddot;
+    out->d_x_0 = r_d_x_0;
+    out->d_x_1 = r_d_x_1;
+    out->d_x_2 = r_d_x_2;
+    out->d_v_2 = r_d_v_2;
+    out->d_w_2 = r_d_w_2;
+    out->d_tau = r_d_tau;
+    return HB_OK;
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+
+static hb_status model_frequency_coefficients(const void *p, double *c)
+{
+    return paper_acceleration_frequency_coefficients((const paper_acceleration_params *)p, c);
+}
+
+static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
+{
+    return paper_acceleration_elimination_coefficients((const paper_acceleration_params *)p, omega, e);
+}
+
+static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
+{
+    return paper_acceleration_characteristic_on_axis((const paper_acceleration_params *)p, omega, tau, out);
+}
+
+static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
+                                        double lambda_im, double *re, double *im)
+{
+    return paper_acceleration_root_sensitivity((const paper_acceleration_params *)p, tau, lambda_re,
+        lambda_im, re, im);
+}
+
+static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
+{
+    paper_acceleration_quadratic q;
+    const hb_status status = paper_acceleration_zero_delay_polynomial((const paper_acceleration_params *)p, &q);
+    if (status == HB_OK) {
+        *c2 = q.c_2;
+        *c1 = q.c_1;
+        *c0 = q.c_0;
+    }
+    return status;
+}
+
+void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m)
+{
+    m->params = p;
+    m->frequency_degree = PAPER_ACCELERATION_FREQUENCY_DEGREE;
+    m->elimination_degree = PAPER_ACCELERATION_ELIMINATION_DEGREE;
+    m->frequency_coefficients = model_frequency_coefficients;
+    m->elimination_coefficients = model_elimination_coefficients;
+    m->on_axis = model_on_axis;
+    m->root_sensitivity = model_root_sensitivity;
+    m->zero_delay = model_zero_delay;
+}
+
+/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
+static hb_status bound(const paper_acceleration_params *p, hb_model *m)
+{
+    const hb_status status = paper_acceleration_check_parameters(p);
+    if (status == HB_OK) {
+        paper_acceleration_model(p, m);
+    }
+    return status;
+}
+
+hb_status paper_acceleration_frequency_roots(const paper_acceleration_params *p,
+    double omega[PAPER_ACCELERATION_MAX_FREQUENCIES], int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status
+        : hb_frequency_roots(&m, omega, PAPER_ACCELERATION_MAX_FREQUENCIES, count);
+}
+
+hb_status paper_acceleration_unstable_roots_at_zero_delay(const paper_acceleration_params *p, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
+}
+
+hb_status paper_acceleration_crossings(const paper_acceleration_params *p, double tau_max,
+    hb_crossing *out, int capacity, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
+}
+
+hb_status paper_acceleration_critical_delay(const paper_acceleration_params *p, double tau_max,
+    hb_crossing *critical)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
+}
+
+hb_status paper_acceleration_unstable_root_count(const paper_acceleration_params *p, double tau, int *count)
+{
+    hb_model m;
+    const hb_status status = bound(p, &m);
+    return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
+}
+
+hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, double tau_max,
+    paper_acceleration_hopf_result *out)
+{
+    hb_crossing x;
+    paper_acceleration_hopf h, hd;
+    hb_status status;
+    int n0;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_critical_delay(p, tau_max, &x);
+    if (status == HB_OK) {
+        status = paper_acceleration_hopf_coefficients(p, x.omega, x.tau, &h);
+    }
+    if (status == HB_OK) {
+        status = paper_acceleration_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
+    }
+    if (status == HB_OK) {
+        status = paper_acceleration_unstable_roots_at_zero_delay(p, &n0);
+    }
+    if (status != HB_OK) {
+        return status;
+    }
+    out->tau_c = x.tau;
+    out->omega_c = x.omega;
+    out->re_gamma = h.re_gamma;
+    out->im_gamma = h.im_gamma;
+    out->re_delta = h.re_delta;
+    out->im_delta = h.im_delta;
+    out->re_gamma_direct = hd.re_gamma;
+    out->im_gamma_direct = hd.im_gamma;
+    out->re_delta_direct = hd.re_delta;
+    out->im_delta_direct = hd.im_delta;
+    out->supercritical = h.re_delta < 0.0;
+    out->branch = x.branch;
+    out->unstable_roots_at_zero_delay = n0;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_unstable_root_count_batch(const paper_acceleration_params *p, const double *tau,
+    int n, int *count, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = paper_acceleration_unstable_root_count(&p[i], tau[i], &count[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_INVALID_PARAMETER : HB_OK;
+}
+
+hb_status paper_acceleration_hopf_point_batch(const paper_acceleration_params *p, int n, double tau_max,
+    paper_acceleration_hopf_result *out, hb_status *status)
+{
+    int i, failed = 0;
+    if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    for (i = 0; i < n; ++i) {
+        status[i] = paper_acceleration_hopf_point(&p[i], tau_max, &out[i]);
+        failed += status[i] != HB_OK;
+    }
+    return failed ? HB_NO_CROSSING : HB_OK;
 }

@@ -1,5 +1,5 @@
-# generated from templates/model/MODEL_abi.py.jinja — do not edit
-"""The ABI of paper_acceleration.h as plain data, for the ctypes loader (derive.codegen.loader)."""
+# generated from derive/codegen/templates/model/MODEL_abi.py.jinja — do not edit
+"""The ABI of paper_acceleration.h as plain data, for the ctypes loader (derive.backends.c)."""
 
 PREFIX = "paper_acceleration"
 
@@ -35,7 +35,7 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "more than PAPER_ACCELERATION_MAX_CROSSINGS crossings below tau_max",
+        "more than HB_MAX_CROSSINGS crossings below tau_max",
     ),
 }
 
@@ -61,11 +61,44 @@ STATES = (
     "w_2",
 )
 
-#: struct name -> ((field, C type), ...)
+#: the arguments of paper_acceleration_rhs (phi(t) and the delayed signals, original time)
+RHS_INPUTS = (
+    "phi_0",
+    "phi_1",
+    "phi_2",
+    "dphi_2",
+    "ddphi_2",
+)
+
+#: the arguments of paper_acceleration_control_torque (the delayed signals of the channels)
+CONTROL_INPUTS = (
+    "M_f_1",
+    "phi_2",
+    "dphi_2",
+    "ddphi_2",
+)
+
+#: struct name -> ((field, C type), ...): the runtime's, then this model's
 STRUCTS = {
+    "hb_crossing": (
+        ("tau", "double"),
+        ("omega", "double"),
+        ("re_dlambda_dtau", "double"),
+        ("direction", "int"),
+        ("branch", "int"),
+    ),
+    "hb_on_axis": (
+        ("value_re", "double"),
+        ("value_im", "double"),
+        ("d_omega_re", "double"),
+        ("d_omega_im", "double"),
+        ("d_tau_re", "double"),
+        ("d_tau_im", "double"),
+    ),
     "paper_acceleration_derived": (
         ("a", "double"),
         ("b", "double"),
+        ("r_0", "double"),
         ("F_r", "double"),
     ),
     "paper_acceleration_characteristic": (
@@ -73,14 +106,6 @@ STRUCTS = {
         ("value_im", "double"),
         ("d_lambda_re", "double"),
         ("d_lambda_im", "double"),
-        ("d_tau_re", "double"),
-        ("d_tau_im", "double"),
-    ),
-    "paper_acceleration_on_axis": (
-        ("value_re", "double"),
-        ("value_im", "double"),
-        ("d_omega_re", "double"),
-        ("d_omega_im", "double"),
         ("d_tau_re", "double"),
         ("d_tau_im", "double"),
     ),
@@ -99,18 +124,22 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
-    "paper_acceleration_hopf_direct": (
-        ("re_gamma", "double"),
-        ("im_gamma", "double"),
-        ("re_delta", "double"),
-        ("im_delta", "double"),
+    "paper_acceleration_rhs_derivatives": (
+        ("phi_ddot", "double"),
+        ("d_phi_0", "double"),
+        ("d_phi_1", "double"),
+        ("d_phi_2", "double"),
+        ("d_dphi_2", "double"),
+        ("d_ddphi_2", "double"),
     ),
-    "paper_acceleration_crossing": (
-        ("tau", "double"),
-        ("omega", "double"),
-        ("re_dlambda_dtau", "double"),
-        ("direction", "int"),
-        ("branch", "int"),
+    "paper_acceleration_scaled_rhs_derivatives": (
+        ("x_ddot", "double"),
+        ("d_x_0", "double"),
+        ("d_x_1", "double"),
+        ("d_x_2", "double"),
+        ("d_v_2", "double"),
+        ("d_w_2", "double"),
+        ("d_tau", "double"),
     ),
     "paper_acceleration_hopf_result": (
         ("tau_c", "double"),
@@ -141,6 +170,7 @@ FUNCTIONS = {
         (
             "a",
             "b",
+            "r_0",
             "F_r",
         ),
     ),
@@ -200,7 +230,7 @@ FUNCTIONS = {
             "omega",
             "tau",
         ),
-        "paper_acceleration_on_axis",
+        "hb_on_axis",
         None,
         (
             "value_re",
@@ -281,13 +311,99 @@ FUNCTIONS = {
             "omega_c",
             "tau_c",
         ),
-        "paper_acceleration_hopf_direct",
+        "paper_acceleration_hopf",
         None,
         (
             "re_gamma",
             "im_gamma",
             "re_delta",
             "im_delta",
+        ),
+    ),
+    "paper_acceleration_steady_amplitude": (
+        False,
+        (
+            "Re_gamma",
+            "Re_Delta",
+            "tau",
+            "tau_c",
+        ),
+        None,
+        None,
+        (
+            "rho",
+        ),
+    ),
+    "paper_acceleration_control_torque": (
+        True,
+        (
+            "M_f_1",
+            "phi_2",
+            "dphi_2",
+            "ddphi_2",
+        ),
+        None,
+        None,
+        (
+            "Q",
+        ),
+    ),
+    "paper_acceleration_foot_moment": (
+        True,
+        (
+            "varphi",
+        ),
+        None,
+        None,
+        (
+            "M_f",
+        ),
+    ),
+    "paper_acceleration_plant_acceleration": (
+        True,
+        (
+            "varphi",
+            "Q",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "paper_acceleration_rhs": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "phi_2",
+            "dphi_2",
+            "ddphi_2",
+        ),
+        None,
+        None,
+        (
+            "phi_ddot",
+        ),
+    ),
+    "paper_acceleration_rhs_jacobian": (
+        True,
+        (
+            "phi_0",
+            "phi_1",
+            "phi_2",
+            "dphi_2",
+            "ddphi_2",
+        ),
+        "paper_acceleration_rhs_derivatives",
+        None,
+        (
+            "phi_ddot",
+            "d_phi_0",
+            "d_phi_1",
+            "d_phi_2",
+            "d_dphi_2",
+            "d_ddphi_2",
         ),
     ),
     "paper_acceleration_scaled_rhs": (
@@ -306,9 +422,30 @@ FUNCTIONS = {
             "x_ddot",
         ),
     ),
+    "paper_acceleration_scaled_rhs_jacobian": (
+        True,
+        (
+            "x_0",
+            "x_1",
+            "x_2",
+            "v_2",
+            "w_2",
+            "tau",
+        ),
+        "paper_acceleration_scaled_rhs_derivatives",
+        None,
+        (
+            "x_ddot",
+            "d_x_0",
+            "d_x_1",
+            "d_x_2",
+            "d_v_2",
+            "d_w_2",
+            "d_tau",
+        ),
+    ),
 }
 
-MAX_CROSSINGS = 100000
 FREQUENCY_DEGREE = 8
 ELIMINATION_DEGREE = 3
 MAX_FREQUENCIES = 4

@@ -1,9 +1,9 @@
-# generated from templates/model/MODEL_casadi.py.jinja — do not edit
-"""CasADi (SX) functions of the balance model "paper_acceleration" (the paper's model plus acceleration feedback A phi''(t - 2 tau), A = K_a / J_A).
+# generated from derive/codegen/templates/model/MODEL_casadi.py.jinja — do not edit
+"""CasADi (SX) functions of the balance model "paper_acceleration".
 
 Every builder returns a ``casadi.Function``.  Functions of the physical parameters take
 ``p``, a 9-vector in the order of :data:`PARAMETERS` (k_t, mg, l, J_A, k_f, F, P, D, alpha,
-as ``derive.codegen.casadi_backend.pvec``), then ``A``, the acceleration gain K_a/J_A (a
+as ``derive.backends.casadi.pvec``), then ``A``, the acceleration gain K_a/J_A (a
 scalar, ignored unless the model has an acceleration channel), then the scalars named as in
 the C library (paper_acceleration.h).  Complex quantities are split into real and imaginary parts.
 
@@ -13,7 +13,7 @@ The right-hand side of the full nonlinear model in scaled time T = t/tau is
 
 with inputs named ``p``, ``A``, ``x_0``, ``x_1``, ``x_2``, ``v_2``, ``w_2``, ``tau``
 (x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n); the states in the
-order of :data:`STATES`, which is ``derive.generalised.states``) and the one output
+order of :data:`STATES`, which is ``derive.models.derivation.states``) and the one output
 ``x_ddot`` = d^2phi/dT^2 (T), all scalars except ``p``.
 """
 
@@ -43,11 +43,11 @@ STATES = (
 
 
 def derived_parameters() -> ca.Function:
-    """Derived parameters a, b and F_r of the normalised equation.
+    """Derived parameters a, b, r_0 and F_r of the normalised equation.
 
-    Equation: after (7), (23).
+    Equation: after (3), (7), (23).
 
-    Inputs: p, A.  Outputs: a, b, F_r.
+    Inputs: p, A.  Outputs: a, b, r_0, F_r.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -57,18 +57,20 @@ def derived_parameters() -> ca.Function:
     J_A = p[3]
     k_f = p[4]
     F = p[5]
-    # output terms: 2 intermediate terms
+    # output terms: 3 intermediate terms
     u0 = 1/J_A
     u1 = 1/(k_f + k_t)
+    u2 = k_t*u1
     r_a = u0*(-k_t + l*mg)
     r_b = k_t**2*u0*u1
-    r_F_r = F*k_f*k_t*u1
+    r_r_0 = u2
+    r_F_r = F*k_f*u2
     return ca.Function(
         "derived_parameters",
         [p, A],
-        [r_a, r_b, r_F_r],
+        [r_a, r_b, r_r_0, r_F_r],
         ["p", "A"],
-        ["a", "b", "F_r"],
+        ["a", "b", "r_0", "F_r"],
     )
 
 
@@ -116,7 +118,8 @@ def frequency_coefficients() -> ca.Function:
     r_c_3 = 0
     r_c_4 = u6*(8*A*P*c_ab + 2*A*u7 + D**4 - u0*u7 + 6*u0*u8 - u1*u4 - u10*u5 + 6*u10 - u3*u4 - u7 - u9)
     r_c_5 = 0
-    r_c_6 = u6*(4*A*P*u10 + 2*A*P*u7 + 2*A*c_ab*u7 - P**3*u2 + 4*c_ab**3 - c_ab*u11 - u1*u8 - 2*u10*u4 - u12 - u4*u7 + 2*u4*u8)
+    r_c_6 = (u6*(4*A*P*u10 + 2*A*P*u7 + 2*A*c_ab*u7 - P**3*u2 + 4*c_ab**3 - c_ab*u11 - u1*u8 - 2*u10*u4 - u12 - u4*u7
+        + 2*u4*u8))
     r_c_7 = 0
     r_c_8 = u6*(P**4 + c_ab**4 - c_ab*u12 - u10*u7 - u10*u9 - u7*u8)
     return ca.Function(
@@ -255,7 +258,8 @@ def characteristic_function() -> ca.Function:
 
 
 def characteristic_on_axis() -> ca.Function:
-    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the Jacobian of Newton's method on D = 0).
+    """D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+    Jacobian of Newton's method on D = 0).
 
     Equation: analogue of (8), (10), (11).
 
@@ -466,9 +470,10 @@ def d_subdivision() -> ca.Function:
 
 
 def hopf_coefficients() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on the model's equation).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+    the model's equation).
 
-    Equation: analogue of (33).
+    Equation: analogue of (32), (33).
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -486,366 +491,341 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 355 intermediate terms
-    u0 = J_A*k_f
-    u1 = k_t**2
-    u2 = tau_c**3
-    u3 = u1*u2
-    u4 = u0*u3
-    u5 = omega_c*tau_c
-    u6 = ca.sin(u5)
-    u7 = k_f**2
-    u8 = tau_c**2
-    u9 = J_A*u8
-    u10 = u7*u9
-    u11 = u1*u9
-    u12 = 2*k_t
-    u13 = u12*u8
-    u14 = u0*u13
-    u15 = u10*u6 + u11*u6 + u14*u6
-    u16 = ca.cos(u5)
-    u17 = u10*u16 + u11*u16 + u14*u16
-    u18 = 1/(u15**2 + u17**2)
-    u19 = F*u18
-    u20 = 4*u15*u19
-    u21 = J_A*k_t
-    u22 = u2*u7
-    u23 = u21*u22
-    u24 = P*k_t
-    u25 = 2*u5
-    u26 = ca.sin(u25)
-    u27 = u10*u26 + u11*u26 + u14*u26
-    u28 = ca.cos(u25)
-    u29 = u28*u7
-    u30 = u0*u28
-    u31 = u11*u28 + u13*u30 + u29*u9
-    u32 = 1/(u27**2 + u31**2)
-    u33 = u0*u32
-    u34 = u27*u33
-    u35 = 8*u2
-    u36 = J_A*u32
-    u37 = u27*u36
-    u38 = 4*P*u37
-    u39 = 6*u0
-    u40 = D*omega_c
-    u41 = k_t*u40
-    u42 = u2*u32*u39*u41
-    u43 = u31*u36
-    u44 = D*u43
-    u45 = u22*u44
-    u46 = 3*omega_c
-    u47 = u3*u44
-    u48 = 4*u2
-    u49 = u34*u48
-    u50 = omega_c**2
-    u51 = A*u50
-    u52 = k_t*u51
-    u53 = A*u37
-    u54 = 2*u50
-    u55 = u53*u54
-    u56 = J_A**2
-    u57 = tau_c**5*u56
-    u58 = 2*u57
-    u59 = k_t**4
-    u60 = k_f*u59
-    u61 = u58*u60
-    u62 = k_f**4
-    u63 = tau_c**4
-    u64 = u56*u63
-    u65 = u62*u64
-    u66 = u59*u64
-    u67 = k_t**3
-    u68 = k_f*u67
-    u69 = 4*u64
-    u70 = u6*u69
-    u71 = k_f**3
-    u72 = k_t*u71
-    u73 = 6*u64
-    u74 = u1*u7
-    u75 = u73*u74
-    u76 = u6*u65 + u6*u66 + u6*u75 + u68*u70 + u70*u72
-    u77 = u16*u69
-    u78 = u16*u65 + u16*u66 + u16*u75 + u68*u77 + u72*u77
-    u79 = F/(u76**2 + u78**2)
-    u80 = u76*u79
-    u81 = u12*u62
-    u82 = u57*u80
-    u83 = u67*u7
-    u84 = 6*u82
-    u85 = u1*u71
-    u86 = P*u62
-    u87 = u26*u69
-    u88 = u26*u65 + u26*u66 + u26*u75 + u68*u87 + u72*u87
-    u89 = u28*u62
-    u90 = u28*u69
-    u91 = u1*u29
-    u92 = u28*u66 + u64*u89 + u68*u90 + u72*u90 + u73*u91
-    u93 = 1/(u88**2 + u92**2)
-    u94 = u58*u93
-    u95 = u88*u94
-    u96 = P*u59
-    u97 = u92*u94
-    u98 = u62*u97
-    u99 = u40*u59
-    u100 = P*u68
-    u101 = u57*u93
-    u102 = u101*u88
-    u103 = 8*u102
-    u104 = P*u72
-    u105 = u101*u92
-    u106 = 8*u105
-    u107 = u106*u40
-    u108 = u62*u95
-    u109 = u51*u59
-    u110 = 12*P
-    u111 = u110*u74
-    u112 = u103*u51
-    u113 = 12*u74
-    u114 = u113*u40
-    u115 = u113*u51
-    u116 = -u100*u103 - u102*u111 + u102*u115 - u103*u104 + u105*u114 + u107*u68 + u107*u72 + u108*u51 + u109*u95 + u112*u68 + u112*u72 + u20*u23 + u20*u4 + u22*u38 - u22*u55 + u24*u34*u35 + u3*u38 - u3*u55 - u31*u42 + u40*u98 - u45*u46 - u46*u47 - u49*u52 - u61*u80 - u81*u82 - u83*u84 - u84*u85 - u86*u95 - u95*u96 + u97*u99
-    u117 = u17*u19
-    u118 = u1*u63
-    u119 = u63*u7
-    u120 = u31*u33
-    u121 = D*u120
-    u122 = u12*u2
-    u123 = u120*u24
-    u124 = 4*u63
-    u125 = P*u43
-    u126 = 2*u119
-    u127 = 2*u118
-    u128 = k_t*omega_c
-    u129 = D*u34
-    u130 = u124*u128
-    u131 = 2*omega_c*u53
-    u132 = D*u37
-    u133 = omega_c*u132
-    u134 = u124*u52
-    u135 = u126*u50
-    u136 = A*u43
-    u137 = u127*u50
-    u138 = A*u128*u49 - u0*u117*u118 - u117*u119*u21 + u120*u134 + u121*u122 - u123*u124 - u125*u126 - u125*u127 - u126*u133 - u127*u133 - u129*u130 + u131*u22 + u131*u3 + u135*u136 + u136*u137 + u45 + u47
-    u139 = u132*u22
-    u140 = u132*u3
-    u141 = omega_c*u44
-    u142 = 4*A*J_A*k_f*k_t*omega_c*u2*u31*u32 + 2*A*J_A*omega_c*u1*u2*u31*u32 + 2*A*J_A*omega_c*u2*u31*u32*u7 + F*J_A*k_f*u1*u15*u18*u63 + F*J_A*k_t*u15*u18*u63*u7 + 4*J_A*P*k_f*k_t*u27*u32*u63 + 2*J_A*P*u1*u27*u32*u63 + 2*J_A*P*u27*u32*u63*u7 + 2*omega_c*tau_c - u121*u130 - u122*u129 - u126*u141 - u127*u141 - u134*u34 - u135*u53 - u137*u53 - u139 - u140
-    u143 = 1/(u138**2 + u142**2)
-    u144 = u142*u143
-    u145 = 1/(u0 + u21)
-    u146 = k_f*tau_c*u145
-    u147 = l*mg
-    u148 = 4*u117
-    u149 = 4*u125
-    u150 = u136*u54
-    u151 = u78*u79
-    u152 = u151*u57
-    u153 = 6*u152
-    u154 = u103*u40
-    u155 = u106*u51
-    u156 = tau_c*u12*u145*u147 + u100*u106 + u102*u114 + u104*u106 + u105*u111 - u105*u115 + u108*u40 - u109*u97 - u12*u146 + u120*u48*u52 - u123*u35 - u139*u46 - u140*u46 + 2*u146*u147 - u148*u23 - u148*u4 - u149*u22 - u149*u3 + u150*u22 + u150*u3 + u151*u61 + u152*u81 + u153*u83 + u153*u85 + u154*u68 + u154*u72 - u155*u68 - u155*u72 - u27*u42 - u51*u98 + u86*u97 + u95*u99 + u96*u97
-    u157 = u138*u143
-    u158 = J_A**3*tau_c**8
-    u159 = 6*u158
-    u160 = u159*u59
-    u161 = F**2
-    u162 = 6*u62
-    u163 = alpha**2*tau_c**6
-    u164 = J_A*u163
-    u165 = u162*u164
-    u166 = 6*u164
-    u167 = u166*u59
-    u168 = 24*u163
-    u169 = u168*u67
-    u170 = u0*u169
-    u171 = u168*u21*u71
-    u172 = 36*u164
-    u173 = u172*u74
-    u174 = u161/(u165 + u167 + u170 + u171 + u173)
-    u175 = u174*u7
-    u176 = u160*u175
-    u177 = u158*u67*u71
-    u178 = u174*u177
-    u179 = 12*u178
-    u180 = u158*u162
-    u181 = u1*u174*u180
-    u182 = 12*u158
-    u183 = u182*u60
-    u184 = u165*u6 + u167*u6 + u170*u6 + u171*u6 + u173*u6
-    u185 = u16*u165 + u16*u167 + u16*u170 + u16*u171 + u16*u173
-    u186 = 1/(u184**2 + u185**2)
-    u187 = P**2
-    u188 = F*u187
-    u189 = u186*u188
-    u190 = u184*u189
-    u191 = u187*u62
-    u192 = k_t*u182
-    u193 = u191*u192
-    u194 = F*u186
-    u195 = u184*u194
-    u196 = u160*u71
-    u197 = F**3*u186
-    u198 = u184*u197
-    u199 = u180*u67
-    u200 = u158*u83
-    u201 = 36*u200
-    u202 = u158*u85
-    u203 = 36*u202
-    u204 = k_f*u96
-    u205 = u204*u51
-    u206 = 24*u158
-    u207 = u195*u206
-    u208 = u52*u86
-    u209 = omega_c**4
-    u210 = A**2
-    u211 = u209*u210
-    u212 = u195*u211
-    u213 = u192*u62
-    u214 = D**2
-    u215 = u214*u50
-    u216 = u195*u215
-    u217 = P*u51
-    u218 = 72*u217
-    u219 = u195*u218
-    u220 = u165*u26 + u167*u26 + u170*u26 + u171*u26 + u173*u26
-    u221 = u166*u89 + u167*u28 + u169*u30 + u171*u28 + u172*u91
-    u222 = 1/(u220**2 + u221**2)
-    u223 = P**3*u222
-    u224 = u220*u223
-    u225 = u158*u224
-    u226 = 24*u225
-    u227 = u180*u222
-    u228 = u221*u227
-    u229 = u187*u40
-    u230 = u160*u222
-    u231 = u221*u230
-    u232 = k_f*u160
-    u233 = 3*u5
-    u234 = ca.sin(u233)
-    u235 = u165*u234 + u167*u234 + u170*u234 + u171*u234 + u173*u234
-    u236 = ca.cos(u233)
-    u237 = u165*u236 + u167*u236 + u170*u236 + u171*u236 + u173*u236
-    u238 = 1/(u235**2 + u237**2)
-    u239 = u188*u238
-    u240 = u235*u239
-    u241 = k_t*u180
-    u242 = F*u238
-    u243 = u237*u242
-    u244 = u182*u243
-    u245 = u204*u40
-    u246 = u41*u86
-    u247 = A**3*omega_c**6
-    u248 = u220*u227
-    u249 = u230*u247
-    u250 = omega_c**3
-    u251 = D**3*u250
-    u252 = u230*u251
-    u253 = 36*u74
-    u254 = u221*u222
-    u255 = u158*u254
-    u256 = 12*u255
-    u257 = u256*u86
-    u258 = A*D*u250
-    u259 = u258*u96
-    u260 = u255*u68
-    u261 = 24*u260
-    u262 = u255*u72
-    u263 = 24*u262
-    u264 = A*u209
-    u265 = u214*u264
-    u266 = u220*u230
-    u267 = u191*u51
-    u268 = u220*u222
-    u269 = u158*u268
-    u270 = 18*u269
-    u271 = u109*u187
-    u272 = D*omega_c**5*u210
-    u273 = u211*u270
-    u274 = 24*u247
-    u275 = u269*u68
-    u276 = u269*u72
-    u277 = P*u50
-    u278 = u214*u277
-    u279 = u159*u96
-    u280 = u215*u279
-    u281 = 24*u251
-    u282 = u281*u68
-    u283 = 18*u200
-    u284 = 18*u202
-    u285 = u161*u7
-    u286 = u285*u96
-    u287 = u182*u268
-    u288 = 24*u161*u177
-    u289 = P*u288
-    u290 = u1*u161
-    u291 = u287*u86
-    u292 = u243*u258
-    u293 = u100*u255
-    u294 = 48*u258
-    u295 = u104*u255
-    u296 = u235*u242
-    u297 = u182*u296
-    u298 = P*u40
-    u299 = u243*u298
-    u300 = 24*u265
-    u301 = u187*u51
-    u302 = 72*u301
-    u303 = u211*u296
-    u304 = 72*u211
-    u305 = u269*u304
-    u306 = u285*u99
-    u307 = u288*u40
-    u308 = u290*u62
-    u309 = u308*u40
-    u310 = u253*u255
-    u311 = u215*u296
-    u312 = 24*u215
-    u313 = u269*u312
-    u314 = u253*u269
-    u315 = P*u255
-    u316 = 72*u258*u74
-    u317 = u201*u296
-    u318 = u203*u296
-    u319 = u109*u285
-    u320 = u288*u51
-    u321 = u308*u51
-    u322 = 108*u74
-    u323 = u211*u322
-    u324 = P*u269
-    u325 = -u100*u305 - u100*u313 - u104*u305 - u104*u313 - u160*u224 - u176*u40 - u179*u40 - u180*u224 - u181*u40 - u183*u190 - u183*u212 - u183*u216 - u183*u292 - u190*u201 - u190*u203 - u193*u195 - u196*u198 - u198*u199 + u200*u219 - u201*u212 - u201*u216 - u201*u292 + u201*u299 + u202*u219 - u203*u212 - u203*u216 - u203*u292 + u203*u299 + u205*u207 + u205*u297 + u207*u208 + u208*u297 - u212*u213 - u213*u216 - u213*u292 + u217*u317 + u217*u318 + u220*u249 + u221*u252 - u225*u253 - u226*u68 - u226*u72 + u228*u229 + u228*u251 + u228*u272 + u229*u231 + u229*u261 + u229*u263 + u229*u310 + u231*u272 - u232*u240 - u232*u303 + u232*u311 - u240*u241 - u240*u283 - u240*u284 - u241*u303 + u241*u311 + u244*u245 + u244*u246 + u247*u248 + u247*u314 + u248*u265 - u248*u278 + u251*u310 + u254*u307 + u255*u282 - u256*u259 + u256*u306 + u256*u309 - u257*u258 + u261*u272 + u262*u281 + u263*u272 + u265*u266 + u265*u314 + u267*u270 - u268*u280 - u268*u289 + u268*u320 + u269*u301*u322 + u270*u271 + u272*u310 - u273*u86 - u273*u96 + u274*u275 + u274*u276 + u275*u300 + u275*u302 + u276*u300 + u276*u302 - u278*u314 - u283*u303 + u283*u311 - u284*u303 + u284*u311 - u286*u287 + u287*u319 + u287*u321 - u290*u291 - u293*u294 - u294*u295 - u315*u316 - u323*u324
-    u326 = 3*u147*u8/(6*u21 + u39)
-    u327 = u185*u189
-    u328 = u185*u194
-    u329 = u185*u197
-    u330 = 36*u327
-    u331 = u206*u328
-    u332 = u183*u328
-    u333 = u211*u328
-    u334 = u215*u328
-    u335 = u218*u328
-    u336 = u221*u223
-    u337 = u158*u336
-    u338 = 24*u337
-    u339 = u237*u239
-    u340 = 24*u275
-    u341 = 24*u276
-    u342 = u214*u228
-    u343 = 18*u255
-    u344 = u211*u343
-    u345 = u247*u255
-    u346 = 24*u345
-    u347 = 18*u339
-    u348 = u258*u296
-    u349 = u269*u294
-    u350 = u255*u301
-    u351 = u211*u243
-    u352 = u215*u243
-    u353 = u217*u243
-    u354 = P*u181 - k_f*u326 - k_t*u326 - u100*u349 - u104*u349 + u110*u178 + u160*u336 + u175*u279 - u176*u51 - u179*u51 + u180*u336 - u181*u51 + u183*u327 - u183*u348 + u193*u328 + u196*u329 + u199*u329 + u200*u330 - u200*u335 + u200*u347 + u201*u333 + u201*u334 - u201*u348 - u201*u353 + u202*u330 - u202*u335 + u202*u347 + u203*u333 + u203*u334 - u203*u348 - u203*u353 - u205*u244 - u205*u331 - u208*u244 - u208*u331 + u211*u332 + u213*u333 + u213*u334 - u213*u348 + u215*u332 + u220*u252 - u221*u249 - u228*u247 + u229*u248 + u229*u266 + u229*u314 + u229*u340 + u229*u341 - u231*u265 + u232*u339 + u232*u351 - u232*u352 + u241*u339 + u241*u351 - u241*u352 + u245*u297 + u246*u297 + u248*u251 + u248*u272 + u251*u314 + u253*u337 - u253*u345 + u254*u280 + u254*u289 - u254*u320 + u256*u286 - u256*u319 - u256*u321 + u257*u290 - u258*u291 - u259*u287 - u260*u300 - u262*u300 - u262*u302 - u264*u342 - u265*u310 + u266*u272 - u267*u343 + u268*u307 + u269*u282 - u271*u343 + u272*u314 + u272*u340 + u272*u341 + u276*u281 + u277*u342 + u278*u310 + u283*u351 - u283*u352 + u284*u351 - u284*u352 + u287*u306 + u287*u309 + u293*u304 + u293*u312 + u295*u304 + u295*u312 + u298*u317 + u298*u318 + u315*u323 - u316*u324 - u322*u350 + u338*u68 + u338*u72 + u344*u86 + u344*u96 - u346*u68 - u346*u72 - 72*u350*u68
-    r_re_gamma = u116*u144 + u156*u157
-    r_im_gamma = u116*u157 - u144*u156
-    r_re_delta = u144*u325 + u157*u354
-    r_im_delta = -u144*u354 + u157*u325
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    t0_2 = 3*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    cos_3Omega = ca.cos(t0_2)
+    sin_3Omega = ca.sin(t0_2)
+    # coefficient of R'(T_1) in the secular terms (31): 41 intermediate terms
+    t1_0 = D*tau_c
+    t1_1 = k_f**2
+    t1_2 = k_t**2
+    t1_3 = k_f*k_t
+    t1_4 = 2*t1_3
+    t1_5 = 1/(t1_1 + t1_2 + t1_4)
+    t1_6 = cos_2Omega*t1_5
+    t1_7 = t1_1*t1_6
+    t1_8 = t1_0*t1_2
+    t1_9 = t1_0*t1_4
+    t1_10 = sin_2Omega*t1_5
+    t1_11 = omega_c*t1_10
+    t1_12 = 4*t1_3
+    t1_13 = t1_12*tau_c
+    t1_14 = t1_1*t1_10
+    t1_15 = 2*omega_c
+    t1_16 = t1_15*tau_c
+    t1_17 = A*t1_16
+    t1_18 = t1_17*t1_2
+    t1_19 = tau_c**2
+    t1_20 = P*t1_19
+    t1_21 = t1_12*t1_20
+    t1_22 = 2*t1_20
+    t1_23 = t1_2*t1_22
+    t1_24 = t1_12*t1_19
+    t1_25 = D*t1_24
+    t1_26 = D*t1_15
+    t1_27 = t1_14*t1_19
+    t1_28 = t1_19*t1_2
+    t1_29 = t1_10*t1_28
+    t1_30 = F*t1_5
+    t1_31 = cos_1Omega*t1_30
+    t1_32 = k_f*t1_28
+    t1_33 = k_t*t1_1*t1_19
+    t1_34 = A*t1_6
+    t1_35 = omega_c**2
+    t1_36 = t1_24*t1_35
+    t1_37 = t1_19*t1_7
+    t1_38 = 2*A*t1_35
+    t1_39 = t1_28*t1_6
+    t1_40 = sin_1Omega*t1_30
+    rdot_re = (A*t1_11*t1_13 + t1_0*t1_7 + t1_10*t1_18 - t1_11*t1_25 + t1_14*t1_17 - t1_21*t1_6 - t1_22*t1_7
+        - t1_23*t1_6 - t1_26*t1_27 - t1_26*t1_29 - t1_31*t1_32 - t1_31*t1_33 + t1_34*t1_36 + t1_37*t1_38 + t1_38*t1_39
+        + t1_6*t1_8 + t1_6*t1_9)
+    rdot_im = (-A*t1_10*t1_36 + omega_c*t1_13*t1_34 - omega_c*t1_25*t1_6 - t1_0*t1_14 + t1_10*t1_21 + t1_10*t1_23
+        - t1_10*t1_8 - t1_10*t1_9 + t1_14*t1_22 + t1_16 + t1_17*t1_7 + t1_18*t1_6 - t1_26*t1_37 - t1_26*t1_39
+        - t1_27*t1_38 - t1_29*t1_38 + t1_32*t1_40 + t1_33*t1_40)
+    # coefficient of mu_1 R (the linear part): 50 intermediate terms
+    t2_0 = 1/(J_A*k_f + J_A*k_t)
+    t2_1 = 2*k_f
+    t2_2 = l*mg*t2_0*tau_c
+    t2_3 = k_f**2
+    t2_4 = k_t**2
+    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
+    t2_6 = omega_c**2
+    t2_7 = A*t2_6
+    t2_8 = cos_2Omega*t2_7
+    t2_9 = 4*t2_5
+    t2_10 = k_f*tau_c
+    t2_11 = t2_3*tau_c
+    t2_12 = 2*t2_8
+    t2_13 = t2_4*tau_c
+    t2_14 = P*tau_c
+    t2_15 = cos_2Omega*t2_14
+    t2_16 = k_f**4
+    t2_17 = k_t**4
+    t2_18 = k_t**3
+    t2_19 = k_f*t2_18
+    t2_20 = k_f**3
+    t2_21 = k_t*t2_20
+    t2_22 = t2_3*t2_4
+    t2_23 = 1/(t2_16 + t2_17 + 4*t2_19 + 4*t2_21 + 6*t2_22)
+    t2_24 = 2*t2_23
+    t2_25 = t2_16*t2_24
+    t2_26 = t2_17*t2_24
+    t2_27 = t2_25*tau_c
+    t2_28 = D*omega_c
+    t2_29 = sin_2Omega*t2_28
+    t2_30 = t2_26*tau_c
+    t2_31 = F*cos_1Omega
+    t2_32 = t2_23*t2_31
+    t2_33 = t2_15*t2_23
+    t2_34 = 8*t2_33
+    t2_35 = t2_23*tau_c
+    t2_36 = t2_29*t2_35
+    t2_37 = 8*t2_36
+    t2_38 = 6*t2_32
+    t2_39 = 12*t2_22
+    t2_40 = sin_2Omega*t2_14
+    t2_41 = t2_3*t2_9
+    t2_42 = t2_4*t2_9
+    t2_43 = F*sin_1Omega
+    t2_44 = cos_2Omega*t2_28
+    t2_45 = 8*t2_35
+    t2_46 = t2_44*t2_45
+    t2_47 = sin_2Omega*t2_7
+    t2_48 = t2_45*t2_47
+    t2_49 = t2_35*t2_39
+    mu_re = (8*A*cos_2Omega*k_f*t2_18*t2_23*t2_6*tau_c + 8*A*cos_2Omega*k_t*t2_20*t2_23*t2_6*tau_c
+        + 2*A*cos_2Omega*t2_16*t2_23*t2_6*tau_c + 2*A*cos_2Omega*t2_17*t2_23*t2_6*tau_c
+        + 12*A*cos_2Omega*t2_23*t2_3*t2_4*t2_6*tau_c + 6*D*k_f*k_t*omega_c*sin_2Omega*t2_5*tau_c
+        + 3*D*omega_c*sin_2Omega*t2_3*t2_5*tau_c + 3*D*omega_c*sin_2Omega*t2_4*t2_5*tau_c
+        + 4*F*cos_1Omega*k_f*t2_4*t2_5*tau_c + 4*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 8*P*cos_2Omega*k_f*k_t*t2_5*tau_c
+        + 4*P*cos_2Omega*t2_3*t2_5*tau_c + 4*P*cos_2Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - k_t*t2_10*t2_8*t2_9
+        - 2*k_t*t2_2 - k_t*t2_27*t2_31 - t2_1*t2_17*t2_32*tau_c - t2_1*t2_2 - t2_11*t2_12*t2_5 - t2_11*t2_18*t2_38
+        - t2_12*t2_13*t2_5 - t2_13*t2_20*t2_38 - t2_15*t2_25 - t2_15*t2_26 - t2_19*t2_34 - t2_19*t2_37 - t2_21*t2_34
+        - t2_21*t2_37 - t2_27*t2_29 - t2_29*t2_30 - t2_33*t2_39 - t2_36*t2_39)
+    mu_im = (4*A*k_f*k_t*sin_2Omega*t2_5*t2_6*tau_c + 2*A*sin_2Omega*t2_3*t2_5*t2_6*tau_c
+        + 2*A*sin_2Omega*t2_4*t2_5*t2_6*tau_c + 6*D*cos_2Omega*k_f*k_t*omega_c*t2_5*tau_c
+        + 3*D*cos_2Omega*omega_c*t2_3*t2_5*tau_c + 3*D*cos_2Omega*omega_c*t2_4*t2_5*tau_c
+        + 2*F*k_f*sin_1Omega*t2_17*t2_23*tau_c + 2*F*k_t*sin_1Omega*t2_16*t2_23*tau_c
+        + 6*F*sin_1Omega*t2_18*t2_23*t2_3*tau_c + 6*F*sin_1Omega*t2_20*t2_23*t2_4*tau_c
+        + 8*P*k_f*sin_2Omega*t2_18*t2_23*tau_c + 8*P*k_t*sin_2Omega*t2_20*t2_23*tau_c + 2*P*sin_2Omega*t2_16*t2_23*tau_c
+        + 2*P*sin_2Omega*t2_17*t2_23*tau_c + 12*P*sin_2Omega*t2_23*t2_3*t2_4*tau_c - 8*k_f*k_t*t2_40*t2_5
+        - k_t*t2_41*t2_43*tau_c - t2_10*t2_42*t2_43 - t2_19*t2_46 - t2_19*t2_48 - t2_21*t2_46 - t2_21*t2_48
+        - t2_27*t2_44 - t2_27*t2_47 - t2_30*t2_44 - t2_30*t2_47 - t2_40*t2_41 - t2_40*t2_42 - t2_44*t2_49 - t2_47*t2_49)
+    # coefficient of R^2 conj(R) (the cubic form): 133 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 2*J_A
+    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
+    t3_3 = k_f**4
+    t3_4 = P**3
+    t3_5 = J_A**2
+    t3_6 = alpha**2
+    t3_7 = k_t**4
+    t3_8 = 4*t3_6
+    t3_9 = k_t**3
+    t3_10 = k_f*t3_9
+    t3_11 = k_f**3
+    t3_12 = k_t*t3_11
+    t3_13 = k_t**2
+    t3_14 = k_f**2
+    t3_15 = 6*t3_14
+    t3_16 = t3_13*t3_15
+    t3_17 = 1/(t3_10*t3_8 + t3_12*t3_8 + t3_16*t3_6 + t3_3*t3_6 + t3_6*t3_7)
+    t3_18 = t3_17*t3_5
+    t3_19 = t3_0*t3_18
+    t3_20 = cos_2Omega*t3_19*t3_4
+    t3_21 = 4*t3_20
+    t3_22 = t3_19*t3_3
+    t3_23 = sin_2Omega*t3_22
+    t3_24 = D*t3_23
+    t3_25 = P**2
+    t3_26 = omega_c*t3_25
+    t3_27 = t3_19*t3_7
+    t3_28 = sin_2Omega*t3_27
+    t3_29 = D*t3_28
+    t3_30 = F*t3_25
+    t3_31 = t3_18*t3_30
+    t3_32 = cos_3Omega*t3_31
+    t3_33 = k_f*t3_0*t3_7
+    t3_34 = k_t*t3_0*t3_3
+    t3_35 = omega_c**3
+    t3_36 = D**3*t3_35
+    t3_37 = F**2
+    t3_38 = P*t3_37
+    t3_39 = t3_14*t3_27
+    t3_40 = t3_13*t3_22
+    t3_41 = F**3
+    t3_42 = cos_1Omega*t3_41
+    t3_43 = 2*t3_31
+    t3_44 = cos_1Omega*t3_33
+    t3_45 = F*t3_18
+    t3_46 = sin_3Omega*t3_45
+    t3_47 = t3_33*t3_46
+    t3_48 = D*omega_c
+    t3_49 = 2*P*t3_48
+    t3_50 = t3_34*t3_46
+    t3_51 = A**3
+    t3_52 = omega_c**6
+    t3_53 = 2*t3_38
+    t3_54 = t3_19*t3_9
+    t3_55 = t3_11*t3_54
+    t3_56 = A**2
+    t3_57 = omega_c**5*t3_56
+    t3_58 = D**2
+    t3_59 = cos_2Omega*t3_22
+    t3_60 = omega_c**2
+    t3_61 = P*t3_60
+    t3_62 = cos_2Omega*t3_27
+    t3_63 = D*t3_26
+    t3_64 = t3_10*t3_19
+    t3_65 = 4*sin_2Omega
+    t3_66 = t3_64*t3_65
+    t3_67 = t3_12*t3_19
+    t3_68 = t3_65*t3_67
+    t3_69 = omega_c**4
+    t3_70 = t3_56*t3_69
+    t3_71 = P*t3_70
+    t3_72 = sin_2Omega*t3_36
+    t3_73 = 4*t3_72
+    t3_74 = cos_1Omega*t3_30
+    t3_75 = t3_15*t3_54
+    t3_76 = t3_13*t3_19
+    t3_77 = t3_11*t3_76
+    t3_78 = 6*t3_77
+    t3_79 = t3_14*t3_54
+    t3_80 = 3*cos_3Omega*t3_30
+    t3_81 = t3_14*t3_62
+    t3_82 = 4*cos_2Omega
+    t3_83 = t3_13*t3_59
+    t3_84 = cos_3Omega*t3_45
+    t3_85 = t3_33*t3_84
+    t3_86 = t3_34*t3_84
+    t3_87 = F*sin_3Omega
+    t3_88 = t3_75*t3_87
+    t3_89 = P*t3_48
+    t3_90 = t3_78*t3_87
+    t3_91 = D*t3_57
+    t3_92 = 2*t3_45
+    t3_93 = t3_44*t3_92
+    t3_94 = cos_1Omega*t3_34
+    t3_95 = cos_2Omega*t3_71
+    t3_96 = 12*t3_95
+    t3_97 = t3_37*t3_39
+    t3_98 = 2*sin_2Omega
+    t3_99 = t3_37*t3_55
+    t3_100 = t3_48*t3_99
+    t3_101 = t3_37*t3_40
+    t3_102 = t3_16*t3_19
+    t3_103 = sin_2Omega*t3_102
+    t3_104 = t3_58*t3_60
+    t3_105 = t3_58*t3_61
+    t3_106 = t3_105*t3_82
+    t3_107 = F*cos_1Omega
+    t3_108 = t3_107*t3_70
+    t3_109 = 3*F
+    t3_110 = cos_3Omega*t3_109*t3_70
+    t3_111 = 18*t3_14*t3_76
+    t3_112 = t3_104*t3_107
+    t3_113 = cos_2Omega*t3_102
+    t3_114 = t3_51*t3_52
+    t3_115 = A*t3_58*t3_69
+    t3_116 = t3_64*t3_82
+    t3_117 = t3_67*t3_82
+    t3_118 = A*t3_60
+    t3_119 = t3_118*t3_25
+    t3_120 = 3*t3_119
+    t3_121 = sin_2Omega*t3_114
+    t3_122 = 4*t3_121
+    t3_123 = t3_36*t3_82
+    t3_124 = t3_104*t3_46
+    t3_125 = P*t3_118
+    t3_126 = 4*t3_125*t3_45
+    t3_127 = 2*P*t3_118
+    t3_128 = F*cos_3Omega*t3_89
+    t3_129 = sin_2Omega*t3_119
+    t3_130 = 2*t3_37*t3_48
+    t3_131 = 12*F*sin_1Omega*t3_125
+    t3_132 = sin_3Omega*t3_104*t3_109
+    cubic_re = (2*A*D*F*k_f*sin_3Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*A*D*F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 6*A*D*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5 + 6*A*D*F*sin_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9
+        + 8*A*D*P*k_f*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_9 + 8*A*D*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_35*t3_5
+        + 12*A*D*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2*A*D*P*sin_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 2*A*D*P*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 4*A*F*P*cos_1Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
+        + 4*A*F*P*cos_1Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 12*A*F*P*cos_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
+        + 12*A*F*P*cos_1Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9 + 2*A*F*P*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
+        + 2*A*F*P*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 6*A*F*P*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
+        + 6*A*F*P*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9 + 12*A*cos_2Omega*k_f*t3_0*t3_17*t3_25*t3_5*t3_60*t3_9
+        + 4*A*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_69*t3_9 + 12*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_25*t3_5*t3_60
+        + 4*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_58*t3_69 + 4*A*cos_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
+        + 18*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_25*t3_5*t3_60
+        + 6*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_69 + 2*A*cos_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60
+        + 2*A*cos_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7 + 3*A*cos_2Omega*t3_0*t3_17*t3_25*t3_3*t3_5*t3_60
+        + 3*A*cos_2Omega*t3_0*t3_17*t3_25*t3_5*t3_60*t3_7 + A*cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_69
+        + A*cos_2Omega*t3_0*t3_17*t3_5*t3_58*t3_69*t3_7 + 2*A*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
+        + A*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60 + A*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7
+        + F*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
+        + 3*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60 + 3*F*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9
+        - cos_1Omega*t3_34*t3_43 + 4*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_51*t3_52*t3_9
+        + 4*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_51*t3_52 + 6*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_51*t3_52
+        + cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_51*t3_52 + cos_2Omega*t3_0*t3_17*t3_5*t3_51*t3_52*t3_7 + k_f*l*mg*t3_0*t3_2
+        + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_100*t3_65 - t3_101*t3_48*t3_98 - t3_102*t3_72 - t3_103*t3_63
+        - t3_103*t3_91 - t3_104*t3_92*t3_94 - t3_104*t3_93 - t3_105*t3_113 - t3_106*t3_64 - t3_106*t3_67 - t3_108*t3_75
+        - t3_108*t3_78 - t3_11*t3_27*t3_42 - t3_110*t3_77 - t3_110*t3_79 - t3_111*t3_95 - t3_112*t3_75 - t3_112*t3_78
+        - t3_12*t3_21 - t3_16*t3_20 - t3_20*t3_3 - t3_20*t3_7 - t3_22*t3_42*t3_9 - t3_23*t3_36 - t3_24*t3_26
+        - t3_24*t3_57 - t3_26*t3_29 - t3_28*t3_36 - t3_29*t3_57 - t3_32*t3_33 - t3_32*t3_34 - t3_38*t3_39 - t3_38*t3_40
+        - t3_38*t3_55*t3_82 - t3_43*t3_44 - t3_47*t3_49 - t3_48*t3_97*t3_98 - t3_49*t3_50 - t3_53*t3_55 - t3_53*t3_81
+        - t3_53*t3_83 - t3_58*t3_59*t3_61 - t3_58*t3_61*t3_62 - 3*t3_59*t3_71 - 3*t3_62*t3_71 - t3_63*t3_66
+        - t3_63*t3_68 - t3_64*t3_73 - t3_64*t3_96 - t3_66*t3_91 - t3_67*t3_73 - t3_67*t3_96 - t3_68*t3_91 - t3_70*t3_85
+        - t3_70*t3_86 - t3_70*t3_92*t3_94 - t3_70*t3_93 - t3_74*t3_75 - t3_74*t3_78 - t3_77*t3_80 - t3_79*t3_80
+        - t3_88*t3_89 - t3_89*t3_90)
+    cubic_im = (2*A*D*F*cos_3Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*A*D*F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 6*A*D*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5 + 6*A*D*F*cos_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9
+        + 8*A*D*P*cos_2Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_9 + 8*A*D*P*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_35*t3_5
+        + 12*A*D*P*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2*A*D*P*cos_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
+        + 2*A*D*P*cos_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*D*omega_c*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9
+        + D*omega_c*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5 + D*omega_c*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7
+        + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_25*t3_5*t3_7 + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
+        + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*k_f*sin_3Omega*t3_0*t3_17*t3_25*t3_5*t3_7
+        + F*k_f*sin_3Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7 + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_25*t3_3*t3_5
+        + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69 + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
+        + F*k_t*sin_3Omega*t3_0*t3_17*t3_25*t3_3*t3_5 + F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
+        + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5 + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69
+        + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60 + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9
+        + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9 + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9
+        + 3*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5 + 3*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69
+        + 3*F*sin_3Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9 + 3*F*sin_3Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9
+        + 12*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_9 + 4*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_9
+        + 12*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_56*t3_69 + 4*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_58*t3_60
+        + 4*P*sin_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9 + 18*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_56*t3_69
+        + 6*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_60 + 2*P*sin_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5
+        + 2*P*sin_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7 + 3*P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
+        + P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60 + 3*P*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
+        + P*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + 4*k_f*sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_9
+        + 4*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_4*t3_5 + sin_1Omega*t3_0*t3_11*t3_17*t3_41*t3_5*t3_7
+        + sin_1Omega*t3_0*t3_17*t3_3*t3_41*t3_5*t3_9 - sin_1Omega*t3_126*t3_33 - sin_1Omega*t3_126*t3_34
+        + 6*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_4*t3_5 + sin_2Omega*t3_0*t3_17*t3_3*t3_4*t3_5
+        + sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_7 - t3_100*t3_82 - t3_101*t3_118*t3_98 - t3_102*t3_121 - t3_103*t3_115
+        - t3_111*t3_129 - t3_113*t3_36 - t3_113*t3_63 - t3_113*t3_91 - t3_114*t3_23 - t3_114*t3_28 - t3_115*t3_23
+        - t3_115*t3_28 - t3_115*t3_66 - t3_115*t3_68 - t3_116*t3_63 - t3_116*t3_91 - t3_117*t3_63 - t3_117*t3_91
+        - t3_118*t3_65*t3_99 - t3_118*t3_97*t3_98 - t3_120*t3_23 - t3_120*t3_28 - t3_122*t3_64 - t3_122*t3_67
+        - t3_123*t3_64 - t3_123*t3_67 - t3_124*t3_33 - t3_124*t3_34 - t3_125*t3_88 - t3_125*t3_90 - t3_127*t3_47
+        - t3_127*t3_50 - t3_128*t3_75 - t3_128*t3_78 - 12*t3_129*t3_64 - 12*t3_129*t3_67 - t3_130*t3_81 - t3_130*t3_83
+        - t3_131*t3_77 - t3_131*t3_79 - t3_132*t3_77 - t3_132*t3_79 - t3_36*t3_59 - t3_36*t3_62 - t3_49*t3_85
+        - t3_49*t3_86 - t3_59*t3_63 - t3_59*t3_91 - t3_62*t3_63 - t3_62*t3_91)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_gamma = u0*(-mu_im*rdot_im - mu_re*rdot_re)
+    r_im_gamma = u0*(-mu_im*rdot_re + mu_re*rdot_im)
+    r_re_delta = u0*(-cubic_im*rdot_im - cubic_re*rdot_re)
+    r_im_delta = u0*(-cubic_im*rdot_re + cubic_re*rdot_im)
     return ca.Function(
         "hopf_coefficients",
         [p, A, omega_c, tau_c],
@@ -856,9 +836,10 @@ def hopf_coefficients() -> ca.Function:
 
 
 def hopf_coefficients_direct() -> ca.Function:
-    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit differentiation, centre-manifold projection).
+    """gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+    differentiation, centre-manifold projection).
 
-    Equation: (19), (8)-like.
+    Equation: (19) and the centre-manifold projection.
     R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
 
     Inputs: p, A, omega_c, tau_c.  Outputs: re_gamma, im_gamma, re_delta, im_delta.
@@ -876,78 +857,452 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # output terms: 67 intermediate terms
-    u0 = 2*omega_c
-    u1 = omega_c*tau_c
-    u2 = ca.sin(u1)
-    u3 = k_f + k_t
-    u4 = 1/u3
-    u5 = F*k_f*k_t
-    u6 = u4*u5
-    u7 = -D*u0 - u2*u6
-    u8 = 2*u1
-    u9 = ca.cos(u8)
-    u10 = -A*u0 + 2*D*omega_c*tau_c + F*k_f*k_t*tau_c*u2*u4 - u0*u9
-    u11 = 2*P
-    u12 = omega_c**2
-    u13 = A*u12
-    u14 = ca.sin(u8)
-    u15 = ca.cos(u1)
-    u16 = u15*u6
-    u17 = -D + tau_c*u11 - 2*tau_c*u13 + tau_c*u16 + u0*u14
-    u18 = 1/(u10**2 + u17**2)
-    u19 = u17*u18
-    u20 = 2*A*u12 - u11 - u16
-    u21 = P*u3
-    u22 = D*omega_c
-    u23 = u15*u3
-    u24 = u2*u3
-    u25 = u13*u24 - u2*u21 + u22*u23
-    u26 = u25**2
-    u27 = -u13*u23 + u15*u21 + u22*u24 + u5
-    u28 = 2*u27
-    u29 = -u27
-    u30 = -u26 + u27**2
-    u31 = -u26*u28 + u29*u30
-    u32 = u25*u28*u29 + u25*u30
-    u33 = 2*J_A**3/(alpha**2*u3**3)
-    u34 = u33*(u15*u32 - u2*u31)
-    u35 = k_f*u34 + k_t*u34
-    u36 = tau_c**2
-    u37 = J_A*u3
-    u38 = D*u37
-    u39 = J_A*u36*u5
-    u40 = u2*u39
-    u41 = u12*u36
-    u42 = u14*u37
-    u43 = u41*u42
-    u44 = l*mg
-    u45 = k_f*u44 + k_t*u44
-    u46 = u36*(k_f*k_t - u45)
-    u47 = u14*u46
-    u48 = omega_c*u36*u38 + u40 - u43 + u47
-    u49 = u15*u39
-    u50 = u37*u9
-    u51 = u41*u50
-    u52 = u46*u9
-    u53 = u37*(P*u36 - u13*u36) + u49 - u51 + u52
-    u54 = 1/J_A
-    u55 = u4*u54
-    u56 = 4*u55
-    u57 = tau_c*u38 - u42*u8 + u49 - 2*u51 + 2*u52
-    u58 = A*u37*u8 + u40 - 2*u43 + 2*u47 + u50*u8
-    u59 = 2*u4*u54*(u14*u58 + u57*u9) - u56*(u14*u48 + u53*u9)
-    u60 = 2*u4*u54*(-u14*u57 + u58*u9) - u56*(-u14*u53 + u48*u9)
-    u61 = 1/(u59**2 + u60**2)
-    u62 = u60*u61
-    u63 = u33*(u15*u31 + u2*u32)
-    u64 = k_f*u63 + k_t*u63 + u45
-    u65 = u59*u61
-    u66 = u36*u55
-    r_re_gamma = u1*(u10*u18*u20 - u19*u7)
-    r_im_gamma = omega_c + u1*(u10*u18*u7 + u19*u20)
-    r_re_delta = -u66*(u35*u62 + u64*u65)
-    r_im_delta = -u66*(u35*u65 - u62*u64)
+    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 2 intermediate terms
+    t0_0 = omega_c*tau_c
+    t0_1 = 2*t0_0
+    cos_1Omega = ca.cos(t0_0)
+    sin_1Omega = ca.sin(t0_0)
+    cos_2Omega = ca.cos(t0_1)
+    sin_2Omega = ca.sin(t0_1)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 18 intermediate terms
+    t1_0 = D*cos_2Omega
+    t1_1 = 2*omega_c
+    t1_2 = A*t1_1
+    t1_3 = 2*tau_c
+    t1_4 = P*t1_3
+    t1_5 = D*sin_2Omega
+    t1_6 = t1_1*tau_c
+    t1_7 = omega_c**2
+    t1_8 = A*t1_3*t1_7
+    t1_9 = F*k_f*k_t/(k_f + k_t)
+    t1_10 = t1_9*tau_c
+    t1_11 = omega_c*sin_1Omega
+    t1_12 = 4*cos_1Omega
+    t1_13 = omega_c**3
+    t1_14 = cos_1Omega**2
+    t1_15 = sin_1Omega**2
+    t1_16 = 2*t1_15
+    t1_17 = D*t1_7
+    D_lambda_re = -cos_1Omega*t1_10 - cos_2Omega*t1_4 + cos_2Omega*t1_8 + sin_2Omega*t1_2 + t1_0 - t1_5*t1_6
+    D_lambda_im = cos_2Omega*t1_2 + sin_1Omega*t1_10 + sin_2Omega*t1_4 - sin_2Omega*t1_8 - t1_0*t1_6 + t1_1 - t1_5
+    D_tau_re = 4*A*cos_1Omega*sin_1Omega*t1_13 + 2*D*t1_14*t1_7 - P*t1_11*t1_12 - t1_11*t1_9 - t1_16*t1_17
+    D_tau_im = (2*A*t1_13*t1_14 - A*t1_13*t1_16 + 2*P*omega_c*t1_15 - P*t1_1*t1_14 - cos_1Omega*omega_c*t1_9
+        - sin_1Omega*t1_12*t1_17)
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 268 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = k_f*t2_0
+    t2_2 = J_A*k_f
+    t2_3 = J_A*k_t
+    t2_4 = l*mg/(t2_2 + t2_3)
+    t2_5 = k_t*t2_0
+    t2_6 = k_f**4
+    t2_7 = 2*t2_0
+    t2_8 = t2_6*t2_7
+    t2_9 = cos_1Omega**4
+    t2_10 = J_A**3
+    t2_11 = alpha**2
+    t2_12 = J_A*t2_11
+    t2_13 = k_t**4
+    t2_14 = k_t**3
+    t2_15 = 4*t2_11
+    t2_16 = k_f**3
+    t2_17 = k_f**2
+    t2_18 = k_t**2
+    t2_19 = t2_17*t2_18
+    t2_20 = 1/(t2_12*t2_13 + 6*t2_12*t2_19 + t2_12*t2_6 + t2_14*t2_15*t2_2 + t2_15*t2_16*t2_3)
+    t2_21 = t2_10*t2_20
+    t2_22 = P**3*t2_21
+    t2_23 = t2_22*t2_9
+    t2_24 = t2_13*t2_7
+    t2_25 = sin_1Omega**4
+    t2_26 = t2_22*t2_25
+    t2_27 = F**3
+    t2_28 = cos_1Omega*t2_27
+    t2_29 = t2_21*t2_24
+    t2_30 = t2_16*t2_29
+    t2_31 = t2_21*t2_8
+    t2_32 = t2_14*t2_31
+    t2_33 = t2_1*t2_14
+    t2_34 = 8*t2_23
+    t2_35 = t2_16*t2_5
+    t2_36 = 8*t2_26
+    t2_37 = t2_1*t2_13
+    t2_38 = P**2
+    t2_39 = t2_21*t2_38
+    t2_40 = cos_1Omega**3
+    t2_41 = F*t2_40
+    t2_42 = t2_39*t2_41
+    t2_43 = 6*t2_42
+    t2_44 = t2_5*t2_6
+    t2_45 = P*t2_21
+    t2_46 = 4*t2_45
+    t2_47 = D*omega_c
+    t2_48 = sin_1Omega**3
+    t2_49 = F*t2_48
+    t2_50 = t2_47*t2_49
+    t2_51 = t2_46*t2_50
+    t2_52 = A**3
+    t2_53 = omega_c**6
+    t2_54 = t2_52*t2_53
+    t2_55 = t2_31*t2_9
+    t2_56 = t2_29*t2_54
+    t2_57 = t2_25*t2_31
+    t2_58 = 12*t2_0
+    t2_59 = t2_19*t2_58
+    t2_60 = cos_1Omega*t2_48
+    t2_61 = t2_0*t2_6
+    t2_62 = 4*t2_61
+    t2_63 = t2_60*t2_62
+    t2_64 = t2_39*t2_47
+    t2_65 = t2_0*t2_13
+    t2_66 = 4*t2_65
+    t2_67 = t2_60*t2_66
+    t2_68 = sin_1Omega*t2_40
+    t2_69 = t2_62*t2_68
+    t2_70 = t2_66*t2_68
+    t2_71 = F*t2_39
+    t2_72 = sin_1Omega**2
+    t2_73 = cos_1Omega*t2_72
+    t2_74 = t2_71*t2_73
+    t2_75 = 2*t2_74
+    t2_76 = 12*t2_37
+    t2_77 = t2_45*t2_47
+    t2_78 = cos_1Omega**2
+    t2_79 = sin_1Omega*t2_78
+    t2_80 = F*t2_79
+    t2_81 = t2_77*t2_80
+    t2_82 = 12*t2_44
+    t2_83 = omega_c**4
+    t2_84 = D**2
+    t2_85 = A*t2_84
+    t2_86 = t2_83*t2_85
+    t2_87 = t2_29*t2_9
+    t2_88 = t2_25*t2_83
+    t2_89 = t2_85*t2_88
+    t2_90 = 6*t2_61
+    t2_91 = t2_21*t2_9
+    t2_92 = A*t2_91
+    t2_93 = omega_c**2
+    t2_94 = t2_38*t2_93
+    t2_95 = t2_92*t2_94
+    t2_96 = 6*t2_65
+    t2_97 = A*t2_90
+    t2_98 = t2_21*t2_25
+    t2_99 = t2_94*t2_98
+    t2_100 = A*t2_96
+    t2_101 = A**2
+    t2_102 = t2_101*t2_83
+    t2_103 = P*t2_102*t2_91
+    t2_104 = t2_45*t2_90
+    t2_105 = t2_101*t2_88
+    t2_106 = t2_45*t2_96
+    t2_107 = t2_54*t2_91
+    t2_108 = 8*t2_107
+    t2_109 = t2_54*t2_98
+    t2_110 = 8*t2_33
+    t2_111 = 8*t2_35
+    t2_112 = t2_84*t2_93
+    t2_113 = P*t2_112
+    t2_114 = t2_25*t2_29
+    t2_115 = D**3
+    t2_116 = omega_c**3
+    t2_117 = t2_115*t2_116
+    t2_118 = t2_117*t2_21
+    t2_119 = t2_118*t2_60
+    t2_120 = t2_118*t2_68
+    t2_121 = 18*t2_42
+    t2_122 = t2_0*t2_14
+    t2_123 = t2_122*t2_17
+    t2_124 = t2_0*t2_18
+    t2_125 = t2_124*t2_16
+    t2_126 = F**2
+    t2_127 = t2_126*t2_78
+    t2_128 = t2_127*t2_17
+    t2_129 = t2_16*t2_45
+    t2_130 = t2_14*t2_58
+    t2_131 = t2_127*t2_130
+    t2_132 = t2_127*t2_18
+    t2_133 = t2_126*t2_72
+    t2_134 = P*t2_133
+    t2_135 = t2_17*t2_29
+    t2_136 = t2_133*t2_16
+    t2_137 = t2_122*t2_136
+    t2_138 = t2_18*t2_31
+    t2_139 = t2_21*t2_49
+    t2_140 = D*t2_116
+    t2_141 = A*t2_140
+    t2_142 = t2_139*t2_141
+    t2_143 = 4*t2_142
+    t2_144 = t2_45*t2_61
+    t2_145 = 8*t2_141
+    t2_146 = t2_145*t2_60
+    t2_147 = t2_45*t2_65
+    t2_148 = t2_145*t2_68
+    t2_149 = A*t2_93
+    t2_150 = t2_149*t2_41*t2_45
+    t2_151 = 12*t2_150
+    t2_152 = t2_17*t2_45
+    t2_153 = t2_130*t2_152
+    t2_154 = t2_18*t2_58
+    t2_155 = t2_21*t2_47
+    t2_156 = cos_1Omega*sin_1Omega*t2_126
+    t2_157 = 8*t2_156
+    t2_158 = t2_157*t2_65
+    t2_159 = 16*t2_122*t2_156
+    t2_160 = t2_157*t2_18
+    t2_161 = t2_33*t2_60
+    t2_162 = 16*t2_161
+    t2_163 = 16*t2_64
+    t2_164 = t2_35*t2_60
+    t2_165 = t2_33*t2_68
+    t2_166 = t2_35*t2_68
+    t2_167 = t2_83*t2_84*t2_92
+    t2_168 = t2_21*t2_89
+    t2_169 = 24*t2_95
+    t2_170 = 24*t2_33
+    t2_171 = A*t2_99
+    t2_172 = 24*t2_35
+    t2_173 = omega_c**5
+    t2_174 = t2_101*t2_173
+    t2_175 = D*t2_174
+    t2_176 = t2_175*t2_21
+    t2_177 = t2_21*t2_41
+    t2_178 = t2_177*t2_37
+    t2_179 = 6*t2_102
+    t2_180 = t2_177*t2_44
+    t2_181 = t2_105*t2_45
+    t2_182 = 24*t2_181
+    t2_183 = 2*t2_112
+    t2_184 = t2_113*t2_91
+    t2_185 = t2_112*t2_45
+    t2_186 = t2_185*t2_25
+    t2_187 = 16*t2_119
+    t2_188 = 16*t2_120
+    t2_189 = 6*t2_123
+    t2_190 = 6*t2_125
+    t2_191 = F*t2_21
+    t2_192 = t2_191*t2_79
+    t2_193 = t2_141*t2_192
+    t2_194 = 12*t2_193
+    t2_195 = t2_141*t2_45
+    t2_196 = 32*t2_195
+    t2_197 = F*t2_73
+    t2_198 = t2_149*t2_197
+    t2_199 = 36*t2_123
+    t2_200 = 36*t2_124
+    t2_201 = t2_129*t2_200*t2_47
+    t2_202 = t2_130*t2_17
+    t2_203 = t2_154*t2_16
+    t2_204 = t2_129*t2_149
+    t2_205 = 16*t2_176
+    t2_206 = t2_191*t2_73
+    t2_207 = t2_102*t2_206
+    t2_208 = 2*t2_207
+    t2_209 = t2_0*t2_19
+    t2_210 = 24*t2_209
+    t2_211 = t2_210*t2_60
+    t2_212 = t2_210*t2_68
+    t2_213 = t2_112*t2_206
+    t2_214 = 10*t2_37
+    t2_215 = 10*t2_44
+    t2_216 = t2_21*t2_93
+    t2_217 = A*t2_216
+    t2_218 = t2_133*t2_149
+    t2_219 = 36*t2_209
+    t2_220 = 18*t2_123
+    t2_221 = t2_102*t2_177
+    t2_222 = 18*t2_125
+    t2_223 = t2_112*t2_177
+    t2_224 = 48*t2_195*t2_209
+    t2_225 = 30*t2_123
+    t2_226 = 30*t2_125
+    t2_227 = sin_1Omega*t2_27
+    t2_228 = 4*t2_22
+    t2_229 = t2_228*t2_61
+    t2_230 = t2_228*t2_65
+    t2_231 = D*t2_57
+    t2_232 = omega_c*t2_38
+    t2_233 = D*t2_114
+    t2_234 = t2_48*t2_71
+    t2_235 = 2*t2_234
+    t2_236 = t2_22*t2_60
+    t2_237 = 16*t2_236
+    t2_238 = t2_22*t2_68
+    t2_239 = 16*t2_238
+    t2_240 = P*t2_140*t2_92
+    t2_241 = D*t2_232
+    t2_242 = t2_110*t2_98
+    t2_243 = t2_111*t2_98
+    t2_244 = t2_71*t2_79
+    t2_245 = 10*t2_244
+    t2_246 = t2_197*t2_77
+    t2_247 = t2_118*t2_25
+    t2_248 = 4*t2_141
+    t2_249 = 16*t2_240
+    t2_250 = t2_102*t2_139
+    t2_251 = 2*t2_250
+    t2_252 = t2_102*t2_45
+    t2_253 = t2_58*t2_60
+    t2_254 = t2_13*t2_252
+    t2_255 = t2_58*t2_68
+    t2_256 = t2_133*t2_155
+    t2_257 = t2_59*t2_98
+    t2_258 = t2_112*t2_139
+    t2_259 = 6*t2_258
+    t2_260 = t2_112*t2_46
+    t2_261 = t2_260*t2_60
+    t2_262 = t2_260*t2_68
+    t2_263 = t2_141*t2_177
+    t2_264 = t2_102*t2_192
+    t2_265 = 48*t2_252
+    t2_266 = 16*t2_185
+    t2_267 = 72*t2_209*t2_252
+    cubic_re = (-t2_1*t2_4 - t2_100*t2_128*t2_216 + t2_100*t2_99 + t2_103*t2_170 + t2_103*t2_172 + t2_103*t2_219
+        + t2_103*t2_90 + t2_103*t2_96 - t2_104*t2_105 + t2_104*t2_132 - t2_105*t2_106 + t2_106*t2_128 - t2_107*t2_59
+        - t2_108*t2_33 - t2_108*t2_35 + t2_109*t2_110 + t2_109*t2_111 + t2_109*t2_59 - t2_110*t2_167 + t2_110*t2_168
+        + t2_110*t2_184 - t2_110*t2_186 - t2_111*t2_167 + t2_111*t2_168 + t2_111*t2_184 - t2_111*t2_186 - t2_113*t2_114
+        + t2_113*t2_55 - t2_113*t2_57 + t2_113*t2_87 + t2_119*t2_210 + t2_119*t2_62 + t2_119*t2_66 + t2_120*t2_210
+        + t2_120*t2_62 + t2_120*t2_66 + t2_121*t2_123 + t2_121*t2_125 - 36*t2_125*t2_193 + t2_129*t2_131
+        - t2_129*t2_154*t2_50 - t2_131*t2_16*t2_217 - t2_132*t2_216*t2_97 - t2_134*t2_135 - t2_134*t2_138
+        + t2_135*t2_218 + 4*t2_137*t2_217 - t2_137*t2_46 + t2_138*t2_218 + t2_142*t2_202 + t2_142*t2_203 + t2_143*t2_37
+        + t2_143*t2_44 - t2_144*t2_146 - t2_144*t2_148 - t2_146*t2_147 - t2_147*t2_148 - t2_150*t2_199 - t2_151*t2_37
+        - t2_151*t2_44 + t2_153*t2_198 - t2_153*t2_50 + t2_154*t2_197*t2_204 + t2_155*t2_158*t2_17 + t2_155*t2_159*t2_16
+        + t2_155*t2_160*t2_61 - t2_161*t2_196 + t2_162*t2_176 + t2_162*t2_64 + t2_163*t2_164 + t2_163*t2_165
+        + t2_163*t2_166 - t2_164*t2_196 + t2_164*t2_205 - t2_165*t2_196 + t2_165*t2_205 - t2_166*t2_196 + t2_166*t2_205
+        - t2_167*t2_59 + t2_168*t2_59 - t2_169*t2_33 - t2_169*t2_35 + t2_170*t2_171 + t2_171*t2_172 + t2_171*t2_219
+        + t2_176*t2_211 + t2_176*t2_212 + t2_176*t2_63 + t2_176*t2_67 + t2_176*t2_69 + t2_176*t2_70 + t2_178*t2_179
+        + t2_178*t2_183 + t2_179*t2_180 + t2_180*t2_183 - t2_181*t2_219 - t2_182*t2_33 - t2_182*t2_35 + t2_184*t2_59
+        - t2_186*t2_59 + t2_187*t2_33 + t2_187*t2_35 + t2_188*t2_33 + t2_188*t2_35 - t2_189*t2_207 + t2_189*t2_223
+        - t2_189*t2_74 - t2_190*t2_207 + t2_190*t2_223 - t2_190*t2_74 - t2_193*t2_199 - t2_194*t2_37 - t2_194*t2_44
+        + t2_198*t2_37*t2_46 + t2_198*t2_44*t2_46 + t2_199*t2_81 - t2_200*t2_204*t2_41 + t2_201*t2_80 - t2_208*t2_37
+        - t2_208*t2_44 + t2_211*t2_64 + t2_212*t2_64 + t2_213*t2_214 + t2_213*t2_215 + t2_213*t2_225 + t2_213*t2_226
+        - t2_219*t2_95 + t2_220*t2_221 + t2_221*t2_222 - t2_224*t2_60 - t2_224*t2_68 + t2_23*t2_24 + t2_23*t2_59
+        + t2_23*t2_8 - t2_24*t2_26 + t2_25*t2_56 - t2_26*t2_59 - t2_26*t2_8 + t2_28*t2_30 + t2_28*t2_32 + t2_29*t2_89
+        + t2_33*t2_34 - t2_33*t2_36 + t2_34*t2_35 - t2_35*t2_36 + t2_37*t2_43 - t2_37*t2_51 - t2_37*t2_75 - t2_4*t2_5
+        + t2_43*t2_44 - t2_44*t2_51 - t2_44*t2_75 - t2_54*t2_55 + t2_54*t2_57 - t2_55*t2_86 - t2_56*t2_9 + t2_57*t2_86
+        + t2_63*t2_64 + t2_64*t2_67 + t2_64*t2_69 + t2_64*t2_70 + t2_76*t2_81 + t2_81*t2_82 - t2_86*t2_87 - t2_90*t2_95
+        - t2_95*t2_96 + t2_97*t2_99)
+    cubic_im = (12*A*D*F*cos_1Omega*k_f*t2_0*t2_10*t2_116*t2_13*t2_20*t2_72
+        + 12*A*D*F*cos_1Omega*k_t*t2_0*t2_10*t2_116*t2_20*t2_6*t2_72
+        + 36*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_14*t2_17*t2_20*t2_72
+        + 36*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_16*t2_18*t2_20*t2_72
+        + 16*A*D*P*k_f*t2_0*t2_10*t2_116*t2_14*t2_20*t2_25 + 16*A*D*P*k_t*t2_0*t2_10*t2_116*t2_16*t2_20*t2_25
+        + 4*A*D*P*t2_0*t2_10*t2_116*t2_13*t2_20*t2_25 + 24*A*D*P*t2_0*t2_10*t2_116*t2_17*t2_18*t2_20*t2_25
+        + 4*A*D*P*t2_0*t2_10*t2_116*t2_20*t2_25*t2_6 + 20*A*F*P*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_93
+        + 4*A*F*P*k_f*t2_0*t2_10*t2_13*t2_20*t2_48*t2_93 + 20*A*F*P*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_93
+        + 4*A*F*P*k_t*t2_0*t2_10*t2_20*t2_48*t2_6*t2_93 + 60*A*F*P*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_93
+        + 60*A*F*P*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_93
+        + 12*A*F*P*t2_0*t2_10*t2_14*t2_17*t2_20*t2_48*t2_93 + 12*A*F*P*t2_0*t2_10*t2_16*t2_18*t2_20*t2_48*t2_93
+        + 48*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_38*t2_48*t2_93
+        + 16*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_83*t2_84
+        + 48*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_38*t2_48*t2_93
+        + 16*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_83*t2_84
+        + 8*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_93
+        + 16*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_93
+        + 8*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_93
+        + 12*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_48*t2_93
+        + 4*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_83*t2_84
+        + 72*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_48*t2_93
+        + 24*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_83*t2_84
+        + 12*A*cos_1Omega*t2_0*t2_10*t2_20*t2_38*t2_48*t2_6*t2_93
+        + 4*A*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_6*t2_83*t2_84
+        + 48*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_38*t2_40*t2_93
+        + 16*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_83*t2_84
+        + 48*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_38*t2_40*t2_93
+        + 16*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_83*t2_84
+        + 12*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_40*t2_93
+        + 4*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_83*t2_84
+        + 72*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_40*t2_93
+        + 24*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_83*t2_84
+        + 12*A*sin_1Omega*t2_0*t2_10*t2_20*t2_38*t2_40*t2_6*t2_93
+        + 4*A*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_6*t2_83*t2_84 + 4*D*F*P*k_f*omega_c*t2_0*t2_10*t2_13*t2_20*t2_40
+        + 4*D*F*P*k_t*omega_c*t2_0*t2_10*t2_20*t2_40*t2_6 + 12*D*F*P*omega_c*t2_0*t2_10*t2_14*t2_17*t2_20*t2_40
+        + 12*D*F*P*omega_c*t2_0*t2_10*t2_16*t2_18*t2_20*t2_40 + 8*D*k_f*omega_c*t2_0*t2_10*t2_14*t2_20*t2_38*t2_9
+        + 8*D*k_f*t2_0*t2_10*t2_101*t2_14*t2_173*t2_20*t2_9 + 8*D*k_t*omega_c*t2_0*t2_10*t2_16*t2_20*t2_38*t2_9
+        + 8*D*k_t*t2_0*t2_10*t2_101*t2_16*t2_173*t2_20*t2_9 + 2*D*omega_c*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_78
+        + 4*D*omega_c*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_78 + 2*D*omega_c*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_78
+        + 2*D*omega_c*t2_0*t2_10*t2_13*t2_20*t2_38*t2_9 + 12*D*omega_c*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_9
+        + 2*D*omega_c*t2_0*t2_10*t2_20*t2_38*t2_6*t2_9 + 2*D*t2_0*t2_10*t2_101*t2_13*t2_173*t2_20*t2_9
+        + 12*D*t2_0*t2_10*t2_101*t2_17*t2_173*t2_18*t2_20*t2_9 + 2*D*t2_0*t2_10*t2_101*t2_173*t2_20*t2_6*t2_9
+        + 2*F*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_84*t2_93
+        + 2*F*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_84*t2_93
+        + 6*F*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_84*t2_93
+        + 6*F*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_84*t2_93
+        + 16*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_52*t2_53
+        + 16*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_52*t2_53
+        + 4*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_52*t2_53
+        + 24*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_52*t2_53
+        + 4*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_52*t2_53*t2_6
+        + 16*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_52*t2_53 + 8*k_f*t2_0*t2_10*t2_115*t2_116*t2_14*t2_20*t2_9
+        + 16*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_52*t2_53 + 8*k_t*t2_0*t2_10*t2_115*t2_116*t2_16*t2_20*t2_9
+        + 4*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_52*t2_53
+        + 24*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_52*t2_53
+        + 4*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_52*t2_53*t2_6 + 2*t2_0*t2_10*t2_115*t2_116*t2_13*t2_20*t2_9
+        + 12*t2_0*t2_10*t2_115*t2_116*t2_17*t2_18*t2_20*t2_9 + 2*t2_0*t2_10*t2_115*t2_116*t2_20*t2_6*t2_9
+        - t2_110*t2_247 - t2_111*t2_247 - t2_117*t2_25*t2_29 - t2_117*t2_57 - t2_129*t2_159 - t2_130*t2_136*t2_155
+        - t2_144*t2_160 - t2_152*t2_158 - t2_161*t2_265 - t2_162*t2_185 - t2_164*t2_265 - t2_164*t2_266 - t2_165*t2_265
+        - t2_165*t2_266 - t2_166*t2_265 - t2_166*t2_266 - t2_17*t2_256*t2_96 - t2_174*t2_231 - t2_174*t2_233
+        - t2_175*t2_242 - t2_175*t2_243 - t2_175*t2_257 - t2_178*t2_248 - t2_18*t2_256*t2_90 - t2_180*t2_248
+        - t2_185*t2_211 - t2_185*t2_212 - t2_189*t2_234 - t2_189*t2_250 - t2_190*t2_234 - t2_190*t2_250 - t2_197*t2_201
+        - t2_199*t2_246 - t2_202*t2_263 - t2_203*t2_263 - t2_210*t2_236 - t2_210*t2_238 - t2_210*t2_240 - t2_214*t2_264
+        - t2_215*t2_264 - t2_220*t2_258 - t2_222*t2_258 - t2_225*t2_244 - t2_225*t2_264 - t2_226*t2_244 - t2_226*t2_264
+        - t2_227*t2_30 - t2_227*t2_32 - t2_229*t2_60 - t2_229*t2_68 - t2_230*t2_60 - t2_230*t2_68 - t2_231*t2_232
+        - t2_232*t2_233 - t2_235*t2_37 - t2_235*t2_44 - t2_237*t2_33 - t2_237*t2_35 - t2_239*t2_33 - t2_239*t2_35
+        - t2_240*t2_62 - t2_240*t2_66 - t2_241*t2_242 - t2_241*t2_243 - t2_241*t2_257 - t2_245*t2_37 - t2_245*t2_44
+        - t2_246*t2_76 - t2_246*t2_82 - t2_247*t2_59 - t2_249*t2_33 - t2_249*t2_35 - t2_251*t2_37 - t2_251*t2_44
+        - t2_252*t2_253*t2_6 - t2_252*t2_255*t2_6 - t2_253*t2_254 - t2_254*t2_255 - t2_259*t2_37 - t2_259*t2_44
+        - t2_261*t2_61 - t2_261*t2_65 - t2_262*t2_61 - t2_262*t2_65 - t2_267*t2_60 - t2_267*t2_68)
+    # projection denominator 2 chi'(i Omega): 35 intermediate terms
+    t3_0 = J_A*k_f
+    t3_1 = J_A*k_t
+    t3_2 = 1/(t3_0 + t3_1)
+    t3_3 = cos_2Omega*t3_2
+    t3_4 = t3_0*t3_3
+    t3_5 = D*t3_4
+    t3_6 = 2*tau_c
+    t3_7 = t3_1*t3_3
+    t3_8 = D*t3_6
+    t3_9 = sin_2Omega*t3_2
+    t3_10 = omega_c*t3_0
+    t3_11 = t3_10*t3_9
+    t3_12 = 4*tau_c
+    t3_13 = A*t3_12
+    t3_14 = omega_c*t3_1
+    t3_15 = t3_14*t3_9
+    t3_16 = tau_c**2
+    t3_17 = 4*t3_16
+    t3_18 = P*t3_17
+    t3_19 = D*t3_17
+    t3_20 = 2*F*k_t*t3_16
+    t3_21 = t3_20*t3_4
+    t3_22 = t3_0*t3_20*t3_9
+    t3_23 = A*t3_4
+    t3_24 = omega_c**2*t3_17
+    t3_25 = A*t3_24
+    t3_26 = t3_8*t3_9
+    t3_27 = omega_c*t3_7
+    t3_28 = t3_18*t3_9
+    t3_29 = cos_2Omega**2
+    t3_30 = t3_12*t3_2
+    t3_31 = t3_10*t3_30
+    t3_32 = t3_14*t3_30
+    t3_33 = sin_2Omega**2
+    t3_34 = t3_25*t3_9
+    denominator_re = (-cos_1Omega*t3_21 - sin_1Omega*t3_22 + t3_11*t3_13 - t3_11*t3_19 + t3_13*t3_15 - t3_15*t3_19
+        - t3_18*t3_4 - t3_18*t3_7 + t3_23*t3_24 + t3_25*t3_7 + t3_5*t3_6 + t3_7*t3_8)
+    denominator_im = (cos_1Omega*t3_22 + omega_c*t3_12*t3_23 - omega_c*t3_17*t3_5 - sin_1Omega*t3_21 - t3_0*t3_26
+        + t3_0*t3_28 - t3_0*t3_34 - t3_1*t3_26 + t3_1*t3_28 - t3_1*t3_34 + t3_13*t3_27 - t3_19*t3_27 + t3_29*t3_31
+        + t3_29*t3_32 + t3_31*t3_33 + t3_32*t3_33)
+    # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
+    D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
+    denominator_mod2 = denominator_im**2 + denominator_re**2
+    # output terms: 2 intermediate terms
+    u0 = tau_c/D_lambda_mod2
+    u1 = 1/denominator_mod2
+    r_re_gamma = u0*(-D_lambda_im*D_tau_im - D_lambda_re*D_tau_re)
+    r_im_gamma = omega_c + u0*(D_lambda_im*D_tau_re - D_lambda_re*D_tau_im)
+    r_re_delta = u1*(cubic_im*denominator_im + cubic_re*denominator_re)
+    r_im_delta = u1*(cubic_im*denominator_re - cubic_re*denominator_im)
     return ca.Function(
         "hopf_coefficients_direct",
         [p, A, omega_c, tau_c],
@@ -957,10 +1312,207 @@ def hopf_coefficients_direct() -> ca.Function:
     )
 
 
+def steady_amplitude() -> ca.Function:
+    """Steady amplitude (36) of the bifurcating periodic solution.
+
+    Equation: (36).
+    rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+
+    Inputs: Re_gamma, Re_Delta, tau, tau_c.  Outputs: rho.
+    """
+    Re_gamma = ca.SX.sym("Re_gamma")
+    Re_Delta = ca.SX.sym("Re_Delta")
+    tau = ca.SX.sym("tau")
+    tau_c = ca.SX.sym("tau_c")
+    # output terms: 0 intermediate terms
+    r_rho = 2*ca.sqrt(-Re_gamma*(tau - tau_c)/Re_Delta)
+    return ca.Function(
+        "steady_amplitude",
+        [Re_gamma, Re_Delta, tau, tau_c],
+        [r_rho],
+        ["Re_gamma", "Re_Delta", "tau", "tau_c"],
+        ["rho"],
+    )
+
+
+def control_torque() -> ca.Function:
+    """Delayed control torque Q of the model (saturated: tanh).
+
+    Equation: analogue of (5).
+    The delayed signals in, Q out: the control law of a sampled controller.
+
+    Inputs: p, A, M_f_1, phi_2, dphi_2, ddphi_2.  Outputs: Q.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    M_f_1 = ca.SX.sym("M_f_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    ddphi_2 = ca.SX.sym("ddphi_2")
+    J_A = p[3]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 0 intermediate terms
+    r_Q = alpha*ca.tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*M_f_1 + P*phi_2)/alpha)
+    return ca.Function(
+        "control_torque",
+        [p, A, M_f_1, phi_2, dphi_2, ddphi_2],
+        [r_Q],
+        ["p", "A", "M_f_1", "phi_2", "dphi_2", "ddphi_2"],
+        ["Q"],
+    )
+
+
+def foot_moment() -> ca.Function:
+    """Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+
+    Equation: (4).
+
+    Inputs: p, A, varphi.  Outputs: M_f.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    k_t = p[0]
+    k_f = p[4]
+    # output terms: 0 intermediate terms
+    r_M_f = k_f*k_t*varphi/(k_f + k_t)
+    return ca.Function(
+        "foot_moment",
+        [p, A, varphi],
+        [r_M_f],
+        ["p", "A", "varphi"],
+        ["M_f"],
+    )
+
+
+def plant_acceleration() -> ca.Function:
+    """phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+
+    Equation: (3).
+    For a sampled controller that computes Q itself.
+
+    Inputs: p, A, varphi, Q.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    varphi = ca.SX.sym("varphi")
+    Q = ca.SX.sym("Q")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    # output terms: 1 intermediate terms
+    u0 = ca.sin(varphi)
+    r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t))
+    return ca.Function(
+        "plant_acceleration",
+        [p, A, varphi, Q],
+        [r_phi_ddot],
+        ["p", "A", "varphi", "Q"],
+        ["phi_ddot"],
+    )
+
+
+def rhs() -> ca.Function:
+    """Right-hand side phi'' of the full nonlinear model in original time t.
+
+    Equation: analogue of (3) with (4), (5).
+    For simulation: current and delayed states in, phi'' out.
+
+    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2.  Outputs: phi_ddot.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    ddphi_2 = ca.SX.sym("ddphi_2")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 4 intermediate terms
+    u0 = 1/(k_f + k_t)
+    u1 = k_f*k_t
+    u2 = ca.sin(phi_0)
+    u3 = alpha*ca.tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha)
+    r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A
+    return ca.Function(
+        "rhs",
+        [p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2],
+        [r_phi_ddot],
+        ["p", "A", "phi_0", "phi_1", "phi_2", "dphi_2", "ddphi_2"],
+        ["phi_ddot"],
+    )
+
+
+def rhs_jacobian() -> ca.Function:
+    """phi'' and its Jacobian in the current and delayed states.
+
+    Equation: analogue of (3) with (4), (5).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_phi_2, d_dphi_2, d_ddphi_2.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    phi_0 = ca.SX.sym("phi_0")
+    phi_1 = ca.SX.sym("phi_1")
+    phi_2 = ca.SX.sym("phi_2")
+    dphi_2 = ca.SX.sym("dphi_2")
+    ddphi_2 = ca.SX.sym("ddphi_2")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 13 intermediate terms
+    u0 = k_f*k_t
+    u1 = ca.sin(phi_0)
+    u2 = 1/(k_f + k_t)
+    u3 = F*u2
+    u4 = ca.tanh(J_A*(A*ddphi_2 + D*dphi_2 + P*phi_2 + phi_1*u0*u3)/alpha)
+    u5 = alpha*u4
+    u6 = u2/J_A
+    u7 = l*mg*ca.cos(phi_0)
+    u8 = J_A*(1 - u4**2)
+    u9 = u3*u8
+    u10 = P*u8
+    u11 = D*u8
+    u12 = A*u8
+    r_phi_ddot = u6*(k_f*l*mg*u1 - k_f*u5 + k_t*l*mg*u1 - k_t*u5 - phi_0*u0)
+    r_d_phi_0 = u6*(k_f*u7 + k_t*u7 - u0)
+    r_d_phi_1 = u6*(-k_f**2*k_t*u9 - k_f*k_t**2*u9)
+    r_d_phi_2 = u6*(-k_f*u10 - k_t*u10)
+    r_d_dphi_2 = u6*(-k_f*u11 - k_t*u11)
+    r_d_ddphi_2 = u6*(-k_f*u12 - k_t*u12)
+    return ca.Function(
+        "rhs_jacobian",
+        [p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2],
+        [r_phi_ddot, r_d_phi_0, r_d_phi_1, r_d_phi_2, r_d_dphi_2, r_d_ddphi_2],
+        ["p", "A", "phi_0", "phi_1", "phi_2", "dphi_2", "ddphi_2"],
+        ["phi_ddot", "d_phi_0", "d_phi_1", "d_phi_2", "d_dphi_2", "d_ddphi_2"],
+    )
+
+
 def scaled_rhs() -> ca.Function:
     """Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
 
-    Equation: full model in scaled time.
+    Equation: analogue of (22).
     x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
 
     Inputs: p, A, x_0, x_1, x_2, v_2, w_2, tau.  Outputs: x_ddot.
@@ -999,6 +1551,78 @@ def scaled_rhs() -> ca.Function:
     )
 
 
+def scaled_rhs_jacobian() -> ca.Function:
+    """d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+
+    Equation: analogue of (22).
+    The value and its exact partial derivatives (SymPy).
+
+    Inputs: p, A, x_0, x_1, x_2, v_2, w_2, tau.  Outputs: x_ddot, d_x_0, d_x_1, d_x_2, d_v_2, d_w_2, d_tau.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    x_0 = ca.SX.sym("x_0")
+    x_1 = ca.SX.sym("x_1")
+    x_2 = ca.SX.sym("x_2")
+    v_2 = ca.SX.sym("v_2")
+    w_2 = ca.SX.sym("w_2")
+    tau = ca.SX.sym("tau")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    alpha = p[8]
+    # output terms: 30 intermediate terms
+    u0 = k_f*k_t
+    u1 = l*mg
+    u2 = u1*ca.sin(x_0)
+    u3 = k_f + k_t
+    u4 = D*u3*v_2
+    u5 = tau**2
+    u6 = F*u0*x_1
+    u7 = P*u3*x_2
+    u8 = A*u3*w_2 + tau*u4 + u5*u6 + u5*u7
+    u9 = 1/u3
+    u10 = 1/alpha
+    u11 = J_A/u5
+    u12 = u10*u11*u9
+    u13 = ca.tanh(u12*u8)
+    u14 = alpha*u13
+    u15 = k_f*u14 - k_f*u2 + k_t*u14 - k_t*u2 + u0*x_0
+    u16 = 1/J_A
+    u17 = u16*u5*u9
+    u18 = u1*ca.cos(x_0)
+    u19 = 1 - u13**2
+    u20 = k_f*u19
+    u21 = J_A*u20
+    u22 = F*u9
+    u23 = k_t*u19
+    u24 = J_A*u23
+    u25 = J_A*P
+    u26 = D/tau
+    u27 = A*u11
+    u28 = 2*tau
+    u29 = alpha*(-2*J_A*u10*u8*u9/tau**3 + u12*(u28*u6 + u28*u7 + u4))
+    r_x_ddot = -u15*u17
+    r_d_x_0 = -u17*(k_f*k_t - k_f*u18 - k_t*u18)
+    r_d_x_1 = -u17*(k_f**2*u22*u24 + k_t**2*u21*u22)
+    r_d_x_2 = -u17*(u20*u25 + u23*u25)
+    r_d_v_2 = -u17*(u21*u26 + u24*u26)
+    r_d_w_2 = -u17*(u20*u27 + u23*u27)
+    r_d_tau = -u15*u16*u28*u9 - u17*(u20*u29 + u23*u29)
+    return ca.Function(
+        "scaled_rhs_jacobian",
+        [p, A, x_0, x_1, x_2, v_2, w_2, tau],
+        [r_x_ddot, r_d_x_0, r_d_x_1, r_d_x_2, r_d_v_2, r_d_w_2, r_d_tau],
+        ["p", "A", "x_0", "x_1", "x_2", "v_2", "w_2", "tau"],
+        ["x_ddot", "d_x_0", "d_x_1", "d_x_2", "d_v_2", "d_w_2", "d_tau"],
+    )
+
+
 #: every builder by name
 BUILDERS = {
     "derived_parameters": derived_parameters,
@@ -1012,5 +1636,12 @@ BUILDERS = {
     "d_subdivision": d_subdivision,
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
+    "steady_amplitude": steady_amplitude,
+    "control_torque": control_torque,
+    "foot_moment": foot_moment,
+    "plant_acceleration": plant_acceleration,
+    "rhs": rhs,
+    "rhs_jacobian": rhs_jacobian,
     "scaled_rhs": scaled_rhs,
+    "scaled_rhs_jacobian": scaled_rhs_jacobian,
 }

@@ -1,0 +1,109 @@
+"""The ``python`` backend: the derived expressions of a model, lambdified with numpy.
+
+The derivation comes from the disk cache (:func:`derive.cache.model_quantities`); each
+quantity is lambdified on first use (common subexpressions shared, ``cse=True``).  Arguments
+are the physical parameters (k_t, mg, l, J_A, k_f, F, P, D, alpha), the acceleration gain A,
+then the quantity's own arguments.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from derive import symbols as S
+from derive.analysis import HopfCoefficients
+from derive.backends import ClosedForms, finite
+from derive.cache import model_quantities
+from derive.models import ModelDescription
+from derive.models.description import A_gain
+from derive.parameters import PhysicalParameters
+
+#: the parameter arguments of every lambdified quantity
+ARGS = (*S.PHYSICAL, A_gain)
+
+
+def values(p: PhysicalParameters, A: float) -> list[np.float64]:
+    return [np.float64(v) for v in (p.kt, p.mg, p.l, p.JA, p.kf, p.F, p.P, p.D, p.alpha, A)]
+
+
+class PythonBackend(ClosedForms):
+    """Lambdified SymPy of one model description."""
+
+    name = "python"
+
+    def __init__(self, model: ModelDescription) -> None:
+        self.model = model
+        self.quantities = model_quantities(model)
+        self._fns: dict[str, Callable[..., Any]] = {}
+
+    def function(self, name: str) -> Callable[..., Any]:
+        """numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, A, *args) of a quantity."""
+        if name not in self._fns:
+            q = self.quantities[name]
+            self._fns[name] = sp.lambdify((*ARGS, *q.args), q.expr, modules="numpy", cse=True)
+        return self._fns[name]
+
+    def evaluate(self, name: str, p: PhysicalParameters, A: float, *args: Any) -> Any:
+        """A quantity with numpy semantics (division by zero gives inf/nan, which the callers
+        check, instead of raising)."""
+        with np.errstate(all="ignore"):
+            return self.function(name)(*values(p, A), *args)
+
+    def derived_parameters(self, p: PhysicalParameters, A: float
+                           ) -> tuple[float, float, float, float]:
+        a, b, r0, fr = (float(self.evaluate(n, p, A)) for n in ("a", "b", "r_0", "F_r"))
+        return a, b, r0, fr
+
+    def _grouped(self, p: PhysicalParameters, A: float) -> tuple[float, float]:
+        a, b, _, fr = self.derived_parameters(p, A)
+        return a + b, fr
+
+    def frequency_coefficients(self, p: PhysicalParameters, A: float) -> list[float]:
+        deg = int(self.quantities["frequency_degree"].expr)
+        g = self._grouped(p, A)
+        return [float(self.evaluate(f"frequency_coefficient_{i}", p, A, *g))
+                for i in range(deg + 1)]
+
+    def elimination_coefficients(self, p: PhysicalParameters, A: float, w: float
+                                 ) -> list[float]:
+        deg = int(self.quantities["elimination_degree"].expr)
+        g = self._grouped(p, A)
+        return [float(self.evaluate(f"elimination_coefficient_{i}", p, A, w, *g))
+                for i in range(deg + 1)]
+
+    def characteristic(self, p: PhysicalParameters, A: float, lam: complex, tau: float
+                       ) -> tuple[complex, complex, complex]:
+        """(D, dD/dlambda, dD/dtau) at a complex lambda."""
+        lam = np.complex128(lam)
+        return tuple(complex(self.evaluate(n, p, A, lam, tau)) for n in  # type: ignore[return-value]
+                     ("characteristic", "characteristic_d_lambda", "characteristic_d_tau"))
+
+    def on_axis(self, p: PhysicalParameters, A: float, w: float, t: float) -> list[float]:
+        d, d_lam, d_tau = self.characteristic(p, A, 1j * w, t)
+        d_w = 1j * d_lam  # d/d omega of D(i omega)
+        return [d.real, d.imag, d_w.real, d_w.imag, d_tau.real, d_tau.imag]
+
+    def root_sensitivity(self, p: PhysicalParameters, A: float, tau: float,
+                         lam: complex) -> complex:
+        return complex(self.evaluate("root_sensitivity", p, A, np.complex128(lam), tau))
+
+    def zero_delay(self, p: PhysicalParameters, A: float) -> tuple[float, float, float]:
+        c2, c1, c0 = finite([float(self.evaluate(f"zero_delay_c{k}", p, A)) for k in (2, 1, 0)],
+                            "D at tau = 0")
+        return c2, c1, c0
+
+    def hopf_coefficients(self, p: PhysicalParameters, A: float, omega_c: float,
+                          tau_c: float) -> HopfCoefficients:
+        def ev(name: str) -> complex:
+            return complex(self.evaluate(name, p, A, omega_c, tau_c))
+
+        rdot = ev("secular_rdot")
+        sens = self.root_sensitivity(p, A, tau_c, 1j * omega_c)
+        return HopfCoefficients(
+            gamma=-ev("secular_mu") / rdot, delta=-ev("secular_cubic") / rdot,
+            gamma_direct=1j * omega_c + tau_c * sens,
+            delta_direct=ev("resonant_cubic") / ev("projection_denominator"))

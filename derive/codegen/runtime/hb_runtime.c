@@ -1,0 +1,908 @@
+/**
+ * @file hb_runtime.c
+ * @brief Root-finding runtime of the delayed-feedback balance models (see hb_runtime.h).
+ *
+ * A port of the numerics of templates/c/polynomial.jinja (real roots, Newton polishing),
+ * templates/model/MODEL_roots.c.jinja (frequency roots, zero-delay count, branches, the walk
+ * over the crossings, the critical delay) and the unstable-root count of
+ * templates/c/balance_roots.c.jinja, generic over the model through hb_model's callbacks.
+ *
+ * C99; no heap, no global or static mutable state, no I/O, no recursion (the real roots of
+ * a polynomial are isolated bottom-up along its chain of derivatives), every loop bounded.
+ *
+ * Exact comparisons with zero are written with is_zero() (v >= 0 && v <= 0, the same truth
+ * table as v == 0, NaN included) so that the file also compiles with -Wfloat-equal.
+ */
+#include "hb_runtime.h"
+
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#if (HB_MAX_DEGREE < 2) || (HB_MAX_DEGREE > 64)
+#error "HB_MAX_DEGREE must be in 2 ... 64"
+#endif
+#if (HB_MAX_BRANCHES < 1) || (HB_MAX_BRANCHES > 2 * HB_MAX_DEGREE * HB_MAX_DEGREE)
+#error "HB_MAX_BRANCHES must be in 1 ... 2 HB_MAX_DEGREE^2"
+#endif
+#if (HB_MAX_CROSSINGS < 1) || (HB_MAX_CROSSINGS > 1000000000)
+#error "HB_MAX_CROSSINGS must be in 1 ... 1000000000"
+#endif
+
+#define HB_TWO_PI 6.28318530717958647692528676655900577
+/* |D(i omega; tau)| after polishing is at most this times (1 + omega^2) at a crossing */
+#define HB_RESIDUAL 1e-9
+/* iterations of the bracketed Newton/bisection of one root */
+#define HB_BRACKET_ITERATIONS 300
+/* Newton iterations of the polish of one crossing */
+#define HB_POLISH_ITERATIONS 8
+/* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
+ * guards rounding), and half-width of E1's interval around [-1, 1] */
+#define HB_ROOT_MARGIN 1.0625
+/* a root x of E1 with |x| above this is no cosine */
+#define HB_COSINE_SLACK 1e-6
+/* branches closer than this (relative in omega, absolute in theta) are one */
+#define HB_DUPLICATE 1e-9
+
+/* ------------------------------------------------------------------------------------ */
+/* small helpers                                                                          */
+/* ------------------------------------------------------------------------------------ */
+
+/* v == 0.0 (false for NaN), without an equality comparison of doubles */
+static bool is_zero(double v)
+{
+    return (v >= 0.0) && (v <= 0.0);
+}
+
+/* -1, 0 or +1 (0 for NaN) */
+static int sign_of(double v)
+{
+    return (v > 0.0) - (v < 0.0);
+}
+
+/* every callback present, degrees in range, every possible branch fits the branch table */
+static bool model_is_valid(const hb_model *m)
+{
+    return (m != NULL) && (m->frequency_coefficients != NULL)
+           && (m->elimination_coefficients != NULL) && (m->on_axis != NULL)
+           && (m->root_sensitivity != NULL) && (m->zero_delay != NULL)
+           && (m->frequency_degree >= 2) && (m->frequency_degree <= 2 * HB_MAX_DEGREE)
+           && ((m->frequency_degree % 2) == 0) && (m->elimination_degree >= 1)
+           && (m->elimination_degree <= HB_MAX_DEGREE)
+           && (m->frequency_degree * m->elimination_degree <= HB_MAX_BRANCHES);
+}
+
+const char *hb_status_message(hb_status status)
+{
+    const char *message;
+    switch (status) {
+    case HB_OK:
+        message = "success; every output is finite";
+        break;
+    case HB_INVALID_ARGUMENT:
+        message = "a NULL pointer, a malformed model, or a scalar argument outside its domain";
+        break;
+    case HB_INVALID_PARAMETER:
+        message = "the model's parameters have no meaning";
+        break;
+    case HB_NONFINITE:
+        message = "a result overflowed or is undefined at this point";
+        break;
+    case HB_NO_SOLUTION:
+        message = "the requested quantity does not exist here";
+        break;
+    case HB_NO_CROSSING:
+        message = "no loss of stability for 0 < tau <= tau_max";
+        break;
+    case HB_BUFFER_TOO_SMALL:
+        message = "more results than the buffer holds (count says how many)";
+        break;
+    case HB_LIMIT_REACHED:
+        message = "more than HB_MAX_CROSSINGS crossings to scan";
+        break;
+    default:
+        message = "unknown status";
+        break;
+    }
+    return message;
+}
+
+/* ------------------------------------------------------------------------------------ */
+/* real roots of a polynomial                                                             */
+/* ------------------------------------------------------------------------------------ */
+
+/* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule */
+static double poly_eval(const double *c, int n, double x)
+{
+    double v = c[0];
+    int i;
+    for (i = 1; i <= n; ++i) {
+        v = v * x + c[i];
+    }
+    return v;
+}
+
+/* c(x) and c'(x) together (Horner's rule for the value and the derivative) */
+static double poly_eval_d(const double *c, int n, double x, double *dv)
+{
+    double v = c[0];
+    double d = 0.0;
+    int i;
+    for (i = 1; i <= n; ++i) {
+        d = d * x + v;
+        v = v * x + c[i];
+    }
+    *dv = d;
+    return v;
+}
+
+/* The root of c in (lo, hi), where c(lo) = flo and c(hi) = fhi have opposite signs: Newton
+ * steps kept inside the bracket, bisection otherwise.  *root is written on HB_OK;
+ * HB_NONFINITE if the polynomial or its derivative overflowed. */
+static hb_status bracketed_root(const double *c, int n, double piece_lo, double piece_hi,
+                                double f_piece_lo, double f_piece_hi, double *root)
+{
+    /* the bracket [lo, hi], flo = c(lo), shrinks inside the piece; the last Newton
+     * correction must not leave the piece */
+    double lo = piece_lo;
+    double hi = piece_hi;
+    double flo = f_piece_lo;
+    /* start from the secant through the bracket ends (no worse than bisection) */
+    double x = lo - flo * (hi - lo) / (f_piece_hi - flo);
+    hb_status status = HB_OK;
+    int it;
+    bool done = false;
+    if (!((x > lo) && (x < hi))) {
+        x = 0.5 * (lo + hi);
+    }
+    for (it = 0; (it < HB_BRACKET_ITERATIONS) && !done; ++it) {
+        double dfx;
+        double xn;
+        const double fx = poly_eval_d(c, n, x, &dfx);
+        if (!(isfinite(fx) && isfinite(dfx))) {
+            status = HB_NONFINITE;
+            done = true;
+        } else if (is_zero(fx)) {
+            done = true;
+        } else {
+            if ((fx < 0.0) == (flo < 0.0)) {
+                lo = x;
+                flo = fx;
+            } else {
+                hi = x;
+            }
+            xn = (!is_zero(dfx)) ? (x - fx / dfx) : lo;
+            if (!((xn > lo) && (xn < hi))) {
+                xn = 0.5 * (lo + hi);
+            }
+            /* a Newton step below 1e-8 relative leaves an error of order its square (the
+             * bracket-width test, as in the template, only ever fires for hi > 0) */
+            if ((fabs(xn - x) <= 1e-8 * fabs(xn)) || (hi - lo <= 2.0 * DBL_EPSILON * hi)) {
+                x = xn;
+                if (!is_zero(dfx) && (xn > lo) && (xn < hi)) {
+                    /* one last Newton correction; it may leave the (rounding-level) bracket,
+                     * it is kept unless it leaves the piece (then xn, in the bracket) */
+                    const double xc = xn - poly_eval(c, n, xn) / dfx;
+                    if ((xc > piece_lo) && (xc < piece_hi)) {
+                        x = xc;
+                    }
+                }
+                done = true;
+            } else {
+                x = xn;
+            }
+        }
+    }
+    if (status == HB_OK) {
+        *root = x;
+    }
+    return status;
+}
+
+/* The root of c[0] x + c[1] in (lo, hi): 0 or 1 written to roots. */
+static int linear_root(const double *c, double lo, double hi, double *roots)
+{
+    const double r = -c[1] / c[0];
+    int count = 0;
+    if ((r > lo) && (r < hi)) {
+        roots[0] = r;
+        count = 1;
+    }
+    return count;
+}
+
+/* The real roots of c[0] x^2 + c[1] x + c[2] in (lo, hi), ascending, a double root once, by
+ * the stable formula q = -(b + sign(b) sqrt(b^2 - 4ac))/2, roots q/a and c/q. */
+static int quadratic_roots(const double *c, double lo, double hi, double *roots)
+{
+    const double disc = c[1] * c[1] - 4.0 * c[0] * c[2];
+    int count = 0;
+    if (disc >= 0.0) {
+        const double q = -0.5 * (c[1] + copysign(sqrt(disc), c[1]));
+        double r1;
+        double r2;
+        if (is_zero(q)) {
+            r1 = 0.0;
+            r2 = 0.0;
+        } else {
+            r1 = q / c[0];
+            r2 = c[2] / q;
+        }
+        if (r1 > r2) {
+            const double t = r1;
+            r1 = r2;
+            r2 = t;
+        }
+        if ((r1 > lo) && (r1 < hi)) {
+            roots[count] = r1;
+            ++count;
+        }
+        if ((r2 > lo) && (r2 < hi) && ((count == 0) || (r2 > roots[0]))) {
+            roots[count] = r2;
+            ++count;
+        }
+    }
+    return count;
+}
+
+/* The roots of the degree-n polynomial c in (pts[0], pts[ncrit + 1]), where pts[1 .. ncrit]
+ * are the real roots of its derivative there (ascending): c is monotone on every piece
+ * [pts[i], pts[i + 1]], which holds a root iff c changes sign over it.  roots (room for
+ * ncrit + 1) and *count are written on HB_OK. */
+static hb_status monotone_pieces(const double *c, int n, const double *pts, int ncrit,
+                                 double *roots, int *count)
+{
+    hb_status status = HB_OK;
+    int i;
+    int m = 0;
+    for (i = 0; (i <= ncrit) && (status == HB_OK); ++i) {
+        const double u = pts[i];
+        const double v = pts[i + 1];
+        const double fu = poly_eval(c, n, u);
+        const double fv = poly_eval(c, n, v);
+        if (!(isfinite(fu) && isfinite(fv))) {
+            status = HB_NONFINITE;
+        } else if (is_zero(fu)) {
+            if (i > 0) {
+                roots[m] = u; /* exactly at a critical point: a multiple root */
+                ++m;
+            }
+        } else if (is_zero(fv)) {
+            /* the next piece (or hi, excluded) has it */
+        } else if ((fu < 0.0) != (fv < 0.0)) {
+            status = bracketed_root(c, n, u, v, fu, fv, &roots[m]);
+            ++m;
+        } else {
+            /* no sign change: no root on this piece */
+        }
+    }
+    if (status == HB_OK) {
+        *count = m;
+    }
+    return status;
+}
+
+/* Real roots of the degree-n (1 <= n <= HB_MAX_DEGREE, c[0] != 0) polynomial c in the open
+ * interval (lo, hi), ascending.  The derivatives c', c'', ... are formed top-down; then,
+ * bottom-up, the roots of the derivative of degree k - 1 (degree 1 and 2 solved directly)
+ * split (lo, hi) into the monotone pieces of the derivative of degree k.  roots (room for
+ * n) and *count are written on HB_OK. */
+static hb_status real_roots_in(const double *c, int n, double lo, double hi, double *roots,
+                               int *count)
+{
+    /* level[k][0 .. k]: the derivative of order n - k, of degree k */
+    double level[HB_MAX_DEGREE + 1][HB_MAX_DEGREE + 1];
+    double pts[HB_MAX_DEGREE + 2];
+    double found[HB_MAX_DEGREE];
+    hb_status status = HB_OK;
+    int i;
+    int k;
+    int nfound;
+    for (i = 0; i <= n; ++i) {
+        level[n][i] = c[i];
+    }
+    for (k = n; k > 2; --k) {
+        for (i = 0; i < k; ++i) {
+            level[k - 1][i] = (double)(k - i) * level[k][i];
+        }
+    }
+    if (n == 1) {
+        nfound = linear_root(level[1], lo, hi, found);
+    } else {
+        nfound = quadratic_roots(level[2], lo, hi, found);
+    }
+    for (k = 3; (k <= n) && (status == HB_OK); ++k) {
+        pts[0] = lo;
+        for (i = 0; i < nfound; ++i) {
+            pts[i + 1] = found[i];
+        }
+        pts[nfound + 1] = hi;
+        status = monotone_pieces(level[k], k, pts, nfound, found, &nfound);
+    }
+    if (status == HB_OK) {
+        for (i = 0; i < nfound; ++i) {
+            roots[i] = found[i];
+        }
+        *count = nfound;
+    }
+    return status;
+}
+
+hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *roots,
+                        int *count)
+{
+    double found[HB_MAX_DEGREE];
+    hb_status status = HB_OK;
+    int i;
+    int nfound = 0;
+    if ((c == NULL) || (roots == NULL) || (count == NULL) || (n < 1) || (n > HB_MAX_DEGREE)
+        || !(isfinite(lo) && isfinite(hi) && (lo < hi))) {
+        status = HB_INVALID_ARGUMENT;
+    } else {
+        for (i = 0; i <= n; ++i) {
+            if (!isfinite(c[i])) {
+                status = HB_INVALID_ARGUMENT;
+            }
+        }
+        if (is_zero(c[0])) {
+            status = HB_INVALID_ARGUMENT;
+        }
+    }
+    if (status == HB_OK) {
+        status = real_roots_in(c, n, lo, hi, found, &nfound);
+    }
+    if (status == HB_OK) {
+        for (i = 0; i < nfound; ++i) {
+            roots[i] = found[i];
+        }
+        *count = nfound;
+    }
+    return status;
+}
+
+/* ------------------------------------------------------------------------------------ */
+/* frequencies and the zero-delay count                                                   */
+/* ------------------------------------------------------------------------------------ */
+
+/* Divide c[1..n] of a polynomial with c[0] != 0 by bound^i: the polynomial in u = s/bound. */
+static void scale_argument(double *c, int n, double bound)
+{
+    int i;
+    int j;
+    for (i = 1; i <= n; ++i) {
+        for (j = 0; j < i; ++j) {
+            c[i] /= bound;
+        }
+    }
+}
+
+/* The positive roots omega of the model (valid) into omega[0 .. *count - 1] (room for
+ * HB_MAX_DEGREE), ascending; written on HB_OK. */
+static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
+{
+    double c[2 * HB_MAX_DEGREE + 1];
+    double s[HB_MAX_DEGREE + 1];
+    double u[HB_MAX_DEGREE];
+    double bound = 0.0;
+    double lead;
+    const int half = m->frequency_degree / 2;
+    int deg = half;
+    int i;
+    int n = 0;
+    int found = 0;
+    hb_status status = m->frequency_coefficients(m->params, c);
+    if (status != HB_OK) {
+        return status;
+    }
+    /* odd powers of omega vanish: the polynomial in s = omega^2 */
+    s[0] = c[0];
+    if (!isfinite(s[0]) || is_zero(s[0])) {
+        return HB_NONFINITE;
+    }
+    for (i = 1; i <= half; ++i) {
+        s[i] = c[2 * i];
+        if (!isfinite(s[i])) {
+            status = HB_NONFINITE;
+        }
+    }
+    if (status != HB_OK) {
+        return status;
+    }
+    lead = s[0]; /* 1 by the model's contract: the division is then exact */
+    for (i = 1; i <= half; ++i) {
+        s[i] /= lead;
+    }
+    s[0] = 1.0;
+    while ((deg > 0) && is_zero(s[deg])) {
+        --deg; /* a factor s: s = 0 is no crossing frequency */
+    }
+    /* Fujiwara's bound on the moduli of the roots */
+    for (i = 1; i <= deg; ++i) {
+        const double r = pow(fabs(s[i]) / ((i == deg) ? 2.0 : 1.0), 1.0 / (double)i);
+        bound = (r > bound) ? r : bound;
+    }
+    bound *= 2.0;
+    if (!isfinite(bound)) {
+        return HB_NONFINITE;
+    }
+    if ((deg > 0) && (bound > 0.0)) {
+        scale_argument(s, deg, bound); /* every root has |u| <= 1, no overflow */
+        status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n);
+        if (status != HB_OK) {
+            return status;
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        const double w = sqrt(u[i] * bound);
+        if ((w > 0.0) && isfinite(w) && ((found == 0) || (w > omega[found - 1]))) {
+            omega[found] = w;
+            ++found;
+        }
+    }
+    *count = found;
+    return HB_OK;
+}
+
+hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int *count)
+{
+    double w[HB_MAX_DEGREE];
+    hb_status status;
+    int i;
+    int n = 0;
+    if (!model_is_valid(m) || (count == NULL) || (capacity < 0)
+        || ((omega == NULL) && (capacity > 0))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = frequency_roots(m, w, &n);
+    if (status != HB_OK) {
+        return status;
+    }
+    for (i = 0; (i < n) && (i < capacity); ++i) {
+        omega[i] = w[i];
+    }
+    *count = n;
+    return (n > capacity) ? HB_BUFFER_TOO_SMALL : HB_OK;
+}
+
+hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count)
+{
+    double c2 = 0.0;
+    double c1 = 0.0;
+    double c0 = 0.0;
+    hb_status status;
+    int n;
+    if (!model_is_valid(m) || (count == NULL)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = m->zero_delay(m->params, &c2, &c1, &c0);
+    if (status != HB_OK) {
+        return status;
+    }
+    if (!(c2 > 0.0)) {
+        return HB_INVALID_PARAMETER;
+    }
+    if (!(isfinite(c2) && isfinite(c1) && isfinite(c0))) {
+        return HB_NONFINITE;
+    }
+    /* roots of c2 lambda^2 + c1 lambda + c0 with Re > 0 (c2 > 0): their product is c0/c2,
+     * their sum -c1/c2 */
+    if (c0 < 0.0) {
+        n = 1;
+    } else if (is_zero(c0)) {
+        n = (c1 < 0.0) ? 1 : 0;
+    } else if (is_zero(c1)) {
+        /* +-i sqrt(c0/c2) on the imaginary axis at tau = 0: unstable if d lambda/d tau moves
+         * the pair to the right */
+        double re = 0.0;
+        double im = 0.0;
+        status = m->root_sensitivity(m->params, 0.0, 0.0, sqrt(c0 / c2), &re, &im);
+        if (status != HB_OK) {
+            return status;
+        }
+        if (!(isfinite(re) && isfinite(im))) {
+            return HB_NONFINITE;
+        }
+        n = (re > 0.0) ? 2 : 0;
+    } else {
+        n = (c1 < 0.0) ? 2 : 0;
+    }
+    *count = n;
+    return HB_OK;
+}
+
+/* ------------------------------------------------------------------------------------ */
+/* branches and the walk over the crossings                                               */
+/* ------------------------------------------------------------------------------------ */
+
+/* Newton on Re, Im of D(i omega; tau) = 0 in the unknowns (omega, tau), with the exact
+ * Jacobian of on_axis.  Only small corrections are accepted, and only while |D| decreases;
+ * an on_axis failure ends the polish (the caller's residual test then decides). */
+static void polish_crossing(const hb_model *m, double *omega, double *tau)
+{
+    hb_on_axis ch;
+    hb_on_axis cn;
+    double w = *omega;
+    double t = *tau;
+    double best;
+    int it;
+    bool done = false;
+    if (m->on_axis(m->params, w, t, &ch) != HB_OK) {
+        return;
+    }
+    best = hypot(ch.value_re, ch.value_im);
+    for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > 0.0) && !done; ++it) {
+        const double det = ch.d_omega_re * ch.d_tau_im - ch.d_tau_re * ch.d_omega_im;
+        double dw;
+        double dt;
+        double wn;
+        double tn;
+        if (!(!is_zero(det) && isfinite(det))) {
+            break;
+        }
+        dw = (-ch.value_re * ch.d_tau_im + ch.value_im * ch.d_tau_re) / det;
+        dt = (-ch.value_im * ch.d_omega_re + ch.value_re * ch.d_omega_im) / det;
+        wn = w + dw;
+        tn = t + dt;
+        if (!((fabs(dw) <= 1e-3 * w) && (fabs(dt) <= 1e-3 * t) && (wn > 0.0) && (tn > 0.0))) {
+            break;
+        }
+        if ((fabs(dw) <= 1e-8 * w) && (fabs(dt) <= 1e-8 * t)) {
+            w = wn; /* quadratic convergence: the remaining error is of order the step^2 */
+            t = tn;
+            done = true;
+        } else {
+            if (m->on_axis(m->params, wn, tn, &cn) != HB_OK) {
+                break;
+            }
+            {
+                const double r = hypot(cn.value_re, cn.value_im);
+                if (!(r < best)) {
+                    break;
+                }
+                w = wn;
+                t = tn;
+                ch = cn;
+                best = r;
+            }
+        }
+    }
+    *omega = w;
+    *tau = t;
+}
+
+/* Polish (omega, tau) and say whether it is a root of D (|D| small). */
+static bool polished_root(const hb_model *m, double *omega, double *tau)
+{
+    hb_on_axis ch;
+    polish_crossing(m, omega, tau);
+    if (m->on_axis(m->params, *omega, *tau, &ch) != HB_OK) {
+        return false;
+    }
+    return hypot(ch.value_re, ch.value_im) <= HB_RESIDUAL * (1.0 + *omega * *omega);
+}
+
+/* One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next branch k. */
+typedef struct branch_state {
+    double omega;
+    double theta;
+    int k;
+} branch_state;
+
+/* tau of branch k of b */
+static double branch_tau(const branch_state *b, int k)
+{
+    return (b->theta + HB_TWO_PI * (double)k) / b->omega;
+}
+
+/* Up to two phases of one root x of E1 at the frequency omega (both signs of sin, one if it
+ * vanishes), each kept if D vanishes at its first branch after polishing and it is no
+ * duplicate of b[0 .. *nb - 1]; appended to b (room for HB_MAX_BRANCHES). */
+static void add_phases(const hb_model *m, double omega, double x, branch_state *b, int *nb)
+{
+    const double xc = (x > 1.0) ? 1.0 : ((x < -1.0) ? -1.0 : x);
+    const double y = sqrt(1.0 - xc * xc);
+    const int signs = (y > 0.0) ? 2 : 1;
+    int sgn;
+    if (fabs(x) > 1.0 + HB_COSINE_SLACK) {
+        return;
+    }
+    for (sgn = 0; sgn < signs; ++sgn) {
+        double theta = atan2((sgn != 0) ? -y : y, xc);
+        double wp = omega;
+        double tp;
+        int q;
+        int k;
+        bool dup = false;
+        if (theta < 0.0) {
+            theta += HB_TWO_PI;
+        }
+        k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
+        tp = (theta + HB_TWO_PI * (double)k) / wp;
+        if (!polished_root(m, &wp, &tp)) {
+            continue; /* a root of the elimination only, not of D */
+        }
+        theta = wp * tp - HB_TWO_PI * (double)k;
+        if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
+            continue; /* the polish moved to another branch: found from there */
+        }
+        for (q = 0; q < *nb; ++q) {
+            if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)
+                && (fabs(b[q].theta - theta) <= HB_DUPLICATE)) {
+                dup = true;
+            }
+        }
+        /* at most F/2 frequencies times E roots times 2 signs <= HB_MAX_BRANCHES */
+        if (!dup && (*nb < HB_MAX_BRANCHES)) {
+            b[*nb].omega = wp;
+            b[*nb].theta = theta;
+            b[*nb].k = k;
+            ++*nb;
+        }
+    }
+}
+
+/* The phases theta of each frequency at which D(i omega) = 0: x = cos theta a real root of
+ * E1(x; omega) in [-1, 1], sin theta = +-sqrt(1 - x^2), kept if D itself vanishes there
+ * (after Newton polishing of its first branch).  b (room for HB_MAX_BRANCHES) and *nb are
+ * written on HB_OK. */
+static hb_status branches(const hb_model *m, branch_state *b, int *nb)
+{
+    double w[HB_MAX_DEGREE];
+    const int degree = m->elimination_degree;
+    int i;
+    int n = 0;
+    int found = 0;
+    hb_status status = frequency_roots(m, w, &n);
+    for (i = 0; (i < n) && (status == HB_OK); ++i) {
+        double e[HB_MAX_DEGREE + 1];
+        double x[HB_MAX_DEGREE];
+        double big = 0.0;
+        int j;
+        int nx = 0;
+        int first = 0;
+        int deg = degree;
+        bool finite = true;
+        if (m->elimination_coefficients(m->params, w[i], e) != HB_OK) {
+            continue; /* E1 undefined at this omega: no crossing frequency */
+        }
+        for (j = 0; j <= degree; ++j) {
+            if (!isfinite(e[j])) {
+                finite = false;
+            }
+        }
+        if (!finite) {
+            continue; /* the same: E1 has no value at this omega */
+        }
+        while ((deg > 0) && is_zero(e[first])) {
+            ++first; /* leading zeros: a polynomial of lower degree */
+            --deg;
+        }
+        for (j = first; j <= degree; ++j) {
+            big = (fabs(e[j]) > big) ? fabs(e[j]) : big;
+        }
+        if ((deg == 0) || !(big > 0.0)) {
+            continue;
+        }
+        for (j = first; j <= degree; ++j) {
+            e[j] /= big;
+        }
+        status = real_roots_in(&e[first], deg, -HB_ROOT_MARGIN, HB_ROOT_MARGIN, x, &nx);
+        for (j = 0; (j < nx) && (status == HB_OK); ++j) {
+            add_phases(m, w[i], x[j], b, &found);
+        }
+    }
+    if (status == HB_OK) {
+        *nb = found;
+    }
+    return status;
+}
+
+/* Re d lambda/d tau at lambda = i omega and delay tau, finite; written on HB_OK. */
+static hb_status sensitivity(const hb_model *m, double omega, double tau, double *re)
+{
+    double r = 0.0;
+    double im = 0.0;
+    hb_status status = m->root_sensitivity(m->params, tau, 0.0, omega, &r, &im);
+    if ((status == HB_OK) && !(isfinite(r) && isfinite(im))) {
+        status = HB_NONFINITE;
+    }
+    if (status == HB_OK) {
+        *re = r;
+    }
+    return status;
+}
+
+/* Walk the crossings in order of tau up to tau_max (merging the branches of every phase).
+ * Stores up to capacity of them in buf; stops at the first loss of stability if critical is
+ * not NULL (then *critical and *found are set).  *count is written on HB_OK and
+ * HB_LIMIT_REACHED.  At most HB_MAX_CROSSINGS candidates are scanned. */
+static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int capacity,
+                      int *count, hb_crossing *critical, bool *found)
+{
+    branch_state b[HB_MAX_BRANCHES];
+    int nb = 0;
+    int total = 0;
+    int n_unstable = 0;
+    int scanned;
+    bool stop = false;
+    hb_status status;
+    if (!(isfinite(tau_max) && (tau_max > 0.0))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = hb_unstable_roots_at_zero_delay(m, &n_unstable);
+    if (status != HB_OK) {
+        return status;
+    }
+    status = branches(m, b, &nb);
+    if (status != HB_OK) {
+        return status;
+    }
+    for (scanned = 0; (scanned <= HB_MAX_CROSSINGS) && !stop; ++scanned) {
+        hb_crossing x;
+        double tau = 0.0;
+        double w;
+        double re = 0.0;
+        int i;
+        int best = -1;
+        for (i = 0; i < nb; ++i) {
+            const double t = branch_tau(&b[i], b[i].k);
+            if ((t <= tau_max) && ((best < 0) || (t < tau))) {
+                best = i;
+                tau = t;
+            }
+        }
+        if (best < 0) {
+            break; /* every remaining candidate is above tau_max */
+        }
+        if (scanned == HB_MAX_CROSSINGS) {
+            *count = total;
+            return HB_LIMIT_REACHED;
+        }
+        w = b[best].omega;
+        x.branch = b[best].k;
+        b[best].k += 1;
+        if (!polished_root(m, &w, &tau) || !(tau <= tau_max)) {
+            continue; /* counted against HB_MAX_CROSSINGS all the same */
+        }
+        status = sensitivity(m, w, tau, &re);
+        if (status != HB_OK) {
+            return status;
+        }
+        x.tau = tau;
+        x.omega = w;
+        x.re_dlambda_dtau = re;
+        x.direction = sign_of(re);
+        if ((buf != NULL) && (total < capacity)) {
+            buf[total] = x;
+        }
+        ++total;
+        if (critical != NULL) {
+            const int n_new = n_unstable + 2 * x.direction;
+            if ((n_unstable == 0) && (n_new > 0)) {
+                *critical = x;
+                *found = true;
+                stop = true;
+            }
+            n_unstable = n_new;
+        }
+    }
+    *count = total;
+    return HB_OK;
+}
+
+hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int capacity,
+                       int *count)
+{
+    hb_status status;
+    int total = 0;
+    if (!model_is_valid(m) || (count == NULL) || (capacity < 0)
+        || ((out == NULL) && (capacity > 0))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = scan(m, tau_max, out, capacity, &total, NULL, NULL);
+    if ((status != HB_OK) && (status != HB_LIMIT_REACHED)) {
+        return status;
+    }
+    *count = total;
+    if (status != HB_OK) {
+        return status;
+    }
+    return (total > capacity) ? HB_BUFFER_TOO_SMALL : HB_OK;
+}
+
+hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *critical)
+{
+    hb_crossing x;
+    hb_status status;
+    int total = 0;
+    bool found = false;
+    if (!model_is_valid(m) || (critical == NULL)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = scan(m, tau_max, NULL, 0, &total, &x, &found);
+    if (status != HB_OK) {
+        return status;
+    }
+    if (!found) {
+        return HB_NO_CROSSING;
+    }
+    *critical = x;
+    return HB_OK;
+}
+
+/* The number of k >= b->k with branch_tau(b, k) <= tau, given branch_tau(b, b->k) <= tau:
+ * floor((tau omega - theta) / 2 pi) - k + 1, corrected by at most one step each way so that
+ * it agrees with the walk's test branch_tau <= tau.  Written to *n (a whole number, >= 1)
+ * on HB_OK; HB_LIMIT_REACHED if it exceeds HB_MAX_CROSSINGS. */
+static hb_status branch_count(const branch_state *b, double tau, double *n)
+{
+    const double k_max = floor((tau * b->omega - b->theta) / HB_TWO_PI);
+    double last;
+    if (!(k_max - (double)b->k + 1.0 <= (double)HB_MAX_CROSSINGS)) {
+        return HB_LIMIT_REACHED; /* also for an overflowed tau omega */
+    }
+    last = (k_max < (double)b->k) ? (double)b->k : k_max;
+    /* here b->k <= last <= b->k + HB_MAX_CROSSINGS: an int */
+    if (branch_tau(b, (int)last + 1) <= tau) {
+        last += 1.0;
+    } else if ((last > (double)b->k) && (branch_tau(b, (int)last) > tau)) {
+        last -= 1.0;
+    } else {
+        /* floor was exact */
+    }
+    if (!(last - (double)b->k + 1.0 <= (double)HB_MAX_CROSSINGS)) {
+        return HB_LIMIT_REACHED;
+    }
+    *n = last - (double)b->k + 1.0;
+    return HB_OK;
+}
+
+hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
+{
+    branch_state b[HB_MAX_BRANCHES];
+    double total;
+    int i;
+    int nb = 0;
+    int n0 = 0;
+    hb_status status;
+    if (!model_is_valid(m) || (count == NULL) || !(isfinite(tau) && (tau > 0.0))) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = hb_unstable_roots_at_zero_delay(m, &n0);
+    if (status != HB_OK) {
+        return status;
+    }
+    status = branches(m, b, &nb);
+    if (status != HB_OK) {
+        return status;
+    }
+    total = (double)n0; /* whole numbers far below 2^53: exact in double */
+    for (i = 0; i < nb; ++i) {
+        /* crossings of one branch all have the direction of its first one: e^{i omega tau_k}
+         * is the same for every k */
+        const double t0 = branch_tau(&b[i], b[i].k);
+        double re = 0.0;
+        double n_k = 0.0;
+        int direction;
+        if (t0 > tau) {
+            continue;
+        }
+        status = sensitivity(m, b[i].omega, t0, &re);
+        if (status != HB_OK) {
+            return status;
+        }
+        status = branch_count(&b[i], tau, &n_k);
+        if (status != HB_OK) {
+            return status;
+        }
+        direction = sign_of(re);
+        total += 2.0 * (double)direction * n_k;
+        if ((total > (double)INT_MAX) || (total < (double)INT_MIN)) {
+            return HB_LIMIT_REACHED;
+        }
+    }
+    *count = (int)total;
+    return HB_OK;
+}

@@ -1,0 +1,457 @@
+"""The derivation run from a model description (:mod:`derive.models.description`).
+
+The stages of the paper for any model -- equations of motion (1), (2) with J_1 = 0 and the
+foot moment (4) from :mod:`derive.models.body`, the control law of the description in place
+of (5) -- for any integer delay multiples and for delayed acceleration feedback (neutral):
+
+* :func:`scaled_acceleration` -- the full model in scaled time T = t/tau (sin, tanh kept);
+* :func:`scaled_characteristic_function` -- chi(s) from its linearisation;
+* :func:`characteristic_function` -- D(lambda) in the paper's names, the analogue of (8),
+  checked against chi;
+* :func:`frequency_polynomial` -- the analogue of (17) by elimination with Chebyshev
+  polynomials: with x = cos(omega tau), y = sin(omega tau), e^{-i n omega tau} =
+  T_n(x) - i y U_{n-1}(x), so D(i omega) = (R0 + y R1) + i (I0 + y I1); eliminating y with
+  x^2 + y^2 = 1 gives E1 = R0 I1 - I0 R1 and E2 = (R1^2 + I1^2)(1 - x^2) - (R0^2 + I0^2),
+  and the resultant in x is a polynomial in omega.  For the paper's model its genuine factor
+  is exactly the octic (17);
+* :func:`hopf_coefficients_multiple_scales` -- gamma and Delta by the multiple scales of
+  (24)-(32) on the description's small-amplitude equation, and
+  :func:`hopf_coefficients_direct` -- the same two numbers by the route of
+  :mod:`derive.models.centre_manifold` (implicit differentiation; centre-manifold projection of the
+  third derivative of the full right-hand side).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import NamedTuple
+
+import numpy as np
+import sympy as sp
+
+from derive import symbols as S
+from derive.models import body as B
+from derive.models import centre_manifold as CM
+from derive.models import two_scale as TS
+from derive.models.description import A_gain, Channel, ModelDescription
+
+
+class Quantity(NamedTuple):
+    """A derived expression with the arguments it is a function of (after the parameters)."""
+
+    expr: sp.Expr
+    args: tuple[sp.Symbol, ...]
+    equation: str
+    description: str
+
+
+x_cos = sp.Symbol("x", real=True)  #: cos(omega tau)
+#: a + b as one symbol while eliminating (fewer symbols make the resultant much cheaper)
+a_plus_b = sp.Symbol("c_ab", real=True)
+_NAMED = {a_plus_b: S.a + S.b, S.F_r: S.F * S.k_f * S.r_0}
+_s = CM.s_T  # exponent in scaled time
+_KIND = {"position": "x", "foot": "x", "velocity": "v", "acceleration": "w"}
+
+
+def state(kind: str, n: int) -> sp.Symbol:
+    """x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n) (same symbols as
+    :mod:`derive.models.body` for x_0, x_1, x_2, v_2)."""
+    return sp.Symbol(f"{kind}_{n}", real=True)
+
+
+def _gain(desc: ModelDescription, signal: str) -> sp.Expr:
+    return next(c.gain for c in desc.channels if c.signal == signal)
+
+
+@cache
+def control_input(desc: ModelDescription) -> sp.Expr:
+    """u / J_A of the description in scaled-time states (original-time derivatives
+    phi' = v/tau, phi'' = w/tau^2); the foot channel is F M_f(t - n tau) with (4)."""
+    fm = B.foot_moment()  # k_f r_0 phi
+    terms = []
+    for ch in desc.channels:
+        n = ch.delay
+        if ch.signal == "position":
+            terms.append(S.P * state("x", n))
+        elif ch.signal == "velocity":
+            terms.append(S.D * state("v", n) / S.tau)
+        elif ch.signal == "acceleration":
+            terms.append(A_gain * state("w", n) / S.tau**2)
+        else:
+            terms.append(S.F * fm.subs(B.phi, state("x", n)))
+    return sp.Add(*terms)
+
+
+@cache
+def scaled_acceleration(desc: ModelDescription) -> sp.Expr:
+    """d^2 phi/dT^2 of the full model of the description in scaled time T = t/tau."""
+    u = S.J_A * control_input(desc)
+    torque = S.alpha * sp.tanh(u / S.alpha) if desc.saturation == "tanh" else u
+    eq = B.reduced_equation().subs(B.Q, torque)
+    eq = eq.subs({B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2},
+                 simultaneous=True)
+    (acc,) = sp.solve(eq, state("w", 0))  # w_0 is already d^2 phi / dT^2
+    return sp.simplify(acc)
+
+
+def states(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
+    """The states f depends on, in a fixed order (x_0 first)."""
+    f = scaled_acceleration(desc)
+    syms = [x for x in f.free_symbols if x.name[:2] in ("x_", "v_", "w_")]
+    return tuple(sorted(syms, key=lambda x: ("xvw".index(x.name[0]), int(x.name[2:]))))
+
+
+@cache
+def scaled_characteristic_function(desc: ModelDescription) -> sp.Expr:
+    """chi(s) = s^2 - sum (df/dx)(0) q(s) from the linearisation of the full model."""
+    return CM.characteristic_from_linearisation(scaled_acceleration(desc), states(desc))
+
+
+@cache
+def characteristic_function(desc: ModelDescription) -> sp.Expr:
+    """D(lambda) = lambda^2 - (a + b) + sum_channels g sigma(lambda) e^{-n lambda tau}
+    (sigma = 1, lambda, lambda^2, k_f r_0), the analogue of (8); raises unless it equals
+    chi(lambda tau)/tau^2 of the full model's linearisation."""
+    sigma = {"position": sp.Integer(1), "velocity": S.lam, "acceleration": S.lam**2,
+             "foot": S.k_f * S.r_0}
+    d = S.lam**2 - (S.a + S.b) + sp.Add(*[
+        c.gain * sigma[c.signal] * sp.exp(-c.delay * S.lam * S.tau) for c in desc.channels])
+    chi = scaled_characteristic_function(desc).subs(_s, S.lam * S.tau) / S.tau**2
+    diff = sp.simplify(sp.expand(chi - d.subs(dict(B.derived_parameters()))))
+    if diff != 0:
+        raise ArithmeticError(f"characteristic function of {desc.name} disagrees: {diff}")
+    return d
+
+
+@cache
+def static_boundary(desc: ModelDescription) -> sp.Expr | None:
+    """The analogue of (12): the P at which lambda = 0 is a root (None without a position
+    channel)."""
+    if desc.delay_of("position") is None:
+        return None
+    (sol,) = sp.solve(characteristic_function(desc).subs(S.lam, 0), S.P)
+    return sol
+
+
+@cache
+def d_subdivision_curves(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr] | None:
+    """The analogue of (13), (14): (P, D) where lambda = i omega, omega != 0, is a root; D is
+    linear in P and D, its real and imaginary parts at lambda = i omega are solved for them
+    (None unless the description has position and velocity channels)."""
+    if desc.delay_of("position") is None or desc.delay_of("velocity") is None:
+        return None
+    expr = sp.expand_complex(characteristic_function(desc).subs(S.lam, sp.I * S.omega))
+    re, im = expr.as_real_imag()
+    sol = sp.solve([re, im], [S.P, S.D], dict=True)[0]
+    return sp.simplify(sol[S.P]), sp.simplify(sol[S.D])
+
+
+@cache
+def imaginary_axis_polynomials(desc: ModelDescription) -> tuple[sp.Expr, ...]:
+    """(R0, R1, I0, I1): D(i omega) = R0 + y R1 + i (I0 + y I1), polynomials in x and omega,
+    written with c_ab = a + b and F_r = F k_f r_0 (the foot gain enters only through F_r)."""
+    w = S.omega
+    r0 = -w**2 - a_plus_b
+    r1 = i0 = i1 = sp.Integer(0)
+    sig = {"position": (1, 0), "velocity": (0, w), "acceleration": (-w**2, 0), "foot": (1, 0)}
+    gain = {"position": S.P, "velocity": S.D, "acceleration": A_gain, "foot": S.F_r}
+    for c in desc.channels:
+        sre, sim = sig[c.signal]
+        tn = sp.chebyshevt(c.delay, x_cos)
+        un = sp.chebyshevu(c.delay - 1, x_cos)
+        g = gain[c.signal]  # g (sre + i sim)(T_n - i y U_{n-1})
+        r0 += g * sre * tn
+        i0 += g * sim * tn
+        r1 += g * sim * un
+        i1 += -g * sre * un
+    return tuple(sp.expand(e) for e in (r0, r1, i0, i1))
+
+
+@cache
+def elimination_polynomials(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """E1 = R0 I1 - I0 R1 and E2 = (R1^2 + I1^2)(1 - x^2) - (R0^2 + I0^2)."""
+    r0, r1, i0, i1 = imaginary_axis_polynomials(desc)
+    return (sp.expand(r0 * i1 - i0 * r1),
+            sp.expand((r1**2 + i1**2) * (1 - x_cos**2) - (r0**2 + i0**2)))
+
+
+@cache
+def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
+    """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r)."""
+    e1, e2 = elimination_polynomials(desc)
+    res = sp.resultant(e1, e2, x_cos)
+    _, factors = sp.factor_list(res, S.omega)
+    return tuple(sp.expand(f) for f, _ in factors if f.has(S.omega))
+
+
+def _named(expr: sp.Expr) -> sp.Expr:
+    return sp.expand(expr.subs(_NAMED))
+
+
+def _genuine_at(desc: ModelDescription, factor: sp.Expr, subs: dict) -> bool | None:
+    """Does a positive real root of ``factor`` give a root of D on the imaginary axis?"""
+    poly = sp.Poly(factor.subs(subs), S.omega)
+    roots = [r.real for r in np.roots([complex(c) for c in poly.all_coeffs()])
+             if abs(r.imag) < 1e-7 * max(1, abs(r)) and r.real > 1e-9]
+    if not roots:
+        return None
+    e1, e2 = elimination_polynomials(desc)
+    for w in roots:
+        c1 = sp.Poly(e1.subs(subs).subs(S.omega, w), x_cos).all_coeffs()
+        for xr in np.roots([complex(c) for c in c1]):
+            if abs(xr.imag) > 1e-7 or abs(xr.real) > 1 + 1e-9:
+                continue
+            xv = float(np.clip(xr.real, -1, 1))
+            for yv in (np.sqrt(1 - xv**2), -np.sqrt(1 - xv**2)):
+                theta = float(np.arctan2(yv, xv)) % (2 * np.pi)
+                d = characteristic_function(desc).subs(subs).subs(
+                    {S.lam: sp.I * w, S.tau: theta / w})
+                if abs(complex(d)) < 1e-6 * (1 + w**2):
+                    return True
+    return False
+
+
+@cache
+def frequency_polynomial(desc: ModelDescription) -> sp.Expr:
+    """The frequency polynomial in the paper's names (a, b, F, k_f, r_0), monic in omega; see
+    :func:`frequency_polynomial_grouped`."""
+    poly = sp.Poly(_named(frequency_polynomial_grouped(desc)), S.omega)
+    return sp.expand(poly.as_expr() / poly.LC())
+
+
+@cache
+def frequency_polynomial_grouped(desc: ModelDescription) -> sp.Expr:
+    """The frequency polynomial (analogue of (17)) in c_ab = a + b and F_r: the product of
+    the genuine factors of the resultant, monic in omega.  A factor is genuine when its
+    positive roots give roots of D on the imaginary axis (tested at parameter points around
+    the description's defaults); spurious factors (e.g. |P + i D omega|^2) have complex
+    common roots x only."""
+    rng = np.random.default_rng(0)
+    base = desc.default_values()
+    keep = []
+    for fac in frequency_resultant_factors(desc):
+        verdicts = []
+        for _ in range(12):
+            vals = {k: v * rng.uniform(0.5, 1.5) for k, v in base.items()}
+            subs = _numeric_subs(vals)
+            v = _genuine_at(desc, fac, subs)
+            if v is not None:
+                verdicts.append(v)
+            if len(verdicts) >= 3:
+                break
+        if any(verdicts):
+            keep.append(fac)
+    poly = sp.Poly(sp.Mul(*keep), S.omega)
+    return sp.expand(poly.as_expr() / poly.LC())
+
+
+def _numeric_subs(vals: dict[str, float]) -> dict[sp.Symbol, float]:
+    sym = {"kt": S.k_t, "mg": S.mg, "l": S.l, "JA": S.J_A, "kf": S.k_f, "alpha": S.alpha,
+           "F": S.F, "P": S.P, "D": S.D, "A": A_gain}
+    subs = {sym[k]: v for k, v in vals.items()}
+    for name, expr in B.derived_parameters().items():
+        subs[name] = float(expr.subs(subs))
+    subs[a_plus_b] = subs[S.a] + subs[S.b]
+    subs[S.F_r] = subs[S.F] * subs[S.k_f] * subs[S.r_0]
+    return subs
+
+
+@cache
+def root_sensitivity(desc: ModelDescription) -> sp.Expr:
+    """d lambda / d tau of a simple root of D (analogue of (19))."""
+    d = characteristic_function(desc)
+    return sp.simplify(-sp.diff(d, S.tau) / sp.diff(d, S.lam))
+
+
+# --- the full model in original time: control torque, right-hand side ----------------------
+_SIGNAL_SYMBOL = {"position": "phi", "velocity": "dphi", "acceleration": "ddphi", "foot": "M_f"}
+
+
+def channel_input(ch: Channel) -> sp.Symbol:
+    """The delayed signal a channel feeds back, in original time: phi_n = phi(t - n tau),
+    dphi_n = phi'(t - n tau), ddphi_n = phi''(t - n tau), M_f_n = M_f(t - n tau)."""
+    return sp.Symbol(f"{_SIGNAL_SYMBOL[ch.signal]}_{ch.delay}", real=True)
+
+
+def delayed_angle(n: int) -> sp.Symbol:
+    """phi_n = phi(t - n tau) (phi_0 = phi(t))."""
+    return sp.Symbol(f"phi_{n}", real=True)
+
+
+@cache
+def control_torque(desc: ModelDescription) -> sp.Expr:
+    """The control torque Q of the description (the analogue of (5)), in the delayed signals of
+    :func:`channel_input`: Q = alpha tanh(u / alpha) (or u without saturation),
+    u = J_A (P phi_n + D dphi_n + A ddphi_n + F M_f_n)."""
+    u = S.J_A * sp.Add(*[ch.gain * channel_input(ch) for ch in desc.channels])
+    return S.alpha * sp.tanh(u / S.alpha) if desc.saturation == "tanh" else u
+
+
+def acceleration_inputs(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
+    """The arguments of :func:`acceleration`: phi(t), then the delayed signals of the channels
+    in the order of the scaled states (foot pressure enters as phi(t - n tau) through (4))."""
+    out = []
+    for st in states(desc):
+        kind, _, n = st.name.partition("_")
+        out.append(sp.Symbol({"x": "phi", "v": "dphi", "w": "ddphi"}[kind] + f"_{n}", real=True))
+    return tuple(out)
+
+
+@cache
+def acceleration(desc: ModelDescription) -> sp.Expr:
+    """phi'' of the full model in original time t: the plant (3) under the torque of
+    :func:`control_torque`, the foot moment M_f(t - n tau) = k_f r_0 phi(t - n tau) by (4)."""
+    foot = {channel_input(ch): B.foot_moment().subs(B.phi, delayed_angle(ch.delay))
+            for ch in desc.channels if ch.signal == "foot"}
+    q = control_torque(desc).subs(foot)
+    return B.plant_acceleration().subs({B.Q: q, B.phi: delayed_angle(0)}, simultaneous=True)
+
+
+# --- the Hopf coefficients by the two routes --------------------------------------------------
+_eps_h = sp.Symbol("h", positive=True)
+
+
+@cache
+def small_amplitude_equation(desc: ModelDescription) -> sp.Expr:
+    """The analogue of (25) for a description: w_0 - f with f = L(x; tau_c) + eps mu_1
+    dL/dtau(x; tau_c) + eps C_3(x; tau_c), L the linear and C_3 the cubic part of the full
+    right-hand side (its quadratic part vanishes: sin and tanh are odd)."""
+    f = scaled_acceleration(desc)
+    sts = [x for x in states(desc) if x != state("w", 0)]
+    scaled = f.subs({x: _eps_h * x for x in sts}, simultaneous=True)
+    lin = sp.expand(sp.diff(scaled, _eps_h).subs(_eps_h, 0))
+    quad = sp.simplify(sp.diff(scaled, _eps_h, 2).subs(_eps_h, 0))
+    if quad != 0:
+        raise ArithmeticError(f"model {desc.name}: unexpected quadratic terms")
+    cub = sp.expand(sp.diff(scaled, _eps_h, 3).subs(_eps_h, 0) / 6)
+    at_c = {S.tau: S.tau_c}
+    return sp.expand(state("w", 0) - lin.subs(at_c)
+                     - S.epsilon * S.mu_1 * sp.diff(lin, S.tau).subs(at_c)
+                     - S.epsilon * cub.subs(at_c))
+
+
+@cache
+def secular_coefficients(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """(coefficient of R'(T_1), of mu_1 R, of R^2 Rbar) in the secular terms (31) of the
+    description's small-amplitude equation, by the multiple scales of
+    :mod:`derive.models.two_scale`; the acceleration states w_n become d^2/dT^2 of the
+    two-scale expansion at T - n.  Functions of omega_c, tau_c and the physical parameters."""
+    ansatz = {}
+    for st in (*states(desc), state("w", 0)):
+        base = TS.two_scale(int(st.name[2:]))
+        ansatz[st] = {"x": base, "v": TS.d_dT(base), "w": TS.d_dT(TS.d_dT(base))}[st.name[0]]
+    expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+    try:
+        return TS.secular_coefficients(TS.secular_terms(expr))
+    except ArithmeticError as exc:
+        raise ArithmeticError(f"model {desc.name}: {exc}") from None
+
+
+@cache
+def hopf_coefficients_multiple_scales(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """(gamma, Delta) of R'(T_1) = gamma R mu_1 + Delta R^2 Rbar (the analogue of (32), (33)):
+    gamma = -(mu_1 R coefficient)/(R' coefficient), Delta = -(R^2 Rbar coefficient)/(R'
+    coefficient), in scaled time."""
+    rdot, mu, cubic = secular_coefficients(desc)
+    return -mu / rdot, -cubic / rdot
+
+
+@cache
+def resonant_cubic(desc: ModelDescription) -> sp.Expr:
+    """C(q, q, conj q) of the description's full right-hand side at the Hopf point."""
+    return CM.resonant_cubic(scaled_acceleration(desc), states(desc))
+
+
+@cache
+def projection_denominator(desc: ModelDescription) -> sp.Expr:
+    """2 chi'(i Omega) of the description, the denominator of Delta by the direct route."""
+    return CM.projection_denominator(scaled_characteristic_function(desc))
+
+
+@cache
+def hopf_coefficients_direct(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """(gamma, Delta) in the paper's scaled-time convention, by the independent route:
+    gamma = i omega_c + tau_c d lambda/d tau; Delta = C(q, q, conj q)/(2 chi'(i Omega))."""
+    par = dict(B.derived_parameters())
+    dl = root_sensitivity(desc).subs(par).subs({S.lam: sp.I * S.omega_c, S.tau: S.tau_c})
+    gamma = sp.I * S.omega_c + S.tau_c * dl
+    return gamma, resonant_cubic(desc) / projection_denominator(desc)
+
+
+# --- everything a backend or the code generator evaluates ------------------------------------
+def quantities(desc: ModelDescription) -> dict[str, Quantity]:
+    """name -> Quantity: every expression the backends and the code generator evaluate, in the
+    physical parameters (k_t, mg, l, J_A, k_f, F, P, D, alpha, A) and the named arguments.
+
+    gamma, Delta of both routes are kept as the parts they are ratios of (the secular
+    coefficients (31); the resonant cubic and 2 chi'(i Omega)), so that evaluating them is
+    cheap and the generated code reads by stages.
+    """
+    par = dict(B.derived_parameters())
+    d = characteristic_function(desc).subs(par)
+    grouped = (a_plus_b, S.F_r)
+    fpoly = sp.Poly(frequency_polynomial_grouped(desc), S.omega)
+    e1 = sp.Poly(elimination_polynomials(desc)[0], x_cos)
+    zero = sp.Poly(sp.expand(characteristic_function(desc).subs(S.tau, 0).subs(par)), S.lam)
+    rdot, mu, cubic = secular_coefficients(desc)
+    hopf = (S.omega_c, S.tau_c)
+    sts = states(desc)
+    q: dict[str, Quantity] = {
+        **{str(s): Quantity(par[s], (), "after (3), (7), (23)", str(s))
+           for s in (S.a, S.b, S.r_0, S.F_r)},
+        "frequency_degree": Quantity(sp.Integer(fpoly.degree()), (), "(17)-like", "degree"),
+        **{f"frequency_coefficient_{i}": Quantity(c, grouped, "(17)-like",
+                                                  f"coefficient {i} of the frequency polynomial")
+           for i, c in enumerate(fpoly.all_coeffs())},
+        "elimination_degree": Quantity(sp.Integer(e1.degree()), (), "elimination", "degree"),
+        **{f"elimination_coefficient_{i}": Quantity(c, (S.omega, *grouped), "elimination",
+                                                    f"coefficient {i} of E1 in x")
+           for i, c in enumerate(e1.all_coeffs())},
+        "characteristic": Quantity(d, (S.lam, S.tau), "(8)-like", "D(lambda)"),
+        "characteristic_d_lambda": Quantity(sp.diff(d, S.lam), (S.lam, S.tau), "(8)-like",
+                                            "dD/dlambda"),
+        "characteristic_d_tau": Quantity(sp.diff(d, S.tau), (S.lam, S.tau), "(8)-like",
+                                         "dD/dtau"),
+        "root_sensitivity": Quantity(root_sensitivity(desc).subs(par), (S.lam, S.tau),
+                                     "(19)-like", "d lambda / d tau"),
+        **{f"zero_delay_c{k}": Quantity(zero.coeff_monomial(S.lam**k), (), "(8)-like",
+                                        f"coefficient of lambda^{k} of D at tau = 0")
+           for k in (2, 1, 0)},
+        **_d_subdivision_quantities(desc),
+        "secular_rdot": Quantity(rdot, hopf, "(31)-like", "coefficient of R'(T_1)"),
+        "secular_mu": Quantity(mu, hopf, "(31)-like", "coefficient of mu_1 R"),
+        "secular_cubic": Quantity(cubic, hopf, "(31)-like", "coefficient of R^2 Rbar"),
+        "resonant_cubic": Quantity(resonant_cubic(desc), hopf, "centre manifold",
+                                   "C(q, q, conj q)"),
+        "projection_denominator": Quantity(projection_denominator(desc), hopf,
+                                           "centre manifold", "2 chi'(i Omega)"),
+        "scaled_rhs": Quantity(scaled_acceleration(desc), (*sts, S.tau), "(22)-like",
+                               "d^2 phi/dT^2 of the full model, scaled time T = t/tau"),
+        "rhs": Quantity(acceleration(desc), acceleration_inputs(desc), "(3)-like",
+                        "phi'' of the full model, original time t"),
+        "control_torque": Quantity(control_torque(desc),
+                                   tuple(channel_input(c) for c in desc.channels), "(5)-like",
+                                   "control torque Q"),
+        "foot_moment": Quantity(B.foot_moment(), (B.phi,), "(4)", "foot moment M_f"),
+        "plant_acceleration": Quantity(B.plant_acceleration(), (B.phi, B.Q), "(3)",
+                                       "phi'' of the plant for a torque Q"),
+        "amplitude": Quantity(TS.steady_amplitude(),
+                              (TS.re_gamma, TS.re_delta, S.tau, S.tau_c), "(36)",
+                              "steady amplitude rho of phi (rad)"),
+    }
+    return q
+
+
+def _d_subdivision_quantities(desc: ModelDescription) -> dict[str, Quantity]:
+    par = dict(B.derived_parameters())
+    out = {}
+    static = static_boundary(desc)
+    if static is not None:
+        out["static_boundary_P"] = Quantity(static.subs(par), (), "(12)-like",
+                                            "P of the static boundary")
+    curves = d_subdivision_curves(desc)
+    if curves is not None:
+        for name, expr in zip(("P", "D"), curves, strict=True):
+            out[f"d_subdivision_{name}"] = Quantity(expr.subs(par), (S.omega, S.tau),
+                                                    "(13), (14)-like", f"{name}(omega)")
+    return out

@@ -1,0 +1,266 @@
+/**
+ * @file hb_runtime.h
+ * @brief Hand-written root-finding runtime of the delayed-feedback balance models ("hb_",
+ *        hopf-balance): crossings of the imaginary axis, the critical delay and the number
+ *        of unstable roots, generic over the model.
+ *
+ * A model's characteristic function D(lambda; tau) is a quasi-polynomial in lambda with
+ * commensurate delays n tau.  The model's generated code supplies its closed forms through
+ * the callbacks of an ::hb_model; this runtime holds the numerics only (real polynomial
+ * roots, Newton polishing, the walk over the crossings in order of tau).
+ *
+ * Properties: C99, no heap, no global or static mutable state (reentrant and thread-safe
+ * as long as the callbacks are), no I/O, no recursion, every loop bounded.  Stack arrays
+ * are sized by ::HB_MAX_DEGREE (about 60 KiB of stack at the default of 32, mostly the
+ * branch table of the crossing functions).
+ *
+ * Conventions of every function:
+ *  - Pointer inputs are read only.  A NULL pointer where an object is required, a model
+ *    with a NULL callback or a degree outside its range, and a scalar argument outside its
+ *    domain give ::HB_INVALID_ARGUMENT before any callback is called.
+ *  - A callback's status other than ::HB_OK is returned unchanged, except where a function's
+ *    documentation says it is skipped (see hb_crossings()).
+ *  - Outputs are written only on the statuses listed for each function; on every other
+ *    status they are left untouched, except a crossing buffer (see hb_crossings()).
+ */
+#ifndef HB_RUNTIME_H
+#define HB_RUNTIME_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Status returned by every function of the runtime and by every model callback. */
+typedef enum hb_status {
+    HB_OK = 0,                /**< success; every output is finite */
+    HB_INVALID_ARGUMENT = 1,  /**< a NULL pointer, a malformed model, or a scalar argument
+                                   outside its domain */
+    HB_INVALID_PARAMETER = 2, /**< the model's parameters have no meaning (e.g. the
+                                   coefficient of lambda^2 at tau = 0 is not positive) */
+    HB_NONFINITE = 3,         /**< a result overflowed or is undefined at this point */
+    HB_NO_SOLUTION = 4,       /**< the requested quantity does not exist here */
+    HB_NO_CROSSING = 5,       /**< no loss of stability for 0 < tau <= tau_max */
+    HB_BUFFER_TOO_SMALL = 6,  /**< more results than the buffer holds (count says how many) */
+    HB_LIMIT_REACHED = 7      /**< more than HB_MAX_CROSSINGS crossings to scan */
+} hb_status;
+
+/**
+ * @brief A short English description of a status.
+ * @param status any value, also one outside the enumeration
+ * @return a static string, never NULL ("unknown status" for values outside the enumeration)
+ */
+const char *hb_status_message(hb_status status);
+
+#ifndef HB_MAX_CROSSINGS
+/** Upper bound on the candidate crossings scanned (accepted or rejected) by one call of
+ *  hb_crossings() or hb_critical_delay(), and on the crossings of one branch counted by
+ *  hb_unstable_root_count().  Overridable at compile time (1 ... 1000000000); the library
+ *  and its callers should agree on it. */
+#define HB_MAX_CROSSINGS 100000
+#endif
+
+#ifndef HB_MAX_DEGREE
+/** Largest polynomial degree supported: hb_real_roots() degree, E (elimination degree) and
+ *  F/2 (frequency degree in s = omega^2).  Sizes stack arrays; overridable at compile time
+ *  (2 ... 64).  Every generated model header checks that it is large enough for the model. */
+#define HB_MAX_DEGREE 16
+#endif
+
+#ifndef HB_MAX_BRANCHES
+/** Most branches (frequency, phase) the crossing walk keeps: a model has at most F/2
+ *  frequencies times E roots of E1 times two signs of sin(omega tau).  Sizes the branch table
+ *  on the stack (24 bytes a branch); overridable at compile time (1 ... 2 HB_MAX_DEGREE^2).
+ *  Every generated model header checks that it is large enough for the model, and a model
+ *  with F/2 E 2 > HB_MAX_BRANCHES is refused (HB_INVALID_ARGUMENT). */
+#define HB_MAX_BRANCHES 256
+#endif
+
+/** One crossing of the imaginary axis by a pair lambda = +-i omega at delay tau. */
+typedef struct hb_crossing {
+    double tau;             /**< delay tau of the crossing (> 0) */
+    double omega;           /**< crossing frequency omega (> 0) */
+    double re_dlambda_dtau; /**< Re d lambda/d tau at lambda = i omega */
+    int direction;          /**< sign of re_dlambda_dtau: +1 into the right half-plane,
+                                 -1 out of it, 0 tangent */
+    int branch;             /**< k of tau_k = (theta + 2 pi k)/omega, theta in [0, 2 pi) */
+} hb_crossing;
+
+/** D(i omega; tau) split into real and imaginary parts, with their omega- and
+ *  tau-derivatives (the Jacobian of Newton's method on D = 0 in (omega, tau)). */
+typedef struct hb_on_axis {
+    double value_re;   /**< Re D(i omega; tau) */
+    double value_im;   /**< Im D(i omega; tau) */
+    double d_omega_re; /**< d Re D / d omega */
+    double d_omega_im; /**< d Im D / d omega */
+    double d_tau_re;   /**< d Re D / d tau */
+    double d_tau_im;   /**< d Im D / d tau */
+} hb_on_axis;
+
+/**
+ * A model: its parameters and the closed forms of its generated code.  Every callback
+ * returns ::HB_OK and finite outputs on success, or another status (then its outputs are
+ * not used).  params is passed back unchanged; it may be NULL if the callbacks allow it.
+ */
+typedef struct hb_model {
+    /** passed back as the first argument of every callback */
+    const void *params;
+    /** F: degree of the frequency polynomial in omega; even, 2 ... 2 * HB_MAX_DEGREE */
+    int frequency_degree;
+    /** E: degree of E1 in x = cos(omega tau); 1 ... HB_MAX_DEGREE */
+    int elimination_degree;
+    /** Writes c[0..F], c[i] the coefficient of omega^(F - i); c[0] = 1 and the odd powers
+     *  vanish (c[i] for odd i is not read).  At every crossing omega is a positive root. */
+    hb_status (*frequency_coefficients)(const void *params, double *c);
+    /** Writes e[0..E], e[i] the coefficient of x^(E - i) of E1(x; omega); at a crossing
+     *  x = cos(omega tau) is a real root of E1 in [-1, 1]. */
+    hb_status (*elimination_coefficients)(const void *params, double omega, double *e);
+    /** D(i omega; tau) with its derivatives (omega > 0, tau > 0). */
+    hb_status (*on_axis)(const void *params, double omega, double tau, hb_on_axis *out);
+    /** d lambda/d tau at a simple root lambda = lambda_re + i lambda_im of D at delay
+     *  tau >= 0 (called with lambda_re = 0). */
+    hb_status (*root_sensitivity)(const void *params, double tau, double lambda_re,
+                                  double lambda_im, double *re, double *im);
+    /** D at tau = 0 as c2 lambda^2 + c1 lambda + c0. */
+    hb_status (*zero_delay)(const void *params, double *c2, double *c1, double *c0);
+} hb_model;
+
+/**
+ * @brief Real roots of c[0] x^n + c[1] x^(n-1) + ... + c[n] in the open interval (lo, hi).
+ *
+ * The real roots of the derivatives, from degree 2 (solved by the cancellation-free
+ * quadratic formula) up to degree n - 1, split (lo, hi) into pieces on which the polynomial
+ * is monotone; a piece holds a root iff the polynomial changes sign over it, and the root is
+ * refined by Newton steps kept inside the bracket (bisection otherwise).  A multiple root is
+ * reported once if the polynomial vanishes exactly at the critical point; otherwise it may be
+ * reported once, twice (close pair) or not at all, as rounding decides.
+ *
+ * @param[in] c n + 1 finite coefficients, highest power first, c[0] != 0
+ * @param[in] n degree, 1 ... HB_MAX_DEGREE
+ * @param[in] lo finite lower end (excluded)
+ * @param[in] hi finite upper end (excluded), lo < hi
+ * @param[out] roots room for n values: roots[0 .. *count - 1] ascending, written only on
+ *             ::HB_OK
+ * @param[out] count number of roots (0 ... n), written only on ::HB_OK
+ * @return ::HB_OK; ::HB_INVALID_ARGUMENT for a NULL pointer, n out of range, c[0] == 0, a
+ *         non-finite coefficient or end, or !(lo < hi); ::HB_NONFINITE if evaluating the
+ *         polynomial overflowed.
+ */
+hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *roots,
+                        int *count);
+
+/**
+ * @brief Positive roots omega of the model's frequency polynomial, ascending.
+ *
+ * The polynomial in s = omega^2 (trailing zero coefficients, i.e. factors s, dropped) is
+ * scaled by twice Fujiwara's bound on its roots, u = s / bound, and its real roots in
+ * (0, 1.0625) are found by hb_real_roots() numerics; omega = sqrt(u bound), kept if positive,
+ * finite and above the previous one (ascending, no duplicates).  At most F/2 roots.
+ *
+ * @param[in] m the model (only frequency_coefficients is called)
+ * @param[out] omega room for capacity values; may be NULL if capacity == 0.  On ::HB_OK
+ *             omega[0 .. *count - 1]; on ::HB_BUFFER_TOO_SMALL omega[0 .. capacity - 1], the
+ *             smallest roots.  Not written on other statuses.
+ * @param[in] capacity entries of omega (>= 0); F/2 always suffices
+ * @param[out] count number of roots, written on ::HB_OK and ::HB_BUFFER_TOO_SMALL
+ * @return ::HB_OK; ::HB_BUFFER_TOO_SMALL if there are more than capacity roots;
+ *         ::HB_INVALID_ARGUMENT; ::HB_NONFINITE if a coefficient is not finite, c[0] == 0
+ *         or the bound overflows; the callback's status if it fails.
+ */
+hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int *count);
+
+/**
+ * @brief Number of roots of D with Re lambda > 0 just above tau = 0.
+ *
+ * At tau = 0, D is c2 lambda^2 + c1 lambda + c0 with c2 > 0: c0 < 0 gives 1; c0 == 0 gives
+ * 1 if c1 < 0, else 0; c1 == 0 < c0 puts +-i sqrt(c0/c2) on the axis, counted as 2 if
+ * Re root_sensitivity(tau = 0, lambda = i sqrt(c0/c2)) > 0, else 0; otherwise 2 if c1 < 0,
+ * else 0.
+ *
+ * @param[in] m the model (zero_delay is called, root_sensitivity only if c1 == 0 < c0)
+ * @param[out] count 0, 1 or 2, written only on ::HB_OK
+ * @return ::HB_OK; ::HB_INVALID_ARGUMENT; ::HB_INVALID_PARAMETER if !(c2 > 0);
+ *         ::HB_NONFINITE if c1, c0 or the root sensitivity is not finite; a callback's status
+ *         if it fails.
+ */
+hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count);
+
+/**
+ * @brief Every crossing of the imaginary axis with 0 < tau <= tau_max, in increasing tau.
+ *
+ * Branches: for each frequency (hb_frequency_roots()), E1(x; omega) with its leading zero
+ * coefficients dropped and normalised by its largest |coefficient| has its real roots x in
+ * (-1.0625, 1.0625) taken (rejected if |x| > 1 + 1e-6, clamped to [-1, 1]); both signs of
+ * y = sin(omega tau) = +-sqrt(1 - x^2) are tried (one if y == 0); theta = atan2(y, x) in
+ * [0, 2 pi); the first branch k = (theta > 0 ? 0 : 1) is polished by Newton on D(i omega;
+ * tau) = 0 and accepted if |D| <= 1e-9 (1 + omega^2) there; theta is recomputed from the
+ * polished (omega, tau) and the branch dropped if it left [0, 2 pi); duplicates
+ * (|d omega| <= 1e-9 omega and |d theta| <= 1e-9) are dropped.  An omega at which
+ * elimination_coefficients fails, or gives non-finite or all-zero coefficients, is skipped
+ * (no crossing frequency); an on_axis failure while polishing rejects the candidate.
+ *
+ * Walk: the candidates tau_k = (theta + 2 pi k)/omega of all branches are merged in
+ * increasing order up to tau_max; each is polished and skipped if it fails the residual test
+ * or ends above tau_max; direction = sign of Re root_sensitivity(tau, i omega).
+ *
+ * @param[in] m the model (every callback may be called)
+ * @param[in] tau_max finite, > 0
+ * @param[out] out room for capacity crossings; may be NULL if capacity == 0.  Holds
+ *             out[0 .. min(*count, capacity) - 1] on ::HB_OK, ::HB_BUFFER_TOO_SMALL and
+ *             ::HB_LIMIT_REACHED.  Scratch otherwise: entries may have been overwritten when
+ *             a callback fails during the walk (never on ::HB_INVALID_ARGUMENT).
+ * @param[in] capacity entries of out (>= 0)
+ * @param[out] count number of crossings found (may exceed capacity), written only on
+ *             ::HB_OK, ::HB_BUFFER_TOO_SMALL and ::HB_LIMIT_REACHED (then: the number found
+ *             before the limit)
+ * @return ::HB_OK; ::HB_BUFFER_TOO_SMALL if more than capacity crossings; ::HB_LIMIT_REACHED
+ *         if HB_MAX_CROSSINGS candidates (accepted or rejected) were scanned and more remain
+ *         below tau_max; ::HB_INVALID_ARGUMENT (also for NaN, infinite or non-positive
+ *         tau_max); ::HB_INVALID_PARAMETER, ::HB_NONFINITE from the zero-delay count or the
+ *         frequency roots; ::HB_NONFINITE if a root sensitivity is not finite; a callback's
+ *         status if frequency_coefficients, zero_delay or root_sensitivity fails.
+ */
+hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int capacity,
+                       int *count);
+
+/**
+ * @brief The first loss of stability up to tau_max.
+ *
+ * The first crossing of the walk of hb_crossings() at which the number of unstable roots,
+ * counted from hb_unstable_roots_at_zero_delay() and changed by 2 * direction at every
+ * crossing, goes from 0 to positive.
+ *
+ * @param[in] m the model
+ * @param[in] tau_max finite, > 0
+ * @param[out] critical that crossing, written only on ::HB_OK
+ * @return ::HB_OK; ::HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max (also
+ *         when the system is already unstable at tau = 0+ and stays so); ::HB_LIMIT_REACHED
+ *         if HB_MAX_CROSSINGS candidates were scanned first; the other statuses of
+ *         hb_crossings() except ::HB_BUFFER_TOO_SMALL.
+ */
+hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *critical);
+
+/**
+ * @brief Number of roots of D(lambda; tau) with Re lambda > 0 at the delay tau.
+ *
+ * The zero-delay count plus, for every branch of hb_crossings() whose first tau_k <= tau,
+ * 2 * direction * (number of k with tau_k <= tau), the direction being that of the branch's
+ * first crossing (Re (d lambda/d tau)^-1 at lambda = i omega does not depend on k, so all
+ * crossings of one branch have the same direction).  The tau_k are the unpolished candidates
+ * (theta + 2 pi k)/omega of the polished branch; no walk, so the cost does not grow with tau.
+ *
+ * @param[in] m the model
+ * @param[in] tau finite, > 0
+ * @param[out] count the number of unstable roots, written only on ::HB_OK
+ * @return ::HB_OK; ::HB_LIMIT_REACHED if one branch has more than HB_MAX_CROSSINGS
+ *         crossings up to tau or the count would overflow an int; ::HB_INVALID_ARGUMENT
+ *         (also for NaN, infinite or non-positive tau); ::HB_NONFINITE if a root sensitivity
+ *         is not finite; the statuses of hb_unstable_roots_at_zero_delay() and
+ *         hb_frequency_roots(); a callback's status if root_sensitivity fails.
+ */
+hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HB_RUNTIME_H */

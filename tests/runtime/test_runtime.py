@@ -1,0 +1,182 @@
+"""The hand-written root-finding runtime (derive/codegen/runtime/hb_runtime.[ch]).
+
+(a) hb_runtime.c compiles without a single warning under the strict flags (and under a wider
+set of warnings, and with clang when installed); (b) the header compiles as C++ and links
+against the C object (extern "C"); (c) tests/runtime/test_runtime.c (synthetic models with
+closed-form crossings, hb_real_roots on known polynomials, buffers, NaN/Inf, the limits) runs
+clean under ASan + UBSan, with the default HB_MAX_CROSSINGS and with a huge one; (d) cppcheck
+finds no error-class defect (when installed); plus the source rules: no recursion and no
+dynamic stack (gcc's call graph), no heap or I/O, no mutable file-scope state, lines <= 100.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from derive.codegen.generate import RUNTIME_DIR as RUNTIME
+
+SOURCE = RUNTIME / "hb_runtime.c"
+HEADER = RUNTIME / "hb_runtime.h"
+TEST_SOURCE = Path(__file__).resolve().parent / "test_runtime.c"
+
+CC = os.environ.get("CC", "cc")
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2"]
+# everything the runtime is written to pass ("where feasible" in its brief: all of them are)
+EXTRA_WARNINGS = ["-Wconversion", "-Wshadow", "-Wfloat-equal", "-Wcast-qual",
+                  "-Wstrict-prototypes", "-Wmissing-prototypes", "-Wundef",
+                  "-Wdouble-promotion", "-Wvla", "-Wswitch-default", "-Wswitch-enum",
+                  "-Wredundant-decls", "-Wold-style-definition"]
+SANITIZE = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer",
+            "-fno-sanitize-recover=all"]
+#: the test program's polynomials go up to degree 32 and its models to 2 * 32^2 branches
+TEST_LIMITS = ["-DHB_MAX_DEGREE=32", "-DHB_MAX_BRANCHES=2048"]
+#: stack of the deepest call chain at the default HB_MAX_DEGREE = 16, HB_MAX_BRANCHES = 256
+#: (measured with gcc 12 on x86-64: 10576 bytes at -O0, 10368 at -O2)
+STACK_BUDGET = 12 * 1024
+
+pytestmark = pytest.mark.skipif(shutil.which(CC) is None, reason=f"no C compiler ({CC!r})")
+
+
+def _run(cmd: list[str], cwd: Path, timeout: float = 60) -> subprocess.CompletedProcess:
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, check=False,
+                          timeout=timeout, stdin=subprocess.DEVNULL)
+
+
+def _compile(cmd: list[str], cwd: Path) -> None:
+    res = _run(cmd, cwd)
+    assert res.returncode == 0, " ".join(cmd) + "\n" + res.stdout + res.stderr
+    assert res.stderr == "", res.stderr  # not a single warning
+
+
+@pytest.mark.parametrize("flags", [STRICT, STRICT + EXTRA_WARNINGS, [*STRICT[:-1], "-O0"],
+                                   [*STRICT[:-1], "-O3"]],
+                         ids=["strict", "extra-warnings", "O0", "O3"])
+def test_runtime_compiles_without_warnings(flags, tmp_path):
+    _compile([CC, *flags, "-c", str(SOURCE), "-o", str(tmp_path / "hb.o")], tmp_path)
+
+
+def test_clang_if_installed(tmp_path):
+    if shutil.which("clang") is None:
+        pytest.skip("clang not installed (the runtime is compiled with cc only)")
+    _compile(["clang", *STRICT, *EXTRA_WARNINGS, "-c", str(SOURCE), "-o",
+              str(tmp_path / "hb.o")], tmp_path)
+
+
+def test_header_compiles_and_links_as_cpp(tmp_path):
+    cxx = next((c for c in ("g++", "c++", "clang++") if shutil.which(c)), None)
+    if cxx is None:
+        pytest.skip("no C++ compiler (g++, c++, clang++) installed")
+    obj = tmp_path / "hb.o"
+    _compile([CC, *STRICT, "-c", str(SOURCE), "-o", str(obj)], tmp_path)
+    main = tmp_path / "main.cpp"
+    main.write_text(
+        '#include "hb_runtime.h"\n'
+        "int main() {\n"
+        "    hb_model m = hb_model();\n"
+        "    int n = -1;\n"
+        "    const double c[3] = {1.0, 0.0, -1.0};\n"
+        "    double r[2];\n"
+        "    if (hb_unstable_roots_at_zero_delay(&m, &n) != HB_INVALID_ARGUMENT) return 1;\n"
+        "    if (hb_real_roots(c, 2, -2.0, 2.0, r, &n) != HB_OK || n != 2) return 2;\n"
+        "    return hb_status_message(HB_OK)[0] == '\\0' ? 3 : 0;\n"
+        "}\n")
+    exe = tmp_path / "main"
+    for std in ("c++98", "c++17"):
+        _compile([cxx, f"-std={std}", "-Wall", "-Wextra", "-Werror", "-pedantic", "-I",
+                  str(RUNTIME), str(main), str(obj), "-o", str(exe), "-lm"], tmp_path)
+        res = _run([str(exe)], tmp_path)
+        assert res.returncode == 0, (std, res.returncode, res.stderr)
+
+
+@pytest.mark.parametrize("defines", [[], ["-DHB_MAX_CROSSINGS=1000000000"]],
+                         ids=["default-limit", "huge-limit"])
+def test_runtime_tests_under_sanitizers(defines, tmp_path):
+    exe = tmp_path / "test_runtime"
+    _compile([CC, *STRICT, "-g", *SANITIZE, *TEST_LIMITS, *defines, "-I", str(RUNTIME),
+              str(TEST_SOURCE),
+              str(SOURCE), "-o", str(exe), "-lm"], tmp_path)
+    res = _run([str(exe)], tmp_path, timeout=120)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "runtime error" not in res.stderr, res.stderr
+    assert "Sanitizer" not in res.stderr, res.stderr
+    summary = re.search(r"^runtime: (\d+) passed, (\d+) failed$", res.stdout, re.M)
+    assert summary is not None, res.stdout
+    assert int(summary.group(2)) == 0 and int(summary.group(1)) > 1500, res.stdout
+
+
+def test_cppcheck_finds_no_error(tmp_path):
+    cppcheck = shutil.which("cppcheck")
+    if cppcheck is None:
+        pytest.skip("cppcheck not installed")
+    res = _run([cppcheck, "--std=c99", "--language=c", "--enable=warning,portability",
+                "--inline-suppr", "--quiet", "--template={severity}:{id}:{line}:{message}",
+                f"-I{RUNTIME}", str(SOURCE)], tmp_path, timeout=120)
+    findings = [line for line in res.stderr.splitlines() if line.strip()]
+    errors = [line for line in findings if line.startswith("error:")]
+    assert not errors, "\n".join(findings)
+
+
+@pytest.mark.parametrize("optimisation", ["-O0", "-O2"])
+def test_no_recursion_and_bounded_stack(optimisation, tmp_path):
+    """gcc's call graph of the runtime has no cycle (MISRA C:2012 rule 17.2; the callbacks
+    are indirect calls, outside the graph; -O0 keeps every call of the source, -O2 is what
+    runs), every frame is static and the deepest chain of frames stays within the budget."""
+    probe = _run([CC, "-fcallgraph-info=su", "-x", "c", "-c", "-", "-o",
+                  str(tmp_path / "probe.o")], tmp_path)
+    if probe.returncode != 0:
+        pytest.skip(f"{CC} has no -fcallgraph-info (gcc >= 10 has)")
+    _compile([CC, *STRICT[:-1], optimisation, "-fcallgraph-info=su", "-c", str(SOURCE),
+              "-o", str(tmp_path / "hb.o")], tmp_path)
+    text = (tmp_path / "hb.ci").read_text()
+    frames = {}
+    for title, label in re.findall(r'node: \{ title: "([^"]+)" label: "([^"]+)"', text):
+        stack = re.search(r"(\d+) bytes \((\w+)\)", label)
+        if stack is not None:  # external functions (libm) have no frame here
+            assert stack.group(2) == "static", f"{title}: {stack.group(0)}"
+            frames[title] = int(stack.group(1))
+    edges: dict[str, set[str]] = {}
+    for src, dst in re.findall(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
+        edges.setdefault(src, set()).add(dst)
+    assert frames, "no function in the call graph"
+    depth: dict[str, int] = {}
+    for start in frames:  # iterative depth-first search: a back edge is a cycle
+        stack = [(start, iter(sorted(edges.get(start, ()))))]
+        on_path = {start}
+        while stack:
+            node, children = stack[-1]
+            child = next(children, None)
+            if child is None:
+                stack.pop()
+                on_path.discard(node)
+                below = max((depth[c] for c in edges.get(node, ()) if c in depth), default=0)
+                depth[node] = frames.get(node, 0) + below
+            elif child in on_path:
+                pytest.fail(f"recursion: {node} -> {child}")
+            elif child not in depth:
+                on_path.add(child)
+                stack.append((child, iter(sorted(edges.get(child, ())))))
+    deepest = max(depth.values())
+    print(f"deepest chain of frames ({optimisation}): {deepest} bytes")
+    assert deepest <= STACK_BUDGET, f"deepest chain of frames {deepest} bytes"
+
+
+def test_source_rules():
+    """No heap, no I/O, no mutable file-scope state, lines of at most 100 characters."""
+    for path in (SOURCE, HEADER, TEST_SOURCE, Path(__file__)):
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            assert len(line) <= 100, f"{path.name}:{number}: {len(line)} characters"
+    code = re.sub(r"/\*.*?\*/", "", SOURCE.read_text(), flags=re.S)
+    for banned in ("malloc", "calloc", "realloc", "free(", "alloca", "printf", "fopen",
+                   "stdio.h", "stdlib.h", "goto", "setjmp"):
+        assert banned not in code, banned
+    # file-scope declarations starting with "static" are functions (a "(" before any "=")
+    for line in code.splitlines():
+        if line.startswith("static") and not re.match(r"static [^=;]*\(", line):
+            pytest.fail(f"file-scope static data: {line}")
+        assert not re.match(r"(const )?(double|int|hb_\w+) \w+( =|;|\[)", line), line
