@@ -14,6 +14,7 @@ $(STAMP): pyproject.toml constraints.txt
 	@command -v cc >/dev/null || { echo "error: no C compiler 'cc' found (install gcc)"; exit 1; }
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
+	@$(PY) -m pip uninstall -q -y derive 2>/dev/null || true  # the distribution's old name
 	$(PY) -m pip install -q -c constraints.txt -e '.[dev]'
 	@touch $(STAMP)
 

@@ -9,12 +9,15 @@ Everything the package keeps between runs lives under :func:`cache_root`
 * ``render/``: generated code rendered for a model description (:mod:`derive.codegen`);
 * ``c/``: compiled C libraries (:mod:`derive.backends.build`).
 
-``DERIVE_NO_CACHE=1`` bypasses the derivation cache.  A cache entry that cannot be read or
-written is ignored (recomputed).
+``DERIVE_NO_CACHE=1`` bypasses the derivation cache.  A cache entry that cannot be read, is
+incomplete (its checksum does not match) or cannot be written is ignored (recomputed).  Entries
+are read without evaluating code: :func:`parse_srepr` builds the expressions from an
+allow-list of SymPy constructors, so a planted file cannot run anything.
 """
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 import os
@@ -55,20 +58,62 @@ def derivation_sources() -> list[pathlib.Path]:
     return [PACKAGE / "symbols.py", *sorted((PACKAGE / "models").glob("*.py"))]
 
 
+#: the layout of an entry (part of its key)
+_FORMAT = "checksummed srepr, 2"
+#: the SymPy constructors an entry may use (``sp.srepr`` of the derived expressions)
+_CONSTRUCTORS = {name: getattr(sp, name) for name in (
+    "Add", "Mul", "Pow", "Integer", "Rational", "Float", "Symbol", "exp", "log", "sin", "cos",
+    "tan", "sinh", "cosh", "tanh", "sqrt", "Abs", "re", "im")}
+_CONSTANTS = {"I": sp.I, "pi": sp.pi, "E": sp.E, "oo": sp.oo, "zoo": sp.zoo, "nan": sp.nan}
+
+
+def parse_srepr(text: str) -> sp.Basic:
+    """The expression of an ``sp.srepr`` string, built from :data:`_CONSTRUCTORS` only (no
+    ``eval``: anything else raises ValueError)."""
+
+    def build(node: ast.AST) -> object:
+        if isinstance(node, ast.Constant) and isinstance(node.value, (str, int, float, bool)):
+            return node.value
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            value = build(node.operand)
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                return -value
+        if isinstance(node, ast.Name) and node.id in _CONSTANTS:
+            return _CONSTANTS[node.id]
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+                and node.func.id in _CONSTRUCTORS:
+            args = [build(a) for a in node.args]
+            kwargs = {k.arg: build(k.value) for k in node.keywords if k.arg is not None}
+            if len(kwargs) != len(node.keywords):
+                raise ValueError("** arguments in a cache entry")
+            return _CONSTRUCTORS[node.func.id](*args, **kwargs)
+        raise ValueError(f"not an expression of the cache: {ast.dump(node)[:80]}")
+
+    out = build(ast.parse(text, mode="eval").body)
+    if not isinstance(out, sp.Basic):
+        raise ValueError("a cache entry is not a SymPy expression")
+    return out
+
+
 def _dump(q: Mapping) -> str:
-    return json.dumps({
-        name: {"expr": sp.srepr(v.expr), "args": [sp.srepr(a) for a in v.args],
-               "equation": v.equation, "description": v.description}
-        for name, v in q.items()
-    }, indent=0, sort_keys=True)
+    body = {name: {"expr": sp.srepr(v.expr), "args": [sp.srepr(a) for a in v.args],
+                   "equation": v.equation, "description": v.description}
+            for name, v in q.items()}
+    text = json.dumps(body, indent=0, sort_keys=True)
+    return json.dumps({"sha256": hashlib.sha256(text.encode()).hexdigest(), "quantities": body},
+                      indent=0, sort_keys=True)
 
 
 def _load(text: str, kind: type) -> dict:
     data = json.loads(text)
+    body = data["quantities"]
+    check = json.dumps(body, indent=0, sort_keys=True)
+    if hashlib.sha256(check.encode()).hexdigest() != data["sha256"] or not body:
+        raise ValueError("incomplete cache entry")
     return {
-        name: kind(sp.sympify(v["expr"]), tuple(sp.sympify(a) for a in v["args"]),
-                   v["equation"], v["description"])
-        for name, v in data.items()
+        name: kind(parse_srepr(v["expr"]), tuple(parse_srepr(a) for a in v["args"]),
+                   str(v["equation"]), str(v["description"]))
+        for name, v in body.items()
     }
 
 
@@ -79,13 +124,13 @@ def cached(name: str, build: Callable[[], Mapping], sources: Iterable[pathlib.Pa
     the SymPy version; older entries of the same name are removed on write."""
     if os.environ.get("DERIVE_NO_CACHE") == "1":
         return build()
-    key = files_key(sources, sp.__version__)
+    key = files_key(sources, sp.__version__, _FORMAT)
     folder = cache_root() / "derivation"
     path = folder / f"{safe_name(name)}-{key}.json"
     try:
         return MappingProxyType(_load(path.read_text(), kind))
     except (OSError, ValueError, KeyError, TypeError, SyntaxError, AttributeError,
-            sp.SympifyError):
+            RecursionError, MemoryError):
         pass
     q = build()
     try:

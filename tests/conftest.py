@@ -1,14 +1,33 @@
+"""Fixtures shared by every test: the shipped models and the DDE-BIFTOOL reference (data of
+another tool, shipped with the audit: derive/paper/reference/, nothing outside the clone)."""
+
 import json
-import pathlib
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-REFERENCE = ROOT.parent / "shared" / "reference" / "ddebiftool_point_M.json"
+from derive.models import shipped_models
+from derive.paper.audit import REFERENCE
+
+#: every shipped model description (derive/models/*.toml)
+MODELS = shipped_models()
 
 
 @pytest.fixture(scope="session")
 def ddebiftool_reference() -> dict:
-    if not REFERENCE.exists():
-        pytest.skip(f"reference data not found at {REFERENCE}")
     return json.loads(REFERENCE.read_text())
+
+
+@pytest.fixture
+def cli(capsys):
+    """Run the command line in-process: cli(*args) -> (exit status, stdout, stderr)."""
+    from derive.cli import main
+
+    def run(*args: str) -> tuple[int, str, str]:
+        try:
+            code = main(list(args))
+        except SystemExit as exc:
+            code = exc.code
+        out = capsys.readouterr()
+        return code, out.out, out.err
+
+    return run

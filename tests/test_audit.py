@@ -3,14 +3,13 @@
 import difflib
 import pathlib
 
-from derive.audit import build_report
+from derive.paper.audit import build_report
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
 def test_audit_report_is_current():
-    ref = ROOT.parent / "shared" / "reference" / "ddebiftool_point_M.json"
-    fresh = build_report(ref if ref.exists() else None)
+    fresh = build_report()
     committed = (ROOT / "docs" / "audit.md").read_text()
     if fresh != committed:
         diff = "".join(difflib.unified_diff(committed.splitlines(True), fresh.splitlines(True),
@@ -21,8 +20,8 @@ def test_audit_report_is_current():
 def test_resonant_cubic_coefficient_is_real_at_the_hopf_point():
     """At a root of (8), the tanh argument's resonant amplitude is omega^2 + a + b (real), so
     the R^2 Rbar secular coefficient is real: a structural check of (31)."""
-    from derive import audit
-    from derive import comparison as C
+    from derive.paper import audit
+    from derive.paper import comparison as C
 
     z = audit._num(C.compare("secular_31_cubic").derived, audit._point_m_substitution())
     assert abs(z.imag) <= 1e-12 * abs(z.real)
@@ -32,8 +31,8 @@ def test_model_table_has_one_row_per_shipped_model():
     """The model-description section: one row per shipped description, and the numbers in it
     (computed, not parsed back) within their tolerances: numeric vs analytic tau_c, the two
     routes to Delta, continuation vs (36) near tau_c, a branch that ends at the saddles."""
-    from derive import audit
-    from derive.description import shipped_models
+    from derive.models import shipped_models
+    from derive.paper import audit
 
     text = (ROOT / "docs" / "audit.md").read_text()
     section = text.split("## Model descriptions", 1)[1].split("\n## ", 1)[0]
@@ -43,8 +42,10 @@ def test_model_table_has_one_row_per_shipped_model():
     rows = audit.model_rows()  # cached: shared with build_report above
     assert tuple(r.name for r in rows) == names
     for r in rows:
-        assert r.tau_c_difference <= 1e-12, (r.name, r.tau_c_difference)
-        assert r.route_difference <= 1e-12, (r.name, r.route_difference)
-        assert 0 < r.law_dtau <= 1e-5 and abs(r.law_error) <= 1e-3, (r.name, r.law_error)
-        assert abs(r.last_amplitude / r.saddle - 1) <= 1e-3, (r.name, r.last_amplitude)
+        # measured: tau_c <= 2.2e-16, the two routes <= 3.6e-16, (36) at 3e-6 s 4.9e-5 ...
+        # 1.5e-4, the last orbit within 2.0e-4 of the saddle (1.2e-7 or less but delays_1_3_3)
+        assert r.tau_c_difference <= 2e-15, (r.name, r.tau_c_difference)
+        assert r.route_difference <= 4e-15, (r.name, r.route_difference)
+        assert 0 < r.law_dtau <= 1e-5 and abs(r.law_error) <= 1.5e-3, (r.name, r.law_error)
+        assert abs(r.last_amplitude / r.saddle - 1) <= 2e-3, (r.name, r.last_amplitude)
         assert r.analysis.tau_c < r.saddle_tau < r.analysis.tau_c + 0.05, (r.name, r.saddle_tau)

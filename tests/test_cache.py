@@ -1,31 +1,93 @@
-"""The on-disk expression cache gives back exactly the derived expressions."""
+"""The on-disk derivation cache gives back exactly the derived expressions, ignores entries it
+cannot read, and keeps every file inside its folder."""
 
 import sympy as sp
 
 from derive import cache
-from derive.expressions import quantities
+from derive.models import load
+from derive.models.derivation import Quantity
 
 
-def test_cache_round_trip(tmp_path, monkeypatch):
-    monkeypatch.setenv("DERIVE_CACHE_DIR", str(tmp_path))
+def _build():
+    x = sp.Symbol("x", real=True)
+    return {"f": Quantity(sp.sin(x) / (1 + x**2), (x,), "(0)", "a test expression")}
+
+
+def test_round_trip(tmp_path, monkeypatch):
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(tmp_path))
     monkeypatch.delenv("DERIVE_NO_CACHE", raising=False)
-    cache.cached_quantities.cache_clear()
-    first = cache.cached_quantities()  # computes and writes
-    files = list(tmp_path.glob("quantities-*.json"))
+    sources = cache.derivation_sources()
+    first = cache.cached("test", _build, sources, Quantity)  # computes and writes
+    files = list((tmp_path / "derivation").glob("test-*.json"))
     assert len(files) == 1
-    cache.cached_quantities.cache_clear()
-    loaded = cache.cached_quantities()  # reads
-    fresh = quantities()
-    assert set(loaded) == set(fresh) == set(first)
-    for name, q in fresh.items():
-        assert loaded[name].args == q.args
-        assert sp.srepr(loaded[name].expr) == sp.srepr(q.expr), name
-    cache.cached_quantities.cache_clear()
+    calls = []
+    loaded = cache.cached("test", lambda: calls.append(1) or _build(), sources, Quantity)
+    assert calls == []  # read, not rebuilt
+    assert set(loaded) == set(first) == {"f"}
+    assert sp.srepr(loaded["f"].expr) == sp.srepr(first["f"].expr)
+    assert loaded["f"].args == first["f"].args
 
 
-def test_corrupt_cache_is_ignored(tmp_path, monkeypatch):
-    monkeypatch.setenv("DERIVE_CACHE_DIR", str(tmp_path))
-    (tmp_path / f"quantities-{cache.source_key()}.json").write_text("{not json")
-    cache.cached_quantities.cache_clear()
-    assert "gamma" in cache.cached_quantities()
-    cache.cached_quantities.cache_clear()
+def test_model_derivation_round_trip(tmp_path, monkeypatch):
+    """A whole model's derivation survives the JSON (srepr) round trip unchanged."""
+    from derive.models import derivation
+
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(tmp_path))
+    monkeypatch.delenv("DERIVE_NO_CACHE", raising=False)
+    desc = load("delays_1_1_1")
+    fresh = cache.model_quantities(desc)  # this process's
+    saved = cache._model_quantities.pop(desc)
+    try:
+        written = cache.model_quantities(desc)  # computed into the empty cache and written
+        cache._model_quantities.pop(desc)
+
+        def refuse(_):  # noqa: ANN001, ANN202
+            raise AssertionError("the derivation ran instead of the cache being read")
+
+        monkeypatch.setattr(derivation, "quantities", refuse)
+        again = cache.model_quantities(desc)  # read back
+    finally:
+        cache._model_quantities[desc] = saved
+    assert len(list((tmp_path / "derivation").glob("model_delays_1_1_1_*.json"))) == 1
+    assert set(again) == set(written) == set(fresh)
+    assert all(sp.srepr(again[k].expr) == sp.srepr(fresh[k].expr) for k in fresh)
+    assert all(again[k].args == fresh[k].args for k in fresh)
+
+
+def test_corrupt_or_incomplete_entries_are_rebuilt(tmp_path, monkeypatch):
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(tmp_path))
+    sources = cache.derivation_sources()
+    cache.cached("test", _build, sources, Quantity)
+    (path,) = (tmp_path / "derivation").glob("test-*.json")
+    for text in ("{not json", "{}", '{"f": {"expr": "x"}}', ""):
+        path.write_text(text)
+        assert "f" in cache.cached("test", _build, sources, Quantity), text
+
+
+def test_planted_code_is_not_run(tmp_path, monkeypatch):
+    """An entry is parsed from an allow-list of SymPy constructors, never evaluated."""
+    import json
+
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(tmp_path))
+    sources = cache.derivation_sources()
+    cache.cached("test", _build, sources, Quantity)
+    (path,) = (tmp_path / "derivation").glob("test-*.json")
+    marker = tmp_path / "ran"
+    payload = f"__import__('pathlib').Path({str(marker)!r}).write_text('x')"
+    body = {"f": {"expr": payload, "args": [], "equation": "", "description": ""}}
+    text = json.dumps(body, indent=0, sort_keys=True)
+    import hashlib
+
+    path.write_text(json.dumps({"sha256": hashlib.sha256(text.encode()).hexdigest(),
+                                "quantities": body}))
+    got = cache.cached("test", _build, sources, Quantity)
+    assert not marker.exists()
+    assert sp.srepr(got["f"].expr) == sp.srepr(_build()["f"].expr)
+
+
+def test_names_stay_inside_the_cache_folder(tmp_path, monkeypatch):
+    root = tmp_path / "cache"
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(root))
+    cache.cached("x/../../../evil", _build, cache.derivation_sources(), Quantity)
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert written and all(root / "derivation" in p.parents for p in written), written

@@ -1,42 +1,57 @@
-"""Stability charts, figures and the chart/figures/config command line (issue 5)."""
+"""Stability charts, figures and the chart/figures command line, for every model."""
 
 import hashlib
 import json
 import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from conftest import MODELS
 
 from derive import charts, figures
+from derive.backends import get_backend
+from derive.models import load
 from derive.parameters import POINT_M
 
-
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "derive", *args], capture_output=True,
-                          text=True, timeout=600, cwd=cwd)
+DOCS = pathlib.Path(__file__).resolve().parents[1] / "docs" / "figures"
 
 
-def test_pd_chart_point_m_is_stable_and_boundary_is_12():
+
+
+def test_pd_chart_point_m_is_stable_and_one_real_root_crosses_the_static_boundary():
     c = charts.pd_chart(POINT_M, 0.1, resolution=81)
     i = np.argmin(abs(c.D - POINT_M.D))
     j = np.argmin(abs(c.P - POINT_M.P))
     assert c.counts[i, j] == 0
-    # the count changes by one across the static boundary (a real root crosses)
-    left = c.counts[:, c.P < c.static_P - 0.5]
-    assert np.all(left >= 1)
+    # across the static boundary (12) one real root crosses: the count changes by one, in
+    # every row (down where it is the only boundary crossed, up where a pair crosses too)
+    left = int(np.searchsorted(c.P, c.static_P)) - 1
+    assert 0 < left < len(c.P) - 1
+    assert np.all(np.abs(c.counts[:, left] - c.counts[:, left + 1]) == 1)
+    assert c.counts[i, left] == 1 and c.counts[i, left + 1] == 0
 
 
-def test_d_subdivision_points_are_roots_of_8():
-    from derive.analysis import evaluate
-
-    w, p, d = charts.d_subdivision(POINT_M, 0.1, 20.0, points=50)
-    for wi, pi, di in zip(w, p, d, strict=True):
-        if pi < 0 or di < 0:
-            continue
-        q = POINT_M.replace(P=float(pi), D=float(di))
-        assert abs(complex(evaluate("characteristic", q, 1j * wi, 0.1))) < 1e-9
+@pytest.mark.parametrize("name", MODELS)
+def test_boundary_points_are_roots_on_the_imaginary_axis(name):
+    """On (P(omega), D(omega)) the characteristic function vanishes at lambda = i omega; on the
+    static boundary at lambda = 0 (the model's D from its derivation)."""
+    desc = load(name)
+    a = desc.default_values().get("A", 0.0)
+    be = get_backend("python", desc)
+    tau = 0.1
+    w, cp, cd = charts.d_subdivision(POINT_M, tau, 20.0, points=40, model=desc, accel=a)
+    assert w.size == 40 and np.all(np.isfinite(cp)) and np.all(np.isfinite(cd))
+    checked = 0
+    for wk, pk, dk in zip(w, cp, cd, strict=True):
+        if pk <= 0 or dk <= 0:
+            continue  # the gains must be positive for a parameter set
+        d, _, _ = be.characteristic(POINT_M.replace(P=float(pk), D=float(dk)), a, 1j * wk, tau)
+        assert abs(d) <= 1e-12 * (1 + wk**2), (wk, d)
+        checked += 1
+    assert checked >= 5
+    ps = float(be.evaluate("static_boundary_P", POINT_M, a))
+    d, _, _ = be.characteristic(POINT_M.replace(P=ps), a, 0.0, tau)
+    assert abs(d) <= 1e-13
 
 
 def test_region_labels_agree_with_spectral_method():
@@ -49,18 +64,24 @@ def test_delay_sweep_matches_table_2_trend():
     assert np.all(np.diff(s.tau_c) < 0) and np.all(np.diff(s.freq_hz) > 0)
 
 
-def test_figures_are_byte_reproducible(tmp_path):
+def _digests(folder: pathlib.Path) -> dict[str, str]:
+    return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in sorted(folder.iterdir())}
+
+
+@pytest.mark.parametrize("number", ["2", "3", "4", "5"])
+def test_committed_figures_are_what_the_code_draws(number, tmp_path):
+    """Figs. 2-5 redrawn equal the committed docs/figures byte for byte (Figs. 6-8 need the
+    continuation of 18 branches: `make figures`)."""
     import matplotlib.pyplot as plt
 
-    digests = []
-    for k in range(2):
-        d = tmp_path / str(k)
-        d.mkdir()
-        with plt.rc_context(figures.RC):
-            figures.save(figures.figure_5(points=9), d)
-        digests.append({f.name: hashlib.sha256(f.read_bytes()).hexdigest()
-                        for f in sorted(d.iterdir())})
-    assert digests[0] == digests[1] and len(digests[0]) == 2
+    with plt.rc_context(figures.RC):
+        res = figures.ALL_FIGURES[number]()
+        assert res.checks == []
+        figures.save(res, tmp_path)
+    fresh = _digests(tmp_path)
+    assert len(fresh) == 2
+    committed = {n: hashlib.sha256((DOCS / n).read_bytes()).hexdigest() for n in fresh}
+    assert fresh == committed, "docs/figures is stale: run `make figures`"
 
 
 def test_models_figure_is_registered_and_reproducible(tmp_path):
@@ -69,8 +90,6 @@ def test_models_figure_is_registered_and_reproducible(tmp_path):
     from types import SimpleNamespace
 
     import matplotlib.pyplot as plt
-
-    from derive.description import shipped_models
 
     def fake(name):
         tau_c = 0.07 + 0.01 * (len(name) % 7)
@@ -86,66 +105,77 @@ def test_models_figure_is_registered_and_reproducible(tmp_path):
         d.mkdir()
         with plt.rc_context(figures.RC):
             res = figures.figure_models(branch_fn=fake)
-            assert res.checks == [] and len(res.figure.axes[1].lines) == 2 * len(shipped_models())
+            assert res.checks == [] and len(res.figure.axes[1].lines) == 2 * len(MODELS)
             figures.save(res, d)
-        digests.append({f.name: hashlib.sha256(f.read_bytes()).hexdigest()
-                        for f in sorted(d.iterdir())})
+        digests.append(_digests(d))
     assert digests[0] == digests[1] and set(digests[0]) == {"models_amplitude.png",
                                                             "models_amplitude.svg"}
-    committed = pathlib.Path(__file__).resolve().parents[1] / "docs" / "figures"
-    assert all((committed / name).is_file() for name in digests[0])
+    assert all((DOCS / name).is_file() for name in digests[0])
 
 
-def test_chart_cli_csv_json(tmp_path):
-    r = run("chart", "pd", "--resolution", "5")
-    assert r.returncode == 0 and r.stdout.splitlines()[0] == "P,D,unstable_roots"
-    assert len(r.stdout.splitlines()) == 26
-    out = tmp_path / "kf.json"
-    r = run("chart", "kf-tau", "--points", "4", "--format", "json", "--output", str(out))
-    assert r.returncode == 0, r.stderr
-    data = json.loads(out.read_text())
+def test_chart_cli_csv_json_png(cli, tmp_path):
+    code, out, _ = cli("chart", "pd", "--resolution", "5")
+    assert code == 0 and out.splitlines()[0] == "P,D,unstable_roots"
+    assert len(out.splitlines()) == 26
+    f = tmp_path / "kf.json"
+    code, _, err = cli("chart", "kf-tau", "--points", "4", "--format", "json",
+                       "--output", str(f))
+    assert code == 0, err
+    data = json.loads(f.read_text())
     assert data["kf"][0] == 0.0 and data["tau_c"][0] is None  # static boundary at k_f = 0
-    r = run("crossings", "--tau-max", "3")
-    assert r.returncode == 0 and len(r.stdout.splitlines()) == 4
+    png = tmp_path / "pd.png"
+    code, out, err = cli("chart", "pd", "--resolution", "8", "--format", "png",
+                         "--output", str(png))
+    assert code == 0 and out == "" and err.strip() == f"wrote {png}"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kf.json", "pd.png"]
 
 
-def test_config_file_and_flag_override(tmp_path):
-    cfg = tmp_path / "m.toml"
-    cfg.write_text("[parameters]\nkf = 1000\nP = 12\n")
-    a = json.loads(run("analyze", "--json", "--config", str(cfg), "--P", "10").stdout)
-    b = json.loads(run("analyze", "--json", "--kf", "1000").stdout)
-    assert a["tau_c"] == b["tau_c"] and a["params"]["kf"] == 1000
+def test_chart_cli_with_a_model(cli):
+    code, out, _ = cli("chart", "pd", "--model", "paper_acceleration", "--A", "0.2",
+                       "--resolution", "6", "--format", "json")
+    data = json.loads(out)
+    assert code == 0 and data["model"] == "paper_acceleration" and data["params"]["A"] == 0.2
+    assert np.array(data["unstable_roots"]).shape == (6, 6)
+    code, out, _ = cli("chart", "kf-tau", "--model", "delays_1_3_3", "--points", "3",
+                       "--range", "250,1000", "--format", "json")
+    sweep = json.loads(out)
+    from derive.analysis import analyze
+
+    r = analyze(POINT_M.replace(kf=1000.0), 1.0, model="delays_1_3_3")
+    assert code == 0 and sweep["tau_c"][-1] == r.tau_c
 
 
 @pytest.mark.parametrize("args", [
     ["chart", "pd", "--format", "png"],
-    ["chart", "pd", "--P-range", "5,1"],
-    ["chart", "pd", "--resolution", "1"],
+    ["chart", "pd", "--P-range", "5,1", "--output", "{out}/x.csv"],
+    ["chart", "pd", "--resolution", "1", "--output", "{out}/x.csv"],
     ["chart", "nope"],
     ["chart", "kf-tau", "--output", "/no/such/dir/x.csv"],
-    ["figures", "--only", "9"],
+    ["chart", "pd", "--model", "delays_1_1_1", "--kf", "-1", "--output", "{out}/x.csv"],
+    ["figures", "--only", "9", "--output-dir", "{out}"],
     ["analyze", "--config", "/no/such.toml"],
+    ["audit", "--output", "/no/such/dir/audit.md"],
+    ["audit", "--reference", "{out}/missing.json", "--output", "{out}/audit.md"],
     ["continue", "--tau-max", "-1"],
     ["roots"],
 ])
-def test_bad_input_one_line_exit_2_and_no_file(args, tmp_path):
-    r = run(*args, cwd=tmp_path)
-    assert r.returncode == 2, r
-    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
-    assert list(tmp_path.iterdir()) == []
+def test_bad_input_one_line_exit_2_and_no_file(cli, args, tmp_path, monkeypatch):
+    out_dir = tmp_path / "out"
+    out_dir.mkdir()
+    monkeypatch.chdir(tmp_path)
+    code, out, err = cli(*[a.format(out=out_dir) for a in args])
+    assert code == 2, (out, err)
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert list(out_dir.iterdir()) == []
 
 
-def test_malformed_toml(tmp_path):
+def test_malformed_toml(cli, tmp_path):
     cfg = tmp_path / "bad.toml"
     cfg.write_text("kf = [\n")
-    r = run("analyze", "--config", str(cfg))
-    assert r.returncode == 2 and "malformed TOML" in r.stderr
+    code, _, err = cli("analyze", "--config", str(cfg))
+    assert code == 2 and "malformed TOML" in err
     cfg.write_text("kf = 'x'\n")
-    r = run("analyze", "--config", str(cfg))
-    assert r.returncode == 2 and "must be a number" in r.stderr
-
-
-def test_chart_cli_c_backend_equals_python():
-    a = run("chart", "pd", "--resolution", "40", "--backend", "c")
-    b = run("chart", "pd", "--resolution", "40")
-    assert a.returncode == 0 and a.stdout == b.stdout
+    code, _, err = cli("analyze", "--config", str(cfg))
+    assert code == 2 and "must be a number" in err

@@ -1,5 +1,5 @@
-"""Model descriptions (issue 6): the paper as one description, other delay ratios, and
-delayed acceleration feedback (neutral)."""
+"""Model descriptions and their derivation: every shipped model (the paper's is ``paper``,
+other delay ratios, delayed acceleration feedback (neutral))."""
 
 import json
 import subprocess
@@ -7,35 +7,27 @@ import sys
 
 import numpy as np
 import pytest
-import sympy as sp
+from conftest import MODELS
 
-from derive import description as Dm
-from derive import frequency as Fq
-from derive import generalised as G
-from derive import reduction as R
+from derive import models as Dm
 from derive import symbols as S
 from derive.analysis import analyze
-from derive.model_analysis import _ev, analyze_model, crossings
+from derive.backends import get_backend
+from derive.models import derivation as G
 from derive.parameters import POINT_M
 
-MODELS = Dm.shipped_models()
+
+def _ev(desc, name, p, accel, *args):
+    return get_backend("python", desc).evaluate(name, p, accel, *args)
+
+
+def crossings(desc, p, accel, tau_max):
+    return get_backend("python", desc).crossings(p, accel, tau_max)
 
 
 def test_shipped_models():
     assert set(MODELS) == {"paper", "delays_1_1_1", "delays_1_3_3", "delays_2_3_3",
                            "paper_acceleration"}
-
-
-def test_paper_description_reproduces_the_paper_pipeline():
-    d = Dm.load("paper")
-    assert sp.simplify(G.scaled_acceleration(d) - R.scaled_acceleration()) == 0
-    assert sp.expand(G.frequency_polynomial(d) - Fq.frequency_polynomial()) == 0  # (17)
-    r, ref = analyze_model(d, POINT_M, 0.0, 2.0), analyze(POINT_M, tau_max=2.0)
-    assert abs(r.tau_c / ref.tau_c - 1) < 1e-12 and abs(r.omega_c / ref.omega_c - 1) < 1e-12
-    assert abs(r.gamma - ref.gamma) < 1e-10 * abs(ref.gamma)
-    assert abs(r.delta - ref.delta) < 1e-10 * abs(ref.delta)
-    assert [(c.direction, c.branch) for c in r.crossings] == \
-        [(c.direction, c.branch) for c in ref.crossings]
 
 
 def _direct_imaginary_axis_roots(desc, accel):
@@ -75,11 +67,7 @@ def test_frequency_polynomial_vs_direct_solve(name):
     d = Dm.load(name)
     accel = d.default_values().get("A", 0.0)
     direct = _direct_imaginary_axis_roots(d, accel)
-    cab = float(_ev(d, "a", POINT_M, accel) + _ev(d, "b", POINT_M, accel))
-    fr = float(_ev(d, "F_r", POINT_M, accel))
-    deg = int(_ev(d, "frequency_degree", POINT_M, accel))
-    coeffs = [float(_ev(d, f"frequency_coefficient_{i}", POINT_M, accel, cab, fr))
-              for i in range(deg + 1)]
+    coeffs = get_backend("python", d).frequency_coefficients(POINT_M, accel)
     poly_roots = sorted(r.real for r in np.roots(coeffs)
                         if abs(r.imag) < 1e-7 * max(1, abs(r)) and r.real > 0)
     assert len(direct) >= 1
@@ -116,13 +104,14 @@ def test_direction_matches_root_motion(name):
 
 def test_acceleration_gain_changes_tau_c_and_is_bounded():
     d = Dm.load("paper_acceleration")
-    r0 = analyze_model(d, POINT_M, 0.0)
+    r0 = analyze(POINT_M, model=d, accel=0.0)
     ref = analyze(POINT_M)
-    assert abs(r0.tau_c / ref.tau_c - 1) < 1e-12  # A = 0 is the paper's model
-    r1 = analyze_model(d, POINT_M, 0.1)
+    # A = 0 is the paper's model (measured 1.1e-16 and 5.4e-16)
+    assert abs(r0.tau_c / ref.tau_c - 1) < 2e-15 and abs(r0.delta / ref.delta - 1) < 5e-15
+    r1 = analyze(POINT_M, model=d, accel=0.1)
     assert r1.tau_c > r0.tau_c  # reference [12]: acceleration feedback raises tau_c
     with pytest.raises(Dm.DescriptionError):
-        analyze_model(d, POINT_M, 1.0)
+        analyze(POINT_M, model=d, accel=1.0)
 
 
 def run(*args):
@@ -135,7 +124,7 @@ def test_cli_model_name_and_file(tmp_path):
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["model"] == "delays_1_1_1"
     f = tmp_path / "m.toml"
-    f.write_text((Dm.MODELS_DIR / "delays_1_1_1.toml").read_text())
+    f.write_text((Dm.description.MODELS_DIR / "delays_1_1_1.toml").read_text())
     r2 = run("analyze", "--model", str(f), "--json")
     assert r2.returncode == 0 and json.loads(r2.stdout)["tau_c"] == json.loads(r.stdout)["tau_c"]
     f.write_text("[model]\nname='x'\n[[channels]]\nsignal='gyro'\ndelay=1\n")
@@ -148,7 +137,7 @@ def test_description_validation():
     with pytest.raises(Dm.DescriptionError):
         Dm.ModelDescription("x", (Dm.Channel("position", 0),))
     with pytest.raises(Dm.DescriptionError):
-        Dm.from_toml_text("[[channels]]\nsignal='foot'\n", "x")
+        Dm.description.from_toml_text("[[channels]]\nsignal='foot'\n", "x")
     assert S.omega in G.frequency_polynomial(Dm.load("delays_1_1_1")).free_symbols
 
 
@@ -165,10 +154,11 @@ def test_multiple_scales_vs_independent_route(name):
             kf=float(rng.uniform(100, 3000)), P=float(rng.uniform(8, 14)),
             D=float(rng.uniform(2, 4)), alpha=float(rng.uniform(5, 40)))
         accel = accel0 if k == 0 else accel0 * float(rng.uniform(0.5, 1.5))
-        r = analyze_model(d, p, accel, 2.0)
+        r = analyze(p, 2.0, model=d, accel=accel)
         if r.tau_c is None:
             continue
-        assert abs(r.gamma - r.gamma_direct) <= 1e-12 * abs(r.gamma)
-        assert abs(r.delta - r.delta_direct) <= 1e-12 * abs(r.delta)
+        # measured <= 1.4e-15 (gamma) and 1.0e-15 (Delta)
+        assert abs(r.gamma - r.gamma_direct) <= 1e-13 * abs(r.gamma)
+        assert abs(r.delta - r.delta_direct) <= 1e-13 * abs(r.delta)
         checked += 1
     assert checked >= 6

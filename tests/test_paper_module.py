@@ -12,8 +12,8 @@ import random
 import pytest
 import sympy as sp
 
-from derive import paper
 from derive import symbols as S
+from derive.paper import printed as paper
 
 ALLOWED_SYMBOLS: frozenset[sp.Symbol] = frozenset(
     {v for v in vars(S).values() if isinstance(v, sp.Symbol)}

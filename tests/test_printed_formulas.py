@@ -3,8 +3,8 @@
 import pytest
 import sympy as sp
 
-from derive import comparison as C
-from derive import paper
+from derive.paper import comparison as C
+from derive.paper import printed as paper
 
 #: printed formulas that disagree with the derivation: findings for the audit.  The test fails
 #: if a formula starts or stops agreeing, so this list is always what the code measures.
@@ -34,7 +34,7 @@ def test_derived_vs_printed(key):
             f"{key} {c.equation}: derived {c.derived} vs printed {c.printed}; "
             f"difference {c.symbolic_difference}, max rel {c.max_relative_difference:.3e}"
         )
-    assert c.points >= 1
+    assert c.points == C.NUMERIC_POINTS == 200
 
 
 def test_printed_31_with_corrections_gives_printed_33():
@@ -47,14 +47,21 @@ def test_printed_31_with_corrections_gives_printed_33():
                     * e**-2 - 2 * S.tau_c * S.F_r * e**-1)
     assert C._symbolic_difference(C.compare("secular_31_mu").derived, corrected_mu) == 0
     printed = C.compare("secular_31_cubic").printed
-    fix = printed.subs(S.p_ijk[(2, 1, 0)], S.p_ijk[(2, 1, 0)])  # same expression object
-    restored = fix + sp.I * S.omega_c * (S.tau_c - 1) * (
+    restored = printed + sp.I * S.omega_c * (S.tau_c - 1) * (
         2 * S.p_ijk[(0, 1, 2)] + S.p_ijk[(2, 1, 0)]) * e**-2
     assert C._symbolic_difference(C.compare("secular_31_cubic").derived, restored) == 0
 
 
 def test_the_derivation_behind_the_findings_agrees_with_the_independent_route():
     """Where the paper differs, the derived gamma and Delta are checked on their own: the
-    multiple-scales result equals the printed (33) (already a comparison) and the
-    independent normal-form route (test_two_routes)."""
-    assert C.compare("gamma_33").agrees and C.compare("Delta_33").agrees
+    multiple-scales (33) against the independent normal-form route, at point M's Hopf point
+    and at the Hopf points of 20 random parameter sets."""
+    from derive.analysis import random_hopf_points
+    from derive.paper.expressions import evaluate
+
+    worst = 0.0
+    for p, x in random_hopf_points(20, seed=5):
+        ms = complex(evaluate("Delta", p, x.omega, x.tau))
+        direct = complex(evaluate("Delta_direct", p, x.omega, x.tau))
+        worst = max(worst, abs(ms - direct) / abs(direct))
+    assert worst <= 1e-14, worst  # measured 8.9e-16

@@ -1,27 +1,33 @@
-"""gamma and Delta by multiple scales (24)-(33) vs the independent route of derive.normal_form."""
+"""gamma and Delta by the paper's multiple scales (24)-(33) vs its independent route
+(derive/paper/normal_form.py), and the conventions tying them to (8), (19)."""
 
 import sympy as sp
 
-from derive import analysis as A
-from derive import linear as L
-from derive import multiple_scales as MS
-from derive import normal_form as NF
 from derive import symbols as S
-from derive.audit import two_route_agreement
+from derive.analysis import random_hopf_points
+from derive.paper import linear as L
+from derive.paper import multiple_scales as MS
+from derive.paper import normal_form as NF
+from derive.paper.audit import two_route_agreement
+from derive.paper.expressions import evaluate
 
 
 def test_two_routes_agree_at_200_random_points():
     r = two_route_agreement(200)
     assert r.points == 200
-    assert r.max_rel_gamma <= 1e-12, r
-    assert r.max_rel_delta <= 1e-12, r
+    # measured (docs/audit.md): gamma 1.1e-14, Delta 2.1e-15
+    assert r.max_rel_gamma <= 1e-13, r
+    assert r.max_rel_delta <= 2e-14, r
 
 
 def test_re_gamma_is_tau_c_times_the_crossing_direction():
-    """Convention: Re gamma (scaled time) = tau_c Re dlambda/dtau of (19)."""
-    for p, x in A.random_hopf_points(20, seed=3):
-        g = complex(A.evaluate("gamma", p, x.omega, x.tau))
-        assert abs(g.real - x.tau * x.re_dlambda_dtau) <= 1e-12 * abs(g.real)
+    """Convention: Re gamma (scaled time) = tau_c Re dlambda/dtau of (19), with the crossing
+    speed of the computing path and gamma of the paper's multiple scales."""
+    worst = 0.0
+    for p, x in random_hopf_points(20, seed=3):
+        g = complex(evaluate("gamma", p, x.omega, x.tau))
+        worst = max(worst, abs(g.real - x.tau * x.re_dlambda_dtau) / abs(g.real))
+    assert worst <= 7e-15, worst  # measured 6.7e-16
 
 
 def test_zeroth_order_operator_is_scaled_characteristic_function():
