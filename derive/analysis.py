@@ -26,7 +26,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from derive.models import ModelDescription, check_acceleration_gain
+from derive.models import DescriptionError, ModelDescription, check_acceleration_gain
 from derive.models import load as load_model
 from derive.parameters import PhysicalParameters
 
@@ -337,6 +337,8 @@ def model_parameters(desc: ModelDescription, params: PhysicalParameters | None,
         params = PhysicalParameters().replace(**{k: v for k, v in defaults.items() if k != "A"})
     if accel is None:
         accel = defaults.get("A", 0.0)
+    elif accel != 0 and not desc.neutral:
+        raise DescriptionError(f"model {desc.name} has no acceleration channel: no gain A")
     check_acceleration_gain(desc, accel)
     return params, float(accel) if desc.neutral else 0.0
 

@@ -40,47 +40,56 @@ class PythonBackend(ClosedForms):
         self.quantities = model_quantities(model)
         self._fns: dict[str, Callable[..., Any]] = {}
 
-    def function(self, name: str) -> Callable[..., Any]:
-        """numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, A, *args) of a quantity."""
-        if name not in self._fns:
-            q = self.quantities[name]
-            self._fns[name] = sp.lambdify((*ARGS, *q.args), q.expr, modules="numpy", cse=True)
-        return self._fns[name]
+    def function(self, *names: str) -> Callable[..., Any]:
+        """numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, A, *args) of a quantity, or
+        of several with the same arguments (then it returns a tuple, sharing their common
+        subexpressions)."""
+        if names not in self._fns:
+            qs = [self.quantities[n] for n in names]
+            if any(q.args != qs[0].args for q in qs):
+                raise ValueError(f"{names} do not take the same arguments")
+            expr = qs[0].expr if len(qs) == 1 else tuple(q.expr for q in qs)
+            self._fns[names] = sp.lambdify((*ARGS, *qs[0].args), expr, modules="numpy",
+                                           cse=True)
+        return self._fns[names]
 
-    def evaluate(self, name: str, p: PhysicalParameters, A: float, *args: Any) -> Any:
-        """A quantity with numpy semantics (division by zero gives inf/nan, which the callers
-        check, instead of raising)."""
+    def evaluate(self, name: str | tuple[str, ...], p: PhysicalParameters, A: float,
+                 *args: Any) -> Any:
+        """A quantity (or a tuple of them) with numpy semantics (division by zero gives
+        inf/nan, which the callers check, instead of raising)."""
+        names = (name,) if isinstance(name, str) else name
         with np.errstate(all="ignore"):
-            return self.function(name)(*values(p, A), *args)
+            return self.function(*names)(*values(p, A), *args)
 
     def derived_parameters(self, p: PhysicalParameters, A: float
                            ) -> tuple[float, float, float, float]:
-        a, b, r0, fr = (float(self.evaluate(n, p, A)) for n in ("a", "b", "r_0", "F_r"))
+        a, b, r0, fr = (float(v) for v in self.evaluate(("a", "b", "r_0", "F_r"), p, A))
         return a, b, r0, fr
 
     def _grouped(self, p: PhysicalParameters, A: float) -> tuple[float, float]:
         a, b, _, fr = self.derived_parameters(p, A)
         return a + b, fr
 
+    def _coefficients(self, kind: str) -> tuple[str, ...]:
+        deg = int(self.quantities[f"{kind}_degree"].expr)
+        return tuple(f"{kind}_coefficient_{i}" for i in range(deg + 1))
+
     def frequency_coefficients(self, p: PhysicalParameters, A: float) -> list[float]:
-        deg = int(self.quantities["frequency_degree"].expr)
         g = self._grouped(p, A)
-        return [float(self.evaluate(f"frequency_coefficient_{i}", p, A, *g))
-                for i in range(deg + 1)]
+        return [float(c) for c in self.evaluate(self._coefficients("frequency"), p, A, *g)]
 
     def elimination_coefficients(self, p: PhysicalParameters, A: float, w: float
                                  ) -> list[float]:
-        deg = int(self.quantities["elimination_degree"].expr)
         g = self._grouped(p, A)
-        return [float(self.evaluate(f"elimination_coefficient_{i}", p, A, w, *g))
-                for i in range(deg + 1)]
+        return [float(c) for c in self.evaluate(self._coefficients("elimination"), p, A, w, *g)]
 
     def characteristic(self, p: PhysicalParameters, A: float, lam: complex, tau: float
                        ) -> tuple[complex, complex, complex]:
         """(D, dD/dlambda, dD/dtau) at a complex lambda."""
-        lam = np.complex128(lam)
-        return tuple(complex(self.evaluate(n, p, A, lam, tau)) for n in  # type: ignore[return-value]
-                     ("characteristic", "characteristic_d_lambda", "characteristic_d_tau"))
+        d, d_lam, d_tau = self.evaluate(
+            ("characteristic", "characteristic_d_lambda", "characteristic_d_tau"), p, A,
+            np.complex128(lam), tau)
+        return complex(d), complex(d_lam), complex(d_tau)
 
     def on_axis(self, p: PhysicalParameters, A: float, w: float, t: float) -> list[float]:
         d, d_lam, d_tau = self.characteristic(p, A, 1j * w, t)
@@ -92,8 +101,8 @@ class PythonBackend(ClosedForms):
         return complex(self.evaluate("root_sensitivity", p, A, np.complex128(lam), tau))
 
     def zero_delay(self, p: PhysicalParameters, A: float) -> tuple[float, float, float]:
-        c2, c1, c0 = finite([float(self.evaluate(f"zero_delay_c{k}", p, A)) for k in (2, 1, 0)],
-                            "D at tau = 0")
+        c2, c1, c0 = finite([float(v) for v in self.evaluate(
+            ("zero_delay_c2", "zero_delay_c1", "zero_delay_c0"), p, A)], "D at tau = 0")
         return c2, c1, c0
 
     def hopf_coefficients(self, p: PhysicalParameters, A: float, omega_c: float,

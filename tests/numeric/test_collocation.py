@@ -1,4 +1,5 @@
-"""Collocation of periodic orbits: exact Jacobian, mesh convergence, Floquet multipliers."""
+"""Collocation of periodic orbits: exact Jacobian, Newton, mesh convergence, Floquet multipliers,
+and the branch of every model from its Hopf point to the saddles."""
 
 from __future__ import annotations
 
@@ -14,7 +15,8 @@ from derive.numeric.collocation import (
     remesh_vector,
     summarise_multipliers,
 )
-from derive.numeric.continuation import orbit_at_tau
+from derive.numeric.continuation import hopf_start, orbit_at_amplitude, orbit_at_tau
+from derive.numeric.linear import SpectralOptions, rightmost_roots
 
 
 def _orbit_near(branch, tau):
@@ -28,21 +30,26 @@ def _solve(model, orbit, tau, intervals, degree):
     return Orbit.from_vector(mesh, u), system, u
 
 
-def test_jacobian_is_exact(model, branch):
-    """Every column of the sparse Jacobian, including period and delay, vs central differences."""
-    orbit = _orbit_near(branch, 0.1215)
+def test_jacobian_is_exact(case):
+    """Every column of the sparse Jacobian, including period and delay, vs central differences,
+    at an orbit of amplitude ~0.011 rad (tanh and sin well away from linear) on an 8 x 3 mesh.
+    The neutral model's phi''(t - 2 tau) input goes through its own code path."""
+    fine = Mesh.uniform(CollocationOptions())
+    u40, _ = orbit_at_amplitude(CollocationSystem(case.model, fine), case.hopf, 0.01)
     mesh = Mesh.uniform(CollocationOptions(8, 3))
-    system = CollocationSystem(model, mesh)
-    u = remesh_vector(orbit.mesh, mesh, orbit.vector())
+    system = CollocationSystem(case.model, mesh)
+    u = remesh_vector(fine, mesh, u40)
     _, jac = system.collocation(u)
     jac = jac.toarray()
+    worst = 0.0
     for k in range(u.size):
         step = 1e-6 * max(1.0, abs(u[k]))
         e = np.zeros(u.size)
         e[k] = step
         plus, minus = system.collocation(u + e, False)[0], system.collocation(u - e, False)[0]
-        fd = (plus - minus) / (2 * step)
-        assert np.allclose(jac[:, k], fd, rtol=1e-6, atol=1e-6 * np.abs(jac).max()), k
+        worst = max(worst, float(np.max(np.abs(jac[:, k] - (plus - minus) / (2 * step)))))
+    # the central-difference error itself (rounding / step): measured <= 5.2e-10 of max |J|
+    assert worst <= 5e-9 * np.abs(jac).max(), worst / np.abs(jac).max()
 
 
 def test_newton_converges_quadratically(model, branch):
@@ -53,13 +60,14 @@ def test_newton_converges_quadratically(model, branch):
     u[-1] += 2e-4  # move tau: the orbit must be re-found
     u, its = orbit_at_tau(system, u, u[-1], tol=1e-13)
     res, _ = system.collocation(u, False)
-    assert its <= 6
-    assert np.max(np.abs(res)) < 1e-12
+    assert its <= 6  # measured 4
+    assert np.max(np.abs(res)) < 3e-14  # measured 2.7e-15
 
 
 @pytest.mark.parametrize("degree", [3, 4])
 def test_mesh_convergence_order(model, hopf, branch, degree):
-    """Near tau_c the amplitude error falls at least like N^-(m+1) (least-squares slope)."""
+    """Near tau_c the amplitude error falls at least like N^-(m+1) (least-squares slope;
+    measured 4.3 for m = 3, 5.05 for m = 4)."""
     tau = hopf.tau_c + 1e-3
     orbit = _orbit_near(branch, tau)
     converged, _, _ = _solve(model, orbit, tau, 120, 6)
@@ -68,46 +76,70 @@ def test_mesh_convergence_order(model, hopf, branch, degree):
                          / converged.amplitude - 1) for n in ns])
     slope = -np.polyfit(np.log(ns), np.log(errs), 1)[0]
     assert slope >= degree + 1, f"order {slope:.2f} < {degree + 1}"
-    # the error constant stays bounded (no lower-order component)
+    # the error constant stays bounded (no lower-order component; measured ratio 0.51, 1.56)
     scaled = errs * ns ** (degree + 1.0)
     assert scaled[len(ns) // 2:].max() <= 10 * scaled[: len(ns) // 2].max()
 
 
 def test_default_mesh_is_converged(model, hopf, branch):
-    """The (40, 4) amplitude and period are within 1e-6 relative of the converged ones."""
+    """The (40, 4) amplitude and period vs (120, 6) at tau - tau_c = 1e-3, 5e-3 s (measured
+    amplitude 2.9e-8, 4.9e-9; period 1.6e-9, 1.9e-9)."""
     for dtau in (1e-3, 5e-3):
         tau = hopf.tau_c + dtau
         orbit = _orbit_near(branch, tau)
         fine, _, _ = _solve(model, orbit, tau, 120, 6)
         coarse, _, _ = _solve(model, orbit, tau, 40, 4)
-        assert abs(coarse.amplitude / fine.amplitude - 1) <= 1e-6
-        assert abs(coarse.period / fine.period - 1) <= 1e-6
+        assert abs(coarse.amplitude / fine.amplitude - 1) <= 3e-7, dtau
+        assert abs(coarse.period / fine.period - 1) <= 2e-8, dtau
 
 
-def test_floquet_multipliers(model, branch):
+def test_floquet_multipliers(branch):
     """Trivial multiplier at 1 and stability of the supercritical branch (period < 5 s)."""
-    for p in branch.points[1:]:
-        if p.period > 5.0:
-            break
-        assert p.trivial_error <= 1e-6, (p.tau, p.trivial_error)
-        assert p.stable and p.floquet_max < 1.0
+    compared = [p for p in branch.points[1:] if p.period <= 5.0]
+    assert len(compared) >= 30
+    for p in compared:
+        assert p.trivial_error <= 1e-6, (p.tau, p.trivial_error)  # measured <= 2.1e-7
+        assert p.floquet_reliable and p.stable and p.floquet_max < 1.0
     # the branch is born neutral: the non-trivial multiplier tends to 1 at the Hopf point
     first = [p.floquet_max for p in branch.points[1:6]]
-    assert all(np.diff(first) < 0) and 1 - first[0] < 1e-2
+    assert all(np.diff(first) < 0) and 1 - first[0] < 1.3e-3  # measured 1.3e-4
 
 
-def test_floquet_of_zero_orbit_are_exponentials_of_roots(model, hopf, params):
-    """At tau_c with zero amplitude the multipliers are exp(lambda T) of the roots (8)."""
-    from derive.numeric.continuation import hopf_start
-    from derive.numeric.linear import rightmost_roots
-
+def test_floquet_of_zero_orbit_are_exponentials_of_roots(case):
+    """At tau_c with zero amplitude the dominant multipliers are exp(lambda T) of the roots of
+    the linearisation: the double 1 (trivial and critical pair) and the next, real root."""
+    hopf = case.hopf
     mesh = Mesh.uniform(CollocationOptions(40, 4))
-    system = CollocationSystem(model, mesh)
+    system = CollocationSystem(case.model, mesh)
     u0, _ = hopf_start(mesh, hopf)
     mult = floquet_multipliers(system, u0)
-    roots = rightmost_roots(params, hopf.tau_c)
-    want = np.exp(roots[2:5] * hopf.period)  # after the critical pair
-    for z in want:
-        assert np.min(np.abs(mult - z)) <= 1e-6 * max(abs(z), 1e-3)
-    summary = summarise_multipliers(mult)
-    assert summary.trivial_error < 1e-6
+    mult = mult[np.argsort(-np.abs(mult))]
+    roots = rightmost_roots(case.model, hopf.tau_c, SpectralOptions(count=4))
+    want = np.exp(roots[:3] * hopf.period)
+    # measured |mu - 1| <= 3.4e-9 (retarded), 2.4e-8 (neutral); third <= 5.2e-13 absolute
+    unit = 3e-7 if case.model.neutral else 3e-8
+    assert np.all(np.abs(mult[:2] - 1) <= unit), mult[:3]
+    assert np.all(np.abs(want[:2] - 1) <= 1e-13)
+    assert abs(want[2].imag) == 0 and abs(mult[2] - want[2]) <= 5e-12, (mult[2], want[2])
+    assert summarise_multipliers(mult).trivial_error <= unit
+
+
+def test_branch_ends_at_the_saddles(case, model_branch):
+    """Supercritical: the orbits born at tau_c are stable and grow until they reach the saddle
+    equilibria of the saturated torque, where the period diverges; at the saddle one real root
+    is unstable and a slightly stronger one stable (the saddle quantity < 0: attracting to the
+    end)."""
+    hopf = case.hopf
+    branch = model_branch(case)
+    pts = branch.points
+    assert all(p.tau >= hopf.tau_c - 1e-12 for p in pts)
+    assert all(p.stable and p.floquet_reliable for p in pts[1:6])
+    saddle = branch.end.saddles[0]
+    # (at 40 x 4 the longest orbits are under-resolved and may wander in period at constant
+    # tau: delays_1_3_3 ends by "no convergence" after reaching 12.5 Hopf periods)
+    far = max(pts, key=lambda p: p.period)
+    assert far.period > 10 * hopf.period
+    assert abs(far.amplitude / saddle - 1) <= 1e-5  # measured <= 7.1e-7
+    lam_u, lam_s = branch.end.saddle_roots
+    assert lam_u.imag == 0 and lam_s.imag == 0 and lam_u.real > 0 > lam_s.real
+    assert lam_u.real + lam_s.real < 0

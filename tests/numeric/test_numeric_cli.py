@@ -1,13 +1,19 @@
-"""The ``continue`` and ``roots`` subcommands (run through derive.numeric.cli.main)."""
+"""The ``continue`` and ``roots`` subcommands, in-process through derive.numeric.cli.main (one
+test runs ``python -m derive`` in a subprocess for the process boundary)."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
+import subprocess
+import sys
 
+import numpy as np
 import pytest
 
 from derive.numeric import cli
+from derive.numeric.linear import SpectralOptions, rightmost_roots
 
 
 def _run(capsys, argv):
@@ -16,42 +22,66 @@ def _run(capsys, argv):
     return code, out.out, out.err
 
 
-def test_roots_json(capsys, hopf):
-    code, out, _ = _run(capsys, ["roots", "--tau", "0.12", "--json"])
-    assert code == 0
+def _unstable_at(case, tau: float) -> int:
+    r = case.analysis
+    return r.unstable_roots_at_zero_delay + 2 * sum(c.direction for c in r.crossings
+                                                    if c.tau < tau)
+
+
+def test_roots_json(capsys, case):
+    """Just above tau_c: the JSON holds the library's rightmost roots and the unstable count of
+    the analysis' crossing walk."""
+    tau = round(case.hopf.tau_c * 1.05, 6)
+    code, out, err = _run(capsys, ["roots", "--model", case.name, "--tau", str(tau), "--json"])
+    assert code == 0 and err == ""
     data = json.loads(out)
-    assert data["unstable"] == 2 and data["tau"] == 0.12
-    re0 = data["roots"][0]["re"]
-    assert re0 > 0 and all(r["re"] <= re0 + 1e-12 for r in data["roots"])
+    assert data["model"] == case.name and data["tau"] == tau
+    assert data["unstable"] == _unstable_at(case, tau) == 2
+    got = np.array([complex(z["re"], z["im"]) for z in data["roots"]])
+    assert np.array_equal(got, rightmost_roots(case.model, tau, SpectralOptions(count=8)))
 
 
-def test_roots_text_below_tau_c(capsys):
-    code, out, _ = _run(capsys, ["roots", "--tau", "0.1"])
+def test_roots_text_below_tau_c(capsys, hopf):
+    code, out, _ = _run(capsys, ["roots", "--tau", f"{0.9 * hopf.tau_c:.6f}"])
     assert code == 0 and "0 root(s) with Re > 0" in out
+    assert len(out.splitlines()) == 1 + 8  # the header and --count 8 roots
 
 
-def test_continue_json_to_tau_max(capsys, hopf):
-    code, out, _ = _run(capsys, ["continue", "--tau-max", "0.1135", "--intervals", "20",
-                                 "--degree", "4", "--json"])
+def test_continue_json_to_tau_max(capsys, case):
+    """continue --model: the Hopf point is the analysis' tau_c (frequency polynomial), and the
+    branch of stable orbits grows from it to exactly tau_max."""
+    tau_max = round(case.hopf.tau_c + 8e-4, 7)
+    code, out, _ = _run(capsys, ["continue", "--model", case.name, "--tau-max", str(tau_max),
+                                 "--intervals", "20", "--degree", "4", "--json"])
     assert code == 0
     data = json.loads(out)
-    assert abs(data["hopf"]["tau_c"] - hopf.tau_c) < 1e-13
-    assert abs(data["hopf"]["omega_c"] - hopf.omega_c) < 1e-11
+    assert data["model"] == case.name
+    assert abs(data["hopf"]["tau_c"] / case.analysis.tau_c - 1) <= 2e-14
+    assert abs(data["hopf"]["omega_c"] / case.analysis.omega_c - 1) <= 2e-14
     pts = data["branch"]
-    assert set(pts[1]) >= {"tau", "amplitude", "period", "floquet_max", "stable"}
+    assert len(pts) >= 3 and set(pts[1]) >= {"tau", "amplitude", "period", "floquet_max",
+                                             "stable"}
     assert data["end"]["reason"] == "tau_max reached"
-    assert abs(pts[-1]["tau"] - 0.1135) < 1e-12
+    assert abs(pts[-1]["tau"] - tau_max) < 1e-12
     assert all(p["stable"] for p in pts[1:])
-    assert pts[-1]["amplitude"] > pts[1]["amplitude"] > 0
+    assert np.all(np.diff([p["amplitude"] for p in pts]) > 0)
+    assert data["options"] == {"intervals": 20, "degree": 4, "tau_max": tau_max,
+                               "period_max": 30.0}
 
 
-def test_continue_to_the_period_blowup(capsys, params):
-    code, out, _ = _run(capsys, ["continue", "--json"])
+def test_continue_to_the_period_blowup(capsys, branch):
+    """continue --period-max 5: the same orbits as the library's default branch (the shared one)
+    until the period passes 5 s, and the saddle it heads for."""
+    code, out, _ = _run(capsys, ["continue", "--period-max", "5", "--json"])
     assert code == 0
-    end = json.loads(out)["end"]
+    data = json.loads(out)
+    end, pts = data["end"], data["branch"]
     assert end["reason"] == "period diverging"
-    assert 0.1248 < end["tau_blowup"] < 0.1250
-    assert abs(end["saddle_equilibria"][0] - 0.0402648456) < 1e-9
+    for got, p in zip(pts, branch.points, strict=False):
+        assert (got["tau"], got["amplitude"], got["period"]) == (p.tau, p.amplitude, p.period)
+    assert pts[-2]["period"] <= 5.0 < pts[-1]["period"]
+    assert pts[-2]["tau"] <= end["tau_blowup"] <= pts[-1]["tau"]
+    assert end["saddle_equilibria"] == list(branch.end.saddles)
 
 
 @pytest.mark.parametrize("argv, fragment", [
@@ -65,7 +95,7 @@ def test_continue_to_the_period_blowup(capsys, params):
     (["continue", "--model", "nosuch"], "no shipped model"),
     (["roots", "--tau", "0.1", "--model", "paper_acceleration", "--A", "1"], "essential"),
     (["roots", "--tau", "0.1", "--model", "delays_1_3_3", "--A", "0.2"], "no acceleration"),
-    (["roots", "--tau", "0.1", "--A", "0.2"], "needs a --model"),
+    (["roots", "--tau", "0.1", "--A", "0.2"], "model paper has no acceleration"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, argv, fragment):
     with pytest.raises(SystemExit) as exc:
@@ -75,42 +105,37 @@ def test_bad_input_is_one_line_exit_2(capsys, argv, fragment):
     assert err.count("\n") == 1 and err.startswith("error:") and fragment in err, err
 
 
-def test_register_on_a_foreign_parser(capsys):
+def test_register_on_a_foreign_parser(capsys, hopf):
     parser = argparse.ArgumentParser(prog="derive")
     sub = parser.add_subparsers(dest="cmd", required=True)
-    register_target = sub.add_parser("other")
-    del register_target
+    sub.add_parser("other")
     cli.register(sub)
-    args = parser.parse_args(["roots", "--tau", "0.11", "--json"])
+    args = parser.parse_args(["roots", "--tau", f"{0.95 * hopf.tau_c:.6f}", "--json"])
     assert args.func(args) == 0
     assert json.loads(capsys.readouterr().out)["unstable"] == 0
-
-
-def test_continue_on_a_model_description(capsys):
-    """continue --model: the Hopf point is the description's analytic tau_c (frequency
-    polynomial), and the branch starts there."""
-    from derive import description as Dm
-    from derive.model_analysis import analyze_model
-    from derive.parameters import POINT_M
-
-    r = analyze_model(Dm.load("delays_1_3_3"), POINT_M, 0.0, 1.0)
-    code, out, _ = _run(capsys, ["continue", "--model", "delays_1_3_3", "--tau-max", "0.0768",
-                                 "--intervals", "20", "--json"])
-    assert code == 0
-    data = json.loads(out)
-    assert data["model"] == "delays_1_3_3"
-    assert abs(data["hopf"]["tau_c"] / r.tau_c - 1) < 1e-12
-    assert data["end"]["reason"] == "tau_max reached"
 
 
 def test_roots_of_the_neutral_model_with_flag_override(capsys):
     """--A and a parameter flag override the description's defaults; the deep roots sit on
     the essential spectrum Re lambda = ln|A| / (2 tau)."""
-    import math
-
     code, out, _ = _run(capsys, ["roots", "--model", "paper_acceleration", "--A", "0.2",
                                  "--P", "12", "--tau", "0.1", "--count", "12", "--json"])
     assert code == 0
     roots = json.loads(out)["roots"]
     deep = [z for z in roots if abs(z["im"]) > 100]
     assert deep and all(abs(z["re"] - math.log(0.2) / 0.2) < 0.05 for z in deep)
+
+
+def test_the_command_line_process(hopf):
+    """``python -m derive roots``: JSON on stdout and exit 0; bad input: one line on stderr,
+    exit 2, no traceback."""
+    tau = f"{1.05 * hopf.tau_c:.6f}"
+    ok = subprocess.run([sys.executable, "-m", "derive", "roots", "--tau", tau, "--json"],
+                        capture_output=True, text=True, timeout=300)
+    assert ok.returncode == 0, ok.stderr
+    data = json.loads(ok.stdout)
+    assert data["model"] == "paper" and data["unstable"] == 2
+    bad = subprocess.run([sys.executable, "-m", "derive", "roots", "--tau", "0"],
+                         capture_output=True, text=True, timeout=300)
+    assert bad.returncode == 2 and bad.stdout == ""
+    assert bad.stderr.count("\n") == 1 and bad.stderr.startswith("error:"), bad.stderr
