@@ -35,6 +35,9 @@ DEFAULT_TAU_MAX = 1.0  #: s
 RESIDUAL = 1e-9
 #: the crossing walk stops with an error after this many candidates (as the C runtime)
 MAX_CROSSINGS = 100000
+#: a critical point c of the frequency polynomial p with |p(c)| <= TOUCH sum |p_i c^i| and no
+#: root within TOUCH_NEAR (relative) is a candidate double root (as the C runtime)
+TOUCH, TOUCH_NEAR = 1e-10, 1e-6
 
 
 @dataclass(frozen=True)
@@ -243,10 +246,23 @@ class PolynomialCrossings:
         return (w, t) if ok and w > 0 and t > 0 else None
 
     def frequencies(self) -> list[float]:
+        """Positive roots omega of the frequency polynomial, with its double roots: a double
+        root (a perfect square, as without foot-pressure feedback) has no sign change, and
+        rounding decides whether it shows as two close real roots or as none, so critical
+        points where the polynomial nearly vanishes are candidates too (the walk keeps only
+        roots of D)."""
         c = list(self.frequency_coefficients())
         if not all(math.isfinite(x) for x in c):
             raise ArithmeticError("the frequency polynomial has non-finite coefficients")
-        return sorted({math.sqrt(s) for s in real_roots(c[::2], 0.0, math.inf) if s > 0})
+        s_poly = np.trim_zeros(np.asarray(c[::2], dtype=float), "f")
+        roots = real_roots(s_poly, 0.0, math.inf)
+        if len(s_poly) > 2:
+            size = np.abs(s_poly)
+            for x in real_roots(np.polyder(s_poly), 0.0, math.inf):
+                near = any(abs(r - x) <= TOUCH_NEAR * x for r in roots)
+                if not near and abs(np.polyval(s_poly, x)) <= TOUCH * np.polyval(size, x):
+                    roots.append(x)
+        return sorted({math.sqrt(s) for s in roots if s > 0})
 
     def find_branches(self) -> list[Branch]:
         """Every crossing phase: [omega, theta, first k] (as the C runtime's branches)."""

@@ -66,16 +66,24 @@ static int plant_step(const paper_params *p, double h, double q, double *phi, do
     return err;
 }
 
+/* The verdict at the delay the loop really runs (lag ticks, not the requested tau): the
+ * number of unstable roots there (paper_unstable_root_count), and the margin tau_c - tau when
+ * stability is lost at some tau_c (paper_hopf_point). */
 static void monitor(const paper_params *p, double t, double tau)
 {
     paper_hopf_result h;
+    int unstable = 0;
+    const hb_status st_count = paper_unstable_root_count(p, tau, &unstable);
     const hb_status st = paper_hopf_point(p, 10.0, &h);
-    if (st == HB_OK) {
-        printf("# margin t=%.3f P=%.6g D=%.6g tau=%.6f tau_c=%.9f margin=%.9f %s\n", t, p->P,
-               p->D, tau, h.tau_c, h.tau_c - tau, h.tau_c > tau ? "stable" : "UNSTABLE");
-    } else {
+    if (st_count != HB_OK) {
         printf("# margin t=%.3f P=%.6g D=%.6g tau=%.6f status=%d (%s)\n", t, p->P, p->D, tau,
-               (int)st, hb_status_message(st));
+               (int)st_count, hb_status_message(st_count));
+    } else if (st == HB_OK) {
+        printf("# margin t=%.3f P=%.6g D=%.6g tau=%.6f tau_c=%.9f margin=%.9f %s\n", t, p->P,
+               p->D, tau, h.tau_c, h.tau_c - tau, unstable == 0 ? "stable" : "UNSTABLE");
+    } else {
+        printf("# margin t=%.3f P=%.6g D=%.6g tau=%.6f no tau_c below 10 s %s\n", t, p->P, p->D,
+               tau, unstable == 0 ? "stable" : "UNSTABLE");
     }
 }
 
@@ -115,7 +123,7 @@ int main(int argc, char **argv)
     }
     printf("# 1 kHz control loop, tau=%.6f s (%ld ticks), duration=%.3f s\n", tau, lag1,
            duration);
-    monitor(&p, 0.0, tau);
+    monitor(&p, 0.0, (double)lag1 * TICK);
     printf("# t phi dphi Q\n");
     for (n = 0; n <= ticks; ++n) {
         const double t = (double)n * TICK;
@@ -123,7 +131,7 @@ int main(int argc, char **argv)
         if (switch_gains && n == ticks / 2) {
             p.P = p2;
             p.D = d2;
-            monitor(&p, t, tau);
+            monitor(&p, t, (double)lag1 * TICK);
         }
         /* sample the sensors and store them */
         if (paper_foot_moment(&p, phi, &m) != HB_OK) {

@@ -1365,10 +1365,12 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m)
     m->zero_delay = model_zero_delay;
 }
 
-/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
-static hb_status bound(const delays_1_1_1_params *p, hb_model *m)
+/* The output pointers (outputs_valid) and the parameters checked, in this order, and bound:
+ * HB_OK or the reason they cannot be used. */
+static hb_status bound(const delays_1_1_1_params *p, int outputs_valid, hb_model *m)
 {
-    const hb_status status = delays_1_1_1_check_parameters(p);
+    const hb_status status = outputs_valid ? delays_1_1_1_check_parameters(p)
+                                           : HB_INVALID_ARGUMENT;
     if (status == HB_OK) {
         delays_1_1_1_model(p, m);
     }
@@ -1379,7 +1381,7 @@ hb_status delays_1_1_1_frequency_roots(const delays_1_1_1_params *p,
     double omega[DELAYS_1_1_1_MAX_FREQUENCIES], int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, omega != NULL && count != NULL, &m);
     return status != HB_OK ? status
         : hb_frequency_roots(&m, omega, DELAYS_1_1_1_MAX_FREQUENCIES, count);
 }
@@ -1387,7 +1389,7 @@ hb_status delays_1_1_1_frequency_roots(const delays_1_1_1_params *p,
 hb_status delays_1_1_1_unstable_roots_at_zero_delay(const delays_1_1_1_params *p, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
 }
 
@@ -1395,7 +1397,8 @@ hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
     hb_crossing *out, int capacity, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL && capacity >= 0
+                                   && (out != NULL || capacity == 0), &m);
     return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
 }
 
@@ -1403,14 +1406,14 @@ hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_m
     hb_crossing *critical)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, critical != NULL, &m);
     return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
 }
 
 hb_status delays_1_1_1_unstable_root_count(const delays_1_1_1_params *p, double tau, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
 }
 

@@ -1562,10 +1562,12 @@ void paper_model(const paper_params *p, hb_model *m)
     m->zero_delay = model_zero_delay;
 }
 
-/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
-static hb_status bound(const paper_params *p, hb_model *m)
+/* The output pointers (outputs_valid) and the parameters checked, in this order, and bound:
+ * HB_OK or the reason they cannot be used. */
+static hb_status bound(const paper_params *p, int outputs_valid, hb_model *m)
 {
-    const hb_status status = paper_check_parameters(p);
+    const hb_status status = outputs_valid ? paper_check_parameters(p)
+                                           : HB_INVALID_ARGUMENT;
     if (status == HB_OK) {
         paper_model(p, m);
     }
@@ -1576,7 +1578,7 @@ hb_status paper_frequency_roots(const paper_params *p,
     double omega[PAPER_MAX_FREQUENCIES], int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, omega != NULL && count != NULL, &m);
     return status != HB_OK ? status
         : hb_frequency_roots(&m, omega, PAPER_MAX_FREQUENCIES, count);
 }
@@ -1584,7 +1586,7 @@ hb_status paper_frequency_roots(const paper_params *p,
 hb_status paper_unstable_roots_at_zero_delay(const paper_params *p, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
 }
 
@@ -1592,7 +1594,8 @@ hb_status paper_crossings(const paper_params *p, double tau_max,
     hb_crossing *out, int capacity, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL && capacity >= 0
+                                   && (out != NULL || capacity == 0), &m);
     return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
 }
 
@@ -1600,14 +1603,14 @@ hb_status paper_critical_delay(const paper_params *p, double tau_max,
     hb_crossing *critical)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, critical != NULL, &m);
     return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
 }
 
 hb_status paper_unstable_root_count(const paper_params *p, double tau, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
 }
 

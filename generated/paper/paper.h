@@ -387,7 +387,7 @@ hb_status paper_hopf_coefficients_direct(
  * @param[in] tau delay tau (s); must be positive
  * @param[in] tau_c critical delay tau_c (s); must be positive
  * @param[out] rho amplitude rho of phi (rad) (written only on success)
- * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ * @return HB_OK; HB_INVALID_ARGUMENT,
  *         HB_INVALID_ARGUMENT (Re Delta = 0: degenerate Hopf point),
  *         HB_NO_SOLUTION (no periodic solution on this side of tau_c),
  *         HB_NONFINITE if a result is not finite.

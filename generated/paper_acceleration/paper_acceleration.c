@@ -1962,10 +1962,12 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m)
     m->zero_delay = model_zero_delay;
 }
 
-/* The parameters checked and bound: HB_OK or the reason they cannot be used. */
-static hb_status bound(const paper_acceleration_params *p, hb_model *m)
+/* The output pointers (outputs_valid) and the parameters checked, in this order, and bound:
+ * HB_OK or the reason they cannot be used. */
+static hb_status bound(const paper_acceleration_params *p, int outputs_valid, hb_model *m)
 {
-    const hb_status status = paper_acceleration_check_parameters(p);
+    const hb_status status = outputs_valid ? paper_acceleration_check_parameters(p)
+                                           : HB_INVALID_ARGUMENT;
     if (status == HB_OK) {
         paper_acceleration_model(p, m);
     }
@@ -1976,7 +1978,7 @@ hb_status paper_acceleration_frequency_roots(const paper_acceleration_params *p,
     double omega[PAPER_ACCELERATION_MAX_FREQUENCIES], int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, omega != NULL && count != NULL, &m);
     return status != HB_OK ? status
         : hb_frequency_roots(&m, omega, PAPER_ACCELERATION_MAX_FREQUENCIES, count);
 }
@@ -1984,7 +1986,7 @@ hb_status paper_acceleration_frequency_roots(const paper_acceleration_params *p,
 hb_status paper_acceleration_unstable_roots_at_zero_delay(const paper_acceleration_params *p, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_roots_at_zero_delay(&m, count);
 }
 
@@ -1992,7 +1994,8 @@ hb_status paper_acceleration_crossings(const paper_acceleration_params *p, doubl
     hb_crossing *out, int capacity, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL && capacity >= 0
+                                   && (out != NULL || capacity == 0), &m);
     return status != HB_OK ? status : hb_crossings(&m, tau_max, out, capacity, count);
 }
 
@@ -2000,14 +2003,14 @@ hb_status paper_acceleration_critical_delay(const paper_acceleration_params *p, 
     hb_crossing *critical)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, critical != NULL, &m);
     return status != HB_OK ? status : hb_critical_delay(&m, tau_max, critical);
 }
 
 hb_status paper_acceleration_unstable_root_count(const paper_acceleration_params *p, double tau, int *count)
 {
     hb_model m;
-    const hb_status status = bound(p, &m);
+    const hb_status status = bound(p, count != NULL, &m);
     return status != HB_OK ? status : hb_unstable_root_count(&m, tau, count);
 }
 

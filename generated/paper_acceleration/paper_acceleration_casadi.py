@@ -1462,7 +1462,8 @@ def rhs_jacobian() -> ca.Function:
     Equation: analogue of (3) with (4), (5).
     The value and its exact partial derivatives (SymPy).
 
-    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_phi_2, d_dphi_2, d_ddphi_2.
+    Inputs: p, A, phi_0, phi_1, phi_2, dphi_2, ddphi_2.  Outputs: phi_ddot, d_phi_0, d_phi_1, d_phi_2, d_dphi_2,
+    d_ddphi_2.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")

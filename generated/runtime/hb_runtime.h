@@ -153,8 +153,12 @@ hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *ro
  *
  * The polynomial in s = omega^2 (trailing zero coefficients, i.e. factors s, dropped) is
  * scaled by twice Fujiwara's bound on its roots, u = s / bound, and its real roots in
- * (0, 1.0625) are found by hb_real_roots() numerics; omega = sqrt(u bound), kept if positive,
- * finite and above the previous one (ascending, no duplicates).  At most F/2 roots.
+ * (0, 1.0625) are found by hb_real_roots() numerics, together with its critical points there
+ * at which it nearly vanishes (|p| <= 1e-10 sum |p_i u^i|) with no root within 1e-6: double
+ * roots, which rounding may show as no sign change (a perfect square, as without foot-pressure
+ * feedback).  These are candidates: the crossing walk keeps an omega only where D itself
+ * vanishes.  omega = sqrt(u bound), kept if positive, finite and above the previous one
+ * (ascending, no duplicates).  At most F/2 roots.
  *
  * @param[in] m the model (only frequency_coefficients is called)
  * @param[out] omega room for capacity values; may be NULL if capacity == 0.  On ::HB_OK
@@ -252,7 +256,8 @@ hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *crit
  * @param[in] tau finite, > 0
  * @param[out] count the number of unstable roots, written only on ::HB_OK
  * @return ::HB_OK; ::HB_LIMIT_REACHED if one branch has more than HB_MAX_CROSSINGS
- *         crossings up to tau or the count would overflow an int; ::HB_INVALID_ARGUMENT
+ *         crossings up to tau or the count would overflow an int; ::HB_NO_SOLUTION if the
+ *         count comes out negative (a crossing frequency was missed); ::HB_INVALID_ARGUMENT
  *         (also for NaN, infinite or non-positive tau); ::HB_NONFINITE if a root sensitivity
  *         is not finite; the statuses of hb_unstable_roots_at_zero_delay() and
  *         hb_frequency_roots(); a callback's status if root_sensitivity fails.

@@ -1,76 +1,161 @@
-"""The golden check: generated/ is exactly what the templates produce now (both ways), every
-file carries the banner, and regeneration is byte-reproducible across processes."""
+"""The golden check: generated/ is exactly what the generator renders now (compared both ways:
+missing, extra and changed files, with a unified diff and the command that updates it); every
+generated file carries the banner naming its template, and nothing that changes between runs
+(dates, versions, paths); the runtime copies are the package's hand-written files; rendering is
+byte-reproducible in a fresh process with another hash seed; ``derive --check`` reports a
+stale tree and a stale model folder."""
 
 from __future__ import annotations
 
+import difflib
+import importlib.metadata
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from codegen_helpers import GENERATED, MODELS
 
-from derive.codegen.cli import REGENERATE_COMMAND, compare_trees
-from derive.codegen.generate import GENERATED_DIR, generate
+from derive.codegen.cli import main as codegen_main
+from derive.codegen.generate import RUNTIME_DIR, rendered_files, write_files
+from derive.codegen.render import TEMPLATE_DIR
 
-ROOT = GENERATED_DIR.parent
+UPDATE = "make derive  (or: python -m derive derive)"
+#: the files of one model's folder
+SUFFIXES = (".h", ".c", "_abi.py", "_casadi.py")
+BANNER = re.compile(r"(/\* |# )generated from derive/codegen/templates/(\S+\.jinja) "
+                    r"\u2014 do not edit( \*/)?")
 
 
-@pytest.fixture(scope="module")
-def regenerated(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("generated")
-    generate(out)
+def tree(root: Path) -> dict[str, bytes]:
+    """Relative path -> bytes of every file under root (__pycache__, ignored by git, aside)."""
+    return {f.relative_to(root).as_posix(): f.read_bytes() for f in sorted(root.rglob("*"))
+            if f.is_file() and "__pycache__" not in f.parts}
+
+
+def differences(expected: dict[str, bytes], actual: dict[str, bytes], name: str) -> list[str]:
+    """Missing, extra and changed files of ``actual`` (called ``name``), with unified diffs."""
+    out = []
+    for rel in sorted(set(expected) | set(actual)):
+        if rel not in actual:
+            out.append(f"missing in {name}: {rel}")
+        elif rel not in expected:
+            out.append(f"extra in {name} (not generated): {rel}")
+        elif expected[rel] != actual[rel]:
+            out.append("".join(difflib.unified_diff(
+                actual[rel].decode("utf-8", "replace").splitlines(keepends=True),
+                expected[rel].decode("utf-8", "replace").splitlines(keepends=True),
+                fromfile=f"{name}/{rel}", tofile=f"rendered/{rel}", n=2))[:20000])
     return out
 
 
-def test_generated_is_up_to_date(regenerated):
-    problems = compare_trees(regenerated, GENERATED_DIR)
-    assert not problems, "\n".join(problems) + f"\n\ngenerated/ is stale; run: {REGENERATE_COMMAND}"
+@pytest.fixture(scope="module")
+def rendered() -> dict[str, bytes]:
+    """Every file rendered in this process (one rendering for the module)."""
+    return {rel: text.encode("utf-8") for rel, text in rendered_files().items()}
 
 
-def test_every_file_has_the_banner_and_no_dates(regenerated):
-    files = [f for f in regenerated.rglob("*") if f.is_file()]
-    assert files
-    for f in files:
-        text = f.read_text("utf-8")
-        first = text.splitlines()[0]
-        assert re.fullmatch(r"(/\* |# )generated from templates/\S+\.jinja \u2014 do not edit"
-                            r"( \*/)?", first), (f, first)
-        assert (ROOT / "templates" / first.split()[3].removeprefix("templates/")).exists()
-        assert not re.search(r"\b20\d\d-\d\d-\d\d\b", text), f
-        assert "sympy 1." not in text.lower() and "version" not in first.lower()
+@pytest.fixture(scope="module")
+def fresh_process(tmp_path_factory) -> tuple[subprocess.Popen, Path]:
+    """``python -m derive derive --output DIR`` in a fresh process with another hash seed, run
+    from an empty folder; started first so that it runs beside this process's rendering."""
+    out = tmp_path_factory.mktemp("fresh")
+    seed = "12345" if os.environ.get("PYTHONHASHSEED") != "12345" else "54321"
+    env = {**os.environ, "PYTHONHASHSEED": seed}
+    proc = subprocess.Popen([sys.executable, "-m", "derive", "derive", "--output", str(out)],
+                            cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    yield proc, out
+    if proc.poll() is None:
+        proc.kill()
+        proc.wait()
 
 
-def test_reproducible_in_a_fresh_process_with_another_hash_seed(regenerated, tmp_path):
-    env = {**os.environ, "PYTHONHASHSEED": "12345"}
-    res = subprocess.run([sys.executable, "-m", "derive.codegen", "derive", "--output",
-                          str(tmp_path)], cwd=ROOT, env=env, capture_output=True, text=True,
-                         check=False)
-    assert res.returncode == 0, res.stderr
-    assert compare_trees(regenerated, tmp_path) == []
+def test_generated_equals_a_fresh_rendering(fresh_process, rendered):
+    problems = differences(rendered, tree(GENERATED), "generated")
+    assert not problems, "\n".join(problems) + f"\n\ngenerated/ is stale; run: {UPDATE}"
 
 
-def test_check_mode_reports_a_stale_tree(tmp_path):
-    from derive.codegen.cli import main
-
-    generate(tmp_path)
-    assert main(["derive", "--check", "--output", str(tmp_path)]) == 0
-    (tmp_path / "c" / "balance.c").write_text("stale\n")
-    (tmp_path / "c" / "extra.c").write_text("extra\n")
-    assert main(["derive", "--check", "--output", str(tmp_path)]) == 1
+def test_generated_holds_only_the_model_folders_and_the_runtime():
+    tops = {p.name for p in GENERATED.iterdir() if p.name != "__pycache__"}
+    assert tops == {*MODELS, "runtime"}
+    for name in MODELS:
+        files = {p.name for p in (GENERATED / name).iterdir() if p.name != "__pycache__"}
+        assert files == {f"{name}{s}" for s in SUFFIXES}, name
 
 
-def test_every_shipped_model_has_a_folder_and_stale_ones_are_reported(tmp_path):
-    from derive import description
-    from derive.codegen.cli import main
+def test_runtime_copies_are_the_hand_written_runtime():
+    hand_written = {p.name: p.read_bytes() for p in RUNTIME_DIR.iterdir()
+                    if p.suffix in (".c", ".h")}
+    assert set(hand_written) == {"hb_runtime.h", "hb_runtime.c"}
+    assert tree(GENERATED / "runtime") == hand_written
 
-    generate(tmp_path)
-    suffixes = (".h", ".c", "_roots.c", "_abi.py", "_casadi.py")
-    for name in description.shipped_models():
-        assert sorted(f.name for f in (tmp_path / name).iterdir()) == \
-            sorted(f"{name}{s}" for s in suffixes)
-        assert main(["derive", "--check", "--model", name, "--output", str(tmp_path)]) == 0
-    (tmp_path / "paper" / "paper_roots.c").write_text("stale\n")
-    assert main(["derive", "--check", "--model", "paper", "--output", str(tmp_path)]) == 1
-    assert main(["derive", "--check", "--output", str(tmp_path)]) == 1
+
+def test_every_generated_file_has_the_banner_and_nothing_that_changes(rendered):
+    versions = [importlib.metadata.version(d) for d in ("sympy", "jinja2", "casadi")]
+    models = [rel for rel in rendered if not rel.startswith("runtime/")]
+    assert len(models) == len(MODELS) * len(SUFFIXES)
+    for rel in models:
+        text = rendered[rel].decode("utf-8")
+        first = text.split("\n", 1)[0]
+        m = BANNER.fullmatch(first)
+        assert m, (rel, first)
+        assert (m.group(1) == "# ") == rel.endswith(".py") and bool(m.group(3)) != \
+            rel.endswith(".py"), (rel, first)
+        template = m.group(2)
+        assert (TEMPLATE_DIR / template).is_file(), (rel, template)
+        prefix = rel.split("/")[0]
+        assert Path(template).name == Path(rel).name.replace(prefix, "MODEL", 1) + ".jinja"
+        assert not re.search(r"\b(19|20)\d\d-[01]\d-[0-3]\d\b", text), f"{rel}: a date"
+        assert not re.search(r"\b\d\d:\d\d:\d\d\b", text), f"{rel}: a time of day"
+        for v in versions:
+            assert not re.search(rf"(?<![\d.]){re.escape(v)}(?![\d.])", text), \
+                f"{rel}: a tool version {v}"
+        for path in {str(Path.home()), str(GENERATED.parent), sys.prefix}:
+            assert path not in text, f"{rel}: a local path {path}"
+
+
+def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_process, rendered):
+    proc, out = fresh_process
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 0, stderr
+    assert not differences(rendered, tree(out), "fresh")
+
+
+def test_check_reports_a_stale_tree_and_a_stale_model_folder(tmp_path, rendered, capsys):
+    write_files({rel: data.decode("utf-8") for rel, data in rendered.items()}, tmp_path)
+    out = str(tmp_path)
+    assert codegen_main(["derive", "--check", "--output", out]) == 0
+    for name in MODELS:
+        assert codegen_main(["derive", "--check", "--model", name, "--output", out]) == 0
+    capsys.readouterr()
+
+    stale = tmp_path / "paper" / "paper.c"
+    stale.write_text(stale.read_text().replace("return HB_OK;", "return HB_NONFINITE;", 1))
+    assert codegen_main(["derive", "--check", "--model", "paper", "--output", out]) == 1
+    report = capsys.readouterr()
+    assert "+++ " in report.out and "-    return HB_NONFINITE;" in report.out
+    assert f"run: python -m derive derive --model paper --output {out}" in report.err
+    other = next(n for n in MODELS if n != "paper")
+    assert codegen_main(["derive", "--check", "--model", other, "--output", out]) == 0
+    assert codegen_main(["derive", "--check", "--output", out]) == 1
+    assert "is stale" in capsys.readouterr().err
+
+    # a missing and an extra file are stale too, also when the changed file is restored
+    stale.write_bytes(rendered["paper/paper.c"])
+    (tmp_path / other / f"{other}_abi.py").unlink()
+    assert codegen_main(["derive", "--check", "--output", out]) == 1
+    assert f"missing in {out}: {other}/{other}_abi.py" in capsys.readouterr().out
+    assert codegen_main(["derive", "--check", "--model", other, "--output", out]) == 1
+    write_files({f"{other}/{other}_abi.py": rendered[f"{other}/{other}_abi.py"].decode()},
+                tmp_path)
+    (tmp_path / "runtime" / "extra.c").write_text("int extra;\n")
+    assert codegen_main(["derive", "--check", "--output", out]) == 1
+    assert "runtime/extra.c" in capsys.readouterr().out
+    (tmp_path / "runtime" / "extra.c").unlink()
+    shutil.rmtree(tmp_path / "paper")
+    assert codegen_main(["derive", "--check", "--model", "paper", "--output", out]) == 1
+    assert codegen_main(["derive", "--check", "--output", out]) == 1

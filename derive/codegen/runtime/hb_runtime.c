@@ -45,6 +45,12 @@
 #define HB_COSINE_SLACK 1e-6
 /* branches closer than this (relative in omega, absolute in theta) are one */
 #define HB_DUPLICATE 1e-9
+/* a critical point c of the frequency polynomial p with |p(c)| <= HB_TOUCH sum |p_i c^i| is a
+ * candidate root too: a double root (p a perfect square, as with no foot-pressure feedback)
+ * has no sign change, and rounding decides whether it shows as two close roots or none */
+#define HB_TOUCH 1e-10
+/* ... unless a root lies within this relative distance of it already */
+#define HB_TOUCH_NEAR 1e-6
 
 /* ------------------------------------------------------------------------------------ */
 /* small helpers                                                                          */
@@ -378,6 +384,65 @@ static void scale_argument(double *c, int n, double bound)
     }
 }
 
+/* Add to the ascending roots u[0 .. *n - 1] of the degree-deg polynomial c (in (0,
+ * HB_ROOT_MARGIN), deg >= 2) its critical points there at which it nearly vanishes without a
+ * root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in all (a
+ * double root found this way has no simple root next to it).  The candidates are verified on
+ * D itself by the callers. */
+static hb_status touching_roots(const double *c, int deg, double *u, int *n)
+{
+    double d[HB_MAX_DEGREE];
+    double crit[HB_MAX_DEGREE];
+    double merged[HB_MAX_DEGREE];
+    hb_status status;
+    int i;
+    int j;
+    int k = 0;
+    int m = 0;
+    int ncrit = 0;
+    for (i = 0; i < deg; ++i) {
+        d[i] = (double)(deg - i) * c[i];
+    }
+    status = real_roots_in(d, deg - 1, 0.0, HB_ROOT_MARGIN, crit, &ncrit);
+    if (status != HB_OK) {
+        return status;
+    }
+    for (j = 0; j < ncrit; ++j) {
+        const double x = crit[j];
+        double size = 0.0;
+        double value = c[0];
+        bool near = false;
+        for (i = 1; i <= deg; ++i) {
+            value = value * x + c[i];
+        }
+        for (i = 0; i <= deg; ++i) {
+            size = size * x + fabs(c[i]);
+        }
+        for (i = 0; i < *n; ++i) {
+            near = near || (fabs(u[i] - x) <= HB_TOUCH_NEAR * x);
+        }
+        if (near || !(fabs(value) <= HB_TOUCH * size) || (*n + m >= deg)) {
+            continue;
+        }
+        while ((k < *n) && (u[k] < x)) { /* merge: the roots below x first */
+            merged[k + m] = u[k];
+            ++k;
+        }
+        merged[k + m] = x;
+        ++m;
+    }
+    if (m > 0) {
+        for (; k < *n; ++k) {
+            merged[k + m] = u[k];
+        }
+        for (i = 0; i < *n + m; ++i) {
+            u[i] = merged[i];
+        }
+        *n += m;
+    }
+    return HB_OK;
+}
+
 /* The positive roots omega of the model (valid) into omega[0 .. *count - 1] (room for
  * HB_MAX_DEGREE), ascending; written on HB_OK. */
 static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
@@ -430,6 +495,9 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     if ((deg > 0) && (bound > 0.0)) {
         scale_argument(s, deg, bound); /* every root has |u| <= 1, no overflow */
         status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n);
+        if ((status == HB_OK) && (deg > 1)) {
+            status = touching_roots(s, deg, u, &n);
+        }
         if (status != HB_OK) {
             return status;
         }
@@ -902,6 +970,9 @@ hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
         if ((total > (double)INT_MAX) || (total < (double)INT_MIN)) {
             return HB_LIMIT_REACHED;
         }
+    }
+    if (total < 0.0) {
+        return HB_NO_SOLUTION; /* a crossing frequency was missed: no count to give */
     }
     *count = (int)total;
     return HB_OK;
