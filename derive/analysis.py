@@ -35,6 +35,10 @@ DEFAULT_TAU_MAX = 1.0  #: s
 RESIDUAL = 1e-9
 #: the crossing walk stops with an error after this many candidates (as the C runtime)
 MAX_CROSSINGS = 100000
+#: |x^2 + y^2 - 1| of a phase from E1 and the root x's margin beyond [-1, 1] (as the runtime)
+COSINE_SLACK = 1e-6
+#: a candidate branch is polished only if |D| <= CANDIDATE (|D_omega| omega + |D_tau| tau)
+CANDIDATE = 1e-5
 #: a critical point c of the frequency polynomial p with |p(c)| <= TOUCH sum |p_i c^i| and no
 #: root within TOUCH_NEAR (relative) is a candidate double root (as the C runtime)
 TOUCH, TOUCH_NEAR = 1e-10, 1e-6
@@ -161,10 +165,12 @@ def delay_free_unstable_count(c2: float, c1: float, c0: float,
 
 
 def polish_on_axis(on_axis: Callable[[float, float], Sequence[float]], w: float, t: float
-                   ) -> tuple[float, float]:
+                   ) -> tuple[float, float, float]:
     """Newton on Re, Im of D(i omega; tau) = 0 in (omega, tau), as the C runtime: ``on_axis``
     gives (Re D, Im D, d Re/d omega, d Im/d omega, d Re/d tau, d Im/d tau); only small
-    corrections are accepted, and only while |D| decreases."""
+    corrections are accepted, and only while |D| decreases.  Returns (omega, tau, |D| at the
+    last point evaluated): an upper bound of |D| at the point returned (a last step below 1e-8
+    relative is taken without evaluating D again)."""
     vr, vi, wr, wi, tr, ti = on_axis(w, t)
     best = math.hypot(vr, vi)
     for _ in range(8):
@@ -176,14 +182,23 @@ def polish_on_axis(on_axis: Callable[[float, float], Sequence[float]], w: float,
         if not (abs(dw) <= 1e-3 * w and abs(dt) <= 1e-3 * t and w + dw > 0 and t + dt > 0):
             break
         if abs(dw) <= 1e-8 * w and abs(dt) <= 1e-8 * t:
-            return w + dw, t + dt  # quadratic convergence: the rest is of order the step^2
+            return w + dw, t + dt, best  # quadratic convergence: the rest is of order step^2
         nvr, nvi, nwr, nwi, ntr, nti = on_axis(w + dw, t + dt)
         r = math.hypot(nvr, nvi)
         if not r < best:
             break
         w, t, best = w + dw, t + dt, r
         vr, vi, wr, wi, tr, ti = nvr, nvi, nwr, nwi, ntr, nti
-    return w, t
+    return w, t, best
+
+
+def _horner(c: Sequence[float], x: float) -> tuple[float, float]:
+    """(c(x), c'(x)) of a polynomial, highest power first (Horner's rule, plain floats)."""
+    v, d = c[0], 0.0
+    for ci in c[1:]:
+        d = d * x + v
+        v = v * x + ci
+    return v, d
 
 
 def real_roots(coeffs: Sequence[float], lo: float, hi: float) -> list[float]:
@@ -194,17 +209,17 @@ def real_roots(coeffs: Sequence[float], lo: float, hi: float) -> list[float]:
     c = c / np.max(np.abs(c))
     roots = np.roots(c)
     scale = max(1.0, float(np.max(np.abs(roots)))) if len(roots) else 1.0
+    cl = [float(x) for x in c]
     out = []
-    dc = np.polyder(c)
     for r in roots:
         if abs(r.imag) > 1e-7 * scale:
             continue
         x = float(r.real)
         for _ in range(4):
-            d = np.polyval(dc, x)
+            v, d = _horner(cl, x)
             if d == 0:
                 break
-            x -= np.polyval(c, x) / d
+            x -= v / d
         if lo <= x <= hi:
             out.append(x)
     return sorted(out)
@@ -229,21 +244,32 @@ class PolynomialCrossings:
     Python side of every backend but C, which has the same walk in its runtime).
 
     ``frequency_coefficients()`` (in omega, highest first), ``elimination_coefficients(w)``
-    (in x = cos(omega tau)), ``on_axis(w, t)`` (Re D, Im D, d/d omega, d/d tau of both) and
-    ``sensitivity(w, t)`` (Re d lambda/d tau at i omega) bind one parameter set.
+    (in x = cos(omega tau)), ``axis_polynomials(w, x)`` (R0, R1, I0, I1 of D(i omega) =
+    R0 + y R1 + i (I0 + y I1)), ``on_axis(w, t)`` (Re D, Im D, d/d omega, d/d tau of both)
+    and ``sensitivity(w, t)`` (Re d lambda/d tau at i omega) bind one parameter set.
     """
 
     frequency_coefficients: Callable[[], Sequence[float]]
     elimination_coefficients: Callable[[float], Sequence[float]]
+    axis_polynomials: Callable[[float, float], Sequence[float]]
     on_axis: Callable[[float, float], Sequence[float]]
     sensitivity: Callable[[float, float], float]
 
     def polished(self, w: float, t: float) -> tuple[float, float] | None:
         """Polished (omega, tau), or None unless it is a root of D."""
-        w, t = polish_on_axis(self.on_axis, w, t)
-        vr, vi, *_ = self.on_axis(w, t)
-        ok = math.hypot(vr, vi) <= RESIDUAL * (1 + w * w)
-        return (w, t) if ok and w > 0 and t > 0 else None
+        w, t, residual = polish_on_axis(self.on_axis, w, t)
+        limit = RESIDUAL * (1 + w * w)
+        if residual > limit:  # the polish's bound is not enough: D at the polished point
+            vr, vi, *_ = self.on_axis(w, t)
+            residual = math.hypot(vr, vi)
+        return (w, t) if residual <= limit and w > 0 and t > 0 else None
+
+    def near_root(self, w: float, t: float) -> bool:
+        """Is (omega, tau) within about CANDIDATE (relative) of a root of D, before any
+        polish (as the C runtime)?"""
+        vr, vi, wr, wi, tr, ti = self.on_axis(w, t)
+        change = math.hypot(wr, wi) * w + math.hypot(tr, ti) * t
+        return math.hypot(vr, vi) <= CANDIDATE * change + RESIDUAL * (1 + w * w)
 
     def frequencies(self) -> list[float]:
         """Positive roots omega of the frequency polynomial, with its double roots: a double
@@ -257,31 +283,48 @@ class PolynomialCrossings:
         s_poly = np.trim_zeros(np.asarray(c[::2], dtype=float), "f")
         roots = real_roots(s_poly, 0.0, math.inf)
         if len(s_poly) > 2:
-            size = np.abs(s_poly)
+            cl, size = [float(v) for v in s_poly], [abs(float(v)) for v in s_poly]
             for x in real_roots(np.polyder(s_poly), 0.0, math.inf):
                 near = any(abs(r - x) <= TOUCH_NEAR * x for r in roots)
-                if not near and abs(np.polyval(s_poly, x)) <= TOUCH * np.polyval(size, x):
+                if not near and abs(_horner(cl, x)[0]) <= TOUCH * _horner(size, x)[0]:
                     roots.append(x)
         return sorted({math.sqrt(s) for s in roots if s > 0})
 
     def find_branches(self) -> list[Branch]:
-        """Every crossing phase: [omega, theta, first k] (as the C runtime's branches)."""
+        """Every crossing phase (as the C runtime's branches): for each frequency omega and
+        each real root x of E1 in [-1, 1], y = sin(omega tau) = -R0/R1 (or -I0/I1, the larger
+        denominator; both signs of sqrt(1 - x^2) where D does not depend on y), kept if
+        x^2 + y^2 = 1 and D vanishes at the polished first branch."""
         out: list[Branch] = []
         for w in self.frequencies():
             e = list(self.elimination_coefficients(w))
-            for x in real_roots(e, -1.0 - 1e-6, 1.0 + 1e-6):
+            for x in real_roots(e, -1.0 - COSINE_SLACK, 1.0 + COSINE_SLACK):
                 xc = min(1.0, max(-1.0, x))
-                y = math.sqrt(1.0 - xc * xc)
-                for sy in ((y, -y) if y > 0 else (y,)):
+                r0, r1, i0, i1 = self.axis_polynomials(w, xc)
+                if abs(r1) >= abs(i1) and r1 != 0:
+                    ys, check = [-r0 / r1], False
+                elif i1 != 0:
+                    ys, check = [-i0 / i1], False
+                else:
+                    y = math.sqrt(1.0 - xc * xc)
+                    ys, check = ([y, -y] if y > 0 else [y]), True
+                if not (math.isfinite(ys[0]) and abs(xc * xc + ys[0] ** 2 - 1) <= COSINE_SLACK):
+                    continue  # a root of the elimination only: no phase on the unit circle
+                for sy in ys:
                     theta = math.atan2(sy, xc) % (2 * math.pi)
                     k = 0 if theta > 0 else 1
-                    res = self.polished(w, (theta + 2 * math.pi * k) / w)
+                    tau = (theta + 2 * math.pi * k) / w
+                    if check and not self.near_root(w, tau):
+                        continue
+                    res = self.polished(w, tau)
                     if res is None:
                         continue
                     wp, tp = res
                     theta = wp * tp - 2 * math.pi * k
                     if not 0 <= theta < 2 * math.pi:
                         continue
+                    if not theta > 0:
+                        k = 1  # theta = 0: the first root at a positive delay is k = 1
                     if all(abs(b.omega - wp) > 1e-9 * wp or abs(b.theta - theta) > 1e-9
                            for b in out):
                         out.append(Branch(wp, theta, k))
@@ -289,32 +332,25 @@ class PolynomialCrossings:
 
     def walk(self, tau_max: float) -> list[Crossing]:
         """:func:`crossing_walk` over :meth:`find_branches`."""
-        return crossing_walk(self.find_branches(), tau_max, self.polished, self.sensitivity)
+        return crossing_walk(self.find_branches(), tau_max, self.sensitivity)
 
 
 def crossing_walk(branches: list[Branch], tau_max: float,
-                  polish: Callable[[float, float], tuple[float, float] | None],
                   sensitivity: Callable[[float, float], float]) -> list[Crossing]:
-    """The crossings up to tau_max in increasing tau: each branch gives tau_k = (theta +
-    2 k pi)/omega; (omega, tau) is polished (None: skipped) and the direction is the sign of
-    Re d lambda/d tau = ``sensitivity``."""
+    """The crossings up to tau_max in increasing tau: each (polished) branch gives the roots
+    tau_k = (theta + 2 k pi)/omega (D depends on tau only through lambda tau, so they are as
+    exact as the first); the direction is the sign of Re d lambda/d tau = ``sensitivity``."""
     out: list[Crossing] = []
     for _ in range(MAX_CROSSINGS):
         cand = [(b.tau, i) for i, b in enumerate(branches) if b.tau <= tau_max]
         if not cand:
             return out
-        _, i = min(cand)
+        tau, i = min(cand)
         b = branches[i]
-        k, tau = b.k, b.tau
+        re = sensitivity(b.omega, tau)
+        out.append(Crossing(tau, b.omega, int(np.sign(re)), b.k, re))
         b.k += 1
-        res = polish(b.omega, tau)
-        if res is None or res[1] > tau_max:
-            continue
-        w, t = res
-        re = sensitivity(w, t)
-        out.append(Crossing(t, w, int(np.sign(re)), k, re))
-    raise ArithmeticError(f"more than {MAX_CROSSINGS} crossing candidates below tau_max = "
-                          f"{tau_max} s")
+    raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max = {tau_max} s")
 
 
 def stability_walk(n0: int, xs: list[Crossing]

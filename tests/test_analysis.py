@@ -7,14 +7,15 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import MODELS
 
 from derive import analysis as A
 from derive.backends import get_backend
-from derive.models import load
+from derive.models import load, shipped_models
 from derive.paper import printed
 from derive.paper.expressions import evaluate as paper_evaluate
 from derive.parameters import POINT_M, PhysicalParameters
+
+MODELS = shipped_models()
 
 
 def _root_near(desc, params, accel, lam, tau):

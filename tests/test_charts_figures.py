@@ -6,12 +6,13 @@ import pathlib
 
 import numpy as np
 import pytest
-from conftest import MODELS
 
 from derive import charts, figures
 from derive.backends import get_backend
-from derive.models import load
+from derive.models import load, shipped_models
 from derive.parameters import POINT_M
+
+MODELS = shipped_models()
 
 DOCS = pathlib.Path(__file__).resolve().parents[1] / "docs" / "figures"
 

@@ -7,7 +7,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import MODELS
+
+from derive.models import shipped_models
+
+MODELS = shipped_models()
 
 KEYS = {"model", "backend", "params", "tau_max", "tau_c", "omega_c", "freq_hz", "re_gamma",
         "im_gamma", "re_delta", "im_delta", "re_gamma_direct", "im_gamma_direct",

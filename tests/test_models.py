@@ -7,14 +7,16 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import MODELS
 
 from derive import models as Dm
 from derive import symbols as S
 from derive.analysis import analyze
 from derive.backends import get_backend
 from derive.models import derivation as G
+from derive.models import shipped_models
 from derive.parameters import POINT_M
+
+MODELS = shipped_models()
 
 
 def _ev(desc, name, p, accel, *args):
@@ -162,3 +164,22 @@ def test_multiple_scales_vs_independent_route(name):
         assert abs(r.delta - r.delta_direct) <= 1e-13 * abs(r.delta)
         checked += 1
     assert checked >= 6
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_axis_polynomials_are_d_on_the_imaginary_axis(name):
+    """D(i omega; tau) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau),
+    at random (omega, tau): the polynomials the crossing walk takes the phase from."""
+    d = Dm.load(name)
+    accel = d.default_values().get("A", 0.0)
+    be = get_backend("python", d)
+    rng = np.random.default_rng(2)
+    worst = 0.0
+    for _ in range(50):
+        w, tau = rng.uniform(0.3, 10.0), rng.uniform(0.02, 0.5)
+        r0, r1, i0, i1 = be.axis_polynomials(POINT_M, accel, w, np.cos(w * tau))
+        y = np.sin(w * tau)
+        got = complex(r0 + y * r1, i0 + y * i1)
+        want, _, _ = be.characteristic(POINT_M, accel, 1j * w, tau)
+        worst = max(worst, abs(got - want) / (1 + w * w))
+    assert worst <= 6e-14, worst  # measured 6.5e-15

@@ -33,7 +33,8 @@ BACKENDS = ("python", "c", "casadi")
 class ClosedForms:
     """The crossings and the zero-delay count from a backend's closed forms.
 
-    A subclass gives ``frequency_coefficients``, ``elimination_coefficients``, ``on_axis``
+    A subclass gives ``frequency_coefficients``, ``elimination_coefficients``,
+    ``axis_polynomials`` (R0, R1, I0, I1 at (omega, x)), ``on_axis``
     (Re D, Im D, d/d omega and d/d tau of both, at lambda = i omega), ``root_sensitivity``
     (d lambda/d tau at a complex lambda) and ``zero_delay`` ((c2, c1, c0) of D at tau = 0).
     """
@@ -46,6 +47,10 @@ class ClosedForms:
 
     def elimination_coefficients(self, p: PhysicalParameters, A: float, w: float
                                  ) -> list[float]:
+        raise NotImplementedError
+
+    def axis_polynomials(self, p: PhysicalParameters, A: float, w: float, x: float
+                         ) -> list[float]:
         raise NotImplementedError
 
     def on_axis(self, p: PhysicalParameters, A: float, w: float, t: float) -> list[float]:
@@ -67,6 +72,7 @@ class ClosedForms:
         return PolynomialCrossings(
             frequency_coefficients=lambda: self.frequency_coefficients(p, A),
             elimination_coefficients=lambda w: self.elimination_coefficients(p, A, w),
+            axis_polynomials=lambda w, x: self.axis_polynomials(p, A, w, x),
             on_axis=lambda w, t: self.on_axis(p, A, w, t),
             sensitivity=lambda w, t: self.root_sensitivity(p, A, t, 1j * w).real,
         ).walk(tau_max)

@@ -59,6 +59,10 @@ class CasadiBackend(ClosedForms):
                                  ) -> list[float]:
         return self.call("elimination_coefficients", p, A, w)
 
+    def axis_polynomials(self, p: PhysicalParameters, A: float, w: float, x: float
+                         ) -> list[float]:
+        return self.call("axis_polynomials", p, A, w, x)
+
     def on_axis(self, p: PhysicalParameters, A: float, w: float, t: float) -> list[float]:
         return self.call("characteristic_on_axis", p, A, w, t)
 

@@ -83,6 +83,12 @@ class PythonBackend(ClosedForms):
         g = self._grouped(p, A)
         return [float(c) for c in self.evaluate(self._coefficients("elimination"), p, A, w, *g)]
 
+    def axis_polynomials(self, p: PhysicalParameters, A: float, w: float, x: float
+                         ) -> list[float]:
+        g = self._grouped(p, A)
+        return [float(v) for v in self.evaluate(("axis_R0", "axis_R1", "axis_I0", "axis_I1"),
+                                                p, A, x, w, *g)]
+
     def characteristic(self, p: PhysicalParameters, A: float, lam: complex, tau: float
                        ) -> tuple[complex, complex, complex]:
         """(D, dD/dlambda, dD/dtau) at a complex lambda."""

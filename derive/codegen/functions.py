@@ -38,7 +38,7 @@ from derive.codegen.specs import (
     c_function_data,
     struct_fields,
 )
-from derive.models.derivation import a_plus_b
+from derive.models.derivation import a_plus_b, x_cos
 from derive.models.description import A_gain, DescriptionError, ModelDescription
 
 #: status codes of every generated C function (the runtime's hb_status): (suffix, value, doc)
@@ -248,6 +248,19 @@ class ModelSpecs:
             outputs=tuple(Output(f"e_{i}", c, f"coefficient of x^{deg - i}")
                           for i, c in enumerate(coeffs)),
             output_array="coefficients", source=self._doc("elimination_coefficient_0"))
+
+    def axis_polynomials(self) -> FunctionSpec:
+        return FunctionSpec(
+            name=self._name("axis_polynomials"), equation="analogue of (10), (11)",
+            brief="D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), "
+                  "y = sin(omega tau): the polynomials R0, R1, I0, I1 at (omega, x).",
+            details="At a crossing y = -R0/R1 = -I0/I1 (the phase from a root x of E1).",
+            arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),
+                       _arg(x_cos, doc="x = cos(omega tau)")),
+            stages=(self._grouped_stage(),),
+            outputs=tuple(Output(n, self._q(f"axis_{n}"), f"{n}(omega, x)")
+                          for n in ("R0", "R1", "I0", "I1")),
+            output_array="parts", source=self._doc("axis_R0"))
 
     def characteristic(self) -> FunctionSpec:
         lam = lam_re + sp.I * lam_im
@@ -472,7 +485,8 @@ class ModelSpecs:
         optional = (self.static_boundary(), self.d_subdivision())
         rhs, srhs = self.rhs(), self.scaled_rhs()
         return (self.derived_parameters(), self.frequency_polynomial(),
-                self.elimination_polynomial(), self.characteristic(), self.on_axis(),
+                self.elimination_polynomial(), self.axis_polynomials(), self.characteristic(),
+                self.on_axis(),
                 self.root_sensitivity(), self.zero_delay(),
                 *(f for f in optional if f is not None),
                 self.hopf_multiple_scales(), self.hopf_direct(), self.steady_amplitude(),

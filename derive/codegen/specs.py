@@ -273,6 +273,10 @@ def c_function_data(spec: FunctionSpec, target: Target = C_TARGET,
         "output_values": named,
         "requirements": requirements,
         "finite_condition": _conjunction([f"isfinite(r_{o.name})" for o in spec.outputs]),
+        "call_arguments": ", ".join(
+            (["p"] if spec.uses_parameters else []) + [a.name for a in spec.arguments]
+            + (["out"] if spec.output_struct else [spec.output_array] if spec.output_array
+               else [o.name for o in spec.outputs])),
         "ops": ops,
     }
 

@@ -407,6 +407,10 @@ def quantities(desc: ModelDescription) -> dict[str, Quantity]:
         **{f"elimination_coefficient_{i}": Quantity(c, (S.omega, *grouped), "elimination",
                                                     f"coefficient {i} of E1 in x")
            for i, c in enumerate(e1.all_coeffs())},
+        **{f"axis_{n}": Quantity(e, (x_cos, S.omega, *grouped), "(10), (11)-like",
+                                 f"{n} of D(i omega) = R0 + y R1 + i (I0 + y I1)")
+           for n, e in zip(("R0", "R1", "I0", "I1"), imaginary_axis_polynomials(desc),
+                           strict=True)},
         "characteristic": Quantity(d, (S.lam, S.tau), "(8)-like", "D(lambda)"),
         "characteristic_d_lambda": Quantity(sp.diff(d, S.lam), (S.lam, S.tau), "(8)-like",
                                             "dD/dlambda"),

@@ -190,6 +190,21 @@ FUNCTIONS = {
             "e_1",
         ),
     ),
+    "delays_1_1_1_axis_polynomials": (
+        True,
+        (
+            "omega",
+            "x",
+        ),
+        None,
+        "parts",
+        (
+            "R0",
+            "R1",
+            "I0",
+            "I1",
+        ),
+    ),
     "delays_1_1_1_characteristic_function": (
         True,
         (

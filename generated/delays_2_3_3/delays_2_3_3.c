@@ -62,18 +62,11 @@ hb_status delays_2_3_3_check_parameters(const delays_2_3_3_params *p)
     return HB_OK;
 }
 
-hb_status delays_2_3_3_derived_parameters(
+/* delays_2_3_3_derived_parameters without its checks */
+static hb_status delays_2_3_3_derived_parameters_body(
     const delays_2_3_3_params *p,
     delays_2_3_3_derived *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = delays_2_3_3_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -99,18 +92,26 @@ hb_status delays_2_3_3_derived_parameters(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_frequency_coefficients(
+hb_status delays_2_3_3_derived_parameters(
     const delays_2_3_3_params *p,
-    double coefficients[13])
+    delays_2_3_3_derived *out)
 {
     hb_status status;
-    if (p == NULL || coefficients == NULL) {
+    if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_derived_parameters_body(p, out);
+}
+
+/* delays_2_3_3_frequency_coefficients without its checks */
+static hb_status delays_2_3_3_frequency_coefficients_body(
+    const delays_2_3_3_params *p,
+    double coefficients[13])
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -188,22 +189,27 @@ hb_status delays_2_3_3_frequency_coefficients(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_elimination_coefficients(
+hb_status delays_2_3_3_frequency_coefficients(
     const delays_2_3_3_params *p,
-    double omega,
-    double coefficients[6])
+    double coefficients[13])
 {
     hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_frequency_coefficients_body(p, coefficients);
+}
+
+/* delays_2_3_3_elimination_coefficients without its checks */
+static hb_status delays_2_3_3_elimination_coefficients_body(
+    const delays_2_3_3_params *p,
+    double omega,
+    double coefficients[6])
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -248,30 +254,98 @@ hb_status delays_2_3_3_elimination_coefficients(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_characteristic_function(
+hb_status delays_2_3_3_elimination_coefficients(
     const delays_2_3_3_params *p,
-    double tau,
-    double lambda_re,
-    double lambda_im,
-    delays_2_3_3_characteristic *out)
+    double omega,
+    double coefficients[6])
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
+    if (p == NULL || coefficients == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau) && tau > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_re)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_im)) {
+    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_elimination_coefficients_body(p, omega, coefficients);
+}
+
+/* delays_2_3_3_axis_polynomials without its checks */
+static hb_status delays_2_3_3_axis_polynomials_body(
+    const delays_2_3_3_params *p,
+    double omega,
+    double x,
+    double parts[4])
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+
+    /* derived parameters c_ab = a + b and F_r (after (7), (23)): 2 intermediate terms */
+    const double t0_0 = (1.0/J_A);
+    const double t0_1 = (1.0/(k_f + k_t));
+    const double c_ab = (k_t*k_t)*t0_0*t0_1 + t0_0*(-k_t + l*mg);
+    const double F_r = F*k_f*k_t*t0_1;
+
+    /* output terms: 5 intermediate terms */
+    const double u0 = 3.0*x;
+    const double u1 = (x*x);
+    const double u2 = (x*x*x);
+    const double u3 = D*omega;
+    const double u4 = 4.0*u3;
+    const double r_R0 = 2.0*F_r*u1 - F_r - P*u0 + 4.0*P*u2 - c_ab - (omega*omega);
+    const double r_R1 = u1*u4 - u3;
+    const double r_I0 = -u0*u3 + u2*u4;
+    const double r_I1 = -2.0*F_r*x - 4.0*P*u1 + P;
+    if (!(isfinite(r_R0) && isfinite(r_R1) && isfinite(r_I0) && isfinite(r_I1))) {
+        return HB_NONFINITE;
+    }
+    parts[0] = r_R0;
+    parts[1] = r_R1;
+    parts[2] = r_I0;
+    parts[3] = r_I1;
+    return HB_OK;
+}
+
+hb_status delays_2_3_3_axis_polynomials(
+    const delays_2_3_3_params *p,
+    double omega,
+    double x,
+    double parts[4])
+{
+    hb_status status;
+    if (p == NULL || parts == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_axis_polynomials_body(p, omega, x, parts);
+}
+
+/* delays_2_3_3_characteristic_function without its checks */
+static hb_status delays_2_3_3_characteristic_function_body(
+    const delays_2_3_3_params *p,
+    double tau,
+    double lambda_re,
+    double lambda_im,
+    delays_2_3_3_characteristic *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -338,26 +412,40 @@ hb_status delays_2_3_3_characteristic_function(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_characteristic_on_axis(
+hb_status delays_2_3_3_characteristic_function(
     const delays_2_3_3_params *p,
-    double omega,
     double tau,
-    hb_on_axis *out)
+    double lambda_re,
+    double lambda_im,
+    delays_2_3_3_characteristic *out)
 {
     hb_status status;
     if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(omega) && omega > 0.0)) {
+    if (!(isfinite(tau) && tau > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau) && tau > 0.0)) {
+    if (!isfinite(lambda_re)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_im)) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_characteristic_function_body(p, tau, lambda_re, lambda_im, out);
+}
+
+/* delays_2_3_3_characteristic_on_axis without its checks */
+static hb_status delays_2_3_3_characteristic_on_axis_body(
+    const delays_2_3_3_params *p,
+    double omega,
+    double tau,
+    hb_on_axis *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -404,7 +492,31 @@ hb_status delays_2_3_3_characteristic_on_axis(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_root_sensitivity(
+hb_status delays_2_3_3_characteristic_on_axis(
+    const delays_2_3_3_params *p,
+    double omega,
+    double tau,
+    hb_on_axis *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_characteristic_on_axis_body(p, omega, tau, out);
+}
+
+/* delays_2_3_3_root_sensitivity without its checks */
+static hb_status delays_2_3_3_root_sensitivity_body(
     const delays_2_3_3_params *p,
     double tau,
     double lambda_re,
@@ -412,23 +524,6 @@ hb_status delays_2_3_3_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    hb_status status;
-    if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau >= 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_re)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_im)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = delays_2_3_3_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double k_f = p->k_f;
     const double F = p->F;
@@ -467,18 +562,39 @@ hb_status delays_2_3_3_root_sensitivity(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_zero_delay_polynomial(
+hb_status delays_2_3_3_root_sensitivity(
     const delays_2_3_3_params *p,
-    delays_2_3_3_quadratic *out)
+    double tau,
+    double lambda_re,
+    double lambda_im,
+    double *re_dlambda_dtau,
+    double *im_dlambda_dtau)
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
+    if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau >= 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_re)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_im)) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+}
+
+/* delays_2_3_3_zero_delay_polynomial without its checks */
+static hb_status delays_2_3_3_zero_delay_polynomial_body(
+    const delays_2_3_3_params *p,
+    delays_2_3_3_quadratic *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -504,16 +620,24 @@ hb_status delays_2_3_3_zero_delay_polynomial(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_static_boundary(const delays_2_3_3_params *p, double *P_static)
+hb_status delays_2_3_3_zero_delay_polynomial(
+    const delays_2_3_3_params *p,
+    delays_2_3_3_quadratic *out)
 {
     hb_status status;
-    if (p == NULL || P_static == NULL) {
+    if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_zero_delay_polynomial_body(p, out);
+}
+
+/* delays_2_3_3_static_boundary without its checks */
+static hb_status delays_2_3_3_static_boundary_body(const delays_2_3_3_params *p, double *P_static)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -532,26 +656,26 @@ hb_status delays_2_3_3_static_boundary(const delays_2_3_3_params *p, double *P_s
     return HB_OK;
 }
 
-hb_status delays_2_3_3_d_subdivision(
-    const delays_2_3_3_params *p,
-    double omega,
-    double tau,
-    delays_2_3_3_pd_point *out)
+hb_status delays_2_3_3_static_boundary(const delays_2_3_3_params *p, double *P_static)
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(omega) && omega > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau > 0.0)) {
+    if (p == NULL || P_static == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_static_boundary_body(p, P_static);
+}
+
+/* delays_2_3_3_d_subdivision without its checks */
+static hb_status delays_2_3_3_d_subdivision_body(
+    const delays_2_3_3_params *p,
+    double omega,
+    double tau,
+    delays_2_3_3_pd_point *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -580,26 +704,36 @@ hb_status delays_2_3_3_d_subdivision(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_hopf_coefficients(
+hb_status delays_2_3_3_d_subdivision(
     const delays_2_3_3_params *p,
-    double omega_c,
-    double tau_c,
-    delays_2_3_3_hopf *out)
+    double omega,
+    double tau,
+    delays_2_3_3_pd_point *out)
 {
     hb_status status;
     if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+    if (!(isfinite(tau) && tau > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = delays_2_3_3_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_d_subdivision_body(p, omega, tau, out);
+}
+
+/* delays_2_3_3_hopf_coefficients without its checks */
+static hb_status delays_2_3_3_hopf_coefficients_body(
+    const delays_2_3_3_params *p,
+    double omega_c,
+    double tau_c,
+    delays_2_3_3_hopf *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -858,7 +992,7 @@ hb_status delays_2_3_3_hopf_coefficients(
     return HB_OK;
 }
 
-hb_status delays_2_3_3_hopf_coefficients_direct(
+hb_status delays_2_3_3_hopf_coefficients(
     const delays_2_3_3_params *p,
     double omega_c,
     double tau_c,
@@ -878,6 +1012,16 @@ hb_status delays_2_3_3_hopf_coefficients_direct(
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_hopf_coefficients_body(p, omega_c, tau_c, out);
+}
+
+/* delays_2_3_3_hopf_coefficients_direct without its checks */
+static hb_status delays_2_3_3_hopf_coefficients_direct_body(
+    const delays_2_3_3_params *p,
+    double omega_c,
+    double tau_c,
+    delays_2_3_3_hopf *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1270,6 +1414,55 @@ hb_status delays_2_3_3_hopf_coefficients_direct(
     return HB_OK;
 }
 
+hb_status delays_2_3_3_hopf_coefficients_direct(
+    const delays_2_3_3_params *p,
+    double omega_c,
+    double tau_c,
+    delays_2_3_3_hopf *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_hopf_coefficients_direct_body(p, omega_c, tau_c, out);
+}
+
+/* delays_2_3_3_steady_amplitude without its checks */
+static hb_status delays_2_3_3_steady_amplitude_body(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
 hb_status delays_2_3_3_steady_amplitude(
     double Re_gamma,
     double Re_Delta,
@@ -1292,21 +1485,29 @@ hb_status delays_2_3_3_steady_amplitude(
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
+    return delays_2_3_3_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
+}
 
-    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
-        return HB_INVALID_ARGUMENT;
-    }
-
-    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
-        return HB_NO_SOLUTION;
-    }
+/* delays_2_3_3_control_torque without its checks */
+static hb_status delays_2_3_3_control_torque_body(
+    const delays_2_3_3_params *p,
+    double M_f_2,
+    double phi_3,
+    double dphi_3,
+    double *Q)
+{
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
 
     /* output terms: 0 intermediate terms */
-    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
-    if (!(isfinite(r_rho))) {
+    const double r_Q = alpha*tanh(J_A*(D*dphi_3 + F*M_f_2 + P*phi_3)/alpha);
+    if (!(isfinite(r_Q))) {
         return HB_NONFINITE;
     }
-    *rho = r_rho;
+    *Q = r_Q;
     return HB_OK;
 }
 
@@ -1334,18 +1535,24 @@ hb_status delays_2_3_3_control_torque(
     if (status != HB_OK) {
         return status;
     }
-    const double J_A = p->J_A;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
+    return delays_2_3_3_control_torque_body(p, M_f_2, phi_3, dphi_3, Q);
+}
+
+/* delays_2_3_3_foot_moment without its checks */
+static hb_status delays_2_3_3_foot_moment_body(
+    const delays_2_3_3_params *p,
+    double varphi,
+    double *M_f)
+{
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
 
     /* output terms: 0 intermediate terms */
-    const double r_Q = alpha*tanh(J_A*(D*dphi_3 + F*M_f_2 + P*phi_3)/alpha);
-    if (!(isfinite(r_Q))) {
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
         return HB_NONFINITE;
     }
-    *Q = r_Q;
+    *M_f = r_M_f;
     return HB_OK;
 }
 
@@ -1362,15 +1569,29 @@ hb_status delays_2_3_3_foot_moment(const delays_2_3_3_params *p, double varphi, 
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_foot_moment_body(p, varphi, M_f);
+}
+
+/* delays_2_3_3_plant_acceleration without its checks */
+static hb_status delays_2_3_3_plant_acceleration_body(
+    const delays_2_3_3_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
     const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
     const double k_f = p->k_f;
 
-    /* output terms: 0 intermediate terms */
-    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
-    if (!(isfinite(r_M_f))) {
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
         return HB_NONFINITE;
     }
-    *M_f = r_M_f;
+    *phi_ddot = r_phi_ddot;
     return HB_OK;
 }
 
@@ -1394,15 +1615,34 @@ hb_status delays_2_3_3_plant_acceleration(
     if (status != HB_OK) {
         return status;
     }
+    return delays_2_3_3_plant_acceleration_body(p, varphi, Q, phi_ddot);
+}
+
+/* delays_2_3_3_rhs without its checks */
+static hb_status delays_2_3_3_rhs_body(
+    const delays_2_3_3_params *p,
+    double phi_0,
+    double phi_2,
+    double phi_3,
+    double dphi_3,
+    double *phi_ddot)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
     const double J_A = p->J_A;
     const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
 
-    /* output terms: 1 intermediate terms */
-    const double u0 = sin(varphi);
-    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(D*dphi_3 + F*phi_2*u0*u1 + P*phi_3)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
     if (!(isfinite(r_phi_ddot))) {
         return HB_NONFINITE;
     }
@@ -1438,30 +1678,11 @@ hb_status delays_2_3_3_rhs(
     if (status != HB_OK) {
         return status;
     }
-    const double k_t = p->k_t;
-    const double mg = p->mg;
-    const double l = p->l;
-    const double J_A = p->J_A;
-    const double k_f = p->k_f;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
-
-    /* output terms: 4 intermediate terms */
-    const double u0 = (1.0/(k_f + k_t));
-    const double u1 = k_f*k_t;
-    const double u2 = sin(phi_0);
-    const double u3 = alpha*tanh(J_A*(D*dphi_3 + F*phi_2*u0*u1 + P*phi_3)/alpha);
-    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
-    if (!(isfinite(r_phi_ddot))) {
-        return HB_NONFINITE;
-    }
-    *phi_ddot = r_phi_ddot;
-    return HB_OK;
+    return delays_2_3_3_rhs_body(p, phi_0, phi_2, phi_3, dphi_3, phi_ddot);
 }
 
-hb_status delays_2_3_3_rhs_jacobian(
+/* delays_2_3_3_rhs_jacobian without its checks */
+static hb_status delays_2_3_3_rhs_jacobian_body(
     const delays_2_3_3_params *p,
     double phi_0,
     double phi_2,
@@ -1469,26 +1690,6 @@ hb_status delays_2_3_3_rhs_jacobian(
     double dphi_3,
     delays_2_3_3_rhs_derivatives *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_3)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(dphi_3)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = delays_2_3_3_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1529,6 +1730,71 @@ hb_status delays_2_3_3_rhs_jacobian(
     return HB_OK;
 }
 
+hb_status delays_2_3_3_rhs_jacobian(
+    const delays_2_3_3_params *p,
+    double phi_0,
+    double phi_2,
+    double phi_3,
+    double dphi_3,
+    delays_2_3_3_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_rhs_jacobian_body(p, phi_0, phi_2, phi_3, dphi_3, out);
+}
+
+/* delays_2_3_3_scaled_rhs without its checks */
+static hb_status delays_2_3_3_scaled_rhs_body(
+    const delays_2_3_3_params *p,
+    double x_0,
+    double x_2,
+    double x_3,
+    double v_3,
+    double tau,
+    double *x_ddot)
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+
+    /* output terms: 5 intermediate terms */
+    const double u0 = k_f + k_t;
+    const double u1 = (1.0/u0);
+    const double u2 = k_f*k_t;
+    const double u3 = l*mg*sin(x_0);
+    const double u4 = alpha*tanh(J_A*u1*(D*u0*v_3 + F*tau*u2*x_2 + P*tau*u0*x_3)/(alpha*tau));
+    const double r_x_ddot = -(tau*tau)*u1*(-k_f*u3 + k_f*u4 - k_t*u3 + k_t*u4 + u2*x_0)/J_A;
+    if (!(isfinite(r_x_ddot))) {
+        return HB_NONFINITE;
+    }
+    *x_ddot = r_x_ddot;
+    return HB_OK;
+}
+
 hb_status delays_2_3_3_scaled_rhs(
     const delays_2_3_3_params *p,
     double x_0,
@@ -1561,31 +1827,11 @@ hb_status delays_2_3_3_scaled_rhs(
     if (status != HB_OK) {
         return status;
     }
-    const double k_t = p->k_t;
-    const double mg = p->mg;
-    const double l = p->l;
-    const double J_A = p->J_A;
-    const double k_f = p->k_f;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
-
-    /* output terms: 5 intermediate terms */
-    const double u0 = k_f + k_t;
-    const double u1 = (1.0/u0);
-    const double u2 = k_f*k_t;
-    const double u3 = l*mg*sin(x_0);
-    const double u4 = alpha*tanh(J_A*u1*(D*u0*v_3 + F*tau*u2*x_2 + P*tau*u0*x_3)/(alpha*tau));
-    const double r_x_ddot = -(tau*tau)*u1*(-k_f*u3 + k_f*u4 - k_t*u3 + k_t*u4 + u2*x_0)/J_A;
-    if (!(isfinite(r_x_ddot))) {
-        return HB_NONFINITE;
-    }
-    *x_ddot = r_x_ddot;
-    return HB_OK;
+    return delays_2_3_3_scaled_rhs_body(p, x_0, x_2, x_3, v_3, tau, x_ddot);
 }
 
-hb_status delays_2_3_3_scaled_rhs_jacobian(
+/* delays_2_3_3_scaled_rhs_jacobian without its checks */
+static hb_status delays_2_3_3_scaled_rhs_jacobian_body(
     const delays_2_3_3_params *p,
     double x_0,
     double x_2,
@@ -1594,29 +1840,6 @@ hb_status delays_2_3_3_scaled_rhs_jacobian(
     double tau,
     delays_2_3_3_scaled_rhs_derivatives *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_3)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(v_3)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = delays_2_3_3_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1673,34 +1896,76 @@ hb_status delays_2_3_3_scaled_rhs_jacobian(
     return HB_OK;
 }
 
-/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+hb_status delays_2_3_3_scaled_rhs_jacobian(
+    const delays_2_3_3_params *p,
+    double x_0,
+    double x_2,
+    double x_3,
+    double v_3,
+    double tau,
+    delays_2_3_3_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_3)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_scaled_rhs_jacobian_body(p, x_0, x_2, x_3, v_3, tau, out);
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void *, the
+ * parameters checked once by bound() ---- */
 
 static hb_status model_frequency_coefficients(const void *p, double *c)
 {
-    return delays_2_3_3_frequency_coefficients((const delays_2_3_3_params *)p, c);
+    return delays_2_3_3_frequency_coefficients_body((const delays_2_3_3_params *)p, c);
 }
 
 static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
 {
-    return delays_2_3_3_elimination_coefficients((const delays_2_3_3_params *)p, omega, e);
+    return delays_2_3_3_elimination_coefficients_body((const delays_2_3_3_params *)p, omega, e);
+}
+
+static hb_status model_axis_polynomials(const void *p, double omega, double x, double *parts)
+{
+    return delays_2_3_3_axis_polynomials_body((const delays_2_3_3_params *)p, omega, x, parts);
 }
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return delays_2_3_3_characteristic_on_axis((const delays_2_3_3_params *)p, omega, tau, out);
+    return delays_2_3_3_characteristic_on_axis_body((const delays_2_3_3_params *)p, omega, tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
                                         double lambda_im, double *re, double *im)
 {
-    return delays_2_3_3_root_sensitivity((const delays_2_3_3_params *)p, tau, lambda_re,
+    return delays_2_3_3_root_sensitivity_body((const delays_2_3_3_params *)p, tau, lambda_re,
         lambda_im, re, im);
 }
 
 static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
 {
     delays_2_3_3_quadratic q;
-    const hb_status status = delays_2_3_3_zero_delay_polynomial((const delays_2_3_3_params *)p, &q);
+    const hb_status status =
+        delays_2_3_3_zero_delay_polynomial_body((const delays_2_3_3_params *)p, &q);
     if (status == HB_OK) {
         *c2 = q.c_2;
         *c1 = q.c_1;
@@ -1716,6 +1981,7 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m)
     m->elimination_degree = DELAYS_2_3_3_ELIMINATION_DEGREE;
     m->frequency_coefficients = model_frequency_coefficients;
     m->elimination_coefficients = model_elimination_coefficients;
+    m->axis_polynomials = model_axis_polynomials;
     m->on_axis = model_on_axis;
     m->root_sensitivity = model_root_sensitivity;
     m->zero_delay = model_zero_delay;

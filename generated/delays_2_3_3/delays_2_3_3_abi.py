@@ -206,6 +206,21 @@ FUNCTIONS = {
             "e_5",
         ),
     ),
+    "delays_2_3_3_axis_polynomials": (
+        True,
+        (
+            "omega",
+            "x",
+        ),
+        None,
+        "parts",
+        (
+            "R0",
+            "R1",
+            "I0",
+            "I1",
+        ),
+    ),
     "delays_2_3_3_characteristic_function": (
         True,
         (

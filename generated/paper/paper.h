@@ -206,6 +206,33 @@ hb_status paper_elimination_coefficients(
     double coefficients[4]);
 
 /**
+ * @brief D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau): the polynomials
+ *        R0, R1, I0, I1 at (omega, x).
+ *
+ * Paper equation analogue of (10), (11).
+ * At a crossing y = -R0/R1 = -I0/I1 (the phase from a root x of E1).
+ *
+ * Derived by SymPy (31 operations after CSE):
+ *   R0 of D(i omega) = R0 + y R1 + i (I0 + y I1) ((10), (11)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] x x = cos(omega tau); must be finite
+ * @param[out] parts 4 entries (written only on success):
+ *             [0] R0(omega, x)
+ *             [1] R1(omega, x)
+ *             [2] I0(omega, x)
+ *             [3] I1(omega, x)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_axis_polynomials(
+    const paper_params *p,
+    double omega,
+    double x,
+    double parts[4]);
+
+/**
  * @brief Characteristic function D(lambda; tau) and its lambda- and tau-derivatives at complex lambda.
  *
  * Paper equation analogue of (8).
@@ -573,7 +600,9 @@ hb_status paper_scaled_rhs_jacobian(
 
 /**
  * @brief Bind the runtime's model interface to this model and one parameter set.
- * @param[in] p parameters (not copied: they must outlive m)
+ * @param[in] p parameters (not copied: they must outlive m); the bound closed forms do not
+ *            check them: pass only parameters for which paper_check_parameters gives
+ *            HB_OK (the functions below do so)
  * @param[out] m the closed forms of this file as the runtime calls them
  */
 void paper_model(const paper_params *p, hb_model *m);

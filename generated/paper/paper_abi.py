@@ -200,6 +200,21 @@ FUNCTIONS = {
             "e_3",
         ),
     ),
+    "paper_axis_polynomials": (
+        True,
+        (
+            "omega",
+            "x",
+        ),
+        None,
+        "parts",
+        (
+            "R0",
+            "R1",
+            "I0",
+            "I1",
+        ),
+    ),
     "paper_characteristic_function": (
         True,
         (

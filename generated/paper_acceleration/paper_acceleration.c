@@ -68,18 +68,11 @@ hb_status paper_acceleration_check_parameters(const paper_acceleration_params *p
     return HB_OK;
 }
 
-hb_status paper_acceleration_derived_parameters(
+/* paper_acceleration_derived_parameters without its checks */
+static hb_status paper_acceleration_derived_parameters_body(
     const paper_acceleration_params *p,
     paper_acceleration_derived *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = paper_acceleration_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -105,18 +98,26 @@ hb_status paper_acceleration_derived_parameters(
     return HB_OK;
 }
 
-hb_status paper_acceleration_frequency_coefficients(
+hb_status paper_acceleration_derived_parameters(
     const paper_acceleration_params *p,
-    double coefficients[9])
+    paper_acceleration_derived *out)
 {
     hb_status status;
-    if (p == NULL || coefficients == NULL) {
+    if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_derived_parameters_body(p, out);
+}
+
+/* paper_acceleration_frequency_coefficients without its checks */
+static hb_status paper_acceleration_frequency_coefficients_body(
+    const paper_acceleration_params *p,
+    double coefficients[9])
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -174,22 +175,27 @@ hb_status paper_acceleration_frequency_coefficients(
     return HB_OK;
 }
 
-hb_status paper_acceleration_elimination_coefficients(
+hb_status paper_acceleration_frequency_coefficients(
     const paper_acceleration_params *p,
-    double omega,
-    double coefficients[4])
+    double coefficients[9])
 {
     hb_status status;
     if (p == NULL || coefficients == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_frequency_coefficients_body(p, coefficients);
+}
+
+/* paper_acceleration_elimination_coefficients without its checks */
+static hb_status paper_acceleration_elimination_coefficients_body(
+    const paper_acceleration_params *p,
+    double omega,
+    double coefficients[4])
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -231,30 +237,98 @@ hb_status paper_acceleration_elimination_coefficients(
     return HB_OK;
 }
 
-hb_status paper_acceleration_characteristic_function(
+hb_status paper_acceleration_elimination_coefficients(
     const paper_acceleration_params *p,
-    double tau,
-    double lambda_re,
-    double lambda_im,
-    paper_acceleration_characteristic *out)
+    double omega,
+    double coefficients[4])
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
+    if (p == NULL || coefficients == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau) && tau > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_re)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_im)) {
+    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_elimination_coefficients_body(p, omega, coefficients);
+}
+
+/* paper_acceleration_axis_polynomials without its checks */
+static hb_status paper_acceleration_axis_polynomials_body(
+    const paper_acceleration_params *p,
+    double omega,
+    double x,
+    double parts[4])
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double A = p->A;
+
+    /* derived parameters c_ab = a + b and F_r (after (7), (23)): 2 intermediate terms */
+    const double t0_0 = (1.0/J_A);
+    const double t0_1 = (1.0/(k_f + k_t));
+    const double c_ab = (k_t*k_t)*t0_0*t0_1 + t0_0*(-k_t + l*mg);
+    const double F_r = F*k_f*k_t*t0_1;
+
+    /* output terms: 4 intermediate terms */
+    const double u0 = (omega*omega);
+    const double u1 = (x*x);
+    const double u2 = 2.0*u1;
+    const double u3 = D*omega;
+    const double r_R0 = -A*u0*u2 + A*u0 + F_r*x + 2.0*P*u1 - P - c_ab - u0;
+    const double r_R1 = 2.0*u3*x;
+    const double r_I0 = u2*u3 - u3;
+    const double r_I1 = 2.0*A*u0*x - F_r - 2.0*P*x;
+    if (!(isfinite(r_R0) && isfinite(r_R1) && isfinite(r_I0) && isfinite(r_I1))) {
+        return HB_NONFINITE;
+    }
+    parts[0] = r_R0;
+    parts[1] = r_R1;
+    parts[2] = r_I0;
+    parts[3] = r_I1;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_axis_polynomials(
+    const paper_acceleration_params *p,
+    double omega,
+    double x,
+    double parts[4])
+{
+    hb_status status;
+    if (p == NULL || parts == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_axis_polynomials_body(p, omega, x, parts);
+}
+
+/* paper_acceleration_characteristic_function without its checks */
+static hb_status paper_acceleration_characteristic_function_body(
+    const paper_acceleration_params *p,
+    double tau,
+    double lambda_re,
+    double lambda_im,
+    paper_acceleration_characteristic *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -326,26 +400,40 @@ hb_status paper_acceleration_characteristic_function(
     return HB_OK;
 }
 
-hb_status paper_acceleration_characteristic_on_axis(
+hb_status paper_acceleration_characteristic_function(
     const paper_acceleration_params *p,
-    double omega,
     double tau,
-    hb_on_axis *out)
+    double lambda_re,
+    double lambda_im,
+    paper_acceleration_characteristic *out)
 {
     hb_status status;
     if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(omega) && omega > 0.0)) {
+    if (!(isfinite(tau) && tau > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau) && tau > 0.0)) {
+    if (!isfinite(lambda_re)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_im)) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_characteristic_function_body(p, tau, lambda_re, lambda_im, out);
+}
+
+/* paper_acceleration_characteristic_on_axis without its checks */
+static hb_status paper_acceleration_characteristic_on_axis_body(
+    const paper_acceleration_params *p,
+    double omega,
+    double tau,
+    hb_on_axis *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -398,7 +486,31 @@ hb_status paper_acceleration_characteristic_on_axis(
     return HB_OK;
 }
 
-hb_status paper_acceleration_root_sensitivity(
+hb_status paper_acceleration_characteristic_on_axis(
+    const paper_acceleration_params *p,
+    double omega,
+    double tau,
+    hb_on_axis *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_characteristic_on_axis_body(p, omega, tau, out);
+}
+
+/* paper_acceleration_root_sensitivity without its checks */
+static hb_status paper_acceleration_root_sensitivity_body(
     const paper_acceleration_params *p,
     double tau,
     double lambda_re,
@@ -406,23 +518,6 @@ hb_status paper_acceleration_root_sensitivity(
     double *re_dlambda_dtau,
     double *im_dlambda_dtau)
 {
-    hb_status status;
-    if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau >= 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_re)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(lambda_im)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = paper_acceleration_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double k_f = p->k_f;
     const double F = p->F;
@@ -465,18 +560,39 @@ hb_status paper_acceleration_root_sensitivity(
     return HB_OK;
 }
 
-hb_status paper_acceleration_zero_delay_polynomial(
+hb_status paper_acceleration_root_sensitivity(
     const paper_acceleration_params *p,
-    paper_acceleration_quadratic *out)
+    double tau,
+    double lambda_re,
+    double lambda_im,
+    double *re_dlambda_dtau,
+    double *im_dlambda_dtau)
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
+    if (p == NULL || re_dlambda_dtau == NULL || im_dlambda_dtau == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau >= 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_re)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(lambda_im)) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+}
+
+/* paper_acceleration_zero_delay_polynomial without its checks */
+static hb_status paper_acceleration_zero_delay_polynomial_body(
+    const paper_acceleration_params *p,
+    paper_acceleration_quadratic *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -503,18 +619,26 @@ hb_status paper_acceleration_zero_delay_polynomial(
     return HB_OK;
 }
 
-hb_status paper_acceleration_static_boundary(
+hb_status paper_acceleration_zero_delay_polynomial(
     const paper_acceleration_params *p,
-    double *P_static)
+    paper_acceleration_quadratic *out)
 {
     hb_status status;
-    if (p == NULL || P_static == NULL) {
+    if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_zero_delay_polynomial_body(p, out);
+}
+
+/* paper_acceleration_static_boundary without its checks */
+static hb_status paper_acceleration_static_boundary_body(
+    const paper_acceleration_params *p,
+    double *P_static)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -533,26 +657,28 @@ hb_status paper_acceleration_static_boundary(
     return HB_OK;
 }
 
-hb_status paper_acceleration_d_subdivision(
+hb_status paper_acceleration_static_boundary(
     const paper_acceleration_params *p,
-    double omega,
-    double tau,
-    paper_acceleration_pd_point *out)
+    double *P_static)
 {
     hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(omega) && omega > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau > 0.0)) {
+    if (p == NULL || P_static == NULL) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_static_boundary_body(p, P_static);
+}
+
+/* paper_acceleration_d_subdivision without its checks */
+static hb_status paper_acceleration_d_subdivision_body(
+    const paper_acceleration_params *p,
+    double omega,
+    double tau,
+    paper_acceleration_pd_point *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -582,26 +708,36 @@ hb_status paper_acceleration_d_subdivision(
     return HB_OK;
 }
 
-hb_status paper_acceleration_hopf_coefficients(
+hb_status paper_acceleration_d_subdivision(
     const paper_acceleration_params *p,
-    double omega_c,
-    double tau_c,
-    paper_acceleration_hopf *out)
+    double omega,
+    double tau,
+    paper_acceleration_pd_point *out)
 {
     hb_status status;
     if (p == NULL || out == NULL) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+    if (!(isfinite(omega) && omega > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+    if (!(isfinite(tau) && tau > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
     status = paper_acceleration_check_parameters(p);
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_d_subdivision_body(p, omega, tau, out);
+}
+
+/* paper_acceleration_hopf_coefficients without its checks */
+static hb_status paper_acceleration_hopf_coefficients_body(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_hopf *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -975,7 +1111,7 @@ hb_status paper_acceleration_hopf_coefficients(
     return HB_OK;
 }
 
-hb_status paper_acceleration_hopf_coefficients_direct(
+hb_status paper_acceleration_hopf_coefficients(
     const paper_acceleration_params *p,
     double omega_c,
     double tau_c,
@@ -995,6 +1131,16 @@ hb_status paper_acceleration_hopf_coefficients_direct(
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_hopf_coefficients_body(p, omega_c, tau_c, out);
+}
+
+/* paper_acceleration_hopf_coefficients_direct without its checks */
+static hb_status paper_acceleration_hopf_coefficients_direct_body(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_hopf *out)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1473,6 +1619,55 @@ hb_status paper_acceleration_hopf_coefficients_direct(
     return HB_OK;
 }
 
+hb_status paper_acceleration_hopf_coefficients_direct(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_hopf *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_hopf_coefficients_direct_body(p, omega_c, tau_c, out);
+}
+
+/* paper_acceleration_steady_amplitude without its checks */
+static hb_status paper_acceleration_steady_amplitude_body(
+    double Re_gamma,
+    double Re_Delta,
+    double tau,
+    double tau_c,
+    double *rho)
+{
+
+    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+        return HB_INVALID_ARGUMENT;
+    }
+
+    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
+    if (!(isfinite(r_rho))) {
+        return HB_NONFINITE;
+    }
+    *rho = r_rho;
+    return HB_OK;
+}
+
 hb_status paper_acceleration_steady_amplitude(
     double Re_gamma,
     double Re_Delta,
@@ -1495,21 +1690,31 @@ hb_status paper_acceleration_steady_amplitude(
     if (!(isfinite(tau_c) && tau_c > 0.0)) {
         return HB_INVALID_ARGUMENT;
     }
+    return paper_acceleration_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
+}
 
-    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
-        return HB_INVALID_ARGUMENT;
-    }
-
-    if (!(-Re_gamma*(tau - tau_c)/Re_Delta >= 0.0)) { /* no periodic solution on this side of tau_c */
-        return HB_NO_SOLUTION;
-    }
+/* paper_acceleration_control_torque without its checks */
+static hb_status paper_acceleration_control_torque_body(
+    const paper_acceleration_params *p,
+    double M_f_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    double *Q)
+{
+    const double J_A = p->J_A;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
 
     /* output terms: 0 intermediate terms */
-    const double r_rho = 2.0*sqrt(-Re_gamma*(tau - tau_c)/Re_Delta);
-    if (!(isfinite(r_rho))) {
+    const double r_Q = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*M_f_1 + P*phi_2)/alpha);
+    if (!(isfinite(r_Q))) {
         return HB_NONFINITE;
     }
-    *rho = r_rho;
+    *Q = r_Q;
     return HB_OK;
 }
 
@@ -1541,19 +1746,24 @@ hb_status paper_acceleration_control_torque(
     if (status != HB_OK) {
         return status;
     }
-    const double J_A = p->J_A;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
-    const double A = p->A;
+    return paper_acceleration_control_torque_body(p, M_f_1, phi_2, dphi_2, ddphi_2, Q);
+}
+
+/* paper_acceleration_foot_moment without its checks */
+static hb_status paper_acceleration_foot_moment_body(
+    const paper_acceleration_params *p,
+    double varphi,
+    double *M_f)
+{
+    const double k_t = p->k_t;
+    const double k_f = p->k_f;
 
     /* output terms: 0 intermediate terms */
-    const double r_Q = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*M_f_1 + P*phi_2)/alpha);
-    if (!(isfinite(r_Q))) {
+    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
+    if (!(isfinite(r_M_f))) {
         return HB_NONFINITE;
     }
-    *Q = r_Q;
+    *M_f = r_M_f;
     return HB_OK;
 }
 
@@ -1573,15 +1783,29 @@ hb_status paper_acceleration_foot_moment(
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_foot_moment_body(p, varphi, M_f);
+}
+
+/* paper_acceleration_plant_acceleration without its checks */
+static hb_status paper_acceleration_plant_acceleration_body(
+    const paper_acceleration_params *p,
+    double varphi,
+    double Q,
+    double *phi_ddot)
+{
     const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
     const double k_f = p->k_f;
 
-    /* output terms: 0 intermediate terms */
-    const double r_M_f = k_f*k_t*varphi/(k_f + k_t);
-    if (!(isfinite(r_M_f))) {
+    /* output terms: 1 intermediate terms */
+    const double u0 = sin(varphi);
+    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    if (!(isfinite(r_phi_ddot))) {
         return HB_NONFINITE;
     }
-    *M_f = r_M_f;
+    *phi_ddot = r_phi_ddot;
     return HB_OK;
 }
 
@@ -1605,15 +1829,36 @@ hb_status paper_acceleration_plant_acceleration(
     if (status != HB_OK) {
         return status;
     }
+    return paper_acceleration_plant_acceleration_body(p, varphi, Q, phi_ddot);
+}
+
+/* paper_acceleration_rhs without its checks */
+static hb_status paper_acceleration_rhs_body(
+    const paper_acceleration_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    double *phi_ddot)
+{
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
     const double J_A = p->J_A;
     const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
 
-    /* output terms: 1 intermediate terms */
-    const double u0 = sin(varphi);
-    const double r_phi_ddot = (-Q*k_f - Q*k_t - k_f*k_t*varphi + k_f*l*mg*u0 + k_t*l*mg*u0)/(J_A*(k_f + k_t));
+    /* output terms: 4 intermediate terms */
+    const double u0 = (1.0/(k_f + k_t));
+    const double u1 = k_f*k_t;
+    const double u2 = sin(phi_0);
+    const double u3 = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha);
+    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
     if (!(isfinite(r_phi_ddot))) {
         return HB_NONFINITE;
     }
@@ -1653,31 +1898,11 @@ hb_status paper_acceleration_rhs(
     if (status != HB_OK) {
         return status;
     }
-    const double k_t = p->k_t;
-    const double mg = p->mg;
-    const double l = p->l;
-    const double J_A = p->J_A;
-    const double k_f = p->k_f;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
-    const double A = p->A;
-
-    /* output terms: 4 intermediate terms */
-    const double u0 = (1.0/(k_f + k_t));
-    const double u1 = k_f*k_t;
-    const double u2 = sin(phi_0);
-    const double u3 = alpha*tanh(J_A*(A*ddphi_2 + D*dphi_2 + F*phi_1*u0*u1 + P*phi_2)/alpha);
-    const double r_phi_ddot = u0*(k_f*l*mg*u2 - k_f*u3 + k_t*l*mg*u2 - k_t*u3 - phi_0*u1)/J_A;
-    if (!(isfinite(r_phi_ddot))) {
-        return HB_NONFINITE;
-    }
-    *phi_ddot = r_phi_ddot;
-    return HB_OK;
+    return paper_acceleration_rhs_body(p, phi_0, phi_1, phi_2, dphi_2, ddphi_2, phi_ddot);
 }
 
-hb_status paper_acceleration_rhs_jacobian(
+/* paper_acceleration_rhs_jacobian without its checks */
+static hb_status paper_acceleration_rhs_jacobian_body(
     const paper_acceleration_params *p,
     double phi_0,
     double phi_1,
@@ -1686,29 +1911,6 @@ hb_status paper_acceleration_rhs_jacobian(
     double ddphi_2,
     paper_acceleration_rhs_derivatives *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_1)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(phi_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(dphi_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(ddphi_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = paper_acceleration_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1753,6 +1955,78 @@ hb_status paper_acceleration_rhs_jacobian(
     return HB_OK;
 }
 
+hb_status paper_acceleration_rhs_jacobian(
+    const paper_acceleration_params *p,
+    double phi_0,
+    double phi_1,
+    double phi_2,
+    double dphi_2,
+    double ddphi_2,
+    paper_acceleration_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(phi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(dphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(ddphi_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_rhs_jacobian_body(p, phi_0, phi_1, phi_2, dphi_2, ddphi_2, out);
+}
+
+/* paper_acceleration_scaled_rhs without its checks */
+static hb_status paper_acceleration_scaled_rhs_body(
+    const paper_acceleration_params *p,
+    double x_0,
+    double x_1,
+    double x_2,
+    double v_2,
+    double w_2,
+    double tau,
+    double *x_ddot)
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double alpha = p->alpha;
+    const double A = p->A;
+
+    /* output terms: 6 intermediate terms */
+    const double u0 = (tau*tau);
+    const double u1 = k_f + k_t;
+    const double u2 = (1.0/u1);
+    const double u3 = k_f*k_t;
+    const double u4 = l*mg*sin(x_0);
+    const double u5 = alpha*tanh(J_A*u2*(A*u1*w_2 + D*tau*u1*v_2 + F*u0*u3*x_1 + P*u0*u1*x_2)/(alpha*u0));
+    const double r_x_ddot = -u0*u2*(-k_f*u4 + k_f*u5 - k_t*u4 + k_t*u5 + u3*x_0)/J_A;
+    if (!(isfinite(r_x_ddot))) {
+        return HB_NONFINITE;
+    }
+    *x_ddot = r_x_ddot;
+    return HB_OK;
+}
+
 hb_status paper_acceleration_scaled_rhs(
     const paper_acceleration_params *p,
     double x_0,
@@ -1789,33 +2063,11 @@ hb_status paper_acceleration_scaled_rhs(
     if (status != HB_OK) {
         return status;
     }
-    const double k_t = p->k_t;
-    const double mg = p->mg;
-    const double l = p->l;
-    const double J_A = p->J_A;
-    const double k_f = p->k_f;
-    const double F = p->F;
-    const double P = p->P;
-    const double D = p->D;
-    const double alpha = p->alpha;
-    const double A = p->A;
-
-    /* output terms: 6 intermediate terms */
-    const double u0 = (tau*tau);
-    const double u1 = k_f + k_t;
-    const double u2 = (1.0/u1);
-    const double u3 = k_f*k_t;
-    const double u4 = l*mg*sin(x_0);
-    const double u5 = alpha*tanh(J_A*u2*(A*u1*w_2 + D*tau*u1*v_2 + F*u0*u3*x_1 + P*u0*u1*x_2)/(alpha*u0));
-    const double r_x_ddot = -u0*u2*(-k_f*u4 + k_f*u5 - k_t*u4 + k_t*u5 + u3*x_0)/J_A;
-    if (!(isfinite(r_x_ddot))) {
-        return HB_NONFINITE;
-    }
-    *x_ddot = r_x_ddot;
-    return HB_OK;
+    return paper_acceleration_scaled_rhs_body(p, x_0, x_1, x_2, v_2, w_2, tau, x_ddot);
 }
 
-hb_status paper_acceleration_scaled_rhs_jacobian(
+/* paper_acceleration_scaled_rhs_jacobian without its checks */
+static hb_status paper_acceleration_scaled_rhs_jacobian_body(
     const paper_acceleration_params *p,
     double x_0,
     double x_1,
@@ -1825,32 +2077,6 @@ hb_status paper_acceleration_scaled_rhs_jacobian(
     double tau,
     paper_acceleration_scaled_rhs_derivatives *out)
 {
-    hb_status status;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_1)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(x_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(v_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!isfinite(w_2)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    if (!(isfinite(tau) && tau > 0.0)) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = paper_acceleration_check_parameters(p);
-    if (status != HB_OK) {
-        return status;
-    }
     const double k_t = p->k_t;
     const double mg = p->mg;
     const double l = p->l;
@@ -1914,34 +2140,80 @@ hb_status paper_acceleration_scaled_rhs_jacobian(
     return HB_OK;
 }
 
-/* ---- the model as the runtime sees it: its closed forms behind const void * ---- */
+hb_status paper_acceleration_scaled_rhs_jacobian(
+    const paper_acceleration_params *p,
+    double x_0,
+    double x_1,
+    double x_2,
+    double v_2,
+    double w_2,
+    double tau,
+    paper_acceleration_scaled_rhs_derivatives *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_1)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(x_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(v_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(w_2)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau) && tau > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_scaled_rhs_jacobian_body(p, x_0, x_1, x_2, v_2, w_2, tau, out);
+}
+
+/* ---- the model as the runtime sees it: its closed forms behind const void *, the
+ * parameters checked once by bound() ---- */
 
 static hb_status model_frequency_coefficients(const void *p, double *c)
 {
-    return paper_acceleration_frequency_coefficients((const paper_acceleration_params *)p, c);
+    return paper_acceleration_frequency_coefficients_body((const paper_acceleration_params *)p, c);
 }
 
 static hb_status model_elimination_coefficients(const void *p, double omega, double *e)
 {
-    return paper_acceleration_elimination_coefficients((const paper_acceleration_params *)p, omega, e);
+    return paper_acceleration_elimination_coefficients_body((const paper_acceleration_params *)p, omega, e);
+}
+
+static hb_status model_axis_polynomials(const void *p, double omega, double x, double *parts)
+{
+    return paper_acceleration_axis_polynomials_body((const paper_acceleration_params *)p, omega, x, parts);
 }
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return paper_acceleration_characteristic_on_axis((const paper_acceleration_params *)p, omega, tau, out);
+    return paper_acceleration_characteristic_on_axis_body((const paper_acceleration_params *)p, omega, tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
                                         double lambda_im, double *re, double *im)
 {
-    return paper_acceleration_root_sensitivity((const paper_acceleration_params *)p, tau, lambda_re,
+    return paper_acceleration_root_sensitivity_body((const paper_acceleration_params *)p, tau, lambda_re,
         lambda_im, re, im);
 }
 
 static hb_status model_zero_delay(const void *p, double *c2, double *c1, double *c0)
 {
     paper_acceleration_quadratic q;
-    const hb_status status = paper_acceleration_zero_delay_polynomial((const paper_acceleration_params *)p, &q);
+    const hb_status status =
+        paper_acceleration_zero_delay_polynomial_body((const paper_acceleration_params *)p, &q);
     if (status == HB_OK) {
         *c2 = q.c_2;
         *c1 = q.c_1;
@@ -1957,6 +2229,7 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m)
     m->elimination_degree = PAPER_ACCELERATION_ELIMINATION_DEGREE;
     m->frequency_coefficients = model_frequency_coefficients;
     m->elimination_coefficients = model_elimination_coefficients;
+    m->axis_polynomials = model_axis_polynomials;
     m->on_axis = model_on_axis;
     m->root_sensitivity = model_root_sensitivity;
     m->zero_delay = model_zero_delay;

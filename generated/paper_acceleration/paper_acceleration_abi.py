@@ -206,6 +206,21 @@ FUNCTIONS = {
             "e_3",
         ),
     ),
+    "paper_acceleration_axis_polynomials": (
+        True,
+        (
+            "omega",
+            "x",
+        ),
+        None,
+        "parts",
+        (
+            "R0",
+            "R1",
+            "I0",
+            "I1",
+        ),
+    ),
     "paper_acceleration_characteristic_function": (
         True,
         (

@@ -180,6 +180,50 @@ def elimination_coefficients() -> ca.Function:
     )
 
 
+def axis_polynomials() -> ca.Function:
+    """D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau): the polynomials
+    R0, R1, I0, I1 at (omega, x).
+
+    Equation: analogue of (10), (11).
+    At a crossing y = -R0/R1 = -I0/I1 (the phase from a root x of E1).
+
+    Inputs: p, A, omega, x.  Outputs: R0, R1, I0, I1.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega = ca.SX.sym("omega")
+    x = ca.SX.sym("x")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # derived parameters c_ab = a + b and F_r (after (7), (23)): 2 intermediate terms
+    t0_0 = 1/J_A
+    t0_1 = 1/(k_f + k_t)
+    c_ab = k_t**2*t0_0*t0_1 + t0_0*(-k_t + l*mg)
+    F_r = F*k_f*k_t*t0_1
+    # output terms: 4 intermediate terms
+    u0 = omega**2
+    u1 = x**2
+    u2 = 2*u1
+    u3 = D*omega
+    r_R0 = -A*u0*u2 + A*u0 + F_r*x + 2*P*u1 - P - c_ab - u0
+    r_R1 = 2*u3*x
+    r_I0 = u2*u3 - u3
+    r_I1 = 2*A*u0*x - F_r - 2*P*x
+    return ca.Function(
+        "axis_polynomials",
+        [p, A, omega, x],
+        [r_R0, r_R1, r_I0, r_I1],
+        ["p", "A", "omega", "x"],
+        ["R0", "R1", "I0", "I1"],
+    )
+
+
 def characteristic_function() -> ca.Function:
     """Characteristic function D(lambda; tau) and its lambda- and tau-derivatives at complex lambda.
 
@@ -1629,6 +1673,7 @@ BUILDERS = {
     "derived_parameters": derived_parameters,
     "frequency_coefficients": frequency_coefficients,
     "elimination_coefficients": elimination_coefficients,
+    "axis_polynomials": axis_polynomials,
     "characteristic_function": characteristic_function,
     "characteristic_on_axis": characteristic_on_axis,
     "root_sensitivity": root_sensitivity,

@@ -37,7 +37,7 @@ ARGS = (*S.PHYSICAL, A_gain)
 #: the closed forms of every model's C library (and CasADi module), in header order
 CLOSED_FORMS = (
     "derived_parameters", "frequency_coefficients", "elimination_coefficients",
-    "characteristic_function", "characteristic_on_axis", "root_sensitivity",
+    "axis_polynomials", "characteristic_function", "characteristic_on_axis", "root_sensitivity",
     "zero_delay_polynomial", "static_boundary", "d_subdivision", "hopf_coefficients",
     "hopf_coefficients_direct", "steady_amplitude", "control_torque", "foot_moment",
     "plant_acceleration", "rhs", "rhs_jacobian", "scaled_rhs", "scaled_rhs_jacobian")
@@ -170,6 +170,10 @@ class References:
             g = self._grouped(P)
             return np.column_stack([ev(f"elimination_coefficient_{i}", P, args[0], *g)
                                     for i in range(deg + 1)])
+        if function == "axis_polynomials":
+            g = self._grouped(P)
+            return np.column_stack([ev(f"axis_{k}", P, args[1], args[0], *g)
+                                    for k in ("R0", "R1", "I0", "I1")])
         if function == "characteristic_function":
             tau, lam = args[0], args[1] + 1j * args[2]
             return self._split(*(ev(k, P, lam, tau) for k in (

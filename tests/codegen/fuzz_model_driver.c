@@ -95,7 +95,7 @@ typedef FN(hopf_result) hopf_result_t;
 
 /* ---- the public functions, for the call counts the test compares with the header ---- */
 enum {
-    F_CHECK, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_CHARACTERISTIC, F_ON_AXIS,
+    F_CHECK, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_AXIS_POLYS, F_CHARACTERISTIC, F_ON_AXIS,
     F_SENSITIVITY, F_ZERO_DELAY, F_STATIC, F_D_SUBDIVISION, F_HOPF, F_HOPF_DIRECT, F_AMPLITUDE,
     F_TORQUE, F_FOOT, F_PLANT, F_RHS, F_RHS_JAC, F_SCALED, F_SCALED_JAC, F_MODEL, F_FREQ_ROOTS,
     F_UNSTABLE, F_CROSSINGS, F_CRITICAL, F_HOPF_POINT, F_ROOT_COUNT, F_ROOT_COUNT_BATCH,
@@ -104,7 +104,7 @@ enum {
 static const char *const fn_names[F_COUNT] = {
     FZ_STR(FN(check_parameters)), FZ_STR(FN(derived_parameters)),
     FZ_STR(FN(frequency_coefficients)), FZ_STR(FN(elimination_coefficients)),
-    FZ_STR(FN(characteristic_function)), FZ_STR(FN(characteristic_on_axis)),
+    FZ_STR(FN(axis_polynomials)), FZ_STR(FN(characteristic_function)), FZ_STR(FN(characteristic_on_axis)),
     FZ_STR(FN(root_sensitivity)), FZ_STR(FN(zero_delay_polynomial)),
     FZ_STR(FN(static_boundary)), FZ_STR(FN(d_subdivision)), FZ_STR(FN(hopf_coefficients)),
     FZ_STR(FN(hopf_coefficients_direct)), FZ_STR(FN(steady_amplitude)),
@@ -409,6 +409,17 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_ELIM_COEFFS, FN(elimination_coefficients)(p, 1.0, NULL));
     }
     {
+        double parts[4];
+        const double x = in->lre / 2.0; /* in [-1, 1] for plausible input */
+        memset(parts, SENTINEL, sizeof parts);
+        st = FN(axis_polynomials)(p, in->omega, x, parts);
+        closed(in, F_AXIS_POLYS, st,
+               expected(v, bad_omega || !isfinite(x), pl->omega && pl->lambda, M_OK, DOC_CLOSED),
+               DOC_CLOSED, parts, sizeof parts);
+        rejected(in, F_AXIS_POLYS, FN(axis_polynomials)(NULL, 1.0, 0.5, parts));
+        rejected(in, F_AXIS_POLYS, FN(axis_polynomials)(p, 1.0, 0.5, NULL));
+    }
+    {
         FN(characteristic) ch;
         memset(&ch, SENTINEL, sizeof ch);
         st = FN(characteristic_function)(p, in->tau, in->lre, in->lim, &ch);
@@ -607,9 +618,9 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         } else if (!untouched(w, sizeof w) || !untouched(&count, sizeof count)) {
             breach(in, F_FREQ_ROOTS, "output written although the status is not OK", st);
         }
-        /* the runtime on the bound model gives the same (any parameters: the closed forms
-         * check them) */
-        {
+        /* the runtime on the bound model gives the same (valid parameters: <prefix>_model
+         * binds them unchecked) */
+        if (v->params_valid) {
             hb_model m;
             double w2[UP(MAX_FREQUENCIES)];
             int count2 = -1;
@@ -619,7 +630,8 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
             if (m.params != (const void *)p || m.frequency_degree != UP(FREQUENCY_DEGREE)
                 || m.elimination_degree != UP(ELIMINATION_DEGREE)
                 || m.frequency_coefficients == NULL || m.elimination_coefficients == NULL
-                || m.on_axis == NULL || m.root_sensitivity == NULL || m.zero_delay == NULL) {
+                || m.axis_polynomials == NULL || m.on_axis == NULL
+                || m.root_sensitivity == NULL || m.zero_delay == NULL) {
                 breach(in, F_MODEL, "the bound model is incomplete", 0);
             } else {
                 const hb_status st2 = hb_frequency_roots(&m, w2, UP(MAX_FREQUENCIES), &count2);
@@ -654,7 +666,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         FN(model)(p, &m);
         ++ncalls[F_MODEL];
         st2 = hb_unstable_roots_at_zero_delay(&m, &count2);
-        if (st2 != st || (st == HB_OK && count2 != count)) {
+        if (v->params_valid && (st2 != st || (st == HB_OK && count2 != count))) {
             breach(in, F_MODEL, "hb_unstable_roots_at_zero_delay on the bound model differs",
                    st2);
         }

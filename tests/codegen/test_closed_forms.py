@@ -36,6 +36,7 @@ TOLERANCE = {
     "derived_parameters": 4e-15,  # 3.8e-16
     "frequency_coefficients": 1e-12,  # 1.0e-13
     "elimination_coefficients": 3e-13,  # 3.1e-14
+    "axis_polynomials": 1e-13,  # measured below
     "characteristic_function": 7e-13,  # 7.3e-14
     "characteristic_on_axis": 6e-13,  # 6.4e-14
     "root_sensitivity": 9e-13,  # 8.9e-14
@@ -56,7 +57,7 @@ TOLERANCE = {
 #: plausible ranges of the scalar arguments, by name (then by kind: x_n, phi_n, v_n, ...)
 ARGUMENT_RANGES = {
     "omega": (0.5, 8.0), "tau": (0.03, 0.4), "lambda_re": (-2.0, 2.0),
-    "lambda_im": (-10.0, 10.0), "omega_c": (2.0, 4.5), "tau_c": (0.05, 0.25),
+    "lambda_im": (-10.0, 10.0), "x": (-1.0, 1.0), "omega_c": (2.0, 4.5), "tau_c": (0.05, 0.25),
     "Re_gamma": (0.5, 5.0), "Re_Delta": (-500.0, -10.0), "varphi": (-0.3, 0.3),
     "Q": (-15.0, 15.0),
 }

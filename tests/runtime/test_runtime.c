@@ -231,6 +231,21 @@ static hb_status cb_elimination(const void *params, double omega, double *e)
     return HB_OK;
 }
 
+/* D(i omega) = (a - m2 omega^2 + b x) + i (c omega - b y): R0 = a - m2 omega^2 + b x, R1 = 0,
+ * I0 = c omega, I1 = -b */
+static hb_status cb_axis(const void *params, double omega, double x, double *parts)
+{
+    const test_params *p = (const test_params *)params;
+    if ((p->flags & FAIL_ON_AXIS) != 0) {
+        return p->fail_status;
+    }
+    parts[0] = p->a - p->m2 * omega * omega + p->b * x;
+    parts[1] = 0.0;
+    parts[2] = p->c * omega;
+    parts[3] = -p->b;
+    return HB_OK;
+}
+
 static hb_status cb_on_axis(const void *params, double omega, double tau, hb_on_axis *out)
 {
     const test_params *p = (const test_params *)params;
@@ -301,6 +316,7 @@ static hb_model model_of(const test_params *p)
     m.elimination_degree = elimination_degree_of(p);
     m.frequency_coefficients = cb_frequency;
     m.elimination_coefficients = cb_elimination;
+    m.axis_polynomials = cb_axis;
     m.on_axis = cb_on_axis;
     m.root_sensitivity = cb_sensitivity;
     m.zero_delay = cb_zero_delay;
@@ -1057,6 +1073,13 @@ static void test_crossings(void)
     }
     {
         hb_model bad = model_of(&pb);
+        double w[4];
+        bad.axis_polynomials = NULL;
+        CHECK_STATUS(hb_crossings(&bad, 10.0, g_got, 2, &count), HB_INVALID_ARGUMENT);
+        CHECK_STATUS(hb_frequency_roots(&bad, w, 4, &count), HB_INVALID_ARGUMENT);
+    }
+    {
+        hb_model bad = model_of(&pb);
         bad.elimination_degree = HB_MAX_DEGREE + 1;
         CHECK_STATUS(hb_crossings(&bad, 10.0, g_got, 2, &count), HB_INVALID_ARGUMENT);
     }
@@ -1139,17 +1162,18 @@ static void test_limits(void)
         CHECK_NEAR(g_got[15].tau, g_want[15].tau, 1e-11);
         CHECK(is_sentinel(&g_got[16]));
     }
-    /* every candidate above tau = 50 fails the residual test: still bounded */
+    /* the walk takes the roots tau_k = (theta + 2 pi k)/omega of a polished branch as they
+     * are (D depends on tau only through lambda tau): D is not evaluated again, so a model
+     * that broke that property above tau = 50 changes nothing */
     {
         test_params v = pa;
         const hb_model mv = model_of(&v);
-        const int n = exact_crossings(&pa, 50.0, g_want, MAX_EXPECTED);
+        const int n = exact_crossings(&pa, 1e3, g_want, MAX_EXPECTED);
         v.reject_above = 50.0;
         count = SENTINEL_INT;
-        CHECK_STATUS(hb_crossings(&mv, 1e9, g_got, MAX_EXPECTED, &count), HB_LIMIT_REACHED);
-        CHECK_INT(count, n);
         CHECK_STATUS(hb_crossings(&mv, 1e3, g_got, MAX_EXPECTED, &count), HB_OK);
         CHECK_INT(count, n);
+        CHECK_NEAR(g_got[n - 1].tau, g_want[n - 1].tau, 1e-11);
     }
     /* C never loses stability: with a huge tau_max the walk hits the limit */
     {

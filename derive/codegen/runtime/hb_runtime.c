@@ -45,6 +45,10 @@
 #define HB_COSINE_SLACK 1e-6
 /* branches closer than this (relative in omega, absolute in theta) are one */
 #define HB_DUPLICATE 1e-9
+/* a candidate (omega, tau) is polished only if |D| <= HB_CANDIDATE times the change of D
+ * that a relative error of 1 in omega and tau would make (|D_omega| omega + |D_tau| tau): a
+ * candidate within about 1e-5 of a root; the others are roots of the elimination only */
+#define HB_CANDIDATE 1e-5
 /* a critical point c of the frequency polynomial p with |p(c)| <= HB_TOUCH sum |p_i c^i| is a
  * candidate root too: a double root (p a perfect square, as with no foot-pressure feedback)
  * has no sign change, and rounding decides whether it shows as two close roots or none */
@@ -72,7 +76,8 @@ static int sign_of(double v)
 static bool model_is_valid(const hb_model *m)
 {
     return (m != NULL) && (m->frequency_coefficients != NULL)
-           && (m->elimination_coefficients != NULL) && (m->on_axis != NULL)
+           && (m->elimination_coefficients != NULL) && (m->axis_polynomials != NULL)
+           && (m->on_axis != NULL)
            && (m->root_sensitivity != NULL) && (m->zero_delay != NULL)
            && (m->frequency_degree >= 2) && (m->frequency_degree <= 2 * HB_MAX_DEGREE)
            && ((m->frequency_degree % 2) == 0) && (m->elimination_degree >= 1)
@@ -294,9 +299,10 @@ static hb_status monotone_pieces(const double *c, int n, const double *pts, int 
  * interval (lo, hi), ascending.  The derivatives c', c'', ... are formed top-down; then,
  * bottom-up, the roots of the derivative of degree k - 1 (degree 1 and 2 solved directly)
  * split (lo, hi) into the monotone pieces of the derivative of degree k.  roots (room for
- * n) and *count are written on HB_OK. */
+ * n) and *count are written on HB_OK; so are, if crit is not NULL, the roots of c' in
+ * (lo, hi) into crit (room for n - 1) and *ncrit (the critical points of c). */
 static hb_status real_roots_in(const double *c, int n, double lo, double hi, double *roots,
-                               int *count)
+                               int *count, double *crit, int *ncrit)
 {
     /* level[k][0 .. k]: the derivative of order n - k, of degree k */
     double level[HB_MAX_DEGREE + 1][HB_MAX_DEGREE + 1];
@@ -306,6 +312,7 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
     int i;
     int k;
     int nfound;
+    int nprev = 0;
     for (i = 0; i <= n; ++i) {
         level[n][i] = c[i];
     }
@@ -319,12 +326,17 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
     } else {
         nfound = quadratic_roots(level[2], lo, hi, found);
     }
+    if (n == 2) { /* the critical point of a quadratic */
+        const double d[2] = {2.0 * c[0], c[1]};
+        nprev = linear_root(d, lo, hi, pts);
+    }
     for (k = 3; (k <= n) && (status == HB_OK); ++k) {
         pts[0] = lo;
         for (i = 0; i < nfound; ++i) {
             pts[i + 1] = found[i];
         }
         pts[nfound + 1] = hi;
+        nprev = nfound;
         status = monotone_pieces(level[k], k, pts, nfound, found, &nfound);
     }
     if (status == HB_OK) {
@@ -332,6 +344,12 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
             roots[i] = found[i];
         }
         *count = nfound;
+        if (crit != NULL) { /* pts[1 .. nprev] (pts[0] for n == 2): the roots of c' */
+            for (i = 0; i < nprev; ++i) {
+                crit[i] = (n == 2) ? pts[i] : pts[i + 1];
+            }
+            *ncrit = nprev;
+        }
     }
     return status;
 }
@@ -357,7 +375,7 @@ hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *ro
         }
     }
     if (status == HB_OK) {
-        status = real_roots_in(c, n, lo, hi, found, &nfound);
+        status = real_roots_in(c, n, lo, hi, found, &nfound, NULL, NULL);
     }
     if (status == HB_OK) {
         for (i = 0; i < nfound; ++i) {
@@ -385,28 +403,18 @@ static void scale_argument(double *c, int n, double bound)
 }
 
 /* Add to the ascending roots u[0 .. *n - 1] of the degree-deg polynomial c (in (0,
- * HB_ROOT_MARGIN), deg >= 2) its critical points there at which it nearly vanishes without a
- * root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in all (a
- * double root found this way has no simple root next to it).  The candidates are verified on
- * D itself by the callers. */
-static hb_status touching_roots(const double *c, int deg, double *u, int *n)
+ * HB_ROOT_MARGIN)) its critical points crit[0 .. ncrit - 1] there at which it nearly vanishes
+ * without a root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in
+ * all (a double root found this way has no simple root next to it).  The candidates are
+ * verified on D itself by the callers. */
+static void touching_roots(const double *c, int deg, const double *crit, int ncrit, double *u,
+                           int *n)
 {
-    double d[HB_MAX_DEGREE];
-    double crit[HB_MAX_DEGREE];
     double merged[HB_MAX_DEGREE];
-    hb_status status;
     int i;
     int j;
     int k = 0;
     int m = 0;
-    int ncrit = 0;
-    for (i = 0; i < deg; ++i) {
-        d[i] = (double)(deg - i) * c[i];
-    }
-    status = real_roots_in(d, deg - 1, 0.0, HB_ROOT_MARGIN, crit, &ncrit);
-    if (status != HB_OK) {
-        return status;
-    }
     for (j = 0; j < ncrit; ++j) {
         const double x = crit[j];
         double size = 0.0;
@@ -440,7 +448,6 @@ static hb_status touching_roots(const double *c, int deg, double *u, int *n)
         }
         *n += m;
     }
-    return HB_OK;
 }
 
 /* The positive roots omega of the model (valid) into omega[0 .. *count - 1] (room for
@@ -485,7 +492,25 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     }
     /* Fujiwara's bound on the moduli of the roots */
     for (i = 1; i <= deg; ++i) {
-        const double r = pow(fabs(s[i]) / ((i == deg) ? 2.0 : 1.0), 1.0 / (double)i);
+        const double v = fabs(s[i]) / ((i == deg) ? 2.0 : 1.0);
+        double r;
+        switch (i) {
+        case 1:
+            r = v;
+            break;
+        case 2:
+            r = sqrt(v);
+            break;
+        case 3:
+            r = cbrt(v);
+            break;
+        case 4:
+            r = sqrt(sqrt(v));
+            break;
+        default:
+            r = pow(v, 1.0 / (double)i);
+            break;
+        }
         bound = (r > bound) ? r : bound;
     }
     bound *= 2.0;
@@ -494,13 +519,13 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     }
     if ((deg > 0) && (bound > 0.0)) {
         scale_argument(s, deg, bound); /* every root has |u| <= 1, no overflow */
-        status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n);
-        if ((status == HB_OK) && (deg > 1)) {
-            status = touching_roots(s, deg, u, &n);
-        }
+        double crit[HB_MAX_DEGREE];
+        int ncrit = 0;
+        status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n, crit, &ncrit);
         if (status != HB_OK) {
             return status;
         }
+        touching_roots(s, deg, crit, ncrit, u, &n);
     }
     for (i = 0; i < n; ++i) {
         const double w = sqrt(u[i] * bound);
@@ -586,8 +611,10 @@ hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count)
 
 /* Newton on Re, Im of D(i omega; tau) = 0 in the unknowns (omega, tau), with the exact
  * Jacobian of on_axis.  Only small corrections are accepted, and only while |D| decreases;
- * an on_axis failure ends the polish (the caller's residual test then decides). */
-static void polish_crossing(const hb_model *m, double *omega, double *tau)
+ * an on_axis failure ends the polish.  Returns |D| at the last point evaluated, an upper
+ * bound of |D| at the point returned (a last Newton step below 1e-8 relative is taken
+ * without evaluating D again: it only lowers |D|); -1 if D could not be evaluated. */
+static double polish_crossing(const hb_model *m, double *omega, double *tau)
 {
     hb_on_axis ch;
     hb_on_axis cn;
@@ -597,7 +624,7 @@ static void polish_crossing(const hb_model *m, double *omega, double *tau)
     int it;
     bool done = false;
     if (m->on_axis(m->params, w, t, &ch) != HB_OK) {
-        return;
+        return -1.0;
     }
     best = hypot(ch.value_re, ch.value_im);
     for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > 0.0) && !done; ++it) {
@@ -638,17 +665,37 @@ static void polish_crossing(const hb_model *m, double *omega, double *tau)
     }
     *omega = w;
     *tau = t;
+    return best;
 }
 
-/* Polish (omega, tau) and say whether it is a root of D (|D| small). */
-static bool polished_root(const hb_model *m, double *omega, double *tau)
+/* Is (omega, tau) near a root of D, before any polish (see HB_CANDIDATE)? */
+static bool near_root(const hb_model *m, double omega, double tau)
 {
     hb_on_axis ch;
-    polish_crossing(m, omega, tau);
-    if (m->on_axis(m->params, *omega, *tau, &ch) != HB_OK) {
+    double change;
+    if (m->on_axis(m->params, omega, tau, &ch) != HB_OK) {
         return false;
     }
-    return hypot(ch.value_re, ch.value_im) <= HB_RESIDUAL * (1.0 + *omega * *omega);
+    change = hypot(ch.d_omega_re, ch.d_omega_im) * omega + hypot(ch.d_tau_re, ch.d_tau_im) * tau;
+    return hypot(ch.value_re, ch.value_im)
+           <= HB_CANDIDATE * change + HB_RESIDUAL * (1.0 + omega * omega);
+}
+
+/* Polish (omega, tau) and say whether it is a root of D (|D| small): by the polish's own
+ * bound, else by D at the polished point. */
+static bool polished_root(const hb_model *m, double *omega, double *tau)
+{
+    const double residual = polish_crossing(m, omega, tau);
+    const double limit = HB_RESIDUAL * (1.0 + *omega * *omega);
+    hb_on_axis ch;
+    if (residual < 0.0) {
+        return false;
+    }
+    if (residual <= limit) {
+        return true;
+    }
+    return (m->on_axis(m->params, *omega, *tau, &ch) == HB_OK)
+           && (hypot(ch.value_re, ch.value_im) <= limit);
 }
 
 /* One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next branch k. */
@@ -664,20 +711,37 @@ static double branch_tau(const branch_state *b, int k)
     return (b->theta + HB_TWO_PI * (double)k) / b->omega;
 }
 
-/* Up to two phases of one root x of E1 at the frequency omega (both signs of sin, one if it
- * vanishes), each kept if D vanishes at its first branch after polishing and it is no
- * duplicate of b[0 .. *nb - 1]; appended to b (room for HB_MAX_BRANCHES). */
+/* The phase of one root x of E1 at the frequency omega: y = sin(omega tau) = -R0/R1 (or
+ * -I0/I1, the larger denominator), kept if x^2 + y^2 = 1; where R1 = I1 = 0 (D does not
+ * depend on y there) both signs of y = +-sqrt(1 - x^2) are tried, each only if D nearly
+ * vanishes (HB_CANDIDATE).  A phase is kept if D vanishes at its first branch after
+ * polishing and it is no duplicate of b[0 .. *nb - 1]; appended to b (room for
+ * HB_MAX_BRANCHES). */
 static void add_phases(const hb_model *m, double omega, double x, branch_state *b, int *nb)
 {
     const double xc = (x > 1.0) ? 1.0 : ((x < -1.0) ? -1.0 : x);
-    const double y = sqrt(1.0 - xc * xc);
-    const int signs = (y > 0.0) ? 2 : 1;
+    double parts[4];
+    double ys[2];
+    int signs = 1;
     int sgn;
-    if (fabs(x) > 1.0 + HB_COSINE_SLACK) {
+    if ((fabs(x) > 1.0 + HB_COSINE_SLACK)
+        || (m->axis_polynomials(m->params, omega, xc, parts) != HB_OK)) {
         return;
     }
+    if (fabs(parts[1]) >= fabs(parts[3]) && (fabs(parts[1]) > 0.0)) {
+        ys[0] = -parts[0] / parts[1];
+    } else if (fabs(parts[3]) > 0.0) {
+        ys[0] = -parts[2] / parts[3];
+    } else {
+        ys[0] = sqrt(1.0 - xc * xc);
+        ys[1] = -ys[0];
+        signs = (ys[0] > 0.0) ? 2 : 1;
+    }
+    if (!isfinite(ys[0]) || !(fabs(xc * xc + ys[0] * ys[0] - 1.0) <= HB_COSINE_SLACK)) {
+        return; /* a root of the elimination only: no phase on the unit circle */
+    }
     for (sgn = 0; sgn < signs; ++sgn) {
-        double theta = atan2((sgn != 0) ? -y : y, xc);
+        double theta = atan2(ys[sgn], xc);
         double wp = omega;
         double tp;
         int q;
@@ -688,12 +752,15 @@ static void add_phases(const hb_model *m, double omega, double x, branch_state *
         }
         k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
         tp = (theta + HB_TWO_PI * (double)k) / wp;
-        if (!polished_root(m, &wp, &tp)) {
+        if (((signs == 2) && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp)) {
             continue; /* a root of the elimination only, not of D */
         }
         theta = wp * tp - HB_TWO_PI * (double)k;
         if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
             continue; /* the polish moved to another branch: found from there */
+        }
+        if (!(theta > 0.0)) {
+            k = 1; /* theta = 0: the branch's first root at a positive delay is k = 1 */
         }
         for (q = 0; q < *nb; ++q) {
             if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)
@@ -756,7 +823,8 @@ static hb_status branches(const hb_model *m, branch_state *b, int *nb)
         for (j = first; j <= degree; ++j) {
             e[j] /= big;
         }
-        status = real_roots_in(&e[first], deg, -HB_ROOT_MARGIN, HB_ROOT_MARGIN, x, &nx);
+        status = real_roots_in(&e[first], deg, -HB_ROOT_MARGIN, HB_ROOT_MARGIN, x, &nx, NULL,
+                               NULL);
         for (j = 0; (j < nx) && (status == HB_OK); ++j) {
             add_phases(m, w[i], x[j], b, &found);
         }
@@ -828,12 +896,11 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
             *count = total;
             return HB_LIMIT_REACHED;
         }
+        /* the branch is polished: D depends on tau only through lambda tau, so every
+         * tau_k = (theta + 2 pi k)/omega of it is a root as exactly as its first */
         w = b[best].omega;
         x.branch = b[best].k;
         b[best].k += 1;
-        if (!polished_root(m, &w, &tau) || !(tau <= tau_max)) {
-            continue; /* counted against HB_MAX_CROSSINGS all the same */
-        }
         status = sensitivity(m, w, tau, &re);
         if (status != HB_OK) {
             return status;

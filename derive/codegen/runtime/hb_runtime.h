@@ -114,6 +114,10 @@ typedef struct hb_model {
     /** Writes e[0..E], e[i] the coefficient of x^(E - i) of E1(x; omega); at a crossing
      *  x = cos(omega tau) is a real root of E1 in [-1, 1]. */
     hb_status (*elimination_coefficients)(const void *params, double omega, double *e);
+    /** Writes parts[0..3] = R0, R1, I0, I1 at (omega, x): D(i omega) = R0 + y R1 +
+     *  i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau), so that at a crossing
+     *  y = -R0/R1 = -I0/I1 (the phase of a root x of E1 = R0 I1 - I0 R1). */
+    hb_status (*axis_polynomials)(const void *params, double omega, double x, double *parts);
     /** D(i omega; tau) with its derivatives (omega > 0, tau > 0). */
     hb_status (*on_axis)(const void *params, double omega, double tau, hb_on_axis *out);
     /** d lambda/d tau at a simple root lambda = lambda_re + i lambda_im of D at delay
