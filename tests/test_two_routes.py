@@ -15,7 +15,7 @@ from derive.paper.expressions import evaluate
 def test_two_routes_agree_at_200_random_points():
     r = two_route_agreement(200)
     assert r.points == 200
-    # measured (docs/audit.md): gamma 1.1e-14, Delta 2.1e-15
+    # measured: gamma 7.0e-15, Delta 1.7e-15 (docs/audit.md buckets them: < 1e-13)
     assert r.max_rel_gamma <= 1e-13, r
     assert r.max_rel_delta <= 2e-14, r
 
