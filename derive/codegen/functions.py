@@ -504,8 +504,8 @@ def specs(desc: ModelDescription) -> ModelSpecs:
 
 
 def solver_structs(prefix: str) -> tuple[tuple[str, str, tuple[tuple[str, str, str], ...]], ...]:
-    """The struct of the Hopf point: the first loss of stability and gamma, Delta (both
-    routes)."""
+    """The struct of the Hopf point: the first loss of stability and gamma, Delta of the
+    multiple-scales route (the direct route is hopf_coefficients_direct, a separate call)."""
     return ((f"{prefix}_hopf_result", "The first loss of stability and its Hopf coefficients.", (
         ("double", "tau_c", "critical delay tau_c (s)"),
         ("double", "omega_c", "critical frequency omega_c (rad/s)"),
@@ -513,10 +513,6 @@ def solver_structs(prefix: str) -> tuple[tuple[str, str, tuple[tuple[str, str, s
         ("double", "im_gamma", "Im gamma (multiple scales)"),
         ("double", "re_delta", "Re Delta (multiple scales, scaled time)"),
         ("double", "im_delta", "Im Delta (multiple scales)"),
-        ("double", "re_gamma_direct", "Re gamma (direct route)"),
-        ("double", "im_gamma_direct", "Im gamma (direct route)"),
-        ("double", "re_delta_direct", "Re Delta (direct route)"),
-        ("double", "im_delta_direct", "Im Delta (direct route)"),
         ("int", "supercritical", "1 if Re Delta < 0 (supercritical), else 0"),
         ("int", "branch", "k of the critical crossing: tau = (theta + 2 k pi)/omega"),
         ("int", "unstable_roots_at_zero_delay", "roots of D with Re > 0 just above tau = 0"))),)

@@ -2014,7 +2014,7 @@ hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
     delays_1_3_3_hopf_result *out)
 {
     hb_crossing x;
-    delays_1_3_3_hopf h, hd;
+    delays_1_3_3_hopf h;
     hb_status status;
     int n0;
     if (p == NULL || out == NULL) {
@@ -2023,9 +2023,6 @@ hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
     status = delays_1_3_3_critical_delay(p, tau_max, &x);
     if (status == HB_OK) {
         status = delays_1_3_3_hopf_coefficients(p, x.omega, x.tau, &h);
-    }
-    if (status == HB_OK) {
-        status = delays_1_3_3_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
     }
     if (status == HB_OK) {
         status = delays_1_3_3_unstable_roots_at_zero_delay(p, &n0);
@@ -2039,10 +2036,6 @@ hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->re_gamma_direct = hd.re_gamma;
-    out->im_gamma_direct = hd.im_gamma;
-    out->re_delta_direct = hd.re_delta;
-    out->im_delta_direct = hd.im_delta;
     out->supercritical = h.re_delta < 0.0;
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;

@@ -118,10 +118,6 @@ typedef struct delays_1_3_3_hopf_result {
     double im_gamma; /**< Im gamma (multiple scales) */
     double re_delta; /**< Re Delta (multiple scales, scaled time) */
     double im_delta; /**< Im Delta (multiple scales) */
-    double re_gamma_direct; /**< Re gamma (direct route) */
-    double im_gamma_direct; /**< Im gamma (direct route) */
-    double re_delta_direct; /**< Re Delta (direct route) */
-    double im_delta_direct; /**< Im Delta (direct route) */
     int supercritical; /**< 1 if Re Delta < 0 (supercritical), else 0 */
     int branch; /**< k of the critical crossing: tau = (theta + 2 k pi)/omega */
     int unstable_roots_at_zero_delay; /**< roots of D with Re > 0 just above tau = 0 */
@@ -639,7 +635,8 @@ hb_status delays_1_3_3_critical_delay(const delays_1_3_3_params *p, double tau_m
     hb_crossing *critical);
 
 /**
- * @brief tau_c, omega_c and gamma, Delta (both routes) at the first loss of stability.
+ * @brief tau_c, omega_c and gamma, Delta (multiple scales) at the first loss of stability; the
+ * direct route is delays_1_3_3_hopf_coefficients_direct(omega_c, tau_c).
  * @return HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
  */
 hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,

@@ -2043,7 +2043,7 @@ hb_status delays_2_3_3_hopf_point(const delays_2_3_3_params *p, double tau_max,
     delays_2_3_3_hopf_result *out)
 {
     hb_crossing x;
-    delays_2_3_3_hopf h, hd;
+    delays_2_3_3_hopf h;
     hb_status status;
     int n0;
     if (p == NULL || out == NULL) {
@@ -2052,9 +2052,6 @@ hb_status delays_2_3_3_hopf_point(const delays_2_3_3_params *p, double tau_max,
     status = delays_2_3_3_critical_delay(p, tau_max, &x);
     if (status == HB_OK) {
         status = delays_2_3_3_hopf_coefficients(p, x.omega, x.tau, &h);
-    }
-    if (status == HB_OK) {
-        status = delays_2_3_3_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
     }
     if (status == HB_OK) {
         status = delays_2_3_3_unstable_roots_at_zero_delay(p, &n0);
@@ -2068,10 +2065,6 @@ hb_status delays_2_3_3_hopf_point(const delays_2_3_3_params *p, double tau_max,
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->re_gamma_direct = hd.re_gamma;
-    out->im_gamma_direct = hd.im_gamma;
-    out->re_delta_direct = hd.re_delta;
-    out->im_delta_direct = hd.im_delta;
     out->supercritical = h.re_delta < 0.0;
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;

@@ -1873,7 +1873,7 @@ hb_status paper_hopf_point(const paper_params *p, double tau_max,
     paper_hopf_result *out)
 {
     hb_crossing x;
-    paper_hopf h, hd;
+    paper_hopf h;
     hb_status status;
     int n0;
     if (p == NULL || out == NULL) {
@@ -1882,9 +1882,6 @@ hb_status paper_hopf_point(const paper_params *p, double tau_max,
     status = paper_critical_delay(p, tau_max, &x);
     if (status == HB_OK) {
         status = paper_hopf_coefficients(p, x.omega, x.tau, &h);
-    }
-    if (status == HB_OK) {
-        status = paper_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
     }
     if (status == HB_OK) {
         status = paper_unstable_roots_at_zero_delay(p, &n0);
@@ -1898,10 +1895,6 @@ hb_status paper_hopf_point(const paper_params *p, double tau_max,
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->re_gamma_direct = hd.re_gamma;
-    out->im_gamma_direct = hd.im_gamma;
-    out->re_delta_direct = hd.re_delta;
-    out->im_delta_direct = hd.im_delta;
     out->supercritical = h.re_delta < 0.0;
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;

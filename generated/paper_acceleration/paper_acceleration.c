@@ -2291,7 +2291,7 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
     paper_acceleration_hopf_result *out)
 {
     hb_crossing x;
-    paper_acceleration_hopf h, hd;
+    paper_acceleration_hopf h;
     hb_status status;
     int n0;
     if (p == NULL || out == NULL) {
@@ -2300,9 +2300,6 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
     status = paper_acceleration_critical_delay(p, tau_max, &x);
     if (status == HB_OK) {
         status = paper_acceleration_hopf_coefficients(p, x.omega, x.tau, &h);
-    }
-    if (status == HB_OK) {
-        status = paper_acceleration_hopf_coefficients_direct(p, x.omega, x.tau, &hd);
     }
     if (status == HB_OK) {
         status = paper_acceleration_unstable_roots_at_zero_delay(p, &n0);
@@ -2316,10 +2313,6 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->re_gamma_direct = hd.re_gamma;
-    out->im_gamma_direct = hd.im_gamma;
-    out->re_delta_direct = hd.re_delta;
-    out->im_delta_direct = hd.im_delta;
     out->supercritical = h.re_delta < 0.0;
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;

@@ -981,11 +981,10 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
         breach(in, F_HOPF_POINT, "status differs from that of critical_delay", st_hopf);
     }
     if (st_hopf == HB_OK) {
-        const double h[10] = {hr.tau_c, hr.omega_c, hr.re_gamma, hr.im_gamma, hr.re_delta,
-                              hr.im_delta, hr.re_gamma_direct, hr.im_gamma_direct,
-                              hr.re_delta_direct, hr.im_delta_direct};
-        FN(hopf) hc, hd;
-        if (!all_finite(h, 10)) {
+        const double h[6] = {hr.tau_c, hr.omega_c, hr.re_gamma, hr.im_gamma, hr.re_delta,
+                             hr.im_delta};
+        FN(hopf) hc;
+        if (!all_finite(h, 6)) {
             breach(in, F_HOPF_POINT, "status OK with a non-finite output", st_hopf);
         }
         if (st_crit == HB_OK && !(hr.tau_c == crit.tau && hr.omega_c == crit.omega
@@ -1003,14 +1002,7 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
             breach(in, F_HOPF_POINT, "gamma, Delta differ from hopf_coefficients there",
                    st_hopf);
         }
-        if (FN(hopf_coefficients_direct)(p, hr.omega_c, hr.tau_c, &hd) != HB_OK
-            || hd.re_gamma != hr.re_gamma_direct || hd.im_gamma != hr.im_gamma_direct
-            || hd.re_delta != hr.re_delta_direct || hd.im_delta != hr.im_delta_direct) {
-            breach(in, F_HOPF_POINT, "the direct route differs from "
-                   "hopf_coefficients_direct there", st_hopf);
-        }
         ncalls[F_HOPF] += 1;
-        ncalls[F_HOPF_DIRECT] += 1;
     } else if (!untouched(&hr, sizeof hr)) {
         breach(in, F_HOPF_POINT, "output written although the status is not OK", st_hopf);
     }
