@@ -91,3 +91,43 @@ def test_names_stay_inside_the_cache_folder(tmp_path, monkeypatch):
     cache.cached("x/../../../evil", _build, cache.derivation_sources(), Quantity)
     written = [p for p in tmp_path.rglob("*") if p.is_file()]
     assert written and all(root / "derivation" in p.parents for p in written), written
+
+
+def test_rendered_code_follows_the_templates_and_the_runtime(tmp_path, monkeypatch):
+    """A user model's rendered C lives in the cache under a key of its description and of
+    everything the rendering reads: an edit of a template or of the runtime gives a new
+    folder, never the stale one."""
+    import pathlib
+
+    from derive.codegen import generate
+    from derive.codegen.render import TEMPLATE_DIR
+
+    monkeypatch.setenv("HOPF_BALANCE_CACHE", str(tmp_path))
+    desc = load("delays_1_1_1")
+    prefix = generate.c_prefix(desc)
+    rendered: list[int] = []
+
+    def files(_desc):  # stands in for the derivation and rendering, counts the renders
+        rendered.append(1)
+        return {f"{prefix}/{prefix}_casadi.py": f"# render {len(rendered)}\n"}
+
+    monkeypatch.setattr(generate, "model_files", files)
+    monkeypatch.setattr(generate, "runtime_files", dict)
+    first = generate.model_folder(desc)
+    assert generate.model_folder(desc) == first and len(rendered) == 1  # reused
+
+    real_read = pathlib.Path.read_bytes
+    for edited in (TEMPLATE_DIR / "model" / "MODEL.c.jinja",
+                   generate.RUNTIME_DIR / "hb_runtime.c"):
+        assert edited.is_file()
+
+        def read(path, _edited=edited):
+            data = real_read(path)
+            return data + b"/* edited */" if path == _edited else data
+
+        monkeypatch.setattr(pathlib.Path, "read_bytes", read)
+        again = generate.model_folder(desc)
+        monkeypatch.setattr(pathlib.Path, "read_bytes", real_read)
+        assert again != first and again.parent == first.parent, edited
+        assert (again / prefix / f"{prefix}_casadi.py").read_text().startswith("# render")
+    assert len(rendered) == 3

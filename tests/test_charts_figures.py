@@ -180,3 +180,31 @@ def test_malformed_toml(cli, tmp_path):
     cfg.write_text("kf = 'x'\n")
     code, _, err = cli("analyze", "--config", str(cfg))
     assert code == 2 and "must be a number" in err
+
+
+def test_progress_only_on_a_terminal(cli, tmp_path, monkeypatch):
+    """A sweep shows a rich progress bar on a terminal only: piped, stderr stays empty on
+    success (the README's promise)."""
+    import rich.progress
+
+    from derive import progress
+
+    shown: list[str] = []
+    real_track = rich.progress.track
+
+    def recording_track(items, description="", **kw):
+        shown.append(description)
+        return real_track(items, description=description, **kw)
+
+    monkeypatch.setattr(rich.progress, "track", recording_track)
+    args = ("chart", "kf-tau", "--points", "3", "--format", "json")
+    code, out, err = cli(*args, "--output", str(tmp_path / "piped.json"))
+    assert code == 0 and out == "" and shown == []
+    assert err.strip() == f"wrote {tmp_path / 'piped.json'}"
+
+    monkeypatch.setattr(progress.sys.stderr, "isatty", lambda: True, raising=False)
+    code, _, _ = cli(*args, "--output", str(tmp_path / "terminal.json"))
+    assert code == 0 and shown == ["sweeping kf"]
+    # with --json-like output on stdout (no --output) the bar stays off even on a terminal
+    code, out, _ = cli(*args)
+    assert code == 0 and json.loads(out)["kind"] == "kf-tau" and shown == ["sweeping kf"]

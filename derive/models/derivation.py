@@ -28,6 +28,7 @@ from typing import NamedTuple
 
 import numpy as np
 import sympy as sp
+import sympy.core.random as sympy_random
 
 from derive import symbols as S
 from derive.models import body as B
@@ -180,7 +181,16 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r)."""
     e1, e2 = elimination_polynomials(desc)
     res = sp.resultant(e1, e2, x_cos)
-    _, factors = sp.factor_list(res, S.omega)
+    # Wang's multivariate factorisation draws random evaluation points from SymPy's global
+    # generator, seeded from the OS: a rare unlucky draw took minutes instead of seconds
+    # (paper: once > 7 min against 0.6 s).  A fixed seed makes the time reproducible; the
+    # generator's state is restored for everyone else.
+    state = sympy_random.rng.getstate()
+    sympy_random.rng.seed(0)
+    try:
+        _, factors = sp.factor_list(res, S.omega)
+    finally:
+        sympy_random.rng.setstate(state)
     return tuple(sp.expand(f) for f, _ in factors if f.has(S.omega))
 
 
