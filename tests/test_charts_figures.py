@@ -3,6 +3,7 @@
 import hashlib
 import json
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -69,20 +70,32 @@ def _digests(folder: pathlib.Path) -> dict[str, str]:
     return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in sorted(folder.iterdir())}
 
 
-@pytest.mark.parametrize("number", ["2", "3", "4", "5"])
+def _drawn(path: pathlib.Path) -> bytes:
+    """The file's bytes; in an SVG the clip-path ids are numbered in order of appearance:
+    matplotlib hashes them from the clip box, whose last bits follow round-off in the data
+    (Figs. 6, 7 once changed in those ids only), while every drawn coordinate is compared."""
+    data = path.read_bytes()
+    if path.suffix != ".svg":
+        return data
+    ids: dict[bytes, bytes] = {}
+    return re.sub(rb'(?<=id=")p[0-9a-f]+|(?<=url\(#)p[0-9a-f]+',
+                  lambda m: ids.setdefault(m.group(0), b"clip%d" % len(ids)), data)
+
+
+@pytest.mark.parametrize("number", ["2", "3", "4", "5", "6", "7", "8"])
 def test_committed_figures_are_what_the_code_draws(number, tmp_path):
-    """Figs. 2-5 redrawn equal the committed docs/figures byte for byte (Figs. 6-8 need the
-    continuation of 18 branches: `make figures`)."""
+    """Every figure of the paper redrawn equals the committed docs/figures (PNG byte for byte,
+    SVG up to the numbering of its clip paths); Figs. 6-8 continue their branches (~40 s)."""
     import matplotlib.pyplot as plt
 
     with plt.rc_context(figures.RC):
         res = figures.ALL_FIGURES[number]()
         assert res.checks == []
         figures.save(res, tmp_path)
-    fresh = _digests(tmp_path)
+    fresh = sorted(tmp_path.iterdir())
     assert len(fresh) == 2
-    committed = {n: hashlib.sha256((DOCS / n).read_bytes()).hexdigest() for n in fresh}
-    assert fresh == committed, "docs/figures is stale: run `make figures`"
+    stale = [f.name for f in fresh if _drawn(f) != _drawn(DOCS / f.name)]
+    assert stale == [], f"docs/figures is stale ({stale}): run `make figures`"
 
 
 def test_models_figure_is_registered_and_reproducible(tmp_path):
