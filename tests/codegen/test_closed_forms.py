@@ -30,29 +30,29 @@ from codegen_helpers import (
 
 N_POINTS = 300
 #: largest error per function, C and CasADi (run ``pytest -s`` to print the measured maxima).
-#: Each tolerance is about 10x the maximum measured over every model and both backends
-#: (300 points, seeds below), which is noted after it.
+#: Each tolerance is 2-17x the maximum measured over every model and both backends (300
+#: points, seeds below; measured after the last change of the generated code), noted after it.
 TOLERANCE = {
     "derived_parameters": 4e-15,  # 3.8e-16
     "frequency_coefficients": 1e-12,  # 1.0e-13
     "elimination_coefficients": 3e-13,  # 3.1e-14
-    "axis_polynomials": 1e-13,  # measured below
-    "characteristic_function": 7e-13,  # 7.3e-14
-    "characteristic_on_axis": 6e-13,  # 6.4e-14
-    "root_sensitivity": 9e-13,  # 8.9e-14
+    "axis_polynomials": 1e-13,  # 3.3e-14
+    "characteristic_function": 7e-13,  # 1.3e-13
+    "characteristic_on_axis": 6e-13,  # 1.5e-13
+    "root_sensitivity": 9e-13,  # 1.4e-13
     "zero_delay_polynomial": 1e-15,  # 0 (the same few operations)
     "static_boundary": 3e-13,  # 3.1e-14
-    "d_subdivision": 2e-13,  # 2.0e-14
-    "hopf_coefficients": 2e-12,  # 2.2e-13
-    "hopf_coefficients_direct": 2e-12,  # 1.9e-13
+    "d_subdivision": 2e-13,  # 8.7e-14
+    "hopf_coefficients": 2e-12,  # 2.4e-13
+    "hopf_coefficients_direct": 2e-12,  # 1.3e-13
     "steady_amplitude": 1e-15,  # 0
-    "control_torque": 4e-15,  # 3.4e-16
+    "control_torque": 4e-15,  # 2.4e-16
     "foot_moment": 1e-15,  # 0
     "plant_acceleration": 1e-15,  # 0
-    "rhs": 1e-13,  # 1.1e-14
-    "rhs_jacobian": 4e-12,  # 4.2e-13
-    "scaled_rhs": 1.5e-13,  # 1.3e-14
-    "scaled_rhs_jacobian": 5e-12,  # 4.6e-13
+    "rhs": 1e-13,  # 4.2e-15
+    "rhs_jacobian": 4e-12,  # 3.7e-13
+    "scaled_rhs": 1.5e-13,  # 3.9e-14
+    "scaled_rhs_jacobian": 5e-12,  # 4.3e-13
 }
 #: plausible ranges of the scalar arguments, by name (then by kind: x_n, phi_n, v_n, ...)
 ARGUMENT_RANGES = {
