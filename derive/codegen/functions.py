@@ -249,6 +249,20 @@ class ModelSpecs:
                           for i, c in enumerate(coeffs)),
             output_array="coefficients", source=self._doc("elimination_coefficient_0"))
 
+    def delay_polynomial(self) -> FunctionSpec:
+        deg = int(self._q("delay_degree"))
+        outs = _lowered([(f"a_{n}", self._q(f"delay_coefficient_{n}"),
+                          f"a_{n}, the coefficient of z^{n}") for n in range(deg + 1)])
+        return FunctionSpec(
+            name=self._name("delay_coefficients"), equation="analogue of (8) on the axis",
+            brief=f"D(i omega) = sum_n a_n(omega) z^n, z = e^{{-i omega tau}} (degree {deg}): "
+                  "the coefficients a_n at omega.",
+            details="coefficients[2 n] = Re a_n, coefficients[2 n + 1] = Im a_n; at a crossing\n"
+                    "z = e^{-i omega tau} is a root on the unit circle.",
+            arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),),
+            stages=(self._grouped_stage(),), outputs=outs,
+            output_array="coefficients", source=self._doc("delay_coefficient_0"))
+
     def axis_polynomials(self) -> FunctionSpec:
         return FunctionSpec(
             name=self._name("axis_polynomials"), equation="analogue of (10), (11)",
@@ -485,7 +499,8 @@ class ModelSpecs:
         optional = (self.static_boundary(), self.d_subdivision())
         rhs, srhs = self.rhs(), self.scaled_rhs()
         return (self.derived_parameters(), self.frequency_polynomial(),
-                self.elimination_polynomial(), self.axis_polynomials(), self.characteristic(),
+                self.elimination_polynomial(), self.delay_polynomial(), self.axis_polynomials(),
+                self.characteristic(),
                 self.on_axis(),
                 self.root_sensitivity(), self.zero_delay(),
                 *(f for f in optional if f is not None),
@@ -545,6 +560,7 @@ def c_context(desc: ModelDescription) -> dict:
                 for n, d, fl in solver_structs(prefix)]
     freq_deg = len(sp_.frequency_coefficients()) - 1
     e_deg = int(sp_._q("elimination_degree"))
+    delay_deg = int(sp_._q("delay_degree"))
     functions = [c_function_data(s, parameter_fields=fields) for s in fns]
     by_name = {f["name"]: f for f in functions}
     return {
@@ -563,7 +579,8 @@ def c_context(desc: ModelDescription) -> dict:
         "frequency_degree": freq_deg,
         "s_degree": freq_deg // 2,
         "elimination_degree": e_deg,
-        "max_degree": max(freq_deg // 2, e_deg, 2),
+        "delay_degree": delay_deg,
+        "max_degree": max(freq_deg // 2, e_deg, delay_deg, 2),
         "max_branches": freq_deg // 2 * e_deg * 2,
         "states": [a["name"] for a in by_name[f"{prefix}_scaled_rhs"]["arguments"][:-1]],
         "rhs_inputs": [a["name"] for a in by_name[f"{prefix}_rhs"]["arguments"]],

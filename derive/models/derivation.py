@@ -147,24 +147,39 @@ def d_subdivision_curves(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr] | No
     return sp.simplify(sol[S.P]), sp.simplify(sol[S.D])
 
 
+#: sigma(i omega) of each signal, and its gain (the foot enters only through F_r)
+_AXIS_SIGNAL = {"position": (sp.Integer(1), S.P), "velocity": (sp.I * S.omega, S.D),
+                "acceleration": (-S.omega**2, A_gain), "foot": (sp.Integer(1), S.F_r)}
+
+
+@cache
+def delay_polynomial(desc: ModelDescription) -> tuple[sp.Expr, ...]:
+    """(a_0, ..., a_N): D(i omega) = sum_n a_n(omega) z^n with z = e^{-i omega tau} and N the
+    largest delay multiple; a_0 = -omega^2 - c_ab, a_n the sum of g sigma(i omega) over the
+    channels delayed by n tau (complex polynomials in omega, in c_ab and F_r).  At a crossing
+    z is a root of this polynomial on the unit circle."""
+    a = [sp.Integer(0)] * (max(c.delay for c in desc.channels) + 1)
+    a[0] = -S.omega**2 - a_plus_b
+    for c in desc.channels:
+        sigma, gain = _AXIS_SIGNAL[c.signal]
+        a[c.delay] += gain * sigma
+    return tuple(sp.expand(e) for e in a)
+
+
 @cache
 def imaginary_axis_polynomials(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     """(R0, R1, I0, I1): D(i omega) = R0 + y R1 + i (I0 + y I1), polynomials in x and omega,
-    written with c_ab = a + b and F_r = F k_f r_0 (the foot gain enters only through F_r)."""
-    w = S.omega
-    r0 = -w**2 - a_plus_b
-    r1 = i0 = i1 = sp.Integer(0)
-    sig = {"position": (1, 0), "velocity": (0, w), "acceleration": (-w**2, 0), "foot": (1, 0)}
-    gain = {"position": S.P, "velocity": S.D, "acceleration": A_gain, "foot": S.F_r}
-    for c in desc.channels:
-        sre, sim = sig[c.signal]
-        tn = sp.chebyshevt(c.delay, x_cos)
-        un = sp.chebyshevu(c.delay - 1, x_cos)
-        g = gain[c.signal]  # g (sre + i sim)(T_n - i y U_{n-1})
-        r0 += g * sre * tn
-        i0 += g * sim * tn
-        r1 += g * sim * un
-        i1 += -g * sre * un
+    written with c_ab = a + b and F_r = F k_f r_0 (the foot gain enters only through F_r):
+    from :func:`delay_polynomial` with z^n = e^{-i n omega tau} = T_n(x) - i y U_{n-1}(x)."""
+    r0 = r1 = i0 = i1 = sp.Integer(0)
+    for n, a in enumerate(delay_polynomial(desc)):
+        are, aim = a.as_real_imag()  # a (T_n - i y U_{n-1})
+        tn = sp.chebyshevt(n, x_cos)
+        un = sp.chebyshevu(n - 1, x_cos) if n > 0 else sp.Integer(0)
+        r0 += are * tn
+        i0 += aim * tn
+        r1 += aim * un
+        i1 += -are * un
     return tuple(sp.expand(e) for e in (r0, r1, i0, i1))
 
 
@@ -417,6 +432,11 @@ def quantities(desc: ModelDescription) -> dict[str, Quantity]:
         **{f"elimination_coefficient_{i}": Quantity(c, (S.omega, *grouped), "elimination",
                                                     f"coefficient {i} of E1 in x")
            for i, c in enumerate(e1.all_coeffs())},
+        "delay_degree": Quantity(sp.Integer(len(delay_polynomial(desc)) - 1), (),
+                                 "(8)-like", "largest delay multiple N"),
+        **{f"delay_coefficient_{n}": Quantity(a, (S.omega, *grouped), "(8)-like",
+                                              f"a_{n} of D(i omega) = sum a_n z^n")
+           for n, a in enumerate(delay_polynomial(desc))},
         **{f"axis_{n}": Quantity(e, (x_cos, S.omega, *grouped), "(10), (11)-like",
                                  f"{n} of D(i omega) = R0 + y R1 + i (I0 + y I1)")
            for n, e in zip(("R0", "R1", "I0", "I1"), imaginary_axis_polynomials(desc),

@@ -186,6 +186,20 @@ FUNCTIONS = {
             "e_1",
         ),
     ),
+    "delays_1_1_1_delay_coefficients": (
+        True,
+        (
+            "omega",
+        ),
+        None,
+        "coefficients",
+        (
+            "a_0_re",
+            "a_0_im",
+            "a_1_re",
+            "a_1_im",
+        ),
+    ),
     "delays_1_1_1_axis_polynomials": (
         True,
         (

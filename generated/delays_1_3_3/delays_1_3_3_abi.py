@@ -202,6 +202,24 @@ FUNCTIONS = {
             "e_5",
         ),
     ),
+    "delays_1_3_3_delay_coefficients": (
+        True,
+        (
+            "omega",
+        ),
+        None,
+        "coefficients",
+        (
+            "a_0_re",
+            "a_0_im",
+            "a_1_re",
+            "a_1_im",
+            "a_2_re",
+            "a_2_im",
+            "a_3_re",
+            "a_3_im",
+        ),
+    ),
     "delays_1_3_3_axis_polynomials": (
         True,
         (

@@ -195,6 +195,49 @@ def elimination_coefficients() -> ca.Function:
     )
 
 
+def delay_coefficients() -> ca.Function:
+    """D(i omega) = sum_n a_n(omega) z^n, z = e^{-i omega tau} (degree 3): the coefficients a_n at omega.
+
+    Equation: analogue of (8) on the axis.
+    coefficients[2 n] = Re a_n, coefficients[2 n + 1] = Im a_n; at a crossing
+    z = e^{-i omega tau} is a root on the unit circle.
+
+    Inputs: p, A, omega.  Outputs: a_0_re, a_0_im, a_1_re, a_1_im, a_2_re, a_2_im, a_3_re, a_3_im.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega = ca.SX.sym("omega")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # derived parameters c_ab = a + b and F_r (after (7), (23)): 2 intermediate terms
+    t0_0 = 1/J_A
+    t0_1 = 1/(k_f + k_t)
+    c_ab = k_t**2*t0_0*t0_1 + t0_0*(-k_t + l*mg)
+    F_r = F*k_f*k_t*t0_1
+    # output terms: 0 intermediate terms
+    r_a_0_re = -c_ab - omega**2
+    r_a_0_im = 0
+    r_a_1_re = 0
+    r_a_1_im = 0
+    r_a_2_re = F_r
+    r_a_2_im = 0
+    r_a_3_re = P
+    r_a_3_im = D*omega
+    return ca.Function(
+        "delay_coefficients",
+        [p, A, omega],
+        [r_a_0_re, r_a_0_im, r_a_1_re, r_a_1_im, r_a_2_re, r_a_2_im, r_a_3_re, r_a_3_im],
+        ["p", "A", "omega"],
+        ["a_0_re", "a_0_im", "a_1_re", "a_1_im", "a_2_re", "a_2_im", "a_3_re", "a_3_im"],
+    )
+
+
 def axis_polynomials() -> ca.Function:
     """D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau): the polynomials
     R0, R1, I0, I1 at (omega, x).
@@ -1478,6 +1521,7 @@ BUILDERS = {
     "derived_parameters": derived_parameters,
     "frequency_coefficients": frequency_coefficients,
     "elimination_coefficients": elimination_coefficients,
+    "delay_coefficients": delay_coefficients,
     "axis_polynomials": axis_polynomials,
     "characteristic_function": characteristic_function,
     "characteristic_on_axis": characteristic_on_axis,

@@ -229,6 +229,66 @@ hb_status paper_elimination_coefficients(
     return paper_elimination_coefficients_body(p, omega, coefficients);
 }
 
+/* paper_delay_coefficients without its checks */
+static hb_status paper_delay_coefficients_body(
+    const paper_params *p,
+    double omega,
+    double coefficients[6])
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+
+    /* derived parameters c_ab = a + b and F_r (after (7), (23)): 2 intermediate terms */
+    const double t0_0 = (1.0/J_A);
+    const double t0_1 = (1.0/(k_f + k_t));
+    const double c_ab = (k_t*k_t)*t0_0*t0_1 + t0_0*(-k_t + l*mg);
+    const double F_r = F*k_f*k_t*t0_1;
+
+    /* output terms: 0 intermediate terms */
+    const double r_a_0_re = -c_ab - (omega*omega);
+    const double r_a_0_im = 0.0;
+    const double r_a_1_re = F_r;
+    const double r_a_1_im = 0.0;
+    const double r_a_2_re = P;
+    const double r_a_2_im = D*omega;
+    if (!(isfinite(r_a_0_re) && isfinite(r_a_0_im) && isfinite(r_a_1_re) && isfinite(r_a_1_im)
+          && isfinite(r_a_2_re) && isfinite(r_a_2_im))) {
+        return HB_NONFINITE;
+    }
+    coefficients[0] = r_a_0_re;
+    coefficients[1] = r_a_0_im;
+    coefficients[2] = r_a_1_re;
+    coefficients[3] = r_a_1_im;
+    coefficients[4] = r_a_2_re;
+    coefficients[5] = r_a_2_im;
+    return HB_OK;
+}
+
+hb_status paper_delay_coefficients(
+    const paper_params *p,
+    double omega,
+    double coefficients[6])
+{
+    hb_status status;
+    if (p == NULL || coefficients == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega) && omega > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_delay_coefficients_body(p, omega, coefficients);
+}
+
 /* paper_axis_polynomials without its checks */
 static hb_status paper_axis_polynomials_body(
     const paper_params *p,
@@ -1774,6 +1834,11 @@ static hb_status model_elimination_coefficients(const void *p, double omega, dou
     return paper_elimination_coefficients_body((const paper_params *)p, omega, e);
 }
 
+static hb_status model_delay_coefficients(const void *p, double omega, double *a)
+{
+    return paper_delay_coefficients_body((const paper_params *)p, omega, a);
+}
+
 static hb_status model_axis_polynomials(const void *p, double omega, double x, double *parts)
 {
     return paper_axis_polynomials_body((const paper_params *)p, omega, x, parts);
@@ -1809,8 +1874,10 @@ void paper_model(const paper_params *p, hb_model *m)
     m->params = p;
     m->frequency_degree = PAPER_FREQUENCY_DEGREE;
     m->elimination_degree = PAPER_ELIMINATION_DEGREE;
+    m->delay_degree = PAPER_DELAY_DEGREE;
     m->frequency_coefficients = model_frequency_coefficients;
     m->elimination_coefficients = model_elimination_coefficients;
+    m->delay_coefficients = model_delay_coefficients;
     m->axis_polynomials = model_axis_polynomials;
     m->on_axis = model_on_axis;
     m->root_sensitivity = model_root_sensitivity;
@@ -1873,18 +1940,18 @@ hb_status paper_hopf_point(const paper_params *p, double tau_max,
     paper_hopf_result *out)
 {
     hb_crossing x;
+    hb_model m;
     paper_hopf h;
-    hb_status status;
-    int n0;
-    if (p == NULL || out == NULL) {
-        return HB_INVALID_ARGUMENT;
-    }
-    status = paper_critical_delay(p, tau_max, &x);
+    int n0 = 0;
+    hb_status status = bound(p, out != NULL, &m);
     if (status == HB_OK) {
-        status = paper_hopf_coefficients(p, x.omega, x.tau, &h);
+        status = hb_critical_delay(&m, tau_max, &x);
+    }
+    if (status == HB_OK) { /* omega > 0 and tau > 0, finite: the runtime's contract */
+        status = paper_hopf_coefficients_body(p, x.omega, x.tau, &h);
     }
     if (status == HB_OK) {
-        status = paper_unstable_roots_at_zero_delay(p, &n0);
+        status = hb_unstable_roots_at_zero_delay(&m, &n0);
     }
     if (status != HB_OK) {
         return status;

@@ -28,6 +28,9 @@ extern "C" {
 #define PAPER_FREQUENCY_DEGREE 8
 /** Degree of E1 in x = cos(omega tau) (paper_elimination_coefficients). */
 #define PAPER_ELIMINATION_DEGREE 3
+/** Largest delay multiple N: degree of D(i omega) in z = e^{-i omega tau}
+ *  (paper_delay_coefficients). */
+#define PAPER_DELAY_DEGREE 2
 /** Most crossing frequencies: positive roots of the frequency polynomial in s = omega^2. */
 #define PAPER_MAX_FREQUENCIES 4
 
@@ -200,6 +203,33 @@ hb_status paper_elimination_coefficients(
     const paper_params *p,
     double omega,
     double coefficients[4]);
+
+/**
+ * @brief D(i omega) = sum_n a_n(omega) z^n, z = e^{-i omega tau} (degree 2): the coefficients a_n at omega.
+ *
+ * Paper equation analogue of (8) on the axis.
+ * coefficients[2 n] = Re a_n, coefficients[2 n + 1] = Im a_n; at a crossing
+ * z = e^{-i omega tau} is a root on the unit circle.
+ *
+ * Derived by SymPy (17 operations after CSE):
+ *   a_0 of D(i omega) = sum a_n z^n ((8)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[out] coefficients 6 entries (written only on success):
+ *             [0] Re a_0, the coefficient of z^0
+ *             [1] Im a_0, the coefficient of z^0
+ *             [2] Re a_1, the coefficient of z^1
+ *             [3] Im a_1, the coefficient of z^1
+ *             [4] Re a_2, the coefficient of z^2
+ *             [5] Im a_2, the coefficient of z^2
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_delay_coefficients(
+    const paper_params *p,
+    double omega,
+    double coefficients[6]);
 
 /**
  * @brief D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau): the polynomials

@@ -202,6 +202,22 @@ FUNCTIONS = {
             "e_3",
         ),
     ),
+    "paper_acceleration_delay_coefficients": (
+        True,
+        (
+            "omega",
+        ),
+        None,
+        "coefficients",
+        (
+            "a_0_re",
+            "a_0_im",
+            "a_1_re",
+            "a_1_im",
+            "a_2_re",
+            "a_2_im",
+        ),
+    ),
     "paper_acceleration_axis_polynomials": (
         True,
         (

@@ -49,6 +49,10 @@
  * that a relative error of 1 in omega and tau would make (|D_omega| omega + |D_tau| tau): a
  * candidate within about 1e-5 of a root; the others are roots of the elimination only */
 #define HB_CANDIDATE 1e-5
+/* a Schur-Cohn reduction of D(i omega) in z is degenerate (two or more roots on the unit
+ * circle, or rounding only) if its largest coefficient is below this times the size of the
+ * products it is the difference of */
+#define HB_DEGENERATE 1e-6
 /* a critical point c of the frequency polynomial p with |p(c)| <= HB_TOUCH sum |p_i c^i| is a
  * candidate root too: a double root (p a perfect square, as with no foot-pressure feedback)
  * has no sign change, and rounding decides whether it shows as two close roots or none */
@@ -82,7 +86,9 @@ static bool model_is_valid(const hb_model *m)
            && (m->frequency_degree >= 2) && (m->frequency_degree <= 2 * HB_MAX_DEGREE)
            && ((m->frequency_degree % 2) == 0) && (m->elimination_degree >= 1)
            && (m->elimination_degree <= HB_MAX_DEGREE)
-           && (m->frequency_degree * m->elimination_degree <= HB_MAX_BRANCHES);
+           && (m->frequency_degree * m->elimination_degree <= HB_MAX_BRANCHES)
+           && ((m->delay_coefficients == NULL)
+               || ((m->delay_degree >= 1) && (m->delay_degree <= HB_MAX_DEGREE)));
 }
 
 const char *hb_status_message(hb_status status)
@@ -390,18 +396,6 @@ hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *ro
 /* frequencies and the zero-delay count                                                   */
 /* ------------------------------------------------------------------------------------ */
 
-/* Divide c[1..n] of a polynomial with c[0] != 0 by bound^i: the polynomial in u = s/bound. */
-static void scale_argument(double *c, int n, double bound)
-{
-    int i;
-    int j;
-    for (i = 1; i <= n; ++i) {
-        for (j = 0; j < i; ++j) {
-            c[i] /= bound;
-        }
-    }
-}
-
 /* Add to the ascending roots u[0 .. *n - 1] of the degree-deg polynomial c (in (0,
  * HB_ROOT_MARGIN)) its critical points crit[0 .. ncrit - 1] there at which it nearly vanishes
  * without a root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in
@@ -457,8 +451,10 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     double c[2 * HB_MAX_DEGREE + 1];
     double s[HB_MAX_DEGREE + 1];
     double u[HB_MAX_DEGREE];
-    double bound = 0.0;
+    double bound;
     double lead;
+    int bound_exponent = 0;
+    bool have_bound = false;
     const int half = m->frequency_degree / 2;
     int deg = half;
     int i;
@@ -490,37 +486,40 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     while ((deg > 0) && is_zero(s[deg])) {
         --deg; /* a factor s: s = 0 is no crossing frequency */
     }
-    /* Fujiwara's bound on the moduli of the roots */
+    /* Fujiwara's bound on the moduli of the roots, max_i |s_i|^(1/i) (|s_deg|/2 for the
+     * last), rounded up to a power of two 2^e and doubled: the scaling is exact */
     for (i = 1; i <= deg; ++i) {
         const double v = fabs(s[i]) / ((i == deg) ? 2.0 : 1.0);
-        double r;
-        switch (i) {
-        case 1:
-            r = v;
-            break;
-        case 2:
-            r = sqrt(v);
-            break;
-        case 3:
-            r = cbrt(v);
-            break;
-        case 4:
-            r = sqrt(sqrt(v));
-            break;
-        default:
-            r = pow(v, 1.0 / (double)i);
-            break;
+        if (v > 0.0) {
+            int e = 0;
+            int root_exponent;
+            (void)frexp(v, &e); /* v < 2^e */
+            /* ceil(e / i): C division truncates toward zero */
+            root_exponent = (e >= 0) ? ((e + i - 1) / i) : -((-e) / i);
+            if (!have_bound || (root_exponent + 1 > bound_exponent)) {
+                bound_exponent = root_exponent + 1;
+                have_bound = true;
+            }
         }
-        bound = (r > bound) ? r : bound;
     }
-    bound *= 2.0;
+    bound = ldexp(1.0, bound_exponent);
     if (!isfinite(bound)) {
         return HB_NONFINITE;
     }
-    if ((deg > 0) && (bound > 0.0)) {
-        scale_argument(s, deg, bound); /* every root has |u| <= 1, no overflow */
+    if ((deg > 0) && have_bound) {
         double crit[HB_MAX_DEGREE];
         int ncrit = 0;
+        const double step = ldexp(1.0, -bound_exponent);
+        double factor = 1.0;
+        for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every root has |u| <= 1 */
+            if ((bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
+                && (bound_exponent <= (DBL_MAX_EXP - 8) / HB_MAX_DEGREE)) {
+                factor *= step; /* a normal power of two: the products are exact */
+                s[i] *= factor;
+            } else {
+                s[i] = ldexp(s[i], -i * bound_exponent);
+            }
+        }
         status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n, crit, &ncrit);
         if (status != HB_OK) {
             return status;
@@ -711,12 +710,55 @@ static double branch_tau(const branch_state *b, int k)
     return (b->theta + HB_TWO_PI * (double)k) / b->omega;
 }
 
+/* The branch of the phase theta (any real) at the frequency omega, if it is a root of D:
+ * polished by Newton from its first delay tau_k > 0 (only if D nearly vanishes there, see
+ * HB_CANDIDATE, when check_near), theta recomputed from the polished (omega, tau) and
+ * kept in [0, 2 pi); appended to b (room for HB_MAX_BRANCHES) unless it duplicates one of
+ * b[0 .. *nb - 1].  Returns whether the polish found a root of D on this branch. */
+static bool add_branch(const hb_model *m, double omega, double theta_in, bool check_near,
+                       branch_state *b, int *nb)
+{
+    double theta = theta_in;
+    double wp = omega;
+    double tp;
+    int q;
+    int k;
+    bool dup = false;
+    if (theta < 0.0) {
+        theta += HB_TWO_PI;
+    }
+    k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
+    tp = (theta + HB_TWO_PI * (double)k) / wp;
+    if ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp)) {
+        return false; /* a root of the elimination only, not of D */
+    }
+    theta = wp * tp - HB_TWO_PI * (double)k;
+    if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
+        return false; /* the polish moved to another branch: found from there */
+    }
+    if (!(theta > 0.0)) {
+        k = 1; /* theta = 0: the branch's first root at a positive delay is k = 1 */
+    }
+    for (q = 0; q < *nb; ++q) {
+        if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)
+            && (fabs(b[q].theta - theta) <= HB_DUPLICATE)) {
+            dup = true;
+        }
+    }
+    /* at most F/2 frequencies times E roots times 2 signs <= HB_MAX_BRANCHES */
+    if (!dup && (*nb < HB_MAX_BRANCHES)) {
+        b[*nb].omega = wp;
+        b[*nb].theta = theta;
+        b[*nb].k = k;
+        ++*nb;
+    }
+    return true;
+}
+
 /* The phase of one root x of E1 at the frequency omega: y = sin(omega tau) = -R0/R1 (or
  * -I0/I1, the larger denominator), kept if x^2 + y^2 = 1; where R1 = I1 = 0 (D does not
  * depend on y there) both signs of y = +-sqrt(1 - x^2) are tried, each only if D nearly
- * vanishes (HB_CANDIDATE).  A phase is kept if D vanishes at its first branch after
- * polishing and it is no duplicate of b[0 .. *nb - 1]; appended to b (room for
- * HB_MAX_BRANCHES). */
+ * vanishes (HB_CANDIDATE).  Each phase goes through add_branch(). */
 static void add_phases(const hb_model *m, double omega, double x, branch_state *b, int *nb)
 {
     const double xc = (x > 1.0) ? 1.0 : ((x < -1.0) ? -1.0 : x);
@@ -741,47 +783,89 @@ static void add_phases(const hb_model *m, double omega, double x, branch_state *
         return; /* a root of the elimination only: no phase on the unit circle */
     }
     for (sgn = 0; sgn < signs; ++sgn) {
-        double theta = atan2(ys[sgn], xc);
-        double wp = omega;
-        double tp;
-        int q;
-        int k;
-        bool dup = false;
-        if (theta < 0.0) {
-            theta += HB_TWO_PI;
-        }
-        k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
-        tp = (theta + HB_TWO_PI * (double)k) / wp;
-        if (((signs == 2) && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp)) {
-            continue; /* a root of the elimination only, not of D */
-        }
-        theta = wp * tp - HB_TWO_PI * (double)k;
-        if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
-            continue; /* the polish moved to another branch: found from there */
-        }
-        if (!(theta > 0.0)) {
-            k = 1; /* theta = 0: the branch's first root at a positive delay is k = 1 */
-        }
-        for (q = 0; q < *nb; ++q) {
-            if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)
-                && (fabs(b[q].theta - theta) <= HB_DUPLICATE)) {
-                dup = true;
-            }
-        }
-        /* at most F/2 frequencies times E roots times 2 signs <= HB_MAX_BRANCHES */
-        if (!dup && (*nb < HB_MAX_BRANCHES)) {
-            b[*nb].omega = wp;
-            b[*nb].theta = theta;
-            b[*nb].k = k;
-            ++*nb;
-        }
+        (void)add_branch(m, omega, atan2(ys[sgn], xc), signs == 2, b, nb);
     }
 }
 
-/* The phases theta of each frequency at which D(i omega) = 0: x = cos theta a real root of
- * E1(x; omega) in [-1, 1], sin theta = +-sqrt(1 - x^2), kept if D itself vanishes there
- * (after Newton polishing of its first branch).  b (room for HB_MAX_BRANCHES) and *nb are
- * written on HB_OK. */
+/* |re| + |im|: the size of a complex number up to a factor sqrt(2) */
+static double size_of(double re, double im)
+{
+    return fabs(re) + fabs(im);
+}
+
+/* The phase at the frequency omega from the model's delay polynomial D(i omega) = sum_n a_n
+ * z^n, z = e^{-i theta}: the Schur-Cohn reduction T(z) = conj(a_0) A(z) - a_N A*(z), A*(z) =
+ * z^N conj(A(1/conj z)), has degree N - 1 and vanishes at every root of A on the unit circle
+ * (there A* = z^N conj(A)); N - 1 of them leave a_1 z + a_0.  Its root, if no reduction was
+ * degenerate (HB_DEGENERATE: a unique root on the circle) and |z| = 1 (HB_COSINE_SLACK),
+ * goes through add_branch().  Returns whether it gave a root of D; false also without the
+ * callback, or if it fails or gives non-finite coefficients. */
+static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *nb)
+{
+    double a[2 * HB_MAX_DEGREE + 2];
+    double re[HB_MAX_DEGREE + 1];
+    double im[HB_MAX_DEGREE + 1];
+    double den;
+    double zr;
+    double zi;
+    int n = m->delay_degree;
+    int i;
+    int k;
+    if ((m->delay_coefficients == NULL)
+        || (m->delay_coefficients(m->params, omega, a) != HB_OK)) {
+        return false;
+    }
+    for (i = 0; i <= n; ++i) {
+        re[i] = a[2 * i];
+        im[i] = a[2 * i + 1];
+        if (!(isfinite(re[i]) && isfinite(im[i]))) {
+            return false;
+        }
+    }
+    while (n > 1) {
+        double tr[HB_MAX_DEGREE];
+        double ti[HB_MAX_DEGREE];
+        double big = 0.0;
+        double scale = 0.0;
+        for (k = 0; k < n; ++k) {
+            /* conj(a_0) a_k - a_N conj(a_(N - k)) */
+            const double pr = re[0] * re[k] + im[0] * im[k];
+            const double pi = re[0] * im[k] - im[0] * re[k];
+            const double qr = re[n] * re[n - k] + im[n] * im[n - k];
+            const double qi = im[n] * re[n - k] - re[n] * im[n - k];
+            const double terms = size_of(re[0], im[0]) * size_of(re[k], im[k])
+                                 + size_of(re[n], im[n]) * size_of(re[n - k], im[n - k]);
+            tr[k] = pr - qr;
+            ti[k] = pi - qi;
+            big = (size_of(tr[k], ti[k]) > big) ? size_of(tr[k], ti[k]) : big;
+            scale = (terms > scale) ? terms : scale;
+        }
+        if (!(big > HB_DEGENERATE * scale) || !isfinite(big)) {
+            return false; /* two or more roots on the circle (or none resolved) */
+        }
+        --n;
+        for (k = 0; k <= n; ++k) { /* normalised: no overflow over the reductions */
+            re[k] = tr[k] / big;
+            im[k] = ti[k] / big;
+        }
+    }
+    den = re[1] * re[1] + im[1] * im[1];
+    if (!(den > 0.0) || !isfinite(den)) {
+        return false;
+    }
+    zr = -(re[0] * re[1] + im[0] * im[1]) / den;
+    zi = -(im[0] * re[1] - re[0] * im[1]) / den;
+    if (!(fabs(hypot(zr, zi) - 1.0) <= HB_COSINE_SLACK)) {
+        return false;
+    }
+    return add_branch(m, omega, atan2(-zi, zr), false, b, nb);
+}
+
+/* The phases theta of each frequency at which D(i omega) = 0: the unique root of the delay
+ * polynomial on the unit circle (delay_phase()) where there is one; otherwise x = cos theta
+ * a real root of E1(x; omega) in [-1, 1], sin theta = +-sqrt(1 - x^2), kept if D itself
+ * vanishes there (after Newton polishing of its first branch).  b (room for
+ * HB_MAX_BRANCHES) and *nb are written on HB_OK. */
 static hb_status branches(const hb_model *m, branch_state *b, int *nb)
 {
     double w[HB_MAX_DEGREE];
@@ -799,6 +883,9 @@ static hb_status branches(const hb_model *m, branch_state *b, int *nb)
         int first = 0;
         int deg = degree;
         bool finite = true;
+        if (delay_phase(m, w[i], b, &found)) {
+            continue; /* the unique phase on the unit circle */
+        }
         if (m->elimination_coefficients(m->params, w[i], e) != HB_OK) {
             continue; /* E1 undefined at this omega: no crossing frequency */
         }

@@ -37,7 +37,8 @@ ARGS = (*S.PHYSICAL, A_gain)
 #: the closed forms of every model's C library (and CasADi module), in header order
 CLOSED_FORMS = (
     "derived_parameters", "frequency_coefficients", "elimination_coefficients",
-    "axis_polynomials", "characteristic_function", "characteristic_on_axis", "root_sensitivity",
+    "delay_coefficients", "axis_polynomials", "characteristic_function",
+    "characteristic_on_axis", "root_sensitivity",
     "zero_delay_polynomial", "static_boundary", "d_subdivision", "hopf_coefficients",
     "hopf_coefficients_direct", "steady_amplitude", "control_torque", "foot_moment",
     "plant_acceleration", "rhs", "rhs_jacobian", "scaled_rhs", "scaled_rhs_jacobian")
@@ -170,6 +171,18 @@ class References:
             g = self._grouped(P)
             return np.column_stack([ev(f"elimination_coefficient_{i}", P, args[0], *g)
                                     for i in range(deg + 1)])
+        if function == "delay_coefficients":
+            # independent of the delay polynomial's construction from the channels: D(lambda)
+            # with e^{-lambda tau} = z, the coefficients of z^n at lambda = i omega
+            z = sp.Symbol("z")
+            d = sp.expand(q["characteristic"].expr.subs(S.tau, sp.log(1 / z) / S.lam))
+            poly = sp.Poly(d, z)
+            n_max = int(q["delay_degree"].expr)
+            assert poly.degree() <= n_max
+            return self._split(*(
+                ev(f"delay_reference_{n}", P, 1j * args[0],
+                   expr=poly.coeff_monomial(z**n), qargs=(S.lam,))
+                for n in range(n_max + 1)))
         if function == "axis_polynomials":
             g = self._grouped(P)
             return np.column_stack([ev(f"axis_{k}", P, args[1], args[0], *g)

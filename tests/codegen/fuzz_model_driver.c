@@ -82,6 +82,7 @@ typedef FN(hopf_result) hopf_result_t;
 
 #define N_FREQ_COEFFS (UP(FREQUENCY_DEGREE) + 1)
 #define N_ELIM_COEFFS (UP(ELIMINATION_DEGREE) + 1)
+#define N_DELAY_COEFFS (2 * UP(DELAY_DEGREE) + 2)
 /* the large crossing buffer; plausible inputs have far fewer crossings below tau_max <= 2 */
 #define BIG_CAPACITY 256
 /* A crossing walk with omega_max tau_max above LONG_WALK (about 1600 crossings per phase;
@@ -95,7 +96,7 @@ typedef FN(hopf_result) hopf_result_t;
 
 /* ---- the public functions, for the call counts the test compares with the header ---- */
 enum {
-    F_CHECK, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_AXIS_POLYS, F_CHARACTERISTIC, F_ON_AXIS,
+    F_CHECK, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_DELAY_COEFFS, F_AXIS_POLYS, F_CHARACTERISTIC, F_ON_AXIS,
     F_SENSITIVITY, F_ZERO_DELAY, F_STATIC, F_D_SUBDIVISION, F_HOPF, F_HOPF_DIRECT, F_AMPLITUDE,
     F_TORQUE, F_FOOT, F_PLANT, F_RHS, F_RHS_JAC, F_SCALED, F_SCALED_JAC, F_MODEL, F_FREQ_ROOTS,
     F_UNSTABLE, F_CROSSINGS, F_CRITICAL, F_HOPF_POINT, F_ROOT_COUNT, F_ROOT_COUNT_BATCH,
@@ -104,6 +105,7 @@ enum {
 static const char *const fn_names[F_COUNT] = {
     FZ_STR(FN(check_parameters)), FZ_STR(FN(derived_parameters)),
     FZ_STR(FN(frequency_coefficients)), FZ_STR(FN(elimination_coefficients)),
+    FZ_STR(FN(delay_coefficients)),
     FZ_STR(FN(axis_polynomials)), FZ_STR(FN(characteristic_function)), FZ_STR(FN(characteristic_on_axis)),
     FZ_STR(FN(root_sensitivity)), FZ_STR(FN(zero_delay_polynomial)),
     FZ_STR(FN(static_boundary)), FZ_STR(FN(d_subdivision)), FZ_STR(FN(hopf_coefficients)),
@@ -409,6 +411,15 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_ELIM_COEFFS, FN(elimination_coefficients)(p, 1.0, NULL));
     }
     {
+        double a[N_DELAY_COEFFS];
+        memset(a, SENTINEL, sizeof a);
+        st = FN(delay_coefficients)(p, in->omega, a);
+        closed(in, F_DELAY_COEFFS, st,
+               expected(v, bad_omega, pl->omega, M_OK, DOC_CLOSED), DOC_CLOSED, a, sizeof a);
+        rejected(in, F_DELAY_COEFFS, FN(delay_coefficients)(NULL, 1.0, a));
+        rejected(in, F_DELAY_COEFFS, FN(delay_coefficients)(p, 1.0, NULL));
+    }
+    {
         double parts[4];
         const double x = in->lre / 2.0; /* in [-1, 1] for plausible input */
         memset(parts, SENTINEL, sizeof parts);
@@ -631,6 +642,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
                 || m.elimination_degree != UP(ELIMINATION_DEGREE)
                 || m.frequency_coefficients == NULL || m.elimination_coefficients == NULL
                 || m.axis_polynomials == NULL || m.on_axis == NULL
+                || m.delay_degree != UP(DELAY_DEGREE) || m.delay_coefficients == NULL
                 || m.root_sensitivity == NULL || m.zero_delay == NULL) {
                 breach(in, F_MODEL, "the bound model is incomplete", 0);
             } else {

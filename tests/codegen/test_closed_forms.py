@@ -36,6 +36,7 @@ TOLERANCE = {
     "derived_parameters": 4e-15,  # 3.8e-16
     "frequency_coefficients": 1e-12,  # 1.0e-13
     "elimination_coefficients": 3e-13,  # 3.1e-14
+    "delay_coefficients": 1e-14,  # 1.0e-15
     "axis_polynomials": 1e-13,  # 3.3e-14
     "characteristic_function": 7e-13,  # 1.3e-13
     "characteristic_on_axis": 6e-13,  # 1.5e-13

@@ -104,8 +104,14 @@ enum {
     NAN_ZERO_DELAY = 256,
     ZERO_LEAD_FREQUENCY = 512,
     FAIL_ELIMINATION_AT_SPURIOUS = 1024,
-    FORCE_DESTABILISING = 2048
+    FORCE_DESTABILISING = 2048,
+    WITH_DELAY_POLYNOMIAL = 4096, /* the model has delay_coefficients */
+    FAIL_DELAY = 8192,
+    NAN_DELAY = 16384
 };
+
+/* calls of cb_elimination (the E1 route) since the last reset */
+static long g_elimination_calls = 0;
 
 typedef struct test_params {
     double m2, c, a, b;   /* D = m2 lambda^2 + c lambda + a + b e^{-lambda tau} */
@@ -191,6 +197,7 @@ static hb_status cb_elimination(const void *params, double omega, double *e)
     double q[4];
     int n = 0;
     int i;
+    ++g_elimination_calls;
     if ((p->flags & FAIL_ELIMINATION) != 0) {
         return p->fail_status;
     }
@@ -228,6 +235,20 @@ static hb_status cb_elimination(const void *params, double omega, double *e)
     if ((p->flags & NAN_ELIMINATION) != 0) {
         e[0] = NAN;
     }
+    return HB_OK;
+}
+
+/* D(i omega) = (a - m2 omega^2 + i c omega) + b z, z = e^{-i omega tau} */
+static hb_status cb_delay(const void *params, double omega, double *a)
+{
+    const test_params *p = (const test_params *)params;
+    if ((p->flags & FAIL_DELAY) != 0) {
+        return p->fail_status;
+    }
+    a[0] = p->a - p->m2 * omega * omega;
+    a[1] = p->c * omega;
+    a[2] = p->b;
+    a[3] = ((p->flags & NAN_DELAY) != 0) ? NAN : 0.0;
     return HB_OK;
 }
 
@@ -317,6 +338,8 @@ static hb_model model_of(const test_params *p)
     m.frequency_coefficients = cb_frequency;
     m.elimination_coefficients = cb_elimination;
     m.axis_polynomials = cb_axis;
+    m.delay_degree = 1;
+    m.delay_coefficients = ((p->flags & WITH_DELAY_POLYNOMIAL) != 0) ? cb_delay : NULL;
     m.on_axis = cb_on_axis;
     m.root_sensitivity = cb_sensitivity;
     m.zero_delay = cb_zero_delay;
@@ -1132,6 +1155,50 @@ static void test_crossings(void)
 }
 
 /* the bounds: HB_MAX_CROSSINGS on the walk, on one branch's count and on the int count */
+/* The phase from the delay polynomial (one root on the unit circle, no E1): the same
+ * crossings and counts as the analytic ones; E1 is used only where that phase fails. */
+static void test_delay_polynomial(void)
+{
+    static const double cases[][4] = {
+        {1.0, 0.5, 1.0, 2.0}, {1.0, 0.5, 4.0, 1.0}, {2.0, 0.3, 1.0, -3.0},
+        {1.0, -0.5, 4.0, 1.0}, {1.0, 0.5, 1.0, 1.0}, {1.0, 3.0, 1.0, 0.5}};
+    int i;
+    for (i = 0; i < (int)(sizeof cases / sizeof cases[0]); ++i) {
+        test_params p = params_of(cases[i][0], cases[i][1], cases[i][2], cases[i][3]);
+        p.flags = WITH_DELAY_POLYNOMIAL;
+        g_elimination_calls = 0;
+        compare_counts(&p, 120.0, __LINE__);
+        /* every crossing frequency had its phase from the delay polynomial */
+        CHECK_INT((int)g_elimination_calls, 0);
+        /* the delay polynomial failing or non-finite: E1 gives the same crossings */
+        p.flags = WITH_DELAY_POLYNOMIAL | FAIL_DELAY;
+        g_elimination_calls = 0;
+        compare_counts(&p, 120.0, __LINE__);
+        CHECK(g_elimination_calls > 0 || i == 5);
+        p.flags = WITH_DELAY_POLYNOMIAL | NAN_DELAY;
+        compare_counts(&p, 120.0, __LINE__);
+    }
+    {
+        /* a spurious frequency (no root of D there: |z| != 1): E1 is asked, and rejects it */
+        test_params v = params_of(1.0, 0.5, 4.0, 1.0);
+        hb_model m;
+        v.s_spurious = 2.5;
+        v.flags = WITH_DELAY_POLYNOMIAL;
+        g_elimination_calls = 0;
+        compare_counts(&v, 120.0, __LINE__);
+        CHECK(g_elimination_calls > 0);
+        /* a delay degree out of range is a malformed model, only with the callback */
+        m = model_of(&v);
+        m.delay_degree = 0;
+        {
+            hb_crossing x;
+            CHECK_STATUS(hb_critical_delay(&m, 10.0, &x), HB_INVALID_ARGUMENT);
+            m.delay_coefficients = NULL;
+            CHECK_STATUS(hb_critical_delay(&m, 10.0, &x), HB_OK);
+        }
+    }
+}
+
 static void test_limits(void)
 {
     test_params pa = params_of(1.0, 0.5, 1.0, 2.0);
@@ -1230,6 +1297,7 @@ int main(void)
     test_frequency_roots();
     test_zero_delay();
     test_crossings();
+    test_delay_polynomial();
     test_limits();
     printf("HB_MAX_CROSSINGS %d\n", (int)HB_MAX_CROSSINGS);
     printf("runtime: %d passed, %d failed\n", g_pass, g_fail);

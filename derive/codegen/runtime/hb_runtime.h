@@ -118,6 +118,13 @@ typedef struct hb_model {
      *  i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau), so that at a crossing
      *  y = -R0/R1 = -I0/I1 (the phase of a root x of E1 = R0 I1 - I0 R1). */
     hb_status (*axis_polynomials)(const void *params, double omega, double x, double *parts);
+    /** N: the largest delay multiple, the degree of D(i omega) in z = e^{-i omega tau};
+     *  1 ... HB_MAX_DEGREE (read only if delay_coefficients is not NULL). */
+    int delay_degree;
+    /** Optional (NULL: E1's roots give every phase).  Writes a[0 .. 2 N + 1], a[2 n] +
+     *  i a[2 n + 1] the coefficient a_n(omega) of D(i omega) = sum_n a_n z^n with
+     *  z = e^{-i omega tau}: at a crossing z is a root on the unit circle. */
+    hb_status (*delay_coefficients)(const void *params, double omega, double *a);
     /** D(i omega; tau) with its derivatives (omega > 0, tau > 0). */
     hb_status (*on_axis)(const void *params, double omega, double tau, hb_on_axis *out);
     /** d lambda/d tau at a simple root lambda = lambda_re + i lambda_im of D at delay
@@ -195,7 +202,15 @@ hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count);
 /**
  * @brief Every crossing of the imaginary axis with 0 < tau <= tau_max, in increasing tau.
  *
- * Branches: for each frequency (hb_frequency_roots()), E1(x; omega) with its leading zero
+ * Branches: for each frequency (hb_frequency_roots()), if the model has delay_coefficients,
+ * the phase comes from the root z = e^{-i theta} of D(i omega) = sum a_n z^n on the unit
+ * circle: N - 1 Schur-Cohn reductions conj(a_0) A(z) - a_N z^N conj(A(1/conj z)), each of
+ * which keeps the roots on the circle and lowers the degree by one, leave a_1 z + a_0; its
+ * root is taken if no reduction was degenerate (largest new coefficient above 1e-6 of the
+ * size of the terms it is the difference of: a unique root on the circle), | |z| - 1 | <=
+ * 1e-6 and the branch polishes (below) to a root of D.  Otherwise (no such callback, two or
+ * more roots on the circle, none found):
+ * E1(x; omega) with its leading zero
  * coefficients dropped and normalised by its largest |coefficient| has its real roots x in
  * (-1.0625, 1.0625) taken (rejected if |x| > 1 + 1e-6, clamped to [-1, 1]); both signs of
  * y = sin(omega tau) = +-sqrt(1 - x^2) are tried (one if y == 0); theta = atan2(y, x) in
