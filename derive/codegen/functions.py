@@ -134,10 +134,12 @@ def _lowered(outputs: list[tuple[str, sp.Expr, str]]) -> tuple[Output, ...]:
     return tuple(outs)
 
 
-def _harmonics(exprs: list[sp.Expr]) -> tuple[Stage, list[sp.Expr]]:
+def _harmonics(exprs: list[sp.Expr], omega: sp.Expr = S.omega_c * S.tau_c,
+               label: str = "Omega") -> tuple[tuple[Stage, ...], list[sp.Expr]]:
     """The exponentials e^{i k Omega}, Omega = omega_c tau_c, of ``exprs`` as cos(k Omega) +
-    i sin(k Omega) of named values: the stage of those values and the rewritten exprs."""
-    omega = S.omega_c * S.tau_c
+    i sin(k Omega) of named values: the stages of those values (cos Omega and sin Omega, then
+    the higher harmonics from them, (cos Omega + i sin Omega)^k: one sin and one cos call) and
+    the rewritten exprs."""
     exprs = [sp.factor_terms(e) for e in exprs]  # exponentials out of the denominators
     ks: set[int] = set()
     for e in exprs:
@@ -146,10 +148,13 @@ def _harmonics(exprs: list[sp.Expr]) -> tuple[Stage, list[sp.Expr]]:
             if not k.is_integer:
                 raise ArithmeticError(f"unexpected exponential {ex}")
             ks.add(abs(int(k)))
-    values, subs = [], {}
-    for k in sorted(ks):
-        c, s = sp.symbols(f"cos_{k}Omega sin_{k}Omega", real=True)
-        values += [(c, sp.cos(k * omega)), (s, sp.sin(k * omega))]
+    ks |= {1}
+    c1, s1 = sp.symbols(f"cos_1{label} sin_1{label}", real=True)
+    values, subs = [], {1: (c1, s1)}
+    for k in sorted(ks - {1}):
+        c, s = sp.symbols(f"cos_{k}{label} sin_{k}{label}", real=True)
+        power = sp.expand((c1 + sp.I * s1) ** k)
+        values += [(c, sp.re(power)), (s, sp.im(power))]
         subs[k] = (c, s)
 
     def rewrite(arg: sp.Expr) -> sp.Expr:
@@ -158,7 +163,12 @@ def _harmonics(exprs: list[sp.Expr]) -> tuple[Stage, list[sp.Expr]]:
         return c + sp.sign(k) * sp.I * s
 
     out = [e.replace(sp.exp, rewrite) for e in exprs]
-    return Stage("harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c", tuple(values)), out
+    first = Stage(f"cos {label}, sin {label}, {label} = {omega}",
+                  ((c1, sp.cos(omega)), (s1, sp.sin(omega))))
+    if not values:
+        return (first,), out
+    return (first, Stage(f"harmonics cos(k {label}), sin(k {label}): parts of (cos {label} + "
+                         f"i sin {label})^k", tuple(values))), out
 
 
 def _complex_stage(comment: str, named: list[tuple[str, sp.Expr]]
@@ -294,16 +304,19 @@ class ModelSpecs:
 
     def on_axis(self) -> FunctionSpec:
         d = self._q("characteristic").subs(S.lam, sp.I * S.omega)
-        outs = _lowered([("value", d, "D(i omega)"),
-                         ("d_omega", sp.diff(d, S.omega), "dD(i omega)/d omega"),
-                         ("d_tau", sp.diff(d, S.tau), "dD(i omega)/d tau")])
+        harm, (value, d_omega, d_tau) = _harmonics(
+            [d, sp.diff(d, S.omega), sp.diff(d, S.tau)], S.omega * S.tau, "wt")
+        outs = _lowered([("value", value, "D(i omega)"),
+                         ("d_omega", d_omega, "dD(i omega)/d omega"),
+                         ("d_tau", d_tau, "dD(i omega)/d tau")])
         return FunctionSpec(
             name=self._name("characteristic_on_axis"), equation="analogue of (8), (10), (11)",
             brief="D(i omega; tau) split into real and imaginary parts, with their omega- and "
                   "tau-derivatives (the Jacobian of Newton's method on D = 0).",
             details="", arguments=(_arg(S.omega, "positive", "frequency omega (rad/s)"),
                                    _arg(S.tau, "positive", "delay tau (s)")),
-            outputs=outs, output_struct="hb_on_axis", source=self._doc("characteristic"))
+            stages=harm, outputs=outs, output_struct="hb_on_axis",
+            source=self._doc("characteristic"))
 
     def root_sensitivity(self) -> FunctionSpec:
         e = self._q("root_sensitivity").subs(S.lam, lam_re + sp.I * lam_im)
@@ -374,7 +387,7 @@ class ModelSpecs:
         return self._hopf_spec(
             "hopf_coefficients", "analogue of (32), (33)",
             "multiple scales ((24)-(32) on the model's equation)",
-            (harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im), "secular_rdot")
+            (*harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im), "secular_rdot")
 
     def hopf_direct(self) -> FunctionSpec:
         """gamma = i omega_c + tau_c d lambda/d tau, Delta = C(q, q, conj q)/(2 chi'(i Omega)),
@@ -398,7 +411,7 @@ class ModelSpecs:
         return self._hopf_spec(
             "hopf_coefficients_direct", "(19) and the centre-manifold projection",
             "the direct route (implicit differentiation, centre-manifold projection)",
-            (harm, s_d, s_c, s_p, mods),
+            (*harm, s_d, s_c, s_p, mods),
             (S.tau_c * s_re, S.omega_c + S.tau_c * s_im, d_re, d_im), "resonant_cubic")
 
     def _hopf_spec(self, suffix: str, equation: str, route: str, stages: tuple[Stage, ...],

@@ -431,25 +431,27 @@ static hb_status delays_1_1_1_characteristic_on_axis_body(
     const double P = p->P;
     const double D = p->D;
 
-    /* output terms: 12 intermediate terms */
-    const double u0 = (omega*omega);
-    const double u1 = omega*tau;
-    const double u2 = cos(u1);
-    const double u3 = P*u2;
-    const double u4 = sin(u1);
-    const double u5 = D*u4;
-    const double u6 = (1.0/J_A);
-    const double u7 = (1.0/(k_f + k_t));
-    const double u8 = F*k_f*k_t*u7;
-    const double u9 = u2*u8;
-    const double u10 = P*u4;
-    const double u11 = u4*u8;
-    const double r_value_re = -(k_t*k_t)*u6*u7 + omega*u5 - u0 + u3 - u6*(-k_t + l*mg) + u9;
-    const double r_value_im = D*omega*u2 - u10 - u11;
-    const double r_d_omega_re = D*omega*tau*u2 + D*u4 - 2.0*omega - tau*u10 - tau*u11;
-    const double r_d_omega_im = D*u2 - tau*u3 - tau*u9 - u1*u5;
-    const double r_d_tau_re = D*u0*u2 - omega*u10 - omega*u11;
-    const double r_d_tau_im = -omega*u3 - omega*u9 - u0*u5;
+    /* cos wt, sin wt, wt = omega*tau: 1 intermediate terms */
+    const double t0_0 = omega*tau;
+    const double cos_1wt = cos(t0_0);
+    const double sin_1wt = sin(t0_0);
+
+    /* output terms: 9 intermediate terms */
+    const double u0 = P*cos_1wt;
+    const double u1 = D*omega*sin_1wt;
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = F*k_f*k_t*u2;
+    const double u4 = cos_1wt*u3;
+    const double u5 = (1.0/J_A);
+    const double u6 = P*sin_1wt;
+    const double u7 = sin_1wt*u3;
+    const double u8 = -P - u3;
+    const double r_value_re = -(k_t*k_t)*u2*u5 - (omega*omega) + u0 + u1 + u4 - u5*(-k_t + l*mg);
+    const double r_value_im = D*cos_1wt*omega - u6 - u7;
+    const double r_d_omega_re = D*cos_1wt*omega*tau + D*sin_1wt - 2.0*omega - tau*u6 - tau*u7;
+    const double r_d_omega_im = D*cos_1wt - tau*u0 - tau*u1 - tau*u4;
+    const double r_d_tau_re = omega*(D*cos_1wt*omega + sin_1wt*u8);
+    const double r_d_tau_im = omega*(cos_1wt*u8 - u1);
     if (!(isfinite(r_value_re) && isfinite(r_value_im) && isfinite(r_d_omega_re) && isfinite(r_d_omega_im)
           && isfinite(r_d_tau_re) && isfinite(r_d_tau_im))) {
         return HB_NONFINITE;
@@ -706,7 +708,7 @@ static hb_status delays_1_1_1_hopf_coefficients_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms */
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
     const double t0_0 = omega_c*tau_c;
     const double cos_1Omega = cos(t0_0);
     const double sin_1Omega = sin(t0_0);
@@ -944,7 +946,7 @@ static hb_status delays_1_1_1_hopf_coefficients_direct_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
-    /* harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms */
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
     const double t0_0 = omega_c*tau_c;
     const double cos_1Omega = cos(t0_0);
     const double sin_1Omega = sin(t0_0);

@@ -281,7 +281,7 @@ hb_status delays_1_1_1_characteristic_function(
  *
  * Paper equation analogue of (8), (10), (11).
  *
- * Derived by SymPy (61 operations after CSE):
+ * Derived by SymPy (59 operations after CSE):
  *   D(lambda) ((8)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)

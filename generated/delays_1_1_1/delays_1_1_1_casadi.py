@@ -309,25 +309,26 @@ def characteristic_on_axis() -> ca.Function:
     F = p[5]
     P = p[6]
     D = p[7]
-    # output terms: 12 intermediate terms
-    u0 = omega**2
-    u1 = omega*tau
-    u2 = ca.cos(u1)
-    u3 = P*u2
-    u4 = ca.sin(u1)
-    u5 = D*u4
-    u6 = 1/J_A
-    u7 = 1/(k_f + k_t)
-    u8 = F*k_f*k_t*u7
-    u9 = u2*u8
-    u10 = P*u4
-    u11 = u4*u8
-    r_value_re = -k_t**2*u6*u7 + omega*u5 - u0 + u3 - u6*(-k_t + l*mg) + u9
-    r_value_im = D*omega*u2 - u10 - u11
-    r_d_omega_re = D*omega*tau*u2 + D*u4 - 2*omega - tau*u10 - tau*u11
-    r_d_omega_im = D*u2 - tau*u3 - tau*u9 - u1*u5
-    r_d_tau_re = D*u0*u2 - omega*u10 - omega*u11
-    r_d_tau_im = -omega*u3 - omega*u9 - u0*u5
+    # cos wt, sin wt, wt = omega*tau: 1 intermediate terms
+    t0_0 = omega*tau
+    cos_1wt = ca.cos(t0_0)
+    sin_1wt = ca.sin(t0_0)
+    # output terms: 9 intermediate terms
+    u0 = P*cos_1wt
+    u1 = D*omega*sin_1wt
+    u2 = 1/(k_f + k_t)
+    u3 = F*k_f*k_t*u2
+    u4 = cos_1wt*u3
+    u5 = 1/J_A
+    u6 = P*sin_1wt
+    u7 = sin_1wt*u3
+    u8 = -P - u3
+    r_value_re = -k_t**2*u2*u5 - omega**2 + u0 + u1 + u4 - u5*(-k_t + l*mg)
+    r_value_im = D*cos_1wt*omega - u6 - u7
+    r_d_omega_re = D*cos_1wt*omega*tau + D*sin_1wt - 2*omega - tau*u6 - tau*u7
+    r_d_omega_im = D*cos_1wt - tau*u0 - tau*u1 - tau*u4
+    r_d_tau_re = omega*(D*cos_1wt*omega + sin_1wt*u8)
+    r_d_tau_im = omega*(cos_1wt*u8 - u1)
     return ca.Function(
         "characteristic_on_axis",
         [p, A, omega, tau],
@@ -501,7 +502,7 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)
@@ -715,7 +716,7 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 1 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)

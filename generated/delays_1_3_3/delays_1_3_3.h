@@ -299,7 +299,7 @@ hb_status delays_1_3_3_characteristic_function(
  *
  * Paper equation analogue of (8), (10), (11).
  *
- * Derived by SymPy (69 operations after CSE):
+ * Derived by SymPy (83 operations after CSE):
  *   D(lambda) ((8)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
@@ -401,7 +401,7 @@ hb_status delays_1_3_3_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (734 operations after CSE):
+ * Derived by SymPy (754 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
@@ -424,7 +424,7 @@ hb_status delays_1_3_3_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1237 operations after CSE):
+ * Derived by SymPy (1244 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)

@@ -376,30 +376,38 @@ def characteristic_on_axis() -> ca.Function:
     F = p[5]
     P = p[6]
     D = p[7]
-    # output terms: 17 intermediate terms
-    u0 = omega**2
-    u1 = 3*tau
-    u2 = omega*u1
-    u3 = ca.cos(u2)
-    u4 = P*u3
-    u5 = ca.sin(u2)
-    u6 = D*u5
-    u7 = 1/J_A
-    u8 = 1/(k_f + k_t)
-    u9 = 2*omega
-    u10 = tau*u9
-    u11 = F*k_f*k_t*u8
-    u12 = u11*ca.cos(u10)
-    u13 = P*u5
-    u14 = u11*ca.sin(u10)
-    u15 = 2*tau
-    u16 = 3*omega
-    r_value_re = -k_t**2*u7*u8 + omega*u6 - u0 + u12 + u4 - u7*(-k_t + l*mg)
-    r_value_im = D*omega*u3 - u13 - u14
-    r_d_omega_re = 3*D*omega*tau*u3 + D*u5 - u1*u13 - u14*u15 - u9
-    r_d_omega_im = D*u3 - u1*u4 - u12*u15 - u2*u6
-    r_d_tau_re = 3*D*u0*u3 - u13*u16 - u14*u9
-    r_d_tau_im = -3*u0*u6 - u12*u9 - u16*u4
+    # cos wt, sin wt, wt = omega*tau: 1 intermediate terms
+    t0_0 = omega*tau
+    cos_1wt = ca.cos(t0_0)
+    sin_1wt = ca.sin(t0_0)
+    # harmonics cos(k wt), sin(k wt): parts of (cos wt + i sin wt)^k: 2 intermediate terms
+    t1_0 = cos_1wt**2
+    t1_1 = sin_1wt**2
+    cos_2wt = t1_0 - t1_1
+    sin_2wt = 2*cos_1wt*sin_1wt
+    cos_3wt = cos_1wt**3 - 3*cos_1wt*t1_1
+    sin_3wt = -sin_1wt**3 + 3*sin_1wt*t1_0
+    # output terms: 14 intermediate terms
+    u0 = P*cos_3wt
+    u1 = D*omega*sin_3wt
+    u2 = 1/(k_f + k_t)
+    u3 = F*k_f*k_t*u2
+    u4 = cos_2wt*u3
+    u5 = 1/J_A
+    u6 = P*sin_3wt
+    u7 = sin_2wt*u3
+    u8 = 3*tau
+    u9 = 2*tau
+    u10 = 3*P
+    u11 = 3*D*omega
+    u12 = cos_1wt*u11 - sin_1wt*u10
+    u13 = -cos_1wt*u10 - sin_1wt*u11 - 2*u3
+    r_value_re = -k_t**2*u2*u5 - omega**2 + u0 + u1 + u4 - u5*(-k_t + l*mg)
+    r_value_im = D*cos_3wt*omega - u6 - u7
+    r_d_omega_re = 3*D*cos_3wt*omega*tau + D*sin_3wt - 2*omega - u6*u8 - u7*u9
+    r_d_omega_im = D*cos_3wt - u0*u8 - u1*u8 - u4*u9
+    r_d_tau_re = omega*(cos_2wt*u12 + sin_2wt*u13)
+    r_d_tau_im = omega*(cos_2wt*u13 - sin_2wt*u12)
     return ca.Function(
         "characteristic_on_axis",
         [p, A, omega, tau],
@@ -582,230 +590,232 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 4 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
-    t0_1 = 2*t0_0
-    t0_2 = 3*t0_0
-    t0_3 = 4*t0_0
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)
-    cos_2Omega = ca.cos(t0_1)
-    sin_2Omega = ca.sin(t0_1)
-    cos_3Omega = ca.cos(t0_2)
-    sin_3Omega = ca.sin(t0_2)
-    cos_4Omega = ca.cos(t0_3)
-    sin_4Omega = ca.sin(t0_3)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
+    t1_0 = cos_1Omega**2
+    t1_1 = sin_1Omega**2
+    t1_2 = cos_1Omega**3
+    t1_3 = sin_1Omega**3
+    cos_2Omega = t1_0 - t1_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = -3*cos_1Omega*t1_1 + t1_2
+    sin_3Omega = 3*sin_1Omega*t1_0 - t1_3
+    cos_4Omega = cos_1Omega**4 + sin_1Omega**4 - 6*t1_0*t1_1
+    sin_4Omega = -4*cos_1Omega*t1_3 + 4*sin_1Omega*t1_2
     # coefficient of R'(T_1) in the secular terms (31): 19 intermediate terms
-    t1_0 = k_f**2
-    t1_1 = k_t**2
-    t1_2 = k_f*k_t
-    t1_3 = 2*t1_2
-    t1_4 = 1/(t1_0 + t1_1 + t1_3)
-    t1_5 = cos_3Omega*t1_4
-    t1_6 = tau_c**2
-    t1_7 = P*t1_6
-    t1_8 = 6*t1_2
-    t1_9 = t1_0*t1_5
-    t1_10 = 3*t1_7
-    t1_11 = sin_3Omega*t1_4
-    t1_12 = D*omega_c*t1_6
-    t1_13 = t1_12*t1_8
-    t1_14 = t1_0*t1_11
-    t1_15 = 3*t1_12
-    t1_16 = t1_1*t1_15
-    t1_17 = 2*F*cos_2Omega*t1_4*t1_6
-    t1_18 = D*tau_c
-    rdot_re = (2*D*cos_3Omega*k_f*k_t*t1_4*tau_c + D*cos_3Omega*t1_0*t1_4*tau_c + D*cos_3Omega*t1_1*t1_4*tau_c
-        - k_f*t1_1*t1_17 - k_t*t1_0*t1_17 - t1_1*t1_10*t1_5 - t1_10*t1_9 - t1_11*t1_13 - t1_11*t1_16 - t1_14*t1_15
-        - t1_5*t1_7*t1_8)
-    rdot_im = (2*F*k_f*sin_2Omega*t1_1*t1_4*t1_6 + 2*F*k_t*sin_2Omega*t1_0*t1_4*t1_6 + 6*P*k_f*k_t*sin_3Omega*t1_4*t1_6
-        + 3*P*sin_3Omega*t1_0*t1_4*t1_6 + 3*P*sin_3Omega*t1_1*t1_4*t1_6 + 2*omega_c*tau_c - t1_1*t1_11*t1_18
-        - t1_11*t1_18*t1_3 - t1_13*t1_5 - t1_14*t1_18 - t1_15*t1_9 - t1_16*t1_5)
+    t2_0 = k_f**2
+    t2_1 = k_t**2
+    t2_2 = k_f*k_t
+    t2_3 = 2*t2_2
+    t2_4 = 1/(t2_0 + t2_1 + t2_3)
+    t2_5 = cos_3Omega*t2_4
+    t2_6 = tau_c**2
+    t2_7 = P*t2_6
+    t2_8 = 6*t2_2
+    t2_9 = t2_0*t2_5
+    t2_10 = 3*t2_7
+    t2_11 = sin_3Omega*t2_4
+    t2_12 = D*omega_c*t2_6
+    t2_13 = t2_12*t2_8
+    t2_14 = t2_0*t2_11
+    t2_15 = 3*t2_12
+    t2_16 = t2_1*t2_15
+    t2_17 = 2*F*cos_2Omega*t2_4*t2_6
+    t2_18 = D*tau_c
+    rdot_re = (2*D*cos_3Omega*k_f*k_t*t2_4*tau_c + D*cos_3Omega*t2_0*t2_4*tau_c + D*cos_3Omega*t2_1*t2_4*tau_c
+        - k_f*t2_1*t2_17 - k_t*t2_0*t2_17 - t2_1*t2_10*t2_5 - t2_10*t2_9 - t2_11*t2_13 - t2_11*t2_16 - t2_14*t2_15
+        - t2_5*t2_7*t2_8)
+    rdot_im = (2*F*k_f*sin_2Omega*t2_1*t2_4*t2_6 + 2*F*k_t*sin_2Omega*t2_0*t2_4*t2_6 + 6*P*k_f*k_t*sin_3Omega*t2_4*t2_6
+        + 3*P*sin_3Omega*t2_0*t2_4*t2_6 + 3*P*sin_3Omega*t2_1*t2_4*t2_6 + 2*omega_c*tau_c - t2_1*t2_11*t2_18
+        - t2_11*t2_18*t2_3 - t2_13*t2_5 - t2_14*t2_18 - t2_15*t2_9 - t2_16*t2_5)
     # coefficient of mu_1 R (the linear part): 39 intermediate terms
-    t2_0 = 1/(J_A*k_f + J_A*k_t)
-    t2_1 = 2*k_f
-    t2_2 = l*mg*t2_0*tau_c
-    t2_3 = k_f**2
-    t2_4 = k_t**2
-    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
-    t2_6 = k_f**4
-    t2_7 = k_t**4
-    t2_8 = k_t**3
-    t2_9 = 4*k_f
-    t2_10 = t2_8*t2_9
-    t2_11 = k_f**3
-    t2_12 = 4*k_t*t2_11
-    t2_13 = 6*t2_3*t2_4
-    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
-    t2_15 = P*t2_14
-    t2_16 = cos_3Omega*t2_15
-    t2_17 = t2_14*t2_6
-    t2_18 = D*omega_c
-    t2_19 = sin_3Omega*t2_18
-    t2_20 = t2_14*t2_7
-    t2_21 = F*cos_2Omega
-    t2_22 = k_f*t2_20
-    t2_23 = k_t*t2_17
-    t2_24 = t2_14*t2_19
-    t2_25 = t2_14*t2_21
-    t2_26 = 3*t2_3
-    t2_27 = t2_26*t2_8
-    t2_28 = 3*t2_4
-    t2_29 = t2_11*t2_28
-    t2_30 = t2_5*tau_c
-    t2_31 = P*sin_3Omega*t2_30
-    t2_32 = cos_3Omega*t2_18
-    t2_33 = 2*t2_30*t2_32
-    t2_34 = F*sin_2Omega
-    t2_35 = t2_30*t2_34
-    t2_36 = sin_3Omega*t2_15
-    t2_37 = t2_14*t2_32
-    t2_38 = t2_14*t2_34
-    mu_re = (4*D*k_f*k_t*omega_c*sin_3Omega*t2_5*tau_c + 2*D*omega_c*sin_3Omega*t2_3*t2_5*tau_c
-        + 2*D*omega_c*sin_3Omega*t2_4*t2_5*tau_c + 3*F*cos_2Omega*k_f*t2_4*t2_5*tau_c
-        + 3*F*cos_2Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_3Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_3Omega*t2_3*t2_5*tau_c
-        + 3*P*cos_3Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16 - t2_10*t2_24
-        - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19 - t2_19*t2_20
-        - t2_21*t2_22 - t2_21*t2_23 - t2_25*t2_27 - t2_25*t2_29)
-    mu_im = (-6*k_f*k_t*t2_31 - k_f*t2_28*t2_35 - k_t*t2_26*t2_35 + k_t*t2_30*t2_32*t2_9 + t2_10*t2_36 - t2_10*t2_37
-        + t2_12*t2_36 - t2_12*t2_37 + t2_13*t2_36 - t2_13*t2_37 - t2_17*t2_32 - t2_20*t2_32 + t2_22*t2_34 + t2_23*t2_34
-        - t2_26*t2_31 + t2_27*t2_38 - t2_28*t2_31 + t2_29*t2_38 + t2_3*t2_33 + t2_33*t2_4 + t2_36*t2_6 + t2_36*t2_7)
-    # coefficient of R^2 conj(R) (the cubic form): 116 intermediate terms
-    t3_0 = tau_c**2
-    t3_1 = 2*J_A
-    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
-    t3_3 = k_f**4
-    t3_4 = J_A**2
-    t3_5 = alpha**2
-    t3_6 = k_t**4
-    t3_7 = 4*t3_5
+    t3_0 = 1/(J_A*k_f + J_A*k_t)
+    t3_1 = 2*k_f
+    t3_2 = l*mg*t3_0*tau_c
+    t3_3 = k_f**2
+    t3_4 = k_t**2
+    t3_5 = 1/(k_t*t3_1 + t3_3 + t3_4)
+    t3_6 = k_f**4
+    t3_7 = k_t**4
     t3_8 = k_t**3
-    t3_9 = k_f*t3_8
-    t3_10 = k_f**3
-    t3_11 = k_t*t3_10
-    t3_12 = k_t**2
-    t3_13 = k_f**2
-    t3_14 = 6*t3_13
-    t3_15 = t3_12*t3_14
-    t3_16 = 1/(t3_11*t3_7 + t3_15*t3_5 + t3_3*t3_5 + t3_5*t3_6 + t3_7*t3_9)
-    t3_17 = t3_16*t3_4
-    t3_18 = t3_0*t3_17
-    t3_19 = P**3*t3_18
-    t3_20 = cos_3Omega*t3_19
-    t3_21 = 4*t3_20
-    t3_22 = t3_18*t3_3
-    t3_23 = sin_3Omega*t3_22
-    t3_24 = P**2
-    t3_25 = D*omega_c
-    t3_26 = t3_24*t3_25
-    t3_27 = t3_18*t3_6
-    t3_28 = sin_3Omega*t3_27
-    t3_29 = F*t3_24
-    t3_30 = t3_17*t3_29
-    t3_31 = cos_4Omega*t3_30
-    t3_32 = k_f*t3_0*t3_6
-    t3_33 = k_t*t3_0*t3_3
-    t3_34 = D**3*omega_c**3
-    t3_35 = t3_27*t3_34
-    t3_36 = F**3
-    t3_37 = cos_2Omega*t3_36
-    t3_38 = t3_10*t3_27
-    t3_39 = t3_22*t3_8
-    t3_40 = 2*t3_30
-    t3_41 = cos_2Omega*t3_40
-    t3_42 = F*P*t3_25
-    t3_43 = sin_4Omega*t3_42
-    t3_44 = 2*t3_17
-    t3_45 = t3_43*t3_44
-    t3_46 = D**2
-    t3_47 = omega_c**2
-    t3_48 = t3_46*t3_47
-    t3_49 = cos_3Omega*t3_22
-    t3_50 = P*t3_49
-    t3_51 = P*t3_27
-    t3_52 = cos_3Omega*t3_48
-    t3_53 = F**2
-    t3_54 = cos_1Omega*t3_53
-    t3_55 = t3_13*t3_51
-    t3_56 = P*t3_54
-    t3_57 = t3_12*t3_22
-    t3_58 = t3_18*t3_9
-    t3_59 = sin_3Omega*t3_26
-    t3_60 = 4*t3_59
-    t3_61 = t3_11*t3_18
-    t3_62 = t3_18*t3_34
-    t3_63 = sin_3Omega*t3_62
-    t3_64 = 4*t3_63
-    t3_65 = cos_2Omega*t3_29
-    t3_66 = t3_18*t3_8
-    t3_67 = t3_14*t3_66
-    t3_68 = t3_10*t3_12*t3_18
-    t3_69 = 6*t3_68
-    t3_70 = 3*t3_29
-    t3_71 = cos_4Omega*t3_70
-    t3_72 = t3_13*t3_66
-    t3_73 = t3_10*t3_66
-    t3_74 = 2*t3_73
-    t3_75 = cos_3Omega*t3_53
-    t3_76 = 2*t3_75
-    t3_77 = 4*P
-    t3_78 = t3_73*t3_77
-    t3_79 = 2*t3_53
-    t3_80 = t3_12*t3_79
-    t3_81 = t3_13*t3_25
-    t3_82 = t3_28*t3_79
-    t3_83 = sin_3Omega*t3_53
-    t3_84 = 4*t3_25*t3_73
-    t3_85 = t3_23*t3_80
-    t3_86 = t3_15*t3_18
-    t3_87 = F*t3_48
-    t3_88 = t3_17*t3_87
-    t3_89 = 2*t3_88
-    t3_90 = cos_2Omega*t3_89
-    t3_91 = t3_52*t3_77
-    t3_92 = cos_2Omega*t3_87
-    t3_93 = sin_3Omega*t3_19
-    t3_94 = 4*t3_93
-    t3_95 = sin_4Omega*t3_30
-    t3_96 = sin_2Omega*t3_36
-    t3_97 = cos_3Omega*t3_26
-    t3_98 = sin_2Omega*t3_40
-    t3_99 = cos_4Omega*t3_42
-    t3_100 = t3_44*t3_99
-    t3_101 = P*t3_48
-    t3_102 = sin_1Omega*t3_53
-    t3_103 = 4*t3_97
-    t3_104 = cos_3Omega*t3_62
-    t3_105 = 4*t3_104
-    t3_106 = sin_2Omega*t3_29
-    t3_107 = sin_4Omega*t3_70
-    t3_108 = t3_27*t3_81
-    t3_109 = t3_25*t3_54
-    t3_110 = sin_2Omega*t3_89
-    t3_111 = sin_4Omega*t3_88
-    t3_112 = sin_3Omega*t3_101
-    t3_113 = 4*t3_112
-    t3_114 = sin_2Omega*t3_87
-    t3_115 = 3*sin_4Omega*t3_87
-    cubic_re = (2*D*omega_c*sin_1Omega*t3_0*t3_10*t3_16*t3_4*t3_53*t3_8
-        + D*omega_c*sin_1Omega*t3_0*t3_12*t3_16*t3_3*t3_4*t3_53 + D*omega_c*sin_1Omega*t3_0*t3_13*t3_16*t3_4*t3_53*t3_6
-        + F*cos_4Omega*k_f*t3_0*t3_16*t3_4*t3_46*t3_47*t3_6 + F*cos_4Omega*k_t*t3_0*t3_16*t3_3*t3_4*t3_46*t3_47
-        + 3*F*cos_4Omega*t3_0*t3_10*t3_12*t3_16*t3_4*t3_46*t3_47 + 3*F*cos_4Omega*t3_0*t3_13*t3_16*t3_4*t3_46*t3_47*t3_8
-        - P*t3_52*t3_86 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - sin_3Omega*t3_35 - t3_11*t3_21 - t3_11*t3_64
-        - t3_15*t3_20 - t3_15*t3_63 - t3_20*t3_3 - t3_20*t3_6 - t3_21*t3_9 - t3_23*t3_26 - t3_23*t3_34 - t3_25*t3_85
-        - t3_26*t3_28 - t3_31*t3_32 - t3_31*t3_33 - t3_32*t3_41 - t3_32*t3_45 - t3_32*t3_90 - t3_33*t3_41 - t3_33*t3_45
-        - t3_33*t3_90 - t3_37*t3_38 - t3_37*t3_39 - t3_43*t3_67 - t3_43*t3_69 - t3_48*t3_50 - t3_50*t3_80 - t3_51*t3_52
-        - t3_54*t3_55 - t3_55*t3_76 - t3_56*t3_57 - t3_56*t3_74 - t3_58*t3_60 - t3_58*t3_91 - t3_59*t3_86 - t3_60*t3_61
-        - t3_61*t3_91 - t3_64*t3_9 - t3_65*t3_67 - t3_65*t3_69 - t3_67*t3_92 - t3_68*t3_71 - t3_69*t3_92 - t3_71*t3_72
-        - t3_75*t3_78 - t3_81*t3_82 - t3_83*t3_84)
-    cubic_im = (P*t3_102*t3_57 + P*t3_102*t3_74 + P*t3_13*t3_82 + P*t3_85 - cos_3Omega*t3_35 - t3_100*t3_32
-        - t3_100*t3_33 + t3_101*t3_23 + t3_101*t3_28 + t3_102*t3_55 - t3_103*t3_58 - t3_103*t3_61 - t3_104*t3_15
-        - t3_105*t3_11 - t3_105*t3_9 + t3_106*t3_67 + t3_106*t3_69 + t3_107*t3_68 + t3_107*t3_72 + t3_108*t3_54
-        - t3_108*t3_76 + t3_109*t3_57 + t3_109*t3_74 + t3_11*t3_94 + t3_110*t3_32 + t3_110*t3_33 - t3_111*t3_32
-        - t3_111*t3_33 + t3_112*t3_86 + t3_113*t3_58 + t3_113*t3_61 + t3_114*t3_67 + t3_114*t3_69 - t3_115*t3_68
-        - t3_115*t3_72 + t3_15*t3_93 - t3_25*t3_49*t3_80 - t3_26*t3_49 - t3_27*t3_97 + t3_3*t3_93 + t3_32*t3_95
-        + t3_32*t3_98 + t3_33*t3_95 + t3_33*t3_98 - t3_34*t3_49 + t3_38*t3_96 + t3_39*t3_96 + t3_6*t3_93 - t3_67*t3_99
-        - t3_69*t3_99 - t3_75*t3_84 + t3_78*t3_83 - t3_86*t3_97 + t3_9*t3_94)
+    t3_9 = 4*k_f
+    t3_10 = t3_8*t3_9
+    t3_11 = k_f**3
+    t3_12 = 4*k_t*t3_11
+    t3_13 = 6*t3_3*t3_4
+    t3_14 = tau_c/(t3_10 + t3_12 + t3_13 + t3_6 + t3_7)
+    t3_15 = P*t3_14
+    t3_16 = cos_3Omega*t3_15
+    t3_17 = t3_14*t3_6
+    t3_18 = D*omega_c
+    t3_19 = sin_3Omega*t3_18
+    t3_20 = t3_14*t3_7
+    t3_21 = F*cos_2Omega
+    t3_22 = k_f*t3_20
+    t3_23 = k_t*t3_17
+    t3_24 = t3_14*t3_19
+    t3_25 = t3_14*t3_21
+    t3_26 = 3*t3_3
+    t3_27 = t3_26*t3_8
+    t3_28 = 3*t3_4
+    t3_29 = t3_11*t3_28
+    t3_30 = t3_5*tau_c
+    t3_31 = P*sin_3Omega*t3_30
+    t3_32 = cos_3Omega*t3_18
+    t3_33 = 2*t3_30*t3_32
+    t3_34 = F*sin_2Omega
+    t3_35 = t3_30*t3_34
+    t3_36 = sin_3Omega*t3_15
+    t3_37 = t3_14*t3_32
+    t3_38 = t3_14*t3_34
+    mu_re = (4*D*k_f*k_t*omega_c*sin_3Omega*t3_5*tau_c + 2*D*omega_c*sin_3Omega*t3_3*t3_5*tau_c
+        + 2*D*omega_c*sin_3Omega*t3_4*t3_5*tau_c + 3*F*cos_2Omega*k_f*t3_4*t3_5*tau_c
+        + 3*F*cos_2Omega*k_t*t3_3*t3_5*tau_c + 6*P*cos_3Omega*k_f*k_t*t3_5*tau_c + 3*P*cos_3Omega*t3_3*t3_5*tau_c
+        + 3*P*cos_3Omega*t3_4*t3_5*tau_c + 2*k_f*k_t*t3_0*tau_c - 2*k_t*t3_2 - t3_1*t3_2 - t3_10*t3_16 - t3_10*t3_24
+        - t3_12*t3_16 - t3_12*t3_24 - t3_13*t3_16 - t3_13*t3_24 - t3_16*t3_6 - t3_16*t3_7 - t3_17*t3_19 - t3_19*t3_20
+        - t3_21*t3_22 - t3_21*t3_23 - t3_25*t3_27 - t3_25*t3_29)
+    mu_im = (-6*k_f*k_t*t3_31 - k_f*t3_28*t3_35 - k_t*t3_26*t3_35 + k_t*t3_30*t3_32*t3_9 + t3_10*t3_36 - t3_10*t3_37
+        + t3_12*t3_36 - t3_12*t3_37 + t3_13*t3_36 - t3_13*t3_37 - t3_17*t3_32 - t3_20*t3_32 + t3_22*t3_34 + t3_23*t3_34
+        - t3_26*t3_31 + t3_27*t3_38 - t3_28*t3_31 + t3_29*t3_38 + t3_3*t3_33 + t3_33*t3_4 + t3_36*t3_6 + t3_36*t3_7)
+    # coefficient of R^2 conj(R) (the cubic form): 116 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = 2*J_A
+    t4_2 = 1/(k_f*t4_1 + k_t*t4_1)
+    t4_3 = k_f**4
+    t4_4 = J_A**2
+    t4_5 = alpha**2
+    t4_6 = k_t**4
+    t4_7 = 4*t4_5
+    t4_8 = k_t**3
+    t4_9 = k_f*t4_8
+    t4_10 = k_f**3
+    t4_11 = k_t*t4_10
+    t4_12 = k_t**2
+    t4_13 = k_f**2
+    t4_14 = 6*t4_13
+    t4_15 = t4_12*t4_14
+    t4_16 = 1/(t4_11*t4_7 + t4_15*t4_5 + t4_3*t4_5 + t4_5*t4_6 + t4_7*t4_9)
+    t4_17 = t4_16*t4_4
+    t4_18 = t4_0*t4_17
+    t4_19 = P**3*t4_18
+    t4_20 = cos_3Omega*t4_19
+    t4_21 = 4*t4_20
+    t4_22 = t4_18*t4_3
+    t4_23 = sin_3Omega*t4_22
+    t4_24 = P**2
+    t4_25 = D*omega_c
+    t4_26 = t4_24*t4_25
+    t4_27 = t4_18*t4_6
+    t4_28 = sin_3Omega*t4_27
+    t4_29 = F*t4_24
+    t4_30 = t4_17*t4_29
+    t4_31 = cos_4Omega*t4_30
+    t4_32 = k_f*t4_0*t4_6
+    t4_33 = k_t*t4_0*t4_3
+    t4_34 = D**3*omega_c**3
+    t4_35 = t4_27*t4_34
+    t4_36 = F**3
+    t4_37 = cos_2Omega*t4_36
+    t4_38 = t4_10*t4_27
+    t4_39 = t4_22*t4_8
+    t4_40 = 2*t4_30
+    t4_41 = cos_2Omega*t4_40
+    t4_42 = F*P*t4_25
+    t4_43 = sin_4Omega*t4_42
+    t4_44 = 2*t4_17
+    t4_45 = t4_43*t4_44
+    t4_46 = D**2
+    t4_47 = omega_c**2
+    t4_48 = t4_46*t4_47
+    t4_49 = cos_3Omega*t4_22
+    t4_50 = P*t4_49
+    t4_51 = P*t4_27
+    t4_52 = cos_3Omega*t4_48
+    t4_53 = F**2
+    t4_54 = cos_1Omega*t4_53
+    t4_55 = t4_13*t4_51
+    t4_56 = P*t4_54
+    t4_57 = t4_12*t4_22
+    t4_58 = t4_18*t4_9
+    t4_59 = sin_3Omega*t4_26
+    t4_60 = 4*t4_59
+    t4_61 = t4_11*t4_18
+    t4_62 = t4_18*t4_34
+    t4_63 = sin_3Omega*t4_62
+    t4_64 = 4*t4_63
+    t4_65 = cos_2Omega*t4_29
+    t4_66 = t4_18*t4_8
+    t4_67 = t4_14*t4_66
+    t4_68 = t4_10*t4_12*t4_18
+    t4_69 = 6*t4_68
+    t4_70 = 3*t4_29
+    t4_71 = cos_4Omega*t4_70
+    t4_72 = t4_13*t4_66
+    t4_73 = t4_10*t4_66
+    t4_74 = 2*t4_73
+    t4_75 = cos_3Omega*t4_53
+    t4_76 = 2*t4_75
+    t4_77 = 4*P
+    t4_78 = t4_73*t4_77
+    t4_79 = 2*t4_53
+    t4_80 = t4_12*t4_79
+    t4_81 = t4_13*t4_25
+    t4_82 = t4_28*t4_79
+    t4_83 = sin_3Omega*t4_53
+    t4_84 = 4*t4_25*t4_73
+    t4_85 = t4_23*t4_80
+    t4_86 = t4_15*t4_18
+    t4_87 = F*t4_48
+    t4_88 = t4_17*t4_87
+    t4_89 = 2*t4_88
+    t4_90 = cos_2Omega*t4_89
+    t4_91 = t4_52*t4_77
+    t4_92 = cos_2Omega*t4_87
+    t4_93 = sin_3Omega*t4_19
+    t4_94 = 4*t4_93
+    t4_95 = sin_4Omega*t4_30
+    t4_96 = sin_2Omega*t4_36
+    t4_97 = cos_3Omega*t4_26
+    t4_98 = sin_2Omega*t4_40
+    t4_99 = cos_4Omega*t4_42
+    t4_100 = t4_44*t4_99
+    t4_101 = P*t4_48
+    t4_102 = sin_1Omega*t4_53
+    t4_103 = 4*t4_97
+    t4_104 = cos_3Omega*t4_62
+    t4_105 = 4*t4_104
+    t4_106 = sin_2Omega*t4_29
+    t4_107 = sin_4Omega*t4_70
+    t4_108 = t4_27*t4_81
+    t4_109 = t4_25*t4_54
+    t4_110 = sin_2Omega*t4_89
+    t4_111 = sin_4Omega*t4_88
+    t4_112 = sin_3Omega*t4_101
+    t4_113 = 4*t4_112
+    t4_114 = sin_2Omega*t4_87
+    t4_115 = 3*sin_4Omega*t4_87
+    cubic_re = (2*D*omega_c*sin_1Omega*t4_0*t4_10*t4_16*t4_4*t4_53*t4_8
+        + D*omega_c*sin_1Omega*t4_0*t4_12*t4_16*t4_3*t4_4*t4_53 + D*omega_c*sin_1Omega*t4_0*t4_13*t4_16*t4_4*t4_53*t4_6
+        + F*cos_4Omega*k_f*t4_0*t4_16*t4_4*t4_46*t4_47*t4_6 + F*cos_4Omega*k_t*t4_0*t4_16*t4_3*t4_4*t4_46*t4_47
+        + 3*F*cos_4Omega*t4_0*t4_10*t4_12*t4_16*t4_4*t4_46*t4_47 + 3*F*cos_4Omega*t4_0*t4_13*t4_16*t4_4*t4_46*t4_47*t4_8
+        - P*t4_52*t4_86 + k_f*l*mg*t4_0*t4_2 + k_t*l*mg*t4_0*t4_2 - sin_3Omega*t4_35 - t4_11*t4_21 - t4_11*t4_64
+        - t4_15*t4_20 - t4_15*t4_63 - t4_20*t4_3 - t4_20*t4_6 - t4_21*t4_9 - t4_23*t4_26 - t4_23*t4_34 - t4_25*t4_85
+        - t4_26*t4_28 - t4_31*t4_32 - t4_31*t4_33 - t4_32*t4_41 - t4_32*t4_45 - t4_32*t4_90 - t4_33*t4_41 - t4_33*t4_45
+        - t4_33*t4_90 - t4_37*t4_38 - t4_37*t4_39 - t4_43*t4_67 - t4_43*t4_69 - t4_48*t4_50 - t4_50*t4_80 - t4_51*t4_52
+        - t4_54*t4_55 - t4_55*t4_76 - t4_56*t4_57 - t4_56*t4_74 - t4_58*t4_60 - t4_58*t4_91 - t4_59*t4_86 - t4_60*t4_61
+        - t4_61*t4_91 - t4_64*t4_9 - t4_65*t4_67 - t4_65*t4_69 - t4_67*t4_92 - t4_68*t4_71 - t4_69*t4_92 - t4_71*t4_72
+        - t4_75*t4_78 - t4_81*t4_82 - t4_83*t4_84)
+    cubic_im = (P*t4_102*t4_57 + P*t4_102*t4_74 + P*t4_13*t4_82 + P*t4_85 - cos_3Omega*t4_35 - t4_100*t4_32
+        - t4_100*t4_33 + t4_101*t4_23 + t4_101*t4_28 + t4_102*t4_55 - t4_103*t4_58 - t4_103*t4_61 - t4_104*t4_15
+        - t4_105*t4_11 - t4_105*t4_9 + t4_106*t4_67 + t4_106*t4_69 + t4_107*t4_68 + t4_107*t4_72 + t4_108*t4_54
+        - t4_108*t4_76 + t4_109*t4_57 + t4_109*t4_74 + t4_11*t4_94 + t4_110*t4_32 + t4_110*t4_33 - t4_111*t4_32
+        - t4_111*t4_33 + t4_112*t4_86 + t4_113*t4_58 + t4_113*t4_61 + t4_114*t4_67 + t4_114*t4_69 - t4_115*t4_68
+        - t4_115*t4_72 + t4_15*t4_93 - t4_25*t4_49*t4_80 - t4_26*t4_49 - t4_27*t4_97 + t4_3*t4_93 + t4_32*t4_95
+        + t4_32*t4_98 + t4_33*t4_95 + t4_33*t4_98 - t4_34*t4_49 + t4_38*t4_96 + t4_39*t4_96 + t4_6*t4_93 - t4_67*t4_99
+        - t4_69*t4_99 - t4_75*t4_84 + t4_78*t4_83 - t4_86*t4_97 + t4_9*t4_94)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -845,360 +855,361 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
-    t0_1 = 2*t0_0
-    t0_2 = 3*t0_0
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)
-    cos_2Omega = ca.cos(t0_1)
-    sin_2Omega = ca.sin(t0_1)
-    cos_3Omega = ca.cos(t0_2)
-    sin_3Omega = ca.sin(t0_2)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t1_0 = cos_1Omega**2
+    t1_1 = sin_1Omega**2
+    cos_2Omega = t1_0 - t1_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t1_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t1_0
     # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 16 intermediate terms
-    t1_0 = 3*tau_c
-    t1_1 = P*t1_0
-    t1_2 = D*sin_3Omega
-    t1_3 = omega_c*t1_0
-    t1_4 = F*k_f*k_t/(k_f + k_t)
-    t1_5 = cos_2Omega*t1_4
-    t1_6 = 2*tau_c
-    t1_7 = 2*omega_c
-    t1_8 = sin_2Omega*t1_4
-    t1_9 = P*omega_c
-    t1_10 = 3*sin_2Omega
-    t1_11 = cos_1Omega*t1_10
-    t1_12 = 3*cos_2Omega
-    t1_13 = sin_1Omega*t1_12
-    t1_14 = omega_c**2
-    t1_15 = D*t1_14
-    D_lambda_re = D*cos_3Omega - cos_3Omega*t1_1 - t1_2*t1_3 - t1_5*t1_6
-    D_lambda_im = -D*cos_3Omega*t1_3 + sin_3Omega*t1_1 - t1_2 + t1_6*t1_8 + t1_7
-    D_tau_re = 3*D*cos_1Omega*cos_2Omega*t1_14 - sin_1Omega*t1_10*t1_15 - t1_11*t1_9 - t1_13*t1_9 - t1_7*t1_8
-    D_tau_im = 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t1_12*t1_9 - t1_11*t1_15 - t1_13*t1_15 - t1_5*t1_7
+    t2_0 = 3*tau_c
+    t2_1 = P*t2_0
+    t2_2 = D*sin_3Omega
+    t2_3 = omega_c*t2_0
+    t2_4 = F*k_f*k_t/(k_f + k_t)
+    t2_5 = cos_2Omega*t2_4
+    t2_6 = 2*tau_c
+    t2_7 = 2*omega_c
+    t2_8 = sin_2Omega*t2_4
+    t2_9 = P*omega_c
+    t2_10 = 3*sin_2Omega
+    t2_11 = cos_1Omega*t2_10
+    t2_12 = 3*cos_2Omega
+    t2_13 = sin_1Omega*t2_12
+    t2_14 = omega_c**2
+    t2_15 = D*t2_14
+    D_lambda_re = D*cos_3Omega - cos_3Omega*t2_1 - t2_2*t2_3 - t2_5*t2_6
+    D_lambda_im = -D*cos_3Omega*t2_3 + sin_3Omega*t2_1 - t2_2 + t2_6*t2_8 + t2_7
+    D_tau_re = 3*D*cos_1Omega*cos_2Omega*t2_14 - sin_1Omega*t2_10*t2_15 - t2_11*t2_9 - t2_13*t2_9 - t2_7*t2_8
+    D_tau_im = 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t2_12*t2_9 - t2_11*t2_15 - t2_13*t2_15 - t2_5*t2_7
     # resonant cubic C(q, q, conj q), q the critical eigenfunction: 226 intermediate terms
-    t2_0 = tau_c**2
-    t2_1 = k_f*t2_0
-    t2_2 = J_A*k_f
-    t2_3 = J_A*k_t
-    t2_4 = l*mg/(t2_2 + t2_3)
-    t2_5 = k_t*t2_0
-    t2_6 = k_t**4
-    t2_7 = 2*t2_0
-    t2_8 = cos_2Omega*t2_7
-    t2_9 = t2_6*t2_8
-    t2_10 = F**3
-    t2_11 = k_f**3
-    t2_12 = J_A**3
-    t2_13 = k_f**4
-    t2_14 = alpha**2
-    t2_15 = J_A*t2_14
-    t2_16 = k_t**3
-    t2_17 = 4*t2_14
-    t2_18 = k_f**2
-    t2_19 = k_t**2
-    t2_20 = t2_18*t2_19
-    t2_21 = 1/(t2_11*t2_17*t2_3 + t2_13*t2_15 + 6*t2_15*t2_20 + t2_15*t2_6 + t2_16*t2_17*t2_2)
-    t2_22 = t2_12*t2_21
-    t2_23 = t2_11*t2_22
-    t2_24 = t2_10*t2_23
-    t2_25 = t2_13*t2_8
-    t2_26 = t2_16*t2_22
-    t2_27 = t2_10*t2_26
-    t2_28 = cos_1Omega**3
-    t2_29 = P**3*t2_22
-    t2_30 = t2_28*t2_29
-    t2_31 = sin_2Omega*t2_13
-    t2_32 = sin_1Omega**3
-    t2_33 = t2_29*t2_32
-    t2_34 = t2_33*t2_7
-    t2_35 = t2_34*t2_6
-    t2_36 = sin_1Omega**2
-    t2_37 = cos_1Omega*t2_36
-    t2_38 = t2_25*t2_29
-    t2_39 = t2_29*t2_9
-    t2_40 = t2_31*t2_7
-    t2_41 = t2_29*t2_40
-    t2_42 = cos_1Omega**2
-    t2_43 = sin_1Omega*t2_42
-    t2_44 = sin_2Omega*t2_6
-    t2_45 = t2_44*t2_7
-    t2_46 = t2_29*t2_45
-    t2_47 = cos_2Omega*t2_30
-    t2_48 = t2_1*t2_16
-    t2_49 = 8*t2_48
-    t2_50 = t2_11*t2_5
-    t2_51 = 8*t2_50
-    t2_52 = sin_2Omega*t2_33
-    t2_53 = 8*t2_52
-    t2_54 = t2_1*t2_44
-    t2_55 = P**2
-    t2_56 = F*t2_55
-    t2_57 = cos_1Omega*t2_56
-    t2_58 = sin_1Omega*t2_22
-    t2_59 = 4*t2_58
-    t2_60 = t2_57*t2_59
-    t2_61 = t2_31*t2_5
-    t2_62 = cos_2Omega*t2_1
-    t2_63 = t2_6*t2_62
-    t2_64 = D*omega_c
-    t2_65 = cos_1Omega*t2_64
-    t2_66 = F*P
-    t2_67 = t2_65*t2_66
-    t2_68 = t2_58*t2_67
-    t2_69 = 8*t2_68
-    t2_70 = cos_2Omega*t2_13
-    t2_71 = t2_5*t2_70
-    t2_72 = t2_22*t2_40
-    t2_73 = t2_55*t2_64
-    t2_74 = t2_28*t2_73
-    t2_75 = t2_22*t2_45
-    t2_76 = t2_22*t2_32
-    t2_77 = t2_25*t2_76
-    t2_78 = t2_73*t2_76
-    t2_79 = t2_42*t2_63
-    t2_80 = t2_22*t2_56
-    t2_81 = 6*t2_80
-    t2_82 = t2_42*t2_81
-    t2_83 = 2*t2_36*t2_80
-    t2_84 = cos_1Omega*cos_2Omega
-    t2_85 = 6*t2_0
-    t2_86 = t2_6*t2_85
-    t2_87 = F**2
-    t2_88 = P*t2_87
-    t2_89 = t2_22*t2_88
-    t2_90 = t2_18*t2_89
-    t2_91 = t2_16*t2_87
-    t2_92 = 12*t2_0
-    t2_93 = t2_23*t2_92
-    t2_94 = P*t2_93
-    t2_95 = t2_19*t2_70
-    t2_96 = cos_1Omega*t2_85
-    t2_97 = t2_89*t2_96
-    t2_98 = P*t2_45
-    t2_99 = t2_58*t2_87
-    t2_100 = t2_18*t2_99
-    t2_101 = sin_1Omega*sin_2Omega
-    t2_102 = t2_101*t2_91
-    t2_103 = t2_0*t2_23
-    t2_104 = 4*P
-    t2_105 = t2_103*t2_104
-    t2_106 = sin_1Omega*t2_19
-    t2_107 = cos_2Omega*t2_37
-    t2_108 = t2_107*t2_29
-    t2_109 = sin_2Omega*t2_43
-    t2_110 = t2_109*t2_29
-    t2_111 = t2_104*t2_22
-    t2_112 = F*t2_64
-    t2_113 = t2_112*t2_42
-    t2_114 = t2_111*t2_113
-    t2_115 = t2_112*t2_36
-    t2_116 = t2_111*t2_115
-    t2_117 = D**3
-    t2_118 = omega_c**3
-    t2_119 = t2_117*t2_118
-    t2_120 = t2_119*t2_28
-    t2_121 = t2_120*t2_22
-    t2_122 = t2_119*t2_76
-    t2_123 = t2_20*t2_92
-    t2_124 = t2_65*t2_87
-    t2_125 = cos_1Omega*t2_91
-    t2_126 = sin_2Omega*t2_64
-    t2_127 = t2_100*t2_64
-    t2_128 = sin_1Omega*t2_91
-    t2_129 = cos_2Omega*t2_23
-    t2_130 = t2_64*t2_92
-    t2_131 = t2_129*t2_130
-    t2_132 = t2_64*t2_85*t2_99
-    t2_133 = t2_37*t2_73
-    t2_134 = t2_22*t2_25
-    t2_135 = t2_43*t2_73
-    t2_136 = t2_22*t2_9
-    t2_137 = 8*t2_26
-    t2_138 = t2_1*t2_137
-    t2_139 = sin_2Omega*t2_138
-    t2_140 = 8*t2_5
-    t2_141 = t2_140*t2_23
-    t2_142 = sin_2Omega*t2_141
-    t2_143 = t2_137*t2_62
-    t2_144 = t2_32*t2_73
-    t2_145 = t2_129*t2_140
-    t2_146 = t2_18*t2_26
-    t2_147 = t2_146*t2_92
-    t2_148 = t2_101*t2_57
-    t2_149 = t2_19*t2_93
-    t2_150 = 24*t2_0*t2_146
-    t2_151 = t2_64*t2_66*t2_84
-    t2_152 = D**2
-    t2_153 = omega_c**2
-    t2_154 = t2_152*t2_153
-    t2_155 = P*t2_154
-    t2_156 = t2_155*t2_28
-    t2_157 = t2_40*t2_76
-    t2_158 = t2_154*t2_98
-    t2_159 = t2_119*t2_37
-    t2_160 = t2_119*t2_43
-    t2_161 = sin_2Omega*t2_120
-    t2_162 = t2_119*t2_32
-    t2_163 = t2_140*t2_162
-    t2_164 = cos_2Omega*t2_56
-    t2_165 = t2_146*t2_164
-    t2_166 = 18*t2_42
-    t2_167 = t2_0*t2_166
-    t2_168 = t2_103*t2_19
-    t2_169 = t2_164*t2_168
-    t2_170 = t2_146*t2_36
-    t2_171 = t2_170*t2_85
-    t2_172 = 6*t2_36
-    t2_173 = t2_123*t2_29
-    t2_174 = t2_126*t2_66
-    t2_175 = sin_2Omega*t2_94
-    t2_176 = t2_175*t2_19
-    t2_177 = sin_2Omega*t2_37
-    t2_178 = t2_177*t2_73
-    t2_179 = F*t2_154
-    t2_180 = cos_1Omega*t2_179
-    t2_181 = t2_180*t2_59
-    t2_182 = sin_2Omega*t2_123
-    t2_183 = t2_182*t2_22
-    t2_184 = cos_2Omega*t2_123
-    t2_185 = t2_179*t2_22
-    t2_186 = 2*t2_185
-    t2_187 = t2_186*t2_42
-    t2_188 = t2_172*t2_185
-    t2_189 = t2_155*t2_37
-    t2_190 = t2_43*t2_72
-    t2_191 = t2_158*t2_22
-    t2_192 = t2_155*t2_32
-    t2_193 = t2_122*t2_123
-    t2_194 = t2_123*t2_22
-    t2_195 = cos_2Omega*t2_43
-    t2_196 = t2_194*t2_73
-    t2_197 = t2_101*t2_180
-    t2_198 = t2_107*t2_155
-    t2_199 = t2_109*t2_155
-    t2_200 = cos_2Omega*t2_179
-    t2_201 = t2_200*t2_42
-    t2_202 = t2_146*t2_85
-    t2_203 = 6*t2_168
-    t2_204 = 18*t2_200
-    t2_205 = t2_0*t2_170
-    t2_206 = t2_168*t2_36
-    t2_207 = t2_184*t2_22
-    t2_208 = t2_155*t2_76
-    t2_209 = sin_2Omega*t2_30
-    t2_210 = cos_2Omega*t2_33
-    t2_211 = t2_19*t2_31
-    t2_212 = P*t2_19
-    t2_213 = t2_177*t2_29
-    t2_214 = t2_195*t2_29
-    t2_215 = t2_101*t2_67
-    t2_216 = sin_2Omega*t2_56
-    t2_217 = t2_168*t2_216
-    t2_218 = t2_109*t2_73
-    t2_219 = t2_155*t2_43
-    t2_220 = t2_109*t2_119
-    t2_221 = t2_155*t2_177
-    t2_222 = sin_2Omega*t2_179
-    t2_223 = t2_222*t2_42
-    t2_224 = 18*t2_222
-    t2_225 = t2_155*t2_194
-    cubic_re = (cos_2Omega*t2_127*t2_86 + cos_2Omega*t2_193 + sin_1Omega*t2_150*t2_151 + sin_2Omega*t2_121*t2_123
-        - sin_2Omega*t2_35 - t2_1*t2_4 - t2_100*t2_98 - t2_102*t2_105 + 24*t2_103*t2_106*t2_151 + 4*t2_103*t2_125*t2_126
-        - t2_106*t2_72*t2_88 + t2_107*t2_173 + t2_108*t2_49 + t2_108*t2_51 - t2_109*t2_173 - t2_110*t2_49 - t2_110*t2_51
-        + t2_113*t2_176 + t2_114*t2_54 + t2_114*t2_61 - t2_115*t2_176 - t2_116*t2_54 - t2_116*t2_61 + t2_119*t2_77
-        + t2_120*t2_72 + t2_121*t2_45 + t2_122*t2_9 + t2_123*t2_47 - t2_123*t2_52 + t2_124*t2_18*t2_75
-        + t2_124*t2_19*t2_72 + t2_128*t2_131 + t2_129*t2_163 + t2_132*t2_95 + t2_133*t2_72 + t2_133*t2_75
-        + t2_134*t2_135 + t2_134*t2_156 + t2_134*t2_160 + t2_134*t2_189 + t2_135*t2_136 + t2_135*t2_143 + t2_135*t2_145
-        + t2_136*t2_156 + t2_136*t2_160 + t2_136*t2_189 + t2_138*t2_161 + t2_138*t2_178 - t2_138*t2_199 + t2_139*t2_159
-        - t2_139*t2_192 + t2_139*t2_74 + t2_141*t2_161 + t2_141*t2_178 + t2_141*t2_198 - t2_141*t2_199 + t2_142*t2_159
-        - t2_142*t2_192 + t2_142*t2_74 + t2_143*t2_144 + t2_143*t2_156 + t2_143*t2_160 + t2_143*t2_162 + t2_143*t2_189
-        + t2_144*t2_145 + t2_145*t2_156 + t2_145*t2_160 - t2_147*t2_148 + t2_147*t2_174*t2_42 + t2_147*t2_197
-        - t2_148*t2_149 + t2_149*t2_197 - t2_155*t2_157 - t2_155*t2_190 + t2_156*t2_207 - t2_158*t2_76 + t2_159*t2_183
-        + t2_159*t2_72 + t2_159*t2_75 + t2_160*t2_207 + t2_164*t2_171 + t2_165*t2_167 + t2_166*t2_169 + t2_169*t2_172
-        - t2_170*t2_174*t2_92 + t2_178*t2_194 + t2_181*t2_54 + t2_181*t2_61 - t2_182*t2_208 + t2_183*t2_74
-        + t2_184*t2_78 + t2_186*t2_79 + t2_187*t2_71 + t2_188*t2_63 + t2_188*t2_71 - t2_191*t2_43 + t2_194*t2_198
-        - t2_194*t2_199 + t2_195*t2_196 + t2_201*t2_202 + t2_201*t2_203 + t2_204*t2_205 + t2_204*t2_206 + t2_24*t2_9
-        + t2_25*t2_27 + t2_25*t2_30 + t2_30*t2_9 - t2_31*t2_34 + t2_37*t2_38 + t2_37*t2_39 - t2_4*t2_5 - t2_41*t2_43
-        - t2_43*t2_46 + t2_47*t2_49 + t2_47*t2_51 - t2_48*t2_53 - t2_50*t2_53 - t2_54*t2_60 - t2_60*t2_61 + t2_63*t2_69
-        + t2_63*t2_83 + t2_69*t2_71 + t2_71*t2_82 + t2_71*t2_83 + t2_72*t2_74 + t2_73*t2_77 + t2_74*t2_75 + t2_78*t2_9
-        + t2_79*t2_81 + t2_84*t2_86*t2_90 + t2_84*t2_91*t2_94 + t2_95*t2_97)
-    cubic_im = (4*D*F*P*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_21*t2_42*t2_6
-        + 4*D*F*P*cos_2Omega*k_t*omega_c*t2_0*t2_12*t2_13*t2_21*t2_42
-        + 12*D*F*P*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_19*t2_21*t2_42
-        + 12*D*F*P*cos_2Omega*omega_c*t2_0*t2_12*t2_16*t2_18*t2_21*t2_42
-        + 8*D*cos_1Omega*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_36*t2_55
-        + 8*D*cos_1Omega*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_36*t2_55
-        + 4*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_11*t2_12*t2_16*t2_21*t2_87
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_19*t2_21*t2_87
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_36*t2_55
-        + 12*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_36*t2_55
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_21*t2_6*t2_87
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_36*t2_55*t2_6
-        + 8*D*cos_2Omega*k_f*omega_c*t2_0*t2_12*t2_16*t2_21*t2_28*t2_55
-        + 8*D*cos_2Omega*k_t*omega_c*t2_0*t2_11*t2_12*t2_21*t2_28*t2_55
-        + 2*D*cos_2Omega*omega_c*t2_0*t2_12*t2_13*t2_21*t2_28*t2_55
-        + 12*D*cos_2Omega*omega_c*t2_0*t2_12*t2_18*t2_19*t2_21*t2_28*t2_55
-        + 2*D*cos_2Omega*omega_c*t2_0*t2_12*t2_21*t2_28*t2_55*t2_6
-        + 4*F*cos_1Omega*cos_2Omega*k_f*sin_1Omega*t2_0*t2_12*t2_152*t2_153*t2_21*t2_6
-        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_1Omega*t2_0*t2_12*t2_13*t2_152*t2_153*t2_21
-        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t2_0*t2_11*t2_12*t2_152*t2_153*t2_19*t2_21
-        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t2_0*t2_12*t2_152*t2_153*t2_16*t2_18*t2_21 - F*t2_131*t2_212*t2_36
-        - P*t2_100*t2_9 + 8*cos_1Omega*cos_2Omega*k_f*t2_0*t2_117*t2_118*t2_12*t2_16*t2_21*t2_36
-        + 8*cos_1Omega*cos_2Omega*k_t*t2_0*t2_11*t2_117*t2_118*t2_12*t2_21*t2_36
-        + 2*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_13*t2_21*t2_36
-        + 12*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_18*t2_19*t2_21*t2_36
-        + 2*cos_1Omega*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_21*t2_36*t2_6 - cos_1Omega*sin_1Omega*t2_165*t2_92
-        - cos_1Omega*t2_106*t2_164*t2_93 + 8*cos_2Omega*k_f*t2_0*t2_117*t2_118*t2_12*t2_16*t2_21*t2_28
-        + 8*cos_2Omega*k_t*t2_0*t2_11*t2_117*t2_118*t2_12*t2_21*t2_28
-        + 2*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_13*t2_21*t2_28
-        + 12*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_18*t2_19*t2_21*t2_28
-        + 2*cos_2Omega*t2_0*t2_117*t2_118*t2_12*t2_21*t2_28*t2_6 - cos_2Omega*t2_105*t2_128
-        - cos_2Omega*t2_130*t2_170*t2_66 - cos_2Omega*t2_35 - sin_2Omega*t2_163*t2_23 - sin_2Omega*t2_193
-        - t2_102*t2_64*t2_93 - t2_109*t2_196 - t2_116*t2_63 - t2_116*t2_71 - t2_122*t2_40 - t2_122*t2_45 - t2_123*t2_209
-        - t2_123*t2_210 - t2_125*t2_175 - t2_127*t2_44*t2_85 - t2_132*t2_211 - t2_134*t2_219 - t2_135*t2_75
-        - t2_136*t2_219 - t2_138*t2_218 - t2_138*t2_220 - t2_138*t2_221 - t2_139*t2_144 - t2_139*t2_156 - t2_139*t2_162
-        - t2_140*t2_31*t2_68 - t2_141*t2_218 - t2_141*t2_220 - t2_141*t2_221 - t2_142*t2_144 - t2_142*t2_156
-        - t2_143*t2_192 - t2_143*t2_219 - t2_145*t2_192 - t2_145*t2_219 - t2_146*t2_167*t2_216 - t2_150*t2_215
-        - t2_155*t2_77 - t2_156*t2_183 - t2_156*t2_72 - t2_157*t2_73 - t2_160*t2_72 - t2_160*t2_75 - t2_166*t2_217
-        - 24*t2_168*t2_215 - t2_171*t2_216 - t2_172*t2_217 - t2_173*t2_177 - t2_173*t2_195 - t2_177*t2_225
-        - t2_182*t2_78 - t2_184*t2_208 - t2_187*t2_54 - t2_187*t2_61 - t2_188*t2_54 - t2_188*t2_61 - t2_189*t2_72
-        - t2_190*t2_73 - t2_191*t2_28 - t2_191*t2_37 - t2_194*t2_220 - t2_195*t2_225 - t2_202*t2_223 - t2_203*t2_223
-        - t2_205*t2_224 - t2_206*t2_224 - t2_208*t2_9 - t2_209*t2_49 - t2_209*t2_51 - t2_210*t2_49 - t2_210*t2_51
-        - t2_211*t2_97 - t2_212*t2_25*t2_99 - t2_213*t2_49 - t2_213*t2_51 - t2_214*t2_49 - t2_214*t2_51 - t2_24*t2_45
-        - t2_27*t2_40 - t2_30*t2_40 - t2_30*t2_45 - t2_34*t2_70 - t2_37*t2_41 - t2_37*t2_46 - t2_38*t2_43 - t2_39*t2_43
-        - t2_44*t2_90*t2_96 - t2_45*t2_78 - t2_54*t2_69 - t2_54*t2_82 - t2_54*t2_83 - t2_60*t2_63 - t2_60*t2_71
-        - t2_61*t2_82 - t2_61*t2_83)
+    t3_0 = tau_c**2
+    t3_1 = k_f*t3_0
+    t3_2 = J_A*k_f
+    t3_3 = J_A*k_t
+    t3_4 = l*mg/(t3_2 + t3_3)
+    t3_5 = k_t*t3_0
+    t3_6 = k_t**4
+    t3_7 = 2*t3_0
+    t3_8 = cos_2Omega*t3_7
+    t3_9 = t3_6*t3_8
+    t3_10 = F**3
+    t3_11 = k_f**3
+    t3_12 = J_A**3
+    t3_13 = k_f**4
+    t3_14 = alpha**2
+    t3_15 = J_A*t3_14
+    t3_16 = k_t**3
+    t3_17 = 4*t3_14
+    t3_18 = k_f**2
+    t3_19 = k_t**2
+    t3_20 = t3_18*t3_19
+    t3_21 = 1/(t3_11*t3_17*t3_3 + t3_13*t3_15 + 6*t3_15*t3_20 + t3_15*t3_6 + t3_16*t3_17*t3_2)
+    t3_22 = t3_12*t3_21
+    t3_23 = t3_11*t3_22
+    t3_24 = t3_10*t3_23
+    t3_25 = t3_13*t3_8
+    t3_26 = t3_16*t3_22
+    t3_27 = t3_10*t3_26
+    t3_28 = cos_1Omega**3
+    t3_29 = P**3*t3_22
+    t3_30 = t3_28*t3_29
+    t3_31 = sin_2Omega*t3_13
+    t3_32 = sin_1Omega**3
+    t3_33 = t3_29*t3_32
+    t3_34 = t3_33*t3_7
+    t3_35 = t3_34*t3_6
+    t3_36 = sin_1Omega**2
+    t3_37 = cos_1Omega*t3_36
+    t3_38 = t3_25*t3_29
+    t3_39 = t3_29*t3_9
+    t3_40 = t3_31*t3_7
+    t3_41 = t3_29*t3_40
+    t3_42 = cos_1Omega**2
+    t3_43 = sin_1Omega*t3_42
+    t3_44 = sin_2Omega*t3_6
+    t3_45 = t3_44*t3_7
+    t3_46 = t3_29*t3_45
+    t3_47 = cos_2Omega*t3_30
+    t3_48 = t3_1*t3_16
+    t3_49 = 8*t3_48
+    t3_50 = t3_11*t3_5
+    t3_51 = 8*t3_50
+    t3_52 = sin_2Omega*t3_33
+    t3_53 = 8*t3_52
+    t3_54 = t3_1*t3_44
+    t3_55 = P**2
+    t3_56 = F*t3_55
+    t3_57 = cos_1Omega*t3_56
+    t3_58 = sin_1Omega*t3_22
+    t3_59 = 4*t3_58
+    t3_60 = t3_57*t3_59
+    t3_61 = t3_31*t3_5
+    t3_62 = cos_2Omega*t3_1
+    t3_63 = t3_6*t3_62
+    t3_64 = D*omega_c
+    t3_65 = cos_1Omega*t3_64
+    t3_66 = F*P
+    t3_67 = t3_65*t3_66
+    t3_68 = t3_58*t3_67
+    t3_69 = 8*t3_68
+    t3_70 = cos_2Omega*t3_13
+    t3_71 = t3_5*t3_70
+    t3_72 = t3_22*t3_40
+    t3_73 = t3_55*t3_64
+    t3_74 = t3_28*t3_73
+    t3_75 = t3_22*t3_45
+    t3_76 = t3_22*t3_32
+    t3_77 = t3_25*t3_76
+    t3_78 = t3_73*t3_76
+    t3_79 = t3_42*t3_63
+    t3_80 = t3_22*t3_56
+    t3_81 = 6*t3_80
+    t3_82 = t3_42*t3_81
+    t3_83 = 2*t3_36*t3_80
+    t3_84 = cos_1Omega*cos_2Omega
+    t3_85 = 6*t3_0
+    t3_86 = t3_6*t3_85
+    t3_87 = F**2
+    t3_88 = P*t3_87
+    t3_89 = t3_22*t3_88
+    t3_90 = t3_18*t3_89
+    t3_91 = t3_16*t3_87
+    t3_92 = 12*t3_0
+    t3_93 = t3_23*t3_92
+    t3_94 = P*t3_93
+    t3_95 = t3_19*t3_70
+    t3_96 = cos_1Omega*t3_85
+    t3_97 = t3_89*t3_96
+    t3_98 = P*t3_45
+    t3_99 = t3_58*t3_87
+    t3_100 = t3_18*t3_99
+    t3_101 = sin_1Omega*sin_2Omega
+    t3_102 = t3_101*t3_91
+    t3_103 = t3_0*t3_23
+    t3_104 = 4*P
+    t3_105 = t3_103*t3_104
+    t3_106 = sin_1Omega*t3_19
+    t3_107 = cos_2Omega*t3_37
+    t3_108 = t3_107*t3_29
+    t3_109 = sin_2Omega*t3_43
+    t3_110 = t3_109*t3_29
+    t3_111 = t3_104*t3_22
+    t3_112 = F*t3_64
+    t3_113 = t3_112*t3_42
+    t3_114 = t3_111*t3_113
+    t3_115 = t3_112*t3_36
+    t3_116 = t3_111*t3_115
+    t3_117 = D**3
+    t3_118 = omega_c**3
+    t3_119 = t3_117*t3_118
+    t3_120 = t3_119*t3_28
+    t3_121 = t3_120*t3_22
+    t3_122 = t3_119*t3_76
+    t3_123 = t3_20*t3_92
+    t3_124 = t3_65*t3_87
+    t3_125 = cos_1Omega*t3_91
+    t3_126 = sin_2Omega*t3_64
+    t3_127 = t3_100*t3_64
+    t3_128 = sin_1Omega*t3_91
+    t3_129 = cos_2Omega*t3_23
+    t3_130 = t3_64*t3_92
+    t3_131 = t3_129*t3_130
+    t3_132 = t3_64*t3_85*t3_99
+    t3_133 = t3_37*t3_73
+    t3_134 = t3_22*t3_25
+    t3_135 = t3_43*t3_73
+    t3_136 = t3_22*t3_9
+    t3_137 = 8*t3_26
+    t3_138 = t3_1*t3_137
+    t3_139 = sin_2Omega*t3_138
+    t3_140 = 8*t3_5
+    t3_141 = t3_140*t3_23
+    t3_142 = sin_2Omega*t3_141
+    t3_143 = t3_137*t3_62
+    t3_144 = t3_32*t3_73
+    t3_145 = t3_129*t3_140
+    t3_146 = t3_18*t3_26
+    t3_147 = t3_146*t3_92
+    t3_148 = t3_101*t3_57
+    t3_149 = t3_19*t3_93
+    t3_150 = 24*t3_0*t3_146
+    t3_151 = t3_64*t3_66*t3_84
+    t3_152 = D**2
+    t3_153 = omega_c**2
+    t3_154 = t3_152*t3_153
+    t3_155 = P*t3_154
+    t3_156 = t3_155*t3_28
+    t3_157 = t3_40*t3_76
+    t3_158 = t3_154*t3_98
+    t3_159 = t3_119*t3_37
+    t3_160 = t3_119*t3_43
+    t3_161 = sin_2Omega*t3_120
+    t3_162 = t3_119*t3_32
+    t3_163 = t3_140*t3_162
+    t3_164 = cos_2Omega*t3_56
+    t3_165 = t3_146*t3_164
+    t3_166 = 18*t3_42
+    t3_167 = t3_0*t3_166
+    t3_168 = t3_103*t3_19
+    t3_169 = t3_164*t3_168
+    t3_170 = t3_146*t3_36
+    t3_171 = t3_170*t3_85
+    t3_172 = 6*t3_36
+    t3_173 = t3_123*t3_29
+    t3_174 = t3_126*t3_66
+    t3_175 = sin_2Omega*t3_94
+    t3_176 = t3_175*t3_19
+    t3_177 = sin_2Omega*t3_37
+    t3_178 = t3_177*t3_73
+    t3_179 = F*t3_154
+    t3_180 = cos_1Omega*t3_179
+    t3_181 = t3_180*t3_59
+    t3_182 = sin_2Omega*t3_123
+    t3_183 = t3_182*t3_22
+    t3_184 = cos_2Omega*t3_123
+    t3_185 = t3_179*t3_22
+    t3_186 = 2*t3_185
+    t3_187 = t3_186*t3_42
+    t3_188 = t3_172*t3_185
+    t3_189 = t3_155*t3_37
+    t3_190 = t3_43*t3_72
+    t3_191 = t3_158*t3_22
+    t3_192 = t3_155*t3_32
+    t3_193 = t3_122*t3_123
+    t3_194 = t3_123*t3_22
+    t3_195 = cos_2Omega*t3_43
+    t3_196 = t3_194*t3_73
+    t3_197 = t3_101*t3_180
+    t3_198 = t3_107*t3_155
+    t3_199 = t3_109*t3_155
+    t3_200 = cos_2Omega*t3_179
+    t3_201 = t3_200*t3_42
+    t3_202 = t3_146*t3_85
+    t3_203 = 6*t3_168
+    t3_204 = 18*t3_200
+    t3_205 = t3_0*t3_170
+    t3_206 = t3_168*t3_36
+    t3_207 = t3_184*t3_22
+    t3_208 = t3_155*t3_76
+    t3_209 = sin_2Omega*t3_30
+    t3_210 = cos_2Omega*t3_33
+    t3_211 = t3_19*t3_31
+    t3_212 = P*t3_19
+    t3_213 = t3_177*t3_29
+    t3_214 = t3_195*t3_29
+    t3_215 = t3_101*t3_67
+    t3_216 = sin_2Omega*t3_56
+    t3_217 = t3_168*t3_216
+    t3_218 = t3_109*t3_73
+    t3_219 = t3_155*t3_43
+    t3_220 = t3_109*t3_119
+    t3_221 = t3_155*t3_177
+    t3_222 = sin_2Omega*t3_179
+    t3_223 = t3_222*t3_42
+    t3_224 = 18*t3_222
+    t3_225 = t3_155*t3_194
+    cubic_re = (cos_2Omega*t3_127*t3_86 + cos_2Omega*t3_193 + sin_1Omega*t3_150*t3_151 + sin_2Omega*t3_121*t3_123
+        - sin_2Omega*t3_35 - t3_1*t3_4 - t3_100*t3_98 - t3_102*t3_105 + 24*t3_103*t3_106*t3_151 + 4*t3_103*t3_125*t3_126
+        - t3_106*t3_72*t3_88 + t3_107*t3_173 + t3_108*t3_49 + t3_108*t3_51 - t3_109*t3_173 - t3_110*t3_49 - t3_110*t3_51
+        + t3_113*t3_176 + t3_114*t3_54 + t3_114*t3_61 - t3_115*t3_176 - t3_116*t3_54 - t3_116*t3_61 + t3_119*t3_77
+        + t3_120*t3_72 + t3_121*t3_45 + t3_122*t3_9 + t3_123*t3_47 - t3_123*t3_52 + t3_124*t3_18*t3_75
+        + t3_124*t3_19*t3_72 + t3_128*t3_131 + t3_129*t3_163 + t3_132*t3_95 + t3_133*t3_72 + t3_133*t3_75
+        + t3_134*t3_135 + t3_134*t3_156 + t3_134*t3_160 + t3_134*t3_189 + t3_135*t3_136 + t3_135*t3_143 + t3_135*t3_145
+        + t3_136*t3_156 + t3_136*t3_160 + t3_136*t3_189 + t3_138*t3_161 + t3_138*t3_178 - t3_138*t3_199 + t3_139*t3_159
+        - t3_139*t3_192 + t3_139*t3_74 + t3_141*t3_161 + t3_141*t3_178 + t3_141*t3_198 - t3_141*t3_199 + t3_142*t3_159
+        - t3_142*t3_192 + t3_142*t3_74 + t3_143*t3_144 + t3_143*t3_156 + t3_143*t3_160 + t3_143*t3_162 + t3_143*t3_189
+        + t3_144*t3_145 + t3_145*t3_156 + t3_145*t3_160 - t3_147*t3_148 + t3_147*t3_174*t3_42 + t3_147*t3_197
+        - t3_148*t3_149 + t3_149*t3_197 - t3_155*t3_157 - t3_155*t3_190 + t3_156*t3_207 - t3_158*t3_76 + t3_159*t3_183
+        + t3_159*t3_72 + t3_159*t3_75 + t3_160*t3_207 + t3_164*t3_171 + t3_165*t3_167 + t3_166*t3_169 + t3_169*t3_172
+        - t3_170*t3_174*t3_92 + t3_178*t3_194 + t3_181*t3_54 + t3_181*t3_61 - t3_182*t3_208 + t3_183*t3_74
+        + t3_184*t3_78 + t3_186*t3_79 + t3_187*t3_71 + t3_188*t3_63 + t3_188*t3_71 - t3_191*t3_43 + t3_194*t3_198
+        - t3_194*t3_199 + t3_195*t3_196 + t3_201*t3_202 + t3_201*t3_203 + t3_204*t3_205 + t3_204*t3_206 + t3_24*t3_9
+        + t3_25*t3_27 + t3_25*t3_30 + t3_30*t3_9 - t3_31*t3_34 + t3_37*t3_38 + t3_37*t3_39 - t3_4*t3_5 - t3_41*t3_43
+        - t3_43*t3_46 + t3_47*t3_49 + t3_47*t3_51 - t3_48*t3_53 - t3_50*t3_53 - t3_54*t3_60 - t3_60*t3_61 + t3_63*t3_69
+        + t3_63*t3_83 + t3_69*t3_71 + t3_71*t3_82 + t3_71*t3_83 + t3_72*t3_74 + t3_73*t3_77 + t3_74*t3_75 + t3_78*t3_9
+        + t3_79*t3_81 + t3_84*t3_86*t3_90 + t3_84*t3_91*t3_94 + t3_95*t3_97)
+    cubic_im = (4*D*F*P*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_21*t3_42*t3_6
+        + 4*D*F*P*cos_2Omega*k_t*omega_c*t3_0*t3_12*t3_13*t3_21*t3_42
+        + 12*D*F*P*cos_2Omega*omega_c*t3_0*t3_11*t3_12*t3_19*t3_21*t3_42
+        + 12*D*F*P*cos_2Omega*omega_c*t3_0*t3_12*t3_16*t3_18*t3_21*t3_42
+        + 8*D*cos_1Omega*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_36*t3_55
+        + 8*D*cos_1Omega*cos_2Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_36*t3_55
+        + 4*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_11*t3_12*t3_16*t3_21*t3_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_19*t3_21*t3_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_36*t3_55
+        + 12*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_36*t3_55
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_21*t3_6*t3_87
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_21*t3_36*t3_55*t3_6
+        + 8*D*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_28*t3_55
+        + 8*D*cos_2Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_28*t3_55
+        + 2*D*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_28*t3_55
+        + 12*D*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_28*t3_55
+        + 2*D*cos_2Omega*omega_c*t3_0*t3_12*t3_21*t3_28*t3_55*t3_6
+        + 4*F*cos_1Omega*cos_2Omega*k_f*sin_1Omega*t3_0*t3_12*t3_152*t3_153*t3_21*t3_6
+        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_1Omega*t3_0*t3_12*t3_13*t3_152*t3_153*t3_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t3_0*t3_11*t3_12*t3_152*t3_153*t3_19*t3_21
+        + 12*F*cos_1Omega*cos_2Omega*sin_1Omega*t3_0*t3_12*t3_152*t3_153*t3_16*t3_18*t3_21 - F*t3_131*t3_212*t3_36
+        - P*t3_100*t3_9 + 8*cos_1Omega*cos_2Omega*k_f*t3_0*t3_117*t3_118*t3_12*t3_16*t3_21*t3_36
+        + 8*cos_1Omega*cos_2Omega*k_t*t3_0*t3_11*t3_117*t3_118*t3_12*t3_21*t3_36
+        + 2*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_13*t3_21*t3_36
+        + 12*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_18*t3_19*t3_21*t3_36
+        + 2*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_21*t3_36*t3_6 - cos_1Omega*sin_1Omega*t3_165*t3_92
+        - cos_1Omega*t3_106*t3_164*t3_93 + 8*cos_2Omega*k_f*t3_0*t3_117*t3_118*t3_12*t3_16*t3_21*t3_28
+        + 8*cos_2Omega*k_t*t3_0*t3_11*t3_117*t3_118*t3_12*t3_21*t3_28
+        + 2*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_13*t3_21*t3_28
+        + 12*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_18*t3_19*t3_21*t3_28
+        + 2*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_21*t3_28*t3_6 - cos_2Omega*t3_105*t3_128
+        - cos_2Omega*t3_130*t3_170*t3_66 - cos_2Omega*t3_35 - sin_2Omega*t3_163*t3_23 - sin_2Omega*t3_193
+        - t3_102*t3_64*t3_93 - t3_109*t3_196 - t3_116*t3_63 - t3_116*t3_71 - t3_122*t3_40 - t3_122*t3_45 - t3_123*t3_209
+        - t3_123*t3_210 - t3_125*t3_175 - t3_127*t3_44*t3_85 - t3_132*t3_211 - t3_134*t3_219 - t3_135*t3_75
+        - t3_136*t3_219 - t3_138*t3_218 - t3_138*t3_220 - t3_138*t3_221 - t3_139*t3_144 - t3_139*t3_156 - t3_139*t3_162
+        - t3_140*t3_31*t3_68 - t3_141*t3_218 - t3_141*t3_220 - t3_141*t3_221 - t3_142*t3_144 - t3_142*t3_156
+        - t3_143*t3_192 - t3_143*t3_219 - t3_145*t3_192 - t3_145*t3_219 - t3_146*t3_167*t3_216 - t3_150*t3_215
+        - t3_155*t3_77 - t3_156*t3_183 - t3_156*t3_72 - t3_157*t3_73 - t3_160*t3_72 - t3_160*t3_75 - t3_166*t3_217
+        - 24*t3_168*t3_215 - t3_171*t3_216 - t3_172*t3_217 - t3_173*t3_177 - t3_173*t3_195 - t3_177*t3_225
+        - t3_182*t3_78 - t3_184*t3_208 - t3_187*t3_54 - t3_187*t3_61 - t3_188*t3_54 - t3_188*t3_61 - t3_189*t3_72
+        - t3_190*t3_73 - t3_191*t3_28 - t3_191*t3_37 - t3_194*t3_220 - t3_195*t3_225 - t3_202*t3_223 - t3_203*t3_223
+        - t3_205*t3_224 - t3_206*t3_224 - t3_208*t3_9 - t3_209*t3_49 - t3_209*t3_51 - t3_210*t3_49 - t3_210*t3_51
+        - t3_211*t3_97 - t3_212*t3_25*t3_99 - t3_213*t3_49 - t3_213*t3_51 - t3_214*t3_49 - t3_214*t3_51 - t3_24*t3_45
+        - t3_27*t3_40 - t3_30*t3_40 - t3_30*t3_45 - t3_34*t3_70 - t3_37*t3_41 - t3_37*t3_46 - t3_38*t3_43 - t3_39*t3_43
+        - t3_44*t3_90*t3_96 - t3_45*t3_78 - t3_54*t3_69 - t3_54*t3_82 - t3_54*t3_83 - t3_60*t3_63 - t3_60*t3_71
+        - t3_61*t3_82 - t3_61*t3_83)
     # projection denominator 2 chi'(i Omega): 25 intermediate terms
-    t3_0 = J_A*k_f
-    t3_1 = J_A*k_t
-    t3_2 = 1/(t3_0 + t3_1)
-    t3_3 = cos_3Omega*t3_2
-    t3_4 = t3_0*t3_3
-    t3_5 = tau_c**2
-    t3_6 = 6*t3_5
-    t3_7 = P*t3_6
-    t3_8 = t3_1*t3_3
-    t3_9 = t3_0*t3_2
-    t3_10 = omega_c*t3_9
-    t3_11 = D*t3_6
-    t3_12 = sin_3Omega*t3_11
-    t3_13 = t3_1*t3_2
-    t3_14 = omega_c*t3_13
-    t3_15 = 4*F*k_t*t3_5
-    t3_16 = t3_15*t3_4
-    t3_17 = sin_3Omega*t3_15*t3_9
-    t3_18 = 2*D*sin_3Omega*tau_c
-    t3_19 = sin_3Omega*t3_7
-    t3_20 = cos_3Omega**2
-    t3_21 = 4*tau_c
-    t3_22 = t3_10*t3_21
-    t3_23 = t3_14*t3_21
-    t3_24 = sin_3Omega**2
-    denominator_re = (2*D*J_A*cos_3Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_3Omega*k_t*t3_2*tau_c - cos_1Omega*t3_16
-        - sin_1Omega*t3_17 - t3_10*t3_12 - t3_12*t3_14 - t3_4*t3_7 - t3_7*t3_8)
-    denominator_im = (-D*omega_c*t3_4*t3_6 + cos_1Omega*t3_17 - omega_c*t3_11*t3_8 - sin_1Omega*t3_16 - t3_13*t3_18
-        + t3_13*t3_19 - t3_18*t3_9 + t3_19*t3_9 + t3_20*t3_22 + t3_20*t3_23 + t3_22*t3_24 + t3_23*t3_24)
+    t4_0 = J_A*k_f
+    t4_1 = J_A*k_t
+    t4_2 = 1/(t4_0 + t4_1)
+    t4_3 = cos_3Omega*t4_2
+    t4_4 = t4_0*t4_3
+    t4_5 = tau_c**2
+    t4_6 = 6*t4_5
+    t4_7 = P*t4_6
+    t4_8 = t4_1*t4_3
+    t4_9 = t4_0*t4_2
+    t4_10 = omega_c*t4_9
+    t4_11 = D*t4_6
+    t4_12 = sin_3Omega*t4_11
+    t4_13 = t4_1*t4_2
+    t4_14 = omega_c*t4_13
+    t4_15 = 4*F*k_t*t4_5
+    t4_16 = t4_15*t4_4
+    t4_17 = sin_3Omega*t4_15*t4_9
+    t4_18 = 2*D*sin_3Omega*tau_c
+    t4_19 = sin_3Omega*t4_7
+    t4_20 = cos_3Omega**2
+    t4_21 = 4*tau_c
+    t4_22 = t4_10*t4_21
+    t4_23 = t4_14*t4_21
+    t4_24 = sin_3Omega**2
+    denominator_re = (2*D*J_A*cos_3Omega*k_f*t4_2*tau_c + 2*D*J_A*cos_3Omega*k_t*t4_2*tau_c - cos_1Omega*t4_16
+        - sin_1Omega*t4_17 - t4_10*t4_12 - t4_12*t4_14 - t4_4*t4_7 - t4_7*t4_8)
+    denominator_im = (-D*omega_c*t4_4*t4_6 + cos_1Omega*t4_17 - omega_c*t4_11*t4_8 - sin_1Omega*t4_16 - t4_13*t4_18
+        + t4_13*t4_19 - t4_18*t4_9 + t4_19*t4_9 + t4_20*t4_22 + t4_20*t4_23 + t4_22*t4_24 + t4_23*t4_24)
     # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
     D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
     denominator_mod2 = denominator_im**2 + denominator_re**2

@@ -287,7 +287,7 @@ hb_status paper_characteristic_function(
  *
  * Paper equation analogue of (8), (10), (11).
  *
- * Derived by SymPy (68 operations after CSE):
+ * Derived by SymPy (75 operations after CSE):
  *   D(lambda) ((8)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -387,7 +387,7 @@ hb_status paper_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (701 operations after CSE):
+ * Derived by SymPy (708 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -410,7 +410,7 @@ hb_status paper_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (844 operations after CSE):
+ * Derived by SymPy (846 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)

@@ -296,7 +296,7 @@ hb_status paper_acceleration_characteristic_function(
  *
  * Paper equation analogue of (8), (10), (11).
  *
- * Derived by SymPy (96 operations after CSE):
+ * Derived by SymPy (103 operations after CSE):
  *   D(lambda) ((8)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -400,7 +400,7 @@ hb_status paper_acceleration_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1814 operations after CSE):
+ * Derived by SymPy (1821 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -423,7 +423,7 @@ hb_status paper_acceleration_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1811 operations after CSE):
+ * Derived by SymPy (1813 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)

@@ -363,35 +363,36 @@ def characteristic_on_axis() -> ca.Function:
     F = p[5]
     P = p[6]
     D = p[7]
-    # output terms: 22 intermediate terms
+    # cos wt, sin wt, wt = omega*tau: 1 intermediate terms
+    t0_0 = omega*tau
+    cos_1wt = ca.cos(t0_0)
+    sin_1wt = ca.sin(t0_0)
+    # harmonics cos(k wt), sin(k wt): parts of (cos wt + i sin wt)^k: 0 intermediate terms
+    cos_2wt = cos_1wt**2 - sin_1wt**2
+    sin_2wt = 2*cos_1wt*sin_1wt
+    # output terms: 16 intermediate terms
     u0 = omega**2
-    u1 = omega*tau
-    u2 = 2*u1
-    u3 = ca.cos(u2)
-    u4 = ca.sin(u2)
-    u5 = A*u0
-    u6 = u3*u5
-    u7 = 1/J_A
-    u8 = 1/(k_f + k_t)
-    u9 = ca.cos(u1)
-    u10 = P*u4
-    u11 = D*u3
-    u12 = F*k_f*k_t*u8
-    u13 = u12*ca.sin(u1)
-    u14 = 2*omega
-    u15 = A*u14
-    u16 = 2*tau
-    u17 = P*u3
-    u18 = D*u4
-    u19 = u12*u9
-    u20 = omega**3
-    u21 = 2*u0
-    r_value_re = D*omega*u4 + F*k_f*k_t*u8*u9 + P*u3 - k_t**2*u7*u8 - u0 - u6 - u7*(-k_t + l*mg)
-    r_value_im = omega*u11 - u10 - u13 + u4*u5
-    r_d_omega_re = 2*A*tau*u0*u4 + 2*D*omega*tau*u3 + D*u4 - tau*u13 - u10*u16 - u14 - u15*u3
-    r_d_omega_im = -tau*u19 + u11 + u15*u4 - u16*u17 + u16*u6 - u18*u2
-    r_d_tau_re = 2*A*u20*u4 - omega*u13 - u10*u14 + u11*u21
-    r_d_tau_im = 2*A*u20*u3 - omega*u19 - u14*u17 - u18*u21
+    u1 = A*u0
+    u2 = cos_2wt*u1
+    u3 = 1/J_A
+    u4 = 1/(k_f + k_t)
+    u5 = P*sin_2wt
+    u6 = D*cos_2wt
+    u7 = F*k_f*k_t*u4
+    u8 = sin_1wt*u7
+    u9 = 2*omega
+    u10 = A*u9
+    u11 = 2*tau
+    u12 = 2*P
+    u13 = D*u9
+    u14 = cos_1wt*u13 + 2*sin_1wt*u1 - sin_1wt*u12
+    u15 = 2*A*cos_1wt*u0 - cos_1wt*u12 - sin_1wt*u13 - u7
+    r_value_re = D*omega*sin_2wt + F*cos_1wt*k_f*k_t*u4 + P*cos_2wt - k_t**2*u3*u4 - u0 - u2 - u3*(-k_t + l*mg)
+    r_value_im = omega*u6 + sin_2wt*u1 - u5 - u8
+    r_d_omega_re = 2*A*sin_2wt*tau*u0 + 2*D*cos_2wt*omega*tau + D*sin_2wt - cos_2wt*u10 - tau*u8 - u11*u5 - u9
+    r_d_omega_im = -D*sin_2wt*tau*u9 - P*cos_2wt*u11 - cos_1wt*tau*u7 + sin_2wt*u10 + u11*u2 + u6
+    r_d_tau_re = omega*(cos_1wt*u14 + sin_1wt*u15)
+    r_d_tau_im = omega*(cos_1wt*u15 - sin_1wt*u14)
     return ca.Function(
         "characteristic_on_axis",
         [p, A, omega, tau],
@@ -577,333 +578,334 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 3 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
-    t0_1 = 2*t0_0
-    t0_2 = 3*t0_0
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)
-    cos_2Omega = ca.cos(t0_1)
-    sin_2Omega = ca.sin(t0_1)
-    cos_3Omega = ca.cos(t0_2)
-    sin_3Omega = ca.sin(t0_2)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t1_0 = cos_1Omega**2
+    t1_1 = sin_1Omega**2
+    cos_2Omega = t1_0 - t1_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t1_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t1_0
     # coefficient of R'(T_1) in the secular terms (31): 41 intermediate terms
-    t1_0 = D*tau_c
-    t1_1 = k_f**2
-    t1_2 = k_t**2
-    t1_3 = k_f*k_t
-    t1_4 = 2*t1_3
-    t1_5 = 1/(t1_1 + t1_2 + t1_4)
-    t1_6 = cos_2Omega*t1_5
-    t1_7 = t1_1*t1_6
-    t1_8 = t1_0*t1_2
-    t1_9 = t1_0*t1_4
-    t1_10 = sin_2Omega*t1_5
-    t1_11 = omega_c*t1_10
-    t1_12 = 4*t1_3
-    t1_13 = t1_12*tau_c
-    t1_14 = t1_1*t1_10
-    t1_15 = 2*omega_c
-    t1_16 = t1_15*tau_c
-    t1_17 = A*t1_16
-    t1_18 = t1_17*t1_2
-    t1_19 = tau_c**2
-    t1_20 = P*t1_19
-    t1_21 = t1_12*t1_20
-    t1_22 = 2*t1_20
-    t1_23 = t1_2*t1_22
-    t1_24 = t1_12*t1_19
-    t1_25 = D*t1_24
-    t1_26 = D*t1_15
-    t1_27 = t1_14*t1_19
-    t1_28 = t1_19*t1_2
-    t1_29 = t1_10*t1_28
-    t1_30 = F*t1_5
-    t1_31 = cos_1Omega*t1_30
-    t1_32 = k_f*t1_28
-    t1_33 = k_t*t1_1*t1_19
-    t1_34 = A*t1_6
-    t1_35 = omega_c**2
-    t1_36 = t1_24*t1_35
-    t1_37 = t1_19*t1_7
-    t1_38 = 2*A*t1_35
-    t1_39 = t1_28*t1_6
-    t1_40 = sin_1Omega*t1_30
-    rdot_re = (A*t1_11*t1_13 + t1_0*t1_7 + t1_10*t1_18 - t1_11*t1_25 + t1_14*t1_17 - t1_21*t1_6 - t1_22*t1_7
-        - t1_23*t1_6 - t1_26*t1_27 - t1_26*t1_29 - t1_31*t1_32 - t1_31*t1_33 + t1_34*t1_36 + t1_37*t1_38 + t1_38*t1_39
-        + t1_6*t1_8 + t1_6*t1_9)
-    rdot_im = (-A*t1_10*t1_36 + omega_c*t1_13*t1_34 - omega_c*t1_25*t1_6 - t1_0*t1_14 + t1_10*t1_21 + t1_10*t1_23
-        - t1_10*t1_8 - t1_10*t1_9 + t1_14*t1_22 + t1_16 + t1_17*t1_7 + t1_18*t1_6 - t1_26*t1_37 - t1_26*t1_39
-        - t1_27*t1_38 - t1_29*t1_38 + t1_32*t1_40 + t1_33*t1_40)
+    t2_0 = D*tau_c
+    t2_1 = k_f**2
+    t2_2 = k_t**2
+    t2_3 = k_f*k_t
+    t2_4 = 2*t2_3
+    t2_5 = 1/(t2_1 + t2_2 + t2_4)
+    t2_6 = cos_2Omega*t2_5
+    t2_7 = t2_1*t2_6
+    t2_8 = t2_0*t2_2
+    t2_9 = t2_0*t2_4
+    t2_10 = sin_2Omega*t2_5
+    t2_11 = omega_c*t2_10
+    t2_12 = 4*t2_3
+    t2_13 = t2_12*tau_c
+    t2_14 = t2_1*t2_10
+    t2_15 = 2*omega_c
+    t2_16 = t2_15*tau_c
+    t2_17 = A*t2_16
+    t2_18 = t2_17*t2_2
+    t2_19 = tau_c**2
+    t2_20 = P*t2_19
+    t2_21 = t2_12*t2_20
+    t2_22 = 2*t2_20
+    t2_23 = t2_2*t2_22
+    t2_24 = t2_12*t2_19
+    t2_25 = D*t2_24
+    t2_26 = D*t2_15
+    t2_27 = t2_14*t2_19
+    t2_28 = t2_19*t2_2
+    t2_29 = t2_10*t2_28
+    t2_30 = F*t2_5
+    t2_31 = cos_1Omega*t2_30
+    t2_32 = k_f*t2_28
+    t2_33 = k_t*t2_1*t2_19
+    t2_34 = A*t2_6
+    t2_35 = omega_c**2
+    t2_36 = t2_24*t2_35
+    t2_37 = t2_19*t2_7
+    t2_38 = 2*A*t2_35
+    t2_39 = t2_28*t2_6
+    t2_40 = sin_1Omega*t2_30
+    rdot_re = (A*t2_11*t2_13 + t2_0*t2_7 + t2_10*t2_18 - t2_11*t2_25 + t2_14*t2_17 - t2_21*t2_6 - t2_22*t2_7
+        - t2_23*t2_6 - t2_26*t2_27 - t2_26*t2_29 - t2_31*t2_32 - t2_31*t2_33 + t2_34*t2_36 + t2_37*t2_38 + t2_38*t2_39
+        + t2_6*t2_8 + t2_6*t2_9)
+    rdot_im = (-A*t2_10*t2_36 + omega_c*t2_13*t2_34 - omega_c*t2_25*t2_6 - t2_0*t2_14 + t2_10*t2_21 + t2_10*t2_23
+        - t2_10*t2_8 - t2_10*t2_9 + t2_14*t2_22 + t2_16 + t2_17*t2_7 + t2_18*t2_6 - t2_26*t2_37 - t2_26*t2_39
+        - t2_27*t2_38 - t2_29*t2_38 + t2_32*t2_40 + t2_33*t2_40)
     # coefficient of mu_1 R (the linear part): 50 intermediate terms
-    t2_0 = 1/(J_A*k_f + J_A*k_t)
-    t2_1 = 2*k_f
-    t2_2 = l*mg*t2_0*tau_c
-    t2_3 = k_f**2
-    t2_4 = k_t**2
-    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
-    t2_6 = omega_c**2
-    t2_7 = A*t2_6
-    t2_8 = cos_2Omega*t2_7
-    t2_9 = 4*t2_5
-    t2_10 = k_f*tau_c
-    t2_11 = t2_3*tau_c
-    t2_12 = 2*t2_8
-    t2_13 = t2_4*tau_c
-    t2_14 = P*tau_c
-    t2_15 = cos_2Omega*t2_14
-    t2_16 = k_f**4
-    t2_17 = k_t**4
-    t2_18 = k_t**3
-    t2_19 = k_f*t2_18
-    t2_20 = k_f**3
-    t2_21 = k_t*t2_20
-    t2_22 = t2_3*t2_4
-    t2_23 = 1/(t2_16 + t2_17 + 4*t2_19 + 4*t2_21 + 6*t2_22)
-    t2_24 = 2*t2_23
-    t2_25 = t2_16*t2_24
-    t2_26 = t2_17*t2_24
-    t2_27 = t2_25*tau_c
-    t2_28 = D*omega_c
-    t2_29 = sin_2Omega*t2_28
-    t2_30 = t2_26*tau_c
-    t2_31 = F*cos_1Omega
-    t2_32 = t2_23*t2_31
-    t2_33 = t2_15*t2_23
-    t2_34 = 8*t2_33
-    t2_35 = t2_23*tau_c
-    t2_36 = t2_29*t2_35
-    t2_37 = 8*t2_36
-    t2_38 = 6*t2_32
-    t2_39 = 12*t2_22
-    t2_40 = sin_2Omega*t2_14
-    t2_41 = t2_3*t2_9
-    t2_42 = t2_4*t2_9
-    t2_43 = F*sin_1Omega
-    t2_44 = cos_2Omega*t2_28
-    t2_45 = 8*t2_35
-    t2_46 = t2_44*t2_45
-    t2_47 = sin_2Omega*t2_7
-    t2_48 = t2_45*t2_47
-    t2_49 = t2_35*t2_39
-    mu_re = (8*A*cos_2Omega*k_f*t2_18*t2_23*t2_6*tau_c + 8*A*cos_2Omega*k_t*t2_20*t2_23*t2_6*tau_c
-        + 2*A*cos_2Omega*t2_16*t2_23*t2_6*tau_c + 2*A*cos_2Omega*t2_17*t2_23*t2_6*tau_c
-        + 12*A*cos_2Omega*t2_23*t2_3*t2_4*t2_6*tau_c + 6*D*k_f*k_t*omega_c*sin_2Omega*t2_5*tau_c
-        + 3*D*omega_c*sin_2Omega*t2_3*t2_5*tau_c + 3*D*omega_c*sin_2Omega*t2_4*t2_5*tau_c
-        + 4*F*cos_1Omega*k_f*t2_4*t2_5*tau_c + 4*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 8*P*cos_2Omega*k_f*k_t*t2_5*tau_c
-        + 4*P*cos_2Omega*t2_3*t2_5*tau_c + 4*P*cos_2Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - k_t*t2_10*t2_8*t2_9
-        - 2*k_t*t2_2 - k_t*t2_27*t2_31 - t2_1*t2_17*t2_32*tau_c - t2_1*t2_2 - t2_11*t2_12*t2_5 - t2_11*t2_18*t2_38
-        - t2_12*t2_13*t2_5 - t2_13*t2_20*t2_38 - t2_15*t2_25 - t2_15*t2_26 - t2_19*t2_34 - t2_19*t2_37 - t2_21*t2_34
-        - t2_21*t2_37 - t2_27*t2_29 - t2_29*t2_30 - t2_33*t2_39 - t2_36*t2_39)
-    mu_im = (4*A*k_f*k_t*sin_2Omega*t2_5*t2_6*tau_c + 2*A*sin_2Omega*t2_3*t2_5*t2_6*tau_c
-        + 2*A*sin_2Omega*t2_4*t2_5*t2_6*tau_c + 6*D*cos_2Omega*k_f*k_t*omega_c*t2_5*tau_c
-        + 3*D*cos_2Omega*omega_c*t2_3*t2_5*tau_c + 3*D*cos_2Omega*omega_c*t2_4*t2_5*tau_c
-        + 2*F*k_f*sin_1Omega*t2_17*t2_23*tau_c + 2*F*k_t*sin_1Omega*t2_16*t2_23*tau_c
-        + 6*F*sin_1Omega*t2_18*t2_23*t2_3*tau_c + 6*F*sin_1Omega*t2_20*t2_23*t2_4*tau_c
-        + 8*P*k_f*sin_2Omega*t2_18*t2_23*tau_c + 8*P*k_t*sin_2Omega*t2_20*t2_23*tau_c + 2*P*sin_2Omega*t2_16*t2_23*tau_c
-        + 2*P*sin_2Omega*t2_17*t2_23*tau_c + 12*P*sin_2Omega*t2_23*t2_3*t2_4*tau_c - 8*k_f*k_t*t2_40*t2_5
-        - k_t*t2_41*t2_43*tau_c - t2_10*t2_42*t2_43 - t2_19*t2_46 - t2_19*t2_48 - t2_21*t2_46 - t2_21*t2_48
-        - t2_27*t2_44 - t2_27*t2_47 - t2_30*t2_44 - t2_30*t2_47 - t2_40*t2_41 - t2_40*t2_42 - t2_44*t2_49 - t2_47*t2_49)
+    t3_0 = 1/(J_A*k_f + J_A*k_t)
+    t3_1 = 2*k_f
+    t3_2 = l*mg*t3_0*tau_c
+    t3_3 = k_f**2
+    t3_4 = k_t**2
+    t3_5 = 1/(k_t*t3_1 + t3_3 + t3_4)
+    t3_6 = omega_c**2
+    t3_7 = A*t3_6
+    t3_8 = cos_2Omega*t3_7
+    t3_9 = 4*t3_5
+    t3_10 = k_f*tau_c
+    t3_11 = t3_3*tau_c
+    t3_12 = 2*t3_8
+    t3_13 = t3_4*tau_c
+    t3_14 = P*tau_c
+    t3_15 = cos_2Omega*t3_14
+    t3_16 = k_f**4
+    t3_17 = k_t**4
+    t3_18 = k_t**3
+    t3_19 = k_f*t3_18
+    t3_20 = k_f**3
+    t3_21 = k_t*t3_20
+    t3_22 = t3_3*t3_4
+    t3_23 = 1/(t3_16 + t3_17 + 4*t3_19 + 4*t3_21 + 6*t3_22)
+    t3_24 = 2*t3_23
+    t3_25 = t3_16*t3_24
+    t3_26 = t3_17*t3_24
+    t3_27 = t3_25*tau_c
+    t3_28 = D*omega_c
+    t3_29 = sin_2Omega*t3_28
+    t3_30 = t3_26*tau_c
+    t3_31 = F*cos_1Omega
+    t3_32 = t3_23*t3_31
+    t3_33 = t3_15*t3_23
+    t3_34 = 8*t3_33
+    t3_35 = t3_23*tau_c
+    t3_36 = t3_29*t3_35
+    t3_37 = 8*t3_36
+    t3_38 = 6*t3_32
+    t3_39 = 12*t3_22
+    t3_40 = sin_2Omega*t3_14
+    t3_41 = t3_3*t3_9
+    t3_42 = t3_4*t3_9
+    t3_43 = F*sin_1Omega
+    t3_44 = cos_2Omega*t3_28
+    t3_45 = 8*t3_35
+    t3_46 = t3_44*t3_45
+    t3_47 = sin_2Omega*t3_7
+    t3_48 = t3_45*t3_47
+    t3_49 = t3_35*t3_39
+    mu_re = (8*A*cos_2Omega*k_f*t3_18*t3_23*t3_6*tau_c + 8*A*cos_2Omega*k_t*t3_20*t3_23*t3_6*tau_c
+        + 2*A*cos_2Omega*t3_16*t3_23*t3_6*tau_c + 2*A*cos_2Omega*t3_17*t3_23*t3_6*tau_c
+        + 12*A*cos_2Omega*t3_23*t3_3*t3_4*t3_6*tau_c + 6*D*k_f*k_t*omega_c*sin_2Omega*t3_5*tau_c
+        + 3*D*omega_c*sin_2Omega*t3_3*t3_5*tau_c + 3*D*omega_c*sin_2Omega*t3_4*t3_5*tau_c
+        + 4*F*cos_1Omega*k_f*t3_4*t3_5*tau_c + 4*F*cos_1Omega*k_t*t3_3*t3_5*tau_c + 8*P*cos_2Omega*k_f*k_t*t3_5*tau_c
+        + 4*P*cos_2Omega*t3_3*t3_5*tau_c + 4*P*cos_2Omega*t3_4*t3_5*tau_c + 2*k_f*k_t*t3_0*tau_c - k_t*t3_10*t3_8*t3_9
+        - 2*k_t*t3_2 - k_t*t3_27*t3_31 - t3_1*t3_17*t3_32*tau_c - t3_1*t3_2 - t3_11*t3_12*t3_5 - t3_11*t3_18*t3_38
+        - t3_12*t3_13*t3_5 - t3_13*t3_20*t3_38 - t3_15*t3_25 - t3_15*t3_26 - t3_19*t3_34 - t3_19*t3_37 - t3_21*t3_34
+        - t3_21*t3_37 - t3_27*t3_29 - t3_29*t3_30 - t3_33*t3_39 - t3_36*t3_39)
+    mu_im = (4*A*k_f*k_t*sin_2Omega*t3_5*t3_6*tau_c + 2*A*sin_2Omega*t3_3*t3_5*t3_6*tau_c
+        + 2*A*sin_2Omega*t3_4*t3_5*t3_6*tau_c + 6*D*cos_2Omega*k_f*k_t*omega_c*t3_5*tau_c
+        + 3*D*cos_2Omega*omega_c*t3_3*t3_5*tau_c + 3*D*cos_2Omega*omega_c*t3_4*t3_5*tau_c
+        + 2*F*k_f*sin_1Omega*t3_17*t3_23*tau_c + 2*F*k_t*sin_1Omega*t3_16*t3_23*tau_c
+        + 6*F*sin_1Omega*t3_18*t3_23*t3_3*tau_c + 6*F*sin_1Omega*t3_20*t3_23*t3_4*tau_c
+        + 8*P*k_f*sin_2Omega*t3_18*t3_23*tau_c + 8*P*k_t*sin_2Omega*t3_20*t3_23*tau_c + 2*P*sin_2Omega*t3_16*t3_23*tau_c
+        + 2*P*sin_2Omega*t3_17*t3_23*tau_c + 12*P*sin_2Omega*t3_23*t3_3*t3_4*tau_c - 8*k_f*k_t*t3_40*t3_5
+        - k_t*t3_41*t3_43*tau_c - t3_10*t3_42*t3_43 - t3_19*t3_46 - t3_19*t3_48 - t3_21*t3_46 - t3_21*t3_48
+        - t3_27*t3_44 - t3_27*t3_47 - t3_30*t3_44 - t3_30*t3_47 - t3_40*t3_41 - t3_40*t3_42 - t3_44*t3_49 - t3_47*t3_49)
     # coefficient of R^2 conj(R) (the cubic form): 133 intermediate terms
-    t3_0 = tau_c**2
-    t3_1 = 2*J_A
-    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
-    t3_3 = k_f**4
-    t3_4 = P**3
-    t3_5 = J_A**2
-    t3_6 = alpha**2
-    t3_7 = k_t**4
-    t3_8 = 4*t3_6
-    t3_9 = k_t**3
-    t3_10 = k_f*t3_9
-    t3_11 = k_f**3
-    t3_12 = k_t*t3_11
-    t3_13 = k_t**2
-    t3_14 = k_f**2
-    t3_15 = 6*t3_14
-    t3_16 = t3_13*t3_15
-    t3_17 = 1/(t3_10*t3_8 + t3_12*t3_8 + t3_16*t3_6 + t3_3*t3_6 + t3_6*t3_7)
-    t3_18 = t3_17*t3_5
-    t3_19 = t3_0*t3_18
-    t3_20 = cos_2Omega*t3_19*t3_4
-    t3_21 = 4*t3_20
-    t3_22 = t3_19*t3_3
-    t3_23 = sin_2Omega*t3_22
-    t3_24 = D*t3_23
-    t3_25 = P**2
-    t3_26 = omega_c*t3_25
-    t3_27 = t3_19*t3_7
-    t3_28 = sin_2Omega*t3_27
-    t3_29 = D*t3_28
-    t3_30 = F*t3_25
-    t3_31 = t3_18*t3_30
-    t3_32 = cos_3Omega*t3_31
-    t3_33 = k_f*t3_0*t3_7
-    t3_34 = k_t*t3_0*t3_3
-    t3_35 = omega_c**3
-    t3_36 = D**3*t3_35
-    t3_37 = F**2
-    t3_38 = P*t3_37
-    t3_39 = t3_14*t3_27
-    t3_40 = t3_13*t3_22
-    t3_41 = F**3
-    t3_42 = cos_1Omega*t3_41
-    t3_43 = 2*t3_31
-    t3_44 = cos_1Omega*t3_33
-    t3_45 = F*t3_18
-    t3_46 = sin_3Omega*t3_45
-    t3_47 = t3_33*t3_46
-    t3_48 = D*omega_c
-    t3_49 = 2*P*t3_48
-    t3_50 = t3_34*t3_46
-    t3_51 = A**3
-    t3_52 = omega_c**6
-    t3_53 = 2*t3_38
-    t3_54 = t3_19*t3_9
-    t3_55 = t3_11*t3_54
-    t3_56 = A**2
-    t3_57 = omega_c**5*t3_56
-    t3_58 = D**2
-    t3_59 = cos_2Omega*t3_22
-    t3_60 = omega_c**2
-    t3_61 = P*t3_60
-    t3_62 = cos_2Omega*t3_27
-    t3_63 = D*t3_26
-    t3_64 = t3_10*t3_19
-    t3_65 = 4*sin_2Omega
-    t3_66 = t3_64*t3_65
-    t3_67 = t3_12*t3_19
-    t3_68 = t3_65*t3_67
-    t3_69 = omega_c**4
-    t3_70 = t3_56*t3_69
-    t3_71 = P*t3_70
-    t3_72 = sin_2Omega*t3_36
-    t3_73 = 4*t3_72
-    t3_74 = cos_1Omega*t3_30
-    t3_75 = t3_15*t3_54
-    t3_76 = t3_13*t3_19
-    t3_77 = t3_11*t3_76
-    t3_78 = 6*t3_77
-    t3_79 = t3_14*t3_54
-    t3_80 = 3*cos_3Omega*t3_30
-    t3_81 = t3_14*t3_62
-    t3_82 = 4*cos_2Omega
-    t3_83 = t3_13*t3_59
-    t3_84 = cos_3Omega*t3_45
-    t3_85 = t3_33*t3_84
-    t3_86 = t3_34*t3_84
-    t3_87 = F*sin_3Omega
-    t3_88 = t3_75*t3_87
-    t3_89 = P*t3_48
-    t3_90 = t3_78*t3_87
-    t3_91 = D*t3_57
-    t3_92 = 2*t3_45
-    t3_93 = t3_44*t3_92
-    t3_94 = cos_1Omega*t3_34
-    t3_95 = cos_2Omega*t3_71
-    t3_96 = 12*t3_95
-    t3_97 = t3_37*t3_39
-    t3_98 = 2*sin_2Omega
-    t3_99 = t3_37*t3_55
-    t3_100 = t3_48*t3_99
-    t3_101 = t3_37*t3_40
-    t3_102 = t3_16*t3_19
-    t3_103 = sin_2Omega*t3_102
-    t3_104 = t3_58*t3_60
-    t3_105 = t3_58*t3_61
-    t3_106 = t3_105*t3_82
-    t3_107 = F*cos_1Omega
-    t3_108 = t3_107*t3_70
-    t3_109 = 3*F
-    t3_110 = cos_3Omega*t3_109*t3_70
-    t3_111 = 18*t3_14*t3_76
-    t3_112 = t3_104*t3_107
-    t3_113 = cos_2Omega*t3_102
-    t3_114 = t3_51*t3_52
-    t3_115 = A*t3_58*t3_69
-    t3_116 = t3_64*t3_82
-    t3_117 = t3_67*t3_82
-    t3_118 = A*t3_60
-    t3_119 = t3_118*t3_25
-    t3_120 = 3*t3_119
-    t3_121 = sin_2Omega*t3_114
-    t3_122 = 4*t3_121
-    t3_123 = t3_36*t3_82
-    t3_124 = t3_104*t3_46
-    t3_125 = P*t3_118
-    t3_126 = 4*t3_125*t3_45
-    t3_127 = 2*P*t3_118
-    t3_128 = F*cos_3Omega*t3_89
-    t3_129 = sin_2Omega*t3_119
-    t3_130 = 2*t3_37*t3_48
-    t3_131 = 12*F*sin_1Omega*t3_125
-    t3_132 = sin_3Omega*t3_104*t3_109
-    cubic_re = (2*A*D*F*k_f*sin_3Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*A*D*F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_35*t3_5
-        + 6*A*D*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5 + 6*A*D*F*sin_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9
-        + 8*A*D*P*k_f*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_9 + 8*A*D*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_35*t3_5
-        + 12*A*D*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2*A*D*P*sin_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
-        + 2*A*D*P*sin_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 4*A*F*P*cos_1Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
-        + 4*A*F*P*cos_1Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 12*A*F*P*cos_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
-        + 12*A*F*P*cos_1Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9 + 2*A*F*P*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_60*t3_7
-        + 2*A*F*P*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_60 + 6*A*F*P*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_60
-        + 6*A*F*P*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_60*t3_9 + 12*A*cos_2Omega*k_f*t3_0*t3_17*t3_25*t3_5*t3_60*t3_9
-        + 4*A*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_69*t3_9 + 12*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_25*t3_5*t3_60
-        + 4*A*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_58*t3_69 + 4*A*cos_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
-        + 18*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_25*t3_5*t3_60
-        + 6*A*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_69 + 2*A*cos_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60
-        + 2*A*cos_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7 + 3*A*cos_2Omega*t3_0*t3_17*t3_25*t3_3*t3_5*t3_60
-        + 3*A*cos_2Omega*t3_0*t3_17*t3_25*t3_5*t3_60*t3_7 + A*cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_69
-        + A*cos_2Omega*t3_0*t3_17*t3_5*t3_58*t3_69*t3_7 + 2*A*t3_0*t3_11*t3_17*t3_37*t3_5*t3_60*t3_9
-        + A*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5*t3_60 + A*t3_0*t3_14*t3_17*t3_37*t3_5*t3_60*t3_7
-        + F*cos_3Omega*k_f*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
-        + 3*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60 + 3*F*cos_3Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9
-        - cos_1Omega*t3_34*t3_43 + 4*cos_2Omega*k_f*t3_0*t3_17*t3_5*t3_51*t3_52*t3_9
-        + 4*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_5*t3_51*t3_52 + 6*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_51*t3_52
-        + cos_2Omega*t3_0*t3_17*t3_3*t3_5*t3_51*t3_52 + cos_2Omega*t3_0*t3_17*t3_5*t3_51*t3_52*t3_7 + k_f*l*mg*t3_0*t3_2
-        + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_100*t3_65 - t3_101*t3_48*t3_98 - t3_102*t3_72 - t3_103*t3_63
-        - t3_103*t3_91 - t3_104*t3_92*t3_94 - t3_104*t3_93 - t3_105*t3_113 - t3_106*t3_64 - t3_106*t3_67 - t3_108*t3_75
-        - t3_108*t3_78 - t3_11*t3_27*t3_42 - t3_110*t3_77 - t3_110*t3_79 - t3_111*t3_95 - t3_112*t3_75 - t3_112*t3_78
-        - t3_12*t3_21 - t3_16*t3_20 - t3_20*t3_3 - t3_20*t3_7 - t3_22*t3_42*t3_9 - t3_23*t3_36 - t3_24*t3_26
-        - t3_24*t3_57 - t3_26*t3_29 - t3_28*t3_36 - t3_29*t3_57 - t3_32*t3_33 - t3_32*t3_34 - t3_38*t3_39 - t3_38*t3_40
-        - t3_38*t3_55*t3_82 - t3_43*t3_44 - t3_47*t3_49 - t3_48*t3_97*t3_98 - t3_49*t3_50 - t3_53*t3_55 - t3_53*t3_81
-        - t3_53*t3_83 - t3_58*t3_59*t3_61 - t3_58*t3_61*t3_62 - 3*t3_59*t3_71 - 3*t3_62*t3_71 - t3_63*t3_66
-        - t3_63*t3_68 - t3_64*t3_73 - t3_64*t3_96 - t3_66*t3_91 - t3_67*t3_73 - t3_67*t3_96 - t3_68*t3_91 - t3_70*t3_85
-        - t3_70*t3_86 - t3_70*t3_92*t3_94 - t3_70*t3_93 - t3_74*t3_75 - t3_74*t3_78 - t3_77*t3_80 - t3_79*t3_80
-        - t3_88*t3_89 - t3_89*t3_90)
-    cubic_im = (2*A*D*F*cos_3Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*A*D*F*cos_3Omega*k_t*t3_0*t3_17*t3_3*t3_35*t3_5
-        + 6*A*D*F*cos_3Omega*t3_0*t3_11*t3_13*t3_17*t3_35*t3_5 + 6*A*D*F*cos_3Omega*t3_0*t3_14*t3_17*t3_35*t3_5*t3_9
-        + 8*A*D*P*cos_2Omega*k_f*t3_0*t3_17*t3_35*t3_5*t3_9 + 8*A*D*P*cos_2Omega*k_t*t3_0*t3_11*t3_17*t3_35*t3_5
-        + 12*A*D*P*cos_2Omega*t3_0*t3_13*t3_14*t3_17*t3_35*t3_5 + 2*A*D*P*cos_2Omega*t3_0*t3_17*t3_3*t3_35*t3_5
-        + 2*A*D*P*cos_2Omega*t3_0*t3_17*t3_35*t3_5*t3_7 + 2*D*omega_c*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9
-        + D*omega_c*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5 + D*omega_c*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7
-        + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_25*t3_5*t3_7 + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
-        + 2*F*k_f*sin_1Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + F*k_f*sin_3Omega*t3_0*t3_17*t3_25*t3_5*t3_7
-        + F*k_f*sin_3Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7 + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_25*t3_3*t3_5
-        + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69 + 2*F*k_t*sin_1Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60
-        + F*k_t*sin_3Omega*t3_0*t3_17*t3_25*t3_3*t3_5 + F*k_t*sin_3Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
-        + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5 + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69
-        + 6*F*sin_1Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_58*t3_60 + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9
-        + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9 + 6*F*sin_1Omega*t3_0*t3_14*t3_17*t3_5*t3_58*t3_60*t3_9
-        + 3*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_25*t3_5 + 3*F*sin_3Omega*t3_0*t3_11*t3_13*t3_17*t3_5*t3_56*t3_69
-        + 3*F*sin_3Omega*t3_0*t3_14*t3_17*t3_25*t3_5*t3_9 + 3*F*sin_3Omega*t3_0*t3_14*t3_17*t3_5*t3_56*t3_69*t3_9
-        + 12*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_9 + 4*P*k_f*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_9
-        + 12*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_56*t3_69 + 4*P*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_5*t3_58*t3_60
-        + 4*P*sin_2Omega*t3_0*t3_11*t3_17*t3_37*t3_5*t3_9 + 18*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_56*t3_69
-        + 6*P*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_5*t3_58*t3_60 + 2*P*sin_2Omega*t3_0*t3_13*t3_17*t3_3*t3_37*t3_5
-        + 2*P*sin_2Omega*t3_0*t3_14*t3_17*t3_37*t3_5*t3_7 + 3*P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_56*t3_69
-        + P*sin_2Omega*t3_0*t3_17*t3_3*t3_5*t3_58*t3_60 + 3*P*sin_2Omega*t3_0*t3_17*t3_5*t3_56*t3_69*t3_7
-        + P*sin_2Omega*t3_0*t3_17*t3_5*t3_58*t3_60*t3_7 + 4*k_f*sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_9
-        + 4*k_t*sin_2Omega*t3_0*t3_11*t3_17*t3_4*t3_5 + sin_1Omega*t3_0*t3_11*t3_17*t3_41*t3_5*t3_7
-        + sin_1Omega*t3_0*t3_17*t3_3*t3_41*t3_5*t3_9 - sin_1Omega*t3_126*t3_33 - sin_1Omega*t3_126*t3_34
-        + 6*sin_2Omega*t3_0*t3_13*t3_14*t3_17*t3_4*t3_5 + sin_2Omega*t3_0*t3_17*t3_3*t3_4*t3_5
-        + sin_2Omega*t3_0*t3_17*t3_4*t3_5*t3_7 - t3_100*t3_82 - t3_101*t3_118*t3_98 - t3_102*t3_121 - t3_103*t3_115
-        - t3_111*t3_129 - t3_113*t3_36 - t3_113*t3_63 - t3_113*t3_91 - t3_114*t3_23 - t3_114*t3_28 - t3_115*t3_23
-        - t3_115*t3_28 - t3_115*t3_66 - t3_115*t3_68 - t3_116*t3_63 - t3_116*t3_91 - t3_117*t3_63 - t3_117*t3_91
-        - t3_118*t3_65*t3_99 - t3_118*t3_97*t3_98 - t3_120*t3_23 - t3_120*t3_28 - t3_122*t3_64 - t3_122*t3_67
-        - t3_123*t3_64 - t3_123*t3_67 - t3_124*t3_33 - t3_124*t3_34 - t3_125*t3_88 - t3_125*t3_90 - t3_127*t3_47
-        - t3_127*t3_50 - t3_128*t3_75 - t3_128*t3_78 - 12*t3_129*t3_64 - 12*t3_129*t3_67 - t3_130*t3_81 - t3_130*t3_83
-        - t3_131*t3_77 - t3_131*t3_79 - t3_132*t3_77 - t3_132*t3_79 - t3_36*t3_59 - t3_36*t3_62 - t3_49*t3_85
-        - t3_49*t3_86 - t3_59*t3_63 - t3_59*t3_91 - t3_62*t3_63 - t3_62*t3_91)
+    t4_0 = tau_c**2
+    t4_1 = 2*J_A
+    t4_2 = 1/(k_f*t4_1 + k_t*t4_1)
+    t4_3 = k_f**4
+    t4_4 = P**3
+    t4_5 = J_A**2
+    t4_6 = alpha**2
+    t4_7 = k_t**4
+    t4_8 = 4*t4_6
+    t4_9 = k_t**3
+    t4_10 = k_f*t4_9
+    t4_11 = k_f**3
+    t4_12 = k_t*t4_11
+    t4_13 = k_t**2
+    t4_14 = k_f**2
+    t4_15 = 6*t4_14
+    t4_16 = t4_13*t4_15
+    t4_17 = 1/(t4_10*t4_8 + t4_12*t4_8 + t4_16*t4_6 + t4_3*t4_6 + t4_6*t4_7)
+    t4_18 = t4_17*t4_5
+    t4_19 = t4_0*t4_18
+    t4_20 = cos_2Omega*t4_19*t4_4
+    t4_21 = 4*t4_20
+    t4_22 = t4_19*t4_3
+    t4_23 = sin_2Omega*t4_22
+    t4_24 = D*t4_23
+    t4_25 = P**2
+    t4_26 = omega_c*t4_25
+    t4_27 = t4_19*t4_7
+    t4_28 = sin_2Omega*t4_27
+    t4_29 = D*t4_28
+    t4_30 = F*t4_25
+    t4_31 = t4_18*t4_30
+    t4_32 = cos_3Omega*t4_31
+    t4_33 = k_f*t4_0*t4_7
+    t4_34 = k_t*t4_0*t4_3
+    t4_35 = omega_c**3
+    t4_36 = D**3*t4_35
+    t4_37 = F**2
+    t4_38 = P*t4_37
+    t4_39 = t4_14*t4_27
+    t4_40 = t4_13*t4_22
+    t4_41 = F**3
+    t4_42 = cos_1Omega*t4_41
+    t4_43 = 2*t4_31
+    t4_44 = cos_1Omega*t4_33
+    t4_45 = F*t4_18
+    t4_46 = sin_3Omega*t4_45
+    t4_47 = t4_33*t4_46
+    t4_48 = D*omega_c
+    t4_49 = 2*P*t4_48
+    t4_50 = t4_34*t4_46
+    t4_51 = A**3
+    t4_52 = omega_c**6
+    t4_53 = 2*t4_38
+    t4_54 = t4_19*t4_9
+    t4_55 = t4_11*t4_54
+    t4_56 = A**2
+    t4_57 = omega_c**5*t4_56
+    t4_58 = D**2
+    t4_59 = cos_2Omega*t4_22
+    t4_60 = omega_c**2
+    t4_61 = P*t4_60
+    t4_62 = cos_2Omega*t4_27
+    t4_63 = D*t4_26
+    t4_64 = t4_10*t4_19
+    t4_65 = 4*sin_2Omega
+    t4_66 = t4_64*t4_65
+    t4_67 = t4_12*t4_19
+    t4_68 = t4_65*t4_67
+    t4_69 = omega_c**4
+    t4_70 = t4_56*t4_69
+    t4_71 = P*t4_70
+    t4_72 = sin_2Omega*t4_36
+    t4_73 = 4*t4_72
+    t4_74 = cos_1Omega*t4_30
+    t4_75 = t4_15*t4_54
+    t4_76 = t4_13*t4_19
+    t4_77 = t4_11*t4_76
+    t4_78 = 6*t4_77
+    t4_79 = t4_14*t4_54
+    t4_80 = 3*cos_3Omega*t4_30
+    t4_81 = t4_14*t4_62
+    t4_82 = 4*cos_2Omega
+    t4_83 = t4_13*t4_59
+    t4_84 = cos_3Omega*t4_45
+    t4_85 = t4_33*t4_84
+    t4_86 = t4_34*t4_84
+    t4_87 = F*sin_3Omega
+    t4_88 = t4_75*t4_87
+    t4_89 = P*t4_48
+    t4_90 = t4_78*t4_87
+    t4_91 = D*t4_57
+    t4_92 = 2*t4_45
+    t4_93 = t4_44*t4_92
+    t4_94 = cos_1Omega*t4_34
+    t4_95 = cos_2Omega*t4_71
+    t4_96 = 12*t4_95
+    t4_97 = t4_37*t4_39
+    t4_98 = 2*sin_2Omega
+    t4_99 = t4_37*t4_55
+    t4_100 = t4_48*t4_99
+    t4_101 = t4_37*t4_40
+    t4_102 = t4_16*t4_19
+    t4_103 = sin_2Omega*t4_102
+    t4_104 = t4_58*t4_60
+    t4_105 = t4_58*t4_61
+    t4_106 = t4_105*t4_82
+    t4_107 = F*cos_1Omega
+    t4_108 = t4_107*t4_70
+    t4_109 = 3*F
+    t4_110 = cos_3Omega*t4_109*t4_70
+    t4_111 = 18*t4_14*t4_76
+    t4_112 = t4_104*t4_107
+    t4_113 = cos_2Omega*t4_102
+    t4_114 = t4_51*t4_52
+    t4_115 = A*t4_58*t4_69
+    t4_116 = t4_64*t4_82
+    t4_117 = t4_67*t4_82
+    t4_118 = A*t4_60
+    t4_119 = t4_118*t4_25
+    t4_120 = 3*t4_119
+    t4_121 = sin_2Omega*t4_114
+    t4_122 = 4*t4_121
+    t4_123 = t4_36*t4_82
+    t4_124 = t4_104*t4_46
+    t4_125 = P*t4_118
+    t4_126 = 4*t4_125*t4_45
+    t4_127 = 2*P*t4_118
+    t4_128 = F*cos_3Omega*t4_89
+    t4_129 = sin_2Omega*t4_119
+    t4_130 = 2*t4_37*t4_48
+    t4_131 = 12*F*sin_1Omega*t4_125
+    t4_132 = sin_3Omega*t4_104*t4_109
+    cubic_re = (2*A*D*F*k_f*sin_3Omega*t4_0*t4_17*t4_35*t4_5*t4_7 + 2*A*D*F*k_t*sin_3Omega*t4_0*t4_17*t4_3*t4_35*t4_5
+        + 6*A*D*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_35*t4_5 + 6*A*D*F*sin_3Omega*t4_0*t4_14*t4_17*t4_35*t4_5*t4_9
+        + 8*A*D*P*k_f*sin_2Omega*t4_0*t4_17*t4_35*t4_5*t4_9 + 8*A*D*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_35*t4_5
+        + 12*A*D*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_35*t4_5 + 2*A*D*P*sin_2Omega*t4_0*t4_17*t4_3*t4_35*t4_5
+        + 2*A*D*P*sin_2Omega*t4_0*t4_17*t4_35*t4_5*t4_7 + 4*A*F*P*cos_1Omega*k_f*t4_0*t4_17*t4_5*t4_60*t4_7
+        + 4*A*F*P*cos_1Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_60 + 12*A*F*P*cos_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_60
+        + 12*A*F*P*cos_1Omega*t4_0*t4_14*t4_17*t4_5*t4_60*t4_9 + 2*A*F*P*cos_3Omega*k_f*t4_0*t4_17*t4_5*t4_60*t4_7
+        + 2*A*F*P*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_60 + 6*A*F*P*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_60
+        + 6*A*F*P*cos_3Omega*t4_0*t4_14*t4_17*t4_5*t4_60*t4_9 + 12*A*cos_2Omega*k_f*t4_0*t4_17*t4_25*t4_5*t4_60*t4_9
+        + 4*A*cos_2Omega*k_f*t4_0*t4_17*t4_5*t4_58*t4_69*t4_9 + 12*A*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_25*t4_5*t4_60
+        + 4*A*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_5*t4_58*t4_69 + 4*A*cos_2Omega*t4_0*t4_11*t4_17*t4_37*t4_5*t4_60*t4_9
+        + 18*A*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_25*t4_5*t4_60
+        + 6*A*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_58*t4_69 + 2*A*cos_2Omega*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5*t4_60
+        + 2*A*cos_2Omega*t4_0*t4_14*t4_17*t4_37*t4_5*t4_60*t4_7 + 3*A*cos_2Omega*t4_0*t4_17*t4_25*t4_3*t4_5*t4_60
+        + 3*A*cos_2Omega*t4_0*t4_17*t4_25*t4_5*t4_60*t4_7 + A*cos_2Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_69
+        + A*cos_2Omega*t4_0*t4_17*t4_5*t4_58*t4_69*t4_7 + 2*A*t4_0*t4_11*t4_17*t4_37*t4_5*t4_60*t4_9
+        + A*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5*t4_60 + A*t4_0*t4_14*t4_17*t4_37*t4_5*t4_60*t4_7
+        + F*cos_3Omega*k_f*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + F*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60
+        + 3*F*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_58*t4_60 + 3*F*cos_3Omega*t4_0*t4_14*t4_17*t4_5*t4_58*t4_60*t4_9
+        - cos_1Omega*t4_34*t4_43 + 4*cos_2Omega*k_f*t4_0*t4_17*t4_5*t4_51*t4_52*t4_9
+        + 4*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_5*t4_51*t4_52 + 6*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_51*t4_52
+        + cos_2Omega*t4_0*t4_17*t4_3*t4_5*t4_51*t4_52 + cos_2Omega*t4_0*t4_17*t4_5*t4_51*t4_52*t4_7 + k_f*l*mg*t4_0*t4_2
+        + k_t*l*mg*t4_0*t4_2 - t4_10*t4_21 - t4_100*t4_65 - t4_101*t4_48*t4_98 - t4_102*t4_72 - t4_103*t4_63
+        - t4_103*t4_91 - t4_104*t4_92*t4_94 - t4_104*t4_93 - t4_105*t4_113 - t4_106*t4_64 - t4_106*t4_67 - t4_108*t4_75
+        - t4_108*t4_78 - t4_11*t4_27*t4_42 - t4_110*t4_77 - t4_110*t4_79 - t4_111*t4_95 - t4_112*t4_75 - t4_112*t4_78
+        - t4_12*t4_21 - t4_16*t4_20 - t4_20*t4_3 - t4_20*t4_7 - t4_22*t4_42*t4_9 - t4_23*t4_36 - t4_24*t4_26
+        - t4_24*t4_57 - t4_26*t4_29 - t4_28*t4_36 - t4_29*t4_57 - t4_32*t4_33 - t4_32*t4_34 - t4_38*t4_39 - t4_38*t4_40
+        - t4_38*t4_55*t4_82 - t4_43*t4_44 - t4_47*t4_49 - t4_48*t4_97*t4_98 - t4_49*t4_50 - t4_53*t4_55 - t4_53*t4_81
+        - t4_53*t4_83 - t4_58*t4_59*t4_61 - t4_58*t4_61*t4_62 - 3*t4_59*t4_71 - 3*t4_62*t4_71 - t4_63*t4_66
+        - t4_63*t4_68 - t4_64*t4_73 - t4_64*t4_96 - t4_66*t4_91 - t4_67*t4_73 - t4_67*t4_96 - t4_68*t4_91 - t4_70*t4_85
+        - t4_70*t4_86 - t4_70*t4_92*t4_94 - t4_70*t4_93 - t4_74*t4_75 - t4_74*t4_78 - t4_77*t4_80 - t4_79*t4_80
+        - t4_88*t4_89 - t4_89*t4_90)
+    cubic_im = (2*A*D*F*cos_3Omega*k_f*t4_0*t4_17*t4_35*t4_5*t4_7 + 2*A*D*F*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_35*t4_5
+        + 6*A*D*F*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_35*t4_5 + 6*A*D*F*cos_3Omega*t4_0*t4_14*t4_17*t4_35*t4_5*t4_9
+        + 8*A*D*P*cos_2Omega*k_f*t4_0*t4_17*t4_35*t4_5*t4_9 + 8*A*D*P*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_35*t4_5
+        + 12*A*D*P*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_35*t4_5 + 2*A*D*P*cos_2Omega*t4_0*t4_17*t4_3*t4_35*t4_5
+        + 2*A*D*P*cos_2Omega*t4_0*t4_17*t4_35*t4_5*t4_7 + 2*D*omega_c*t4_0*t4_11*t4_17*t4_37*t4_5*t4_9
+        + D*omega_c*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5 + D*omega_c*t4_0*t4_14*t4_17*t4_37*t4_5*t4_7
+        + 2*F*k_f*sin_1Omega*t4_0*t4_17*t4_25*t4_5*t4_7 + 2*F*k_f*sin_1Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7
+        + 2*F*k_f*sin_1Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + F*k_f*sin_3Omega*t4_0*t4_17*t4_25*t4_5*t4_7
+        + F*k_f*sin_3Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7 + 2*F*k_t*sin_1Omega*t4_0*t4_17*t4_25*t4_3*t4_5
+        + 2*F*k_t*sin_1Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69 + 2*F*k_t*sin_1Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60
+        + F*k_t*sin_3Omega*t4_0*t4_17*t4_25*t4_3*t4_5 + F*k_t*sin_3Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69
+        + 6*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_25*t4_5 + 6*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_56*t4_69
+        + 6*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_58*t4_60 + 6*F*sin_1Omega*t4_0*t4_14*t4_17*t4_25*t4_5*t4_9
+        + 6*F*sin_1Omega*t4_0*t4_14*t4_17*t4_5*t4_56*t4_69*t4_9 + 6*F*sin_1Omega*t4_0*t4_14*t4_17*t4_5*t4_58*t4_60*t4_9
+        + 3*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_25*t4_5 + 3*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_56*t4_69
+        + 3*F*sin_3Omega*t4_0*t4_14*t4_17*t4_25*t4_5*t4_9 + 3*F*sin_3Omega*t4_0*t4_14*t4_17*t4_5*t4_56*t4_69*t4_9
+        + 12*P*k_f*sin_2Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_9 + 4*P*k_f*sin_2Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_9
+        + 12*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_5*t4_56*t4_69 + 4*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_5*t4_58*t4_60
+        + 4*P*sin_2Omega*t4_0*t4_11*t4_17*t4_37*t4_5*t4_9 + 18*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_56*t4_69
+        + 6*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_58*t4_60 + 2*P*sin_2Omega*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5
+        + 2*P*sin_2Omega*t4_0*t4_14*t4_17*t4_37*t4_5*t4_7 + 3*P*sin_2Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69
+        + P*sin_2Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60 + 3*P*sin_2Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7
+        + P*sin_2Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + 4*k_f*sin_2Omega*t4_0*t4_17*t4_4*t4_5*t4_9
+        + 4*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_4*t4_5 + sin_1Omega*t4_0*t4_11*t4_17*t4_41*t4_5*t4_7
+        + sin_1Omega*t4_0*t4_17*t4_3*t4_41*t4_5*t4_9 - sin_1Omega*t4_126*t4_33 - sin_1Omega*t4_126*t4_34
+        + 6*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_4*t4_5 + sin_2Omega*t4_0*t4_17*t4_3*t4_4*t4_5
+        + sin_2Omega*t4_0*t4_17*t4_4*t4_5*t4_7 - t4_100*t4_82 - t4_101*t4_118*t4_98 - t4_102*t4_121 - t4_103*t4_115
+        - t4_111*t4_129 - t4_113*t4_36 - t4_113*t4_63 - t4_113*t4_91 - t4_114*t4_23 - t4_114*t4_28 - t4_115*t4_23
+        - t4_115*t4_28 - t4_115*t4_66 - t4_115*t4_68 - t4_116*t4_63 - t4_116*t4_91 - t4_117*t4_63 - t4_117*t4_91
+        - t4_118*t4_65*t4_99 - t4_118*t4_97*t4_98 - t4_120*t4_23 - t4_120*t4_28 - t4_122*t4_64 - t4_122*t4_67
+        - t4_123*t4_64 - t4_123*t4_67 - t4_124*t4_33 - t4_124*t4_34 - t4_125*t4_88 - t4_125*t4_90 - t4_127*t4_47
+        - t4_127*t4_50 - t4_128*t4_75 - t4_128*t4_78 - 12*t4_129*t4_64 - 12*t4_129*t4_67 - t4_130*t4_81 - t4_130*t4_83
+        - t4_131*t4_77 - t4_131*t4_79 - t4_132*t4_77 - t4_132*t4_79 - t4_36*t4_59 - t4_36*t4_62 - t4_49*t4_85
+        - t4_49*t4_86 - t4_59*t4_63 - t4_59*t4_91 - t4_62*t4_63 - t4_62*t4_91)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -943,442 +945,442 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
-    # harmonics cos(k Omega), sin(k Omega), Omega = omega_c tau_c: 2 intermediate terms
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
     t0_0 = omega_c*tau_c
-    t0_1 = 2*t0_0
     cos_1Omega = ca.cos(t0_0)
     sin_1Omega = ca.sin(t0_0)
-    cos_2Omega = ca.cos(t0_1)
-    sin_2Omega = ca.sin(t0_1)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms
+    cos_2Omega = cos_1Omega**2 - sin_1Omega**2
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
     # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 18 intermediate terms
-    t1_0 = D*cos_2Omega
-    t1_1 = 2*omega_c
-    t1_2 = A*t1_1
-    t1_3 = 2*tau_c
-    t1_4 = P*t1_3
-    t1_5 = D*sin_2Omega
-    t1_6 = t1_1*tau_c
-    t1_7 = omega_c**2
-    t1_8 = A*t1_3*t1_7
-    t1_9 = F*k_f*k_t/(k_f + k_t)
-    t1_10 = t1_9*tau_c
-    t1_11 = omega_c*sin_1Omega
-    t1_12 = 4*cos_1Omega
-    t1_13 = omega_c**3
-    t1_14 = cos_1Omega**2
-    t1_15 = sin_1Omega**2
-    t1_16 = 2*t1_15
-    t1_17 = D*t1_7
-    D_lambda_re = -cos_1Omega*t1_10 - cos_2Omega*t1_4 + cos_2Omega*t1_8 + sin_2Omega*t1_2 + t1_0 - t1_5*t1_6
-    D_lambda_im = cos_2Omega*t1_2 + sin_1Omega*t1_10 + sin_2Omega*t1_4 - sin_2Omega*t1_8 - t1_0*t1_6 + t1_1 - t1_5
-    D_tau_re = 4*A*cos_1Omega*sin_1Omega*t1_13 + 2*D*t1_14*t1_7 - P*t1_11*t1_12 - t1_11*t1_9 - t1_16*t1_17
-    D_tau_im = (2*A*t1_13*t1_14 - A*t1_13*t1_16 + 2*P*omega_c*t1_15 - P*t1_1*t1_14 - cos_1Omega*omega_c*t1_9
-        - sin_1Omega*t1_12*t1_17)
+    t2_0 = D*cos_2Omega
+    t2_1 = 2*omega_c
+    t2_2 = A*t2_1
+    t2_3 = 2*tau_c
+    t2_4 = P*t2_3
+    t2_5 = D*sin_2Omega
+    t2_6 = t2_1*tau_c
+    t2_7 = omega_c**2
+    t2_8 = A*t2_3*t2_7
+    t2_9 = F*k_f*k_t/(k_f + k_t)
+    t2_10 = t2_9*tau_c
+    t2_11 = omega_c*sin_1Omega
+    t2_12 = 4*cos_1Omega
+    t2_13 = omega_c**3
+    t2_14 = cos_1Omega**2
+    t2_15 = sin_1Omega**2
+    t2_16 = 2*t2_15
+    t2_17 = D*t2_7
+    D_lambda_re = -cos_1Omega*t2_10 - cos_2Omega*t2_4 + cos_2Omega*t2_8 + sin_2Omega*t2_2 + t2_0 - t2_5*t2_6
+    D_lambda_im = cos_2Omega*t2_2 + sin_1Omega*t2_10 + sin_2Omega*t2_4 - sin_2Omega*t2_8 - t2_0*t2_6 + t2_1 - t2_5
+    D_tau_re = 4*A*cos_1Omega*sin_1Omega*t2_13 + 2*D*t2_14*t2_7 - P*t2_11*t2_12 - t2_11*t2_9 - t2_16*t2_17
+    D_tau_im = (2*A*t2_13*t2_14 - A*t2_13*t2_16 + 2*P*omega_c*t2_15 - P*t2_1*t2_14 - cos_1Omega*omega_c*t2_9
+        - sin_1Omega*t2_12*t2_17)
     # resonant cubic C(q, q, conj q), q the critical eigenfunction: 268 intermediate terms
-    t2_0 = tau_c**2
-    t2_1 = k_f*t2_0
-    t2_2 = J_A*k_f
-    t2_3 = J_A*k_t
-    t2_4 = l*mg/(t2_2 + t2_3)
-    t2_5 = k_t*t2_0
-    t2_6 = k_f**4
-    t2_7 = 2*t2_0
-    t2_8 = t2_6*t2_7
-    t2_9 = cos_1Omega**4
-    t2_10 = J_A**3
-    t2_11 = alpha**2
-    t2_12 = J_A*t2_11
-    t2_13 = k_t**4
-    t2_14 = k_t**3
-    t2_15 = 4*t2_11
-    t2_16 = k_f**3
-    t2_17 = k_f**2
-    t2_18 = k_t**2
-    t2_19 = t2_17*t2_18
-    t2_20 = 1/(t2_12*t2_13 + 6*t2_12*t2_19 + t2_12*t2_6 + t2_14*t2_15*t2_2 + t2_15*t2_16*t2_3)
-    t2_21 = t2_10*t2_20
-    t2_22 = P**3*t2_21
-    t2_23 = t2_22*t2_9
-    t2_24 = t2_13*t2_7
-    t2_25 = sin_1Omega**4
-    t2_26 = t2_22*t2_25
-    t2_27 = F**3
-    t2_28 = cos_1Omega*t2_27
-    t2_29 = t2_21*t2_24
-    t2_30 = t2_16*t2_29
-    t2_31 = t2_21*t2_8
-    t2_32 = t2_14*t2_31
-    t2_33 = t2_1*t2_14
-    t2_34 = 8*t2_23
-    t2_35 = t2_16*t2_5
-    t2_36 = 8*t2_26
-    t2_37 = t2_1*t2_13
-    t2_38 = P**2
-    t2_39 = t2_21*t2_38
-    t2_40 = cos_1Omega**3
-    t2_41 = F*t2_40
-    t2_42 = t2_39*t2_41
-    t2_43 = 6*t2_42
-    t2_44 = t2_5*t2_6
-    t2_45 = P*t2_21
-    t2_46 = 4*t2_45
-    t2_47 = D*omega_c
-    t2_48 = sin_1Omega**3
-    t2_49 = F*t2_48
-    t2_50 = t2_47*t2_49
-    t2_51 = t2_46*t2_50
-    t2_52 = A**3
-    t2_53 = omega_c**6
-    t2_54 = t2_52*t2_53
-    t2_55 = t2_31*t2_9
-    t2_56 = t2_29*t2_54
-    t2_57 = t2_25*t2_31
-    t2_58 = 12*t2_0
-    t2_59 = t2_19*t2_58
-    t2_60 = cos_1Omega*t2_48
-    t2_61 = t2_0*t2_6
-    t2_62 = 4*t2_61
-    t2_63 = t2_60*t2_62
-    t2_64 = t2_39*t2_47
-    t2_65 = t2_0*t2_13
-    t2_66 = 4*t2_65
-    t2_67 = t2_60*t2_66
-    t2_68 = sin_1Omega*t2_40
-    t2_69 = t2_62*t2_68
-    t2_70 = t2_66*t2_68
-    t2_71 = F*t2_39
-    t2_72 = sin_1Omega**2
-    t2_73 = cos_1Omega*t2_72
-    t2_74 = t2_71*t2_73
-    t2_75 = 2*t2_74
-    t2_76 = 12*t2_37
-    t2_77 = t2_45*t2_47
-    t2_78 = cos_1Omega**2
-    t2_79 = sin_1Omega*t2_78
-    t2_80 = F*t2_79
-    t2_81 = t2_77*t2_80
-    t2_82 = 12*t2_44
-    t2_83 = omega_c**4
-    t2_84 = D**2
-    t2_85 = A*t2_84
-    t2_86 = t2_83*t2_85
-    t2_87 = t2_29*t2_9
-    t2_88 = t2_25*t2_83
-    t2_89 = t2_85*t2_88
-    t2_90 = 6*t2_61
-    t2_91 = t2_21*t2_9
-    t2_92 = A*t2_91
-    t2_93 = omega_c**2
-    t2_94 = t2_38*t2_93
-    t2_95 = t2_92*t2_94
-    t2_96 = 6*t2_65
-    t2_97 = A*t2_90
-    t2_98 = t2_21*t2_25
-    t2_99 = t2_94*t2_98
-    t2_100 = A*t2_96
-    t2_101 = A**2
-    t2_102 = t2_101*t2_83
-    t2_103 = P*t2_102*t2_91
-    t2_104 = t2_45*t2_90
-    t2_105 = t2_101*t2_88
-    t2_106 = t2_45*t2_96
-    t2_107 = t2_54*t2_91
-    t2_108 = 8*t2_107
-    t2_109 = t2_54*t2_98
-    t2_110 = 8*t2_33
-    t2_111 = 8*t2_35
-    t2_112 = t2_84*t2_93
-    t2_113 = P*t2_112
-    t2_114 = t2_25*t2_29
-    t2_115 = D**3
-    t2_116 = omega_c**3
-    t2_117 = t2_115*t2_116
-    t2_118 = t2_117*t2_21
-    t2_119 = t2_118*t2_60
-    t2_120 = t2_118*t2_68
-    t2_121 = 18*t2_42
-    t2_122 = t2_0*t2_14
-    t2_123 = t2_122*t2_17
-    t2_124 = t2_0*t2_18
-    t2_125 = t2_124*t2_16
-    t2_126 = F**2
-    t2_127 = t2_126*t2_78
-    t2_128 = t2_127*t2_17
-    t2_129 = t2_16*t2_45
-    t2_130 = t2_14*t2_58
-    t2_131 = t2_127*t2_130
-    t2_132 = t2_127*t2_18
-    t2_133 = t2_126*t2_72
-    t2_134 = P*t2_133
-    t2_135 = t2_17*t2_29
-    t2_136 = t2_133*t2_16
-    t2_137 = t2_122*t2_136
-    t2_138 = t2_18*t2_31
-    t2_139 = t2_21*t2_49
-    t2_140 = D*t2_116
-    t2_141 = A*t2_140
-    t2_142 = t2_139*t2_141
-    t2_143 = 4*t2_142
-    t2_144 = t2_45*t2_61
-    t2_145 = 8*t2_141
-    t2_146 = t2_145*t2_60
-    t2_147 = t2_45*t2_65
-    t2_148 = t2_145*t2_68
-    t2_149 = A*t2_93
-    t2_150 = t2_149*t2_41*t2_45
-    t2_151 = 12*t2_150
-    t2_152 = t2_17*t2_45
-    t2_153 = t2_130*t2_152
-    t2_154 = t2_18*t2_58
-    t2_155 = t2_21*t2_47
-    t2_156 = cos_1Omega*sin_1Omega*t2_126
-    t2_157 = 8*t2_156
-    t2_158 = t2_157*t2_65
-    t2_159 = 16*t2_122*t2_156
-    t2_160 = t2_157*t2_18
-    t2_161 = t2_33*t2_60
-    t2_162 = 16*t2_161
-    t2_163 = 16*t2_64
-    t2_164 = t2_35*t2_60
-    t2_165 = t2_33*t2_68
-    t2_166 = t2_35*t2_68
-    t2_167 = t2_83*t2_84*t2_92
-    t2_168 = t2_21*t2_89
-    t2_169 = 24*t2_95
-    t2_170 = 24*t2_33
-    t2_171 = A*t2_99
-    t2_172 = 24*t2_35
-    t2_173 = omega_c**5
-    t2_174 = t2_101*t2_173
-    t2_175 = D*t2_174
-    t2_176 = t2_175*t2_21
-    t2_177 = t2_21*t2_41
-    t2_178 = t2_177*t2_37
-    t2_179 = 6*t2_102
-    t2_180 = t2_177*t2_44
-    t2_181 = t2_105*t2_45
-    t2_182 = 24*t2_181
-    t2_183 = 2*t2_112
-    t2_184 = t2_113*t2_91
-    t2_185 = t2_112*t2_45
-    t2_186 = t2_185*t2_25
-    t2_187 = 16*t2_119
-    t2_188 = 16*t2_120
-    t2_189 = 6*t2_123
-    t2_190 = 6*t2_125
-    t2_191 = F*t2_21
-    t2_192 = t2_191*t2_79
-    t2_193 = t2_141*t2_192
-    t2_194 = 12*t2_193
-    t2_195 = t2_141*t2_45
-    t2_196 = 32*t2_195
-    t2_197 = F*t2_73
-    t2_198 = t2_149*t2_197
-    t2_199 = 36*t2_123
-    t2_200 = 36*t2_124
-    t2_201 = t2_129*t2_200*t2_47
-    t2_202 = t2_130*t2_17
-    t2_203 = t2_154*t2_16
-    t2_204 = t2_129*t2_149
-    t2_205 = 16*t2_176
-    t2_206 = t2_191*t2_73
-    t2_207 = t2_102*t2_206
-    t2_208 = 2*t2_207
-    t2_209 = t2_0*t2_19
-    t2_210 = 24*t2_209
-    t2_211 = t2_210*t2_60
-    t2_212 = t2_210*t2_68
-    t2_213 = t2_112*t2_206
-    t2_214 = 10*t2_37
-    t2_215 = 10*t2_44
-    t2_216 = t2_21*t2_93
-    t2_217 = A*t2_216
-    t2_218 = t2_133*t2_149
-    t2_219 = 36*t2_209
-    t2_220 = 18*t2_123
-    t2_221 = t2_102*t2_177
-    t2_222 = 18*t2_125
-    t2_223 = t2_112*t2_177
-    t2_224 = 48*t2_195*t2_209
-    t2_225 = 30*t2_123
-    t2_226 = 30*t2_125
-    t2_227 = sin_1Omega*t2_27
-    t2_228 = 4*t2_22
-    t2_229 = t2_228*t2_61
-    t2_230 = t2_228*t2_65
-    t2_231 = D*t2_57
-    t2_232 = omega_c*t2_38
-    t2_233 = D*t2_114
-    t2_234 = t2_48*t2_71
-    t2_235 = 2*t2_234
-    t2_236 = t2_22*t2_60
-    t2_237 = 16*t2_236
-    t2_238 = t2_22*t2_68
-    t2_239 = 16*t2_238
-    t2_240 = P*t2_140*t2_92
-    t2_241 = D*t2_232
-    t2_242 = t2_110*t2_98
-    t2_243 = t2_111*t2_98
-    t2_244 = t2_71*t2_79
-    t2_245 = 10*t2_244
-    t2_246 = t2_197*t2_77
-    t2_247 = t2_118*t2_25
-    t2_248 = 4*t2_141
-    t2_249 = 16*t2_240
-    t2_250 = t2_102*t2_139
-    t2_251 = 2*t2_250
-    t2_252 = t2_102*t2_45
-    t2_253 = t2_58*t2_60
-    t2_254 = t2_13*t2_252
-    t2_255 = t2_58*t2_68
-    t2_256 = t2_133*t2_155
-    t2_257 = t2_59*t2_98
-    t2_258 = t2_112*t2_139
-    t2_259 = 6*t2_258
-    t2_260 = t2_112*t2_46
-    t2_261 = t2_260*t2_60
-    t2_262 = t2_260*t2_68
-    t2_263 = t2_141*t2_177
-    t2_264 = t2_102*t2_192
-    t2_265 = 48*t2_252
-    t2_266 = 16*t2_185
-    t2_267 = 72*t2_209*t2_252
-    cubic_re = (-t2_1*t2_4 - t2_100*t2_128*t2_216 + t2_100*t2_99 + t2_103*t2_170 + t2_103*t2_172 + t2_103*t2_219
-        + t2_103*t2_90 + t2_103*t2_96 - t2_104*t2_105 + t2_104*t2_132 - t2_105*t2_106 + t2_106*t2_128 - t2_107*t2_59
-        - t2_108*t2_33 - t2_108*t2_35 + t2_109*t2_110 + t2_109*t2_111 + t2_109*t2_59 - t2_110*t2_167 + t2_110*t2_168
-        + t2_110*t2_184 - t2_110*t2_186 - t2_111*t2_167 + t2_111*t2_168 + t2_111*t2_184 - t2_111*t2_186 - t2_113*t2_114
-        + t2_113*t2_55 - t2_113*t2_57 + t2_113*t2_87 + t2_119*t2_210 + t2_119*t2_62 + t2_119*t2_66 + t2_120*t2_210
-        + t2_120*t2_62 + t2_120*t2_66 + t2_121*t2_123 + t2_121*t2_125 - 36*t2_125*t2_193 + t2_129*t2_131
-        - t2_129*t2_154*t2_50 - t2_131*t2_16*t2_217 - t2_132*t2_216*t2_97 - t2_134*t2_135 - t2_134*t2_138
-        + t2_135*t2_218 + 4*t2_137*t2_217 - t2_137*t2_46 + t2_138*t2_218 + t2_142*t2_202 + t2_142*t2_203 + t2_143*t2_37
-        + t2_143*t2_44 - t2_144*t2_146 - t2_144*t2_148 - t2_146*t2_147 - t2_147*t2_148 - t2_150*t2_199 - t2_151*t2_37
-        - t2_151*t2_44 + t2_153*t2_198 - t2_153*t2_50 + t2_154*t2_197*t2_204 + t2_155*t2_158*t2_17 + t2_155*t2_159*t2_16
-        + t2_155*t2_160*t2_61 - t2_161*t2_196 + t2_162*t2_176 + t2_162*t2_64 + t2_163*t2_164 + t2_163*t2_165
-        + t2_163*t2_166 - t2_164*t2_196 + t2_164*t2_205 - t2_165*t2_196 + t2_165*t2_205 - t2_166*t2_196 + t2_166*t2_205
-        - t2_167*t2_59 + t2_168*t2_59 - t2_169*t2_33 - t2_169*t2_35 + t2_170*t2_171 + t2_171*t2_172 + t2_171*t2_219
-        + t2_176*t2_211 + t2_176*t2_212 + t2_176*t2_63 + t2_176*t2_67 + t2_176*t2_69 + t2_176*t2_70 + t2_178*t2_179
-        + t2_178*t2_183 + t2_179*t2_180 + t2_180*t2_183 - t2_181*t2_219 - t2_182*t2_33 - t2_182*t2_35 + t2_184*t2_59
-        - t2_186*t2_59 + t2_187*t2_33 + t2_187*t2_35 + t2_188*t2_33 + t2_188*t2_35 - t2_189*t2_207 + t2_189*t2_223
-        - t2_189*t2_74 - t2_190*t2_207 + t2_190*t2_223 - t2_190*t2_74 - t2_193*t2_199 - t2_194*t2_37 - t2_194*t2_44
-        + t2_198*t2_37*t2_46 + t2_198*t2_44*t2_46 + t2_199*t2_81 - t2_200*t2_204*t2_41 + t2_201*t2_80 - t2_208*t2_37
-        - t2_208*t2_44 + t2_211*t2_64 + t2_212*t2_64 + t2_213*t2_214 + t2_213*t2_215 + t2_213*t2_225 + t2_213*t2_226
-        - t2_219*t2_95 + t2_220*t2_221 + t2_221*t2_222 - t2_224*t2_60 - t2_224*t2_68 + t2_23*t2_24 + t2_23*t2_59
-        + t2_23*t2_8 - t2_24*t2_26 + t2_25*t2_56 - t2_26*t2_59 - t2_26*t2_8 + t2_28*t2_30 + t2_28*t2_32 + t2_29*t2_89
-        + t2_33*t2_34 - t2_33*t2_36 + t2_34*t2_35 - t2_35*t2_36 + t2_37*t2_43 - t2_37*t2_51 - t2_37*t2_75 - t2_4*t2_5
-        + t2_43*t2_44 - t2_44*t2_51 - t2_44*t2_75 - t2_54*t2_55 + t2_54*t2_57 - t2_55*t2_86 - t2_56*t2_9 + t2_57*t2_86
-        + t2_63*t2_64 + t2_64*t2_67 + t2_64*t2_69 + t2_64*t2_70 + t2_76*t2_81 + t2_81*t2_82 - t2_86*t2_87 - t2_90*t2_95
-        - t2_95*t2_96 + t2_97*t2_99)
-    cubic_im = (12*A*D*F*cos_1Omega*k_f*t2_0*t2_10*t2_116*t2_13*t2_20*t2_72
-        + 12*A*D*F*cos_1Omega*k_t*t2_0*t2_10*t2_116*t2_20*t2_6*t2_72
-        + 36*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_14*t2_17*t2_20*t2_72
-        + 36*A*D*F*cos_1Omega*t2_0*t2_10*t2_116*t2_16*t2_18*t2_20*t2_72
-        + 16*A*D*P*k_f*t2_0*t2_10*t2_116*t2_14*t2_20*t2_25 + 16*A*D*P*k_t*t2_0*t2_10*t2_116*t2_16*t2_20*t2_25
-        + 4*A*D*P*t2_0*t2_10*t2_116*t2_13*t2_20*t2_25 + 24*A*D*P*t2_0*t2_10*t2_116*t2_17*t2_18*t2_20*t2_25
-        + 4*A*D*P*t2_0*t2_10*t2_116*t2_20*t2_25*t2_6 + 20*A*F*P*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_93
-        + 4*A*F*P*k_f*t2_0*t2_10*t2_13*t2_20*t2_48*t2_93 + 20*A*F*P*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_93
-        + 4*A*F*P*k_t*t2_0*t2_10*t2_20*t2_48*t2_6*t2_93 + 60*A*F*P*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_93
-        + 60*A*F*P*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_93
-        + 12*A*F*P*t2_0*t2_10*t2_14*t2_17*t2_20*t2_48*t2_93 + 12*A*F*P*t2_0*t2_10*t2_16*t2_18*t2_20*t2_48*t2_93
-        + 48*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_38*t2_48*t2_93
-        + 16*A*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_83*t2_84
-        + 48*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_38*t2_48*t2_93
-        + 16*A*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_83*t2_84
-        + 8*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_93
-        + 16*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_93
-        + 8*A*cos_1Omega*sin_1Omega*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_93
-        + 12*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_48*t2_93
-        + 4*A*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_83*t2_84
-        + 72*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_48*t2_93
-        + 24*A*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_83*t2_84
-        + 12*A*cos_1Omega*t2_0*t2_10*t2_20*t2_38*t2_48*t2_6*t2_93
-        + 4*A*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_6*t2_83*t2_84
-        + 48*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_38*t2_40*t2_93
-        + 16*A*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_83*t2_84
-        + 48*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_38*t2_40*t2_93
-        + 16*A*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_83*t2_84
-        + 12*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_38*t2_40*t2_93
-        + 4*A*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_83*t2_84
-        + 72*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_40*t2_93
-        + 24*A*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_83*t2_84
-        + 12*A*sin_1Omega*t2_0*t2_10*t2_20*t2_38*t2_40*t2_6*t2_93
-        + 4*A*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_6*t2_83*t2_84 + 4*D*F*P*k_f*omega_c*t2_0*t2_10*t2_13*t2_20*t2_40
-        + 4*D*F*P*k_t*omega_c*t2_0*t2_10*t2_20*t2_40*t2_6 + 12*D*F*P*omega_c*t2_0*t2_10*t2_14*t2_17*t2_20*t2_40
-        + 12*D*F*P*omega_c*t2_0*t2_10*t2_16*t2_18*t2_20*t2_40 + 8*D*k_f*omega_c*t2_0*t2_10*t2_14*t2_20*t2_38*t2_9
-        + 8*D*k_f*t2_0*t2_10*t2_101*t2_14*t2_173*t2_20*t2_9 + 8*D*k_t*omega_c*t2_0*t2_10*t2_16*t2_20*t2_38*t2_9
-        + 8*D*k_t*t2_0*t2_10*t2_101*t2_16*t2_173*t2_20*t2_9 + 2*D*omega_c*t2_0*t2_10*t2_126*t2_13*t2_17*t2_20*t2_78
-        + 4*D*omega_c*t2_0*t2_10*t2_126*t2_14*t2_16*t2_20*t2_78 + 2*D*omega_c*t2_0*t2_10*t2_126*t2_18*t2_20*t2_6*t2_78
-        + 2*D*omega_c*t2_0*t2_10*t2_13*t2_20*t2_38*t2_9 + 12*D*omega_c*t2_0*t2_10*t2_17*t2_18*t2_20*t2_38*t2_9
-        + 2*D*omega_c*t2_0*t2_10*t2_20*t2_38*t2_6*t2_9 + 2*D*t2_0*t2_10*t2_101*t2_13*t2_173*t2_20*t2_9
-        + 12*D*t2_0*t2_10*t2_101*t2_17*t2_173*t2_18*t2_20*t2_9 + 2*D*t2_0*t2_10*t2_101*t2_173*t2_20*t2_6*t2_9
-        + 2*F*k_f*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_78*t2_84*t2_93
-        + 2*F*k_t*sin_1Omega*t2_0*t2_10*t2_20*t2_6*t2_78*t2_84*t2_93
-        + 6*F*sin_1Omega*t2_0*t2_10*t2_14*t2_17*t2_20*t2_78*t2_84*t2_93
-        + 6*F*sin_1Omega*t2_0*t2_10*t2_16*t2_18*t2_20*t2_78*t2_84*t2_93
-        + 16*cos_1Omega*k_f*t2_0*t2_10*t2_14*t2_20*t2_48*t2_52*t2_53
-        + 16*cos_1Omega*k_t*t2_0*t2_10*t2_16*t2_20*t2_48*t2_52*t2_53
-        + 4*cos_1Omega*t2_0*t2_10*t2_13*t2_20*t2_48*t2_52*t2_53
-        + 24*cos_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_48*t2_52*t2_53
-        + 4*cos_1Omega*t2_0*t2_10*t2_20*t2_48*t2_52*t2_53*t2_6
-        + 16*k_f*sin_1Omega*t2_0*t2_10*t2_14*t2_20*t2_40*t2_52*t2_53 + 8*k_f*t2_0*t2_10*t2_115*t2_116*t2_14*t2_20*t2_9
-        + 16*k_t*sin_1Omega*t2_0*t2_10*t2_16*t2_20*t2_40*t2_52*t2_53 + 8*k_t*t2_0*t2_10*t2_115*t2_116*t2_16*t2_20*t2_9
-        + 4*sin_1Omega*t2_0*t2_10*t2_13*t2_20*t2_40*t2_52*t2_53
-        + 24*sin_1Omega*t2_0*t2_10*t2_17*t2_18*t2_20*t2_40*t2_52*t2_53
-        + 4*sin_1Omega*t2_0*t2_10*t2_20*t2_40*t2_52*t2_53*t2_6 + 2*t2_0*t2_10*t2_115*t2_116*t2_13*t2_20*t2_9
-        + 12*t2_0*t2_10*t2_115*t2_116*t2_17*t2_18*t2_20*t2_9 + 2*t2_0*t2_10*t2_115*t2_116*t2_20*t2_6*t2_9
-        - t2_110*t2_247 - t2_111*t2_247 - t2_117*t2_25*t2_29 - t2_117*t2_57 - t2_129*t2_159 - t2_130*t2_136*t2_155
-        - t2_144*t2_160 - t2_152*t2_158 - t2_161*t2_265 - t2_162*t2_185 - t2_164*t2_265 - t2_164*t2_266 - t2_165*t2_265
-        - t2_165*t2_266 - t2_166*t2_265 - t2_166*t2_266 - t2_17*t2_256*t2_96 - t2_174*t2_231 - t2_174*t2_233
-        - t2_175*t2_242 - t2_175*t2_243 - t2_175*t2_257 - t2_178*t2_248 - t2_18*t2_256*t2_90 - t2_180*t2_248
-        - t2_185*t2_211 - t2_185*t2_212 - t2_189*t2_234 - t2_189*t2_250 - t2_190*t2_234 - t2_190*t2_250 - t2_197*t2_201
-        - t2_199*t2_246 - t2_202*t2_263 - t2_203*t2_263 - t2_210*t2_236 - t2_210*t2_238 - t2_210*t2_240 - t2_214*t2_264
-        - t2_215*t2_264 - t2_220*t2_258 - t2_222*t2_258 - t2_225*t2_244 - t2_225*t2_264 - t2_226*t2_244 - t2_226*t2_264
-        - t2_227*t2_30 - t2_227*t2_32 - t2_229*t2_60 - t2_229*t2_68 - t2_230*t2_60 - t2_230*t2_68 - t2_231*t2_232
-        - t2_232*t2_233 - t2_235*t2_37 - t2_235*t2_44 - t2_237*t2_33 - t2_237*t2_35 - t2_239*t2_33 - t2_239*t2_35
-        - t2_240*t2_62 - t2_240*t2_66 - t2_241*t2_242 - t2_241*t2_243 - t2_241*t2_257 - t2_245*t2_37 - t2_245*t2_44
-        - t2_246*t2_76 - t2_246*t2_82 - t2_247*t2_59 - t2_249*t2_33 - t2_249*t2_35 - t2_251*t2_37 - t2_251*t2_44
-        - t2_252*t2_253*t2_6 - t2_252*t2_255*t2_6 - t2_253*t2_254 - t2_254*t2_255 - t2_259*t2_37 - t2_259*t2_44
-        - t2_261*t2_61 - t2_261*t2_65 - t2_262*t2_61 - t2_262*t2_65 - t2_267*t2_60 - t2_267*t2_68)
+    t3_0 = tau_c**2
+    t3_1 = k_f*t3_0
+    t3_2 = J_A*k_f
+    t3_3 = J_A*k_t
+    t3_4 = l*mg/(t3_2 + t3_3)
+    t3_5 = k_t*t3_0
+    t3_6 = k_f**4
+    t3_7 = 2*t3_0
+    t3_8 = t3_6*t3_7
+    t3_9 = cos_1Omega**4
+    t3_10 = J_A**3
+    t3_11 = alpha**2
+    t3_12 = J_A*t3_11
+    t3_13 = k_t**4
+    t3_14 = k_t**3
+    t3_15 = 4*t3_11
+    t3_16 = k_f**3
+    t3_17 = k_f**2
+    t3_18 = k_t**2
+    t3_19 = t3_17*t3_18
+    t3_20 = 1/(t3_12*t3_13 + 6*t3_12*t3_19 + t3_12*t3_6 + t3_14*t3_15*t3_2 + t3_15*t3_16*t3_3)
+    t3_21 = t3_10*t3_20
+    t3_22 = P**3*t3_21
+    t3_23 = t3_22*t3_9
+    t3_24 = t3_13*t3_7
+    t3_25 = sin_1Omega**4
+    t3_26 = t3_22*t3_25
+    t3_27 = F**3
+    t3_28 = cos_1Omega*t3_27
+    t3_29 = t3_21*t3_24
+    t3_30 = t3_16*t3_29
+    t3_31 = t3_21*t3_8
+    t3_32 = t3_14*t3_31
+    t3_33 = t3_1*t3_14
+    t3_34 = 8*t3_23
+    t3_35 = t3_16*t3_5
+    t3_36 = 8*t3_26
+    t3_37 = t3_1*t3_13
+    t3_38 = P**2
+    t3_39 = t3_21*t3_38
+    t3_40 = cos_1Omega**3
+    t3_41 = F*t3_40
+    t3_42 = t3_39*t3_41
+    t3_43 = 6*t3_42
+    t3_44 = t3_5*t3_6
+    t3_45 = P*t3_21
+    t3_46 = 4*t3_45
+    t3_47 = D*omega_c
+    t3_48 = sin_1Omega**3
+    t3_49 = F*t3_48
+    t3_50 = t3_47*t3_49
+    t3_51 = t3_46*t3_50
+    t3_52 = A**3
+    t3_53 = omega_c**6
+    t3_54 = t3_52*t3_53
+    t3_55 = t3_31*t3_9
+    t3_56 = t3_29*t3_54
+    t3_57 = t3_25*t3_31
+    t3_58 = 12*t3_0
+    t3_59 = t3_19*t3_58
+    t3_60 = cos_1Omega*t3_48
+    t3_61 = t3_0*t3_6
+    t3_62 = 4*t3_61
+    t3_63 = t3_60*t3_62
+    t3_64 = t3_39*t3_47
+    t3_65 = t3_0*t3_13
+    t3_66 = 4*t3_65
+    t3_67 = t3_60*t3_66
+    t3_68 = sin_1Omega*t3_40
+    t3_69 = t3_62*t3_68
+    t3_70 = t3_66*t3_68
+    t3_71 = F*t3_39
+    t3_72 = sin_1Omega**2
+    t3_73 = cos_1Omega*t3_72
+    t3_74 = t3_71*t3_73
+    t3_75 = 2*t3_74
+    t3_76 = 12*t3_37
+    t3_77 = t3_45*t3_47
+    t3_78 = cos_1Omega**2
+    t3_79 = sin_1Omega*t3_78
+    t3_80 = F*t3_79
+    t3_81 = t3_77*t3_80
+    t3_82 = 12*t3_44
+    t3_83 = omega_c**4
+    t3_84 = D**2
+    t3_85 = A*t3_84
+    t3_86 = t3_83*t3_85
+    t3_87 = t3_29*t3_9
+    t3_88 = t3_25*t3_83
+    t3_89 = t3_85*t3_88
+    t3_90 = 6*t3_61
+    t3_91 = t3_21*t3_9
+    t3_92 = A*t3_91
+    t3_93 = omega_c**2
+    t3_94 = t3_38*t3_93
+    t3_95 = t3_92*t3_94
+    t3_96 = 6*t3_65
+    t3_97 = A*t3_90
+    t3_98 = t3_21*t3_25
+    t3_99 = t3_94*t3_98
+    t3_100 = A*t3_96
+    t3_101 = A**2
+    t3_102 = t3_101*t3_83
+    t3_103 = P*t3_102*t3_91
+    t3_104 = t3_45*t3_90
+    t3_105 = t3_101*t3_88
+    t3_106 = t3_45*t3_96
+    t3_107 = t3_54*t3_91
+    t3_108 = 8*t3_107
+    t3_109 = t3_54*t3_98
+    t3_110 = 8*t3_33
+    t3_111 = 8*t3_35
+    t3_112 = t3_84*t3_93
+    t3_113 = P*t3_112
+    t3_114 = t3_25*t3_29
+    t3_115 = D**3
+    t3_116 = omega_c**3
+    t3_117 = t3_115*t3_116
+    t3_118 = t3_117*t3_21
+    t3_119 = t3_118*t3_60
+    t3_120 = t3_118*t3_68
+    t3_121 = 18*t3_42
+    t3_122 = t3_0*t3_14
+    t3_123 = t3_122*t3_17
+    t3_124 = t3_0*t3_18
+    t3_125 = t3_124*t3_16
+    t3_126 = F**2
+    t3_127 = t3_126*t3_78
+    t3_128 = t3_127*t3_17
+    t3_129 = t3_16*t3_45
+    t3_130 = t3_14*t3_58
+    t3_131 = t3_127*t3_130
+    t3_132 = t3_127*t3_18
+    t3_133 = t3_126*t3_72
+    t3_134 = P*t3_133
+    t3_135 = t3_17*t3_29
+    t3_136 = t3_133*t3_16
+    t3_137 = t3_122*t3_136
+    t3_138 = t3_18*t3_31
+    t3_139 = t3_21*t3_49
+    t3_140 = D*t3_116
+    t3_141 = A*t3_140
+    t3_142 = t3_139*t3_141
+    t3_143 = 4*t3_142
+    t3_144 = t3_45*t3_61
+    t3_145 = 8*t3_141
+    t3_146 = t3_145*t3_60
+    t3_147 = t3_45*t3_65
+    t3_148 = t3_145*t3_68
+    t3_149 = A*t3_93
+    t3_150 = t3_149*t3_41*t3_45
+    t3_151 = 12*t3_150
+    t3_152 = t3_17*t3_45
+    t3_153 = t3_130*t3_152
+    t3_154 = t3_18*t3_58
+    t3_155 = t3_21*t3_47
+    t3_156 = cos_1Omega*sin_1Omega*t3_126
+    t3_157 = 8*t3_156
+    t3_158 = t3_157*t3_65
+    t3_159 = 16*t3_122*t3_156
+    t3_160 = t3_157*t3_18
+    t3_161 = t3_33*t3_60
+    t3_162 = 16*t3_161
+    t3_163 = 16*t3_64
+    t3_164 = t3_35*t3_60
+    t3_165 = t3_33*t3_68
+    t3_166 = t3_35*t3_68
+    t3_167 = t3_83*t3_84*t3_92
+    t3_168 = t3_21*t3_89
+    t3_169 = 24*t3_95
+    t3_170 = 24*t3_33
+    t3_171 = A*t3_99
+    t3_172 = 24*t3_35
+    t3_173 = omega_c**5
+    t3_174 = t3_101*t3_173
+    t3_175 = D*t3_174
+    t3_176 = t3_175*t3_21
+    t3_177 = t3_21*t3_41
+    t3_178 = t3_177*t3_37
+    t3_179 = 6*t3_102
+    t3_180 = t3_177*t3_44
+    t3_181 = t3_105*t3_45
+    t3_182 = 24*t3_181
+    t3_183 = 2*t3_112
+    t3_184 = t3_113*t3_91
+    t3_185 = t3_112*t3_45
+    t3_186 = t3_185*t3_25
+    t3_187 = 16*t3_119
+    t3_188 = 16*t3_120
+    t3_189 = 6*t3_123
+    t3_190 = 6*t3_125
+    t3_191 = F*t3_21
+    t3_192 = t3_191*t3_79
+    t3_193 = t3_141*t3_192
+    t3_194 = 12*t3_193
+    t3_195 = t3_141*t3_45
+    t3_196 = 32*t3_195
+    t3_197 = F*t3_73
+    t3_198 = t3_149*t3_197
+    t3_199 = 36*t3_123
+    t3_200 = 36*t3_124
+    t3_201 = t3_129*t3_200*t3_47
+    t3_202 = t3_130*t3_17
+    t3_203 = t3_154*t3_16
+    t3_204 = t3_129*t3_149
+    t3_205 = 16*t3_176
+    t3_206 = t3_191*t3_73
+    t3_207 = t3_102*t3_206
+    t3_208 = 2*t3_207
+    t3_209 = t3_0*t3_19
+    t3_210 = 24*t3_209
+    t3_211 = t3_210*t3_60
+    t3_212 = t3_210*t3_68
+    t3_213 = t3_112*t3_206
+    t3_214 = 10*t3_37
+    t3_215 = 10*t3_44
+    t3_216 = t3_21*t3_93
+    t3_217 = A*t3_216
+    t3_218 = t3_133*t3_149
+    t3_219 = 36*t3_209
+    t3_220 = 18*t3_123
+    t3_221 = t3_102*t3_177
+    t3_222 = 18*t3_125
+    t3_223 = t3_112*t3_177
+    t3_224 = 48*t3_195*t3_209
+    t3_225 = 30*t3_123
+    t3_226 = 30*t3_125
+    t3_227 = sin_1Omega*t3_27
+    t3_228 = 4*t3_22
+    t3_229 = t3_228*t3_61
+    t3_230 = t3_228*t3_65
+    t3_231 = D*t3_57
+    t3_232 = omega_c*t3_38
+    t3_233 = D*t3_114
+    t3_234 = t3_48*t3_71
+    t3_235 = 2*t3_234
+    t3_236 = t3_22*t3_60
+    t3_237 = 16*t3_236
+    t3_238 = t3_22*t3_68
+    t3_239 = 16*t3_238
+    t3_240 = P*t3_140*t3_92
+    t3_241 = D*t3_232
+    t3_242 = t3_110*t3_98
+    t3_243 = t3_111*t3_98
+    t3_244 = t3_71*t3_79
+    t3_245 = 10*t3_244
+    t3_246 = t3_197*t3_77
+    t3_247 = t3_118*t3_25
+    t3_248 = 4*t3_141
+    t3_249 = 16*t3_240
+    t3_250 = t3_102*t3_139
+    t3_251 = 2*t3_250
+    t3_252 = t3_102*t3_45
+    t3_253 = t3_58*t3_60
+    t3_254 = t3_13*t3_252
+    t3_255 = t3_58*t3_68
+    t3_256 = t3_133*t3_155
+    t3_257 = t3_59*t3_98
+    t3_258 = t3_112*t3_139
+    t3_259 = 6*t3_258
+    t3_260 = t3_112*t3_46
+    t3_261 = t3_260*t3_60
+    t3_262 = t3_260*t3_68
+    t3_263 = t3_141*t3_177
+    t3_264 = t3_102*t3_192
+    t3_265 = 48*t3_252
+    t3_266 = 16*t3_185
+    t3_267 = 72*t3_209*t3_252
+    cubic_re = (-t3_1*t3_4 - t3_100*t3_128*t3_216 + t3_100*t3_99 + t3_103*t3_170 + t3_103*t3_172 + t3_103*t3_219
+        + t3_103*t3_90 + t3_103*t3_96 - t3_104*t3_105 + t3_104*t3_132 - t3_105*t3_106 + t3_106*t3_128 - t3_107*t3_59
+        - t3_108*t3_33 - t3_108*t3_35 + t3_109*t3_110 + t3_109*t3_111 + t3_109*t3_59 - t3_110*t3_167 + t3_110*t3_168
+        + t3_110*t3_184 - t3_110*t3_186 - t3_111*t3_167 + t3_111*t3_168 + t3_111*t3_184 - t3_111*t3_186 - t3_113*t3_114
+        + t3_113*t3_55 - t3_113*t3_57 + t3_113*t3_87 + t3_119*t3_210 + t3_119*t3_62 + t3_119*t3_66 + t3_120*t3_210
+        + t3_120*t3_62 + t3_120*t3_66 + t3_121*t3_123 + t3_121*t3_125 - 36*t3_125*t3_193 + t3_129*t3_131
+        - t3_129*t3_154*t3_50 - t3_131*t3_16*t3_217 - t3_132*t3_216*t3_97 - t3_134*t3_135 - t3_134*t3_138
+        + t3_135*t3_218 + 4*t3_137*t3_217 - t3_137*t3_46 + t3_138*t3_218 + t3_142*t3_202 + t3_142*t3_203 + t3_143*t3_37
+        + t3_143*t3_44 - t3_144*t3_146 - t3_144*t3_148 - t3_146*t3_147 - t3_147*t3_148 - t3_150*t3_199 - t3_151*t3_37
+        - t3_151*t3_44 + t3_153*t3_198 - t3_153*t3_50 + t3_154*t3_197*t3_204 + t3_155*t3_158*t3_17 + t3_155*t3_159*t3_16
+        + t3_155*t3_160*t3_61 - t3_161*t3_196 + t3_162*t3_176 + t3_162*t3_64 + t3_163*t3_164 + t3_163*t3_165
+        + t3_163*t3_166 - t3_164*t3_196 + t3_164*t3_205 - t3_165*t3_196 + t3_165*t3_205 - t3_166*t3_196 + t3_166*t3_205
+        - t3_167*t3_59 + t3_168*t3_59 - t3_169*t3_33 - t3_169*t3_35 + t3_170*t3_171 + t3_171*t3_172 + t3_171*t3_219
+        + t3_176*t3_211 + t3_176*t3_212 + t3_176*t3_63 + t3_176*t3_67 + t3_176*t3_69 + t3_176*t3_70 + t3_178*t3_179
+        + t3_178*t3_183 + t3_179*t3_180 + t3_180*t3_183 - t3_181*t3_219 - t3_182*t3_33 - t3_182*t3_35 + t3_184*t3_59
+        - t3_186*t3_59 + t3_187*t3_33 + t3_187*t3_35 + t3_188*t3_33 + t3_188*t3_35 - t3_189*t3_207 + t3_189*t3_223
+        - t3_189*t3_74 - t3_190*t3_207 + t3_190*t3_223 - t3_190*t3_74 - t3_193*t3_199 - t3_194*t3_37 - t3_194*t3_44
+        + t3_198*t3_37*t3_46 + t3_198*t3_44*t3_46 + t3_199*t3_81 - t3_200*t3_204*t3_41 + t3_201*t3_80 - t3_208*t3_37
+        - t3_208*t3_44 + t3_211*t3_64 + t3_212*t3_64 + t3_213*t3_214 + t3_213*t3_215 + t3_213*t3_225 + t3_213*t3_226
+        - t3_219*t3_95 + t3_220*t3_221 + t3_221*t3_222 - t3_224*t3_60 - t3_224*t3_68 + t3_23*t3_24 + t3_23*t3_59
+        + t3_23*t3_8 - t3_24*t3_26 + t3_25*t3_56 - t3_26*t3_59 - t3_26*t3_8 + t3_28*t3_30 + t3_28*t3_32 + t3_29*t3_89
+        + t3_33*t3_34 - t3_33*t3_36 + t3_34*t3_35 - t3_35*t3_36 + t3_37*t3_43 - t3_37*t3_51 - t3_37*t3_75 - t3_4*t3_5
+        + t3_43*t3_44 - t3_44*t3_51 - t3_44*t3_75 - t3_54*t3_55 + t3_54*t3_57 - t3_55*t3_86 - t3_56*t3_9 + t3_57*t3_86
+        + t3_63*t3_64 + t3_64*t3_67 + t3_64*t3_69 + t3_64*t3_70 + t3_76*t3_81 + t3_81*t3_82 - t3_86*t3_87 - t3_90*t3_95
+        - t3_95*t3_96 + t3_97*t3_99)
+    cubic_im = (12*A*D*F*cos_1Omega*k_f*t3_0*t3_10*t3_116*t3_13*t3_20*t3_72
+        + 12*A*D*F*cos_1Omega*k_t*t3_0*t3_10*t3_116*t3_20*t3_6*t3_72
+        + 36*A*D*F*cos_1Omega*t3_0*t3_10*t3_116*t3_14*t3_17*t3_20*t3_72
+        + 36*A*D*F*cos_1Omega*t3_0*t3_10*t3_116*t3_16*t3_18*t3_20*t3_72
+        + 16*A*D*P*k_f*t3_0*t3_10*t3_116*t3_14*t3_20*t3_25 + 16*A*D*P*k_t*t3_0*t3_10*t3_116*t3_16*t3_20*t3_25
+        + 4*A*D*P*t3_0*t3_10*t3_116*t3_13*t3_20*t3_25 + 24*A*D*P*t3_0*t3_10*t3_116*t3_17*t3_18*t3_20*t3_25
+        + 4*A*D*P*t3_0*t3_10*t3_116*t3_20*t3_25*t3_6 + 20*A*F*P*k_f*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_78*t3_93
+        + 4*A*F*P*k_f*t3_0*t3_10*t3_13*t3_20*t3_48*t3_93 + 20*A*F*P*k_t*sin_1Omega*t3_0*t3_10*t3_20*t3_6*t3_78*t3_93
+        + 4*A*F*P*k_t*t3_0*t3_10*t3_20*t3_48*t3_6*t3_93 + 60*A*F*P*sin_1Omega*t3_0*t3_10*t3_14*t3_17*t3_20*t3_78*t3_93
+        + 60*A*F*P*sin_1Omega*t3_0*t3_10*t3_16*t3_18*t3_20*t3_78*t3_93
+        + 12*A*F*P*t3_0*t3_10*t3_14*t3_17*t3_20*t3_48*t3_93 + 12*A*F*P*t3_0*t3_10*t3_16*t3_18*t3_20*t3_48*t3_93
+        + 48*A*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_38*t3_48*t3_93
+        + 16*A*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_48*t3_83*t3_84
+        + 48*A*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_38*t3_48*t3_93
+        + 16*A*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_48*t3_83*t3_84
+        + 8*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_13*t3_17*t3_20*t3_93
+        + 16*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_14*t3_16*t3_20*t3_93
+        + 8*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_18*t3_20*t3_6*t3_93
+        + 12*A*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_38*t3_48*t3_93
+        + 4*A*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_48*t3_83*t3_84
+        + 72*A*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_48*t3_93
+        + 24*A*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_48*t3_83*t3_84
+        + 12*A*cos_1Omega*t3_0*t3_10*t3_20*t3_38*t3_48*t3_6*t3_93
+        + 4*A*cos_1Omega*t3_0*t3_10*t3_20*t3_48*t3_6*t3_83*t3_84
+        + 48*A*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_38*t3_40*t3_93
+        + 16*A*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_40*t3_83*t3_84
+        + 48*A*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_38*t3_40*t3_93
+        + 16*A*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_40*t3_83*t3_84
+        + 12*A*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_38*t3_40*t3_93
+        + 4*A*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_40*t3_83*t3_84
+        + 72*A*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_40*t3_93
+        + 24*A*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_40*t3_83*t3_84
+        + 12*A*sin_1Omega*t3_0*t3_10*t3_20*t3_38*t3_40*t3_6*t3_93
+        + 4*A*sin_1Omega*t3_0*t3_10*t3_20*t3_40*t3_6*t3_83*t3_84 + 4*D*F*P*k_f*omega_c*t3_0*t3_10*t3_13*t3_20*t3_40
+        + 4*D*F*P*k_t*omega_c*t3_0*t3_10*t3_20*t3_40*t3_6 + 12*D*F*P*omega_c*t3_0*t3_10*t3_14*t3_17*t3_20*t3_40
+        + 12*D*F*P*omega_c*t3_0*t3_10*t3_16*t3_18*t3_20*t3_40 + 8*D*k_f*omega_c*t3_0*t3_10*t3_14*t3_20*t3_38*t3_9
+        + 8*D*k_f*t3_0*t3_10*t3_101*t3_14*t3_173*t3_20*t3_9 + 8*D*k_t*omega_c*t3_0*t3_10*t3_16*t3_20*t3_38*t3_9
+        + 8*D*k_t*t3_0*t3_10*t3_101*t3_16*t3_173*t3_20*t3_9 + 2*D*omega_c*t3_0*t3_10*t3_126*t3_13*t3_17*t3_20*t3_78
+        + 4*D*omega_c*t3_0*t3_10*t3_126*t3_14*t3_16*t3_20*t3_78 + 2*D*omega_c*t3_0*t3_10*t3_126*t3_18*t3_20*t3_6*t3_78
+        + 2*D*omega_c*t3_0*t3_10*t3_13*t3_20*t3_38*t3_9 + 12*D*omega_c*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_9
+        + 2*D*omega_c*t3_0*t3_10*t3_20*t3_38*t3_6*t3_9 + 2*D*t3_0*t3_10*t3_101*t3_13*t3_173*t3_20*t3_9
+        + 12*D*t3_0*t3_10*t3_101*t3_17*t3_173*t3_18*t3_20*t3_9 + 2*D*t3_0*t3_10*t3_101*t3_173*t3_20*t3_6*t3_9
+        + 2*F*k_f*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_78*t3_84*t3_93
+        + 2*F*k_t*sin_1Omega*t3_0*t3_10*t3_20*t3_6*t3_78*t3_84*t3_93
+        + 6*F*sin_1Omega*t3_0*t3_10*t3_14*t3_17*t3_20*t3_78*t3_84*t3_93
+        + 6*F*sin_1Omega*t3_0*t3_10*t3_16*t3_18*t3_20*t3_78*t3_84*t3_93
+        + 16*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_48*t3_52*t3_53
+        + 16*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_48*t3_52*t3_53
+        + 4*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_48*t3_52*t3_53
+        + 24*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_48*t3_52*t3_53
+        + 4*cos_1Omega*t3_0*t3_10*t3_20*t3_48*t3_52*t3_53*t3_6
+        + 16*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_40*t3_52*t3_53 + 8*k_f*t3_0*t3_10*t3_115*t3_116*t3_14*t3_20*t3_9
+        + 16*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_40*t3_52*t3_53 + 8*k_t*t3_0*t3_10*t3_115*t3_116*t3_16*t3_20*t3_9
+        + 4*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_40*t3_52*t3_53
+        + 24*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_40*t3_52*t3_53
+        + 4*sin_1Omega*t3_0*t3_10*t3_20*t3_40*t3_52*t3_53*t3_6 + 2*t3_0*t3_10*t3_115*t3_116*t3_13*t3_20*t3_9
+        + 12*t3_0*t3_10*t3_115*t3_116*t3_17*t3_18*t3_20*t3_9 + 2*t3_0*t3_10*t3_115*t3_116*t3_20*t3_6*t3_9
+        - t3_110*t3_247 - t3_111*t3_247 - t3_117*t3_25*t3_29 - t3_117*t3_57 - t3_129*t3_159 - t3_130*t3_136*t3_155
+        - t3_144*t3_160 - t3_152*t3_158 - t3_161*t3_265 - t3_162*t3_185 - t3_164*t3_265 - t3_164*t3_266 - t3_165*t3_265
+        - t3_165*t3_266 - t3_166*t3_265 - t3_166*t3_266 - t3_17*t3_256*t3_96 - t3_174*t3_231 - t3_174*t3_233
+        - t3_175*t3_242 - t3_175*t3_243 - t3_175*t3_257 - t3_178*t3_248 - t3_18*t3_256*t3_90 - t3_180*t3_248
+        - t3_185*t3_211 - t3_185*t3_212 - t3_189*t3_234 - t3_189*t3_250 - t3_190*t3_234 - t3_190*t3_250 - t3_197*t3_201
+        - t3_199*t3_246 - t3_202*t3_263 - t3_203*t3_263 - t3_210*t3_236 - t3_210*t3_238 - t3_210*t3_240 - t3_214*t3_264
+        - t3_215*t3_264 - t3_220*t3_258 - t3_222*t3_258 - t3_225*t3_244 - t3_225*t3_264 - t3_226*t3_244 - t3_226*t3_264
+        - t3_227*t3_30 - t3_227*t3_32 - t3_229*t3_60 - t3_229*t3_68 - t3_230*t3_60 - t3_230*t3_68 - t3_231*t3_232
+        - t3_232*t3_233 - t3_235*t3_37 - t3_235*t3_44 - t3_237*t3_33 - t3_237*t3_35 - t3_239*t3_33 - t3_239*t3_35
+        - t3_240*t3_62 - t3_240*t3_66 - t3_241*t3_242 - t3_241*t3_243 - t3_241*t3_257 - t3_245*t3_37 - t3_245*t3_44
+        - t3_246*t3_76 - t3_246*t3_82 - t3_247*t3_59 - t3_249*t3_33 - t3_249*t3_35 - t3_251*t3_37 - t3_251*t3_44
+        - t3_252*t3_253*t3_6 - t3_252*t3_255*t3_6 - t3_253*t3_254 - t3_254*t3_255 - t3_259*t3_37 - t3_259*t3_44
+        - t3_261*t3_61 - t3_261*t3_65 - t3_262*t3_61 - t3_262*t3_65 - t3_267*t3_60 - t3_267*t3_68)
     # projection denominator 2 chi'(i Omega): 35 intermediate terms
-    t3_0 = J_A*k_f
-    t3_1 = J_A*k_t
-    t3_2 = 1/(t3_0 + t3_1)
-    t3_3 = cos_2Omega*t3_2
-    t3_4 = t3_0*t3_3
-    t3_5 = D*t3_4
-    t3_6 = 2*tau_c
-    t3_7 = t3_1*t3_3
-    t3_8 = D*t3_6
-    t3_9 = sin_2Omega*t3_2
-    t3_10 = omega_c*t3_0
-    t3_11 = t3_10*t3_9
-    t3_12 = 4*tau_c
-    t3_13 = A*t3_12
-    t3_14 = omega_c*t3_1
-    t3_15 = t3_14*t3_9
-    t3_16 = tau_c**2
-    t3_17 = 4*t3_16
-    t3_18 = P*t3_17
-    t3_19 = D*t3_17
-    t3_20 = 2*F*k_t*t3_16
-    t3_21 = t3_20*t3_4
-    t3_22 = t3_0*t3_20*t3_9
-    t3_23 = A*t3_4
-    t3_24 = omega_c**2*t3_17
-    t3_25 = A*t3_24
-    t3_26 = t3_8*t3_9
-    t3_27 = omega_c*t3_7
-    t3_28 = t3_18*t3_9
-    t3_29 = cos_2Omega**2
-    t3_30 = t3_12*t3_2
-    t3_31 = t3_10*t3_30
-    t3_32 = t3_14*t3_30
-    t3_33 = sin_2Omega**2
-    t3_34 = t3_25*t3_9
-    denominator_re = (-cos_1Omega*t3_21 - sin_1Omega*t3_22 + t3_11*t3_13 - t3_11*t3_19 + t3_13*t3_15 - t3_15*t3_19
-        - t3_18*t3_4 - t3_18*t3_7 + t3_23*t3_24 + t3_25*t3_7 + t3_5*t3_6 + t3_7*t3_8)
-    denominator_im = (cos_1Omega*t3_22 + omega_c*t3_12*t3_23 - omega_c*t3_17*t3_5 - sin_1Omega*t3_21 - t3_0*t3_26
-        + t3_0*t3_28 - t3_0*t3_34 - t3_1*t3_26 + t3_1*t3_28 - t3_1*t3_34 + t3_13*t3_27 - t3_19*t3_27 + t3_29*t3_31
-        + t3_29*t3_32 + t3_31*t3_33 + t3_32*t3_33)
+    t4_0 = J_A*k_f
+    t4_1 = J_A*k_t
+    t4_2 = 1/(t4_0 + t4_1)
+    t4_3 = cos_2Omega*t4_2
+    t4_4 = t4_0*t4_3
+    t4_5 = D*t4_4
+    t4_6 = 2*tau_c
+    t4_7 = t4_1*t4_3
+    t4_8 = D*t4_6
+    t4_9 = sin_2Omega*t4_2
+    t4_10 = omega_c*t4_0
+    t4_11 = t4_10*t4_9
+    t4_12 = 4*tau_c
+    t4_13 = A*t4_12
+    t4_14 = omega_c*t4_1
+    t4_15 = t4_14*t4_9
+    t4_16 = tau_c**2
+    t4_17 = 4*t4_16
+    t4_18 = P*t4_17
+    t4_19 = D*t4_17
+    t4_20 = 2*F*k_t*t4_16
+    t4_21 = t4_20*t4_4
+    t4_22 = t4_0*t4_20*t4_9
+    t4_23 = A*t4_4
+    t4_24 = omega_c**2*t4_17
+    t4_25 = A*t4_24
+    t4_26 = t4_8*t4_9
+    t4_27 = omega_c*t4_7
+    t4_28 = t4_18*t4_9
+    t4_29 = cos_2Omega**2
+    t4_30 = t4_12*t4_2
+    t4_31 = t4_10*t4_30
+    t4_32 = t4_14*t4_30
+    t4_33 = sin_2Omega**2
+    t4_34 = t4_25*t4_9
+    denominator_re = (-cos_1Omega*t4_21 - sin_1Omega*t4_22 + t4_11*t4_13 - t4_11*t4_19 + t4_13*t4_15 - t4_15*t4_19
+        - t4_18*t4_4 - t4_18*t4_7 + t4_23*t4_24 + t4_25*t4_7 + t4_5*t4_6 + t4_7*t4_8)
+    denominator_im = (cos_1Omega*t4_22 + omega_c*t4_12*t4_23 - omega_c*t4_17*t4_5 - sin_1Omega*t4_21 - t4_0*t4_26
+        + t4_0*t4_28 - t4_0*t4_34 - t4_1*t4_26 + t4_1*t4_28 - t4_1*t4_34 + t4_13*t4_27 - t4_19*t4_27 + t4_29*t4_31
+        + t4_29*t4_32 + t4_31*t4_33 + t4_32*t4_33)
     # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
     D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
     denominator_mod2 = denominator_im**2 + denominator_re**2

@@ -10,8 +10,8 @@
  * C99; no heap, no global or static mutable state, no I/O, no recursion (the real roots of
  * a polynomial are isolated bottom-up along its chain of derivatives), every loop bounded.
  *
- * Exact comparisons with zero are written with is_zero() (v >= 0 && v <= 0, the same truth
- * table as v == 0, NaN included) so that the file also compiles with -Wfloat-equal.
+ * Exact comparisons with zero are written with is_zero() (|v| <= 0, the same truth table as
+ * v == 0, NaN included) so that the file also compiles with -Wfloat-equal.
  */
 #include "hb_runtime.h"
 
@@ -64,10 +64,18 @@
 /* small helpers                                                                          */
 /* ------------------------------------------------------------------------------------ */
 
-/* v == 0.0 (false for NaN), without an equality comparison of doubles */
+/* v == 0.0 (false for NaN), without an equality comparison of doubles: one comparison */
 static bool is_zero(double v)
 {
-    return (v >= 0.0) && (v <= 0.0);
+    return fabs(v) <= 0.0;
+}
+
+/* |re + i im|: sqrt of the sum of squares where that neither overflows nor underflows (a
+ * few instructions), hypot() otherwise */
+static double modulus(double re, double im)
+{
+    const double sq = re * re + im * im;
+    return ((sq >= DBL_MIN) && (sq <= DBL_MAX)) ? sqrt(sq) : hypot(re, im);
 }
 
 /* -1, 0 or +1 (0 for NaN) */
@@ -125,6 +133,8 @@ const char *hb_status_message(hb_status status)
     }
     return message;
 }
+
+static hb_status zero_delay_count(const hb_model *m, int *count);
 
 /* ------------------------------------------------------------------------------------ */
 /* real roots of a polynomial                                                             */
@@ -409,6 +419,10 @@ static void touching_roots(const double *c, int deg, const double *crit, int ncr
     int j;
     int k = 0;
     int m = 0;
+    double size_bound = 0.0; /* sum |c_i| x^i <= this for 0 < x < HB_ROOT_MARGIN */
+    for (i = 0; i <= deg; ++i) {
+        size_bound = size_bound * HB_ROOT_MARGIN + fabs(c[i]);
+    }
     for (j = 0; j < ncrit; ++j) {
         const double x = crit[j];
         double size = 0.0;
@@ -416,6 +430,9 @@ static void touching_roots(const double *c, int deg, const double *crit, int ncr
         bool near = false;
         for (i = 1; i <= deg; ++i) {
             value = value * x + c[i];
+        }
+        if (!(fabs(value) <= HB_TOUCH * size_bound)) {
+            continue; /* far from zero: no double root here */
         }
         for (i = 0; i <= deg; ++i) {
             size = size * x + fabs(c[i]);
@@ -509,7 +526,7 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     if ((deg > 0) && have_bound) {
         double crit[HB_MAX_DEGREE];
         int ncrit = 0;
-        const double step = ldexp(1.0, -bound_exponent);
+        const double step = 1.0 / bound; /* a power of two: exact */
         double factor = 1.0;
         for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every root has |u| <= 1 */
             if ((bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
@@ -560,14 +577,20 @@ hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int
 
 hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count)
 {
+    if (!model_is_valid(m) || (count == NULL)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return zero_delay_count(m, count);
+}
+
+/* hb_unstable_roots_at_zero_delay() of a valid model */
+static hb_status zero_delay_count(const hb_model *m, int *count)
+{
     double c2 = 0.0;
     double c1 = 0.0;
     double c0 = 0.0;
     hb_status status;
     int n;
-    if (!model_is_valid(m) || (count == NULL)) {
-        return HB_INVALID_ARGUMENT;
-    }
     status = m->zero_delay(m->params, &c2, &c1, &c0);
     if (status != HB_OK) {
         return status;
@@ -625,7 +648,7 @@ static double polish_crossing(const hb_model *m, double *omega, double *tau)
     if (m->on_axis(m->params, w, t, &ch) != HB_OK) {
         return -1.0;
     }
-    best = hypot(ch.value_re, ch.value_im);
+    best = modulus(ch.value_re, ch.value_im);
     for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > 0.0) && !done; ++it) {
         const double det = ch.d_omega_re * ch.d_tau_im - ch.d_tau_re * ch.d_omega_im;
         double dw;
@@ -651,7 +674,7 @@ static double polish_crossing(const hb_model *m, double *omega, double *tau)
                 break;
             }
             {
-                const double r = hypot(cn.value_re, cn.value_im);
+                const double r = modulus(cn.value_re, cn.value_im);
                 if (!(r < best)) {
                     break;
                 }
@@ -675,8 +698,9 @@ static bool near_root(const hb_model *m, double omega, double tau)
     if (m->on_axis(m->params, omega, tau, &ch) != HB_OK) {
         return false;
     }
-    change = hypot(ch.d_omega_re, ch.d_omega_im) * omega + hypot(ch.d_tau_re, ch.d_tau_im) * tau;
-    return hypot(ch.value_re, ch.value_im)
+    change = modulus(ch.d_omega_re, ch.d_omega_im) * omega
+             + modulus(ch.d_tau_re, ch.d_tau_im) * tau;
+    return modulus(ch.value_re, ch.value_im)
            <= HB_CANDIDATE * change + HB_RESIDUAL * (1.0 + omega * omega);
 }
 
@@ -694,7 +718,7 @@ static bool polished_root(const hb_model *m, double *omega, double *tau)
         return true;
     }
     return (m->on_axis(m->params, *omega, *tau, &ch) == HB_OK)
-           && (hypot(ch.value_re, ch.value_im) <= limit);
+           && (modulus(ch.value_re, ch.value_im) <= limit);
 }
 
 /* One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next branch k. */
@@ -855,7 +879,7 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
     }
     zr = -(re[0] * re[1] + im[0] * im[1]) / den;
     zi = -(im[0] * re[1] - re[0] * im[1]) / den;
-    if (!(fabs(hypot(zr, zi) - 1.0) <= HB_COSINE_SLACK)) {
+    if (!(fabs(modulus(zr, zi) - 1.0) <= HB_COSINE_SLACK)) {
         return false;
     }
     return add_branch(m, omega, atan2(-zi, zr), false, b, nb);
@@ -954,7 +978,7 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
     if (!(isfinite(tau_max) && (tau_max > 0.0))) {
         return HB_INVALID_ARGUMENT;
     }
-    status = hb_unstable_roots_at_zero_delay(m, &n_unstable);
+    status = zero_delay_count(m, &n_unstable);
     if (status != HB_OK) {
         return status;
     }
@@ -1092,7 +1116,7 @@ hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
     if (!model_is_valid(m) || (count == NULL) || !(isfinite(tau) && (tau > 0.0))) {
         return HB_INVALID_ARGUMENT;
     }
-    status = hb_unstable_roots_at_zero_delay(m, &n0);
+    status = zero_delay_count(m, &n0);
     if (status != HB_OK) {
         return status;
     }
