@@ -53,6 +53,9 @@
  * circle, or rounding only) if its largest coefficient is below this times the size of the
  * products it is the difference of */
 #define HB_DEGENERATE 1e-6
+/* a phase from the delay polynomial at which |D(i omega)| is below this times the sum of
+ * the moduli of its terms is a root to rounding: it needs no Newton polish */
+#define HB_ROUNDING 1e-15
 /* a critical point c of the frequency polynomial p with |p(c)| <= HB_TOUCH sum |p_i c^i| is a
  * candidate root too: a double root (p a perfect square, as with no foot-pressure feedback)
  * has no sign change, and rounding decides whether it shows as two close roots or none */
@@ -735,12 +738,13 @@ static double branch_tau(const branch_state *b, int k)
 }
 
 /* The branch of the phase theta (any real) at the frequency omega, if it is a root of D:
- * polished by Newton from its first delay tau_k > 0 (only if D nearly vanishes there, see
- * HB_CANDIDATE, when check_near), theta recomputed from the polished (omega, tau) and
- * kept in [0, 2 pi); appended to b (room for HB_MAX_BRANCHES) unless it duplicates one of
- * b[0 .. *nb - 1].  Returns whether the polish found a root of D on this branch. */
+ * unless exact (a root to rounding already), polished by Newton from its first delay
+ * tau_k > 0 (only if D nearly vanishes there, see HB_CANDIDATE, when check_near), theta
+ * recomputed from the polished (omega, tau) and kept in [0, 2 pi); appended to b (room for
+ * HB_MAX_BRANCHES) unless it duplicates one of b[0 .. *nb - 1].  Returns whether the branch
+ * is a root of D. */
 static bool add_branch(const hb_model *m, double omega, double theta_in, bool check_near,
-                       branch_state *b, int *nb)
+                       bool exact, branch_state *b, int *nb)
 {
     double theta = theta_in;
     double wp = omega;
@@ -751,12 +755,15 @@ static bool add_branch(const hb_model *m, double omega, double theta_in, bool ch
     if (theta < 0.0) {
         theta += HB_TWO_PI;
     }
+    if (!(theta > HB_TWO_PI * DBL_EPSILON) || !(theta < HB_TWO_PI)) {
+        theta = 0.0; /* 0 mod 2 pi to rounding: the first root at a positive delay is k = 1 */
+    }
     k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
     tp = (theta + HB_TWO_PI * (double)k) / wp;
-    if ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp)) {
+    if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp))) {
         return false; /* a root of the elimination only, not of D */
     }
-    theta = wp * tp - HB_TWO_PI * (double)k;
+    theta = exact ? theta : (wp * tp - HB_TWO_PI * (double)k);
     if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
         return false; /* the polish moved to another branch: found from there */
     }
@@ -807,7 +814,7 @@ static void add_phases(const hb_model *m, double omega, double x, branch_state *
         return; /* a root of the elimination only: no phase on the unit circle */
     }
     for (sgn = 0; sgn < signs; ++sgn) {
-        (void)add_branch(m, omega, atan2(ys[sgn], xc), signs == 2, b, nb);
+        (void)add_branch(m, omega, atan2(ys[sgn], xc), signs == 2, false, b, nb);
     }
 }
 
@@ -832,6 +839,8 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
     double den;
     double zr;
     double zi;
+    double mod;
+    bool exact;
     int n = m->delay_degree;
     int i;
     int k;
@@ -879,10 +888,25 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
     }
     zr = -(re[0] * re[1] + im[0] * im[1]) / den;
     zi = -(im[0] * re[1] - re[0] * im[1]) / den;
-    if (!(fabs(modulus(zr, zi) - 1.0) <= HB_COSINE_SLACK)) {
+    mod = modulus(zr, zi);
+    if (!(fabs(mod - 1.0) <= HB_COSINE_SLACK)) {
         return false;
     }
-    return add_branch(m, omega, atan2(-zi, zr), false, b, nb);
+    zr /= mod;
+    zi /= mod;
+    { /* D(i omega) = A(z) on the circle, by Horner's rule, against its rounding level */
+        double vr = a[2 * m->delay_degree];
+        double vi = a[2 * m->delay_degree + 1];
+        double size = size_of(vr, vi);
+        for (k = m->delay_degree - 1; k >= 0; --k) {
+            const double t = vr * zr - vi * zi + a[2 * k];
+            vi = vr * zi + vi * zr + a[2 * k + 1];
+            vr = t;
+            size += size_of(a[2 * k], a[2 * k + 1]);
+        }
+        exact = size_of(vr, vi) <= HB_ROUNDING * size;
+    }
+    return add_branch(m, omega, atan2(-zi, zr), false, exact, b, nb);
 }
 
 /* The phases theta of each frequency at which D(i omega) = 0: the unique root of the delay
