@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 import sys
 from typing import NoReturn
 
@@ -23,12 +24,20 @@ PARAMETER_FLAGS: dict[str, tuple[str, str]] = {
 }
 
 
+#: a number as the flags take it: ASCII decimal digits, an optional point and exponent (no
+#: underscores, no other scripts' digits, which float() would also accept)
+NUMBER = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_NON_FINITE = re.compile(r"[+-]?(?:inf|infinity|nan)", re.IGNORECASE)
+
+
 def finite_float(text: str) -> float:
-    """argparse type: a finite real number."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    """argparse type: a finite real number, written in ASCII decimal notation."""
+    stripped = text.strip(" \t")
+    if _NON_FINITE.fullmatch(stripped):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    if not (stripped.isascii() and NUMBER.fullmatch(stripped)):
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}")
+    value = float(stripped)
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
     return value
@@ -54,42 +63,50 @@ def add_parameter_flags(parser: argparse.ArgumentParser) -> None:
 
 
 def load_config(path: str) -> dict[str, float]:
-    """Parameters from a TOML file; exits 2 with one line if it is missing or malformed."""
-    import tomllib
+    """Parameters from a TOML file: the keys of the parameter flags, either all at the top
+    level or all in one [parameters] table, nothing else (a key beside the table, another
+    table, a non-number is refused); read within the limits of :mod:`derive.toml_input`.
+    Exits 2 with one line if it is missing or malformed."""
+    from derive.toml_input import TomlInputError, parse_limited, read_limited
 
     try:
-        with open(path, "rb") as fh:
-            data = tomllib.load(fh)
-    except FileNotFoundError:
-        fail(f"config file not found: {path}")
-    except OSError as exc:
-        fail(f"cannot read config file {path}: {exc.strerror}")
-    except tomllib.TOMLDecodeError as exc:
-        fail(f"malformed TOML in {path}: {exc}")
-    table = data.get("parameters", data)
-    if not isinstance(table, dict):
-        fail(f"{path}: [parameters] must be a table")
+        data = parse_limited(read_limited(path, "config file"), f"config file {path}")
+    except TomlInputError as exc:
+        fail(str(exc))
     allowed = {dest for dest, _ in PARAMETER_FLAGS.values()}
-    unknown = sorted(set(table) - allowed - {"parameters"})
+    if "parameters" in data:
+        beside = sorted(set(data) - {"parameters"})
+        if beside:
+            fail(f"{path}: {', '.join(beside)} beside the [parameters] table: put every "
+                 "parameter in [parameters] or every one at the top level")
+        table = data["parameters"]
+        if not isinstance(table, dict):
+            fail(f"{path}: [parameters] must be a table")
+    else:
+        table = data
+    unknown = sorted(set(table) - allowed)
     if unknown:
-        fail(f"{path}: unknown parameter(s) {', '.join(unknown)}; allowed: "
+        fail(f"{path}: unknown parameter(s) or table(s) {', '.join(unknown)}; allowed: "
              f"{', '.join(sorted(allowed))}")
     out = {}
     for key, value in table.items():
-        if key == "parameters":
-            continue
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            fail(f"{path}: parameter {key} must be a number, got {value!r}")
-        if not math.isfinite(value):
+            fail(f"{path}: parameter {key} must be a number, got {value!r}"[:200])
+        try:
+            number = float(value)
+        except OverflowError:
+            fail(f"{path}: parameter {key} is too large")
+        if not math.isfinite(number):
             fail(f"{path}: parameter {key} must be finite, got {value}")
-        out[key] = float(value)
+        out[key] = number
     return out
 
 
 def parameters_from_args(args: argparse.Namespace) -> PhysicalParameters:
     """Build (and validate) the parameter set from the TOML file (if any) and the flags
     (which override it); exits 2 on bad input."""
-    changes = load_config(args.config) if getattr(args, "config", None) else {}
+    config = getattr(args, "config", None)
+    changes = load_config(config) if config is not None else {}
     changes |= {
         dest: getattr(args, f"param_{dest}")
         for dest, _ in PARAMETER_FLAGS.values()
@@ -133,7 +150,7 @@ def model_from_args(args: argparse.Namespace, params: PhysicalParameters):  # no
     defaults = desc.default_values()
     given = {dest for dest, _ in PARAMETER_FLAGS.values()
              if getattr(args, f"param_{dest}", None) is not None}
-    if getattr(args, "config", None):
+    if getattr(args, "config", None) is not None:
         given |= set(load_config(args.config))
     try:
         params = params.replace(**{k: v for k, v in defaults.items()

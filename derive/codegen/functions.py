@@ -18,8 +18,6 @@ walk) are the hand-written runtime's (``runtime/hb_runtime.c``), which the gener
 
 from __future__ import annotations
 
-import keyword
-import re
 from functools import cache
 
 import sympy as sp
@@ -39,7 +37,7 @@ from derive.codegen.specs import (
     struct_fields,
 )
 from derive.models.derivation import a_plus_b, x_cos
-from derive.models.description import A_gain, DescriptionError, ModelDescription
+from derive.models.description import A_gain, ModelDescription, check_name
 
 #: status codes of every generated C function (the runtime's hb_status): (suffix, value, doc)
 STATUSES: tuple[tuple[str, int, str], ...] = (
@@ -70,14 +68,6 @@ TARGETS: tuple[tuple[str, str], ...] = (
     ("_abi.py", "model/MODEL_abi.py.jinja"),
     ("_casadi.py", "model/MODEL_casadi.py.jinja"),
 )
-#: names that cannot be a model's C prefix or folder under generated/
-_RESERVED = frozenset({
-    "hb", "runtime", "auto", "break", "case", "char", "const", "continue", "default", "do",
-    "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long",
-    "register", "restrict", "return", "short", "signed", "sizeof", "static", "struct",
-    "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
-})
-
 lam_re, lam_im = sp.symbols("lambda_re lambda_im", real=True)
 _DERIVED_DOC = {
     "a": "a = (m g l - k_t)/J_A, after (7) (s^-2)",
@@ -92,15 +82,10 @@ _KIND_DOC = {"phi": "phi(t - {n} tau) (rad)", "dphi": "phi'(t - {n} tau) (rad/s)
 
 
 def c_prefix(desc: ModelDescription) -> str:
-    """The C prefix (and folder name) of a model: its name, which must be a C identifier."""
-    name = desc.name
-    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,39}", name) or name.lower() in _RESERVED \
-            or keyword.iskeyword(name) or name.lower().startswith("hb_"):
-        raise DescriptionError(
-            f"model name {name!r} cannot name generated code: it must be a C identifier "
-            "(letters, digits, _; not starting with a digit; at most 40 characters; not a C "
-            "keyword, 'runtime', 'hb' or starting with 'hb_')")
-    return name
+    """The C prefix (and folder name) of a model: its name, checked in one place
+    (:func:`derive.models.description.check_name`: a C identifier that is no C keyword and no
+    C or POSIX header name)."""
+    return check_name(desc.name)
 
 
 def parameter_fields(desc: ModelDescription) -> tuple[tuple[str, sp.Symbol, str], ...]:
