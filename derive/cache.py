@@ -39,6 +39,92 @@ def cache_root() -> pathlib.Path:
     return pathlib.Path(base) / "hopf-balance"
 
 
+_fallback: list[pathlib.Path] = []
+
+
+def cache_folder(part: str) -> pathlib.Path:
+    """``cache_root() / part``, created; when it cannot be created or written (a read-only
+    HOME or cache), a private temporary folder of this process instead (removed at exit), so
+    a command still works, only without keeping its builds."""
+    folder = cache_root() / part
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=folder, prefix=".probe-")
+        os.close(fd)
+        os.unlink(probe)
+        return folder
+    except OSError:
+        pass
+    if not _fallback:
+        import atexit
+        import shutil
+
+        _fallback.append(pathlib.Path(tempfile.mkdtemp(prefix="hopf-balance-cache-")))
+        atexit.register(shutil.rmtree, _fallback[0], True)
+    folder = _fallback[0] / part
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def stale_work_folders(folder: pathlib.Path) -> None:
+    """Remove ``.work-<pid>-*`` folders of ``folder`` left by a process that no longer runs
+    (a build or rendering killed mid-way)."""
+    import shutil
+
+    try:
+        entries = list(folder.glob(".work-*"))
+    except OSError:
+        return
+    for entry in entries:
+        parts = entry.name.split("-")
+        if len(parts) < 3 or not parts[1].isdigit():
+            continue
+        pid = int(parts[1])
+        if pid == os.getpid():
+            continue
+        try:
+            os.kill(pid, 0)
+            continue  # still running
+        except ProcessLookupError:
+            shutil.rmtree(entry, ignore_errors=True)
+        except OSError:
+            continue
+
+
+def work_folder(folder: pathlib.Path) -> pathlib.Path:
+    """A new private folder ``.work-<pid>-<random>`` in ``folder`` to build in before one
+    rename puts the result in place (:func:`stale_work_folders` removes it if this process is
+    killed before it can)."""
+    stale_work_folders(folder)
+    return pathlib.Path(tempfile.mkdtemp(dir=folder, prefix=f".work-{os.getpid()}-"))
+
+
+def file_digest(path: pathlib.Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def write_manifest(folder: pathlib.Path, names: Iterable[str]) -> None:
+    """``MANIFEST.json`` of ``folder``: the SHA-256 of each named file (relative paths)."""
+    body = {n: file_digest(folder / n) for n in sorted(names)}
+    (folder / "MANIFEST.json").write_text(json.dumps(body, indent=0, sort_keys=True))
+
+
+def manifest_holds(folder: pathlib.Path, required: Iterable[str]) -> bool:
+    """Does ``folder`` have a manifest naming every ``required`` file, and does every file it
+    names have its recorded digest (nothing truncated, emptied or replaced)?"""
+    try:
+        body = json.loads((folder / "MANIFEST.json").read_text())
+        if not isinstance(body, dict) or not set(required) <= set(body):
+            return False
+        for name, digest in body.items():
+            path = (folder / name).resolve()
+            if folder.resolve() not in path.parents or file_digest(path) != digest:
+                return False
+        return True
+    except (OSError, ValueError, TypeError):
+        return False
+
+
 def safe_name(name: str) -> str:
     """A file-name part made of [A-Za-z0-9_] only (at most 40 characters)."""
     return re.sub(r"[^A-Za-z0-9_]", "_", name)[:40] or "_"

@@ -26,7 +26,12 @@ from derive.cli_common import (
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with a one-line error message (no usage dump) and exit status 2."""
+    """argparse with a one-line error message (no usage dump) and exit status 2; flags are
+    never abbreviated (``--ta`` is not ``--tau-max``)."""
+
+    def __init__(self, *args, **kwargs) -> None:  # noqa: ANN002, ANN003 - argparse's
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> NoReturn:
         fail(f"{self.prog}: {message}")
@@ -46,8 +51,9 @@ def _summary(result: dict, desc) -> str:  # noqa: ANN001 - a ModelDescription
     lines = [
         _describe(desc),
         "parameters: " + ", ".join(f"{k}={v:g}" for k, v in p.items()),
-        f"stable at zero delay: {'yes' if result['stable_at_zero_delay'] else 'no'}"
-        f" ({result['unstable_roots_at_zero_delay']} unstable roots)",
+        "stable at zero delay: " + {True: "yes", False: "no", None: "undefined (lambda = 0 "
+                                    "is a root)"}[result["stable_at_zero_delay"]]
+        + f" ({result['unstable_roots_at_zero_delay']} unstable roots)",
     ]
     xs = result["crossings"]
     lines.append(f"crossings of the imaginary axis up to tau = {result['tau_max']:g} s: {len(xs)}")
@@ -58,9 +64,14 @@ def _summary(result: dict, desc) -> str:  # noqa: ANN001 - a ModelDescription
         lines.append(result["message"])
         return "\n".join(lines)
     lines += [
-        f"critical delay       tau_c  = {result['tau_c']:.8f} s (the base delay tau)",
+        f"critical delay       tau_c  = {result['tau_c']:.8g} s (the base delay tau)",
         f"critical frequency   omega_c = {result['omega_c']:.6f} rad/s  "
         f"(f_c = {result['freq_hz']:.5f} Hz)",
+    ]
+    if result["criticality"] is None:
+        lines.append(result["message"])
+        return "\n".join(lines)
+    lines += [
         "Hopf coefficients in scaled time T = t/tau (Table 2 convention):",
         f"  gamma = {result['re_gamma']:.6f} {result['im_gamma']:+.6f} i",
         f"  Delta = {result['re_delta']:.4f} {result['im_delta']:+.4f} i",
@@ -86,7 +97,7 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     ):
         fail("the analysis produced a non-finite number for these parameters")
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(json.dumps(result, indent=2, allow_nan=False))
     else:
         print(_summary(result, desc))
     return 0
@@ -107,24 +118,14 @@ def _cmd_audit(args: argparse.Namespace) -> int:
 
 
 def _write_atomic(path: pathlib.Path, text: str | None = None, writer=None) -> None:
-    """Write a file via a temporary file in the same folder: no partial file is left."""
-    import os
-    import tempfile
+    """Write an output file through :func:`derive.output.write_output` (complete or untouched;
+    devices and links written through; one-line errors)."""
+    from derive.output import write_output
 
-    if not path.parent.is_dir():
-        fail(f"output directory does not exist: {path.parent}")
-    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False,
-                                     suffix=path.suffix) as fh:
-        tmp = pathlib.Path(fh.name)
-        if text is not None:
-            fh.write(text)
-    try:
-        if writer is not None:
-            writer(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    if text is not None:
+        write_output(path, text)
+    else:
+        write_output(path, writer=writer)
 
 
 def _cmd_crossings(args: argparse.Namespace) -> int:
@@ -137,7 +138,8 @@ def _cmd_crossings(args: argparse.Namespace) -> int:
         print(json.dumps({"model": desc.name, "params": result["params"],
                           "tau_max": args.tau_max,
                           "stable_at_zero_delay": result["stable_at_zero_delay"],
-                          "crossings": rows, "message": result["message"]}, indent=2))
+                          "crossings": rows, "message": result["message"]}, indent=2,
+                         allow_nan=False))
     else:
         print("tau_s,omega_rad_s,freq_hz,direction,branch")
         for x in rows:
@@ -162,20 +164,38 @@ def _cmd_chart(args: argparse.Namespace) -> int:
         lo_d, hi_d = args.D_range
         if not (lo_p < hi_p and lo_d < hi_d):
             fail("--P-range and --D-range need LOW < HIGH")
+        if lo_p < 0 or lo_d < 0:
+            fail("--P-range and --D-range must lie in P >= 0, D >= 0 (gains are >= 0)")
         with progress.status("computing the (P, D) chart", quiet=quiet):
             chart = charts.pd_chart(params, args.tau, (lo_p, hi_p), (lo_d, hi_d),
                                     args.resolution, model=model, accel=accel)
+        counts = [[int(n) if n >= 0 else None for n in row] for row in chart.counts]
+        failed = sum(n is None for row in counts for n in row)
+        static = chart.static_P if math.isfinite(chart.static_P) else None
+        notes = []
+        if failed:
+            notes.append(f"{failed} of {chart.counts.size} grid points have no unstable-root "
+                         "count (null): the generated C reports a failure there (too many "
+                         "crossings below tau, or non-finite values)")
+        if static is None:
+            notes.append("the static boundary (12) P = a + b - F_r is not finite for these "
+                         "parameters (null)")
         data = {"kind": "pd", "tau": args.tau, "params": params.as_dict(),
-                "static_boundary_P": chart.static_P, "P": chart.P.tolist(),
-                "D": chart.D.tolist(), "unstable_roots": chart.counts.tolist()}
+                "static_boundary_P": static, "P": chart.P.tolist(),
+                "D": chart.D.tolist(), "unstable_roots": counts, "message": "; ".join(notes)}
         header = "P,D,unstable_roots"
-        csv_rows = [f"{p:.10g},{d:.10g},{int(n)}" for (i, d) in enumerate(chart.D)
-                    for (p, n) in zip(chart.P, chart.counts[i], strict=True)]
+        csv_rows = [f"{p:.10g},{d:.10g},{'' if n is None else n}"
+                    for (i, d) in enumerate(chart.D)
+                    for (p, n) in zip(chart.P, counts[i], strict=True)]
+        for note in notes:
+            print(f"warning: {note}", file=sys.stderr)
     else:
         name = "kf" if args.kind == "kf-tau" else "F"
         lo, hi = args.range if args.range else ((0.0, 5000.0) if name == "kf" else (0.0, 0.05))
         if not lo < hi:
             fail("--range needs LOW < HIGH")
+        if lo < 0:
+            fail(f"--range must lie in {name} >= 0")
         values = np.linspace(lo, hi, args.points)
         sweep = charts.delay_sweep(
             params, name, values, tau_max=args.tau_max,
@@ -196,7 +216,7 @@ def _cmd_chart(args: argparse.Namespace) -> int:
     data["model"] = model.name
     data["params"] = {**data["params"], **({"A": accel} if model.neutral else {})}
     if args.format == "json":
-        text = json.dumps(data) + "\n"
+        text = json.dumps(data, allow_nan=False) + "\n"
     elif args.format == "csv":
         text = "\n".join([header, *csv_rows]) + "\n"
     else:
@@ -245,10 +265,11 @@ def _range(text: str) -> tuple[float, float]:
 
 
 def _resolution(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    import re
+
+    if not (text.isascii() and re.fullmatch(r"\s*[+-]?[0-9]+\s*", text)):
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
+    n = int(text)
     if not 2 <= n <= 4000:
         raise argparse.ArgumentTypeError(f"must be in 2..4000, got {n}")
     return n
@@ -356,16 +377,49 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+def _terminated(signum: int, frame: object) -> NoReturn:  # noqa: ARG001 - signal handler
+    raise KeyboardInterrupt
+
+
+def _flush_stdout() -> None:
+    """Flush stdout now, so that a write error (a full disk, /dev/full) is one line and exit
+    status 2 rather than a message at interpreter exit; what could not be written is dropped."""
+    import os
+
     try:
-        return int(args.func(args))
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        fail(f"cannot write the output: {exc.strerror or type(exc).__name__}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    import signal
+
+    args = build_parser().parse_args(argv)
+    if argv is None and signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:  # the command
+        signal.signal(signal.SIGTERM, _terminated)  # temporary files are removed on the way
+    try:
+        code = int(args.func(args))
+        _flush_stdout()
+        return code
     except KeyboardInterrupt:
         fail("interrupted")
     except BrokenPipeError:  # output piped into e.g. head: not an error of ours
-        sys.stderr.close()
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
         return 0
-    except (ValueError, ArithmeticError) as exc:
+    except OSError as exc:  # a file or folder that cannot be read or written
+        where = f"{exc.filename}: " if exc.filename else ""
+        fail(f"{where}{exc.strerror or str(exc).splitlines()[0] or type(exc).__name__}")
+    except (ValueError, ArithmeticError, RecursionError, MemoryError) as exc:
         fail(str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
 
 

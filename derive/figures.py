@@ -11,9 +11,7 @@ shades it; disagreements are returned (and would be marked with "!").
 from __future__ import annotations
 
 import math
-import os
 import pathlib
-import tempfile
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
@@ -306,15 +304,9 @@ ALL_FIGURES: dict[str, Callable[[], FigureResult]] = {
 
 
 def _atomic_save(fig: plt.Figure, path: pathlib.Path, **kwargs) -> None:
-    with tempfile.NamedTemporaryFile(dir=path.parent, delete=False,
-                                     suffix=path.suffix) as fh:
-        tmp = pathlib.Path(fh.name)
-    try:
-        fig.savefig(tmp, **kwargs)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    from derive.output import write_output
+
+    write_output(path, writer=lambda tmp: fig.savefig(tmp, format=path.suffix[1:], **kwargs))
 
 
 def save(result: FigureResult, directory: pathlib.Path) -> list[pathlib.Path]:
@@ -348,7 +340,8 @@ def chart_png(kind: str, data: dict, path: pathlib.Path) -> None:
     with plt.rc_context(RC):
         fig, ax = plt.subplots(figsize=(4.5, 3.5), layout="constrained")
         if kind == "pd":
-            counts = np.array(data["unstable_roots"])
+            counts = np.array([[np.nan if n is None else n for n in row]
+                               for row in data["unstable_roots"]], dtype=float)
             m = ax.pcolormesh(data["P"], data["D"], counts, cmap="Blues_r", shading="auto")
             fig.colorbar(m, ax=ax, label="unstable roots")
             ax.set_xlabel("P (s$^{-2}$)")

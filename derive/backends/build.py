@@ -13,12 +13,11 @@ import hashlib
 import os
 import shutil
 import subprocess
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from types import ModuleType
 
-from derive.cache import cache_root
+from derive.cache import cache_folder, manifest_holds, work_folder, write_manifest
 from derive.models import ModelDescription
 
 #: the warning flags every build uses
@@ -62,21 +61,31 @@ def shared_library(desc: ModelDescription, flags: Sequence[str] = STRICT_FLAGS) 
                           if f.endswith(".h"))]:
         h.update(path.name.encode())
         h.update(path.read_bytes())
-    out_dir = cache_root() / "c" / h.hexdigest()[:20]
+    c_dir = cache_folder("c")
+    out_dir = c_dir / h.hexdigest()[:20]
     lib = out_dir / f"lib{prefix}.so"
-    if lib.is_file() and lib.stat().st_size > 0:
+    if manifest_holds(out_dir, [lib.name]):
         return lib
+    if out_dir.exists():  # incomplete or damaged (emptied, truncated): never loaded
+        shutil.rmtree(out_dir, ignore_errors=True)
     if shutil.which(compiler()) is None:
         raise BuildError(f"no C compiler {compiler()!r} found (install gcc, or set CC)")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
-        tmp_lib = Path(tmp) / lib.name
+    work = work_folder(c_dir)
+    try:
+        tmp_lib = work / lib.name
         cmd = [compiler(), *cmd_flags, *(f"-I{d}" for d in includes), *map(str, srcs), "-o",
                str(tmp_lib), "-lm"]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode != 0:
             raise BuildError(f"{' '.join(cmd)}\n{res.stdout}{res.stderr}")
-        os.replace(tmp_lib, lib)
+        write_manifest(work, [lib.name])
+        try:
+            os.replace(work, out_dir)
+        except OSError:  # another process was quicker: its build is the same
+            if not manifest_holds(out_dir, [lib.name]):
+                raise
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
     return lib
 
 

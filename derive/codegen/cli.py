@@ -129,6 +129,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.func(args))
-    except ValueError as exc:  # DescriptionError, BuildError, bad output directory
+    except (ValueError, OSError) as exc:  # DescriptionError, BuildError, a bad output folder
         print(f"error: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2

@@ -14,12 +14,20 @@ import hashlib
 import importlib.metadata
 import importlib.resources
 import os
-import tempfile
+import shutil
 from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
 
-from derive.cache import PACKAGE, cache_root, files_key, safe_name
+from derive.cache import (
+    PACKAGE,
+    cache_folder,
+    files_key,
+    manifest_holds,
+    safe_name,
+    work_folder,
+    write_manifest,
+)
 from derive.codegen.functions import TARGETS, c_context, c_prefix, casadi_context
 from derive.codegen.render import TEMPLATE_DIR, render
 from derive.models import ModelDescription, load, shipped_models
@@ -59,18 +67,18 @@ def rendered_files(descriptions: Sequence[ModelDescription] | None = None) -> di
 
 
 def write_files(files: dict[str, str], output: Path) -> list[str]:
-    """Write ``files`` (relative path -> text) under ``output``, each through a temporary file
-    renamed into place, rewriting only changed files; return the sorted relative paths."""
+    """Write ``files`` (relative path -> text) under ``output``, each complete or untouched
+    (:func:`derive.output.write_output`: a temporary file renamed into place, the umask's
+    mode), rewriting only changed files; return the sorted relative paths."""
+    from derive.output import write_output
+
     for rel, text in sorted(files.items()):
         path = Path(output) / rel
         data = text.encode("utf-8")
         if path.is_file() and path.read_bytes() == data:
             continue
         path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile("wb", dir=path.parent, delete=False,
-                                         suffix=".tmp") as fh:
-            fh.write(data)
-        os.replace(fh.name, path)
+        write_output(path, data)
     return sorted(files)
 
 
@@ -93,20 +101,28 @@ def generator_key() -> str:
 def model_folder(desc: ModelDescription) -> Path:
     """A folder holding ``<prefix>/`` (the model's generated files) and ``runtime/``, rendered
     on first use into the cache (``render/<name>-<key>/``, the key a hash of the description
-    and :func:`generator_key`); written through a temporary folder, so it is complete or
-    absent."""
+    and :func:`generator_key`); written in a private work folder renamed into place, with a
+    manifest of digests: a folder that is incomplete or damaged is rendered again, never
+    used."""
     prefix = c_prefix(desc)
     key = hashlib.sha256(f"{desc!r}\0{generator_key()}".encode()).hexdigest()[:20]
-    root = cache_root() / "render" / f"{safe_name(desc.name)}-{key}"
-    if (root / prefix / f"{prefix}_casadi.py").is_file():
+    render_dir = cache_folder("render")
+    root = render_dir / f"{safe_name(desc.name)}-{key}"
+    required = [f"{prefix}/{prefix}_casadi.py"]  # the manifest, written last, names the rest
+    if manifest_holds(root, required):
         return root
-    root.parent.mkdir(parents=True, exist_ok=True)
     files = {**runtime_files(), **model_files(desc)}
-    with tempfile.TemporaryDirectory(dir=root.parent) as tmp:
-        write_files(files, Path(tmp) / "folder")
+    if root.exists():
+        shutil.rmtree(root, ignore_errors=True)
+    work = work_folder(render_dir)
+    try:
+        write_files(files, work)
+        write_manifest(work, files)
         try:
-            os.replace(Path(tmp) / "folder", root)
+            os.replace(work, root)
         except OSError:  # another process was quicker: its folder is the same
-            if not (root / prefix / f"{prefix}_casadi.py").is_file():
+            if not manifest_holds(root, required):
                 raise
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
     return root
