@@ -20,6 +20,7 @@ generated C).  The steps, in the paper's terms:
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
@@ -39,6 +40,10 @@ MAX_CROSSINGS = 100000
 COSINE_SLACK = 1e-6
 #: a candidate branch is polished only if |D| <= CANDIDATE (|D_omega| omega + |D_tau| tau)
 CANDIDATE = 1e-5
+#: a crossing below this delay (s), the smallest normal double (below it a delay has lost
+#: precision or underflows to 0), is taken as at tau = 0+: the zero-delay count holds it (a pair
+#: within rounding of the imaginary axis at tau = 0, e.g. D = 5e-324)
+TAU_ZERO = sys.float_info.min
 #: a critical point c of the frequency polynomial p with |p(c)| <= TOUCH sum |p_i c^i| and no
 #: root within TOUCH_NEAR (relative) is a candidate double root (as the C runtime)
 TOUCH, TOUCH_NEAR = 1e-10, 1e-6
@@ -63,7 +68,7 @@ class HopfAnalysis:
     backend: str
     params: dict[str, float]
     tau_max: float
-    stable_at_zero_delay: bool
+    stable_at_zero_delay: bool | None  #: None on the static boundary (lambda = 0 a root)
     unstable_roots_at_zero_delay: int
     crossings: list[Crossing]
     stable_intervals: list[tuple[float, float | None]]
@@ -150,17 +155,24 @@ class Backend(Protocol):
 def delay_free_unstable_count(c2: float, c1: float, c0: float,
                               re_sensitivity: Callable[[float], float]) -> int:
     """Roots with Re > 0 of c2 lambda^2 + c1 lambda + c0 (D at tau = 0, c2 > 0), as they are
-    just above tau = 0: with c1 = 0 and c0 > 0 the pair +-i sqrt(c0/c2) sits on the imaginary
-    axis and is counted as unstable when ``re_sensitivity(omega)`` (Re d lambda/d tau there,
-    (19) at tau = 0) is positive."""
-    if not c2 > 0:
-        raise ArithmeticError(f"D at tau = 0 has a leading coefficient {c2} <= 0")
+    just above tau = 0: with c0 > 0 the pair -c1/(2 c2) +- i omega, omega = sqrt(c0/c2), moves
+    at Re d lambda/d tau = ``re_sensitivity(omega)`` ((19) at tau = 0); when it reaches the
+    imaginary axis below TAU_ZERO (c1 = 0: at once; a tiny c1, e.g. D = 5e-324: at a delay
+    that rounds to zero), it is counted as it is after that crossing, which the crossing walk
+    leaves out (it starts such a branch at k = 1)."""
+    if not (c2 > 0 and math.isfinite(c2) and math.isfinite(c1) and math.isfinite(c0)):
+        raise ArithmeticError(f"D at tau = 0 has coefficients {c2}, {c1}, {c0}: not a "
+                              "quadratic with a positive leading coefficient")
     if c0 < 0:
         return 1
     if c0 == 0:
         return int(c1 < 0)
     if c1 == 0:
         return 2 if re_sensitivity(math.sqrt(c0 / c2)) > 0 else 0
+    s = re_sensitivity(math.sqrt(c0 / c2))
+    if math.isfinite(s) and (c1 > 0) == (s > 0) and s != 0 \
+            and abs(c1) < TAU_ZERO * 2 * c2 * abs(s):
+        return 2 if s > 0 else 0  # crosses (c1 and s of one sign) within rounding of tau = 0
     return 2 if c1 < 0 else 0
 
 
@@ -308,11 +320,16 @@ class PolynomialCrossings:
                 else:
                     y = math.sqrt(1.0 - xc * xc)
                     ys, check = ([y, -y] if y > 0 else [y]), True
-                if not (math.isfinite(ys[0]) and abs(xc * xc + ys[0] ** 2 - 1) <= COSINE_SLACK):
+                if not (abs(ys[0]) <= 1 + COSINE_SLACK
+                        and abs(xc * xc + ys[0] * ys[0] - 1) <= COSINE_SLACK):
                     continue  # a root of the elimination only: no phase on the unit circle
                 for sy in ys:
                     theta = math.atan2(sy, xc) % (2 * math.pi)
-                    k = 0 if theta > 0 else 1
+                    if theta >= 2 * math.pi - 1e-12:
+                        theta = 0.0  # a phase just below zero (rounding), not a full turn
+                    # the k = 0 root of a phase below TAU_ZERO omega is at tau -> 0+: it is
+                    # the zero-delay count's (delay_free_unstable_count), the walk starts at 1
+                    k = 0 if theta >= TAU_ZERO * w else 1
                     tau = (theta + 2 * math.pi * k) / w
                     if check and not self.near_root(w, tau):
                         continue
@@ -321,10 +338,10 @@ class PolynomialCrossings:
                         continue
                     wp, tp = res
                     theta = wp * tp - 2 * math.pi * k
+                    if k == 1 and -1e-9 < theta < 0:
+                        theta = 0.0  # the zero phase, polished at k = 1
                     if not 0 <= theta < 2 * math.pi:
                         continue
-                    if not theta > 0:
-                        k = 1  # theta = 0: the first root at a positive delay is k = 1
                     if all(abs(b.omega - wp) > 1e-9 * wp or abs(b.theta - theta) > 1e-9
                            for b in out):
                         out.append(Branch(wp, theta, k))
@@ -340,6 +357,13 @@ def crossing_walk(branches: list[Branch], tau_max: float,
     """The crossings up to tau_max in increasing tau: each (polished) branch gives the roots
     tau_k = (theta + 2 k pi)/omega (D depends on tau only through lambda tau, so they are as
     exact as the first); the direction is the sign of Re d lambda/d tau = ``sensitivity``."""
+    expected = 0.0  # the walk's length, from each branch's k range: refused before walking
+    for b in branches:
+        if b.tau <= tau_max:
+            expected += max(1.0, (tau_max * b.omega - b.theta) / (2 * math.pi) - b.k + 1)
+    if not expected <= MAX_CROSSINGS:
+        raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max = "
+                              f"{tau_max:g} s")
     out: list[Crossing] = []
     for _ in range(MAX_CROSSINGS):
         cand = [(b.tau, i) for i, b in enumerate(branches) if b.tau <= tau_max]
@@ -350,7 +374,7 @@ def crossing_walk(branches: list[Branch], tau_max: float,
         re = sensitivity(b.omega, tau)
         out.append(Crossing(tau, b.omega, int(np.sign(re)), b.k, re))
         b.k += 1
-    raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max = {tau_max} s")
+    raise ArithmeticError(f"more than {MAX_CROSSINGS} crossings below tau_max = {tau_max:g} s")
 
 
 def stability_walk(n0: int, xs: list[Crossing]
@@ -418,26 +442,48 @@ def analyze(params: PhysicalParameters | None = None, tau_max: float = DEFAULT_T
     a, b, _, f_r = be.derived_parameters(params, accel)
     fr = f_r if desc.delay_of("foot") is not None else 0.0
     p_gain = params.P if desc.delay_of("position") is not None else 0.0
+    if not all(math.isfinite(v) for v in (a, b, f_r)):
+        raise ArithmeticError("the derived parameters a, b, F_r are not finite for these "
+                              "parameters")
     if abs(p_gain + fr - a - b) <= 1e-12 * (abs(p_gain) + abs(fr) + abs(a + b)):
         return HopfAnalysis(
-            **base, stable_at_zero_delay=False, crossings=[], stable_intervals=[],
+            **base, stable_at_zero_delay=None, crossings=[], stable_intervals=[],
             on_static_boundary=True,
-            message="on the static boundary (12), P = a + b - F_r: lambda = 0 is a root for "
-            "every delay (no Hopf point)")
+            message=f"on the static boundary (12), P = a + b - F_r: lambda = 0 is a root for "
+            f"every delay, so the equilibrium is not asymptotically stable at any delay "
+            f"(stability at zero delay undefined: {n0} roots with Re > 0 besides lambda = 0; "
+            f"no Hopf point)")
     xs = be.crossings(params, accel, tau_max)
     intervals, first = stability_walk(n0, xs)
     base.update(stable_at_zero_delay=n0 == 0, crossings=xs, stable_intervals=intervals)
     if first is None:
         return HopfAnalysis(**base, message=no_loss_message(n0, intervals, tau_max))
-    h = be.hopf_coefficients(params, accel, first.omega, first.tau)
-    kind = "supercritical" if h.delta.real < 0 else "subcritical"
+    where = dict(tau_c=first.tau, omega_c=first.omega, freq_hz=first.omega / (2 * math.pi))
+    lost = f"first loss of stability at tau_c = {first.tau:.6g} s"
+    try:
+        h = be.hopf_coefficients(params, accel, first.omega, first.tau)
+        values = (h.gamma, h.delta, h.gamma_direct, h.delta_direct)
+        finite_h = all(math.isfinite(z.real) and math.isfinite(z.imag) for z in values)
+    except ArithmeticError:  # overflow, or a C status: gamma, Delta undefined here
+        finite_h = False
+    if not finite_h:
+        return HopfAnalysis(**base, **where, message=f"{lost}; gamma and Delta are not finite "
+                            "at this point (overflow or division by zero): criticality "
+                            "undefined")
     g_re, d_re = h.gamma.real, h.delta.real
-    coeff = 2 * math.sqrt(-g_re / d_re) if g_re * d_re < 0 else None
+    coefficients = dict(gamma=h.gamma, delta=h.delta, gamma_direct=h.gamma_direct,
+                        delta_direct=h.delta_direct)
+    if d_re == 0 or g_re == 0:
+        zero = "Re Delta" if d_re == 0 else "Re gamma"
+        return HopfAnalysis(**base, **where, **coefficients,
+                            message=f"{lost}; {zero} = 0: a degenerate Hopf point, criticality "
+                            "and the amplitude law (36) undefined")
+    kind = "supercritical" if d_re < 0 else "subcritical"
+    coeff = 2 * math.sqrt(-g_re / d_re) if (g_re > 0) != (d_re > 0) else None
     return HopfAnalysis(
-        **base, tau_c=first.tau, omega_c=first.omega, freq_hz=first.omega / (2 * math.pi),
-        gamma=h.gamma, delta=h.delta, gamma_direct=h.gamma_direct, delta_direct=h.delta_direct,
-        criticality=kind, amplitude_coefficient=coeff,
-        message=f"first loss of stability at tau_c = {first.tau:.6f} s ({kind} Hopf)")
+        **base, **where, **coefficients, criticality=kind,
+        amplitude_coefficient=coeff if coeff is not None and math.isfinite(coeff) else None,
+        message=f"{lost} ({kind} Hopf)")
 
 
 def random_hopf_points(n: int, seed: int = 7, tau_max: float = 2.0, model: str = "paper",
