@@ -9,6 +9,10 @@ import sympy as sp
 
 from derive import symbols as S
 
+#: the smallest k_t + k_f (Nm): below it 1/(k_f + k_t) is not a finite double (the generated
+#: code computes r_0 = k_t/(k_f + k_t) through it)
+MIN_STIFFNESS_SUM = 1e-300
+
 
 class ParameterError(ValueError):
     """A parameter set without physical meaning (one line, suitable for a CLI error)."""
@@ -49,8 +53,9 @@ class PhysicalParameters:
         for name in ("P", "D", "F"):
             if getattr(self, name) < 0:
                 raise ParameterError(f"gain {name} must be >= 0, got {getattr(self, name)}")
-        if self.kt + self.kf == 0:
-            raise ParameterError("k_t + k_f must be > 0 (r_0 = k_t/(k_f + k_t) is undefined)")
+        if not self.kt + self.kf >= MIN_STIFFNESS_SUM:
+            raise ParameterError(f"k_t + k_f must be >= {MIN_STIFFNESS_SUM:g} Nm (r_0 = "
+                                 "k_t/(k_f + k_t) is undefined, or 1/(k_f + k_t) overflows)")
 
     def as_dict(self) -> dict[str, float]:
         return {k: float(v) for k, v in asdict(self).items()}

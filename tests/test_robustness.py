@@ -437,3 +437,24 @@ def test_item_21_a_killed_build_leaves_no_folder(private_cache, monkeypatch):
     assert list(c_dir.iterdir()) == []  # neither the work folder nor c/<hash>
     monkeypatch.setattr(build.subprocess, "run", real_run)
     assert build.shared_library(desc).is_file()
+
+
+# -- 13. continuation (derive/numeric, the continuation branch's): xfail until fixed there --
+
+@pytest.mark.xfail(strict=True, reason="continuation: fixed on the continuation branch "
+                   "(--period-max 1e-300 reports a blow-up at tau = 0.0789 s, before tau_c)")
+def test_item_13_period_max_below_any_period_is_refused_or_after_tau_c(cli):
+    code, out, err = cli("continue", "--period-max", "1e-300", "--json")
+    if code == 2:
+        assert one_line_exit_2(code, out, err)
+        return
+    data = json.loads(out)
+    assert code == 0 and data["end"]["tau_blowup"] is None \
+        or data["end"]["tau_blowup"] >= data["hopf"]["tau_c"], data["end"]
+
+
+@pytest.mark.xfail(strict=True, reason="continuation: fixed on the continuation branch "
+                   "(--intervals 2 --degree 1 ends 'no convergence' with exit 0)")
+def test_item_13_an_under_resolved_mesh_is_refused_or_said(cli):
+    code, out, err = cli("continue", "--intervals", "2", "--degree", "1")
+    assert one_line_exit_2(code, out, err) or "under-resolved" in out, out[-500:]

@@ -22,7 +22,7 @@ from derive.models import ModelDescription
 
 #: the warning flags every build uses
 STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2")
-SANITIZE_FLAGS = ("-fsanitize=address,undefined", "-fno-omit-frame-pointer",
+SANITIZE_FLAGS = ("-fsanitize=address,undefined,float-cast-overflow", "-fno-omit-frame-pointer",
                   "-fno-sanitize-recover=all")
 
 
