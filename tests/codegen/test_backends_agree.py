@@ -86,7 +86,7 @@ def test_the_three_backends_agree(name, cli_subprocesses):
         py = results["python"]
         found["hopf"] += py["tau_c"] is not None
         found["static"] += py["on_static_boundary"]
-        found["none"] += py["tau_c"] is None and py["stable_at_zero_delay"]
+        found["none"] += py["tau_c"] is None and py["stable_at_zero_delay"] is True
         found["unstable"] += not py["stable_at_zero_delay"] and not py["on_static_boundary"]
     assert found["hopf"] >= N_RANDOM - 2 and found["static"] == 1, found
     assert found["none"] >= 1 and found["unstable"] >= 1, found
