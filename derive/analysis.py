@@ -44,9 +44,9 @@ CANDIDATE = 1e-5
 #: precision or underflows to 0), is taken as at tau = 0+: the zero-delay count holds it (a pair
 #: within rounding of the imaginary axis at tau = 0, e.g. D = 5e-324)
 TAU_ZERO = sys.float_info.min
-#: a critical point c of the frequency polynomial p with |p(c)| <= TOUCH sum |p_i c^i| and no
-#: root within TOUCH_NEAR (relative) is a candidate double root (as the C runtime)
-TOUCH, TOUCH_NEAR = 1e-10, 1e-6
+#: a critical point c of the frequency polynomial p with |p(c)| <= TOUCH sum |p_i c^i| is a
+#: candidate double root (the C runtime takes it only without a root within 1e-6, relative)
+TOUCH = 1e-10
 
 
 @dataclass(frozen=True)
@@ -297,8 +297,10 @@ class PolynomialCrossings:
         if len(s_poly) > 2:
             cl, size = [float(v) for v in s_poly], [abs(float(v)) for v in s_poly]
             for x in real_roots(np.polyder(s_poly), 0.0, math.inf):
-                near = any(abs(r - x) <= TOUCH_NEAR * x for r in roots)
-                if not near and abs(_horner(cl, x)[0]) <= TOUCH * _horner(size, x)[0]:
+                # also when rounding split the double root into two close real roots: those
+                # are only sqrt(eps)-accurate (k_t = 1e4, F = 0: 1e-7 relative), too far off
+                # for the phase test, the critical point is accurate (the walk merges both)
+                if abs(_horner(cl, x)[0]) <= TOUCH * _horner(size, x)[0]:
                     roots.append(x)
         return sorted({math.sqrt(s) for s in roots if s > 0})
 
