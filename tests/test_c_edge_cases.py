@@ -2,8 +2,8 @@
 without touching the runtime: the generated C's counts against the spectral method at
 degenerate parameters, huge delays and the order of the crossing list under
 -fsanitize=address,undefined,float-cast-overflow (``tests/c_edge/edge_driver.c``, built on
-generated/paper/ and generated/runtime/).  What the runtime still gets wrong is xfail(strict):
-it passes once the runtime branch fixes it, and then the marker must go."""
+generated/paper/ and generated/runtime/).  The C half of item 9 (D = 5e-324) is checked in
+tests/test_robustness.py and tests/test_degenerate_property.py."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ the crossings below the delay) equals the spectral method's count of unstable ro
 every backend, and the backends agree on what they refuse.
 
 Hypothesis draws the parameters (derandomised: the same examples on every run, so a failure
-is reproducible and the strict xfail of the C backend is sound); the explicit examples are
+is reproducible); the explicit examples are
 the items of the issue (F = 0, D = 0, k_f tiny, D = 5e-324, D = 1e-300, k_t = 0).  Points on
 the static boundary (12), where lambda = 0 is a root at every delay, and delays within 1e-3
 (relative) of a crossing, where a root is too close to the axis for either count to be
@@ -114,6 +114,4 @@ def _property(backend: str):  # noqa: ANN202
 
 test_bookkeeping_equals_spectral_count_python = _property("python")
 test_bookkeeping_equals_spectral_count_casadi = _property("casadi")
-test_bookkeeping_equals_spectral_count_c = pytest.mark.xfail(
-    strict=True, reason="C runtime: fixed on the runtime branch (D = 5e-324: the C count at "
-    "zero delay is 0 and the crossing whose phase underflows is lost)")(_property("c"))
+test_bookkeeping_equals_spectral_count_c = _property("c")

@@ -152,11 +152,7 @@ DEGENERATE = {
 }
 
 
-@pytest.mark.parametrize("backend", [
-    "python", "casadi",
-    pytest.param("c", marks=pytest.mark.xfail(
-        strict=True, reason="C runtime: fixed on the runtime branch (D = 5e-324: the C walk "
-        "drops the crossing whose phase underflows and counts 0 at zero delay)"))])
+@pytest.mark.parametrize("backend", ["python", "casadi", "c"])
 def test_item_09_tiny_D_counts_the_pair_at_zero_delay(backend):
     p = POINT_M.replace(D=5e-324)
     r = analyze(p, 1.0, backend=backend)

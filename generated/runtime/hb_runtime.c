@@ -53,6 +53,8 @@
  * circle, or rounding only) if its largest coefficient is below this times the size of the
  * products it is the difference of */
 #define HB_DEGENERATE 1e-6
+/* a phase within this of 2 pi is 0 (rounding of a phase just below zero) */
+#define HB_FULL_TURN 1e-12
 /* a phase from the delay polynomial at which |D(i omega)| is below this times the sum of
  * the moduli of its terms is a root to rounding: it needs no Newton polish */
 #define HB_ROUNDING 1e-15
@@ -625,6 +627,20 @@ static hb_status zero_delay_count(const hb_model *m, int *count)
         n = (re > 0.0) ? 2 : 0;
     } else {
         n = (c1 < 0.0) ? 2 : 0;
+        if (fabs(c1) < c2) {
+            /* the pair -c1/(2 c2) +- i omega0 moves at s = Re d lambda/d tau: if it reaches
+             * the axis below DBL_MIN (c1 and s of one sign, |c1| < 2 c2 DBL_MIN |s|, e.g.
+             * D = 5e-324), it is counted as it is after that crossing, which the walk leaves
+             * out.  With |c1| >= c2 that would need |s| > 1/(2 DBL_MIN): not tried.  A failing
+             * or non-finite sensitivity keeps the count of c1's sign. */
+            double re = 0.0;
+            double im = 0.0;
+            if ((m->root_sensitivity(m->params, 0.0, 0.0, sqrt(c0 / c2), &re, &im) == HB_OK)
+                && isfinite(re) && isfinite(im) && ((c1 > 0.0) == (re > 0.0))
+                && !is_zero(re) && (fabs(c1) < DBL_MIN * 2.0 * c2 * fabs(re))) {
+                n = (re > 0.0) ? 2 : 0;
+            }
+        }
     }
     *count = n;
     return HB_OK;
@@ -755,20 +771,27 @@ static bool add_branch(const hb_model *m, double omega, double theta_in, bool ch
     if (theta < 0.0) {
         theta += HB_TWO_PI;
     }
-    if (!(theta > HB_TWO_PI * DBL_EPSILON) || !(theta < HB_TWO_PI)) {
-        theta = 0.0; /* 0 mod 2 pi to rounding: the first root at a positive delay is k = 1 */
+    if (!(theta < HB_TWO_PI - HB_FULL_TURN)) {
+        theta = 0.0; /* a phase just below zero (rounding), not a full turn */
     }
-    k = (theta > 0.0) ? 0 : 1; /* tau > 0 */
+    /* the k = 0 root of a phase below DBL_MIN omega is at tau -> 0+: it is the zero-delay
+     * count's (zero_delay_count()), the walk starts at k = 1 */
+    k = (theta >= DBL_MIN * wp) ? 0 : 1;
     tp = (theta + HB_TWO_PI * (double)k) / wp;
     if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp))) {
         return false; /* a root of the elimination only, not of D */
     }
-    theta = exact ? theta : (wp * tp - HB_TWO_PI * (double)k);
+    if (!exact) {
+        theta = wp * tp - HB_TWO_PI * (double)k;
+        if ((k == 1) && (theta > -HB_DUPLICATE) && (theta < 0.0)) {
+            theta = 0.0; /* the zero phase, polished at k = 1 */
+        }
+    }
     if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
         return false; /* the polish moved to another branch: found from there */
     }
-    if (!(theta > 0.0)) {
-        k = 1; /* theta = 0: the branch's first root at a positive delay is k = 1 */
+    if ((k == 0) && !(theta >= DBL_MIN * wp)) {
+        k = 1; /* polished to a first root below DBL_MIN: the zero-delay count's */
     }
     for (q = 0; q < *nb; ++q) {
         if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)

@@ -189,9 +189,13 @@ hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int
  * At tau = 0, D is c2 lambda^2 + c1 lambda + c0 with c2 > 0: c0 < 0 gives 1; c0 == 0 gives
  * 1 if c1 < 0, else 0; c1 == 0 < c0 puts +-i sqrt(c0/c2) on the axis, counted as 2 if
  * Re root_sensitivity(tau = 0, lambda = i sqrt(c0/c2)) > 0, else 0; otherwise 2 if c1 < 0,
- * else 0.
+ * else 0, except that a pair which reaches the axis at a delay below DBL_MIN (0 < |c1| <
+ * c2, c1 and s = Re root_sensitivity of one sign, |c1| < 2 c2 DBL_MIN |s|; e.g. a velocity
+ * gain of 5e-324) is counted as it is after that crossing (2 if s > 0, else 0): the crossing
+ * walk leaves that crossing out (a phase theta < DBL_MIN omega starts its branch at k = 1).
  *
- * @param[in] m the model (zero_delay is called, root_sensitivity only if c1 == 0 < c0)
+ * @param[in] m the model (zero_delay is called, root_sensitivity only if c0 > 0 and
+ *            |c1| < c2)
  * @param[out] count 0, 1 or 2, written only on ::HB_OK
  * @return ::HB_OK; ::HB_INVALID_ARGUMENT; ::HB_INVALID_PARAMETER if !(c2 > 0);
  *         ::HB_NONFINITE if c1, c0 or the root sensitivity is not finite; a callback's status
@@ -208,15 +212,17 @@ hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count);
  * which keeps the roots on the circle and lowers the degree by one, leave a_1 z + a_0; its
  * root is taken if no reduction was degenerate (largest new coefficient above 1e-6 of the
  * size of the terms it is the difference of: a unique root on the circle), | |z| - 1 | <=
- * 1e-6 and the branch polishes (below) to a root of D.  Otherwise (no such callback, two or
- * more roots on the circle, none found):
- * E1(x; omega) with its leading zero
- * coefficients dropped and normalised by its largest |coefficient| has its real roots x in
- * (-1.0625, 1.0625) taken (rejected if |x| > 1 + 1e-6, clamped to [-1, 1]); both signs of
- * y = sin(omega tau) = +-sqrt(1 - x^2) are tried (one if y == 0); theta = atan2(y, x) in
- * [0, 2 pi); the first branch k = (theta > 0 ? 0 : 1) is polished by Newton on D(i omega;
- * tau) = 0 and accepted if |D| <= 1e-9 (1 + omega^2) there; theta is recomputed from the
- * polished (omega, tau) and the branch dropped if it left [0, 2 pi); duplicates
+ * 1e-6, and D(i omega) = A(z/|z|) is at rounding level (below 1e-15 of the sum of the
+ * moduli of its terms; taken as it is) or the branch polishes (below) to a root of D.
+ * Otherwise (no such callback, two or more roots on the circle, none found): E1(x; omega)
+ * with its leading zero coefficients dropped and normalised by its largest |coefficient| has
+ * its real roots x in (-1.0625, 1.0625) taken (rejected if |x| > 1 + 1e-6, clamped to
+ * [-1, 1]); both signs of y = sin(omega tau) = +-sqrt(1 - x^2) are tried (one if y == 0).
+ * theta = atan2(y, x) in [0, 2 pi), 0 within 1e-12 of 2 pi; the first branch k = (theta >=
+ * DBL_MIN omega ? 0 : 1) (a root at a delay below DBL_MIN is the zero-delay count's, see
+ * hb_unstable_roots_at_zero_delay()) is polished by Newton on D(i omega; tau) = 0 and
+ * accepted if |D| <= 1e-9 (1 + omega^2) there; theta is recomputed from the polished
+ * (omega, tau) and the branch dropped if it left [0, 2 pi); duplicates
  * (|d omega| <= 1e-9 omega and |d theta| <= 1e-9) are dropped.  An omega at which
  * elimination_coefficients fails, or gives non-finite or all-zero coefficients, is skipped
  * (no crossing frequency); an on_axis failure while polishing rejects the candidate.
