@@ -150,12 +150,17 @@ def results(tmp_path_factory) -> dict:
     (base / "m").mkdir()
     import re
 
+    import sympy as sp
+
     from derive.cache import model_quantities
     from derive.models import load
 
     model_quantities(load("paper"))  # the current entry exists (written if it did not)
+    # the entry of these sources (another checkout sharing the cache may have written newer
+    # entries of other sources)
+    key = cache.files_key(cache.derivation_sources(), sp.__version__, cache._FORMAT)
     entries = sorted((p for p in (cache.cache_root() / "derivation").glob("model_paper_*.json")
-                      if re.fullmatch(r"model_paper_[0-9a-f]{16}-[0-9a-f]{20}\.json", p.name)),
+                      if re.fullmatch(rf"model_paper_[0-9a-f]{{16}}-{key}\.json", p.name)),
                      key=lambda p: p.stat().st_mtime)
     if not entries:
         pytest.skip("no derivation cache entry of the paper's model to copy")

@@ -156,6 +156,18 @@ def _harmonics(exprs: list[sp.Expr], omega: sp.Expr = S.omega_c * S.tau_c,
                          f"i sin {label})^k", tuple(values))), out
 
 
+#: k_f + k_t as one value: the Hopf stages and d lambda/d tau written in k_t and k_sum lose
+#: the expanded powers of k_f + k_t that r_0 = k_t/(k_f + k_t) leaves (the paper's coefficient
+#: of mu_1 R: 1285 operations in k_f, k_t; 49 in k_t, k_sum)
+k_sum = sp.Symbol("k_sum", positive=True)
+STIFFNESS_SUM = Stage("k_sum = k_f + k_t", ((k_sum, S.k_f + S.k_t),))
+
+
+def _in_stiffness_sum(e: sp.Expr) -> sp.Expr:
+    """``e`` with k_f = k_sum - k_t, expanded (no exponentials of sums in ``e``)."""
+    return sp.expand(e.subs(S.k_f, k_sum - S.k_t))
+
+
 def _complex_stage(comment: str, named: list[tuple[str, sp.Expr]]
                    ) -> tuple[Stage, dict[str, tuple[sp.Symbol, sp.Symbol]]]:
     """A stage holding Re and Im of complex expressions, and the symbols naming them."""
@@ -304,7 +316,22 @@ class ModelSpecs:
             source=self._doc("characteristic"))
 
     def root_sensitivity(self) -> FunctionSpec:
-        e = self._q("root_sensitivity").subs(S.lam, lam_re + sp.I * lam_im)
+        # e^{-n lambda tau} = E^n with E = e^{-lambda tau} named: one exp, one sin and cos
+        e_re, e_im, e_mod = sp.symbols("E_re E_im E_mod", real=True)
+        unit = e_re + sp.I * e_im
+
+        def power(arg: sp.Expr) -> sp.Expr:
+            n = sp.simplify(arg / (-S.lam * S.tau))
+            if not n.is_integer:
+                raise ArithmeticError(f"unexpected exponential exp({arg})")
+            return unit ** int(n)
+
+        e = self._q("root_sensitivity").replace(sp.exp, power)
+        e = e.subs(S.lam, lam_re + sp.I * lam_im)
+        powers = (Stage("|E| = e^{-Re lambda tau}", ((e_mod, sp.exp(-lam_re * S.tau)),)),
+                  Stage("E = e^{-lambda tau} = E_re + i E_im", (
+                      (e_re, e_mod * sp.cos(lam_im * S.tau)),
+                      (e_im, -e_mod * sp.sin(lam_im * S.tau)))))
         o_re, o_im = _lowered([("dlambda_dtau", e, "d lambda/d tau")])
         return FunctionSpec(
             name=self._name("root_sensitivity"), equation="analogue of (19)",
@@ -314,6 +341,7 @@ class ModelSpecs:
             arguments=(_arg(S.tau, "nonnegative", "delay tau (s)"),
                        _arg(lam_re, doc="Re lambda (s^-1)"),
                        _arg(lam_im, doc="Im lambda (s^-1)")),
+            stages=powers,
             outputs=(Output("re_dlambda_dtau", o_re.expr, "Re d lambda/d tau (s^-2)"),
                      Output("im_dlambda_dtau", o_im.expr, "Im d lambda/d tau (s^-2)")),
             source=self._doc("root_sensitivity"))
@@ -357,8 +385,9 @@ class ModelSpecs:
     def hopf_multiple_scales(self) -> FunctionSpec:
         """gamma = -(mu_1 R coefficient)/(R' coefficient), Delta = -(R^2 Rbar coefficient)/
         (R' coefficient) of the secular terms (31), by stages."""
-        harm, (rdot, mu, cubic) = _harmonics(
+        harm, exprs = _harmonics(
             [self._q("secular_rdot"), self._q("secular_mu"), self._q("secular_cubic")])
+        rdot, mu, cubic = map(_in_stiffness_sum, exprs)
         s_rdot, n_rdot = _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
                                         [("rdot", rdot)])
         s_mu, n_mu = _complex_stage("coefficient of mu_1 R (the linear part)", [("mu", mu)])
@@ -372,15 +401,17 @@ class ModelSpecs:
         return self._hopf_spec(
             "hopf_coefficients", "analogue of (32), (33)",
             "multiple scales ((24)-(32) on the model's equation)",
-            (*harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im), "secular_rdot")
+            (STIFFNESS_SUM, *harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im),
+            "secular_rdot")
 
     def hopf_direct(self) -> FunctionSpec:
         """gamma = i omega_c + tau_c d lambda/d tau, Delta = C(q, q, conj q)/(2 chi'(i Omega)),
         by stages."""
         lam = {S.lam: sp.I * S.omega_c, S.tau: S.tau_c}
-        harm, (d_lam, d_tau, cubic, den) = _harmonics(
+        harm, exprs = _harmonics(
             [self._q("characteristic_d_lambda").subs(lam), self._q("characteristic_d_tau")
              .subs(lam), self._q("resonant_cubic"), self._q("projection_denominator")])
+        d_lam, d_tau, cubic, den = map(_in_stiffness_sum, exprs)
         s_d, n_d = _complex_stage("dD/dlambda and dD/dtau at lambda = i omega_c (for (19))",
                                   [("D_lambda", d_lam), ("D_tau", d_tau)])
         s_c, n_c = _complex_stage("resonant cubic C(q, q, conj q), q the critical eigenfunction",
@@ -396,7 +427,7 @@ class ModelSpecs:
         return self._hopf_spec(
             "hopf_coefficients_direct", "(19) and the centre-manifold projection",
             "the direct route (implicit differentiation, centre-manifold projection)",
-            (*harm, s_d, s_c, s_p, mods),
+            (STIFFNESS_SUM, *harm, s_d, s_c, s_p, mods),
             (S.tau_c * s_re, S.omega_c + S.tau_c * s_im, d_re, d_im), "resonant_cubic")
 
     def _hopf_spec(self, suffix: str, equation: str, route: str, stages: tuple[Stage, ...],

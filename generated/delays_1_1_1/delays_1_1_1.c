@@ -503,24 +503,31 @@ static hb_status delays_1_1_1_root_sensitivity_body(
     const double P = p->P;
     const double D = p->D;
 
-    /* output terms: 15 intermediate terms */
-    const double u0 = lambda_im*tau;
-    const double u1 = lambda_re*tau;
-    const double u2 = 2.0*exp(u1);
-    const double u3 = u2*cos(u0);
-    const double u4 = u2*sin(u0);
-    const double u5 = D*lambda_im*tau - lambda_im*u3 - lambda_re*u4;
+    /* |E| = e^{-Re lambda tau}: 0 intermediate terms */
+    const double E_mod = exp(-lambda_re*tau);
+
+    /* E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms */
+    const double t1_0 = lambda_im*tau;
+    const double E_re = E_mod*cos(t1_0);
+    const double E_im = -E_mod*sin(t1_0);
+
+    /* output terms: 14 intermediate terms */
+    const double u0 = D*lambda_im;
+    const double u1 = 2.0/((E_im*E_im) + (E_re*E_re));
+    const double u2 = lambda_re*u1;
+    const double u3 = lambda_im*u1;
+    const double u4 = E_im*u2 - E_re*u3 + tau*u0;
+    const double u5 = D*lambda_re;
     const double u6 = F*k_f*k_t/(k_f + k_t);
-    const double u7 = D*u1 - D + P*tau + lambda_im*u4 - lambda_re*u3 + tau*u6;
-    const double u8 = (1.0/((u5*u5) + (u7*u7)));
+    const double u7 = -D - E_im*u3 - E_re*u2 + P*tau + tau*u5 + tau*u6;
+    const double u8 = (1.0/((u4*u4) + (u7*u7)));
     const double u9 = lambda_re*u8;
     const double u10 = lambda_im*u8;
-    const double u11 = u10*u7 - u5*u9;
-    const double u12 = D*lambda_im;
-    const double u13 = -D*lambda_re - P - u6;
-    const double u14 = u10*u5 + u7*u9;
-    const double r_re_dlambda_dtau = u11*u12 + u13*u14;
-    const double r_im_dlambda_dtau = u11*u13 - u12*u14;
+    const double u11 = u10*u7 - u4*u9;
+    const double u12 = -P - u5 - u6;
+    const double u13 = u10*u4 + u7*u9;
+    const double r_re_dlambda_dtau = u0*u11 + u12*u13;
+    const double r_im_dlambda_dtau = -u0*u13 + u11*u12;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
         return HB_NONFINITE;
     }
@@ -708,184 +715,91 @@ static hb_status delays_1_1_1_hopf_coefficients_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
-    /* coefficient of R'(T_1) in the secular terms (31): 16 intermediate terms */
-    const double t1_0 = (k_f*k_f);
-    const double t1_1 = (k_t*k_t);
-    const double t1_2 = 2.0*k_f*k_t;
-    const double t1_3 = (1.0/(t1_0 + t1_1 + t1_2));
-    const double t1_4 = cos_1Omega*t1_3;
-    const double t1_5 = t1_0*t1_4;
-    const double t1_6 = (tau_c*tau_c);
-    const double t1_7 = P*t1_6;
-    const double t1_8 = t1_1*t1_4;
-    const double t1_9 = t1_2*t1_4;
-    const double t1_10 = sin_1Omega*t1_3;
-    const double t1_11 = t1_10*t1_6;
-    const double t1_12 = D*omega_c;
-    const double t1_13 = F*t1_6;
-    const double t1_14 = D*t1_10*tau_c;
-    const double t1_15 = t1_12*t1_6;
-    const double rdot_re = 2.0*D*cos_1Omega*k_f*k_t*t1_3*tau_c + D*cos_1Omega*t1_0*t1_3*tau_c
-        + D*cos_1Omega*t1_1*t1_3*tau_c - k_f*t1_13*t1_8 - k_t*t1_13*t1_5 - t1_0*t1_11*t1_12 - t1_1*t1_11*t1_12
-        - t1_11*t1_12*t1_2 - t1_5*t1_7 - t1_7*t1_8 - t1_7*t1_9;
-    const double rdot_im = F*k_f*sin_1Omega*t1_1*t1_3*t1_6 + F*k_t*sin_1Omega*t1_0*t1_3*t1_6
-        + 2.0*P*k_f*k_t*sin_1Omega*t1_3*t1_6 + P*sin_1Omega*t1_0*t1_3*t1_6 + P*sin_1Omega*t1_1*t1_3*t1_6
-        + 2.0*omega_c*tau_c - t1_0*t1_14 - t1_1*t1_14 - t1_14*t1_2 - t1_15*t1_5 - t1_15*t1_8 - t1_15*t1_9;
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = sin_1Omega*t2_0;
+    const double t2_2 = D*omega_c;
+    const double t2_3 = cos_1Omega*t2_0;
+    const double t2_4 = (1.0/k_sum);
+    const double t2_5 = (k_t*k_t);
+    const double rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0
+        - t2_1*t2_2;
+    const double rdot_im = -D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0
+        + 2.0*omega_c*tau_c - t2_2*t2_3;
 
-    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
-    const double t2_0 = (1.0/(J_A*k_f + J_A*k_t));
-    const double t2_1 = 2.0*k_f;
-    const double t2_2 = l*mg*t2_0*tau_c;
-    const double t2_3 = (k_f*k_f);
-    const double t2_4 = (k_t*k_t);
-    const double t2_5 = (1.0/(k_t*t2_1 + t2_3 + t2_4));
-    const double t2_6 = (k_f*k_f*k_f*k_f);
-    const double t2_7 = (k_t*k_t*k_t*k_t);
-    const double t2_8 = (k_t*k_t*k_t);
-    const double t2_9 = 4.0*k_f;
-    const double t2_10 = t2_8*t2_9;
-    const double t2_11 = (k_f*k_f*k_f);
-    const double t2_12 = 4.0*k_t*t2_11;
-    const double t2_13 = 6.0*t2_3*t2_4;
-    const double t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7);
-    const double t2_15 = P*t2_14;
-    const double t2_16 = cos_1Omega*t2_15;
-    const double t2_17 = D*omega_c;
-    const double t2_18 = t2_14*t2_6;
-    const double t2_19 = sin_1Omega*t2_18;
-    const double t2_20 = t2_14*t2_7;
-    const double t2_21 = sin_1Omega*t2_17;
-    const double t2_22 = F*cos_1Omega;
-    const double t2_23 = k_f*t2_20;
-    const double t2_24 = t2_14*t2_21;
-    const double t2_25 = 3.0*cos_1Omega;
-    const double t2_26 = F*t2_14;
-    const double t2_27 = t2_26*t2_8;
-    const double t2_28 = t2_11*t2_26;
-    const double t2_29 = t2_5*tau_c;
-    const double t2_30 = P*t2_29;
-    const double t2_31 = 3.0*sin_1Omega;
-    const double t2_32 = t2_3*t2_31;
-    const double t2_33 = cos_1Omega*t2_17;
-    const double t2_34 = 2.0*t2_29*t2_33;
-    const double t2_35 = t2_31*t2_4;
-    const double t2_36 = F*k_t;
-    const double t2_37 = sin_1Omega*t2_15;
-    const double t2_38 = t2_14*t2_33;
-    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_1Omega*t2_5*tau_c + 2.0*D*omega_c*sin_1Omega*t2_3*t2_5*tau_c
-        + 2.0*D*omega_c*sin_1Omega*t2_4*t2_5*tau_c + 3.0*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
-        + 3.0*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6.0*P*cos_1Omega*k_f*k_t*t2_5*tau_c + 3.0*P*cos_1Omega*t2_3*t2_5*tau_c
-        + 3.0*P*cos_1Omega*t2_4*t2_5*tau_c + 2.0*k_f*k_t*t2_0*tau_c - k_t*t2_18*t2_22 - 2.0*k_t*t2_2 - t2_1*t2_2
-        - t2_10*t2_16 - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7
-        - t2_17*t2_19 - t2_20*t2_21 - t2_22*t2_23 - t2_25*t2_27*t2_3 - t2_25*t2_28*t2_4;
-    const double mu_im = -F*k_f*t2_29*t2_35 + F*sin_1Omega*t2_23 - 6.0*k_f*k_t*sin_1Omega*t2_30 + k_t*t2_29*t2_33*t2_9
-        + t2_10*t2_37 - t2_10*t2_38 + t2_12*t2_37 - t2_12*t2_38 + t2_13*t2_37 - t2_13*t2_38 - t2_18*t2_33 + t2_19*t2_36
-        - t2_20*t2_33 + t2_27*t2_32 + t2_28*t2_35 - t2_29*t2_32*t2_36 + t2_3*t2_34 - t2_30*t2_31*t2_4 - t2_30*t2_32
-        + t2_34*t2_4 + t2_37*t2_6 + t2_37*t2_7;
+    /* coefficient of mu_1 R (the linear part): 8 intermediate terms */
+    const double t3_0 = 2.0*tau_c;
+    const double t3_1 = P*t3_0;
+    const double t3_2 = D*omega_c*tau_c;
+    const double t3_3 = F*t3_0;
+    const double t3_4 = k_t*t3_3;
+    const double t3_5 = t3_0/J_A;
+    const double t3_6 = (k_t*k_t)/k_sum;
+    const double t3_7 = t3_3*t3_6;
+    const double mu_re = cos_1Omega*t3_1 + cos_1Omega*t3_4 - cos_1Omega*t3_7 + k_t*t3_5 - l*mg*t3_5 + sin_1Omega*t3_2
+        - t3_5*t3_6;
+    const double mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 85 intermediate terms */
-    const double t3_0 = (tau_c*tau_c);
-    const double t3_1 = 2.0*J_A;
-    const double t3_2 = (1.0/(k_f*t3_1 + k_t*t3_1));
-    const double t3_3 = (alpha*alpha);
-    const double t3_4 = (k_f*k_f*k_f*k_f);
-    const double t3_5 = (k_t*k_t*k_t*k_t);
-    const double t3_6 = 4.0*t3_3;
-    const double t3_7 = (k_t*k_t*k_t);
-    const double t3_8 = k_f*t3_7;
-    const double t3_9 = (k_f*k_f*k_f);
-    const double t3_10 = k_t*t3_9;
-    const double t3_11 = (k_t*k_t);
-    const double t3_12 = (k_f*k_f);
-    const double t3_13 = 6.0*t3_12;
-    const double t3_14 = t3_11*t3_13;
-    const double t3_15 = (J_A*J_A)/(t3_10*t3_6 + t3_14*t3_3 + t3_3*t3_4 + t3_3*t3_5 + t3_6*t3_8);
-    const double t3_16 = t3_0*t3_15;
-    const double t3_17 = (P*P*P)*t3_16;
-    const double t3_18 = cos_1Omega*t3_4;
-    const double t3_19 = t3_17*t3_5;
-    const double t3_20 = cos_1Omega*t3_17;
-    const double t3_21 = 4.0*t3_20;
-    const double t3_22 = sin_1Omega*t3_4;
-    const double t3_23 = t3_16*t3_22;
-    const double t3_24 = (P*P);
-    const double t3_25 = D*omega_c;
-    const double t3_26 = t3_24*t3_25;
-    const double t3_27 = sin_1Omega*t3_5;
-    const double t3_28 = t3_16*t3_27;
-    const double t3_29 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t3_30 = t3_16*t3_29;
-    const double t3_31 = cos_1Omega*t3_5;
-    const double t3_32 = (F*F*F)*t3_16;
-    const double t3_33 = t3_32*t3_9;
-    const double t3_34 = t3_32*t3_7;
-    const double t3_35 = F*t3_24;
-    const double t3_36 = 3.0*t3_35;
-    const double t3_37 = k_f*t3_0*t3_15;
-    const double t3_38 = t3_31*t3_37;
-    const double t3_39 = k_t*t3_0*t3_15;
-    const double t3_40 = t3_18*t3_39;
-    const double t3_41 = t3_27*t3_37;
-    const double t3_42 = F*P*t3_25;
-    const double t3_43 = 2.0*t3_42;
-    const double t3_44 = t3_22*t3_39;
-    const double t3_45 = t3_16*t3_18;
-    const double t3_46 = (D*D)*(omega_c*omega_c);
-    const double t3_47 = P*t3_46;
-    const double t3_48 = t3_16*t3_31;
-    const double t3_49 = 4.0*t3_8;
-    const double t3_50 = sin_1Omega*t3_16;
-    const double t3_51 = t3_26*t3_50;
-    const double t3_52 = 4.0*t3_10;
-    const double t3_53 = sin_1Omega*t3_30;
-    const double t3_54 = 9.0*t3_35;
-    const double t3_55 = t3_16*t3_7;
-    const double t3_56 = cos_1Omega*t3_55;
-    const double t3_57 = t3_12*t3_56;
-    const double t3_58 = cos_1Omega*t3_16;
-    const double t3_59 = t3_11*t3_9;
-    const double t3_60 = t3_54*t3_59;
-    const double t3_61 = (F*F);
-    const double t3_62 = P*t3_61;
-    const double t3_63 = 3.0*t3_62;
-    const double t3_64 = t3_12*t3_48;
-    const double t3_65 = t3_56*t3_9;
-    const double t3_66 = 6.0*t3_62;
-    const double t3_67 = t3_11*t3_63;
-    const double t3_68 = t3_25*t3_61;
-    const double t3_69 = t3_12*t3_28;
-    const double t3_70 = t3_11*t3_68;
-    const double t3_71 = F*t3_46;
-    const double t3_72 = sin_1Omega*t3_55;
-    const double t3_73 = t3_13*t3_42;
-    const double t3_74 = 6.0*t3_42*t3_59;
-    const double t3_75 = t3_72*t3_9;
-    const double t3_76 = 2.0*t3_68;
-    const double t3_77 = t3_47*t3_58;
-    const double t3_78 = 3.0*t3_71;
-    const double t3_79 = t3_59*t3_78;
-    const double t3_80 = sin_1Omega*t3_17;
-    const double t3_81 = t3_26*t3_58;
-    const double t3_82 = cos_1Omega*t3_30;
-    const double t3_83 = t3_12*t3_72;
-    const double t3_84 = t3_47*t3_50;
-    const double cubic_re = -cos_1Omega*t3_19 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_14*t3_20
-        - t3_14*t3_51 - t3_14*t3_53 - t3_14*t3_77 - t3_17*t3_18 - t3_18*t3_34 - t3_21*t3_8 - t3_23*t3_26 - t3_23*t3_29
-        - t3_23*t3_70 - t3_26*t3_28 - t3_27*t3_30 - t3_31*t3_33 - t3_36*t3_38 - t3_36*t3_40 - t3_38*t3_71 - t3_40*t3_71
-        - t3_41*t3_43 - t3_43*t3_44 - t3_45*t3_47 - t3_45*t3_67 - t3_47*t3_48 - t3_49*t3_51 - t3_49*t3_53 - t3_49*t3_77
-        - t3_50*t3_74 - t3_51*t3_52 - t3_52*t3_53 - t3_52*t3_77 - t3_54*t3_57 - t3_57*t3_78 - t3_58*t3_60 - t3_58*t3_79
-        - t3_63*t3_64 - t3_65*t3_66 - t3_68*t3_69 - t3_72*t3_73 - t3_75*t3_76;
-    const double cubic_im = sin_1Omega*t3_19 + t3_14*t3_80 - t3_14*t3_81 - t3_14*t3_82 + t3_14*t3_84 + t3_17*t3_22
-        - t3_18*t3_30 + t3_22*t3_34 + t3_23*t3_47 + t3_23*t3_67 - t3_26*t3_45 - t3_26*t3_48 + t3_27*t3_33 + t3_28*t3_47
-        - t3_30*t3_31 + t3_36*t3_41 + t3_36*t3_44 - t3_38*t3_43 - t3_40*t3_43 + t3_41*t3_71 + t3_44*t3_71 - t3_45*t3_70
-        + t3_49*t3_80 - t3_49*t3_81 - t3_49*t3_82 + t3_49*t3_84 + t3_50*t3_60 + t3_50*t3_79 + t3_52*t3_80 - t3_52*t3_81
-        - t3_52*t3_82 + t3_52*t3_84 + t3_54*t3_83 - t3_56*t3_73 - t3_58*t3_74 + t3_63*t3_69 - t3_64*t3_68 - t3_65*t3_76
-        + t3_66*t3_75 + t3_78*t3_83;
+    /* coefficient of R^2 conj(R) (the cubic form): 35 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (P*P*P);
+    const double t4_2 = (J_A*J_A);
+    const double t4_3 = (1.0/(alpha*alpha));
+    const double t4_4 = t4_0*t4_2*t4_3;
+    const double t4_5 = (P*P);
+    const double t4_6 = sin_1Omega*t4_4;
+    const double t4_7 = t4_5*t4_6;
+    const double t4_8 = D*omega_c;
+    const double t4_9 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t4_10 = cos_1Omega*t4_4;
+    const double t4_11 = (F*F*F);
+    const double t4_12 = (k_t*k_t*k_t);
+    const double t4_13 = t4_10*t4_5;
+    const double t4_14 = F*k_t;
+    const double t4_15 = P*t4_6;
+    const double t4_16 = 2.0*t4_14*t4_8;
+    const double t4_17 = P*t4_10;
+    const double t4_18 = (D*D);
+    const double t4_19 = (omega_c*omega_c);
+    const double t4_20 = t4_18*t4_19;
+    const double t4_21 = (F*F);
+    const double t4_22 = (k_t*k_t);
+    const double t4_23 = t4_21*t4_22;
+    const double t4_24 = t4_23*t4_8;
+    const double t4_25 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_26 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_27 = (k_t*k_t*k_t*k_t*k_t);
+    const double t4_28 = (1.0/(k_sum*k_sum));
+    const double t4_29 = (1.0/k_sum);
+    const double t4_30 = (k_t*k_t*k_t*k_t);
+    const double t4_31 = t4_28*t4_30;
+    const double t4_32 = t4_21*t4_31*t4_8;
+    const double t4_33 = t4_11*t4_6;
+    const double t4_34 = F*t4_22*t4_29;
+    const double cubic_re = 2.0*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3
+        + 2.0*D*omega_c*sin_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3
+        + F*cos_1Omega*t4_0*t4_18*t4_19*t4_2*t4_22*t4_29*t4_3 + 3.0*F*cos_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3*t4_5
+        + 6.0*P*cos_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + cos_1Omega*t4_0*t4_11*t4_2*t4_25*t4_26*t4_3
+        + 3.0*cos_1Omega*t4_0*t4_11*t4_2*t4_29*t4_3*t4_30 - cos_1Omega*t4_1*t4_4 - t4_10*t4_11*t4_12
+        - 3.0*t4_10*t4_11*t4_27*t4_28 - t4_10*t4_14*t4_20 - 3.0*t4_13*t4_14 - t4_15*t4_16 - t4_17*t4_20
+        - 3.0*t4_17*t4_21*t4_31 - 3.0*t4_17*t4_23 - t4_24*t4_6 - t4_32*t4_6 - t4_6*t4_9 - t4_7*t4_8
+        + (1.0/2.0)*l*mg*t4_0/J_A;
+    const double cubic_im = 2.0*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_29*t4_3
+        + 2.0*D*cos_1Omega*omega_c*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*k_t*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
+        + 3.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_3*t4_5 + P*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
+        + 3.0*P*sin_1Omega*t4_0*t4_2*t4_21*t4_22*t4_3 + 3.0*P*sin_1Omega*t4_0*t4_2*t4_21*t4_28*t4_3*t4_30
+        + sin_1Omega*t4_0*t4_1*t4_2*t4_3 + sin_1Omega*t4_0*t4_11*t4_12*t4_2*t4_3
+        + 3.0*sin_1Omega*t4_0*t4_11*t4_2*t4_27*t4_28*t4_3 - t4_10*t4_24 - t4_10*t4_32 - t4_10*t4_9
+        - 6.0*t4_12*t4_15*t4_21*t4_29 - t4_13*t4_8 - t4_16*t4_17 - t4_20*t4_34*t4_6 - t4_25*t4_26*t4_33
+        - 3.0*t4_29*t4_30*t4_33 - 3.0*t4_34*t4_7;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -946,170 +860,108 @@ static hb_status delays_1_1_1_hopf_coefficients_direct_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
-    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 8 intermediate terms */
-    const double t1_0 = P*tau_c;
-    const double t1_1 = D*sin_1Omega;
-    const double t1_2 = omega_c*tau_c;
-    const double t1_3 = F*k_f*k_t/(k_f + k_t);
-    const double t1_4 = t1_3*tau_c;
-    const double t1_5 = P*omega_c;
-    const double t1_6 = (omega_c*omega_c);
-    const double t1_7 = omega_c*t1_3;
-    const double D_lambda_re = D*cos_1Omega - cos_1Omega*t1_0 - cos_1Omega*t1_4 - t1_1*t1_2;
-    const double D_lambda_im = -D*cos_1Omega*t1_2 + 2.0*omega_c + sin_1Omega*t1_0 + sin_1Omega*t1_4 - t1_1;
-    const double D_tau_re = D*cos_1Omega*t1_6 - sin_1Omega*t1_5 - sin_1Omega*t1_7;
-    const double D_tau_im = -cos_1Omega*t1_5 - cos_1Omega*t1_7 - t1_1*t1_6;
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 10 intermediate terms */
+    const double t2_0 = D*sin_1Omega;
+    const double t2_1 = omega_c*tau_c;
+    const double t2_2 = F*k_t;
+    const double t2_3 = (1.0/k_sum);
+    const double t2_4 = (k_t*k_t);
+    const double t2_5 = D*cos_1Omega;
+    const double t2_6 = F*t2_3*t2_4;
+    const double t2_7 = P*omega_c;
+    const double t2_8 = (omega_c*omega_c);
+    const double t2_9 = omega_c*t2_2;
+    const double D_lambda_re = D*cos_1Omega + F*cos_1Omega*t2_3*t2_4*tau_c - P*cos_1Omega*tau_c - cos_1Omega*t2_2*tau_c
+        - t2_0*t2_1;
+    const double D_lambda_im = F*k_t*sin_1Omega*tau_c + P*sin_1Omega*tau_c + 2.0*omega_c - sin_1Omega*t2_6*tau_c - t2_0
+        - t2_1*t2_5;
+    const double D_tau_re = omega_c*sin_1Omega*t2_6 - sin_1Omega*t2_7 - sin_1Omega*t2_9 + t2_5*t2_8;
+    const double D_tau_im = F*cos_1Omega*omega_c*t2_3*t2_4 - cos_1Omega*t2_7 - cos_1Omega*t2_9 - t2_0*t2_8;
 
-    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 90 intermediate terms */
-    const double t2_0 = (tau_c*tau_c);
-    const double t2_1 = k_f*t2_0;
-    const double t2_2 = J_A*k_f;
-    const double t2_3 = J_A*k_t;
-    const double t2_4 = l*mg/(t2_2 + t2_3);
-    const double t2_5 = k_t*t2_0;
-    const double t2_6 = (J_A*J_A*J_A);
-    const double t2_7 = (k_f*k_f*k_f*k_f);
-    const double t2_8 = (alpha*alpha);
-    const double t2_9 = J_A*t2_8;
-    const double t2_10 = (k_t*k_t*k_t*k_t);
-    const double t2_11 = (k_t*k_t*k_t);
-    const double t2_12 = 4.0*t2_8;
-    const double t2_13 = (k_f*k_f*k_f);
-    const double t2_14 = (k_f*k_f);
-    const double t2_15 = (k_t*k_t);
-    const double t2_16 = t2_14*t2_15;
-    const double t2_17 = (1.0/(t2_10*t2_9 + t2_11*t2_12*t2_2 + t2_12*t2_13*t2_3 + 6.0*t2_16*t2_9 + t2_7*t2_9));
-    const double t2_18 = t2_17*t2_6;
-    const double t2_19 = (P*P*P)*t2_18;
-    const double t2_20 = cos_1Omega*t2_19;
-    const double t2_21 = 2.0*t2_0;
-    const double t2_22 = t2_21*t2_7;
-    const double t2_23 = t2_10*t2_21;
-    const double t2_24 = 8.0*t2_20;
-    const double t2_25 = t2_1*t2_11;
-    const double t2_26 = t2_13*t2_5;
-    const double t2_27 = t2_18*t2_22;
-    const double t2_28 = sin_1Omega*t2_27;
-    const double t2_29 = (P*P);
-    const double t2_30 = D*omega_c;
-    const double t2_31 = t2_29*t2_30;
-    const double t2_32 = t2_18*t2_23;
-    const double t2_33 = sin_1Omega*t2_32;
-    const double t2_34 = cos_1Omega*t2_18;
-    const double t2_35 = 6.0*t2_34;
-    const double t2_36 = t2_10*t2_35;
-    const double t2_37 = F*t2_29;
-    const double t2_38 = t2_1*t2_37;
-    const double t2_39 = t2_35*t2_7;
-    const double t2_40 = t2_37*t2_5;
-    const double t2_41 = t2_1*t2_10;
-    const double t2_42 = sin_1Omega*t2_18;
-    const double t2_43 = F*P*t2_30;
-    const double t2_44 = t2_42*t2_43;
-    const double t2_45 = 4.0*t2_44;
-    const double t2_46 = t2_5*t2_7;
-    const double t2_47 = (D*D*D);
-    const double t2_48 = (omega_c*omega_c*omega_c);
-    const double t2_49 = t2_47*t2_48;
-    const double t2_50 = (F*F*F);
-    const double t2_51 = cos_1Omega*t2_50;
-    const double t2_52 = t2_13*t2_32;
-    const double t2_53 = t2_11*t2_27;
-    const double t2_54 = 12.0*t2_0;
-    const double t2_55 = t2_16*t2_54;
-    const double t2_56 = 8.0*t2_25;
-    const double t2_57 = t2_31*t2_42;
-    const double t2_58 = 8.0*t2_26;
-    const double t2_59 = (D*D)*(omega_c*omega_c);
-    const double t2_60 = P*t2_59;
-    const double t2_61 = 8.0*t2_49;
-    const double t2_62 = t2_11*t2_34;
-    const double t2_63 = t2_0*t2_14;
-    const double t2_64 = 18.0*t2_37;
-    const double t2_65 = t2_63*t2_64;
-    const double t2_66 = t2_0*t2_15;
-    const double t2_67 = t2_13*t2_66;
-    const double t2_68 = t2_64*t2_67;
-    const double t2_69 = (F*F);
-    const double t2_70 = P*t2_69;
-    const double t2_71 = t2_63*t2_70;
-    const double t2_72 = t2_13*t2_54;
-    const double t2_73 = t2_70*t2_72;
-    const double t2_74 = t2_66*t2_70;
-    const double t2_75 = t2_11*t2_42;
-    const double t2_76 = t2_30*t2_69;
-    const double t2_77 = F*t2_59;
-    const double t2_78 = 2.0*t2_77;
-    const double t2_79 = t2_34*t2_78;
-    const double t2_80 = t2_34*t2_60;
-    const double t2_81 = t2_35*t2_77;
-    const double t2_82 = sin_1Omega*t2_19;
-    const double t2_83 = 8.0*t2_82;
-    const double t2_84 = 6.0*t2_42;
-    const double t2_85 = t2_10*t2_84;
-    const double t2_86 = t2_7*t2_84;
-    const double t2_87 = sin_1Omega*t2_50;
-    const double t2_88 = t2_42*t2_78;
-    const double t2_89 = t2_42*t2_60;
-    const double cubic_re = cos_1Omega*t2_27*t2_60 + cos_1Omega*t2_32*t2_60 + sin_1Omega*t2_32*t2_49
-        + 4.0*t2_0*t2_13*t2_75*t2_76 - t2_1*t2_4 + t2_11*t2_63*t2_81 + t2_14*t2_33*t2_76 + t2_14*t2_43*t2_54*t2_75
-        + t2_15*t2_28*t2_76 + t2_15*t2_44*t2_72 + t2_20*t2_22 + t2_20*t2_23 + t2_20*t2_55 + t2_24*t2_25 + t2_24*t2_26
-        + t2_25*t2_42*t2_61 + t2_26*t2_42*t2_61 + t2_28*t2_31 + t2_28*t2_49 + t2_31*t2_33 + t2_34*t2_68 + t2_36*t2_38
-        + t2_36*t2_71 + t2_39*t2_40 + t2_39*t2_74 - t2_4*t2_5 + t2_41*t2_45 + t2_41*t2_79 + t2_42*t2_49*t2_55
-        + t2_45*t2_46 + t2_46*t2_79 + t2_51*t2_52 + t2_51*t2_53 + t2_55*t2_57 + t2_55*t2_80 + t2_56*t2_57 + t2_56*t2_80
-        + t2_57*t2_58 + t2_58*t2_80 + t2_62*t2_65 + t2_62*t2_73 + t2_67*t2_81;
-    const double cubic_im = 4.0*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_10*t2_17*t2_6
-        + 4.0*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_17*t2_6*t2_7
-        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_14*t2_17*t2_6
-        + 12.0*D*F*P*cos_1Omega*omega_c*t2_0*t2_13*t2_15*t2_17*t2_6
-        + 8.0*D*cos_1Omega*k_f*omega_c*t2_0*t2_11*t2_17*t2_29*t2_6
-        + 8.0*D*cos_1Omega*k_t*omega_c*t2_0*t2_13*t2_17*t2_29*t2_6
-        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_10*t2_14*t2_17*t2_6*t2_69
-        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_10*t2_17*t2_29*t2_6
-        + 4.0*D*cos_1Omega*omega_c*t2_0*t2_11*t2_13*t2_17*t2_6*t2_69
-        + 12.0*D*cos_1Omega*omega_c*t2_0*t2_14*t2_15*t2_17*t2_29*t2_6
-        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_15*t2_17*t2_6*t2_69*t2_7
-        + 2.0*D*cos_1Omega*omega_c*t2_0*t2_17*t2_29*t2_6*t2_7 + 8.0*cos_1Omega*k_f*t2_0*t2_11*t2_17*t2_47*t2_48*t2_6
-        + 8.0*cos_1Omega*k_t*t2_0*t2_13*t2_17*t2_47*t2_48*t2_6 + 2.0*cos_1Omega*t2_0*t2_10*t2_17*t2_47*t2_48*t2_6
-        + 12.0*cos_1Omega*t2_0*t2_14*t2_15*t2_17*t2_47*t2_48*t2_6 + 2.0*cos_1Omega*t2_0*t2_17*t2_47*t2_48*t2_6*t2_7
-        - t2_22*t2_82 - t2_23*t2_82 - t2_25*t2_83 - t2_26*t2_83 - t2_28*t2_60 - t2_33*t2_60 - t2_38*t2_85 - t2_40*t2_86
-        - t2_41*t2_88 - t2_42*t2_68 - t2_46*t2_88 - t2_52*t2_87 - t2_53*t2_87 - t2_55*t2_82 - t2_55*t2_89 - t2_56*t2_89
-        - t2_58*t2_89 - 6.0*t2_63*t2_75*t2_77 - t2_65*t2_75 - t2_67*t2_77*t2_84 - t2_71*t2_85 - t2_73*t2_75
-        - t2_74*t2_86;
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 52 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = (J_A*J_A)*t3_0/(alpha*alpha);
+    const double t3_2 = 2.0*t3_1;
+    const double t3_3 = (P*P*P)*t3_2;
+    const double t3_4 = sin_1Omega*t3_2;
+    const double t3_5 = (P*P);
+    const double t3_6 = D*omega_c;
+    const double t3_7 = t3_5*t3_6;
+    const double t3_8 = 6.0*t3_1;
+    const double t3_9 = cos_1Omega*t3_8;
+    const double t3_10 = F*k_t;
+    const double t3_11 = t3_10*t3_5;
+    const double t3_12 = sin_1Omega*t3_1;
+    const double t3_13 = 4.0*P*t3_6;
+    const double t3_14 = t3_10*t3_13;
+    const double t3_15 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t3_16 = cos_1Omega*t3_2;
+    const double t3_17 = (F*F*F);
+    const double t3_18 = (k_t*k_t*k_t);
+    const double t3_19 = t3_17*t3_18;
+    const double t3_20 = (D*D)*(omega_c*omega_c);
+    const double t3_21 = P*t3_20;
+    const double t3_22 = (F*F);
+    const double t3_23 = P*t3_22;
+    const double t3_24 = (k_t*k_t);
+    const double t3_25 = t3_24*t3_9;
+    const double t3_26 = t3_22*t3_6;
+    const double t3_27 = t3_24*t3_4;
+    const double t3_28 = t3_10*t3_20;
+    const double t3_29 = (k_t*k_t*k_t*k_t*k_t*k_t)*t3_17/(k_sum*k_sum*k_sum);
+    const double t3_30 = t3_17*t3_9;
+    const double t3_31 = (1.0/(k_sum*k_sum));
+    const double t3_32 = (k_t*k_t*k_t*k_t*k_t)*t3_31;
+    const double t3_33 = (k_t*k_t*k_t*k_t);
+    const double t3_34 = (1.0/k_sum);
+    const double t3_35 = t3_33*t3_34;
+    const double t3_36 = F*t3_34;
+    const double t3_37 = t3_36*t3_5;
+    const double t3_38 = t3_31*t3_33;
+    const double t3_39 = cos_1Omega*t3_1;
+    const double t3_40 = t3_18*t3_34;
+    const double t3_41 = t3_39*t3_40;
+    const double t3_42 = 12.0*t3_23;
+    const double t3_43 = t3_13*t3_24*t3_36;
+    const double t3_44 = t3_26*t3_38;
+    const double t3_45 = t3_12*t3_40;
+    const double t3_46 = 4.0*t3_26;
+    const double t3_47 = t3_16*t3_24;
+    const double t3_48 = t3_20*t3_36;
+    const double t3_49 = sin_1Omega*t3_8;
+    const double t3_50 = t3_23*t3_49;
+    const double t3_51 = t3_17*t3_49;
+    const double cubic_re = cos_1Omega*t3_3 + t3_11*t3_9 + t3_12*t3_14 - t3_12*t3_43 + t3_15*t3_4 + t3_16*t3_19
+        + t3_16*t3_21 + t3_16*t3_28 - t3_16*t3_29 + t3_23*t3_25 + t3_23*t3_38*t3_9 - t3_25*t3_37 + t3_26*t3_27
+        + t3_30*t3_32 - t3_30*t3_35 + t3_4*t3_44 + t3_4*t3_7 - t3_41*t3_42 - t3_45*t3_46 - t3_47*t3_48 - l*mg*t3_0/J_A;
+    const double cubic_im = -sin_1Omega*t3_3 - t3_11*t3_49 + t3_14*t3_39 + t3_15*t3_16 + t3_16*t3_44 + t3_16*t3_7
+        - t3_19*t3_4 - t3_21*t3_4 + t3_24*t3_37*t3_49 - t3_24*t3_50 + t3_26*t3_47 + t3_27*t3_48 - t3_28*t3_4
+        + t3_29*t3_4 - t3_32*t3_51 + t3_35*t3_51 - t3_38*t3_50 - t3_39*t3_43 - t3_41*t3_46 + t3_42*t3_45;
 
-    /* projection denominator 2 chi'(i Omega): 23 intermediate terms */
-    const double t3_0 = J_A*k_f;
-    const double t3_1 = J_A*k_t;
-    const double t3_2 = (1.0/(t3_0 + t3_1));
-    const double t3_3 = 2.0*t3_2;
-    const double t3_4 = cos_1Omega*t3_3;
-    const double t3_5 = t3_0*t3_4;
-    const double t3_6 = (tau_c*tau_c);
-    const double t3_7 = P*t3_6;
-    const double t3_8 = t3_1*t3_4;
-    const double t3_9 = omega_c*t3_0;
-    const double t3_10 = sin_1Omega*t3_3;
-    const double t3_11 = D*t3_6;
-    const double t3_12 = t3_10*t3_11;
-    const double t3_13 = omega_c*t3_1;
-    const double t3_14 = F*k_t*t3_6;
-    const double t3_15 = D*t3_10*tau_c;
-    const double t3_16 = t3_10*t3_7;
-    const double t3_17 = (cos_1Omega*cos_1Omega);
-    const double t3_18 = 4.0*t3_2*tau_c;
-    const double t3_19 = t3_18*t3_9;
-    const double t3_20 = t3_13*t3_18;
-    const double t3_21 = (sin_1Omega*sin_1Omega);
-    const double t3_22 = omega_c*t3_11;
-    const double denominator_re = 2.0*D*J_A*cos_1Omega*k_f*t3_2*tau_c + 2.0*D*J_A*cos_1Omega*k_t*t3_2*tau_c
-        - t3_12*t3_13 - t3_12*t3_9 - t3_14*t3_5 - t3_5*t3_7 - t3_7*t3_8;
-    const double denominator_im = t3_0*t3_10*t3_14 - t3_0*t3_15 + t3_0*t3_16 - t3_1*t3_15 + t3_1*t3_16 + t3_17*t3_19
-        + t3_17*t3_20 + t3_19*t3_21 + t3_20*t3_21 - t3_22*t3_5 - t3_22*t3_8;
+    /* projection denominator 2 chi'(i Omega): 11 intermediate terms */
+    const double t4_0 = 2.0*cos_1Omega;
+    const double t4_1 = (tau_c*tau_c);
+    const double t4_2 = P*t4_1;
+    const double t4_3 = 2.0*sin_1Omega;
+    const double t4_4 = t4_1*t4_3;
+    const double t4_5 = D*omega_c;
+    const double t4_6 = t4_0*t4_1;
+    const double t4_7 = F*k_t;
+    const double t4_8 = (1.0/k_sum);
+    const double t4_9 = (k_t*k_t);
+    const double t4_10 = 4.0*omega_c*tau_c;
+    const double denominator_re = 2.0*D*cos_1Omega*tau_c + 2.0*F*cos_1Omega*t4_1*t4_8*t4_9 - t4_0*t4_2 - t4_4*t4_5
+        - t4_6*t4_7;
+    const double denominator_im = -D*t4_3*tau_c - F*t4_4*t4_8*t4_9 + (cos_1Omega*cos_1Omega)*t4_10
+        + (sin_1Omega*sin_1Omega)*t4_10 + t4_2*t4_3 + t4_4*t4_7 - t4_5*t4_6;
 
     /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
     const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);

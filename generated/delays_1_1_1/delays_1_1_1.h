@@ -303,7 +303,7 @@ hb_status delays_1_1_1_characteristic_on_axis(
  * Paper equation analogue of (19).
  * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
  *
- * Derived by SymPy (51 operations after CSE):
+ * Derived by SymPy (57 operations after CSE):
  *   d lambda / d tau ((19)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)
@@ -383,7 +383,7 @@ hb_status delays_1_1_1_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (603 operations after CSE):
+ * Derived by SymPy (350 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)
@@ -406,7 +406,7 @@ hb_status delays_1_1_1_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (559 operations after CSE):
+ * Derived by SymPy (283 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)

@@ -356,24 +356,29 @@ def root_sensitivity() -> ca.Function:
     F = p[5]
     P = p[6]
     D = p[7]
-    # output terms: 15 intermediate terms
-    u0 = lambda_im*tau
-    u1 = lambda_re*tau
-    u2 = 2*ca.exp(u1)
-    u3 = u2*ca.cos(u0)
-    u4 = u2*ca.sin(u0)
-    u5 = D*lambda_im*tau - lambda_im*u3 - lambda_re*u4
+    # |E| = e^{-Re lambda tau}: 0 intermediate terms
+    E_mod = ca.exp(-lambda_re*tau)
+    # E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms
+    t1_0 = lambda_im*tau
+    E_re = E_mod*ca.cos(t1_0)
+    E_im = -E_mod*ca.sin(t1_0)
+    # output terms: 14 intermediate terms
+    u0 = D*lambda_im
+    u1 = 2/(E_im**2 + E_re**2)
+    u2 = lambda_re*u1
+    u3 = lambda_im*u1
+    u4 = E_im*u2 - E_re*u3 + tau*u0
+    u5 = D*lambda_re
     u6 = F*k_f*k_t/(k_f + k_t)
-    u7 = D*u1 - D + P*tau + lambda_im*u4 - lambda_re*u3 + tau*u6
-    u8 = 1/(u5**2 + u7**2)
+    u7 = -D - E_im*u3 - E_re*u2 + P*tau + tau*u5 + tau*u6
+    u8 = 1/(u4**2 + u7**2)
     u9 = lambda_re*u8
     u10 = lambda_im*u8
-    u11 = u10*u7 - u5*u9
-    u12 = D*lambda_im
-    u13 = -D*lambda_re - P - u6
-    u14 = u10*u5 + u7*u9
-    r_re_dlambda_dtau = u11*u12 + u13*u14
-    r_im_dlambda_dtau = u11*u13 - u12*u14
+    u11 = u10*u7 - u4*u9
+    u12 = -P - u5 - u6
+    u13 = u10*u4 + u7*u9
+    r_re_dlambda_dtau = u0*u11 + u12*u13
+    r_im_dlambda_dtau = -u0*u13 + u11*u12
     return ca.Function(
         "root_sensitivity",
         [p, A, tau, lambda_re, lambda_im],
@@ -502,181 +507,84 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
     # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
-    t0_0 = omega_c*tau_c
-    cos_1Omega = ca.cos(t0_0)
-    sin_1Omega = ca.sin(t0_0)
-    # coefficient of R'(T_1) in the secular terms (31): 16 intermediate terms
-    t1_0 = k_f**2
-    t1_1 = k_t**2
-    t1_2 = 2*k_f*k_t
-    t1_3 = 1/(t1_0 + t1_1 + t1_2)
-    t1_4 = cos_1Omega*t1_3
-    t1_5 = t1_0*t1_4
-    t1_6 = tau_c**2
-    t1_7 = P*t1_6
-    t1_8 = t1_1*t1_4
-    t1_9 = t1_2*t1_4
-    t1_10 = sin_1Omega*t1_3
-    t1_11 = t1_10*t1_6
-    t1_12 = D*omega_c
-    t1_13 = F*t1_6
-    t1_14 = D*t1_10*tau_c
-    t1_15 = t1_12*t1_6
-    rdot_re = (2*D*cos_1Omega*k_f*k_t*t1_3*tau_c + D*cos_1Omega*t1_0*t1_3*tau_c + D*cos_1Omega*t1_1*t1_3*tau_c
-        - k_f*t1_13*t1_8 - k_t*t1_13*t1_5 - t1_0*t1_11*t1_12 - t1_1*t1_11*t1_12 - t1_11*t1_12*t1_2 - t1_5*t1_7
-        - t1_7*t1_8 - t1_7*t1_9)
-    rdot_im = (F*k_f*sin_1Omega*t1_1*t1_3*t1_6 + F*k_t*sin_1Omega*t1_0*t1_3*t1_6 + 2*P*k_f*k_t*sin_1Omega*t1_3*t1_6
-        + P*sin_1Omega*t1_0*t1_3*t1_6 + P*sin_1Omega*t1_1*t1_3*t1_6 + 2*omega_c*tau_c - t1_0*t1_14 - t1_1*t1_14
-        - t1_14*t1_2 - t1_15*t1_5 - t1_15*t1_8 - t1_15*t1_9)
-    # coefficient of mu_1 R (the linear part): 39 intermediate terms
-    t2_0 = 1/(J_A*k_f + J_A*k_t)
-    t2_1 = 2*k_f
-    t2_2 = l*mg*t2_0*tau_c
-    t2_3 = k_f**2
-    t2_4 = k_t**2
-    t2_5 = 1/(k_t*t2_1 + t2_3 + t2_4)
-    t2_6 = k_f**4
-    t2_7 = k_t**4
-    t2_8 = k_t**3
-    t2_9 = 4*k_f
-    t2_10 = t2_8*t2_9
-    t2_11 = k_f**3
-    t2_12 = 4*k_t*t2_11
-    t2_13 = 6*t2_3*t2_4
-    t2_14 = tau_c/(t2_10 + t2_12 + t2_13 + t2_6 + t2_7)
-    t2_15 = P*t2_14
-    t2_16 = cos_1Omega*t2_15
-    t2_17 = D*omega_c
-    t2_18 = t2_14*t2_6
-    t2_19 = sin_1Omega*t2_18
-    t2_20 = t2_14*t2_7
-    t2_21 = sin_1Omega*t2_17
-    t2_22 = F*cos_1Omega
-    t2_23 = k_f*t2_20
-    t2_24 = t2_14*t2_21
-    t2_25 = 3*cos_1Omega
-    t2_26 = F*t2_14
-    t2_27 = t2_26*t2_8
-    t2_28 = t2_11*t2_26
-    t2_29 = t2_5*tau_c
-    t2_30 = P*t2_29
-    t2_31 = 3*sin_1Omega
-    t2_32 = t2_3*t2_31
-    t2_33 = cos_1Omega*t2_17
-    t2_34 = 2*t2_29*t2_33
-    t2_35 = t2_31*t2_4
-    t2_36 = F*k_t
-    t2_37 = sin_1Omega*t2_15
-    t2_38 = t2_14*t2_33
-    mu_re = (4*D*k_f*k_t*omega_c*sin_1Omega*t2_5*tau_c + 2*D*omega_c*sin_1Omega*t2_3*t2_5*tau_c
-        + 2*D*omega_c*sin_1Omega*t2_4*t2_5*tau_c + 3*F*cos_1Omega*k_f*t2_4*t2_5*tau_c
-        + 3*F*cos_1Omega*k_t*t2_3*t2_5*tau_c + 6*P*cos_1Omega*k_f*k_t*t2_5*tau_c + 3*P*cos_1Omega*t2_3*t2_5*tau_c
-        + 3*P*cos_1Omega*t2_4*t2_5*tau_c + 2*k_f*k_t*t2_0*tau_c - k_t*t2_18*t2_22 - 2*k_t*t2_2 - t2_1*t2_2 - t2_10*t2_16
-        - t2_10*t2_24 - t2_12*t2_16 - t2_12*t2_24 - t2_13*t2_16 - t2_13*t2_24 - t2_16*t2_6 - t2_16*t2_7 - t2_17*t2_19
-        - t2_20*t2_21 - t2_22*t2_23 - t2_25*t2_27*t2_3 - t2_25*t2_28*t2_4)
-    mu_im = (-F*k_f*t2_29*t2_35 + F*sin_1Omega*t2_23 - 6*k_f*k_t*sin_1Omega*t2_30 + k_t*t2_29*t2_33*t2_9 + t2_10*t2_37
-        - t2_10*t2_38 + t2_12*t2_37 - t2_12*t2_38 + t2_13*t2_37 - t2_13*t2_38 - t2_18*t2_33 + t2_19*t2_36 - t2_20*t2_33
-        + t2_27*t2_32 + t2_28*t2_35 - t2_29*t2_32*t2_36 + t2_3*t2_34 - t2_30*t2_31*t2_4 - t2_30*t2_32 + t2_34*t2_4
-        + t2_37*t2_6 + t2_37*t2_7)
-    # coefficient of R^2 conj(R) (the cubic form): 85 intermediate terms
-    t3_0 = tau_c**2
-    t3_1 = 2*J_A
-    t3_2 = 1/(k_f*t3_1 + k_t*t3_1)
-    t3_3 = alpha**2
-    t3_4 = k_f**4
-    t3_5 = k_t**4
-    t3_6 = 4*t3_3
-    t3_7 = k_t**3
-    t3_8 = k_f*t3_7
-    t3_9 = k_f**3
-    t3_10 = k_t*t3_9
-    t3_11 = k_t**2
-    t3_12 = k_f**2
-    t3_13 = 6*t3_12
-    t3_14 = t3_11*t3_13
-    t3_15 = J_A**2/(t3_10*t3_6 + t3_14*t3_3 + t3_3*t3_4 + t3_3*t3_5 + t3_6*t3_8)
-    t3_16 = t3_0*t3_15
-    t3_17 = P**3*t3_16
-    t3_18 = cos_1Omega*t3_4
-    t3_19 = t3_17*t3_5
-    t3_20 = cos_1Omega*t3_17
-    t3_21 = 4*t3_20
-    t3_22 = sin_1Omega*t3_4
-    t3_23 = t3_16*t3_22
-    t3_24 = P**2
-    t3_25 = D*omega_c
-    t3_26 = t3_24*t3_25
-    t3_27 = sin_1Omega*t3_5
-    t3_28 = t3_16*t3_27
-    t3_29 = D**3*omega_c**3
-    t3_30 = t3_16*t3_29
-    t3_31 = cos_1Omega*t3_5
-    t3_32 = F**3*t3_16
-    t3_33 = t3_32*t3_9
-    t3_34 = t3_32*t3_7
-    t3_35 = F*t3_24
-    t3_36 = 3*t3_35
-    t3_37 = k_f*t3_0*t3_15
-    t3_38 = t3_31*t3_37
-    t3_39 = k_t*t3_0*t3_15
-    t3_40 = t3_18*t3_39
-    t3_41 = t3_27*t3_37
-    t3_42 = F*P*t3_25
-    t3_43 = 2*t3_42
-    t3_44 = t3_22*t3_39
-    t3_45 = t3_16*t3_18
-    t3_46 = D**2*omega_c**2
-    t3_47 = P*t3_46
-    t3_48 = t3_16*t3_31
-    t3_49 = 4*t3_8
-    t3_50 = sin_1Omega*t3_16
-    t3_51 = t3_26*t3_50
-    t3_52 = 4*t3_10
-    t3_53 = sin_1Omega*t3_30
-    t3_54 = 9*t3_35
-    t3_55 = t3_16*t3_7
-    t3_56 = cos_1Omega*t3_55
-    t3_57 = t3_12*t3_56
-    t3_58 = cos_1Omega*t3_16
-    t3_59 = t3_11*t3_9
-    t3_60 = t3_54*t3_59
-    t3_61 = F**2
-    t3_62 = P*t3_61
-    t3_63 = 3*t3_62
-    t3_64 = t3_12*t3_48
-    t3_65 = t3_56*t3_9
-    t3_66 = 6*t3_62
-    t3_67 = t3_11*t3_63
-    t3_68 = t3_25*t3_61
-    t3_69 = t3_12*t3_28
-    t3_70 = t3_11*t3_68
-    t3_71 = F*t3_46
-    t3_72 = sin_1Omega*t3_55
-    t3_73 = t3_13*t3_42
-    t3_74 = 6*t3_42*t3_59
-    t3_75 = t3_72*t3_9
-    t3_76 = 2*t3_68
-    t3_77 = t3_47*t3_58
-    t3_78 = 3*t3_71
-    t3_79 = t3_59*t3_78
-    t3_80 = sin_1Omega*t3_17
-    t3_81 = t3_26*t3_58
-    t3_82 = cos_1Omega*t3_30
-    t3_83 = t3_12*t3_72
-    t3_84 = t3_47*t3_50
-    cubic_re = (-cos_1Omega*t3_19 + k_f*l*mg*t3_0*t3_2 + k_t*l*mg*t3_0*t3_2 - t3_10*t3_21 - t3_14*t3_20 - t3_14*t3_51
-        - t3_14*t3_53 - t3_14*t3_77 - t3_17*t3_18 - t3_18*t3_34 - t3_21*t3_8 - t3_23*t3_26 - t3_23*t3_29 - t3_23*t3_70
-        - t3_26*t3_28 - t3_27*t3_30 - t3_31*t3_33 - t3_36*t3_38 - t3_36*t3_40 - t3_38*t3_71 - t3_40*t3_71 - t3_41*t3_43
-        - t3_43*t3_44 - t3_45*t3_47 - t3_45*t3_67 - t3_47*t3_48 - t3_49*t3_51 - t3_49*t3_53 - t3_49*t3_77 - t3_50*t3_74
-        - t3_51*t3_52 - t3_52*t3_53 - t3_52*t3_77 - t3_54*t3_57 - t3_57*t3_78 - t3_58*t3_60 - t3_58*t3_79 - t3_63*t3_64
-        - t3_65*t3_66 - t3_68*t3_69 - t3_72*t3_73 - t3_75*t3_76)
-    cubic_im = (sin_1Omega*t3_19 + t3_14*t3_80 - t3_14*t3_81 - t3_14*t3_82 + t3_14*t3_84 + t3_17*t3_22 - t3_18*t3_30
-        + t3_22*t3_34 + t3_23*t3_47 + t3_23*t3_67 - t3_26*t3_45 - t3_26*t3_48 + t3_27*t3_33 + t3_28*t3_47 - t3_30*t3_31
-        + t3_36*t3_41 + t3_36*t3_44 - t3_38*t3_43 - t3_40*t3_43 + t3_41*t3_71 + t3_44*t3_71 - t3_45*t3_70 + t3_49*t3_80
-        - t3_49*t3_81 - t3_49*t3_82 + t3_49*t3_84 + t3_50*t3_60 + t3_50*t3_79 + t3_52*t3_80 - t3_52*t3_81 - t3_52*t3_82
-        + t3_52*t3_84 + t3_54*t3_83 - t3_56*t3_73 - t3_58*t3_74 + t3_63*t3_69 - t3_64*t3_68 - t3_65*t3_76 + t3_66*t3_75
-        + t3_78*t3_83)
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = sin_1Omega*t2_0
+    t2_2 = D*omega_c
+    t2_3 = cos_1Omega*t2_0
+    t2_4 = 1/k_sum
+    t2_5 = k_t**2
+    rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0 - t2_1*t2_2
+    rdot_im = (-D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0 + 2*omega_c*tau_c
+        - t2_2*t2_3)
+    # coefficient of mu_1 R (the linear part): 8 intermediate terms
+    t3_0 = 2*tau_c
+    t3_1 = P*t3_0
+    t3_2 = D*omega_c*tau_c
+    t3_3 = F*t3_0
+    t3_4 = k_t*t3_3
+    t3_5 = t3_0/J_A
+    t3_6 = k_t**2/k_sum
+    t3_7 = t3_3*t3_6
+    mu_re = cos_1Omega*t3_1 + cos_1Omega*t3_4 - cos_1Omega*t3_7 + k_t*t3_5 - l*mg*t3_5 + sin_1Omega*t3_2 - t3_5*t3_6
+    mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7
+    # coefficient of R^2 conj(R) (the cubic form): 35 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = P**3
+    t4_2 = J_A**2
+    t4_3 = alpha**(-2)
+    t4_4 = t4_0*t4_2*t4_3
+    t4_5 = P**2
+    t4_6 = sin_1Omega*t4_4
+    t4_7 = t4_5*t4_6
+    t4_8 = D*omega_c
+    t4_9 = D**3*omega_c**3
+    t4_10 = cos_1Omega*t4_4
+    t4_11 = F**3
+    t4_12 = k_t**3
+    t4_13 = t4_10*t4_5
+    t4_14 = F*k_t
+    t4_15 = P*t4_6
+    t4_16 = 2*t4_14*t4_8
+    t4_17 = P*t4_10
+    t4_18 = D**2
+    t4_19 = omega_c**2
+    t4_20 = t4_18*t4_19
+    t4_21 = F**2
+    t4_22 = k_t**2
+    t4_23 = t4_21*t4_22
+    t4_24 = t4_23*t4_8
+    t4_25 = k_sum**(-3)
+    t4_26 = k_t**6
+    t4_27 = k_t**5
+    t4_28 = k_sum**(-2)
+    t4_29 = 1/k_sum
+    t4_30 = k_t**4
+    t4_31 = t4_28*t4_30
+    t4_32 = t4_21*t4_31*t4_8
+    t4_33 = t4_11*t4_6
+    t4_34 = F*t4_22*t4_29
+    cubic_re = (2*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3
+        + 2*D*omega_c*sin_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*cos_1Omega*t4_0*t4_18*t4_19*t4_2*t4_22*t4_29*t4_3
+        + 3*F*cos_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3*t4_5 + 6*P*cos_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3
+        + cos_1Omega*t4_0*t4_11*t4_2*t4_25*t4_26*t4_3 + 3*cos_1Omega*t4_0*t4_11*t4_2*t4_29*t4_3*t4_30
+        - cos_1Omega*t4_1*t4_4 - t4_10*t4_11*t4_12 - 3*t4_10*t4_11*t4_27*t4_28 - t4_10*t4_14*t4_20 - 3*t4_13*t4_14
+        - t4_15*t4_16 - t4_17*t4_20 - 3*t4_17*t4_21*t4_31 - 3*t4_17*t4_23 - t4_24*t4_6 - t4_32*t4_6 - t4_6*t4_9
+        - t4_7*t4_8 + (1/2)*l*mg*t4_0/J_A)
+    cubic_im = (2*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_29*t4_3
+        + 2*D*cos_1Omega*omega_c*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*k_t*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
+        + 3*F*k_t*sin_1Omega*t4_0*t4_2*t4_3*t4_5 + P*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
+        + 3*P*sin_1Omega*t4_0*t4_2*t4_21*t4_22*t4_3 + 3*P*sin_1Omega*t4_0*t4_2*t4_21*t4_28*t4_3*t4_30
+        + sin_1Omega*t4_0*t4_1*t4_2*t4_3 + sin_1Omega*t4_0*t4_11*t4_12*t4_2*t4_3
+        + 3*sin_1Omega*t4_0*t4_11*t4_2*t4_27*t4_28*t4_3 - t4_10*t4_24 - t4_10*t4_32 - t4_10*t4_9
+        - 6*t4_12*t4_15*t4_21*t4_29 - t4_13*t4_8 - t4_16*t4_17 - t4_20*t4_34*t4_6 - t4_25*t4_26*t4_33
+        - 3*t4_29*t4_30*t4_33 - 3*t4_34*t4_7)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -716,164 +624,101 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
     # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
-    t0_0 = omega_c*tau_c
-    cos_1Omega = ca.cos(t0_0)
-    sin_1Omega = ca.sin(t0_0)
-    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 8 intermediate terms
-    t1_0 = P*tau_c
-    t1_1 = D*sin_1Omega
-    t1_2 = omega_c*tau_c
-    t1_3 = F*k_f*k_t/(k_f + k_t)
-    t1_4 = t1_3*tau_c
-    t1_5 = P*omega_c
-    t1_6 = omega_c**2
-    t1_7 = omega_c*t1_3
-    D_lambda_re = D*cos_1Omega - cos_1Omega*t1_0 - cos_1Omega*t1_4 - t1_1*t1_2
-    D_lambda_im = -D*cos_1Omega*t1_2 + 2*omega_c + sin_1Omega*t1_0 + sin_1Omega*t1_4 - t1_1
-    D_tau_re = D*cos_1Omega*t1_6 - sin_1Omega*t1_5 - sin_1Omega*t1_7
-    D_tau_im = -cos_1Omega*t1_5 - cos_1Omega*t1_7 - t1_1*t1_6
-    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 90 intermediate terms
-    t2_0 = tau_c**2
-    t2_1 = k_f*t2_0
-    t2_2 = J_A*k_f
-    t2_3 = J_A*k_t
-    t2_4 = l*mg/(t2_2 + t2_3)
-    t2_5 = k_t*t2_0
-    t2_6 = J_A**3
-    t2_7 = k_f**4
-    t2_8 = alpha**2
-    t2_9 = J_A*t2_8
-    t2_10 = k_t**4
-    t2_11 = k_t**3
-    t2_12 = 4*t2_8
-    t2_13 = k_f**3
-    t2_14 = k_f**2
-    t2_15 = k_t**2
-    t2_16 = t2_14*t2_15
-    t2_17 = 1/(t2_10*t2_9 + t2_11*t2_12*t2_2 + t2_12*t2_13*t2_3 + 6*t2_16*t2_9 + t2_7*t2_9)
-    t2_18 = t2_17*t2_6
-    t2_19 = P**3*t2_18
-    t2_20 = cos_1Omega*t2_19
-    t2_21 = 2*t2_0
-    t2_22 = t2_21*t2_7
-    t2_23 = t2_10*t2_21
-    t2_24 = 8*t2_20
-    t2_25 = t2_1*t2_11
-    t2_26 = t2_13*t2_5
-    t2_27 = t2_18*t2_22
-    t2_28 = sin_1Omega*t2_27
-    t2_29 = P**2
-    t2_30 = D*omega_c
-    t2_31 = t2_29*t2_30
-    t2_32 = t2_18*t2_23
-    t2_33 = sin_1Omega*t2_32
-    t2_34 = cos_1Omega*t2_18
-    t2_35 = 6*t2_34
-    t2_36 = t2_10*t2_35
-    t2_37 = F*t2_29
-    t2_38 = t2_1*t2_37
-    t2_39 = t2_35*t2_7
-    t2_40 = t2_37*t2_5
-    t2_41 = t2_1*t2_10
-    t2_42 = sin_1Omega*t2_18
-    t2_43 = F*P*t2_30
-    t2_44 = t2_42*t2_43
-    t2_45 = 4*t2_44
-    t2_46 = t2_5*t2_7
-    t2_47 = D**3
-    t2_48 = omega_c**3
-    t2_49 = t2_47*t2_48
-    t2_50 = F**3
-    t2_51 = cos_1Omega*t2_50
-    t2_52 = t2_13*t2_32
-    t2_53 = t2_11*t2_27
-    t2_54 = 12*t2_0
-    t2_55 = t2_16*t2_54
-    t2_56 = 8*t2_25
-    t2_57 = t2_31*t2_42
-    t2_58 = 8*t2_26
-    t2_59 = D**2*omega_c**2
-    t2_60 = P*t2_59
-    t2_61 = 8*t2_49
-    t2_62 = t2_11*t2_34
-    t2_63 = t2_0*t2_14
-    t2_64 = 18*t2_37
-    t2_65 = t2_63*t2_64
-    t2_66 = t2_0*t2_15
-    t2_67 = t2_13*t2_66
-    t2_68 = t2_64*t2_67
-    t2_69 = F**2
-    t2_70 = P*t2_69
-    t2_71 = t2_63*t2_70
-    t2_72 = t2_13*t2_54
-    t2_73 = t2_70*t2_72
-    t2_74 = t2_66*t2_70
-    t2_75 = t2_11*t2_42
-    t2_76 = t2_30*t2_69
-    t2_77 = F*t2_59
-    t2_78 = 2*t2_77
-    t2_79 = t2_34*t2_78
-    t2_80 = t2_34*t2_60
-    t2_81 = t2_35*t2_77
-    t2_82 = sin_1Omega*t2_19
-    t2_83 = 8*t2_82
-    t2_84 = 6*t2_42
-    t2_85 = t2_10*t2_84
-    t2_86 = t2_7*t2_84
-    t2_87 = sin_1Omega*t2_50
-    t2_88 = t2_42*t2_78
-    t2_89 = t2_42*t2_60
-    cubic_re = (cos_1Omega*t2_27*t2_60 + cos_1Omega*t2_32*t2_60 + sin_1Omega*t2_32*t2_49 + 4*t2_0*t2_13*t2_75*t2_76
-        - t2_1*t2_4 + t2_11*t2_63*t2_81 + t2_14*t2_33*t2_76 + t2_14*t2_43*t2_54*t2_75 + t2_15*t2_28*t2_76
-        + t2_15*t2_44*t2_72 + t2_20*t2_22 + t2_20*t2_23 + t2_20*t2_55 + t2_24*t2_25 + t2_24*t2_26 + t2_25*t2_42*t2_61
-        + t2_26*t2_42*t2_61 + t2_28*t2_31 + t2_28*t2_49 + t2_31*t2_33 + t2_34*t2_68 + t2_36*t2_38 + t2_36*t2_71
-        + t2_39*t2_40 + t2_39*t2_74 - t2_4*t2_5 + t2_41*t2_45 + t2_41*t2_79 + t2_42*t2_49*t2_55 + t2_45*t2_46
-        + t2_46*t2_79 + t2_51*t2_52 + t2_51*t2_53 + t2_55*t2_57 + t2_55*t2_80 + t2_56*t2_57 + t2_56*t2_80 + t2_57*t2_58
-        + t2_58*t2_80 + t2_62*t2_65 + t2_62*t2_73 + t2_67*t2_81)
-    cubic_im = (4*D*F*P*cos_1Omega*k_f*omega_c*t2_0*t2_10*t2_17*t2_6
-        + 4*D*F*P*cos_1Omega*k_t*omega_c*t2_0*t2_17*t2_6*t2_7 + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_11*t2_14*t2_17*t2_6
-        + 12*D*F*P*cos_1Omega*omega_c*t2_0*t2_13*t2_15*t2_17*t2_6
-        + 8*D*cos_1Omega*k_f*omega_c*t2_0*t2_11*t2_17*t2_29*t2_6
-        + 8*D*cos_1Omega*k_t*omega_c*t2_0*t2_13*t2_17*t2_29*t2_6
-        + 2*D*cos_1Omega*omega_c*t2_0*t2_10*t2_14*t2_17*t2_6*t2_69 + 2*D*cos_1Omega*omega_c*t2_0*t2_10*t2_17*t2_29*t2_6
-        + 4*D*cos_1Omega*omega_c*t2_0*t2_11*t2_13*t2_17*t2_6*t2_69
-        + 12*D*cos_1Omega*omega_c*t2_0*t2_14*t2_15*t2_17*t2_29*t2_6
-        + 2*D*cos_1Omega*omega_c*t2_0*t2_15*t2_17*t2_6*t2_69*t2_7 + 2*D*cos_1Omega*omega_c*t2_0*t2_17*t2_29*t2_6*t2_7
-        + 8*cos_1Omega*k_f*t2_0*t2_11*t2_17*t2_47*t2_48*t2_6 + 8*cos_1Omega*k_t*t2_0*t2_13*t2_17*t2_47*t2_48*t2_6
-        + 2*cos_1Omega*t2_0*t2_10*t2_17*t2_47*t2_48*t2_6 + 12*cos_1Omega*t2_0*t2_14*t2_15*t2_17*t2_47*t2_48*t2_6
-        + 2*cos_1Omega*t2_0*t2_17*t2_47*t2_48*t2_6*t2_7 - t2_22*t2_82 - t2_23*t2_82 - t2_25*t2_83 - t2_26*t2_83
-        - t2_28*t2_60 - t2_33*t2_60 - t2_38*t2_85 - t2_40*t2_86 - t2_41*t2_88 - t2_42*t2_68 - t2_46*t2_88 - t2_52*t2_87
-        - t2_53*t2_87 - t2_55*t2_82 - t2_55*t2_89 - t2_56*t2_89 - t2_58*t2_89 - 6*t2_63*t2_75*t2_77 - t2_65*t2_75
-        - t2_67*t2_77*t2_84 - t2_71*t2_85 - t2_73*t2_75 - t2_74*t2_86)
-    # projection denominator 2 chi'(i Omega): 23 intermediate terms
-    t3_0 = J_A*k_f
-    t3_1 = J_A*k_t
-    t3_2 = 1/(t3_0 + t3_1)
-    t3_3 = 2*t3_2
-    t3_4 = cos_1Omega*t3_3
-    t3_5 = t3_0*t3_4
-    t3_6 = tau_c**2
-    t3_7 = P*t3_6
-    t3_8 = t3_1*t3_4
-    t3_9 = omega_c*t3_0
-    t3_10 = sin_1Omega*t3_3
-    t3_11 = D*t3_6
-    t3_12 = t3_10*t3_11
-    t3_13 = omega_c*t3_1
-    t3_14 = F*k_t*t3_6
-    t3_15 = D*t3_10*tau_c
-    t3_16 = t3_10*t3_7
-    t3_17 = cos_1Omega**2
-    t3_18 = 4*t3_2*tau_c
-    t3_19 = t3_18*t3_9
-    t3_20 = t3_13*t3_18
-    t3_21 = sin_1Omega**2
-    t3_22 = omega_c*t3_11
-    denominator_re = (2*D*J_A*cos_1Omega*k_f*t3_2*tau_c + 2*D*J_A*cos_1Omega*k_t*t3_2*tau_c - t3_12*t3_13 - t3_12*t3_9
-        - t3_14*t3_5 - t3_5*t3_7 - t3_7*t3_8)
-    denominator_im = (t3_0*t3_10*t3_14 - t3_0*t3_15 + t3_0*t3_16 - t3_1*t3_15 + t3_1*t3_16 + t3_17*t3_19 + t3_17*t3_20
-        + t3_19*t3_21 + t3_20*t3_21 - t3_22*t3_5 - t3_22*t3_8)
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 10 intermediate terms
+    t2_0 = D*sin_1Omega
+    t2_1 = omega_c*tau_c
+    t2_2 = F*k_t
+    t2_3 = 1/k_sum
+    t2_4 = k_t**2
+    t2_5 = D*cos_1Omega
+    t2_6 = F*t2_3*t2_4
+    t2_7 = P*omega_c
+    t2_8 = omega_c**2
+    t2_9 = omega_c*t2_2
+    D_lambda_re = D*cos_1Omega + F*cos_1Omega*t2_3*t2_4*tau_c - P*cos_1Omega*tau_c - cos_1Omega*t2_2*tau_c - t2_0*t2_1
+    D_lambda_im = F*k_t*sin_1Omega*tau_c + P*sin_1Omega*tau_c + 2*omega_c - sin_1Omega*t2_6*tau_c - t2_0 - t2_1*t2_5
+    D_tau_re = omega_c*sin_1Omega*t2_6 - sin_1Omega*t2_7 - sin_1Omega*t2_9 + t2_5*t2_8
+    D_tau_im = F*cos_1Omega*omega_c*t2_3*t2_4 - cos_1Omega*t2_7 - cos_1Omega*t2_9 - t2_0*t2_8
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 52 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = J_A**2*t3_0/alpha**2
+    t3_2 = 2*t3_1
+    t3_3 = P**3*t3_2
+    t3_4 = sin_1Omega*t3_2
+    t3_5 = P**2
+    t3_6 = D*omega_c
+    t3_7 = t3_5*t3_6
+    t3_8 = 6*t3_1
+    t3_9 = cos_1Omega*t3_8
+    t3_10 = F*k_t
+    t3_11 = t3_10*t3_5
+    t3_12 = sin_1Omega*t3_1
+    t3_13 = 4*P*t3_6
+    t3_14 = t3_10*t3_13
+    t3_15 = D**3*omega_c**3
+    t3_16 = cos_1Omega*t3_2
+    t3_17 = F**3
+    t3_18 = k_t**3
+    t3_19 = t3_17*t3_18
+    t3_20 = D**2*omega_c**2
+    t3_21 = P*t3_20
+    t3_22 = F**2
+    t3_23 = P*t3_22
+    t3_24 = k_t**2
+    t3_25 = t3_24*t3_9
+    t3_26 = t3_22*t3_6
+    t3_27 = t3_24*t3_4
+    t3_28 = t3_10*t3_20
+    t3_29 = k_t**6*t3_17/k_sum**3
+    t3_30 = t3_17*t3_9
+    t3_31 = k_sum**(-2)
+    t3_32 = k_t**5*t3_31
+    t3_33 = k_t**4
+    t3_34 = 1/k_sum
+    t3_35 = t3_33*t3_34
+    t3_36 = F*t3_34
+    t3_37 = t3_36*t3_5
+    t3_38 = t3_31*t3_33
+    t3_39 = cos_1Omega*t3_1
+    t3_40 = t3_18*t3_34
+    t3_41 = t3_39*t3_40
+    t3_42 = 12*t3_23
+    t3_43 = t3_13*t3_24*t3_36
+    t3_44 = t3_26*t3_38
+    t3_45 = t3_12*t3_40
+    t3_46 = 4*t3_26
+    t3_47 = t3_16*t3_24
+    t3_48 = t3_20*t3_36
+    t3_49 = sin_1Omega*t3_8
+    t3_50 = t3_23*t3_49
+    t3_51 = t3_17*t3_49
+    cubic_re = (cos_1Omega*t3_3 + t3_11*t3_9 + t3_12*t3_14 - t3_12*t3_43 + t3_15*t3_4 + t3_16*t3_19 + t3_16*t3_21
+        + t3_16*t3_28 - t3_16*t3_29 + t3_23*t3_25 + t3_23*t3_38*t3_9 - t3_25*t3_37 + t3_26*t3_27 + t3_30*t3_32
+        - t3_30*t3_35 + t3_4*t3_44 + t3_4*t3_7 - t3_41*t3_42 - t3_45*t3_46 - t3_47*t3_48 - l*mg*t3_0/J_A)
+    cubic_im = (-sin_1Omega*t3_3 - t3_11*t3_49 + t3_14*t3_39 + t3_15*t3_16 + t3_16*t3_44 + t3_16*t3_7 - t3_19*t3_4
+        - t3_21*t3_4 + t3_24*t3_37*t3_49 - t3_24*t3_50 + t3_26*t3_47 + t3_27*t3_48 - t3_28*t3_4 + t3_29*t3_4
+        - t3_32*t3_51 + t3_35*t3_51 - t3_38*t3_50 - t3_39*t3_43 - t3_41*t3_46 + t3_42*t3_45)
+    # projection denominator 2 chi'(i Omega): 11 intermediate terms
+    t4_0 = 2*cos_1Omega
+    t4_1 = tau_c**2
+    t4_2 = P*t4_1
+    t4_3 = 2*sin_1Omega
+    t4_4 = t4_1*t4_3
+    t4_5 = D*omega_c
+    t4_6 = t4_0*t4_1
+    t4_7 = F*k_t
+    t4_8 = 1/k_sum
+    t4_9 = k_t**2
+    t4_10 = 4*omega_c*tau_c
+    denominator_re = 2*D*cos_1Omega*tau_c + 2*F*cos_1Omega*t4_1*t4_8*t4_9 - t4_0*t4_2 - t4_4*t4_5 - t4_6*t4_7
+    denominator_im = (-D*t4_3*tau_c - F*t4_4*t4_8*t4_9 + cos_1Omega**2*t4_10 + sin_1Omega**2*t4_10 + t4_2*t4_3
+        + t4_4*t4_7 - t4_5*t4_6)
     # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
     D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
     denominator_mod2 = denominator_im**2 + denominator_re**2

@@ -426,31 +426,41 @@ def root_sensitivity() -> ca.Function:
     F = p[5]
     P = p[6]
     D = p[7]
-    # output terms: 22 intermediate terms
+    # |E| = e^{-Re lambda tau}: 0 intermediate terms
+    E_mod = ca.exp(-lambda_re*tau)
+    # E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms
+    t1_0 = lambda_im*tau
+    E_re = E_mod*ca.cos(t1_0)
+    E_im = -E_mod*ca.sin(t1_0)
+    # output terms: 26 intermediate terms
     u0 = 3*D
-    u1 = 2*tau
-    u2 = lambda_im*u1
-    u3 = F*k_f*k_t*ca.exp(lambda_re*u1)/(k_f + k_t)
-    u4 = u3*ca.sin(u2)
-    u5 = -lambda_im*u0 - u4
-    u6 = 3*tau
-    u7 = lambda_im*u6
-    u8 = lambda_re*u6
-    u9 = 2*ca.exp(u8)
-    u10 = u9*ca.cos(u7)
-    u11 = u9*ca.sin(u7)
-    u12 = D*u7 - lambda_im*u10 - lambda_re*u11 + tau*u4
-    u13 = 3*P
-    u14 = u3*ca.cos(u2)
-    u15 = D*u8 - D + lambda_im*u11 - lambda_re*u10 + tau*u13 + tau*u14
-    u16 = 1/(u12**2 + u15**2)
-    u17 = lambda_re*u16
-    u18 = lambda_im*u16
-    u19 = -u12*u17 + u15*u18
-    u20 = -lambda_re*u0 - u13 - u14
-    u21 = u12*u18 + u15*u17
-    r_re_dlambda_dtau = -u19*u5 + u20*u21
-    r_im_dlambda_dtau = u19*u20 + u21*u5
+    u1 = lambda_im*u0
+    u2 = 1/(k_f + k_t)
+    u3 = E_im**2
+    u4 = E_re**2
+    u5 = -u3 + u4
+    u6 = 1/(4*u3*u4 + u5**2)
+    u7 = 2*E_im*E_re*F*k_f*k_t*u2*u6 - u1
+    u8 = 2*E_im
+    u9 = F*k_f*k_t*u2*u6
+    u10 = -2*E_re*u3 + E_re*u5
+    u11 = E_im*u5 + u4*u8
+    u12 = 2/(u10**2 + u11**2)
+    u13 = lambda_im*u12
+    u14 = lambda_re*u12
+    u15 = -E_re*tau*u8*u9 + tau*u1 - u10*u13 + u11*u14
+    u16 = 3*P
+    u17 = lambda_re*u0
+    u18 = u5*u9
+    u19 = -D + tau*u16 + tau*u17 + tau*u18 - u10*u14 - u11*u13
+    u20 = 1/(u15**2 + u19**2)
+    u21 = lambda_re*u20
+    u22 = lambda_im*u20
+    u23 = -u15*u21 + u19*u22
+    u24 = -u16 - u17 - u18
+    u25 = u15*u22 + u19*u21
+    r_re_dlambda_dtau = -u23*u7 + u24*u25
+    r_im_dlambda_dtau = u23*u24 + u25*u7
     return ca.Function(
         "root_sensitivity",
         [p, A, tau, lambda_re, lambda_im],
@@ -583,230 +593,114 @@ def hopf_coefficients() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
     # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
-    t0_0 = omega_c*tau_c
-    cos_1Omega = ca.cos(t0_0)
-    sin_1Omega = ca.sin(t0_0)
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
     # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
-    t1_0 = cos_1Omega**3
-    t1_1 = sin_1Omega**2
-    t1_2 = sin_1Omega**3
-    t1_3 = cos_1Omega**2
-    cos_3Omega = -3*cos_1Omega*t1_1 + t1_0
-    sin_3Omega = 3*sin_1Omega*t1_3 - t1_2
-    cos_5Omega = cos_1Omega**5 + 5*cos_1Omega*sin_1Omega**4 - 10*t1_0*t1_1
-    sin_5Omega = 5*cos_1Omega**4*sin_1Omega + sin_1Omega**5 - 10*t1_2*t1_3
-    # coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms
-    t2_0 = k_f**2
-    t2_1 = k_t**2
-    t2_2 = k_f*k_t
-    t2_3 = 2*t2_2
-    t2_4 = 1/(t2_0 + t2_1 + t2_3)
-    t2_5 = cos_3Omega*t2_4
-    t2_6 = tau_c**2
-    t2_7 = P*t2_6
-    t2_8 = 6*t2_2
-    t2_9 = t2_0*t2_5
-    t2_10 = 3*t2_7
-    t2_11 = F*cos_1Omega*t2_4
-    t2_12 = t2_1*t2_6
-    t2_13 = sin_3Omega*t2_4
-    t2_14 = D*omega_c*t2_6*t2_8
-    t2_15 = t2_0*t2_13
-    t2_16 = 3*D*omega_c
-    t2_17 = t2_16*t2_6
-    t2_18 = t2_12*t2_16
-    t2_19 = D*tau_c
-    rdot_re = (2*D*cos_3Omega*k_f*k_t*t2_4*tau_c + D*cos_3Omega*t2_0*t2_4*tau_c + D*cos_3Omega*t2_1*t2_4*tau_c
-        - k_f*t2_11*t2_12 - k_t*t2_0*t2_11*t2_6 - t2_1*t2_10*t2_5 - t2_10*t2_9 - t2_13*t2_14 - t2_13*t2_18 - t2_15*t2_17
-        - t2_5*t2_7*t2_8)
-    rdot_im = (F*k_f*sin_1Omega*t2_1*t2_4*t2_6 + F*k_t*sin_1Omega*t2_0*t2_4*t2_6 + 6*P*k_f*k_t*sin_3Omega*t2_4*t2_6
-        + 3*P*sin_3Omega*t2_0*t2_4*t2_6 + 3*P*sin_3Omega*t2_1*t2_4*t2_6 + 2*omega_c*tau_c - t2_1*t2_13*t2_19
-        - t2_13*t2_19*t2_3 - t2_14*t2_5 - t2_15*t2_19 - t2_17*t2_9 - t2_18*t2_5)
-    # coefficient of mu_1 R (the linear part): 39 intermediate terms
-    t3_0 = 1/(J_A*k_f + J_A*k_t)
-    t3_1 = 2*k_f
-    t3_2 = l*mg*t3_0*tau_c
-    t3_3 = k_f**2
-    t3_4 = k_t**2
-    t3_5 = 1/(k_t*t3_1 + t3_3 + t3_4)
-    t3_6 = k_f**4
-    t3_7 = k_t**4
-    t3_8 = k_t**3
-    t3_9 = 4*k_f
-    t3_10 = t3_8*t3_9
-    t3_11 = k_f**3
-    t3_12 = 4*k_t*t3_11
-    t3_13 = 6*t3_3*t3_4
-    t3_14 = tau_c/(t3_10 + t3_12 + t3_13 + t3_6 + t3_7)
-    t3_15 = P*t3_14
-    t3_16 = cos_3Omega*t3_15
-    t3_17 = t3_14*t3_6
-    t3_18 = D*omega_c
-    t3_19 = sin_3Omega*t3_18
-    t3_20 = t3_14*t3_7
-    t3_21 = F*cos_1Omega
-    t3_22 = k_f*t3_20
-    t3_23 = k_t*t3_17
-    t3_24 = t3_14*t3_19
-    t3_25 = t3_14*t3_21
-    t3_26 = 3*t3_3
-    t3_27 = t3_26*t3_8
-    t3_28 = 3*t3_4
-    t3_29 = t3_11*t3_28
-    t3_30 = t3_5*tau_c
-    t3_31 = P*sin_3Omega*t3_30
-    t3_32 = cos_3Omega*t3_18
-    t3_33 = 2*t3_30*t3_32
-    t3_34 = F*sin_1Omega
-    t3_35 = t3_30*t3_34
-    t3_36 = sin_3Omega*t3_15
-    t3_37 = t3_14*t3_32
-    t3_38 = t3_14*t3_34
-    mu_re = (4*D*k_f*k_t*omega_c*sin_3Omega*t3_5*tau_c + 2*D*omega_c*sin_3Omega*t3_3*t3_5*tau_c
-        + 2*D*omega_c*sin_3Omega*t3_4*t3_5*tau_c + 3*F*cos_1Omega*k_f*t3_4*t3_5*tau_c
-        + 3*F*cos_1Omega*k_t*t3_3*t3_5*tau_c + 6*P*cos_3Omega*k_f*k_t*t3_5*tau_c + 3*P*cos_3Omega*t3_3*t3_5*tau_c
-        + 3*P*cos_3Omega*t3_4*t3_5*tau_c + 2*k_f*k_t*t3_0*tau_c - 2*k_t*t3_2 - t3_1*t3_2 - t3_10*t3_16 - t3_10*t3_24
-        - t3_12*t3_16 - t3_12*t3_24 - t3_13*t3_16 - t3_13*t3_24 - t3_16*t3_6 - t3_16*t3_7 - t3_17*t3_19 - t3_19*t3_20
-        - t3_21*t3_22 - t3_21*t3_23 - t3_25*t3_27 - t3_25*t3_29)
-    mu_im = (-6*k_f*k_t*t3_31 - k_f*t3_28*t3_35 - k_t*t3_26*t3_35 + k_t*t3_30*t3_32*t3_9 + t3_10*t3_36 - t3_10*t3_37
-        + t3_12*t3_36 - t3_12*t3_37 + t3_13*t3_36 - t3_13*t3_37 - t3_17*t3_32 - t3_20*t3_32 + t3_22*t3_34 + t3_23*t3_34
-        - t3_26*t3_31 + t3_27*t3_38 - t3_28*t3_31 + t3_29*t3_38 + t3_3*t3_33 + t3_33*t3_4 + t3_36*t3_6 + t3_36*t3_7)
-    # coefficient of R^2 conj(R) (the cubic form): 117 intermediate terms
-    t4_0 = tau_c**2
-    t4_1 = 2*J_A
-    t4_2 = 1/(k_f*t4_1 + k_t*t4_1)
-    t4_3 = k_f**4
-    t4_4 = J_A**2
-    t4_5 = alpha**2
-    t4_6 = k_t**4
-    t4_7 = 4*t4_5
-    t4_8 = k_t**3
-    t4_9 = k_f*t4_8
-    t4_10 = k_f**3
-    t4_11 = k_t*t4_10
-    t4_12 = k_t**2
-    t4_13 = k_f**2
-    t4_14 = 6*t4_13
-    t4_15 = t4_12*t4_14
-    t4_16 = 1/(t4_11*t4_7 + t4_15*t4_5 + t4_3*t4_5 + t4_5*t4_6 + t4_7*t4_9)
-    t4_17 = t4_16*t4_4
-    t4_18 = t4_0*t4_17
-    t4_19 = P**3*t4_18
-    t4_20 = cos_3Omega*t4_19
-    t4_21 = 4*t4_20
-    t4_22 = t4_18*t4_3
-    t4_23 = sin_3Omega*t4_22
-    t4_24 = P**2
-    t4_25 = D*omega_c
-    t4_26 = t4_24*t4_25
-    t4_27 = t4_18*t4_6
-    t4_28 = sin_3Omega*t4_27
-    t4_29 = F*t4_24
-    t4_30 = t4_17*t4_29
-    t4_31 = cos_5Omega*t4_30
-    t4_32 = k_f*t4_0*t4_6
-    t4_33 = k_t*t4_0*t4_3
-    t4_34 = D**3*omega_c**3
-    t4_35 = t4_27*t4_34
-    t4_36 = F**3
-    t4_37 = cos_1Omega*t4_36
-    t4_38 = t4_10*t4_27
-    t4_39 = t4_22*t4_8
-    t4_40 = 2*t4_30
-    t4_41 = cos_1Omega*t4_40
-    t4_42 = F*P*t4_25
-    t4_43 = sin_5Omega*t4_42
-    t4_44 = 2*t4_17
-    t4_45 = t4_43*t4_44
-    t4_46 = D**2
-    t4_47 = omega_c**2
-    t4_48 = t4_46*t4_47
-    t4_49 = cos_3Omega*t4_22
-    t4_50 = P*t4_49
-    t4_51 = P*t4_27
-    t4_52 = cos_3Omega*t4_48
-    t4_53 = F**2
-    t4_54 = cos_1Omega*t4_53
-    t4_55 = t4_13*t4_51
-    t4_56 = P*t4_54
-    t4_57 = t4_12*t4_22
-    t4_58 = t4_18*t4_9
-    t4_59 = sin_3Omega*t4_26
-    t4_60 = 4*t4_59
-    t4_61 = t4_11*t4_18
-    t4_62 = t4_18*t4_34
-    t4_63 = sin_3Omega*t4_62
-    t4_64 = 4*t4_63
-    t4_65 = cos_1Omega*t4_29
-    t4_66 = t4_18*t4_8
-    t4_67 = t4_14*t4_66
-    t4_68 = t4_10*t4_12*t4_18
-    t4_69 = 6*t4_68
-    t4_70 = 3*t4_29
-    t4_71 = cos_5Omega*t4_70
-    t4_72 = t4_13*t4_66
-    t4_73 = t4_10*t4_66
-    t4_74 = 2*t4_73
-    t4_75 = cos_3Omega*t4_53
-    t4_76 = 2*t4_75
-    t4_77 = 4*P
-    t4_78 = t4_73*t4_77
-    t4_79 = 2*t4_53
-    t4_80 = t4_12*t4_79
-    t4_81 = sin_1Omega*t4_53
-    t4_82 = t4_25*t4_81
-    t4_83 = t4_13*t4_27
-    t4_84 = t4_57*t4_81
-    t4_85 = t4_13*t4_28*t4_79
-    t4_86 = sin_3Omega*t4_53
-    t4_87 = 4*t4_25*t4_73
-    t4_88 = t4_23*t4_80
-    t4_89 = t4_15*t4_18
-    t4_90 = F*t4_48
-    t4_91 = t4_17*t4_90
-    t4_92 = 2*t4_91
-    t4_93 = cos_1Omega*t4_92
-    t4_94 = t4_52*t4_77
-    t4_95 = cos_1Omega*t4_90
-    t4_96 = sin_3Omega*t4_19
-    t4_97 = 4*t4_96
-    t4_98 = sin_5Omega*t4_30
-    t4_99 = sin_1Omega*t4_36
-    t4_100 = cos_3Omega*t4_26
-    t4_101 = sin_1Omega*t4_40
-    t4_102 = cos_5Omega*t4_42
-    t4_103 = t4_102*t4_44
-    t4_104 = P*t4_48
-    t4_105 = 4*t4_100
-    t4_106 = cos_3Omega*t4_62
-    t4_107 = 4*t4_106
-    t4_108 = sin_1Omega*t4_29
-    t4_109 = sin_5Omega*t4_70
-    t4_110 = t4_25*t4_54
-    t4_111 = sin_1Omega*t4_92
-    t4_112 = sin_5Omega*t4_91
-    t4_113 = sin_3Omega*t4_104
-    t4_114 = 4*t4_113
-    t4_115 = sin_1Omega*t4_90
-    t4_116 = 3*sin_5Omega*t4_90
-    cubic_re = (F*cos_5Omega*k_f*t4_0*t4_16*t4_4*t4_46*t4_47*t4_6 + F*cos_5Omega*k_t*t4_0*t4_16*t4_3*t4_4*t4_46*t4_47
-        + 3*F*cos_5Omega*t4_0*t4_10*t4_12*t4_16*t4_4*t4_46*t4_47 + 3*F*cos_5Omega*t4_0*t4_13*t4_16*t4_4*t4_46*t4_47*t4_8
-        - P*t4_52*t4_89 + k_f*l*mg*t4_0*t4_2 + k_t*l*mg*t4_0*t4_2 - sin_3Omega*t4_35 - t4_11*t4_21 - t4_11*t4_64
-        - t4_15*t4_20 - t4_15*t4_63 - t4_20*t4_3 - t4_20*t4_6 - t4_21*t4_9 - t4_23*t4_26 - t4_23*t4_34 - t4_25*t4_84
-        - t4_25*t4_85 - t4_25*t4_88 - t4_26*t4_28 - t4_31*t4_32 - t4_31*t4_33 - t4_32*t4_41 - t4_32*t4_45 - t4_32*t4_93
-        - t4_33*t4_41 - t4_33*t4_45 - t4_33*t4_93 - t4_37*t4_38 - t4_37*t4_39 - t4_43*t4_67 - t4_43*t4_69 - t4_48*t4_50
-        - t4_50*t4_80 - t4_51*t4_52 - t4_54*t4_55 - t4_55*t4_76 - t4_56*t4_57 - t4_56*t4_74 - t4_58*t4_60 - t4_58*t4_94
-        - t4_59*t4_89 - t4_60*t4_61 - t4_61*t4_94 - t4_64*t4_9 - t4_65*t4_67 - t4_65*t4_69 - t4_67*t4_95 - t4_68*t4_71
-        - t4_69*t4_95 - t4_71*t4_72 - t4_74*t4_82 - t4_75*t4_78 - t4_82*t4_83 - t4_86*t4_87)
-    cubic_im = (-P*t4_74*t4_81 - P*t4_84 + P*t4_85 + P*t4_88 - cos_3Omega*t4_35 - t4_100*t4_27 - t4_100*t4_89
-        + t4_101*t4_32 + t4_101*t4_33 - t4_102*t4_67 - t4_102*t4_69 - t4_103*t4_32 - t4_103*t4_33 + t4_104*t4_23
-        + t4_104*t4_28 - t4_105*t4_58 - t4_105*t4_61 - t4_106*t4_15 - t4_107*t4_11 - t4_107*t4_9 + t4_108*t4_67
-        + t4_108*t4_69 + t4_109*t4_68 + t4_109*t4_72 + t4_11*t4_97 + t4_110*t4_57 + t4_110*t4_74 + t4_110*t4_83
-        + t4_111*t4_32 + t4_111*t4_33 - t4_112*t4_32 - t4_112*t4_33 + t4_113*t4_89 + t4_114*t4_58 + t4_114*t4_61
-        + t4_115*t4_67 + t4_115*t4_69 - t4_116*t4_68 - t4_116*t4_72 + t4_15*t4_96 - t4_25*t4_49*t4_80
-        - t4_25*t4_76*t4_83 - t4_26*t4_49 + t4_3*t4_96 + t4_32*t4_98 + t4_33*t4_98 - t4_34*t4_49 + t4_38*t4_99
-        + t4_39*t4_99 - t4_55*t4_81 + t4_6*t4_96 - t4_75*t4_87 + t4_78*t4_86 + t4_9*t4_97)
+    t2_0 = cos_1Omega**3
+    t2_1 = sin_1Omega**2
+    t2_2 = sin_1Omega**3
+    t2_3 = cos_1Omega**2
+    cos_3Omega = -3*cos_1Omega*t2_1 + t2_0
+    sin_3Omega = 3*sin_1Omega*t2_3 - t2_2
+    cos_5Omega = cos_1Omega**5 + 5*cos_1Omega*sin_1Omega**4 - 10*t2_0*t2_1
+    sin_5Omega = 5*cos_1Omega**4*sin_1Omega + sin_1Omega**5 - 10*t2_2*t2_3
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 3*t3_0
+    t3_2 = F*t3_0
+    t3_3 = D*omega_c*t3_1
+    t3_4 = 1/k_sum
+    t3_5 = k_t**2
+    rdot_re = (D*cos_3Omega*tau_c + F*cos_1Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1 - cos_1Omega*k_t*t3_2
+        - sin_3Omega*t3_3)
+    rdot_im = (-D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_3 + 2*omega_c*tau_c
+        - sin_1Omega*t3_2*t3_4*t3_5)
+    # coefficient of mu_1 R (the linear part): 8 intermediate terms
+    t4_0 = 2*tau_c
+    t4_1 = P*t4_0
+    t4_2 = D*omega_c*tau_c
+    t4_3 = F*t4_0
+    t4_4 = k_t*t4_3
+    t4_5 = t4_0/J_A
+    t4_6 = k_t**2/k_sum
+    t4_7 = t4_3*t4_6
+    mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2 - t4_5*t4_6
+    mu_im = cos_3Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_3Omega*t4_1
+    # coefficient of R^2 conj(R) (the cubic form): 49 intermediate terms
+    t5_0 = tau_c**2
+    t5_1 = P**3
+    t5_2 = J_A**2
+    t5_3 = alpha**(-2)
+    t5_4 = t5_0*t5_2*t5_3
+    t5_5 = sin_3Omega*t5_4
+    t5_6 = P**2
+    t5_7 = D*omega_c
+    t5_8 = t5_6*t5_7
+    t5_9 = F*k_t
+    t5_10 = t5_6*t5_9
+    t5_11 = cos_5Omega*t5_4
+    t5_12 = D**3*omega_c**3
+    t5_13 = cos_1Omega*t5_4
+    t5_14 = F**3
+    t5_15 = k_t**3
+    t5_16 = sin_5Omega*t5_4
+    t5_17 = 2*P*t5_7*t5_9
+    t5_18 = D**2
+    t5_19 = omega_c**2
+    t5_20 = t5_18*t5_19
+    t5_21 = cos_3Omega*t5_4
+    t5_22 = P*t5_21
+    t5_23 = F**2
+    t5_24 = k_t**2
+    t5_25 = t5_23*t5_24
+    t5_26 = P*t5_25
+    t5_27 = sin_1Omega*t5_4
+    t5_28 = t5_25*t5_7
+    t5_29 = 2*t5_28
+    t5_30 = t5_20*t5_9
+    t5_31 = 2*t5_13
+    t5_32 = k_sum**(-3)
+    t5_33 = k_t**6
+    t5_34 = k_t**5
+    t5_35 = k_sum**(-2)
+    t5_36 = 1/k_sum
+    t5_37 = k_t**4
+    t5_38 = t5_35*t5_37
+    t5_39 = P*t5_23
+    t5_40 = 2*t5_38
+    t5_41 = t5_27*t5_38
+    t5_42 = t5_23*t5_7
+    t5_43 = F*t5_24*t5_36
+    t5_44 = t5_20*t5_43
+    t5_45 = t5_14*t5_27
+    t5_46 = t5_43*t5_6
+    t5_47 = 2*t5_27
+    t5_48 = t5_15*t5_36
+    cubic_re = (2*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36
+        + 2*D*omega_c*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
+        + 4*D*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
+        + 2*F*cos_1Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2*F*cos_1Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
+        + F*cos_5Omega*k_t*t5_0*t5_18*t5_19*t5_2*t5_3 + F*cos_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
+        + 2*P*cos_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 4*P*cos_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
+        + cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_32*t5_33 + 3*cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_36*t5_37
+        - cos_3Omega*t5_1*t5_4 - t5_10*t5_11 - 2*t5_10*t5_13 - t5_11*t5_44 - t5_12*t5_5 - t5_13*t5_14*t5_15
+        - 3*t5_13*t5_14*t5_34*t5_35 - t5_13*t5_26 - t5_13*t5_38*t5_39 - t5_16*t5_17 - t5_20*t5_22 - 2*t5_21*t5_26
+        - t5_22*t5_23*t5_40 - t5_27*t5_28 - t5_29*t5_5 - t5_30*t5_31 - t5_40*t5_42*t5_5 - t5_41*t5_42 - t5_5*t5_8
+        + (1/2)*l*mg*t5_0/J_A)
+    cubic_im = (2*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_24*t5_3*t5_36 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_24*t5_3
+        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37
+        + 4*D*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 2*F*k_t*sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3
+        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_6 + F*k_t*sin_5Omega*t5_0*t5_2*t5_3*t5_6
+        + F*sin_5Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2*P*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
+        + P*sin_3Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 2*P*sin_3Omega*t5_0*t5_2*t5_23*t5_24*t5_3
+        + 2*P*sin_3Omega*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37 - 4*P*t5_23*t5_48*t5_5 + sin_1Omega*t5_0*t5_14*t5_15*t5_2*t5_3
+        + 3*sin_1Omega*t5_0*t5_14*t5_2*t5_3*t5_34*t5_35 + sin_3Omega*t5_0*t5_1*t5_2*t5_3 - t5_11*t5_17 - t5_12*t5_21
+        - t5_16*t5_30 - t5_16*t5_46 - t5_21*t5_29 - t5_21*t5_40*t5_42 - t5_21*t5_8 - t5_26*t5_27 - t5_31*t5_42*t5_48
+        - t5_32*t5_33*t5_45 - 3*t5_36*t5_37*t5_45 - t5_39*t5_41 - t5_44*t5_47 - t5_46*t5_47)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -846,343 +740,191 @@ def hopf_coefficients_direct() -> ca.Function:
     P = p[6]
     D = p[7]
     alpha = p[8]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
     # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
-    t0_0 = omega_c*tau_c
-    cos_1Omega = ca.cos(t0_0)
-    sin_1Omega = ca.sin(t0_0)
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
     # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
-    t1_0 = cos_1Omega**2
-    t1_1 = sin_1Omega**2
-    cos_2Omega = t1_0 - t1_1
+    t2_0 = cos_1Omega**2
+    t2_1 = sin_1Omega**2
+    cos_2Omega = t2_0 - t2_1
     sin_2Omega = 2*cos_1Omega*sin_1Omega
-    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t1_1
-    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t1_0
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 14 intermediate terms
-    t2_0 = 3*tau_c
-    t2_1 = P*t2_0
-    t2_2 = D*sin_3Omega
-    t2_3 = omega_c*t2_0
-    t2_4 = F*k_f*k_t/(k_f + k_t)
-    t2_5 = t2_4*tau_c
-    t2_6 = P*omega_c
-    t2_7 = 3*sin_2Omega
-    t2_8 = cos_1Omega*t2_7
-    t2_9 = 3*cos_2Omega
-    t2_10 = sin_1Omega*t2_9
-    t2_11 = omega_c**2
-    t2_12 = D*t2_11
-    t2_13 = omega_c*t2_4
-    D_lambda_re = D*cos_3Omega - cos_1Omega*t2_5 - cos_3Omega*t2_1 - t2_2*t2_3
-    D_lambda_im = -D*cos_3Omega*t2_3 + 2*omega_c + sin_1Omega*t2_5 + sin_3Omega*t2_1 - t2_2
-    D_tau_re = 3*D*cos_1Omega*cos_2Omega*t2_11 - sin_1Omega*t2_12*t2_7 - sin_1Omega*t2_13 - t2_10*t2_6 - t2_6*t2_8
-    D_tau_im = 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t2_13 - cos_1Omega*t2_6*t2_9 - t2_10*t2_12 - t2_12*t2_8
-    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 210 intermediate terms
-    t3_0 = tau_c**2
-    t3_1 = k_f*t3_0
-    t3_2 = J_A*k_f
-    t3_3 = J_A*k_t
-    t3_4 = l*mg/(t3_2 + t3_3)
-    t3_5 = k_t*t3_0
-    t3_6 = k_t**4
-    t3_7 = 2*t3_0
-    t3_8 = cos_1Omega*t3_7
-    t3_9 = t3_6*t3_8
-    t3_10 = F**3
-    t3_11 = k_f**3
-    t3_12 = J_A**3
-    t3_13 = k_f**4
-    t3_14 = alpha**2
-    t3_15 = J_A*t3_14
-    t3_16 = k_t**3
-    t3_17 = 4*t3_14
-    t3_18 = k_f**2
-    t3_19 = k_t**2
-    t3_20 = t3_18*t3_19
-    t3_21 = 1/(t3_11*t3_17*t3_3 + t3_13*t3_15 + 6*t3_15*t3_20 + t3_15*t3_6 + t3_16*t3_17*t3_2)
-    t3_22 = t3_12*t3_21
-    t3_23 = t3_11*t3_22
-    t3_24 = t3_10*t3_23
-    t3_25 = t3_13*t3_8
-    t3_26 = t3_16*t3_22
-    t3_27 = t3_10*t3_26
-    t3_28 = cos_2Omega**3
-    t3_29 = P**3*t3_22
-    t3_30 = t3_28*t3_29
-    t3_31 = sin_1Omega*t3_13
-    t3_32 = sin_2Omega**3
-    t3_33 = t3_29*t3_32
-    t3_34 = t3_33*t3_7
-    t3_35 = t3_34*t3_6
-    t3_36 = sin_2Omega**2
-    t3_37 = cos_2Omega*t3_36
-    t3_38 = t3_29*t3_37
-    t3_39 = cos_1Omega*t3_30
-    t3_40 = t3_1*t3_16
-    t3_41 = 8*t3_40
-    t3_42 = t3_11*t3_5
-    t3_43 = 8*t3_42
-    t3_44 = t3_31*t3_7
-    t3_45 = t3_29*t3_44
-    t3_46 = cos_2Omega**2
-    t3_47 = sin_2Omega*t3_46
-    t3_48 = sin_1Omega*t3_6
-    t3_49 = t3_48*t3_7
-    t3_50 = t3_29*t3_47
-    t3_51 = sin_1Omega*t3_33
-    t3_52 = 8*t3_51
-    t3_53 = t3_1*t3_48
-    t3_54 = P**2
-    t3_55 = F*t3_54
-    t3_56 = cos_2Omega*t3_55
-    t3_57 = sin_2Omega*t3_22
-    t3_58 = 4*t3_57
-    t3_59 = t3_56*t3_58
-    t3_60 = t3_31*t3_5
-    t3_61 = cos_1Omega*t3_1
-    t3_62 = t3_6*t3_61
-    t3_63 = D*omega_c
-    t3_64 = cos_2Omega*t3_63
-    t3_65 = F*P
-    t3_66 = t3_64*t3_65
-    t3_67 = t3_57*t3_66
-    t3_68 = 8*t3_67
-    t3_69 = cos_1Omega*t3_13
-    t3_70 = t3_5*t3_69
-    t3_71 = t3_22*t3_32
-    t3_72 = t3_25*t3_71
-    t3_73 = t3_54*t3_63
-    t3_74 = t3_71*t3_73
-    t3_75 = t3_22*t3_44
-    t3_76 = t3_28*t3_73
-    t3_77 = t3_22*t3_49
-    t3_78 = t3_46*t3_62
-    t3_79 = t3_22*t3_55
-    t3_80 = 6*t3_79
-    t3_81 = t3_46*t3_80
-    t3_82 = 2*t3_36*t3_79
-    t3_83 = cos_1Omega*cos_2Omega
-    t3_84 = 6*t3_0
-    t3_85 = t3_6*t3_84
-    t3_86 = F**2
-    t3_87 = P*t3_86
-    t3_88 = t3_22*t3_87
-    t3_89 = t3_18*t3_88
-    t3_90 = t3_16*t3_86
-    t3_91 = 12*t3_0
-    t3_92 = t3_23*t3_91
-    t3_93 = P*t3_92
-    t3_94 = t3_19*t3_69
-    t3_95 = cos_2Omega*t3_84
-    t3_96 = t3_88*t3_95
-    t3_97 = P*t3_49
-    t3_98 = t3_57*t3_86
-    t3_99 = t3_18*t3_98
-    t3_100 = sin_1Omega*sin_2Omega
-    t3_101 = t3_100*t3_90
-    t3_102 = t3_0*t3_23
-    t3_103 = 4*P
-    t3_104 = t3_102*t3_103
-    t3_105 = sin_2Omega*t3_19
-    t3_106 = cos_1Omega*t3_38
-    t3_107 = sin_1Omega*t3_50
-    t3_108 = t3_103*t3_22
-    t3_109 = F*t3_63
-    t3_110 = t3_109*t3_46
-    t3_111 = t3_108*t3_110
-    t3_112 = t3_109*t3_36
-    t3_113 = t3_108*t3_112
-    t3_114 = D**3
-    t3_115 = omega_c**3
-    t3_116 = t3_114*t3_115
-    t3_117 = t3_116*t3_71
-    t3_118 = t3_116*t3_28
-    t3_119 = t3_118*t3_22
-    t3_120 = t3_20*t3_91
-    t3_121 = t3_63*t3_99
-    t3_122 = sin_2Omega*t3_90
-    t3_123 = cos_1Omega*t3_23
-    t3_124 = t3_63*t3_91
-    t3_125 = t3_123*t3_124
-    t3_126 = t3_63*t3_84*t3_98
-    t3_127 = t3_64*t3_86
-    t3_128 = cos_2Omega*t3_90
-    t3_129 = sin_1Omega*t3_63
-    t3_130 = t3_22*t3_25
-    t3_131 = t3_47*t3_73
-    t3_132 = t3_22*t3_9
-    t3_133 = 8*t3_26
-    t3_134 = t3_133*t3_61
-    t3_135 = t3_32*t3_73
-    t3_136 = 8*t3_5
-    t3_137 = t3_123*t3_136
-    t3_138 = t3_37*t3_73
-    t3_139 = t3_1*t3_133
-    t3_140 = sin_1Omega*t3_139
-    t3_141 = t3_136*t3_23
-    t3_142 = sin_1Omega*t3_141
-    t3_143 = t3_18*t3_26
-    t3_144 = t3_143*t3_91
-    t3_145 = t3_100*t3_56
-    t3_146 = t3_19*t3_92
-    t3_147 = 24*t3_0*t3_143
-    t3_148 = t3_63*t3_65*t3_83
-    t3_149 = D**2
-    t3_150 = omega_c**2
-    t3_151 = t3_149*t3_150
-    t3_152 = P*t3_151
-    t3_153 = t3_152*t3_28
-    t3_154 = t3_44*t3_71
-    t3_155 = t3_151*t3_97
-    t3_156 = t3_116*t3_47
-    t3_157 = t3_116*t3_32
-    t3_158 = t3_136*t3_157
-    t3_159 = t3_116*t3_37
-    t3_160 = sin_1Omega*t3_118
-    t3_161 = cos_1Omega*t3_55
-    t3_162 = t3_143*t3_161
-    t3_163 = 18*t3_46
-    t3_164 = t3_0*t3_163
-    t3_165 = t3_102*t3_19
-    t3_166 = t3_161*t3_165
-    t3_167 = t3_143*t3_36
-    t3_168 = t3_167*t3_84
-    t3_169 = 6*t3_36
-    t3_170 = t3_129*t3_65
-    t3_171 = sin_1Omega*t3_93
-    t3_172 = t3_171*t3_19
-    t3_173 = F*t3_151
-    t3_174 = cos_2Omega*t3_173
-    t3_175 = t3_174*t3_58
-    t3_176 = cos_1Omega*t3_120
-    t3_177 = sin_1Omega*t3_120
-    t3_178 = t3_177*t3_22
-    t3_179 = t3_173*t3_22
-    t3_180 = 2*t3_179
-    t3_181 = t3_180*t3_46
-    t3_182 = t3_169*t3_179
-    t3_183 = t3_152*t3_37
-    t3_184 = t3_47*t3_75
-    t3_185 = t3_155*t3_22
-    t3_186 = t3_152*t3_32
-    t3_187 = t3_176*t3_22
-    t3_188 = t3_100*t3_174
-    t3_189 = t3_152*t3_47
-    t3_190 = cos_1Omega*t3_173
-    t3_191 = t3_190*t3_46
-    t3_192 = t3_143*t3_84
-    t3_193 = 6*t3_165
-    t3_194 = 18*t3_190
-    t3_195 = t3_0*t3_167
-    t3_196 = t3_165*t3_36
-    t3_197 = t3_152*t3_71
-    t3_198 = cos_1Omega*t3_33
-    t3_199 = sin_1Omega*t3_30
-    t3_200 = P*t3_19
-    t3_201 = t3_19*t3_31
-    t3_202 = cos_1Omega*t3_50
-    t3_203 = sin_1Omega*t3_38
-    t3_204 = t3_100*t3_66
-    t3_205 = sin_1Omega*t3_55
-    t3_206 = t3_165*t3_205
-    t3_207 = sin_1Omega*t3_173
-    t3_208 = t3_207*t3_46
-    t3_209 = 18*t3_207
-    cubic_re = (cos_1Omega*t3_121*t3_85 - sin_1Omega*t3_35 + sin_2Omega*t3_147*t3_148 - t3_1*t3_4 - t3_101*t3_104
-        + 24*t3_102*t3_105*t3_148 + 4*t3_102*t3_128*t3_129 - t3_105*t3_75*t3_87 + t3_106*t3_120 + t3_106*t3_41
-        + t3_106*t3_43 - t3_107*t3_120 - t3_107*t3_41 - t3_107*t3_43 + t3_110*t3_172 + t3_111*t3_53 + t3_111*t3_60
-        - t3_112*t3_172 - t3_113*t3_53 - t3_113*t3_60 + t3_116*t3_72 + t3_117*t3_176 + t3_117*t3_9 + t3_118*t3_75
-        + t3_119*t3_177 + t3_119*t3_49 + t3_120*t3_39 - t3_120*t3_51 + t3_122*t3_125 + t3_123*t3_158 + t3_126*t3_94
-        + t3_127*t3_18*t3_77 + t3_127*t3_19*t3_75 + t3_130*t3_131 + t3_130*t3_153 + t3_130*t3_156 + t3_130*t3_183
-        + t3_131*t3_132 + t3_131*t3_134 + t3_131*t3_137 + t3_131*t3_187 + t3_132*t3_153 + t3_132*t3_156 + t3_132*t3_183
-        + t3_134*t3_135 + t3_134*t3_153 + t3_134*t3_156 + t3_134*t3_157 + t3_134*t3_183 + t3_135*t3_137 + t3_137*t3_153
-        + t3_137*t3_156 + t3_137*t3_183 + t3_138*t3_140 + t3_138*t3_142 + t3_138*t3_178 + t3_138*t3_75 + t3_138*t3_77
-        + t3_139*t3_160 + t3_140*t3_159 - t3_140*t3_186 - t3_140*t3_189 + t3_140*t3_76 + t3_141*t3_160 + t3_142*t3_159
-        - t3_142*t3_186 - t3_142*t3_189 + t3_142*t3_76 - t3_144*t3_145 + t3_144*t3_170*t3_46 + t3_144*t3_188
-        - t3_145*t3_146 + t3_146*t3_188 - t3_152*t3_154 - t3_152*t3_184 + t3_153*t3_187 - t3_155*t3_71 + t3_156*t3_187
-        + t3_159*t3_178 + t3_159*t3_75 + t3_159*t3_77 + t3_161*t3_168 + t3_162*t3_164 + t3_163*t3_166 + t3_166*t3_169
-        - t3_167*t3_170*t3_91 + t3_175*t3_53 + t3_175*t3_60 + t3_176*t3_74 - t3_177*t3_197 - t3_178*t3_189
-        + t3_178*t3_76 + t3_180*t3_78 + t3_181*t3_70 + t3_182*t3_62 + t3_182*t3_70 + t3_183*t3_187 - t3_185*t3_47
-        + t3_191*t3_192 + t3_191*t3_193 + t3_194*t3_195 + t3_194*t3_196 + t3_24*t3_9 + t3_25*t3_27 + t3_25*t3_30
-        + t3_25*t3_38 + t3_30*t3_9 - t3_31*t3_34 + t3_38*t3_9 + t3_39*t3_41 + t3_39*t3_43 - t3_4*t3_5 - t3_40*t3_52
-        - t3_42*t3_52 - t3_45*t3_47 - t3_49*t3_50 - t3_53*t3_59 - t3_59*t3_60 + t3_62*t3_68 + t3_62*t3_82 + t3_68*t3_70
-        + t3_70*t3_81 + t3_70*t3_82 + t3_72*t3_73 + t3_74*t3_9 + t3_75*t3_76 + t3_76*t3_77 + t3_78*t3_80
-        + t3_83*t3_85*t3_89 + t3_83*t3_90*t3_93 + t3_94*t3_96 - t3_97*t3_99)
-    cubic_im = (4*D*F*P*cos_1Omega*k_f*omega_c*t3_0*t3_12*t3_21*t3_46*t3_6
-        + 4*D*F*P*cos_1Omega*k_t*omega_c*t3_0*t3_12*t3_13*t3_21*t3_46
-        + 12*D*F*P*cos_1Omega*omega_c*t3_0*t3_11*t3_12*t3_19*t3_21*t3_46
-        + 12*D*F*P*cos_1Omega*omega_c*t3_0*t3_12*t3_16*t3_18*t3_21*t3_46
-        + 8*D*cos_1Omega*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_36*t3_54
-        + 8*D*cos_1Omega*cos_2Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_36*t3_54
-        + 4*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_11*t3_12*t3_16*t3_21*t3_86
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_19*t3_21*t3_86
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_36*t3_54
-        + 12*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_36*t3_54
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_21*t3_6*t3_86
-        + 2*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_21*t3_36*t3_54*t3_6
-        + 8*D*cos_1Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_28*t3_54
-        + 8*D*cos_1Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_28*t3_54
-        + 2*D*cos_1Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_28*t3_54
-        + 12*D*cos_1Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_28*t3_54
-        + 2*D*cos_1Omega*omega_c*t3_0*t3_12*t3_21*t3_28*t3_54*t3_6
-        + 4*F*cos_1Omega*cos_2Omega*k_f*sin_2Omega*t3_0*t3_12*t3_149*t3_150*t3_21*t3_6
-        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_2Omega*t3_0*t3_12*t3_13*t3_149*t3_150*t3_21
-        + 12*F*cos_1Omega*cos_2Omega*sin_2Omega*t3_0*t3_11*t3_12*t3_149*t3_150*t3_19*t3_21
-        + 12*F*cos_1Omega*cos_2Omega*sin_2Omega*t3_0*t3_12*t3_149*t3_150*t3_16*t3_18*t3_21 - F*t3_125*t3_200*t3_36
-        - P*t3_9*t3_99 + 8*cos_1Omega*cos_2Omega*k_f*t3_0*t3_114*t3_115*t3_12*t3_16*t3_21*t3_36
-        + 8*cos_1Omega*cos_2Omega*k_t*t3_0*t3_11*t3_114*t3_115*t3_12*t3_21*t3_36
-        + 2*cos_1Omega*cos_2Omega*t3_0*t3_114*t3_115*t3_12*t3_13*t3_21*t3_36
-        + 12*cos_1Omega*cos_2Omega*t3_0*t3_114*t3_115*t3_12*t3_18*t3_19*t3_21*t3_36
-        + 2*cos_1Omega*cos_2Omega*t3_0*t3_114*t3_115*t3_12*t3_21*t3_36*t3_6
-        + 8*cos_1Omega*k_f*t3_0*t3_114*t3_115*t3_12*t3_16*t3_21*t3_28
-        + 8*cos_1Omega*k_t*t3_0*t3_11*t3_114*t3_115*t3_12*t3_21*t3_28
-        + 2*cos_1Omega*t3_0*t3_114*t3_115*t3_12*t3_13*t3_21*t3_28
-        + 12*cos_1Omega*t3_0*t3_114*t3_115*t3_12*t3_18*t3_19*t3_21*t3_28
-        + 2*cos_1Omega*t3_0*t3_114*t3_115*t3_12*t3_21*t3_28*t3_6 - cos_1Omega*t3_104*t3_122
-        - cos_1Omega*t3_124*t3_167*t3_65 - cos_1Omega*t3_35 - cos_2Omega*sin_2Omega*t3_162*t3_91
-        - cos_2Omega*t3_105*t3_161*t3_92 - sin_1Omega*t3_158*t3_23 - t3_101*t3_63*t3_92 - t3_113*t3_62 - t3_113*t3_70
-        - t3_117*t3_177 - t3_117*t3_44 - t3_117*t3_49 - t3_120*t3_198 - t3_120*t3_199 - t3_121*t3_48*t3_84
-        - t3_126*t3_201 - t3_128*t3_171 - t3_130*t3_189 - t3_131*t3_140 - t3_131*t3_142 - t3_131*t3_178 - t3_131*t3_77
-        - t3_132*t3_189 - t3_134*t3_186 - t3_134*t3_189 - t3_135*t3_140 - t3_135*t3_142 - t3_136*t3_31*t3_67
-        - t3_137*t3_186 - t3_137*t3_189 - t3_140*t3_153 - t3_140*t3_156 - t3_140*t3_157 - t3_140*t3_183 - t3_142*t3_153
-        - t3_142*t3_156 - t3_142*t3_183 - t3_143*t3_164*t3_205 - t3_147*t3_204 - t3_152*t3_72 - t3_153*t3_178
-        - t3_153*t3_75 - t3_154*t3_73 - t3_156*t3_178 - t3_156*t3_75 - t3_156*t3_77 - t3_163*t3_206 - 24*t3_165*t3_204
-        - t3_168*t3_205 - t3_169*t3_206 - t3_176*t3_197 - t3_176*t3_50 - t3_177*t3_38 - t3_177*t3_74 - t3_178*t3_183
-        - t3_181*t3_53 - t3_181*t3_60 - t3_182*t3_53 - t3_182*t3_60 - t3_183*t3_75 - t3_184*t3_73 - t3_185*t3_28
-        - t3_185*t3_37 - t3_187*t3_189 - t3_192*t3_208 - t3_193*t3_208 - t3_195*t3_209 - t3_196*t3_209 - t3_197*t3_9
-        - t3_198*t3_41 - t3_198*t3_43 - t3_199*t3_41 - t3_199*t3_43 - t3_200*t3_25*t3_98 - t3_201*t3_96 - t3_202*t3_41
-        - t3_202*t3_43 - t3_203*t3_41 - t3_203*t3_43 - t3_24*t3_49 - t3_25*t3_50 - t3_27*t3_44 - t3_30*t3_44
-        - t3_30*t3_49 - t3_34*t3_69 - t3_37*t3_45 - t3_38*t3_49 - t3_48*t3_89*t3_95 - t3_49*t3_74 - t3_50*t3_9
-        - t3_53*t3_68 - t3_53*t3_81 - t3_53*t3_82 - t3_59*t3_62 - t3_59*t3_70 - t3_60*t3_81 - t3_60*t3_82)
-    # projection denominator 2 chi'(i Omega): 25 intermediate terms
-    t4_0 = J_A*k_f
-    t4_1 = J_A*k_t
-    t4_2 = 1/(t4_0 + t4_1)
-    t4_3 = cos_3Omega*t4_2
-    t4_4 = t4_0*t4_3
-    t4_5 = tau_c**2
-    t4_6 = 6*t4_5
-    t4_7 = P*t4_6
-    t4_8 = t4_1*t4_3
-    t4_9 = t4_0*t4_2
-    t4_10 = omega_c*t4_9
-    t4_11 = D*t4_6
-    t4_12 = sin_3Omega*t4_11
-    t4_13 = t4_1*t4_2
-    t4_14 = omega_c*t4_13
-    t4_15 = 2*F*k_t*t4_5
-    t4_16 = t4_15*t4_4
-    t4_17 = sin_3Omega*t4_15*t4_9
-    t4_18 = 2*D*sin_3Omega*tau_c
-    t4_19 = sin_3Omega*t4_7
-    t4_20 = cos_3Omega**2
-    t4_21 = 4*tau_c
-    t4_22 = t4_10*t4_21
-    t4_23 = t4_14*t4_21
-    t4_24 = sin_3Omega**2
-    denominator_re = (2*D*J_A*cos_3Omega*k_f*t4_2*tau_c + 2*D*J_A*cos_3Omega*k_t*t4_2*tau_c - cos_2Omega*t4_16
-        - sin_2Omega*t4_17 - t4_10*t4_12 - t4_12*t4_14 - t4_4*t4_7 - t4_7*t4_8)
-    denominator_im = (-D*omega_c*t4_4*t4_6 + cos_2Omega*t4_17 - omega_c*t4_11*t4_8 - sin_2Omega*t4_16 - t4_13*t4_18
-        + t4_13*t4_19 - t4_18*t4_9 + t4_19*t4_9 + t4_20*t4_22 + t4_20*t4_23 + t4_22*t4_24 + t4_23*t4_24)
+    t3_0 = 3*tau_c
+    t3_1 = F*k_t
+    t3_2 = D*sin_3Omega
+    t3_3 = omega_c*t3_0
+    t3_4 = 1/k_sum
+    t3_5 = k_t**2
+    t3_6 = omega_c*t3_1
+    t3_7 = P*omega_c
+    t3_8 = 3*sin_2Omega
+    t3_9 = cos_1Omega*t3_8
+    t3_10 = 3*cos_2Omega
+    t3_11 = sin_1Omega*t3_10
+    t3_12 = omega_c**2
+    t3_13 = D*t3_12
+    D_lambda_re = D*cos_3Omega + F*cos_1Omega*t3_4*t3_5*tau_c - P*cos_3Omega*t3_0 - cos_1Omega*t3_1*tau_c - t3_2*t3_3
+    D_lambda_im = (-D*cos_3Omega*t3_3 + F*k_t*sin_1Omega*tau_c - F*sin_1Omega*t3_4*t3_5*tau_c + 3*P*sin_3Omega*tau_c
+        + 2*omega_c - t3_2)
+    D_tau_re = (3*D*cos_1Omega*cos_2Omega*t3_12 + F*omega_c*sin_1Omega*t3_4*t3_5 - sin_1Omega*t3_13*t3_8
+        - sin_1Omega*t3_6 - t3_11*t3_7 - t3_7*t3_9)
+    D_tau_im = (F*cos_1Omega*omega_c*t3_4*t3_5 + 3*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t3_10*t3_7
+        - cos_1Omega*t3_6 - t3_11*t3_13 - t3_13*t3_9)
+    # resonant cubic C(q, q, conj q), q the critical eigenfunction: 100 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = F**3
+    t4_2 = cos_1Omega*t4_1
+    t4_3 = k_t**3
+    t4_4 = J_A**2
+    t4_5 = alpha**(-2)
+    t4_6 = t4_0*t4_4*t4_5
+    t4_7 = 2*t4_6
+    t4_8 = t4_3*t4_7
+    t4_9 = cos_2Omega**3
+    t4_10 = P**3*t4_7
+    t4_11 = t4_10*t4_9
+    t4_12 = sin_2Omega**3
+    t4_13 = t4_10*t4_12
+    t4_14 = cos_1Omega*t4_10
+    t4_15 = sin_2Omega**2
+    t4_16 = cos_2Omega*t4_15
+    t4_17 = sin_1Omega*t4_10
+    t4_18 = cos_2Omega**2
+    t4_19 = sin_2Omega*t4_18
+    t4_20 = 4*t4_6
+    t4_21 = sin_1Omega*t4_20
+    t4_22 = P**2
+    t4_23 = F*t4_22
+    t4_24 = k_t*t4_23
+    t4_25 = cos_2Omega*sin_2Omega
+    t4_26 = t4_24*t4_25
+    t4_27 = D*omega_c
+    t4_28 = F*t4_27
+    t4_29 = k_t*t4_28
+    t4_30 = 8*t4_25
+    t4_31 = t4_29*t4_30
+    t4_32 = cos_1Omega*t4_6
+    t4_33 = P*t4_32
+    t4_34 = t4_12*t4_7
+    t4_35 = cos_1Omega*t4_34
+    t4_36 = t4_22*t4_27
+    t4_37 = t4_7*t4_9
+    t4_38 = sin_1Omega*t4_36
+    t4_39 = 6*t4_6
+    t4_40 = cos_1Omega*t4_39
+    t4_41 = t4_18*t4_24
+    t4_42 = cos_1Omega*t4_7
+    t4_43 = t4_15*t4_24
+    t4_44 = k_t**2
+    t4_45 = t4_40*t4_44
+    t4_46 = F**2
+    t4_47 = cos_2Omega*t4_46
+    t4_48 = P*t4_47
+    t4_49 = t4_44*t4_7
+    t4_50 = P*sin_1Omega
+    t4_51 = sin_2Omega*t4_46
+    t4_52 = t4_50*t4_51
+    t4_53 = t4_20*t4_50
+    t4_54 = t4_15*t4_29
+    t4_55 = D**3
+    t4_56 = omega_c**3
+    t4_57 = t4_55*t4_56
+    t4_58 = sin_1Omega*t4_57
+    t4_59 = k_t**6
+    t4_60 = k_sum**(-3)
+    t4_61 = t4_2*t4_39
+    t4_62 = k_sum**(-2)
+    t4_63 = k_t**5*t4_62
+    t4_64 = k_t**4
+    t4_65 = 1/k_sum
+    t4_66 = t4_27*t4_51
+    t4_67 = t4_27*t4_47
+    t4_68 = t4_19*t4_42
+    t4_69 = t4_16*t4_7
+    t4_70 = D**2
+    t4_71 = omega_c**2
+    t4_72 = t4_70*t4_71
+    t4_73 = P*t4_72
+    t4_74 = t4_50*t4_72
+    t4_75 = t4_58*t4_7
+    t4_76 = F*t4_72
+    t4_77 = k_t*t4_76
+    t4_78 = t4_21*t4_25
+    t4_79 = t4_18*t4_77
+    t4_80 = t4_15*t4_77
+    t4_81 = t4_19*t4_7
+    t4_82 = t4_62*t4_64
+    t4_83 = t4_40*t4_82
+    t4_84 = t4_3*t4_65
+    t4_85 = t4_32*t4_84
+    t4_86 = 12*t4_85
+    t4_87 = sin_1Omega*t4_7
+    t4_88 = t4_23*t4_65
+    t4_89 = t4_28*t4_44*t4_65
+    t4_90 = cos_1Omega*t4_49
+    t4_91 = t4_53*t4_89
+    t4_92 = t4_65*t4_76
+    t4_93 = t4_44*t4_92
+    t4_94 = sin_1Omega*t4_1
+    t4_95 = 4*t4_32
+    t4_96 = sin_1Omega*t4_39
+    t4_97 = P*t4_51
+    t4_98 = t4_39*t4_47*t4_50
+    t4_99 = P*t4_95
+    cubic_re = (cos_1Omega*t4_11 + cos_1Omega*t4_37*t4_73 - sin_1Omega*t4_13 + sin_1Omega*t4_49*t4_67 + t4_14*t4_16
+        - t4_15*t4_45*t4_92 - t4_15*t4_88*t4_90 + t4_15*t4_91 + t4_16*t4_42*t4_73 + t4_16*t4_75 - t4_17*t4_19
+        + t4_18*t4_29*t4_53 - t4_18*t4_45*t4_88 - t4_18*t4_90*t4_92 - t4_18*t4_91 + t4_19*t4_42*t4_57
+        - t4_2*t4_59*t4_60*t4_7 + t4_2*t4_8 + t4_20*t4_52*t4_84 - t4_21*t4_26 - t4_21*t4_67*t4_84 - t4_30*t4_33*t4_89
+        + t4_31*t4_33 - t4_34*t4_74 + t4_35*t4_36 + t4_35*t4_57 + t4_36*t4_68 + t4_37*t4_38 + t4_37*t4_58 + t4_38*t4_69
+        + t4_40*t4_41 + t4_40*t4_80 + t4_42*t4_43 + t4_42*t4_79 + t4_44*t4_78*t4_88 + t4_45*t4_48 + t4_45*t4_66
+        + t4_48*t4_83 - t4_48*t4_86 - t4_49*t4_52 - t4_52*t4_7*t4_82 - t4_53*t4_54 + t4_61*t4_63 - t4_61*t4_64*t4_65
+        + t4_66*t4_83 - t4_66*t4_86 + t4_67*t4_82*t4_87 - t4_74*t4_81 + t4_77*t4_78 - t4_78*t4_93 - l*mg*t4_0/J_A)
+    cubic_im = (4*D*F*P*cos_1Omega*k_t*omega_c*t4_0*t4_18*t4_4*t4_5
+        + 4*D*F*P*cos_1Omega*omega_c*t4_0*t4_15*t4_4*t4_44*t4_5*t4_65
+        + 8*D*F*P*cos_2Omega*omega_c*sin_1Omega*sin_2Omega*t4_0*t4_4*t4_44*t4_5*t4_65
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_15*t4_22*t4_4*t4_5
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_4*t4_44*t4_46*t4_5
+        + 2*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_4*t4_46*t4_5*t4_62*t4_64
+        + 2*D*cos_1Omega*omega_c*t4_0*t4_22*t4_4*t4_5*t4_9
+        + 12*D*omega_c*sin_1Omega*sin_2Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 4*F*cos_1Omega*cos_2Omega*k_t*sin_2Omega*t4_0*t4_4*t4_5*t4_70*t4_71
+        + 4*F*cos_1Omega*cos_2Omega*sin_2Omega*t4_0*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 2*F*sin_1Omega*t4_0*t4_15*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 6*F*sin_1Omega*t4_0*t4_15*t4_4*t4_44*t4_5*t4_65*t4_70*t4_71
+        + 6*F*sin_1Omega*t4_0*t4_18*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 2*F*sin_1Omega*t4_0*t4_18*t4_4*t4_44*t4_5*t4_65*t4_70*t4_71
+        + 4*P*cos_1Omega*sin_2Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 12*P*cos_2Omega*sin_1Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 2*cos_1Omega*cos_2Omega*t4_0*t4_15*t4_4*t4_5*t4_55*t4_56 + 2*cos_1Omega*t4_0*t4_4*t4_5*t4_55*t4_56*t4_9
+        - cos_1Omega*t4_13 + 2*sin_1Omega*t4_0*t4_1*t4_4*t4_5*t4_59*t4_60 + 6*sin_1Omega*t4_0*t4_1*t4_4*t4_5*t4_64*t4_65
+        - sin_1Omega*t4_11 - t4_14*t4_19 - t4_16*t4_17 - t4_18*t4_89*t4_99 - t4_19*t4_75 - t4_25*t4_93*t4_95
+        - t4_26*t4_95 - t4_31*t4_50*t4_6 - t4_34*t4_38 - t4_34*t4_58 - t4_35*t4_73 - t4_37*t4_74 - t4_38*t4_81
+        - t4_39*t4_63*t4_94 - t4_41*t4_96 - t4_42*t4_82*t4_97 - t4_43*t4_87 - t4_44*t4_66*t4_96 - t4_44*t4_98
+        - t4_54*t4_99 - t4_66*t4_82*t4_96 - 4*t4_67*t4_85 - t4_68*t4_73 - t4_69*t4_74 - t4_79*t4_87 - t4_8*t4_94
+        - t4_80*t4_96 - t4_82*t4_98 - t4_90*t4_97)
+    # projection denominator 2 chi'(i Omega): 13 intermediate terms
+    t5_0 = tau_c**2
+    t5_1 = 6*t5_0
+    t5_2 = P*t5_1
+    t5_3 = D*sin_3Omega
+    t5_4 = omega_c*t5_1
+    t5_5 = 2*F*t5_0
+    t5_6 = k_t*t5_5
+    t5_7 = cos_3Omega*t5_6
+    t5_8 = sin_3Omega*t5_6
+    t5_9 = 1/k_sum
+    t5_10 = k_t**2
+    t5_11 = 4*omega_c*tau_c
+    t5_12 = t5_10*t5_5*t5_9
+    denominator_re = (2*D*cos_3Omega*tau_c + 2*F*cos_2Omega*cos_3Omega*t5_0*t5_10*t5_9
+        + 2*F*sin_2Omega*sin_3Omega*t5_0*t5_10*t5_9 - cos_2Omega*t5_7 - cos_3Omega*t5_2 - sin_2Omega*t5_8 - t5_3*t5_4)
+    denominator_im = (-D*cos_3Omega*t5_4 - cos_2Omega*sin_3Omega*t5_12 + cos_2Omega*t5_8 + cos_3Omega**2*t5_11
+        + cos_3Omega*sin_2Omega*t5_12 - sin_2Omega*t5_7 + sin_3Omega**2*t5_11 + sin_3Omega*t5_2 - 2*t5_3*tau_c)
     # moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms
     D_lambda_mod2 = D_lambda_im**2 + D_lambda_re**2
     denominator_mod2 = denominator_im**2 + denominator_re**2

@@ -604,30 +604,44 @@ static hb_status delays_2_3_3_root_sensitivity_body(
     const double P = p->P;
     const double D = p->D;
 
-    /* output terms: 21 intermediate terms */
+    /* |E| = e^{-Re lambda tau}: 0 intermediate terms */
+    const double E_mod = exp(-lambda_re*tau);
+
+    /* E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms */
+    const double t1_0 = lambda_im*tau;
+    const double E_re = E_mod*cos(t1_0);
+    const double E_im = -E_mod*sin(t1_0);
+
+    /* output terms: 27 intermediate terms */
     const double u0 = 3.0*D;
-    const double u1 = lambda_im*tau;
-    const double u2 = lambda_re*tau;
-    const double u3 = 2.0*F*k_f*k_t*exp(u2)/(k_f + k_t);
-    const double u4 = u3*sin(u1);
-    const double u5 = -lambda_im*u0 - u4;
-    const double u6 = 3.0*u1;
-    const double u7 = 3.0*u2;
-    const double u8 = 2.0*exp(u7);
-    const double u9 = u8*cos(u6);
-    const double u10 = u8*sin(u6);
-    const double u11 = D*u6 - lambda_im*u9 - lambda_re*u10 + tau*u4;
-    const double u12 = 3.0*P;
-    const double u13 = u3*cos(u1);
-    const double u14 = D*u7 - D + lambda_im*u10 - lambda_re*u9 + tau*u12 + tau*u13;
-    const double u15 = (1.0/((u11*u11) + (u14*u14)));
-    const double u16 = lambda_re*u15;
-    const double u17 = lambda_im*u15;
-    const double u18 = -u11*u16 + u14*u17;
-    const double u19 = -lambda_re*u0 - u12 - u13;
-    const double u20 = u11*u17 + u14*u16;
-    const double r_re_dlambda_dtau = -u18*u5 + u19*u20;
-    const double r_im_dlambda_dtau = u18*u19 + u20*u5;
+    const double u1 = lambda_im*u0;
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = (E_im*E_im);
+    const double u4 = (E_re*E_re);
+    const double u5 = (1.0/(u3 + u4));
+    const double u6 = 2.0*E_im*F*k_f*k_t*u2*u5 - u1;
+    const double u7 = 2.0*E_im;
+    const double u8 = F*k_f*k_t*u2*u5;
+    const double u9 = 2.0*E_re;
+    const double u10 = -u3 + u4;
+    const double u11 = E_re*u10 - u3*u9;
+    const double u12 = E_im*u10 + u4*u7;
+    const double u13 = 2.0/((u11*u11) + (u12*u12));
+    const double u14 = lambda_im*u13;
+    const double u15 = lambda_re*u13;
+    const double u16 = tau*u1 - tau*u7*u8 - u11*u14 + u12*u15;
+    const double u17 = 3.0*P;
+    const double u18 = lambda_re*u0;
+    const double u19 = u8*u9;
+    const double u20 = -D + tau*u17 + tau*u18 + tau*u19 - u11*u15 - u12*u14;
+    const double u21 = (1.0/((u16*u16) + (u20*u20)));
+    const double u22 = lambda_re*u21;
+    const double u23 = lambda_im*u21;
+    const double u24 = -u16*u22 + u20*u23;
+    const double u25 = -u17 - u18 - u19;
+    const double u26 = u16*u23 + u20*u22;
+    const double r_re_dlambda_dtau = -u24*u6 + u25*u26;
+    const double r_im_dlambda_dtau = u24*u25 + u26*u6;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
         return HB_NONFINITE;
     }
@@ -818,238 +832,128 @@ static hb_status delays_2_3_3_hopf_coefficients_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
-    const double t1_0 = (cos_1Omega*cos_1Omega);
-    const double t1_1 = (sin_1Omega*sin_1Omega);
-    const double t1_2 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t1_3 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t1_0 - t1_1;
+    const double t2_0 = (cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double t2_2 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_3 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double cos_2Omega = t2_0 - t2_1;
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = -3.0*cos_1Omega*t1_1 + t1_2;
-    const double sin_3Omega = 3.0*sin_1Omega*t1_0 - t1_3;
+    const double cos_3Omega = -3.0*cos_1Omega*t2_1 + t2_2;
+    const double sin_3Omega = 3.0*sin_1Omega*t2_0 - t2_3;
     const double cos_4Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
-        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 6.0*t1_0*t1_1;
-    const double sin_4Omega = -4.0*cos_1Omega*t1_3 + 4.0*sin_1Omega*t1_2;
+        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 6.0*t2_0*t2_1;
+    const double sin_4Omega = -4.0*cos_1Omega*t2_3 + 4.0*sin_1Omega*t2_2;
 
-    /* coefficient of R'(T_1) in the secular terms (31): 19 intermediate terms */
-    const double t2_0 = (k_f*k_f);
-    const double t2_1 = (k_t*k_t);
-    const double t2_2 = k_f*k_t;
-    const double t2_3 = 2.0*t2_2;
-    const double t2_4 = (1.0/(t2_0 + t2_1 + t2_3));
-    const double t2_5 = cos_3Omega*t2_4;
-    const double t2_6 = (tau_c*tau_c);
-    const double t2_7 = P*t2_6;
-    const double t2_8 = 6.0*t2_2;
-    const double t2_9 = t2_0*t2_5;
-    const double t2_10 = 3.0*t2_7;
-    const double t2_11 = sin_3Omega*t2_4;
-    const double t2_12 = D*omega_c*t2_6;
-    const double t2_13 = t2_12*t2_8;
-    const double t2_14 = t2_0*t2_11;
-    const double t2_15 = 3.0*t2_12;
-    const double t2_16 = t2_1*t2_15;
-    const double t2_17 = 2.0*F*cos_2Omega*t2_4*t2_6;
-    const double t2_18 = D*tau_c;
-    const double rdot_re = 2.0*D*cos_3Omega*k_f*k_t*t2_4*tau_c + D*cos_3Omega*t2_0*t2_4*tau_c
-        + D*cos_3Omega*t2_1*t2_4*tau_c - k_f*t2_1*t2_17 - k_t*t2_0*t2_17 - t2_1*t2_10*t2_5 - t2_10*t2_9 - t2_11*t2_13
-        - t2_11*t2_16 - t2_14*t2_15 - t2_5*t2_7*t2_8;
-    const double rdot_im = 2.0*F*k_f*sin_2Omega*t2_1*t2_4*t2_6 + 2.0*F*k_t*sin_2Omega*t2_0*t2_4*t2_6
-        + 6.0*P*k_f*k_t*sin_3Omega*t2_4*t2_6 + 3.0*P*sin_3Omega*t2_0*t2_4*t2_6 + 3.0*P*sin_3Omega*t2_1*t2_4*t2_6
-        + 2.0*omega_c*tau_c - t2_1*t2_11*t2_18 - t2_11*t2_18*t2_3 - t2_13*t2_5 - t2_14*t2_18 - t2_15*t2_9 - t2_16*t2_5;
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 3.0*t3_0;
+    const double t3_2 = D*omega_c*t3_1;
+    const double t3_3 = 2.0*F*t3_0;
+    const double t3_4 = (1.0/k_sum);
+    const double t3_5 = (k_t*k_t);
+    const double rdot_re = D*cos_3Omega*tau_c + 2.0*F*cos_2Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1
+        - cos_2Omega*k_t*t3_3 - sin_3Omega*t3_2;
+    const double rdot_im = -D*sin_3Omega*tau_c + 2.0*F*k_t*sin_2Omega*t3_0 + 3.0*P*sin_3Omega*t3_0 - cos_3Omega*t3_2
+        + 2.0*omega_c*tau_c - sin_2Omega*t3_3*t3_4*t3_5;
 
-    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
-    const double t3_0 = (1.0/(J_A*k_f + J_A*k_t));
-    const double t3_1 = 2.0*k_f;
-    const double t3_2 = l*mg*t3_0*tau_c;
-    const double t3_3 = (k_f*k_f);
-    const double t3_4 = (k_t*k_t);
-    const double t3_5 = (1.0/(k_t*t3_1 + t3_3 + t3_4));
-    const double t3_6 = (k_f*k_f*k_f*k_f);
-    const double t3_7 = (k_t*k_t*k_t*k_t);
-    const double t3_8 = (k_t*k_t*k_t);
-    const double t3_9 = 4.0*k_f;
-    const double t3_10 = t3_8*t3_9;
-    const double t3_11 = (k_f*k_f*k_f);
-    const double t3_12 = 4.0*k_t*t3_11;
-    const double t3_13 = 6.0*t3_3*t3_4;
-    const double t3_14 = tau_c/(t3_10 + t3_12 + t3_13 + t3_6 + t3_7);
-    const double t3_15 = P*t3_14;
-    const double t3_16 = cos_3Omega*t3_15;
-    const double t3_17 = t3_14*t3_6;
-    const double t3_18 = D*omega_c;
-    const double t3_19 = sin_3Omega*t3_18;
-    const double t3_20 = t3_14*t3_7;
-    const double t3_21 = F*cos_2Omega;
-    const double t3_22 = k_f*t3_20;
-    const double t3_23 = k_t*t3_17;
-    const double t3_24 = t3_14*t3_19;
-    const double t3_25 = t3_14*t3_21;
-    const double t3_26 = 3.0*t3_3;
-    const double t3_27 = t3_26*t3_8;
-    const double t3_28 = 3.0*t3_4;
-    const double t3_29 = t3_11*t3_28;
-    const double t3_30 = t3_5*tau_c;
-    const double t3_31 = P*sin_3Omega*t3_30;
-    const double t3_32 = cos_3Omega*t3_18;
-    const double t3_33 = 2.0*t3_30*t3_32;
-    const double t3_34 = F*sin_2Omega;
-    const double t3_35 = t3_30*t3_34;
-    const double t3_36 = sin_3Omega*t3_15;
-    const double t3_37 = t3_14*t3_32;
-    const double t3_38 = t3_14*t3_34;
-    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_3Omega*t3_5*tau_c + 2.0*D*omega_c*sin_3Omega*t3_3*t3_5*tau_c
-        + 2.0*D*omega_c*sin_3Omega*t3_4*t3_5*tau_c + 3.0*F*cos_2Omega*k_f*t3_4*t3_5*tau_c
-        + 3.0*F*cos_2Omega*k_t*t3_3*t3_5*tau_c + 6.0*P*cos_3Omega*k_f*k_t*t3_5*tau_c + 3.0*P*cos_3Omega*t3_3*t3_5*tau_c
-        + 3.0*P*cos_3Omega*t3_4*t3_5*tau_c + 2.0*k_f*k_t*t3_0*tau_c - 2.0*k_t*t3_2 - t3_1*t3_2 - t3_10*t3_16
-        - t3_10*t3_24 - t3_12*t3_16 - t3_12*t3_24 - t3_13*t3_16 - t3_13*t3_24 - t3_16*t3_6 - t3_16*t3_7 - t3_17*t3_19
-        - t3_19*t3_20 - t3_21*t3_22 - t3_21*t3_23 - t3_25*t3_27 - t3_25*t3_29;
-    const double mu_im = -6.0*k_f*k_t*t3_31 - k_f*t3_28*t3_35 - k_t*t3_26*t3_35 + k_t*t3_30*t3_32*t3_9 + t3_10*t3_36
-        - t3_10*t3_37 + t3_12*t3_36 - t3_12*t3_37 + t3_13*t3_36 - t3_13*t3_37 - t3_17*t3_32 - t3_20*t3_32 + t3_22*t3_34
-        + t3_23*t3_34 - t3_26*t3_31 + t3_27*t3_38 - t3_28*t3_31 + t3_29*t3_38 + t3_3*t3_33 + t3_33*t3_4 + t3_36*t3_6
-        + t3_36*t3_7;
+    /* coefficient of mu_1 R (the linear part): 8 intermediate terms */
+    const double t4_0 = 2.0*tau_c;
+    const double t4_1 = P*t4_0;
+    const double t4_2 = D*omega_c*tau_c;
+    const double t4_3 = F*t4_0;
+    const double t4_4 = k_t*t4_3;
+    const double t4_5 = t4_0/J_A;
+    const double t4_6 = (k_t*k_t)/k_sum;
+    const double t4_7 = t4_3*t4_6;
+    const double mu_re = cos_2Omega*t4_4 - cos_2Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2
+        - t4_5*t4_6;
+    const double mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 116 intermediate terms */
-    const double t4_0 = (tau_c*tau_c);
-    const double t4_1 = 2.0*J_A;
-    const double t4_2 = (1.0/(k_f*t4_1 + k_t*t4_1));
-    const double t4_3 = (k_f*k_f*k_f*k_f);
-    const double t4_4 = (J_A*J_A);
-    const double t4_5 = (alpha*alpha);
-    const double t4_6 = (k_t*k_t*k_t*k_t);
-    const double t4_7 = 4.0*t4_5;
-    const double t4_8 = (k_t*k_t*k_t);
-    const double t4_9 = k_f*t4_8;
-    const double t4_10 = (k_f*k_f*k_f);
-    const double t4_11 = k_t*t4_10;
-    const double t4_12 = (k_t*k_t);
-    const double t4_13 = (k_f*k_f);
-    const double t4_14 = 6.0*t4_13;
-    const double t4_15 = t4_12*t4_14;
-    const double t4_16 = (1.0/(t4_11*t4_7 + t4_15*t4_5 + t4_3*t4_5 + t4_5*t4_6 + t4_7*t4_9));
-    const double t4_17 = t4_16*t4_4;
-    const double t4_18 = t4_0*t4_17;
-    const double t4_19 = (P*P*P)*t4_18;
-    const double t4_20 = cos_3Omega*t4_19;
-    const double t4_21 = 4.0*t4_20;
-    const double t4_22 = t4_18*t4_3;
-    const double t4_23 = sin_3Omega*t4_22;
-    const double t4_24 = (P*P);
-    const double t4_25 = D*omega_c;
-    const double t4_26 = t4_24*t4_25;
-    const double t4_27 = t4_18*t4_6;
-    const double t4_28 = sin_3Omega*t4_27;
-    const double t4_29 = F*t4_24;
-    const double t4_30 = t4_17*t4_29;
-    const double t4_31 = cos_4Omega*t4_30;
-    const double t4_32 = k_f*t4_0*t4_6;
-    const double t4_33 = k_t*t4_0*t4_3;
-    const double t4_34 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t4_35 = t4_27*t4_34;
-    const double t4_36 = (F*F*F);
-    const double t4_37 = cos_2Omega*t4_36;
-    const double t4_38 = t4_10*t4_27;
-    const double t4_39 = t4_22*t4_8;
-    const double t4_40 = 2.0*t4_30;
-    const double t4_41 = cos_2Omega*t4_40;
-    const double t4_42 = F*P*t4_25;
-    const double t4_43 = sin_4Omega*t4_42;
-    const double t4_44 = 2.0*t4_17;
-    const double t4_45 = t4_43*t4_44;
-    const double t4_46 = (D*D);
-    const double t4_47 = (omega_c*omega_c);
-    const double t4_48 = t4_46*t4_47;
-    const double t4_49 = cos_3Omega*t4_22;
-    const double t4_50 = P*t4_49;
-    const double t4_51 = P*t4_27;
-    const double t4_52 = cos_3Omega*t4_48;
-    const double t4_53 = (F*F);
-    const double t4_54 = cos_1Omega*t4_53;
-    const double t4_55 = t4_13*t4_51;
-    const double t4_56 = P*t4_54;
-    const double t4_57 = t4_12*t4_22;
-    const double t4_58 = t4_18*t4_9;
-    const double t4_59 = sin_3Omega*t4_26;
-    const double t4_60 = 4.0*t4_59;
-    const double t4_61 = t4_11*t4_18;
-    const double t4_62 = t4_18*t4_34;
-    const double t4_63 = sin_3Omega*t4_62;
-    const double t4_64 = 4.0*t4_63;
-    const double t4_65 = cos_2Omega*t4_29;
-    const double t4_66 = t4_18*t4_8;
-    const double t4_67 = t4_14*t4_66;
-    const double t4_68 = t4_10*t4_12*t4_18;
-    const double t4_69 = 6.0*t4_68;
-    const double t4_70 = 3.0*t4_29;
-    const double t4_71 = cos_4Omega*t4_70;
-    const double t4_72 = t4_13*t4_66;
-    const double t4_73 = t4_10*t4_66;
-    const double t4_74 = 2.0*t4_73;
-    const double t4_75 = cos_3Omega*t4_53;
-    const double t4_76 = 2.0*t4_75;
-    const double t4_77 = 4.0*P;
-    const double t4_78 = t4_73*t4_77;
-    const double t4_79 = 2.0*t4_53;
-    const double t4_80 = t4_12*t4_79;
-    const double t4_81 = t4_13*t4_25;
-    const double t4_82 = t4_28*t4_79;
-    const double t4_83 = sin_3Omega*t4_53;
-    const double t4_84 = 4.0*t4_25*t4_73;
-    const double t4_85 = t4_23*t4_80;
-    const double t4_86 = t4_15*t4_18;
-    const double t4_87 = F*t4_48;
-    const double t4_88 = t4_17*t4_87;
-    const double t4_89 = 2.0*t4_88;
-    const double t4_90 = cos_2Omega*t4_89;
-    const double t4_91 = t4_52*t4_77;
-    const double t4_92 = cos_2Omega*t4_87;
-    const double t4_93 = sin_3Omega*t4_19;
-    const double t4_94 = 4.0*t4_93;
-    const double t4_95 = sin_4Omega*t4_30;
-    const double t4_96 = sin_2Omega*t4_36;
-    const double t4_97 = cos_3Omega*t4_26;
-    const double t4_98 = sin_2Omega*t4_40;
-    const double t4_99 = cos_4Omega*t4_42;
-    const double t4_100 = t4_44*t4_99;
-    const double t4_101 = P*t4_48;
-    const double t4_102 = sin_1Omega*t4_53;
-    const double t4_103 = 4.0*t4_97;
-    const double t4_104 = cos_3Omega*t4_62;
-    const double t4_105 = 4.0*t4_104;
-    const double t4_106 = sin_2Omega*t4_29;
-    const double t4_107 = sin_4Omega*t4_70;
-    const double t4_108 = t4_27*t4_81;
-    const double t4_109 = t4_25*t4_54;
-    const double t4_110 = sin_2Omega*t4_89;
-    const double t4_111 = sin_4Omega*t4_88;
-    const double t4_112 = sin_3Omega*t4_101;
-    const double t4_113 = 4.0*t4_112;
-    const double t4_114 = sin_2Omega*t4_87;
-    const double t4_115 = 3.0*sin_4Omega*t4_87;
-    const double cubic_re = 2.0*D*omega_c*sin_1Omega*t4_0*t4_10*t4_16*t4_4*t4_53*t4_8
-        + D*omega_c*sin_1Omega*t4_0*t4_12*t4_16*t4_3*t4_4*t4_53 + D*omega_c*sin_1Omega*t4_0*t4_13*t4_16*t4_4*t4_53*t4_6
-        + F*cos_4Omega*k_f*t4_0*t4_16*t4_4*t4_46*t4_47*t4_6 + F*cos_4Omega*k_t*t4_0*t4_16*t4_3*t4_4*t4_46*t4_47
-        + 3.0*F*cos_4Omega*t4_0*t4_10*t4_12*t4_16*t4_4*t4_46*t4_47
-        + 3.0*F*cos_4Omega*t4_0*t4_13*t4_16*t4_4*t4_46*t4_47*t4_8 - P*t4_52*t4_86 + k_f*l*mg*t4_0*t4_2
-        + k_t*l*mg*t4_0*t4_2 - sin_3Omega*t4_35 - t4_11*t4_21 - t4_11*t4_64 - t4_15*t4_20 - t4_15*t4_63 - t4_20*t4_3
-        - t4_20*t4_6 - t4_21*t4_9 - t4_23*t4_26 - t4_23*t4_34 - t4_25*t4_85 - t4_26*t4_28 - t4_31*t4_32 - t4_31*t4_33
-        - t4_32*t4_41 - t4_32*t4_45 - t4_32*t4_90 - t4_33*t4_41 - t4_33*t4_45 - t4_33*t4_90 - t4_37*t4_38 - t4_37*t4_39
-        - t4_43*t4_67 - t4_43*t4_69 - t4_48*t4_50 - t4_50*t4_80 - t4_51*t4_52 - t4_54*t4_55 - t4_55*t4_76 - t4_56*t4_57
-        - t4_56*t4_74 - t4_58*t4_60 - t4_58*t4_91 - t4_59*t4_86 - t4_60*t4_61 - t4_61*t4_91 - t4_64*t4_9 - t4_65*t4_67
-        - t4_65*t4_69 - t4_67*t4_92 - t4_68*t4_71 - t4_69*t4_92 - t4_71*t4_72 - t4_75*t4_78 - t4_81*t4_82 - t4_83*t4_84;
-    const double cubic_im = P*t4_102*t4_57 + P*t4_102*t4_74 + P*t4_13*t4_82 + P*t4_85 - cos_3Omega*t4_35 - t4_100*t4_32
-        - t4_100*t4_33 + t4_101*t4_23 + t4_101*t4_28 + t4_102*t4_55 - t4_103*t4_58 - t4_103*t4_61 - t4_104*t4_15
-        - t4_105*t4_11 - t4_105*t4_9 + t4_106*t4_67 + t4_106*t4_69 + t4_107*t4_68 + t4_107*t4_72 + t4_108*t4_54
-        - t4_108*t4_76 + t4_109*t4_57 + t4_109*t4_74 + t4_11*t4_94 + t4_110*t4_32 + t4_110*t4_33 - t4_111*t4_32
-        - t4_111*t4_33 + t4_112*t4_86 + t4_113*t4_58 + t4_113*t4_61 + t4_114*t4_67 + t4_114*t4_69 - t4_115*t4_68
-        - t4_115*t4_72 + t4_15*t4_93 - t4_25*t4_49*t4_80 - t4_26*t4_49 - t4_27*t4_97 + t4_3*t4_93 + t4_32*t4_95
-        + t4_32*t4_98 + t4_33*t4_95 + t4_33*t4_98 - t4_34*t4_49 + t4_38*t4_96 + t4_39*t4_96 + t4_6*t4_93 - t4_67*t4_99
-        - t4_69*t4_99 - t4_75*t4_84 + t4_78*t4_83 - t4_86*t4_97 + t4_9*t4_94;
+    /* coefficient of R^2 conj(R) (the cubic form): 59 intermediate terms */
+    const double t5_0 = (tau_c*tau_c);
+    const double t5_1 = (J_A*J_A);
+    const double t5_2 = (1.0/(alpha*alpha));
+    const double t5_3 = t5_0*t5_1*t5_2;
+    const double t5_4 = (P*P*P)*t5_3;
+    const double t5_5 = sin_3Omega*t5_3;
+    const double t5_6 = (P*P);
+    const double t5_7 = D*omega_c;
+    const double t5_8 = t5_6*t5_7;
+    const double t5_9 = F*t5_3;
+    const double t5_10 = k_t*t5_9;
+    const double t5_11 = t5_10*t5_6;
+    const double t5_12 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t5_13 = (k_t*k_t*k_t);
+    const double t5_14 = (F*F*F);
+    const double t5_15 = t5_14*t5_3;
+    const double t5_16 = t5_13*t5_15;
+    const double t5_17 = 2.0*t5_11;
+    const double t5_18 = 2.0*P*t5_7;
+    const double t5_19 = t5_10*t5_18;
+    const double t5_20 = (D*D);
+    const double t5_21 = (omega_c*omega_c);
+    const double t5_22 = t5_20*t5_21;
+    const double t5_23 = cos_3Omega*t5_3;
+    const double t5_24 = P*t5_23;
+    const double t5_25 = (F*F);
+    const double t5_26 = (k_t*k_t);
+    const double t5_27 = t5_25*t5_26;
+    const double t5_28 = P*t5_27;
+    const double t5_29 = cos_1Omega*t5_3;
+    const double t5_30 = 2.0*t5_28;
+    const double t5_31 = t5_27*t5_7;
+    const double t5_32 = 2.0*t5_31;
+    const double t5_33 = t5_10*t5_22;
+    const double t5_34 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_35 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_36 = (1.0/(k_sum*k_sum));
+    const double t5_37 = (k_t*k_t*k_t*k_t*k_t)*t5_36;
+    const double t5_38 = (1.0/k_sum);
+    const double t5_39 = (k_t*k_t*k_t*k_t);
+    const double t5_40 = t5_36*t5_39;
+    const double t5_41 = P*t5_25;
+    const double t5_42 = 2.0*t5_40;
+    const double t5_43 = t5_25*t5_7;
+    const double t5_44 = sin_1Omega*t5_3;
+    const double t5_45 = t5_13*t5_38;
+    const double t5_46 = 2.0*t5_45;
+    const double t5_47 = t5_44*t5_46;
+    const double t5_48 = t5_26*t5_38*t5_9;
+    const double t5_49 = t5_22*t5_48;
+    const double t5_50 = P*t5_5;
+    const double t5_51 = 2.0*sin_2Omega;
+    const double t5_52 = sin_2Omega*t5_15;
+    const double t5_53 = 3.0*t5_52;
+    const double t5_54 = t5_48*t5_6;
+    const double t5_55 = t5_25*t5_50;
+    const double t5_56 = 4.0*t5_45;
+    const double t5_57 = t5_29*t5_43;
+    const double t5_58 = t5_23*t5_43;
+    const double cubic_re = 2.0*D*F*P*omega_c*sin_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38
+        + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_26 + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_36*t5_39
+        + 4.0*D*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
+        + 2.0*F*cos_2Omega*t5_0*t5_1*t5_2*t5_20*t5_21*t5_26*t5_38 + 2.0*F*cos_2Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
+        + F*cos_4Omega*k_t*t5_0*t5_1*t5_2*t5_20*t5_21 + F*cos_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
+        + 2.0*P*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38 + 4.0*P*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
+        + cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_34*t5_35 + 3.0*cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_38*t5_39
+        - 3.0*cos_2Omega*t5_15*t5_37 - cos_2Omega*t5_16 - cos_2Omega*t5_17 - 2.0*cos_2Omega*t5_33 - cos_3Omega*t5_4
+        - cos_4Omega*t5_11 - cos_4Omega*t5_49 - sin_4Omega*t5_19 - t5_12*t5_5 - t5_22*t5_24 - t5_23*t5_30
+        - t5_24*t5_25*t5_42 - t5_28*t5_29 - t5_29*t5_40*t5_41 - t5_32*t5_5 - t5_42*t5_43*t5_5 - t5_43*t5_47 - t5_5*t5_8
+        + (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_im = cos_4Omega*t5_18*t5_48 - cos_4Omega*t5_19 + sin_2Omega*t5_16 + sin_2Omega*t5_17
+        + sin_3Omega*t5_4 + sin_4Omega*t5_11 - sin_4Omega*t5_33 + sin_4Omega*t5_49 - sin_4Omega*t5_54 - t5_12*t5_23
+        + t5_22*t5_50 - t5_23*t5_32 - t5_23*t5_8 + t5_28*t5_44 + t5_29*t5_31 + t5_30*t5_5 + t5_33*t5_51
+        - t5_34*t5_35*t5_52 + t5_37*t5_53 - t5_38*t5_39*t5_53 + t5_40*t5_41*t5_44 + t5_40*t5_57 - t5_41*t5_47
+        + t5_42*t5_55 - t5_42*t5_58 - t5_46*t5_57 - t5_49*t5_51 - t5_51*t5_54 - t5_55*t5_56 + t5_56*t5_58;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1110,368 +1014,200 @@ static hb_status delays_2_3_3_hopf_coefficients_direct_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
-    const double t1_0 = (cos_1Omega*cos_1Omega);
-    const double t1_1 = (sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t1_0 - t1_1;
+    const double t2_0 = (cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double cos_2Omega = t2_0 - t2_1;
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t1_1;
-    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t1_0;
+    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
+    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
     /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 16 intermediate terms */
-    const double t2_0 = 3.0*tau_c;
-    const double t2_1 = P*t2_0;
-    const double t2_2 = D*sin_3Omega;
-    const double t2_3 = omega_c*t2_0;
-    const double t2_4 = F*k_f*k_t/(k_f + k_t);
-    const double t2_5 = cos_2Omega*t2_4;
-    const double t2_6 = 2.0*tau_c;
-    const double t2_7 = 2.0*omega_c;
-    const double t2_8 = sin_2Omega*t2_4;
-    const double t2_9 = P*omega_c;
-    const double t2_10 = 3.0*sin_2Omega;
-    const double t2_11 = cos_1Omega*t2_10;
-    const double t2_12 = 3.0*cos_2Omega;
-    const double t2_13 = sin_1Omega*t2_12;
-    const double t2_14 = (omega_c*omega_c);
-    const double t2_15 = D*t2_14;
-    const double D_lambda_re = D*cos_3Omega - cos_3Omega*t2_1 - t2_2*t2_3 - t2_5*t2_6;
-    const double D_lambda_im = -D*cos_3Omega*t2_3 + sin_3Omega*t2_1 - t2_2 + t2_6*t2_8 + t2_7;
-    const double D_tau_re = 3.0*D*cos_1Omega*cos_2Omega*t2_14 - sin_1Omega*t2_10*t2_15 - t2_11*t2_9 - t2_13*t2_9
-        - t2_7*t2_8;
-    const double D_tau_im = 3.0*P*omega_c*sin_1Omega*sin_2Omega - cos_1Omega*t2_12*t2_9 - t2_11*t2_15 - t2_13*t2_15
-        - t2_5*t2_7;
+    const double t3_0 = 3.0*tau_c;
+    const double t3_1 = D*sin_3Omega;
+    const double t3_2 = omega_c*t3_0;
+    const double t3_3 = F*k_t;
+    const double t3_4 = cos_2Omega*t3_3;
+    const double t3_5 = 2.0*tau_c;
+    const double t3_6 = (1.0/k_sum);
+    const double t3_7 = (k_t*k_t);
+    const double t3_8 = 2.0*omega_c;
+    const double t3_9 = P*omega_c;
+    const double t3_10 = 3.0*sin_2Omega;
+    const double t3_11 = cos_1Omega*t3_10;
+    const double t3_12 = 3.0*cos_2Omega;
+    const double t3_13 = sin_1Omega*t3_12;
+    const double t3_14 = (omega_c*omega_c);
+    const double t3_15 = D*t3_14;
+    const double D_lambda_re = D*cos_3Omega + 2.0*F*cos_2Omega*t3_6*t3_7*tau_c - P*cos_3Omega*t3_0 - t3_1*t3_2
+        - t3_4*t3_5;
+    const double D_lambda_im = -D*cos_3Omega*t3_2 + 2.0*F*k_t*sin_2Omega*tau_c - F*sin_2Omega*t3_5*t3_6*t3_7
+        + 3.0*P*sin_3Omega*tau_c + 2.0*omega_c - t3_1;
+    const double D_tau_re = 3.0*D*cos_1Omega*cos_2Omega*t3_14 + 2.0*F*omega_c*sin_2Omega*t3_6*t3_7
+        - sin_1Omega*t3_10*t3_15 - sin_2Omega*t3_3*t3_8 - t3_11*t3_9 - t3_13*t3_9;
+    const double D_tau_im = 2.0*F*cos_2Omega*omega_c*t3_6*t3_7 + 3.0*P*omega_c*sin_1Omega*sin_2Omega
+        - cos_1Omega*t3_12*t3_9 - t3_11*t3_15 - t3_13*t3_15 - t3_4*t3_8;
 
-    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 226 intermediate terms */
-    const double t3_0 = (tau_c*tau_c);
-    const double t3_1 = k_f*t3_0;
-    const double t3_2 = J_A*k_f;
-    const double t3_3 = J_A*k_t;
-    const double t3_4 = l*mg/(t3_2 + t3_3);
-    const double t3_5 = k_t*t3_0;
-    const double t3_6 = (k_t*k_t*k_t*k_t);
-    const double t3_7 = 2.0*t3_0;
-    const double t3_8 = cos_2Omega*t3_7;
-    const double t3_9 = t3_6*t3_8;
-    const double t3_10 = (F*F*F);
-    const double t3_11 = (k_f*k_f*k_f);
-    const double t3_12 = (J_A*J_A*J_A);
-    const double t3_13 = (k_f*k_f*k_f*k_f);
-    const double t3_14 = (alpha*alpha);
-    const double t3_15 = J_A*t3_14;
-    const double t3_16 = (k_t*k_t*k_t);
-    const double t3_17 = 4.0*t3_14;
-    const double t3_18 = (k_f*k_f);
-    const double t3_19 = (k_t*k_t);
-    const double t3_20 = t3_18*t3_19;
-    const double t3_21 = (1.0/(t3_11*t3_17*t3_3 + t3_13*t3_15 + 6.0*t3_15*t3_20 + t3_15*t3_6 + t3_16*t3_17*t3_2));
-    const double t3_22 = t3_12*t3_21;
-    const double t3_23 = t3_11*t3_22;
-    const double t3_24 = t3_10*t3_23;
-    const double t3_25 = t3_13*t3_8;
-    const double t3_26 = t3_16*t3_22;
-    const double t3_27 = t3_10*t3_26;
-    const double t3_28 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t3_29 = (P*P*P)*t3_22;
-    const double t3_30 = t3_28*t3_29;
-    const double t3_31 = sin_2Omega*t3_13;
-    const double t3_32 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const double t3_33 = t3_29*t3_32;
-    const double t3_34 = t3_33*t3_7;
-    const double t3_35 = t3_34*t3_6;
-    const double t3_36 = (sin_1Omega*sin_1Omega);
-    const double t3_37 = cos_1Omega*t3_36;
-    const double t3_38 = t3_25*t3_29;
-    const double t3_39 = t3_29*t3_9;
-    const double t3_40 = t3_31*t3_7;
-    const double t3_41 = t3_29*t3_40;
-    const double t3_42 = (cos_1Omega*cos_1Omega);
-    const double t3_43 = sin_1Omega*t3_42;
-    const double t3_44 = sin_2Omega*t3_6;
-    const double t3_45 = t3_44*t3_7;
-    const double t3_46 = t3_29*t3_45;
-    const double t3_47 = cos_2Omega*t3_30;
-    const double t3_48 = t3_1*t3_16;
-    const double t3_49 = 8.0*t3_48;
-    const double t3_50 = t3_11*t3_5;
-    const double t3_51 = 8.0*t3_50;
-    const double t3_52 = sin_2Omega*t3_33;
-    const double t3_53 = 8.0*t3_52;
-    const double t3_54 = t3_1*t3_44;
-    const double t3_55 = (P*P);
-    const double t3_56 = F*t3_55;
-    const double t3_57 = cos_1Omega*t3_56;
-    const double t3_58 = sin_1Omega*t3_22;
-    const double t3_59 = 4.0*t3_58;
-    const double t3_60 = t3_57*t3_59;
-    const double t3_61 = t3_31*t3_5;
-    const double t3_62 = cos_2Omega*t3_1;
-    const double t3_63 = t3_6*t3_62;
-    const double t3_64 = D*omega_c;
-    const double t3_65 = cos_1Omega*t3_64;
-    const double t3_66 = F*P;
-    const double t3_67 = t3_65*t3_66;
-    const double t3_68 = t3_58*t3_67;
-    const double t3_69 = 8.0*t3_68;
-    const double t3_70 = cos_2Omega*t3_13;
-    const double t3_71 = t3_5*t3_70;
-    const double t3_72 = t3_22*t3_40;
-    const double t3_73 = t3_55*t3_64;
-    const double t3_74 = t3_28*t3_73;
-    const double t3_75 = t3_22*t3_45;
-    const double t3_76 = t3_22*t3_32;
-    const double t3_77 = t3_25*t3_76;
-    const double t3_78 = t3_73*t3_76;
-    const double t3_79 = t3_42*t3_63;
-    const double t3_80 = t3_22*t3_56;
-    const double t3_81 = 6.0*t3_80;
-    const double t3_82 = t3_42*t3_81;
-    const double t3_83 = 2.0*t3_36*t3_80;
-    const double t3_84 = cos_1Omega*cos_2Omega;
-    const double t3_85 = 6.0*t3_0;
-    const double t3_86 = t3_6*t3_85;
-    const double t3_87 = (F*F);
-    const double t3_88 = P*t3_87;
-    const double t3_89 = t3_22*t3_88;
-    const double t3_90 = t3_18*t3_89;
-    const double t3_91 = t3_16*t3_87;
-    const double t3_92 = 12.0*t3_0;
-    const double t3_93 = t3_23*t3_92;
-    const double t3_94 = P*t3_93;
-    const double t3_95 = t3_19*t3_70;
-    const double t3_96 = cos_1Omega*t3_85;
-    const double t3_97 = t3_89*t3_96;
-    const double t3_98 = P*t3_45;
-    const double t3_99 = t3_58*t3_87;
-    const double t3_100 = t3_18*t3_99;
-    const double t3_101 = sin_1Omega*sin_2Omega;
-    const double t3_102 = t3_101*t3_91;
-    const double t3_103 = t3_0*t3_23;
-    const double t3_104 = 4.0*P;
-    const double t3_105 = t3_103*t3_104;
-    const double t3_106 = sin_1Omega*t3_19;
-    const double t3_107 = cos_2Omega*t3_37;
-    const double t3_108 = t3_107*t3_29;
-    const double t3_109 = sin_2Omega*t3_43;
-    const double t3_110 = t3_109*t3_29;
-    const double t3_111 = t3_104*t3_22;
-    const double t3_112 = F*t3_64;
-    const double t3_113 = t3_112*t3_42;
-    const double t3_114 = t3_111*t3_113;
-    const double t3_115 = t3_112*t3_36;
-    const double t3_116 = t3_111*t3_115;
-    const double t3_117 = (D*D*D);
-    const double t3_118 = (omega_c*omega_c*omega_c);
-    const double t3_119 = t3_117*t3_118;
-    const double t3_120 = t3_119*t3_28;
-    const double t3_121 = t3_120*t3_22;
-    const double t3_122 = t3_119*t3_76;
-    const double t3_123 = t3_20*t3_92;
-    const double t3_124 = t3_65*t3_87;
-    const double t3_125 = cos_1Omega*t3_91;
-    const double t3_126 = sin_2Omega*t3_64;
-    const double t3_127 = t3_100*t3_64;
-    const double t3_128 = sin_1Omega*t3_91;
-    const double t3_129 = cos_2Omega*t3_23;
-    const double t3_130 = t3_64*t3_92;
-    const double t3_131 = t3_129*t3_130;
-    const double t3_132 = t3_64*t3_85*t3_99;
-    const double t3_133 = t3_37*t3_73;
-    const double t3_134 = t3_22*t3_25;
-    const double t3_135 = t3_43*t3_73;
-    const double t3_136 = t3_22*t3_9;
-    const double t3_137 = 8.0*t3_26;
-    const double t3_138 = t3_1*t3_137;
-    const double t3_139 = sin_2Omega*t3_138;
-    const double t3_140 = 8.0*t3_5;
-    const double t3_141 = t3_140*t3_23;
-    const double t3_142 = sin_2Omega*t3_141;
-    const double t3_143 = t3_137*t3_62;
-    const double t3_144 = t3_32*t3_73;
-    const double t3_145 = t3_129*t3_140;
-    const double t3_146 = t3_18*t3_26;
-    const double t3_147 = t3_146*t3_92;
-    const double t3_148 = t3_101*t3_57;
-    const double t3_149 = t3_19*t3_93;
-    const double t3_150 = 24.0*t3_0*t3_146;
-    const double t3_151 = t3_64*t3_66*t3_84;
-    const double t3_152 = (D*D);
-    const double t3_153 = (omega_c*omega_c);
-    const double t3_154 = t3_152*t3_153;
-    const double t3_155 = P*t3_154;
-    const double t3_156 = t3_155*t3_28;
-    const double t3_157 = t3_40*t3_76;
-    const double t3_158 = t3_154*t3_98;
-    const double t3_159 = t3_119*t3_37;
-    const double t3_160 = t3_119*t3_43;
-    const double t3_161 = sin_2Omega*t3_120;
-    const double t3_162 = t3_119*t3_32;
-    const double t3_163 = t3_140*t3_162;
-    const double t3_164 = cos_2Omega*t3_56;
-    const double t3_165 = t3_146*t3_164;
-    const double t3_166 = 18.0*t3_42;
-    const double t3_167 = t3_0*t3_166;
-    const double t3_168 = t3_103*t3_19;
-    const double t3_169 = t3_164*t3_168;
-    const double t3_170 = t3_146*t3_36;
-    const double t3_171 = t3_170*t3_85;
-    const double t3_172 = 6.0*t3_36;
-    const double t3_173 = t3_123*t3_29;
-    const double t3_174 = t3_126*t3_66;
-    const double t3_175 = sin_2Omega*t3_94;
-    const double t3_176 = t3_175*t3_19;
-    const double t3_177 = sin_2Omega*t3_37;
-    const double t3_178 = t3_177*t3_73;
-    const double t3_179 = F*t3_154;
-    const double t3_180 = cos_1Omega*t3_179;
-    const double t3_181 = t3_180*t3_59;
-    const double t3_182 = sin_2Omega*t3_123;
-    const double t3_183 = t3_182*t3_22;
-    const double t3_184 = cos_2Omega*t3_123;
-    const double t3_185 = t3_179*t3_22;
-    const double t3_186 = 2.0*t3_185;
-    const double t3_187 = t3_186*t3_42;
-    const double t3_188 = t3_172*t3_185;
-    const double t3_189 = t3_155*t3_37;
-    const double t3_190 = t3_43*t3_72;
-    const double t3_191 = t3_158*t3_22;
-    const double t3_192 = t3_155*t3_32;
-    const double t3_193 = t3_122*t3_123;
-    const double t3_194 = t3_123*t3_22;
-    const double t3_195 = cos_2Omega*t3_43;
-    const double t3_196 = t3_194*t3_73;
-    const double t3_197 = t3_101*t3_180;
-    const double t3_198 = t3_107*t3_155;
-    const double t3_199 = t3_109*t3_155;
-    const double t3_200 = cos_2Omega*t3_179;
-    const double t3_201 = t3_200*t3_42;
-    const double t3_202 = t3_146*t3_85;
-    const double t3_203 = 6.0*t3_168;
-    const double t3_204 = 18.0*t3_200;
-    const double t3_205 = t3_0*t3_170;
-    const double t3_206 = t3_168*t3_36;
-    const double t3_207 = t3_184*t3_22;
-    const double t3_208 = t3_155*t3_76;
-    const double t3_209 = sin_2Omega*t3_30;
-    const double t3_210 = cos_2Omega*t3_33;
-    const double t3_211 = t3_19*t3_31;
-    const double t3_212 = P*t3_19;
-    const double t3_213 = t3_177*t3_29;
-    const double t3_214 = t3_195*t3_29;
-    const double t3_215 = t3_101*t3_67;
-    const double t3_216 = sin_2Omega*t3_56;
-    const double t3_217 = t3_168*t3_216;
-    const double t3_218 = t3_109*t3_73;
-    const double t3_219 = t3_155*t3_43;
-    const double t3_220 = t3_109*t3_119;
-    const double t3_221 = t3_155*t3_177;
-    const double t3_222 = sin_2Omega*t3_179;
-    const double t3_223 = t3_222*t3_42;
-    const double t3_224 = 18.0*t3_222;
-    const double t3_225 = t3_155*t3_194;
-    const double cubic_re = cos_2Omega*t3_127*t3_86 + cos_2Omega*t3_193 + sin_1Omega*t3_150*t3_151
-        + sin_2Omega*t3_121*t3_123 - sin_2Omega*t3_35 - t3_1*t3_4 - t3_100*t3_98 - t3_102*t3_105
-        + 24.0*t3_103*t3_106*t3_151 + 4.0*t3_103*t3_125*t3_126 - t3_106*t3_72*t3_88 + t3_107*t3_173 + t3_108*t3_49
-        + t3_108*t3_51 - t3_109*t3_173 - t3_110*t3_49 - t3_110*t3_51 + t3_113*t3_176 + t3_114*t3_54 + t3_114*t3_61
-        - t3_115*t3_176 - t3_116*t3_54 - t3_116*t3_61 + t3_119*t3_77 + t3_120*t3_72 + t3_121*t3_45 + t3_122*t3_9
-        + t3_123*t3_47 - t3_123*t3_52 + t3_124*t3_18*t3_75 + t3_124*t3_19*t3_72 + t3_128*t3_131 + t3_129*t3_163
-        + t3_132*t3_95 + t3_133*t3_72 + t3_133*t3_75 + t3_134*t3_135 + t3_134*t3_156 + t3_134*t3_160 + t3_134*t3_189
-        + t3_135*t3_136 + t3_135*t3_143 + t3_135*t3_145 + t3_136*t3_156 + t3_136*t3_160 + t3_136*t3_189 + t3_138*t3_161
-        + t3_138*t3_178 - t3_138*t3_199 + t3_139*t3_159 - t3_139*t3_192 + t3_139*t3_74 + t3_141*t3_161 + t3_141*t3_178
-        + t3_141*t3_198 - t3_141*t3_199 + t3_142*t3_159 - t3_142*t3_192 + t3_142*t3_74 + t3_143*t3_144 + t3_143*t3_156
-        + t3_143*t3_160 + t3_143*t3_162 + t3_143*t3_189 + t3_144*t3_145 + t3_145*t3_156 + t3_145*t3_160 - t3_147*t3_148
-        + t3_147*t3_174*t3_42 + t3_147*t3_197 - t3_148*t3_149 + t3_149*t3_197 - t3_155*t3_157 - t3_155*t3_190
-        + t3_156*t3_207 - t3_158*t3_76 + t3_159*t3_183 + t3_159*t3_72 + t3_159*t3_75 + t3_160*t3_207 + t3_164*t3_171
-        + t3_165*t3_167 + t3_166*t3_169 + t3_169*t3_172 - t3_170*t3_174*t3_92 + t3_178*t3_194 + t3_181*t3_54
-        + t3_181*t3_61 - t3_182*t3_208 + t3_183*t3_74 + t3_184*t3_78 + t3_186*t3_79 + t3_187*t3_71 + t3_188*t3_63
-        + t3_188*t3_71 - t3_191*t3_43 + t3_194*t3_198 - t3_194*t3_199 + t3_195*t3_196 + t3_201*t3_202 + t3_201*t3_203
-        + t3_204*t3_205 + t3_204*t3_206 + t3_24*t3_9 + t3_25*t3_27 + t3_25*t3_30 + t3_30*t3_9 - t3_31*t3_34
-        + t3_37*t3_38 + t3_37*t3_39 - t3_4*t3_5 - t3_41*t3_43 - t3_43*t3_46 + t3_47*t3_49 + t3_47*t3_51 - t3_48*t3_53
-        - t3_50*t3_53 - t3_54*t3_60 - t3_60*t3_61 + t3_63*t3_69 + t3_63*t3_83 + t3_69*t3_71 + t3_71*t3_82 + t3_71*t3_83
-        + t3_72*t3_74 + t3_73*t3_77 + t3_74*t3_75 + t3_78*t3_9 + t3_79*t3_81 + t3_84*t3_86*t3_90 + t3_84*t3_91*t3_94
-        + t3_95*t3_97;
-    const double cubic_im = 4.0*D*F*P*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_21*t3_42*t3_6
-        + 4.0*D*F*P*cos_2Omega*k_t*omega_c*t3_0*t3_12*t3_13*t3_21*t3_42
-        + 12.0*D*F*P*cos_2Omega*omega_c*t3_0*t3_11*t3_12*t3_19*t3_21*t3_42
-        + 12.0*D*F*P*cos_2Omega*omega_c*t3_0*t3_12*t3_16*t3_18*t3_21*t3_42
-        + 8.0*D*cos_1Omega*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_36*t3_55
-        + 8.0*D*cos_1Omega*cos_2Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_36*t3_55
-        + 4.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_11*t3_12*t3_16*t3_21*t3_87
-        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_19*t3_21*t3_87
-        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_36*t3_55
-        + 12.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_36*t3_55
-        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_21*t3_6*t3_87
-        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t3_0*t3_12*t3_21*t3_36*t3_55*t3_6
-        + 8.0*D*cos_2Omega*k_f*omega_c*t3_0*t3_12*t3_16*t3_21*t3_28*t3_55
-        + 8.0*D*cos_2Omega*k_t*omega_c*t3_0*t3_11*t3_12*t3_21*t3_28*t3_55
-        + 2.0*D*cos_2Omega*omega_c*t3_0*t3_12*t3_13*t3_21*t3_28*t3_55
-        + 12.0*D*cos_2Omega*omega_c*t3_0*t3_12*t3_18*t3_19*t3_21*t3_28*t3_55
-        + 2.0*D*cos_2Omega*omega_c*t3_0*t3_12*t3_21*t3_28*t3_55*t3_6
-        + 4.0*F*cos_1Omega*cos_2Omega*k_f*sin_1Omega*t3_0*t3_12*t3_152*t3_153*t3_21*t3_6
-        + 4.0*F*cos_1Omega*cos_2Omega*k_t*sin_1Omega*t3_0*t3_12*t3_13*t3_152*t3_153*t3_21
-        + 12.0*F*cos_1Omega*cos_2Omega*sin_1Omega*t3_0*t3_11*t3_12*t3_152*t3_153*t3_19*t3_21
-        + 12.0*F*cos_1Omega*cos_2Omega*sin_1Omega*t3_0*t3_12*t3_152*t3_153*t3_16*t3_18*t3_21 - F*t3_131*t3_212*t3_36
-        - P*t3_100*t3_9 + 8.0*cos_1Omega*cos_2Omega*k_f*t3_0*t3_117*t3_118*t3_12*t3_16*t3_21*t3_36
-        + 8.0*cos_1Omega*cos_2Omega*k_t*t3_0*t3_11*t3_117*t3_118*t3_12*t3_21*t3_36
-        + 2.0*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_13*t3_21*t3_36
-        + 12.0*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_18*t3_19*t3_21*t3_36
-        + 2.0*cos_1Omega*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_21*t3_36*t3_6 - cos_1Omega*sin_1Omega*t3_165*t3_92
-        - cos_1Omega*t3_106*t3_164*t3_93 + 8.0*cos_2Omega*k_f*t3_0*t3_117*t3_118*t3_12*t3_16*t3_21*t3_28
-        + 8.0*cos_2Omega*k_t*t3_0*t3_11*t3_117*t3_118*t3_12*t3_21*t3_28
-        + 2.0*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_13*t3_21*t3_28
-        + 12.0*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_18*t3_19*t3_21*t3_28
-        + 2.0*cos_2Omega*t3_0*t3_117*t3_118*t3_12*t3_21*t3_28*t3_6 - cos_2Omega*t3_105*t3_128
-        - cos_2Omega*t3_130*t3_170*t3_66 - cos_2Omega*t3_35 - sin_2Omega*t3_163*t3_23 - sin_2Omega*t3_193
-        - t3_102*t3_64*t3_93 - t3_109*t3_196 - t3_116*t3_63 - t3_116*t3_71 - t3_122*t3_40 - t3_122*t3_45
-        - t3_123*t3_209 - t3_123*t3_210 - t3_125*t3_175 - t3_127*t3_44*t3_85 - t3_132*t3_211 - t3_134*t3_219
-        - t3_135*t3_75 - t3_136*t3_219 - t3_138*t3_218 - t3_138*t3_220 - t3_138*t3_221 - t3_139*t3_144 - t3_139*t3_156
-        - t3_139*t3_162 - t3_140*t3_31*t3_68 - t3_141*t3_218 - t3_141*t3_220 - t3_141*t3_221 - t3_142*t3_144
-        - t3_142*t3_156 - t3_143*t3_192 - t3_143*t3_219 - t3_145*t3_192 - t3_145*t3_219 - t3_146*t3_167*t3_216
-        - t3_150*t3_215 - t3_155*t3_77 - t3_156*t3_183 - t3_156*t3_72 - t3_157*t3_73 - t3_160*t3_72 - t3_160*t3_75
-        - t3_166*t3_217 - 24.0*t3_168*t3_215 - t3_171*t3_216 - t3_172*t3_217 - t3_173*t3_177 - t3_173*t3_195
-        - t3_177*t3_225 - t3_182*t3_78 - t3_184*t3_208 - t3_187*t3_54 - t3_187*t3_61 - t3_188*t3_54 - t3_188*t3_61
-        - t3_189*t3_72 - t3_190*t3_73 - t3_191*t3_28 - t3_191*t3_37 - t3_194*t3_220 - t3_195*t3_225 - t3_202*t3_223
-        - t3_203*t3_223 - t3_205*t3_224 - t3_206*t3_224 - t3_208*t3_9 - t3_209*t3_49 - t3_209*t3_51 - t3_210*t3_49
-        - t3_210*t3_51 - t3_211*t3_97 - t3_212*t3_25*t3_99 - t3_213*t3_49 - t3_213*t3_51 - t3_214*t3_49 - t3_214*t3_51
-        - t3_24*t3_45 - t3_27*t3_40 - t3_30*t3_40 - t3_30*t3_45 - t3_34*t3_70 - t3_37*t3_41 - t3_37*t3_46 - t3_38*t3_43
-        - t3_39*t3_43 - t3_44*t3_90*t3_96 - t3_45*t3_78 - t3_54*t3_69 - t3_54*t3_82 - t3_54*t3_83 - t3_60*t3_63
-        - t3_60*t3_71 - t3_61*t3_82 - t3_61*t3_83;
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 100 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (F*F*F);
+    const double t4_2 = cos_2Omega*t4_1;
+    const double t4_3 = (k_t*k_t*k_t);
+    const double t4_4 = (J_A*J_A);
+    const double t4_5 = (1.0/(alpha*alpha));
+    const double t4_6 = t4_0*t4_4*t4_5;
+    const double t4_7 = 2.0*t4_6;
+    const double t4_8 = t4_3*t4_7;
+    const double t4_9 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t4_10 = (P*P*P)*t4_7;
+    const double t4_11 = t4_10*t4_9;
+    const double t4_12 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t4_13 = t4_10*t4_12;
+    const double t4_14 = (sin_1Omega*sin_1Omega);
+    const double t4_15 = cos_1Omega*t4_14;
+    const double t4_16 = cos_2Omega*t4_10;
+    const double t4_17 = sin_2Omega*t4_10;
+    const double t4_18 = (cos_1Omega*cos_1Omega);
+    const double t4_19 = sin_1Omega*t4_18;
+    const double t4_20 = 4.0*t4_6;
+    const double t4_21 = sin_2Omega*t4_20;
+    const double t4_22 = (P*P);
+    const double t4_23 = F*t4_22;
+    const double t4_24 = k_t*t4_23;
+    const double t4_25 = cos_1Omega*sin_1Omega;
+    const double t4_26 = t4_24*t4_25;
+    const double t4_27 = D*omega_c;
+    const double t4_28 = F*t4_27;
+    const double t4_29 = k_t*t4_28;
+    const double t4_30 = 8.0*t4_25;
+    const double t4_31 = t4_29*t4_30;
+    const double t4_32 = cos_2Omega*t4_6;
+    const double t4_33 = P*t4_32;
+    const double t4_34 = t4_7*t4_9;
+    const double t4_35 = t4_22*t4_27;
+    const double t4_36 = sin_2Omega*t4_35;
+    const double t4_37 = t4_12*t4_7;
+    const double t4_38 = cos_2Omega*t4_37;
+    const double t4_39 = 6.0*t4_6;
+    const double t4_40 = cos_2Omega*t4_39;
+    const double t4_41 = t4_18*t4_24;
+    const double t4_42 = cos_2Omega*t4_7;
+    const double t4_43 = t4_14*t4_24;
+    const double t4_44 = (k_t*k_t);
+    const double t4_45 = t4_40*t4_44;
+    const double t4_46 = (F*F);
+    const double t4_47 = cos_1Omega*t4_46;
+    const double t4_48 = P*t4_47;
+    const double t4_49 = t4_44*t4_7;
+    const double t4_50 = P*sin_2Omega;
+    const double t4_51 = sin_1Omega*t4_46;
+    const double t4_52 = t4_50*t4_51;
+    const double t4_53 = t4_20*t4_50;
+    const double t4_54 = t4_14*t4_29;
+    const double t4_55 = (D*D*D);
+    const double t4_56 = (omega_c*omega_c*omega_c);
+    const double t4_57 = t4_55*t4_56;
+    const double t4_58 = sin_2Omega*t4_57;
+    const double t4_59 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_60 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_61 = t4_2*t4_39;
+    const double t4_62 = (1.0/(k_sum*k_sum));
+    const double t4_63 = (k_t*k_t*k_t*k_t*k_t)*t4_62;
+    const double t4_64 = (k_t*k_t*k_t*k_t);
+    const double t4_65 = (1.0/k_sum);
+    const double t4_66 = t4_27*t4_47;
+    const double t4_67 = t4_27*t4_51;
+    const double t4_68 = t4_15*t4_7;
+    const double t4_69 = t4_19*t4_42;
+    const double t4_70 = (D*D);
+    const double t4_71 = (omega_c*omega_c);
+    const double t4_72 = t4_70*t4_71;
+    const double t4_73 = P*t4_72;
+    const double t4_74 = t4_50*t4_72;
+    const double t4_75 = t4_58*t4_7;
+    const double t4_76 = F*t4_72;
+    const double t4_77 = k_t*t4_76;
+    const double t4_78 = t4_21*t4_25;
+    const double t4_79 = t4_18*t4_77;
+    const double t4_80 = t4_14*t4_77;
+    const double t4_81 = t4_19*t4_7;
+    const double t4_82 = t4_62*t4_64;
+    const double t4_83 = t4_40*t4_82;
+    const double t4_84 = t4_3*t4_65;
+    const double t4_85 = t4_32*t4_84;
+    const double t4_86 = 12.0*t4_85;
+    const double t4_87 = sin_2Omega*t4_7;
+    const double t4_88 = t4_23*t4_65;
+    const double t4_89 = t4_28*t4_44*t4_65;
+    const double t4_90 = cos_2Omega*t4_49;
+    const double t4_91 = t4_53*t4_89;
+    const double t4_92 = t4_65*t4_76;
+    const double t4_93 = t4_44*t4_92;
+    const double t4_94 = sin_2Omega*t4_1;
+    const double t4_95 = 4.0*t4_32;
+    const double t4_96 = sin_2Omega*t4_39;
+    const double t4_97 = t4_39*t4_47*t4_50;
+    const double t4_98 = P*t4_51;
+    const double t4_99 = P*t4_95;
+    const double cubic_re = cos_2Omega*t4_11 + cos_2Omega*t4_34*t4_73 - sin_2Omega*t4_13 + sin_2Omega*t4_49*t4_66
+        - t4_14*t4_45*t4_92 - t4_14*t4_88*t4_90 + t4_14*t4_91 + t4_15*t4_16 + t4_15*t4_42*t4_73 + t4_15*t4_75
+        - t4_17*t4_19 + t4_18*t4_29*t4_53 - t4_18*t4_45*t4_88 - t4_18*t4_90*t4_92 - t4_18*t4_91 + t4_19*t4_42*t4_57
+        - t4_2*t4_59*t4_60*t4_7 + t4_2*t4_8 + t4_20*t4_52*t4_84 - t4_21*t4_26 - t4_21*t4_66*t4_84 - t4_30*t4_33*t4_89
+        + t4_31*t4_33 + t4_34*t4_36 + t4_34*t4_58 + t4_35*t4_38 + t4_35*t4_69 + t4_36*t4_68 - t4_37*t4_74 + t4_38*t4_57
+        + t4_40*t4_41 + t4_40*t4_80 + t4_42*t4_43 + t4_42*t4_79 + t4_44*t4_78*t4_88 + t4_45*t4_48 + t4_45*t4_67
+        + t4_48*t4_83 - t4_48*t4_86 - t4_49*t4_52 - t4_52*t4_7*t4_82 - t4_53*t4_54 + t4_61*t4_63 - t4_61*t4_64*t4_65
+        + t4_66*t4_82*t4_87 + t4_67*t4_83 - t4_67*t4_86 - t4_74*t4_81 + t4_77*t4_78 - t4_78*t4_93 - l*mg*t4_0/J_A;
+    const double cubic_im = 8.0*D*F*P*cos_1Omega*omega_c*sin_1Omega*sin_2Omega*t4_0*t4_4*t4_44*t4_5*t4_65
+        + 4.0*D*F*P*cos_2Omega*k_t*omega_c*t4_0*t4_18*t4_4*t4_5
+        + 4.0*D*F*P*cos_2Omega*omega_c*t4_0*t4_14*t4_4*t4_44*t4_5*t4_65
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_14*t4_22*t4_4*t4_5
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_4*t4_44*t4_46*t4_5
+        + 2.0*D*cos_1Omega*cos_2Omega*omega_c*t4_0*t4_4*t4_46*t4_5*t4_62*t4_64
+        + 2.0*D*cos_2Omega*omega_c*t4_0*t4_22*t4_4*t4_5*t4_9
+        + 12.0*D*omega_c*sin_1Omega*sin_2Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 4.0*F*cos_1Omega*cos_2Omega*k_t*sin_1Omega*t4_0*t4_4*t4_5*t4_70*t4_71
+        + 4.0*F*cos_1Omega*cos_2Omega*sin_1Omega*t4_0*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 2.0*F*sin_2Omega*t4_0*t4_14*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 6.0*F*sin_2Omega*t4_0*t4_14*t4_4*t4_44*t4_5*t4_65*t4_70*t4_71
+        + 6.0*F*sin_2Omega*t4_0*t4_18*t4_22*t4_4*t4_44*t4_5*t4_65
+        + 2.0*F*sin_2Omega*t4_0*t4_18*t4_4*t4_44*t4_5*t4_65*t4_70*t4_71
+        + 12.0*P*cos_1Omega*sin_2Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 4.0*P*cos_2Omega*sin_1Omega*t4_0*t4_3*t4_4*t4_46*t4_5*t4_65
+        + 2.0*cos_1Omega*cos_2Omega*t4_0*t4_14*t4_4*t4_5*t4_55*t4_56 + 2.0*cos_2Omega*t4_0*t4_4*t4_5*t4_55*t4_56*t4_9
+        - cos_2Omega*t4_13 + 2.0*sin_2Omega*t4_0*t4_1*t4_4*t4_5*t4_59*t4_60
+        + 6.0*sin_2Omega*t4_0*t4_1*t4_4*t4_5*t4_64*t4_65 - sin_2Omega*t4_11 - t4_15*t4_17 - t4_16*t4_19
+        - t4_18*t4_89*t4_99 - t4_19*t4_75 - t4_25*t4_93*t4_95 - t4_26*t4_95 - t4_31*t4_50*t4_6 - t4_34*t4_74
+        - t4_36*t4_37 - t4_36*t4_81 - t4_37*t4_58 - t4_38*t4_73 - t4_39*t4_63*t4_94 - t4_41*t4_96 - t4_42*t4_82*t4_98
+        - t4_43*t4_87 - t4_44*t4_67*t4_96 - t4_44*t4_97 - t4_54*t4_99 - 4.0*t4_66*t4_85 - t4_67*t4_82*t4_96
+        - t4_68*t4_74 - t4_69*t4_73 - t4_79*t4_87 - t4_8*t4_94 - t4_80*t4_96 - t4_82*t4_97 - t4_90*t4_98;
 
-    /* projection denominator 2 chi'(i Omega): 25 intermediate terms */
-    const double t4_0 = J_A*k_f;
-    const double t4_1 = J_A*k_t;
-    const double t4_2 = (1.0/(t4_0 + t4_1));
-    const double t4_3 = cos_3Omega*t4_2;
-    const double t4_4 = t4_0*t4_3;
-    const double t4_5 = (tau_c*tau_c);
-    const double t4_6 = 6.0*t4_5;
-    const double t4_7 = P*t4_6;
-    const double t4_8 = t4_1*t4_3;
-    const double t4_9 = t4_0*t4_2;
-    const double t4_10 = omega_c*t4_9;
-    const double t4_11 = D*t4_6;
-    const double t4_12 = sin_3Omega*t4_11;
-    const double t4_13 = t4_1*t4_2;
-    const double t4_14 = omega_c*t4_13;
-    const double t4_15 = 4.0*F*k_t*t4_5;
-    const double t4_16 = t4_15*t4_4;
-    const double t4_17 = sin_3Omega*t4_15*t4_9;
-    const double t4_18 = 2.0*D*sin_3Omega*tau_c;
-    const double t4_19 = sin_3Omega*t4_7;
-    const double t4_20 = (cos_3Omega*cos_3Omega);
-    const double t4_21 = 4.0*tau_c;
-    const double t4_22 = t4_10*t4_21;
-    const double t4_23 = t4_14*t4_21;
-    const double t4_24 = (sin_3Omega*sin_3Omega);
-    const double denominator_re = 2.0*D*J_A*cos_3Omega*k_f*t4_2*tau_c + 2.0*D*J_A*cos_3Omega*k_t*t4_2*tau_c
-        - cos_1Omega*t4_16 - sin_1Omega*t4_17 - t4_10*t4_12 - t4_12*t4_14 - t4_4*t4_7 - t4_7*t4_8;
-    const double denominator_im = -D*omega_c*t4_4*t4_6 + cos_1Omega*t4_17 - omega_c*t4_11*t4_8 - sin_1Omega*t4_16
-        - t4_13*t4_18 + t4_13*t4_19 - t4_18*t4_9 + t4_19*t4_9 + t4_20*t4_22 + t4_20*t4_23 + t4_22*t4_24 + t4_23*t4_24;
+    /* projection denominator 2 chi'(i Omega): 13 intermediate terms */
+    const double t5_0 = (tau_c*tau_c);
+    const double t5_1 = 6.0*t5_0;
+    const double t5_2 = P*t5_1;
+    const double t5_3 = D*sin_3Omega;
+    const double t5_4 = omega_c*t5_1;
+    const double t5_5 = 4.0*F*t5_0;
+    const double t5_6 = k_t*t5_5;
+    const double t5_7 = cos_3Omega*t5_6;
+    const double t5_8 = sin_3Omega*t5_6;
+    const double t5_9 = (1.0/k_sum);
+    const double t5_10 = (k_t*k_t);
+    const double t5_11 = 4.0*omega_c*tau_c;
+    const double t5_12 = t5_10*t5_5*t5_9;
+    const double denominator_re = 2.0*D*cos_3Omega*tau_c + 4.0*F*cos_1Omega*cos_3Omega*t5_0*t5_10*t5_9
+        + 4.0*F*sin_1Omega*sin_3Omega*t5_0*t5_10*t5_9 - cos_1Omega*t5_7 - cos_3Omega*t5_2 - sin_1Omega*t5_8 - t5_3*t5_4;
+    const double denominator_im = -D*cos_3Omega*t5_4 - cos_1Omega*sin_3Omega*t5_12 + cos_1Omega*t5_8
+        + (cos_3Omega*cos_3Omega)*t5_11 + cos_3Omega*sin_1Omega*t5_12 - sin_1Omega*t5_7 + (sin_3Omega*sin_3Omega)*t5_11
+        + sin_3Omega*t5_2 - 2.0*t5_3*tau_c;
 
     /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
     const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);

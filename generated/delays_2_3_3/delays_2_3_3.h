@@ -321,7 +321,7 @@ hb_status delays_2_3_3_characteristic_on_axis(
  * Paper equation analogue of (19).
  * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
  *
- * Derived by SymPy (65 operations after CSE):
+ * Derived by SymPy (85 operations after CSE):
  *   d lambda / d tau ((19)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_check_parameters)
@@ -401,7 +401,7 @@ hb_status delays_2_3_3_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (773 operations after CSE):
+ * Derived by SymPy (409 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_check_parameters)
@@ -424,7 +424,7 @@ hb_status delays_2_3_3_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1262 operations after CSE):
+ * Derived by SymPy (695 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_check_parameters)

@@ -548,30 +548,42 @@ static hb_status paper_root_sensitivity_body(
     const double P = p->P;
     const double D = p->D;
 
-    /* output terms: 21 intermediate terms */
+    /* |E| = e^{-Re lambda tau}: 0 intermediate terms */
+    const double E_mod = exp(-lambda_re*tau);
+
+    /* E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms */
+    const double t1_0 = lambda_im*tau;
+    const double E_re = E_mod*cos(t1_0);
+    const double E_im = -E_mod*sin(t1_0);
+
+    /* output terms: 25 intermediate terms */
     const double u0 = 2.0*D;
-    const double u1 = lambda_im*tau;
-    const double u2 = lambda_re*tau;
-    const double u3 = F*k_f*k_t*exp(u2)/(k_f + k_t);
-    const double u4 = u3*sin(u1);
-    const double u5 = -lambda_im*u0 - u4;
-    const double u6 = 2.0*u1;
-    const double u7 = 2.0*u2;
-    const double u8 = 2.0*exp(u7);
-    const double u9 = u8*cos(u6);
-    const double u10 = u8*sin(u6);
-    const double u11 = D*u6 - lambda_im*u9 - lambda_re*u10 + tau*u4;
-    const double u12 = 2.0*P;
-    const double u13 = u3*cos(u1);
-    const double u14 = D*u7 - D + lambda_im*u10 - lambda_re*u9 + tau*u12 + tau*u13;
-    const double u15 = (1.0/((u11*u11) + (u14*u14)));
-    const double u16 = lambda_re*u15;
-    const double u17 = lambda_im*u15;
-    const double u18 = -u11*u16 + u14*u17;
-    const double u19 = -lambda_re*u0 - u12 - u13;
-    const double u20 = u11*u17 + u14*u16;
-    const double r_re_dlambda_dtau = -u18*u5 + u19*u20;
-    const double r_im_dlambda_dtau = u18*u19 + u20*u5;
+    const double u1 = lambda_im*u0;
+    const double u2 = (1.0/(k_f + k_t));
+    const double u3 = (E_im*E_im);
+    const double u4 = (E_re*E_re);
+    const double u5 = (1.0/(u3 + u4));
+    const double u6 = E_im*F*k_f*k_t*u2*u5 - u1;
+    const double u7 = F*k_f*k_t*u2*u5;
+    const double u8 = -u3 + u4;
+    const double u9 = (1.0/(4.0*u3*u4 + (u8*u8)));
+    const double u10 = lambda_re*u9;
+    const double u11 = 4.0*E_im*E_re;
+    const double u12 = lambda_im*u9;
+    const double u13 = 2.0*u8;
+    const double u14 = -E_im*tau*u7 + tau*u1 + u10*u11 - u12*u13;
+    const double u15 = 2.0*P;
+    const double u16 = lambda_re*u0;
+    const double u17 = E_re*u7;
+    const double u18 = -D + tau*u15 + tau*u16 + tau*u17 - u10*u13 - u11*u12;
+    const double u19 = (1.0/((u14*u14) + (u18*u18)));
+    const double u20 = lambda_re*u19;
+    const double u21 = lambda_im*u19;
+    const double u22 = -u14*u20 + u18*u21;
+    const double u23 = -u15 - u16 - u17;
+    const double u24 = u14*u21 + u18*u20;
+    const double r_re_dlambda_dtau = -u22*u6 + u23*u24;
+    const double r_im_dlambda_dtau = u22*u23 + u24*u6;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
         return HB_NONFINITE;
     }
@@ -760,221 +772,120 @@ static hb_status paper_hopf_coefficients_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
-    const double t1_0 = (cos_1Omega*cos_1Omega);
-    const double t1_1 = (sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t1_0 - t1_1;
+    const double t2_0 = (cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double cos_2Omega = t2_0 - t2_1;
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t1_1;
-    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t1_0;
+    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
+    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
-    /* coefficient of R'(T_1) in the secular terms (31): 20 intermediate terms */
-    const double t2_0 = (k_f*k_f);
-    const double t2_1 = (k_t*k_t);
-    const double t2_2 = k_f*k_t;
-    const double t2_3 = 2.0*t2_2;
-    const double t2_4 = (1.0/(t2_0 + t2_1 + t2_3));
-    const double t2_5 = cos_2Omega*t2_4;
-    const double t2_6 = (tau_c*tau_c);
-    const double t2_7 = P*t2_6;
-    const double t2_8 = 4.0*t2_2;
-    const double t2_9 = t2_0*t2_5;
-    const double t2_10 = 2.0*t2_7;
-    const double t2_11 = F*cos_1Omega*t2_4;
-    const double t2_12 = t2_1*t2_6;
-    const double t2_13 = sin_2Omega*t2_4;
-    const double t2_14 = D*omega_c*t2_6*t2_8;
-    const double t2_15 = t2_0*t2_13;
-    const double t2_16 = 2.0*D*omega_c;
-    const double t2_17 = t2_16*t2_6;
-    const double t2_18 = t2_12*t2_16;
-    const double t2_19 = D*tau_c;
-    const double rdot_re = 2.0*D*cos_2Omega*k_f*k_t*t2_4*tau_c + D*cos_2Omega*t2_0*t2_4*tau_c
-        + D*cos_2Omega*t2_1*t2_4*tau_c - k_f*t2_11*t2_12 - k_t*t2_0*t2_11*t2_6 - t2_1*t2_10*t2_5 - t2_10*t2_9
-        - t2_13*t2_14 - t2_13*t2_18 - t2_15*t2_17 - t2_5*t2_7*t2_8;
-    const double rdot_im = F*k_f*sin_1Omega*t2_1*t2_4*t2_6 + F*k_t*sin_1Omega*t2_0*t2_4*t2_6
-        + 4.0*P*k_f*k_t*sin_2Omega*t2_4*t2_6 + 2.0*P*sin_2Omega*t2_0*t2_4*t2_6 + 2.0*P*sin_2Omega*t2_1*t2_4*t2_6
-        + 2.0*omega_c*tau_c - t2_1*t2_13*t2_19 - t2_13*t2_19*t2_3 - t2_14*t2_5 - t2_15*t2_19 - t2_17*t2_9 - t2_18*t2_5;
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = cos_2Omega*t3_0;
+    const double t3_2 = F*t3_0;
+    const double t3_3 = 2.0*D*omega_c;
+    const double t3_4 = (1.0/k_sum);
+    const double t3_5 = (k_t*k_t);
+    const double rdot_re = D*cos_2Omega*tau_c + F*cos_1Omega*t3_0*t3_4*t3_5 - 2.0*P*t3_1 - cos_1Omega*k_t*t3_2
+        - sin_2Omega*t3_0*t3_3;
+    const double rdot_im = -D*sin_2Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 2.0*P*sin_2Omega*t3_0 + 2.0*omega_c*tau_c
+        - sin_1Omega*t3_2*t3_4*t3_5 - t3_1*t3_3;
 
-    /* coefficient of mu_1 R (the linear part): 39 intermediate terms */
-    const double t3_0 = (1.0/(J_A*k_f + J_A*k_t));
-    const double t3_1 = 2.0*k_f;
-    const double t3_2 = l*mg*t3_0*tau_c;
-    const double t3_3 = (k_f*k_f);
-    const double t3_4 = (k_t*k_t);
-    const double t3_5 = (1.0/(k_t*t3_1 + t3_3 + t3_4));
-    const double t3_6 = (k_f*k_f*k_f*k_f);
-    const double t3_7 = (k_t*k_t*k_t*k_t);
-    const double t3_8 = (k_t*k_t*k_t);
-    const double t3_9 = 4.0*k_f;
-    const double t3_10 = t3_8*t3_9;
-    const double t3_11 = (k_f*k_f*k_f);
-    const double t3_12 = 4.0*k_t*t3_11;
-    const double t3_13 = 6.0*t3_3*t3_4;
-    const double t3_14 = tau_c/(t3_10 + t3_12 + t3_13 + t3_6 + t3_7);
-    const double t3_15 = P*t3_14;
-    const double t3_16 = cos_2Omega*t3_15;
-    const double t3_17 = t3_14*t3_6;
-    const double t3_18 = D*omega_c;
-    const double t3_19 = sin_2Omega*t3_18;
-    const double t3_20 = t3_14*t3_7;
-    const double t3_21 = F*cos_1Omega;
-    const double t3_22 = k_f*t3_20;
-    const double t3_23 = k_t*t3_17;
-    const double t3_24 = t3_14*t3_19;
-    const double t3_25 = t3_14*t3_21;
-    const double t3_26 = 3.0*t3_3;
-    const double t3_27 = t3_26*t3_8;
-    const double t3_28 = 3.0*t3_4;
-    const double t3_29 = t3_11*t3_28;
-    const double t3_30 = t3_5*tau_c;
-    const double t3_31 = P*sin_2Omega*t3_30;
-    const double t3_32 = cos_2Omega*t3_18;
-    const double t3_33 = 2.0*t3_30*t3_32;
-    const double t3_34 = F*sin_1Omega;
-    const double t3_35 = t3_30*t3_34;
-    const double t3_36 = sin_2Omega*t3_15;
-    const double t3_37 = t3_14*t3_32;
-    const double t3_38 = t3_14*t3_34;
-    const double mu_re = 4.0*D*k_f*k_t*omega_c*sin_2Omega*t3_5*tau_c + 2.0*D*omega_c*sin_2Omega*t3_3*t3_5*tau_c
-        + 2.0*D*omega_c*sin_2Omega*t3_4*t3_5*tau_c + 3.0*F*cos_1Omega*k_f*t3_4*t3_5*tau_c
-        + 3.0*F*cos_1Omega*k_t*t3_3*t3_5*tau_c + 6.0*P*cos_2Omega*k_f*k_t*t3_5*tau_c + 3.0*P*cos_2Omega*t3_3*t3_5*tau_c
-        + 3.0*P*cos_2Omega*t3_4*t3_5*tau_c + 2.0*k_f*k_t*t3_0*tau_c - 2.0*k_t*t3_2 - t3_1*t3_2 - t3_10*t3_16
-        - t3_10*t3_24 - t3_12*t3_16 - t3_12*t3_24 - t3_13*t3_16 - t3_13*t3_24 - t3_16*t3_6 - t3_16*t3_7 - t3_17*t3_19
-        - t3_19*t3_20 - t3_21*t3_22 - t3_21*t3_23 - t3_25*t3_27 - t3_25*t3_29;
-    const double mu_im = -6.0*k_f*k_t*t3_31 - k_f*t3_28*t3_35 - k_t*t3_26*t3_35 + k_t*t3_30*t3_32*t3_9 + t3_10*t3_36
-        - t3_10*t3_37 + t3_12*t3_36 - t3_12*t3_37 + t3_13*t3_36 - t3_13*t3_37 - t3_17*t3_32 - t3_20*t3_32 + t3_22*t3_34
-        + t3_23*t3_34 - t3_26*t3_31 + t3_27*t3_38 - t3_28*t3_31 + t3_29*t3_38 + t3_3*t3_33 + t3_33*t3_4 + t3_36*t3_6
-        + t3_36*t3_7;
+    /* coefficient of mu_1 R (the linear part): 8 intermediate terms */
+    const double t4_0 = 2.0*tau_c;
+    const double t4_1 = P*t4_0;
+    const double t4_2 = D*omega_c*tau_c;
+    const double t4_3 = F*t4_0;
+    const double t4_4 = k_t*t4_3;
+    const double t4_5 = t4_0/J_A;
+    const double t4_6 = (k_t*k_t)/k_sum;
+    const double t4_7 = t4_3*t4_6;
+    const double mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2
+        - t4_5*t4_6;
+    const double mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 106 intermediate terms */
-    const double t4_0 = (tau_c*tau_c);
-    const double t4_1 = 2.0*J_A;
-    const double t4_2 = (1.0/(k_f*t4_1 + k_t*t4_1));
-    const double t4_3 = (k_f*k_f*k_f*k_f);
-    const double t4_4 = (J_A*J_A);
-    const double t4_5 = (alpha*alpha);
-    const double t4_6 = (k_t*k_t*k_t*k_t);
-    const double t4_7 = 4.0*t4_5;
-    const double t4_8 = (k_t*k_t*k_t);
-    const double t4_9 = k_f*t4_8;
-    const double t4_10 = (k_f*k_f*k_f);
-    const double t4_11 = k_t*t4_10;
-    const double t4_12 = (k_t*k_t);
-    const double t4_13 = (k_f*k_f);
-    const double t4_14 = 6.0*t4_13;
-    const double t4_15 = t4_12*t4_14;
-    const double t4_16 = (1.0/(t4_11*t4_7 + t4_15*t4_5 + t4_3*t4_5 + t4_5*t4_6 + t4_7*t4_9));
-    const double t4_17 = t4_16*t4_4;
-    const double t4_18 = t4_0*t4_17;
-    const double t4_19 = (P*P*P)*t4_18;
-    const double t4_20 = cos_2Omega*t4_19;
-    const double t4_21 = 4.0*t4_20;
-    const double t4_22 = t4_18*t4_3;
-    const double t4_23 = sin_2Omega*t4_22;
-    const double t4_24 = (P*P);
-    const double t4_25 = D*omega_c;
-    const double t4_26 = t4_24*t4_25;
-    const double t4_27 = t4_18*t4_6;
-    const double t4_28 = sin_2Omega*t4_27;
-    const double t4_29 = F*t4_24;
-    const double t4_30 = t4_17*t4_29;
-    const double t4_31 = cos_3Omega*t4_30;
-    const double t4_32 = k_f*t4_0*t4_6;
-    const double t4_33 = k_t*t4_0*t4_3;
-    const double t4_34 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t4_35 = t4_27*t4_34;
-    const double t4_36 = (F*F);
-    const double t4_37 = P*t4_36;
-    const double t4_38 = t4_13*t4_27;
-    const double t4_39 = t4_37*t4_38;
-    const double t4_40 = t4_12*t4_22;
-    const double t4_41 = t4_37*t4_40;
-    const double t4_42 = (F*F*F);
-    const double t4_43 = cos_1Omega*t4_42;
-    const double t4_44 = t4_10*t4_27;
-    const double t4_45 = t4_22*t4_8;
-    const double t4_46 = 2.0*t4_30;
-    const double t4_47 = cos_1Omega*t4_46;
-    const double t4_48 = F*P*t4_25;
-    const double t4_49 = sin_3Omega*t4_48;
-    const double t4_50 = 2.0*t4_17;
-    const double t4_51 = t4_49*t4_50;
-    const double t4_52 = t4_18*t4_8;
-    const double t4_53 = t4_10*t4_52;
-    const double t4_54 = t4_37*t4_53;
-    const double t4_55 = cos_2Omega*t4_22;
-    const double t4_56 = (D*D);
-    const double t4_57 = (omega_c*omega_c);
-    const double t4_58 = t4_56*t4_57;
-    const double t4_59 = P*t4_58;
-    const double t4_60 = cos_2Omega*t4_27;
-    const double t4_61 = 4.0*sin_2Omega;
-    const double t4_62 = t4_18*t4_26;
-    const double t4_63 = t4_61*t4_62;
-    const double t4_64 = t4_18*t4_34;
-    const double t4_65 = sin_2Omega*t4_64;
-    const double t4_66 = 4.0*t4_65;
-    const double t4_67 = cos_1Omega*t4_29;
-    const double t4_68 = t4_14*t4_52;
-    const double t4_69 = t4_10*t4_12*t4_18;
-    const double t4_70 = 6.0*t4_69;
-    const double t4_71 = 3.0*t4_29;
-    const double t4_72 = cos_3Omega*t4_71;
-    const double t4_73 = t4_13*t4_52;
-    const double t4_74 = 2.0*cos_2Omega;
-    const double t4_75 = 4.0*cos_2Omega;
-    const double t4_76 = t4_25*t4_36;
-    const double t4_77 = t4_38*t4_76;
-    const double t4_78 = 2.0*sin_2Omega;
-    const double t4_79 = t4_53*t4_76;
-    const double t4_80 = t4_40*t4_76;
-    const double t4_81 = sin_2Omega*t4_15;
-    const double t4_82 = F*t4_58;
-    const double t4_83 = t4_17*t4_82;
-    const double t4_84 = 2.0*t4_83;
-    const double t4_85 = cos_1Omega*t4_84;
-    const double t4_86 = t4_18*t4_59;
-    const double t4_87 = t4_75*t4_86;
-    const double t4_88 = cos_1Omega*t4_82;
-    const double t4_89 = cos_2Omega*t4_15;
-    const double t4_90 = sin_2Omega*t4_19;
-    const double t4_91 = 4.0*t4_90;
-    const double t4_92 = sin_3Omega*t4_30;
-    const double t4_93 = sin_1Omega*t4_42;
-    const double t4_94 = sin_1Omega*t4_46;
-    const double t4_95 = cos_3Omega*t4_48;
-    const double t4_96 = t4_50*t4_95;
-    const double t4_97 = t4_62*t4_75;
-    const double t4_98 = t4_64*t4_75;
-    const double t4_99 = sin_1Omega*t4_29;
-    const double t4_100 = sin_3Omega*t4_71;
-    const double t4_101 = sin_1Omega*t4_84;
-    const double t4_102 = sin_3Omega*t4_83;
-    const double t4_103 = t4_61*t4_86;
-    const double t4_104 = sin_1Omega*t4_82;
-    const double t4_105 = 3.0*sin_3Omega*t4_82;
-    const double cubic_re = F*cos_3Omega*k_f*t4_0*t4_16*t4_4*t4_56*t4_57*t4_6
-        + F*cos_3Omega*k_t*t4_0*t4_16*t4_3*t4_4*t4_56*t4_57 + 3.0*F*cos_3Omega*t4_0*t4_10*t4_12*t4_16*t4_4*t4_56*t4_57
-        + 3.0*F*cos_3Omega*t4_0*t4_13*t4_16*t4_4*t4_56*t4_57*t4_8 + k_f*l*mg*t4_0*t4_2 + k_t*l*mg*t4_0*t4_2
-        - sin_2Omega*t4_35 - t4_11*t4_21 - t4_11*t4_63 - t4_11*t4_66 - t4_11*t4_87 - t4_15*t4_20 - t4_15*t4_65
-        - t4_20*t4_3 - t4_20*t4_6 - t4_21*t4_9 - t4_23*t4_26 - t4_23*t4_34 - t4_26*t4_28 - t4_31*t4_32 - t4_31*t4_33
-        - t4_32*t4_47 - t4_32*t4_51 - t4_32*t4_85 - t4_33*t4_47 - t4_33*t4_51 - t4_33*t4_85 - t4_39*t4_74 - t4_39
-        - t4_41*t4_74 - t4_41 - t4_43*t4_44 - t4_43*t4_45 - t4_49*t4_68 - t4_49*t4_70 - t4_54*t4_75 - 2.0*t4_54
-        - t4_55*t4_59 - t4_59*t4_60 - t4_61*t4_79 - t4_62*t4_81 - t4_63*t4_9 - t4_66*t4_9 - t4_67*t4_68 - t4_67*t4_70
-        - t4_68*t4_88 - t4_69*t4_72 - t4_70*t4_88 - t4_72*t4_73 - t4_77*t4_78 - t4_78*t4_80 - t4_86*t4_89 - t4_87*t4_9;
-    const double cubic_im = -cos_2Omega*t4_35 + t4_100*t4_69 + t4_100*t4_73 + t4_101*t4_32 + t4_101*t4_33
-        - t4_102*t4_32 - t4_102*t4_33 + t4_103*t4_11 + t4_103*t4_9 + t4_104*t4_68 + t4_104*t4_70 - t4_105*t4_69
-        - t4_105*t4_73 + t4_11*t4_91 - t4_11*t4_97 - t4_11*t4_98 + t4_15*t4_90 + t4_23*t4_59 - t4_26*t4_55
-        - t4_26*t4_60 + t4_28*t4_59 + t4_3*t4_90 + t4_32*t4_92 + t4_32*t4_94 - t4_32*t4_96 + t4_33*t4_92 + t4_33*t4_94
-        - t4_33*t4_96 - t4_34*t4_55 + t4_39*t4_78 + t4_41*t4_78 + t4_44*t4_93 + t4_45*t4_93 + t4_54*t4_61 + t4_6*t4_90
-        - t4_62*t4_89 - t4_64*t4_89 - t4_68*t4_95 + t4_68*t4_99 - t4_70*t4_95 + t4_70*t4_99 - t4_74*t4_77 - t4_74*t4_80
-        - t4_75*t4_79 + t4_77 + 2.0*t4_79 + t4_80 + t4_81*t4_86 + t4_9*t4_91 - t4_9*t4_97 - t4_9*t4_98;
+    /* coefficient of R^2 conj(R) (the cubic form): 57 intermediate terms */
+    const double t5_0 = (tau_c*tau_c);
+    const double t5_1 = (J_A*J_A);
+    const double t5_2 = (1.0/(alpha*alpha));
+    const double t5_3 = t5_0*t5_1*t5_2;
+    const double t5_4 = (P*P*P)*t5_3;
+    const double t5_5 = sin_2Omega*t5_3;
+    const double t5_6 = (P*P);
+    const double t5_7 = D*omega_c;
+    const double t5_8 = t5_6*t5_7;
+    const double t5_9 = F*t5_3;
+    const double t5_10 = k_t*t5_9;
+    const double t5_11 = t5_10*t5_6;
+    const double t5_12 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t5_13 = (k_t*k_t);
+    const double t5_14 = (F*F);
+    const double t5_15 = P*t5_3;
+    const double t5_16 = t5_14*t5_15;
+    const double t5_17 = t5_13*t5_16;
+    const double t5_18 = (k_t*k_t*k_t);
+    const double t5_19 = (F*F*F);
+    const double t5_20 = t5_19*t5_3;
+    const double t5_21 = t5_18*t5_20;
+    const double t5_22 = 2.0*t5_11;
+    const double t5_23 = F*t5_15*t5_7;
+    const double t5_24 = 2.0*k_t;
+    const double t5_25 = (D*D);
+    const double t5_26 = (omega_c*omega_c);
+    const double t5_27 = t5_25*t5_26;
+    const double t5_28 = t5_15*t5_27;
+    const double t5_29 = 2.0*t5_17;
+    const double t5_30 = (k_t*k_t*k_t*k_t);
+    const double t5_31 = (1.0/(k_sum*k_sum));
+    const double t5_32 = t5_30*t5_31;
+    const double t5_33 = t5_16*t5_32;
+    const double t5_34 = t5_14*t5_7;
+    const double t5_35 = t5_34*t5_5;
+    const double t5_36 = 2.0*t5_13;
+    const double t5_37 = t5_10*t5_27;
+    const double t5_38 = 2.0*t5_37;
+    const double t5_39 = (1.0/k_sum);
+    const double t5_40 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_41 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_42 = (k_t*k_t*k_t*k_t*k_t)*t5_31;
+    const double t5_43 = 2.0*t5_33;
+    const double t5_44 = 2.0*t5_32;
+    const double t5_45 = t5_13*t5_9;
+    const double t5_46 = t5_27*t5_45;
+    const double t5_47 = t5_39*t5_46;
+    const double t5_48 = cos_2Omega*t5_3;
+    const double t5_49 = cos_3Omega*t5_23;
+    const double t5_50 = t5_3*t5_34;
+    const double t5_51 = t5_34*t5_48;
+    const double t5_52 = sin_1Omega*t5_20;
+    const double t5_53 = 3.0*t5_52;
+    const double t5_54 = 2.0*t5_39;
+    const double t5_55 = t5_45*t5_6;
+    const double t5_56 = 4.0*t5_39;
+    const double cubic_re = 2.0*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39
+        + 4.0*D*omega_c*sin_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
+        + 2.0*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_26*t5_39 + 2.0*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
+        + F*cos_3Omega*k_t*t5_0*t5_1*t5_2*t5_25*t5_26 + F*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
+        + 4.0*P*cos_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39 + 2.0*P*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
+        + 3.0*cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_30*t5_39 + cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_40*t5_41
+        - 3.0*cos_1Omega*t5_20*t5_42 - cos_1Omega*t5_21 - cos_1Omega*t5_22 - cos_1Omega*t5_38 - cos_2Omega*t5_28
+        - cos_2Omega*t5_29 - cos_2Omega*t5_4 - cos_2Omega*t5_43 - cos_3Omega*t5_11 - cos_3Omega*t5_47
+        - sin_3Omega*t5_23*t5_24 - t5_12*t5_5 - t5_17 - t5_33 - t5_35*t5_36 - t5_35*t5_44 - t5_5*t5_8
+        + (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_im = sin_1Omega*t5_21 + sin_1Omega*t5_22 + sin_1Omega*t5_38 - sin_1Omega*t5_46*t5_54
+        - sin_1Omega*t5_54*t5_55 - sin_2Omega*t5_16*t5_18*t5_56 + sin_2Omega*t5_28 + sin_2Omega*t5_29 + sin_2Omega*t5_4
+        + sin_2Omega*t5_43 + sin_3Omega*t5_11 - sin_3Omega*t5_37 - sin_3Omega*t5_39*t5_55 + sin_3Omega*t5_47
+        - t5_12*t5_48 + t5_13*t5_49*t5_54 + t5_13*t5_50 - t5_18*t5_50*t5_54 + t5_18*t5_51*t5_56 - t5_24*t5_49
+        - t5_30*t5_39*t5_53 + t5_32*t5_50 - t5_36*t5_51 - t5_40*t5_41*t5_52 + t5_42*t5_53 - t5_44*t5_51 - t5_48*t5_8;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1035,267 +946,159 @@ static hb_status paper_hopf_coefficients_direct_body(
     const double D = p->D;
     const double alpha = p->alpha;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms */
     const double cos_2Omega = (cos_1Omega*cos_1Omega) - (sin_1Omega*sin_1Omega);
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
 
     /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 12 intermediate terms */
-    const double t2_0 = 2.0*P*tau_c;
-    const double t2_1 = D*sin_2Omega;
-    const double t2_2 = 2.0*omega_c;
-    const double t2_3 = t2_2*tau_c;
-    const double t2_4 = F*k_f*k_t/(k_f + k_t);
-    const double t2_5 = t2_4*tau_c;
-    const double t2_6 = omega_c*sin_1Omega;
-    const double t2_7 = 4.0*cos_1Omega;
-    const double t2_8 = (cos_1Omega*cos_1Omega);
-    const double t2_9 = (omega_c*omega_c);
-    const double t2_10 = (sin_1Omega*sin_1Omega);
-    const double t2_11 = D*t2_9;
-    const double D_lambda_re = D*cos_2Omega - cos_1Omega*t2_5 - cos_2Omega*t2_0 - t2_1*t2_3;
-    const double D_lambda_im = -D*cos_2Omega*t2_3 + sin_1Omega*t2_5 + sin_2Omega*t2_0 - t2_1 + t2_2;
-    const double D_tau_re = 2.0*D*t2_8*t2_9 - P*t2_6*t2_7 - 2.0*t2_10*t2_11 - t2_4*t2_6;
-    const double D_tau_im = 2.0*P*omega_c*t2_10 - P*t2_2*t2_8 - cos_1Omega*omega_c*t2_4 - sin_1Omega*t2_11*t2_7;
+    const double t3_0 = F*k_t;
+    const double t3_1 = D*sin_2Omega;
+    const double t3_2 = 2.0*omega_c;
+    const double t3_3 = t3_2*tau_c;
+    const double t3_4 = (1.0/k_sum);
+    const double t3_5 = (k_t*k_t);
+    const double t3_6 = omega_c*t3_0;
+    const double t3_7 = 4.0*cos_1Omega;
+    const double t3_8 = (cos_1Omega*cos_1Omega);
+    const double t3_9 = (omega_c*omega_c);
+    const double t3_10 = (sin_1Omega*sin_1Omega);
+    const double t3_11 = D*t3_9;
+    const double D_lambda_re = D*cos_2Omega + F*cos_1Omega*t3_4*t3_5*tau_c - 2.0*P*cos_2Omega*tau_c
+        - cos_1Omega*t3_0*tau_c - t3_1*t3_3;
+    const double D_lambda_im = -D*cos_2Omega*t3_3 + F*k_t*sin_1Omega*tau_c - F*sin_1Omega*t3_4*t3_5*tau_c
+        + 2.0*P*sin_2Omega*tau_c + 2.0*omega_c - t3_1;
+    const double D_tau_re = 2.0*D*t3_8*t3_9 + F*omega_c*sin_1Omega*t3_4*t3_5 - P*omega_c*sin_1Omega*t3_7
+        - sin_1Omega*t3_6 - 2.0*t3_10*t3_11;
+    const double D_tau_im = F*cos_1Omega*omega_c*t3_4*t3_5 + 2.0*P*omega_c*t3_10 - P*t3_2*t3_8 - cos_1Omega*t3_6
+        - sin_1Omega*t3_11*t3_7;
 
-    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 169 intermediate terms */
-    const double t3_0 = (tau_c*tau_c);
-    const double t3_1 = k_f*t3_0;
-    const double t3_2 = J_A*k_f;
-    const double t3_3 = J_A*k_t;
-    const double t3_4 = l*mg/(t3_2 + t3_3);
-    const double t3_5 = k_t*t3_0;
-    const double t3_6 = (k_f*k_f*k_f*k_f);
-    const double t3_7 = 2.0*t3_0;
-    const double t3_8 = t3_6*t3_7;
-    const double t3_9 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t3_10 = (J_A*J_A*J_A);
-    const double t3_11 = (alpha*alpha);
-    const double t3_12 = J_A*t3_11;
-    const double t3_13 = (k_t*k_t*k_t*k_t);
-    const double t3_14 = (k_t*k_t*k_t);
-    const double t3_15 = 4.0*t3_11;
-    const double t3_16 = (k_f*k_f*k_f);
-    const double t3_17 = (k_f*k_f);
-    const double t3_18 = (k_t*k_t);
-    const double t3_19 = t3_17*t3_18;
-    const double t3_20 = (1.0/(t3_12*t3_13 + 6.0*t3_12*t3_19 + t3_12*t3_6 + t3_14*t3_15*t3_2 + t3_15*t3_16*t3_3));
-    const double t3_21 = t3_10*t3_20;
-    const double t3_22 = (P*P*P)*t3_21;
-    const double t3_23 = t3_22*t3_9;
-    const double t3_24 = t3_13*t3_7;
-    const double t3_25 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
-    const double t3_26 = t3_22*t3_25;
-    const double t3_27 = (F*F*F)*t3_21;
-    const double t3_28 = cos_1Omega*t3_27;
-    const double t3_29 = t3_16*t3_24;
-    const double t3_30 = t3_14*t3_8;
-    const double t3_31 = t3_1*t3_14;
-    const double t3_32 = 8.0*t3_23;
-    const double t3_33 = t3_16*t3_5;
-    const double t3_34 = 8.0*t3_26;
-    const double t3_35 = 6.0*t3_13;
-    const double t3_36 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t3_37 = (P*P);
-    const double t3_38 = F*t3_21;
-    const double t3_39 = t3_37*t3_38;
-    const double t3_40 = t3_36*t3_39;
-    const double t3_41 = 6.0*t3_6;
-    const double t3_42 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const double t3_43 = t3_13*t3_42;
-    const double t3_44 = t3_1*t3_43;
-    const double t3_45 = D*omega_c;
-    const double t3_46 = P*t3_38*t3_45;
-    const double t3_47 = 4.0*t3_46;
-    const double t3_48 = t3_42*t3_6;
-    const double t3_49 = t3_48*t3_5;
-    const double t3_50 = 12.0*t3_0;
-    const double t3_51 = t3_19*t3_50;
-    const double t3_52 = 4.0*t3_0;
-    const double t3_53 = t3_21*t3_52;
-    const double t3_54 = t3_37*t3_45;
-    const double t3_55 = t3_53*t3_54;
-    const double t3_56 = cos_1Omega*t3_55;
-    const double t3_57 = sin_1Omega*t3_36;
-    const double t3_58 = t3_55*t3_57;
-    const double t3_59 = 2.0*t3_39;
-    const double t3_60 = (sin_1Omega*sin_1Omega);
-    const double t3_61 = cos_1Omega*t3_60;
-    const double t3_62 = t3_1*t3_13;
-    const double t3_63 = t3_61*t3_62;
-    const double t3_64 = t3_5*t3_59;
-    const double t3_65 = t3_6*t3_61;
-    const double t3_66 = (cos_1Omega*cos_1Omega);
-    const double t3_67 = t3_62*t3_66;
-    const double t3_68 = 12.0*t3_46;
-    const double t3_69 = t3_5*t3_6;
-    const double t3_70 = t3_66*t3_69;
-    const double t3_71 = t3_21*t3_9;
-    const double t3_72 = (D*D);
-    const double t3_73 = (omega_c*omega_c);
-    const double t3_74 = t3_72*t3_73;
-    const double t3_75 = P*t3_74;
-    const double t3_76 = t3_24*t3_75;
-    const double t3_77 = t3_21*t3_25;
-    const double t3_78 = t3_77*t3_8;
-    const double t3_79 = (D*D*D);
-    const double t3_80 = (omega_c*omega_c*omega_c);
-    const double t3_81 = t3_79*t3_80;
-    const double t3_82 = t3_53*t3_81;
-    const double t3_83 = cos_1Omega*t3_82;
-    const double t3_84 = t3_57*t3_82;
-    const double t3_85 = 18.0*t3_40;
-    const double t3_86 = t3_0*t3_17;
-    const double t3_87 = t3_14*t3_86;
-    const double t3_88 = t3_0*t3_18;
-    const double t3_89 = t3_16*t3_88;
-    const double t3_90 = (F*F);
-    const double t3_91 = P*t3_90;
-    const double t3_92 = t3_21*t3_91;
-    const double t3_93 = t3_66*t3_92;
-    const double t3_94 = t3_35*t3_86;
-    const double t3_95 = t3_16*t3_91;
-    const double t3_96 = t3_14*t3_66;
-    const double t3_97 = t3_21*t3_50;
-    const double t3_98 = t3_41*t3_88;
-    const double t3_99 = t3_60*t3_92;
-    const double t3_100 = t3_14*t3_60;
-    const double t3_101 = t3_42*t3_46*t3_50;
-    const double t3_102 = cos_1Omega*t3_86;
-    const double t3_103 = sin_1Omega*t3_102*t3_13;
-    const double t3_104 = t3_45*t3_90;
-    const double t3_105 = t3_104*t3_21;
-    const double t3_106 = 8.0*t3_105;
-    const double t3_107 = cos_1Omega*sin_1Omega;
-    const double t3_108 = 16.0*t3_21;
-    const double t3_109 = t3_0*t3_107*t3_108*t3_14;
-    const double t3_110 = t3_104*t3_16;
-    const double t3_111 = t3_107*t3_6*t3_88;
-    const double t3_112 = cos_1Omega*t3_42;
-    const double t3_113 = t3_108*t3_54;
-    const double t3_114 = t3_112*t3_113;
-    const double t3_115 = t3_113*t3_57;
-    const double t3_116 = t3_38*t3_74;
-    const double t3_117 = t3_116*t3_36;
-    const double t3_118 = 2.0*t3_117;
-    const double t3_119 = 8.0*t3_31;
-    const double t3_120 = t3_71*t3_75;
-    const double t3_121 = 8.0*t3_33;
-    const double t3_122 = t3_75*t3_77;
-    const double t3_123 = t3_21*t3_81;
-    const double t3_124 = 16.0*t3_123;
-    const double t3_125 = t3_112*t3_124;
-    const double t3_126 = t3_124*t3_57;
-    const double t3_127 = 6.0*t3_39;
-    const double t3_128 = t3_100*t3_102;
-    const double t3_129 = t3_127*t3_89;
-    const double t3_130 = t3_86*t3_96;
-    const double t3_131 = 36.0*t3_46;
-    const double t3_132 = sin_1Omega*t3_131;
-    const double t3_133 = t3_66*t3_89;
-    const double t3_134 = 24.0*t3_0*t3_19;
-    const double t3_135 = t3_134*t3_21;
-    const double t3_136 = t3_135*t3_54;
-    const double t3_137 = 10.0*t3_116;
-    const double t3_138 = t3_5*t3_65;
-    const double t3_139 = 6.0*t3_117;
-    const double t3_140 = t3_123*t3_134;
-    const double t3_141 = 30.0*t3_116;
-    const double t3_142 = t3_61*t3_89;
-    const double t3_143 = sin_1Omega*t3_27;
-    const double t3_144 = t3_22*t3_52;
-    const double t3_145 = cos_1Omega*t3_144;
-    const double t3_146 = t3_144*t3_57;
-    const double t3_147 = t3_112*t3_22;
-    const double t3_148 = 16.0*t3_147;
-    const double t3_149 = t3_22*t3_57;
-    const double t3_150 = 16.0*t3_149;
-    const double t3_151 = t3_54*t3_77;
-    const double t3_152 = sin_1Omega*t3_39;
-    const double t3_153 = 10.0*t3_152;
-    const double t3_154 = 8.0*t3_92;
-    const double t3_155 = t3_77*t3_81;
-    const double t3_156 = 8.0*t3_155;
-    const double t3_157 = t3_42*t3_87;
-    const double t3_158 = t3_105*t3_60;
-    const double t3_159 = 6.0*t3_116;
-    const double t3_160 = t3_53*t3_75;
-    const double t3_161 = cos_1Omega*t3_160;
-    const double t3_162 = t3_160*t3_57;
-    const double t3_163 = 30.0*t3_152;
-    const double t3_164 = t3_108*t3_75;
-    const double t3_165 = t3_112*t3_164;
-    const double t3_166 = t3_164*t3_57;
-    const double t3_167 = 18.0*t3_116;
-    const double t3_168 = t3_135*t3_75;
-    const double cubic_re = sin_1Omega*t3_67*t3_68 + sin_1Omega*t3_68*t3_70 + t3_1*t3_35*t3_40 - t3_1*t3_4
-        - t3_100*t3_53*t3_95 - t3_101*t3_14*t3_17 - t3_101*t3_16*t3_18 + t3_103*t3_106 + t3_106*t3_111 + t3_109*t3_110
-        + t3_112*t3_136 + t3_112*t3_140 + t3_114*t3_31 + t3_114*t3_33 + t3_115*t3_31 + t3_115*t3_33 + t3_118*t3_62
-        + t3_118*t3_69 + t3_119*t3_120 - t3_119*t3_122 + t3_120*t3_121 + t3_120*t3_51 - t3_121*t3_122 - t3_122*t3_51
-        + t3_125*t3_31 + t3_125*t3_33 + t3_126*t3_31 + t3_126*t3_33 - t3_127*t3_128 + t3_128*t3_141 - t3_129*t3_61
-        + t3_13*t3_58 + t3_13*t3_84 + t3_130*t3_132 + t3_132*t3_133 + t3_136*t3_57 + t3_137*t3_138 + t3_137*t3_63
-        + t3_139*t3_87 + t3_139*t3_89 + t3_140*t3_57 + t3_141*t3_142 - t3_17*t3_24*t3_99 - t3_18*t3_8*t3_99
-        + t3_23*t3_24 + t3_23*t3_51 + t3_23*t3_8 - t3_24*t3_26 - t3_26*t3_51 - t3_26*t3_8 + t3_28*t3_29 + t3_28*t3_30
-        + t3_31*t3_32 - t3_31*t3_34 + t3_32*t3_33 - t3_33*t3_34 - t3_4*t3_5 + t3_40*t3_41*t3_5 + t3_43*t3_56
-        + t3_43*t3_83 - t3_44*t3_47 - t3_47*t3_49 + t3_48*t3_56 + t3_48*t3_83 + t3_58*t3_6 - t3_59*t3_63 + t3_6*t3_84
-        - t3_64*t3_65 + t3_71*t3_75*t3_8 + t3_71*t3_76 - t3_75*t3_78 - t3_76*t3_77 + t3_85*t3_87 + t3_85*t3_89
-        + t3_93*t3_94 + t3_93*t3_98 + t3_95*t3_96*t3_97;
-    const double cubic_im = 4.0*D*F*P*k_f*omega_c*t3_0*t3_10*t3_13*t3_20*t3_36
-        + 4.0*D*F*P*k_t*omega_c*t3_0*t3_10*t3_20*t3_36*t3_6 + 12.0*D*F*P*omega_c*t3_0*t3_10*t3_14*t3_17*t3_20*t3_36
-        + 12.0*D*F*P*omega_c*t3_0*t3_10*t3_16*t3_18*t3_20*t3_36 + 8.0*D*k_f*omega_c*t3_0*t3_10*t3_14*t3_20*t3_37*t3_9
-        + 8.0*D*k_t*omega_c*t3_0*t3_10*t3_16*t3_20*t3_37*t3_9 + 2.0*D*omega_c*t3_0*t3_10*t3_13*t3_17*t3_20*t3_66*t3_90
-        + 2.0*D*omega_c*t3_0*t3_10*t3_13*t3_20*t3_37*t3_9 + 4.0*D*omega_c*t3_0*t3_10*t3_14*t3_16*t3_20*t3_66*t3_90
-        + 12.0*D*omega_c*t3_0*t3_10*t3_17*t3_18*t3_20*t3_37*t3_9
-        + 2.0*D*omega_c*t3_0*t3_10*t3_18*t3_20*t3_6*t3_66*t3_90 + 2.0*D*omega_c*t3_0*t3_10*t3_20*t3_37*t3_6*t3_9
-        + 2.0*F*k_f*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_66*t3_72*t3_73
-        + 2.0*F*k_t*sin_1Omega*t3_0*t3_10*t3_20*t3_6*t3_66*t3_72*t3_73
-        + 6.0*F*sin_1Omega*t3_0*t3_10*t3_14*t3_17*t3_20*t3_66*t3_72*t3_73
-        + 6.0*F*sin_1Omega*t3_0*t3_10*t3_16*t3_18*t3_20*t3_66*t3_72*t3_73
-        + 8.0*k_f*t3_0*t3_10*t3_14*t3_20*t3_79*t3_80*t3_9 + 8.0*k_t*t3_0*t3_10*t3_16*t3_20*t3_79*t3_80*t3_9
-        + 2.0*t3_0*t3_10*t3_13*t3_20*t3_79*t3_80*t3_9 + 12.0*t3_0*t3_10*t3_17*t3_18*t3_20*t3_79*t3_80*t3_9
-        + 2.0*t3_0*t3_10*t3_20*t3_6*t3_79*t3_80*t3_9 - t3_100*t3_110*t3_97 - t3_103*t3_154 - t3_109*t3_95
-        - t3_111*t3_154 - t3_112*t3_168 - t3_119*t3_151 - t3_121*t3_151 - t3_127*t3_157 - t3_128*t3_131 - t3_129*t3_42
-        - t3_13*t3_146 - t3_13*t3_162 - t3_130*t3_163 - t3_131*t3_142 - t3_133*t3_163 - t3_134*t3_147 - t3_134*t3_149
-        - t3_138*t3_68 - t3_143*t3_29 - t3_143*t3_30 - t3_145*t3_43 - t3_145*t3_48 - t3_146*t3_6 - t3_148*t3_31
-        - t3_148*t3_33 - t3_150*t3_31 - t3_150*t3_33 - t3_151*t3_51 - t3_153*t3_67 - t3_153*t3_70 - t3_155*t3_51
-        - t3_156*t3_31 - t3_156*t3_33 - t3_157*t3_167 - t3_158*t3_94 - t3_158*t3_98 - t3_159*t3_44 - t3_159*t3_49
-        - t3_161*t3_43 - t3_161*t3_48 - t3_162*t3_6 - t3_165*t3_31 - t3_165*t3_33 - t3_166*t3_31 - t3_166*t3_33
-        - t3_167*t3_42*t3_89 - t3_168*t3_57 - t3_24*t3_54*t3_77 - t3_24*t3_77*t3_81 - t3_44*t3_59 - t3_48*t3_64
-        - t3_54*t3_78 - t3_63*t3_68 - t3_78*t3_81;
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 81 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t4_2 = (P*P*P);
+    const double t4_3 = (J_A*J_A);
+    const double t4_4 = (1.0/(alpha*alpha));
+    const double t4_5 = t4_0*t4_3*t4_4;
+    const double t4_6 = 2.0*t4_5;
+    const double t4_7 = t4_2*t4_6;
+    const double t4_8 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t4_9 = (F*F*F);
+    const double t4_10 = cos_1Omega*t4_9;
+    const double t4_11 = (k_t*k_t*k_t);
+    const double t4_12 = t4_11*t4_6;
+    const double t4_13 = (P*P);
+    const double t4_14 = F*t4_13;
+    const double t4_15 = k_t*t4_14;
+    const double t4_16 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t4_17 = 6.0*t4_5;
+    const double t4_18 = t4_16*t4_17;
+    const double t4_19 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t4_20 = 4.0*t4_5;
+    const double t4_21 = F*k_t;
+    const double t4_22 = D*omega_c;
+    const double t4_23 = P*t4_22;
+    const double t4_24 = t4_21*t4_23;
+    const double t4_25 = cos_1Omega*t4_19;
+    const double t4_26 = t4_13*t4_22;
+    const double t4_27 = t4_20*t4_26;
+    const double t4_28 = sin_1Omega*t4_16;
+    const double t4_29 = (sin_1Omega*sin_1Omega);
+    const double t4_30 = t4_29*t4_6;
+    const double t4_31 = cos_1Omega*t4_30;
+    const double t4_32 = (cos_1Omega*cos_1Omega);
+    const double t4_33 = t4_32*t4_5;
+    const double t4_34 = 12.0*t4_33;
+    const double t4_35 = sin_1Omega*t4_34;
+    const double t4_36 = (D*D);
+    const double t4_37 = (omega_c*omega_c);
+    const double t4_38 = t4_36*t4_37;
+    const double t4_39 = P*t4_38;
+    const double t4_40 = t4_6*t4_8;
+    const double t4_41 = (D*D*D);
+    const double t4_42 = (omega_c*omega_c*omega_c);
+    const double t4_43 = t4_41*t4_42;
+    const double t4_44 = t4_20*t4_43;
+    const double t4_45 = (k_t*k_t);
+    const double t4_46 = (F*F);
+    const double t4_47 = P*t4_46;
+    const double t4_48 = t4_45*t4_47;
+    const double t4_49 = t4_17*t4_32;
+    const double t4_50 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_51 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_52 = t4_10*t4_17;
+    const double t4_53 = (1.0/(k_sum*k_sum));
+    const double t4_54 = (k_t*k_t*k_t*k_t*k_t)*t4_53;
+    const double t4_55 = (k_t*k_t*k_t*k_t);
+    const double t4_56 = (1.0/k_sum);
+    const double t4_57 = cos_1Omega*t4_5;
+    const double t4_58 = sin_1Omega*t4_57;
+    const double t4_59 = 8.0*t4_58;
+    const double t4_60 = t4_22*t4_46;
+    const double t4_61 = t4_45*t4_60;
+    const double t4_62 = t4_21*t4_38;
+    const double t4_63 = t4_16*t4_6;
+    const double t4_64 = t4_29*t4_57;
+    const double t4_65 = 10.0*t4_64;
+    const double t4_66 = t4_45*t4_56;
+    const double t4_67 = t4_14*t4_66;
+    const double t4_68 = t4_53*t4_55;
+    const double t4_69 = t4_47*t4_68;
+    const double t4_70 = t4_11*t4_47*t4_56;
+    const double t4_71 = F*t4_66;
+    const double t4_72 = t4_23*t4_71;
+    const double t4_73 = t4_20*t4_72;
+    const double t4_74 = t4_60*t4_68;
+    const double t4_75 = t4_11*t4_56*t4_60;
+    const double t4_76 = t4_38*t4_71;
+    const double t4_77 = sin_1Omega*t4_9;
+    const double t4_78 = t4_2*t4_20;
+    const double t4_79 = t4_17*t4_29;
+    const double t4_80 = t4_20*t4_39;
+    const double cubic_re = t4_1*t4_39*t4_6 + t4_1*t4_7 + t4_10*t4_12 - t4_10*t4_50*t4_51*t4_6 + t4_15*t4_18
+        - t4_15*t4_31 - t4_18*t4_67 - t4_19*t4_20*t4_24 + t4_19*t4_73 + t4_20*t4_29*t4_70 + t4_24*t4_35 + t4_25*t4_27
+        + t4_25*t4_44 + t4_27*t4_28 + t4_28*t4_44 - t4_30*t4_48 - t4_30*t4_69 + t4_31*t4_67 - t4_34*t4_70 - t4_35*t4_72
+        - t4_39*t4_40 + t4_48*t4_49 + t4_49*t4_69 + t4_52*t4_54 - t4_52*t4_55*t4_56 - 16.0*t4_58*t4_75 + t4_59*t4_61
+        + t4_59*t4_74 + t4_62*t4_63 + t4_62*t4_65 - t4_63*t4_76 - t4_65*t4_76 - t4_7*t4_8 - l*mg*t4_0/J_A;
+    const double cubic_im = 12.0*D*F*P*cos_1Omega*omega_c*t4_0*t4_29*t4_3*t4_4*t4_45*t4_56
+        + 4.0*D*F*P*k_t*omega_c*t4_0*t4_16*t4_3*t4_4 + 2.0*D*omega_c*t4_0*t4_1*t4_13*t4_3*t4_4
+        + 12.0*D*omega_c*t4_0*t4_11*t4_29*t4_3*t4_4*t4_46*t4_56 + 2.0*D*omega_c*t4_0*t4_3*t4_32*t4_4*t4_45*t4_46
+        + 2.0*D*omega_c*t4_0*t4_3*t4_32*t4_4*t4_46*t4_53*t4_55 + 2.0*F*k_t*sin_1Omega*t4_0*t4_3*t4_32*t4_36*t4_37*t4_4
+        + 10.0*F*sin_1Omega*t4_0*t4_13*t4_3*t4_32*t4_4*t4_45*t4_56 + 2.0*F*t4_0*t4_13*t4_19*t4_3*t4_4*t4_45*t4_56
+        + 6.0*F*t4_0*t4_19*t4_3*t4_36*t4_37*t4_4*t4_45*t4_56
+        + 16.0*P*cos_1Omega*sin_1Omega*t4_0*t4_11*t4_3*t4_4*t4_46*t4_56
+        + 2.0*sin_1Omega*t4_0*t4_3*t4_4*t4_50*t4_51*t4_9 + 6.0*sin_1Omega*t4_0*t4_3*t4_4*t4_55*t4_56*t4_9
+        - 10.0*sin_1Omega*t4_15*t4_33 - sin_1Omega*t4_32*t4_6*t4_76 + 2.0*t4_0*t4_1*t4_3*t4_4*t4_41*t4_42 - t4_12*t4_77
+        - t4_15*t4_19*t4_6 - t4_16*t4_73 - t4_17*t4_19*t4_62 - t4_17*t4_54*t4_77 - t4_20*t4_32*t4_75 - 12.0*t4_24*t4_64
+        - t4_25*t4_78 - t4_25*t4_80 - t4_26*t4_40 - t4_28*t4_78 - t4_28*t4_80 - t4_40*t4_43 - t4_48*t4_59 - t4_59*t4_69
+        - t4_61*t4_79 - t4_74*t4_79;
 
-    /* projection denominator 2 chi'(i Omega): 24 intermediate terms */
-    const double t4_0 = J_A*k_f;
-    const double t4_1 = J_A*k_t;
-    const double t4_2 = (1.0/(t4_0 + t4_1));
-    const double t4_3 = cos_2Omega*t4_2;
-    const double t4_4 = t4_0*t4_3;
-    const double t4_5 = (tau_c*tau_c);
-    const double t4_6 = 4.0*t4_5;
-    const double t4_7 = P*t4_6;
-    const double t4_8 = t4_1*t4_3;
-    const double t4_9 = omega_c*t4_0;
-    const double t4_10 = sin_2Omega*t4_2;
-    const double t4_11 = D*t4_6;
-    const double t4_12 = t4_10*t4_11;
-    const double t4_13 = omega_c*t4_1;
-    const double t4_14 = 2.0*F*k_t*t4_5;
-    const double t4_15 = t4_14*t4_4;
-    const double t4_16 = t4_0*t4_10*t4_14;
-    const double t4_17 = 2.0*D*t4_10*tau_c;
-    const double t4_18 = t4_10*t4_7;
-    const double t4_19 = (cos_2Omega*cos_2Omega);
-    const double t4_20 = 4.0*t4_2*tau_c;
-    const double t4_21 = t4_20*t4_9;
-    const double t4_22 = t4_13*t4_20;
-    const double t4_23 = (sin_2Omega*sin_2Omega);
-    const double denominator_re = 2.0*D*J_A*cos_2Omega*k_f*t4_2*tau_c + 2.0*D*J_A*cos_2Omega*k_t*t4_2*tau_c
-        - cos_1Omega*t4_15 - sin_1Omega*t4_16 - t4_12*t4_13 - t4_12*t4_9 - t4_4*t4_7 - t4_7*t4_8;
-    const double denominator_im = -D*omega_c*t4_4*t4_6 + cos_1Omega*t4_16 - omega_c*t4_11*t4_8 - sin_1Omega*t4_15
-        - t4_0*t4_17 + t4_0*t4_18 - t4_1*t4_17 + t4_1*t4_18 + t4_19*t4_21 + t4_19*t4_22 + t4_21*t4_23 + t4_22*t4_23;
+    /* projection denominator 2 chi'(i Omega): 13 intermediate terms */
+    const double t5_0 = (tau_c*tau_c);
+    const double t5_1 = 4.0*t5_0;
+    const double t5_2 = P*t5_1;
+    const double t5_3 = D*sin_2Omega;
+    const double t5_4 = omega_c*t5_1;
+    const double t5_5 = 2.0*F*t5_0;
+    const double t5_6 = k_t*t5_5;
+    const double t5_7 = cos_2Omega*t5_6;
+    const double t5_8 = sin_2Omega*t5_6;
+    const double t5_9 = (1.0/k_sum);
+    const double t5_10 = (k_t*k_t);
+    const double t5_11 = 4.0*omega_c*tau_c;
+    const double t5_12 = t5_10*t5_5*t5_9;
+    const double denominator_re = 2.0*D*cos_2Omega*tau_c + 2.0*F*cos_1Omega*cos_2Omega*t5_0*t5_10*t5_9
+        + 2.0*F*sin_1Omega*sin_2Omega*t5_0*t5_10*t5_9 - cos_1Omega*t5_7 - cos_2Omega*t5_2 - sin_1Omega*t5_8 - t5_3*t5_4;
+    const double denominator_im = -D*cos_2Omega*t5_4 - cos_1Omega*sin_2Omega*t5_12 + cos_1Omega*t5_8
+        + (cos_2Omega*cos_2Omega)*t5_11 + cos_2Omega*sin_1Omega*t5_12 - sin_1Omega*t5_7 + (sin_2Omega*sin_2Omega)*t5_11
+        + sin_2Omega*t5_2 - 2.0*t5_3*tau_c;
 
     /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
     const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);

@@ -309,7 +309,7 @@ hb_status paper_characteristic_on_axis(
  * Paper equation analogue of (19).
  * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
  *
- * Derived by SymPy (64 operations after CSE):
+ * Derived by SymPy (80 operations after CSE):
  *   d lambda / d tau ((19)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -387,7 +387,7 @@ hb_status paper_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (708 operations after CSE):
+ * Derived by SymPy (368 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -410,7 +410,7 @@ hb_status paper_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (846 operations after CSE):
+ * Derived by SymPy (518 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)

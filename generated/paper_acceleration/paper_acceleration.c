@@ -592,33 +592,43 @@ static hb_status paper_acceleration_root_sensitivity_body(
     const double D = p->D;
     const double A = p->A;
 
-    /* output terms: 24 intermediate terms */
+    /* |E| = e^{-Re lambda tau}: 0 intermediate terms */
+    const double E_mod = exp(-lambda_re*tau);
+
+    /* E = e^{-lambda tau} = E_re + i E_im: 1 intermediate terms */
+    const double t1_0 = lambda_im*tau;
+    const double E_re = E_mod*cos(t1_0);
+    const double E_im = -E_mod*sin(t1_0);
+
+    /* output terms: 25 intermediate terms */
     const double u0 = 2.0*D;
-    const double u1 = 4.0*A*lambda_im;
-    const double u2 = lambda_im*tau;
-    const double u3 = lambda_re*tau;
-    const double u4 = F*k_f*k_t*exp(u3)/(k_f + k_t);
-    const double u5 = u4*sin(u2);
-    const double u6 = -lambda_im*u0 - lambda_re*u1 - u5;
-    const double u7 = 2.0*A;
-    const double u8 = 2.0*u2;
-    const double u9 = 2.0*u3;
-    const double u10 = 2.0*exp(u9);
-    const double u11 = u10*cos(u8);
-    const double u12 = u10*sin(u8);
-    const double u13 = D*u8 - lambda_im*u11 - lambda_im*u7 - lambda_re*u12 + tau*u5 + u1*u3;
-    const double u14 = 2.0*P;
-    const double u15 = u7*(-(lambda_im*lambda_im) + (lambda_re*lambda_re));
-    const double u16 = u4*cos(u2);
-    const double u17 = D*u9 - D + lambda_im*u12 - lambda_re*u11 - lambda_re*u7 + tau*u14 + tau*u15 + tau*u16;
-    const double u18 = (1.0/((u13*u13) + (u17*u17)));
-    const double u19 = lambda_re*u18;
-    const double u20 = lambda_im*u18;
-    const double u21 = -u13*u19 + u17*u20;
-    const double u22 = -lambda_re*u0 - u14 - u15 - u16;
-    const double u23 = u13*u20 + u17*u19;
-    const double r_re_dlambda_dtau = -u21*u6 + u22*u23;
-    const double r_im_dlambda_dtau = u21*u22 + u23*u6;
+    const double u1 = lambda_im*u0;
+    const double u2 = 4.0*A*lambda_im*lambda_re;
+    const double u3 = (1.0/(k_f + k_t));
+    const double u4 = (E_im*E_im);
+    const double u5 = (E_re*E_re);
+    const double u6 = (1.0/(u4 + u5));
+    const double u7 = E_im*F*k_f*k_t*u3*u6 - u1 - u2;
+    const double u8 = 2.0*A;
+    const double u9 = F*k_f*k_t*u3*u6;
+    const double u10 = -u4 + u5;
+    const double u11 = (1.0/((u10*u10) + 4.0*u4*u5));
+    const double u12 = lambda_re*u11;
+    const double u13 = 4.0*E_im*E_re;
+    const double u14 = lambda_im*u11;
+    const double u15 = 2.0*u10;
+    const double u16 = -E_im*tau*u9 - lambda_im*u8 + tau*u1 + tau*u2 + u12*u13 - u14*u15;
+    const double u17 = -(lambda_im*lambda_im) + (lambda_re*lambda_re);
+    const double u18 = 2.0*A*tau*u17 + 2.0*D*lambda_re*tau - D + E_re*F*k_f*k_t*tau*u3*u6 + 2.0*P*tau - lambda_re*u8
+        - u12*u15 - u13*u14;
+    const double u19 = (1.0/((u16*u16) + (u18*u18)));
+    const double u20 = lambda_re*u19;
+    const double u21 = lambda_im*u19;
+    const double u22 = -u16*u20 + u18*u21;
+    const double u23 = -E_re*u9 - 2.0*P - lambda_re*u0 - u17*u8;
+    const double u24 = u16*u21 + u18*u20;
+    const double r_re_dlambda_dtau = -u22*u7 + u23*u24;
+    const double r_im_dlambda_dtau = u22*u23 + u24*u7;
     if (!(isfinite(r_re_dlambda_dtau) && isfinite(r_im_dlambda_dtau))) {
         return HB_NONFINITE;
     }
@@ -816,350 +826,154 @@ static hb_status paper_acceleration_hopf_coefficients_body(
     const double alpha = p->alpha;
     const double A = p->A;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
-    const double t1_0 = (cos_1Omega*cos_1Omega);
-    const double t1_1 = (sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t1_0 - t1_1;
+    const double t2_0 = (cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double cos_2Omega = t2_0 - t2_1;
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t1_1;
-    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t1_0;
+    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
+    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
-    /* coefficient of R'(T_1) in the secular terms (31): 41 intermediate terms */
-    const double t2_0 = D*tau_c;
-    const double t2_1 = (k_f*k_f);
-    const double t2_2 = (k_t*k_t);
-    const double t2_3 = k_f*k_t;
-    const double t2_4 = 2.0*t2_3;
-    const double t2_5 = (1.0/(t2_1 + t2_2 + t2_4));
-    const double t2_6 = cos_2Omega*t2_5;
-    const double t2_7 = t2_1*t2_6;
-    const double t2_8 = t2_0*t2_2;
-    const double t2_9 = t2_0*t2_4;
-    const double t2_10 = sin_2Omega*t2_5;
-    const double t2_11 = omega_c*t2_10;
-    const double t2_12 = 4.0*t2_3;
-    const double t2_13 = t2_12*tau_c;
-    const double t2_14 = t2_1*t2_10;
-    const double t2_15 = 2.0*omega_c;
-    const double t2_16 = t2_15*tau_c;
-    const double t2_17 = A*t2_16;
-    const double t2_18 = t2_17*t2_2;
-    const double t2_19 = (tau_c*tau_c);
-    const double t2_20 = P*t2_19;
-    const double t2_21 = t2_12*t2_20;
-    const double t2_22 = 2.0*t2_20;
-    const double t2_23 = t2_2*t2_22;
-    const double t2_24 = t2_12*t2_19;
-    const double t2_25 = D*t2_24;
-    const double t2_26 = D*t2_15;
-    const double t2_27 = t2_14*t2_19;
-    const double t2_28 = t2_19*t2_2;
-    const double t2_29 = t2_10*t2_28;
-    const double t2_30 = F*t2_5;
-    const double t2_31 = cos_1Omega*t2_30;
-    const double t2_32 = k_f*t2_28;
-    const double t2_33 = k_t*t2_1*t2_19;
-    const double t2_34 = A*t2_6;
-    const double t2_35 = (omega_c*omega_c);
-    const double t2_36 = t2_24*t2_35;
-    const double t2_37 = t2_19*t2_7;
-    const double t2_38 = 2.0*A*t2_35;
-    const double t2_39 = t2_28*t2_6;
-    const double t2_40 = sin_1Omega*t2_30;
-    const double rdot_re = A*t2_11*t2_13 + t2_0*t2_7 + t2_10*t2_18 - t2_11*t2_25 + t2_14*t2_17 - t2_21*t2_6
-        - t2_22*t2_7 - t2_23*t2_6 - t2_26*t2_27 - t2_26*t2_29 - t2_31*t2_32 - t2_31*t2_33 + t2_34*t2_36 + t2_37*t2_38
-        + t2_38*t2_39 + t2_6*t2_8 + t2_6*t2_9;
-    const double rdot_im = -A*t2_10*t2_36 + omega_c*t2_13*t2_34 - omega_c*t2_25*t2_6 - t2_0*t2_14 + t2_10*t2_21
-        + t2_10*t2_23 - t2_10*t2_8 - t2_10*t2_9 + t2_14*t2_22 + t2_16 + t2_17*t2_7 + t2_18*t2_6 - t2_26*t2_37
-        - t2_26*t2_39 - t2_27*t2_38 - t2_29*t2_38 + t2_32*t2_40 + t2_33*t2_40;
+    /* coefficient of R'(T_1) in the secular terms (31): 13 intermediate terms */
+    const double t3_0 = D*tau_c;
+    const double t3_1 = 2.0*omega_c;
+    const double t3_2 = t3_1*tau_c;
+    const double t3_3 = A*sin_2Omega;
+    const double t3_4 = (tau_c*tau_c);
+    const double t3_5 = 2.0*t3_4;
+    const double t3_6 = P*t3_5;
+    const double t3_7 = D*t3_1*t3_4;
+    const double t3_8 = F*t3_4;
+    const double t3_9 = k_t*t3_8;
+    const double t3_10 = A*cos_2Omega;
+    const double t3_11 = (omega_c*omega_c)*t3_5;
+    const double t3_12 = (k_t*k_t)*t3_8/k_sum;
+    const double rdot_re = cos_1Omega*t3_12 - cos_1Omega*t3_9 + cos_2Omega*t3_0 - cos_2Omega*t3_6 - sin_2Omega*t3_7
+        + t3_10*t3_11 + t3_2*t3_3;
+    const double rdot_im = -cos_2Omega*t3_7 - sin_1Omega*t3_12 + sin_1Omega*t3_9 - sin_2Omega*t3_0 + sin_2Omega*t3_6
+        + t3_10*t3_2 - t3_11*t3_3 + t3_2;
 
-    /* coefficient of mu_1 R (the linear part): 50 intermediate terms */
-    const double t3_0 = (1.0/(J_A*k_f + J_A*k_t));
-    const double t3_1 = 2.0*k_f;
-    const double t3_2 = l*mg*t3_0*tau_c;
-    const double t3_3 = (k_f*k_f);
-    const double t3_4 = (k_t*k_t);
-    const double t3_5 = (1.0/(k_t*t3_1 + t3_3 + t3_4));
-    const double t3_6 = (omega_c*omega_c);
-    const double t3_7 = A*t3_6;
-    const double t3_8 = cos_2Omega*t3_7;
-    const double t3_9 = 4.0*t3_5;
-    const double t3_10 = k_f*tau_c;
-    const double t3_11 = t3_3*tau_c;
-    const double t3_12 = 2.0*t3_8;
-    const double t3_13 = t3_4*tau_c;
-    const double t3_14 = P*tau_c;
-    const double t3_15 = cos_2Omega*t3_14;
-    const double t3_16 = (k_f*k_f*k_f*k_f);
-    const double t3_17 = (k_t*k_t*k_t*k_t);
-    const double t3_18 = (k_t*k_t*k_t);
-    const double t3_19 = k_f*t3_18;
-    const double t3_20 = (k_f*k_f*k_f);
-    const double t3_21 = k_t*t3_20;
-    const double t3_22 = t3_3*t3_4;
-    const double t3_23 = (1.0/(t3_16 + t3_17 + 4.0*t3_19 + 4.0*t3_21 + 6.0*t3_22));
-    const double t3_24 = 2.0*t3_23;
-    const double t3_25 = t3_16*t3_24;
-    const double t3_26 = t3_17*t3_24;
-    const double t3_27 = t3_25*tau_c;
-    const double t3_28 = D*omega_c;
-    const double t3_29 = sin_2Omega*t3_28;
-    const double t3_30 = t3_26*tau_c;
-    const double t3_31 = F*cos_1Omega;
-    const double t3_32 = t3_23*t3_31;
-    const double t3_33 = t3_15*t3_23;
-    const double t3_34 = 8.0*t3_33;
-    const double t3_35 = t3_23*tau_c;
-    const double t3_36 = t3_29*t3_35;
-    const double t3_37 = 8.0*t3_36;
-    const double t3_38 = 6.0*t3_32;
-    const double t3_39 = 12.0*t3_22;
-    const double t3_40 = sin_2Omega*t3_14;
-    const double t3_41 = t3_3*t3_9;
-    const double t3_42 = t3_4*t3_9;
-    const double t3_43 = F*sin_1Omega;
-    const double t3_44 = cos_2Omega*t3_28;
-    const double t3_45 = 8.0*t3_35;
-    const double t3_46 = t3_44*t3_45;
-    const double t3_47 = sin_2Omega*t3_7;
-    const double t3_48 = t3_45*t3_47;
-    const double t3_49 = t3_35*t3_39;
-    const double mu_re = 8.0*A*cos_2Omega*k_f*t3_18*t3_23*t3_6*tau_c + 8.0*A*cos_2Omega*k_t*t3_20*t3_23*t3_6*tau_c
-        + 2.0*A*cos_2Omega*t3_16*t3_23*t3_6*tau_c + 2.0*A*cos_2Omega*t3_17*t3_23*t3_6*tau_c
-        + 12.0*A*cos_2Omega*t3_23*t3_3*t3_4*t3_6*tau_c + 6.0*D*k_f*k_t*omega_c*sin_2Omega*t3_5*tau_c
-        + 3.0*D*omega_c*sin_2Omega*t3_3*t3_5*tau_c + 3.0*D*omega_c*sin_2Omega*t3_4*t3_5*tau_c
-        + 4.0*F*cos_1Omega*k_f*t3_4*t3_5*tau_c + 4.0*F*cos_1Omega*k_t*t3_3*t3_5*tau_c
-        + 8.0*P*cos_2Omega*k_f*k_t*t3_5*tau_c + 4.0*P*cos_2Omega*t3_3*t3_5*tau_c + 4.0*P*cos_2Omega*t3_4*t3_5*tau_c
-        + 2.0*k_f*k_t*t3_0*tau_c - k_t*t3_10*t3_8*t3_9 - 2.0*k_t*t3_2 - k_t*t3_27*t3_31 - t3_1*t3_17*t3_32*tau_c
-        - t3_1*t3_2 - t3_11*t3_12*t3_5 - t3_11*t3_18*t3_38 - t3_12*t3_13*t3_5 - t3_13*t3_20*t3_38 - t3_15*t3_25
-        - t3_15*t3_26 - t3_19*t3_34 - t3_19*t3_37 - t3_21*t3_34 - t3_21*t3_37 - t3_27*t3_29 - t3_29*t3_30 - t3_33*t3_39
-        - t3_36*t3_39;
-    const double mu_im = 4.0*A*k_f*k_t*sin_2Omega*t3_5*t3_6*tau_c + 2.0*A*sin_2Omega*t3_3*t3_5*t3_6*tau_c
-        + 2.0*A*sin_2Omega*t3_4*t3_5*t3_6*tau_c + 6.0*D*cos_2Omega*k_f*k_t*omega_c*t3_5*tau_c
-        + 3.0*D*cos_2Omega*omega_c*t3_3*t3_5*tau_c + 3.0*D*cos_2Omega*omega_c*t3_4*t3_5*tau_c
-        + 2.0*F*k_f*sin_1Omega*t3_17*t3_23*tau_c + 2.0*F*k_t*sin_1Omega*t3_16*t3_23*tau_c
-        + 6.0*F*sin_1Omega*t3_18*t3_23*t3_3*tau_c + 6.0*F*sin_1Omega*t3_20*t3_23*t3_4*tau_c
-        + 8.0*P*k_f*sin_2Omega*t3_18*t3_23*tau_c + 8.0*P*k_t*sin_2Omega*t3_20*t3_23*tau_c
-        + 2.0*P*sin_2Omega*t3_16*t3_23*tau_c + 2.0*P*sin_2Omega*t3_17*t3_23*tau_c
-        + 12.0*P*sin_2Omega*t3_23*t3_3*t3_4*tau_c - 8.0*k_f*k_t*t3_40*t3_5 - k_t*t3_41*t3_43*tau_c - t3_10*t3_42*t3_43
-        - t3_19*t3_46 - t3_19*t3_48 - t3_21*t3_46 - t3_21*t3_48 - t3_27*t3_44 - t3_27*t3_47 - t3_30*t3_44 - t3_30*t3_47
-        - t3_40*t3_41 - t3_40*t3_42 - t3_44*t3_49 - t3_47*t3_49;
+    /* coefficient of mu_1 R (the linear part): 8 intermediate terms */
+    const double t4_0 = 2.0*tau_c;
+    const double t4_1 = P*t4_0;
+    const double t4_2 = D*omega_c*tau_c;
+    const double t4_3 = F*t4_0;
+    const double t4_4 = k_t*t4_3;
+    const double t4_5 = t4_0/J_A;
+    const double t4_6 = (k_t*k_t)/k_sum;
+    const double t4_7 = t4_3*t4_6;
+    const double mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2
+        - t4_5*t4_6;
+    const double mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 133 intermediate terms */
-    const double t4_0 = (tau_c*tau_c);
-    const double t4_1 = 2.0*J_A;
-    const double t4_2 = (1.0/(k_f*t4_1 + k_t*t4_1));
-    const double t4_3 = (k_f*k_f*k_f*k_f);
-    const double t4_4 = (P*P*P);
-    const double t4_5 = (J_A*J_A);
-    const double t4_6 = (alpha*alpha);
-    const double t4_7 = (k_t*k_t*k_t*k_t);
-    const double t4_8 = 4.0*t4_6;
-    const double t4_9 = (k_t*k_t*k_t);
-    const double t4_10 = k_f*t4_9;
-    const double t4_11 = (k_f*k_f*k_f);
-    const double t4_12 = k_t*t4_11;
-    const double t4_13 = (k_t*k_t);
-    const double t4_14 = (k_f*k_f);
-    const double t4_15 = 6.0*t4_14;
-    const double t4_16 = t4_13*t4_15;
-    const double t4_17 = (1.0/(t4_10*t4_8 + t4_12*t4_8 + t4_16*t4_6 + t4_3*t4_6 + t4_6*t4_7));
-    const double t4_18 = t4_17*t4_5;
-    const double t4_19 = t4_0*t4_18;
-    const double t4_20 = cos_2Omega*t4_19*t4_4;
-    const double t4_21 = 4.0*t4_20;
-    const double t4_22 = t4_19*t4_3;
-    const double t4_23 = sin_2Omega*t4_22;
-    const double t4_24 = D*t4_23;
-    const double t4_25 = (P*P);
-    const double t4_26 = omega_c*t4_25;
-    const double t4_27 = t4_19*t4_7;
-    const double t4_28 = sin_2Omega*t4_27;
-    const double t4_29 = D*t4_28;
-    const double t4_30 = F*t4_25;
-    const double t4_31 = t4_18*t4_30;
-    const double t4_32 = cos_3Omega*t4_31;
-    const double t4_33 = k_f*t4_0*t4_7;
-    const double t4_34 = k_t*t4_0*t4_3;
-    const double t4_35 = (omega_c*omega_c*omega_c);
-    const double t4_36 = (D*D*D)*t4_35;
-    const double t4_37 = (F*F);
-    const double t4_38 = P*t4_37;
-    const double t4_39 = t4_14*t4_27;
-    const double t4_40 = t4_13*t4_22;
-    const double t4_41 = (F*F*F);
-    const double t4_42 = cos_1Omega*t4_41;
-    const double t4_43 = 2.0*t4_31;
-    const double t4_44 = cos_1Omega*t4_33;
-    const double t4_45 = F*t4_18;
-    const double t4_46 = sin_3Omega*t4_45;
-    const double t4_47 = t4_33*t4_46;
-    const double t4_48 = D*omega_c;
-    const double t4_49 = 2.0*P*t4_48;
-    const double t4_50 = t4_34*t4_46;
-    const double t4_51 = (A*A*A);
-    const double t4_52 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
-    const double t4_53 = 2.0*t4_38;
-    const double t4_54 = t4_19*t4_9;
-    const double t4_55 = t4_11*t4_54;
-    const double t4_56 = (A*A);
-    const double t4_57 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t4_56;
-    const double t4_58 = (D*D);
-    const double t4_59 = cos_2Omega*t4_22;
-    const double t4_60 = (omega_c*omega_c);
-    const double t4_61 = P*t4_60;
-    const double t4_62 = cos_2Omega*t4_27;
-    const double t4_63 = D*t4_26;
-    const double t4_64 = t4_10*t4_19;
-    const double t4_65 = 4.0*sin_2Omega;
-    const double t4_66 = t4_64*t4_65;
-    const double t4_67 = t4_12*t4_19;
-    const double t4_68 = t4_65*t4_67;
-    const double t4_69 = (omega_c*omega_c*omega_c*omega_c);
-    const double t4_70 = t4_56*t4_69;
-    const double t4_71 = P*t4_70;
-    const double t4_72 = sin_2Omega*t4_36;
-    const double t4_73 = 4.0*t4_72;
-    const double t4_74 = cos_1Omega*t4_30;
-    const double t4_75 = t4_15*t4_54;
-    const double t4_76 = t4_13*t4_19;
-    const double t4_77 = t4_11*t4_76;
-    const double t4_78 = 6.0*t4_77;
-    const double t4_79 = t4_14*t4_54;
-    const double t4_80 = 3.0*cos_3Omega*t4_30;
-    const double t4_81 = t4_14*t4_62;
-    const double t4_82 = 4.0*cos_2Omega;
-    const double t4_83 = t4_13*t4_59;
-    const double t4_84 = cos_3Omega*t4_45;
-    const double t4_85 = t4_33*t4_84;
-    const double t4_86 = t4_34*t4_84;
-    const double t4_87 = F*sin_3Omega;
-    const double t4_88 = t4_75*t4_87;
-    const double t4_89 = P*t4_48;
-    const double t4_90 = t4_78*t4_87;
-    const double t4_91 = D*t4_57;
-    const double t4_92 = 2.0*t4_45;
-    const double t4_93 = t4_44*t4_92;
-    const double t4_94 = cos_1Omega*t4_34;
-    const double t4_95 = cos_2Omega*t4_71;
-    const double t4_96 = 12.0*t4_95;
-    const double t4_97 = t4_37*t4_39;
-    const double t4_98 = 2.0*sin_2Omega;
-    const double t4_99 = t4_37*t4_55;
-    const double t4_100 = t4_48*t4_99;
-    const double t4_101 = t4_37*t4_40;
-    const double t4_102 = t4_16*t4_19;
-    const double t4_103 = sin_2Omega*t4_102;
-    const double t4_104 = t4_58*t4_60;
-    const double t4_105 = t4_58*t4_61;
-    const double t4_106 = t4_105*t4_82;
-    const double t4_107 = F*cos_1Omega;
-    const double t4_108 = t4_107*t4_70;
-    const double t4_109 = 3.0*F;
-    const double t4_110 = cos_3Omega*t4_109*t4_70;
-    const double t4_111 = 18.0*t4_14*t4_76;
-    const double t4_112 = t4_104*t4_107;
-    const double t4_113 = cos_2Omega*t4_102;
-    const double t4_114 = t4_51*t4_52;
-    const double t4_115 = A*t4_58*t4_69;
-    const double t4_116 = t4_64*t4_82;
-    const double t4_117 = t4_67*t4_82;
-    const double t4_118 = A*t4_60;
-    const double t4_119 = t4_118*t4_25;
-    const double t4_120 = 3.0*t4_119;
-    const double t4_121 = sin_2Omega*t4_114;
-    const double t4_122 = 4.0*t4_121;
-    const double t4_123 = t4_36*t4_82;
-    const double t4_124 = t4_104*t4_46;
-    const double t4_125 = P*t4_118;
-    const double t4_126 = 4.0*t4_125*t4_45;
-    const double t4_127 = 2.0*P*t4_118;
-    const double t4_128 = F*cos_3Omega*t4_89;
-    const double t4_129 = sin_2Omega*t4_119;
-    const double t4_130 = 2.0*t4_37*t4_48;
-    const double t4_131 = 12.0*F*sin_1Omega*t4_125;
-    const double t4_132 = sin_3Omega*t4_104*t4_109;
-    const double cubic_re = 2.0*A*D*F*k_f*sin_3Omega*t4_0*t4_17*t4_35*t4_5*t4_7
-        + 2.0*A*D*F*k_t*sin_3Omega*t4_0*t4_17*t4_3*t4_35*t4_5 + 6.0*A*D*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_35*t4_5
-        + 6.0*A*D*F*sin_3Omega*t4_0*t4_14*t4_17*t4_35*t4_5*t4_9 + 8.0*A*D*P*k_f*sin_2Omega*t4_0*t4_17*t4_35*t4_5*t4_9
-        + 8.0*A*D*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_35*t4_5
-        + 12.0*A*D*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_35*t4_5 + 2.0*A*D*P*sin_2Omega*t4_0*t4_17*t4_3*t4_35*t4_5
-        + 2.0*A*D*P*sin_2Omega*t4_0*t4_17*t4_35*t4_5*t4_7 + 4.0*A*F*P*cos_1Omega*k_f*t4_0*t4_17*t4_5*t4_60*t4_7
-        + 4.0*A*F*P*cos_1Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_60 + 12.0*A*F*P*cos_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_60
-        + 12.0*A*F*P*cos_1Omega*t4_0*t4_14*t4_17*t4_5*t4_60*t4_9 + 2.0*A*F*P*cos_3Omega*k_f*t4_0*t4_17*t4_5*t4_60*t4_7
-        + 2.0*A*F*P*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_60 + 6.0*A*F*P*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_60
-        + 6.0*A*F*P*cos_3Omega*t4_0*t4_14*t4_17*t4_5*t4_60*t4_9
-        + 12.0*A*cos_2Omega*k_f*t4_0*t4_17*t4_25*t4_5*t4_60*t4_9
-        + 4.0*A*cos_2Omega*k_f*t4_0*t4_17*t4_5*t4_58*t4_69*t4_9
-        + 12.0*A*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_25*t4_5*t4_60
-        + 4.0*A*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_5*t4_58*t4_69
-        + 4.0*A*cos_2Omega*t4_0*t4_11*t4_17*t4_37*t4_5*t4_60*t4_9
-        + 18.0*A*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_25*t4_5*t4_60
-        + 6.0*A*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_58*t4_69
-        + 2.0*A*cos_2Omega*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5*t4_60
-        + 2.0*A*cos_2Omega*t4_0*t4_14*t4_17*t4_37*t4_5*t4_60*t4_7 + 3.0*A*cos_2Omega*t4_0*t4_17*t4_25*t4_3*t4_5*t4_60
-        + 3.0*A*cos_2Omega*t4_0*t4_17*t4_25*t4_5*t4_60*t4_7 + A*cos_2Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_69
-        + A*cos_2Omega*t4_0*t4_17*t4_5*t4_58*t4_69*t4_7 + 2.0*A*t4_0*t4_11*t4_17*t4_37*t4_5*t4_60*t4_9
-        + A*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5*t4_60 + A*t4_0*t4_14*t4_17*t4_37*t4_5*t4_60*t4_7
-        + F*cos_3Omega*k_f*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + F*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60
-        + 3.0*F*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_58*t4_60
-        + 3.0*F*cos_3Omega*t4_0*t4_14*t4_17*t4_5*t4_58*t4_60*t4_9 - cos_1Omega*t4_34*t4_43
-        + 4.0*cos_2Omega*k_f*t4_0*t4_17*t4_5*t4_51*t4_52*t4_9 + 4.0*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_5*t4_51*t4_52
-        + 6.0*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_51*t4_52 + cos_2Omega*t4_0*t4_17*t4_3*t4_5*t4_51*t4_52
-        + cos_2Omega*t4_0*t4_17*t4_5*t4_51*t4_52*t4_7 + k_f*l*mg*t4_0*t4_2 + k_t*l*mg*t4_0*t4_2 - t4_10*t4_21
-        - t4_100*t4_65 - t4_101*t4_48*t4_98 - t4_102*t4_72 - t4_103*t4_63 - t4_103*t4_91 - t4_104*t4_92*t4_94
-        - t4_104*t4_93 - t4_105*t4_113 - t4_106*t4_64 - t4_106*t4_67 - t4_108*t4_75 - t4_108*t4_78 - t4_11*t4_27*t4_42
-        - t4_110*t4_77 - t4_110*t4_79 - t4_111*t4_95 - t4_112*t4_75 - t4_112*t4_78 - t4_12*t4_21 - t4_16*t4_20
-        - t4_20*t4_3 - t4_20*t4_7 - t4_22*t4_42*t4_9 - t4_23*t4_36 - t4_24*t4_26 - t4_24*t4_57 - t4_26*t4_29
-        - t4_28*t4_36 - t4_29*t4_57 - t4_32*t4_33 - t4_32*t4_34 - t4_38*t4_39 - t4_38*t4_40 - t4_38*t4_55*t4_82
-        - t4_43*t4_44 - t4_47*t4_49 - t4_48*t4_97*t4_98 - t4_49*t4_50 - t4_53*t4_55 - t4_53*t4_81 - t4_53*t4_83
-        - t4_58*t4_59*t4_61 - t4_58*t4_61*t4_62 - 3.0*t4_59*t4_71 - 3.0*t4_62*t4_71 - t4_63*t4_66 - t4_63*t4_68
-        - t4_64*t4_73 - t4_64*t4_96 - t4_66*t4_91 - t4_67*t4_73 - t4_67*t4_96 - t4_68*t4_91 - t4_70*t4_85 - t4_70*t4_86
-        - t4_70*t4_92*t4_94 - t4_70*t4_93 - t4_74*t4_75 - t4_74*t4_78 - t4_77*t4_80 - t4_79*t4_80 - t4_88*t4_89
-        - t4_89*t4_90;
-    const double cubic_im = 2.0*A*D*F*cos_3Omega*k_f*t4_0*t4_17*t4_35*t4_5*t4_7
-        + 2.0*A*D*F*cos_3Omega*k_t*t4_0*t4_17*t4_3*t4_35*t4_5 + 6.0*A*D*F*cos_3Omega*t4_0*t4_11*t4_13*t4_17*t4_35*t4_5
-        + 6.0*A*D*F*cos_3Omega*t4_0*t4_14*t4_17*t4_35*t4_5*t4_9 + 8.0*A*D*P*cos_2Omega*k_f*t4_0*t4_17*t4_35*t4_5*t4_9
-        + 8.0*A*D*P*cos_2Omega*k_t*t4_0*t4_11*t4_17*t4_35*t4_5
-        + 12.0*A*D*P*cos_2Omega*t4_0*t4_13*t4_14*t4_17*t4_35*t4_5 + 2.0*A*D*P*cos_2Omega*t4_0*t4_17*t4_3*t4_35*t4_5
-        + 2.0*A*D*P*cos_2Omega*t4_0*t4_17*t4_35*t4_5*t4_7 + 2.0*D*omega_c*t4_0*t4_11*t4_17*t4_37*t4_5*t4_9
-        + D*omega_c*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5 + D*omega_c*t4_0*t4_14*t4_17*t4_37*t4_5*t4_7
-        + 2.0*F*k_f*sin_1Omega*t4_0*t4_17*t4_25*t4_5*t4_7 + 2.0*F*k_f*sin_1Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7
-        + 2.0*F*k_f*sin_1Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + F*k_f*sin_3Omega*t4_0*t4_17*t4_25*t4_5*t4_7
-        + F*k_f*sin_3Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7 + 2.0*F*k_t*sin_1Omega*t4_0*t4_17*t4_25*t4_3*t4_5
-        + 2.0*F*k_t*sin_1Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69 + 2.0*F*k_t*sin_1Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60
-        + F*k_t*sin_3Omega*t4_0*t4_17*t4_25*t4_3*t4_5 + F*k_t*sin_3Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69
-        + 6.0*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_25*t4_5 + 6.0*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_56*t4_69
-        + 6.0*F*sin_1Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_58*t4_60 + 6.0*F*sin_1Omega*t4_0*t4_14*t4_17*t4_25*t4_5*t4_9
-        + 6.0*F*sin_1Omega*t4_0*t4_14*t4_17*t4_5*t4_56*t4_69*t4_9
-        + 6.0*F*sin_1Omega*t4_0*t4_14*t4_17*t4_5*t4_58*t4_60*t4_9 + 3.0*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_25*t4_5
-        + 3.0*F*sin_3Omega*t4_0*t4_11*t4_13*t4_17*t4_5*t4_56*t4_69 + 3.0*F*sin_3Omega*t4_0*t4_14*t4_17*t4_25*t4_5*t4_9
-        + 3.0*F*sin_3Omega*t4_0*t4_14*t4_17*t4_5*t4_56*t4_69*t4_9
-        + 12.0*P*k_f*sin_2Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_9
-        + 4.0*P*k_f*sin_2Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_9
-        + 12.0*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_5*t4_56*t4_69
-        + 4.0*P*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_5*t4_58*t4_60 + 4.0*P*sin_2Omega*t4_0*t4_11*t4_17*t4_37*t4_5*t4_9
-        + 18.0*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_56*t4_69
-        + 6.0*P*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_5*t4_58*t4_60 + 2.0*P*sin_2Omega*t4_0*t4_13*t4_17*t4_3*t4_37*t4_5
-        + 2.0*P*sin_2Omega*t4_0*t4_14*t4_17*t4_37*t4_5*t4_7 + 3.0*P*sin_2Omega*t4_0*t4_17*t4_3*t4_5*t4_56*t4_69
-        + P*sin_2Omega*t4_0*t4_17*t4_3*t4_5*t4_58*t4_60 + 3.0*P*sin_2Omega*t4_0*t4_17*t4_5*t4_56*t4_69*t4_7
-        + P*sin_2Omega*t4_0*t4_17*t4_5*t4_58*t4_60*t4_7 + 4.0*k_f*sin_2Omega*t4_0*t4_17*t4_4*t4_5*t4_9
-        + 4.0*k_t*sin_2Omega*t4_0*t4_11*t4_17*t4_4*t4_5 + sin_1Omega*t4_0*t4_11*t4_17*t4_41*t4_5*t4_7
-        + sin_1Omega*t4_0*t4_17*t4_3*t4_41*t4_5*t4_9 - sin_1Omega*t4_126*t4_33 - sin_1Omega*t4_126*t4_34
-        + 6.0*sin_2Omega*t4_0*t4_13*t4_14*t4_17*t4_4*t4_5 + sin_2Omega*t4_0*t4_17*t4_3*t4_4*t4_5
-        + sin_2Omega*t4_0*t4_17*t4_4*t4_5*t4_7 - t4_100*t4_82 - t4_101*t4_118*t4_98 - t4_102*t4_121 - t4_103*t4_115
-        - t4_111*t4_129 - t4_113*t4_36 - t4_113*t4_63 - t4_113*t4_91 - t4_114*t4_23 - t4_114*t4_28 - t4_115*t4_23
-        - t4_115*t4_28 - t4_115*t4_66 - t4_115*t4_68 - t4_116*t4_63 - t4_116*t4_91 - t4_117*t4_63 - t4_117*t4_91
-        - t4_118*t4_65*t4_99 - t4_118*t4_97*t4_98 - t4_120*t4_23 - t4_120*t4_28 - t4_122*t4_64 - t4_122*t4_67
-        - t4_123*t4_64 - t4_123*t4_67 - t4_124*t4_33 - t4_124*t4_34 - t4_125*t4_88 - t4_125*t4_90 - t4_127*t4_47
-        - t4_127*t4_50 - t4_128*t4_75 - t4_128*t4_78 - 12.0*t4_129*t4_64 - 12.0*t4_129*t4_67 - t4_130*t4_81
-        - t4_130*t4_83 - t4_131*t4_77 - t4_131*t4_79 - t4_132*t4_77 - t4_132*t4_79 - t4_36*t4_59 - t4_36*t4_62
-        - t4_49*t4_85 - t4_49*t4_86 - t4_59*t4_63 - t4_59*t4_91 - t4_62*t4_63 - t4_62*t4_91;
+    /* coefficient of R^2 conj(R) (the cubic form): 63 intermediate terms */
+    const double t5_0 = (tau_c*tau_c);
+    const double t5_1 = (P*P*P);
+    const double t5_2 = (J_A*J_A);
+    const double t5_3 = (1.0/(alpha*alpha));
+    const double t5_4 = t5_0*t5_2*t5_3;
+    const double t5_5 = sin_2Omega*t5_4;
+    const double t5_6 = D*t5_5;
+    const double t5_7 = (P*P);
+    const double t5_8 = omega_c*t5_7;
+    const double t5_9 = F*t5_4;
+    const double t5_10 = k_t*t5_9;
+    const double t5_11 = t5_10*t5_7;
+    const double t5_12 = (omega_c*omega_c*omega_c);
+    const double t5_13 = (D*D*D)*t5_12;
+    const double t5_14 = P*t5_4;
+    const double t5_15 = (F*F);
+    const double t5_16 = (k_t*k_t);
+    const double t5_17 = t5_15*t5_16;
+    const double t5_18 = (k_t*k_t*k_t);
+    const double t5_19 = (F*F*F);
+    const double t5_20 = t5_19*t5_4;
+    const double t5_21 = F*t5_14;
+    const double t5_22 = k_t*t5_21;
+    const double t5_23 = 2.0*t5_22;
+    const double t5_24 = D*omega_c;
+    const double t5_25 = (A*A*A);
+    const double t5_26 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t5_27 = (A*A);
+    const double t5_28 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t5_27;
+    const double t5_29 = (omega_c*omega_c);
+    const double t5_30 = (D*D);
+    const double t5_31 = cos_2Omega*t5_4;
+    const double t5_32 = (omega_c*omega_c*omega_c*omega_c);
+    const double t5_33 = P*t5_31;
+    const double t5_34 = t5_27*t5_32;
+    const double t5_35 = 2.0*t5_17;
+    const double t5_36 = t5_14*t5_15;
+    const double t5_37 = (k_t*k_t*k_t*k_t);
+    const double t5_38 = (1.0/(k_sum*k_sum));
+    const double t5_39 = t5_37*t5_38;
+    const double t5_40 = 2.0*t5_10;
+    const double t5_41 = omega_c*t5_6;
+    const double t5_42 = t5_29*t5_30;
+    const double t5_43 = (1.0/k_sum);
+    const double t5_44 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_45 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_46 = (k_t*k_t*k_t*k_t*k_t);
+    const double t5_47 = 2.0*t5_15*t5_39;
+    const double t5_48 = A*t5_29;
+    const double t5_49 = 2.0*t5_43;
+    const double t5_50 = t5_15*t5_18*t5_4*t5_49;
+    const double t5_51 = t5_16*t5_9;
+    const double t5_52 = t5_43*t5_51;
+    const double t5_53 = t5_49*t5_51;
+    const double t5_54 = A*D*t5_12*t5_53;
+    const double t5_55 = 4.0*t5_43;
+    const double t5_56 = t5_16*t5_21;
+    const double t5_57 = t5_18*t5_55;
+    const double t5_58 = D*t5_31;
+    const double t5_59 = t5_48*t5_5;
+    const double t5_60 = sin_1Omega*t5_20;
+    const double t5_61 = t5_24*t5_31;
+    const double t5_62 = t5_51*t5_7;
+    const double cubic_re = 2.0*A*D*F*k_t*sin_3Omega*t5_0*t5_12*t5_2*t5_3 + 2.0*A*D*P*sin_2Omega*t5_0*t5_12*t5_2*t5_3
+        + 4.0*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_29*t5_3 + 2.0*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3
+        + 2.0*A*cos_2Omega*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + 2.0*A*cos_2Omega*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
+        + 3.0*A*cos_2Omega*t5_0*t5_2*t5_29*t5_3*t5_7 + A*cos_2Omega*t5_0*t5_2*t5_3*t5_30*t5_32
+        + A*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + A*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
+        + 2.0*D*F*P*omega_c*sin_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43
+        + 4.0*D*omega_c*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43
+        + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43
+        + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43 + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7
+        + F*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3*t5_30 + F*cos_3Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43
+        + F*cos_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7 + 4.0*P*cos_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43
+        + 2.0*P*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 - P*t5_29*t5_30*t5_31
+        + 3.0*cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_37*t5_43 + cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_44*t5_45
+        - 2.0*cos_1Omega*t5_11 - cos_1Omega*t5_18*t5_20 - 3.0*cos_1Omega*t5_20*t5_38*t5_46 - cos_1Omega*t5_34*t5_40
+        - cos_1Omega*t5_40*t5_42 - cos_1Omega*t5_48*t5_55*t5_56 + cos_2Omega*t5_0*t5_2*t5_25*t5_26*t5_3
+        - cos_2Omega*t5_1*t5_4 - cos_3Omega*t5_10*t5_34 - cos_3Omega*t5_11 - cos_3Omega*t5_42*t5_52
+        - cos_3Omega*t5_48*t5_49*t5_56 - sin_3Omega*t5_23*t5_24 - sin_3Omega*t5_54 - t5_13*t5_5 - t5_14*t5_17
+        - t5_15*t5_31*t5_48*t5_57 - t5_28*t5_6 - 3.0*t5_33*t5_34 - t5_33*t5_35 - t5_33*t5_47 - t5_35*t5_41
+        - t5_36*t5_39 - t5_41*t5_47 - t5_48*t5_50 - t5_6*t5_8 + (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_im = 2.0*A*D*F*cos_3Omega*k_t*t5_0*t5_12*t5_2*t5_3 + 2.0*A*D*P*cos_2Omega*t5_0*t5_12*t5_2*t5_3
+        + 4.0*A*F*P*sin_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43 + 2.0*A*F*P*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43
+        + 4.0*A*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_29*t5_3*t5_43 - A*t5_30*t5_32*t5_5
+        + 2.0*D*F*P*cos_3Omega*omega_c*t5_0*t5_16*t5_2*t5_3*t5_43
+        + 4.0*D*cos_2Omega*omega_c*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 + D*omega_c*t5_0*t5_15*t5_16*t5_2*t5_3
+        + D*omega_c*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_27*t5_3*t5_32
+        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_29*t5_3*t5_30 + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_7
+        + F*k_t*sin_3Omega*t5_0*t5_2*t5_27*t5_3*t5_32 + F*k_t*sin_3Omega*t5_0*t5_2*t5_3*t5_7
+        + F*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43 + 2.0*P*sin_2Omega*t5_0*t5_15*t5_16*t5_2*t5_3
+        + 2.0*P*sin_2Omega*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 3.0*P*sin_2Omega*t5_0*t5_2*t5_27*t5_3*t5_32
+        + P*sin_2Omega*t5_0*t5_2*t5_29*t5_3*t5_30 - cos_3Omega*t5_23*t5_24 - cos_3Omega*t5_54
+        + sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 3.0*sin_1Omega*t5_0*t5_19*t5_2*t5_3*t5_38*t5_46
+        - 4.0*sin_1Omega*t5_22*t5_48 - sin_1Omega*t5_34*t5_53 - sin_1Omega*t5_42*t5_53 - sin_1Omega*t5_49*t5_62
+        + sin_2Omega*t5_0*t5_1*t5_2*t5_3 - sin_2Omega*t5_36*t5_57 - sin_3Omega*t5_10*t5_42 - sin_3Omega*t5_23*t5_48
+        - sin_3Omega*t5_34*t5_52 - sin_3Omega*t5_43*t5_62 - t5_13*t5_31 - t5_24*t5_50 - t5_25*t5_26*t5_5 - t5_28*t5_58
+        - t5_35*t5_59 - t5_35*t5_61 - 3.0*t5_37*t5_43*t5_60 - t5_44*t5_45*t5_60 - t5_47*t5_59 - t5_47*t5_61
+        - t5_58*t5_8 - 3.0*t5_59*t5_7;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1221,452 +1035,238 @@ static hb_status paper_acceleration_hopf_coefficients_direct_body(
     const double alpha = p->alpha;
     const double A = p->A;
 
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
     /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
-    const double t0_0 = omega_c*tau_c;
-    const double cos_1Omega = cos(t0_0);
-    const double sin_1Omega = sin(t0_0);
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
 
     /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms */
     const double cos_2Omega = (cos_1Omega*cos_1Omega) - (sin_1Omega*sin_1Omega);
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
 
-    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 18 intermediate terms */
-    const double t2_0 = D*cos_2Omega;
-    const double t2_1 = 2.0*omega_c;
-    const double t2_2 = A*t2_1;
-    const double t2_3 = 2.0*tau_c;
-    const double t2_4 = P*t2_3;
-    const double t2_5 = D*sin_2Omega;
-    const double t2_6 = t2_1*tau_c;
-    const double t2_7 = (omega_c*omega_c);
-    const double t2_8 = A*t2_3*t2_7;
-    const double t2_9 = F*k_f*k_t/(k_f + k_t);
-    const double t2_10 = t2_9*tau_c;
-    const double t2_11 = omega_c*sin_1Omega;
-    const double t2_12 = 4.0*cos_1Omega;
-    const double t2_13 = (omega_c*omega_c*omega_c);
-    const double t2_14 = (cos_1Omega*cos_1Omega);
-    const double t2_15 = (sin_1Omega*sin_1Omega);
-    const double t2_16 = 2.0*t2_15;
-    const double t2_17 = D*t2_7;
-    const double D_lambda_re = -cos_1Omega*t2_10 - cos_2Omega*t2_4 + cos_2Omega*t2_8 + sin_2Omega*t2_2 + t2_0
-        - t2_5*t2_6;
-    const double D_lambda_im = cos_2Omega*t2_2 + sin_1Omega*t2_10 + sin_2Omega*t2_4 - sin_2Omega*t2_8 - t2_0*t2_6
-        + t2_1 - t2_5;
-    const double D_tau_re = 4.0*A*cos_1Omega*sin_1Omega*t2_13 + 2.0*D*t2_14*t2_7 - P*t2_11*t2_12 - t2_11*t2_9
-        - t2_16*t2_17;
-    const double D_tau_im = 2.0*A*t2_13*t2_14 - A*t2_13*t2_16 + 2.0*P*omega_c*t2_15 - P*t2_1*t2_14
-        - cos_1Omega*omega_c*t2_9 - sin_1Omega*t2_12*t2_17;
+    /* dD/dlambda and dD/dtau at lambda = i omega_c (for (19)): 25 intermediate terms */
+    const double t3_0 = D*cos_2Omega;
+    const double t3_1 = 2.0*omega_c;
+    const double t3_2 = A*t3_1;
+    const double t3_3 = 2.0*tau_c;
+    const double t3_4 = P*t3_3;
+    const double t3_5 = D*sin_2Omega;
+    const double t3_6 = t3_1*tau_c;
+    const double t3_7 = F*k_t;
+    const double t3_8 = t3_7*tau_c;
+    const double t3_9 = (omega_c*omega_c);
+    const double t3_10 = A*t3_3*t3_9;
+    const double t3_11 = (k_t*k_t);
+    const double t3_12 = (1.0/k_sum);
+    const double t3_13 = F*t3_11*t3_12;
+    const double t3_14 = t3_13*tau_c;
+    const double t3_15 = omega_c*t3_7;
+    const double t3_16 = omega_c*sin_1Omega;
+    const double t3_17 = 4.0*cos_1Omega;
+    const double t3_18 = (omega_c*omega_c*omega_c);
+    const double t3_19 = A*t3_18;
+    const double t3_20 = sin_1Omega*t3_17;
+    const double t3_21 = D*t3_9;
+    const double t3_22 = (cos_1Omega*cos_1Omega);
+    const double t3_23 = (sin_1Omega*sin_1Omega);
+    const double t3_24 = 2.0*t3_23;
+    const double D_lambda_re = cos_1Omega*t3_14 - cos_1Omega*t3_8 + cos_2Omega*t3_10 - cos_2Omega*t3_4
+        + sin_2Omega*t3_2 + t3_0 - t3_5*t3_6;
+    const double D_lambda_im = cos_2Omega*t3_2 - sin_1Omega*t3_14 + sin_1Omega*t3_8 - sin_2Omega*t3_10
+        + sin_2Omega*t3_4 - t3_0*t3_6 + t3_1 - t3_5;
+    const double D_tau_re = -P*t3_16*t3_17 - sin_1Omega*t3_15 + t3_13*t3_16 + t3_19*t3_20 + 2.0*t3_21*t3_22
+        - t3_21*t3_24;
+    const double D_tau_im = 2.0*A*t3_18*t3_22 + F*cos_1Omega*omega_c*t3_11*t3_12 + 2.0*P*omega_c*t3_23 - P*t3_1*t3_22
+        - cos_1Omega*t3_15 - t3_19*t3_24 - t3_20*t3_21;
 
-    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 268 intermediate terms */
-    const double t3_0 = (tau_c*tau_c);
-    const double t3_1 = k_f*t3_0;
-    const double t3_2 = J_A*k_f;
-    const double t3_3 = J_A*k_t;
-    const double t3_4 = l*mg/(t3_2 + t3_3);
-    const double t3_5 = k_t*t3_0;
-    const double t3_6 = (k_f*k_f*k_f*k_f);
-    const double t3_7 = 2.0*t3_0;
-    const double t3_8 = t3_6*t3_7;
-    const double t3_9 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t3_10 = (J_A*J_A*J_A);
-    const double t3_11 = (alpha*alpha);
-    const double t3_12 = J_A*t3_11;
-    const double t3_13 = (k_t*k_t*k_t*k_t);
-    const double t3_14 = (k_t*k_t*k_t);
-    const double t3_15 = 4.0*t3_11;
-    const double t3_16 = (k_f*k_f*k_f);
-    const double t3_17 = (k_f*k_f);
-    const double t3_18 = (k_t*k_t);
-    const double t3_19 = t3_17*t3_18;
-    const double t3_20 = (1.0/(t3_12*t3_13 + 6.0*t3_12*t3_19 + t3_12*t3_6 + t3_14*t3_15*t3_2 + t3_15*t3_16*t3_3));
-    const double t3_21 = t3_10*t3_20;
-    const double t3_22 = (P*P*P)*t3_21;
-    const double t3_23 = t3_22*t3_9;
-    const double t3_24 = t3_13*t3_7;
-    const double t3_25 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
-    const double t3_26 = t3_22*t3_25;
-    const double t3_27 = (F*F*F);
-    const double t3_28 = cos_1Omega*t3_27;
-    const double t3_29 = t3_21*t3_24;
-    const double t3_30 = t3_16*t3_29;
-    const double t3_31 = t3_21*t3_8;
-    const double t3_32 = t3_14*t3_31;
-    const double t3_33 = t3_1*t3_14;
-    const double t3_34 = 8.0*t3_23;
-    const double t3_35 = t3_16*t3_5;
-    const double t3_36 = 8.0*t3_26;
-    const double t3_37 = t3_1*t3_13;
-    const double t3_38 = (P*P);
-    const double t3_39 = t3_21*t3_38;
-    const double t3_40 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t3_41 = F*t3_40;
-    const double t3_42 = t3_39*t3_41;
-    const double t3_43 = 6.0*t3_42;
-    const double t3_44 = t3_5*t3_6;
-    const double t3_45 = P*t3_21;
-    const double t3_46 = 4.0*t3_45;
-    const double t3_47 = D*omega_c;
-    const double t3_48 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const double t3_49 = F*t3_48;
-    const double t3_50 = t3_47*t3_49;
-    const double t3_51 = t3_46*t3_50;
-    const double t3_52 = (A*A*A);
-    const double t3_53 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
-    const double t3_54 = t3_52*t3_53;
-    const double t3_55 = t3_31*t3_9;
-    const double t3_56 = t3_29*t3_54;
-    const double t3_57 = t3_25*t3_31;
-    const double t3_58 = 12.0*t3_0;
-    const double t3_59 = t3_19*t3_58;
-    const double t3_60 = cos_1Omega*t3_48;
-    const double t3_61 = t3_0*t3_6;
-    const double t3_62 = 4.0*t3_61;
-    const double t3_63 = t3_60*t3_62;
-    const double t3_64 = t3_39*t3_47;
-    const double t3_65 = t3_0*t3_13;
-    const double t3_66 = 4.0*t3_65;
-    const double t3_67 = t3_60*t3_66;
-    const double t3_68 = sin_1Omega*t3_40;
-    const double t3_69 = t3_62*t3_68;
-    const double t3_70 = t3_66*t3_68;
-    const double t3_71 = F*t3_39;
-    const double t3_72 = (sin_1Omega*sin_1Omega);
-    const double t3_73 = cos_1Omega*t3_72;
-    const double t3_74 = t3_71*t3_73;
-    const double t3_75 = 2.0*t3_74;
-    const double t3_76 = 12.0*t3_37;
-    const double t3_77 = t3_45*t3_47;
-    const double t3_78 = (cos_1Omega*cos_1Omega);
-    const double t3_79 = sin_1Omega*t3_78;
-    const double t3_80 = F*t3_79;
-    const double t3_81 = t3_77*t3_80;
-    const double t3_82 = 12.0*t3_44;
-    const double t3_83 = (omega_c*omega_c*omega_c*omega_c);
-    const double t3_84 = (D*D);
-    const double t3_85 = A*t3_84;
-    const double t3_86 = t3_83*t3_85;
-    const double t3_87 = t3_29*t3_9;
-    const double t3_88 = t3_25*t3_83;
-    const double t3_89 = t3_85*t3_88;
-    const double t3_90 = 6.0*t3_61;
-    const double t3_91 = t3_21*t3_9;
-    const double t3_92 = A*t3_91;
-    const double t3_93 = (omega_c*omega_c);
-    const double t3_94 = t3_38*t3_93;
-    const double t3_95 = t3_92*t3_94;
-    const double t3_96 = 6.0*t3_65;
-    const double t3_97 = A*t3_90;
-    const double t3_98 = t3_21*t3_25;
-    const double t3_99 = t3_94*t3_98;
-    const double t3_100 = A*t3_96;
-    const double t3_101 = (A*A);
-    const double t3_102 = t3_101*t3_83;
-    const double t3_103 = P*t3_102*t3_91;
-    const double t3_104 = t3_45*t3_90;
-    const double t3_105 = t3_101*t3_88;
-    const double t3_106 = t3_45*t3_96;
-    const double t3_107 = t3_54*t3_91;
-    const double t3_108 = 8.0*t3_107;
-    const double t3_109 = t3_54*t3_98;
-    const double t3_110 = 8.0*t3_33;
-    const double t3_111 = 8.0*t3_35;
-    const double t3_112 = t3_84*t3_93;
-    const double t3_113 = P*t3_112;
-    const double t3_114 = t3_25*t3_29;
-    const double t3_115 = (D*D*D);
-    const double t3_116 = (omega_c*omega_c*omega_c);
-    const double t3_117 = t3_115*t3_116;
-    const double t3_118 = t3_117*t3_21;
-    const double t3_119 = t3_118*t3_60;
-    const double t3_120 = t3_118*t3_68;
-    const double t3_121 = 18.0*t3_42;
-    const double t3_122 = t3_0*t3_14;
-    const double t3_123 = t3_122*t3_17;
-    const double t3_124 = t3_0*t3_18;
-    const double t3_125 = t3_124*t3_16;
-    const double t3_126 = (F*F);
-    const double t3_127 = t3_126*t3_78;
-    const double t3_128 = t3_127*t3_17;
-    const double t3_129 = t3_16*t3_45;
-    const double t3_130 = t3_14*t3_58;
-    const double t3_131 = t3_127*t3_130;
-    const double t3_132 = t3_127*t3_18;
-    const double t3_133 = t3_126*t3_72;
-    const double t3_134 = P*t3_133;
-    const double t3_135 = t3_17*t3_29;
-    const double t3_136 = t3_133*t3_16;
-    const double t3_137 = t3_122*t3_136;
-    const double t3_138 = t3_18*t3_31;
-    const double t3_139 = t3_21*t3_49;
-    const double t3_140 = D*t3_116;
-    const double t3_141 = A*t3_140;
-    const double t3_142 = t3_139*t3_141;
-    const double t3_143 = 4.0*t3_142;
-    const double t3_144 = t3_45*t3_61;
-    const double t3_145 = 8.0*t3_141;
-    const double t3_146 = t3_145*t3_60;
-    const double t3_147 = t3_45*t3_65;
-    const double t3_148 = t3_145*t3_68;
-    const double t3_149 = A*t3_93;
-    const double t3_150 = t3_149*t3_41*t3_45;
-    const double t3_151 = 12.0*t3_150;
-    const double t3_152 = t3_17*t3_45;
-    const double t3_153 = t3_130*t3_152;
-    const double t3_154 = t3_18*t3_58;
-    const double t3_155 = t3_21*t3_47;
-    const double t3_156 = cos_1Omega*sin_1Omega*t3_126;
-    const double t3_157 = 8.0*t3_156;
-    const double t3_158 = t3_157*t3_65;
-    const double t3_159 = 16.0*t3_122*t3_156;
-    const double t3_160 = t3_157*t3_18;
-    const double t3_161 = t3_33*t3_60;
-    const double t3_162 = 16.0*t3_161;
-    const double t3_163 = 16.0*t3_64;
-    const double t3_164 = t3_35*t3_60;
-    const double t3_165 = t3_33*t3_68;
-    const double t3_166 = t3_35*t3_68;
-    const double t3_167 = t3_83*t3_84*t3_92;
-    const double t3_168 = t3_21*t3_89;
-    const double t3_169 = 24.0*t3_95;
-    const double t3_170 = 24.0*t3_33;
-    const double t3_171 = A*t3_99;
-    const double t3_172 = 24.0*t3_35;
-    const double t3_173 = (omega_c*omega_c*omega_c*omega_c*omega_c);
-    const double t3_174 = t3_101*t3_173;
-    const double t3_175 = D*t3_174;
-    const double t3_176 = t3_175*t3_21;
-    const double t3_177 = t3_21*t3_41;
-    const double t3_178 = t3_177*t3_37;
-    const double t3_179 = 6.0*t3_102;
-    const double t3_180 = t3_177*t3_44;
-    const double t3_181 = t3_105*t3_45;
-    const double t3_182 = 24.0*t3_181;
-    const double t3_183 = 2.0*t3_112;
-    const double t3_184 = t3_113*t3_91;
-    const double t3_185 = t3_112*t3_45;
-    const double t3_186 = t3_185*t3_25;
-    const double t3_187 = 16.0*t3_119;
-    const double t3_188 = 16.0*t3_120;
-    const double t3_189 = 6.0*t3_123;
-    const double t3_190 = 6.0*t3_125;
-    const double t3_191 = F*t3_21;
-    const double t3_192 = t3_191*t3_79;
-    const double t3_193 = t3_141*t3_192;
-    const double t3_194 = 12.0*t3_193;
-    const double t3_195 = t3_141*t3_45;
-    const double t3_196 = 32.0*t3_195;
-    const double t3_197 = F*t3_73;
-    const double t3_198 = t3_149*t3_197;
-    const double t3_199 = 36.0*t3_123;
-    const double t3_200 = 36.0*t3_124;
-    const double t3_201 = t3_129*t3_200*t3_47;
-    const double t3_202 = t3_130*t3_17;
-    const double t3_203 = t3_154*t3_16;
-    const double t3_204 = t3_129*t3_149;
-    const double t3_205 = 16.0*t3_176;
-    const double t3_206 = t3_191*t3_73;
-    const double t3_207 = t3_102*t3_206;
-    const double t3_208 = 2.0*t3_207;
-    const double t3_209 = t3_0*t3_19;
-    const double t3_210 = 24.0*t3_209;
-    const double t3_211 = t3_210*t3_60;
-    const double t3_212 = t3_210*t3_68;
-    const double t3_213 = t3_112*t3_206;
-    const double t3_214 = 10.0*t3_37;
-    const double t3_215 = 10.0*t3_44;
-    const double t3_216 = t3_21*t3_93;
-    const double t3_217 = A*t3_216;
-    const double t3_218 = t3_133*t3_149;
-    const double t3_219 = 36.0*t3_209;
-    const double t3_220 = 18.0*t3_123;
-    const double t3_221 = t3_102*t3_177;
-    const double t3_222 = 18.0*t3_125;
-    const double t3_223 = t3_112*t3_177;
-    const double t3_224 = 48.0*t3_195*t3_209;
-    const double t3_225 = 30.0*t3_123;
-    const double t3_226 = 30.0*t3_125;
-    const double t3_227 = sin_1Omega*t3_27;
-    const double t3_228 = 4.0*t3_22;
-    const double t3_229 = t3_228*t3_61;
-    const double t3_230 = t3_228*t3_65;
-    const double t3_231 = D*t3_57;
-    const double t3_232 = omega_c*t3_38;
-    const double t3_233 = D*t3_114;
-    const double t3_234 = t3_48*t3_71;
-    const double t3_235 = 2.0*t3_234;
-    const double t3_236 = t3_22*t3_60;
-    const double t3_237 = 16.0*t3_236;
-    const double t3_238 = t3_22*t3_68;
-    const double t3_239 = 16.0*t3_238;
-    const double t3_240 = P*t3_140*t3_92;
-    const double t3_241 = D*t3_232;
-    const double t3_242 = t3_110*t3_98;
-    const double t3_243 = t3_111*t3_98;
-    const double t3_244 = t3_71*t3_79;
-    const double t3_245 = 10.0*t3_244;
-    const double t3_246 = t3_197*t3_77;
-    const double t3_247 = t3_118*t3_25;
-    const double t3_248 = 4.0*t3_141;
-    const double t3_249 = 16.0*t3_240;
-    const double t3_250 = t3_102*t3_139;
-    const double t3_251 = 2.0*t3_250;
-    const double t3_252 = t3_102*t3_45;
-    const double t3_253 = t3_58*t3_60;
-    const double t3_254 = t3_13*t3_252;
-    const double t3_255 = t3_58*t3_68;
-    const double t3_256 = t3_133*t3_155;
-    const double t3_257 = t3_59*t3_98;
-    const double t3_258 = t3_112*t3_139;
-    const double t3_259 = 6.0*t3_258;
-    const double t3_260 = t3_112*t3_46;
-    const double t3_261 = t3_260*t3_60;
-    const double t3_262 = t3_260*t3_68;
-    const double t3_263 = t3_141*t3_177;
-    const double t3_264 = t3_102*t3_192;
-    const double t3_265 = 48.0*t3_252;
-    const double t3_266 = 16.0*t3_185;
-    const double t3_267 = 72.0*t3_209*t3_252;
-    const double cubic_re = -t3_1*t3_4 - t3_100*t3_128*t3_216 + t3_100*t3_99 + t3_103*t3_170 + t3_103*t3_172
-        + t3_103*t3_219 + t3_103*t3_90 + t3_103*t3_96 - t3_104*t3_105 + t3_104*t3_132 - t3_105*t3_106 + t3_106*t3_128
-        - t3_107*t3_59 - t3_108*t3_33 - t3_108*t3_35 + t3_109*t3_110 + t3_109*t3_111 + t3_109*t3_59 - t3_110*t3_167
-        + t3_110*t3_168 + t3_110*t3_184 - t3_110*t3_186 - t3_111*t3_167 + t3_111*t3_168 + t3_111*t3_184 - t3_111*t3_186
-        - t3_113*t3_114 + t3_113*t3_55 - t3_113*t3_57 + t3_113*t3_87 + t3_119*t3_210 + t3_119*t3_62 + t3_119*t3_66
-        + t3_120*t3_210 + t3_120*t3_62 + t3_120*t3_66 + t3_121*t3_123 + t3_121*t3_125 - 36.0*t3_125*t3_193
-        + t3_129*t3_131 - t3_129*t3_154*t3_50 - t3_131*t3_16*t3_217 - t3_132*t3_216*t3_97 - t3_134*t3_135
-        - t3_134*t3_138 + t3_135*t3_218 + 4.0*t3_137*t3_217 - t3_137*t3_46 + t3_138*t3_218 + t3_142*t3_202
-        + t3_142*t3_203 + t3_143*t3_37 + t3_143*t3_44 - t3_144*t3_146 - t3_144*t3_148 - t3_146*t3_147 - t3_147*t3_148
-        - t3_150*t3_199 - t3_151*t3_37 - t3_151*t3_44 + t3_153*t3_198 - t3_153*t3_50 + t3_154*t3_197*t3_204
-        + t3_155*t3_158*t3_17 + t3_155*t3_159*t3_16 + t3_155*t3_160*t3_61 - t3_161*t3_196 + t3_162*t3_176
-        + t3_162*t3_64 + t3_163*t3_164 + t3_163*t3_165 + t3_163*t3_166 - t3_164*t3_196 + t3_164*t3_205 - t3_165*t3_196
-        + t3_165*t3_205 - t3_166*t3_196 + t3_166*t3_205 - t3_167*t3_59 + t3_168*t3_59 - t3_169*t3_33 - t3_169*t3_35
-        + t3_170*t3_171 + t3_171*t3_172 + t3_171*t3_219 + t3_176*t3_211 + t3_176*t3_212 + t3_176*t3_63 + t3_176*t3_67
-        + t3_176*t3_69 + t3_176*t3_70 + t3_178*t3_179 + t3_178*t3_183 + t3_179*t3_180 + t3_180*t3_183 - t3_181*t3_219
-        - t3_182*t3_33 - t3_182*t3_35 + t3_184*t3_59 - t3_186*t3_59 + t3_187*t3_33 + t3_187*t3_35 + t3_188*t3_33
-        + t3_188*t3_35 - t3_189*t3_207 + t3_189*t3_223 - t3_189*t3_74 - t3_190*t3_207 + t3_190*t3_223 - t3_190*t3_74
-        - t3_193*t3_199 - t3_194*t3_37 - t3_194*t3_44 + t3_198*t3_37*t3_46 + t3_198*t3_44*t3_46 + t3_199*t3_81
-        - t3_200*t3_204*t3_41 + t3_201*t3_80 - t3_208*t3_37 - t3_208*t3_44 + t3_211*t3_64 + t3_212*t3_64
-        + t3_213*t3_214 + t3_213*t3_215 + t3_213*t3_225 + t3_213*t3_226 - t3_219*t3_95 + t3_220*t3_221 + t3_221*t3_222
-        - t3_224*t3_60 - t3_224*t3_68 + t3_23*t3_24 + t3_23*t3_59 + t3_23*t3_8 - t3_24*t3_26 + t3_25*t3_56
-        - t3_26*t3_59 - t3_26*t3_8 + t3_28*t3_30 + t3_28*t3_32 + t3_29*t3_89 + t3_33*t3_34 - t3_33*t3_36 + t3_34*t3_35
-        - t3_35*t3_36 + t3_37*t3_43 - t3_37*t3_51 - t3_37*t3_75 - t3_4*t3_5 + t3_43*t3_44 - t3_44*t3_51 - t3_44*t3_75
-        - t3_54*t3_55 + t3_54*t3_57 - t3_55*t3_86 - t3_56*t3_9 + t3_57*t3_86 + t3_63*t3_64 + t3_64*t3_67 + t3_64*t3_69
-        + t3_64*t3_70 + t3_76*t3_81 + t3_81*t3_82 - t3_86*t3_87 - t3_90*t3_95 - t3_95*t3_96 + t3_97*t3_99;
-    const double cubic_im = 12.0*A*D*F*cos_1Omega*k_f*t3_0*t3_10*t3_116*t3_13*t3_20*t3_72
-        + 12.0*A*D*F*cos_1Omega*k_t*t3_0*t3_10*t3_116*t3_20*t3_6*t3_72
-        + 36.0*A*D*F*cos_1Omega*t3_0*t3_10*t3_116*t3_14*t3_17*t3_20*t3_72
-        + 36.0*A*D*F*cos_1Omega*t3_0*t3_10*t3_116*t3_16*t3_18*t3_20*t3_72
-        + 16.0*A*D*P*k_f*t3_0*t3_10*t3_116*t3_14*t3_20*t3_25 + 16.0*A*D*P*k_t*t3_0*t3_10*t3_116*t3_16*t3_20*t3_25
-        + 4.0*A*D*P*t3_0*t3_10*t3_116*t3_13*t3_20*t3_25 + 24.0*A*D*P*t3_0*t3_10*t3_116*t3_17*t3_18*t3_20*t3_25
-        + 4.0*A*D*P*t3_0*t3_10*t3_116*t3_20*t3_25*t3_6 + 20.0*A*F*P*k_f*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_78*t3_93
-        + 4.0*A*F*P*k_f*t3_0*t3_10*t3_13*t3_20*t3_48*t3_93
-        + 20.0*A*F*P*k_t*sin_1Omega*t3_0*t3_10*t3_20*t3_6*t3_78*t3_93 + 4.0*A*F*P*k_t*t3_0*t3_10*t3_20*t3_48*t3_6*t3_93
-        + 60.0*A*F*P*sin_1Omega*t3_0*t3_10*t3_14*t3_17*t3_20*t3_78*t3_93
-        + 60.0*A*F*P*sin_1Omega*t3_0*t3_10*t3_16*t3_18*t3_20*t3_78*t3_93
-        + 12.0*A*F*P*t3_0*t3_10*t3_14*t3_17*t3_20*t3_48*t3_93 + 12.0*A*F*P*t3_0*t3_10*t3_16*t3_18*t3_20*t3_48*t3_93
-        + 48.0*A*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_38*t3_48*t3_93
-        + 16.0*A*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_48*t3_83*t3_84
-        + 48.0*A*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_38*t3_48*t3_93
-        + 16.0*A*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_48*t3_83*t3_84
-        + 8.0*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_13*t3_17*t3_20*t3_93
-        + 16.0*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_14*t3_16*t3_20*t3_93
-        + 8.0*A*cos_1Omega*sin_1Omega*t3_0*t3_10*t3_126*t3_18*t3_20*t3_6*t3_93
-        + 12.0*A*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_38*t3_48*t3_93
-        + 4.0*A*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_48*t3_83*t3_84
-        + 72.0*A*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_48*t3_93
-        + 24.0*A*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_48*t3_83*t3_84
-        + 12.0*A*cos_1Omega*t3_0*t3_10*t3_20*t3_38*t3_48*t3_6*t3_93
-        + 4.0*A*cos_1Omega*t3_0*t3_10*t3_20*t3_48*t3_6*t3_83*t3_84
-        + 48.0*A*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_38*t3_40*t3_93
-        + 16.0*A*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_40*t3_83*t3_84
-        + 48.0*A*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_38*t3_40*t3_93
-        + 16.0*A*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_40*t3_83*t3_84
-        + 12.0*A*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_38*t3_40*t3_93
-        + 4.0*A*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_40*t3_83*t3_84
-        + 72.0*A*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_40*t3_93
-        + 24.0*A*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_40*t3_83*t3_84
-        + 12.0*A*sin_1Omega*t3_0*t3_10*t3_20*t3_38*t3_40*t3_6*t3_93
-        + 4.0*A*sin_1Omega*t3_0*t3_10*t3_20*t3_40*t3_6*t3_83*t3_84 + 4.0*D*F*P*k_f*omega_c*t3_0*t3_10*t3_13*t3_20*t3_40
-        + 4.0*D*F*P*k_t*omega_c*t3_0*t3_10*t3_20*t3_40*t3_6 + 12.0*D*F*P*omega_c*t3_0*t3_10*t3_14*t3_17*t3_20*t3_40
-        + 12.0*D*F*P*omega_c*t3_0*t3_10*t3_16*t3_18*t3_20*t3_40 + 8.0*D*k_f*omega_c*t3_0*t3_10*t3_14*t3_20*t3_38*t3_9
-        + 8.0*D*k_f*t3_0*t3_10*t3_101*t3_14*t3_173*t3_20*t3_9 + 8.0*D*k_t*omega_c*t3_0*t3_10*t3_16*t3_20*t3_38*t3_9
-        + 8.0*D*k_t*t3_0*t3_10*t3_101*t3_16*t3_173*t3_20*t3_9 + 2.0*D*omega_c*t3_0*t3_10*t3_126*t3_13*t3_17*t3_20*t3_78
-        + 4.0*D*omega_c*t3_0*t3_10*t3_126*t3_14*t3_16*t3_20*t3_78
-        + 2.0*D*omega_c*t3_0*t3_10*t3_126*t3_18*t3_20*t3_6*t3_78 + 2.0*D*omega_c*t3_0*t3_10*t3_13*t3_20*t3_38*t3_9
-        + 12.0*D*omega_c*t3_0*t3_10*t3_17*t3_18*t3_20*t3_38*t3_9 + 2.0*D*omega_c*t3_0*t3_10*t3_20*t3_38*t3_6*t3_9
-        + 2.0*D*t3_0*t3_10*t3_101*t3_13*t3_173*t3_20*t3_9 + 12.0*D*t3_0*t3_10*t3_101*t3_17*t3_173*t3_18*t3_20*t3_9
-        + 2.0*D*t3_0*t3_10*t3_101*t3_173*t3_20*t3_6*t3_9
-        + 2.0*F*k_f*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_78*t3_84*t3_93
-        + 2.0*F*k_t*sin_1Omega*t3_0*t3_10*t3_20*t3_6*t3_78*t3_84*t3_93
-        + 6.0*F*sin_1Omega*t3_0*t3_10*t3_14*t3_17*t3_20*t3_78*t3_84*t3_93
-        + 6.0*F*sin_1Omega*t3_0*t3_10*t3_16*t3_18*t3_20*t3_78*t3_84*t3_93
-        + 16.0*cos_1Omega*k_f*t3_0*t3_10*t3_14*t3_20*t3_48*t3_52*t3_53
-        + 16.0*cos_1Omega*k_t*t3_0*t3_10*t3_16*t3_20*t3_48*t3_52*t3_53
-        + 4.0*cos_1Omega*t3_0*t3_10*t3_13*t3_20*t3_48*t3_52*t3_53
-        + 24.0*cos_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_48*t3_52*t3_53
-        + 4.0*cos_1Omega*t3_0*t3_10*t3_20*t3_48*t3_52*t3_53*t3_6
-        + 16.0*k_f*sin_1Omega*t3_0*t3_10*t3_14*t3_20*t3_40*t3_52*t3_53
-        + 8.0*k_f*t3_0*t3_10*t3_115*t3_116*t3_14*t3_20*t3_9
-        + 16.0*k_t*sin_1Omega*t3_0*t3_10*t3_16*t3_20*t3_40*t3_52*t3_53
-        + 8.0*k_t*t3_0*t3_10*t3_115*t3_116*t3_16*t3_20*t3_9 + 4.0*sin_1Omega*t3_0*t3_10*t3_13*t3_20*t3_40*t3_52*t3_53
-        + 24.0*sin_1Omega*t3_0*t3_10*t3_17*t3_18*t3_20*t3_40*t3_52*t3_53
-        + 4.0*sin_1Omega*t3_0*t3_10*t3_20*t3_40*t3_52*t3_53*t3_6 + 2.0*t3_0*t3_10*t3_115*t3_116*t3_13*t3_20*t3_9
-        + 12.0*t3_0*t3_10*t3_115*t3_116*t3_17*t3_18*t3_20*t3_9 + 2.0*t3_0*t3_10*t3_115*t3_116*t3_20*t3_6*t3_9
-        - t3_110*t3_247 - t3_111*t3_247 - t3_117*t3_25*t3_29 - t3_117*t3_57 - t3_129*t3_159 - t3_130*t3_136*t3_155
-        - t3_144*t3_160 - t3_152*t3_158 - t3_161*t3_265 - t3_162*t3_185 - t3_164*t3_265 - t3_164*t3_266 - t3_165*t3_265
-        - t3_165*t3_266 - t3_166*t3_265 - t3_166*t3_266 - t3_17*t3_256*t3_96 - t3_174*t3_231 - t3_174*t3_233
-        - t3_175*t3_242 - t3_175*t3_243 - t3_175*t3_257 - t3_178*t3_248 - t3_18*t3_256*t3_90 - t3_180*t3_248
-        - t3_185*t3_211 - t3_185*t3_212 - t3_189*t3_234 - t3_189*t3_250 - t3_190*t3_234 - t3_190*t3_250 - t3_197*t3_201
-        - t3_199*t3_246 - t3_202*t3_263 - t3_203*t3_263 - t3_210*t3_236 - t3_210*t3_238 - t3_210*t3_240 - t3_214*t3_264
-        - t3_215*t3_264 - t3_220*t3_258 - t3_222*t3_258 - t3_225*t3_244 - t3_225*t3_264 - t3_226*t3_244 - t3_226*t3_264
-        - t3_227*t3_30 - t3_227*t3_32 - t3_229*t3_60 - t3_229*t3_68 - t3_230*t3_60 - t3_230*t3_68 - t3_231*t3_232
-        - t3_232*t3_233 - t3_235*t3_37 - t3_235*t3_44 - t3_237*t3_33 - t3_237*t3_35 - t3_239*t3_33 - t3_239*t3_35
-        - t3_240*t3_62 - t3_240*t3_66 - t3_241*t3_242 - t3_241*t3_243 - t3_241*t3_257 - t3_245*t3_37 - t3_245*t3_44
-        - t3_246*t3_76 - t3_246*t3_82 - t3_247*t3_59 - t3_249*t3_33 - t3_249*t3_35 - t3_251*t3_37 - t3_251*t3_44
-        - t3_252*t3_253*t3_6 - t3_252*t3_255*t3_6 - t3_253*t3_254 - t3_254*t3_255 - t3_259*t3_37 - t3_259*t3_44
-        - t3_261*t3_61 - t3_261*t3_65 - t3_262*t3_61 - t3_262*t3_65 - t3_267*t3_60 - t3_267*t3_68;
+    /* resonant cubic C(q, q, conj q), q the critical eigenfunction: 141 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t4_2 = (P*P*P);
+    const double t4_3 = (J_A*J_A)*t4_0/(alpha*alpha);
+    const double t4_4 = 2.0*t4_3;
+    const double t4_5 = t4_2*t4_4;
+    const double t4_6 = (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t4_7 = (F*F*F);
+    const double t4_8 = cos_1Omega*t4_7;
+    const double t4_9 = (k_t*k_t*k_t);
+    const double t4_10 = t4_4*t4_9;
+    const double t4_11 = F*k_t;
+    const double t4_12 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t4_13 = (P*P);
+    const double t4_14 = 6.0*t4_3;
+    const double t4_15 = t4_13*t4_14;
+    const double t4_16 = t4_12*t4_15;
+    const double t4_17 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t4_18 = t4_11*t4_17;
+    const double t4_19 = 4.0*t4_3;
+    const double t4_20 = D*t4_19;
+    const double t4_21 = P*t4_20;
+    const double t4_22 = omega_c*t4_21;
+    const double t4_23 = t4_1*t4_4;
+    const double t4_24 = (A*A*A)*(omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t4_25 = t4_4*t4_6;
+    const double t4_26 = omega_c*t4_13;
+    const double t4_27 = cos_1Omega*t4_17;
+    const double t4_28 = t4_20*t4_27;
+    const double t4_29 = sin_1Omega*t4_12;
+    const double t4_30 = t4_20*t4_29;
+    const double t4_31 = t4_11*t4_13;
+    const double t4_32 = (sin_1Omega*sin_1Omega);
+    const double t4_33 = t4_32*t4_4;
+    const double t4_34 = cos_1Omega*t4_33;
+    const double t4_35 = (cos_1Omega*cos_1Omega);
+    const double t4_36 = t4_3*t4_35;
+    const double t4_37 = 12.0*t4_36;
+    const double t4_38 = sin_1Omega*t4_11;
+    const double t4_39 = t4_37*t4_38;
+    const double t4_40 = D*omega_c;
+    const double t4_41 = P*t4_40;
+    const double t4_42 = (D*D);
+    const double t4_43 = t4_23*t4_42;
+    const double t4_44 = (omega_c*omega_c*omega_c*omega_c);
+    const double t4_45 = A*t4_44;
+    const double t4_46 = t4_25*t4_42;
+    const double t4_47 = (omega_c*omega_c);
+    const double t4_48 = A*t4_47;
+    const double t4_49 = t4_15*t4_48;
+    const double t4_50 = P*t4_14;
+    const double t4_51 = (A*A);
+    const double t4_52 = t4_44*t4_51;
+    const double t4_53 = t4_50*t4_52;
+    const double t4_54 = P*t4_47;
+    const double t4_55 = (omega_c*omega_c*omega_c);
+    const double t4_56 = (D*D*D)*t4_55;
+    const double t4_57 = t4_19*t4_56;
+    const double t4_58 = (F*F);
+    const double t4_59 = (k_t*k_t);
+    const double t4_60 = t4_58*t4_59;
+    const double t4_61 = t4_35*t4_60;
+    const double t4_62 = P*t4_60;
+    const double t4_63 = (k_t*k_t*k_t*k_t*k_t*k_t)*t4_4/(k_sum*k_sum*k_sum);
+    const double t4_64 = t4_14*t4_8;
+    const double t4_65 = (1.0/(k_sum*k_sum));
+    const double t4_66 = (k_t*k_t*k_t*k_t*k_t)*t4_65;
+    const double t4_67 = (k_t*k_t*k_t*k_t);
+    const double t4_68 = (1.0/k_sum);
+    const double t4_69 = t4_67*t4_68;
+    const double t4_70 = A*t4_55;
+    const double t4_71 = t4_20*t4_70;
+    const double t4_72 = 8.0*t4_3;
+    const double t4_73 = D*t4_70;
+    const double t4_74 = P*t4_72*t4_73;
+    const double t4_75 = t4_11*t4_12;
+    const double t4_76 = 12.0*t4_3;
+    const double t4_77 = P*t4_48;
+    const double t4_78 = t4_76*t4_77;
+    const double t4_79 = cos_1Omega*sin_1Omega;
+    const double t4_80 = t4_72*t4_79;
+    const double t4_81 = t4_40*t4_60;
+    const double t4_82 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t4_51;
+    const double t4_83 = t4_14*t4_52;
+    const double t4_84 = t4_42*t4_47;
+    const double t4_85 = t4_4*t4_84;
+    const double t4_86 = cos_1Omega*t4_11;
+    const double t4_87 = t4_19*t4_32;
+    const double t4_88 = t4_77*t4_87;
+    const double t4_89 = t4_11*t4_52;
+    const double t4_90 = t4_32*t4_86;
+    const double t4_91 = 10.0*t4_3*t4_84;
+    const double t4_92 = t4_14*t4_48;
+    const double t4_93 = t4_48*t4_60;
+    const double t4_94 = F*t4_59*t4_68;
+    const double t4_95 = t4_65*t4_67;
+    const double t4_96 = t4_58*t4_95;
+    const double t4_97 = t4_35*t4_96;
+    const double t4_98 = P*t4_58;
+    const double t4_99 = t4_68*t4_9;
+    const double t4_100 = t4_98*t4_99;
+    const double t4_101 = t4_33*t4_95;
+    const double t4_102 = t4_17*t4_94;
+    const double t4_103 = t4_40*t4_96;
+    const double t4_104 = t4_58*t4_99;
+    const double t4_105 = t4_104*t4_40;
+    const double t4_106 = 16.0*t4_3*t4_79;
+    const double t4_107 = t4_13*t4_94;
+    const double t4_108 = sin_1Omega*t4_94;
+    const double t4_109 = t4_108*t4_37;
+    const double t4_110 = t4_12*t4_94;
+    const double t4_111 = t4_48*t4_58;
+    const double t4_112 = t4_111*t4_99;
+    const double t4_113 = cos_1Omega*t4_94;
+    const double t4_114 = t4_52*t4_94;
+    const double t4_115 = sin_1Omega*t4_7;
+    const double t4_116 = t4_19*t4_2;
+    const double t4_117 = D*t4_23;
+    const double t4_118 = D*t4_25;
+    const double t4_119 = t4_17*t4_4;
+    const double t4_120 = t4_21*t4_70;
+    const double t4_121 = sin_1Omega*t4_36;
+    const double t4_122 = 10.0*t4_121;
+    const double t4_123 = t4_76*t4_90;
+    const double t4_124 = t4_19*t4_24;
+    const double t4_125 = t4_115*t4_14;
+    const double t4_126 = t4_19*t4_77;
+    const double t4_127 = t4_19*t4_42;
+    const double t4_128 = t4_127*t4_45;
+    const double t4_129 = t4_27*t4_76;
+    const double t4_130 = t4_13*t4_48;
+    const double t4_131 = t4_29*t4_76;
+    const double t4_132 = P*t4_52;
+    const double t4_133 = t4_4*t4_40;
+    const double t4_134 = t4_14*t4_32;
+    const double t4_135 = t4_14*t4_84;
+    const double t4_136 = t4_127*t4_54;
+    const double t4_137 = 20.0*t4_121*t4_77;
+    const double t4_138 = t4_35*t4_85;
+    const double t4_139 = t4_32*t4_76;
+    const double t4_140 = t4_113*t4_139;
+    const double cubic_re = -t4_1*t4_49 + t4_1*t4_5 + t4_1*t4_53 + t4_10*t4_8 - t4_100*t4_37 + t4_100*t4_87
+        + t4_101*t4_111 - t4_101*t4_98 + t4_102*t4_22 - t4_102*t4_71 + t4_103*t4_80 - t4_105*t4_106 + t4_107*t4_34
+        - t4_109*t4_41 + t4_109*t4_73 + t4_11*t4_16 + t4_110*t4_78 - t4_110*t4_83 - t4_110*t4_85 + t4_112*t4_37
+        - t4_112*t4_87 - t4_113*t4_32*t4_91 - t4_113*t4_88 + t4_114*t4_34 - t4_16*t4_94 - t4_18*t4_22 + t4_18*t4_71
+        - t4_23*t4_24 + t4_24*t4_25 + t4_26*t4_28 + t4_26*t4_30 + t4_27*t4_57 - t4_27*t4_74 + t4_28*t4_82 + t4_29*t4_57
+        - t4_29*t4_74 + t4_30*t4_82 - t4_31*t4_34 - t4_33*t4_62 + t4_33*t4_93 - t4_34*t4_89 + t4_39*t4_41 - t4_39*t4_73
+        - t4_43*t4_45 + t4_43*t4_54 + t4_45*t4_46 - t4_46*t4_54 + t4_49*t4_6 - t4_5*t4_6 + t4_50*t4_61 + t4_50*t4_97
+        - t4_53*t4_6 - t4_61*t4_92 - t4_63*t4_8 + t4_64*t4_66 - t4_64*t4_69 - t4_75*t4_78 + t4_75*t4_83 + t4_75*t4_85
+        + t4_80*t4_81 + t4_86*t4_88 + t4_90*t4_91 - t4_92*t4_97 - l*mg*t4_0/J_A;
+    const double cubic_im = -omega_c*t4_104*t4_20*t4_35 - t4_1*t4_120 - t4_10*t4_115 + t4_100*t4_106 - t4_102*t4_126
+        + t4_102*t4_135 - t4_103*t4_134 + t4_105*t4_139 - t4_106*t4_112 + t4_107*t4_119 + t4_107*t4_122 - t4_108*t4_138
+        + t4_11*t4_137 - t4_110*t4_22 + t4_110*t4_71 + t4_114*t4_119 + t4_114*t4_122 + t4_115*t4_63 - t4_116*t4_27
+        - t4_116*t4_29 + t4_117*t4_26 + t4_117*t4_82 - t4_118*t4_26 - t4_118*t4_82 - t4_119*t4_31 - t4_119*t4_89
+        + t4_120*t4_6 - t4_122*t4_31 - t4_122*t4_89 - t4_123*t4_41 + t4_123*t4_73 + t4_124*t4_27 + t4_124*t4_29
+        - t4_125*t4_66 + t4_125*t4_69 + t4_126*t4_18 + t4_128*t4_27 + t4_128*t4_29 + t4_129*t4_130 - t4_129*t4_132
+        + t4_130*t4_131 - t4_131*t4_132 + t4_133*t4_61 + t4_133*t4_97 - t4_134*t4_81 - t4_135*t4_18 - t4_136*t4_27
+        - t4_136*t4_29 - t4_137*t4_94 + t4_138*t4_38 + t4_140*t4_41 - t4_140*t4_73 + t4_22*t4_75 + t4_23*t4_56
+        - t4_25*t4_56 + t4_48*t4_80*t4_96 - t4_62*t4_80 - t4_71*t4_75 + t4_80*t4_93 - t4_80*t4_95*t4_98;
 
-    /* projection denominator 2 chi'(i Omega): 35 intermediate terms */
-    const double t4_0 = J_A*k_f;
-    const double t4_1 = J_A*k_t;
-    const double t4_2 = (1.0/(t4_0 + t4_1));
-    const double t4_3 = cos_2Omega*t4_2;
-    const double t4_4 = t4_0*t4_3;
-    const double t4_5 = D*t4_4;
-    const double t4_6 = 2.0*tau_c;
-    const double t4_7 = t4_1*t4_3;
-    const double t4_8 = D*t4_6;
-    const double t4_9 = sin_2Omega*t4_2;
-    const double t4_10 = omega_c*t4_0;
-    const double t4_11 = t4_10*t4_9;
-    const double t4_12 = 4.0*tau_c;
-    const double t4_13 = A*t4_12;
-    const double t4_14 = omega_c*t4_1;
-    const double t4_15 = t4_14*t4_9;
-    const double t4_16 = (tau_c*tau_c);
-    const double t4_17 = 4.0*t4_16;
-    const double t4_18 = P*t4_17;
-    const double t4_19 = D*t4_17;
-    const double t4_20 = 2.0*F*k_t*t4_16;
-    const double t4_21 = t4_20*t4_4;
-    const double t4_22 = t4_0*t4_20*t4_9;
-    const double t4_23 = A*t4_4;
-    const double t4_24 = (omega_c*omega_c)*t4_17;
-    const double t4_25 = A*t4_24;
-    const double t4_26 = t4_8*t4_9;
-    const double t4_27 = omega_c*t4_7;
-    const double t4_28 = t4_18*t4_9;
-    const double t4_29 = (cos_2Omega*cos_2Omega);
-    const double t4_30 = t4_12*t4_2;
-    const double t4_31 = t4_10*t4_30;
-    const double t4_32 = t4_14*t4_30;
-    const double t4_33 = (sin_2Omega*sin_2Omega);
-    const double t4_34 = t4_25*t4_9;
-    const double denominator_re = -cos_1Omega*t4_21 - sin_1Omega*t4_22 + t4_11*t4_13 - t4_11*t4_19 + t4_13*t4_15
-        - t4_15*t4_19 - t4_18*t4_4 - t4_18*t4_7 + t4_23*t4_24 + t4_25*t4_7 + t4_5*t4_6 + t4_7*t4_8;
-    const double denominator_im = cos_1Omega*t4_22 + omega_c*t4_12*t4_23 - omega_c*t4_17*t4_5 - sin_1Omega*t4_21
-        - t4_0*t4_26 + t4_0*t4_28 - t4_0*t4_34 - t4_1*t4_26 + t4_1*t4_28 - t4_1*t4_34 + t4_13*t4_27 - t4_19*t4_27
-        + t4_29*t4_31 + t4_29*t4_32 + t4_31*t4_33 + t4_32*t4_33;
+    /* projection denominator 2 chi'(i Omega): 18 intermediate terms */
+    const double t5_0 = D*cos_2Omega;
+    const double t5_1 = 2.0*tau_c;
+    const double t5_2 = 4.0*omega_c*tau_c;
+    const double t5_3 = A*sin_2Omega;
+    const double t5_4 = (tau_c*tau_c);
+    const double t5_5 = 4.0*t5_4;
+    const double t5_6 = P*t5_5;
+    const double t5_7 = D*sin_2Omega;
+    const double t5_8 = omega_c*t5_5;
+    const double t5_9 = 2.0*F*t5_4;
+    const double t5_10 = k_t*t5_9;
+    const double t5_11 = cos_2Omega*t5_10;
+    const double t5_12 = sin_2Omega*t5_10;
+    const double t5_13 = A*cos_2Omega;
+    const double t5_14 = (omega_c*omega_c)*t5_5;
+    const double t5_15 = (k_t*k_t)*t5_9/k_sum;
+    const double t5_16 = cos_1Omega*t5_15;
+    const double t5_17 = sin_1Omega*t5_15;
+    const double denominator_re = -cos_1Omega*t5_11 + cos_2Omega*t5_16 - cos_2Omega*t5_6 - sin_1Omega*t5_12
+        + sin_2Omega*t5_17 + t5_0*t5_1 + t5_13*t5_14 + t5_2*t5_3 - t5_7*t5_8;
+    const double denominator_im = cos_1Omega*t5_12 + (cos_2Omega*cos_2Omega)*t5_2 + cos_2Omega*t5_17 - sin_1Omega*t5_11
+        + (sin_2Omega*sin_2Omega)*t5_2 - sin_2Omega*t5_16 + sin_2Omega*t5_6 - t5_0*t5_8 - t5_1*t5_7 + t5_13*t5_2
+        - t5_14*t5_3;
 
     /* moduli |dD/dlambda|^2 and |2 chi'(i Omega)|^2: 0 intermediate terms */
     const double D_lambda_mod2 = (D_lambda_im*D_lambda_im) + (D_lambda_re*D_lambda_re);

@@ -318,7 +318,7 @@ hb_status paper_acceleration_characteristic_on_axis(
  * Paper equation analogue of (19).
  * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
  *
- * Derived by SymPy (82 operations after CSE):
+ * Derived by SymPy (108 operations after CSE):
  *   d lambda / d tau ((19)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -400,7 +400,7 @@ hb_status paper_acceleration_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1821 operations after CSE):
+ * Derived by SymPy (718 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -423,7 +423,7 @@ hb_status paper_acceleration_hopf_coefficients(
  * Paper equation (19) and the centre-manifold projection.
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (1813 operations after CSE):
+ * Derived by SymPy (595 operations after CSE):
  *   C(q, q, conj q) (centre manifold), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
