@@ -208,24 +208,75 @@ class Orbit:
 
 
 def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
-    """max |y(s)| of the piecewise polynomial profile (exact: roots of y' on each interval)."""
+    """max |y(s)| of the piecewise polynomial profile (exact: roots of y' on each interval,
+    all candidate intervals at once as the eigenvalues of their companion matrices)."""
     m = mesh.degree
     coef, _, _ = _reference_basis(m)
-    n_int = mesh.intervals
-    idx = np.arange(n_int)[:, None] * m + np.arange(m + 1)[None, :]
-    local = values[idx % mesh.size] @ coef.T  # (N, m+1) monomial coefficients in c
-    samples = np.abs(values[idx % mesh.size])  # (N, m+1)
-    best = float(samples.max())
+    idx = np.arange(mesh.intervals)[:, None] * m + np.arange(m + 1)[None, :]
+    samples = values[idx % mesh.size]  # (N, m+1)
+    best = float(np.abs(samples).max())
+    if m == 1 or best == 0.0:
+        return best  # linear pieces: the maximum is at a mesh point
     # candidate intervals: those with a sample near the maximum (the profile between samples
     # cannot exceed them by more than a few per cent for a resolved orbit)
-    for i in np.nonzero(samples.max(axis=1) >= 0.9 * best)[0]:
-        poly = np.polynomial.Polynomial(local[i])
-        crit = poly.deriv().roots()
-        crit = crit[np.abs(crit.imag) < 1e-9].real
-        crit = crit[(crit >= 0.0) & (crit <= 1.0)]
-        if crit.size:
-            best = max(best, float(np.max(np.abs(poly(crit)))))
+    cand = np.abs(samples).max(axis=1) >= 0.9 * best
+    local = samples[cand] @ coef.T  # monomial coefficients in c, increasing powers
+    deriv = local[:, 1:] * np.arange(1, m + 1)  # y'(c), degree m - 1
+    lead = deriv[:, -1]
+    regular = np.abs(lead) > 1e-12 * np.abs(deriv).max(axis=1)
+    crit = []
+    if m == 2:
+        crit.append((-deriv[regular, 0] / lead[regular])[:, None])
+    elif regular.any():
+        # companion matrices of the monic y'/lead: eigenvalues = critical points
+        mon = deriv[regular, :-1] / lead[regular, None]  # (K, m-1)
+        comp = np.zeros((mon.shape[0], m - 1, m - 1))
+        comp[:, 1:, :-1] = np.eye(m - 2)
+        comp[:, :, -1] = -mon
+        crit.append(np.linalg.eigvals(comp))
+    points = [(local[regular], c) for c in crit]
+    for j in np.nonzero(~regular)[0]:  # degenerate leading coefficient: one by one
+        r = np.polynomial.Polynomial(deriv[j]).roots()
+        points.append((local[j:j + 1], np.atleast_1d(r)[None, :]))
+    for loc, c in points:
+        c = np.where((np.abs(c.imag) < 1e-9) & (c.real >= 0.0) & (c.real <= 1.0), c.real, 0.0)
+        val = np.zeros(c.shape)
+        for a in loc.T[::-1]:  # Horner, highest power first
+            val = val * c + a[:, None]
+        if val.size:
+            best = max(best, float(np.abs(val).max()))
     return best
+
+
+def mesh_evaluators(model: ModelFunctions, n: int) -> tuple[object, object]:
+    """(g, g with gradient) of the model over n points as CasADi functions of one
+    (k + 1) x n matrix (the k inputs and tau as rows): one call, one conversion each way.
+    Cached on the model (its ``_maps``)."""
+    maps = model._maps
+    key = ("mesh", n)
+    if key not in maps:
+        import casadi as ca
+
+        x = ca.SX.sym("x", len(model.layout) + 1, n)
+        rows = ca.vertsplit(x)
+        maps[key] = (ca.Function("g_mesh", [x], [model.accel.map(n)(*rows)]),
+                     ca.Function("g_jac_mesh", [x], [model.jac_map(n)(*rows)]))
+    return maps[key]
+
+
+def _powers(c: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """c^k, d/dc c^k and d^2/dc^2 c^k (k = 0..m) at local coordinates c of any shape: three
+    arrays of shape c.shape + (m + 1,)."""
+    k = np.arange(m + 1)
+    p = np.ones((*c.shape, m + 1))
+    for j in range(1, m + 1):
+        p[..., j] = p[..., j - 1] * c
+    dp = np.zeros_like(p)
+    dp[..., 1:] = p[..., :-1] * k[1:]
+    ddp = np.zeros_like(p)
+    if m >= 2:
+        ddp[..., 2:] = p[..., :-2] * (k[2:] * (k[2:] - 1))
+    return p, dp, ddp
 
 
 @dataclass(eq=False)
@@ -234,6 +285,12 @@ class CollocationSystem:
 
     Unknowns u = (phi_0..phi_{Nm-1}, psi_0..psi_{Nm-1}, T_p, tau).  Equations: 2 N m
     collocation equations followed by the phase condition.
+
+    All inputs of the model are interpolated in one vectorised pass (:meth:`_stencils`); the
+    model and its gradient are one CasADi call over the whole mesh; the Jacobian's CSC
+    pattern depends only on which mesh interval each delayed argument falls in, so it is
+    built once per such configuration and afterwards only its values are summed into place
+    (``np.bincount`` over fixed slot indices).
     """
 
     model: ModelFunctions
@@ -243,84 +300,14 @@ class CollocationSystem:
         n = self.mesh.size
         return u[:n], u[n:2 * n], float(u[2 * n]), float(u[2 * n + 1])
 
-    def _inputs(self, period: float, tau: float) -> list[tuple[int, np.ndarray, np.ndarray,
-                                                             np.ndarray, np.ndarray, float]]:
-        """Per input of the layout: (component 0 = phi / 1 = psi, cols, weights of the value,
-        weights of its s-derivative, of its second s-derivative, delay d = n tau / T_p).
-
-        An input phi''(t - n tau) is psi'(s - d)/T_p: its value weights are the slope weights
-        of psi divided by T_p (its derivative weights are then those of psi''/T_p).
-        """
-        s, _, _ = self.mesh.collocation
-        out = []
-        for kind, n in self.model.layout:
-            d = n * tau / period
-            cols, w, dw, _, ddw = self.mesh.stencil(s, d, second=True)
-            cols = cols % self.mesh.size
-            if kind == "w":
-                out.append((1, cols, dw / period, ddw / period, ddw, d))
-            else:
-                out.append((0 if kind == "x" else 1, cols, w, dw, ddw, d))
-        return out
-
-    def collocation(self, u: np.ndarray, jacobian: bool = True,
-                    extra_rows: tuple[np.ndarray, ...] = ()
-                    ) -> tuple[np.ndarray, sps.csc_matrix | None]:
-        """Collocation residual (2 N m) and its exact Jacobian w.r.t. u.
-
-        The Jacobian has 2 N m + len(extra_rows) rows (the given dense rows appended: phase
-        condition, arclength or fixed-tau equation) and 2 N m + 2 columns, assembled once
-        from COO triplets.
-        """
-        n = self.mesh.size
-        phi, psi, period, tau = self._split(u)
-        comp = (phi, psi)
-        c0, w0, dw0 = self._stencil0
-        inputs = self._inputs(period, tau)
-        values = [np.sum(comp[k][cols] * w, axis=1) for k, cols, w, _, _, _ in inputs]
-        out = self.model.eval_with_derivatives(*values, tau)
-        g, grads, gt = out[0], out[1:-1], out[-1]
-        ps0 = np.sum(psi[c0] * w0, axis=1)
-        r0 = np.sum(phi[c0] * dw0, axis=1) - period * ps0
-        r1 = np.sum(psi[c0] * dw0, axis=1) - period * g
-        res = np.concatenate([r0, r1])
-        if not jacobian:
-            return res, None
-        # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
-        # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
-        dv_dT = np.zeros((len(inputs), n))
-        dv_dtau = np.zeros((len(inputs), n))
-        for j, (k, cols, _, dw, _, d) in enumerate(inputs):
-            if d == 0.0:
-                continue
-            slope = np.sum(comp[k][cols] * dw, axis=1)
-            dv_dT[j] = slope * d / period
-            dv_dtau[j] = -slope * d / tau
-            if self.model.layout[j][0] == "w":
-                dv_dT[j] -= values[j] / period
-        dr1_dT = -g - period * np.sum(grads * dv_dT, axis=0)
-        dr1_dtau = -period * (gt + np.sum(grads * dv_dtau, axis=0))
-        rows = self._rows
-        mT = -period
-        blocks_r = [rows, rows, n + rows]
-        blocks_c = [c0, n + c0, n + c0]
-        blocks_d = [dw0, mT * w0, dw0]
-        for j, (k, cols, w, _, _, _) in enumerate(inputs):
-            blocks_r.append(n + rows)
-            blocks_c.append(k * n + cols)
-            blocks_d.append(mT * grads[j][:, None] * w)
-        ar = np.arange(2 * n)
-        full = np.arange(2 * n + 2)
-        r_all = np.concatenate([b.ravel() for b in blocks_r] + [ar, n + ar[:n]]
-                               + [np.full(2 * n + 2, 2 * n + k) for k in range(len(extra_rows))])
-        c_all = np.concatenate([b.ravel() for b in blocks_c]
-                               + [np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
-                               + [full] * len(extra_rows))
-        d_all = np.concatenate([b.ravel() for b in blocks_d] + [-ps0, dr1_dT, dr1_dtau]
-                               + list(extra_rows))
-        jac = sps.csc_matrix((d_all, (r_all, c_all)),
-                             shape=(2 * n + len(extra_rows), 2 * n + 2))
-        return res, jac
+    @functools.cached_property
+    def _layout(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(delay multiples n_j, component 0 = phi / 1 = psi, neutral flag) per input."""
+        lay = self.model.layout
+        mult = np.array([n for _, n in lay], dtype=float)
+        comp = np.array([0 if kind == "x" else 1 for kind, _ in lay])
+        neutral = np.array([kind == "w" for kind, _ in lay])
+        return mult, comp, neutral
 
     @functools.cached_property
     def _stencil0(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -333,6 +320,161 @@ class CollocationSystem:
         n = self.mesh.size
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
 
+    def _stencils(self, period: float, tau: float) -> dict[str, np.ndarray]:
+        """Interpolation of every input at s - d_j, d_j = n_j tau / T_p, in one pass.
+
+        Returns arrays over (input j, collocation point i, stencil point): ``cols`` (periodic
+        point indices), ``raw`` (unreduced, 0..N m), ``back`` (periods shifted back, (k, n)),
+        ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
+        and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
+        differentiated once and divided by T_p), and ``d`` the delays.
+        """
+        key = (period, tau)
+        cache = self.__dict__.setdefault("_stencil_cache", {})
+        if key in cache:
+            return cache[key]
+        mesh = self.mesh
+        m = mesh.degree
+        mult, _, neutral = self._layout
+        s, _, _ = mesh.collocation
+        d = mult * tau / period
+        raw = s[None, :] - d[:, None]
+        shift = np.floor(raw)
+        sigma = raw - shift
+        i = np.clip(np.searchsorted(mesh.breaks, sigma, side="right") - 1, 0, mesh.intervals - 1)
+        h = mesh.widths[i]
+        c = (sigma - mesh.breaks[i]) / h
+        coef, _, _ = _reference_basis(m)
+        p, dp, ddp = _powers(c, m)
+        w = p @ coef
+        dw = (dp @ coef) / h[..., None]
+        ddw = (ddp @ coef) / (h * h)[..., None]
+        if neutral.any():
+            # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
+            w = np.where(neutral[:, None, None], dw / period, w)
+            dw, ddw = np.where(neutral[:, None, None], ddw / period, dw), ddw
+        rawcols = (i * m)[..., None] + np.arange(m + 1)
+        out = {"cols": rawcols % mesh.size, "raw": rawcols, "back": (-shift).astype(int),
+               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d}
+        if len(cache) > 8:
+            cache.clear()
+        cache[key] = out
+        return out
+
+    def _inputs(self, u: np.ndarray, st: dict[str, np.ndarray]) -> np.ndarray:
+        """Values of the k inputs at the collocation points: (k, N m)."""
+        n = self.mesh.size
+        _, comp, _ = self._layout
+        y = u[:2 * n].reshape(2, n)
+        return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
+
+    @functools.cached_property
+    def _evaluators(self) -> tuple[object, object]:
+        """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
+        with its gradient ((k + 2) x (N m)); built once per model and mesh size."""
+        return mesh_evaluators(self.model, self.mesh.size)
+
+    def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
+        x = np.empty((values.shape[0] + 1, values.shape[1]))
+        x[:-1] = values
+        x[-1] = tau
+        g, jac = self._evaluators
+        return (jac if gradient else g)(x).full()
+
+    def residual(self, u: np.ndarray) -> np.ndarray:
+        """The 2 N m collocation equations at u (no Jacobian)."""
+        phi, psi, period, tau = self._split(u)
+        c0, w0, dw0 = self._stencil0
+        st = self._stencils(period, tau)
+        g = self._model_values(self._inputs(u, st), tau, False)[0]
+        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * np.einsum("ij,ij->i", psi[c0], w0)
+        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        return np.concatenate([r0, r1])
+
+    def collocation(self, u: np.ndarray, jacobian: bool = True,
+                    extra_rows: tuple[np.ndarray, ...] = ()
+                    ) -> tuple[np.ndarray, sps.csc_matrix | None]:
+        """Collocation residual (2 N m) and its exact Jacobian w.r.t. u.
+
+        The Jacobian has 2 N m + len(extra_rows) rows (the given dense rows appended: phase
+        condition, arclength or fixed-tau equation) and 2 N m + 2 columns.
+        """
+        if not jacobian:
+            return self.residual(u), None
+        res, jac, _ = self.linearisation(u, extra_rows)
+        return res, jac
+
+    def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = ()
+                      ) -> tuple[np.ndarray, sps.csc_matrix, np.ndarray]:
+        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m))."""
+        n = self.mesh.size
+        phi, psi, period, tau = self._split(u)
+        c0, w0, dw0 = self._stencil0
+        mult, comp, neutral = self._layout
+        st = self._stencils(period, tau)
+        values = self._inputs(u, st)
+        out = self._model_values(values, tau, True)
+        g, grads, gt = out[0], out[1:-1], out[-1]
+        ps0 = np.einsum("ij,ij->i", psi[c0], w0)
+        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * ps0
+        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
+        # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
+        y = u[:2 * n].reshape(2, n)
+        slope = np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["dw"])
+        d = st["d"][:, None]
+        dv_dT = slope * d / period - np.where(neutral[:, None], values / period, 0.0)
+        dv_dtau = -slope * d / tau
+        dr1_dT = -g - period * np.sum(grads * dv_dT, axis=0)
+        dr1_dtau = -period * (gt + np.sum(grads * dv_dtau, axis=0))
+        blocks = (dw0.ravel(), (-period * w0).ravel(), dw0.ravel(),
+                  (-period * grads[:, :, None] * st["w"]).ravel(), -ps0, dr1_dT, dr1_dtau,
+                  *extra_rows)
+        jac = self._assemble(st, np.concatenate(blocks), len(extra_rows))
+        return np.concatenate([r0, r1]), jac, grads
+
+    def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int
+                  ) -> sps.csc_matrix:
+        """The CSC matrix of the COO values ``data`` (order of :meth:`_pattern`)."""
+        indices, indptr, slots, nnz = self._pattern(st, extra)
+        n2 = 2 * self.mesh.size
+        mat = sps.csc_matrix((n2 + extra, n2 + 2))
+        mat.data = np.bincount(slots, weights=data, minlength=nnz)
+        mat.indices = indices
+        mat.indptr = indptr
+        return mat
+
+    def _pattern(self, st: dict[str, np.ndarray], extra: int
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st``."""
+        key = (st["interval"].tobytes(), extra)
+        cache = self.__dict__.setdefault("_pattern_cache", {})
+        if key in cache:
+            return cache[key]
+        n = self.mesh.size
+        c0, _, _ = self._stencil0
+        _, comp, _ = self._layout
+        rows = self._rows
+        k = comp.size
+        ar = np.arange(2 * n)
+        r_all = np.concatenate([rows.ravel(), rows.ravel(), (n + rows).ravel(),
+                                np.broadcast_to(n + rows, (k, *rows.shape)).ravel(),
+                                ar, n + ar[:n]]
+                               + [np.full(2 * n + 2, 2 * n + j) for j in range(extra)])
+        c_all = np.concatenate([c0.ravel(), (n + c0).ravel(), (n + c0).ravel(),
+                                (comp[:, None, None] * n + st["cols"]).ravel(),
+                                np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
+                               + [np.arange(2 * n + 2)] * extra)
+        nrows = 2 * n + extra
+        lin = c_all.astype(np.int64) * nrows + r_all
+        uniq, slots = np.unique(lin, return_inverse=True)
+        indices = (uniq % nrows).astype(np.int32)
+        indptr = np.searchsorted(uniq // nrows, np.arange(2 * n + 3)).astype(np.int32)
+        if len(cache) > 32:
+            cache.clear()
+        cache[key] = (indices, indptr, slots, uniq.size)
+        return cache[key]
+
     def phase_row(self, reference: np.ndarray) -> np.ndarray:
         """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi)."""
         mesh = self.mesh
@@ -344,77 +486,64 @@ class CollocationSystem:
         return np.concatenate([a, b, [0.0, 0.0]])
 
 
-def floquet_multipliers(system: CollocationSystem, u: np.ndarray) -> np.ndarray:
+def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
+                        grads: np.ndarray | None = None) -> np.ndarray:
     """Floquet multipliers of a periodic orbit from the collocation system (monodromy).
 
     The linearised (variational) collocation equations on one period [0, 1] are written with
     the unknown profile on [0, 1] and the initial function on [-d_max, 0], represented on the
     previous period's mesh points.  Eliminating the profile gives the discretised monodromy
     operator, a square matrix mapping the initial function to the solution segment one
-    period later; its eigenvalues are returned sorted by decreasing modulus.
+    period later; its eigenvalues are returned sorted by decreasing modulus.  ``grads``: the
+    model gradient at u ((k, N m), from :meth:`CollocationSystem.linearisation`), to skip
+    its re-evaluation.
     """
     mesh = system.mesh
-    phi, psi, period, tau = system._split(u)
+    _, _, period, tau = system._split(u)
     n = mesh.size
     m = mesh.degree
-    s, _, _ = mesh.collocation
-    cols0, w0, dw0, _ = mesh.stencil(s)
-    comp = (phi, psi)
-    delayed = []  # (component, cols, value weights, periods back) per input
-    for kind, k in system.model.layout:
-        c, w, dw, back = mesh.stencil(s, k * tau / period)
-        if kind == "w":
-            delayed.append((1, c, dw / period, back))
-        else:
-            delayed.append((0 if kind == "x" else 1, c, w, back))
-    if max(int(b.max()) for _, _, _, b in delayed) > 1:
+    st = system._stencils(period, tau)
+    if int(st["back"].max()) > 1:
         raise ValueError("the largest delay exceeds the period: history longer than one period")
-    values = [np.sum(comp[k][c % n] * w, axis=1) for k, c, w, _ in delayed]
-    grads = system.model.eval_with_derivatives(*values, tau)[1:-1]
-    # extended point index: previous period 0..n, current period n..2n (n shared: s = 0)
+    if grads is None:
+        grads = system._model_values(system._inputs(u, st), tau, True)[1:-1]
+    _, comp, _ = system._layout
+    s, _, _ = mesh.collocation
+    c0, w0, dw0, _ = mesh.stencil(s)
+    # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
+    # a column is comp * nz + extended index
     nz = 2 * n + 1
-
-    def ext(cols: np.ndarray, back: np.ndarray) -> np.ndarray:
-        return cols + n * (1 - back[:, None])
-
-    zero = np.zeros(n, dtype=int)
+    e0 = c0 + n
+    ed = st["raw"] + n * (1 - st["back"])[..., None]
     rows = np.repeat(np.arange(n), m + 1)
-
-    def mat(cols: np.ndarray, w: np.ndarray) -> sps.csr_matrix:
-        return sps.csr_matrix((w.ravel(), (rows, cols.ravel())), shape=(n, nz))
-
-    ce0 = ext(cols0, zero)
-    E0, D0 = mat(ce0, w0), mat(ce0, dw0)
-    lin = [sps.csr_matrix((n, nz)), sps.csr_matrix((n, nz))]  # sum_j g_j E_j on phi, psi
-    for (k, c, w, back), gj in zip(delayed, grads, strict=True):
-        lin[k] = lin[k] + sps.diags(gj) @ mat(ext(c, back), w)
-    top = sps.hstack([D0, -period * E0])
-    bot = sps.hstack([-period * lin[0], D0 - period * lin[1]])
-    big = sps.vstack([top, bot]).tocsc()
+    k = comp.size
+    r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
+    c_all = np.concatenate([e0.ravel(), nz + e0.ravel(),
+                            (comp[:, None, None] * nz + ed).ravel(), nz + e0.ravel()])
+    d_all = np.concatenate([dw0.ravel(), -period * w0.ravel(),
+                            (-period * grads[:, :, None] * st["w"]).ravel(), dw0.ravel()])
+    ext = c_all % nz
+    cpart = c_all // nz
     # history points: from the first referenced previous-period interval start to point n
-    hist_cols = np.concatenate([ext(c, b).ravel() for _, c, _, b in delayed])
-    hist_cols = hist_cols[hist_cols <= n]
-    first = int(hist_cols.min()) if hist_cols.size else n
+    hist_used = ext[ext <= n]
+    first = int(hist_used.min()) if hist_used.size else n
     first -= first % m
-    hist = np.arange(first, n + 1)
-    unknown = np.arange(n + 1, nz)
-    sel_h = np.concatenate([hist, nz + hist])
-    sel_u = np.concatenate([unknown, nz + unknown])
-    a_u = big[:, sel_u]
-    a_h = big[:, sel_h].toarray()
-    sol = spla.splu(a_u.tocsc()).solve(-a_h)  # profile on (0, 1] for each history vector
-    # new state = values at the history points shifted by one period: index p + n
-    new = hist + n
-    full_rows = []
-    for comp in range(2):
-        for p in new:
-            if p == n:  # the point s = 0 itself belongs to the history
-                row = np.zeros(sel_h.size)
-                row[comp * hist.size + (hist.size - 1)] = 1.0
-            else:
-                row = sol[comp * unknown.size + (p - n - 1)]
-            full_rows.append(row)
-    monodromy = np.array(full_rows)
+    nh = n + 1 - first
+    unknown = ext > n
+    a_u = sps.csc_matrix((d_all[unknown], (r_all[unknown], cpart[unknown] * n + ext[unknown]
+                                            - n - 1)), shape=(2 * n, 2 * n))
+    hcols = cpart[~unknown] * nh + ext[~unknown] - first
+    a_h = np.bincount(r_all[~unknown] * (2 * nh) + hcols, weights=d_all[~unknown],
+                      minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
+    sol = spla.splu(a_u, permc_spec="MMD_AT_PLUS_A").solve(-a_h)
+    # new state = values at the history points shifted by one period: point p -> p + n; the
+    # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
+    shifted = np.arange(first, n + 1) + n  # extended indices n + first .. 2n
+    monodromy = np.zeros((2 * nh, 2 * nh))
+    later = shifted > n
+    for c in range(2):
+        monodromy[c * nh + np.nonzero(later)[0]] = sol[c * n + shifted[later] - n - 1]
+        monodromy[c * nh + np.nonzero(~later)[0], c * nh + nh - 1] = 1.0
     mult = np.linalg.eigvals(monodromy)
     return mult[np.argsort(-np.abs(mult))]
 

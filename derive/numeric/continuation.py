@@ -11,12 +11,14 @@ sway becomes a fall), or Newton fails at the minimum step.  ``model`` is the
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.sparse as sps
 import scipy.sparse.linalg as spla
 
 from derive.numeric.collocation import (
@@ -56,11 +58,20 @@ class ContinuationOptions:
         max_points: at most this many points (including the Hopf point).
         initial_step: first pseudo-arclength step (weighted norm, see ``period_weight``).
         min_step, max_step: step-size bounds.
-        growth: step multiplier after an easy (<= 3 Newton iterations) correction.
+        growth_max: the largest step multiplier from one point to the next.
+        max_angle: target turn (rad) of the unit tangent per step: the step is scaled by
+            max_angle / turn (curvature control), and a step that turns it by more than
+            2.5 max_angle is retried shorter.
+        easy_contraction, slow_iterations: a chord corrector whose steps shrank by less than
+            a factor 1/easy_contraction per iteration does not lengthen the step; one with
+            slow_iterations or more, a contraction above 0.3, or one that had to refactorise
+            the Jacobian, shortens it (to 0.6).
         period_weight: weight (1/s) of the period in the arclength norm; the profile is
             measured by its rms value (phi in rad, phi'/omega_c in rad) and tau in s.
         newton_tol: Newton stops when the weighted step is below this.
         newton_maxiter: Newton iterations per correction.
+        fold_iterations, fold_tol: a fold of cycles (dtau/ds changing sign) is located by at
+            most fold_iterations regula-falsi corrections, until |dtau/ds| <= fold_tol.
         floquet: compute Floquet multipliers of every point.
         floquet_trust: multipliers count as resolved while |trivial multiplier - 1| is below
             this and, on the adapted (long-period) part, a mesh with twice the intervals gives
@@ -77,11 +88,16 @@ class ContinuationOptions:
     max_points: int = 400
     initial_step: float = 2e-4
     min_step: float = 1e-7
-    max_step: float = 1e-3
-    growth: float = 1.4
+    max_step: float = 0.2
+    growth_max: float = 2.0
+    max_angle: float = 0.05
+    easy_contraction: float = 0.05
+    slow_iterations: int = 7
     period_weight: float = 1e-3
     newton_tol: float = 1e-11
     newton_maxiter: int = 10
+    fold_iterations: int = 12
+    fold_tol: float = 1e-10
     floquet: bool = True
     floquet_trust: float = 1e-2
     adapt_every: int = 1
@@ -103,6 +119,7 @@ class BranchPoint:
         orbit: the discrete solution.
         floquet_reliable: trivial_error <= ContinuationOptions.floquet_trust; near the
             heteroclinic end (long periods) a fixed mesh no longer resolves the multipliers.
+        multipliers: the leading Floquet multipliers (largest modulus first).
     """
 
     tau: float
@@ -114,6 +131,18 @@ class BranchPoint:
     newton_iterations: int
     orbit: Orbit = field(repr=False)
     floquet_reliable: bool = True
+    multipliers: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=complex),
+                                    repr=False, compare=False)
+
+    @property
+    def critical_multiplier(self) -> complex | None:
+        """The non-trivial Floquet multiplier closest to +1 (the trivial one, closest of all
+        to 1, left out); None without multipliers."""
+        mult = self.multipliers
+        if mult.size < 2:
+            return None
+        rest = np.delete(mult, int(np.argmin(np.abs(mult - 1.0))))
+        return complex(rest[int(np.argmin(np.abs(rest - 1.0)))])
 
     def as_dict(self) -> dict[str, float | bool]:
         return {"tau": self.tau, "amplitude": self.amplitude, "period": self.period,
@@ -154,18 +183,73 @@ class BranchEnd:
                 "detail": self.detail}
 
 
+def _real_or_none(z: complex | None) -> float | None:
+    return None if z is None else float(z.real)
+
+
+@dataclass(frozen=True)
+class Fold:
+    """A fold of cycles: a turning point of the branch in tau (dtau/ds = 0), where a real
+    Floquet multiplier passes through +1 (stability changes).
+
+    Attributes:
+        tau, amplitude, period: the fold orbit (s, rad, s).
+        index: its position in ``Branch.points``.
+        multiplier_before, multiplier_at, multiplier_after: the non-trivial multiplier
+            closest to +1 (:attr:`BranchPoint.critical_multiplier`) at the branch point before
+            the fold, at the fold and at the point after it.
+    """
+
+    tau: float
+    amplitude: float
+    period: float
+    index: int
+    multiplier_before: complex | None
+    multiplier_at: complex | None
+    multiplier_after: complex | None = None
+
+    @property
+    def after(self) -> complex | None:
+        return self.multiplier_after
+
+    @staticmethod
+    def of(before: BranchPoint, at: BranchPoint, index: int) -> Fold:
+        return Fold(at.tau, at.amplitude, at.period, index, before.critical_multiplier,
+                    at.critical_multiplier)
+
+    def completed(self, after: BranchPoint) -> Fold:
+        return dataclasses.replace(self, multiplier_after=after.critical_multiplier)
+
+    @property
+    def multiplier_crosses_one(self) -> bool:
+        """The critical multiplier is real on both sides and on opposite sides of +1."""
+        b, a = self.multiplier_before, self.multiplier_after
+        return (b is not None and a is not None and abs(b.imag) == 0 == abs(a.imag)
+                and (b.real - 1) * (a.real - 1) < 0)
+
+    def as_dict(self) -> dict[str, object]:
+        return {"tau": self.tau, "amplitude": self.amplitude, "period": self.period,
+                "index": self.index,
+                "multiplier_before": _real_or_none(self.multiplier_before),
+                "multiplier_at": _real_or_none(self.multiplier_at),
+                "multiplier_after": _real_or_none(self.multiplier_after),
+                "multiplier_crosses_one": self.multiplier_crosses_one}
+
+
 @dataclass(frozen=True)
 class Branch:
-    """The Hopf point, the branch of periodic orbits and why it ended."""
+    """The Hopf point, the branch of periodic orbits, its folds of cycles and why it ended."""
 
     hopf: HopfPoint
     points: tuple[BranchPoint, ...]
     end: BranchEnd
+    folds: tuple[Fold, ...] = ()
 
     def as_dict(self) -> dict[str, object]:
         return {"hopf": {"tau_c": self.hopf.tau_c, "omega_c": self.hopf.omega_c,
                          "residual": self.hopf.residual},
-                "branch": [p.as_dict() for p in self.points], "end": self.end.as_dict()}
+                "branch": [p.as_dict() for p in self.points],
+                "folds": [f.as_dict() for f in self.folds], "end": self.end.as_dict()}
 
 
 def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
@@ -174,52 +258,124 @@ def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
                            [period_weight**2, 1.0]])
 
 
-def _solve(mat: object, rhs: np.ndarray) -> np.ndarray:
-    """Sparse LU solve; a singular matrix raises :class:`NoConvergence` (no warning spam)."""
+def _factor(mat: sps.csc_matrix) -> object:
+    """Sparse LU (SuperLU, minimum-degree ordering on A^T + A, which keeps the fill of the
+    bordered collocation matrix lowest); a singular matrix raises :class:`NoConvergence`."""
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
-            x = spla.spsolve(mat, rhs)
+            return spla.splu(mat, permc_spec="MMD_AT_PLUS_A")
         except (spla.MatrixRankWarning, RuntimeError) as exc:
             raise NoConvergence(f"singular Jacobian ({exc})") from None
+
+
+def _back(lu: object, rhs: np.ndarray) -> np.ndarray:
+    x = lu.solve(rhs)
     if not np.all(np.isfinite(x)):
         raise NoConvergence("singular Jacobian")
     return x
 
 
-def newton_correct(system: CollocationSystem, guess: np.ndarray, phase_ref: np.ndarray,
-                   extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
-                   tol: float = 1e-11, maxiter: int = 10) -> tuple[np.ndarray, int]:
-    """Newton on [collocation; phase condition; extra_row . u = extra_rhs].
+def _solve(mat: object, rhs: np.ndarray) -> np.ndarray:
+    """Sparse LU solve; a singular matrix raises :class:`NoConvergence` (no warning spam)."""
+    return _back(_factor(mat), rhs)
 
-    Returns (u, iterations); raises :class:`NoConvergence`.
+
+@dataclass
+class Correction:
+    """A converged corrector: the point, the work it took and the factorisation it used.
+
+    Attributes:
+        u: the corrected orbit vector.
+        iterations: Newton (chord) iterations.
+        factorisations: sparse LU factorisations (1 unless the chord contraction was poor).
+        lu: the last factorisation (of the bordered Jacobian near u, with the extra rows of the
+            correction), reused for the tangent.
+        contraction: the largest ratio of successive step sizes (the chord's convergence
+            rate; small means the predictor was close).
+    """
+
+    u: np.ndarray
+    iterations: int
+    factorisations: int
+    lu: object
+    contraction: float
+
+
+def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
+            extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
+            tol: float = 1e-11, maxiter: int = 10, chord: bool = True,
+            refactor_above: float = 0.2) -> Correction:
+    """Newton on [collocation; phase . u = 0; extra_row . u = extra_rhs].
+
+    With ``chord`` the Jacobian is factorised at the guess and kept while the steps shrink by
+    at least ``refactor_above`` per iteration (a good predictor gives a few cheap iterations:
+    residual and back-substitution only); otherwise, and whenever the contraction is poorer,
+    it is refactorised at the current iterate (Newton).  Stops when the weighted step is below
+    ``tol`` or stagnates at rounding level; raises :class:`NoConvergence`.
     """
     u = guess.copy()
-    phase = system.phase_row(phase_ref)
     sqrt_w = np.sqrt(weights)
     prev = math.inf
+    worst = 0.0
+    lu = None
+    nfact = 0
+    res = None
     for it in range(1, maxiter + 1):
-        res, mat = system.collocation(u, extra_rows=(phase, extra_row))
+        if lu is None:
+            res, mat, _ = system.linearisation(u, (phase, extra_row))
+            lu = _factor(mat)
+            nfact += 1
+        elif res is None:
+            res = system.residual(u)
         full = np.concatenate([res, [phase @ u, extra_row @ u - extra_rhs]])
-        step = _solve(mat, full)
+        step = _back(lu, full)
         u -= step
+        res = None
         if u[-2] <= 0 or u[-1] <= 0:
             raise NoConvergence("period or delay became non-positive")
         size = float(np.linalg.norm(sqrt_w * step))
+        if not math.isfinite(size):
+            raise NoConvergence("non-finite Newton step")
         if size <= tol or (it >= 3 and size <= 1e3 * tol and size > 0.3 * prev):
-            return u, it  # converged, or stagnating at rounding level
+            return Correction(u, it, nfact, lu, worst)  # converged, or at rounding level
+        rate = size / prev
+        worst = max(worst, rate) if math.isfinite(rate) else worst
+        if not chord or rate > refactor_above:
+            if rate > 2.0 and it >= 2:
+                raise NoConvergence("Newton diverging")
+            lu = None
         prev = size
     raise NoConvergence(f"no convergence in {maxiter} Newton iterations")
+
+
+def newton_correct(system: CollocationSystem, guess: np.ndarray, phase_ref: np.ndarray,
+                   extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
+                   tol: float = 1e-11, maxiter: int = 10) -> tuple[np.ndarray, int]:
+    """Newton on [collocation; phase condition; extra_row . u = extra_rhs] (a Jacobian at
+    every iterate).  Returns (u, iterations); raises :class:`NoConvergence`."""
+    c = correct(system, guess, system.phase_row(phase_ref), extra_row, extra_rhs, weights,
+                tol, maxiter, chord=False)
+    return c.u, c.iterations
 
 
 def tangent(system: CollocationSystem, u: np.ndarray, phase_ref: np.ndarray,
             previous: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """Unit tangent (weighted norm) of the branch at u, oriented along ``previous``."""
     phase = system.phase_row(phase_ref)
-    _, mat = system.collocation(u, extra_rows=(phase, weights * previous))
+    _, mat, _ = system.linearisation(u, (phase, weights * previous))
     rhs = np.zeros(mat.shape[0])
     rhs[-1] = 1.0
     t = _solve(mat, rhs)
+    return t / math.sqrt(float(np.sum(weights * t * t)))
+
+
+def _tangent_from(lu: object, size: int, weights: np.ndarray) -> np.ndarray:
+    """The kernel direction of the collocation + phase rows of a factorised bordered matrix
+    whose last row is the previous tangent's: J t = e_last, normalised (weighted)."""
+    rhs = np.zeros(size)
+    rhs[-1] = 1.0
+    t = _back(lu, rhs)
     return t / math.sqrt(float(np.sum(weights * t * t)))
 
 
@@ -237,13 +393,20 @@ def hopf_start(mesh: Mesh, hopf: HopfPoint) -> tuple[np.ndarray, np.ndarray]:
     return u0, t0
 
 
+#: how many leading Floquet multipliers a branch point keeps
+_KEEP_MULTIPLIERS = 8
+
+
 def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
            floquet: bool, trust: float = 1e-2, cross_check: bool = False) -> BranchPoint:
     orbit = Orbit.from_vector(system.mesh, u)
     reliable = False
+    mult = np.zeros(0, dtype=complex)
     try:
-        summ = summarise_multipliers(floquet_multipliers(system, u)) if floquet else None
-    except (ValueError, RuntimeError):
+        if floquet:
+            mult = floquet_multipliers(system, u)
+        summ = summarise_multipliers(mult) if floquet else None
+    except (ValueError, RuntimeError, np.linalg.LinAlgError):
         summ = None
     if summ is not None:
         fmax, stable, terr = summ.max_nontrivial, summ.stable, summ.trivial_error
@@ -254,7 +417,8 @@ def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
         fmax, stable, terr = float("nan"), False, float("nan")
     return BranchPoint(tau=orbit.tau, amplitude=orbit.amplitude, period=orbit.period,
                        floquet_max=fmax, stable=stable, trivial_error=terr,
-                       newton_iterations=iterations, orbit=orbit, floquet_reliable=reliable)
+                       newton_iterations=iterations, orbit=orbit, floquet_reliable=reliable,
+                       multipliers=mult[:_KEEP_MULTIPLIERS])
 
 
 def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSummary,
@@ -265,9 +429,10 @@ def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSu
     fine = Mesh(fine_breaks, mesh.degree)
     fine_system = CollocationSystem(system.model, fine)
     try:
-        v, _ = orbit_at_tau(fine_system, remesh_vector(mesh, fine, u), float(u[-1]), tol=1e-11)
+        v, _ = orbit_at_tau(fine_system, remesh_vector(mesh, fine, u), float(u[-1]), tol=1e-11,
+                            chord=True)
         check = summarise_multipliers(floquet_multipliers(fine_system, v))
-    except (NoConvergence, RuntimeError, ValueError):
+    except (NoConvergence, RuntimeError, ValueError, np.linalg.LinAlgError):
         return False
     if abs(v[-2] / u[-2] - 1) > 0.5:
         return False
@@ -275,11 +440,33 @@ def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSu
                 and abs(check.max_nontrivial - summ.max_nontrivial) <= 10 * trust)
 
 
+def _step_factor(corr: Correction, angle: float, options: ContinuationOptions) -> float:
+    """How much to lengthen (> 1) or shorten the next step: the predictor's error and the
+    chord's convergence, and the turn of the tangent (curvature x step) against its target."""
+    f = options.growth_max
+    if angle > 0:
+        f = min(f, options.max_angle / angle)
+    if (corr.factorisations > 1 or corr.iterations >= options.slow_iterations
+            or corr.contraction > 0.3):
+        f = min(f, 0.6)
+    elif corr.contraction > options.easy_contraction:
+        f = min(f, 1.0)
+    return max(f, 0.5)
+
+
 def continue_branch(model: ModelFunctions,
                     options: ContinuationOptions = ContinuationOptions(),
                     hopf: HopfPoint | None = None,
                     progress: Callable[[BranchPoint], None] | None = None) -> Branch:
-    """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength)."""
+    """Follow the periodic orbits from the Hopf point in tau (pseudo-arclength).
+
+    Predictor: the tangent, taken from the factorisation the previous corrector ended with
+    (one back-substitution); corrector: chord Newton (:func:`correct`); step: lengthened or
+    shortened after every point by the turn of the tangent and the corrector's convergence
+    (:func:`_step_factor`), between ``min_step`` and ``max_step``.  A change of sign of
+    dtau/ds is a fold of cycles: located on the branch (:func:`_locate_fold`), reported in
+    ``Branch.folds`` with the Floquet multiplier passing +1, and passed.
+    """
     if hopf is None:
         hopf = hopf_point(model, HopfOptions())
     mesh = Mesh.uniform(options.collocation)
@@ -289,20 +476,27 @@ def continue_branch(model: ModelFunctions,
     t = t / math.sqrt(float(np.sum(w * t * t)))
     ref = t.copy()  # phase reference for the first step: the eigenfunction
     points = [_point(system, u, 0, options.floquet, options.floquet_trust)]
+    folds: list[Fold] = []
     if progress:
         progress(points[-1])
     h = options.initial_step
     reason, detail = "max_points", f"stopped after {options.max_points} points"
     while len(points) < options.max_points:
         pred = u + h * t
+        phase = system.phase_row(ref)
         try:
-            new, its = newton_correct(system, pred, ref, w * t, float((w * t) @ pred), w,
-                                      options.newton_tol, options.newton_maxiter)
+            corr = correct(system, pred, phase, w * t, float((w * t) @ pred), w,
+                           options.newton_tol, options.newton_maxiter)
+            new, its = corr.u, corr.iterations
             # the corrector must stay near the predictor: no jump to another solution (the
             # zero solution solves the collocation equations for every period)
             jump = math.sqrt(float(np.sum(w * (new - pred) ** 2)))
             if jump > 5.0 * h or abs(new[-2] - u[-2]) > 0.5 * u[-2]:
                 raise NoConvergence(f"corrector jumped by {jump:.3g} for a step {h:.3g}")
+            t_new = _tangent_from(corr.lu, new.size, w)
+            angle = math.acos(min(1.0, abs(float(np.sum(w * t * t_new)))))
+            if angle > 2.5 * options.max_angle and h > options.min_step:
+                raise NoConvergence(f"tangent turned by {angle:.3g} rad in one step")
         except (NoConvergence, RuntimeError, ValueError):
             h *= 0.5
             if h < options.min_step:
@@ -324,21 +518,35 @@ def continue_branch(model: ModelFunctions,
             except (NoConvergence, RuntimeError, ValueError):
                 pass
             points.append(_point(system, new, its, options.floquet, options.floquet_trust,
-                                     new[-2] > options.adapt_above * hopf.period))
+                                 new[-2] > options.adapt_above * hopf.period))
             if progress:
                 progress(points[-1])
             reason, detail = "tau_max reached", f"tau reached tau_max={options.tau_max:g} s"
             break
+        fold_system, fold_from, fold_t, fold_to = system, u, t, new  # before re-meshing
         if (options.adapt_every and len(points) % options.adapt_every == 0
                 and new[-2] > options.adapt_above * hopf.period):
             old_mesh = system.mesh
             system, new = _adapted(system, new, options.newton_tol)
             if system.mesh is not old_mesh:
-                t = remesh_vector(old_mesh, system.mesh, t)
-        t_new = tangent(system, new, new, t, w)
+                t_new = remesh_vector(old_mesh, system.mesh, t_new)
+                t_new /= math.sqrt(float(np.sum(w * t_new * t_new)))
+        if float(np.sum(w * t * t_new)) < 0:
+            t_new = -t_new
+        turned = t[-1] * t_new[-1] < 0 and len(points) > 1
+        before = points[-1]
         u, t, ref = new, t_new, new
-        points.append(_point(system, u, its, options.floquet, options.floquet_trust,
-                             u[-2] > options.adapt_above * hopf.period))
+        point = _point(system, u, its, options.floquet, options.floquet_trust,
+                       u[-2] > options.adapt_above * hopf.period)
+        if turned and _fold_between(before, point, options.floquet):
+            fold = _locate_fold(fold_system, fold_from, fold_t, fold_to, w, options)
+            if fold is not None:
+                points.append(_point(fold_system, fold, 0, options.floquet,
+                                     options.floquet_trust))
+                folds.append(Fold.of(before, points[-1], len(points) - 1).completed(point))
+                if progress:
+                    progress(points[-1])
+        points.append(point)
         if progress:
             progress(points[-1])
         if u[-2] > options.period_max:
@@ -346,10 +554,7 @@ def continue_branch(model: ModelFunctions,
             detail = (f"period passed {options.period_max:g} s: the orbit approaches the "
                       "saddle equilibria created by the torque saturation")
             break
-        if its <= 3:
-            h = min(h * options.growth, options.max_step)
-        elif its >= 6:
-            h = max(h * 0.6, options.min_step)
+        h = min(max(h * _step_factor(corr, angle, options), options.min_step), options.max_step)
     last = points[-1]
     tau_blowup = None
     if reason == "period diverging" and len(points) >= 2:
@@ -364,9 +569,69 @@ def continue_branch(model: ModelFunctions,
         saddle_roots = tuple(complex(z) for z in roots[:2])
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
                     saddles=saddles, detail=detail, saddle_roots=saddle_roots)
-    return Branch(hopf=hopf, points=tuple(points), end=end)
+    return Branch(hopf=hopf, points=tuple(points), end=end, folds=tuple(folds))
 
 
+def _fold_between(before: BranchPoint, after: BranchPoint, floquet: bool) -> bool:
+    """A turning point in tau between two points is a fold of cycles when a real Floquet
+    multiplier passes +1 between them (both resolved); without Floquet multipliers every
+    turning point counts.  (Near the period blow-up a fixed mesh lets tau jitter by ~1e-7
+    with unresolved multipliers: no fold.)"""
+    if not floquet:
+        return True
+    if not (before.floquet_reliable and after.floquet_reliable):
+        return False
+    b, a = before.critical_multiplier, after.critical_multiplier
+    return (b is not None and a is not None and b.imag == 0 == a.imag
+            and (b.real - 1) * (a.real - 1) < 0)
+
+
+def _locate_fold(system: CollocationSystem, a: np.ndarray, ta: np.ndarray, b: np.ndarray,
+                 w: np.ndarray, options: ContinuationOptions) -> np.ndarray | None:
+    """The orbit between a and b where dtau/ds = 0 (a fold of cycles): the tau component of
+    the unit tangent as a function of the arclength coordinate sigma along ta from a, zeroed by
+    the Illinois variant of regula falsi; None if that fails.  tau is stationary there, so
+    an error e in sigma moves tau by O(e^2) only."""
+    phase = system.phase_row(a)
+    row = w * ta
+
+    def at(sigma: float) -> tuple[float, np.ndarray]:
+        pred = a + sigma * ta
+        c = correct(system, pred, phase, row, float(row @ pred), w, options.newton_tol,
+                    options.newton_maxiter)
+        tc = _tangent_from(c.lu, c.u.size, w)
+        return float(tc[-1]), c.u
+
+    lo, f_lo = 0.0, float(ta[-1])
+    hi = float(row @ (b - a))
+    try:
+        f_hi, u_hi = at(hi)
+    except (NoConvergence, RuntimeError, ValueError):
+        return None
+    best = u_hi
+    side = 0
+    for _ in range(options.fold_iterations):
+        if f_hi == f_lo:
+            break
+        x = hi - f_hi * (hi - lo) / (f_hi - f_lo)
+        try:
+            f_x, u_x = at(x)
+        except (NoConvergence, RuntimeError, ValueError):
+            return None
+        best = u_x
+        if abs(f_x) <= options.fold_tol:
+            break
+        if (f_x > 0) == (f_hi > 0):
+            hi, f_hi = x, f_x
+            if side == -1:
+                f_lo *= 0.5
+            side = -1
+        else:
+            lo, f_lo = x, f_x
+            if side == 1:
+                f_hi *= 0.5
+            side = 1
+    return best
 def _adapted(system: CollocationSystem, u: np.ndarray, tol: float
              ) -> tuple[CollocationSystem, np.ndarray]:
     """The orbit u re-solved on a mesh adapted to it (same tau), or unchanged if that fails."""
@@ -374,7 +639,8 @@ def _adapted(system: CollocationSystem, u: np.ndarray, tol: float
     mesh = adapted_mesh(system.mesh, o.phi, o.psi, 2 * np.pi / o.period)
     trial = CollocationSystem(system.model, mesh)
     try:
-        moved, _ = orbit_at_tau(trial, remesh_vector(system.mesh, mesh, u), float(u[-1]), tol=tol)
+        moved, _ = orbit_at_tau(trial, remesh_vector(system.mesh, mesh, u), float(u[-1]), tol=tol,
+                                chord=True)
     except (NoConvergence, RuntimeError, ValueError):
         return system, u
     same = (abs(Orbit.from_vector(mesh, moved).amplitude / o.amplitude - 1) < 0.1
@@ -422,14 +688,17 @@ def _period_steps(system: CollocationSystem, u: np.ndarray, options: Continuatio
 
 
 def orbit_at_tau(system: CollocationSystem, guess: np.ndarray, tau: float,
-                 tol: float = 1e-12, maxiter: int = 20) -> tuple[np.ndarray, int]:
-    """Correct a guess to the periodic orbit at fixed tau (phase reference: the guess)."""
+                 tol: float = 1e-12, maxiter: int = 20, chord: bool = False
+                 ) -> tuple[np.ndarray, int]:
+    """Correct a guess to the periodic orbit at fixed tau (phase reference: the guess); with
+    ``chord`` the Jacobian is refactorised only when the convergence is slow."""
     g = guess.copy()
     g[-1] = tau
     row = np.zeros(g.size)
     row[-1] = 1.0
     w = _weights(system.mesh, 2 * np.pi / guess[-2], 1e-3)
-    return newton_correct(system, g, guess, row, tau, w, tol, maxiter)
+    c = correct(system, g, system.phase_row(guess), row, tau, w, tol, maxiter, chord=chord)
+    return c.u, c.iterations
 
 
 def orbit_at_amplitude(system: CollocationSystem, hopf: HopfPoint, amplitude: float,

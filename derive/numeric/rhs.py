@@ -92,7 +92,7 @@ class ModelFunctions:
         return max(n for _, n in self.layout)
 
     @functools.cached_property
-    def _maps(self) -> dict[int, ca.Function]:
+    def _maps(self) -> dict[object, object]:
         return {}
 
     def jac_map(self, n: int) -> ca.Function:
@@ -220,18 +220,37 @@ def saddle_equilibria(mf: ModelFunctions, phi_max: float = 1.5,
     """Non-zero equilibria phi* of the full model: roots of g(phi*, phi*, phi*, 0) = 0.
 
     They exist because the torque saturation alpha tanh caps the restoring moment while the
-    gravity moment mgl sin(phi) keeps growing; found by sign changes on (0, phi_max] and
-    bisection (Brent), returned with their mirror images -phi* (the model is odd).
+    gravity moment mgl sin(phi) keeps growing; found by sign changes on (0, phi_max] (the
+    residual on the whole grid in one mapped CasADi call) and bisection to the last bit,
+    returned with their mirror images -phi* (the model is odd).
     """
-    from scipy.optimize import brentq
 
     def res(x: float) -> float:
         return equilibrium_residual(mf, x)
 
     grid = np.linspace(phi_max / samples, phi_max, samples)
-    vals = np.array([res(x) for x in grid])
+    maps = mf._maps
+    if ("equilibrium", samples) not in maps:
+        maps[("equilibrium", samples)] = mf.accel.map(samples)
+    rows = [grid if kind == "x" else np.zeros(samples) for kind, _ in mf.layout]
+    vals = np.asarray(maps[("equilibrium", samples)](*[r.reshape(1, -1) for r in rows],
+                                                      np.full((1, samples), 0.1))).ravel()
     roots = []
     for k in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)[0]:
-        roots.append(brentq(res, grid[k], grid[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        a, b = float(grid[k]), float(grid[k + 1])
+        fa = res(a)
+        while True:
+            mid = 0.5 * (a + b)
+            if mid <= a or mid >= b:
+                break
+            fm = res(mid)
+            if fm == 0.0:
+                a = b = mid
+                break
+            if (fm > 0) == (fa > 0):
+                a, fa = mid, fm
+            else:
+                b = mid
+        roots.append(a if abs(res(a)) <= abs(res(b)) else b)
     roots = sorted(roots)
     return tuple(sorted([-r for r in roots] + roots, key=lambda r: (abs(r), r)))
