@@ -310,6 +310,13 @@ class CollocationSystem:
         return mult, comp, neutral
 
     @functools.cached_property
+    def _distinct_delays(self) -> tuple[np.ndarray, np.ndarray]:
+        """The distinct delay multiples and, per input, the index of its own."""
+        mult, _, _ = self._layout
+        uniq, which = np.unique(mult, return_inverse=True)
+        return uniq, which
+
+    @functools.cached_property
     def _stencil0(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         s, _, _ = self.mesh.collocation
         c0, w0, dw0, _ = self.mesh.stencil(s)
@@ -338,7 +345,9 @@ class CollocationSystem:
         mult, _, neutral = self._layout
         s, _, _ = mesh.collocation
         d = mult * tau / period
-        raw = s[None, :] - d[:, None]
+        # one interpolation per distinct delay (the paper's 2 tau feeds phi and psi)
+        uniq, which = self._distinct_delays
+        raw = s[None, :] - (uniq * tau / period)[:, None]
         shift = np.floor(raw)
         sigma = raw - shift
         i = np.clip(np.searchsorted(mesh.breaks, sigma, side="right") - 1, 0, mesh.intervals - 1)
@@ -346,13 +355,14 @@ class CollocationSystem:
         c = (sigma - mesh.breaks[i]) / h
         coef, _, _ = _reference_basis(m)
         p, dp, ddp = _powers(c, m)
-        w = p @ coef
-        dw = (dp @ coef) / h[..., None]
-        ddw = (ddp @ coef) / (h * h)[..., None]
+        w = (p @ coef)[which]
+        dw = ((dp @ coef) / h[..., None])[which]
+        ddw = ((ddp @ coef) / (h * h)[..., None])[which]
+        i, shift = i[which], shift[which]
         if neutral.any():
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
-            dw, ddw = np.where(neutral[:, None, None], ddw / period, dw), ddw
+            dw = np.where(neutral[:, None, None], ddw / period, dw)
         rawcols = (i * m)[..., None] + np.arange(m + 1)
         out = {"cols": rawcols % mesh.size, "raw": rawcols, "back": (-shift).astype(int),
                "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d}
@@ -475,6 +485,51 @@ class CollocationSystem:
         cache[key] = (indices, indptr, slots, uniq.size)
         return cache[key]
 
+    def _floquet_structure(self, st: dict[str, np.ndarray]) -> tuple:
+        """Index structure of the variational system of :func:`floquet_multipliers` for the
+        delayed intervals in ``st`` (cached like :meth:`_pattern`): which COO entries act on
+        the unknown profile on (0, 1], the first history point, the number of history points
+        per component, the CSC pattern of the profile block and the flat indices of the dense
+        history block."""
+        key = ("floquet", st["interval"].tobytes(), st["back"].tobytes())
+        cache = self.__dict__.setdefault("_pattern_cache", {})
+        if key in cache:
+            return cache[key]
+        n = self.mesh.size
+        m = self.mesh.degree
+        s, _, _ = self.mesh.collocation
+        c0 = self.mesh.stencil(s)[0]  # unreduced: the last interval ends at point n (s = 1)
+        _, comp, _ = self._layout
+        # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
+        # a column is comp * nz + extended index
+        nz = 2 * n + 1
+        e0 = c0 + n
+        ed = st["raw"] + n * (1 - st["back"])[..., None]
+        rows = np.repeat(np.arange(n), m + 1)
+        k = comp.size
+        r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
+        c_all = np.concatenate([e0.ravel(), nz + e0.ravel(),
+                                (comp[:, None, None] * nz + ed).ravel(), nz + e0.ravel()])
+        ext = c_all % nz
+        cpart = c_all // nz
+        # history points: from the first referenced previous-period interval start to point n
+        hist_used = ext[ext <= n]
+        first = int(hist_used.min()) if hist_used.size else n
+        first -= first % m
+        nh = n + 1 - first
+        unknown = ext > n
+        ucol = cpart[unknown] * n + ext[unknown] - n - 1
+        lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
+        uniq, slots = np.unique(lin, return_inverse=True)
+        pattern = ((uniq % (2 * n)).astype(np.int32),
+                   np.searchsorted(uniq // (2 * n), np.arange(2 * n + 1)).astype(np.int32),
+                   slots, uniq.size)
+        hflat = r_all[~unknown] * (2 * nh) + cpart[~unknown] * nh + ext[~unknown] - first
+        if len(cache) > 32:
+            cache.clear()
+        cache[key] = (unknown, first, nh, pattern, hflat)
+        return cache[key]
+
     def phase_row(self, reference: np.ndarray) -> np.ndarray:
         """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi)."""
         mesh = self.mesh
@@ -501,41 +556,22 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     mesh = system.mesh
     _, _, period, tau = system._split(u)
     n = mesh.size
-    m = mesh.degree
     st = system._stencils(period, tau)
     if int(st["back"].max()) > 1:
         raise ValueError("the largest delay exceeds the period: history longer than one period")
     if grads is None:
         grads = system._model_values(system._inputs(u, st), tau, True)[1:-1]
-    _, comp, _ = system._layout
-    s, _, _ = mesh.collocation
-    c0, w0, dw0, _ = mesh.stencil(s)
-    # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
-    # a column is comp * nz + extended index
-    nz = 2 * n + 1
-    e0 = c0 + n
-    ed = st["raw"] + n * (1 - st["back"])[..., None]
-    rows = np.repeat(np.arange(n), m + 1)
-    k = comp.size
-    r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
-    c_all = np.concatenate([e0.ravel(), nz + e0.ravel(),
-                            (comp[:, None, None] * nz + ed).ravel(), nz + e0.ravel()])
+    _, w0, dw0 = system._stencil0
+    parts = system._floquet_structure(st)
     d_all = np.concatenate([dw0.ravel(), -period * w0.ravel(),
                             (-period * grads[:, :, None] * st["w"]).ravel(), dw0.ravel()])
-    ext = c_all % nz
-    cpart = c_all // nz
-    # history points: from the first referenced previous-period interval start to point n
-    hist_used = ext[ext <= n]
-    first = int(hist_used.min()) if hist_used.size else n
-    first -= first % m
-    nh = n + 1 - first
-    unknown = ext > n
-    a_u = sps.csc_matrix((d_all[unknown], (r_all[unknown], cpart[unknown] * n + ext[unknown]
-                                            - n - 1)), shape=(2 * n, 2 * n))
-    hcols = cpart[~unknown] * nh + ext[~unknown] - first
-    a_h = np.bincount(r_all[~unknown] * (2 * nh) + hcols, weights=d_all[~unknown],
+    unknown, first, nh, (indices, indptr, slots, nnz), hflat = parts
+    a_u = sps.csc_matrix((2 * n, 2 * n))
+    a_u.data = np.bincount(slots, weights=d_all[unknown], minlength=nnz)
+    a_u.indices, a_u.indptr = indices, indptr
+    a_h = np.bincount(hflat, weights=d_all[~unknown],
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
-    sol = spla.splu(a_u, permc_spec="MMD_AT_PLUS_A").solve(-a_h)
+    sol = spla.splu(a_u, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1).solve(-a_h)
     # new state = values at the history points shifted by one period: point p -> p + n; the
     # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
     shifted = np.arange(first, n + 1) + n  # extended indices n + first .. 2n
