@@ -530,15 +530,25 @@ class CollocationSystem:
         cache[key] = (unknown, first, nh, pattern, hflat)
         return cache[key]
 
+    @functools.cached_property
+    def refined(self) -> CollocationSystem:
+        """The same problem on the mesh with every interval halved (built once)."""
+        b = self.mesh.breaks
+        fine = Mesh(np.sort(np.concatenate([b, 0.5 * (b[1:] + b[:-1])])), self.mesh.degree)
+        return CollocationSystem(self.model, fine)
+
     def phase_row(self, reference: np.ndarray) -> np.ndarray:
-        """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi)."""
-        mesh = self.mesh
-        phi_r, psi_r, _, _ = self._split(reference)
-        e0, dm = mesh.operators
-        _, _, q = mesh.collocation
-        a = e0.T @ (q * (dm @ phi_r))
-        b = e0.T @ (q * (dm @ psi_r))
-        return np.concatenate([a, b, [0.0, 0.0]])
+        """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi): the
+        Gauss-Legendre sum of y(s_i) y_ref'(s_i), scattered onto the stencil points."""
+        n = self.mesh.size
+        c0, w0, dw0 = self._stencil0
+        _, _, q = self.mesh.collocation
+        out = np.zeros(2 * n + 2)
+        for k in range(2):
+            slope = np.einsum("ij,ij->i", reference[k * n:(k + 1) * n][c0], dw0)
+            out[k * n:(k + 1) * n] = np.bincount(c0.ravel(), weights=(w0 * (q * slope)[:, None]
+                                                                      ).ravel(), minlength=n)
+        return out
 
 
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,

@@ -430,13 +430,10 @@ def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
 def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSummary,
                        trust: float) -> bool:
     """Re-solve on a mesh with twice the intervals; the multipliers must agree."""
-    mesh = system.mesh
-    fine_breaks = np.sort(np.concatenate([mesh.breaks, 0.5 * (mesh.breaks[1:] + mesh.breaks[:-1])]))
-    fine = Mesh(fine_breaks, mesh.degree)
-    fine_system = CollocationSystem(system.model, fine)
+    fine_system = system.refined
     try:
-        v, _ = orbit_at_tau(fine_system, remesh_vector(mesh, fine, u), float(u[-1]), tol=1e-11,
-                            chord=True)
+        v, _ = orbit_at_tau(fine_system, remesh_vector(system.mesh, fine_system.mesh, u),
+                            float(u[-1]), tol=1e-11, chord=True)
         check = summarise_multipliers(floquet_multipliers(fine_system, v))
     except (NoConvergence, RuntimeError, ValueError, np.linalg.LinAlgError):
         return False
@@ -501,6 +498,11 @@ def continue_branch(model: ModelFunctions,
                 raise NoConvergence(f"corrector jumped by {jump:.3g} for a step {h:.3g}")
             t_new = _tangent_from(corr.lu, new.size, w)
             angle = math.acos(min(1.0, abs(float(np.sum(w * t * t_new)))))
+            if angle > options.max_angle:
+                # the factorisation was made at the predictor: far from the branch (or near
+                # the Hopf point of a coarse mesh) its kernel is no tangent; take the exact one
+                t_new = tangent(system, new, ref, t, w)
+                angle = math.acos(min(1.0, abs(float(np.sum(w * t * t_new)))))
             if angle > 2.5 * options.max_angle and h > options.min_step:
                 raise NoConvergence(f"tangent turned by {angle:.3g} rad in one step")
         except (NoConvergence, RuntimeError, ValueError):

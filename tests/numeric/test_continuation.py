@@ -1,0 +1,136 @@
+"""Step control of the continuation: the default branch of point M keeps the orbits that main's
+code computed before the rework (tests/numeric/data/branch_point_M_9cf6e71.json), and the
+subcritical branch at alpha = 2500 Nm strides to its fold of cycles and past it, as
+DDE-BIFTOOL finds it."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+from derive.numeric.collocation import CollocationSystem, Orbit
+from derive.numeric.continuation import (
+    ContinuationOptions,
+    _weights,
+    continue_branch,
+    newton_correct,
+    orbit_at_tau,
+)
+from derive.numeric.linear import hopf_point
+from derive.numeric.rhs import model_functions
+from derive.parameters import POINT_M
+
+#: main's default branch of point M (40 x 4), recorded with the code of commit 9cf6e71
+MAIN = json.loads((pathlib.Path(__file__).parent / "data" / "branch_point_M_9cf6e71.json")
+                  .read_text())
+#: DDE-BIFTOOL (same mesh, 40 x 4) at alpha = 2500 Nm, issue 12: its fold of cycles after 46
+#: points, at tau = 0.104429 s with amplitude 4.46 rad (its branch point next to the turn)
+DDEBIFTOOL_FOLD_TAU = 0.104429
+DDEBIFTOOL_FOLD_AMPLITUDE = 4.46
+
+
+def _at_period(system, guess, period):
+    """The orbit of the given period near ``guess`` (tau free)."""
+    row = np.zeros(guess.size)
+    row[-2] = 1.0
+    g = guess.copy()
+    g[-2] = period
+    w = _weights(system.mesh, 2 * np.pi / period, 1e-3)
+    return newton_correct(system, g, guess, row, period, w, 1e-11, 20)[0]
+
+
+def test_default_branch_keeps_mains_orbits(model, branch):
+    """Where the branch is a graph over tau (uniform mesh, period < 6.1 s) every orbit main
+    recorded is found again at main's tau, from the nearest point of today's branch: amplitude
+    within 1e-6 rad (measured 2.2e-13).  Beyond, on adapted meshes, tau hardly moves while the
+    period grows 6 -> 30 s, so the orbits are compared at main's period: amplitude within
+    1e-6 rad (measured 6.6e-9), tau within 1e-6 s (measured 2.9e-7; main's own points jitter
+    by ~1e-7 there)."""
+    pts = branch.points[1:]
+    taus = np.array([p.tau for p in pts])
+    periods = np.array([p.period for p in pts])
+    uniform = np.array([p.period <= 3 * branch.hopf.period for p in pts])
+    worst_uniform = worst_adapted = worst_tau = 0.0
+    for r in MAIN["points"][1:]:
+        if r["uniform_mesh"]:
+            p = pts[int(np.argmin(np.where(uniform, np.abs(taus - r["tau"]), np.inf)))]
+            u, _ = orbit_at_tau(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(),
+                                r["tau"])
+            o = Orbit.from_vector(p.orbit.mesh, u)
+            worst_uniform = max(worst_uniform, abs(o.amplitude - r["amplitude"]))
+        else:
+            p = pts[int(np.argmin(np.abs(np.log(periods / r["period"]))))]
+            u = _at_period(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(),
+                           r["period"])
+            o = Orbit.from_vector(p.orbit.mesh, u)
+            worst_adapted = max(worst_adapted, abs(o.amplitude - r["amplitude"]))
+            worst_tau = max(worst_tau, abs(o.tau - r["tau"]))
+    assert sum(r["uniform_mesh"] for r in MAIN["points"]) >= 30
+    assert worst_uniform <= 1e-6, worst_uniform
+    assert worst_adapted <= 1e-6, worst_adapted
+    assert worst_tau <= 1e-6, worst_tau
+
+
+def test_default_branch_keeps_its_blowup_delay(branch):
+    """The period passes 30 s at main's delay to within the jitter of that delay on a 40 x 4
+    mesh (DDE-BIFTOOL's tail spreads over 4e-7 s; measured difference 5e-8 s)."""
+    assert branch.end.reason == MAIN["end_reason"] == "period diverging"
+    assert abs(branch.end.tau_blowup - MAIN["tau_blowup"]) <= 4e-7
+    assert not branch.folds  # the tau jitter near the saddles is no fold of cycles
+
+
+@pytest.fixture(scope="module")
+def subcritical():
+    model = model_functions("paper", POINT_M.replace(alpha=2500.0))
+    hopf = hopf_point(model)
+    return model, continue_branch(model, ContinuationOptions(max_points=60), hopf=hopf)
+
+
+def test_subcritical_branch_turns_back_to_its_fold(subcritical):
+    """alpha = 2500 Nm (above the Bautin value 1639 Nm): the orbits born at tau_c exist below
+    it and are unstable, until the branch turns at its fold of cycles, found within 150 points
+    (measured: point 35) at DDE-BIFTOOL's tau to 1e-4 s (measured 1.6e-6 s)."""
+    _, branch = subcritical
+    assert len(branch.folds) == 1
+    fold = branch.folds[0]
+    assert fold.index < 150
+    assert abs(fold.tau - DDEBIFTOOL_FOLD_TAU) <= 1e-4, fold.tau
+    before = branch.points[1:fold.index]
+    assert all(p.tau < branch.hopf.tau_c for p in before)
+    assert all(not p.stable and p.floquet_reliable for p in before)
+    assert np.all(np.diff([p.tau for p in before]) < 0)
+    # the turning point: no orbit of the branch has a smaller tau (the located fold is the
+    # minimum to rounding)
+    assert min(p.tau for p in branch.points) >= fold.tau - 1e-12
+    assert branch.points[fold.index].tau == fold.tau
+
+
+def test_fold_has_a_multiplier_passing_one(subcritical):
+    """At the fold a real Floquet multiplier passes +1 (measured 1.0012 before, 1.0000011 at
+    the fold, 0.98696 after): the large orbits beyond it are stable."""
+    _, branch = subcritical
+    fold = branch.folds[0]
+    assert fold.multiplier_crosses_one
+    assert fold.multiplier_before.real > 1 > fold.multiplier_after.real
+    assert abs(fold.multiplier_at - 1) <= 1e-4
+    assert branch.points[fold.index + 1].stable
+
+
+def test_branch_goes_on_beyond_the_fold(subcritical):
+    """Past the fold tau grows again with the amplitude; at DDE-BIFTOOL's tau the orbit just
+    beyond the turn has its amplitude 4.46 rad (measured 4.4633)."""
+    model, branch = subcritical
+    fold = branch.folds[0]
+    after = branch.points[fold.index + 1:]
+    assert len(after) >= 20 and branch.end.reason == "max_points"
+    assert np.all(np.diff([p.tau for p in after]) > 0)
+    assert np.all(np.diff([p.amplitude for p in after]) > 0)
+    assert all(p.stable for p in after if p.floquet_reliable)
+    p = after[0]
+    u, _ = orbit_at_tau(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(),
+                        DDEBIFTOOL_FOLD_TAU)
+    amp = Orbit.from_vector(p.orbit.mesh, u).amplitude
+    assert abs(amp - DDEBIFTOOL_FOLD_AMPLITUDE) <= 0.005, amp
