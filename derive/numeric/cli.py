@@ -23,6 +23,10 @@ from derive.cli_common import (
 )
 
 COMMANDS = ("continue", "roots")
+#: the most collocation points per period (intervals x degree) ``continue`` accepts: the cost
+#: of the Floquet multipliers grows like the square of it (500: ~10 s for the branch of point
+#: M, 40 x 4 = 160: ~0.3 s)
+MAX_MESH_POINTS = 500
 
 
 def _int_in(lo: int, hi: int):
@@ -53,11 +57,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--tau-max", type=positive_float, default=None, metavar="T",
                    help="stop when tau exceeds T s (default: follow to the period blow-up)")
     p.add_argument("--period-max", type=positive_float, default=30.0, metavar="P",
-                   help="report the branch end once the period exceeds P s (default 30)")
+                   help="report the branch end once the period exceeds P s (default 30; "
+                        "must exceed the period at the Hopf point)")
     p.add_argument("--intervals", type=_int_in(2, 2000), default=40, metavar="N",
-                   help="collocation mesh intervals (default 40)")
+                   help="collocation mesh intervals (default 40; intervals x degree at most "
+                        f"{MAX_MESH_POINTS})")
     p.add_argument("--degree", type=_int_in(1, 10), default=4, metavar="M",
                    help="polynomial degree per interval (default 4)")
+    p.add_argument("--max-points", type=_int_in(2, 100000), default=400, metavar="K",
+                   help="stop after K points, the Hopf point included (default 400)")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
     add_model_flags(p)
     p.set_defaults(numeric_command="continue", func=run)
@@ -110,8 +118,18 @@ def _model(args: argparse.Namespace):  # noqa: ANN202 - ModelFunctions
 
 
 def _run_continue(args: argparse.Namespace) -> int:
+    points = args.intervals * args.degree
+    if points > MAX_MESH_POINTS:
+        fail(f"--intervals {args.intervals} --degree {args.degree} is {points} collocation "
+             f"points per period; at most {MAX_MESH_POINTS} (the Floquet multipliers of "
+             "every orbit cost about the square of it)")
+
     from derive.numeric.collocation import CollocationOptions
-    from derive.numeric.continuation import ContinuationOptions, continue_branch
+    from derive.numeric.continuation import (
+        ContinuationOptions,
+        continue_branch,
+        resolution_check,
+    )
     from derive.numeric.linear import NoHopfError, hopf_point
 
     model = _model(args)
@@ -121,14 +139,27 @@ def _run_continue(args: argparse.Namespace) -> int:
         fail(str(exc))
     if args.tau_max is not None and args.tau_max <= hopf.tau_c:
         fail(f"--tau-max {args.tau_max:g} s is not above tau_c = {hopf.tau_c:.9g} s")
+    if args.period_max <= hopf.period:
+        fail(f"--period-max {args.period_max:g} s is not above the period at the Hopf point, "
+             f"{hopf.period:.6g} s (the branch starts there)")
     options = ContinuationOptions(
         collocation=CollocationOptions(intervals=args.intervals, degree=args.degree),
-        tau_max=args.tau_max, period_max=args.period_max)
+        tau_max=args.tau_max, period_max=args.period_max, max_points=args.max_points)
     progress = _Progress(sys.stderr.isatty())
     try:
         branch = continue_branch(model, options, hopf=hopf, progress=progress)
     finally:
         progress.close()
+    mesh = f"{args.intervals} intervals x degree {args.degree}"
+    if len(branch.points) == 1:
+        fail(f"{mesh} is too coarse: Newton fails on the first orbit from the Hopf point "
+             "(use more intervals or a higher degree; default 40 x 4)")
+    resolution = resolution_check(model, branch, options)
+    if resolution is not None and not resolution.resolved:
+        print(f"warning: {mesh} under-resolves the orbits: halving the intervals changes the "
+              f"orbit at tau = {resolution.tau:.9g} s by {resolution.amplitude_change:.1e} in "
+              f"amplitude and {resolution.period_change:.1e} in period (more than 1e-4); use "
+              "more intervals or a higher degree", file=sys.stderr)
     if args.json:
         out = {
             "model": model.name,
@@ -139,9 +170,14 @@ def _run_continue(args: argparse.Namespace) -> int:
                         "trivial_multiplier_error": _finite(p.trivial_error),
                         "floquet_reliable": bool(p.floquet_reliable)}
                        for p in branch.points],
+            "folds": [f.as_dict() for f in branch.folds],
             "end": branch.end.as_dict(),
+            "resolution": None if resolution is None else {
+                k: _finite(v) if isinstance(v, float) else v
+                for k, v in resolution.as_dict().items()},
             "options": {"intervals": args.intervals, "degree": args.degree,
-                        "tau_max": args.tau_max, "period_max": args.period_max},
+                        "tau_max": args.tau_max, "period_max": args.period_max,
+                        "max_points": args.max_points},
         }
         print(json.dumps(out, indent=2, allow_nan=False))
         return 0
@@ -149,20 +185,38 @@ def _run_continue(args: argparse.Namespace) -> int:
           f"(|chi| = {hopf.residual:.1e})")
     print(f"{'tau (s)':>16} {'amplitude (rad)':>16} {'period (s)':>12} {'|mu|max':>10} "
           f"{'|mu_1-1|':>9} stable")
-    for p in branch.points:
+    folds = {f.index: f for f in branch.folds}
+    for i, p in enumerate(branch.points):
         flag = ("yes" if p.stable else "no") + ("" if p.floquet_reliable else " (unresolved)")
         print(f"{p.tau:16.10f} {p.amplitude:16.10f} {p.period:12.6f} {p.floquet_max:10.4g} "
-              f"{p.trivial_error:9.1e} {flag}")
+              f"{p.trivial_error:9.1e} {flag}" + ("  <- fold of cycles" if i in folds else ""))
+    for f in branch.folds:
+        print(f"fold of cycles at tau = {f.tau:.10f} s, amplitude = {f.amplitude:.8g} rad, "
+              f"period = {f.period:.6g} s: " + _fold_multipliers(f))
     end = branch.end
     print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s; "
           f"{end.detail}")
     if end.tau_blowup is not None:
         print(f"period passes {args.period_max:g} s at tau = {end.tau_blowup:.10f} s")
-    print("saddle equilibria phi* = +-" + ", ".join(f"{x:.10f}" for x in end.saddles) + " rad")
+    if end.saddles:
+        print("saddle equilibria phi* = +-" + ", ".join(f"{x:.10f}" for x in end.saddles)
+              + " rad")
+    else:
+        print("no saddle equilibria phi* != 0 (|phi*| <= 1.5 rad)")
     if end.saddle_roots:
         print("rightmost roots at phi*: " + ", ".join(f"{z.real:+.6f}{z.imag:+.6f}i"
                                                        for z in end.saddle_roots))
     return 0
+
+
+def _fold_multipliers(f) -> str:  # noqa: ANN001 - a Fold
+    """The critical Floquet multiplier before, at and after a fold, as text."""
+    def fmt(z: complex | None) -> str:
+        return "?" if z is None else (f"{z.real:.6g}" if z.imag == 0 else f"{z:.4g}")
+
+    crossing = "passes +1" if f.multiplier_crosses_one else "does not pass +1"
+    return (f"Floquet multiplier {fmt(f.multiplier_before)} -> {fmt(f.multiplier_at)} -> "
+            f"{fmt(f.multiplier_after)} ({crossing})")
 
 
 def _run_roots(args: argparse.Namespace) -> int:

@@ -730,3 +730,52 @@ def orbit_at_amplitude(system: CollocationSystem, hopf: HopfPoint, amplitude: fl
     guess = u0 + amplitude * t0
     w = _weights(system.mesh, hopf.omega_c, 1e-3)
     return newton_correct(system, guess, guess, row, amplitude, w, tol, maxiter)
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """How much an orbit of the branch moves when the mesh intervals are halved.
+
+    Attributes:
+        tau, period: the orbit checked (s): the longest-period point of the branch still on
+            the uniform mesh (below ``adapt_above`` Hopf periods), where the branch is a
+            graph over tau.
+        amplitude_change, period_change: |fine / coarse - 1| at the same tau.
+        resolved: both changes at most ``tolerance``.
+    """
+
+    tau: float
+    period: float
+    amplitude_change: float
+    period_change: float
+    resolved: bool
+
+    def as_dict(self) -> dict[str, object]:
+        return {"tau": self.tau, "period": self.period,
+                "amplitude_change": self.amplitude_change,
+                "period_change": self.period_change, "resolved": self.resolved}
+
+
+def resolution_check(model: ModelFunctions, branch: Branch,
+                     options: ContinuationOptions = ContinuationOptions(),
+                     tolerance: float = 1e-4) -> Resolution | None:
+    """Re-solve one orbit of the branch on the mesh with every interval halved (at its tau)
+    and compare; None when the branch has no orbit beyond the Hopf point.  A coarse mesh
+    gives a branch that may look complete and end at the wrong delay: at 40 x 4 the check
+    moves the amplitude by ~1e-7, at 10 x 4 by ~1e-2."""
+    limit = options.adapt_above * branch.hopf.period
+    candidates = [p for p in branch.points[1:] if p.period <= limit and p.amplitude > 0]
+    if not candidates:
+        return None
+    p = max(candidates, key=lambda q: q.period)
+    system = CollocationSystem(model, p.orbit.mesh)
+    fine = system.refined
+    try:
+        v, _ = orbit_at_tau(fine, remesh_vector(system.mesh, fine.mesh, p.orbit.vector()),
+                            p.tau, tol=options.newton_tol)
+    except (NoConvergence, RuntimeError, ValueError):
+        return Resolution(p.tau, p.period, math.inf, math.inf, False)
+    o = Orbit.from_vector(fine.mesh, v)
+    da = abs(o.amplitude / p.amplitude - 1)
+    dp = abs(o.period / p.period - 1)
+    return Resolution(p.tau, p.period, da, dp, bool(da <= tolerance and dp <= tolerance))

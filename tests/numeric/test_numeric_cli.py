@@ -66,7 +66,8 @@ def test_continue_json_to_tau_max(capsys, case):
     assert all(p["stable"] for p in pts[1:])
     assert np.all(np.diff([p["amplitude"] for p in pts]) > 0)
     assert data["options"] == {"intervals": 20, "degree": 4, "tau_max": tau_max,
-                               "period_max": 30.0}
+                               "period_max": 30.0, "max_points": 400}
+    assert data["folds"] == []
 
 
 def test_continue_to_the_period_blowup(capsys, branch):
@@ -93,6 +94,12 @@ def test_continue_to_the_period_blowup(capsys, branch):
     (["continue", "--tau-max", "0.05"], "not above tau_c"),
     (["continue", "--P", "1"], "unstable"),
     (["continue", "--model", "nosuch"], "no shipped model"),
+    (["continue", "--period-max", "1e-300"], "not above the period at the Hopf point"),
+    (["continue", "--period-max", "2"], "not above the period at the Hopf point"),
+    (["continue", "--intervals", "2", "--degree", "1"], "too coarse"),
+    (["continue", "--intervals", "2000", "--degree", "10"], "at most 500"),
+    (["continue", "--intervals", "126", "--degree", "4"], "at most 500"),
+    (["continue", "--max-points", "1"], "max-points"),
     (["roots", "--tau", "0.1", "--model", "paper_acceleration", "--A", "1"], "essential"),
     (["roots", "--tau", "0.1", "--model", "delays_1_3_3", "--A", "0.2"], "no acceleration"),
     (["roots", "--tau", "0.1", "--A", "0.2"], "model paper has no acceleration"),
@@ -139,3 +146,39 @@ def test_the_command_line_process(hopf):
                          capture_output=True, text=True, timeout=300)
     assert bad.returncode == 2 and bad.stdout == ""
     assert bad.stderr.count("\n") == 1 and bad.stderr.startswith("error:"), bad.stderr
+
+
+def test_continue_reports_the_fold_of_cycles(capsys):
+    """alpha = 2500 Nm: the JSON lists the fold of cycles (a turning point in tau where the
+    critical Floquet multiplier passes +1) and the branch goes on past it; the text marks it."""
+    code, out, _ = _run(capsys, ["continue", "--alpha", "2500", "--max-points", "45",
+                                 "--json"])
+    assert code == 0
+    data = json.loads(out)
+    (fold,) = data["folds"]
+    assert abs(fold["tau"] - 0.104429) <= 1e-4 and fold["multiplier_crosses_one"]
+    assert fold["multiplier_before"] > 1 > fold["multiplier_after"]
+    pts = data["branch"]
+    assert pts[fold["index"]]["tau"] == fold["tau"] == min(p["tau"] for p in pts)
+    assert len(pts) == 45 and pts[-1]["tau"] > fold["tau"]
+    assert data["end"]["reason"] == "max_points" and data["end"]["saddle_equilibria"] == []
+    code, out, _ = _run(capsys, ["continue", "--alpha", "2500", "--max-points", "40"])
+    assert code == 0
+    assert out.count("<- fold of cycles") == 1
+    assert "fold of cycles at tau = 0.10442" in out and "(passes +1)" in out
+
+
+def test_continue_says_when_the_mesh_under_resolves(capsys):
+    """10 x 4 continues to a period blow-up at the wrong delay (0.1312 s instead of 0.1249 s);
+    halving its intervals moves the orbit by ~6e-2 in amplitude: one warning line on stderr,
+    and the JSON's resolution says so.  The default 40 x 4 passes (measured 1.2e-6)."""
+    code, out, err = _run(capsys, ["continue", "--intervals", "10", "--degree", "4",
+                                   "--json"])
+    assert code == 0
+    assert err.count("\n") == 1 and err.startswith("warning:") and "under-resolves" in err
+    res = json.loads(out)["resolution"]
+    assert res["resolved"] is False and res["amplitude_change"] > 1e-3
+    code, out, err = _run(capsys, ["continue", "--period-max", "8", "--json"])
+    assert code == 0 and err == ""
+    res = json.loads(out)["resolution"]
+    assert res["resolved"] is True and res["amplitude_change"] <= 1e-5
