@@ -212,10 +212,6 @@ class Fold:
     multiplier_at: complex | None
     multiplier_after: complex | None = None
 
-    @property
-    def after(self) -> complex | None:
-        return self.multiplier_after
-
     @staticmethod
     def of(before: BranchPoint, at: BranchPoint, index: int) -> Fold:
         return Fold(at.tau, at.amplitude, at.period, index, before.critical_multiplier,
@@ -544,6 +540,8 @@ def continue_branch(model: ModelFunctions,
                 folds.append(Fold.of(before, points[-1], len(points) - 1).completed(point))
                 if progress:
                     progress(points[-1])
+                if len(points) >= options.max_points:
+                    break  # (the fold took the last place)
         points.append(point)
         if progress:
             progress(points[-1])
