@@ -42,6 +42,9 @@ from derive.numeric.linear import (
 )
 from derive.numeric.rhs import ModelFunctions, saddle_equilibria
 
+#: the size of the collocation residual (max norm) that counts as rounding level
+RESIDUAL_FLOOR = 1e-12
+
 
 class NoConvergence(RuntimeError):
     """Newton's method did not converge on the collocation system."""
@@ -339,8 +342,12 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
         size = float(np.linalg.norm(sqrt_w * step))
         if not math.isfinite(size):
             raise NoConvergence("non-finite Newton step")
-        if size <= tol or (it >= 3 and size <= 1e3 * tol and size > 0.3 * prev):
-            return Correction(u, it, nfact, lu, worst)  # converged, or at rounding level
+        if size <= tol or (it >= 3 and size <= 1e3 * tol
+                           and (size > 0.3 * prev or np.abs(full).max() <= RESIDUAL_FLOOR)):
+            # converged; or at rounding level: the steps no longer shrink, or the equations
+            # hold to rounding while an ill-conditioned Jacobian (long periods) still turns
+            # rounding into steps of 1e-13 .. 1e-10
+            return Correction(u, it, nfact, lu, worst)
         rate = size / prev
         noise = size <= 1e3 * tol  # at the rounding level of an ill-conditioned orbit
         if math.isfinite(rate) and not noise:
