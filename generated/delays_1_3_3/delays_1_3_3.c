@@ -1854,13 +1854,10 @@ hb_status delays_1_3_3_hopf_point(const delays_1_3_3_params *p, double tau_max,
     int n0 = 0;
     hb_status status = bound(p, out != NULL, &m);
     if (status == HB_OK) {
-        status = hb_critical_delay(&m, tau_max, &x);
+        status = hb_first_instability(&m, tau_max, &x, &n0);
     }
     if (status == HB_OK) { /* omega > 0 and tau > 0, finite: the runtime's contract */
         status = delays_1_3_3_hopf_coefficients_body(p, x.omega, x.tau, &h);
-    }
-    if (status == HB_OK) {
-        status = hb_unstable_roots_at_zero_delay(&m, &n0);
     }
     if (status != HB_OK) {
         return status;

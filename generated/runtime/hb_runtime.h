@@ -269,6 +269,20 @@ hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int 
 hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *critical);
 
 /**
+ * @brief hb_critical_delay() and the zero-delay count it starts from, from one walk.
+ *
+ * @param[in] m the model
+ * @param[in] tau_max finite, > 0
+ * @param[out] critical the first loss of stability, written only on ::HB_OK
+ * @param[out] unstable_at_zero hb_unstable_roots_at_zero_delay() of the model, written only
+ *             on ::HB_OK
+ * @return the statuses of hb_critical_delay() (::HB_INVALID_ARGUMENT also for a NULL
+ *         unstable_at_zero)
+ */
+hb_status hb_first_instability(const hb_model *m, double tau_max, hb_crossing *critical,
+                               int *unstable_at_zero);
+
+/**
  * @brief Number of roots of D(lambda; tau) with Re lambda > 0 at the delay tau.
  *
  * The zero-delay count plus, for every branch of hb_crossings() whose first tau_k <= tau,

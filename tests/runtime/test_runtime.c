@@ -989,6 +989,29 @@ static void test_crossings(void)
                      HB_NO_CROSSING);
         CHECK(is_sentinel(&x));
     }
+    /* the first instability with its zero-delay count: the same crossing, the same count */
+    {
+        hb_crossing y;
+        int n0 = SENTINEL_INT;
+        int n0_direct = SENTINEL_INT;
+        m = model_of(&pb);
+        CHECK_STATUS(hb_critical_delay(&m, 100.0, &x), HB_OK);
+        CHECK_STATUS(hb_first_instability(&m, 100.0, &y, &n0), HB_OK);
+        CHECK_STATUS(hb_unstable_roots_at_zero_delay(&m, &n0_direct), HB_OK);
+        CHECK(memcmp(&x, &y, sizeof x) == 0);
+        CHECK_INT(n0, n0_direct);
+        CHECK_INT(n0, exact_zero_delay(&pb));
+        CHECK_STATUS(hb_first_instability(&m, 100.0, &y, NULL), HB_INVALID_ARGUMENT);
+        CHECK_STATUS(hb_first_instability(&m, 100.0, NULL, &n0), HB_INVALID_ARGUMENT);
+        m = model_of(&pd); /* two unstable roots at tau = 0 */
+        n0 = SENTINEL_INT;
+        CHECK_STATUS(hb_first_instability(&m, 100.0, &y, &n0), HB_OK);
+        CHECK_INT(n0, 2);
+        m = model_of(&pf); /* no crossing: nothing written */
+        n0 = SENTINEL_INT;
+        CHECK_STATUS(hb_first_instability(&m, 100.0, &y, &n0), HB_NO_CROSSING);
+        CHECK_INT(n0, SENTINEL_INT);
+    }
     /* D: the first crossing stabilises (2 -> 0), the second destabilises: tau_c = 3 pi / 4 */
     m = model_of(&pd);
     CHECK_STATUS(hb_crossings(&m, 3.0, g_got, MAX_EXPECTED, &count), HB_OK);

@@ -1013,7 +1013,7 @@ static hb_status sensitivity(const hb_model *m, double omega, double tau, double
  * not NULL (then *critical and *found are set).  *count is written on HB_OK and
  * HB_LIMIT_REACHED.  At most HB_MAX_CROSSINGS candidates are scanned. */
 static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int capacity,
-                      int *count, hb_crossing *critical, bool *found)
+                      int *count, hb_crossing *critical, bool *found, int *at_zero)
 {
     branch_state b[HB_MAX_BRANCHES];
     int nb = 0;
@@ -1028,6 +1028,9 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
     status = zero_delay_count(m, &n_unstable);
     if (status != HB_OK) {
         return status;
+    }
+    if (at_zero != NULL) {
+        *at_zero = n_unstable;
     }
     status = branches(m, b, &nb);
     if (status != HB_OK) {
@@ -1094,7 +1097,7 @@ hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int 
         || ((out == NULL) && (capacity > 0))) {
         return HB_INVALID_ARGUMENT;
     }
-    status = scan(m, tau_max, out, capacity, &total, NULL, NULL);
+    status = scan(m, tau_max, out, capacity, &total, NULL, NULL, NULL);
     if ((status != HB_OK) && (status != HB_LIMIT_REACHED)) {
         return status;
     }
@@ -1107,14 +1110,22 @@ hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int 
 
 hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *critical)
 {
+    int at_zero = 0;
+    return hb_first_instability(m, tau_max, critical, &at_zero);
+}
+
+hb_status hb_first_instability(const hb_model *m, double tau_max, hb_crossing *critical,
+                               int *unstable_at_zero)
+{
     hb_crossing x;
     hb_status status;
     int total = 0;
+    int at_zero = 0;
     bool found = false;
-    if (!model_is_valid(m) || (critical == NULL)) {
+    if (!model_is_valid(m) || (critical == NULL) || (unstable_at_zero == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    status = scan(m, tau_max, NULL, 0, &total, &x, &found);
+    status = scan(m, tau_max, NULL, 0, &total, &x, &found, &at_zero);
     if (status != HB_OK) {
         return status;
     }
@@ -1122,6 +1133,7 @@ hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *crit
         return HB_NO_CROSSING;
     }
     *critical = x;
+    *unstable_at_zero = at_zero;
     return HB_OK;
 }
 
