@@ -190,12 +190,13 @@ hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int
  * 1 if c1 < 0, else 0; c1 == 0 < c0 puts +-i sqrt(c0/c2) on the axis, counted as 2 if
  * Re root_sensitivity(tau = 0, lambda = i sqrt(c0/c2)) > 0, else 0; otherwise 2 if c1 < 0,
  * else 0, except that a pair which reaches the axis at a delay below DBL_MIN (0 < |c1| <
- * c2, c1 and s = Re root_sensitivity of one sign, |c1| < 2 c2 DBL_MIN |s|; e.g. a velocity
- * gain of 5e-324) is counted as it is after that crossing (2 if s > 0, else 0): the crossing
- * walk leaves that crossing out (a phase theta < DBL_MIN omega starts its branch at k = 1).
+ * 1e-200 c2, c1 and s = Re root_sensitivity of one sign, |c1| < 2 c2 DBL_MIN |s|; e.g. a
+ * velocity gain of 5e-324) is counted as it is after that crossing (2 if s > 0, else 0): the
+ * crossing walk leaves that crossing out (a phase theta < DBL_MIN omega starts its branch at
+ * k = 1).
  *
  * @param[in] m the model (zero_delay is called, root_sensitivity only if c0 > 0 and
- *            |c1| < c2)
+ *            |c1| < 1e-200 c2)
  * @param[out] count 0, 1 or 2, written only on ::HB_OK
  * @return ::HB_OK; ::HB_INVALID_ARGUMENT; ::HB_INVALID_PARAMETER if !(c2 > 0);
  *         ::HB_NONFINITE if c1, c0 or the root sensitivity is not finite; a callback's status

@@ -239,7 +239,7 @@ def references(name: str) -> References:
 #: relative differences of a generated backend from the python backend (measured maxima over
 #: every shipped model, both generated backends, the defaults and 8 random points each, in
 #: the comments; tests/codegen/test_backends_agree.py)
-RTOL_DELAY = 6e-15  # tau, omega of every crossing, tau_c, omega_c, f_c, intervals: 5.3e-16
+RTOL_DELAY = 6e-15  # tau, omega of every crossing, tau_c, omega_c, f_c, intervals: 1.3e-15
 RTOL_GAMMA = 2e-14  # |gamma - gamma_python| / |gamma_python|, both routes: 1.7e-15
 RTOL_DELTA = 1.5e-14  # the same for Delta, both routes: 1.5e-15
 RTOL_AMPLITUDE = 1e-14  # amplitude coefficient of (36): 2.0e-15

@@ -18,7 +18,7 @@ from derive.models import load
 
 N_POINTS = 300
 TAU_MAX = 3.0
-#: max relative difference of tau_c and omega_c from the 40-digit root (measured 5.0e-16 at
+#: max relative difference of tau_c and omega_c from the 40-digit root (measured 2.0e-15 at
 #: the 295 of 300 points that lose stability below TAU_MAX)
 RTOL = 6e-15
 

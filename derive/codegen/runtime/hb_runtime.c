@@ -53,6 +53,9 @@
  * circle, or rounding only) if its largest coefficient is below this times the size of the
  * products it is the difference of */
 #define HB_DEGENERATE 1e-6
+/* the zero-delay count looks for a crossing below DBL_MIN only if |c1| is below this times
+ * c2 (above it, such a crossing needs |Re d lambda/d tau| > 2e107) */
+#define HB_TINY_DAMPING 1e-200
 /* a phase within this of 2 pi is 0 (rounding of a phase just below zero) */
 #define HB_FULL_TURN 1e-12
 /* a phase from the delay polynomial at which |D(i omega)| is below this times the sum of
@@ -627,11 +630,11 @@ static hb_status zero_delay_count(const hb_model *m, int *count)
         n = (re > 0.0) ? 2 : 0;
     } else {
         n = (c1 < 0.0) ? 2 : 0;
-        if (fabs(c1) < c2) {
+        if (fabs(c1) < HB_TINY_DAMPING * c2) {
             /* the pair -c1/(2 c2) +- i omega0 moves at s = Re d lambda/d tau: if it reaches
              * the axis below DBL_MIN (c1 and s of one sign, |c1| < 2 c2 DBL_MIN |s|, e.g.
              * D = 5e-324), it is counted as it is after that crossing, which the walk leaves
-             * out.  With |c1| >= c2 that would need |s| > 1/(2 DBL_MIN): not tried.  A failing
+             * out.  With |c1| >= 1e-200 c2 that would need |s| > 2e107: not tried.  A failing
              * or non-finite sensitivity keeps the count of c1's sign. */
             double re = 0.0;
             double im = 0.0;
