@@ -159,15 +159,35 @@ static double poly_eval(const double *c, int n, double x)
     return v;
 }
 
-/* c(x) and c'(x) together (Horner's rule for the value and the derivative) */
+/* c(x) and c'(x) together (Horner's rule for the value and the derivative; written out for
+ * the degrees 3 and 4 of the usual frequency polynomials and their derivatives, the same
+ * operations in the same order as the loop) */
 static double poly_eval_d(const double *c, int n, double x, double *dv)
 {
     double v = c[0];
     double d = 0.0;
     int i;
-    for (i = 1; i <= n; ++i) {
+    if (n == 4) {
+        d = v;
+        v = v * x + c[1];
         d = d * x + v;
-        v = v * x + c[i];
+        v = v * x + c[2];
+        d = d * x + v;
+        v = v * x + c[3];
+        d = d * x + v;
+        v = v * x + c[4];
+    } else if (n == 3) {
+        d = v;
+        v = v * x + c[1];
+        d = d * x + v;
+        v = v * x + c[2];
+        d = d * x + v;
+        v = v * x + c[3];
+    } else {
+        for (i = 1; i <= n; ++i) {
+            d = d * x + v;
+            v = v * x + c[i];
+        }
     }
     *dv = d;
     return v;
@@ -511,10 +531,11 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     while ((deg > 0) && is_zero(s[deg])) {
         --deg; /* a factor s: s = 0 is no crossing frequency */
     }
-    /* Fujiwara's bound on the moduli of the roots, max_i |s_i|^(1/i) (|s_deg|/2 for the
-     * last), rounded up to a power of two 2^e and doubled: the scaling is exact */
+    /* Kioustelidis' bound on the positive roots, 2 max (-s_i)^(1/i) over the negative s_i
+     * (none: no positive root, by Descartes' rule of signs), with max (-s_i)^(1/i) rounded up
+     * to a power of two 2^e: the scaling is exact */
     for (i = 1; i <= deg; ++i) {
-        const double v = fabs(s[i]) / ((i == deg) ? 2.0 : 1.0);
+        const double v = (s[i] < 0.0) ? -s[i] : 0.0;
         if (v > 0.0) {
             int e = 0;
             int root_exponent;
@@ -536,7 +557,7 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
         int ncrit = 0;
         const double step = 1.0 / bound; /* a power of two: exact */
         double factor = 1.0;
-        for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every root has |u| <= 1 */
+        for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every positive root has u <= 1 */
             if ((bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
                 && (bound_exponent <= (DBL_MAX_EXP - 8) / HB_MAX_DEGREE)) {
                 factor *= step; /* a normal power of two: the products are exact */

@@ -163,13 +163,15 @@ hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *ro
  * @brief Positive roots omega of the model's frequency polynomial, ascending.
  *
  * The polynomial in s = omega^2 (trailing zero coefficients, i.e. factors s, dropped) is
- * scaled by twice Fujiwara's bound on its roots, u = s / bound, and its real roots in
- * (0, 1.0625) are found by hb_real_roots() numerics, together with its critical points there
- * at which it nearly vanishes (|p| <= 1e-10 sum |p_i u^i|) with no root within 1e-6: double
- * roots, which rounding may show as no sign change (a perfect square, as without foot-pressure
- * feedback).  These are candidates: the crossing walk keeps an omega only where D itself
- * vanishes.  omega = sqrt(u bound), kept if positive, finite and above the previous one
- * (ascending, no duplicates).  At most F/2 roots.
+ * scaled by Kioustelidis' bound on its positive roots (2 max (-s_i)^(1/i) over its negative
+ * coefficients, the max rounded up to a power of two; no negative coefficient: no positive
+ * root), u = s / bound, and its real roots in (0, 1.0625) are found by hb_real_roots()
+ * numerics, together with its critical points there at which it nearly vanishes (|p| <=
+ * 1e-10 sum |p_i u^i|) with no root within 1e-6: double roots, which rounding may show as no
+ * sign change (a perfect square, as without foot-pressure feedback).  These are candidates:
+ * the crossing walk keeps an omega only where D itself vanishes.  omega = sqrt(u bound),
+ * kept if positive, finite and above the previous one (ascending, no duplicates).  At most
+ * F/2 roots.
  *
  * @param[in] m the model (only frequency_coefficients is called)
  * @param[out] omega room for capacity values; may be NULL if capacity == 0.  On ::HB_OK
