@@ -29,6 +29,7 @@ from typing import NamedTuple
 import numpy as np
 import sympy as sp
 import sympy.core.random as sympy_random
+from sympy.polys.matrices import DomainMatrix
 
 from derive import symbols as S
 from derive.models import body as B
@@ -91,8 +92,11 @@ def scaled_acceleration(desc: ModelDescription) -> sp.Expr:
     eq = B.reduced_equation().subs(B.Q, torque)
     eq = eq.subs({B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2},
                  simultaneous=True)
-    (acc,) = sp.solve(eq, state("w", 0))  # w_0 is already d^2 phi / dT^2
-    return sp.simplify(acc)
+    # w_0 is already d^2 phi / dT^2.  sp.solve simplifies its solution (sp.simplify, about
+    # 3 s here, most of it trigsimp on sin and tanh); simplifying it a second time gave the
+    # same expression for every shipped model and doubled the cost, so it is not repeated.
+    (acc,) = sp.solve(eq, state("w", 0))
+    return acc
 
 
 def states(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
@@ -176,11 +180,47 @@ def elimination_polynomials(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
             sp.expand((r1**2 + i1**2) * (1 - x_cos**2) - (r0**2 + i0**2)))
 
 
+def _sylvester_resultant(e1: sp.Expr, e2: sp.Expr) -> sp.Poly:
+    """Res_x(E1, E2) as a polynomial in omega over the integer polynomials in the other
+    symbols: the determinant of the Sylvester matrix by fraction-free elimination (Bareiss),
+    the same polynomial as ``sp.resultant`` (by definition) in a fraction of its time (its
+    subresultant sequence multiplies huge coefficients: 5-8 s against < 1 s here)."""
+    p1, p2 = sp.Poly(e1, x_cos), sp.Poly(e2, x_cos)
+    ring = p1.domain.unify(p2.domain)
+    c1 = [ring.convert(c) for c in p1.set_domain(ring).all_coeffs()]
+    c2 = [ring.convert(c) for c in p2.set_domain(ring).all_coeffs()]
+    m, n = len(c1) - 1, len(c2) - 1
+    gens = getattr(ring, "symbols", ())
+    if m < 1 or n < 1 or not gens or gens[-1] != S.omega:
+        return sp.Poly(sp.resultant(e1, e2, x_cos), S.omega)
+    zero = ring.zero
+    rows = [[zero] * i + c1 + [zero] * (n - 1 - i) for i in range(n)]
+    rows += [[zero] * i + c2 + [zero] * (m - 1 - i) for i in range(m)]
+    det = DomainMatrix(rows, (m + n, m + n), ring).to_dense().det()
+    poly = sp.Poly.from_dict(dict(det), *gens, domain=sp.ZZ)
+    return poly.eject(*gens[:-1]) if len(gens) > 1 else poly
+
+
+def _factor_key(item: tuple[sp.Poly, int]) -> tuple:
+    """The order of ``sp.factor_list`` (its ``_sorted_factors``): degree, multiplicity, rep."""
+    poly, k = item
+    rep = poly.rep.to_list()
+    return (len(rep), len(poly.gens), k, str(poly.domain), rep)
+
+
 @cache
 def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
-    """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r)."""
+    """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r), in the
+    order of ``sp.factor_list(Res_x(E1, E2), omega)``.
+
+    The resultant carries high powers of the factors of the leading coefficients of E1, E2 in
+    x (e.g. (P^2 + D^2 omega^2)^6), which make its square-free decomposition and Wang's
+    factorisation slow (8-15 s).  Those factors are found by factoring the (small) leading
+    coefficients and dividing them out exactly; the quotient is factored.  By unique
+    factorisation the result is that of factoring the resultant whole, only faster.
+    """
     e1, e2 = elimination_polynomials(desc)
-    res = sp.resultant(e1, e2, x_cos)
+    res = _sylvester_resultant(e1, e2)
     # Wang's multivariate factorisation draws random evaluation points from SymPy's global
     # generator, seeded from the OS: a rare unlucky draw took minutes instead of seconds
     # (paper: once > 7 min against 0.6 s).  A fixed seed makes the time reproducible; the
@@ -188,10 +228,26 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     state = sympy_random.rng.getstate()
     sympy_random.rng.seed(0)
     try:
-        _, factors = sp.factor_list(res, S.omega)
+        found: list[tuple[sp.Poly, int]] = []
+        rest = res
+        for e in (e1, e2):
+            lc = sp.Poly(sp.Poly(e, x_cos).LC(), S.omega, domain=res.domain)
+            for g, _ in lc.factor_list()[1]:
+                if g.degree() < 1 or any(g == f for f, _ in found):
+                    continue
+                k = 0
+                while True:
+                    quo, rem = rest.div(g)
+                    if not rem.is_zero:
+                        break
+                    rest, k = quo, k + 1
+                if k:
+                    found.append((g, k))
+        found += rest.factor_list()[1]
     finally:
         sympy_random.rng.setstate(state)
-    return tuple(sp.expand(f) for f, _ in factors if f.has(S.omega))
+    factors = sorted(found, key=_factor_key)
+    return tuple(sp.expand(f.as_expr()) for f, _ in factors if f.as_expr().has(S.omega))
 
 
 def _named(expr: sp.Expr) -> sp.Expr:
