@@ -402,13 +402,18 @@ def secular_coefficients(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr, sp.E
     description's small-amplitude equation, by the multiple scales of
     :mod:`derive.models.two_scale`; the acceleration states w_n become d^2/dT^2 of the
     two-scale expansion at T - n.  Functions of omega_c, tau_c and the physical parameters."""
-    ansatz = {}
-    for st in (*states(desc), state("w", 0)):
-        base = TS.two_scale(int(st.name[2:]))
-        ansatz[st] = {"x": base, "v": TS.d_dT(base), "w": TS.d_dT(TS.d_dT(base))}[st.name[0]]
-    expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+    sts = (*states(desc), state("w", 0))
+    secular = TS.secular_terms_of_polynomial(small_amplitude_equation(desc), sts)
+    if secular is None:  # not polynomial in the states: the two-scale substitution whole
+        ansatz = {}
+        for st in sts:
+            base = TS.two_scale(int(st.name[2:]))
+            ansatz[st] = {"x": base, "v": TS.d_dT(base),
+                          "w": TS.d_dT(TS.d_dT(base))}[st.name[0]]
+        expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+        secular = TS.secular_terms(expr)
     try:
-        return TS.secular_coefficients(TS.secular_terms(expr))
+        return TS.secular_coefficients(secular)
     except ArithmeticError as exc:
         raise ArithmeticError(f"model {desc.name}: {exc}") from None
 

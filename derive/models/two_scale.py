@@ -12,6 +12,8 @@ description; :mod:`derive.paper.multiple_scales` applies it to the paper's cubic
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Sequence
 from functools import cache
 
 import sympy as sp
@@ -85,6 +87,64 @@ def secular_terms(small_amplitude: sp.Expr) -> sp.Expr:
     u, v = sp.symbols("u v", real=True)
     first = order(small_amplitude, 1).subs(X1, sp.Lambda((u, v), 0)).doit()
     return resonant_part(first)
+
+
+def state_expansion(kind: str, delay: int) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The two-scale expansion of one state of a small-amplitude equation to first order,
+    by hand: (up, down, first) with x = up e^{i Omega T_0} + down e^{-i Omega T_0} +
+    epsilon (first e^{i Omega T_0} + non-resonant terms) + O(epsilon^2), x_1 dropped.
+
+    ``kind`` is "x" (x(T - n)), "v" (its d/dT) or "w" (its d^2/dT^2), ``delay`` = n.  With
+    x_0(T_0 - n, T_1 - epsilon n) of (28), (30) and d/dT = D_0 + epsilon D_1 of (27), the
+    first order is -n R' (x), (1 - i n Omega) R' (v), (2 i Omega + n Omega^2) R' (w), times
+    e^{-i n Omega}; written in the placeholders of :func:`placeholders`."""
+    p = {"x": 0, "v": 1, "w": 2}[kind]
+    n = delay
+    io = sp.I * Omega
+    shift, back = (sp.exp(-sp.I * n * Omega), sp.exp(sp.I * n * Omega)) if n else (1, 1)
+    up = R * shift * io**p
+    down = Rb * back * (-io) ** p
+    first = {0: -n, 1: 1 - n * io, 2: 2 * io - n * io**2}[p] * Rdot * shift
+    return up, down, first
+
+
+def _resonant_product(parts: list[tuple[sp.Expr, sp.Expr]]) -> sp.Expr:
+    """The e^{i Omega T_0} coefficient of prod (up_i e^{i Omega T_0} + down_i e^{-i Omega T_0})."""
+    k = len(parts)
+    if k % 2 == 0:
+        return sp.Integer(0)
+    terms = []
+    for downs in itertools.combinations(range(k), (k - 1) // 2):
+        terms.append(sp.Mul(*[parts[i][1] if i in downs else parts[i][0] for i in range(k)]))
+    return sp.Add(*terms)
+
+
+def secular_terms_of_polynomial(small_amplitude: sp.Expr, states: Sequence[sp.Symbol]
+                                ) -> sp.Expr | None:
+    """(31) as :func:`secular_terms` gives it, for a small-amplitude equation that is a
+    polynomial in ``states`` (symbols x_n, v_n, w_n) and epsilon, linear in the states at
+    O(1), expanded: each state's expansion from :func:`state_expansion`, the O(epsilon) part of each
+    term (the O(1) factors of an epsilon term; the first order of the one state of an O(1)
+    term) and its resonant part, expanded.  The same expression as substituting the
+    two-scale expansions into the whole equation and differentiating (5-15 s for a model),
+    in about a second.  None if the equation is not of that form (then use
+    :func:`secular_terms`)."""
+    parts = {s: state_expansion(s.name[0], int(s.name[2:])) for s in states}
+    out = []
+    for term in sp.Add.make_args(small_amplitude):
+        powers = term.as_powers_dict()
+        order_eps = sp.sympify(powers.get(S.epsilon, 0))
+        factors = [b for b, e in powers.items() if b in parts for _ in range(int(e))]
+        coeff = term / (sp.Mul(*factors) * S.epsilon**order_eps)
+        if not (order_eps.is_Integer and order_eps >= 0) or coeff.has(S.epsilon, *parts):
+            return None
+        if order_eps == 1:
+            out.append(coeff * _resonant_product([parts[f][:2] for f in factors]))
+        elif order_eps == 0 and factors:
+            if len(factors) != 1:
+                return None
+            out.append(coeff * parts[factors[0]][2])
+    return sp.expand(sp.Add(*out))
 
 
 def secular_coefficients(secular: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
