@@ -147,6 +147,7 @@ def cached(name: str, build: Callable[[], Mapping], sources: Iterable[pathlib.Pa
 
 
 _model_quantities: dict = {}
+_derived_here: set = set()
 
 
 def model_quantities(desc) -> Mapping:  # noqa: ANN001 - a ModelDescription
@@ -156,8 +157,17 @@ def model_quantities(desc) -> Mapping:  # noqa: ANN001 - a ModelDescription
     if desc not in _model_quantities:
         from derive.models.derivation import Quantity, quantities
 
+        def build() -> dict:
+            _derived_here.add(desc)
+            return quantities(desc)
+
         key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]
-        _model_quantities[desc] = cached(f"model-{safe_name(desc.name)}-{key}",
-                                         lambda: quantities(desc), derivation_sources(),
-                                         Quantity)
+        _model_quantities[desc] = cached(f"model-{safe_name(desc.name)}-{key}", build,
+                                         derivation_sources(), Quantity)
     return _model_quantities[desc]
+
+
+def derived_in_this_process(desc) -> bool:  # noqa: ANN001 - a ModelDescription
+    """Whether :func:`model_quantities` derived ``desc`` here (False: read from the cache, or
+    not asked for yet)."""
+    return desc in _derived_here

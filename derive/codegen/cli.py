@@ -3,16 +3,20 @@
 :func:`register` adds ``derive`` to the main parser: write generated/ (one folder per shipped
 model and the runtime; ``--output DIR`` writes elsewhere, ``--check`` compares instead and
 fails with a diff and the command to run; ``--model NAME|FILE.toml`` only one model's folder
-and the runtime).  ``python -m derive.codegen`` runs it on its own.
+and the runtime).  The models are derived in parallel worker processes (``--jobs N``, default
+the number of CPUs), each saying on stderr, in one line, what was derived and how long it took;
+the files are the same whatever the number of jobs, and nothing is written unless every model
+succeeded.  ``python -m derive.codegen`` runs it on its own.
 """
 
 from __future__ import annotations
 
 import argparse
 import difflib
+import os
 import sys
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 REGENERATE_COMMAND = "make derive  (or: python -m derive derive)"
@@ -32,6 +36,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--model", default=None, metavar="NAME|FILE.toml",
                    help="only the folder <name>/ of one model description (a shipped name or a "
                         "TOML file, see derive/models/) and runtime/, under --output DIR")
+    p.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="derive up to N models at once, in separate processes (default: the "
+                        "number of CPUs; 1: one after the other in this process); the output "
+                        "does not depend on it")
     p.set_defaults(func=run_derive)
 
 
@@ -58,25 +66,99 @@ def compare_trees(expected: Path, actual: Path) -> list[str]:
     return out
 
 
-def _rendered(descs: list, verbose: bool) -> dict[str, str]:
-    """Every file of these models and the runtime, saying what each model took."""
+def _summary(q: dict) -> str:
+    """What a derivation gives, in a few words (for the progress line)."""
+    return (f"D(lambda), frequency polynomial of degree {int(q['frequency_degree'].expr)}, "
+            f"E1 of degree {int(q['elimination_degree'].expr)}, gamma and Delta by both "
+            f"routes: {len(q)} quantities")
+
+
+def derive_model(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelDescription
+    """Derive one model (or read its derivation from the cache) and render its folder:
+    (relative path -> text, the progress line without its counter)."""
     import time
 
-    from derive.cache import model_quantities
-    from derive.codegen.generate import model_files, runtime_files
+    from derive.cache import derived_in_this_process, model_quantities
+    from derive.codegen.generate import model_files
 
-    files = runtime_files()
-    for desc in descs:
-        t0 = time.perf_counter()
-        model_quantities(desc)
-        t1 = time.perf_counter()
-        mine = model_files(desc)
-        t2 = time.perf_counter()
-        files.update(mine)
-        if verbose:
-            print(f"{desc.name}: derivation {t1 - t0:.1f} s, code {t2 - t1:.1f} s "
-                  f"({len(mine)} files)", flush=True)
-    return files
+    t0 = time.perf_counter()
+    q = model_quantities(desc)
+    t1 = time.perf_counter()
+    files = model_files(desc)
+    t2 = time.perf_counter()
+    how = "derived" if derived_in_this_process(desc) else "derivation read from the cache"
+    return files, (f"{desc.name}: {how} ({_summary(q)}) in {t1 - t0:.1f} s, "
+                   f"code in {t2 - t1:.1f} s ({len(files)} files)")
+
+
+def _derive_in_worker(item: tuple[int, object]) -> tuple[int, dict[str, str] | None, str]:
+    """:func:`derive_model` in a worker process: (index, files, line), or (index, None, the
+    error in one line)."""
+    index, desc = item
+    try:
+        files, line = derive_model(desc)
+    except Exception as exc:  # reported by the parent as one line
+        text = str(exc).splitlines()[0] if str(exc) else ""
+        return index, None, f"{desc.name}: {type(exc).__name__}" + (f": {text}" if text else "")
+    return index, files, line
+
+
+def default_jobs() -> int:
+    """The CPUs this process may use."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _cost(desc) -> int:  # noqa: ANN001 - a ModelDescription
+    """A rough order of the derivation's cost, to start the longest first: the resultant
+    grows with the delays, acceleration feedback adds a variable."""
+    return sum(c.delay for c in desc.channels) + (3 if desc.neutral else 0)
+
+
+def rendered_models(descs: Sequence, jobs: int | None = None,
+                    progress: Callable[[str], None] | None = None) -> dict[str, str]:
+    """Every file of these models (derived, or read from the derivation cache) and of the
+    runtime: up to ``jobs`` models at once in worker processes (default: the CPUs; 1 or one
+    model: in this process).  ``progress`` gets one line per model as it is done (what was
+    derived, how long derivation and code took).  The files do not depend on ``jobs``; a
+    model that fails raises ValueError in one line, after stopping the others."""
+    from derive.codegen.generate import runtime_files
+
+    jobs = default_jobs() if jobs is None else jobs
+    if jobs < 1:
+        raise ValueError(f"--jobs must be at least 1, got {jobs}")
+    n = len(descs)
+    results: list[dict[str, str] | None] = [None] * n
+
+    def done(k: int, line: str) -> None:
+        if progress is not None:
+            progress(f"[{k}/{n}] {line}")
+
+    if jobs == 1 or n <= 1:
+        for i, desc in enumerate(descs):
+            results[i], line = derive_model(desc)
+            done(i + 1, line)
+    else:
+        import multiprocessing
+
+        # fork: the workers start with SymPy and the package already imported
+        method = "fork" if sys.platform == "linux" else "spawn"
+        order = sorted(range(n), key=lambda i: -_cost(descs[i]))
+        with multiprocessing.get_context(method).Pool(min(jobs, n)) as pool:
+            items = [(i, descs[i]) for i in order]
+            for k, (i, files, line) in enumerate(
+                    pool.imap_unordered(_derive_in_worker, items), start=1):
+                if files is None:
+                    raise ValueError(f"deriving model {line} (run with --jobs 1 for the "
+                                     "traceback)")
+                results[i] = files
+                done(k, line)
+    out = runtime_files()
+    for files in results:
+        out.update(files)
+    return out
 
 
 def run_derive(args: argparse.Namespace) -> int:
@@ -93,7 +175,8 @@ def run_derive(args: argparse.Namespace) -> int:
         descs = [models.load(n) for n in models.shipped_models()]
     if args.output is not None and not target.is_dir():
         raise ValueError(f"output directory does not exist: {target}")
-    files = _rendered(descs, verbose=not args.check)
+    files = rendered_models(descs, args.jobs,
+                            progress=lambda line: print(line, file=sys.stderr, flush=True))
     tops = sorted({rel.split("/")[0] for rel in files})
     if not args.check:
         write_files(files, target)
