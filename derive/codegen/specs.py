@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cache
 
 import sympy as sp
 
@@ -170,16 +171,22 @@ def _cse_block(
     assignments: Sequence[tuple[str, sp.Expr]], prefix: str, target: Target
 ) -> tuple[list[tuple[str, str]], list[tuple[str, str]], int]:
     """CSE over one block; returns (intermediate lines, named lines, op count)."""
-    exprs = [e for _, e in assignments]
-    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="canonical")
+    repl, reduced, ops = _cse(tuple(e for _, e in assignments), prefix)
 
     def line(name: str, e: sp.Expr) -> tuple[str, str]:
         return name, target.statement_rhs(name, target.printer(e))
 
     inter = [line(str(sym), val) for sym, val in repl]
     named = [line(name, e) for (name, _), e in zip(assignments, reduced, strict=True)]
-    ops = sum(int(sp.count_ops(v)) for _, v in repl) + sum(int(sp.count_ops(e)) for e in reduced)
     return inter, named, ops
+
+
+@cache
+def _cse(exprs: tuple[sp.Expr, ...], prefix: str) -> tuple[list, list, int]:
+    """The CSE of a block and its op count, the same for every target (C, CasADi): done once."""
+    repl, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(prefix), order="canonical")
+    ops = sum(int(sp.count_ops(v)) for _, v in repl) + sum(int(sp.count_ops(e)) for e in reduced)
+    return repl, reduced, ops
 
 
 def _free_names(exprs: Sequence[sp.Basic]) -> set[sp.Symbol]:

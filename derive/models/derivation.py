@@ -254,25 +254,46 @@ def _named(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr.subs(_NAMED))
 
 
+def _numeric(expr: sp.Expr, modules: str = "math") -> tuple[tuple[sp.Symbol, ...], object]:
+    """``expr`` as a float function of its symbols (sorted by name) for the numerical tests
+    below: the same numbers as substituting floats into the expression, without SymPy
+    arithmetic (which made these tests seconds per model)."""
+    syms = tuple(sorted(expr.free_symbols, key=str))
+    return syms, sp.lambdify(syms, expr, modules)
+
+
+@cache
+def _genuine_test_functions(desc: ModelDescription, factor: sp.Expr) -> tuple:
+    """The coefficients of ``factor`` in omega, of E1 in x and D(lambda; tau), each as
+    numerical functions (:func:`_numeric`)."""
+    e1 = elimination_polynomials(desc)[0]
+    return ([_numeric(c) for c in sp.Poly(factor, S.omega).all_coeffs()],
+            [_numeric(c) for c in sp.Poly(e1, x_cos).all_coeffs()],
+            _numeric(characteristic_function(desc), "numpy"))
+
+
+def _call(fn: tuple[tuple[sp.Symbol, ...], object], subs: dict) -> complex:
+    syms, f = fn
+    return complex(f(*(subs[s] for s in syms)))
+
+
 def _genuine_at(desc: ModelDescription, factor: sp.Expr, subs: dict) -> bool | None:
     """Does a positive real root of ``factor`` give a root of D on the imaginary axis?"""
-    poly = sp.Poly(factor.subs(subs), S.omega)
-    roots = [r.real for r in np.roots([complex(c) for c in poly.all_coeffs()])
+    fac_coeffs, e1_coeffs, d = _genuine_test_functions(desc, factor)
+    roots = [r.real for r in np.roots([_call(c, subs) for c in fac_coeffs])
              if abs(r.imag) < 1e-7 * max(1, abs(r)) and r.real > 1e-9]
     if not roots:
         return None
-    e1, e2 = elimination_polynomials(desc)
     for w in roots:
-        c1 = sp.Poly(e1.subs(subs).subs(S.omega, w), x_cos).all_coeffs()
-        for xr in np.roots([complex(c) for c in c1]):
+        at_w = {**subs, S.omega: w}
+        for xr in np.roots([_call(c, at_w) for c in e1_coeffs]):
             if abs(xr.imag) > 1e-7 or abs(xr.real) > 1 + 1e-9:
                 continue
             xv = float(np.clip(xr.real, -1, 1))
             for yv in (np.sqrt(1 - xv**2), -np.sqrt(1 - xv**2)):
                 theta = float(np.arctan2(yv, xv)) % (2 * np.pi)
-                d = characteristic_function(desc).subs(subs).subs(
-                    {S.lam: sp.I * w, S.tau: theta / w})
-                if abs(complex(d)) < 1e-6 * (1 + w**2):
+                value = _call(d, {**subs, S.lam: 1j * w, S.tau: theta / w})
+                if abs(value) < 1e-6 * (1 + w**2):
                     return True
     return False
 
@@ -311,12 +332,17 @@ def frequency_polynomial_grouped(desc: ModelDescription) -> sp.Expr:
     return sp.expand(poly.as_expr() / poly.LC())
 
 
+@cache
+def _derived_parameter_functions() -> tuple:
+    return tuple((name, _numeric(expr)) for name, expr in B.derived_parameters().items())
+
+
 def _numeric_subs(vals: dict[str, float]) -> dict[sp.Symbol, float]:
     sym = {"kt": S.k_t, "mg": S.mg, "l": S.l, "JA": S.J_A, "kf": S.k_f, "alpha": S.alpha,
            "F": S.F, "P": S.P, "D": S.D, "A": A_gain}
     subs = {sym[k]: v for k, v in vals.items()}
-    for name, expr in B.derived_parameters().items():
-        subs[name] = float(expr.subs(subs))
+    for name, fn in _derived_parameter_functions():
+        subs[name] = _call(fn, subs).real
     subs[a_plus_b] = subs[S.a] + subs[S.b]
     subs[S.F_r] = subs[S.F] * subs[S.k_f] * subs[S.r_0]
     return subs
