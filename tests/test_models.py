@@ -183,3 +183,52 @@ def test_axis_polynomials_are_d_on_the_imaginary_axis(name):
         want, _, _ = be.characteristic(POINT_M, accel, 1j * w, tau)
         worst = max(worst, abs(got - want) / (1 + w * w))
     assert worst <= 6e-14, worst  # measured 6.5e-15
+
+
+# --- the faster derivation steps give what the direct ones give (issue 12, goal 4) ----------
+def test_resultant_factors_are_those_of_factoring_the_whole_resultant():
+    """Res_x(E1, E2) by the Sylvester determinant is SymPy's resultant, and its factors found
+    by dividing out the factors of the leading coefficients first are, in order and sign,
+    those of ``factor_list`` of the whole resultant (delays_1_1_1 has a square factor)."""
+    import sympy as sp
+    import sympy.core.random as sympy_random
+
+    d = Dm.load("delays_1_1_1")
+    e1, e2 = G.elimination_polynomials(d)
+    res = sp.resultant(e1, e2, G.x_cos)
+    assert sp.expand(G._sylvester_resultant(e1, e2).as_expr() - res) == 0
+    sympy_random.rng.seed(0)
+    _, whole = sp.factor_list(res, S.omega)
+    assert max(k for _, k in whole) >= 2
+    expected = [sp.expand(f) for f, _ in whole if f.has(S.omega)]
+    assert [sp.srepr(f) for f in G.frequency_resultant_factors(d)] == \
+        [sp.srepr(f) for f in expected]
+
+
+def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():
+    """(31) of a small-amplitude equation from each state's first-order expansion is the same
+    expression (srepr) as substituting the two-scale expansions into the whole equation and
+    differentiating: x, v and w states, delays 0 to 3, linear, mu_1 and cubic terms."""
+    import sympy as sp
+
+    from derive.models import two_scale as TS
+
+    c = sp.symbols("c1:10", real=True)
+    st = {n: G.state(k, int(n[1])) for k in "xvw" for n in (f"{k}0", f"{k}1", f"{k}2", f"{k}3")}
+    eq = sp.expand(
+        st["w0"] + c[0] * st["x0"] + c[1] * st["x2"] + c[2] * st["v1"] + c[3] * st["w2"]
+        + S.epsilon * S.mu_1 * (c[4] * st["x2"] + c[5] * st["v2"] + c[6] * st["w3"])
+        + S.epsilon * (c[7] * st["x0"] ** 3 + c[8] * st["x1"] * st["x3"] * st["v2"]
+                       + st["v1"] ** 2 * st["w2"]))
+    states = [st[n] for n in ("x0", "x1", "x2", "x3", "v1", "v2", "w0", "w2", "w3")]
+    fast = TS.secular_terms_of_polynomial(eq, states)
+    ansatz = {}
+    for s in states:
+        base = TS.two_scale(int(s.name[2:]))
+        ansatz[s] = {"x": base, "v": TS.d_dT(base), "w": TS.d_dT(TS.d_dT(base))}[s.name[0]]
+    reference = TS.secular_terms(eq.subs(ansatz, simultaneous=True))
+    assert fast is not None and sp.srepr(fast) == sp.srepr(reference)
+    assert TS.secular_coefficients(fast) == TS.secular_coefficients(reference)
+    # not of that form: a term of the O(1) part that is not linear in the states; not expanded
+    assert TS.secular_terms_of_polynomial(eq + st["x1"] * st["x2"], states) is None
+    assert TS.secular_terms_of_polynomial(st["w0"] + (1 + S.epsilon) * st["x1"], states) is None
