@@ -1,21 +1,83 @@
-"""Benchmark: the derivation cold (fresh interpreter, no cache) and one ``analyze`` call.
+"""Benchmark: ``make derive`` from cold, the derivation cold (fresh interpreter, no cache) and
+one ``analyze`` call.
 
-Goal: the paper's derivation <= 30 s cold on the 2-core machine; analyze does no SymPy work
-per call.  Run with ``make bench``.
+Goals: ``make derive`` from cold (every shipped model derived and rendered with an empty
+cache, then ``analyze``) <= 30 s on the 2-core machine; the paper's derivation <= 30 s cold;
+analyze does no SymPy work per call.  Run with ``make bench``;
+``python -m derive.bench.bench_derivation --before REV [--repeat N]`` also times the tree at
+git revision REV (its ``derive/`` extracted with ``git archive``), interleaved with this one.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 COLD = ("from derive.models import load; from derive.models.derivation import quantities; "
         "quantities(load('paper'))")
+#: ``make derive`` from cold before issue 12 (the tree at 9cf6e71), measured on this machine
+BEFORE = ("9cf6e71", 120.3)
+GOAL = 30.0
 
 
-def main() -> int:
+def cold_make_derive(pythonpath: Path | None = None) -> float:
+    """Seconds of ``python -m derive derive`` (into a temporary folder, not generated/) and
+    ``python -m derive analyze`` with an empty cache, the two commands of ``make derive``;
+    ``pythonpath``: the tree to import ``derive`` from (default: this one)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "HOPF_BALANCE_CACHE": str(Path(tmp) / "cache")}
+        env.pop("DERIVE_NO_CACHE", None)
+        if pythonpath is not None:
+            env["PYTHONPATH"] = str(pythonpath)
+        out = Path(tmp) / "generated"
+        out.mkdir()
+        t0 = time.perf_counter()
+        for command in (["derive", "--output", str(out)], ["analyze"]):
+            subprocess.run([sys.executable, "-m", "derive", *command], check=True, env=env,
+                           cwd=tmp, stdout=subprocess.DEVNULL)
+        return time.perf_counter() - t0
+
+
+def _tree_at(revision: str, into: Path) -> Path:
+    root = Path(__file__).resolve().parents[2]
+    archive = subprocess.run(["git", "-C", str(root), "archive", revision, "derive"],
+                             check=True, capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
+    return into
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m derive.bench.bench_derivation")
+    parser.add_argument("--before", metavar="REV", default=None,
+                        help="also time make derive from cold on the tree at git revision REV")
+    parser.add_argument("--repeat", type=int, default=1, metavar="N",
+                        help="time make derive from cold N times (interleaved with --before)")
+    args = parser.parse_args(argv)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        before_tree = _tree_at(args.before, Path(tmp)) if args.before else None
+        now, before = [], []
+        for _ in range(args.repeat):
+            if before_tree is not None:
+                before.append(cold_make_derive(before_tree))
+            now.append(cold_make_derive())
+    line = (f"make derive from cold (every shipped model, empty cache, then analyze): "
+            f"{min(now):.1f} s (goal <= {GOAL:.0f} s: {'met' if min(now) <= GOAL else 'NOT met'})")
+    if len(now) > 1:
+        line += f"; runs {', '.join(f'{t:.1f}' for t in now)} s"
+    print(line)
+    if before:
+        print(f"  before ({args.before}), interleaved in this run: {min(before):.1f} s; runs "
+              f"{', '.join(f'{t:.1f}' for t in before)} s")
+    else:
+        print(f"  before ({BEFORE[0]}, stored, measured on this machine): {BEFORE[1]:.1f} s "
+              "(--before REV measures it in this run)")
+
     env = {**os.environ, "DERIVE_NO_CACHE": "1"}
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-c", COLD], check=True, env=env)

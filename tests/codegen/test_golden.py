@@ -60,18 +60,28 @@ def rendered() -> dict[str, bytes]:
 
 @pytest.fixture(scope="module")
 def fresh_process(tmp_path_factory) -> tuple[subprocess.Popen, Path]:
-    """``python -m derive derive --output DIR`` in a fresh process with another hash seed, run
-    from an empty folder; started first so that it runs beside this process's rendering."""
+    """``python -m derive derive --output DIR --jobs 2`` (two worker processes, whatever the
+    CPUs) in a fresh process with another hash seed, run from an empty folder; started first
+    so that it runs beside this process's rendering (one model after the other)."""
     out = tmp_path_factory.mktemp("fresh")
     seed = "12345" if os.environ.get("PYTHONHASHSEED") != "12345" else "54321"
     env = {**os.environ, "PYTHONHASHSEED": seed}
-    proc = subprocess.Popen([sys.executable, "-m", "derive", "derive", "--output", str(out)],
+    proc = subprocess.Popen([sys.executable, "-m", "derive", "derive", "--output", str(out),
+                             "--jobs", "2"],
                             cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     yield proc, out
     if proc.poll() is None:
         proc.kill()
         proc.wait()
+
+
+@pytest.fixture(scope="module")
+def fresh_run(fresh_process) -> tuple[int, str, str, Path]:
+    """(exit status, stdout, stderr, output folder) of the fresh process, once it is done."""
+    proc, out = fresh_process
+    stdout, stderr = proc.communicate(timeout=300)
+    return proc.returncode, stdout, stderr, out
 
 
 def test_generated_equals_a_fresh_rendering(fresh_process, rendered):
@@ -118,11 +128,33 @@ def test_every_generated_file_has_the_banner_and_nothing_that_changes(rendered):
             assert path not in text, f"{rel}: a local path {path}"
 
 
-def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_process, rendered):
-    proc, out = fresh_process
-    stdout, stderr = proc.communicate(timeout=300)
-    assert proc.returncode == 0, stderr
+def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_run, rendered):
+    """The fresh process derives in two worker processes: the same bytes as this process,
+    which renders the models one after the other."""
+    code, _, stderr, out = fresh_run
+    assert code == 0, stderr
     assert not differences(rendered, tree(out), "fresh")
+
+
+def test_derive_says_what_each_model_took_in_one_line(fresh_run):
+    """One progress line per shipped model on stderr, counted as they finish: the model,
+    whether it was derived or read from the cache, what was derived, the seconds of the
+    derivation and of the code; stdout keeps the one summary line."""
+    code, stdout, stderr, out = fresh_run
+    assert code == 0, stderr
+    line = re.compile(r"\[(\d+)/(\d+)\] (\w+): (derived|derivation read from the cache) "
+                      r"\(D\(lambda\), frequency polynomial of degree (\d+), E1 of degree \d+, "
+                      r"gamma and Delta by both routes: \d+ quantities\) in \d+\.\d s, "
+                      r"code in \d+\.\d s \(4 files\)")
+    lines = stderr.splitlines()
+    found = [line.fullmatch(ln) for ln in lines]
+    assert all(found), stderr
+    assert sorted(int(m.group(1)) for m in found) == list(range(1, len(MODELS) + 1))
+    assert {m.group(2) for m in found} == {str(len(MODELS))}
+    assert sorted(m.group(3) for m in found) == sorted(MODELS)
+    assert {m.group(3): m.group(5) for m in found}["paper"] == "8"  # the octic (17)
+    assert stdout.splitlines() == [f"wrote {len(MODELS) * len(SUFFIXES) + 2} files under "
+                                   f"{out}/ ({', '.join(sorted([*MODELS, 'runtime']))})"]
 
 
 def test_check_reports_a_stale_tree_and_a_stale_model_folder(tmp_path, rendered, capsys):
