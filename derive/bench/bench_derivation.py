@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -25,10 +26,17 @@ BEFORE = ("9cf6e71", 120.3)
 GOAL = 30.0
 
 
-def cold_make_derive(pythonpath: Path | None = None) -> float:
-    """Seconds of ``python -m derive derive`` (into a temporary folder, not generated/) and
-    ``python -m derive analyze`` with an empty cache, the two commands of ``make derive``;
-    ``pythonpath``: the tree to import ``derive`` from (default: this one)."""
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def cold_make_derive(pythonpath: Path | None = None) -> tuple[float, float]:
+    """(wall, CPU) seconds of ``python -m derive derive`` (into a temporary folder, not
+    generated/) and ``python -m derive analyze`` with an empty cache, the two commands of
+    ``make derive``; ``pythonpath``: the tree to import ``derive`` from (default: this one).
+    The CPU seconds (every process, workers included) say how much of the wall time a
+    shared machine took away."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "HOPF_BALANCE_CACHE": str(Path(tmp) / "cache")}
         env.pop("DERIVE_NO_CACHE", None)
@@ -36,11 +44,11 @@ def cold_make_derive(pythonpath: Path | None = None) -> float:
             env["PYTHONPATH"] = str(pythonpath)
         out = Path(tmp) / "generated"
         out.mkdir()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), _children_cpu()
         for command in (["derive", "--output", str(out)], ["analyze"]):
             subprocess.run([sys.executable, "-m", "derive", *command], check=True, env=env,
-                           cwd=tmp, stdout=subprocess.DEVNULL)
-        return time.perf_counter() - t0
+                           cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        return time.perf_counter() - t0, _children_cpu() - c0
 
 
 def _tree_at(revision: str, into: Path) -> Path:
@@ -66,14 +74,14 @@ def main(argv: list[str] | None = None) -> int:
             if before_tree is not None:
                 before.append(cold_make_derive(before_tree))
             now.append(cold_make_derive())
-    line = (f"make derive from cold (every shipped model, empty cache, then analyze): "
-            f"{min(now):.1f} s (goal <= {GOAL:.0f} s: {'met' if min(now) <= GOAL else 'NOT met'})")
-    if len(now) > 1:
-        line += f"; runs {', '.join(f'{t:.1f}' for t in now)} s"
-    print(line)
+    best = min(t for t, _ in now)
+    print(f"make derive from cold (every shipped model, empty cache, then analyze): {best:.1f} s "
+          f"(goal <= {GOAL:.0f} s: {'met' if best <= GOAL else 'NOT met'}); runs "
+          + ", ".join(f"{t:.1f} s (CPU {c:.1f} s)" for t, c in now))
     if before:
-        print(f"  before ({args.before}), interleaved in this run: {min(before):.1f} s; runs "
-              f"{', '.join(f'{t:.1f}' for t in before)} s")
+        print(f"  before ({args.before}), interleaved in this run: "
+              f"{min(t for t, _ in before):.1f} s; runs "
+              + ", ".join(f"{t:.1f} s (CPU {c:.1f} s)" for t, c in before))
     else:
         print(f"  before ({BEFORE[0]}, stored, measured on this machine): {BEFORE[1]:.1f} s "
               "(--before REV measures it in this run)")

@@ -221,6 +221,13 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     """
     e1, e2 = elimination_polynomials(desc)
     res = _sylvester_resultant(e1, e2)
+    # the ring of the symbols the resultant has, as factor_list builds it (the factor order
+    # compares polynomials of that ring)
+    gens = tuple(getattr(res.domain, "symbols", ()))
+    whole = res.inject() if gens else res
+    present = tuple(g for g in gens if whole.degree(g) > 0)
+    if present != gens:
+        res = res.set_domain(sp.ZZ[present] if present else sp.ZZ)
     # Wang's multivariate factorisation draws random evaluation points from SymPy's global
     # generator, seeded from the OS: a rare unlucky draw took minutes instead of seconds
     # (paper: once > 7 min against 0.6 s).  A fixed seed makes the time reproducible; the
@@ -231,7 +238,10 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
         found: list[tuple[sp.Poly, int]] = []
         rest = res
         for e in (e1, e2):
-            lc = sp.Poly(sp.Poly(e, x_cos).LC(), S.omega, domain=res.domain)
+            try:
+                lc = sp.Poly(sp.Poly(e, x_cos).LC(), S.omega, domain=res.domain)
+            except sp.polys.polyerrors.CoercionFailed:  # a symbol the resultant has not
+                continue
             for g, _ in lc.factor_list()[1]:
                 if g.degree() < 1 or any(g == f for f, _ in found):
                     continue
