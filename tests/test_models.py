@@ -227,7 +227,7 @@ def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():
         base = TS.two_scale(int(s.name[2:]))
         ansatz[s] = {"x": base, "v": TS.d_dT(base), "w": TS.d_dT(TS.d_dT(base))}[s.name[0]]
     reference = TS.secular_terms(eq.subs(ansatz, simultaneous=True))
-    assert fast is not None and sp.srepr(fast) == sp.srepr(reference)
+    assert fast is not None and sp.srepr(sp.expand(fast)) == sp.srepr(reference)
     assert TS.secular_coefficients(fast) == TS.secular_coefficients(reference)
     # not of that form: a term of the O(1) part that is not linear in the states; not expanded
     assert TS.secular_terms_of_polynomial(eq + st["x1"] * st["x2"], states) is None

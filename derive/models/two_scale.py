@@ -125,10 +125,10 @@ def secular_terms_of_polynomial(small_amplitude: sp.Expr, states: Sequence[sp.Sy
     polynomial in ``states`` (symbols x_n, v_n, w_n) and epsilon, linear in the states at
     O(1), expanded: each state's expansion from :func:`state_expansion`, the O(epsilon) part of each
     term (the O(1) factors of an epsilon term; the first order of the one state of an O(1)
-    term) and its resonant part, expanded.  The same expression as substituting the
-    two-scale expansions into the whole equation and differentiating (5-15 s for a model),
-    in about a second.  None if the equation is not of that form (then use
-    :func:`secular_terms`)."""
+    term) and its resonant part, summed.  Expanded (:func:`secular_coefficients` does it), the
+    same expression as substituting the two-scale expansions into the whole equation and
+    differentiating (5-15 s for a model), in about a second.  None if the equation is not of
+    that form (then use :func:`secular_terms`)."""
     parts = {s: state_expansion(s.name[0], int(s.name[2:])) for s in states}
     out = []
     for term in sp.Add.make_args(small_amplitude):
@@ -144,7 +144,7 @@ def secular_terms_of_polynomial(small_amplitude: sp.Expr, states: Sequence[sp.Sy
             if len(factors) != 1:
                 return None
             out.append(coeff * parts[factors[0]][2])
-    return sp.expand(sp.Add(*out))
+    return sp.Add(*out)
 
 
 def secular_coefficients(secular: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
