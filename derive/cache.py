@@ -167,6 +167,12 @@ def model_quantities(desc) -> Mapping:  # noqa: ANN001 - a ModelDescription
     return _model_quantities[desc]
 
 
+def use_model_quantities(desc, quantities: Mapping) -> None:  # noqa: ANN001
+    """Let :func:`model_quantities` of ``desc`` return ``quantities`` in this process: a
+    derivation done in another process (the workers of ``python -m derive derive``)."""
+    _model_quantities[desc] = MappingProxyType(dict(quantities))
+
+
 def derived_in_this_process(desc) -> bool:  # noqa: ANN001 - a ModelDescription
     """Whether :func:`model_quantities` derived ``desc`` here (False: read from the cache, or
     not asked for yet)."""

@@ -73,34 +73,64 @@ def _summary(q: dict) -> str:
             f"routes: {len(q)} quantities")
 
 
-def derive_model(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelDescription
-    """Derive one model (or read its derivation from the cache) and render its folder:
-    (relative path -> text, the progress line without its counter)."""
+def _derivation(desc) -> tuple[dict, float, str]:  # noqa: ANN001 - a ModelDescription
+    """(quantities, seconds, how) of one model: derived here or read from the cache."""
     import time
 
     from derive.cache import derived_in_this_process, model_quantities
+
+    t0 = time.perf_counter()
+    q = dict(model_quantities(desc))
+    seconds = time.perf_counter() - t0
+    how = "derived" if derived_in_this_process(desc) else "derivation read from the cache"
+    return q, seconds, f"{how} ({_summary(q)}) in {seconds:.1f} s"
+
+
+def _code(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelDescription
+    """(files, what the code took) of one model whose quantities this process has."""
+    import time
+
     from derive.codegen.generate import model_files
 
     t0 = time.perf_counter()
-    q = model_quantities(desc)
-    t1 = time.perf_counter()
     files = model_files(desc)
-    t2 = time.perf_counter()
-    how = "derived" if derived_in_this_process(desc) else "derivation read from the cache"
-    return files, (f"{desc.name}: {how} ({_summary(q)}) in {t1 - t0:.1f} s, "
-                   f"code in {t2 - t1:.1f} s ({len(files)} files)")
+    return files, f"code in {time.perf_counter() - t0:.1f} s ({len(files)} files)"
 
 
-def _derive_in_worker(item: tuple[int, object]) -> tuple[int, dict[str, str] | None, str]:
-    """:func:`derive_model` in a worker process: (index, files, line), or (index, None, the
-    error in one line)."""
-    index, desc = item
+def derive_model(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelDescription
+    """Derive one model (or read its derivation from the cache) and render its folder:
+    (relative path -> text, the progress line without its counter)."""
+    _, _, derived = _derivation(desc)
+    files, code = _code(desc)
+    return files, f"{desc.name}: {derived}, {code}"
+
+
+def _error(desc, exc: BaseException) -> str:  # noqa: ANN001 - a ModelDescription
+    text = str(exc).splitlines()[0] if str(exc) else ""
+    return f"{desc.name}: {type(exc).__name__}" + (f": {text}" if text else "")
+
+
+def _derive_in_worker(index: int, desc) -> tuple:  # noqa: ANN001 - a ModelDescription
+    """A worker's first task for a model: ("derived", index, quantities, line) or
+    ("error", index, the error in one line)."""
     try:
-        files, line = derive_model(desc)
+        q, _, line = _derivation(desc)
     except Exception as exc:  # reported by the parent as one line
-        text = str(exc).splitlines()[0] if str(exc) else ""
-        return index, None, f"{desc.name}: {type(exc).__name__}" + (f": {text}" if text else "")
-    return index, files, line
+        return "error", index, _error(desc, exc)
+    return "derived", index, q, line
+
+
+def _code_in_worker(index: int, desc, quantities: dict) -> tuple:  # noqa: ANN001
+    """A worker's second task for a model (in whichever worker is free): ("code", index,
+    files, line) or ("error", index, the error in one line)."""
+    from derive.cache import use_model_quantities
+
+    try:
+        use_model_quantities(desc, quantities)
+        files, line = _code(desc)
+    except Exception as exc:  # reported by the parent as one line
+        return "error", index, _error(desc, exc)
+    return "code", index, files, line
 
 
 def default_jobs() -> int:
@@ -142,19 +172,39 @@ def rendered_models(descs: Sequence, jobs: int | None = None,
             done(i + 1, line)
     else:
         import multiprocessing
+        from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
         # fork: the workers start with SymPy and the package already imported
         method = "fork" if sys.platform == "linux" else "spawn"
+        # every derivation first, the longest first; each model's code (a shorter task) is
+        # queued when its derivation is done, so the short tasks fill the end of the run
         order = sorted(range(n), key=lambda i: -_cost(descs[i]))
-        with multiprocessing.get_context(method).Pool(min(jobs, n)) as pool:
-            items = [(i, descs[i]) for i in order]
-            for k, (i, files, line) in enumerate(
-                    pool.imap_unordered(_derive_in_worker, items), start=1):
-                if files is None:
-                    raise ValueError(f"deriving model {line} (run with --jobs 1 for the "
-                                     "traceback)")
-                results[i] = files
-                done(k, line)
+        derived: dict[int, str] = {}
+        pool = ProcessPoolExecutor(min(jobs, n), mp_context=multiprocessing.get_context(method))
+        try:
+            pending = {pool.submit(_derive_in_worker, i, descs[i]) for i in order}
+            finished = 0
+            while pending:
+                ready, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in ready:
+                    try:
+                        kind, i, *rest = future.result()
+                    except Exception as exc:  # a worker died, or a task could not be sent
+                        text = str(exc).splitlines()[0] if str(exc) else ""
+                        raise ValueError(f"deriving the models: {type(exc).__name__}"
+                                         + (f": {text}" if text else "")) from None
+                    if kind == "error":
+                        raise ValueError(f"deriving model {rest[0]} (run with --jobs 1 for "
+                                         "the traceback)")
+                    if kind == "derived":
+                        quantities, derived[i] = rest
+                        pending.add(pool.submit(_code_in_worker, i, descs[i], quantities))
+                    else:
+                        results[i], code = rest
+                        finished += 1
+                        done(finished, f"{descs[i].name}: {derived[i]}, {code}")
+        finally:  # after an error: what is queued is dropped, what runs is waited for
+            pool.shutdown(wait=True, cancel_futures=True)
     out = runtime_files()
     for files in results:
         out.update(files)

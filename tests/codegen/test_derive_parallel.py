@@ -65,18 +65,23 @@ def test_workers_derive_from_cold_the_bytes_of_one_process(tmp_path, monkeypatch
 @pytest.mark.parametrize("jobs", ["2", "1"])
 def test_a_model_that_fails_is_one_line_and_nothing_is_written(jobs, tmp_path, monkeypatch,
                                                                cli):
-    def derive_model(desc):
+    def derivation(desc):
         if desc.name == "paper":
             raise ArithmeticError("model paper: no Hopf point\nsecond line")
-        return {f"{desc.name}/{desc.name}.c": "int x;\n"}, f"{desc.name}: pretended"
+        return {}, 0.0, "pretended"
 
-    monkeypatch.setattr(codegen_cli, "derive_model", derive_model)
+    def code(desc):
+        return {f"{desc.name}/{desc.name}.c": "int x;\n"}, "code pretended"
+
+    monkeypatch.setattr(codegen_cli, "_derivation", derivation)
+    monkeypatch.setattr(codegen_cli, "_code", code)
     code, out, err = cli("derive", "--output", str(tmp_path), "--jobs", jobs)
     assert code == 2 and out == ""
     lines = err.splitlines()
     assert lines[-1].startswith("error: ") and "no Hopf point" in lines[-1], err
     assert "second line" not in err and "Traceback" not in err
-    assert all(re.fullmatch(r"\[\d/5\] \w+: pretended", ln) for ln in lines[:-1]), err
+    assert all(re.fullmatch(r"\[\d/5\] \w+: pretended, code pretended", ln)
+               for ln in lines[:-1]), err
     if jobs == "2":
         assert lines[-1] == ("error: deriving model paper: ArithmeticError: model paper: no "
                              "Hopf point (run with --jobs 1 for the traceback)")
@@ -86,4 +91,22 @@ def test_a_model_that_fails_is_one_line_and_nothing_is_written(jobs, tmp_path, m
 def test_jobs_must_be_positive(cli, tmp_path):
     code, out, err = cli("derive", "--output", str(tmp_path), "--jobs", "0")
     assert code == 2 and err.strip() == "error: --jobs must be at least 1, got 0"
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="the workers see the patch only when forked")
+def test_a_worker_that_dies_is_one_line_and_nothing_is_written(tmp_path, monkeypatch, cli):
+    import os
+
+    def derivation(desc):
+        if desc.name == "paper":
+            os._exit(3)  # as if killed
+        return {}, 0.0, "pretended"
+
+    monkeypatch.setattr(codegen_cli, "_derivation", derivation)
+    monkeypatch.setattr(codegen_cli, "_code", lambda desc: ({}, "code pretended"))
+    code, out, err = cli("derive", "--output", str(tmp_path), "--jobs", "2")
+    assert code == 2 and out == ""
+    assert err.splitlines()[-1].startswith("error: deriving the models: BrokenProcessPool"), err
+    assert "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
