@@ -22,7 +22,7 @@ from pathlib import Path
 COLD = ("from derive.models import load; from derive.models.derivation import quantities; "
         "quantities(load('paper'))")
 #: ``make derive`` from cold before issue 12 (the tree at 9cf6e71), measured on this machine
-BEFORE = ("9cf6e71", 120.3)
+BEFORE = ("9cf6e71", 118.7)
 GOAL = 30.0
 
 
