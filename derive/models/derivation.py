@@ -184,7 +184,7 @@ def _sylvester_resultant(e1: sp.Expr, e2: sp.Expr) -> sp.Poly:
     """Res_x(E1, E2) as a polynomial in omega over the integer polynomials in the other
     symbols: the determinant of the Sylvester matrix by fraction-free elimination (Bareiss),
     the same polynomial as ``sp.resultant`` (by definition) in a fraction of its time (its
-    subresultant sequence multiplies huge coefficients: 5-8 s against < 1 s here)."""
+    subresultant sequence multiplies huge coefficients: 4-8 s against < 1 s here)."""
     p1, p2 = sp.Poly(e1, x_cos), sp.Poly(e2, x_cos)
     ring = p1.domain.unify(p2.domain)
     c1 = [ring.convert(c) for c in p1.set_domain(ring).all_coeffs()]
@@ -215,7 +215,7 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
 
     The resultant carries high powers of the factors of the leading coefficients of E1, E2 in
     x (e.g. (P^2 + D^2 omega^2)^6), which make its square-free decomposition and Wang's
-    factorisation slow (8-15 s).  Those factors are found by factoring the (small) leading
+    factorisation slow (7-9 s).  Those factors are found by factoring the (small) leading
     coefficients and dividing them out exactly; the quotient is factored.  By unique
     factorisation the result is that of factoring the resultant whole, only faster.
     """

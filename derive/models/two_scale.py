@@ -127,7 +127,7 @@ def secular_terms_of_polynomial(small_amplitude: sp.Expr, states: Sequence[sp.Sy
     term (the O(1) factors of an epsilon term; the first order of the one state of an O(1)
     term) and its resonant part, summed.  Expanded (:func:`secular_coefficients` does it), the
     same expression as substituting the two-scale expansions into the whole equation and
-    differentiating (5-15 s for a model), in about a second.  None if the equation is not of
+    differentiating (3-9 s for a model), in about a second.  None if the equation is not of
     that form (then use :func:`secular_terms`)."""
     parts = {s: state_expansion(s.name[0], int(s.name[2:])) for s in states}
     out = []
