@@ -29,6 +29,7 @@ from typing import NamedTuple
 import numpy as np
 import sympy as sp
 import sympy.core.random as sympy_random
+from sympy.polys.matrices import DomainMatrix
 
 from derive import symbols as S
 from derive.models import body as B
@@ -91,8 +92,11 @@ def scaled_acceleration(desc: ModelDescription) -> sp.Expr:
     eq = B.reduced_equation().subs(B.Q, torque)
     eq = eq.subs({B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2},
                  simultaneous=True)
-    (acc,) = sp.solve(eq, state("w", 0))  # w_0 is already d^2 phi / dT^2
-    return sp.simplify(acc)
+    # w_0 is already d^2 phi / dT^2.  sp.solve simplifies its solution (sp.simplify, about
+    # 3 s here, most of it trigsimp on sin and tanh); simplifying it a second time gave the
+    # same expression for every shipped model and doubled the cost, so it is not repeated.
+    (acc,) = sp.solve(eq, state("w", 0))
+    return acc
 
 
 def states(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
@@ -191,11 +195,54 @@ def elimination_polynomials(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
             sp.expand((r1**2 + i1**2) * (1 - x_cos**2) - (r0**2 + i0**2)))
 
 
+def _sylvester_resultant(e1: sp.Expr, e2: sp.Expr) -> sp.Poly:
+    """Res_x(E1, E2) as a polynomial in omega over the integer polynomials in the other
+    symbols: the determinant of the Sylvester matrix by fraction-free elimination (Bareiss),
+    the same polynomial as ``sp.resultant`` (by definition) in a fraction of its time (its
+    subresultant sequence multiplies huge coefficients: 4-8 s against < 1 s here)."""
+    p1, p2 = sp.Poly(e1, x_cos), sp.Poly(e2, x_cos)
+    ring = p1.domain.unify(p2.domain)
+    c1 = [ring.convert(c) for c in p1.set_domain(ring).all_coeffs()]
+    c2 = [ring.convert(c) for c in p2.set_domain(ring).all_coeffs()]
+    m, n = len(c1) - 1, len(c2) - 1
+    gens = getattr(ring, "symbols", ())
+    if m < 1 or n < 1 or not gens or gens[-1] != S.omega:
+        return sp.Poly(sp.resultant(e1, e2, x_cos), S.omega)
+    zero = ring.zero
+    rows = [[zero] * i + c1 + [zero] * (n - 1 - i) for i in range(n)]
+    rows += [[zero] * i + c2 + [zero] * (m - 1 - i) for i in range(m)]
+    det = DomainMatrix(rows, (m + n, m + n), ring).to_dense().det()
+    poly = sp.Poly.from_dict(dict(det), *gens, domain=sp.ZZ)
+    return poly.eject(*gens[:-1]) if len(gens) > 1 else poly
+
+
+def _factor_key(item: tuple[sp.Poly, int]) -> tuple:
+    """The order of ``sp.factor_list`` (its ``_sorted_factors``): degree, multiplicity, rep."""
+    poly, k = item
+    rep = poly.rep.to_list()
+    return (len(rep), len(poly.gens), k, str(poly.domain), rep)
+
+
 @cache
 def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
-    """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r)."""
+    """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r), in the
+    order of ``sp.factor_list(Res_x(E1, E2), omega)``.
+
+    The resultant carries high powers of the factors of the leading coefficients of E1, E2 in
+    x (e.g. (P^2 + D^2 omega^2)^6), which make its square-free decomposition and Wang's
+    factorisation slow (7-9 s).  Those factors are found by factoring the (small) leading
+    coefficients and dividing them out exactly; the quotient is factored.  By unique
+    factorisation the result is that of factoring the resultant whole, only faster.
+    """
     e1, e2 = elimination_polynomials(desc)
-    res = sp.resultant(e1, e2, x_cos)
+    res = _sylvester_resultant(e1, e2)
+    # the ring of the symbols the resultant has, as factor_list builds it (the factor order
+    # compares polynomials of that ring)
+    gens = tuple(getattr(res.domain, "symbols", ()))
+    whole = res.inject() if gens else res
+    present = tuple(g for g in gens if whole.degree(g) > 0)
+    if present != gens:
+        res = res.set_domain(sp.ZZ[present] if present else sp.ZZ)
     # Wang's multivariate factorisation draws random evaluation points from SymPy's global
     # generator, seeded from the OS: a rare unlucky draw took minutes instead of seconds
     # (paper: once > 7 min against 0.6 s).  A fixed seed makes the time reproducible; the
@@ -203,35 +250,75 @@ def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     state = sympy_random.rng.getstate()
     sympy_random.rng.seed(0)
     try:
-        _, factors = sp.factor_list(res, S.omega)
+        found: list[tuple[sp.Poly, int]] = []
+        rest = res
+        for e in (e1, e2):
+            try:
+                lc = sp.Poly(sp.Poly(e, x_cos).LC(), S.omega, domain=res.domain)
+            except sp.polys.polyerrors.CoercionFailed:  # a symbol the resultant has not
+                continue
+            for g, _ in lc.factor_list()[1]:
+                if g.degree() < 1 or any(g == f for f, _ in found):
+                    continue
+                k = 0
+                while True:
+                    quo, rem = rest.div(g)
+                    if not rem.is_zero:
+                        break
+                    rest, k = quo, k + 1
+                if k:
+                    found.append((g, k))
+        found += rest.factor_list()[1]
     finally:
         sympy_random.rng.setstate(state)
-    return tuple(sp.expand(f) for f, _ in factors if f.has(S.omega))
+    factors = sorted(found, key=_factor_key)
+    return tuple(sp.expand(f.as_expr()) for f, _ in factors if f.as_expr().has(S.omega))
 
 
 def _named(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr.subs(_NAMED))
 
 
+def _numeric(expr: sp.Expr, modules: str = "math") -> tuple[tuple[sp.Symbol, ...], object]:
+    """``expr`` as a float function of its symbols (sorted by name) for the numerical tests
+    below: the same numbers as substituting floats into the expression, without SymPy
+    arithmetic (which made these tests seconds per model)."""
+    syms = tuple(sorted(expr.free_symbols, key=str))
+    return syms, sp.lambdify(syms, expr, modules)
+
+
+@cache
+def _genuine_test_functions(desc: ModelDescription, factor: sp.Expr) -> tuple:
+    """The coefficients of ``factor`` in omega, of E1 in x and D(lambda; tau), each as
+    numerical functions (:func:`_numeric`)."""
+    e1 = elimination_polynomials(desc)[0]
+    return ([_numeric(c) for c in sp.Poly(factor, S.omega).all_coeffs()],
+            [_numeric(c) for c in sp.Poly(e1, x_cos).all_coeffs()],
+            _numeric(characteristic_function(desc), "numpy"))
+
+
+def _call(fn: tuple[tuple[sp.Symbol, ...], object], subs: dict) -> complex:
+    syms, f = fn
+    return complex(f(*(subs[s] for s in syms)))
+
+
 def _genuine_at(desc: ModelDescription, factor: sp.Expr, subs: dict) -> bool | None:
     """Does a positive real root of ``factor`` give a root of D on the imaginary axis?"""
-    poly = sp.Poly(factor.subs(subs), S.omega)
-    roots = [r.real for r in np.roots([complex(c) for c in poly.all_coeffs()])
+    fac_coeffs, e1_coeffs, d = _genuine_test_functions(desc, factor)
+    roots = [r.real for r in np.roots([_call(c, subs) for c in fac_coeffs])
              if abs(r.imag) < 1e-7 * max(1, abs(r)) and r.real > 1e-9]
     if not roots:
         return None
-    e1, e2 = elimination_polynomials(desc)
     for w in roots:
-        c1 = sp.Poly(e1.subs(subs).subs(S.omega, w), x_cos).all_coeffs()
-        for xr in np.roots([complex(c) for c in c1]):
+        at_w = {**subs, S.omega: w}
+        for xr in np.roots([_call(c, at_w) for c in e1_coeffs]):
             if abs(xr.imag) > 1e-7 or abs(xr.real) > 1 + 1e-9:
                 continue
             xv = float(np.clip(xr.real, -1, 1))
             for yv in (np.sqrt(1 - xv**2), -np.sqrt(1 - xv**2)):
                 theta = float(np.arctan2(yv, xv)) % (2 * np.pi)
-                d = characteristic_function(desc).subs(subs).subs(
-                    {S.lam: sp.I * w, S.tau: theta / w})
-                if abs(complex(d)) < 1e-6 * (1 + w**2):
+                value = _call(d, {**subs, S.lam: 1j * w, S.tau: theta / w})
+                if abs(value) < 1e-6 * (1 + w**2):
                     return True
     return False
 
@@ -270,12 +357,17 @@ def frequency_polynomial_grouped(desc: ModelDescription) -> sp.Expr:
     return sp.expand(poly.as_expr() / poly.LC())
 
 
+@cache
+def _derived_parameter_functions() -> tuple:
+    return tuple((name, _numeric(expr)) for name, expr in B.derived_parameters().items())
+
+
 def _numeric_subs(vals: dict[str, float]) -> dict[sp.Symbol, float]:
     sym = {"kt": S.k_t, "mg": S.mg, "l": S.l, "JA": S.J_A, "kf": S.k_f, "alpha": S.alpha,
            "F": S.F, "P": S.P, "D": S.D, "A": A_gain}
     subs = {sym[k]: v for k, v in vals.items()}
-    for name, expr in B.derived_parameters().items():
-        subs[name] = float(expr.subs(subs))
+    for name, fn in _derived_parameter_functions():
+        subs[name] = _call(fn, subs).real
     subs[a_plus_b] = subs[S.a] + subs[S.b]
     subs[S.F_r] = subs[S.F] * subs[S.k_f] * subs[S.r_0]
     return subs
@@ -361,13 +453,18 @@ def secular_coefficients(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr, sp.E
     description's small-amplitude equation, by the multiple scales of
     :mod:`derive.models.two_scale`; the acceleration states w_n become d^2/dT^2 of the
     two-scale expansion at T - n.  Functions of omega_c, tau_c and the physical parameters."""
-    ansatz = {}
-    for st in (*states(desc), state("w", 0)):
-        base = TS.two_scale(int(st.name[2:]))
-        ansatz[st] = {"x": base, "v": TS.d_dT(base), "w": TS.d_dT(TS.d_dT(base))}[st.name[0]]
-    expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+    sts = (*states(desc), state("w", 0))
+    secular = TS.secular_terms_of_polynomial(small_amplitude_equation(desc), sts)
+    if secular is None:  # not polynomial in the states: the two-scale substitution whole
+        ansatz = {}
+        for st in sts:
+            base = TS.two_scale(int(st.name[2:]))
+            ansatz[st] = {"x": base, "v": TS.d_dT(base),
+                          "w": TS.d_dT(TS.d_dT(base))}[st.name[0]]
+        expr = small_amplitude_equation(desc).subs(ansatz, simultaneous=True)
+        secular = TS.secular_terms(expr)
     try:
-        return TS.secular_coefficients(TS.secular_terms(expr))
+        return TS.secular_coefficients(secular)
     except ArithmeticError as exc:
         raise ArithmeticError(f"model {desc.name}: {exc}") from None
 
