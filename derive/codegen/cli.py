@@ -105,9 +105,14 @@ def derive_model(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelD
     return files, f"{desc.name}: {derived}, {code}"
 
 
-def _error(desc, exc: BaseException) -> str:  # noqa: ANN001 - a ModelDescription
+def _error_text(exc: BaseException) -> str:
+    """``Type: first line of the message`` (the type alone without a message)."""
     text = str(exc).splitlines()[0] if str(exc) else ""
-    return f"{desc.name}: {type(exc).__name__}" + (f": {text}" if text else "")
+    return type(exc).__name__ + (f": {text}" if text else "")
+
+
+def _error(desc, exc: BaseException) -> str:  # noqa: ANN001 - a ModelDescription
+    return f"{desc.name}: {_error_text(exc)}"
 
 
 def _derive_in_worker(index: int, desc) -> tuple:  # noqa: ANN001 - a ModelDescription
@@ -187,12 +192,7 @@ def rendered_models(descs: Sequence, jobs: int | None = None,
             while pending:
                 ready, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in ready:
-                    try:
-                        kind, i, *rest = future.result()
-                    except Exception as exc:  # a worker died, or a task could not be sent
-                        text = str(exc).splitlines()[0] if str(exc) else ""
-                        raise ValueError(f"deriving the models: {type(exc).__name__}"
-                                         + (f": {text}" if text else "")) from None
+                    kind, i, *rest = future.result()
                     if kind == "error":
                         raise ValueError(f"deriving model {rest[0]} (run with --jobs 1 for "
                                          "the traceback)")
@@ -203,6 +203,10 @@ def rendered_models(descs: Sequence, jobs: int | None = None,
                         results[i], code = rest
                         finished += 1
                         done(finished, f"{descs[i].name}: {derived[i]}, {code}")
+        except ValueError:
+            raise
+        except Exception as exc:  # a worker died (BrokenProcessPool), a task not sent
+            raise ValueError(f"deriving the models: {_error_text(exc)}") from None
         finally:  # after an error: what is queued is dropped, what runs is waited for
             pool.shutdown(wait=True, cancel_futures=True)
     out = runtime_files()
