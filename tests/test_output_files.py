@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -181,7 +182,10 @@ def results(tmp_path_factory) -> dict:
 
 
 def one_line_exit_2(r: dict) -> bool:
-    lines = r["err"].strip().splitlines()
+    """Exit 2 and one error line on stderr, no traceback (``derive``'s progress lines, one per
+    model derived before the failure, "[i/n] name: ...", are not part of the error)."""
+    lines = [ln for ln in r["err"].strip().splitlines()
+             if not re.match(r"\[\d+/\d+\] ", ln)]
     return r["code"] == 2 and len(lines) == 1 and lines[0].startswith("error: ") \
         and "Traceback" not in r["err"]
 
