@@ -265,14 +265,9 @@ def _range(text: str) -> tuple[float, float]:
 
 
 def _resolution(text: str) -> int:
-    import re
+    from derive.cli_common import int_in
 
-    if not (text.isascii() and re.fullmatch(r"\s*[+-]?[0-9]+\s*", text)):
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
-    n = int(text)
-    if not 2 <= n <= 4000:
-        raise argparse.ArgumentTypeError(f"must be in 2..4000, got {n}")
-    return n
+    return int_in(2, 4000)(text)
 
 
 def add_backend_option(parser: argparse.ArgumentParser) -> None:

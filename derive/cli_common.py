@@ -43,6 +43,21 @@ def finite_float(text: str) -> float:
     return value
 
 
+def int_in(lo: int, hi: int):  # noqa: ANN201 - an argparse type
+    """argparse type: a whole number in lo..hi, written in ASCII decimal digits (int() would
+    also take other scripts' digits and underscores)."""
+    def parse(text: str) -> int:
+        stripped = text.strip(" \t")
+        if not (stripped.isascii() and re.fullmatch(r"[+-]?[0-9]+", stripped)):
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}")
+        value = int(stripped)
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be in {lo}..{hi}, got {value}")
+        return value
+
+    return parse
+
+
 def positive_float(text: str) -> float:
     value = finite_float(text)
     if value <= 0:

@@ -404,6 +404,17 @@ def test_item_21_numbers_are_plain_ascii_decimals(cli, value):
     assert one_line_exit_2(code, out, err), (value, err)
 
 
+@pytest.mark.parametrize("args", [["roots", "--tau", "0.1", "--count", "１０"],
+                                  ["roots", "--tau", "0.1", "--count", "1_0"],
+                                  ["continue", "--intervals", "٤٠"],
+                                  ["chart", "pd", "--resolution", "１０"]])
+def test_item_21_whole_numbers_are_plain_ascii_digits(cli, args):
+    """Every integer flag (roots, continue, chart) goes through one parser, as the real-valued
+    ones do: int() alone takes full-width and Arabic-Indic digits and underscores."""
+    code, out, err = cli(*args)
+    assert one_line_exit_2(code, out, err), (args, err)
+
+
 @pytest.mark.parametrize("args", [["analyze", "--ta", "2"], ["analyze", "--js"],
                                   ["chart", "pd", "--res", "3"], ["roots", "--ta", "0.1"]])
 def test_item_21_abbreviated_flags_are_refused(cli, args):

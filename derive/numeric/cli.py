@@ -17,6 +17,7 @@ from derive.cli_common import (
     add_model_flags,
     add_parameter_flags,
     fail,
+    int_in,
     model_from_args,
     parameters_from_args,
     positive_float,
@@ -27,19 +28,6 @@ COMMANDS = ("continue", "roots")
 #: of the Floquet multipliers grows like the square of it (500: ~10 s for the branch of point
 #: M, 40 x 4 = 160: ~0.3 s)
 MAX_MESH_POINTS = 500
-
-
-def _int_in(lo: int, hi: int):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-        if not lo <= value <= hi:
-            raise argparse.ArgumentTypeError(f"must be in {lo}..{hi}, got {value}")
-        return value
-
-    return parse
 
 
 def _one_line_error(message: str) -> NoReturn:
@@ -59,12 +47,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--period-max", type=positive_float, default=30.0, metavar="P",
                    help="report the branch end once the period exceeds P s (default 30; "
                         "must exceed the period at the Hopf point)")
-    p.add_argument("--intervals", type=_int_in(2, 2000), default=40, metavar="N",
+    p.add_argument("--intervals", type=int_in(2, 2000), default=40, metavar="N",
                    help="collocation mesh intervals (default 40; intervals x degree at most "
                         f"{MAX_MESH_POINTS})")
-    p.add_argument("--degree", type=_int_in(1, 10), default=4, metavar="M",
+    p.add_argument("--degree", type=int_in(1, 10), default=4, metavar="M",
                    help="polynomial degree per interval (default 4)")
-    p.add_argument("--max-points", type=_int_in(2, 100000), default=400, metavar="K",
+    p.add_argument("--max-points", type=int_in(2, 100000), default=400, metavar="K",
                    help="stop after K points, the Hopf point included (default 400)")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
     add_model_flags(p)
@@ -77,7 +65,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_parameter_flags(r)
     r.add_argument("--tau", type=positive_float, required=True, metavar="T",
                    help="the base delay tau in s (the paper's delays tau and 2 tau)")
-    r.add_argument("--count", type=_int_in(1, 100), default=8, metavar="K",
+    r.add_argument("--count", type=int_in(1, 100), default=8, metavar="K",
                    help="how many roots (default 8)")
     r.add_argument("--json", action="store_true", help="print JSON on stdout")
     add_model_flags(r)
