@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import subprocess
 import sys
@@ -300,6 +301,19 @@ def test_items_16_17_bad_model_files_one_line_exit_2(cli, tmp_path, case):
     code, out, err = cli("analyze", "--model", path)
     assert one_line_exit_2(code, out, err), (case, err[-400:])
     assert time.perf_counter() - start < 5, case  # refused before any derivation
+
+
+def test_a_description_without_foot_feedback_derives(cli, tmp_path):
+    """No foot channel, so no F among the parameters: the derivation's numerical tests of the
+    resultant's factors needed F (a KeyError traceback before)."""
+    path = tmp_path / "nofoot.toml"
+    path.write_text('[model]\nname = "nofoot"\nsaturation = "tanh"\n\n'
+                    '[[channels]]\nsignal = "position"\ndelay = 2\n\n'
+                    '[[channels]]\nsignal = "velocity"\ndelay = 2\n')
+    code, out, err = cli("analyze", "--model", str(path), "--json")
+    assert code == 0 and "Traceback" not in err, err[-2000:]
+    data = json.loads(out)
+    assert data["tau_c"] is not None and math.isfinite(data["tau_c"]) and data["tau_c"] > 0
 
 
 def test_item_16_missing_parameters_take_point_m(cli, tmp_path):

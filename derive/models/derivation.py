@@ -23,6 +23,7 @@ of (5) -- for any integer delay multiples and for delayed acceleration feedback 
 
 from __future__ import annotations
 
+import math
 from functools import cache
 from typing import NamedTuple
 
@@ -366,6 +367,9 @@ def _numeric_subs(vals: dict[str, float]) -> dict[sp.Symbol, float]:
     sym = {"kt": S.k_t, "mg": S.mg, "l": S.l, "JA": S.J_A, "kf": S.k_f, "alpha": S.alpha,
            "F": S.F, "P": S.P, "D": S.D, "A": A_gain}
     subs = {sym[k]: v for k, v in vals.items()}
+    # a description without a foot channel has no F: F_r = F k_f r_0 is then absent (and
+    # unused: no expression of such a model contains it)
+    subs.setdefault(S.F, math.nan)
     for name, fn in _derived_parameter_functions():
         subs[name] = _call(fn, subs).real
     subs[a_plus_b] = subs[S.a] + subs[S.b]
