@@ -556,10 +556,12 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
         double crit[HB_MAX_DEGREE];
         int ncrit = 0;
         const double step = 1.0 / bound; /* a power of two: exact */
+        /* every 2^(-i e), i <= HB_MAX_DEGREE, is a normal number */
+        const bool normal_factors = (bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
+                                    && (bound_exponent <= (DBL_MAX_EXP - 8) / HB_MAX_DEGREE);
         double factor = 1.0;
         for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every positive root has u <= 1 */
-            if ((bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
-                && (bound_exponent <= (DBL_MAX_EXP - 8) / HB_MAX_DEGREE)) {
+            if (normal_factors) {
                 factor *= step; /* a normal power of two: the products are exact */
                 s[i] *= factor;
             } else {
