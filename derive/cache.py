@@ -25,9 +25,12 @@ import pathlib
 import re
 import tempfile
 from collections.abc import Callable, Iterable, Mapping
+from functools import cache
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
-import sympy as sp
+if TYPE_CHECKING:
+    import sympy as sp
 
 PACKAGE = pathlib.Path(__file__).resolve().parent
 
@@ -147,15 +150,27 @@ def derivation_sources() -> list[pathlib.Path]:
 #: the layout of an entry (part of its key)
 _FORMAT = "checksummed srepr, 2"
 #: the SymPy constructors an entry may use (``sp.srepr`` of the derived expressions)
-_CONSTRUCTORS = {name: getattr(sp, name) for name in (
-    "Add", "Mul", "Pow", "Integer", "Rational", "Float", "Symbol", "exp", "log", "sin", "cos",
-    "tan", "sinh", "cosh", "tanh", "sqrt", "Abs", "re", "im")}
-_CONSTANTS = {"I": sp.I, "pi": sp.pi, "E": sp.E, "oo": sp.oo, "zoo": sp.zoo, "nan": sp.nan}
+_CONSTRUCTOR_NAMES = ("Add", "Mul", "Pow", "Integer", "Rational", "Float", "Symbol", "exp", "log",
+                      "sin", "cos", "tan", "sinh", "cosh", "tanh", "sqrt", "Abs", "re", "im")
+_CONSTANT_NAMES = ("I", "pi", "E", "oo", "zoo", "nan")
+
+
+@cache
+def _names() -> tuple[dict[str, object], dict[str, object]]:
+    """(constructors, constants) by name; SymPy is imported on the first cache access only
+    (the numerics start without it)."""
+    import sympy as sp
+
+    return ({n: getattr(sp, n) for n in _CONSTRUCTOR_NAMES},
+            {n: getattr(sp, n) for n in _CONSTANT_NAMES})
 
 
 def parse_srepr(text: str) -> sp.Basic:
-    """The expression of an ``sp.srepr`` string, built from :data:`_CONSTRUCTORS` only (no
-    ``eval``: anything else raises ValueError)."""
+    """The expression of an ``sp.srepr`` string, built from the constructors named in
+    :data:`_CONSTRUCTOR_NAMES` only (no ``eval``: anything else raises ValueError)."""
+    import sympy as sp
+
+    constructors, constants = _names()
 
     def build(node: ast.AST) -> object:
         if isinstance(node, ast.Constant) and isinstance(node.value, (str, int, float, bool)):
@@ -164,15 +179,15 @@ def parse_srepr(text: str) -> sp.Basic:
             value = build(node.operand)
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 return -value
-        if isinstance(node, ast.Name) and node.id in _CONSTANTS:
-            return _CONSTANTS[node.id]
+        if isinstance(node, ast.Name) and node.id in constants:
+            return constants[node.id]
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
-                and node.func.id in _CONSTRUCTORS:
+                and node.func.id in constructors:
             args = [build(a) for a in node.args]
             kwargs = {k.arg: build(k.value) for k in node.keywords if k.arg is not None}
             if len(kwargs) != len(node.keywords):
                 raise ValueError("** arguments in a cache entry")
-            return _CONSTRUCTORS[node.func.id](*args, **kwargs)
+            return constructors[node.func.id](*args, **kwargs)
         raise ValueError(f"not an expression of the cache: {ast.dump(node)[:80]}")
 
     out = build(ast.parse(text, mode="eval").body)
@@ -182,6 +197,8 @@ def parse_srepr(text: str) -> sp.Basic:
 
 
 def _dump(q: Mapping) -> str:
+    import sympy as sp
+
     body = {name: {"expr": sp.srepr(v.expr), "args": [sp.srepr(a) for a in v.args],
                    "equation": v.equation, "description": v.description}
             for name, v in q.items()}
@@ -210,6 +227,8 @@ def cached(name: str, build: Callable[[], Mapping], sources: Iterable[pathlib.Pa
     the SymPy version; older entries of the same name are removed on write."""
     if os.environ.get("DERIVE_NO_CACHE") == "1":
         return build()
+    import sympy as sp
+
     key = files_key(sources, sp.__version__, _FORMAT)
     folder = cache_root() / "derivation"
     path = folder / f"{safe_name(name)}-{key}.json"

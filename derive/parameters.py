@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields
+from typing import TYPE_CHECKING
 
-import sympy as sp
-
-from derive import symbols as S
+if TYPE_CHECKING:
+    import sympy as sp
 
 #: the smallest k_t + k_f (Nm): below it 1/(k_f + k_t) is not a finite double (the generated
 #: code computes r_0 = k_t/(k_f + k_t) through it)
@@ -62,6 +62,8 @@ class PhysicalParameters:
 
     def subs(self) -> dict[sp.Symbol, float]:
         """Substitution map onto the symbols of :mod:`derive.symbols`."""
+        from derive import symbols as S  # sympy only where symbols are used
+
         return {
             S.k_t: self.kt,
             S.mg: self.mg,

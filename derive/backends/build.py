@@ -50,7 +50,7 @@ def sources(folder: Path, prefix: str) -> tuple[list[Path], list[Path]]:
 def shared_library(desc: ModelDescription, flags: Sequence[str] = STRICT_FLAGS) -> Path:
     """Compile a model's C library (once per content hash of its sources and headers, the
     compiler and the flags) into the cache; return the .so path."""
-    from derive.codegen.functions import c_prefix
+    from derive.codegen import c_prefix
 
     prefix = c_prefix(desc)
     folder = model_folder(desc)
@@ -99,7 +99,7 @@ def module_from_path(path: Path, name: str) -> ModuleType:
 
 def generated_module(desc: ModelDescription, suffix: str) -> ModuleType:
     """A model's generated Python module ``<name><suffix>.py`` (``_abi`` or ``_casadi``)."""
-    from derive.codegen.functions import c_prefix
+    from derive.codegen import c_prefix
 
     prefix = c_prefix(desc)
     return module_from_path(model_folder(desc) / prefix / f"{prefix}{suffix}.py",

@@ -24,6 +24,7 @@ import sympy as sp
 
 from derive import symbols as S
 from derive.cache import model_quantities
+from derive.codegen import c_prefix as c_prefix  # re-exported (defined where it is light)
 from derive.codegen.specs import (
     CASADI_TARGET,
     PARAMETER_FIELDS,
@@ -37,7 +38,7 @@ from derive.codegen.specs import (
     struct_fields,
 )
 from derive.models.derivation import a_plus_b, x_cos
-from derive.models.description import A_gain, ModelDescription, check_name
+from derive.models.description import A_gain, ModelDescription
 
 #: status codes of every generated C function (the runtime's hb_status): (suffix, value, doc)
 STATUSES: tuple[tuple[str, int, str], ...] = (
@@ -79,13 +80,6 @@ _KIND_DOC = {"phi": "phi(t - {n} tau) (rad)", "dphi": "phi'(t - {n} tau) (rad/s)
              "ddphi": "phi''(t - {n} tau) (rad/s^2)", "M_f": "M_f(t - {n} tau) (Nm)",
              "x": "phi(T - {n}) (rad)", "v": "dphi/dT (T - {n}) (rad)",
              "w": "d^2phi/dT^2 (T - {n}) (rad)"}
-
-
-def c_prefix(desc: ModelDescription) -> str:
-    """The C prefix (and folder name) of a model: its name, checked in one place
-    (:func:`derive.models.description.check_name`: a C identifier that is no C keyword and no
-    C or POSIX header name)."""
-    return check_name(desc.name)
 
 
 def parameter_fields(desc: ModelDescription) -> tuple[tuple[str, sp.Symbol, str], ...]:

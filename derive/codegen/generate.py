@@ -28,8 +28,8 @@ from derive.cache import (
     work_folder,
     write_manifest,
 )
-from derive.codegen.functions import TARGETS, c_context, c_prefix, casadi_context
-from derive.codegen.render import TEMPLATE_DIR, render
+from derive.codegen import c_prefix
+from derive.codegen.render import TEMPLATE_DIR
 from derive.models import ModelDescription, load, shipped_models
 
 #: the hand-written C runtime (package data)
@@ -47,6 +47,11 @@ def runtime_files() -> dict[str, str]:
 @cache
 def model_files(desc: ModelDescription) -> dict[str, str]:
     """``<prefix>/<prefix><suffix>`` -> text, for every file of one model."""
+    # SymPy and Jinja2 only when something is rendered: a model found in the cache needs
+    # neither (the numerics' start-up)
+    from derive.codegen.functions import TARGETS, c_context, casadi_context
+    from derive.codegen.render import render
+
     prefix = c_prefix(desc)
     out = {}
     for suffix, template in TARGETS:

@@ -11,8 +11,10 @@ from __future__ import annotations
 import importlib.resources
 from functools import cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import jinja2
+if TYPE_CHECKING:
+    import jinja2
 
 #: the templates (package data of derive.codegen)
 TEMPLATE_DIR = Path(str(importlib.resources.files("derive.codegen") / "templates"))
@@ -22,7 +24,10 @@ _COMMENT = {".c": ("/* ", " */"), ".h": ("/* ", " */"), ".py": ("# ", "")}
 
 @cache
 def environment() -> jinja2.Environment:
-    """StrictUndefined, trim_blocks, lstrip_blocks, keep_trailing_newline (see STYLE.md)."""
+    """StrictUndefined, trim_blocks, lstrip_blocks, keep_trailing_newline (see STYLE.md).
+    Jinja2 is imported here, on the first render (finding a rendered model needs none)."""
+    import jinja2
+
     return jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)),
         undefined=jinja2.StrictUndefined,

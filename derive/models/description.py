@@ -21,17 +21,34 @@ import pathlib
 import re
 from dataclasses import dataclass, field
 from functools import cache
+from typing import TYPE_CHECKING
 
-import sympy as sp
-
-from derive import symbols as S
+if TYPE_CHECKING:
+    import sympy as sp
 
 SIGNALS = ("position", "velocity", "acceleration", "foot")
 #: the normalised gain symbol of each signal
 GAIN_OF_SIGNAL = {"position": "P", "velocity": "D", "acceleration": "A", "foot": "F"}
-#: acceleration gain A = K_a / J_A (dimensionless)
-A_gain = sp.Symbol("A", real=True)
-GAIN_SYMBOLS = {"P": S.P, "D": S.D, "A": A_gain, "F": S.F}
+
+
+@cache
+def _gain_symbols() -> dict[str, sp.Symbol]:
+    import sympy as sp
+
+    from derive import symbols as S
+
+    return {"P": S.P, "D": S.D, "A": sp.Symbol("A", real=True), "F": S.F}
+
+
+def __getattr__(name: str) -> object:
+    """``A_gain`` (the acceleration gain A = K_a / J_A, dimensionless) and ``GAIN_SYMBOLS``
+    (the normalised gain symbol of each gain name) are made on first use: reading a
+    description needs no sympy (the numerics' start-up)."""
+    if name == "A_gain":
+        return _gain_symbols()["A"]
+    if name == "GAIN_SYMBOLS":
+        return _gain_symbols()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 #: the shipped descriptions (package data of derive.models)
 MODELS_DIR = pathlib.Path(str(importlib.resources.files("derive.models")))
 #: the model every command uses unless told otherwise
@@ -107,7 +124,7 @@ class Channel:
 
     @property
     def gain(self) -> sp.Symbol:
-        return GAIN_SYMBOLS[GAIN_OF_SIGNAL[self.signal]]
+        return _gain_symbols()[GAIN_OF_SIGNAL[self.signal]]
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,6 @@ from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
-import sympy as sp
 
 from derive.analysis import model_parameters
 from derive.models import ModelDescription
@@ -137,6 +136,8 @@ def scaled_source(desc: ModelDescription, params: PhysicalParameters, accel: flo
 
         q = get_backend("python", desc).quantities["scaled_rhs"]
         expr = q.expr.subs(dict(zip(ARGS, map(float, values(params, accel)), strict=True)))
+        import sympy as sp
+
         fn = sp.lambdify(q.args, expr, modules=[_CASADI_MODULE])
         sx = [ca.SX.sym(str(a)) for a in q.args]
         return ca.Function("scaled_acceleration", sx, [fn(*sx)], [str(a) for a in q.args],
@@ -167,6 +168,8 @@ def _model_functions(desc: ModelDescription, params: PhysicalParameters, accel: 
 def plain_scaled_function(desc: ModelDescription, params: PhysicalParameters,
                           accel: float) -> Callable[..., float]:
     """Plain-float f(states..., tau) from the derivation (for time stepping)."""
+    import sympy as sp
+
     from derive.backends import get_backend
     from derive.backends.python import ARGS, values
 
