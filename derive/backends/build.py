@@ -22,6 +22,11 @@ from derive.models import ModelDescription
 
 #: the warning flags every build uses
 STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2")
+#: added for the float library: the runtime compiled for float (hbf_*), and no double
+#: operation anywhere (a promotion to double is an error)
+FLOAT_FLAGS = ("-DHB_FLOAT=1", "-Wdouble-promotion")
+#: the precisions of a model's C library (derive.codegen.c_printer.PRECISIONS)
+PRECISIONS = ("double", "float")
 SANITIZE_FLAGS = ("-fsanitize=address,undefined,float-cast-overflow", "-fno-omit-frame-pointer",
                   "-fno-sanitize-recover=all")
 
@@ -41,21 +46,30 @@ def model_folder(desc: ModelDescription) -> Path:
     return rendered(desc)
 
 
-def sources(folder: Path, prefix: str) -> tuple[list[Path], list[Path]]:
-    """(C sources, include folders) of a model's library in a generated folder."""
-    return ([folder / prefix / f"{prefix}.c", folder / "runtime" / "hb_runtime.c"],
+def sources(folder: Path, prefix: str, precision: str = "double"
+            ) -> tuple[list[Path], list[Path]]:
+    """(C sources, include folders) of a model's library in a generated folder: ``<name>.c``
+    (double) or ``<name>_float.c`` (float; the runtime source is the same, compiled with
+    :data:`FLOAT_FLAGS`)."""
+    name = prefix if precision == "double" else f"{prefix}_float"
+    return ([folder / prefix / f"{name}.c", folder / "runtime" / "hb_runtime.c"],
             [folder / prefix, folder / "runtime"])
 
 
-def shared_library(desc: ModelDescription, flags: Sequence[str] = STRICT_FLAGS) -> Path:
-    """Compile a model's C library (once per content hash of its sources and headers, the
+def shared_library(desc: ModelDescription, flags: Sequence[str] = STRICT_FLAGS,
+                   precision: str = "double") -> Path:
+    """Compile a model's C library in ``precision`` ("double" or "float", the latter with
+    :data:`FLOAT_FLAGS` added; once per content hash of its sources and headers, the
     compiler and the flags) into the cache; return the .so path."""
     from derive.codegen.functions import c_prefix
 
+    if precision not in PRECISIONS:
+        raise ValueError(f"unknown precision {precision!r} (one of {', '.join(PRECISIONS)})")
     prefix = c_prefix(desc)
     folder = model_folder(desc)
-    srcs, includes = sources(folder, prefix)
-    cmd_flags = [*flags, "-fPIC", "-shared"]
+    srcs, includes = sources(folder, prefix, precision)
+    extra = FLOAT_FLAGS if precision == "float" else ()
+    cmd_flags = [*flags, *extra, "-fPIC", "-shared"]
     h = hashlib.sha256("\0".join([compiler(), *cmd_flags]).encode())
     for path in [*srcs, *(d / f for d in includes for f in sorted(os.listdir(d))
                           if f.endswith(".h"))]:
@@ -63,7 +77,7 @@ def shared_library(desc: ModelDescription, flags: Sequence[str] = STRICT_FLAGS) 
         h.update(path.read_bytes())
     c_dir = cache_folder("c")
     out_dir = c_dir / h.hexdigest()[:20]
-    lib = out_dir / f"lib{prefix}.so"
+    lib = out_dir / f"lib{srcs[0].stem}.so"
     if manifest_holds(out_dir, [lib.name]):
         return lib
     if out_dir.exists():  # incomplete or damaged (emptied, truncated): never loaded

@@ -1,9 +1,10 @@
 """The ``c`` backend: a model's generated C library (with the runtime), through ctypes.
 
-:class:`ModelLibrary` is the ctypes view of one library, its layouts read from the generated
-``<name>_abi.py``; :class:`CBackend` answers :func:`derive.analysis.analyze` from it (the
-crossing walk and the zero-delay count are the runtime's), and gives the batch calls the
-charts use.  Compiled on first use (:func:`derive.backends.build.shared_library`).
+:class:`ModelLibrary` is the ctypes view of one library (double, or the float library
+``<name>_float``), its layouts read from the generated ``<name>_abi.py``; :class:`CBackend`
+answers :func:`derive.analysis.analyze` from it (the crossing walk and the zero-delay count
+are the runtime's), and gives the batch calls the charts use.  Compiled on first use
+(:func:`derive.backends.build.shared_library`).
 """
 
 from __future__ import annotations
@@ -54,26 +55,34 @@ class ModelLibrary:
     ``lib.call("hopf_coefficients", p, omega_c, tau_c)``.
     """
 
-    def __init__(self, desc: ModelDescription, path: Any) -> None:
+    def __init__(self, desc: ModelDescription, path: Any, precision: str = "double") -> None:
         self.abi = generated_module(desc, "_abi")
-        self.prefix = self.abi.PREFIX
+        self.precision = precision
+        #: the C prefix of the library: <name> (double) or <name>_float (float)
+        self.prefix = self.abi.PREFIX + ("_float" if precision == "float" else "")
         self.path = path
         self.lib = ctypes.CDLL(str(path))
         self.fields = tuple(self.abi.PARAMETER_FIELDS)
         self.neutral = "A" in self.fields
+        #: the ctypes type of a real number of the library, and numpy's
+        self.real = ctypes.c_float if precision == "float" else ctypes.c_double
+        self.np_real = np.float32 if precision == "float" else np.float64
+        ctypes_of = {**_CTYPES, "double": self.real}
         self.Params = type(f"{self.prefix}_params", (ctypes.Structure,),
-                           {"_fields_": [(f, ctypes.c_double) for f in self.fields]})
+                           {"_fields_": [(f, self.real) for f in self.fields]})
         self.structs = {
             name: type(name, (ctypes.Structure,),
-                       {"_fields_": [(f, _CTYPES[t]) for f, t in fields]})
+                       {"_fields_": [(f, ctypes_of[t]) for f, t in fields]})
             for name, fields in self.abi.STRUCTS.items()
         }
         pp = ctypes.POINTER(self.Params)
-        dp = ctypes.POINTER(ctypes.c_double)
+        dp = ctypes.POINTER(self.real)
         ip = ctypes.POINTER(ctypes.c_int)
+        base = self.abi.PREFIX
+        self._names = {name: self.prefix + name[len(base):] for name in self.abi.FUNCTIONS}
         for name, (uses_p, args, struct, array, outputs) in self.abi.FUNCTIONS.items():
-            fn = getattr(self.lib, name)
-            argtypes = ([pp] if uses_p else []) + [ctypes.c_double] * len(args)
+            fn = getattr(self.lib, self._names[name])
+            argtypes = ([pp] if uses_p else []) + [self.real] * len(args)
             if struct:
                 argtypes.append(ctypes.POINTER(self.structs[struct]))
             elif array:
@@ -82,23 +91,25 @@ class ModelLibrary:
                 argtypes += [dp] * len(outputs)
             fn.argtypes, fn.restype = argtypes, ctypes.c_int
         cr = ctypes.POINTER(self.structs["hb_crossing"])
-        hr = ctypes.POINTER(self.structs[f"{self.prefix}_hopf_result"])
+        hr = ctypes.POINTER(self.structs[f"{self.abi.PREFIX}_hopf_result"])
         sig = {
             "check_parameters": [pp],
             "frequency_roots": [pp, dp, ip],
             "unstable_roots_at_zero_delay": [pp, ip],
-            "crossings": [pp, ctypes.c_double, cr, ctypes.c_int, ip],
-            "critical_delay": [pp, ctypes.c_double, cr],
-            "hopf_point": [pp, ctypes.c_double, hr],
-            "unstable_root_count": [pp, ctypes.c_double, ip],
+            "crossings": [pp, self.real, cr, ctypes.c_int, ip],
+            "critical_delay": [pp, self.real, cr],
+            "hopf_point": [pp, self.real, hr],
+            "unstable_root_count": [pp, self.real, ip],
             "unstable_root_count_batch": [pp, dp, ctypes.c_int, ip, ip],
-            "hopf_point_batch": [pp, ctypes.c_int, ctypes.c_double, hr, ip],
+            "hopf_point_batch": [pp, ctypes.c_int, self.real, hr, ip],
         }
         for name, argtypes in sig.items():
             fn = self.function(name)
             fn.argtypes, fn.restype = argtypes, ctypes.c_int
-        self.lib.hb_status_message.argtypes = [ctypes.c_int]
-        self.lib.hb_status_message.restype = ctypes.c_char_p
+        self.status_message = getattr(
+            self.lib, "hbf_status_message" if precision == "float" else "hb_status_message")
+        self.status_message.argtypes = [ctypes.c_int]
+        self.status_message.restype = ctypes.c_char_p
 
     def function(self, name: str) -> Any:
         """The ctypes function ``<prefix>_<name>``."""
@@ -118,9 +129,10 @@ class ModelLibrary:
 
     def params_array(self, rows: np.ndarray, A: float = 0.0) -> Any:
         """An array of n parameter structs from an (n, 9) array (struct order)."""
-        arr = np.ascontiguousarray(rows, dtype=np.float64)
+        arr = np.ascontiguousarray(rows, dtype=self.np_real)
         if self.neutral:
-            arr = np.ascontiguousarray(np.column_stack([arr, np.full(len(arr), float(A))]))
+            arr = np.ascontiguousarray(np.column_stack([arr, np.full(len(arr), float(A))]),
+                                       dtype=self.np_real)
         if arr.shape[1] != len(self.fields):
             raise TypeError(f"expected rows of {len(self.fields) - self.neutral} parameters")
         return arr, arr.ctypes.data_as(ctypes.POINTER(self.Params))
@@ -131,8 +143,9 @@ class ModelLibrary:
     def call(self, name: str, p: PhysicalParameters | Sequence[float] | None, *args: float,
              A: float = 0.0) -> Result:
         """Call closed form ``<prefix>_<name>``; outputs by name (empty unless status is OK)."""
+        key = f"{self.abi.PREFIX}_{name}"
         full = f"{self.prefix}_{name}"
-        uses_p, arg_names, struct, array, outputs = self.abi.FUNCTIONS[full]
+        uses_p, arg_names, struct, array, outputs = self.abi.FUNCTIONS[key]
         if len(args) != len(arg_names):
             raise TypeError(f"{full} takes {arg_names}, got {len(args)} values")
         cargs: list = [ctypes.byref(self.params(p, A))] if uses_p else []  # type: ignore[arg-type]
@@ -143,11 +156,11 @@ class ModelLibrary:
             status = fn(*cargs, ctypes.byref(out))
             values = {o: getattr(out, o) for o in outputs}
         elif array:
-            buf = (ctypes.c_double * len(outputs))(*([math.nan] * len(outputs)))
+            buf = (self.real * len(outputs))(*([math.nan] * len(outputs)))
             status = fn(*cargs, buf)
             values = dict(zip(outputs, list(buf), strict=True))
         else:
-            cells = [ctypes.c_double(math.nan) for _ in outputs]
+            cells = [self.real(math.nan) for _ in outputs]
             status = fn(*cargs, *[ctypes.byref(c) for c in cells])
             values = {o: c.value for o, c in zip(outputs, cells, strict=True)}
         return Result(status, self.status_name(status), values if status == OK else {})
@@ -165,7 +178,7 @@ class ModelLibrary:
 
     def frequency_roots(self, p: PhysicalParameters | Sequence[float], A: float = 0.0
                         ) -> tuple[int, list[float]]:
-        w = (ctypes.c_double * max(1, self.abi.MAX_FREQUENCIES))()
+        w = (self.real * max(1, self.abi.MAX_FREQUENCIES))()
         n = ctypes.c_int(0)
         st = self.function("frequency_roots")(ctypes.byref(self.params(p, A)), w,
                                               ctypes.byref(n))
@@ -192,7 +205,7 @@ class ModelLibrary:
     def hopf_point(self, p: PhysicalParameters | Sequence[float], tau_max: float,
                    A: float = 0.0) -> tuple[int, dict]:
         """(status, the hopf_result struct as a dict, empty unless status is OK)."""
-        st_t = self.structs[f"{self.prefix}_hopf_result"]
+        st_t = self.structs[f"{self.abi.PREFIX}_hopf_result"]
         out = st_t()
         st = self.function("hopf_point")(ctypes.byref(self.params(p, A)), float(tau_max),
                                          ctypes.byref(out))
@@ -212,12 +225,12 @@ class ModelLibrary:
         an (n, 9) array in struct order, ``tau`` n delays; (statuses, counts)."""
         arr, pp = self.params_array(params, A)
         n = arr.shape[0]
-        taus = np.ascontiguousarray(np.broadcast_to(tau, (n,)), dtype=np.float64)
+        taus = np.ascontiguousarray(np.broadcast_to(tau, (n,)), dtype=self.np_real)
         count = np.zeros(n, dtype=np.intc)
         status = np.zeros(n, dtype=np.intc)
         ip = ctypes.POINTER(ctypes.c_int)
         self.function("unstable_root_count_batch")(
-            pp, taus.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), n,
+            pp, taus.ctypes.data_as(ctypes.POINTER(self.real)), n,
             count.ctypes.data_as(ip), status.ctypes.data_as(ip))
         return status, count
 
@@ -227,11 +240,11 @@ class ModelLibrary:
         with the fields of the hopf_result struct)."""
         arr, pp = self.params_array(params, A)
         n = arr.shape[0]
-        res_t = self.structs[f"{self.prefix}_hopf_result"]
+        res_t = self.structs[f"{self.abi.PREFIX}_hopf_result"]
         out = (res_t * n)()
         status = (ctypes.c_int * n)()
         self.function("hopf_point_batch")(pp, n, float(tau_max), out, status)
-        dtype = np.dtype([(f, np.float64 if t is ctypes.c_double else np.intc)
+        dtype = np.dtype([(f, self.np_real if t is self.real else np.intc)
                           for f, t in res_t._fields_], align=True)
         if dtype.itemsize != ctypes.sizeof(res_t):
             raise TypeError("hopf_result layout differs from its numpy dtype")
@@ -259,14 +272,14 @@ class CBackend:
 
     name = "c"
 
-    def __init__(self, model: ModelDescription) -> None:
+    def __init__(self, model: ModelDescription, precision: str = "double") -> None:
         self.model = model
         try:
-            path = shared_library(model)
+            path = shared_library(model, precision=precision)
         except BuildError as exc:
             raise BuildError("cannot build the C backend: " + str(exc).splitlines()[0]) \
                 from exc
-        self.lib = ModelLibrary(model, path)
+        self.lib = ModelLibrary(model, path, precision)
 
     def derived_parameters(self, p: PhysicalParameters, A: float
                            ) -> tuple[float, float, float, float]:

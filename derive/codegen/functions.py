@@ -18,13 +18,16 @@ walk) are the hand-written runtime's (``runtime/hb_runtime.c``), which the gener
 
 from __future__ import annotations
 
+import re
 from functools import cache
 
 import sympy as sp
 
 from derive import symbols as S
 from derive.cache import model_quantities
+from derive.codegen.c_printer import c_code
 from derive.codegen.specs import (
+    C_TARGETS,
     CASADI_TARGET,
     PARAMETER_FIELDS,
     Argument,
@@ -36,7 +39,7 @@ from derive.codegen.specs import (
     c_function_data,
     struct_fields,
 )
-from derive.models.derivation import a_plus_b, x_cos
+from derive.models.derivation import a_plus_b, channel_input, x_cos
 from derive.models.description import A_gain, ModelDescription, check_name
 
 #: status codes of every generated C function (the runtime's hb_status): (suffix, value, doc)
@@ -61,13 +64,23 @@ PARAMETER_CHECKS: tuple[tuple[str, str], ...] = (
     ("p->k_t >= 0.0 && p->k_f >= 0.0", "k_t >= 0 and k_f >= 0"),
     ("p->k_t + p->k_f > 0.0", "k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined)"),
 )
-#: output file suffix -> template, for one model's folder
-TARGETS: tuple[tuple[str, str], ...] = (
-    (".h", "model/MODEL.h.jinja"),
-    (".c", "model/MODEL.c.jinja"),
-    ("_abi.py", "model/MODEL_abi.py.jinja"),
-    ("_casadi.py", "model/MODEL_casadi.py.jinja"),
+#: output file suffix -> (template, C precision or None), for one model's folder: the double
+#: library, the same library in float (its own prefix <name>_float, so that both link side by
+#: side), the ABI and the CasADi builders
+TARGETS: tuple[tuple[str, str, str | None], ...] = (
+    (".h", "model/MODEL.h.jinja", "double"),
+    (".c", "model/MODEL.c.jinja", "double"),
+    ("_float.h", "model/MODEL.h.jinja", "float"),
+    ("_float.c", "model/MODEL.c.jinja", "float"),
+    ("_control.h", "model/MODEL_control.h.jinja", "control-double"),
+    ("_control.c", "model/MODEL_control.c.jinja", "control-double"),
+    ("_control_float.h", "model/MODEL_control.h.jinja", "control-float"),
+    ("_control_float.c", "model/MODEL_control.c.jinja", "control-float"),
+    ("_abi.py", "model/MODEL_abi.py.jinja", "double"),
+    ("_casadi.py", "model/MODEL_casadi.py.jinja", None),
 )
+#: precision -> (suffix of the C prefix, prefix of the runtime's names)
+PRECISION_NAMES: dict[str, tuple[str, str]] = {"double": ("", "hb"), "float": ("_float", "hbf")}
 lam_re, lam_im = sp.symbols("lambda_re lambda_im", real=True)
 _DERIVED_DOC = {
     "a": "a = (m g l - k_t)/J_A, after (7) (s^-2)",
@@ -572,35 +585,70 @@ RUNTIME_STRUCTS: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (
 
 
 @cache
-def c_context(desc: ModelDescription) -> dict:
+def _in_precision(code: str, precision: str) -> str:
+    """A hand-written C condition (:data:`PARAMETER_CHECKS`) in ``precision``: f-suffixed
+    literals and fabsf in float."""
+    if precision == "double":
+        return code
+    return re.sub(r"\b(\d+\.\d+)\b", r"\1f", code).replace("fabs(", "fabsf(")
+
+
+def c_context(desc: ModelDescription, precision: str = "double") -> dict:
     """Plain data for templates/model/*: statuses, parameters, structs, functions (CSE done,
-    printed, wrapped), the sizes the runtime needs."""
+    printed, wrapped), the sizes the runtime needs; in ``precision`` ("double": prefix
+    <name>, runtime hb_*; "float": prefix <name>_float, runtime hbf_*)."""
     sp_ = specs(desc)
-    prefix = sp_.prefix
+    base = sp_.prefix
+    suffix, rt = PRECISION_NAMES[precision]
+    prefix = base + suffix
+    target = C_TARGETS[precision]
+    real = target.real
+
+    def renamed(name: str | None) -> str | None:
+        """A C name of the double library in this precision."""
+        if name is None or precision == "double":
+            return name
+        if name.startswith(base + "_"):
+            return prefix + name[len(base):]
+        return rt + name[2:] if name.startswith("hb_") else name
+
     fields = parameter_fields(desc)
     fns = sp_.all()
     structs, seen = [], {"hb_on_axis"}
     for s in fns:
         if s.output_struct and s.output_struct not in seen:
             seen.add(s.output_struct)
-            structs.append({"name": s.output_struct, "doc": s.brief, "fields": struct_fields(s)})
-    structs += [{"name": n, "doc": d, "fields": [{"type": t, "name": f, "doc": fd}
-                                                for t, f, fd in fl]}
-                for n, d, fl in solver_structs(prefix)]
+            structs.append({"name": renamed(s.output_struct), "doc": s.brief,
+                            "fields": struct_fields(s, real)})
+    structs += [{"name": renamed(n), "doc": d,
+                 "fields": [{"type": real if t == "double" else t, "name": f, "doc": fd}
+                            for t, f, fd in fl]}
+                for n, d, fl in solver_structs(base)]
     freq_deg = len(sp_.frequency_coefficients()) - 1
     e_deg = int(sp_._q("elimination_degree"))
     delay_deg = int(sp_._q("delay_degree"))
-    functions = [c_function_data(s, parameter_fields=fields) for s in fns]
+    functions = []
+    for s in fns:
+        data = dict(c_function_data(s, target=target, parameter_fields=fields))
+        data["name"] = renamed(data["name"])
+        data["output_struct"] = renamed(data["output_struct"])
+        functions.append(data)
     by_name = {f["name"]: f for f in functions}
     return {
         "prefix": prefix,
         "PREFIX": prefix.upper(),
+        "base_prefix": base,
+        "precision": precision,
+        "real": real,
+        "rt": rt,
+        "zero": target.literal("0.0"),
         "model": {"name": desc.name, "saturation": desc.saturation,
                   "channels": [{"signal": c.signal, "delay": c.delay} for c in desc.channels]},
         "statuses": [{"name": n, "value": v, "doc": d.replace("<prefix>", prefix)}
                      for n, v, d in STATUSES],
         "parameter_fields": [{"name": n, "doc": d} for n, _, d in fields],
-        "parameter_checks": [{"condition": c, "doc": d} for c, d in parameter_checks(desc)],
+        "parameter_checks": [{"condition": _in_precision(c, precision), "doc": d}
+                             for c, d in parameter_checks(desc)],
         "structs": structs,
         "runtime_structs": [{"name": n, "fields": [{"name": f, "type": t} for f, t in fl]}
                             for n, fl in RUNTIME_STRUCTS],
@@ -638,3 +686,67 @@ def casadi_context(desc: ModelDescription) -> dict:
     return {"prefix": sp_.prefix, "model": ctx["model"], "states": ctx["states"],
             "parameter_fields": [{"name": n, "doc": d} for n, _, d in PARAMETER_FIELDS],
             "functions": entries}
+
+
+@cache
+def control_context(desc: ModelDescription, precision: str = "double") -> dict:
+    """Plain data for templates/model/MODEL_control.*: the control-law fast path of a sampled
+    controller in ``precision``.  The derivation's control torque Q (the analogue of (5)) is
+    split into what depends on the parameters only -- the gains J_A K of the channels, alpha
+    and 1/alpha, the foot gain k_f r_0 of (4) -- computed once by ``<prefix>_controller_init``
+    (which validates the parameters), and the per-tick law Q = alpha tanh((1/alpha) sum_i
+    (J_A K_i) s_i) (or the sum without saturation) on the prepared constants."""
+    sp_ = specs(desc)
+    target = C_TARGETS[precision]
+    suffix, _ = PRECISION_NAMES[precision]
+    lib = sp_.prefix + suffix  # the library whose parameter struct the controller takes
+    q = sp_.quantities["control_torque"]
+    inputs = list(q.args)
+    tanh_terms = list(q.expr.atoms(sp.tanh))
+    u = sp.expand(tanh_terms[0].args[0] * S.alpha) if tanh_terms else sp.expand(q.expr)
+    if tanh_terms and sp.simplify(q.expr - S.alpha * sp.tanh(u / S.alpha)) != 0:
+        raise ArithmeticError(f"model {desc.name}: the control torque is not alpha tanh(u/alpha)")
+    gains = [(f"gain_{a.name}", sp.diff(u, a)) for a in inputs]
+    if sp.simplify(u - sum(g * a for (_, g), a in zip(gains, inputs, strict=True))) != 0:
+        raise ArithmeticError(f"model {desc.name}: the control torque is not linear in u")
+    foot = sp_.quantities["foot_moment"]
+    (phi,) = foot.args
+    prepared = [*gains, ("alpha", S.alpha), ("inv_alpha", 1 / S.alpha),
+                ("foot_gain", sp.simplify(foot.expr / phi))]
+    if not tanh_terms:
+        prepared = [e for e in prepared if e[0] not in ("alpha", "inv_alpha")]
+    rename = {sym: sp.Symbol(f"p->{name}", real=True)
+              for name, sym, _ in parameter_fields(desc)}
+    k = {name: sp.Symbol(f"c->{name}", real=True) for name, _ in prepared}
+    law = sum(k[g] * sp.Symbol(a.name, real=True) for (g, _), a in zip(gains, inputs,
+                                                                      strict=True))
+    if tanh_terms:
+        law = k["alpha"] * sp.tanh(k["inv_alpha"] * law)
+    doc = {"alpha": "alpha, the torque limit (Nm)", "inv_alpha": "1/alpha (1/Nm)",
+           "foot_gain": "k_f r_0 = k_f k_t/(k_f + k_t), M_f = foot_gain phi (4) (Nm)"}
+    ctx = c_context(desc, precision)
+    by_input = {channel_input(ch).name: ch for ch in desc.channels}
+    return {
+        "prefix": lib,
+        "PREFIX": lib.upper(),
+        "base_prefix": sp_.prefix,
+        "name": f"{lib}_controller",
+        "file": f"{sp_.prefix}_control{suffix}",
+        "precision": precision,
+        "real": target.real,
+        "zero": target.literal("0.0"),
+        "model": ctx["model"],
+        "saturation": desc.saturation,
+        "parameter_fields": ctx["parameter_fields"],
+        "parameter_checks": ctx["parameter_checks"],
+        "prepared": [{"name": n, "value": c_code(e.xreplace(rename), precision),
+                      "doc": doc.get(n, f"J_A times the gain of {n[5:]} (Nm per unit)")}
+                     for n, e in prepared],
+        "inputs": [{"name": a.name, "signal": by_input[a.name].signal,
+                    "delay": by_input[a.name].delay,
+                    "doc": _KIND_DOC[a.name.rpartition("_")[0]].format(
+                        n=a.name.rpartition("_")[2])} for a in inputs],
+        "law": target.statement_rhs("q", c_code(law, precision)),
+        "foot_law": c_code(k["foot_gain"] * sp.Symbol("phi", real=True), precision),
+        "max_delay": max(ch.delay for ch in desc.channels),
+    }

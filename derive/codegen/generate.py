@@ -1,8 +1,11 @@
 """Write generated code: one folder per model description, and the runtime.
 
-:func:`model_files` renders one model's folder (``<name>/<name>.h``, ``.c``, ``_abi.py``,
-``_casadi.py``); :func:`runtime_files` is the hand-written runtime (``runtime/hb_runtime.h``,
-``.c``, package data of :mod:`derive.codegen`) copied as it is; :func:`generate` writes every
+:func:`model_files` renders one model's folder (``<name>/<name>.h``, ``.c``, the float
+library ``_float.h``, ``_float.c``, the control fast path ``_control[_float].h``, ``.c``,
+``_abi.py``, ``_casadi.py``); :func:`runtime_files` is the hand-written runtime
+(``runtime/hb_runtime.h``, ``hb_runtime_api.h``, ``.c``, the delay line ``hb_delay.c``,
+package data of
+:mod:`derive.codegen`) copied as it is; :func:`generate` writes every
 shipped model and the runtime (``python -m derive derive``: generated/).  The same bytes every
 time.  :func:`model_folder` keeps a rendered model (any description, shipped or not) in the
 cache folder, for the backends to load.
@@ -28,13 +31,19 @@ from derive.cache import (
     work_folder,
     write_manifest,
 )
-from derive.codegen.functions import TARGETS, c_context, c_prefix, casadi_context
+from derive.codegen.functions import (
+    TARGETS,
+    c_context,
+    c_prefix,
+    casadi_context,
+    control_context,
+)
 from derive.codegen.render import TEMPLATE_DIR, render
 from derive.models import ModelDescription, load, shipped_models
 
 #: the hand-written C runtime (package data)
 RUNTIME_DIR = Path(str(importlib.resources.files("derive.codegen") / "runtime"))
-RUNTIME_FILES = ("hb_runtime.h", "hb_runtime.c")
+RUNTIME_FILES = ("hb_runtime.h", "hb_runtime_api.h", "hb_runtime.c", "hb_delay.c")
 #: the folder ``python -m derive derive`` writes by default (relative to the working directory)
 DEFAULT_OUTPUT = Path("generated")
 
@@ -49,8 +58,13 @@ def model_files(desc: ModelDescription) -> dict[str, str]:
     """``<prefix>/<prefix><suffix>`` -> text, for every file of one model."""
     prefix = c_prefix(desc)
     out = {}
-    for suffix, template in TARGETS:
-        context = casadi_context(desc) if suffix == "_casadi.py" else c_context(desc)
+    for suffix, template, precision in TARGETS:
+        if precision is None:
+            context = casadi_context(desc)
+        elif precision.startswith("control-"):
+            context = control_context(desc, precision.removeprefix("control-"))
+        else:
+            context = c_context(desc, precision)
         out[f"{prefix}/{prefix}{suffix}"] = render(template, **context)
     return out
 

@@ -19,7 +19,7 @@ from functools import cache
 import sympy as sp
 
 from derive import symbols as S
-from derive.codegen.c_printer import c_code
+from derive.codegen.c_printer import PRECISIONS, c_code
 from derive.codegen.casadi_printer import casadi_code
 
 #: no generated line is longer than this
@@ -36,6 +36,8 @@ class Target:
         tail: the text after it (``;`` in C).
         continuation: the indentation of continued lines.
         brackets: wrap a continued right-hand side in parentheses (Python).
+        precision: the C precision (``"double"`` or ``"float"``, see
+            :data:`derive.codegen.c_printer.PRECISIONS`) of the C targets.
     """
 
     printer: Callable[[sp.Expr], str]
@@ -43,6 +45,16 @@ class Target:
     tail: str
     continuation: str
     brackets: bool
+    precision: str = "double"
+
+    @property
+    def real(self) -> str:
+        """The C type of a real number in this target's precision."""
+        return PRECISIONS[self.precision][0]
+
+    def literal(self, text: str) -> str:
+        """A floating literal (``"0.0"``) in this target's precision."""
+        return text + PRECISIONS[self.precision][1]
 
     def statement_rhs(self, lhs: str, rhs: str) -> str:
         """``rhs`` broken into lines so that the statement fits :data:`LINE_WIDTH`."""
@@ -85,6 +97,11 @@ def wrap_expression(text: str, first: int, width: int) -> list[str]:
 
 
 C_TARGET = Target(c_code, "    const double {lhs} = ", ";", "        ", False)
+#: the same code in single precision (float, f-suffixed literals, sinf, sqrtf...)
+C_FLOAT_TARGET = Target(lambda e: c_code(e, "float"), "    const float {lhs} = ", ";",
+                        "        ", False, "float")
+#: precision -> its C target
+C_TARGETS = {"double": C_TARGET, "float": C_FLOAT_TARGET}
 CASADI_TARGET = Target(casadi_code, "    {lhs} = ", "", "        ", True)
 
 #: C names of the physical parameters, in struct order (the order of symbols.PHYSICAL)
@@ -100,11 +117,12 @@ PARAMETER_FIELDS: tuple[tuple[str, sp.Symbol, str], ...] = (
     ("alpha", S.alpha, "active torque limit alpha (Nm)"),
 )
 
-#: domain name -> C condition that is true when the argument is *invalid*
-DOMAINS: dict[str, Callable[[str], str]] = {
-    "finite": lambda n: f"!isfinite({n})",
-    "positive": lambda n: f"!(isfinite({n}) && {n} > 0.0)",
-    "nonnegative": lambda n: f"!(isfinite({n}) && {n} >= 0.0)",
+#: domain name -> C condition that is true when the argument is *invalid* (argument name, the
+#: literal zero of the precision)
+DOMAINS: dict[str, Callable[[str, str], str]] = {
+    "finite": lambda n, zero: f"!isfinite({n})",
+    "positive": lambda n, zero: f"!(isfinite({n}) && {n} > {zero})",
+    "nonnegative": lambda n, zero: f"!(isfinite({n}) && {n} >= {zero})",
 }
 
 
@@ -252,11 +270,13 @@ def c_function_data(spec: FunctionSpec, target: Target = C_TARGET,
                                   target)
     ops += n
     requirements = [
-        {"condition": c_code(r(q.condition)), "status": q.status, "doc": q.doc}
+        {"condition": c_code(r(q.condition), target.precision), "status": q.status,
+         "doc": q.doc}
         for q in spec.requirements
     ]
     return {
         "name": spec.name,
+        "real": target.real,
         "equation": spec.equation,
         "brief": spec.brief,
         "details": [ln for ln in spec.details.strip().splitlines()],
@@ -266,8 +286,8 @@ def c_function_data(spec: FunctionSpec, target: Target = C_TARGET,
                         "index": [f for f, _, _ in parameter_fields].index(n)}
                        for n, _ in params],
         "arguments": [
-            {"name": a.name, "doc": a.doc, "invalid": DOMAINS[a.domain](a.name),
-             "domain": a.domain}
+            {"name": a.name, "doc": a.doc,
+             "invalid": DOMAINS[a.domain](a.name, target.literal("0.0")), "domain": a.domain}
             for a in spec.arguments
         ],
         "output_struct": spec.output_struct,
@@ -300,9 +320,9 @@ def _conjunction(terms: list[str]) -> str:
     return ("\n" + " " * 10).join([*lines, current])
 
 
-def struct_fields(spec: FunctionSpec) -> list[dict]:
-    """Fields of the output struct of ``spec`` (all doubles)."""
-    return [{"type": "double", "name": o.name, "doc": o.doc} for o in spec.outputs]
+def struct_fields(spec: FunctionSpec, real: str = "double") -> list[dict]:
+    """Fields of the output struct of ``spec`` (all of the C type ``real``)."""
+    return [{"type": real, "name": o.name, "doc": o.doc} for o in spec.outputs]
 
 
 class ComplexLowering:

@@ -9,6 +9,13 @@
 #include <math.h>
 #include <stddef.h>
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && (__FINITE_MATH_ONLY__ > 0))
+/* -ffast-math / -ffinite-math-only remove every isfinite() test: HB_OK would no longer mean
+ * finite outputs.  The control fast path (delays_1_1_1_control*.c) tests the bits instead
+ * and may be built with them. */
+#error "delays_1_1_1.c needs IEEE semantics: compile without -ffast-math/-ffinite-math-only"
+#endif
+
 hb_status delays_1_1_1_check_parameters(const delays_1_1_1_params *p)
 {
     if (p == NULL) {
@@ -561,7 +568,8 @@ hb_status delays_1_1_1_root_sensitivity(
     if (status != HB_OK) {
         return status;
     }
-    return delays_1_1_1_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+    return delays_1_1_1_root_sensitivity_body(
+        p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
 }
 
 /* delays_1_1_1_zero_delay_polynomial without its checks */
@@ -1501,7 +1509,8 @@ static hb_status model_axis_polynomials(const void *p, double omega, double x, d
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return delays_1_1_1_characteristic_on_axis_body((const delays_1_1_1_params *)p, omega, tau, out);
+    return delays_1_1_1_characteristic_on_axis_body((const delays_1_1_1_params *)p, omega,
+        tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,

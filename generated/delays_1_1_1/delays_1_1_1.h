@@ -12,7 +12,8 @@
  * Every function takes const inputs, writes its outputs through pointers only on success,
  * returns an hb_status (hb_runtime.h), allocates no memory, has no global state and does no
  * I/O.  The root solving is the hand-written runtime (hb_runtime.c), bound to this model's
- * closed forms by delays_1_1_1_model.  Build from generated/:
+ * closed forms by delays_1_1_1_model.
+ * Build from generated/:
  *   cc -std=c99 -Iruntime -Idelays_1_1_1 delays_1_1_1/delays_1_1_1.c runtime/hb_runtime.c -lm
  */
 #ifndef DELAYS_1_1_1_H

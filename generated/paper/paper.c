@@ -9,6 +9,13 @@
 #include <math.h>
 #include <stddef.h>
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && (__FINITE_MATH_ONLY__ > 0))
+/* -ffast-math / -ffinite-math-only remove every isfinite() test: HB_OK would no longer mean
+ * finite outputs.  The control fast path (paper_control*.c) tests the bits instead
+ * and may be built with them. */
+#error "paper.c needs IEEE semantics: compile without -ffast-math/-ffinite-math-only"
+#endif
+
 hb_status paper_check_parameters(const paper_params *p)
 {
     if (p == NULL) {
@@ -617,7 +624,8 @@ hb_status paper_root_sensitivity(
     if (status != HB_OK) {
         return status;
     }
-    return paper_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+    return paper_root_sensitivity_body(
+        p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
 }
 
 /* paper_zero_delay_polynomial without its checks */
@@ -1660,7 +1668,8 @@ static hb_status model_axis_polynomials(const void *p, double omega, double x, d
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return paper_characteristic_on_axis_body((const paper_params *)p, omega, tau, out);
+    return paper_characteristic_on_axis_body((const paper_params *)p, omega,
+        tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,

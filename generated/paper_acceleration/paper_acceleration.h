@@ -13,7 +13,8 @@
  * Every function takes const inputs, writes its outputs through pointers only on success,
  * returns an hb_status (hb_runtime.h), allocates no memory, has no global state and does no
  * I/O.  The root solving is the hand-written runtime (hb_runtime.c), bound to this model's
- * closed forms by paper_acceleration_model.  Build from generated/:
+ * closed forms by paper_acceleration_model.
+ * Build from generated/:
  *   cc -std=c99 -Iruntime -Ipaper_acceleration paper_acceleration/paper_acceleration.c runtime/hb_runtime.c -lm
  */
 #ifndef PAPER_ACCELERATION_H

@@ -24,8 +24,13 @@ from derive.codegen.generate import RUNTIME_DIR, rendered_files, write_files
 from derive.codegen.render import TEMPLATE_DIR
 
 UPDATE = "make derive  (or: python -m derive derive)"
-#: the files of one model's folder
-SUFFIXES = (".h", ".c", "_abi.py", "_casadi.py")
+#: the files of one model's folder: the double library, the float library, the control fast
+#: path in both precisions, the ABI and the CasADi builders
+SUFFIXES = (".h", ".c", "_float.h", "_float.c", "_control.h", "_control.c",
+            "_control_float.h", "_control_float.c", "_abi.py", "_casadi.py")
+#: the hand-written runtime: its header, the per-precision declarations, the root solving and
+#: the delay line
+RUNTIME_FILES = {"hb_runtime.h", "hb_runtime_api.h", "hb_runtime.c", "hb_delay.c"}
 BANNER = re.compile(r"(/\* |# )generated from derive/codegen/templates/(\S+\.jinja) "
                     r"\u2014 do not edit( \*/)?")
 
@@ -100,7 +105,7 @@ def test_generated_holds_only_the_model_folders_and_the_runtime():
 def test_runtime_copies_are_the_hand_written_runtime():
     hand_written = {p.name: p.read_bytes() for p in RUNTIME_DIR.iterdir()
                     if p.suffix in (".c", ".h")}
-    assert set(hand_written) == {"hb_runtime.h", "hb_runtime.c"}
+    assert set(hand_written) == RUNTIME_FILES
     assert tree(GENERATED / "runtime") == hand_written
 
 
@@ -118,7 +123,9 @@ def test_every_generated_file_has_the_banner_and_nothing_that_changes(rendered):
         template = m.group(2)
         assert (TEMPLATE_DIR / template).is_file(), (rel, template)
         prefix = rel.split("/")[0]
-        assert Path(template).name == Path(rel).name.replace(prefix, "MODEL", 1) + ".jinja"
+        # one template per file kind: the float files are the same template in float
+        single = Path(rel).name.replace(prefix, "MODEL", 1).replace("_float.", ".")
+        assert Path(template).name == single + ".jinja"
         assert not re.search(r"\b(19|20)\d\d-[01]\d-[0-3]\d\b", text), f"{rel}: a date"
         assert not re.search(r"\b\d\d:\d\d:\d\d\b", text), f"{rel}: a time of day"
         for v in versions:
@@ -145,7 +152,7 @@ def test_derive_says_what_each_model_took_in_one_line(fresh_run):
     line = re.compile(r"\[(\d+)/(\d+)\] (\w+): (derived|derivation read from the cache) "
                       r"\(D\(lambda\), frequency polynomial of degree (\d+), E1 of degree \d+, "
                       r"gamma and Delta by both routes: \d+ quantities\) in \d+\.\d s, "
-                      r"code in \d+\.\d s \(4 files\)")
+                      r"code in \d+\.\d s \(10 files\)")
     lines = stderr.splitlines()
     found = [line.fullmatch(ln) for ln in lines]
     assert all(found), stderr
@@ -153,7 +160,8 @@ def test_derive_says_what_each_model_took_in_one_line(fresh_run):
     assert {m.group(2) for m in found} == {str(len(MODELS))}
     assert sorted(m.group(3) for m in found) == sorted(MODELS)
     assert {m.group(3): m.group(5) for m in found}["paper"] == "8"  # the octic (17)
-    assert stdout.splitlines() == [f"wrote {len(MODELS) * len(SUFFIXES) + 2} files under "
+    assert stdout.splitlines() == [f"wrote {len(MODELS) * len(SUFFIXES) + len(RUNTIME_FILES)} "
+                                   f"files under "
                                    f"{out}/ ({', '.join(sorted([*MODELS, 'runtime']))})"]
 
 

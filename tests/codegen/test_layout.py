@@ -37,7 +37,7 @@ def test_no_generated_line_is_longer_than_120_characters():
     long = []
     files = sorted(f for f in GENERATED.rglob("*") if f.is_file() and f.suffix in
                    (".c", ".h", ".py"))
-    assert len(files) == 4 * len(MODELS) + 2
+    assert len(files) == 10 * len(MODELS) + 4  # see test_golden.SUFFIXES, RUNTIME_FILES
     for f in files:
         for i, line in enumerate(f.read_text("utf-8").splitlines(), 1):
             if len(line) > MAX_LINE:

@@ -133,9 +133,10 @@ def test_the_driver_names_every_public_function():
         assert not missing, f"the driver never calls {missing}"
 
 
-def test_the_status_enum_is_the_runtime_enum_everywhere():
+def test_the_status_codes_are_the_runtime_codes_everywhere():
     header = (GENERATED / "runtime" / "hb_runtime.h").read_text()
-    enum = {name: int(v) for name, v in re.findall(r"^\s+HB_(\w+) = (\d+),?", header, re.M)}
+    enum = {name: int(v) for name, v in
+            re.findall(r"^#define HB_(\w+) \(\(hb_status\)(\d+)\)", header, re.M)}
     assert enum == {n: v for n, v, _ in STATUSES}
     for name in MODELS:
         abi = library(name).abi

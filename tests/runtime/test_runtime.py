@@ -110,13 +110,16 @@ def test_runtime_tests_under_sanitizers(defines, tmp_path):
     assert int(summary.group(2)) == 0 and int(summary.group(1)) > 1500, res.stdout
 
 
-def test_cppcheck_finds_no_error(tmp_path):
+@pytest.mark.parametrize("precision", ["-UHB_FLOAT", "-DHB_FLOAT=1"], ids=["double", "float"])
+def test_cppcheck_finds_no_error(precision, tmp_path):
+    """Each precision on its own (cppcheck's default mixes the configurations of the
+    HB_FLOAT branches: a double array read as a float one)."""
     cppcheck = shutil.which("cppcheck")
     if cppcheck is None:
         pytest.skip("cppcheck not installed")
     res = _run([cppcheck, "--std=c99", "--language=c", "--enable=warning,portability",
                 "--inline-suppr", "--quiet", "--template={severity}:{id}:{line}:{message}",
-                f"-I{RUNTIME}", str(SOURCE)], tmp_path, timeout=120)
+                precision, f"-I{RUNTIME}", str(SOURCE)], tmp_path, timeout=120)
     findings = [line for line in res.stderr.splitlines() if line.strip()]
     errors = [line for line in findings if line.startswith("error:")]
     assert not errors, "\n".join(findings)

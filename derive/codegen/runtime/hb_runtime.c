@@ -10,6 +10,13 @@
  * C99; no heap, no global or static mutable state, no I/O, no recursion (the real roots of
  * a polynomial are isolated bottom-up along its chain of derivatives), every loop bounded.
  *
+ * One source, two precisions: compiled as it is, the double runtime (hb_real = double, public
+ * names hb_*); compiled with -DHB_FLOAT=1, the float runtime (hb_real = float, public names
+ * hbf_*, f-suffixed literals through HB_K(), the f-variants of libm through HB_SQRT() etc.:
+ * no double operation, it compiles with -Wdouble-promotion).  The two objects link side by
+ * side.  Only the tolerances differ between the precisions (each chosen from the precision's
+ * epsilon, see below).
+ *
  * Exact comparisons with zero are written with is_zero() (|v| <= 0, the same truth table as
  * v == 0, NaN included) so that the file also compiles with -Wfloat-equal.
  */
@@ -21,6 +28,13 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && (__FINITE_MATH_ONLY__ > 0))
+/* -ffast-math / -ffinite-math-only let the compiler assume no NaN and no infinity: every
+ * isfinite() test of the inputs and results would be removed, and HB_OK would no longer mean
+ * finite outputs (the crossing walk also relies on IEEE comparisons with NaN) */
+#error "hb_runtime.c needs IEEE semantics: compile without -ffast-math/-ffinite-math-only"
+#endif
+
 #if (HB_MAX_DEGREE < 2) || (HB_MAX_DEGREE > 64)
 #error "HB_MAX_DEGREE must be in 2 ... 64"
 #endif
@@ -31,17 +45,72 @@
 #error "HB_MAX_CROSSINGS must be in 1 ... 1000000000"
 #endif
 
-#define HB_TWO_PI 6.28318530717958647692528676655900577
+#if defined(HB_FLOAT) && (HB_FLOAT != 0)
+#if HB_MAX_CROSSINGS > 16777216
+/* branch indices k are converted to float: exact only up to 2^24 */
+#error "the float runtime needs HB_MAX_CROSSINGS <= 2^24"
+#endif
+typedef float hb_real;
+#define HB_ID(name) hbf_##name
+#define HB_K(x) x##f
+#define HB_FABS(x) fabsf(x)
+#define HB_SQRT(x) sqrtf(x)
+#define HB_HYPOT(x, y) hypotf((x), (y))
+#define HB_COPYSIGN(x, y) copysignf((x), (y))
+#define HB_FREXP(x, e) frexpf((x), (e))
+#define HB_LDEXP(x, e) ldexpf((x), (e))
+#define HB_FLOOR(x) floorf(x)
+#define HB_ATAN2(y, x) atan2f((y), (x))
+#define HB_REAL_MIN FLT_MIN
+#define HB_REAL_MAX FLT_MAX
+#define HB_EPSILON FLT_EPSILON
+#define HB_MAX_EXP FLT_MAX_EXP
+/* Tolerances of the float runtime, from FLT_EPSILON = 1.19e-7 (the double ones below are
+ * the same tests at DBL_EPSILON = 2.2e-16): */
+/* |D| after polishing, times (1 + omega^2): about 840 ulp of the terms of D */
+#define HB_RESIDUAL 1e-4f
+/* a Newton step below this (relative) ends the iteration: 3 sqrt(FLT_EPSILON), its square
+ * is below the rounding */
+#define HB_NEWTON_STEP 1e-3f
+/* 8400 eps: |x| above 1 + this is no cosine (and |z| = 1 within it) */
+#define HB_COSINE_SLACK 1e-3f
+/* 84 eps: the same branch */
+#define HB_DUPLICATE 1e-5f
+/* a candidate within about 1e-3 (relative) of a root */
+#define HB_CANDIDATE 1e-3f
+/* 840 eps: a degenerate Schur-Cohn reduction */
+#define HB_DEGENERATE 1e-4f
+/* a crossing below FLT_MIN needs |Re d lambda/d tau| > 4e17 above this */
+#define HB_TINY_DAMPING 1e-20f
+/* 20 ulp of 2 pi */
+#define HB_FULL_TURN 1e-5f
+/* 4 eps: |D(i omega)| at rounding level */
+#define HB_ROUNDING 5e-7f
+/* 84 eps: a critical point of the frequency polynomial near zero */
+#define HB_TOUCH 1e-5f
+/* 3 sqrt(eps): rounding splits a double root by about sqrt(eps) */
+#define HB_TOUCH_NEAR 1e-3f
+#else
+typedef double hb_real;
+#define HB_ID(name) hb_##name
+#define HB_K(x) x
+#define HB_FABS(x) fabs(x)
+#define HB_SQRT(x) sqrt(x)
+#define HB_HYPOT(x, y) hypot((x), (y))
+#define HB_COPYSIGN(x, y) copysign((x), (y))
+#define HB_FREXP(x, e) frexp((x), (e))
+#define HB_LDEXP(x, e) ldexp((x), (e))
+#define HB_FLOOR(x) floor(x)
+#define HB_ATAN2(y, x) atan2((y), (x))
+#define HB_REAL_MIN DBL_MIN
+#define HB_REAL_MAX DBL_MAX
+#define HB_EPSILON DBL_EPSILON
+#define HB_MAX_EXP DBL_MAX_EXP
 /* |D(i omega; tau)| after polishing is at most this times (1 + omega^2) at a crossing */
 #define HB_RESIDUAL 1e-9
-/* iterations of the bracketed Newton/bisection of one root */
-#define HB_BRACKET_ITERATIONS 300
-/* Newton iterations of the polish of one crossing */
-#define HB_POLISH_ITERATIONS 8
-/* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
- * guards rounding), and half-width of E1's interval around [-1, 1] */
-#define HB_ROOT_MARGIN 1.0625
-/* a root x of E1 with |x| above this is no cosine */
+/* a Newton step below this (relative) leaves an error of order its square */
+#define HB_NEWTON_STEP 1e-8
+/* a root x of E1 with |x| above 1 + this is no cosine */
 #define HB_COSINE_SLACK 1e-6
 /* branches closer than this (relative in omega, absolute in theta) are one */
 #define HB_DUPLICATE 1e-9
@@ -67,33 +136,45 @@
 #define HB_TOUCH 1e-10
 /* ... unless a root lies within this relative distance of it already */
 #define HB_TOUCH_NEAR 1e-6
+#endif
+
+#define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
+/* iterations of the bracketed Newton/bisection of one root */
+#define HB_BRACKET_ITERATIONS 300
+/* Newton iterations of the polish of one crossing */
+#define HB_POLISH_ITERATIONS 8
+/* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
+ * guards rounding), and half-width of E1's interval around [-1, 1] */
+#define HB_ROOT_MARGIN HB_K(1.0625)
+/* the largest step of the crossing polish (relative) */
+#define HB_POLISH_STEP HB_K(1e-3)
 
 /* ------------------------------------------------------------------------------------ */
 /* small helpers                                                                          */
 /* ------------------------------------------------------------------------------------ */
 
 /* v == 0.0 (false for NaN), without an equality comparison of doubles: one comparison */
-static bool is_zero(double v)
+static bool is_zero(hb_real v)
 {
-    return fabs(v) <= 0.0;
+    return HB_FABS(v) <= HB_K(0.0);
 }
 
 /* |re + i im|: sqrt of the sum of squares where that neither overflows nor underflows (a
  * few instructions), hypot() otherwise */
-static double modulus(double re, double im)
+static hb_real modulus(hb_real re, hb_real im)
 {
-    const double sq = re * re + im * im;
-    return ((sq >= DBL_MIN) && (sq <= DBL_MAX)) ? sqrt(sq) : hypot(re, im);
+    const hb_real sq = re * re + im * im;
+    return ((sq >= HB_REAL_MIN) && (sq <= HB_REAL_MAX)) ? HB_SQRT(sq) : HB_HYPOT(re, im);
 }
 
 /* -1, 0 or +1 (0 for NaN) */
-static int sign_of(double v)
+static int sign_of(hb_real v)
 {
-    return (v > 0.0) - (v < 0.0);
+    return (v > HB_K(0.0)) - (v < HB_K(0.0));
 }
 
 /* every callback present, degrees in range, every possible branch fits the branch table */
-static bool model_is_valid(const hb_model *m)
+static bool model_is_valid(const HB_ID(model) *m)
 {
     return (m != NULL) && (m->frequency_coefficients != NULL)
            && (m->elimination_coefficients != NULL) && (m->axis_polynomials != NULL)
@@ -107,7 +188,7 @@ static bool model_is_valid(const hb_model *m)
                || ((m->delay_degree >= 1) && (m->delay_degree <= HB_MAX_DEGREE)));
 }
 
-const char *hb_status_message(hb_status status)
+const char *HB_ID(status_message)(hb_status status)
 {
     const char *message;
     switch (status) {
@@ -142,16 +223,16 @@ const char *hb_status_message(hb_status status)
     return message;
 }
 
-static hb_status zero_delay_count(const hb_model *m, int *count);
+static hb_status zero_delay_count(const HB_ID(model) *m, int *count);
 
 /* ------------------------------------------------------------------------------------ */
 /* real roots of a polynomial                                                             */
 /* ------------------------------------------------------------------------------------ */
 
 /* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule */
-static double poly_eval(const double *c, int n, double x)
+static hb_real poly_eval(const hb_real *c, int n, hb_real x)
 {
-    double v = c[0];
+    hb_real v = c[0];
     int i;
     for (i = 1; i <= n; ++i) {
         v = v * x + c[i];
@@ -162,10 +243,10 @@ static double poly_eval(const double *c, int n, double x)
 /* c(x) and c'(x) together (Horner's rule for the value and the derivative; written out for
  * the degrees 3 and 4 of the usual frequency polynomials and their derivatives, the same
  * operations in the same order as the loop) */
-static double poly_eval_d(const double *c, int n, double x, double *dv)
+static hb_real poly_eval_d(const hb_real *c, int n, hb_real x, hb_real *dv)
 {
-    double v = c[0];
-    double d = 0.0;
+    hb_real v = c[0];
+    hb_real d = HB_K(0.0);
     int i;
     if (n == 4) {
         d = v;
@@ -196,33 +277,33 @@ static double poly_eval_d(const double *c, int n, double x, double *dv)
 /* The root of c in (lo, hi), where c(lo) = flo and c(hi) = fhi have opposite signs: Newton
  * steps kept inside the bracket, bisection otherwise.  *root is written on HB_OK;
  * HB_NONFINITE if the polynomial or its derivative overflowed. */
-static hb_status bracketed_root(const double *c, int n, double piece_lo, double piece_hi,
-                                double f_piece_lo, double f_piece_hi, double *root)
+static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_real piece_hi,
+                                hb_real f_piece_lo, hb_real f_piece_hi, hb_real *root)
 {
     /* the bracket [lo, hi], flo = c(lo), shrinks inside the piece; the last Newton
      * correction must not leave the piece */
-    double lo = piece_lo;
-    double hi = piece_hi;
-    double flo = f_piece_lo;
+    hb_real lo = piece_lo;
+    hb_real hi = piece_hi;
+    hb_real flo = f_piece_lo;
     /* start from the secant through the bracket ends (no worse than bisection) */
-    double x = lo - flo * (hi - lo) / (f_piece_hi - flo);
+    hb_real x = lo - flo * (hi - lo) / (f_piece_hi - flo);
     hb_status status = HB_OK;
     int it;
     bool done = false;
     if (!((x > lo) && (x < hi))) {
-        x = 0.5 * (lo + hi);
+        x = HB_K(0.5) * (lo + hi);
     }
     for (it = 0; (it < HB_BRACKET_ITERATIONS) && !done; ++it) {
-        double dfx;
-        double xn;
-        const double fx = poly_eval_d(c, n, x, &dfx);
+        hb_real dfx;
+        hb_real xn;
+        const hb_real fx = poly_eval_d(c, n, x, &dfx);
         if (!(isfinite(fx) && isfinite(dfx))) {
             status = HB_NONFINITE;
             done = true;
         } else if (is_zero(fx)) {
             done = true;
         } else {
-            if ((fx < 0.0) == (flo < 0.0)) {
+            if ((fx < HB_K(0.0)) == (flo < HB_K(0.0))) {
                 lo = x;
                 flo = fx;
             } else {
@@ -230,16 +311,17 @@ static hb_status bracketed_root(const double *c, int n, double piece_lo, double 
             }
             xn = (!is_zero(dfx)) ? (x - fx / dfx) : lo;
             if (!((xn > lo) && (xn < hi))) {
-                xn = 0.5 * (lo + hi);
+                xn = HB_K(0.5) * (lo + hi);
             }
             /* a Newton step below 1e-8 relative leaves an error of order its square (the
              * bracket-width test, as in the template, only ever fires for hi > 0) */
-            if ((fabs(xn - x) <= 1e-8 * fabs(xn)) || (hi - lo <= 2.0 * DBL_EPSILON * hi)) {
+            if ((HB_FABS(xn - x) <= HB_NEWTON_STEP * HB_FABS(xn))
+                || (hi - lo <= HB_K(2.0) * HB_EPSILON * hi)) {
                 x = xn;
                 if (!is_zero(dfx) && (xn > lo) && (xn < hi)) {
                     /* one last Newton correction; it may leave the (rounding-level) bracket,
                      * it is kept unless it leaves the piece (then xn, in the bracket) */
-                    const double xc = xn - poly_eval(c, n, xn) / dfx;
+                    const hb_real xc = xn - poly_eval(c, n, xn) / dfx;
                     if ((xc > piece_lo) && (xc < piece_hi)) {
                         x = xc;
                     }
@@ -257,9 +339,9 @@ static hb_status bracketed_root(const double *c, int n, double piece_lo, double 
 }
 
 /* The root of c[0] x + c[1] in (lo, hi): 0 or 1 written to roots. */
-static int linear_root(const double *c, double lo, double hi, double *roots)
+static int linear_root(const hb_real *c, hb_real lo, hb_real hi, hb_real *roots)
 {
-    const double r = -c[1] / c[0];
+    const hb_real r = -c[1] / c[0];
     int count = 0;
     if ((r > lo) && (r < hi)) {
         roots[0] = r;
@@ -270,23 +352,23 @@ static int linear_root(const double *c, double lo, double hi, double *roots)
 
 /* The real roots of c[0] x^2 + c[1] x + c[2] in (lo, hi), ascending, a double root once, by
  * the stable formula q = -(b + sign(b) sqrt(b^2 - 4ac))/2, roots q/a and c/q. */
-static int quadratic_roots(const double *c, double lo, double hi, double *roots)
+static int quadratic_roots(const hb_real *c, hb_real lo, hb_real hi, hb_real *roots)
 {
-    const double disc = c[1] * c[1] - 4.0 * c[0] * c[2];
+    const hb_real disc = c[1] * c[1] - HB_K(4.0) * c[0] * c[2];
     int count = 0;
-    if (disc >= 0.0) {
-        const double q = -0.5 * (c[1] + copysign(sqrt(disc), c[1]));
-        double r1;
-        double r2;
+    if (disc >= HB_K(0.0)) {
+        const hb_real q = -HB_K(0.5) * (c[1] + HB_COPYSIGN(HB_SQRT(disc), c[1]));
+        hb_real r1;
+        hb_real r2;
         if (is_zero(q)) {
-            r1 = 0.0;
-            r2 = 0.0;
+            r1 = HB_K(0.0);
+            r2 = HB_K(0.0);
         } else {
             r1 = q / c[0];
             r2 = c[2] / q;
         }
         if (r1 > r2) {
-            const double t = r1;
+            const hb_real t = r1;
             r1 = r2;
             r2 = t;
         }
@@ -306,17 +388,17 @@ static int quadratic_roots(const double *c, double lo, double hi, double *roots)
  * are the real roots of its derivative there (ascending): c is monotone on every piece
  * [pts[i], pts[i + 1]], which holds a root iff c changes sign over it.  roots (room for
  * ncrit + 1) and *count are written on HB_OK. */
-static hb_status monotone_pieces(const double *c, int n, const double *pts, int ncrit,
-                                 double *roots, int *count)
+static hb_status monotone_pieces(const hb_real *c, int n, const hb_real *pts, int ncrit,
+                                 hb_real *roots, int *count)
 {
     hb_status status = HB_OK;
     int i;
     int m = 0;
     for (i = 0; (i <= ncrit) && (status == HB_OK); ++i) {
-        const double u = pts[i];
-        const double v = pts[i + 1];
-        const double fu = poly_eval(c, n, u);
-        const double fv = poly_eval(c, n, v);
+        const hb_real u = pts[i];
+        const hb_real v = pts[i + 1];
+        const hb_real fu = poly_eval(c, n, u);
+        const hb_real fv = poly_eval(c, n, v);
         if (!(isfinite(fu) && isfinite(fv))) {
             status = HB_NONFINITE;
         } else if (is_zero(fu)) {
@@ -326,7 +408,7 @@ static hb_status monotone_pieces(const double *c, int n, const double *pts, int 
             }
         } else if (is_zero(fv)) {
             /* the next piece (or hi, excluded) has it */
-        } else if ((fu < 0.0) != (fv < 0.0)) {
+        } else if ((fu < HB_K(0.0)) != (fv < HB_K(0.0))) {
             status = bracketed_root(c, n, u, v, fu, fv, &roots[m]);
             ++m;
         } else {
@@ -345,13 +427,13 @@ static hb_status monotone_pieces(const double *c, int n, const double *pts, int 
  * split (lo, hi) into the monotone pieces of the derivative of degree k.  roots (room for
  * n) and *count are written on HB_OK; so are, if crit is not NULL, the roots of c' in
  * (lo, hi) into crit (room for n - 1) and *ncrit (the critical points of c). */
-static hb_status real_roots_in(const double *c, int n, double lo, double hi, double *roots,
-                               int *count, double *crit, int *ncrit)
+static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, hb_real *roots,
+                               int *count, hb_real *crit, int *ncrit)
 {
     /* level[k][0 .. k]: the derivative of order n - k, of degree k */
-    double level[HB_MAX_DEGREE + 1][HB_MAX_DEGREE + 1];
-    double pts[HB_MAX_DEGREE + 2];
-    double found[HB_MAX_DEGREE];
+    hb_real level[HB_MAX_DEGREE + 1][HB_MAX_DEGREE + 1];
+    hb_real pts[HB_MAX_DEGREE + 2];
+    hb_real found[HB_MAX_DEGREE];
     hb_status status = HB_OK;
     int i;
     int k;
@@ -362,7 +444,7 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
     }
     for (k = n; k > 2; --k) {
         for (i = 0; i < k; ++i) {
-            level[k - 1][i] = (double)(k - i) * level[k][i];
+            level[k - 1][i] = (hb_real)(k - i) * level[k][i];
         }
     }
     if (n == 1) {
@@ -371,7 +453,7 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
         nfound = quadratic_roots(level[2], lo, hi, found);
     }
     if (n == 2) { /* the critical point of a quadratic */
-        const double d[2] = {2.0 * c[0], c[1]};
+        const hb_real d[2] = {HB_K(2.0) * c[0], c[1]};
         nprev = linear_root(d, lo, hi, pts);
     }
     for (k = 3; (k <= n) && (status == HB_OK); ++k) {
@@ -398,10 +480,10 @@ static hb_status real_roots_in(const double *c, int n, double lo, double hi, dou
     return status;
 }
 
-hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *roots,
+hb_status HB_ID(real_roots)(const hb_real *c, int n, hb_real lo, hb_real hi, hb_real *roots,
                         int *count)
 {
-    double found[HB_MAX_DEGREE];
+    hb_real found[HB_MAX_DEGREE];
     hb_status status = HB_OK;
     int i;
     int nfound = 0;
@@ -439,36 +521,36 @@ hb_status hb_real_roots(const double *c, int n, double lo, double hi, double *ro
  * without a root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in
  * all (a double root found this way has no simple root next to it).  The candidates are
  * verified on D itself by the callers. */
-static void touching_roots(const double *c, int deg, const double *crit, int ncrit, double *u,
+static void touching_roots(const hb_real *c, int deg, const hb_real *crit, int ncrit, hb_real *u,
                            int *n)
 {
-    double merged[HB_MAX_DEGREE];
+    hb_real merged[HB_MAX_DEGREE];
     int i;
     int j;
     int k = 0;
     int m = 0;
-    double size_bound = 0.0; /* sum |c_i| x^i <= this for 0 < x < HB_ROOT_MARGIN */
+    hb_real size_bound = HB_K(0.0); /* sum |c_i| x^i <= this for 0 < x < HB_ROOT_MARGIN */
     for (i = 0; i <= deg; ++i) {
-        size_bound = size_bound * HB_ROOT_MARGIN + fabs(c[i]);
+        size_bound = size_bound * HB_ROOT_MARGIN + HB_FABS(c[i]);
     }
     for (j = 0; j < ncrit; ++j) {
-        const double x = crit[j];
-        double size = 0.0;
-        double value = c[0];
+        const hb_real x = crit[j];
+        hb_real size = HB_K(0.0);
+        hb_real value = c[0];
         bool near = false;
         for (i = 1; i <= deg; ++i) {
             value = value * x + c[i];
         }
-        if (!(fabs(value) <= HB_TOUCH * size_bound)) {
+        if (!(HB_FABS(value) <= HB_TOUCH * size_bound)) {
             continue; /* far from zero: no double root here */
         }
         for (i = 0; i <= deg; ++i) {
-            size = size * x + fabs(c[i]);
+            size = size * x + HB_FABS(c[i]);
         }
         for (i = 0; i < *n; ++i) {
-            near = near || (fabs(u[i] - x) <= HB_TOUCH_NEAR * x);
+            near = near || (HB_FABS(u[i] - x) <= HB_TOUCH_NEAR * x);
         }
-        if (near || !(fabs(value) <= HB_TOUCH * size) || (*n + m >= deg)) {
+        if (near || !(HB_FABS(value) <= HB_TOUCH * size) || (*n + m >= deg)) {
             continue;
         }
         while ((k < *n) && (u[k] < x)) { /* merge: the roots below x first */
@@ -491,13 +573,13 @@ static void touching_roots(const double *c, int deg, const double *crit, int ncr
 
 /* The positive roots omega of the model (valid) into omega[0 .. *count - 1] (room for
  * HB_MAX_DEGREE), ascending; written on HB_OK. */
-static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
+static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *count)
 {
-    double c[2 * HB_MAX_DEGREE + 1];
-    double s[HB_MAX_DEGREE + 1];
-    double u[HB_MAX_DEGREE];
-    double bound;
-    double lead;
+    hb_real c[2 * HB_MAX_DEGREE + 1];
+    hb_real s[HB_MAX_DEGREE + 1];
+    hb_real u[HB_MAX_DEGREE];
+    hb_real bound;
+    hb_real lead;
     int bound_exponent = 0;
     bool have_bound = false;
     const int half = m->frequency_degree / 2;
@@ -527,7 +609,7 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     for (i = 1; i <= half; ++i) {
         s[i] /= lead;
     }
-    s[0] = 1.0;
+    s[0] = HB_K(1.0);
     while ((deg > 0) && is_zero(s[deg])) {
         --deg; /* a factor s: s = 0 is no crossing frequency */
     }
@@ -535,11 +617,11 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
      * (none: no positive root, by Descartes' rule of signs), with max (-s_i)^(1/i) rounded up
      * to a power of two 2^e: the scaling is exact */
     for (i = 1; i <= deg; ++i) {
-        const double v = (s[i] < 0.0) ? -s[i] : 0.0;
-        if (v > 0.0) {
+        const hb_real v = (s[i] < HB_K(0.0)) ? -s[i] : HB_K(0.0);
+        if (v > HB_K(0.0)) {
             int e = 0;
             int root_exponent;
-            (void)frexp(v, &e); /* v < 2^e */
+            (void)HB_FREXP(v, &e); /* v < 2^e */
             /* ceil(e / i): C division truncates toward zero */
             root_exponent = (e >= 0) ? ((e + i - 1) / i) : -((-e) / i);
             if (!have_bound || (root_exponent + 1 > bound_exponent)) {
@@ -548,35 +630,35 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
             }
         }
     }
-    bound = ldexp(1.0, bound_exponent);
+    bound = HB_LDEXP(HB_K(1.0), bound_exponent);
     if (!isfinite(bound)) {
         return HB_NONFINITE;
     }
     if ((deg > 0) && have_bound) {
-        double crit[HB_MAX_DEGREE];
+        hb_real crit[HB_MAX_DEGREE];
         int ncrit = 0;
-        const double step = 1.0 / bound; /* a power of two: exact */
+        const hb_real step = HB_K(1.0) / bound; /* a power of two: exact */
         /* every 2^(-i e), i <= HB_MAX_DEGREE, is a normal number */
-        const bool normal_factors = (bound_exponent >= -((DBL_MAX_EXP - 8) / HB_MAX_DEGREE))
-                                    && (bound_exponent <= (DBL_MAX_EXP - 8) / HB_MAX_DEGREE);
-        double factor = 1.0;
+        const bool normal_factors = (bound_exponent >= -((HB_MAX_EXP - 8) / HB_MAX_DEGREE))
+                                    && (bound_exponent <= (HB_MAX_EXP - 8) / HB_MAX_DEGREE);
+        hb_real factor = HB_K(1.0);
         for (i = 1; i <= deg; ++i) { /* s_i 2^(-i e): every positive root has u <= 1 */
             if (normal_factors) {
                 factor *= step; /* a normal power of two: the products are exact */
                 s[i] *= factor;
             } else {
-                s[i] = ldexp(s[i], -i * bound_exponent);
+                s[i] = HB_LDEXP(s[i], -i * bound_exponent);
             }
         }
-        status = real_roots_in(s, deg, 0.0, HB_ROOT_MARGIN, u, &n, crit, &ncrit);
+        status = real_roots_in(s, deg, HB_K(0.0), HB_ROOT_MARGIN, u, &n, crit, &ncrit);
         if (status != HB_OK) {
             return status;
         }
         touching_roots(s, deg, crit, ncrit, u, &n);
     }
     for (i = 0; i < n; ++i) {
-        const double w = sqrt(u[i] * bound);
-        if ((w > 0.0) && isfinite(w) && ((found == 0) || (w > omega[found - 1]))) {
+        const hb_real w = HB_SQRT(u[i] * bound);
+        if ((w > HB_K(0.0)) && isfinite(w) && ((found == 0) || (w > omega[found - 1]))) {
             omega[found] = w;
             ++found;
         }
@@ -585,9 +667,9 @@ static hb_status frequency_roots(const hb_model *m, double *omega, int *count)
     return HB_OK;
 }
 
-hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int *count)
+hb_status HB_ID(frequency_roots)(const HB_ID(model) *m, hb_real *omega, int capacity, int *count)
 {
-    double w[HB_MAX_DEGREE];
+    hb_real w[HB_MAX_DEGREE];
     hb_status status;
     int i;
     int n = 0;
@@ -606,7 +688,7 @@ hb_status hb_frequency_roots(const hb_model *m, double *omega, int capacity, int
     return (n > capacity) ? HB_BUFFER_TOO_SMALL : HB_OK;
 }
 
-hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count)
+hb_status HB_ID(unstable_roots_at_zero_delay)(const HB_ID(model) *m, int *count)
 {
     if (!model_is_valid(m) || (count == NULL)) {
         return HB_INVALID_ARGUMENT;
@@ -615,18 +697,18 @@ hb_status hb_unstable_roots_at_zero_delay(const hb_model *m, int *count)
 }
 
 /* hb_unstable_roots_at_zero_delay() of a valid model */
-static hb_status zero_delay_count(const hb_model *m, int *count)
+static hb_status zero_delay_count(const HB_ID(model) *m, int *count)
 {
-    double c2 = 0.0;
-    double c1 = 0.0;
-    double c0 = 0.0;
+    hb_real c2 = HB_K(0.0);
+    hb_real c1 = HB_K(0.0);
+    hb_real c0 = HB_K(0.0);
     hb_status status;
     int n;
     status = m->zero_delay(m->params, &c2, &c1, &c0);
     if (status != HB_OK) {
         return status;
     }
-    if (!(c2 > 0.0)) {
+    if (!(c2 > HB_K(0.0))) {
         return HB_INVALID_PARAMETER;
     }
     if (!(isfinite(c2) && isfinite(c1) && isfinite(c0))) {
@@ -634,37 +716,38 @@ static hb_status zero_delay_count(const hb_model *m, int *count)
     }
     /* roots of c2 lambda^2 + c1 lambda + c0 with Re > 0 (c2 > 0): their product is c0/c2,
      * their sum -c1/c2 */
-    if (c0 < 0.0) {
+    if (c0 < HB_K(0.0)) {
         n = 1;
     } else if (is_zero(c0)) {
-        n = (c1 < 0.0) ? 1 : 0;
+        n = (c1 < HB_K(0.0)) ? 1 : 0;
     } else if (is_zero(c1)) {
         /* +-i sqrt(c0/c2) on the imaginary axis at tau = 0: unstable if d lambda/d tau moves
          * the pair to the right */
-        double re = 0.0;
-        double im = 0.0;
-        status = m->root_sensitivity(m->params, 0.0, 0.0, sqrt(c0 / c2), &re, &im);
+        hb_real re = HB_K(0.0);
+        hb_real im = HB_K(0.0);
+        status = m->root_sensitivity(m->params, HB_K(0.0), HB_K(0.0), HB_SQRT(c0 / c2), &re, &im);
         if (status != HB_OK) {
             return status;
         }
         if (!(isfinite(re) && isfinite(im))) {
             return HB_NONFINITE;
         }
-        n = (re > 0.0) ? 2 : 0;
+        n = (re > HB_K(0.0)) ? 2 : 0;
     } else {
-        n = (c1 < 0.0) ? 2 : 0;
-        if (fabs(c1) < HB_TINY_DAMPING * c2) {
+        n = (c1 < HB_K(0.0)) ? 2 : 0;
+        if (HB_FABS(c1) < HB_TINY_DAMPING * c2) {
             /* the pair -c1/(2 c2) +- i omega0 moves at s = Re d lambda/d tau: if it reaches
              * the axis below DBL_MIN (c1 and s of one sign, |c1| < 2 c2 DBL_MIN |s|, e.g.
              * D = 5e-324), it is counted as it is after that crossing, which the walk leaves
              * out.  With |c1| >= 1e-200 c2 that would need |s| > 2e107: not tried.  A failing
              * or non-finite sensitivity keeps the count of c1's sign. */
-            double re = 0.0;
-            double im = 0.0;
-            if ((m->root_sensitivity(m->params, 0.0, 0.0, sqrt(c0 / c2), &re, &im) == HB_OK)
-                && isfinite(re) && isfinite(im) && ((c1 > 0.0) == (re > 0.0))
-                && !is_zero(re) && (fabs(c1) < DBL_MIN * 2.0 * c2 * fabs(re))) {
-                n = (re > 0.0) ? 2 : 0;
+            hb_real re = HB_K(0.0);
+            hb_real im = HB_K(0.0);
+            if ((m->root_sensitivity(m->params, HB_K(0.0), HB_K(0.0), HB_SQRT(c0 / c2), &re,
+                                     &im) == HB_OK)
+                && isfinite(re) && isfinite(im) && ((c1 > HB_K(0.0)) == (re > HB_K(0.0)))
+                && !is_zero(re) && (HB_FABS(c1) < HB_REAL_MIN * HB_K(2.0) * c2 * HB_FABS(re))) {
+                n = (re > HB_K(0.0)) ? 2 : 0;
             }
         }
     }
@@ -681,25 +764,25 @@ static hb_status zero_delay_count(const hb_model *m, int *count)
  * an on_axis failure ends the polish.  Returns |D| at the last point evaluated, an upper
  * bound of |D| at the point returned (a last Newton step below 1e-8 relative is taken
  * without evaluating D again: it only lowers |D|); -1 if D could not be evaluated. */
-static double polish_crossing(const hb_model *m, double *omega, double *tau)
+static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *tau)
 {
-    hb_on_axis ch;
-    hb_on_axis cn;
-    double w = *omega;
-    double t = *tau;
-    double best;
+    HB_ID(on_axis) ch;
+    HB_ID(on_axis) cn;
+    hb_real w = *omega;
+    hb_real t = *tau;
+    hb_real best;
     int it;
     bool done = false;
     if (m->on_axis(m->params, w, t, &ch) != HB_OK) {
-        return -1.0;
+        return -HB_K(1.0);
     }
     best = modulus(ch.value_re, ch.value_im);
-    for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > 0.0) && !done; ++it) {
-        const double det = ch.d_omega_re * ch.d_tau_im - ch.d_tau_re * ch.d_omega_im;
-        double dw;
-        double dt;
-        double wn;
-        double tn;
+    for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > HB_K(0.0)) && !done; ++it) {
+        const hb_real det = ch.d_omega_re * ch.d_tau_im - ch.d_tau_re * ch.d_omega_im;
+        hb_real dw;
+        hb_real dt;
+        hb_real wn;
+        hb_real tn;
         if (!(!is_zero(det) && isfinite(det))) {
             break;
         }
@@ -707,10 +790,11 @@ static double polish_crossing(const hb_model *m, double *omega, double *tau)
         dt = (-ch.value_im * ch.d_omega_re + ch.value_re * ch.d_omega_im) / det;
         wn = w + dw;
         tn = t + dt;
-        if (!((fabs(dw) <= 1e-3 * w) && (fabs(dt) <= 1e-3 * t) && (wn > 0.0) && (tn > 0.0))) {
+        if (!((HB_FABS(dw) <= HB_POLISH_STEP * w) && (HB_FABS(dt) <= HB_POLISH_STEP * t)
+              && (wn > HB_K(0.0)) && (tn > HB_K(0.0)))) {
             break;
         }
-        if ((fabs(dw) <= 1e-8 * w) && (fabs(dt) <= 1e-8 * t)) {
+        if ((HB_FABS(dw) <= HB_NEWTON_STEP * w) && (HB_FABS(dt) <= HB_NEWTON_STEP * t)) {
             w = wn; /* quadratic convergence: the remaining error is of order the step^2 */
             t = tn;
             done = true;
@@ -719,7 +803,7 @@ static double polish_crossing(const hb_model *m, double *omega, double *tau)
                 break;
             }
             {
-                const double r = modulus(cn.value_re, cn.value_im);
+                const hb_real r = modulus(cn.value_re, cn.value_im);
                 if (!(r < best)) {
                     break;
                 }
@@ -736,27 +820,27 @@ static double polish_crossing(const hb_model *m, double *omega, double *tau)
 }
 
 /* Is (omega, tau) near a root of D, before any polish (see HB_CANDIDATE)? */
-static bool near_root(const hb_model *m, double omega, double tau)
+static bool near_root(const HB_ID(model) *m, hb_real omega, hb_real tau)
 {
-    hb_on_axis ch;
-    double change;
+    HB_ID(on_axis) ch;
+    hb_real change;
     if (m->on_axis(m->params, omega, tau, &ch) != HB_OK) {
         return false;
     }
     change = modulus(ch.d_omega_re, ch.d_omega_im) * omega
              + modulus(ch.d_tau_re, ch.d_tau_im) * tau;
     return modulus(ch.value_re, ch.value_im)
-           <= HB_CANDIDATE * change + HB_RESIDUAL * (1.0 + omega * omega);
+           <= HB_CANDIDATE * change + HB_RESIDUAL * (HB_K(1.0) + omega * omega);
 }
 
 /* Polish (omega, tau) and say whether it is a root of D (|D| small): by the polish's own
  * bound, else by D at the polished point. */
-static bool polished_root(const hb_model *m, double *omega, double *tau)
+static bool polished_root(const HB_ID(model) *m, hb_real *omega, hb_real *tau)
 {
-    const double residual = polish_crossing(m, omega, tau);
-    const double limit = HB_RESIDUAL * (1.0 + *omega * *omega);
-    hb_on_axis ch;
-    if (residual < 0.0) {
+    const hb_real residual = polish_crossing(m, omega, tau);
+    const hb_real limit = HB_RESIDUAL * (HB_K(1.0) + *omega * *omega);
+    HB_ID(on_axis) ch;
+    if (residual < HB_K(0.0)) {
         return false;
     }
     if (residual <= limit) {
@@ -768,15 +852,15 @@ static bool polished_root(const hb_model *m, double *omega, double *tau)
 
 /* One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next branch k. */
 typedef struct branch_state {
-    double omega;
-    double theta;
+    hb_real omega;
+    hb_real theta;
     int k;
 } branch_state;
 
 /* tau of branch k of b */
-static double branch_tau(const branch_state *b, int k)
+static hb_real branch_tau(const branch_state *b, int k)
 {
-    return (b->theta + HB_TWO_PI * (double)k) / b->omega;
+    return (b->theta + HB_TWO_PI * (hb_real)k) / b->omega;
 }
 
 /* The branch of the phase theta (any real) at the frequency omega, if it is a root of D:
@@ -785,43 +869,43 @@ static double branch_tau(const branch_state *b, int k)
  * recomputed from the polished (omega, tau) and kept in [0, 2 pi); appended to b (room for
  * HB_MAX_BRANCHES) unless it duplicates one of b[0 .. *nb - 1].  Returns whether the branch
  * is a root of D. */
-static bool add_branch(const hb_model *m, double omega, double theta_in, bool check_near,
+static bool add_branch(const HB_ID(model) *m, hb_real omega, hb_real theta_in, bool check_near,
                        bool exact, branch_state *b, int *nb)
 {
-    double theta = theta_in;
-    double wp = omega;
-    double tp;
+    hb_real theta = theta_in;
+    hb_real wp = omega;
+    hb_real tp;
     int q;
     int k;
     bool dup = false;
-    if (theta < 0.0) {
+    if (theta < HB_K(0.0)) {
         theta += HB_TWO_PI;
     }
     if (!(theta < HB_TWO_PI - HB_FULL_TURN)) {
-        theta = 0.0; /* a phase just below zero (rounding), not a full turn */
+        theta = HB_K(0.0); /* a phase just below zero (rounding), not a full turn */
     }
     /* the k = 0 root of a phase below DBL_MIN omega is at tau -> 0+: it is the zero-delay
      * count's (zero_delay_count()), the walk starts at k = 1 */
-    k = (theta >= DBL_MIN * wp) ? 0 : 1;
-    tp = (theta + HB_TWO_PI * (double)k) / wp;
+    k = (theta >= HB_REAL_MIN * wp) ? 0 : 1;
+    tp = (theta + HB_TWO_PI * (hb_real)k) / wp;
     if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp))) {
         return false; /* a root of the elimination only, not of D */
     }
     if (!exact) {
-        theta = wp * tp - HB_TWO_PI * (double)k;
-        if ((k == 1) && (theta > -HB_DUPLICATE) && (theta < 0.0)) {
-            theta = 0.0; /* the zero phase, polished at k = 1 */
+        theta = wp * tp - HB_TWO_PI * (hb_real)k;
+        if ((k == 1) && (theta > -HB_DUPLICATE) && (theta < HB_K(0.0))) {
+            theta = HB_K(0.0); /* the zero phase, polished at k = 1 */
         }
     }
-    if ((theta < 0.0) || (theta >= HB_TWO_PI)) {
+    if ((theta < HB_K(0.0)) || (theta >= HB_TWO_PI)) {
         return false; /* the polish moved to another branch: found from there */
     }
-    if ((k == 0) && !(theta >= DBL_MIN * wp)) {
+    if ((k == 0) && !(theta >= HB_REAL_MIN * wp)) {
         k = 1; /* polished to a first root below DBL_MIN: the zero-delay count's */
     }
     for (q = 0; q < *nb; ++q) {
-        if ((fabs(b[q].omega - wp) <= HB_DUPLICATE * wp)
-            && (fabs(b[q].theta - theta) <= HB_DUPLICATE)) {
+        if ((HB_FABS(b[q].omega - wp) <= HB_DUPLICATE * wp)
+            && (HB_FABS(b[q].theta - theta) <= HB_DUPLICATE)) {
             dup = true;
         }
     }
@@ -839,38 +923,38 @@ static bool add_branch(const hb_model *m, double omega, double theta_in, bool ch
  * -I0/I1, the larger denominator), kept if x^2 + y^2 = 1; where R1 = I1 = 0 (D does not
  * depend on y there) both signs of y = +-sqrt(1 - x^2) are tried, each only if D nearly
  * vanishes (HB_CANDIDATE).  Each phase goes through add_branch(). */
-static void add_phases(const hb_model *m, double omega, double x, branch_state *b, int *nb)
+static void add_phases(const HB_ID(model) *m, hb_real omega, hb_real x, branch_state *b, int *nb)
 {
-    const double xc = (x > 1.0) ? 1.0 : ((x < -1.0) ? -1.0 : x);
-    double parts[4];
-    double ys[2];
+    const hb_real xc = (x > HB_K(1.0)) ? HB_K(1.0) : ((x < -HB_K(1.0)) ? -HB_K(1.0) : x);
+    hb_real parts[4];
+    hb_real ys[2];
     int signs = 1;
     int sgn;
-    if ((fabs(x) > 1.0 + HB_COSINE_SLACK)
+    if ((HB_FABS(x) > HB_K(1.0) + HB_COSINE_SLACK)
         || (m->axis_polynomials(m->params, omega, xc, parts) != HB_OK)) {
         return;
     }
-    if (fabs(parts[1]) >= fabs(parts[3]) && (fabs(parts[1]) > 0.0)) {
+    if (HB_FABS(parts[1]) >= HB_FABS(parts[3]) && (HB_FABS(parts[1]) > HB_K(0.0))) {
         ys[0] = -parts[0] / parts[1];
-    } else if (fabs(parts[3]) > 0.0) {
+    } else if (HB_FABS(parts[3]) > HB_K(0.0)) {
         ys[0] = -parts[2] / parts[3];
     } else {
-        ys[0] = sqrt(1.0 - xc * xc);
+        ys[0] = HB_SQRT(HB_K(1.0) - xc * xc);
         ys[1] = -ys[0];
-        signs = (ys[0] > 0.0) ? 2 : 1;
+        signs = (ys[0] > HB_K(0.0)) ? 2 : 1;
     }
-    if (!isfinite(ys[0]) || !(fabs(xc * xc + ys[0] * ys[0] - 1.0) <= HB_COSINE_SLACK)) {
+    if (!isfinite(ys[0]) || !(HB_FABS(xc * xc + ys[0] * ys[0] - HB_K(1.0)) <= HB_COSINE_SLACK)) {
         return; /* a root of the elimination only: no phase on the unit circle */
     }
     for (sgn = 0; sgn < signs; ++sgn) {
-        (void)add_branch(m, omega, atan2(ys[sgn], xc), signs == 2, false, b, nb);
+        (void)add_branch(m, omega, HB_ATAN2(ys[sgn], xc), signs == 2, false, b, nb);
     }
 }
 
 /* |re| + |im|: the size of a complex number up to a factor sqrt(2) */
-static double size_of(double re, double im)
+static hb_real size_of(hb_real re, hb_real im)
 {
-    return fabs(re) + fabs(im);
+    return HB_FABS(re) + HB_FABS(im);
 }
 
 /* The phase at the frequency omega from the model's delay polynomial D(i omega) = sum_n a_n
@@ -880,15 +964,15 @@ static double size_of(double re, double im)
  * degenerate (HB_DEGENERATE: a unique root on the circle) and |z| = 1 (HB_COSINE_SLACK),
  * goes through add_branch().  Returns whether it gave a root of D; false also without the
  * callback, or if it fails or gives non-finite coefficients. */
-static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *nb)
+static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, int *nb)
 {
-    double a[2 * HB_MAX_DEGREE + 2];
-    double re[HB_MAX_DEGREE + 1];
-    double im[HB_MAX_DEGREE + 1];
-    double den;
-    double zr;
-    double zi;
-    double mod;
+    hb_real a[2 * HB_MAX_DEGREE + 2];
+    hb_real re[HB_MAX_DEGREE + 1];
+    hb_real im[HB_MAX_DEGREE + 1];
+    hb_real den;
+    hb_real zr;
+    hb_real zi;
+    hb_real mod;
     bool exact;
     int n = m->delay_degree;
     int i;
@@ -905,17 +989,17 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
         }
     }
     while (n > 1) {
-        double tr[HB_MAX_DEGREE];
-        double ti[HB_MAX_DEGREE];
-        double big = 0.0;
-        double scale = 0.0;
+        hb_real tr[HB_MAX_DEGREE];
+        hb_real ti[HB_MAX_DEGREE];
+        hb_real big = HB_K(0.0);
+        hb_real scale = HB_K(0.0);
         for (k = 0; k < n; ++k) {
             /* conj(a_0) a_k - a_N conj(a_(N - k)) */
-            const double pr = re[0] * re[k] + im[0] * im[k];
-            const double pi = re[0] * im[k] - im[0] * re[k];
-            const double qr = re[n] * re[n - k] + im[n] * im[n - k];
-            const double qi = im[n] * re[n - k] - re[n] * im[n - k];
-            const double terms = size_of(re[0], im[0]) * size_of(re[k], im[k])
+            const hb_real pr = re[0] * re[k] + im[0] * im[k];
+            const hb_real pi = re[0] * im[k] - im[0] * re[k];
+            const hb_real qr = re[n] * re[n - k] + im[n] * im[n - k];
+            const hb_real qi = im[n] * re[n - k] - re[n] * im[n - k];
+            const hb_real terms = size_of(re[0], im[0]) * size_of(re[k], im[k])
                                  + size_of(re[n], im[n]) * size_of(re[n - k], im[n - k]);
             tr[k] = pr - qr;
             ti[k] = pi - qi;
@@ -932,30 +1016,30 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
         }
     }
     den = re[1] * re[1] + im[1] * im[1];
-    if (!(den > 0.0) || !isfinite(den)) {
+    if (!(den > HB_K(0.0)) || !isfinite(den)) {
         return false;
     }
     zr = -(re[0] * re[1] + im[0] * im[1]) / den;
     zi = -(im[0] * re[1] - re[0] * im[1]) / den;
     mod = modulus(zr, zi);
-    if (!(fabs(mod - 1.0) <= HB_COSINE_SLACK)) {
+    if (!(HB_FABS(mod - HB_K(1.0)) <= HB_COSINE_SLACK)) {
         return false;
     }
     zr /= mod;
     zi /= mod;
     { /* D(i omega) = A(z) on the circle, by Horner's rule, against its rounding level */
-        double vr = a[2 * m->delay_degree];
-        double vi = a[2 * m->delay_degree + 1];
-        double size = size_of(vr, vi);
+        hb_real vr = a[2 * m->delay_degree];
+        hb_real vi = a[2 * m->delay_degree + 1];
+        hb_real size = size_of(vr, vi);
         for (k = m->delay_degree - 1; k >= 0; --k) {
-            const double t = vr * zr - vi * zi + a[2 * k];
+            const hb_real t = vr * zr - vi * zi + a[2 * k];
             vi = vr * zi + vi * zr + a[2 * k + 1];
             vr = t;
             size += size_of(a[2 * k], a[2 * k + 1]);
         }
         exact = size_of(vr, vi) <= HB_ROUNDING * size;
     }
-    return add_branch(m, omega, atan2(-zi, zr), false, exact, b, nb);
+    return add_branch(m, omega, HB_ATAN2(-zi, zr), false, exact, b, nb);
 }
 
 /* The phases theta of each frequency at which D(i omega) = 0: the unique root of the delay
@@ -963,18 +1047,18 @@ static bool delay_phase(const hb_model *m, double omega, branch_state *b, int *n
  * a real root of E1(x; omega) in [-1, 1], sin theta = +-sqrt(1 - x^2), kept if D itself
  * vanishes there (after Newton polishing of its first branch).  b (room for
  * HB_MAX_BRANCHES) and *nb are written on HB_OK. */
-static hb_status branches(const hb_model *m, branch_state *b, int *nb)
+static hb_status branches(const HB_ID(model) *m, branch_state *b, int *nb)
 {
-    double w[HB_MAX_DEGREE];
+    hb_real w[HB_MAX_DEGREE];
     const int degree = m->elimination_degree;
     int i;
     int n = 0;
     int found = 0;
     hb_status status = frequency_roots(m, w, &n);
     for (i = 0; (i < n) && (status == HB_OK); ++i) {
-        double e[HB_MAX_DEGREE + 1];
-        double x[HB_MAX_DEGREE];
-        double big = 0.0;
+        hb_real e[HB_MAX_DEGREE + 1];
+        hb_real x[HB_MAX_DEGREE];
+        hb_real big = HB_K(0.0);
         int j;
         int nx = 0;
         int first = 0;
@@ -999,9 +1083,9 @@ static hb_status branches(const hb_model *m, branch_state *b, int *nb)
             --deg;
         }
         for (j = first; j <= degree; ++j) {
-            big = (fabs(e[j]) > big) ? fabs(e[j]) : big;
+            big = (HB_FABS(e[j]) > big) ? HB_FABS(e[j]) : big;
         }
-        if ((deg == 0) || !(big > 0.0)) {
+        if ((deg == 0) || !(big > HB_K(0.0))) {
             continue;
         }
         for (j = first; j <= degree; ++j) {
@@ -1020,11 +1104,11 @@ static hb_status branches(const hb_model *m, branch_state *b, int *nb)
 }
 
 /* Re d lambda/d tau at lambda = i omega and delay tau, finite; written on HB_OK. */
-static hb_status sensitivity(const hb_model *m, double omega, double tau, double *re)
+static hb_status sensitivity(const HB_ID(model) *m, hb_real omega, hb_real tau, hb_real *re)
 {
-    double r = 0.0;
-    double im = 0.0;
-    hb_status status = m->root_sensitivity(m->params, tau, 0.0, omega, &r, &im);
+    hb_real r = HB_K(0.0);
+    hb_real im = HB_K(0.0);
+    hb_status status = m->root_sensitivity(m->params, tau, HB_K(0.0), omega, &r, &im);
     if ((status == HB_OK) && !(isfinite(r) && isfinite(im))) {
         status = HB_NONFINITE;
     }
@@ -1038,8 +1122,8 @@ static hb_status sensitivity(const hb_model *m, double omega, double tau, double
  * Stores up to capacity of them in buf; stops at the first loss of stability if critical is
  * not NULL (then *critical and *found are set).  *count is written on HB_OK and
  * HB_LIMIT_REACHED.  At most HB_MAX_CROSSINGS candidates are scanned. */
-static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int capacity,
-                      int *count, hb_crossing *critical, bool *found, int *at_zero)
+static hb_status scan(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *buf, int capacity,
+                      int *count, HB_ID(crossing) *critical, bool *found, int *at_zero)
 {
     branch_state b[HB_MAX_BRANCHES];
     int nb = 0;
@@ -1048,7 +1132,7 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
     int scanned;
     bool stop = false;
     hb_status status;
-    if (!(isfinite(tau_max) && (tau_max > 0.0))) {
+    if (!(isfinite(tau_max) && (tau_max > HB_K(0.0)))) {
         return HB_INVALID_ARGUMENT;
     }
     status = zero_delay_count(m, &n_unstable);
@@ -1063,14 +1147,14 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
         return status;
     }
     for (scanned = 0; (scanned <= HB_MAX_CROSSINGS) && !stop; ++scanned) {
-        hb_crossing x;
-        double tau = 0.0;
-        double w;
-        double re = 0.0;
+        HB_ID(crossing) x;
+        hb_real tau = HB_K(0.0);
+        hb_real w;
+        hb_real re = HB_K(0.0);
         int i;
         int best = -1;
         for (i = 0; i < nb; ++i) {
-            const double t = branch_tau(&b[i], b[i].k);
+            const hb_real t = branch_tau(&b[i], b[i].k);
             if ((t <= tau_max) && ((best < 0) || (t < tau))) {
                 best = i;
                 tau = t;
@@ -1114,8 +1198,8 @@ static hb_status scan(const hb_model *m, double tau_max, hb_crossing *buf, int c
     return HB_OK;
 }
 
-hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int capacity,
-                       int *count)
+hb_status HB_ID(crossings)(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *out,
+                           int capacity, int *count)
 {
     hb_status status;
     int total = 0;
@@ -1134,16 +1218,16 @@ hb_status hb_crossings(const hb_model *m, double tau_max, hb_crossing *out, int 
     return (total > capacity) ? HB_BUFFER_TOO_SMALL : HB_OK;
 }
 
-hb_status hb_critical_delay(const hb_model *m, double tau_max, hb_crossing *critical)
+hb_status HB_ID(critical_delay)(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *critical)
 {
     int at_zero = 0;
-    return hb_first_instability(m, tau_max, critical, &at_zero);
+    return HB_ID(first_instability)(m, tau_max, critical, &at_zero);
 }
 
-hb_status hb_first_instability(const hb_model *m, double tau_max, hb_crossing *critical,
-                               int *unstable_at_zero)
+hb_status HB_ID(first_instability)(const HB_ID(model) *m, hb_real tau_max,
+                                   HB_ID(crossing) *critical, int *unstable_at_zero)
 {
-    hb_crossing x;
+    HB_ID(crossing) x;
     hb_status status;
     int total = 0;
     int at_zero = 0;
@@ -1167,38 +1251,38 @@ hb_status hb_first_instability(const hb_model *m, double tau_max, hb_crossing *c
  * floor((tau omega - theta) / 2 pi) - k + 1, corrected by at most one step each way so that
  * it agrees with the walk's test branch_tau <= tau.  Written to *n (a whole number, >= 1)
  * on HB_OK; HB_LIMIT_REACHED if it exceeds HB_MAX_CROSSINGS. */
-static hb_status branch_count(const branch_state *b, double tau, double *n)
+static hb_status branch_count(const branch_state *b, hb_real tau, hb_real *n)
 {
-    const double k_max = floor((tau * b->omega - b->theta) / HB_TWO_PI);
-    double last;
-    if (!(k_max - (double)b->k + 1.0 <= (double)HB_MAX_CROSSINGS)) {
+    const hb_real k_max = HB_FLOOR((tau * b->omega - b->theta) / HB_TWO_PI);
+    hb_real last;
+    if (!(k_max - (hb_real)b->k + HB_K(1.0) <= (hb_real)HB_MAX_CROSSINGS)) {
         return HB_LIMIT_REACHED; /* also for an overflowed tau omega */
     }
-    last = (k_max < (double)b->k) ? (double)b->k : k_max;
+    last = (k_max < (hb_real)b->k) ? (hb_real)b->k : k_max;
     /* here b->k <= last <= b->k + HB_MAX_CROSSINGS: an int */
     if (branch_tau(b, (int)last + 1) <= tau) {
-        last += 1.0;
-    } else if ((last > (double)b->k) && (branch_tau(b, (int)last) > tau)) {
-        last -= 1.0;
+        last += HB_K(1.0);
+    } else if ((last > (hb_real)b->k) && (branch_tau(b, (int)last) > tau)) {
+        last -= HB_K(1.0);
     } else {
         /* floor was exact */
     }
-    if (!(last - (double)b->k + 1.0 <= (double)HB_MAX_CROSSINGS)) {
+    if (!(last - (hb_real)b->k + HB_K(1.0) <= (hb_real)HB_MAX_CROSSINGS)) {
         return HB_LIMIT_REACHED;
     }
-    *n = last - (double)b->k + 1.0;
+    *n = last - (hb_real)b->k + HB_K(1.0);
     return HB_OK;
 }
 
-hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
+hb_status HB_ID(unstable_root_count)(const HB_ID(model) *m, hb_real tau, int *count)
 {
     branch_state b[HB_MAX_BRANCHES];
-    double total;
+    hb_real total;
     int i;
     int nb = 0;
     int n0 = 0;
     hb_status status;
-    if (!model_is_valid(m) || (count == NULL) || !(isfinite(tau) && (tau > 0.0))) {
+    if (!model_is_valid(m) || (count == NULL) || !(isfinite(tau) && (tau > HB_K(0.0)))) {
         return HB_INVALID_ARGUMENT;
     }
     status = zero_delay_count(m, &n0);
@@ -1209,13 +1293,13 @@ hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
     if (status != HB_OK) {
         return status;
     }
-    total = (double)n0; /* whole numbers far below 2^53: exact in double */
+    total = (hb_real)n0; /* whole numbers far below 2^53: exact in double */
     for (i = 0; i < nb; ++i) {
         /* crossings of one branch all have the direction of its first one: e^{i omega tau_k}
          * is the same for every k */
-        const double t0 = branch_tau(&b[i], b[i].k);
-        double re = 0.0;
-        double n_k = 0.0;
+        const hb_real t0 = branch_tau(&b[i], b[i].k);
+        hb_real re = HB_K(0.0);
+        hb_real n_k = HB_K(0.0);
         int direction;
         if (t0 > tau) {
             continue;
@@ -1229,12 +1313,12 @@ hb_status hb_unstable_root_count(const hb_model *m, double tau, int *count)
             return status;
         }
         direction = sign_of(re);
-        total += 2.0 * (double)direction * n_k;
-        if ((total > (double)INT_MAX) || (total < (double)INT_MIN)) {
+        total += HB_K(2.0) * (hb_real)direction * n_k;
+        if ((total > (hb_real)INT_MAX) || (total < (hb_real)INT_MIN)) {
             return HB_LIMIT_REACHED;
         }
     }
-    if (total < 0.0) {
+    if (total < HB_K(0.0)) {
         return HB_NO_SOLUTION; /* a crossing frequency was missed: no count to give */
     }
     *count = (int)total;

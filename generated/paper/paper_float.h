@@ -1,0 +1,699 @@
+/* generated from derive/codegen/templates/model/MODEL.h.jinja — do not edit */
+/**
+ * @file paper_float.h
+ * @brief Delayed balance model "paper": closed forms and Hopf analysis in C99.
+ *
+ * Feedback channels of the control torque (delay in units of the base delay tau):
+ *   foot at 1 tau
+ *   position at 2 tau
+ *   velocity at 2 tau
+ * Saturation: tanh.
+ *
+ * Every function takes const inputs, writes its outputs through pointers only on success,
+ * returns an hb_status (hb_runtime.h), allocates no memory, has no global state and does no
+ * I/O.  The root solving is the hand-written runtime (hb_runtime.c), bound to this model's
+ * closed forms by paper_float_model.
+ *
+ * Single precision: every real is a float, every literal f-suffixed and every libm call an
+ * f-variant (sinf, sqrtf, tanhf...): no double operation (it compiles with
+ * -Wdouble-promotion -Werror); names paper_float_* and the float runtime hbf_*, so that it
+ * links beside the double library paper_*.  Build from generated/ (the runtime
+ * compiled for float from its one source):
+ *   cc -std=c99 -DHB_FLOAT=1 -Iruntime -Ipaper paper/paper_float.c
+ *      runtime/hb_runtime.c -lm
+ */
+#ifndef PAPER_FLOAT_H
+#define PAPER_FLOAT_H
+
+#include "hb_runtime.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Degree of the frequency polynomial in omega (paper_float_frequency_coefficients). */
+#define PAPER_FLOAT_FREQUENCY_DEGREE 8
+/** Degree of E1 in x = cos(omega tau) (paper_float_elimination_coefficients). */
+#define PAPER_FLOAT_ELIMINATION_DEGREE 3
+/** Largest delay multiple N: degree of D(i omega) in z = e^{-i omega tau}
+ *  (paper_float_delay_coefficients). */
+#define PAPER_FLOAT_DELAY_DEGREE 2
+/** Most crossing frequencies: positive roots of the frequency polynomial in s = omega^2. */
+#define PAPER_FLOAT_MAX_FREQUENCIES 4
+
+#if HB_MAX_DEGREE < 4
+#error "this model needs a runtime built with HB_MAX_DEGREE >= 4"
+#endif
+#if HB_MAX_BRANCHES < 24
+#error "this model needs a runtime built with HB_MAX_BRANCHES >= 24"
+#endif
+
+/** Physical parameters of the model. */
+typedef struct paper_float_params {
+    float k_t; /**< ankle stiffness k_t (Nm) */
+    float mg; /**< body weight m g (N) */
+    float l; /**< heel to centre-of-mass distance l (m) */
+    float J_A; /**< inertia about the ankle J_A (kg m^2) */
+    float k_f; /**< foot torsional stiffness k_f (Nm) */
+    float F; /**< foot-pressure gain F = K_f/J_A (kg^-1 m^-2) */
+    float P; /**< position gain P = K_p/J_A (s^-2) */
+    float D; /**< velocity gain D = K_d/J_A (s^-1) */
+    float alpha; /**< active torque limit alpha (Nm) */
+} paper_float_params;
+
+/** Derived parameters a, b, r_0 and F_r of the normalised equation. */
+typedef struct paper_float_derived {
+    float a; /**< a = (m g l - k_t)/J_A, after (7) (s^-2) */
+    float b; /**< b = k_t^2/(J_A (k_f + k_t)), after (7) (s^-2) */
+    float r_0; /**< r_0 = k_t/(k_f + k_t), after (3) */
+    float F_r; /**< F_r = F k_f r_0, after (23) (s^-2) */
+} paper_float_derived;
+
+/** Characteristic function D(lambda; tau) and its lambda- and tau-derivatives at complex lambda. */
+typedef struct paper_float_characteristic {
+    float value_re; /**< Re D(lambda) */
+    float value_im; /**< Im D(lambda) */
+    float d_lambda_re; /**< Re dD/dlambda */
+    float d_lambda_im; /**< Im dD/dlambda */
+    float d_tau_re; /**< Re dD/dtau */
+    float d_tau_im; /**< Im dD/dtau */
+} paper_float_characteristic;
+
+/** D at tau = 0: c_2 lambda^2 + c_1 lambda + c_0. */
+typedef struct paper_float_quadratic {
+    float c_2; /**< coefficient of lambda^2 */
+    float c_1; /**< coefficient of lambda^1 */
+    float c_0; /**< coefficient of lambda^0 */
+} paper_float_quadratic;
+
+/** D-subdivision point: (P, D) for which lambda = i omega is a root. */
+typedef struct paper_float_pd_point {
+    float P_boundary; /**< P(omega, tau) (s^-2) */
+    float D_boundary; /**< D(omega, tau) (s^-1) */
+} paper_float_pd_point;
+
+/** gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+ * the model's equation). */
+typedef struct paper_float_hopf {
+    float re_gamma; /**< Re gamma (per unit of mu, s^-1) */
+    float im_gamma; /**< Im gamma */
+    float re_delta; /**< Re Delta */
+    float im_delta; /**< Im Delta */
+} paper_float_hopf;
+
+/** phi'' and its Jacobian in the current and delayed states. */
+typedef struct paper_float_rhs_derivatives {
+    float phi_ddot; /**< phi''(t) (rad/s^2) */
+    float d_phi_0; /**< d phi_ddot / d phi_0 */
+    float d_phi_1; /**< d phi_ddot / d phi_1 */
+    float d_phi_2; /**< d phi_ddot / d phi_2 */
+    float d_dphi_2; /**< d phi_ddot / d dphi_2 */
+} paper_float_rhs_derivatives;
+
+/** d^2phi/dT^2 in scaled time and its Jacobian in the states and tau. */
+typedef struct paper_float_scaled_rhs_derivatives {
+    float x_ddot; /**< d^2phi/dT^2 (rad) */
+    float d_x_0; /**< d x_ddot / d x_0 */
+    float d_x_1; /**< d x_ddot / d x_1 */
+    float d_x_2; /**< d x_ddot / d x_2 */
+    float d_v_2; /**< d x_ddot / d v_2 */
+    float d_tau; /**< d x_ddot / d tau */
+} paper_float_scaled_rhs_derivatives;
+
+/** The first loss of stability and its Hopf coefficients. */
+typedef struct paper_float_hopf_result {
+    float tau_c; /**< critical delay tau_c (s) */
+    float omega_c; /**< critical frequency omega_c (rad/s) */
+    float re_gamma; /**< Re gamma (multiple scales, scaled time) */
+    float im_gamma; /**< Im gamma (multiple scales) */
+    float re_delta; /**< Re Delta (multiple scales, scaled time) */
+    float im_delta; /**< Im Delta (multiple scales) */
+    int supercritical; /**< 1 if Re Delta < 0 (supercritical), else 0 */
+    int branch; /**< k of the critical crossing: tau = (theta + 2 k pi)/omega */
+    int unstable_roots_at_zero_delay; /**< roots of D with Re > 0 just above tau = 0 */
+} paper_float_hopf_result;
+
+/**
+ * @brief Check a parameter set: every field finite,
+ *        J_A > 0,
+ *        alpha > 0,
+ *        m g > 0,
+ *        l > 0,
+ *        k_t >= 0 and k_f >= 0,
+ *        k_t + k_f > 0 (r_0 = k_t/(k_f + k_t) defined).
+ * @return HB_OK, HB_INVALID_ARGUMENT (NULL) or HB_INVALID_PARAMETER.
+ */
+hb_status paper_float_check_parameters(const paper_float_params *p);
+
+/**
+ * @brief Derived parameters a, b, r_0 and F_r of the normalised equation.
+ *
+ * Paper equation after (3), (7), (23).
+ *
+ * Derived by SymPy (12 operations after CSE):
+ *   a (after (3), (7), (23)), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[out] out a, b, r_0, F_r (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_derived_parameters(
+    const paper_float_params *p,
+    paper_float_derived *out);
+
+/**
+ * @brief Coefficients of the frequency polynomial (degree 8 in omega, even).
+ *
+ * Paper equation analogue of (17).
+ * sum_i coefficients[i] omega^(degree - i) = 0 at every crossing frequency;
+ * odd powers vanish identically: a polynomial in s = omega^2.
+ *
+ * Derived by SymPy (56 operations after CSE):
+ *   coefficient 0 of the frequency polynomial ((17)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[out] coefficients 9 entries (written only on success):
+ *             [0] coefficient of omega^8
+ *             [1] coefficient of omega^7
+ *             [2] coefficient of omega^6
+ *             [3] coefficient of omega^5
+ *             [4] coefficient of omega^4
+ *             [5] coefficient of omega^3
+ *             [6] coefficient of omega^2
+ *             [7] coefficient of omega^1
+ *             [8] coefficient of omega^0
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_frequency_coefficients(
+    const paper_float_params *p,
+    float coefficients[9]);
+
+/**
+ * @brief Coefficients of E1(x; omega) = R0 I1 - I0 R1 in x = cos(omega tau) (degree 3).
+ *
+ * Paper equation E1 of the elimination.
+ * D(i omega) = R0 + y R1 + i (I0 + y I1), y = sin(omega tau): at a crossing
+ * x is a real root of E1 in [-1, 1].
+ *
+ * Derived by SymPy (38 operations after CSE):
+ *   coefficient 0 of E1 in x (elimination), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[out] coefficients 4 entries (written only on success):
+ *             [0] coefficient of x^3
+ *             [1] coefficient of x^2
+ *             [2] coefficient of x^1
+ *             [3] coefficient of x^0
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_elimination_coefficients(
+    const paper_float_params *p,
+    float omega,
+    float coefficients[4]);
+
+/**
+ * @brief D(i omega) = sum_n a_n(omega) z^n, z = e^{-i omega tau} (degree 2): the coefficients a_n at omega.
+ *
+ * Paper equation analogue of (8) on the axis.
+ * coefficients[2 n] = Re a_n, coefficients[2 n + 1] = Im a_n; at a crossing
+ * z = e^{-i omega tau} is a root on the unit circle.
+ *
+ * Derived by SymPy (17 operations after CSE):
+ *   a_0 of D(i omega) = sum a_n z^n ((8)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[out] coefficients 6 entries (written only on success):
+ *             [0] Re a_0, the coefficient of z^0
+ *             [1] Im a_0, the coefficient of z^0
+ *             [2] Re a_1, the coefficient of z^1
+ *             [3] Im a_1, the coefficient of z^1
+ *             [4] Re a_2, the coefficient of z^2
+ *             [5] Im a_2, the coefficient of z^2
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_delay_coefficients(
+    const paper_float_params *p,
+    float omega,
+    float coefficients[6]);
+
+/**
+ * @brief D(i omega) = R0 + y R1 + i (I0 + y I1) with x = cos(omega tau), y = sin(omega tau): the polynomials
+ *        R0, R1, I0, I1 at (omega, x).
+ *
+ * Paper equation analogue of (10), (11).
+ * At a crossing y = -R0/R1 = -I0/I1 (the phase from a root x of E1).
+ *
+ * Derived by SymPy (31 operations after CSE):
+ *   R0 of D(i omega) = R0 + y R1 + i (I0 + y I1) ((10), (11)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] x x = cos(omega tau); must be finite
+ * @param[out] parts 4 entries (written only on success):
+ *             [0] R0(omega, x)
+ *             [1] R1(omega, x)
+ *             [2] I0(omega, x)
+ *             [3] I1(omega, x)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_axis_polynomials(
+    const paper_float_params *p,
+    float omega,
+    float x,
+    float parts[4]);
+
+/**
+ * @brief Characteristic function D(lambda; tau) and its lambda- and tau-derivatives at complex lambda.
+ *
+ * Paper equation analogue of (8).
+ *
+ * Derived by SymPy (102 operations after CSE):
+ *   D(lambda) ((8)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] tau delay tau (s); must be positive
+ * @param[in] lambda_re Re lambda (s^-1); must be finite
+ * @param[in] lambda_im Im lambda (s^-1); must be finite
+ * @param[out] out value_re, value_im, d_lambda_re, d_lambda_im, d_tau_re, d_tau_im (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_characteristic_function(
+    const paper_float_params *p,
+    float tau,
+    float lambda_re,
+    float lambda_im,
+    paper_float_characteristic *out);
+
+/**
+ * @brief D(i omega; tau) split into real and imaginary parts, with their omega- and tau-derivatives (the
+ *        Jacobian of Newton's method on D = 0).
+ *
+ * Paper equation analogue of (8), (10), (11).
+ *
+ * Derived by SymPy (75 operations after CSE):
+ *   D(lambda) ((8)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out value_re, value_im, d_omega_re, d_omega_im, d_tau_re, d_tau_im (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_characteristic_on_axis(
+    const paper_float_params *p,
+    float omega,
+    float tau,
+    hbf_on_axis *out);
+
+/**
+ * @brief d lambda/d tau of a simple root lambda of D at delay tau.
+ *
+ * Paper equation analogue of (19).
+ * At lambda = i omega: Re > 0 means the pair moves into the right half-plane as tau grows.
+ *
+ * Derived by SymPy (80 operations after CSE):
+ *   d lambda / d tau ((19)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] tau delay tau (s); must be nonnegative
+ * @param[in] lambda_re Re lambda (s^-1); must be finite
+ * @param[in] lambda_im Im lambda (s^-1); must be finite
+ * @param[out] re_dlambda_dtau Re d lambda/d tau (s^-2) (written only on success)
+ * @param[out] im_dlambda_dtau Im d lambda/d tau (s^-2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_root_sensitivity(
+    const paper_float_params *p,
+    float tau,
+    float lambda_re,
+    float lambda_im,
+    float *re_dlambda_dtau,
+    float *im_dlambda_dtau);
+
+/**
+ * @brief D at tau = 0: c_2 lambda^2 + c_1 lambda + c_0.
+ *
+ * Paper equation analogue of (8).
+ *
+ * Derived by SymPy (17 operations after CSE):
+ *   coefficient of lambda^2 of D at tau = 0 ((8)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[out] out c_2, c_1, c_0 (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_zero_delay_polynomial(
+    const paper_float_params *p,
+    paper_float_quadratic *out);
+
+/**
+ * @brief Static boundary: the P at which lambda = 0 is a root (any D).
+ *
+ * Paper equation analogue of (12).
+ *
+ * Derived by SymPy (14 operations after CSE):
+ *   P of the static boundary ((12)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[out] P_static P of the static boundary (s^-2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_static_boundary(const paper_float_params *p, float *P_static);
+
+/**
+ * @brief D-subdivision point: (P, D) for which lambda = i omega is a root.
+ *
+ * Paper equation analogue of (13), (14).
+ *
+ * Derived by SymPy (41 operations after CSE):
+ *   P(omega) ((13), (14)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega frequency omega (rad/s); must be positive
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out P_boundary, D_boundary (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_d_subdivision(
+    const paper_float_params *p,
+    float omega,
+    float tau,
+    paper_float_pd_point *out);
+
+/**
+ * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by multiple scales ((24)-(32) on
+ *        the model's equation).
+ *
+ * Paper equation analogue of (32), (33).
+ * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
+ *
+ * Derived by SymPy (368 operations after CSE):
+ *   coefficient of R'(T_1) ((31)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] out re_gamma, im_gamma, re_delta, im_delta (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_hopf_coefficients(
+    const paper_float_params *p,
+    float omega_c,
+    float tau_c,
+    paper_float_hopf *out);
+
+/**
+ * @brief gamma and Delta of the amplitude equation, scaled time T = t/tau, by the direct route (implicit
+ *        differentiation, centre-manifold projection).
+ *
+ * Paper equation (19) and the centre-manifold projection.
+ * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
+ *
+ * Derived by SymPy (518 operations after CSE):
+ *   C(q, q, conj q) (centre manifold), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] out re_gamma, im_gamma, re_delta, im_delta (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_hopf_coefficients_direct(
+    const paper_float_params *p,
+    float omega_c,
+    float tau_c,
+    paper_float_hopf *out);
+
+/**
+ * @brief Steady amplitude (36) of the bifurcating periodic solution.
+ *
+ * Paper equation (36).
+ * rho = 2 sqrt(-Re gamma (tau - tau_c)/Re Delta) (rad).
+ *
+ * Derived by SymPy (7 operations after CSE):
+ *   steady amplitude rho of phi (rad) ((36)), derivation of model paper
+ *
+ * @param[in] Re_gamma Re gamma; must be finite
+ * @param[in] Re_Delta Re Delta; must be finite
+ * @param[in] tau delay tau (s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] rho amplitude rho of phi (rad) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT,
+ *         HB_INVALID_ARGUMENT (Re Delta = 0: degenerate Hopf point),
+ *         HB_NO_SOLUTION (no periodic solution on this side of tau_c),
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_steady_amplitude(
+    float Re_gamma,
+    float Re_Delta,
+    float tau,
+    float tau_c,
+    float *rho);
+
+/**
+ * @brief Delayed control torque Q of the model (saturated: tanh).
+ *
+ * Paper equation analogue of (5).
+ * The delayed signals in, Q out: the control law of a sampled controller.
+ *
+ * Derived by SymPy (9 operations after CSE):
+ *   control torque Q ((5)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] M_f_1 M_f(t - 1 tau) (Nm); must be finite
+ * @param[in] phi_2 phi(t - 2 tau) (rad); must be finite
+ * @param[in] dphi_2 phi'(t - 2 tau) (rad/s); must be finite
+ * @param[out] Q control torque Q (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_control_torque(
+    const paper_float_params *p,
+    float M_f_1,
+    float phi_2,
+    float dphi_2,
+    float *Q);
+
+/**
+ * @brief Foot spring moment M_f = k_f r_0 phi of (4), the foot-pressure signal.
+ *
+ * Paper equation (4).
+ *
+ * Derived by SymPy (4 operations after CSE):
+ *   foot moment M_f ((4)), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] varphi phi(t) (rad); must be finite
+ * @param[out] M_f M_f(t) (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_foot_moment(const paper_float_params *p, float varphi, float *M_f);
+
+/**
+ * @brief phi'' of the pendulum (3) for a given active torque Q (the plant alone).
+ *
+ * Paper equation (3).
+ * For a sampled controller that computes Q itself.
+ *
+ * Derived by SymPy (18 operations after CSE):
+ *   phi'' of the plant for a torque Q ((3)), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] varphi phi(t) (rad); must be finite
+ * @param[in] Q active control torque Q(t) (Nm); must be finite
+ * @param[out] phi_ddot phi''(t) (rad/s^2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_plant_acceleration(
+    const paper_float_params *p,
+    float varphi,
+    float Q,
+    float *phi_ddot);
+
+/**
+ * @brief Right-hand side phi'' of the full nonlinear model in original time t.
+ *
+ * Paper equation analogue of (3) with (4), (5).
+ * For simulation: current and delayed states in, phi'' out.
+ *
+ * Derived by SymPy (30 operations after CSE):
+ *   phi'' of the full model, original time t ((3)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] phi_0 phi(t - 0 tau) (rad); must be finite
+ * @param[in] phi_1 phi(t - 1 tau) (rad); must be finite
+ * @param[in] phi_2 phi(t - 2 tau) (rad); must be finite
+ * @param[in] dphi_2 phi'(t - 2 tau) (rad/s); must be finite
+ * @param[out] phi_ddot phi''(t) (rad/s^2) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_rhs(
+    const paper_float_params *p,
+    float phi_0,
+    float phi_1,
+    float phi_2,
+    float dphi_2,
+    float *phi_ddot);
+
+/**
+ * @brief phi'' and its Jacobian in the current and delayed states.
+ *
+ * Paper equation analogue of (3) with (4), (5).
+ * The value and its exact partial derivatives (SymPy).
+ *
+ * Derived by SymPy (63 operations after CSE):
+ *   phi'' of the full model, original time t ((3)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] phi_0 phi(t - 0 tau) (rad); must be finite
+ * @param[in] phi_1 phi(t - 1 tau) (rad); must be finite
+ * @param[in] phi_2 phi(t - 2 tau) (rad); must be finite
+ * @param[in] dphi_2 phi'(t - 2 tau) (rad/s); must be finite
+ * @param[out] out phi_ddot, d_phi_0, d_phi_1, d_phi_2, d_dphi_2 (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_rhs_jacobian(
+    const paper_float_params *p,
+    float phi_0,
+    float phi_1,
+    float phi_2,
+    float dphi_2,
+    paper_float_rhs_derivatives *out);
+
+/**
+ * @brief Right-hand side d^2phi/dT^2 of the full nonlinear model in scaled time T = t/tau.
+ *
+ * Paper equation analogue of (22).
+ * x_n = phi(T - n), v_n = dphi/dT(T - n), w_n = d^2phi/dT^2(T - n).
+ *
+ * Derived by SymPy (36 operations after CSE):
+ *   d^2 phi/dT^2 of the full model, scaled time T = t/tau ((22)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] x_0 phi(T - 0) (rad); must be finite
+ * @param[in] x_1 phi(T - 1) (rad); must be finite
+ * @param[in] x_2 phi(T - 2) (rad); must be finite
+ * @param[in] v_2 dphi/dT (T - 2) (rad); must be finite
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] x_ddot d^2phi/dT^2 (rad) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_scaled_rhs(
+    const paper_float_params *p,
+    float x_0,
+    float x_1,
+    float x_2,
+    float v_2,
+    float tau,
+    float *x_ddot);
+
+/**
+ * @brief d^2phi/dT^2 in scaled time and its Jacobian in the states and tau.
+ *
+ * Paper equation analogue of (22).
+ * The value and its exact partial derivatives (SymPy).
+ *
+ * Derived by SymPy (91 operations after CSE):
+ *   d^2 phi/dT^2 of the full model, scaled time T = t/tau ((22)-like), derivation of model paper
+ *
+ * @param[in] p physical parameters (checked by paper_float_check_parameters)
+ * @param[in] x_0 phi(T - 0) (rad); must be finite
+ * @param[in] x_1 phi(T - 1) (rad); must be finite
+ * @param[in] x_2 phi(T - 2) (rad); must be finite
+ * @param[in] v_2 dphi/dT (T - 2) (rad); must be finite
+ * @param[in] tau delay tau (s); must be positive
+ * @param[out] out x_ddot, d_x_0, d_x_1, d_x_2, d_v_2, d_tau (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_float_scaled_rhs_jacobian(
+    const paper_float_params *p,
+    float x_0,
+    float x_1,
+    float x_2,
+    float v_2,
+    float tau,
+    paper_float_scaled_rhs_derivatives *out);
+
+/* ---- root solving: the runtime (hb_runtime.c) on this model's closed forms ---- */
+
+/**
+ * @brief Bind the runtime's model interface to this model and one parameter set.
+ * @param[in] p parameters (not copied: they must outlive m); the bound closed forms do not
+ *            check them: pass only parameters for which paper_float_check_parameters gives
+ *            HB_OK (the functions below do so)
+ * @param[out] m the closed forms of this file as the runtime calls them
+ */
+void paper_float_model(const paper_float_params *p, hbf_model *m);
+
+/**
+ * @brief Positive roots omega of the frequency polynomial, ascending.
+ * @return as hb_frequency_roots; HB_INVALID_PARAMETER for a parameter set that fails
+ *         paper_float_check_parameters.
+ */
+hb_status paper_float_frequency_roots(const paper_float_params *p,
+    float omega[PAPER_FLOAT_MAX_FREQUENCIES], int *count);
+
+/** @brief Roots of D with Re lambda > 0 just above tau = 0 (hb_unstable_roots_at_zero_delay). */
+hb_status paper_float_unstable_roots_at_zero_delay(const paper_float_params *p, int *count);
+
+/** @brief Every crossing of the imaginary axis with 0 < tau <= tau_max (hb_crossings). */
+hb_status paper_float_crossings(const paper_float_params *p, float tau_max,
+    hbf_crossing *out, int capacity, int *count);
+
+/** @brief The first loss of stability up to tau_max (hb_critical_delay). */
+hb_status paper_float_critical_delay(const paper_float_params *p, float tau_max,
+    hbf_crossing *critical);
+
+/**
+ * @brief tau_c, omega_c and gamma, Delta (multiple scales) at the first loss of stability; the
+ * direct route is paper_float_hopf_coefficients_direct(omega_c, tau_c).
+ * @return HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
+ */
+hb_status paper_float_hopf_point(const paper_float_params *p, float tau_max,
+    paper_float_hopf_result *out);
+
+/** @brief Number of roots of D with Re lambda > 0 at delay tau (hb_unstable_root_count). */
+hb_status paper_float_unstable_root_count(const paper_float_params *p, float tau, int *count);
+
+/**
+ * @brief paper_float_unstable_root_count for n (parameter set, delay) pairs.
+ * @param[out] status one status per pair
+ * @return HB_OK if every pair succeeded, else HB_INVALID_PARAMETER (see status).
+ */
+hb_status paper_float_unstable_root_count_batch(const paper_float_params *p, const float *tau,
+    int n, int *count, hb_status *status);
+
+/**
+ * @brief paper_float_hopf_point for n parameter sets.
+ * @param[out] status one status per parameter set
+ * @return HB_OK if every set has a Hopf point, else HB_NO_CROSSING (see status).
+ */
+hb_status paper_float_hopf_point_batch(const paper_float_params *p, int n, float tau_max,
+    paper_float_hopf_result *out, hb_status *status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PAPER_FLOAT_H */
