@@ -63,6 +63,15 @@ class BalanceCPrinter(C99CodePrinter):
     def _print_Float(self, expr: sp.Float) -> str:
         return self._lit(repr(float(expr)))
 
+    def _print_Relational(self, expr: sp.Basic) -> str:
+        """x == 0 and x != 0 as fabs(x) <= 0 and !(fabs(x) <= 0): the same truth table, NaN
+        included, without an exact floating comparison (-Wfloat-equal, MISRA C:2012 Dir
+        1.1 / rule 13.x practice)."""
+        if expr.rel_op in ("==", "!=") and expr.rhs == 0:
+            test = f"fabs{self.fsuffix}({self._print(expr.lhs)}) <= {self._lit('0.0')}"
+            return test if expr.rel_op == "==" else f"!({test})"
+        return super()._print_Relational(expr)
+
 
 _PRINTERS = {p: BalanceCPrinter(precision=p) for p in PRECISIONS}
 

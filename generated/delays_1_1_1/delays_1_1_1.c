@@ -1024,7 +1024,7 @@ static hb_status delays_1_1_1_steady_amplitude_body(
     double *rho)
 {
 
-    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabs(Re_Delta) <= 0.0))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 

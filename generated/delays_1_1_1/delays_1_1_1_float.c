@@ -1027,7 +1027,7 @@ static hb_status delays_1_1_1_float_steady_amplitude_body(
     float *rho)
 {
 
-    if (!(Re_Delta != 0.0f)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabsf(Re_Delta) <= 0.0f))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 

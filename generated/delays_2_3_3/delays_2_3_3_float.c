@@ -1275,7 +1275,7 @@ static hb_status delays_2_3_3_float_steady_amplitude_body(
     float *rho)
 {
 
-    if (!(Re_Delta != 0.0f)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabsf(Re_Delta) <= 0.0f))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 

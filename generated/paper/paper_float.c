@@ -1175,7 +1175,7 @@ static hb_status paper_float_steady_amplitude_body(
     float *rho)
 {
 
-    if (!(Re_Delta != 0.0f)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabsf(Re_Delta) <= 0.0f))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 
