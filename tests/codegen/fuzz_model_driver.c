@@ -47,6 +47,18 @@
 
 #include FUZZ_MODEL_HEADER
 
+/* -DFUZZ_FLOAT=1: the float library (<name>_float_*, the float runtime hbf_*) */
+#ifndef FUZZ_FLOAT
+#define FUZZ_FLOAT 0
+#endif
+#if FUZZ_FLOAT
+typedef float real;
+#define RT(name) hbf_##name
+#else
+typedef double real;
+#define RT(name) hb_##name
+#endif
+
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -165,10 +177,16 @@ static double uniform(void)
     return (double)(state >> 11) * (1.0 / 9007199254740992.0);
 }
 
-static double special(void)
+static real special(void)
 {
-    static const double values[] = {0.0, -0.0, -1.0, 1.0, 1e-308, 5e-324, -5e-324, 1e308,
+#if FUZZ_FLOAT
+    /* the same classes in float: tiny, denormal, huge, beyond the square root of the range */
+    static const real values[] = {0.0f, -0.0f, -1.0f, 1.0f, 1e-38f, 1e-45f, -1e-45f, 3e38f,
+                                  -3e38f, 1e30f, -1e30f, 1e10f, -1e10f, 3.0f, 0.9999999f};
+#else
+    static const real values[] = {0.0, -0.0, -1.0, 1.0, 1e-308, 5e-324, -5e-324, 1e308,
                                     -1e308, 1e200, -1e200, 1e20, -1e20, 3.0, 0.999999999};
+#endif
     const int n = (int)(sizeof values / sizeof values[0]) + 3;
     const int i = (int)(uniform() * n);
     if (i == n - 3) {
@@ -184,7 +202,7 @@ static double special(void)
 }
 
 /* a plausible value in [lo, hi] with probability 0.8, else a special one (*plain = 0) */
-static double draw(double lo, double hi, int *plain)
+static real draw(real lo, real hi, int *plain)
 {
     if (uniform() < 0.8) {
         return lo + (hi - lo) * uniform();
@@ -197,9 +215,9 @@ static double draw(double lo, double hi, int *plain)
 typedef struct input {
     long i;
     params_t p;
-    double tau, omega, lre, lim, tau_s, re_gamma, re_delta, tau_c, varphi, torque, tau_max,
+    real tau, omega, lre, lim, tau_s, re_gamma, re_delta, tau_c, varphi, torque, tau_max,
         tau_q;
-    double states[FUZZ_STATES], rhs_in[FUZZ_RHS_INPUTS], control[FUZZ_CONTROL_INPUTS];
+    real states[FUZZ_STATES], rhs_in[FUZZ_RHS_INPUTS], control[FUZZ_CONTROL_INPUTS];
     int capacity;
 } input;
 
@@ -207,7 +225,7 @@ static long breaches = 0;
 /* <prefix>_unstable_root_count: HB_OK with a negative count (see fuzz_root_count) */
 static long negative_counts = 0;
 
-static void print_values(const char *name, const double *v, int n)
+static void print_values(const char *name, const real *v, int n)
 {
     int k;
     fprintf(stderr, " %s", name);
@@ -247,7 +265,7 @@ static void breach(const input *in, int fn, const char *what, int status)
     ++breaches;
 }
 
-static int all_finite(const double *v, size_t n)
+static int all_finite(const real *v, size_t n)
 {
     size_t k;
     for (k = 0; k < n; ++k) {
@@ -270,7 +288,7 @@ static int untouched(const void *mem, size_t size)
     return 1;
 }
 
-static int pos(double x)
+static int pos(real x)
 {
     return isfinite(x) && x > 0.0;
 }
@@ -311,13 +329,13 @@ static void closed(const input *in, int fn, hb_status st, unsigned want, unsigne
         breach(in, fn, "unexpected status", st);
     }
     if (st == HB_OK) {
-        double v[64];
-        if (size > sizeof v || size % sizeof(double) != 0) {
+        real v[64];
+        if (size > sizeof v || size % sizeof(real) != 0) {
             breach(in, fn, "driver: output is not an array of doubles", st);
             return;
         }
         memcpy(v, out, size);
-        if (!all_finite(v, size / sizeof(double))) {
+        if (!all_finite(v, size / sizeof(real))) {
             breach(in, fn, "status OK with a non-finite output", st);
         }
     } else if (!untouched(out, size)) {
@@ -339,7 +357,7 @@ static void rejected(const input *in, int fn, hb_status st)
 /* the domain of check_parameters as the header documents it */
 static int documented_valid(const params_t *p)
 {
-    const double v[] = {p->k_t, p->mg, p->l, p->J_A, p->k_f, p->F, p->P, p->D, p->alpha
+    const real v[] = {p->k_t, p->mg, p->l, p->J_A, p->k_f, p->F, p->P, p->D, p->alpha
 #if FUZZ_HAS_A
                         , p->A
 #endif
@@ -356,7 +374,7 @@ static int documented_valid(const params_t *p)
            && p->k_f >= 0.0 && p->k_t + p->k_f > 0.0;
 }
 
-static int any_bad(const double *v, int n)
+static int any_bad(const real *v, int n)
 {
     return !all_finite(v, (size_t)n);
 }
@@ -367,7 +385,7 @@ typedef struct plain_flags {
 } plain_flags;
 
 static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl, int *n0,
-                        hb_status *st_n0, double *omega_max)
+                        hb_status *st_n0, real *omega_max)
 {
     const params_t *p = &in->p;
     const int bad_tau = !pos(in->tau), bad_omega = !pos(in->omega);
@@ -376,7 +394,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
     const int bad_states = any_bad(in->states, FUZZ_STATES);
     const int bad_rhs = any_bad(in->rhs_in, FUZZ_RHS_INPUTS);
     const int bad_control = any_bad(in->control, FUZZ_CONTROL_INPUTS);
-    const double zeros[8] = {0.0};
+    const real zeros[8] = {0.0};
     hb_status st;
     int k;
 
@@ -390,7 +408,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_DERIVED, FN(derived_parameters)(p, NULL));
     }
     {
-        double c[N_FREQ_COEFFS];
+        real c[N_FREQ_COEFFS];
         memset(c, SENTINEL, sizeof c);
         st = FN(frequency_coefficients)(p, c);
         closed(in, F_FREQ_COEFFS, st, expected(v, 0, 1, M_OK, DOC_CLOSED), DOC_CLOSED, c,
@@ -402,7 +420,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_FREQ_COEFFS, FN(frequency_coefficients)(p, NULL));
     }
     {
-        double e[N_ELIM_COEFFS];
+        real e[N_ELIM_COEFFS];
         memset(e, SENTINEL, sizeof e);
         st = FN(elimination_coefficients)(p, in->omega, e);
         closed(in, F_ELIM_COEFFS, st,
@@ -411,7 +429,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_ELIM_COEFFS, FN(elimination_coefficients)(p, 1.0, NULL));
     }
     {
-        double a[N_DELAY_COEFFS];
+        real a[N_DELAY_COEFFS];
         memset(a, SENTINEL, sizeof a);
         st = FN(delay_coefficients)(p, in->omega, a);
         closed(in, F_DELAY_COEFFS, st,
@@ -420,8 +438,8 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_DELAY_COEFFS, FN(delay_coefficients)(p, 1.0, NULL));
     }
     {
-        double parts[4];
-        const double x = in->lre / 2.0; /* in [-1, 1] for plausible input */
+        real parts[4];
+        const real x = in->lre / 2.0; /* in [-1, 1] for plausible input */
         memset(parts, SENTINEL, sizeof parts);
         st = FN(axis_polynomials)(p, in->omega, x, parts);
         closed(in, F_AXIS_POLYS, st,
@@ -441,7 +459,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_CHARACTERISTIC, FN(characteristic_function)(p, 0.1, 0.0, 1.0, NULL));
     }
     {
-        hb_on_axis ax;
+        RT(on_axis) ax;
         memset(&ax, SENTINEL, sizeof ax);
         st = FN(characteristic_on_axis)(p, in->omega, in->tau, &ax);
         closed(in, F_ON_AXIS, st,
@@ -451,7 +469,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_ON_AXIS, FN(characteristic_on_axis)(p, 1.0, 0.1, NULL));
     }
     {
-        double o[2];
+        real o[2];
         memset(o, SENTINEL, sizeof o);
         st = FN(root_sensitivity)(p, in->tau_s, in->lre, in->lim, &o[0], &o[1]);
         closed(in, F_SENSITIVITY, st,
@@ -471,7 +489,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_ZERO_DELAY, FN(zero_delay_polynomial)(p, NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(static_boundary)(p, &o[0]);
         closed(in, F_STATIC, st, expected(v, 0, 1, M_OK, DOC_CLOSED), DOC_CLOSED, o, sizeof o);
@@ -511,7 +529,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
     {
         /* (36): no parameters; Re Delta = 0 is an invalid argument, a negative radicand no
          * solution (the header's conditions, in the same arithmetic) */
-        double o[1];
+        real o[1];
         unsigned want;
         memset(o, SENTINEL, sizeof o);
         st = FN(steady_amplitude)(in->re_gamma, in->re_delta, in->tau, in->tau_c, &o[0]);
@@ -527,7 +545,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_AMPLITUDE, FN(steady_amplitude)(1.0, -1.0, 0.2, 0.1, NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(control_torque)(p, FZ_ARGS(FUZZ_CONTROL_INPUTS, in->control), &o[0]);
         closed(in, F_TORQUE, st, expected(v, bad_control, pl->control, M_OK, DOC_CLOSED),
@@ -540,7 +558,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_TORQUE, FN(control_torque)(p, FZ_ARGS(FUZZ_CONTROL_INPUTS, zeros), NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(foot_moment)(p, in->varphi, &o[0]);
         closed(in, F_FOOT, st, expected(v, !isfinite(in->varphi), pl->varphi, M_OK, DOC_CLOSED),
@@ -549,7 +567,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_FOOT, FN(foot_moment)(p, 0.1, NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(plant_acceleration)(p, in->varphi, in->torque, &o[0]);
         closed(in, F_PLANT, st,
@@ -559,7 +577,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_PLANT, FN(plant_acceleration)(p, 0.1, 1.0, NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(rhs)(p, FZ_ARGS(FUZZ_RHS_INPUTS, in->rhs_in), &o[0]);
         closed(in, F_RHS, st, expected(v, bad_rhs, pl->rhs, M_OK, DOC_CLOSED), DOC_CLOSED, o,
@@ -577,7 +595,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         rejected(in, F_RHS_JAC, FN(rhs_jacobian)(p, FZ_ARGS(FUZZ_RHS_INPUTS, zeros), NULL));
     }
     {
-        double o[1];
+        real o[1];
         memset(o, SENTINEL, sizeof o);
         st = FN(scaled_rhs)(p, FZ_ARGS(FUZZ_STATES, in->states), in->tau, &o[0]);
         closed(in, F_SCALED, st,
@@ -601,7 +619,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
 
     /* frequency_roots: up to MAX_FREQUENCIES positive frequencies, strictly ascending */
     {
-        double w[UP(MAX_FREQUENCIES)];
+        real w[UP(MAX_FREQUENCIES)];
         int count;
         memset(w, SENTINEL, sizeof w);
         memset(&count, SENTINEL, sizeof count);
@@ -632,8 +650,8 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         /* the runtime on the bound model gives the same (valid parameters: <prefix>_model
          * binds them unchecked) */
         if (v->params_valid) {
-            hb_model m;
-            double w2[UP(MAX_FREQUENCIES)];
+            RT(model) m;
+            real w2[UP(MAX_FREQUENCIES)];
             int count2 = -1;
             memset(&m, 0, sizeof m);
             FN(model)(p, &m);
@@ -646,9 +664,9 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
                 || m.root_sensitivity == NULL || m.zero_delay == NULL) {
                 breach(in, F_MODEL, "the bound model is incomplete", 0);
             } else {
-                const hb_status st2 = hb_frequency_roots(&m, w2, UP(MAX_FREQUENCIES), &count2);
+                const hb_status st2 = RT(frequency_roots)(&m, w2, UP(MAX_FREQUENCIES), &count2);
                 if ((st == HB_OK) != (st2 == HB_OK) || (st == HB_OK && count2 != count)
-                    || (st == HB_OK && memcmp(w, w2, (size_t)count * sizeof(double)) != 0)) {
+                    || (st == HB_OK && memcmp(w, w2, (size_t)count * sizeof(real)) != 0)) {
                     breach(in, F_MODEL, "hb_frequency_roots on the bound model differs", st2);
                 }
             }
@@ -660,7 +678,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
     /* unstable_roots_at_zero_delay: 0, 1 or 2 roots of a quadratic */
     {
         int count, count2 = -1;
-        hb_model m;
+        RT(model) m;
         hb_status st2;
         memset(&count, SENTINEL, sizeof count);
         st = FN(unstable_roots_at_zero_delay)(p, &count);
@@ -677,7 +695,7 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         }
         FN(model)(p, &m);
         ++ncalls[F_MODEL];
-        st2 = hb_unstable_roots_at_zero_delay(&m, &count2);
+        st2 = RT(unstable_roots_at_zero_delay)(&m, &count2);
         if (v->params_valid && (st2 != st || (st == HB_OK && count2 != count))) {
             breach(in, F_MODEL, "hb_unstable_roots_at_zero_delay on the bound model differs",
                    st2);
@@ -691,12 +709,12 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
 
 /* the stored crossings lie where the header says: 0 < tau <= tau_max, sorted by tau,
  * omega > 0, direction = sign of Re d lambda/d tau, branch k >= 0 */
-static void check_crossing_list(const input *in, const hb_crossing *c, int n)
+static void check_crossing_list(const input *in, const RT(crossing) *c, int n)
 {
     int k;
     for (k = 0; k < n; ++k) {
-        const hb_crossing *x = &c[k];
-        const double v[3] = {x->tau, x->omega, x->re_dlambda_dtau};
+        const RT(crossing) *x = &c[k];
+        const real v[3] = {x->tau, x->omega, x->re_dlambda_dtau};
         const int sign = (x->re_dlambda_dtau > 0.0) - (x->re_dlambda_dtau < 0.0);
         if (!all_finite(v, 3)) {
             breach(in, F_CROSSINGS, "a non-finite crossing", 0);
@@ -710,7 +728,7 @@ static void check_crossing_list(const input *in, const hb_crossing *c, int n)
     }
 }
 
-static int same_crossing(const hb_crossing *a, const hb_crossing *b)
+static int same_crossing(const RT(crossing) *a, const RT(crossing) *b)
 {
     return a->tau == b->tau && a->omega == b->omega && a->re_dlambda_dtau == b->re_dlambda_dtau
            && a->direction == b->direction && a->branch == b->branch;
@@ -727,11 +745,11 @@ static params_t invalid_copy(const params_t *p)
 /* unstable_root_count, alone and in a batch, on one input set; list: the crossings up to
  * tau_max (n_list >= 0 if complete and n0 known) */
 static void fuzz_root_count(const input *in, const verdict *v, int tq_plain,
-                            const hb_crossing *list, int n_list, int n0)
+                            const RT(crossing) *list, int n_list, int n0)
 {
     const params_t *p = &in->p;
     params_t batch_p[2];
-    double batch_tau[2];
+    real batch_tau[2];
     int count, batch_count[2], k;
     hb_status st, batch_status[2], st_batch;
 
@@ -855,8 +873,8 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
 {
     const params_t *p = &in->p;
     const int tm_bad = !pos(in->tau_max);
-    hb_crossing *big = (hb_crossing *)malloc(BIG_CAPACITY * sizeof(hb_crossing));
-    hb_crossing *small = NULL, crit;
+    RT(crossing) *big = (RT(crossing) *)malloc(BIG_CAPACITY * sizeof(RT(crossing)));
+    RT(crossing) *small = NULL, crit;
     hopf_result_t hr;
     hb_status st_big, st_small, st_crit, st_hopf;
     int n_big = -1, n_small = -1, k, cap;
@@ -896,13 +914,13 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
     cap = r < 2 ? 0 : r - 1;
     in->capacity = cap;
     if (r > 0) {
-        small = (hb_crossing *)malloc(cap > 0 ? (size_t)cap * sizeof(hb_crossing) : 1);
+        small = (RT(crossing) *)malloc(cap > 0 ? (size_t)cap * sizeof(RT(crossing)) : 1);
         if (small == NULL) {
             free(big);
             breach(in, F_CROSSINGS, "driver: out of memory", 0);
             return;
         }
-        memset(small, SENTINEL, cap > 0 ? (size_t)cap * sizeof(hb_crossing) : 1);
+        memset(small, SENTINEL, cap > 0 ? (size_t)cap * sizeof(RT(crossing)) : 1);
     }
     st_small = FN(crossings)(p, in->tau_max, small, cap, &n_small);
     tally(F_CROSSINGS, st_small);
@@ -928,7 +946,7 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
     /* invalid buffers and counts */
     {
         int n;
-        hb_crossing one[1];
+        RT(crossing) one[1];
         rejected(in, F_CROSSINGS, FN(crossings)(NULL, 1.0, one, 1, &n));
         rejected(in, F_CROSSINGS, FN(crossings)(p, 1.0, one, 1, NULL));
         rejected(in, F_CROSSINGS, FN(crossings)(p, 1.0, NULL, 1, &n));
@@ -946,7 +964,7 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
         breach(in, F_CRITICAL, "unexpected status", st_crit);
     }
     if (st_crit == HB_OK) {
-        const double c3[3] = {crit.tau, crit.omega, crit.re_dlambda_dtau};
+        const real c3[3] = {crit.tau, crit.omega, crit.re_dlambda_dtau};
         if (!all_finite(c3, 3) || !(crit.tau > 0.0 && crit.tau <= in->tau_max)
             || !(crit.omega > 0.0) || crit.direction != 1) {
             breach(in, F_CRITICAL, "critical crossing not finite, outside (0, tau_max] or "
@@ -993,7 +1011,7 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
         breach(in, F_HOPF_POINT, "status differs from that of critical_delay", st_hopf);
     }
     if (st_hopf == HB_OK) {
-        const double h[6] = {hr.tau_c, hr.omega_c, hr.re_gamma, hr.im_gamma, hr.re_delta,
+        const real h[6] = {hr.tau_c, hr.omega_c, hr.re_gamma, hr.im_gamma, hr.re_delta,
                              hr.im_delta};
         FN(hopf) hc;
         if (!all_finite(h, 6)) {
@@ -1081,7 +1099,7 @@ int main(int argc, char **argv)
     printf("model %s\n", FZ_STR(FUZZ_MODEL));
     /* status messages: never NULL, also for values outside the enum */
     for (k = -1; k <= HB_LIMIT_REACHED + 1; ++k) {
-        const char *msg = hb_status_message((hb_status)k);
+        const char *msg = RT(status_message)((hb_status)k);
         ++ncalls[F_MESSAGE];
         if (msg == NULL || msg[0] == '\0') {
             breach(NULL, F_MESSAGE, "NULL or empty message", k);
@@ -1098,7 +1116,7 @@ int main(int argc, char **argv)
         verdict v;
         plain_flags pl;
         int pp = 1, p_tm = 1, p_tq = 1, n0 = -1;
-        double omega_max = 0.0;
+        real omega_max = 0.0;
         hb_status st, st_n0 = HB_OK;
 
         memset(&in, 0, sizeof in);

@@ -12,7 +12,10 @@ crossing walk (``crossings`` with a large and a tiny or NULL buffer, ``critical_
 ``hopf_point``), ``unstable_root_count`` and both batch calls; NULL pointers for every
 function.  The driver checks each status against the header's documented set and the expected
 class, finite outputs on HB_OK and untouched outputs otherwise, and the consistency of the root
-solvers (see its head comment).  The models build and run in parallel threads.
+solvers (see its head comment).  The models build and run in parallel threads, each in both
+precisions: the double library and the float one (``<name>_float.c`` with the runtime built
+with -DHB_FLOAT=1, the driver with -DFUZZ_FLOAT=1: the same 10^5 inputs, float special
+values).
 """
 
 from __future__ import annotations
@@ -46,6 +49,12 @@ TIMEOUT = 300
 #: of tau_c and omega_c (measured 2.2e-16 over the five models)
 RTOL_POINT_M = 2e-15
 SANITIZER_MARKS = ("runtime error", "AddressSanitizer", "LeakSanitizer", "UndefinedBehavior")
+#: point M in float: the float runtime's acceptance of a crossing, 1000 FLT_EPSILON (see
+#: test_precision.RTOL_ROOT)
+RTOL_POINT_M_FLOAT = 1000 * 1.1920929e-07
+#: (model, precision) of every run
+CASES = [(m, p) for m in MODELS for p in ("double", "float")]
+CASE_IDS = [f"{m}-{p}" for m, p in CASES]
 #: the functions called on the root-solver subset only
 ROOT_SET_FUNCTIONS = {"crossings", "critical_delay", "hopf_point", "unstable_root_count",
                       "unstable_root_count_batch", "hopf_point_batch"}
@@ -61,11 +70,16 @@ class Run:
     seconds: float
 
 
-def defines(name: str) -> list[str]:
+def prefix_of(name: str, precision: str) -> str:
+    return name + ("_float" if precision == "float" else "")
+
+
+def defines(name: str, precision: str = "double") -> list[str]:
     desc = load(name)
     abi = generated_module(desc, "_abi")
-    prefix = abi.PREFIX
-    return [f"-DFUZZ_MODEL={prefix}", f"-DFUZZ_MODEL_UPPER={prefix.upper()}",
+    prefix = prefix_of(abi.PREFIX, precision)
+    fl = ["-DFUZZ_FLOAT=1", "-DHB_FLOAT=1"] if precision == "float" else []
+    return [*fl, f"-DFUZZ_MODEL={prefix}", f"-DFUZZ_MODEL_UPPER={prefix.upper()}",
             f'-DFUZZ_MODEL_HEADER="{prefix}.h"', f"-DFUZZ_STATES={len(abi.STATES)}",
             f"-DFUZZ_RHS_INPUTS={len(abi.RHS_INPUTS)}",
             f"-DFUZZ_CONTROL_INPUTS={len(abi.CONTROL_INPUTS)}",
@@ -73,13 +87,14 @@ def defines(name: str) -> list[str]:
             f"-DFUZZ_SATURATED={int(desc.saturation == 'tanh')}"]
 
 
-def build_and_run(name: str, out_dir: Path) -> Run:
+def build_and_run(name: str, precision: str, out_dir: Path) -> Run:
     folder, runtime = GENERATED / name, GENERATED / "runtime"
-    exe = out_dir / f"fuzz_{name}"
+    exe = out_dir / f"fuzz_{name}_{precision}"
     start = time.perf_counter()
-    build = compile_c([folder / f"{name}.c", runtime / "hb_runtime.c", DRIVER],
+    build = compile_c([folder / f"{prefix_of(name, precision)}.c", runtime / "hb_runtime.c",
+                       DRIVER],
                       [folder, runtime], exe, flags=[*STRICT_FLAGS, "-g", *SANITIZE_FLAGS],
-                      extra=defines(name))
+                      extra=defines(name, precision))
     run = None
     if build.returncode == 0:
         args = [str(exe), str(N_CLOSED), str(N_ROOTS), str(SEED)]
@@ -95,16 +110,18 @@ def build_and_run(name: str, out_dir: Path) -> Run:
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory) -> dict[str, Run]:
-    """Build and run the driver for every model, one thread (and process) per core."""
+def runs(tmp_path_factory) -> dict[tuple[str, str], Run]:
+    """Build and run the driver for every model and precision, one thread (and process) per
+    core."""
     out_dir = tmp_path_factory.mktemp("model_fuzz")
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        futures = {m: pool.submit(build_and_run, m, out_dir) for m in MODELS}
-        return {m: f.result() for m, f in futures.items()}
+        futures = {c: pool.submit(build_and_run, *c, out_dir) for c in CASES}
+        return {c: f.result() for c, f in futures.items()}
 
 
-def ran(runs: dict[str, Run], name: str) -> subprocess.CompletedProcess:
-    r = runs[name]
+def ran(runs: dict[tuple[str, str], Run], name: str, precision: str = "double"
+        ) -> subprocess.CompletedProcess:
+    r = runs[(name, precision)]
     assert r.build.returncode == 0 and r.run is not None, (
         f"{name}: the fuzz driver does not build:\n{' '.join(r.command)}\n"
         f"{r.build.stdout}{r.build.stderr}")
@@ -118,16 +135,18 @@ def calls(run: subprocess.CompletedProcess, name: str) -> dict[str, tuple[int, l
             for fn, n, counts in rows}
 
 
-def header_functions(name: str) -> set[str]:
-    """Every ``hb_status <name>_...(`` (and ``void <name>_...(``) prototype of the header."""
-    header = (GENERATED / name / f"{name}.h").read_text()
-    return set(re.findall(rf"^(?:hb_status|void) {name}_(\w+)\(", header, re.M))
+def header_functions(name: str, precision: str = "double") -> set[str]:
+    """Every ``hb_status <prefix>_...(`` (and ``void <prefix>_...(``) prototype of the header
+    of the library in ``precision``."""
+    prefix = prefix_of(name, precision)
+    header = (GENERATED / name / f"{prefix}.h").read_text()
+    return set(re.findall(rf"^(?:hb_status|void) {prefix}_(\w+)\(", header, re.M))
 
 
 def test_the_driver_names_every_public_function():
     source = DRIVER.read_text()
-    for name in MODELS:
-        public = header_functions(name)
+    for name, precision in CASES:
+        public = header_functions(name, precision)
         assert public == set(PUBLIC_API), (name, sorted(public ^ set(PUBLIC_API)))
         missing = [f for f in public if not re.search(rf"\bFN\({f}\)\(", source)]
         assert not missing, f"the driver never calls {missing}"
@@ -143,19 +162,19 @@ def test_the_status_codes_are_the_runtime_codes_everywhere():
         assert {n: v for v, (n, _) in abi.STATUSES.items()} == enum, name
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_driver_builds_without_warnings(runs, name):
-    r = runs[name]
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_driver_builds_without_warnings(runs, name, precision):
+    r = runs[(name, precision)]
     assert r.build.returncode == 0, r.build.stdout + r.build.stderr
     assert r.build.stderr == "", r.build.stderr  # no warnings at all
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_fuzz_under_address_and_undefined_sanitizers(runs, name):
-    run = ran(runs, name)
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_fuzz_under_address_and_undefined_sanitizers(runs, name, precision):
+    run = ran(runs, name, precision)
     report = run.stderr[:8000]
     assert not any(s in run.stderr for s in SANITIZER_MARKS), (
-        f"{name}: sanitizer report (rerun: {' '.join(runs[name].command)}; "
+        f"{name}: sanitizer report (rerun: {' '.join(runs[(name, precision)].command)}; "
         f"then the executable {N_CLOSED} {N_ROOTS} {SEED}):\n{report}")
     summary = re.search(r"^inputs (\d+) root-solver inputs (\d+) .* breaches (\d+)$",
                         run.stdout, re.M)
@@ -167,11 +186,12 @@ def test_fuzz_under_address_and_undefined_sanitizers(runs, name):
     assert closed >= N_CLOSED and roots == N_ROOTS, summary.group(0)
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_every_public_function_is_fuzzed(runs, name):
-    run = ran(runs, name)
-    public = header_functions(name)
-    n_calls = {fn: n for fn, (n, _) in calls(run, name).items() if fn != "hb_status_message"}
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_every_public_function_is_fuzzed(runs, name, precision):
+    run = ran(runs, name, precision)
+    public = header_functions(name, precision)
+    n_calls = {fn: n for fn, (n, _) in calls(run, prefix_of(name, precision)).items()
+               if fn != "hb_status_message"}
     assert set(n_calls) == public, (f"not fuzzed: {sorted(public - set(n_calls))}; "
                                     f"not in the header: {sorted(set(n_calls) - public)}")
     for fn, n in n_calls.items():
@@ -180,15 +200,15 @@ def test_every_public_function_is_fuzzed(runs, name):
     assert set(SOLVERS) <= public
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_the_fuzzed_calls_reach_every_outcome(runs, name):
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_the_fuzzed_calls_reach_every_outcome(runs, name, precision):
     """Every function succeeds and fails on the fuzzed sets in the documented ways; the
     crossing walk also meets a full buffer, the crossing limit and input without a loss of
     stability."""
-    run = ran(runs, name)
+    run = ran(runs, name, precision)
     names = {v: n for n, v, _ in STATUSES}
     fail = {"INVALID_PARAMETER", "NONFINITE"}
-    for fn, (_, counts) in calls(run, name).items():
+    for fn, (_, counts) in calls(run, prefix_of(name, precision)).items():
         got = {names.get(code) for code, c in enumerate(counts) if c > 0}
         if fn in ("hb_status_message", "model"):
             continue
@@ -202,13 +222,17 @@ def test_the_fuzzed_calls_reach_every_outcome(runs, name):
             if fn in ("critical_delay", "hopf_point")
             else {"OK", *fail, "LIMIT_REACHED"} if fn == "unstable_root_count"
             else {"OK", *fail})
+        if precision == "float":
+            # the float range ends at 3.4e38: the huge gains that make long walks in double
+            # overflow (HB_NONFINITE) in float, so the crossing limit may not be met
+            expect = expect - {"LIMIT_REACHED"}
         assert expect <= got, f"{name}_{fn}: never {sorted(expect - got)}"
         assert counts[-1] == 0, f"{name}_{fn}: returned a value outside the enumeration"
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_status_messages(runs, name):
-    run = ran(runs, name)
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_status_messages(runs, name, precision):
+    run = ran(runs, name, precision)
     messages = {int(k): text for k, text in re.findall(r"^status (-?\d+) (.*)$", run.stdout,
                                                          re.M)}
     known = [messages[v] for _, v, _ in STATUSES]
@@ -216,26 +240,28 @@ def test_status_messages(runs, name):
     assert messages[-1] == messages[len(STATUSES)] == "unknown status"
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_point_m_hopf_point_is_the_python_backends(runs, name):
+@pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
+def test_point_m_hopf_point_is_the_python_backends(runs, name, precision):
     from derive.analysis import analyze
     from derive.parameters import POINT_M
 
-    run = ran(runs, name)
+    run = ran(runs, name, precision)
+    rtol = RTOL_POINT_M_FLOAT if precision == "float" else RTOL_POINT_M
     m = re.search(r"^point M tau_c (\S+) omega_c (\S+) re_gamma (\S+) re_delta (\S+) "
                   r"supercritical (\d)$", run.stdout, re.M)
     assert m, run.stdout[-2000:]
     tau_c, omega_c = float(m.group(1)), float(m.group(2))
     ref = analyze(POINT_M, 1.0, model=name, accel=0.1 if load(name).neutral else None)
-    assert abs(tau_c / ref.tau_c - 1) <= RTOL_POINT_M
-    assert abs(omega_c / ref.omega_c - 1) <= RTOL_POINT_M
+    assert abs(tau_c / ref.tau_c - 1) <= rtol
+    assert abs(omega_c / ref.omega_c - 1) <= rtol
     assert int(m.group(5)) == (ref.criticality == "supercritical")
 
 
 def test_the_unstable_root_count_is_never_negative(runs):
     negative = {}
-    for name in MODELS:
-        m = re.search(r"^negative unstable-root counts (\d+)$", ran(runs, name).stdout, re.M)
+    for name, precision in CASES:
+        m = re.search(r"^negative unstable-root counts (\d+)$",
+                      ran(runs, name, precision).stdout, re.M)
         assert m, name
-        negative[name] = int(m.group(1))
+        negative[(name, precision)] = int(m.group(1))
     assert not any(negative.values()), negative
