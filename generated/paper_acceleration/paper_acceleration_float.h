@@ -11,9 +11,14 @@
  * Saturation: tanh.
  *
  * Every function takes const inputs, writes its outputs through pointers only on success,
- * returns an hb_status (hb_runtime.h), allocates no memory, has no global state and does no
- * I/O.  The root solving is the hand-written runtime (hb_runtime.c), bound to this model's
- * closed forms by paper_acceleration_float_model.
+ * returns an hb_status (hb_runtime.h; HB_OK means every output is finite), allocates no
+ * memory, has no global state and does no I/O: all are reentrant.  The closed forms run in
+ * constant time (no loop) and are fit for an ISR; the root solvers are not (see below).
+ * errno: libm may set it (sin, cos, exp, tanh, sqrt): build with -fno-math-errno where errno
+ * is shared.  IEEE semantics are required: the .c stops with #error under -ffast-math (the
+ * control fast path, paper_acceleration_control*.h, does not need them).  The root solving is
+ * the hand-written runtime (hb_runtime.c), bound to this model's closed forms by
+ * paper_acceleration_float_model.
  *
  * Single precision: every real is a float, every literal f-suffixed and every libm call an
  * f-variant (sinf, sqrtf, tanhf...): no double operation (it compiles with
@@ -666,48 +671,101 @@ hb_status paper_acceleration_float_scaled_rhs_jacobian(
  */
 void paper_acceleration_float_model(const paper_acceleration_float_params *p, hbf_model *m);
 
+/*
+ * The root solvers below check the parameters (paper_acceleration_float_check_parameters: HB_INVALID_PARAMETER
+ * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
+ * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
+ * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
+ * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ */
+
 /**
- * @brief Positive roots omega of the frequency polynomial, ascending.
- * @return as hb_frequency_roots; HB_INVALID_PARAMETER for a parameter set that fails
- *         paper_acceleration_float_check_parameters.
+ * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
+ * @param[in] p parameters
+ * @param[out] omega room for PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES values, omega[0 .. *count - 1]
+ * @param[out] count number of roots (0 ... PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES)
+ * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
+ *         overflowed).  Outputs written only on HB_OK.
  */
 hb_status paper_acceleration_float_frequency_roots(const paper_acceleration_float_params *p,
     float omega[PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES], int *count);
 
-/** @brief Roots of D with Re lambda > 0 just above tau = 0 (hb_unstable_roots_at_zero_delay). */
+/**
+ * @brief Roots of D with Re lambda > 0 just above tau = 0 (hb_unstable_roots_at_zero_delay).
+ * @param[out] count 0, 1 or 2, written only on HB_OK
+ * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ */
 hb_status paper_acceleration_float_unstable_roots_at_zero_delay(const paper_acceleration_float_params *p, int *count);
 
-/** @brief Every crossing of the imaginary axis with 0 < tau <= tau_max (hb_crossings). */
+/**
+ * @brief Every crossing of the imaginary axis with 0 < tau <= tau_max, in increasing tau
+ *        (hbf_crossings).
+ * @param[in] tau_max upper end of the scan (s), finite, > 0
+ * @param[out] out room for capacity crossings (may be NULL if capacity == 0)
+ * @param[in] capacity entries of out, >= 0
+ * @param[out] count crossings found (may exceed capacity)
+ * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
+ *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
+ *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ */
 hb_status paper_acceleration_float_crossings(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *out, int capacity, int *count);
 
-/** @brief The first loss of stability up to tau_max (hb_critical_delay). */
+/**
+ * @brief The first loss of stability up to tau_max (hbf_critical_delay).
+ * @param[in] tau_max upper end of the scan (s), finite, > 0
+ * @param[out] critical the crossing, written only on HB_OK
+ * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
+ *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ */
 hb_status paper_acceleration_float_critical_delay(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *critical);
 
 /**
  * @brief tau_c, omega_c and gamma, Delta (multiple scales) at the first loss of stability; the
  * direct route is paper_acceleration_float_hopf_coefficients_direct(omega_c, tau_c).
- * @return HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max.
+ * @param[in] tau_max upper end of the scan (s), finite, > 0
+ * @param[out] out written only on HB_OK
+ * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
+ *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_hopf_point(const paper_acceleration_float_params *p, float tau_max,
     paper_acceleration_float_hopf_result *out);
 
-/** @brief Number of roots of D with Re lambda > 0 at delay tau (hb_unstable_root_count). */
+/**
+ * @brief Number of roots of D with Re lambda > 0 at delay tau (hbf_unstable_root_count).
+ * @param[in] tau delay (s), finite, > 0; any size: no walk, and a count that would need more
+ *            than HB_MAX_CROSSINGS crossings of one branch gives HB_LIMIT_REACHED, never a
+ *            wrapped integer
+ * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
+ * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
+ *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ */
 hb_status paper_acceleration_float_unstable_root_count(const paper_acceleration_float_params *p, float tau, int *count);
 
 /**
  * @brief paper_acceleration_float_unstable_root_count for n (parameter set, delay) pairs.
- * @param[out] status one status per pair
- * @return HB_OK if every pair succeeded, else HB_INVALID_PARAMETER (see status).
+ * @param[in] p n parameter sets; tau n delays (s)
+ * @param[in] n pairs, >= 0 (p, tau, count, status may be NULL only if n == 0)
+ * @param[out] count count[i] written only where status[i] == HB_OK
+ * @param[out] status status[i] of pair i (any status of paper_acceleration_float_unstable_root_count)
+ * @return HB_OK if every pair succeeded; HB_INVALID_PARAMETER if at least one failed, for any
+ *         reason (see status); HB_INVALID_ARGUMENT (n < 0 or a NULL array; nothing written).
  */
 hb_status paper_acceleration_float_unstable_root_count_batch(const paper_acceleration_float_params *p, const float *tau,
     int n, int *count, hb_status *status);
 
 /**
  * @brief paper_acceleration_float_hopf_point for n parameter sets.
- * @param[out] status one status per parameter set
- * @return HB_OK if every set has a Hopf point, else HB_NO_CROSSING (see status).
+ * @param[in] n sets, >= 0 (p, out, status may be NULL only if n == 0)
+ * @param[in] tau_max upper end of the scan (s), finite, > 0
+ * @param[out] out out[i] written only where status[i] == HB_OK
+ * @param[out] status status[i] of set i (any status of paper_acceleration_float_hopf_point)
+ * @return HB_OK if every set has a Hopf point; HB_NO_CROSSING if at least one has not, for
+ *         any reason (see status); HB_INVALID_ARGUMENT (n < 0 or a NULL array; nothing
+ *         written).
  */
 hb_status paper_acceleration_float_hopf_point_batch(const paper_acceleration_float_params *p, int n, float tau_max,
     paper_acceleration_float_hopf_result *out, hb_status *status);

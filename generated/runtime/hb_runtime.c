@@ -139,10 +139,12 @@ typedef double hb_real;
 #endif
 
 #define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
-/* iterations of the bracketed Newton/bisection of one root */
-#define HB_BRACKET_ITERATIONS 300
-/* Newton iterations of the polish of one crossing */
-#define HB_POLISH_ITERATIONS 8
+#if (HB_BRACKET_ITERATIONS < 64) || (HB_BRACKET_ITERATIONS > 100000)
+#error "HB_BRACKET_ITERATIONS must be in 64 ... 100000"
+#endif
+#if (HB_POLISH_ITERATIONS < 1) || (HB_POLISH_ITERATIONS > 1000)
+#error "HB_POLISH_ITERATIONS must be in 1 ... 1000"
+#endif
 /* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
  * guards rounding), and half-width of E1's interval around [-1, 1] */
 #define HB_ROOT_MARGIN HB_K(1.0625)

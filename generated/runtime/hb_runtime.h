@@ -9,10 +9,38 @@
  * the callbacks of an ::hb_model; this runtime holds the numerics only (real polynomial
  * roots, Newton polishing, the walk over the crossings in order of tau).
  *
- * Properties: C99, no heap, no global or static mutable state (reentrant and thread-safe
- * as long as the callbacks are), no I/O, no recursion, every loop bounded.  Stack arrays
- * are sized by ::HB_MAX_DEGREE (about 60 KiB of stack at the default of 32, mostly the
- * branch table of the crossing functions).
+ * Two precisions from one source: hb_* in double (hb_runtime.c as it is) and hbf_* in float
+ * (hb_runtime.c compiled with -DHB_FLOAT=1: float types, f-suffixed literals, sqrtf/atan2f...,
+ * no double operation).  This header declares both (hb_runtime_api.h, included twice); the
+ * two objects link side by side.  The delay line of a sampled controller (hb_delay_*) is
+ * runtime/hb_delay.c, built the same way.
+ *
+ * Properties: C99, no heap, no global or static mutable state, no I/O, no recursion, every
+ * loop bounded by a compile-time cap (HB_MAX_CROSSINGS, HB_BRACKET_ITERATIONS,
+ * HB_POLISH_ITERATIONS) or by a degree (HB_MAX_DEGREE, HB_MAX_BRANCHES).  Stack: the
+ * deepest call chain takes about 10.4 KiB at the defaults (gcc 12, x86-64), mostly the branch
+ * table of the crossing functions.
+ *
+ * Reentrancy and interrupts: every function is reentrant and thread-safe as long as the
+ * model's callbacks are (the generated ones are: they only read their parameters).  The
+ * root solvers (hb_frequency_roots() ... hb_unstable_root_count()) run for up to
+ * HB_MAX_CROSSINGS crossing candidates and use kilobytes of stack: call them from a task, not
+ * an interrupt handler.  hb_status_message() and the delay line's push and read (constant
+ * time, no loop) are fit for an ISR.
+ *
+ * errno: the library never reads or sets errno itself, but libm (sqrt, atan2, hypot, frexp,
+ * ldexp; the generated code also sin, cos, exp, tanh) may set it on a domain or range error
+ * and then is not reentrant on some C libraries: compile with -fno-math-errno (recommended;
+ * GCC then inlines sqrt) where errno is shared with an interrupt or another thread.
+ *
+ * Floating point: IEEE semantics are required (NaN and infinity propagate, comparisons with
+ * NaN are false): hb_runtime.c stops the build with #error under -ffast-math or
+ * -ffinite-math-only, which would remove its isfinite() tests.
+ *
+ * Non-physical gains: the runtime has no notion of physical ranges; a model's generated
+ * check_parameters decides which parameter sets are refused (the paper's models accept
+ * negative gains P, D, F: the quasi-polynomial is well defined).  Whatever the parameters,
+ * the crossing walk stops after HB_MAX_CROSSINGS candidates (HB_LIMIT_REACHED).
  *
  * Conventions of every function:
  *  - Pointer inputs are read only.  A NULL pointer where an object is required, a model
@@ -55,8 +83,15 @@ typedef int32_t hb_status;
 #ifndef HB_MAX_CROSSINGS
 /** Upper bound on the candidate crossings scanned (accepted or rejected) by one call of
  *  hb_crossings() or hb_critical_delay(), and on the crossings of one branch counted by
- *  hb_unstable_root_count().  Overridable at compile time (1 ... 1000000000); the library
- *  and its callers should agree on it. */
+ *  hb_unstable_root_count(): on reaching it these return ::HB_LIMIT_REACHED.  Overridable
+ *  at compile time (1 ... 1000000000; the float runtime 1 ... 2^24); the library and its
+ *  callers should agree on it.  Cost: one root_sensitivity call and a minimum over the
+ *  branches per candidate, about 440 instructions on x86-64 for the paper's model (measured
+ *  with callgrind: a walk of 10^5 candidates with tau_max = 10 s, P = 4e9, 4.4e7
+ *  instructions).  A controller that needs a tighter worst case sets a smaller cap: the
+ *  paper's model has at most 24 branches, and with omega <= 60 rad/s (P <= 3600 s^-2) and
+ *  tau_max = 10 s about 24 * 10 * 60 / (2 pi) = 2300 crossings, so -DHB_MAX_CROSSINGS=4096
+ *  loses no physical answer. */
 #define HB_MAX_CROSSINGS 100000
 #endif
 
@@ -64,6 +99,23 @@ typedef int32_t hb_status;
 /** Most slots of one delay line (hb_delay_init()); overridable at compile time
  *  (1 ... 2^30).  The default, 2^20, is 17 minutes of history at 1 kHz. */
 #define HB_MAX_DELAY_SAMPLES 1048576
+#endif
+
+#ifndef HB_BRACKET_ITERATIONS
+/** Cap on the Newton/bisection steps of one real root inside its bracket (hb_real_roots(),
+ *  the frequency roots, E1's roots); overridable (64 ... 100000).  Every step at least
+ *  halves the bracket or takes a Newton step inside it, so 64 more than suffice for a
+ *  bracket of any finite width in the usual ranges; on reaching the cap the root is the
+ *  current point of the bracket (a bounded error, no status: the root is still bracketed,
+ *  and every crossing made from it is verified on D). */
+#define HB_BRACKET_ITERATIONS 300
+#endif
+
+#ifndef HB_POLISH_ITERATIONS
+/** Cap on the Newton steps of the polish of one crossing on D(i omega; tau) = 0; overridable
+ *  (1 ... 1000).  Newton converges quadratically from a candidate within 1e-5: 8 steps;
+ *  a crossing not polished within the cap is rejected by its residual test (no status). */
+#define HB_POLISH_ITERATIONS 8
 #endif
 
 #ifndef HB_MAX_DEGREE
