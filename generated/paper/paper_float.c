@@ -1796,7 +1796,10 @@ hb_status paper_float_hopf_point(const paper_float_params *p, float tau_max,
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->supercritical = h.re_delta < 0.0f;
+    out->supercritical = 0;
+    if (h.re_delta < 0.0f) {
+        out->supercritical = 1;
+    }
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;
     return HB_OK;
@@ -1805,27 +1808,33 @@ hb_status paper_float_hopf_point(const paper_float_params *p, float tau_max,
 hb_status paper_float_unstable_root_count_batch(const paper_float_params *p, const float *tau,
     int n, int *count, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = paper_float_unstable_root_count(&p[i], tau[i], &count[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_INVALID_PARAMETER : HB_OK;
+    return (failed != 0) ? HB_INVALID_PARAMETER : HB_OK;
 }
 
 hb_status paper_float_hopf_point_batch(const paper_float_params *p, int n, float tau_max,
     paper_float_hopf_result *out, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = paper_float_hopf_point(&p[i], tau_max, &out[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_NO_CROSSING : HB_OK;
+    return (failed != 0) ? HB_NO_CROSSING : HB_OK;
 }

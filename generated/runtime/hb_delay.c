@@ -18,7 +18,7 @@
 #endif
 
 #if defined(HB_FLOAT) && (HB_FLOAT != 0)
-typedef float hb_real;
+typedef float hb_sample;
 #define HB_ID(name) hbf_##name
 
 /* x is neither infinite nor NaN: its exponent bits are not all ones */
@@ -29,7 +29,7 @@ static int is_finite_bits(float x)
     return (bits & UINT32_C(0x7f800000)) != UINT32_C(0x7f800000);
 }
 #else
-typedef double hb_real;
+typedef double hb_sample;
 #define HB_ID(name) hb_##name
 
 /* x is neither infinite nor NaN: its exponent bits are not all ones */
@@ -41,8 +41,8 @@ static int is_finite_bits(double x)
 }
 #endif
 
-hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_real *storage, int32_t capacity,
-                            hb_real initial)
+hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_sample *storage, int32_t capacity,
+                            hb_sample initial)
 {
     int32_t i;
     if ((d == NULL) || (storage == NULL) || (capacity < 1) || (capacity > HB_MAX_DELAY_SAMPLES)
@@ -58,7 +58,7 @@ hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_real *storage, int32_t capa
     return HB_OK;
 }
 
-hb_status HB_ID(delay_push)(HB_ID(delay_line) *d, hb_real x)
+hb_status HB_ID(delay_push)(HB_ID(delay_line) *d, hb_sample x)
 {
     int32_t next;
     if ((d == NULL) || (is_finite_bits(x) == 0)) {
@@ -73,7 +73,7 @@ hb_status HB_ID(delay_push)(HB_ID(delay_line) *d, hb_real x)
     return HB_OK;
 }
 
-hb_status HB_ID(delay_read)(const HB_ID(delay_line) *d, int32_t age, hb_real *out)
+hb_status HB_ID(delay_read)(const HB_ID(delay_line) *d, int32_t age, hb_sample *out)
 {
     int32_t slot;
     if ((d == NULL) || (out == NULL) || (age < 0) || (age >= d->capacity)) {

@@ -446,7 +446,8 @@ static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, 
     }
     for (k = n; k > 2; --k) {
         for (i = 0; i < k; ++i) {
-            level[k - 1][i] = (hb_real)(k - i) * level[k][i];
+            const int power = k - i; /* the exponent of x in level[k][i] */
+            level[k - 1][i] = (hb_real)power * level[k][i];
         }
     }
     if (n == 1) {
@@ -721,7 +722,10 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count)
     if (c0 < HB_K(0.0)) {
         n = 1;
     } else if (is_zero(c0)) {
-        n = (c1 < HB_K(0.0)) ? 1 : 0;
+        n = 0;
+        if (c1 < HB_K(0.0)) {
+            n = 1;
+        }
     } else if (is_zero(c1)) {
         /* +-i sqrt(c0/c2) on the imaginary axis at tau = 0: unstable if d lambda/d tau moves
          * the pair to the right */
@@ -734,9 +738,15 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count)
         if (!(isfinite(re) && isfinite(im))) {
             return HB_NONFINITE;
         }
-        n = (re > HB_K(0.0)) ? 2 : 0;
+        n = 0;
+        if (re > HB_K(0.0)) {
+            n = 2;
+        }
     } else {
-        n = (c1 < HB_K(0.0)) ? 2 : 0;
+        n = 0;
+        if (c1 < HB_K(0.0)) {
+            n = 2;
+        }
         if (HB_FABS(c1) < HB_TINY_DAMPING * c2) {
             /* the pair -c1/(2 c2) +- i omega0 moves at s = Re d lambda/d tau: if it reaches
              * the axis below DBL_MIN (c1 and s of one sign, |c1| < 2 c2 DBL_MIN |s|, e.g.
@@ -749,7 +759,10 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count)
                                      &im) == HB_OK)
                 && isfinite(re) && isfinite(im) && ((c1 > HB_K(0.0)) == (re > HB_K(0.0)))
                 && !is_zero(re) && (HB_FABS(c1) < HB_REAL_MIN * HB_K(2.0) * c2 * HB_FABS(re))) {
-                n = (re > HB_K(0.0)) ? 2 : 0;
+                n = 0;
+                if (re > HB_K(0.0)) {
+                    n = 2;
+                }
             }
         }
     }
@@ -779,7 +792,8 @@ static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *t
         return -HB_K(1.0);
     }
     best = modulus(ch.value_re, ch.value_im);
-    for (it = 0; (it < HB_POLISH_ITERATIONS) && (best > HB_K(0.0)) && !done; ++it) {
+    done = !(best > HB_K(0.0)); /* a root already (or NaN): nothing to polish */
+    for (it = 0; (it < HB_POLISH_ITERATIONS) && !done; ++it) {
         const hb_real det = ch.d_omega_re * ch.d_tau_im - ch.d_tau_re * ch.d_omega_im;
         hb_real dw;
         hb_real dt;
@@ -813,6 +827,7 @@ static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *t
                 t = tn;
                 ch = cn;
                 best = r;
+                done = !(best > HB_K(0.0));
             }
         }
     }
@@ -888,7 +903,10 @@ static bool add_branch(const HB_ID(model) *m, hb_real omega, hb_real theta_in, b
     }
     /* the k = 0 root of a phase below DBL_MIN omega is at tau -> 0+: it is the zero-delay
      * count's (zero_delay_count()), the walk starts at k = 1 */
-    k = (theta >= HB_REAL_MIN * wp) ? 0 : 1;
+    k = 1;
+    if (theta >= HB_REAL_MIN * wp) {
+        k = 0;
+    }
     tp = (theta + HB_TWO_PI * (hb_real)k) / wp;
     if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp))) {
         return false; /* a root of the elimination only, not of D */
@@ -943,7 +961,9 @@ static void add_phases(const HB_ID(model) *m, hb_real omega, hb_real x, branch_s
     } else {
         ys[0] = HB_SQRT(HB_K(1.0) - xc * xc);
         ys[1] = -ys[0];
-        signs = (ys[0] > HB_K(0.0)) ? 2 : 1;
+        if (ys[0] > HB_K(0.0)) {
+            signs = 2;
+        }
     }
     if (!isfinite(ys[0]) || !(HB_FABS(xc * xc + ys[0] * ys[0] - HB_K(1.0)) <= HB_COSINE_SLACK)) {
         return; /* a root of the elimination only: no phase on the unit circle */
