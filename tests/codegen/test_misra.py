@@ -69,3 +69,20 @@ def test_no_float_equal_comparison(precision, tmp_path):
                str(tmp_path / "x.o")]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         assert res.returncode == 0 and res.stderr == "", " ".join(cmd) + "\n" + res.stderr
+
+
+@pytest.mark.skipif(shutil.which("clang-tidy") is None, reason="clang-tidy not installed")
+@pytest.mark.parametrize("precision", ["double", "float"])
+def test_clang_tidy_bugprone_and_cert_clean(precision, tmp_path):
+    """clang-tidy with the repository's .clang-tidy (bugprone-*, cert-*) over the runtime and
+    the paper's generated C: not one warning."""
+    suffix = "_float" if precision == "float" else ""
+    sources = [RUNTIME / "hb_runtime.c", RUNTIME / "hb_delay.c",
+               GENERATED / "paper" / f"paper{suffix}.c",
+               GENERATED / "paper" / f"paper_control{suffix}.c"]
+    defines = ["-DHB_FLOAT=1"] if precision == "float" else []
+    res = subprocess.run(["clang-tidy", "--quiet", *map(str, sources), "--", "-std=c99",
+                          *defines, f"-I{RUNTIME}", f"-I{GENERATED / 'paper'}"],
+                         capture_output=True, text=True, check=False, timeout=600, cwd=ROOT)
+    warnings = [ln for ln in res.stdout.splitlines() if "warning:" in ln or "error:" in ln]
+    assert not warnings, "\n".join(warnings[:30])

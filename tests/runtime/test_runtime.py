@@ -23,6 +23,8 @@ from derive.codegen.generate import RUNTIME_DIR as RUNTIME
 
 SOURCE = RUNTIME / "hb_runtime.c"
 HEADER = RUNTIME / "hb_runtime.h"
+API_HEADER = RUNTIME / "hb_runtime_api.h"
+DELAY = RUNTIME / "hb_delay.c"
 TEST_SOURCE = Path(__file__).resolve().parent / "test_runtime.c"
 
 CC = os.environ.get("CC", "cc")
@@ -58,7 +60,10 @@ def _compile(cmd: list[str], cwd: Path) -> None:
                                    [*STRICT[:-1], "-O3"]],
                          ids=["strict", "extra-warnings", "O0", "O3"])
 def test_runtime_compiles_without_warnings(flags, tmp_path):
-    _compile([CC, *flags, "-c", str(SOURCE), "-o", str(tmp_path / "hb.o")], tmp_path)
+    for precision in ([], ["-DHB_FLOAT=1"]):
+        for src in (SOURCE, DELAY):
+            _compile([CC, *flags, *precision, "-c", str(src), "-o", str(tmp_path / "hb.o")],
+                     tmp_path)
 
 
 def test_clang_if_installed(tmp_path):
@@ -171,10 +176,10 @@ def test_no_recursion_and_bounded_stack(optimisation, tmp_path):
 
 def test_source_rules():
     """No heap, no I/O, no mutable file-scope state, lines of at most 100 characters."""
-    for path in (SOURCE, HEADER, TEST_SOURCE, Path(__file__)):
+    for path in (SOURCE, HEADER, API_HEADER, DELAY, TEST_SOURCE, Path(__file__)):
         for number, line in enumerate(path.read_text().splitlines(), 1):
             assert len(line) <= 100, f"{path.name}:{number}: {len(line)} characters"
-    code = re.sub(r"/\*.*?\*/", "", SOURCE.read_text(), flags=re.S)
+    code = re.sub(r"/\*.*?\*/", "", SOURCE.read_text() + DELAY.read_text(), flags=re.S)
     for banned in ("malloc", "calloc", "realloc", "free(", "alloca", "printf", "fopen",
                    "stdio.h", "stdlib.h", "goto", "setjmp"):
         assert banned not in code, banned

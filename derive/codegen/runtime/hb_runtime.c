@@ -408,13 +408,12 @@ static hb_status monotone_pieces(const hb_real *c, int n, const hb_real *pts, in
                 roots[m] = u; /* exactly at a critical point: a multiple root */
                 ++m;
             }
-        } else if (is_zero(fv)) {
-            /* the next piece (or hi, excluded) has it */
-        } else if ((fu < HB_K(0.0)) != (fv < HB_K(0.0))) {
+        } else if (!is_zero(fv) && ((fu < HB_K(0.0)) != (fv < HB_K(0.0)))) {
             status = bracketed_root(c, n, u, v, fu, fv, &roots[m]);
             ++m;
         } else {
-            /* no sign change: no root on this piece */
+            /* no sign change: no root on this piece; or fv == 0: the next piece (or hi,
+             * excluded) has it */
         }
     }
     if (status == HB_OK) {
@@ -600,7 +599,8 @@ static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *cou
         return HB_NONFINITE;
     }
     for (i = 1; i <= half; ++i) {
-        s[i] = c[2 * i];
+        const int even = 2 * i; /* the coefficient of omega^(F - 2 i) */
+        s[i] = c[even];
         if (!isfinite(s[i])) {
             status = HB_NONFINITE;
         }
@@ -1004,8 +1004,9 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
         return false;
     }
     for (i = 0; i <= n; ++i) {
-        re[i] = a[2 * i];
-        im[i] = a[2 * i + 1];
+        const int j = 2 * i; /* a_i = a[j] + i a[j + 1] */
+        re[i] = a[j];
+        im[i] = a[j + 1];
         if (!(isfinite(re[i]) && isfinite(im[i]))) {
             return false;
         }
@@ -1050,14 +1051,16 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
     zr /= mod;
     zi /= mod;
     { /* D(i omega) = A(z) on the circle, by Horner's rule, against its rounding level */
-        hb_real vr = a[2 * m->delay_degree];
-        hb_real vi = a[2 * m->delay_degree + 1];
+        const int top = 2 * m->delay_degree; /* a_N = a[top] + i a[top + 1] */
+        hb_real vr = a[top];
+        hb_real vi = a[top + 1];
         hb_real size = size_of(vr, vi);
         for (k = m->delay_degree - 1; k >= 0; --k) {
-            const hb_real t = vr * zr - vi * zi + a[2 * k];
-            vi = vr * zi + vi * zr + a[2 * k + 1];
+            const int j = 2 * k; /* a_k = a[j] + i a[j + 1] */
+            const hb_real t = vr * zr - vi * zi + a[j];
+            vi = vr * zi + vi * zr + a[j + 1];
             vr = t;
-            size += size_of(a[2 * k], a[2 * k + 1]);
+            size += size_of(a[j], a[j + 1]);
         }
         exact = size_of(vr, vi) <= HB_ROUNDING * size;
     }
