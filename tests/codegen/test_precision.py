@@ -315,3 +315,55 @@ def test_huge_delay_gives_a_status_or_a_correct_count(name, precision):
         else:
             assert status == 7, (tau, status)
     assert [s for _, s, _ in seen].count(0) >= 3, seen  # the small delays are counted
+
+
+DELAY_MAIN = r"""
+#include "hb_runtime.h"
+#include <math.h>
+#include <stdio.h>
+#define R {real}
+#define ID(name) {rt}_##name
+int main(void)
+{{
+    R store[5];
+    ID(delay_line) d;
+    R v = 0;
+    int i, bad = 0;
+    bad |= ID(delay_init)(&d, store, 0, (R)0) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_init)(&d, store, 5, (R)NAN) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_init)(NULL, store, 5, (R)0) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_init)(&d, store, 5, (R)-1) != HB_OK;
+    bad |= ID(delay_read)(&d, 4, &v) != HB_OK || v != (R)-1;  /* the initial history */
+    for (i = 1; i <= 12; ++i) {{
+        bad |= ID(delay_push)(&d, (R)i) != HB_OK;
+    }}
+    for (i = 0; i < 5; ++i) {{  /* age i: the sample pushed i pushes ago */
+        bad |= ID(delay_read)(&d, i, &v) != HB_OK || v != (R)(12 - i);
+    }}
+    v = (R)99;
+    bad |= ID(delay_read)(&d, 5, &v) != HB_INVALID_ARGUMENT || v != (R)99;
+    bad |= ID(delay_read)(&d, -1, &v) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_push)(&d, (R)INFINITY) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_push)(&d, (R)NAN) != HB_INVALID_ARGUMENT;
+    bad |= ID(delay_read)(&d, 0, &v) != HB_OK || v != (R)12;  /* the refused ones left out */
+    printf("%d\n", bad);
+    return bad;
+}}
+"""
+
+
+@pytest.mark.parametrize("precision", ["double", "float"])
+@pytest.mark.parametrize("fast_math", [False, True], ids=["ieee", "fast-math"])
+def test_delay_line(precision, fast_math, tmp_path):
+    """The delay line: the initial history, ages 0 ... capacity - 1 after wrapping, ages out of
+    range and non-finite samples refused (also under -ffast-math: bit-level tests)."""
+    real, rt = ("float", "hbf") if precision == "float" else ("double", "hb")
+    main = tmp_path / "delay.c"
+    main.write_text(DELAY_MAIN.format(real=real, rt=rt))
+    exe = tmp_path / "delay"
+    flags = [*STRICT_FLAGS, "-Wno-float-equal", *(["-DHB_FLOAT=1"] if rt == "hbf" else []),
+             *(["-ffast-math"] if fast_math else [])]
+    res = compile_c([RUNTIME / "hb_delay.c", main], [RUNTIME], exe, flags=flags)
+    assert res.returncode == 0 and res.stderr == "", res.stderr
+    run = subprocess.run([str(exe)], capture_output=True, text=True, check=False, timeout=30)
+    assert run.returncode == 0 and run.stdout.strip() == "0", run.stdout + run.stderr
