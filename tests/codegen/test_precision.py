@@ -367,3 +367,33 @@ def test_delay_line(precision, fast_math, tmp_path):
     assert res.returncode == 0 and res.stderr == "", res.stderr
     run = subprocess.run([str(exe)], capture_output=True, text=True, check=False, timeout=30)
     assert run.returncode == 0 and run.stdout.strip() == "0", run.stdout + run.stderr
+
+
+ARM_CC = "arm-none-eabi-gcc"
+ARM_M4F = ["-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard"]
+
+
+@pytest.mark.skipif(shutil.which(ARM_CC) is None or shutil.which("arm-none-eabi-nm") is None,
+                    reason="no arm-none-eabi-gcc (Debian gcc-arm-none-eabi)")
+@pytest.mark.parametrize("name", MODELS)
+def test_float_objects_for_cortex_m4f_call_no_double_helper(name, tmp_path):
+    """For the Cortex-M4F (single-precision FPU), the float library, its control fast path
+    and the float runtime reference no __aeabi_d* routine (software double) and no double
+    libm function; hb_status is 4 bytes there too (arm-none-eabi uses short enums)."""
+    folder = GENERATED / name
+    size_check = tmp_path / "size.c"
+    size_check.write_text('#include "hb_runtime.h"\n'
+                          "typedef char hb_status_is_4_bytes[(sizeof(hb_status) == 4) ? 1 : -1];\n"
+                          "extern hb_status_is_4_bytes *use;\n")
+    for src in (folder / f"{name}_float.c", folder / f"{name}_control_float.c",
+                RUNTIME / "hb_runtime.c", RUNTIME / "hb_delay.c", size_check):
+        obj = tmp_path / f"{src.stem}.o"
+        cmd = [ARM_CC, *FLOAT_FLAGS, *ARM_M4F, f"-I{folder}", f"-I{RUNTIME}", "-c", str(src),
+               "-o", str(obj)]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        assert res.returncode == 0 and res.stderr == "", " ".join(cmd) + "\n" + res.stderr
+        nm = subprocess.run(["arm-none-eabi-nm", "-u", str(obj)], capture_output=True,
+                            text=True, check=True)
+        undefined = {ln.split()[-1] for ln in nm.stdout.splitlines() if ln.strip()}
+        assert not {s for s in undefined if s.startswith("__aeabi_d")}, (src.name, undefined)
+        assert not undefined & DOUBLE_LIBM, (src.name, sorted(undefined & DOUBLE_LIBM))
