@@ -9,6 +9,13 @@
 #include <math.h>
 #include <stddef.h>
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && (__FINITE_MATH_ONLY__ > 0))
+/* -ffast-math / -ffinite-math-only remove every isfinite() test: HB_OK would no longer mean
+ * finite outputs.  The control fast path (delays_1_1_1_control*.c) tests the bits instead
+ * and may be built with them. */
+#error "delays_1_1_1.c needs IEEE semantics: compile without -ffast-math/-ffinite-math-only"
+#endif
+
 hb_status delays_1_1_1_check_parameters(const delays_1_1_1_params *p)
 {
     if (p == NULL) {
@@ -561,7 +568,8 @@ hb_status delays_1_1_1_root_sensitivity(
     if (status != HB_OK) {
         return status;
     }
-    return delays_1_1_1_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+    return delays_1_1_1_root_sensitivity_body(
+        p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
 }
 
 /* delays_1_1_1_zero_delay_polynomial without its checks */
@@ -1016,7 +1024,7 @@ static hb_status delays_1_1_1_steady_amplitude_body(
     double *rho)
 {
 
-    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabs(Re_Delta) <= 0.0))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 
@@ -1501,7 +1509,8 @@ static hb_status model_axis_polynomials(const void *p, double omega, double x, d
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return delays_1_1_1_characteristic_on_axis_body((const delays_1_1_1_params *)p, omega, tau, out);
+    return delays_1_1_1_characteristic_on_axis_body((const delays_1_1_1_params *)p, omega,
+        tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
@@ -1614,7 +1623,10 @@ hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->supercritical = h.re_delta < 0.0;
+    out->supercritical = 0;
+    if (h.re_delta < 0.0) {
+        out->supercritical = 1;
+    }
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;
     return HB_OK;
@@ -1623,27 +1635,33 @@ hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
 hb_status delays_1_1_1_unstable_root_count_batch(const delays_1_1_1_params *p, const double *tau,
     int n, int *count, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = delays_1_1_1_unstable_root_count(&p[i], tau[i], &count[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_INVALID_PARAMETER : HB_OK;
+    return (failed != 0) ? HB_INVALID_PARAMETER : HB_OK;
 }
 
 hb_status delays_1_1_1_hopf_point_batch(const delays_1_1_1_params *p, int n, double tau_max,
     delays_1_1_1_hopf_result *out, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = delays_1_1_1_hopf_point(&p[i], tau_max, &out[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_NO_CROSSING : HB_OK;
+    return (failed != 0) ? HB_NO_CROSSING : HB_OK;
 }

@@ -9,6 +9,13 @@
 #include <math.h>
 #include <stddef.h>
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && (__FINITE_MATH_ONLY__ > 0))
+/* -ffast-math / -ffinite-math-only remove every isfinite() test: HB_OK would no longer mean
+ * finite outputs.  The control fast path (paper_acceleration_control*.c) tests the bits instead
+ * and may be built with them. */
+#error "paper_acceleration.c needs IEEE semantics: compile without -ffast-math/-ffinite-math-only"
+#endif
+
 hb_status paper_acceleration_check_parameters(const paper_acceleration_params *p)
 {
     if (p == NULL) {
@@ -662,7 +669,8 @@ hb_status paper_acceleration_root_sensitivity(
     if (status != HB_OK) {
         return status;
     }
-    return paper_acceleration_root_sensitivity_body(p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
+    return paper_acceleration_root_sensitivity_body(
+        p, tau, lambda_re, lambda_im, re_dlambda_dtau, im_dlambda_dtau);
 }
 
 /* paper_acceleration_zero_delay_polynomial without its checks */
@@ -1321,7 +1329,7 @@ static hb_status paper_acceleration_steady_amplitude_body(
     double *rho)
 {
 
-    if (!(Re_Delta != 0.0)) { /* Re Delta = 0: degenerate Hopf point */
+    if (!(!(fabs(Re_Delta) <= 0.0))) { /* Re Delta = 0: degenerate Hopf point */
         return HB_INVALID_ARGUMENT;
     }
 
@@ -1874,7 +1882,8 @@ static hb_status model_axis_polynomials(const void *p, double omega, double x, d
 
 static hb_status model_on_axis(const void *p, double omega, double tau, hb_on_axis *out)
 {
-    return paper_acceleration_characteristic_on_axis_body((const paper_acceleration_params *)p, omega, tau, out);
+    return paper_acceleration_characteristic_on_axis_body((const paper_acceleration_params *)p, omega,
+        tau, out);
 }
 
 static hb_status model_root_sensitivity(const void *p, double tau, double lambda_re,
@@ -1987,7 +1996,10 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
     out->im_gamma = h.im_gamma;
     out->re_delta = h.re_delta;
     out->im_delta = h.im_delta;
-    out->supercritical = h.re_delta < 0.0;
+    out->supercritical = 0;
+    if (h.re_delta < 0.0) {
+        out->supercritical = 1;
+    }
     out->branch = x.branch;
     out->unstable_roots_at_zero_delay = n0;
     return HB_OK;
@@ -1996,27 +2008,33 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
 hb_status paper_acceleration_unstable_root_count_batch(const paper_acceleration_params *p, const double *tau,
     int n, int *count, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || tau == NULL || count == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = paper_acceleration_unstable_root_count(&p[i], tau[i], &count[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_INVALID_PARAMETER : HB_OK;
+    return (failed != 0) ? HB_INVALID_PARAMETER : HB_OK;
 }
 
 hb_status paper_acceleration_hopf_point_batch(const paper_acceleration_params *p, int n, double tau_max,
     paper_acceleration_hopf_result *out, hb_status *status)
 {
-    int i, failed = 0;
+    int i;
+    int failed = 0;
     if (n < 0 || (n > 0 && (p == NULL || out == NULL || status == NULL))) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < n; ++i) {
         status[i] = paper_acceleration_hopf_point(&p[i], tau_max, &out[i]);
-        failed += status[i] != HB_OK;
+        if (status[i] != HB_OK) {
+            failed = 1;
+        }
     }
-    return failed ? HB_NO_CROSSING : HB_OK;
+    return (failed != 0) ? HB_NO_CROSSING : HB_OK;
 }
