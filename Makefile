@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench audit figures setup clean-venv c check-generated
+.PHONY: derive test lint bench audit figures setup clean-venv c check-generated embedded qemu-test
 
 C_STRICT := -std=c99 -Wall -Wextra -Werror -pedantic -O2
 BUILD_C := build/c
@@ -50,6 +50,52 @@ $(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/runtime/hb_runtime.o
 
 $(BUILD_C)/control_loop: examples/control_loop.c $(BUILD_C)/libpaper.a
 	cc $(C_STRICT) -Igenerated/paper -I$(RUNTIME) $< $(BUILD_C)/libpaper.a -o $@ -lm
+
+## embedded: every model's libraries cross-compiled (arm-none-eabi-gcc + newlib, installed by
+## nothing here: Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi) into
+## build/embedded/<target>/<model>/lib<model>.a with -fstack-usage (.su) and
+## -fcallgraph-info=su (.ci) beside each object: target m4f (Cortex-M4F, FPv4-SP) and m7
+## (Cortex-M7, FPv5-D16, double)
+ARM_CC ?= arm-none-eabi-gcc
+ARM_AR ?= arm-none-eabi-ar
+EMBEDDED_BUILD ?= build/embedded
+EMBEDDED_TARGETS := m4f m7
+ARCH_m4f := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARCH_m7 := -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16
+EMBEDDED_CFLAGS := $(C_STRICT) -fno-math-errno -ffunction-sections -fdata-sections \
+	-fstack-usage -fcallgraph-info=su
+EMBEDDED_LIBS := $(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(EMBEDDED_BUILD)/$(t)/$(m)/lib$(m).a))
+
+embedded: $(EMBEDDED_LIBS)
+
+.arm-cc-check:
+	@command -v $(ARM_CC) >/dev/null || { echo "error: $(ARM_CC) not found (Debian: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)"; exit 1; }
+
+# one object rule per target: $(1) the target
+define EMBEDDED_TARGET
+$(EMBEDDED_BUILD)/$(1)/runtime/hb_runtime.o: $(RUNTIME)/hb_runtime.c $(RUNTIME)/hb_runtime.h | .arm-cc-check
+	@mkdir -p $$(dir $$@)
+	$(ARM_CC) $(ARCH_$(1)) $(EMBEDDED_CFLAGS) -I$(RUNTIME) -c $$< -o $$@
+
+$(EMBEDDED_BUILD)/$(1)/%.o: generated/%.c | .arm-cc-check
+	@mkdir -p $$(dir $$@)
+	$(ARM_CC) $(ARCH_$(1)) $(EMBEDDED_CFLAGS) -I$(RUNTIME) -I$$(dir $$<) -c $$< -o $$@
+endef
+# one library per target and model: $(1) the target, $(2) the model
+define EMBEDDED_LIBRARY
+$(EMBEDDED_BUILD)/$(1)/$(2)/lib$(2).a: $(EMBEDDED_BUILD)/$(1)/$(2)/$(2).o \
+		$(EMBEDDED_BUILD)/$(1)/runtime/hb_runtime.o
+	@rm -f $$@
+	$(ARM_AR) rcs $$@ $$^
+endef
+$(foreach t,$(EMBEDDED_TARGETS),$(eval $(call EMBEDDED_TARGET,$(t))))
+$(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(eval $(call EMBEDDED_LIBRARY,$(t),$(m)))))
+
+## qemu-test: link a test image per target and model that runs the library on reference
+## vectors under QEMU (semihosting; qemu-system-arm, machines mps2-an386 and mps2-an500) and
+## compare every output with the host build of the same driver (derive/bench/embedded.py)
+qemu-test: $(STAMP) embedded
+	$(PY) -m derive.bench.embedded --build $(EMBEDDED_BUILD)
 
 ## test: the whole test suite
 test: $(STAMP)
