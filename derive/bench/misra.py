@@ -1,0 +1,162 @@
+"""MISRA C:2012 evidence for the generated C and the runtime (issue 11 item 6).
+
+cppcheck's MISRA addon (``cppcheck --addon=misra``, Debian's cppcheck) over every shipped
+model's generated sources and the runtime, with the deviations of
+``docs/misra-deviations.txt`` given to cppcheck as its suppressions list
+(``--suppressions-list``: one ``misra-c2012-<rule>:<file>[:<line>]`` a line, each with a
+``#`` or ``//`` comment giving the rationale).  The addon alone cannot say whether a rule is
+required (it is shipped without the rule texts), so the categories of MISRA C:2012 (with
+amendments 1 and 2) are listed here: the mandatory and advisory rules below, every other
+rule required.  Reported: every finding left after the deviations, by category.
+
+    python -m derive.bench.misra          # exit 1 if a required or mandatory finding is left
+
+Also clang-tidy's bugprone-* and cert-* checks over the same sources (``--clang-tidy``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+GENERATED = ROOT / "generated"
+DEVIATIONS = ROOT / "docs" / "misra-deviations.txt"
+
+#: MISRA C:2012 rules of category mandatory (amendments 1, 2 included)
+MANDATORY = frozenset({"9.1", "12.5", "13.6", "17.3", "17.4", "17.6", "19.1", "21.13",
+                       "21.17", "21.18", "21.19", "21.20", "22.2", "22.4", "22.5", "22.6"})
+#: MISRA C:2012 rules of category advisory; every rule in neither set is required
+ADVISORY = frozenset({"1.2", "2.3", "2.4", "2.5", "2.6", "2.7", "4.2", "5.9", "8.7", "8.9",
+                      "8.11", "8.13", "10.5", "11.4", "11.5", "12.1", "12.3", "12.4", "13.3",
+                      "13.4", "15.1", "15.4", "15.5", "17.5", "17.8", "18.4", "18.5", "19.2",
+                      "20.1", "20.5", "20.10", "21.12"})
+
+
+def category(rule: str) -> str:
+    """'mandatory', 'required' or 'advisory' of a MISRA C:2012 rule number ('17.2')."""
+    if rule in MANDATORY:
+        return "mandatory"
+    return "advisory" if rule in ADVISORY else "required"
+
+
+@dataclass(frozen=True)
+class Finding:
+    rule: str
+    file: str
+    line: int
+
+    @property
+    def category(self) -> str:
+        return category(self.rule)
+
+    def __str__(self) -> str:
+        return f"misra-c2012-{self.rule} ({self.category}) {self.file}:{self.line}"
+
+
+def sources(models: Sequence[str] | None = None) -> list[Path]:
+    """The runtime and every model's generated C sources (relative to the repository)."""
+    runtime = [GENERATED / "runtime" / "hb_runtime.c"]
+    out = []
+    for folder in sorted(p for p in GENERATED.iterdir() if p.is_dir() and p.name != "runtime"):
+        if models is not None and folder.name not in models:
+            continue
+        out += sorted(folder.glob("*.c"))
+    return runtime + out
+
+
+def run_cppcheck(files: Sequence[Path], deviations: Path | None = DEVIATIONS,
+                 defines: Sequence[str] = ()) -> list[Finding]:
+    """The MISRA findings of cppcheck on ``files`` (include paths: their folders and the
+    runtime's) left after the deviations."""
+    cppcheck = shutil.which("cppcheck")
+    if cppcheck is None:
+        raise FileNotFoundError("cppcheck not installed (Debian: apt-get install cppcheck)")
+    includes = sorted({str(f.parent) for f in files} | {str(GENERATED / "runtime")})
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [cppcheck, "--addon=misra", "--std=c99", "--quiet", "--inline-suppr",
+               f"--cppcheck-build-dir={tmp}", "--template={id}:{file}:{line}",
+               *(f"-I{i}" for i in includes), *(f"-D{d}" for d in defines)]
+        if deviations is not None:
+            cmd.append(f"--suppressions-list={deviations}")
+        res = subprocess.run([*cmd, *map(str, files)], capture_output=True, text=True,
+                             check=False, cwd=ROOT)
+    if res.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)}: {res.stderr[-2000:]}")
+    out = []
+    for m in re.finditer(r"^misra-c2012-([0-9.]+):([^:\n]+):(\d+)", res.stderr, re.M):
+        path = Path(m.group(2))
+        if path.is_absolute() and path.resolve().is_relative_to(ROOT):
+            path = path.resolve().relative_to(ROOT)
+        out.append(Finding(m.group(1), str(path), int(m.group(3))))
+    return sorted(set(out), key=lambda f: (f.file, f.line, f.rule))
+
+
+def deviation_lines(path: Path = DEVIATIONS) -> list[tuple[str, str]]:
+    """(suppression, rationale) of every non-comment line of the deviations file."""
+    out = []
+    for line in path.read_text().splitlines():
+        s = line.strip()
+        if not s or s.startswith(("#", "//")):
+            continue
+        m = re.match(r"^(\S+)\s*(?:#|//)\s*(.*)$", s)
+        out.append((m.group(1), m.group(2).strip()) if m else (s, ""))
+    return out
+
+
+def run_clang_tidy(files: Sequence[Path], checks: str = "-*,bugprone-*,cert-*",
+                   defines: Sequence[str] = ()) -> list[str]:
+    """clang-tidy's warnings (``file:line:col: warning: ... [check]``) on ``files``."""
+    tidy = shutil.which("clang-tidy")
+    if tidy is None:
+        raise FileNotFoundError("clang-tidy not installed (Debian: apt-get install clang-tidy)")
+    includes = sorted({str(f.parent) for f in files} | {str(GENERATED / "runtime")})
+    res = subprocess.run([tidy, "--quiet", f"--checks={checks}", "--warnings-as-errors=",
+                          *map(str, files), "--", "-std=c99",
+                          *(f"-I{i}" for i in includes), *(f"-D{d}" for d in defines)],
+                         capture_output=True, text=True, check=False, cwd=ROOT)
+    return sorted(set(re.findall(r"^(\S+:\d+:\d+: warning: .*\[[\w.,-]+\])$", res.stdout,
+                                 re.M)))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m derive.bench.misra",
+                                 description=__doc__.split("\n\n")[0])
+    ap.add_argument("--all", action="store_true", help="also list the advisory findings")
+    ap.add_argument("--clang-tidy", action="store_true", help="also run clang-tidy")
+    args = ap.parse_args(argv)
+    try:
+        findings = run_cppcheck(sources())
+    except FileNotFoundError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    counts: dict[str, dict[str, int]] = {}
+    for f in findings:
+        counts.setdefault(f.category, {}).setdefault(f.rule, 0)
+        counts[f.category][f.rule] += 1
+    for cat in ("mandatory", "required", "advisory"):
+        rules = counts.get(cat, {})
+        print(f"{cat}: {sum(rules.values())} findings "
+              f"{dict(sorted(rules.items(), key=lambda kv: [int(x) for x in kv[0].split('.')]))}")
+    for f in findings:
+        if f.category != "advisory" or args.all:
+            print(f"  {f}")
+    bad = any(f.category != "advisory" for f in findings)
+    if args.clang_tidy:
+        warnings = run_clang_tidy(sources())
+        print(f"clang-tidy bugprone-*, cert-*: {len(warnings)} warnings")
+        for w in warnings:
+            print(f"  {w}")
+        bad |= bool(warnings)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
