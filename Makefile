@@ -54,42 +54,57 @@ $(BUILD_C)/control_loop: examples/control_loop.c $(BUILD_C)/libpaper.a
 ## embedded: every model's libraries cross-compiled (arm-none-eabi-gcc + newlib, installed by
 ## nothing here: Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi) into
 ## build/embedded/<target>/<model>/lib<model>.a with -fstack-usage (.su) and
-## -fcallgraph-info=su (.ci) beside each object: target m4f (Cortex-M4F, FPv4-SP) and m7
-## (Cortex-M7, FPv5-D16, double)
+## -fcallgraph-info=su (.ci) beside each object: m4f (Cortex-M4F, FPv4-SP: the float library
+## <model>_float.c, its control fast path and the runtime built with -DHB_FLOAT=1), m7
+## (Cortex-M7, FPv5-D16: the double library <model>.c, its control fast path, the runtime),
+## m4f-double (the double library on the Cortex-M4F, for comparison: software double).
+## A model without a float library (<model>_float.c) gets its double one on m4f.
 ARM_CC ?= arm-none-eabi-gcc
 ARM_AR ?= arm-none-eabi-ar
 EMBEDDED_BUILD ?= build/embedded
-EMBEDDED_TARGETS := m4f m7
+EMBEDDED_TARGETS := m4f m7 m4f-double
 ARCH_m4f := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARCH_m4f-double := $(ARCH_m4f)
 ARCH_m7 := -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16
+REAL_m4f := float
+REAL_m4f-double := double
+REAL_m7 := double
 EMBEDDED_CFLAGS := $(C_STRICT) -fno-math-errno -ffunction-sections -fdata-sections \
 	-fstack-usage -fcallgraph-info=su
+# the float build: no double anywhere (-Wdouble-promotion), the runtime's float API
+FLOAT_CFLAGS := -DHB_FLOAT=1 -Wdouble-promotion
 EMBEDDED_LIBS := $(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(EMBEDDED_BUILD)/$(t)/$(m)/lib$(m).a))
+# the sources of a model's library of a precision: $(1) the model, $(2) double or float
+model_sources = $(if $(filter float,$(2)),$(if $(wildcard generated/$(1)/$(1)_float.c),$(wildcard generated/$(1)/$(1)_float.c generated/$(1)/$(1)_control_float.c),$(call model_sources,$(1),double)),$(wildcard generated/$(1)/$(1).c generated/$(1)/$(1)_control.c))
+runtime_sources = $(wildcard $(RUNTIME)/hb_runtime.c $(RUNTIME)/hb_delay.c)
+# the precision really built for a model on a target (float only where the model has it)
+model_real = $(if $(filter float,$(REAL_$(2))),$(if $(wildcard generated/$(1)/$(1)_float.c),float,double),double)
 
 embedded: $(EMBEDDED_LIBS)
 
 .arm-cc-check:
 	@command -v $(ARM_CC) >/dev/null || { echo "error: $(ARM_CC) not found (Debian: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)"; exit 1; }
 
-# one object rule per target: $(1) the target
-define EMBEDDED_TARGET
-$(EMBEDDED_BUILD)/$(1)/runtime/hb_runtime.o: $(RUNTIME)/hb_runtime.c $(RUNTIME)/hb_runtime.h | .arm-cc-check
+# one object of a target: $(1) target, $(2) source, $(3) object, $(4) extra flags
+define EMBEDDED_OBJECT
+$(3): $(2) $(wildcard $(RUNTIME)/*.h) $(wildcard $(dir $(2))*.h) | .arm-cc-check
 	@mkdir -p $$(dir $$@)
-	$(ARM_CC) $(ARCH_$(1)) $(EMBEDDED_CFLAGS) -I$(RUNTIME) -c $$< -o $$@
-
-$(EMBEDDED_BUILD)/$(1)/%.o: generated/%.c | .arm-cc-check
-	@mkdir -p $$(dir $$@)
-	$(ARM_CC) $(ARCH_$(1)) $(EMBEDDED_CFLAGS) -I$(RUNTIME) -I$$(dir $$<) -c $$< -o $$@
+	$(ARM_CC) $(ARCH_$(1)) $(EMBEDDED_CFLAGS) $(4) -I$(RUNTIME) -I$(dir $(2)) -c $(2) -o $(3)
 endef
-# one library per target and model: $(1) the target, $(2) the model
+# the runtime of a target in both precisions: build/embedded/<t>/runtime/<name>[_float].o
+$(foreach t,$(EMBEDDED_TARGETS),$(foreach s,$(runtime_sources),\
+	$(eval $(call EMBEDDED_OBJECT,$(t),$(s),$(EMBEDDED_BUILD)/$(t)/runtime/$(notdir $(s:.c=.o)),))\
+	$(eval $(call EMBEDDED_OBJECT,$(t),$(s),$(EMBEDDED_BUILD)/$(t)/runtime/$(notdir $(s:.c=_float.o)),$(FLOAT_CFLAGS)))))
+# one library per target and model: $(1) the target, $(2) the model, $(3) its precision
 define EMBEDDED_LIBRARY
-$(EMBEDDED_BUILD)/$(1)/$(2)/lib$(2).a: $(EMBEDDED_BUILD)/$(1)/$(2)/$(2).o \
-		$(EMBEDDED_BUILD)/$(1)/runtime/hb_runtime.o
+$(foreach s,$(call model_sources,$(2),$(3)),$(eval $(call EMBEDDED_OBJECT,$(1),$(s),$(EMBEDDED_BUILD)/$(1)/$(2)/$(notdir $(s:.c=.o)),$(if $(filter float,$(3)),$(FLOAT_CFLAGS)))))
+$(EMBEDDED_BUILD)/$(1)/$(2)/lib$(2).a: $(foreach s,$(call model_sources,$(2),$(3)),$(EMBEDDED_BUILD)/$(1)/$(2)/$(notdir $(s:.c=.o))) \
+		$(foreach s,$(runtime_sources),$(EMBEDDED_BUILD)/$(1)/runtime/$(notdir $(s:.c=$(if $(filter float,$(3)),_float).o)))
 	@rm -f $$@
 	$(ARM_AR) rcs $$@ $$^
+	@echo $(3) > $(EMBEDDED_BUILD)/$(1)/$(2)/precision
 endef
-$(foreach t,$(EMBEDDED_TARGETS),$(eval $(call EMBEDDED_TARGET,$(t))))
-$(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(eval $(call EMBEDDED_LIBRARY,$(t),$(m)))))
+$(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(eval $(call EMBEDDED_LIBRARY,$(t),$(m),$(call model_real,$(m),$(t))))))
 
 ## qemu-test: link a test image per target and model that runs the library on reference
 ## vectors under QEMU (semihosting; qemu-system-arm, machines mps2-an386 and mps2-an500) and
@@ -118,6 +133,7 @@ bench: $(STAMP)
 	$(PY) -m derive.bench.bench_continuation
 	$(PY) -m derive.bench.bench_charts
 	$(PY) -m derive.bench.bench_codegen
+	$(PY) -m derive.bench.bench_embedded
 
 clean-venv:
 	rm -rf $(VENV)

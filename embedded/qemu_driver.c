@@ -12,12 +12,15 @@
  * macros, QD_REAL its floating type (double or float), QD_STATES, QD_RHS_INPUTS and
  * QD_CONTROL_INPUTS the numbers of state arguments of <prefix>_scaled_rhs (before tau),
  * <prefix>_rhs and <prefix>_control_torque, QD_HAS_A 1 if the parameters have the
- * acceleration gain A.  Optional QD_CONTROL=<prefix of the control fast path> adds the fast
- * path's init and tick (see below).
+ * acceleration gain A.  Optional '-DQD_CONTROL_HEADER="<model>_control.h"' adds the control
+ * fast path: <prefix>_controller_init, _controller_foot_moment, _controller_torque, and
+ * "control_tick" (foot moment and torque: what a 1 kHz tick computes); QD_RUNTIME the
+ * runtime's prefix of the library's precision (hb for double, hbf for float).
  *
  * The inputs are the same on every machine: point M and QD_CASES - 1 parameter sets drawn by
  * an integer generator (xorshift32, uniform on the ranges of tests/codegen/codegen_helpers),
- * each with fixed arguments.  Every call prints one line
+ * each with fixed arguments, then QD_EDGE_CASES edge cases (negative D, huge P, tau_max near
+ * FLT_MAX, tiny D, k_f = 0).  Every call prints one line
  *   <function> <case> <status> <output bits in hex>...
  * (the IEEE bits of every output, written only on HB_OK).  With QD_MEASURE (the QEMU images
  * only) every call is timed by the instruction counter of startup.c and its stack measured
@@ -42,6 +45,10 @@
 #define QD_PASTE_(a, b) a##_##b
 #define QD_PASTE(a, b) QD_PASTE_(a, b)
 #define FN(x) QD_PASTE(QD_MODEL, x)
+#ifndef QD_RUNTIME
+#define QD_RUNTIME hb /* the runtime's prefix: hb (double), hbf (float) */
+#endif
+#define RT(x) QD_PASTE(QD_RUNTIME, x)
 #define UP(x) QD_PASTE(QD_MODEL_UPPER, x)
 /* QD_LIST(3, s) -> s[0], s[1], s[2]: the state arguments of the model's functions */
 #define QD_CAT_(a, b) a##b
@@ -58,6 +65,8 @@
 #ifndef QD_CASES
 #define QD_CASES 24
 #endif
+/* after the QD_CASES sets: non-physical, extreme and degenerate ones (main) */
+#define QD_EDGE_CASES 6
 
 typedef QD_REAL real;
 typedef FN(params) params_t;
@@ -131,6 +140,9 @@ static int slot(const char *name)
 /* bytes below the caller's stack pointer painted before each call */
 #define PAINT_BYTES 32768u
 #define PAINT 0xC5A5A5C5u
+/* bytes just below the stack pointer left unpainted (the painting loop is a leaf that keeps
+ * its data in registers): every measured stack is rounded up to at least this */
+#define QD_GAP 32u
 
 static double ticks_per_insn;
 static uint32_t overhead_ticks;
@@ -148,7 +160,7 @@ static uint32_t *paint_base(void)
 {
     uint32_t sp;
     __asm volatile("mov %0, sp" : "=r"(sp));
-    return (uint32_t *)(uintptr_t)((sp - 256u) & ~7u);
+    return (uint32_t *)(uintptr_t)((sp - QD_GAP) & ~7u);
 }
 
 static void paint(uint32_t *top)
@@ -167,7 +179,7 @@ static unsigned long used(const uint32_t *top)
     unsigned long i;
     for (i = 0; i < PAINT_BYTES / 4u && w[i] == PAINT; ++i) {
     }
-    return (unsigned long)(PAINT_BYTES - 4u * i) + 256u;
+    return (unsigned long)(PAINT_BYTES - 4u * i) + QD_GAP;
 }
 
 static void calibrate(void)
@@ -267,6 +279,20 @@ static void parameters(int which, params_t *p)
 /* ---- the calls ------------------------------------------------------------------------- */
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
+#ifdef QD_CONTROL_HEADER
+/* a tick of a 1 kHz controller: the foot moment of the sample, then the torque from the
+ * delayed signals s (the delay line itself is the caller's) */
+static hb_status control_tick(const FN(controller) *ctl, real phi, const real *s, real *q)
+{
+    real m;
+    hb_status st = FN(controller_foot_moment)(ctl, phi, &m);
+    if (st == HB_OK) {
+        st = FN(controller_torque)(ctl, QD_LIST(QD_CONTROL_INPUTS, s), q);
+    }
+    return st;
+}
+#endif
+
 static void closed_forms(int which, const params_t *p, real omega, real tau, real phi)
 {
     hb_status st;
@@ -299,7 +325,7 @@ static void closed_forms(int which, const params_t *p, real omega, real tau, rea
              (int)(sizeof c / sizeof(real)));
     }
     {
-        hb_on_axis c;
+        RT(on_axis) c;
         MEASURE("characteristic_on_axis", st, FN(characteristic_on_axis)(p, omega, tau, &c));
         emit("characteristic_on_axis", which, st, (const real *)&c,
              (int)(sizeof c / sizeof(real)));
@@ -353,6 +379,24 @@ static void closed_forms(int which, const params_t *p, real omega, real tau, rea
         emit("scaled_rhs_jacobian", which, st, (const real *)&d,
              (int)(sizeof d / sizeof(real)));
     }
+#ifdef QD_CONTROL_HEADER
+    {
+        FN(controller) ctl;
+        hb_status st2;
+        MEASURE("controller_init", st, FN(controller_init)(p, &ctl));
+        emit("controller_init", which, st, (const real *)&ctl,
+             st == HB_OK ? (int)(sizeof ctl / sizeof(real)) : 0);
+        if (st == HB_OK) {
+            MEASURE("controller_foot_moment", st2, FN(controller_foot_moment)(&ctl, phi, v));
+            emit("controller_foot_moment", which, st2, v, 1);
+            MEASURE("controller_torque", st2,
+                    FN(controller_torque)(&ctl, QD_LIST(QD_CONTROL_INPUTS, s), v));
+            emit("controller_torque", which, st2, v, 1);
+            MEASURE("control_tick", st2, control_tick(&ctl, phi, s, v));
+            emit("control_tick", which, st2, v, 1);
+        }
+    }
+#endif
 }
 
 static void emit_hopf(int which, const char *name, hb_status st, const FN(hopf_result) *h)
@@ -382,7 +426,7 @@ static void solvers(int which, const params_t *p, real tau_max)
     MEASURE("unstable_roots_at_zero_delay", st, FN(unstable_roots_at_zero_delay)(p, &count));
     emit_int("unstable_roots_at_zero_delay", which, st, count);
     {
-        static hb_crossing x[64];
+        static RT(crossing) x[64];
         real c[3 * 64];
         int i;
         MEASURE("crossings", st, FN(crossings)(p, tau_max, x, N_OF(x), &count));
@@ -408,7 +452,8 @@ static void solvers(int which, const params_t *p, real tau_max)
         MEASURE("hopf_point", st, FN(hopf_point)(p, tau_max, &h));
         emit_hopf(which, "hopf_point", st, &h);
         MEASURE("unstable_root_count", st,
-                FN(unstable_root_count)(p, (real)0.1f + (real)which * (real)0.01f, &count));
+                FN(unstable_root_count)(p, which == QD_CASES + 3 ? (real)3.0e38f
+                                        : (real)0.1f + (real)which * (real)0.01f, &count));
         emit_int("unstable_root_count", which, st, count);
         ps[0] = *p;
         ps[1] = *p;
@@ -447,6 +492,34 @@ int main(void)
         closed_forms(which, &p, omega, tau, phi);
         /* tau_max: 2 s, 10 s (long walks), 0.01 s (no crossing below it) */
         solvers(which, &p, which % 4 == 3 ? (real)10 : which % 4 == 1 ? (real)0.01f : (real)2);
+    }
+    /* the edges: non-physical and extreme gains, long and huge tau_max */
+    for (which = 0; which < QD_EDGE_CASES; ++which) {
+        params_t p;
+        static const float edge_tau_max[QD_EDGE_CASES] = {10.0f, 10.0f, 10.0f, 3.0e38f, 10.0f,
+                                                          10.0f};
+        parameters(0, &p);
+        switch (which) {
+        case 0:
+            p.D = (real)-1; /* negative velocity gain (issue 11: 3.49e9 instructions once) */
+            break;
+        case 1:
+            p.P = (real)1e6f; /* many crossings below tau_max */
+            break;
+        case 2:
+            p.P = (real)1e12f; /* more than HB_MAX_CROSSINGS below tau_max */
+            break;
+        case 3:
+            break; /* point M, tau_max near FLT_MAX */
+        case 4:
+            p.D = (real)1e-30f; /* a crossing at a tiny delay */
+            break;
+        default:
+            p.k_f = (real)0; /* point M on the static boundary */
+            break;
+        }
+        closed_forms(QD_CASES + which, &p, (real)3.0910684f, (real)0.11278639f, (real)0.01f);
+        solvers(QD_CASES + which, &p, (real)edge_tau_max[which]);
     }
     {
         int i;

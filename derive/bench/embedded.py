@@ -53,20 +53,21 @@ class Target:
     machine: str
     cpu: str
     arch: tuple[str, ...]
-    real: str  # the library's floating type: "double" or "float"
-    #: normwise relative agreement of an output line with the host build (same precision;
-    #: libm of newlib against glibc)
-    rtol: float
+    real: str  # the library's floating type: "double" or "float" (the Makefile's REAL_<t>)
 
 
+_M4F = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
 TARGETS = {
-    "m4f": Target("m4f", "mps2-an386", "Cortex-M4F",
-                  ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"),
-                  "double", 1e-13),
+    "m4f": Target("m4f", "mps2-an386", "Cortex-M4F", _M4F, "float"),
     "m7": Target("m7", "mps2-an500", "Cortex-M7",
                  ("-mcpu=cortex-m7", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv5-d16"),
-                 "double", 1e-13),
+                 "double"),
+    "m4f-double": Target("m4f-double", "mps2-an386", "Cortex-M4F", _M4F, "double"),
 }
+#: normwise relative agreement of every output line of a target with the host build of the
+#: same precision (newlib's libm against glibc's; measured maxima in the comments)
+RTOL = {"double": 1e-13,  # 1.6e-15
+        "float": 1e-5}  # 1.7e-6 (the float libraries of embedded-lib, before merging)
 
 
 def models() -> list[str]:
@@ -92,14 +93,55 @@ def _abi(model: str):  # noqa: ANN202 - a module
     return mod
 
 
-def driver_defines(model: str, real: str) -> list[str]:
-    abi = _abi(model)
-    prefix = abi.PREFIX
-    return [f"-DQD_MODEL={prefix}", f"-DQD_MODEL_UPPER={prefix.upper()}",
-            f'-DQD_HEADER="{prefix}.h"', f"-DQD_REAL={real}",
-            f"-DQD_STATES={len(abi.STATES)}", f"-DQD_RHS_INPUTS={len(abi.RHS_INPUTS)}",
-            f"-DQD_CONTROL_INPUTS={len(abi.CONTROL_INPUTS)}",
-            f"-DQD_HAS_A={int('A' in abi.PARAMETER_FIELDS)}"]
+@dataclass(frozen=True)
+class Library:
+    """One model's library of one precision: what make embedded builds and the driver needs."""
+
+    model: str
+    real: str  # "double" or "float"
+    prefix: str  # C prefix of its functions and types (paper, paper_float)
+    runtime: str  # the runtime's prefix (hb, hbf)
+    sources: tuple[Path, ...]  # generated sources (the model's, its control fast path)
+    control: str | None  # the control fast path's header, if there is one
+
+    @property
+    def runtime_sources(self) -> list[Path]:
+        return [p for p in (GENERATED / "runtime" / "hb_runtime.c",
+                            GENERATED / "runtime" / "hb_delay.c") if p.is_file()]
+
+    @property
+    def float_flags(self) -> list[str]:
+        return ["-DHB_FLOAT=1"] if self.real == "float" else []
+
+
+def library(model: str, real: str) -> Library:
+    """The library of ``model`` in precision ``real`` as the Makefile chooses it: the float
+    one where generated/<model>/<model>_float.c exists, else the double one."""
+    folder = GENERATED / model
+    prefix = _abi(model).PREFIX
+    if real == "float" and (folder / f"{model}_float.c").is_file():
+        stem, prefix, runtime = f"{model}_float", f"{prefix}_float", "hbf"
+        control = folder / f"{model}_control_float.c"
+    else:
+        real, stem, runtime = "double", model, "hb"
+        control = folder / f"{model}_control.c"
+    sources = (folder / f"{stem}.c", *((control,) if control.is_file() else ()))
+    return Library(model, real, prefix, runtime, sources,
+                   control.with_suffix(".h").name if control.is_file() else None)
+
+
+def driver_defines(lib: Library, cases: int = 24) -> list[str]:
+    abi = _abi(lib.model)
+    header = lib.sources[0].with_suffix(".h").name
+    out = [f"-DQD_MODEL={lib.prefix}", f"-DQD_MODEL_UPPER={lib.prefix.upper()}",
+           f'-DQD_HEADER="{header}"', f"-DQD_REAL={lib.real}", f"-DQD_RUNTIME={lib.runtime}",
+           f"-DQD_STATES={len(abi.STATES)}", f"-DQD_RHS_INPUTS={len(abi.RHS_INPUTS)}",
+           f"-DQD_CONTROL_INPUTS={len(abi.CONTROL_INPUTS)}",
+           f"-DQD_HAS_A={int('A' in abi.PARAMETER_FIELDS)}", f"-DQD_CASES={cases}",
+           *lib.float_flags]
+    if lib.control is not None:
+        out.append(f'-DQD_CONTROL_HEADER="{lib.control}"')
+    return out
 
 
 def _run(cmd: Sequence[str], timeout: float = 300) -> subprocess.CompletedProcess:
@@ -115,27 +157,35 @@ def build_libraries(build: Path, jobs: int = 2) -> None:
     _run(["make", "-s", "-C", str(ROOT), f"-j{jobs}", "embedded", f"EMBEDDED_BUILD={build}"])
 
 
-def link_image(target: Target, model: str, build: Path) -> Path:
+def built_library(target: Target, model: str, build: Path) -> Library:
+    """The library make embedded built (its precision file says which)."""
+    real = (build / target.name / model / "precision").read_text().strip()
+    lib = library(model, real)
+    if lib.real != real:
+        raise RuntimeError(f"{target.name} {model}: built in {real}, no such library now")
+    return lib
+
+
+def link_image(target: Target, model: str, build: Path, cases: int = 24) -> Path:
     """The QEMU image of one target and model (driver + startup + the model's library)."""
     folder = build / target.name / model
-    lib = folder / f"lib{model}.a"
+    lib = built_library(target, model, build)
     elf = folder / "qemu_test.elf"
     _run([ARM_CC, *target.arch, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
           "-fno-math-errno", "--specs=rdimon.specs", "-nostartfiles",
-          f"-T{EMBEDDED / 'mps2.ld'}", *driver_defines(model, target.real), "-DQD_MEASURE=1",
+          f"-T{EMBEDDED / 'mps2.ld'}", *driver_defines(lib, cases), "-DQD_MEASURE=1",
           f"-I{GENERATED / 'runtime'}", f"-I{GENERATED / model}",
-          str(EMBEDDED / "startup.c"), str(EMBEDDED / "qemu_driver.c"), str(lib), "-lm",
-          "-o", str(elf)])
+          str(EMBEDDED / "startup.c"), str(EMBEDDED / "qemu_driver.c"),
+          str(folder / f"lib{model}.a"), "-lm", "-o", str(elf)])
     return elf
 
 
-def host_output(model: str, real: str, work: Path) -> str:
+def host_output(lib: Library, work: Path, cases: int = 24) -> str:
     """The driver's output on the host (cc, the library's sources)."""
-    exe = work / f"host_{model}_{real}"
-    _run(["cc", *HOST_FLAGS, *driver_defines(model, real), f"-I{GENERATED / 'runtime'}",
-          f"-I{GENERATED / model}", str(EMBEDDED / "qemu_driver.c"),
-          str(GENERATED / model / f"{model}.c"), str(GENERATED / "runtime" / "hb_runtime.c"),
-          "-o", str(exe), "-lm"])
+    exe = work / f"host_{lib.prefix}"
+    _run(["cc", *HOST_FLAGS, *driver_defines(lib, cases), f"-I{GENERATED / 'runtime'}",
+          f"-I{GENERATED / lib.model}", str(EMBEDDED / "qemu_driver.c"),
+          *map(str, lib.sources), *map(str, lib.runtime_sources), "-o", str(exe), "-lm"])
     return _run([str(exe)]).stdout
 
 
@@ -289,9 +339,11 @@ def static_stack(function: str, frames: dict[str, int | None], calls: dict[str, 
 def public_stack(target: Target, model: str, build: Path) -> dict[str, int | None]:
     """Static worst-case stack (bytes, own code) of every public function of a model."""
     folder = build / target.name
-    frames, calls = call_graph([folder / model / f"{model}.ci",
-                                folder / "runtime" / "hb_runtime.ci"])
-    prefix = _abi(model).PREFIX
+    lib = built_library(target, model, build)
+    runtime = "hb_runtime_float.ci" if lib.real == "float" else "hb_runtime.ci"
+    frames, calls = call_graph([*sorted((folder / model).glob("*.ci")),
+                                folder / "runtime" / runtime])
+    prefix = lib.prefix
     indirect = {n for n in frames if n.startswith("model_")}
     return {name.removeprefix(f"{prefix}_"): static_stack(name, frames, calls, indirect)[0]
             for name in frames if name.startswith(f"{prefix}_")
@@ -302,13 +354,14 @@ def public_stack(target: Target, model: str, build: Path) -> dict[str, int | Non
 class Run:
     target: Target
     model: str
+    library: Library
     comparison: Comparison
     measured: dict[str, tuple[int, int, int]]
     static_stack: dict[str, int | None]
 
 
 def run_all(build: Path, names: Sequence[str], targets: Sequence[str],
-            make: bool = True) -> list[Run]:
+            make: bool = True, cases: int = 24) -> list[Run]:
     """Build, run and compare every (target, model)."""
     if make:
         build_libraries(build)
@@ -318,12 +371,13 @@ def run_all(build: Path, names: Sequence[str], targets: Sequence[str],
         for tname in targets:
             target = TARGETS[tname]
             for model in names:
-                key = (model, target.real)
+                lib = built_library(target, model, build)
+                key = (model, lib.real)
                 if key not in host:
-                    host[key] = host_output(model, target.real, Path(tmp))
-                out = qemu_output(target, link_image(target, model, build))
-                runs.append(Run(target, model,
-                                compare(host[key], out, target.real, target.rtol),
+                    host[key] = host_output(lib, Path(tmp), cases)
+                out = qemu_output(target, link_image(target, model, build, cases))
+                runs.append(Run(target, model, lib,
+                                compare(host[key], out, lib.real, RTOL[lib.real]),
                                 measured(out), public_stack(target, model, build)))
     return runs
 
@@ -348,9 +402,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         c = r.comparison
         ok = not c.mismatches
         failed |= not ok
-        print(f"{r.target.name} ({r.target.machine}, {r.target.real}) {r.model}: {c.calls} "
-              f"calls, statuses {dict(sorted(c.statuses.items()))}, largest deviation from the "
-              f"host {c.max_rel:.2e} (tolerance {r.target.rtol:g}): {'ok' if ok else 'FAILED'}")
+        print(f"{r.target.name} ({r.target.machine}) {r.library.prefix} ({r.library.real}): "
+              f"{c.calls} calls, statuses {dict(sorted(c.statuses.items()))}, largest "
+              f"deviation from the host {c.max_rel:.2e} (tolerance {RTOL[r.library.real]:g}): "
+              f"{'ok' if ok else 'FAILED'}")
         for m in c.mismatches[:20]:
             print(f"  {m}")
     return 1 if failed else 0

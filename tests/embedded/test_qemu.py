@@ -20,6 +20,9 @@ pytestmark = pytest.mark.skipif(bool(MISSING), reason=f"not installed: {' '.join
                                 "(Debian packages; .ci/run installs them)")
 
 
+TESTED = ["m4f", "m7"]
+
+
 @pytest.fixture(scope="module")
 def build(tmp_path_factory):
     out = tmp_path_factory.mktemp("embedded")
@@ -29,8 +32,10 @@ def build(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def runs(build) -> dict:
+    # the two targets of the issue (m4f-double, the double library on the M4F, is the
+    # benchmark's comparison)
     return {(r.target.name, r.model): r
-            for r in E.run_all(build, E.models(), list(E.TARGETS), make=False)}
+            for r in E.run_all(build, E.models(), TESTED, make=False)}
 
 
 def test_make_embedded_builds_every_model_for_every_target_with_stack_usage(build):
@@ -38,9 +43,12 @@ def test_make_embedded_builds_every_model_for_every_target_with_stack_usage(buil
         for model in E.models():
             folder = build / target / model
             assert (folder / f"lib{model}.a").is_file(), folder
-            su = (folder / f"{model}.su").read_text()
-            assert re.search(rf":{model}_hopf_point\t\d+\tstatic$", su, re.M), su[:300]
-        assert (build / target / "runtime" / "hb_runtime.su").is_file()
+            lib = E.built_library(E.TARGETS[target], model, build)
+            assert lib.real == ("float" if target == "m4f" and lib.prefix.endswith("_float")
+                                else "double"), (target, lib)
+            su = (folder / f"{lib.sources[0].stem}.su").read_text()
+            assert re.search(rf":{lib.prefix}_hopf_point\t\d+\tstatic$", su, re.M), su[:300]
+        assert list((build / target / "runtime").glob("hb_runtime*.su"))
 
 
 @pytest.mark.parametrize("target", list(E.TARGETS))
@@ -48,22 +56,24 @@ def test_the_objects_are_for_the_target(build, target):
     readelf = shutil.which("arm-none-eabi-readelf") or shutil.which("readelf")
     if readelf is None:
         pytest.skip("no readelf")
-    out = subprocess.run([readelf, "-A", str(build / target / "paper" / "paper.o")],
+    (obj,) = [o for o in (build / target / "paper").glob("paper*.o") if "control" not in o.name]
+    out = subprocess.run([readelf, "-A", str(obj)],
                          capture_output=True, text=True, check=True).stdout
-    fpu = {"m4f": "Tag_FP_arch: VFPv4-D16", "m7": "Tag_FP_arch: FPv5/FP-D16 for ARMv8"}[target]
+    fpu = {"m4f": "Tag_FP_arch: VFPv4-D16", "m4f-double": "Tag_FP_arch: VFPv4-D16",
+           "m7": "Tag_FP_arch: FPv5/FP-D16 for ARMv8"}[target]
     assert "Tag_CPU_arch: v7E-M" in out and fpu in out, out
     assert "Tag_ABI_VFP_args: VFP registers" in out, out  # hard float ABI
-    assert ("Tag_ABI_HardFP_use: SP only" in out) == (target == "m4f"), out
+    assert ("Tag_ABI_HardFP_use: SP only" in out) == target.startswith("m4f"), out
 
 
-@pytest.mark.parametrize("target", list(E.TARGETS))
+@pytest.mark.parametrize("target", TESTED)
 @pytest.mark.parametrize("model", E.models())
 def test_the_emulated_library_gives_the_host_results(runs, target, model):
     r = runs[target, model]
     c = r.comparison
     assert not c.mismatches, "\n".join(c.mismatches[:20])
     # every public function was called on every case, and the cases reach failures too
-    assert c.calls >= 24 * 30, c.calls
+    assert c.calls >= 30 * 30, c.calls
     assert set(c.statuses) >= {0, 1, 2, 5}, c.statuses
 
 
@@ -91,3 +101,44 @@ def test_the_instruction_counter_counts_instructions(runs):
     assert static["unstable_root_count"] is not None
     assert m["unstable_root_count"][1] >= static["unstable_root_count"] > 1000, \
         (m["unstable_root_count"], static["unstable_root_count"])
+
+
+def _float_libraries(build) -> list:
+    libs = [E.built_library(E.TARGETS["m4f"], m, build) for m in E.models()]
+    return [lib for lib in libs if lib.real == "float"]
+
+
+def test_the_float_libraries_reference_no_double_routine(build):
+    """The Cortex-M4F float libraries (the model's, its control fast path and the runtime
+    built with -DHB_FLOAT=1, all compiled with -Wdouble-promotion -Werror by make embedded)
+    call no software double routine (__aeabi_d*, __aeabi_[fl]2d, __aeabi_d2[fl])."""
+    libs = _float_libraries(build)
+    if not libs:
+        pytest.skip("no float library in generated/ (<model>_float.c)")
+    nm = shutil.which("arm-none-eabi-nm")
+    for lib in libs:
+        a = build / "m4f" / lib.model / f"lib{lib.model}.a"
+        out = subprocess.run([nm, "-u", str(a)], capture_output=True, text=True,
+                             check=True).stdout
+        doubles = sorted(set(re.findall(r"\b(__aeabi_\w*d\w*)\b", out)) -
+                         {"__aeabi_memcpy", "__aeabi_memmove", "__aeabi_idiv",
+                          "__aeabi_idivmod", "__aeabi_uidiv", "__aeabi_uidivmod",
+                          "__aeabi_ldivmod", "__aeabi_uldivmod", "__aeabi_memclr",
+                          "__aeabi_memset", "__aeabi_memcpy4", "__aeabi_memcpy8"})
+        assert not doubles, (lib.model, doubles)
+        # and a double library does call them (the check can fail)
+    a = build / "m4f-double" / "paper" / "libpaper.a"
+    out = subprocess.run([nm, "-u", str(a)], capture_output=True, text=True, check=True).stdout
+    assert "__aeabi_dmul" in out
+
+
+def test_the_control_tick_takes_at_most_400_instructions_on_the_m4f_in_float(runs, build):
+    """Issue 11 item 2: the per-tick call of the control fast path (foot moment and torque)
+    <= 400 instructions on the Cortex-M4F in float, worst case of the reference vectors."""
+    if not _float_libraries(build):
+        pytest.skip("no float library in generated/ (<model>_float.c)")
+    for model in E.models():
+        m = runs["m4f", model].measured
+        if "control_tick" not in m:
+            continue
+        assert m["control_tick"][0] <= 400, (model, m["control_tick"])
