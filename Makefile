@@ -32,11 +32,11 @@ check-generated: $(STAMP)
 MODELS := $(basename $(notdir $(wildcard derive/models/*.toml)))
 RUNTIME := generated/runtime
 
-## c: one strict static library per shipped model (its generated C and the runtime), and the
-## 1 kHz example control loop on the paper's model
+## c: one strict static library per shipped model (its generated C, its control fast path and
+## the runtime with its delay line), and the 1 kHz example control loop on the paper's model
 c: $(MODELS:%=$(BUILD_C)/lib%.a) $(BUILD_C)/control_loop
 
-$(BUILD_C)/runtime/hb_runtime.o: $(RUNTIME)/hb_runtime.c $(RUNTIME)/hb_runtime.h
+$(BUILD_C)/runtime/%.o: $(RUNTIME)/%.c $(wildcard $(RUNTIME)/*.h)
 	@mkdir -p $(dir $@)
 	cc $(C_STRICT) -I$(RUNTIME) -c $< -o $@
 
@@ -45,7 +45,11 @@ $(BUILD_C)/models/%.o: generated/%.c
 	cc $(C_STRICT) -I$(RUNTIME) -I$(dir $<) -c $< -o $@
 
 .SECONDEXPANSION:
-$(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/runtime/hb_runtime.o
+# keep the objects of the libraries (intermediate files of the chains above)
+.SECONDARY:
+$(BUILD_C)/lib%.a: $(BUILD_C)/models/%/$$*.o $(BUILD_C)/models/%/$$*_control.o \
+		$(BUILD_C)/runtime/hb_runtime.o $(BUILD_C)/runtime/hb_delay.o
+	@rm -f $@
 	ar rcs $@ $^
 
 $(BUILD_C)/control_loop: examples/control_loop.c $(BUILD_C)/libpaper.a

@@ -3,10 +3,13 @@
  * @brief A 1 kHz balance controller on the simulated pendulum, with a stability monitor that
  *        judges the delay the controller really runs.
  *
- * Hand-written: it uses the generated library of the paper's model (generated/paper/) and the
- * runtime (generated/runtime/); nothing else.  Build from the repository root (make c):
+ * Hand-written: it uses the generated library of the paper's model (generated/paper/: the
+ * closed forms, the root solving and the control fast path paper_control.h) and the runtime
+ * (generated/runtime/: the root finding and the delay lines hb_delay_*); nothing else.  Build
+ * from the repository root (make c):
  *   cc -std=c99 -O2 -Igenerated/paper -Igenerated/runtime examples/control_loop.c
- *      generated/paper/paper.c generated/runtime/hb_runtime.c -lm
+ *      generated/paper/paper.c generated/paper/paper_control.c
+ *      generated/runtime/hb_runtime.c generated/runtime/hb_delay.c -lm
  * Run:   ./a.out tau [duration [amplitude [omega [tau2 [P2 D2]]]]]
  *   tau        base delay tau (s), 0 < tau <= MAX_TAU = MAX_LAG ticks (0.25 s unless built
  *              with -DMAX_LAG=<ticks>)
@@ -19,7 +22,8 @@
  * A bad argument is one line on stderr and exit status 2.
  *
  * The controller (controller_tick) runs every TICK = 1 ms: it samples phi, phi' and the foot
- * moment M_f (4) into delay lines and applies the delayed saturated law (5),
+ * moment M_f (4) into delay lines (hb_delay_push) and applies the delayed saturated law (5)
+ * of the control fast path (paper_controller_torque, parameters validated once),
  *   Q = alpha tanh[(K_p phi(t - 2 tau) + K_d phi'(t - 2 tau) + K_f M_f(t - tau))/alpha],
  * which the zero-order hold keeps for the whole tick.  It does no I/O, no allocation and
  * no check beyond the library's own: the delay lines are sized at compile time from MAX_TAU
@@ -43,6 +47,7 @@
  * (margin=none when no delay below is stable, or no crossing lies up to 2 s).
  */
 #include "paper.h"
+#include "paper_control.h"
 
 #include <errno.h>
 #include <math.h>
@@ -63,62 +68,64 @@
 #define MONITOR_TAU_MAX 2.0 /* the monitor's crossings up to this delay (s) */
 #define MAX_CROSSINGS 256
 
-/* A delay line: the last LINE samples; delay_line_read(d, k) is the sample k ticks ago. */
-typedef struct delay_line {
-    double v[LINE];
-    long head;
-} delay_line;
-
-static void delay_line_push(delay_line *d, double x)
-{
-    d->head = d->head + 1 < LINE ? d->head + 1 : 0;
-    d->v[d->head] = x;
-}
-
-static double delay_line_read(const delay_line *d, long ago)
-{
-    const long i = d->head - ago; /* 0 <= ago < LINE */
-    return d->v[i >= 0 ? i : i + LINE];
-}
-
-/* The controller: its parameters, its delays in ticks and its delay lines. */
+/* The controller: the control fast path of the paper's model (paper_control.h: the
+ * parameters validated once by paper_controller_init, no re-validation per tick), its delay
+ * in ticks and its delay lines (hb_delay_*, on the static storage below). */
 typedef struct controller {
-    paper_params p;
+    paper_params p;            /* the parameters the monitor judges */
+    paper_controller law;      /* the prepared law (5) and foot moment (4) */
     long lag;                  /* base delay in ticks: foot lag, position/velocity 2 lag */
-    delay_line phi, dphi, moment;
+    hb_delay_line phi, dphi, moment;
 } controller;
+
+/* the delay lines' storage: LINE samples of each signal */
+static double line_storage[3][LINE];
 
 /* Set the delay (ticks, 1 ... MAX_LAG) and the gains; takes effect at the next tick. */
 static int controller_configure(controller *c, long lag, double P, double D)
 {
     paper_params p = c->p;
+    paper_controller law;
     p.P = P;
     p.D = D;
-    if (lag < 1 || lag > MAX_LAG || paper_check_parameters(&p) != HB_OK) {
+    if (lag < 1 || lag > MAX_LAG || paper_controller_init(&p, &law) != HB_OK) {
         return 1;
     }
     c->p = p;
+    c->law = law;
     c->lag = lag;
     return 0;
-#undef c
 }
 
 /* One tick: sample the sensors, push them, compute the torque Q to hold until the next
- * tick.  No I/O, no allocation; the library's status is returned. */
+ * tick.  No I/O, no allocation, no loop; the library's status is returned. */
 static hb_status controller_tick(controller *c, double phi, double dphi, double *q)
 {
-    double m;
-    hb_status st = paper_foot_moment(&c->p, phi, &m);
-    if (st != HB_OK) {
-        return st;
+    double m, m_1, phi_2, dphi_2;
+    hb_status st = paper_controller_foot_moment(&c->law, phi, &m);
+    if (st == HB_OK) {
+        st = hb_delay_push(&c->phi, phi);
     }
-    delay_line_push(&c->phi, phi);
-    delay_line_push(&c->dphi, dphi);
-    delay_line_push(&c->moment, m);
+    if (st == HB_OK) {
+        st = hb_delay_push(&c->dphi, dphi);
+    }
+    if (st == HB_OK) {
+        st = hb_delay_push(&c->moment, m);
+    }
     /* the delayed saturated control law (5): M_f(t - tau), phi(t - 2 tau), phi'(t - 2 tau) */
-    return paper_control_torque(&c->p, delay_line_read(&c->moment, c->lag),
-                                delay_line_read(&c->phi, 2 * c->lag),
-                                delay_line_read(&c->dphi, 2 * c->lag), q);
+    if (st == HB_OK) {
+        st = hb_delay_read(&c->moment, (int32_t)c->lag, &m_1);
+    }
+    if (st == HB_OK) {
+        st = hb_delay_read(&c->phi, (int32_t)(2 * c->lag), &phi_2);
+    }
+    if (st == HB_OK) {
+        st = hb_delay_read(&c->dphi, (int32_t)(2 * c->lag), &dphi_2);
+    }
+    if (st == HB_OK) {
+        st = paper_controller_torque(&c->law, m_1, phi_2, dphi_2, q);
+    }
+    return st;
 }
 
 /* ---- the simulated plant -------------------------------------------------------------- */
@@ -229,7 +236,8 @@ static int number(const char *what, const char *s, double lo, double hi, int ope
 
 /* the controller (static: its delay lines are the example's only large memory) */
 static controller the_controller = {{471.0, 600.0, 1.0, 60.0, 500.0, 0.0083, 10.0, 3.0, 15.0},
-                                    1, {{0.0}, 0}, {{0.0}, 0}, {{0.0}, 0}};
+                                    {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 1, {NULL, 0, 0},
+                                    {NULL, 0, 0}, {NULL, 0, 0}};
 
 int main(int argc, char **argv)
 {
@@ -274,7 +282,10 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (controller_configure(c, lag, c->p.P, c->p.D) != 0) {
+    if (controller_configure(c, lag, c->p.P, c->p.D) != 0
+        || hb_delay_init(&c->phi, line_storage[0], LINE, 0.0) != HB_OK
+        || hb_delay_init(&c->dphi, line_storage[1], LINE, 0.0) != HB_OK
+        || hb_delay_init(&c->moment, line_storage[2], LINE, 0.0) != HB_OK) {
         fprintf(stderr, "control_loop: the default parameters are refused\n");
         return 2;
     }
@@ -283,12 +294,12 @@ int main(int argc, char **argv)
         const double t = -(double)k * TICK;
         const double x = amplitude * cos(omega0 * t);
         double m;
-        if (paper_foot_moment(&c->p, x, &m) != HB_OK) {
+        if (paper_controller_foot_moment(&c->law, x, &m) != HB_OK
+            || hb_delay_push(&c->phi, x) != HB_OK
+            || hb_delay_push(&c->dphi, -amplitude * omega0 * sin(omega0 * t)) != HB_OK
+            || hb_delay_push(&c->moment, m) != HB_OK) {
             return 1;
         }
-        delay_line_push(&c->phi, x);
-        delay_line_push(&c->dphi, -amplitude * omega0 * sin(omega0 * t));
-        delay_line_push(&c->moment, m);
     }
     printf("# 1 kHz control loop: requested tau=%.9g s, run %ld ticks = %.6f s; duration=%.3f s;"
            " delay lines %ld samples (MAX_TAU=%g s)\n", tau, lag, (double)lag * TICK,

@@ -1,5 +1,5 @@
-"""The hand-written example 1 kHz control loop (examples/control_loop.c on generated/paper/ and
-generated/runtime/): it builds with the strict flags and runs clean under ASan + UBSan; its
+"""The hand-written example 1 kHz control loop (examples/control_loop.c on generated/paper/, its
+control fast path paper_control.h, and generated/runtime/ with its delay lines): it builds with the strict flags and runs clean under ASan + UBSan; its
 sway matches an independent simulation of the DDE (the method of steps of
 derive.numeric.simulate on the paper's derived right-hand side); its limit cycle above tau_c has
 the simulation's amplitude; its monitor judges the delay the loop runs (whole ticks), and the
@@ -29,7 +29,8 @@ from derive.parameters import POINT_M
 pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler")
 
 EXAMPLE = ROOT / "examples" / "control_loop.c"
-SOURCES = [EXAMPLE, GENERATED / "paper" / "paper.c", GENERATED / "runtime" / "hb_runtime.c"]
+SOURCES = [EXAMPLE, GENERATED / "paper" / "paper.c", GENERATED / "paper" / "paper_control.c",
+           GENERATED / "runtime" / "hb_runtime.c", GENERATED / "runtime" / "hb_delay.c"]
 INCLUDES = [GENERATED / "paper", GENERATED / "runtime"]
 TICK = 1e-3
 #: max |phi_loop - phi_simulated| over 5 s at tau = 0.1 s, relative to max |phi| (the 1 kHz
@@ -236,7 +237,7 @@ def test_a_delay_above_the_configured_maximum_is_refused(tmp_path):
 
 def test_the_tick_does_no_io(tmp_path):
     """The controller's tick is a function of its own whose only calls are the library's
-    (and its delay lines): no printf, puts, fwrite ... inside the 1 ms tick."""
+    control fast path and delay lines: no printf, puts, fwrite ... inside the 1 ms tick."""
     obj = tmp_path / "loop_sections.o"
     cmd = [compiler(), *STRICT_FLAGS, "-O0", "-ffunction-sections", "-c", str(EXAMPLE),
            *(f"-I{d}" for d in INCLUDES), "-o", str(obj)]
@@ -251,8 +252,8 @@ def test_the_tick_does_no_io(tmp_path):
     called = set(re.findall(r"R_X86_64_PLT32\s+[0-9a-f]+\s+(\S+?)\s", tick)) or \
         set(re.findall(r"\s([A-Za-z_][A-Za-z0-9_.]*)\s*[-+]\s*[0-9a-f]+\s*$", tick, re.M))
     assert called, tick
-    assert called <= {"paper_foot_moment", "paper_control_torque", "delay_line_push",
-                      "delay_line_read"}, called
+    assert called <= {"paper_controller_foot_moment", "paper_controller_torque",
+                      "hb_delay_push", "hb_delay_read"}, called
 
 
 @pytest.mark.parametrize("args", [
