@@ -63,7 +63,7 @@ class Finding:
 
 def sources(models: Sequence[str] | None = None) -> list[Path]:
     """The runtime and every model's generated C sources (relative to the repository)."""
-    runtime = [GENERATED / "runtime" / "hb_runtime.c"]
+    runtime = sorted((GENERATED / "runtime").glob("*.c"))
     out = []
     for folder in sorted(p for p in GENERATED.iterdir() if p.is_dir() and p.name != "runtime"):
         if models is not None and folder.name not in models:
@@ -72,10 +72,35 @@ def sources(models: Sequence[str] | None = None) -> list[Path]:
     return runtime + out
 
 
+def configurations(models: Sequence[str] | None = None) -> list[tuple[list[str], list[Path]]]:
+    """(preprocessor flags, files) of the two builds: the double one (the runtime as it is,
+    the models' double sources) and the float one (the runtime with -DHB_FLOAT=1, the
+    models' *_float.c).  cppcheck checks one configuration each (left to itself it merges
+    every #if branch of a file, and takes the double and float typedefs of one file for two
+    declarations of a name)."""
+    files = sources(models)
+    runtime = [f for f in files if f.parent.name == "runtime"]
+    models_ = [f for f in files if f.parent.name != "runtime"]
+    double = [f for f in models_ if not f.stem.endswith("_float")]
+    single = [f for f in models_ if f.stem.endswith("_float")]
+    out = [(["-UHB_FLOAT"], runtime + double)]
+    if single:
+        out.append((["-DHB_FLOAT=1"], runtime + single))
+    return out
+
+
+def run_all_configurations(deviations: Path | None = DEVIATIONS) -> list[Finding]:
+    """run_cppcheck over both configurations of every model and the runtime."""
+    found: set[Finding] = set()
+    for flags, files in configurations():
+        found.update(run_cppcheck(files, deviations, flags=flags))
+    return sorted(found, key=lambda f: (f.file, f.line, f.rule))
+
+
 def run_cppcheck(files: Sequence[Path], deviations: Path | None = DEVIATIONS,
-                 defines: Sequence[str] = ()) -> list[Finding]:
+                 defines: Sequence[str] = (), flags: Sequence[str] = ()) -> list[Finding]:
     """The MISRA findings of cppcheck on ``files`` (include paths: their folders and the
-    runtime's) left after the deviations."""
+    runtime's) left after the deviations; ``flags`` are further -D/-U options."""
     cppcheck = shutil.which("cppcheck")
     if cppcheck is None:
         raise FileNotFoundError("cppcheck not installed (Debian: apt-get install cppcheck)")
@@ -83,11 +108,14 @@ def run_cppcheck(files: Sequence[Path], deviations: Path | None = DEVIATIONS,
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [cppcheck, "--addon=misra", "--std=c99", "--quiet", "--inline-suppr",
                f"--cppcheck-build-dir={tmp}", "--template={id}:{file}:{line}",
-               *(f"-I{i}" for i in includes), *(f"-D{d}" for d in defines)]
+               *(f"-I{i}" for i in includes), *(f"-D{d}" for d in defines), *flags]
         if deviations is not None:
             cmd.append(f"--suppressions-list={deviations}")
-        res = subprocess.run([*cmd, *map(str, files)], capture_output=True, text=True,
-                             check=False, cwd=ROOT)
+        # paths relative to the repository, as the deviations name them
+        names = [str(f.resolve().relative_to(ROOT)) if f.resolve().is_relative_to(ROOT)
+                 else str(f) for f in files]
+        res = subprocess.run([*cmd, *names], capture_output=True, text=True, check=False,
+                             cwd=ROOT)
     if res.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)}: {res.stderr[-2000:]}")
     out = []
@@ -133,7 +161,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--clang-tidy", action="store_true", help="also run clang-tidy")
     args = ap.parse_args(argv)
     try:
-        findings = run_cppcheck(sources())
+        findings = run_all_configurations()
     except FileNotFoundError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -21,6 +21,7 @@ from derive.bench.misra import (
     category,
     deviation_lines,
     run_clang_tidy,
+    run_all_configurations,
     run_cppcheck,
     sources,
 )
@@ -101,7 +102,7 @@ def test_cppcheck_finds_planted_violations_and_the_deviations_format_suppresses_
 
 @needs_cppcheck
 def test_no_required_or_mandatory_misra_finding_outside_the_deviations():
-    findings = run_cppcheck(sources())
+    findings = run_all_configurations()
     bad = [str(f) for f in findings if f.category != "advisory"]
     assert not bad, "\n".join(bad)
 
@@ -113,7 +114,7 @@ def test_every_deviation_is_used():
     lines = deviation_lines()
     if not lines:
         return
-    findings = run_cppcheck(sources(), deviations=None)
+    findings = run_all_configurations(deviations=None)
     for suppression, _ in lines:
         rule, file, *line = suppression.removeprefix("misra-c2012-").split(":")
         hits = [f for f in findings if f.rule == rule and Path(f.file).match(file)
