@@ -55,7 +55,8 @@ def tables(runs: Sequence[E.Run], detail_model: str = "paper") -> str:
                 cells.append(f"{_k(r.static_stack.get(name))} / {_k(painted)}")
             out.append(f"| `{name}` | " + " | ".join(cells) + " |")
         out.append("")
-    out.append("Every model, worst-case instructions of one call (M4F / M7):\n")
+    order = " / ".join(f"{E.TARGETS[t].cpu} {E.TARGETS[t].real}" for t in targets)
+    out.append(f"Every model, worst-case instructions of one call ({order}):\n")
     out.append("| model | " + " | ".join(f"`{f}`" for f in SUMMARY) + " | stack (B, painted) |")
     out.append("|---|" + "---|" * (len(SUMMARY) + 1))
     for model in models:
