@@ -1,9 +1,10 @@
-"""The hand-written example 1 kHz control loop (examples/control_loop.c on generated/paper/, its
-control fast path paper_control.h, and generated/runtime/ with its delay lines): it builds with the strict flags and runs clean under ASan + UBSan; its
-sway matches an independent simulation of the DDE (the method of steps of
-derive.numeric.simulate on the paper's derived right-hand side); its limit cycle above tau_c has
-the simulation's amplitude; its monitor judges the delay the loop runs (whole ticks), and the
-verdict of its last line matches whether the loop's own sway decays.
+"""The hand-written example 1 kHz control loop (examples/control_loop.c on generated/paper/,
+its control fast path paper_control.h, and generated/runtime/ with its delay lines): it
+builds with the strict flags and runs clean under ASan + UBSan; its sway matches an
+independent simulation of the DDE (the method of steps of derive.numeric.simulate on the
+paper's derived right-hand side); its limit cycle above tau_c has the simulation's amplitude;
+its monitor judges the delay the loop runs (whole ticks), and the verdict of its last line
+matches whether the loop's own sway decays.
 
 Each defect of issue 11 about the old example has a test here that fails on it: the monitor
 judged the requested delay, not the ticks run (test_the_verdict_matches_the_sway_...); its

@@ -20,8 +20,8 @@ from derive.bench.misra import (
     ROOT,
     category,
     deviation_lines,
-    run_clang_tidy,
     run_all_configurations,
+    run_clang_tidy,
     run_cppcheck,
     sources,
 )
