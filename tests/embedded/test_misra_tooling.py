@@ -1,4 +1,5 @@
-"""MISRA C:2012 evidence (issue 11 item 6): cppcheck's MISRA addon over every model's generated
+"""MISRA C:2012 evidence (issue 11 item 6), the tooling side (derive.bench.misra; the library's
+own check is tests/codegen/test_misra.py): cppcheck's MISRA addon over every model's generated
 C and the runtime leaves no required or mandatory finding outside docs/misra-deviations.txt
 (cppcheck's suppressions-list format, every line with its rationale); clang-tidy's bugprone-*
 and cert-* checks are clean on the library; the library compiles with -Wfloat-equal.  Each
@@ -9,7 +10,7 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
-from pathlib import Path
+from fnmatch import fnmatch
 
 import pytest
 
@@ -80,7 +81,7 @@ def test_every_deviation_names_a_misra_rule_and_a_shipped_file_and_gives_a_ratio
     for suppression, rationale in lines:
         m = re.fullmatch(r"misra-c2012-(\d+\.\d+):([^:]+)(?::(\d+))?", suppression)
         assert m is not None, suppression
-        files = list(ROOT.glob(m.group(2)))
+        files = [f for f in sources() if fnmatch(str(f.relative_to(ROOT)), m.group(2))]
         assert files, f"{suppression}: no such file"
         assert len(rationale.split()) >= 5, f"{suppression}: no rationale"
     # each deviation is needed: without the file the finding is there (checked below)
@@ -117,7 +118,7 @@ def test_every_deviation_is_used():
     findings = run_all_configurations(deviations=None)
     for suppression, _ in lines:
         rule, file, *line = suppression.removeprefix("misra-c2012-").split(":")
-        hits = [f for f in findings if f.rule == rule and Path(f.file).match(file)
+        hits = [f for f in findings if f.rule == rule and fnmatch(f.file, file)
                 and (not line or f.line == int(line[0]))]
         assert hits, f"{suppression}: suppresses nothing"
 
