@@ -97,6 +97,12 @@ def run_all_configurations(deviations: Path | None = DEVIATIONS) -> list[Finding
     return sorted(found, key=lambda f: (f.file, f.line, f.rule))
 
 
+def _rel(path: Path) -> str:
+    """``path`` relative to the repository if it is inside it."""
+    p = path.resolve()
+    return str(p.relative_to(ROOT)) if p.is_relative_to(ROOT) else str(p)
+
+
 def run_cppcheck(files: Sequence[Path], deviations: Path | None = DEVIATIONS,
                  defines: Sequence[str] = (), flags: Sequence[str] = ()) -> list[Finding]:
     """The MISRA findings of cppcheck on ``files`` (include paths: their folders and the
@@ -104,16 +110,17 @@ def run_cppcheck(files: Sequence[Path], deviations: Path | None = DEVIATIONS,
     cppcheck = shutil.which("cppcheck")
     if cppcheck is None:
         raise FileNotFoundError("cppcheck not installed (Debian: apt-get install cppcheck)")
-    includes = sorted({str(f.parent) for f in files} | {str(GENERATED / "runtime")})
+    includes = sorted({_rel(f.parent) for f in files} | {_rel(GENERATED / "runtime")})
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [cppcheck, "--addon=misra", "--std=c99", "--quiet", "--inline-suppr",
                f"--cppcheck-build-dir={tmp}", "--template={id}:{file}:{line}",
                *(f"-I{i}" for i in includes), *(f"-D{d}" for d in defines), *flags]
         if deviations is not None:
             cmd.append(f"--suppressions-list={deviations}")
-        # paths relative to the repository, as the deviations name them
-        names = [str(f.resolve().relative_to(ROOT)) if f.resolve().is_relative_to(ROOT)
-                 else str(f) for f in files]
+        # paths relative to the repository, as the deviations name them (and the same for
+        # the include folders: a header reached by two spellings of its path is two files
+        # to the addon's cross-unit rules 5.6, 5.7, 8.5)
+        names = [_rel(f) for f in files]
         res = subprocess.run([*cmd, *names], capture_output=True, text=True, check=False,
                              cwd=ROOT)
     if res.returncode != 0:
