@@ -152,9 +152,11 @@ def _run(cmd: Sequence[str], timeout: float = 300) -> subprocess.CompletedProces
     return res
 
 
-def build_libraries(build: Path, jobs: int = 2) -> None:
-    """``make embedded`` into ``build`` (the Makefile's flags)."""
-    _run(["make", "-s", "-C", str(ROOT), f"-j{jobs}", "embedded", f"EMBEDDED_BUILD={build}"])
+def build_libraries(build: Path, jobs: int = 2, targets: Sequence[str] | None = None) -> None:
+    """``make embedded`` into ``build`` (the Makefile's flags), all targets or ``targets``."""
+    only = [f"EMBEDDED_TARGETS={' '.join(targets)}"] if targets is not None else []
+    _run(["make", "-s", "-C", str(ROOT), f"-j{jobs}", "embedded", f"EMBEDDED_BUILD={build}",
+          *only])
 
 
 def built_library(target: Target, model: str, build: Path) -> Library:

@@ -146,6 +146,21 @@ def deviation_lines(path: Path = DEVIATIONS) -> list[tuple[str, str]]:
     return out
 
 
+def deviated(finding: Finding, deviations: Sequence[tuple[str, str]]) -> bool:
+    """Whether one of ``deviations`` (deviation_lines()) suppresses ``finding``, as cppcheck
+    matches them: the id, the file as a glob (* and ? match across folders), the line if
+    given."""
+    from fnmatch import fnmatchcase
+
+    for suppression, _ in deviations:
+        rule, _, rest = suppression.removeprefix("misra-c2012-").partition(":")
+        file, _, line = rest.partition(":")
+        if rule == finding.rule and fnmatchcase(finding.file, file or "*") \
+                and (not line or int(line) == finding.line):
+            return True
+    return False
+
+
 def run_clang_tidy(files: Sequence[Path], checks: str = "-*,bugprone-*,cert-*",
                    defines: Sequence[str] = ()) -> list[str]:
     """clang-tidy's warnings (``file:line:col: warning: ... [check]``) on ``files``."""

@@ -39,7 +39,7 @@ P = 10.0
 DESCS = [from_toml_text(TOML.format(name=n, p=p), n)
          for n, p in (("parallel_a", 1), ("parallel_b", 2))]
 LINE = re.compile(r"\[(\d)/2\] (parallel_[ab]): derived \(.*\) in \d+\.\d s, "
-                  r"code in \d+\.\d s \(4 files\)")
+                  r"code in \d+\.\d s \(10 files\)")
 
 
 def test_workers_derive_from_cold_the_bytes_of_one_process(tmp_path, monkeypatch):
@@ -56,8 +56,11 @@ def test_workers_derive_from_cold_the_bytes_of_one_process(tmp_path, monkeypatch
         # each run derived into its own (empty) cache: one entry per model
         assert len(list((tmp_path / f"cache-{jobs}" / "derivation").glob("*.json"))) == 2
     assert sorted(runs[2]) == sorted(runs[1]) == sorted(
-        [f"{d.name}/{d.name}{s}" for d in DESCS for s in (".h", ".c", "_abi.py", "_casadi.py")]
-        + ["runtime/hb_runtime.c", "runtime/hb_runtime.h"])
+        [f"{d.name}/{d.name}{s}" for d in DESCS
+         for s in (".h", ".c", "_abi.py", "_casadi.py", "_float.h", "_float.c", "_control.h",
+                   "_control.c", "_control_float.h", "_control_float.c")]
+        + ["runtime/hb_runtime.c", "runtime/hb_runtime.h", "runtime/hb_runtime_api.h",
+           "runtime/hb_delay.c"])
     assert runs[2] == runs[1]
 
 

@@ -19,7 +19,9 @@ from derive.bench.misra import (
     DEVIATIONS,
     GENERATED,
     ROOT,
+    Finding,
     category,
+    deviated,
     deviation_lines,
     run_all_configurations,
     run_clang_tidy,
@@ -101,26 +103,38 @@ def test_cppcheck_finds_planted_violations_and_the_deviations_format_suppresses_
     assert "16.4" not in left and "17.2" not in left and "15.1" in left, left
 
 
+@pytest.fixture(scope="module")
+def findings() -> list:
+    """Every MISRA finding of both configurations, no deviation applied (one cppcheck run per
+    configuration for the tests below)."""
+    return run_all_configurations(deviations=None)
+
+
 @needs_cppcheck
-def test_no_required_or_mandatory_misra_finding_outside_the_deviations():
-    findings = run_all_configurations()
-    bad = [str(f) for f in findings if f.category != "advisory"]
+def test_cppcheck_takes_the_deviations_file_as_its_suppressions_list(tmp_path):
+    """The real file parses (cppcheck fails on a malformed suppressions list) and suppresses
+    what the Python matcher below says it does, on a planted finding."""
+    bad = tmp_path / "bad.c"
+    bad.write_text(BAD)
+    assert {f.rule for f in run_cppcheck([bad], deviations=DEVIATIONS)} >= {"16.4", "17.2"}
+    planted = Finding("16.4", str(bad), 7)
+    assert deviated(planted, [(f"misra-c2012-16.4:{tmp_path}/*.c", "x")])
+    assert not deviated(planted, [(f"misra-c2012-16.4:{bad}:8", "x")])
+
+
+@needs_cppcheck
+def test_no_required_or_mandatory_misra_finding_outside_the_deviations(findings):
+    lines = deviation_lines()
+    bad = [str(f) for f in findings if f.category != "advisory" and not deviated(f, lines)]
     assert not bad, "\n".join(bad)
 
 
 @needs_cppcheck
-def test_every_deviation_is_used():
+def test_every_deviation_is_used(findings):
     """A deviation that suppresses nothing is stale: without the deviations file, each one
     matches a finding."""
-    lines = deviation_lines()
-    if not lines:
-        return
-    findings = run_all_configurations(deviations=None)
-    for suppression, _ in lines:
-        rule, file, *line = suppression.removeprefix("misra-c2012-").split(":")
-        hits = [f for f in findings if f.rule == rule and fnmatch(f.file, file)
-                and (not line or f.line == int(line[0]))]
-        assert hits, f"{suppression}: suppresses nothing"
+    for line in deviation_lines():
+        assert any(deviated(f, [line]) for f in findings), f"{line[0]}: suppresses nothing"
 
 
 @needs_tidy

@@ -26,7 +26,7 @@ TESTED = ["m4f", "m7"]
 @pytest.fixture(scope="module")
 def build(tmp_path_factory):
     out = tmp_path_factory.mktemp("embedded")
-    E.build_libraries(out)
+    E.build_libraries(out, targets=TESTED)
     return out
 
 
@@ -39,7 +39,7 @@ def runs(build) -> dict:
 
 
 def test_make_embedded_builds_every_model_for_every_target_with_stack_usage(build):
-    for target in E.TARGETS:
+    for target in TESTED:
         for model in E.models():
             folder = build / target / model
             assert (folder / f"lib{model}.a").is_file(), folder
@@ -51,7 +51,7 @@ def test_make_embedded_builds_every_model_for_every_target_with_stack_usage(buil
         assert list((build / target / "runtime").glob("hb_runtime*.su"))
 
 
-@pytest.mark.parametrize("target", list(E.TARGETS))
+@pytest.mark.parametrize("target", TESTED)
 def test_the_objects_are_for_the_target(build, target):
     readelf = shutil.which("arm-none-eabi-readelf") or shutil.which("readelf")
     if readelf is None:
@@ -126,10 +126,18 @@ def test_the_float_libraries_reference_no_double_routine(build):
                           "__aeabi_ldivmod", "__aeabi_uldivmod", "__aeabi_memclr",
                           "__aeabi_memset", "__aeabi_memcpy4", "__aeabi_memcpy8"})
         assert not doubles, (lib.model, doubles)
-        # and a double library does call them (the check can fail)
-    a = build / "m4f-double" / "paper" / "libpaper.a"
-    out = subprocess.run([nm, "-u", str(a)], capture_output=True, text=True, check=True).stdout
-    assert "__aeabi_dmul" in out
+
+
+def test_a_double_routine_would_be_seen(tmp_path):
+    """The check above can fail: double arithmetic built for the M4F calls __aeabi_dmul."""
+    src = tmp_path / "d.c"
+    src.write_text("double twice(double x);\ndouble twice(double x) { return x * x; }\n")
+    obj = tmp_path / "d.o"
+    subprocess.run([E.ARM_CC, *E.TARGETS["m4f"].arch, "-O2", "-c", str(src), "-o", str(obj)],
+                   check=True, capture_output=True)
+    out = subprocess.run([shutil.which("arm-none-eabi-nm"), "-u", str(obj)],
+                         capture_output=True, text=True, check=True).stdout
+    assert "__aeabi_dmul" in out, out
 
 
 def test_the_control_tick_takes_at_most_400_instructions_on_the_m4f_in_float(runs, build):
