@@ -57,8 +57,8 @@ def test_workers_derive_from_cold_the_bytes_of_one_process(tmp_path, monkeypatch
         assert len(list((tmp_path / f"cache-{jobs}" / "derivation").glob("*.json"))) == 2
     assert sorted(runs[2]) == sorted(runs[1]) == sorted(
         [f"{d.name}/{d.name}{s}" for d in DESCS
-         for s in (".h", ".c", "_abi.py", "_casadi.py", "_float.h", "_float.c", "_control.h",
-                   "_control.c", "_control_float.h", "_control_float.c")]
+         for s in (".h", ".c", "_float.h", "_float.c", "_control.h", "_control.c",
+                   "_control_float.h", "_control_float.c", "_abi.py", "_casadi.py")]
         + ["runtime/hb_runtime.c", "runtime/hb_runtime.h", "runtime/hb_runtime_api.h",
            "runtime/hb_delay.c"])
     assert runs[2] == runs[1]
