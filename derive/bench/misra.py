@@ -161,7 +161,13 @@ def deviated(finding: Finding, deviations: Sequence[tuple[str, str]]) -> bool:
     return False
 
 
-def run_clang_tidy(files: Sequence[Path], checks: str = "-*,bugprone-*,cert-*",
+#: clang-tidy's checks: bugprone-* and cert-* without bugprone-easily-swappable-parameters (a
+#: naming heuristic that flags every pair of adjacent double arguments of the documented API;
+#: the repository's .clang-tidy says the same)
+TIDY_CHECKS = "-*,bugprone-*,cert-*,-bugprone-easily-swappable-parameters"
+
+
+def run_clang_tidy(files: Sequence[Path], checks: str = TIDY_CHECKS,
                    defines: Sequence[str] = ()) -> list[str]:
     """clang-tidy's warnings (``file:line:col: warning: ... [check]``) on ``files``."""
     tidy = shutil.which("clang-tidy")

@@ -19,6 +19,7 @@ from derive.bench.misra import (
     DEVIATIONS,
     GENERATED,
     ROOT,
+    TIDY_CHECKS,
     Finding,
     category,
     deviated,
@@ -35,10 +36,6 @@ needs_cppcheck = pytest.mark.skipif(not HAVE_CPPCHECK, reason="cppcheck not inst
                                     "(Debian: apt-get install cppcheck; .ci/run installs it)")
 needs_tidy = pytest.mark.skipif(not HAVE_TIDY, reason="clang-tidy not installed (Debian: "
                                 "apt-get install clang-tidy; .ci/run installs it)")
-#: clang-tidy checks: bugprone-* and cert-*, without bugprone-easily-swappable-parameters
-#: (it flags every function with two adjacent double arguments, i.e. the generated API whose
-#: argument order is the paper's (omega, tau), and offers no fix but a different API)
-TIDY_CHECKS = "-*,bugprone-*,cert-*,-bugprone-easily-swappable-parameters"
 
 #: planted violations: a switch without default (16.4, required), recursion (17.2, required),
 #: a goto (15.1, advisory)
