@@ -4,7 +4,8 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench audit figures setup clean-venv c check-generated embedded qemu-test
+.PHONY: derive test lint bench audit figures setup clean-venv c check-generated embedded qemu-test \
+	.arm-cc-check
 
 C_STRICT := -std=c99 -Wall -Wextra -Werror -pedantic -O2
 BUILD_C := build/c
