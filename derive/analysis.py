@@ -81,6 +81,13 @@ class HopfAnalysis:
     delta_direct: complex | None = None
     criticality: str | None = None
     amplitude_coefficient: float | None = None  #: rho = coefficient * sqrt(tau - tau_c)
+    #: Delta = Delta_g + Delta_s/alpha^2 (multiple scales): the geometric part Delta_g and
+    #: the saturation's coefficient Delta_s (Nm^2); Re Delta = A + B/alpha^2, A = Re Delta_g
+    delta_geometric: complex | None = None
+    delta_saturation: complex | None = None
+    #: the torque limit (Nm) at which Re Delta = 0 (a Bautin point), None where A B >= 0
+    alpha_bautin: float | None = None
+    nonlinearities: tuple[str, ...] = ()  #: those of the description (delta_split's order)
     message: str = ""
     on_static_boundary: bool = False  #: lambda = 0 is a root for every delay (12)
 
@@ -114,6 +121,8 @@ class HopfAnalysis:
             "im_delta_direct": part(self.delta_direct, "imag"),
             "criticality": self.criticality,
             "amplitude_coefficient": self.amplitude_coefficient,
+            "alpha_bautin": self.alpha_bautin,
+            **self._split_json(),
             "crossings": [
                 {"tau": x.tau, "omega": x.omega, "direction": x.direction, "branch": x.branch}
                 for x in self.crossings
@@ -122,6 +131,19 @@ class HopfAnalysis:
             "on_static_boundary": self.on_static_boundary,
             "message": self.message,
         }
+
+
+    def _split_json(self) -> dict[str, float | None]:
+        """Where the description has more than one nonlinearity, the split of Re Delta at
+        this alpha: re_delta = re_delta_geometric (A) + re_delta_saturation (B/alpha^2), and
+        B itself (re_delta_saturation_coefficient, Nm^2)."""
+        if len(self.nonlinearities) < 2:
+            return {}
+        g, s = self.delta_geometric, self.delta_saturation
+        alpha = self.params["alpha"]
+        return {"re_delta_geometric": None if g is None else g.real,
+                "re_delta_saturation": None if s is None else s.real / alpha**2,
+                "re_delta_saturation_coefficient": None if s is None else s.real}
 
 
 @dataclass(frozen=True)
@@ -150,6 +172,14 @@ class Backend(Protocol):
 
     def hopf_coefficients(self, p: PhysicalParameters, A: float, omega_c: float,
                           tau_c: float) -> HopfCoefficients: ...
+
+    def delta_split(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                    ) -> tuple[complex, complex]:
+        """(Delta_g, Delta_s): Delta = Delta_g + Delta_s/alpha^2."""
+
+    def alpha_bautin(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                     ) -> float | None:
+        """sqrt(-B/A) (Nm), None where A B >= 0."""
 
 
 def delay_free_unstable_count(c2: float, c1: float, c0: float,
@@ -474,7 +504,7 @@ def analyze(params: PhysicalParameters | None = None, tau_max: float = DEFAULT_T
                             "undefined")
     g_re, d_re = h.gamma.real, h.delta.real
     coefficients = dict(gamma=h.gamma, delta=h.delta, gamma_direct=h.gamma_direct,
-                        delta_direct=h.delta_direct)
+                        delta_direct=h.delta_direct, **_boundary(be, params, accel, first))
     if d_re == 0 or g_re == 0:
         zero = "Re Delta" if d_re == 0 else "Re gamma"
         return HopfAnalysis(**base, **where, **coefficients,
@@ -486,6 +516,21 @@ def analyze(params: PhysicalParameters | None = None, tau_max: float = DEFAULT_T
         **base, **where, **coefficients, criticality=kind,
         amplitude_coefficient=coeff if coeff is not None and math.isfinite(coeff) else None,
         message=f"{lost} ({kind} Hopf)")
+
+
+def _boundary(be: Backend, params: PhysicalParameters, accel: float, first: Crossing
+              ) -> dict[str, Any]:
+    """The split of Delta and alpha_B at the first loss of stability (empty parts where they
+    are not finite)."""
+    out: dict[str, Any] = {"nonlinearities": be.model.nonlinearities}
+    try:
+        g, s = be.delta_split(params, accel, first.omega, first.tau)
+        alpha_b = be.alpha_bautin(params, accel, first.omega, first.tau)
+    except ArithmeticError:
+        return out
+    if all(math.isfinite(v) for v in (g.real, g.imag, s.real, s.imag)):
+        out.update(delta_geometric=g, delta_saturation=s, alpha_bautin=alpha_b)
+    return out
 
 
 def random_hopf_points(n: int, seed: int = 7, tau_max: float = 2.0, model: str = "paper",

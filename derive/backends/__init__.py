@@ -7,14 +7,16 @@
 
 Each backend gives what :func:`derive.analysis.analyze` needs (the
 :class:`derive.analysis.Backend` protocol): derived parameters, unstable roots at zero delay,
-the crossings, gamma and Delta.  :class:`ClosedForms` holds what the python and casadi
-backends share: the crossing walk of :class:`derive.analysis.PolynomialCrossings` over their
-closed forms.
+the crossings, gamma and Delta, the split Delta = Delta_g + Delta_s/alpha^2 and the torque
+limit alpha_B of the Bautin point (``delta_split``, ``alpha_bautin``).  :class:`ClosedForms`
+holds what the python and casadi backends share: the crossing walk of
+:class:`derive.analysis.PolynomialCrossings` over their closed forms.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from functools import cache
 from typing import Any
 
@@ -80,6 +82,33 @@ class ClosedForms:
     def hopf_coefficients(self, p: PhysicalParameters, A: float, omega_c: float,
                           tau_c: float) -> HopfCoefficients:
         raise NotImplementedError
+
+    def delta_split(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                    ) -> tuple[complex, complex]:
+        """(Delta_g, Delta_s): Delta = Delta_g + Delta_s/alpha^2 (multiple scales)."""
+        raise NotImplementedError
+
+    def alpha_bautin(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                     ) -> float | None:
+        """alpha_B (Nm) where Re Delta = A + B/alpha^2 vanishes at this Hopf point (the
+        torque limit of p is not used), None where there is none."""
+        g, s = self.delta_split(p, A, omega_c, tau_c)
+        return bautin_or_none(g.real, s.real, self.bautin_closed_form)
+
+    def bautin_closed_form(self, re_delta_geometric: float, re_delta_saturation: float
+                           ) -> float:
+        raise NotImplementedError
+
+
+def bautin_or_none(re_delta_geometric: float, re_delta_saturation: float,
+                   closed_form: Callable[[float, float], float]) -> float | None:
+    """alpha_B = sqrt(-B/A) by a backend's closed form, or None where A B >= 0 (Re Delta =
+    A + B/alpha^2 keeps one sign for every alpha: no Bautin point) or a part is not finite."""
+    a, b = re_delta_geometric, re_delta_saturation
+    if not (math.isfinite(a) and math.isfinite(b) and a * b < 0):
+        return None
+    value = float(closed_form(a, b))
+    return value if math.isfinite(value) and value > 0 else None
 
 
 def finite(values: list[float], what: str) -> list[float]:

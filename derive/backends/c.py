@@ -290,3 +290,19 @@ class CBackend:
                                                      tau_c, A=A)
         return HopfCoefficients(complex(g_re, g_im), complex(d_re, d_im),
                                 complex(gd_re, gd_im), complex(dd_re, dd_im))
+
+    def delta_split(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                    ) -> tuple[complex, complex]:
+        g_re, g_im, s_re, s_im = self.lib.values("delta_split", p, omega_c, tau_c, A=A)
+        return complex(g_re, g_im), complex(s_re, s_im)
+
+    def alpha_bautin(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                     ) -> float | None:
+        """alpha_B by the generated C (None where it returns NO_SOLUTION)."""
+        g, s = self.delta_split(p, A, omega_c, tau_c)
+        r = self.lib.call("alpha_bautin", None, g.real, s.real)
+        if r.ok:
+            return r.values["alpha_B"]
+        if r.name == "NO_SOLUTION":
+            return None
+        raise StatusError(f"{self.lib.prefix}_alpha_bautin", r.status, r.name)

@@ -81,3 +81,14 @@ class CasadiBackend(ClosedForms):
         gd_re, gd_im, dd_re, dd_im = self.call("hopf_coefficients_direct", p, A, omega_c, tau_c)
         return HopfCoefficients(complex(g_re, g_im), complex(d_re, d_im),
                                 complex(gd_re, gd_im), complex(dd_re, dd_im))
+
+    def delta_split(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                    ) -> tuple[complex, complex]:
+        g_re, g_im, s_re, s_im = self.call("delta_split", p, A, omega_c, tau_c)
+        return complex(g_re, g_im), complex(s_re, s_im)
+
+    def bautin_closed_form(self, re_delta_geometric: float, re_delta_saturation: float
+                           ) -> float:
+        (value,) = floats(self.function("alpha_bautin")(re_delta_geometric,
+                                                        re_delta_saturation))
+        return value

@@ -122,3 +122,15 @@ class PythonBackend(ClosedForms):
             gamma=-ev("secular_mu") / rdot, delta=-ev("secular_cubic") / rdot,
             gamma_direct=1j * omega_c + tau_c * sens,
             delta_direct=ev("resonant_cubic") / ev("projection_denominator"))
+
+    def delta_split(self, p: PhysicalParameters, A: float, omega_c: float, tau_c: float
+                    ) -> tuple[complex, complex]:
+        rdot, cub_g, cub_s = (complex(v) for v in self.evaluate(
+            ("secular_rdot", "secular_cubic_geometric", "secular_cubic_saturation"), p, A,
+            omega_c, tau_c))
+        return -cub_g / rdot, -cub_s / rdot
+
+    def bautin_closed_form(self, re_delta_geometric: float, re_delta_saturation: float
+                           ) -> float:
+        return float(self.function("alpha_bautin")(*values(PhysicalParameters(), 0.0),
+                                                   re_delta_geometric, re_delta_saturation))

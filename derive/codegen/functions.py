@@ -442,6 +442,53 @@ class ModelSpecs:
             outputs=tuple(Output(n, v, d) for (n, d), v in zip(names, values, strict=True)),
             output_struct=self._name("hopf"), source=self._doc(source))
 
+    def delta_split(self) -> FunctionSpec:
+        """Delta = Delta_g + Delta_s/alpha^2 of the multiple scales: the parts of the R^2 Rbar
+        coefficient (31) of the geometric and of the saturation nonlinearity over minus the
+        R' coefficient, by stages."""
+        harm, exprs = _harmonics([self._q("secular_rdot"), self._q("secular_cubic_geometric"),
+                                  self._q("secular_cubic_saturation")])
+        rdot, cub_g, cub_s = map(_in_stiffness_sum, exprs)
+        s_rdot, n_rdot = _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
+                                        [("rdot", rdot)])
+        s_cub, n_cub = _complex_stage(
+            "parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the "
+            "saturation's (tanh)", [("cubic_g", cub_g), ("cubic_s", cub_s)])
+        mod2 = sp.Symbol("rdot_mod2", real=True)
+        den = Stage("denominator |R' coefficient|^2",
+                    ((mod2, n_rdot["rdot"][0] ** 2 + n_rdot["rdot"][1] ** 2),))
+        g_re, g_im = _ratio(n_cub["cubic_g"], n_rdot["rdot"], mod2, -1)
+        s_re, s_im = _ratio(n_cub["cubic_s"], n_rdot["rdot"], mod2, -1)
+        return FunctionSpec(
+            name=self._name("delta_split"), equation="Re Delta = A + B/alpha^2",
+            brief="Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts "
+                  "of the geometric and of the saturation nonlinearity.",
+            details="alpha enters only the cubic saturation term, so the split is exact;\n"
+                    "A = re_delta_geometric, B = re_delta_saturation (Nm^2).",
+            arguments=self._hopf_arguments(), stages=(STIFFNESS_SUM, *harm, s_rdot, s_cub, den),
+            outputs=(Output("re_delta_geometric", g_re, "A = Re Delta_g (geometric part)"),
+                     Output("im_delta_geometric", g_im, "Im Delta_g"),
+                     Output("re_delta_saturation", s_re,
+                            "B = Re Delta_s (saturation part times alpha^2, Nm^2)"),
+                     Output("im_delta_saturation", s_im, "Im Delta_s (Nm^2)")),
+            output_struct=self._name("delta_parts"), source=self._doc("secular_cubic_geometric"))
+
+    def alpha_bautin(self) -> FunctionSpec:
+        q = self.quantities["alpha_bautin"]
+        a, b = q.args
+        return FunctionSpec(
+            name=self._name("alpha_bautin"), equation="Re Delta = A + B/alpha^2 = 0",
+            brief="Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf "
+                  "point is supercritical on one side of it, subcritical on the other.",
+            details="alpha_B = sqrt(-B/A) (Nm), A and B from <prefix>_delta_split; it exists "
+                    "only where A B < 0.".replace("<prefix>", self.prefix),
+            arguments=(_arg(a, doc="A = Re Delta_geometric"),
+                       _arg(b, doc="B = Re Delta_saturation (Nm^2)")),
+            requirements=(Requirement(a * b < 0, "NO_SOLUTION",
+                                      "A B >= 0: Re Delta has one sign for every alpha"),),
+            outputs=(Output("alpha_B", q.expr, "torque limit alpha_B (Nm)"),),
+            uses_parameters=False, source=self._doc("alpha_bautin"))
+
     def steady_amplitude(self) -> FunctionSpec:
         q = self.quantities["amplitude"]
         re_g, re_d, tau, tau_c = q.args
@@ -534,6 +581,7 @@ class ModelSpecs:
                 self.root_sensitivity(), self.zero_delay(),
                 *(f for f in optional if f is not None),
                 self.hopf_multiple_scales(), self.hopf_direct(), self.steady_amplitude(),
+                self.delta_split(), self.alpha_bautin(),
                 self.control_torque(), self.foot_moment(), self.plant_acceleration(), rhs,
                 self.jacobian(rhs, "rhs_jacobian", "phi'' and its Jacobian in the current and "
                               "delayed states."),

@@ -483,6 +483,41 @@ def hopf_coefficients_multiple_scales(desc: ModelDescription) -> tuple[sp.Expr, 
 
 
 @cache
+def secular_cubic_split(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """(c_g, c_s): the coefficient of R^2 Rbar in the secular terms (31) is c_g + c_s/alpha^2
+    exactly.  alpha enters the full right-hand side only through alpha tanh(u/alpha), whose
+    cubic term is -u^3/(3 alpha^2); the Hopf point (tau_c, omega_c) is that of the
+    linearisation, free of alpha.  c_g is the part of the geometric nonlinearity (sin phi), c_s
+    (units of alpha^2) that of the saturation; c_s = 0 without saturation.  Raises if the
+    coefficient has any other power of alpha."""
+    _, _, cubic = secular_coefficients(desc)
+    parts: dict[sp.Expr, list[sp.Expr]] = {}
+    for term in sp.Add.make_args(sp.expand(cubic)):
+        coeff, power = term.as_coeff_exponent(S.alpha)
+        if coeff.has(S.alpha):
+            raise ArithmeticError(f"model {desc.name}: alpha not a power in {term}")
+        parts.setdefault(power, []).append(coeff)
+    if set(parts) - {sp.Integer(0), sp.Integer(-2)}:
+        raise ArithmeticError(f"model {desc.name}: the cubic coefficient has powers of alpha "
+                              f"{sorted(parts)}, not only alpha^0 and alpha^-2")
+    geometric, saturation = (sp.Add(*parts.get(sp.Integer(k), [])) for k in (0, -2))
+    if desc.saturation != "tanh" and saturation != 0:
+        raise ArithmeticError(f"model {desc.name}: an alpha^-2 part without saturation")
+    return geometric, saturation
+
+
+@cache
+def delta_split(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
+    """(Delta_g, Delta_s) with Delta = Delta_g + Delta_s / alpha^2 (multiple scales, scaled
+    time): the parts of Delta from the geometric and from the saturation nonlinearity
+    (:func:`secular_cubic_split` over minus the R' coefficient).  Re Delta = A + B/alpha^2
+    with A = Re Delta_g, B = Re Delta_s."""
+    rdot, _, _ = secular_coefficients(desc)
+    geometric, saturation = secular_cubic_split(desc)
+    return -geometric / rdot, -saturation / rdot
+
+
+@cache
 def resonant_cubic(desc: ModelDescription) -> sp.Expr:
     """C(q, q, conj q) of the description's full right-hand side at the Hopf point."""
     return CM.resonant_cubic(scaled_acceleration(desc), states(desc))
@@ -520,6 +555,7 @@ def quantities(desc: ModelDescription) -> dict[str, Quantity]:
     e1 = sp.Poly(elimination_polynomials(desc)[0], x_cos)
     zero = sp.Poly(sp.expand(characteristic_function(desc).subs(S.tau, 0).subs(par)), S.lam)
     rdot, mu, cubic = secular_coefficients(desc)
+    cubic_g, cubic_s = secular_cubic_split(desc)
     hopf = (S.omega_c, S.tau_c)
     sts = states(desc)
     q: dict[str, Quantity] = {
@@ -556,6 +592,16 @@ def quantities(desc: ModelDescription) -> dict[str, Quantity]:
         "secular_rdot": Quantity(rdot, hopf, "(31)-like", "coefficient of R'(T_1)"),
         "secular_mu": Quantity(mu, hopf, "(31)-like", "coefficient of mu_1 R"),
         "secular_cubic": Quantity(cubic, hopf, "(31)-like", "coefficient of R^2 Rbar"),
+        "secular_cubic_geometric": Quantity(cubic_g, hopf, "(31)-like",
+                                            "part of the R^2 Rbar coefficient from the "
+                                            "geometric nonlinearity (sin phi)"),
+        "secular_cubic_saturation": Quantity(cubic_s, hopf, "(31)-like",
+                                             "alpha^2 times the part of the R^2 Rbar "
+                                             "coefficient from the saturation (tanh)"),
+        "alpha_bautin": Quantity(TS.bautin_limit(), (TS.re_delta_geometric,
+                                                     TS.re_delta_saturation),
+                                 "Re Delta = A + B/alpha^2 = 0",
+                                 "torque limit alpha_B = sqrt(-B/A) of the Bautin point (Nm)"),
         "resonant_cubic": Quantity(resonant_cubic(desc), hopf, "centre manifold",
                                    "C(q, q, conj q)"),
         "projection_denominator": Quantity(projection_denominator(desc), hopf,

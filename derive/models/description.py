@@ -154,6 +154,12 @@ class ModelDescription:
         return any(c.signal == "acceleration" for c in self.channels)
 
     @property
+    def nonlinearities(self) -> tuple[str, ...]:
+        """The nonlinearities of the model's right-hand side: the geometric one (gravity,
+        sin phi of (1)) always, the saturation (alpha tanh(u/alpha)) when there is one."""
+        return ("geometric",) + (("saturation",) if self.saturation == "tanh" else ())
+
+    @property
     def gains(self) -> tuple[str, ...]:
         return tuple(GAIN_OF_SIGNAL[c.signal] for c in self.channels)
 

@@ -190,3 +190,21 @@ def steady_amplitude() -> sp.Expr:
     positive = [r for r in sols if sp.simplify(r.subs({re_gamma: 1, re_delta: -1, S.mu: 1})) > 0]
     (sol,) = positive
     return sol.subs(S.mu, S.tau - S.tau_c)
+
+
+# --- the criticality boundary: Re Delta = A + B / alpha^2 -----------------------------------
+#: A and B of Re Delta = A + B/alpha^2 (geometric and saturation parts, scaled time)
+re_delta_geometric, re_delta_saturation = sp.symbols("Re_Delta_geometric Re_Delta_saturation",
+                                                     real=True)
+
+
+@cache
+def bautin_limit() -> sp.Expr:
+    """The torque limit alpha_B > 0 at which Re Delta = A + B/alpha^2 vanishes (a Bautin
+    point): sqrt(-B/A), a real number only where A B < 0 (supercritical below alpha_B for
+    A > 0 > B, above it for A < 0 < B)."""
+    a = sp.Symbol("alpha_", positive=True)
+    sols = sp.solve(re_delta_geometric + re_delta_saturation / a**2, a)
+    (sol,) = [r for r in sols
+              if r.subs({re_delta_geometric: 1, re_delta_saturation: -1}) > 0]
+    return sol

@@ -1058,6 +1058,173 @@ hb_status delays_1_1_1_steady_amplitude(
     return delays_1_1_1_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
 }
 
+/* delays_1_1_1_delta_split without its checks */
+static hb_status delays_1_1_1_delta_split_body(
+    const delays_1_1_1_params *p,
+    double omega_c,
+    double tau_c,
+    delays_1_1_1_delta_parts *out)
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const double t2_0 = (tau_c*tau_c);
+    const double t2_1 = sin_1Omega*t2_0;
+    const double t2_2 = D*omega_c;
+    const double t2_3 = cos_1Omega*t2_0;
+    const double t2_4 = (1.0/k_sum);
+    const double t2_5 = (k_t*k_t);
+    const double rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0
+        - t2_1*t2_2;
+    const double rdot_im = -D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0
+        + 2.0*omega_c*tau_c - t2_2*t2_3;
+
+    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 34 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = (P*P*P);
+    const double t3_2 = (J_A*J_A);
+    const double t3_3 = t3_0*t3_2;
+    const double t3_4 = (P*P);
+    const double t3_5 = sin_1Omega*t3_3;
+    const double t3_6 = t3_4*t3_5;
+    const double t3_7 = D*omega_c;
+    const double t3_8 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t3_9 = cos_1Omega*t3_3;
+    const double t3_10 = (F*F*F);
+    const double t3_11 = (k_t*k_t*k_t);
+    const double t3_12 = t3_4*t3_9;
+    const double t3_13 = F*k_t;
+    const double t3_14 = P*t3_5;
+    const double t3_15 = 2.0*t3_13*t3_7;
+    const double t3_16 = P*t3_9;
+    const double t3_17 = (D*D);
+    const double t3_18 = (omega_c*omega_c);
+    const double t3_19 = t3_17*t3_18;
+    const double t3_20 = (F*F);
+    const double t3_21 = (k_t*k_t);
+    const double t3_22 = t3_20*t3_21;
+    const double t3_23 = t3_22*t3_7;
+    const double t3_24 = (1.0/(k_sum*k_sum*k_sum));
+    const double t3_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t3_26 = (k_t*k_t*k_t*k_t*k_t);
+    const double t3_27 = (1.0/(k_sum*k_sum));
+    const double t3_28 = (1.0/k_sum);
+    const double t3_29 = (k_t*k_t*k_t*k_t);
+    const double t3_30 = t3_27*t3_29;
+    const double t3_31 = t3_20*t3_30*t3_7;
+    const double t3_32 = t3_10*t3_5;
+    const double t3_33 = F*t3_21*t3_28;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t3_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_1Omega*t3_0*t3_2*t3_21*t3_28
+        + 2.0*D*omega_c*sin_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28 + F*cos_1Omega*t3_0*t3_17*t3_18*t3_2*t3_21*t3_28
+        + 3.0*F*cos_1Omega*t3_0*t3_2*t3_21*t3_28*t3_4 + 6.0*P*cos_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28
+        + cos_1Omega*t3_0*t3_10*t3_2*t3_24*t3_25 + 3.0*cos_1Omega*t3_0*t3_10*t3_2*t3_28*t3_29 - cos_1Omega*t3_1*t3_3
+        - t3_10*t3_11*t3_9 - 3.0*t3_10*t3_26*t3_27*t3_9 - 3.0*t3_12*t3_13 - t3_13*t3_19*t3_9 - t3_14*t3_15
+        - t3_16*t3_19 - 3.0*t3_16*t3_20*t3_30 - 3.0*t3_16*t3_22 - t3_23*t3_5 - t3_31*t3_5 - t3_5*t3_8 - t3_6*t3_7;
+    const double cubic_s_im = 2.0*D*F*P*cos_1Omega*omega_c*t3_0*t3_2*t3_21*t3_28
+        + 2.0*D*cos_1Omega*omega_c*t3_0*t3_11*t3_2*t3_20*t3_28 + F*k_t*sin_1Omega*t3_0*t3_17*t3_18*t3_2
+        + 3.0*F*k_t*sin_1Omega*t3_0*t3_2*t3_4 + P*sin_1Omega*t3_0*t3_17*t3_18*t3_2
+        + 3.0*P*sin_1Omega*t3_0*t3_2*t3_20*t3_21 + 3.0*P*sin_1Omega*t3_0*t3_2*t3_20*t3_27*t3_29
+        + sin_1Omega*t3_0*t3_1*t3_2 + sin_1Omega*t3_0*t3_10*t3_11*t3_2 + 3.0*sin_1Omega*t3_0*t3_10*t3_2*t3_26*t3_27
+        - 6.0*t3_11*t3_14*t3_20*t3_28 - t3_12*t3_7 - t3_15*t3_16 - t3_19*t3_33*t3_5 - t3_23*t3_9 - t3_24*t3_25*t3_32
+        - 3.0*t3_28*t3_29*t3_32 - t3_31*t3_9 - 3.0*t3_33*t3_6 - t3_8*t3_9;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
+          && isfinite(r_im_delta_saturation))) {
+        return HB_NONFINITE;
+    }
+    out->re_delta_geometric = r_re_delta_geometric;
+    out->im_delta_geometric = r_im_delta_geometric;
+    out->re_delta_saturation = r_re_delta_saturation;
+    out->im_delta_saturation = r_im_delta_saturation;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_delta_split(
+    const delays_1_1_1_params *p,
+    double omega_c,
+    double tau_c,
+    delays_1_1_1_delta_parts *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_1_1_1_delta_split_body(p, omega_c, tau_c, out);
+}
+
+/* delays_1_1_1_alpha_bautin without its checks */
+static hb_status delays_1_1_1_alpha_bautin_body(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+
+    if (!(Re_Delta_geometric*Re_Delta_saturation < 0.0)) { /* A B >= 0: Re Delta has one sign for every alpha */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_alpha_B = sqrt(-Re_Delta_saturation/Re_Delta_geometric);
+    if (!(isfinite(r_alpha_B))) {
+        return HB_NONFINITE;
+    }
+    *alpha_B = r_alpha_B;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_alpha_bautin(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+    if (alpha_B == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_geometric)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_saturation)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return delays_1_1_1_alpha_bautin_body(Re_Delta_geometric, Re_Delta_saturation, alpha_B);
+}
+
 /* delays_1_1_1_control_torque without its checks */
 static hb_status delays_1_1_1_control_torque_body(
     const delays_1_1_1_params *p,

@@ -761,6 +761,134 @@ def steady_amplitude() -> ca.Function:
     )
 
 
+def delta_split() -> ca.Function:
+    """Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+    the saturation nonlinearity.
+
+    Equation: Re Delta = A + B/alpha^2.
+    alpha enters only the cubic saturation term, so the split is exact;
+    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
+    im_delta_saturation.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega_c = ca.SX.sym("omega_c")
+    tau_c = ca.SX.sym("tau_c")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t2_0 = tau_c**2
+    t2_1 = sin_1Omega*t2_0
+    t2_2 = D*omega_c
+    t2_3 = cos_1Omega*t2_0
+    t2_4 = 1/k_sum
+    t2_5 = k_t**2
+    rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0 - t2_1*t2_2
+    rdot_im = (-D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0 + 2*omega_c*tau_c
+        - t2_2*t2_3)
+    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 34 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = P**3
+    t3_2 = J_A**2
+    t3_3 = t3_0*t3_2
+    t3_4 = P**2
+    t3_5 = sin_1Omega*t3_3
+    t3_6 = t3_4*t3_5
+    t3_7 = D*omega_c
+    t3_8 = D**3*omega_c**3
+    t3_9 = cos_1Omega*t3_3
+    t3_10 = F**3
+    t3_11 = k_t**3
+    t3_12 = t3_4*t3_9
+    t3_13 = F*k_t
+    t3_14 = P*t3_5
+    t3_15 = 2*t3_13*t3_7
+    t3_16 = P*t3_9
+    t3_17 = D**2
+    t3_18 = omega_c**2
+    t3_19 = t3_17*t3_18
+    t3_20 = F**2
+    t3_21 = k_t**2
+    t3_22 = t3_20*t3_21
+    t3_23 = t3_22*t3_7
+    t3_24 = k_sum**(-3)
+    t3_25 = k_t**6
+    t3_26 = k_t**5
+    t3_27 = k_sum**(-2)
+    t3_28 = 1/k_sum
+    t3_29 = k_t**4
+    t3_30 = t3_27*t3_29
+    t3_31 = t3_20*t3_30*t3_7
+    t3_32 = t3_10*t3_5
+    t3_33 = F*t3_21*t3_28
+    cubic_g_re = (1/2)*l*mg*t3_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_1Omega*t3_0*t3_2*t3_21*t3_28 + 2*D*omega_c*sin_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28
+        + F*cos_1Omega*t3_0*t3_17*t3_18*t3_2*t3_21*t3_28 + 3*F*cos_1Omega*t3_0*t3_2*t3_21*t3_28*t3_4
+        + 6*P*cos_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28 + cos_1Omega*t3_0*t3_10*t3_2*t3_24*t3_25
+        + 3*cos_1Omega*t3_0*t3_10*t3_2*t3_28*t3_29 - cos_1Omega*t3_1*t3_3 - t3_10*t3_11*t3_9 - 3*t3_10*t3_26*t3_27*t3_9
+        - 3*t3_12*t3_13 - t3_13*t3_19*t3_9 - t3_14*t3_15 - t3_16*t3_19 - 3*t3_16*t3_20*t3_30 - 3*t3_16*t3_22
+        - t3_23*t3_5 - t3_31*t3_5 - t3_5*t3_8 - t3_6*t3_7)
+    cubic_s_im = (2*D*F*P*cos_1Omega*omega_c*t3_0*t3_2*t3_21*t3_28 + 2*D*cos_1Omega*omega_c*t3_0*t3_11*t3_2*t3_20*t3_28
+        + F*k_t*sin_1Omega*t3_0*t3_17*t3_18*t3_2 + 3*F*k_t*sin_1Omega*t3_0*t3_2*t3_4
+        + P*sin_1Omega*t3_0*t3_17*t3_18*t3_2 + 3*P*sin_1Omega*t3_0*t3_2*t3_20*t3_21
+        + 3*P*sin_1Omega*t3_0*t3_2*t3_20*t3_27*t3_29 + sin_1Omega*t3_0*t3_1*t3_2 + sin_1Omega*t3_0*t3_10*t3_11*t3_2
+        + 3*sin_1Omega*t3_0*t3_10*t3_2*t3_26*t3_27 - 6*t3_11*t3_14*t3_20*t3_28 - t3_12*t3_7 - t3_15*t3_16
+        - t3_19*t3_33*t3_5 - t3_23*t3_9 - t3_24*t3_25*t3_32 - 3*t3_28*t3_29*t3_32 - t3_31*t3_9 - 3*t3_33*t3_6
+        - t3_8*t3_9)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    return ca.Function(
+        "delta_split",
+        [p, A, omega_c, tau_c],
+        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        ["p", "A", "omega_c", "tau_c"],
+        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+    )
+
+
+def alpha_bautin() -> ca.Function:
+    """Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+    one side of it, subcritical on the other.
+
+    Equation: Re Delta = A + B/alpha^2 = 0.
+    alpha_B = sqrt(-B/A) (Nm), A and B from delays_1_1_1_delta_split; it exists only where A B < 0.
+
+    Inputs: Re_Delta_geometric, Re_Delta_saturation.  Outputs: alpha_B.
+    """
+    Re_Delta_geometric = ca.SX.sym("Re_Delta_geometric")
+    Re_Delta_saturation = ca.SX.sym("Re_Delta_saturation")
+    # output terms: 0 intermediate terms
+    r_alpha_B = ca.sqrt(-Re_Delta_saturation/Re_Delta_geometric)
+    return ca.Function(
+        "alpha_bautin",
+        [Re_Delta_geometric, Re_Delta_saturation],
+        [r_alpha_B],
+        ["Re_Delta_geometric", "Re_Delta_saturation"],
+        ["alpha_B"],
+    )
+
+
 def control_torque() -> ca.Function:
     """Delayed control torque Q of the model (saturated: tanh).
 
@@ -1047,6 +1175,8 @@ BUILDERS = {
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "steady_amplitude": steady_amplitude,
+    "delta_split": delta_split,
+    "alpha_bautin": alpha_bautin,
     "control_torque": control_torque,
     "foot_moment": foot_moment,
     "plant_acceleration": plant_acceleration,

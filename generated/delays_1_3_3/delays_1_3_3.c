@@ -1287,6 +1287,205 @@ hb_status delays_1_3_3_steady_amplitude(
     return delays_1_3_3_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
 }
 
+/* delays_1_3_3_delta_split without its checks */
+static hb_status delays_1_3_3_delta_split_body(
+    const delays_1_3_3_params *p,
+    double omega_c,
+    double tau_c,
+    delays_1_3_3_delta_parts *out)
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
+
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
+    const double t2_0 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double t2_2 = (sin_1Omega*sin_1Omega*sin_1Omega);
+    const double t2_3 = (cos_1Omega*cos_1Omega);
+    const double cos_3Omega = -3.0*cos_1Omega*t2_1 + t2_0;
+    const double sin_3Omega = 3.0*sin_1Omega*t2_3 - t2_2;
+    const double cos_5Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
+        + 5.0*cos_1Omega*(sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0*t2_0*t2_1;
+    const double sin_5Omega = 5.0*(cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)*sin_1Omega
+        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0*t2_2*t2_3;
+
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const double t3_0 = (tau_c*tau_c);
+    const double t3_1 = 3.0*t3_0;
+    const double t3_2 = F*t3_0;
+    const double t3_3 = D*omega_c*t3_1;
+    const double t3_4 = (1.0/k_sum);
+    const double t3_5 = (k_t*k_t);
+    const double rdot_re = D*cos_3Omega*tau_c + F*cos_1Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1 - cos_1Omega*k_t*t3_2
+        - sin_3Omega*t3_3;
+    const double rdot_im = -D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3.0*P*sin_3Omega*t3_0 - cos_3Omega*t3_3
+        + 2.0*omega_c*tau_c - sin_1Omega*t3_2*t3_4*t3_5;
+
+    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 48 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (P*P*P);
+    const double t4_2 = (J_A*J_A);
+    const double t4_3 = t4_0*t4_2;
+    const double t4_4 = sin_3Omega*t4_3;
+    const double t4_5 = (P*P);
+    const double t4_6 = D*omega_c;
+    const double t4_7 = t4_5*t4_6;
+    const double t4_8 = F*k_t;
+    const double t4_9 = t4_5*t4_8;
+    const double t4_10 = cos_5Omega*t4_3;
+    const double t4_11 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t4_12 = cos_1Omega*t4_3;
+    const double t4_13 = (F*F*F);
+    const double t4_14 = (k_t*k_t*k_t);
+    const double t4_15 = sin_5Omega*t4_3;
+    const double t4_16 = 2.0*P*t4_6*t4_8;
+    const double t4_17 = (D*D);
+    const double t4_18 = (omega_c*omega_c);
+    const double t4_19 = t4_17*t4_18;
+    const double t4_20 = cos_3Omega*t4_3;
+    const double t4_21 = P*t4_20;
+    const double t4_22 = (F*F);
+    const double t4_23 = (k_t*k_t);
+    const double t4_24 = t4_22*t4_23;
+    const double t4_25 = P*t4_24;
+    const double t4_26 = sin_1Omega*t4_3;
+    const double t4_27 = t4_24*t4_6;
+    const double t4_28 = 2.0*t4_27;
+    const double t4_29 = t4_19*t4_8;
+    const double t4_30 = 2.0*t4_12;
+    const double t4_31 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_32 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_33 = (k_t*k_t*k_t*k_t*k_t);
+    const double t4_34 = (1.0/(k_sum*k_sum));
+    const double t4_35 = (1.0/k_sum);
+    const double t4_36 = (k_t*k_t*k_t*k_t);
+    const double t4_37 = t4_34*t4_36;
+    const double t4_38 = P*t4_22;
+    const double t4_39 = 2.0*t4_37;
+    const double t4_40 = t4_26*t4_37;
+    const double t4_41 = t4_22*t4_6;
+    const double t4_42 = F*t4_23*t4_35;
+    const double t4_43 = t4_19*t4_42;
+    const double t4_44 = t4_13*t4_26;
+    const double t4_45 = t4_42*t4_5;
+    const double t4_46 = 2.0*t4_26;
+    const double t4_47 = t4_14*t4_35;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t4_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_5Omega*t4_0*t4_2*t4_23*t4_35
+        + 2.0*D*omega_c*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + 4.0*D*omega_c*sin_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35
+        + 2.0*F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35 + 2.0*F*cos_1Omega*t4_0*t4_2*t4_23*t4_35*t4_5
+        + F*cos_5Omega*k_t*t4_0*t4_17*t4_18*t4_2 + F*cos_5Omega*t4_0*t4_2*t4_23*t4_35*t4_5
+        + 2.0*P*cos_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + 4.0*P*cos_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35
+        + cos_1Omega*t4_0*t4_13*t4_2*t4_31*t4_32 + 3.0*cos_1Omega*t4_0*t4_13*t4_2*t4_35*t4_36 - cos_3Omega*t4_1*t4_3
+        - t4_10*t4_43 - t4_10*t4_9 - t4_11*t4_4 - t4_12*t4_13*t4_14 - 3.0*t4_12*t4_13*t4_33*t4_34 - t4_12*t4_25
+        - t4_12*t4_37*t4_38 - 2.0*t4_12*t4_9 - t4_15*t4_16 - t4_19*t4_21 - 2.0*t4_20*t4_25 - t4_21*t4_22*t4_39
+        - t4_26*t4_27 - t4_28*t4_4 - t4_29*t4_30 - t4_39*t4_4*t4_41 - t4_4*t4_7 - t4_40*t4_41;
+    const double cubic_s_im = 2.0*D*F*P*cos_5Omega*omega_c*t4_0*t4_2*t4_23*t4_35
+        + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_23 + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_34*t4_36
+        + 4.0*D*cos_3Omega*omega_c*t4_0*t4_14*t4_2*t4_22*t4_35 + 2.0*F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2
+        + 2.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_5 + F*k_t*sin_5Omega*t4_0*t4_2*t4_5
+        + F*sin_5Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35 + 2.0*P*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35
+        + P*sin_3Omega*t4_0*t4_17*t4_18*t4_2 + 2.0*P*sin_3Omega*t4_0*t4_2*t4_22*t4_23
+        + 2.0*P*sin_3Omega*t4_0*t4_2*t4_22*t4_34*t4_36 - 4.0*P*t4_22*t4_4*t4_47 + sin_1Omega*t4_0*t4_13*t4_14*t4_2
+        + 3.0*sin_1Omega*t4_0*t4_13*t4_2*t4_33*t4_34 + sin_3Omega*t4_0*t4_1*t4_2 - t4_10*t4_16 - t4_11*t4_20
+        - t4_15*t4_29 - t4_15*t4_45 - t4_20*t4_28 - t4_20*t4_39*t4_41 - t4_20*t4_7 - t4_25*t4_26 - t4_30*t4_41*t4_47
+        - t4_31*t4_32*t4_44 - 3.0*t4_35*t4_36*t4_44 - t4_38*t4_40 - t4_43*t4_46 - t4_45*t4_46;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
+          && isfinite(r_im_delta_saturation))) {
+        return HB_NONFINITE;
+    }
+    out->re_delta_geometric = r_re_delta_geometric;
+    out->im_delta_geometric = r_im_delta_geometric;
+    out->re_delta_saturation = r_re_delta_saturation;
+    out->im_delta_saturation = r_im_delta_saturation;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_delta_split(
+    const delays_1_3_3_params *p,
+    double omega_c,
+    double tau_c,
+    delays_1_3_3_delta_parts *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_3_3_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_1_3_3_delta_split_body(p, omega_c, tau_c, out);
+}
+
+/* delays_1_3_3_alpha_bautin without its checks */
+static hb_status delays_1_3_3_alpha_bautin_body(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+
+    if (!(Re_Delta_geometric*Re_Delta_saturation < 0.0)) { /* A B >= 0: Re Delta has one sign for every alpha */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_alpha_B = sqrt(-Re_Delta_saturation/Re_Delta_geometric);
+    if (!(isfinite(r_alpha_B))) {
+        return HB_NONFINITE;
+    }
+    *alpha_B = r_alpha_B;
+    return HB_OK;
+}
+
+hb_status delays_1_3_3_alpha_bautin(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+    if (alpha_B == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_geometric)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_saturation)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return delays_1_3_3_alpha_bautin_body(Re_Delta_geometric, Re_Delta_saturation, alpha_B);
+}
+
 /* delays_1_3_3_control_torque without its checks */
 static hb_status delays_1_3_3_control_torque_body(
     const delays_1_3_3_params *p,

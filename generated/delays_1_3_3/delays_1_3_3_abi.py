@@ -120,6 +120,12 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
+    "delays_1_3_3_delta_parts": (
+        ("re_delta_geometric", "double"),
+        ("im_delta_geometric", "double"),
+        ("re_delta_saturation", "double"),
+        ("im_delta_saturation", "double"),
+    ),
     "delays_1_3_3_rhs_derivatives": (
         ("phi_ddot", "double"),
         ("d_phi_0", "double"),
@@ -361,6 +367,33 @@ FUNCTIONS = {
         None,
         (
             "rho",
+        ),
+    ),
+    "delays_1_3_3_delta_split": (
+        True,
+        (
+            "omega_c",
+            "tau_c",
+        ),
+        "delays_1_3_3_delta_parts",
+        None,
+        (
+            "re_delta_geometric",
+            "im_delta_geometric",
+            "re_delta_saturation",
+            "im_delta_saturation",
+        ),
+    ),
+    "delays_1_3_3_alpha_bautin": (
+        False,
+        (
+            "Re_Delta_geometric",
+            "Re_Delta_saturation",
+        ),
+        None,
+        None,
+        (
+            "alpha_B",
         ),
     ),
     "delays_1_3_3_control_torque": (

@@ -985,6 +985,205 @@ def steady_amplitude() -> ca.Function:
     )
 
 
+def delta_split() -> ca.Function:
+    """Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+    the saturation nonlinearity.
+
+    Equation: Re Delta = A + B/alpha^2.
+    alpha enters only the cubic saturation term, so the split is exact;
+    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
+    im_delta_saturation.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega_c = ca.SX.sym("omega_c")
+    tau_c = ca.SX.sym("tau_c")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t2_0 = cos_1Omega**2
+    t2_1 = sin_1Omega**2
+    cos_2Omega = t2_0 - t2_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 3*t3_0
+    t3_2 = D*omega_c*t3_1
+    t3_3 = 2*F*t3_0
+    t3_4 = 1/k_sum
+    t3_5 = k_t**2
+    rdot_re = (D*cos_3Omega*tau_c + 2*F*cos_2Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1 - cos_2Omega*k_t*t3_3
+        - sin_3Omega*t3_2)
+    rdot_im = (-D*sin_3Omega*tau_c + 2*F*k_t*sin_2Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_2 + 2*omega_c*tau_c
+        - sin_2Omega*t3_3*t3_4*t3_5)
+    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 84 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = P**3
+    t4_2 = J_A**2
+    t4_3 = t4_0*t4_2
+    t4_4 = t4_1*t4_3
+    t4_5 = cos_2Omega*t4_4
+    t4_6 = cos_1Omega*t4_3
+    t4_7 = sin_2Omega*t4_6
+    t4_8 = P**2
+    t4_9 = D*omega_c
+    t4_10 = t4_8*t4_9
+    t4_11 = sin_1Omega*t4_3
+    t4_12 = cos_2Omega*t4_11
+    t4_13 = F*k_t
+    t4_14 = t4_13*t4_8
+    t4_15 = cos_3Omega*t4_14
+    t4_16 = D**3*omega_c**3
+    t4_17 = cos_2Omega*t4_16
+    t4_18 = F**2
+    t4_19 = k_t**2
+    t4_20 = t4_18*t4_19
+    t4_21 = P*t4_6
+    t4_22 = t4_20*t4_21
+    t4_23 = 2*t4_9
+    t4_24 = t4_13*t4_23
+    t4_25 = t4_21*t4_24
+    t4_26 = P*t4_11
+    t4_27 = t4_24*t4_26
+    t4_28 = cos_1Omega**2
+    t4_29 = k_t**3
+    t4_30 = F**3
+    t4_31 = t4_3*t4_30
+    t4_32 = t4_29*t4_31
+    t4_33 = 2*t4_3
+    t4_34 = t4_28*t4_33
+    t4_35 = sin_1Omega**2
+    t4_36 = D**2
+    t4_37 = omega_c**2
+    t4_38 = t4_36*t4_37
+    t4_39 = t4_21*t4_38
+    t4_40 = 2*t4_22
+    t4_41 = t4_13*t4_38
+    t4_42 = sin_3Omega*t4_11
+    t4_43 = t4_18*t4_21
+    t4_44 = k_sum**(-2)
+    t4_45 = k_t**4
+    t4_46 = t4_44*t4_45
+    t4_47 = t4_43*t4_46
+    t4_48 = t4_23*t4_7
+    t4_49 = t4_11*t4_20
+    t4_50 = t4_49*t4_9
+    t4_51 = 2*cos_2Omega
+    t4_52 = k_t**6
+    t4_53 = k_sum**(-3)
+    t4_54 = t4_52*t4_53
+    t4_55 = t4_31*t4_35
+    t4_56 = 1/k_sum
+    t4_57 = F*t4_19*t4_56
+    t4_58 = t4_57*t4_8
+    t4_59 = k_t**5
+    t4_60 = t4_44*t4_59
+    t4_61 = t4_45*t4_56
+    t4_62 = t4_29*t4_56
+    t4_63 = 2*t4_18*t4_62
+    t4_64 = sin_2Omega*t4_11
+    t4_65 = 4*t4_62
+    t4_66 = t4_18*t4_65
+    t4_67 = t4_33*t4_35
+    t4_68 = t4_18*t4_46
+    t4_69 = t4_23*t4_68
+    t4_70 = t4_38*t4_57
+    t4_71 = P*t4_49
+    t4_72 = 4*sin_1Omega*t4_6
+    t4_73 = cos_1Omega*sin_1Omega
+    t4_74 = 2*t4_73
+    t4_75 = t4_6*t4_9
+    t4_76 = t4_20*t4_75
+    t4_77 = P*t4_12
+    t4_78 = 2*sin_2Omega
+    t4_79 = sin_3Omega*t4_6
+    t4_80 = cos_3Omega*t4_11
+    t4_81 = 6*t4_31*t4_73
+    t4_82 = t4_68*t4_75
+    t4_83 = t4_23*t4_57
+    cubic_g_re = (1/2)*l*mg*t4_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*cos_1Omega*omega_c*sin_3Omega*t4_0*t4_19*t4_2*t4_56
+        + 2*D*F*P*cos_3Omega*omega_c*sin_1Omega*t4_0*t4_19*t4_2*t4_56
+        + 4*D*cos_1Omega*omega_c*sin_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 4*D*cos_2Omega*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + D*omega_c*sin_1Omega*t4_0*t4_18*t4_19*t4_2
+        + D*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + F*cos_1Omega*cos_3Omega*k_t*t4_0*t4_2*t4_36*t4_37
+        + F*cos_1Omega*cos_3Omega*t4_0*t4_19*t4_2*t4_56*t4_8 + F*k_t*sin_1Omega*sin_3Omega*t4_0*t4_2*t4_8
+        + 2*F*k_t*t4_0*t4_2*t4_35*t4_36*t4_37 + 2*F*k_t*t4_0*t4_2*t4_35*t4_8
+        + F*sin_1Omega*sin_3Omega*t4_0*t4_19*t4_2*t4_36*t4_37*t4_56 + 2*F*t4_0*t4_19*t4_2*t4_28*t4_36*t4_37*t4_56
+        + 2*F*t4_0*t4_19*t4_2*t4_28*t4_56*t4_8 + 4*P*cos_1Omega*cos_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 2*P*cos_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + 2*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_19*t4_2
+        + 2*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + P*sin_1Omega*sin_2Omega*t4_0*t4_2*t4_36*t4_37
+        - P*t4_64*t4_66 - cos_1Omega*t4_5 - cos_2Omega*t4_39 - cos_2Omega*t4_40 - cos_3Omega*t4_27
+        - cos_3Omega*t4_6*t4_70 + sin_1Omega*sin_2Omega*t4_0*t4_1*t4_2 - sin_3Omega*t4_25
+        + 3*t4_0*t4_2*t4_28*t4_30*t4_45*t4_56 + t4_0*t4_2*t4_28*t4_30*t4_52*t4_53 + t4_0*t4_2*t4_29*t4_30*t4_35
+        + 3*t4_0*t4_2*t4_30*t4_35*t4_44*t4_59 - t4_10*t4_12 - t4_10*t4_7 - t4_11*t4_17 - t4_11*t4_63*t4_9 - t4_12*t4_69
+        - t4_14*t4_34 - t4_15*t4_6 - t4_16*t4_7 - t4_20*t4_48 - t4_22 - 3*t4_28*t4_31*t4_60 - t4_28*t4_32 - t4_34*t4_41
+        - t4_41*t4_42 - t4_42*t4_58 - t4_47*t4_51 - t4_47 - t4_48*t4_68 - t4_50*t4_51 - t4_54*t4_55 - 3*t4_55*t4_61
+        - t4_58*t4_67 - t4_67*t4_70)
+    cubic_s_im = (cos_1Omega*sin_2Omega*t4_4 - cos_2Omega*t4_10*t4_6 + cos_2Omega*t4_66*t4_75 + 2*cos_2Omega*t4_71
+        + cos_3Omega*t4_21*t4_83 - cos_3Omega*t4_25 + sin_1Omega*t4_5 + sin_2Omega*t4_39 + sin_2Omega*t4_40
+        - sin_2Omega*t4_43*t4_65 + sin_3Omega*t4_14*t4_6 - sin_3Omega*t4_26*t4_83 + sin_3Omega*t4_27 + t4_10*t4_64
+        + t4_11*t4_15 + t4_14*t4_72 + t4_16*t4_64 - t4_17*t4_6 - t4_26*t4_63 + t4_26*t4_68 - t4_31*t4_54*t4_74
+        + t4_32*t4_74 + t4_38*t4_77 + t4_41*t4_72 - t4_41*t4_79 - t4_41*t4_80 + t4_47*t4_78 + t4_50*t4_78 - t4_51*t4_76
+        - t4_51*t4_82 - t4_58*t4_72 - t4_58*t4_79 - t4_58*t4_80 + t4_60*t4_81 - t4_61*t4_81 - t4_63*t4_75
+        - t4_64*t4_66*t4_9 + t4_64*t4_69 - t4_66*t4_77 + 2*t4_68*t4_77 - t4_70*t4_72 + t4_70*t4_79 + t4_70*t4_80 + t4_71
+        + t4_76 + t4_82)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    return ca.Function(
+        "delta_split",
+        [p, A, omega_c, tau_c],
+        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        ["p", "A", "omega_c", "tau_c"],
+        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+    )
+
+
+def alpha_bautin() -> ca.Function:
+    """Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+    one side of it, subcritical on the other.
+
+    Equation: Re Delta = A + B/alpha^2 = 0.
+    alpha_B = sqrt(-B/A) (Nm), A and B from delays_2_3_3_delta_split; it exists only where A B < 0.
+
+    Inputs: Re_Delta_geometric, Re_Delta_saturation.  Outputs: alpha_B.
+    """
+    Re_Delta_geometric = ca.SX.sym("Re_Delta_geometric")
+    Re_Delta_saturation = ca.SX.sym("Re_Delta_saturation")
+    # output terms: 0 intermediate terms
+    r_alpha_B = ca.sqrt(-Re_Delta_saturation/Re_Delta_geometric)
+    return ca.Function(
+        "alpha_bautin",
+        [Re_Delta_geometric, Re_Delta_saturation],
+        [r_alpha_B],
+        ["Re_Delta_geometric", "Re_Delta_saturation"],
+        ["alpha_B"],
+    )
+
+
 def control_torque() -> ca.Function:
     """Delayed control torque Q of the model (saturated: tanh).
 
@@ -1276,6 +1475,8 @@ BUILDERS = {
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "steady_amplitude": steady_amplitude,
+    "delta_split": delta_split,
+    "alpha_bautin": alpha_bautin,
     "control_torque": control_torque,
     "foot_moment": foot_moment,
     "plant_acceleration": plant_acceleration,

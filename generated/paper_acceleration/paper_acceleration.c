@@ -1363,6 +1363,236 @@ hb_status paper_acceleration_steady_amplitude(
     return paper_acceleration_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
 }
 
+/* paper_acceleration_delta_split without its checks */
+static hb_status paper_acceleration_delta_split_body(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_delta_parts *out)
+{
+    const double k_t = p->k_t;
+    const double mg = p->mg;
+    const double l = p->l;
+    const double J_A = p->J_A;
+    const double k_f = p->k_f;
+    const double F = p->F;
+    const double P = p->P;
+    const double D = p->D;
+    const double A = p->A;
+
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const double k_sum = k_f + k_t;
+
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
+    const double t1_0 = omega_c*tau_c;
+    const double cos_1Omega = cos(t1_0);
+    const double sin_1Omega = sin(t1_0);
+
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
+    const double t2_0 = (cos_1Omega*cos_1Omega);
+    const double t2_1 = (sin_1Omega*sin_1Omega);
+    const double cos_2Omega = t2_0 - t2_1;
+    const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
+    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
+    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
+
+    /* coefficient of R'(T_1) in the secular terms (31): 13 intermediate terms */
+    const double t3_0 = D*tau_c;
+    const double t3_1 = 2.0*omega_c;
+    const double t3_2 = t3_1*tau_c;
+    const double t3_3 = A*sin_2Omega;
+    const double t3_4 = (tau_c*tau_c);
+    const double t3_5 = 2.0*t3_4;
+    const double t3_6 = P*t3_5;
+    const double t3_7 = D*t3_1*t3_4;
+    const double t3_8 = F*t3_4;
+    const double t3_9 = k_t*t3_8;
+    const double t3_10 = A*cos_2Omega;
+    const double t3_11 = (omega_c*omega_c)*t3_5;
+    const double t3_12 = (k_t*k_t)*t3_8/k_sum;
+    const double rdot_re = cos_1Omega*t3_12 - cos_1Omega*t3_9 + cos_2Omega*t3_0 - cos_2Omega*t3_6 - sin_2Omega*t3_7
+        + t3_10*t3_11 + t3_2*t3_3;
+    const double rdot_im = -cos_2Omega*t3_7 - sin_1Omega*t3_12 + sin_1Omega*t3_9 - sin_2Omega*t3_0 + sin_2Omega*t3_6
+        + t3_10*t3_2 - t3_11*t3_3 + t3_2;
+
+    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 62 intermediate terms */
+    const double t4_0 = (tau_c*tau_c);
+    const double t4_1 = (P*P*P);
+    const double t4_2 = (J_A*J_A);
+    const double t4_3 = t4_0*t4_2;
+    const double t4_4 = sin_2Omega*t4_3;
+    const double t4_5 = D*t4_4;
+    const double t4_6 = (P*P);
+    const double t4_7 = omega_c*t4_6;
+    const double t4_8 = F*t4_3;
+    const double t4_9 = k_t*t4_8;
+    const double t4_10 = t4_6*t4_9;
+    const double t4_11 = (omega_c*omega_c*omega_c);
+    const double t4_12 = (D*D*D)*t4_11;
+    const double t4_13 = P*t4_3;
+    const double t4_14 = (F*F);
+    const double t4_15 = (k_t*k_t);
+    const double t4_16 = t4_14*t4_15;
+    const double t4_17 = (k_t*k_t*k_t);
+    const double t4_18 = (F*F*F);
+    const double t4_19 = t4_18*t4_3;
+    const double t4_20 = F*t4_13;
+    const double t4_21 = k_t*t4_20;
+    const double t4_22 = 2.0*t4_21;
+    const double t4_23 = D*omega_c;
+    const double t4_24 = (A*A*A);
+    const double t4_25 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t4_26 = (A*A);
+    const double t4_27 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t4_26;
+    const double t4_28 = (omega_c*omega_c);
+    const double t4_29 = (D*D);
+    const double t4_30 = cos_2Omega*t4_3;
+    const double t4_31 = (omega_c*omega_c*omega_c*omega_c);
+    const double t4_32 = P*t4_30;
+    const double t4_33 = t4_26*t4_31;
+    const double t4_34 = 2.0*t4_16;
+    const double t4_35 = t4_13*t4_14;
+    const double t4_36 = (k_t*k_t*k_t*k_t);
+    const double t4_37 = (1.0/(k_sum*k_sum));
+    const double t4_38 = t4_36*t4_37;
+    const double t4_39 = 2.0*t4_9;
+    const double t4_40 = omega_c*t4_5;
+    const double t4_41 = t4_28*t4_29;
+    const double t4_42 = (1.0/k_sum);
+    const double t4_43 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_44 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_45 = (k_t*k_t*k_t*k_t*k_t);
+    const double t4_46 = 2.0*t4_14*t4_38;
+    const double t4_47 = A*t4_28;
+    const double t4_48 = 2.0*t4_42;
+    const double t4_49 = t4_14*t4_17*t4_3*t4_48;
+    const double t4_50 = t4_15*t4_8;
+    const double t4_51 = t4_42*t4_50;
+    const double t4_52 = t4_48*t4_50;
+    const double t4_53 = A*D*t4_11*t4_52;
+    const double t4_54 = 4.0*t4_42;
+    const double t4_55 = t4_15*t4_20;
+    const double t4_56 = t4_17*t4_54;
+    const double t4_57 = D*t4_30;
+    const double t4_58 = t4_4*t4_47;
+    const double t4_59 = sin_1Omega*t4_19;
+    const double t4_60 = t4_23*t4_30;
+    const double t4_61 = t4_50*t4_6;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t4_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*A*D*F*k_t*sin_3Omega*t4_0*t4_11*t4_2 + 2.0*A*D*P*sin_2Omega*t4_0*t4_11*t4_2
+        + 4.0*A*F*P*cos_1Omega*k_t*t4_0*t4_2*t4_28 + 2.0*A*F*P*cos_3Omega*k_t*t4_0*t4_2*t4_28
+        + 2.0*A*cos_2Omega*t4_0*t4_14*t4_15*t4_2*t4_28 + 2.0*A*cos_2Omega*t4_0*t4_14*t4_2*t4_28*t4_36*t4_37
+        + 3.0*A*cos_2Omega*t4_0*t4_2*t4_28*t4_6 + A*cos_2Omega*t4_0*t4_2*t4_29*t4_31 + A*t4_0*t4_14*t4_15*t4_2*t4_28
+        + A*t4_0*t4_14*t4_2*t4_28*t4_36*t4_37 + 2.0*D*F*P*omega_c*sin_3Omega*t4_0*t4_15*t4_2*t4_42
+        + 4.0*D*omega_c*sin_2Omega*t4_0*t4_14*t4_17*t4_2*t4_42 + 2.0*F*cos_1Omega*t4_0*t4_15*t4_2*t4_26*t4_31*t4_42
+        + 2.0*F*cos_1Omega*t4_0*t4_15*t4_2*t4_28*t4_29*t4_42 + 2.0*F*cos_1Omega*t4_0*t4_15*t4_2*t4_42*t4_6
+        + F*cos_3Omega*k_t*t4_0*t4_2*t4_28*t4_29 + F*cos_3Omega*t4_0*t4_15*t4_2*t4_26*t4_31*t4_42
+        + F*cos_3Omega*t4_0*t4_15*t4_2*t4_42*t4_6 + 4.0*P*cos_2Omega*t4_0*t4_14*t4_17*t4_2*t4_42
+        + 2.0*P*t4_0*t4_14*t4_17*t4_2*t4_42 - P*t4_28*t4_29*t4_30 + 3.0*cos_1Omega*t4_0*t4_18*t4_2*t4_36*t4_42
+        + cos_1Omega*t4_0*t4_18*t4_2*t4_43*t4_44 - 2.0*cos_1Omega*t4_10 - cos_1Omega*t4_17*t4_19
+        - 3.0*cos_1Omega*t4_19*t4_37*t4_45 - cos_1Omega*t4_33*t4_39 - cos_1Omega*t4_39*t4_41
+        - cos_1Omega*t4_47*t4_54*t4_55 + cos_2Omega*t4_0*t4_2*t4_24*t4_25 - cos_2Omega*t4_1*t4_3 - cos_3Omega*t4_10
+        - cos_3Omega*t4_33*t4_9 - cos_3Omega*t4_41*t4_51 - cos_3Omega*t4_47*t4_48*t4_55 - sin_3Omega*t4_22*t4_23
+        - sin_3Omega*t4_53 - t4_12*t4_4 - t4_13*t4_16 - t4_14*t4_30*t4_47*t4_56 - t4_27*t4_5 - 3.0*t4_32*t4_33
+        - t4_32*t4_34 - t4_32*t4_46 - t4_34*t4_40 - t4_35*t4_38 - t4_40*t4_46 - t4_47*t4_49 - t4_5*t4_7;
+    const double cubic_s_im = 2.0*A*D*F*cos_3Omega*k_t*t4_0*t4_11*t4_2 + 2.0*A*D*P*cos_2Omega*t4_0*t4_11*t4_2
+        + 4.0*A*F*P*sin_1Omega*t4_0*t4_15*t4_2*t4_28*t4_42 + 2.0*A*F*P*sin_3Omega*t4_0*t4_15*t4_2*t4_28*t4_42
+        + 4.0*A*sin_2Omega*t4_0*t4_14*t4_17*t4_2*t4_28*t4_42 - A*t4_29*t4_31*t4_4
+        + 2.0*D*F*P*cos_3Omega*omega_c*t4_0*t4_15*t4_2*t4_42 + 4.0*D*cos_2Omega*omega_c*t4_0*t4_14*t4_17*t4_2*t4_42
+        + D*omega_c*t4_0*t4_14*t4_15*t4_2 + D*omega_c*t4_0*t4_14*t4_2*t4_36*t4_37
+        + 2.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_26*t4_31 + 2.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_28*t4_29
+        + 2.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_6 + F*k_t*sin_3Omega*t4_0*t4_2*t4_26*t4_31
+        + F*k_t*sin_3Omega*t4_0*t4_2*t4_6 + F*sin_3Omega*t4_0*t4_15*t4_2*t4_28*t4_29*t4_42
+        + 2.0*P*sin_2Omega*t4_0*t4_14*t4_15*t4_2 + 2.0*P*sin_2Omega*t4_0*t4_14*t4_2*t4_36*t4_37
+        + 3.0*P*sin_2Omega*t4_0*t4_2*t4_26*t4_31 + P*sin_2Omega*t4_0*t4_2*t4_28*t4_29 - cos_3Omega*t4_22*t4_23
+        - cos_3Omega*t4_53 + sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3.0*sin_1Omega*t4_0*t4_18*t4_2*t4_37*t4_45
+        - 4.0*sin_1Omega*t4_21*t4_47 - sin_1Omega*t4_33*t4_52 - sin_1Omega*t4_41*t4_52 - sin_1Omega*t4_48*t4_61
+        + sin_2Omega*t4_0*t4_1*t4_2 - sin_2Omega*t4_35*t4_56 - sin_3Omega*t4_22*t4_47 - sin_3Omega*t4_33*t4_51
+        - sin_3Omega*t4_41*t4_9 - sin_3Omega*t4_42*t4_61 - t4_12*t4_30 - t4_23*t4_49 - t4_24*t4_25*t4_4 - t4_27*t4_57
+        - t4_34*t4_58 - t4_34*t4_60 - 3.0*t4_36*t4_42*t4_59 - t4_43*t4_44*t4_59 - t4_46*t4_58 - t4_46*t4_60
+        - t4_57*t4_7 - 3.0*t4_58*t4_6;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const double u0 = (1.0/rdot_mod2);
+    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
+          && isfinite(r_im_delta_saturation))) {
+        return HB_NONFINITE;
+    }
+    out->re_delta_geometric = r_re_delta_geometric;
+    out->im_delta_geometric = r_im_delta_geometric;
+    out->re_delta_saturation = r_re_delta_saturation;
+    out->im_delta_saturation = r_im_delta_saturation;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_delta_split(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_delta_parts *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = paper_acceleration_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return paper_acceleration_delta_split_body(p, omega_c, tau_c, out);
+}
+
+/* paper_acceleration_alpha_bautin without its checks */
+static hb_status paper_acceleration_alpha_bautin_body(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+
+    if (!(Re_Delta_geometric*Re_Delta_saturation < 0.0)) { /* A B >= 0: Re Delta has one sign for every alpha */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const double r_alpha_B = sqrt(-Re_Delta_saturation/Re_Delta_geometric);
+    if (!(isfinite(r_alpha_B))) {
+        return HB_NONFINITE;
+    }
+    *alpha_B = r_alpha_B;
+    return HB_OK;
+}
+
+hb_status paper_acceleration_alpha_bautin(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B)
+{
+    if (alpha_B == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_geometric)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_saturation)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return paper_acceleration_alpha_bautin_body(Re_Delta_geometric, Re_Delta_saturation, alpha_B);
+}
+
 /* paper_acceleration_control_torque without its checks */
 static hb_status paper_acceleration_control_torque_body(
     const paper_acceleration_params *p,

@@ -96,6 +96,15 @@ typedef struct paper_acceleration_hopf {
     double im_delta; /**< Im Delta */
 } paper_acceleration_hopf;
 
+/** Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+ * the saturation nonlinearity. */
+typedef struct paper_acceleration_delta_parts {
+    double re_delta_geometric; /**< A = Re Delta_g (geometric part) */
+    double im_delta_geometric; /**< Im Delta_g */
+    double re_delta_saturation; /**< B = Re Delta_s (saturation part times alpha^2, Nm^2) */
+    double im_delta_saturation; /**< Im Delta_s (Nm^2) */
+} paper_acceleration_delta_parts;
+
 /** phi'' and its Jacobian in the current and delayed states. */
 typedef struct paper_acceleration_rhs_derivatives {
     double phi_ddot; /**< phi''(t) (rad/s^2) */
@@ -464,6 +473,52 @@ hb_status paper_acceleration_steady_amplitude(
     double tau,
     double tau_c,
     double *rho);
+
+/**
+ * @brief Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+ *        the saturation nonlinearity.
+ *
+ * Paper equation Re Delta = A + B/alpha^2.
+ * alpha enters only the cubic saturation term, so the split is exact;
+ * A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+ *
+ * Derived by SymPy (638 operations after CSE):
+ *   part of the R^2 Rbar coefficient from the geometric nonlinearity (sin phi) ((31)-like), derivation of model paper_acceleration
+ *
+ * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
+ * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] out re_delta_geometric, im_delta_geometric, re_delta_saturation, im_delta_saturation (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_acceleration_delta_split(
+    const paper_acceleration_params *p,
+    double omega_c,
+    double tau_c,
+    paper_acceleration_delta_parts *out);
+
+/**
+ * @brief Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+ *        one side of it, subcritical on the other.
+ *
+ * Paper equation Re Delta = A + B/alpha^2 = 0.
+ * alpha_B = sqrt(-B/A) (Nm), A and B from paper_acceleration_delta_split; it exists only where A B < 0.
+ *
+ * Derived by SymPy (4 operations after CSE):
+ *   torque limit alpha_B = sqrt(-B/A) of the Bautin point (Nm) (Re Delta = A + B/alpha^2 = 0), derivation of model paper_acceleration
+ *
+ * @param[in] Re_Delta_geometric A = Re Delta_geometric; must be finite
+ * @param[in] Re_Delta_saturation B = Re Delta_saturation (Nm^2); must be finite
+ * @param[out] alpha_B torque limit alpha_B (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT,
+ *         HB_NO_SOLUTION (A B >= 0: Re Delta has one sign for every alpha),
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_acceleration_alpha_bautin(
+    double Re_Delta_geometric,
+    double Re_Delta_saturation,
+    double *alpha_B);
 
 /**
  * @brief Delayed control torque Q of the model (saturated: tanh).

@@ -124,6 +124,12 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
+    "paper_acceleration_delta_parts": (
+        ("re_delta_geometric", "double"),
+        ("im_delta_geometric", "double"),
+        ("re_delta_saturation", "double"),
+        ("im_delta_saturation", "double"),
+    ),
     "paper_acceleration_rhs_derivatives": (
         ("phi_ddot", "double"),
         ("d_phi_0", "double"),
@@ -359,6 +365,33 @@ FUNCTIONS = {
         None,
         (
             "rho",
+        ),
+    ),
+    "paper_acceleration_delta_split": (
+        True,
+        (
+            "omega_c",
+            "tau_c",
+        ),
+        "paper_acceleration_delta_parts",
+        None,
+        (
+            "re_delta_geometric",
+            "im_delta_geometric",
+            "re_delta_saturation",
+            "im_delta_saturation",
+        ),
+    ),
+    "paper_acceleration_alpha_bautin": (
+        False,
+        (
+            "Re_Delta_geometric",
+            "Re_Delta_saturation",
+        ),
+        None,
+        None,
+        (
+            "alpha_B",
         ),
     ),
     "paper_acceleration_control_torque": (
