@@ -136,10 +136,10 @@ class HopfAnalysis:
     def _split_json(self) -> dict[str, float | None]:
         """Where the description has more than one nonlinearity, the split of Re Delta at
         this alpha: re_delta = re_delta_geometric (A) + re_delta_saturation (B/alpha^2), and
-        B itself (re_delta_saturation_coefficient, Nm^2)."""
-        if len(self.nonlinearities) < 2:
-            return {}
+        B itself (re_delta_saturation_coefficient, Nm^2); null otherwise (one JSON shape)."""
         g, s = self.delta_geometric, self.delta_saturation
+        if len(self.nonlinearities) < 2:
+            g = s = None
         alpha = self.params["alpha"]
         return {"re_delta_geometric": None if g is None else g.real,
                 "re_delta_saturation": None if s is None else s.real / alpha**2,

@@ -82,6 +82,13 @@ def _summary(result: dict, desc) -> str:  # noqa: ANN001 - a ModelDescription
             f"amplitude law (36): rho = {result['amplitude_coefficient']:.6f} "
             "* sqrt(tau - tau_c) rad"
         )
+    if result["re_delta_geometric"] is not None:
+        lines.append(f"  Re Delta = {result['re_delta_geometric']:.6g} (sin phi) "
+                     f"{result['re_delta_saturation']:+.6g} (tanh, B/alpha^2 with B = "
+                     f"{result['re_delta_saturation_coefficient']:.6g} Nm^2)")
+    if result["alpha_bautin"] is not None:
+        lines.append(f"criticality boundary: Re Delta = 0 at alpha_B = "
+                     f"{result['alpha_bautin']:.6g} Nm (a Bautin point)")
     return "\n".join(lines)
 
 

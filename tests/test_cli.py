@@ -16,7 +16,8 @@ KEYS = {"model", "backend", "params", "tau_max", "tau_c", "omega_c", "freq_hz", 
         "im_gamma", "re_delta", "im_delta", "re_gamma_direct", "im_gamma_direct",
         "re_delta_direct", "im_delta_direct", "criticality", "amplitude_coefficient",
         "crossings", "stable_at_zero_delay", "unstable_roots_at_zero_delay",
-        "stable_intervals", "on_static_boundary", "message"}
+        "stable_intervals", "on_static_boundary", "message", "alpha_bautin",
+        "re_delta_geometric", "re_delta_saturation", "re_delta_saturation_coefficient"}
 
 
 
