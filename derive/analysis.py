@@ -533,6 +533,95 @@ def _boundary(be: Backend, params: PhysicalParameters, accel: float, first: Cros
     return out
 
 
+@dataclass(frozen=True)
+class BautinPoint:
+    """The Bautin (generalised Hopf) point of a parameter set on the torque-limit axis: alpha_B
+    where Re Delta = A + B/alpha^2 vanishes, and the fifth-order normal form there.
+
+    On the centre manifold, in scaled time, with mu = tau - tau_c and rho the amplitude of phi
+    (phi ~ rho cos, rho = 2 |z|):
+
+        rho' = rho (Re gamma mu + Re Delta(alpha) rho^2/4 + Re c_2 rho^4/16),
+
+    Re Delta(alpha) = A + B/alpha^2, c_2 the coefficient of z^3 conj(z)^2 at alpha_B (its real
+    part is normalisation-free there; l2 = Re c_2/Omega, Omega = omega_c tau_c, Kuznetsov's
+    normalisation as l1 = Re Delta/Omega).  The cycles satisfy Re gamma mu = -Re Delta rho^2/4 -
+    Re c_2 rho^4/16; d mu / d(rho^2) = 0 gives a fold of cycles at
+
+        rho_f^2 = -2 Re Delta(alpha)/Re c_2,  tau_f - tau_c = Re Delta^2/(4 Re gamma Re c_2),
+
+    which exists where Re Delta(alpha) Re c_2 < 0: on the side of alpha_B where Re Delta has the
+    sign opposite to Re c_2; since Re Delta(alpha) ~ -2 B (alpha - alpha_B)/alpha_B^3, rho_f grows
+    as |alpha - alpha_B|^(1/2) and tau_f - tau_c as (alpha - alpha_B)^2 (leading order).
+    """
+
+    model: str
+    params: dict[str, float]  #: the parameters at alpha = alpha_B
+    alpha_bautin: float
+    tau_c: float
+    omega_c: float
+    gamma: complex
+    re_delta_geometric: float  #: A
+    re_delta_saturation: float  #: B (Nm^2)
+    c1: complex  #: c_1 = Delta at alpha_B (Re c_1 = 0 up to rounding)
+    c2: complex  #: the fifth-order coefficient at alpha_B (scaled time)
+
+    @property
+    def l2(self) -> float:
+        return self.c2.real / (self.omega_c * self.tau_c)
+
+    def re_delta(self, alpha: float) -> float:
+        return self.re_delta_geometric + self.re_delta_saturation / alpha**2
+
+    @property
+    def fold_side(self) -> str:
+        """On which side of alpha_B a small fold of cycles appears: 'below' or 'above'."""
+        below = self.re_delta(0.5 * self.alpha_bautin)  # the sign of Re Delta below alpha_B
+        return "below" if below * self.c2.real < 0 else "above"
+
+    def fold(self, alpha: float) -> tuple[float, float] | None:
+        """(tau_f, rho_f) of the predicted fold of cycles at torque limit alpha (leading order
+        near alpha_B), None on the side without one."""
+        d = self.re_delta(alpha)
+        if not d * self.c2.real < 0:
+            return None
+        return (self.tau_c + d * d / (4 * self.gamma.real * self.c2.real),
+                math.sqrt(-2 * d / self.c2.real))
+
+    def to_json(self) -> dict[str, Any]:
+        return {"alpha_bautin": self.alpha_bautin, "tau_c": self.tau_c,
+                "omega_c": self.omega_c, "re_gamma": self.gamma.real,
+                "re_delta_geometric": self.re_delta_geometric,
+                "re_delta_saturation_coefficient": self.re_delta_saturation,
+                "re_c1": self.c1.real, "im_c1": self.c1.imag,
+                "re_c2": self.c2.real, "im_c2": self.c2.imag, "l2": self.l2,
+                "fold_side": self.fold_side}
+
+
+def bautin_point(params: PhysicalParameters | None = None, tau_max: float = DEFAULT_TAU_MAX,
+                 *, model: str | ModelDescription = "paper", accel: float | None = None
+                 ) -> BautinPoint | None:
+    """The Bautin point on the alpha axis of these parameters (their alpha is not used but to
+    find the Hopf point, which does not depend on it), with the fifth-order normal form there
+    (python backend: it is derived on demand); None without a Hopf point up to tau_max or
+    without alpha_B."""
+    from derive.backends import get_backend
+
+    desc = load_model(model) if isinstance(model, str) else model
+    params, accel = model_parameters(desc, params, accel)
+    first = analyze(params, tau_max, model=desc, accel=accel)
+    if first.alpha_bautin is None or first.tau_c is None or first.omega_c is None:
+        return None
+    assert first.delta_geometric is not None and first.delta_saturation is not None
+    at_b = params.replace(alpha=first.alpha_bautin)
+    be = get_backend("python", desc)
+    h = be.hopf_coefficients(at_b, accel, first.omega_c, first.tau_c)
+    c1, c2 = be.normal_form_fifth_order(at_b, accel, first.omega_c, first.tau_c)
+    shown = {**at_b.as_dict(), **({"A": accel} if desc.neutral else {})}
+    return BautinPoint(desc.name, shown, first.alpha_bautin, first.tau_c, first.omega_c,
+                       h.gamma, first.delta_geometric.real, first.delta_saturation.real, c1, c2)
+
+
 def random_hopf_points(n: int, seed: int = 7, tau_max: float = 2.0, model: str = "paper",
                        backend: str = "python") -> list[tuple[PhysicalParameters, Crossing]]:
     """n random physical parameter sets around point M that have a crossing below tau_max,

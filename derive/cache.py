@@ -263,3 +263,24 @@ def derived_in_this_process(desc) -> bool:  # noqa: ANN001 - a ModelDescription
     """Whether :func:`model_quantities` derived ``desc`` here (False: read from the cache, or
     not asked for yet)."""
     return desc in _derived_here
+
+
+_fifth_order: dict = {}
+
+
+def fifth_order_quantities(desc) -> Mapping:  # noqa: ANN001 - a ModelDescription
+    """:func:`derive.models.derivation.fifth_order_quantities` of a description (the normal
+    form to fifth order, on demand: not part of ``python -m derive derive``), from the
+    derivation cache when it is current; its right-hand side is that of
+    :func:`model_quantities`."""
+    if desc not in _fifth_order:
+        from derive.models.derivation import Quantity, fifth_order_quantities
+
+        def build() -> dict:
+            rhs = model_quantities(desc)["scaled_rhs"]
+            return fifth_order_quantities(desc, rhs.expr, rhs.args[:-1])
+
+        key = hashlib.sha256(repr(desc).encode()).hexdigest()[:16]
+        _fifth_order[desc] = cached(f"fifth-{safe_name(desc.name)}-{key}", build,
+                                    derivation_sources(), Quantity)
+    return _fifth_order[desc]

@@ -103,11 +103,30 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
         for v in (result["tau_c"], result["omega_c"], result["re_gamma"], result["re_delta"])
     ):
         fail("the analysis produced a non-finite number for these parameters")
+    bautin = None
+    if args.bautin:
+        from derive.analysis import bautin_point
+
+        bp = bautin_point(params, args.tau_max, model=desc, accel=accel)
+        bautin = None if bp is None else bp.to_json()
     if args.json:
-        print(json.dumps(result, indent=2, allow_nan=False))
+        print(json.dumps({**result, **({"bautin": bautin} if args.bautin else {})}, indent=2,
+                         allow_nan=False))
     else:
         print(_summary(result, desc))
+        if args.bautin:
+            print(_bautin_summary(bautin))
     return 0
+
+
+def _bautin_summary(b: dict | None) -> str:
+    if b is None:
+        return "Bautin point: none (no Hopf point, or Re Delta has one sign for every alpha)"
+    return "\n".join([
+        f"Bautin point alpha_B = {b['alpha_bautin']:.8g} Nm (fifth-order normal form there):",
+        f"  c_2 = {b['re_c2']:.6g} {b['im_c2']:+.6g} i (scaled time), l2 = Re c_2/Omega = "
+        f"{b['l2']:.6g}",
+        f"  a small fold of cycles appears for alpha {b['fold_side']} alpha_B"])
 
 
 def _cmd_audit(args: argparse.Namespace) -> int:
@@ -308,6 +327,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
                    help="largest foot-pressure delay tau searched for crossings, s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--bautin", action="store_true",
+                   help="also the Bautin point alpha_B (Nm) with the fifth-order normal form "
+                   "there: c_2, l2 and on which side of alpha_B folds of cycles appear (JSON key "
+                   "bautin; derived on first use, about 10 s a model)")
     add_backend_option(p)
     add_model_flags(p)
     p.set_defaults(func=_cmd_analyze)

@@ -17,7 +17,7 @@ import sympy as sp
 from derive import symbols as S
 from derive.analysis import HopfCoefficients
 from derive.backends import ClosedForms, finite
-from derive.cache import model_quantities
+from derive.cache import fifth_order_quantities, model_quantities
 from derive.models import ModelDescription
 from derive.models.description import A_gain
 from derive.parameters import PhysicalParameters
@@ -39,6 +39,7 @@ class PythonBackend(ClosedForms):
         self.model = model
         self.quantities = model_quantities(model)
         self._fns: dict[str, Callable[..., Any]] = {}
+        self._fifth: tuple[Callable[..., Any], ...] | None = None
 
     def function(self, *names: str) -> Callable[..., Any]:
         """numpy function f(k_t, mg, l, J_A, k_f, F, P, D, alpha, A, *args) of a quantity, or
@@ -134,3 +135,20 @@ class PythonBackend(ClosedForms):
                            ) -> float:
         return float(self.function("alpha_bautin")(*values(PhysicalParameters(), 0.0),
                                                    re_delta_geometric, re_delta_saturation))
+
+    def normal_form_fifth_order(self, p: PhysicalParameters, A: float, omega_c: float,
+                                tau_c: float) -> tuple[complex, complex]:
+        """(c_1, c_2) of z' = z (i Omega + c_1 |z|^2 + c_2 |z|^4) on the centre manifold at
+        this Hopf point (scaled time; c_1 = Delta): the fifth-order normal form, derived on
+        first use (:func:`derive.cache.fifth_order_quantities`)."""
+        if self._fifth is None:
+            q = fifth_order_quantities(self.model)
+            self._fifth = tuple(
+                sp.lambdify((*ARGS, *q[n].args), q[n].expr, modules="numpy", cse=True)
+                for n in ("normal_form_h30", "normal_form_c1", "normal_form_c2"))
+        fh, f1, f2 = self._fifth
+        with np.errstate(all="ignore"):
+            args = (*values(p, A), omega_c, tau_c)
+            h30, c1 = complex(fh(*args)), complex(f1(*args))
+            c2 = complex(f2(*args, c1, c1.conjugate(), h30, h30.conjugate()))
+        return c1, c2

@@ -539,6 +539,31 @@ def hopf_coefficients_direct(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
     return gamma, resonant_cubic(desc) / projection_denominator(desc)
 
 
+def fifth_order_quantities(desc: ModelDescription, f: sp.Expr | None = None,
+                           sts: tuple[sp.Symbol, ...] | None = None) -> dict[str, Quantity]:
+    """The normal form to fifth order at the Hopf point (:func:`derive.models.centre_manifold.
+    fifth_order_normal_form` on the description's full right-hand side ``f``, default
+    :func:`scaled_acceleration`, its states ``sts``): h_30, c_1 (= Delta of the direct route)
+    and c_2, the coefficient of z^3 conj(z)^2 whose real part at a Bautin point is the second
+    Lyapunov coefficient (scaled time).  Not part of :func:`quantities` (the generated code
+    does not need it; about 10 s a model): derived on demand (:func:`derive.cache.
+    fifth_order_quantities`)."""
+    if f is None or sts is None:
+        f, sts = scaled_acceleration(desc), states(desc)
+    h30, c1, c2 = CM.fifth_order_normal_form(f, sts)
+    hopf = (S.omega_c, S.tau_c)
+    return {
+        "normal_form_h30": Quantity(h30, hopf, "centre manifold, fifth order",
+                                    "h_30: the z^3 coefficient of the manifold"),
+        "normal_form_c1": Quantity(c1, hopf, "centre manifold, fifth order",
+                                   "c_1 = Delta (z^2 conj z of the normal form)"),
+        "normal_form_c2": Quantity(c2, (*hopf, CM.c1_nf, CM.c1b_nf, CM.h30_nf, CM.h03_nf),
+                                   "centre manifold, fifth order",
+                                   "c_2 (z^3 conj(z)^2 of the normal form), in c_1, conj c_1, "
+                                   "h_30, conj h_30"),
+    }
+
+
 # --- everything a backend or the code generator evaluates ------------------------------------
 def quantities(desc: ModelDescription) -> dict[str, Quantity]:
     """name -> Quantity: every expression the backends and the code generator evaluate, in the
