@@ -162,25 +162,59 @@ def _state_values(states: tuple[sp.Symbol, ...]) -> dict[sp.Symbol, Poly2]:
     return out
 
 
-def _taylor_parts(f: sp.Expr, states: tuple[sp.Symbol, ...]) -> list[sp.Expr]:
-    """[f_1, f_3, f_5]: the homogeneous parts of degree 1, 3, 5 of f in the states (f odd)."""
+def _taylor_parts(f: sp.Expr, states: tuple[sp.Symbol, ...]
+                  ) -> list[dict[tuple[int, ...], sp.Expr]]:
+    """[f_1, f_3, f_5]: the homogeneous parts of degree 1, 3, 5 of f in the states (f odd), as
+    {exponents of the states: coefficient}.
+
+    Each function application g(a) of f whose argument a is linear in the states, zero at the
+    equilibrium (sin x_0, tanh(u/alpha)), is replaced by its Taylor polynomial in a to fifth
+    order (derivatives of g alone, not of the whole of f: seconds less a model); other
+    applications, if any, by differentiating f along eps * states."""
+    t = sp.Dummy("t")
+    zero = {x: 0 for x in states}
+    generic = False
+    named: dict[sp.Symbol, sp.Expr] = {}
+
+    def taylor(app: sp.Expr) -> sp.Expr:
+        nonlocal generic
+        (arg,) = app.args
+        if sp.simplify(arg.subs(zero)) != 0 or any(
+                sp.diff(arg, x, y) != 0 for x in states for y in states):
+            generic = True
+            return app
+        # the argument's coefficients as symbols while expanding its powers (cheap)
+        linear = 0
+        for x in states:
+            a = sp.diff(arg, x)
+            if a != 0:
+                sym = sp.Symbol(f"a_nf{len(named)}")
+                named[sym] = a
+                linear += sym * x
+        g = app.func(t)
+        return sp.Add(*[sp.diff(g, t, k).subs(t, 0) / sp.factorial(k) * linear**k
+                        for k in range(_ORDER + 1)])
+
+    poly = f.replace(lambda e: isinstance(e, sp.Function) and len(e.args) == 1
+                     and e.args[0].has(*states), taylor)
+    if not generic and not any(isinstance(e, sp.Function) and e.has(*states)
+                               for e in sp.preorder_traversal(poly)):
+        terms = sp.Poly(sp.expand(poly), *states).terms()
+        return [{m: c.xreplace(named) for m, c in terms if sum(m) == k} for k in (1, 3, 5)]
     eps = sp.Symbol("eps_nf")
     scaled = f.subs({x: eps * x for x in states}, simultaneous=True)
-    parts = []
-    for k in (1, 3, 5):
-        parts.append(sp.expand(sp.diff(scaled, eps, k).subs(eps, 0) / sp.factorial(k)))
-    return parts
+    return [dict(sp.Poly(sp.expand(sp.diff(scaled, eps, k).subs(eps, 0) / sp.factorial(k)),
+                         *states).terms()) for k in (1, 3, 5)]
 
 
-def _evaluate(poly: sp.Expr, states: tuple[sp.Symbol, ...], values: dict[sp.Symbol, Poly2],
-              wanted: set[tuple[int, int]], placeholders: dict[sp.Expr, sp.Symbol]
-              ) -> dict[tuple[int, int], sp.Expr]:
+def _evaluate(poly: dict[tuple[int, ...], sp.Expr], states: tuple[sp.Symbol, ...],
+              values: dict[sp.Symbol, Poly2], wanted: set[tuple[int, int]],
+              placeholders: dict[sp.Expr, sp.Symbol]) -> dict[tuple[int, int], sp.Expr]:
     """The coefficients ``wanted`` of a polynomial in the states at the state polynomials,
     the polynomial's coefficients replaced by symbols (``placeholders``: coefficient ->
     symbol), so that the expansion is in the normal-form symbols only."""
     out = {w: sp.Integer(0) for w in wanted}
-    p = sp.Poly(poly, *states)
-    for monom, coeff in p.terms():
+    for monom, coeff in poly.items():
         coeff = placeholders.setdefault(coeff, sp.Symbol(f"k_nf{len(placeholders)}"))
         prod: Poly2 = {(0, 0): sp.Integer(1)}
         for st, e in zip(states, monom, strict=True):
@@ -223,6 +257,6 @@ def fifth_order_normal_form(f: sp.Expr, states: tuple[sp.Symbol, ...]
         rest = sp.expand(e - k * unknown)
         if rest.has(unknown):
             raise ArithmeticError(f"the normal form is not linear in {unknown}")
-        return (-rest / k).subs(back)
+        return (-rest / k).xreplace(back)
 
     return linear(eq[(3, 0)], h30_nf), linear(eq[(2, 1)], c1_nf), linear(eq[(3, 2)], c2_nf)
