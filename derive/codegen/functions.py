@@ -382,17 +382,32 @@ class ModelSpecs:
         return (_arg(S.omega_c, "positive", "critical frequency omega_c (rad/s)"),
                 _arg(S.tau_c, "positive", "critical delay tau_c (s)"))
 
+    @cache  # noqa: B019 -- one instance per description (see specs())
+    def _secular_stages(self) -> tuple[tuple[Stage, ...], dict[str, tuple[Stage, dict]]]:
+        """The stages of the secular coefficients (31), shared by the multiple scales' gamma
+        and Delta and by the split of Delta: the harmonics of Omega and, per coefficient, the
+        stage of its real and imaginary parts with their names (each lowered once)."""
+        keys = {"rdot": "secular_rdot", "mu": "secular_mu", "cubic": "secular_cubic",
+                "cubic_g": "secular_cubic_geometric", "cubic_s": "secular_cubic_saturation"}
+        harm, exprs = _harmonics([self._q(k) for k in keys.values()])
+        e = dict(zip(keys, map(_in_stiffness_sum, exprs), strict=True))
+        return harm, {
+            "rdot": _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
+                                   [("rdot", e["rdot"])]),
+            "mu": _complex_stage("coefficient of mu_1 R (the linear part)", [("mu", e["mu"])]),
+            "cubic": _complex_stage("coefficient of R^2 conj(R) (the cubic form)",
+                                    [("cubic", e["cubic"])]),
+            "split": _complex_stage(
+                "parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times "
+                "the saturation's (tanh)", [("cubic_g", e["cubic_g"]), ("cubic_s", e["cubic_s"])]),
+        }
+
     def hopf_multiple_scales(self) -> FunctionSpec:
         """gamma = -(mu_1 R coefficient)/(R' coefficient), Delta = -(R^2 Rbar coefficient)/
         (R' coefficient) of the secular terms (31), by stages."""
-        harm, exprs = _harmonics(
-            [self._q("secular_rdot"), self._q("secular_mu"), self._q("secular_cubic")])
-        rdot, mu, cubic = map(_in_stiffness_sum, exprs)
-        s_rdot, n_rdot = _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
-                                        [("rdot", rdot)])
-        s_mu, n_mu = _complex_stage("coefficient of mu_1 R (the linear part)", [("mu", mu)])
-        s_cub, n_cub = _complex_stage("coefficient of R^2 conj(R) (the cubic form)",
-                                      [("cubic", cubic)])
+        harm, parts = self._secular_stages()
+        (s_rdot, n_rdot), (s_mu, n_mu), (s_cub, n_cub) = (parts[k] for k in ("rdot", "mu",
+                                                                             "cubic"))
         mod2 = sp.Symbol("rdot_mod2", real=True)
         den = Stage("denominator |R' coefficient|^2",
                     ((mod2, n_rdot["rdot"][0] ** 2 + n_rdot["rdot"][1] ** 2),))
@@ -446,14 +461,8 @@ class ModelSpecs:
         """Delta = Delta_g + Delta_s/alpha^2 of the multiple scales: the parts of the R^2 Rbar
         coefficient (31) of the geometric and of the saturation nonlinearity over minus the
         R' coefficient, by stages."""
-        harm, exprs = _harmonics([self._q("secular_rdot"), self._q("secular_cubic_geometric"),
-                                  self._q("secular_cubic_saturation")])
-        rdot, cub_g, cub_s = map(_in_stiffness_sum, exprs)
-        s_rdot, n_rdot = _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
-                                        [("rdot", rdot)])
-        s_cub, n_cub = _complex_stage(
-            "parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the "
-            "saturation's (tanh)", [("cubic_g", cub_g), ("cubic_s", cub_s)])
+        harm, parts = self._secular_stages()
+        (s_rdot, n_rdot), (s_cub, n_cub) = parts["rdot"], parts["split"]
         mod2 = sp.Symbol("rdot_mod2", real=True)
         den = Stage("denominator |R' coefficient|^2",
                     ((mod2, n_rdot["rdot"][0] ** 2 + n_rdot["rdot"][1] ** 2),))
