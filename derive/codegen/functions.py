@@ -386,28 +386,35 @@ class ModelSpecs:
     def _secular_stages(self) -> tuple[tuple[Stage, ...], dict[str, tuple[Stage, dict]]]:
         """The stages of the secular coefficients (31), shared by the multiple scales' gamma
         and Delta and by the split of Delta: the harmonics of Omega and, per coefficient, the
-        stage of its real and imaginary parts with their names (each lowered once)."""
-        keys = {"rdot": "secular_rdot", "mu": "secular_mu", "cubic": "secular_cubic",
+        stage of its real and imaginary parts with their names (each lowered once).  The
+        cubic coefficient is c_g + c_s/alpha^2 of its two parts (exactly, by
+        :func:`derive.models.derivation.secular_cubic_split`), not lowered a second time."""
+        keys = {"rdot": "secular_rdot", "mu": "secular_mu",
                 "cubic_g": "secular_cubic_geometric", "cubic_s": "secular_cubic_saturation"}
         harm, exprs = _harmonics([self._q(k) for k in keys.values()])
         e = dict(zip(keys, map(_in_stiffness_sum, exprs), strict=True))
+        split, names = _complex_stage(
+            "R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part",
+            [("cubic_g", e["cubic_g"]), ("cubic_s", e["cubic_s"])])
+        c_re, c_im = sp.symbols("cubic_re cubic_im", real=True)
+        (g_re, g_im), (s_re, s_im) = names["cubic_g"], names["cubic_s"]
+        cubic = Stage("coefficient of R^2 conj(R) (the cubic form): geometric + saturation "
+                      "/ alpha^2", ((c_re, g_re + s_re / S.alpha**2),
+                                    (c_im, g_im + s_im / S.alpha**2)))
         return harm, {
             "rdot": _complex_stage("coefficient of R'(T_1) in the secular terms (31)",
                                    [("rdot", e["rdot"])]),
             "mu": _complex_stage("coefficient of mu_1 R (the linear part)", [("mu", e["mu"])]),
-            "cubic": _complex_stage("coefficient of R^2 conj(R) (the cubic form)",
-                                    [("cubic", e["cubic"])]),
-            "split": _complex_stage(
-                "parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times "
-                "the saturation's (tanh)", [("cubic_g", e["cubic_g"]), ("cubic_s", e["cubic_s"])]),
+            "split": (split, names),
+            "cubic": (cubic, {"cubic": (c_re, c_im)}),
         }
 
     def hopf_multiple_scales(self) -> FunctionSpec:
         """gamma = -(mu_1 R coefficient)/(R' coefficient), Delta = -(R^2 Rbar coefficient)/
         (R' coefficient) of the secular terms (31), by stages."""
         harm, parts = self._secular_stages()
-        (s_rdot, n_rdot), (s_mu, n_mu), (s_cub, n_cub) = (parts[k] for k in ("rdot", "mu",
-                                                                             "cubic"))
+        (s_rdot, n_rdot), (s_mu, n_mu), (s_split, _), (s_cub, n_cub) = (
+            parts[k] for k in ("rdot", "mu", "split", "cubic"))
         mod2 = sp.Symbol("rdot_mod2", real=True)
         den = Stage("denominator |R' coefficient|^2",
                     ((mod2, n_rdot["rdot"][0] ** 2 + n_rdot["rdot"][1] ** 2),))
@@ -416,7 +423,7 @@ class ModelSpecs:
         return self._hopf_spec(
             "hopf_coefficients", "analogue of (32), (33)",
             "multiple scales ((24)-(32) on the model's equation)",
-            (STIFFNESS_SUM, *harm, s_rdot, s_mu, s_cub, den), (g_re, g_im, d_re, d_im),
+            (STIFFNESS_SUM, *harm, s_rdot, s_mu, s_split, s_cub, den), (g_re, g_im, d_re, d_im),
             "secular_rdot")
 
     def hopf_direct(self) -> FunctionSpec:
@@ -473,13 +480,13 @@ class ModelSpecs:
             brief="Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts "
                   "of the geometric and of the saturation nonlinearity.",
             details="alpha enters only the cubic saturation term, so the split is exact;\n"
-                    "A = re_delta_geometric, B = re_delta_saturation (Nm^2).",
+                    "A = re_delta_g, B = re_delta_s (Nm^2).",
             arguments=self._hopf_arguments(), stages=(STIFFNESS_SUM, *harm, s_rdot, s_cub, den),
-            outputs=(Output("re_delta_geometric", g_re, "A = Re Delta_g (geometric part)"),
-                     Output("im_delta_geometric", g_im, "Im Delta_g"),
-                     Output("re_delta_saturation", s_re,
+            outputs=(Output("re_delta_g", g_re, "A = Re Delta_g (geometric part)"),
+                     Output("im_delta_g", g_im, "Im Delta_g"),
+                     Output("re_delta_s", s_re,
                             "B = Re Delta_s (saturation part times alpha^2, Nm^2)"),
-                     Output("im_delta_saturation", s_im, "Im Delta_s (Nm^2)")),
+                     Output("im_delta_s", s_im, "Im Delta_s (Nm^2)")),
             output_struct=self._name("delta_parts"), source=self._doc("secular_cubic_geometric"))
 
     def alpha_bautin(self) -> FunctionSpec:

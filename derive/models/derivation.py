@@ -618,15 +618,13 @@ def quantities(desc: ModelDescription) -> dict[str, Quantity]:
         "secular_mu": Quantity(mu, hopf, "(31)-like", "coefficient of mu_1 R"),
         "secular_cubic": Quantity(cubic, hopf, "(31)-like", "coefficient of R^2 Rbar"),
         "secular_cubic_geometric": Quantity(cubic_g, hopf, "(31)-like",
-                                            "part of the R^2 Rbar coefficient from the "
-                                            "geometric nonlinearity (sin phi)"),
+                                            "R^2 Rbar coefficient, sin phi part"),
         "secular_cubic_saturation": Quantity(cubic_s, hopf, "(31)-like",
-                                             "alpha^2 times the part of the R^2 Rbar "
-                                             "coefficient from the saturation (tanh)"),
+                                             "R^2 Rbar coefficient, alpha^2 x tanh part"),
         "alpha_bautin": Quantity(TS.bautin_limit(), (TS.re_delta_geometric,
                                                      TS.re_delta_saturation),
                                  "Re Delta = A + B/alpha^2 = 0",
-                                 "torque limit alpha_B = sqrt(-B/A) of the Bautin point (Nm)"),
+                                 "alpha_B = sqrt(-B/A) (Nm)"),
         "resonant_cubic": Quantity(resonant_cubic(desc), hopf, "centre manifold",
                                    "C(q, q, conj q)"),
         "projection_denominator": Quantity(projection_denominator(desc), hopf,

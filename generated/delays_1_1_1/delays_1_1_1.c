@@ -748,58 +748,61 @@ static hb_status delays_1_1_1_hopf_coefficients_body(
         - t3_5*t3_6;
     const double mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 35 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
     const double t4_0 = (tau_c*tau_c);
     const double t4_1 = (P*P*P);
     const double t4_2 = (J_A*J_A);
-    const double t4_3 = (1.0/(alpha*alpha));
-    const double t4_4 = t4_0*t4_2*t4_3;
-    const double t4_5 = (P*P);
-    const double t4_6 = sin_1Omega*t4_4;
-    const double t4_7 = t4_5*t4_6;
-    const double t4_8 = D*omega_c;
-    const double t4_9 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t4_10 = cos_1Omega*t4_4;
-    const double t4_11 = (F*F*F);
-    const double t4_12 = (k_t*k_t*k_t);
-    const double t4_13 = t4_10*t4_5;
-    const double t4_14 = F*k_t;
-    const double t4_15 = P*t4_6;
-    const double t4_16 = 2.0*t4_14*t4_8;
-    const double t4_17 = P*t4_10;
-    const double t4_18 = (D*D);
-    const double t4_19 = (omega_c*omega_c);
-    const double t4_20 = t4_18*t4_19;
-    const double t4_21 = (F*F);
-    const double t4_22 = (k_t*k_t);
-    const double t4_23 = t4_21*t4_22;
-    const double t4_24 = t4_23*t4_8;
-    const double t4_25 = (1.0/(k_sum*k_sum*k_sum));
-    const double t4_26 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t4_27 = (k_t*k_t*k_t*k_t*k_t);
-    const double t4_28 = (1.0/(k_sum*k_sum));
-    const double t4_29 = (1.0/k_sum);
-    const double t4_30 = (k_t*k_t*k_t*k_t);
-    const double t4_31 = t4_28*t4_30;
-    const double t4_32 = t4_21*t4_31*t4_8;
-    const double t4_33 = t4_11*t4_6;
-    const double t4_34 = F*t4_22*t4_29;
-    const double cubic_re = 2.0*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2.0*D*omega_c*sin_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3
-        + F*cos_1Omega*t4_0*t4_18*t4_19*t4_2*t4_22*t4_29*t4_3 + 3.0*F*cos_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3*t4_5
-        + 6.0*P*cos_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + cos_1Omega*t4_0*t4_11*t4_2*t4_25*t4_26*t4_3
-        + 3.0*cos_1Omega*t4_0*t4_11*t4_2*t4_29*t4_3*t4_30 - cos_1Omega*t4_1*t4_4 - t4_10*t4_11*t4_12
-        - 3.0*t4_10*t4_11*t4_27*t4_28 - t4_10*t4_14*t4_20 - 3.0*t4_13*t4_14 - t4_15*t4_16 - t4_17*t4_20
-        - 3.0*t4_17*t4_21*t4_31 - 3.0*t4_17*t4_23 - t4_24*t4_6 - t4_32*t4_6 - t4_6*t4_9 - t4_7*t4_8
-        + (1.0/2.0)*l*mg*t4_0/J_A;
-    const double cubic_im = 2.0*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2.0*D*cos_1Omega*omega_c*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*k_t*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_3*t4_5 + P*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3.0*P*sin_1Omega*t4_0*t4_2*t4_21*t4_22*t4_3 + 3.0*P*sin_1Omega*t4_0*t4_2*t4_21*t4_28*t4_3*t4_30
-        + sin_1Omega*t4_0*t4_1*t4_2*t4_3 + sin_1Omega*t4_0*t4_11*t4_12*t4_2*t4_3
-        + 3.0*sin_1Omega*t4_0*t4_11*t4_2*t4_27*t4_28*t4_3 - t4_10*t4_24 - t4_10*t4_32 - t4_10*t4_9
-        - 6.0*t4_12*t4_15*t4_21*t4_29 - t4_13*t4_8 - t4_16*t4_17 - t4_20*t4_34*t4_6 - t4_25*t4_26*t4_33
-        - 3.0*t4_29*t4_30*t4_33 - 3.0*t4_34*t4_7;
+    const double t4_3 = t4_0*t4_2;
+    const double t4_4 = (P*P);
+    const double t4_5 = sin_1Omega*t4_3;
+    const double t4_6 = t4_4*t4_5;
+    const double t4_7 = D*omega_c;
+    const double t4_8 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t4_9 = cos_1Omega*t4_3;
+    const double t4_10 = (F*F*F);
+    const double t4_11 = (k_t*k_t*k_t);
+    const double t4_12 = t4_4*t4_9;
+    const double t4_13 = F*k_t;
+    const double t4_14 = P*t4_5;
+    const double t4_15 = 2.0*t4_13*t4_7;
+    const double t4_16 = P*t4_9;
+    const double t4_17 = (D*D);
+    const double t4_18 = (omega_c*omega_c);
+    const double t4_19 = t4_17*t4_18;
+    const double t4_20 = (F*F);
+    const double t4_21 = (k_t*k_t);
+    const double t4_22 = t4_20*t4_21;
+    const double t4_23 = t4_22*t4_7;
+    const double t4_24 = (1.0/(k_sum*k_sum*k_sum));
+    const double t4_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t4_26 = (k_t*k_t*k_t*k_t*k_t);
+    const double t4_27 = (1.0/(k_sum*k_sum));
+    const double t4_28 = (1.0/k_sum);
+    const double t4_29 = (k_t*k_t*k_t*k_t);
+    const double t4_30 = t4_27*t4_29;
+    const double t4_31 = t4_20*t4_30*t4_7;
+    const double t4_32 = t4_10*t4_5;
+    const double t4_33 = F*t4_21*t4_28;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t4_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_21*t4_28
+        + 2.0*D*omega_c*sin_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28 + F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_21*t4_28
+        + 3.0*F*cos_1Omega*t4_0*t4_2*t4_21*t4_28*t4_4 + 6.0*P*cos_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28
+        + cos_1Omega*t4_0*t4_10*t4_2*t4_24*t4_25 + 3.0*cos_1Omega*t4_0*t4_10*t4_2*t4_28*t4_29 - cos_1Omega*t4_1*t4_3
+        - t4_10*t4_11*t4_9 - 3.0*t4_10*t4_26*t4_27*t4_9 - 3.0*t4_12*t4_13 - t4_13*t4_19*t4_9 - t4_14*t4_15
+        - t4_16*t4_19 - 3.0*t4_16*t4_20*t4_30 - 3.0*t4_16*t4_22 - t4_23*t4_5 - t4_31*t4_5 - t4_5*t4_8 - t4_6*t4_7;
+    const double cubic_s_im = 2.0*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_21*t4_28
+        + 2.0*D*cos_1Omega*omega_c*t4_0*t4_11*t4_2*t4_20*t4_28 + F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2
+        + 3.0*F*k_t*sin_1Omega*t4_0*t4_2*t4_4 + P*sin_1Omega*t4_0*t4_17*t4_18*t4_2
+        + 3.0*P*sin_1Omega*t4_0*t4_2*t4_20*t4_21 + 3.0*P*sin_1Omega*t4_0*t4_2*t4_20*t4_27*t4_29
+        + sin_1Omega*t4_0*t4_1*t4_2 + sin_1Omega*t4_0*t4_10*t4_11*t4_2 + 3.0*sin_1Omega*t4_0*t4_10*t4_2*t4_26*t4_27
+        - 6.0*t4_11*t4_14*t4_20*t4_28 - t4_12*t4_7 - t4_15*t4_16 - t4_19*t4_33*t4_5 - t4_23*t4_9 - t4_24*t4_25*t4_32
+        - 3.0*t4_28*t4_29*t4_32 - t4_31*t4_9 - 3.0*t4_33*t4_6 - t4_8*t4_9;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const double t5_0 = (1.0/(alpha*alpha));
+    const double cubic_re = cubic_g_re + cubic_s_re*t5_0;
+    const double cubic_im = cubic_g_im + cubic_s_im*t5_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1094,7 +1097,7 @@ static hb_status delays_1_1_1_delta_split_body(
     const double rdot_im = -D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0
         + 2.0*omega_c*tau_c - t2_2*t2_3;
 
-    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 34 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
     const double t3_0 = (tau_c*tau_c);
     const double t3_1 = (P*P*P);
     const double t3_2 = (J_A*J_A);
@@ -1150,18 +1153,17 @@ static hb_status delays_1_1_1_delta_split_body(
 
     /* output terms: 1 intermediate terms */
     const double u0 = (1.0/rdot_mod2);
-    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
-    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
-    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
-    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
-    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
-          && isfinite(r_im_delta_saturation))) {
+    const double r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
         return HB_NONFINITE;
     }
-    out->re_delta_geometric = r_re_delta_geometric;
-    out->im_delta_geometric = r_im_delta_geometric;
-    out->re_delta_saturation = r_re_delta_saturation;
-    out->im_delta_saturation = r_im_delta_saturation;
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
     return HB_OK;
 }
 

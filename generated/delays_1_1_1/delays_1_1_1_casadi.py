@@ -534,57 +534,60 @@ def hopf_coefficients() -> ca.Function:
     t3_7 = t3_3*t3_6
     mu_re = cos_1Omega*t3_1 + cos_1Omega*t3_4 - cos_1Omega*t3_7 + k_t*t3_5 - l*mg*t3_5 + sin_1Omega*t3_2 - t3_5*t3_6
     mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7
-    # coefficient of R^2 conj(R) (the cubic form): 35 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms
     t4_0 = tau_c**2
     t4_1 = P**3
     t4_2 = J_A**2
-    t4_3 = alpha**(-2)
-    t4_4 = t4_0*t4_2*t4_3
-    t4_5 = P**2
-    t4_6 = sin_1Omega*t4_4
-    t4_7 = t4_5*t4_6
-    t4_8 = D*omega_c
-    t4_9 = D**3*omega_c**3
-    t4_10 = cos_1Omega*t4_4
-    t4_11 = F**3
-    t4_12 = k_t**3
-    t4_13 = t4_10*t4_5
-    t4_14 = F*k_t
-    t4_15 = P*t4_6
-    t4_16 = 2*t4_14*t4_8
-    t4_17 = P*t4_10
-    t4_18 = D**2
-    t4_19 = omega_c**2
-    t4_20 = t4_18*t4_19
-    t4_21 = F**2
-    t4_22 = k_t**2
-    t4_23 = t4_21*t4_22
-    t4_24 = t4_23*t4_8
-    t4_25 = k_sum**(-3)
-    t4_26 = k_t**6
-    t4_27 = k_t**5
-    t4_28 = k_sum**(-2)
-    t4_29 = 1/k_sum
-    t4_30 = k_t**4
-    t4_31 = t4_28*t4_30
-    t4_32 = t4_21*t4_31*t4_8
-    t4_33 = t4_11*t4_6
-    t4_34 = F*t4_22*t4_29
-    cubic_re = (2*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2*D*omega_c*sin_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*cos_1Omega*t4_0*t4_18*t4_19*t4_2*t4_22*t4_29*t4_3
-        + 3*F*cos_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3*t4_5 + 6*P*cos_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3
-        + cos_1Omega*t4_0*t4_11*t4_2*t4_25*t4_26*t4_3 + 3*cos_1Omega*t4_0*t4_11*t4_2*t4_29*t4_3*t4_30
-        - cos_1Omega*t4_1*t4_4 - t4_10*t4_11*t4_12 - 3*t4_10*t4_11*t4_27*t4_28 - t4_10*t4_14*t4_20 - 3*t4_13*t4_14
-        - t4_15*t4_16 - t4_17*t4_20 - 3*t4_17*t4_21*t4_31 - 3*t4_17*t4_23 - t4_24*t4_6 - t4_32*t4_6 - t4_6*t4_9
-        - t4_7*t4_8 + (1/2)*l*mg*t4_0/J_A)
-    cubic_im = (2*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2*D*cos_1Omega*omega_c*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*k_t*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3*F*k_t*sin_1Omega*t4_0*t4_2*t4_3*t4_5 + P*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3*P*sin_1Omega*t4_0*t4_2*t4_21*t4_22*t4_3 + 3*P*sin_1Omega*t4_0*t4_2*t4_21*t4_28*t4_3*t4_30
-        + sin_1Omega*t4_0*t4_1*t4_2*t4_3 + sin_1Omega*t4_0*t4_11*t4_12*t4_2*t4_3
-        + 3*sin_1Omega*t4_0*t4_11*t4_2*t4_27*t4_28*t4_3 - t4_10*t4_24 - t4_10*t4_32 - t4_10*t4_9
-        - 6*t4_12*t4_15*t4_21*t4_29 - t4_13*t4_8 - t4_16*t4_17 - t4_20*t4_34*t4_6 - t4_25*t4_26*t4_33
-        - 3*t4_29*t4_30*t4_33 - 3*t4_34*t4_7)
+    t4_3 = t4_0*t4_2
+    t4_4 = P**2
+    t4_5 = sin_1Omega*t4_3
+    t4_6 = t4_4*t4_5
+    t4_7 = D*omega_c
+    t4_8 = D**3*omega_c**3
+    t4_9 = cos_1Omega*t4_3
+    t4_10 = F**3
+    t4_11 = k_t**3
+    t4_12 = t4_4*t4_9
+    t4_13 = F*k_t
+    t4_14 = P*t4_5
+    t4_15 = 2*t4_13*t4_7
+    t4_16 = P*t4_9
+    t4_17 = D**2
+    t4_18 = omega_c**2
+    t4_19 = t4_17*t4_18
+    t4_20 = F**2
+    t4_21 = k_t**2
+    t4_22 = t4_20*t4_21
+    t4_23 = t4_22*t4_7
+    t4_24 = k_sum**(-3)
+    t4_25 = k_t**6
+    t4_26 = k_t**5
+    t4_27 = k_sum**(-2)
+    t4_28 = 1/k_sum
+    t4_29 = k_t**4
+    t4_30 = t4_27*t4_29
+    t4_31 = t4_20*t4_30*t4_7
+    t4_32 = t4_10*t4_5
+    t4_33 = F*t4_21*t4_28
+    cubic_g_re = (1/2)*l*mg*t4_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_21*t4_28 + 2*D*omega_c*sin_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28
+        + F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_21*t4_28 + 3*F*cos_1Omega*t4_0*t4_2*t4_21*t4_28*t4_4
+        + 6*P*cos_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28 + cos_1Omega*t4_0*t4_10*t4_2*t4_24*t4_25
+        + 3*cos_1Omega*t4_0*t4_10*t4_2*t4_28*t4_29 - cos_1Omega*t4_1*t4_3 - t4_10*t4_11*t4_9 - 3*t4_10*t4_26*t4_27*t4_9
+        - 3*t4_12*t4_13 - t4_13*t4_19*t4_9 - t4_14*t4_15 - t4_16*t4_19 - 3*t4_16*t4_20*t4_30 - 3*t4_16*t4_22
+        - t4_23*t4_5 - t4_31*t4_5 - t4_5*t4_8 - t4_6*t4_7)
+    cubic_s_im = (2*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_21*t4_28 + 2*D*cos_1Omega*omega_c*t4_0*t4_11*t4_2*t4_20*t4_28
+        + F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3*F*k_t*sin_1Omega*t4_0*t4_2*t4_4
+        + P*sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3*P*sin_1Omega*t4_0*t4_2*t4_20*t4_21
+        + 3*P*sin_1Omega*t4_0*t4_2*t4_20*t4_27*t4_29 + sin_1Omega*t4_0*t4_1*t4_2 + sin_1Omega*t4_0*t4_10*t4_11*t4_2
+        + 3*sin_1Omega*t4_0*t4_10*t4_2*t4_26*t4_27 - 6*t4_11*t4_14*t4_20*t4_28 - t4_12*t4_7 - t4_15*t4_16
+        - t4_19*t4_33*t4_5 - t4_23*t4_9 - t4_24*t4_25*t4_32 - 3*t4_28*t4_29*t4_32 - t4_31*t4_9 - 3*t4_33*t4_6
+        - t4_8*t4_9)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t5_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t5_0
+    cubic_im = cubic_g_im + cubic_s_im*t5_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -767,10 +770,9 @@ def delta_split() -> ca.Function:
 
     Equation: Re Delta = A + B/alpha^2.
     alpha enters only the cubic saturation term, so the split is exact;
-    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+    A = re_delta_g, B = re_delta_s (Nm^2).
 
-    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
-    im_delta_saturation.
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -800,7 +802,7 @@ def delta_split() -> ca.Function:
     rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0 - t2_1*t2_2
     rdot_im = (-D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0 + 2*omega_c*tau_c
         - t2_2*t2_3)
-    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 34 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms
     t3_0 = tau_c**2
     t3_1 = P**3
     t3_2 = J_A**2
@@ -854,16 +856,16 @@ def delta_split() -> ca.Function:
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
     u0 = 1/rdot_mod2
-    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
-    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
-    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
-    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
     return ca.Function(
         "delta_split",
         [p, A, omega_c, tau_c],
-        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
         ["p", "A", "omega_c", "tau_c"],
-        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
     )
 
 

@@ -867,78 +867,81 @@ static hb_status delays_1_3_3_hopf_coefficients_body(
         - t4_5*t4_6;
     const double mu_im = cos_3Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 49 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms */
     const double t5_0 = (tau_c*tau_c);
     const double t5_1 = (P*P*P);
     const double t5_2 = (J_A*J_A);
-    const double t5_3 = (1.0/(alpha*alpha));
-    const double t5_4 = t5_0*t5_2*t5_3;
-    const double t5_5 = sin_3Omega*t5_4;
-    const double t5_6 = (P*P);
-    const double t5_7 = D*omega_c;
-    const double t5_8 = t5_6*t5_7;
-    const double t5_9 = F*k_t;
-    const double t5_10 = t5_6*t5_9;
-    const double t5_11 = cos_5Omega*t5_4;
-    const double t5_12 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t5_13 = cos_1Omega*t5_4;
-    const double t5_14 = (F*F*F);
-    const double t5_15 = (k_t*k_t*k_t);
-    const double t5_16 = sin_5Omega*t5_4;
-    const double t5_17 = 2.0*P*t5_7*t5_9;
-    const double t5_18 = (D*D);
-    const double t5_19 = (omega_c*omega_c);
-    const double t5_20 = t5_18*t5_19;
-    const double t5_21 = cos_3Omega*t5_4;
-    const double t5_22 = P*t5_21;
-    const double t5_23 = (F*F);
-    const double t5_24 = (k_t*k_t);
-    const double t5_25 = t5_23*t5_24;
-    const double t5_26 = P*t5_25;
-    const double t5_27 = sin_1Omega*t5_4;
-    const double t5_28 = t5_25*t5_7;
-    const double t5_29 = 2.0*t5_28;
-    const double t5_30 = t5_20*t5_9;
-    const double t5_31 = 2.0*t5_13;
-    const double t5_32 = (1.0/(k_sum*k_sum*k_sum));
-    const double t5_33 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t5_34 = (k_t*k_t*k_t*k_t*k_t);
-    const double t5_35 = (1.0/(k_sum*k_sum));
-    const double t5_36 = (1.0/k_sum);
-    const double t5_37 = (k_t*k_t*k_t*k_t);
-    const double t5_38 = t5_35*t5_37;
-    const double t5_39 = P*t5_23;
-    const double t5_40 = 2.0*t5_38;
-    const double t5_41 = t5_27*t5_38;
-    const double t5_42 = t5_23*t5_7;
-    const double t5_43 = F*t5_24*t5_36;
-    const double t5_44 = t5_20*t5_43;
-    const double t5_45 = t5_14*t5_27;
-    const double t5_46 = t5_43*t5_6;
-    const double t5_47 = 2.0*t5_27;
-    const double t5_48 = t5_15*t5_36;
-    const double cubic_re = 2.0*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36
-        + 2.0*D*omega_c*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + 4.0*D*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + 2.0*F*cos_1Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2.0*F*cos_1Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
-        + F*cos_5Omega*k_t*t5_0*t5_18*t5_19*t5_2*t5_3 + F*cos_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
-        + 2.0*P*cos_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 4.0*P*cos_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_32*t5_33 + 3.0*cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_36*t5_37
-        - cos_3Omega*t5_1*t5_4 - t5_10*t5_11 - 2.0*t5_10*t5_13 - t5_11*t5_44 - t5_12*t5_5 - t5_13*t5_14*t5_15
-        - 3.0*t5_13*t5_14*t5_34*t5_35 - t5_13*t5_26 - t5_13*t5_38*t5_39 - t5_16*t5_17 - t5_20*t5_22 - 2.0*t5_21*t5_26
-        - t5_22*t5_23*t5_40 - t5_27*t5_28 - t5_29*t5_5 - t5_30*t5_31 - t5_40*t5_42*t5_5 - t5_41*t5_42 - t5_5*t5_8
-        + (1.0/2.0)*l*mg*t5_0/J_A;
-    const double cubic_im = 2.0*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_24*t5_3*t5_36
-        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_24*t5_3 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37
-        + 4.0*D*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 2.0*F*k_t*sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3
-        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_6 + F*k_t*sin_5Omega*t5_0*t5_2*t5_3*t5_6
-        + F*sin_5Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2.0*P*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + P*sin_3Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 2.0*P*sin_3Omega*t5_0*t5_2*t5_23*t5_24*t5_3
-        + 2.0*P*sin_3Omega*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37 - 4.0*P*t5_23*t5_48*t5_5
-        + sin_1Omega*t5_0*t5_14*t5_15*t5_2*t5_3 + 3.0*sin_1Omega*t5_0*t5_14*t5_2*t5_3*t5_34*t5_35
-        + sin_3Omega*t5_0*t5_1*t5_2*t5_3 - t5_11*t5_17 - t5_12*t5_21 - t5_16*t5_30 - t5_16*t5_46 - t5_21*t5_29
-        - t5_21*t5_40*t5_42 - t5_21*t5_8 - t5_26*t5_27 - t5_31*t5_42*t5_48 - t5_32*t5_33*t5_45 - 3.0*t5_36*t5_37*t5_45
-        - t5_39*t5_41 - t5_44*t5_47 - t5_46*t5_47;
+    const double t5_3 = t5_0*t5_2;
+    const double t5_4 = sin_3Omega*t5_3;
+    const double t5_5 = (P*P);
+    const double t5_6 = D*omega_c;
+    const double t5_7 = t5_5*t5_6;
+    const double t5_8 = F*k_t;
+    const double t5_9 = t5_5*t5_8;
+    const double t5_10 = cos_5Omega*t5_3;
+    const double t5_11 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t5_12 = cos_1Omega*t5_3;
+    const double t5_13 = (F*F*F);
+    const double t5_14 = (k_t*k_t*k_t);
+    const double t5_15 = sin_5Omega*t5_3;
+    const double t5_16 = 2.0*P*t5_6*t5_8;
+    const double t5_17 = (D*D);
+    const double t5_18 = (omega_c*omega_c);
+    const double t5_19 = t5_17*t5_18;
+    const double t5_20 = cos_3Omega*t5_3;
+    const double t5_21 = P*t5_20;
+    const double t5_22 = (F*F);
+    const double t5_23 = (k_t*k_t);
+    const double t5_24 = t5_22*t5_23;
+    const double t5_25 = P*t5_24;
+    const double t5_26 = sin_1Omega*t5_3;
+    const double t5_27 = t5_24*t5_6;
+    const double t5_28 = 2.0*t5_27;
+    const double t5_29 = t5_19*t5_8;
+    const double t5_30 = 2.0*t5_12;
+    const double t5_31 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_32 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_33 = (k_t*k_t*k_t*k_t*k_t);
+    const double t5_34 = (1.0/(k_sum*k_sum));
+    const double t5_35 = (1.0/k_sum);
+    const double t5_36 = (k_t*k_t*k_t*k_t);
+    const double t5_37 = t5_34*t5_36;
+    const double t5_38 = P*t5_22;
+    const double t5_39 = 2.0*t5_37;
+    const double t5_40 = t5_26*t5_37;
+    const double t5_41 = t5_22*t5_6;
+    const double t5_42 = F*t5_23*t5_35;
+    const double t5_43 = t5_19*t5_42;
+    const double t5_44 = t5_13*t5_26;
+    const double t5_45 = t5_42*t5_5;
+    const double t5_46 = 2.0*t5_26;
+    const double t5_47 = t5_14*t5_35;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_23*t5_35
+        + 2.0*D*omega_c*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 4.0*D*omega_c*sin_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + 2.0*F*cos_1Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2.0*F*cos_1Omega*t5_0*t5_2*t5_23*t5_35*t5_5
+        + F*cos_5Omega*k_t*t5_0*t5_17*t5_18*t5_2 + F*cos_5Omega*t5_0*t5_2*t5_23*t5_35*t5_5
+        + 2.0*P*cos_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 4.0*P*cos_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + cos_1Omega*t5_0*t5_13*t5_2*t5_31*t5_32 + 3.0*cos_1Omega*t5_0*t5_13*t5_2*t5_35*t5_36 - cos_3Omega*t5_1*t5_3
+        - t5_10*t5_43 - t5_10*t5_9 - t5_11*t5_4 - t5_12*t5_13*t5_14 - 3.0*t5_12*t5_13*t5_33*t5_34 - t5_12*t5_25
+        - t5_12*t5_37*t5_38 - 2.0*t5_12*t5_9 - t5_15*t5_16 - t5_19*t5_21 - 2.0*t5_20*t5_25 - t5_21*t5_22*t5_39
+        - t5_26*t5_27 - t5_28*t5_4 - t5_29*t5_30 - t5_39*t5_4*t5_41 - t5_4*t5_7 - t5_40*t5_41;
+    const double cubic_s_im = 2.0*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_23*t5_35
+        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_23 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_34*t5_36
+        + 4.0*D*cos_3Omega*omega_c*t5_0*t5_14*t5_2*t5_22*t5_35 + 2.0*F*k_t*sin_1Omega*t5_0*t5_17*t5_18*t5_2
+        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_5 + F*k_t*sin_5Omega*t5_0*t5_2*t5_5
+        + F*sin_5Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2.0*P*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + P*sin_3Omega*t5_0*t5_17*t5_18*t5_2 + 2.0*P*sin_3Omega*t5_0*t5_2*t5_22*t5_23
+        + 2.0*P*sin_3Omega*t5_0*t5_2*t5_22*t5_34*t5_36 - 4.0*P*t5_22*t5_4*t5_47 + sin_1Omega*t5_0*t5_13*t5_14*t5_2
+        + 3.0*sin_1Omega*t5_0*t5_13*t5_2*t5_33*t5_34 + sin_3Omega*t5_0*t5_1*t5_2 - t5_10*t5_16 - t5_11*t5_20
+        - t5_15*t5_29 - t5_15*t5_45 - t5_20*t5_28 - t5_20*t5_39*t5_41 - t5_20*t5_7 - t5_25*t5_26 - t5_30*t5_41*t5_47
+        - t5_31*t5_32*t5_44 - 3.0*t5_35*t5_36*t5_44 - t5_38*t5_40 - t5_43*t5_46 - t5_45*t5_46;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const double t6_0 = (1.0/(alpha*alpha));
+    const double cubic_re = cubic_g_re + cubic_s_re*t6_0;
+    const double cubic_im = cubic_g_im + cubic_s_im*t6_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1335,7 +1338,7 @@ static hb_status delays_1_3_3_delta_split_body(
     const double rdot_im = -D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3.0*P*sin_3Omega*t3_0 - cos_3Omega*t3_3
         + 2.0*omega_c*tau_c - sin_1Omega*t3_2*t3_4*t3_5;
 
-    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 48 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms */
     const double t4_0 = (tau_c*tau_c);
     const double t4_1 = (P*P*P);
     const double t4_2 = (J_A*J_A);
@@ -1411,18 +1414,17 @@ static hb_status delays_1_3_3_delta_split_body(
 
     /* output terms: 1 intermediate terms */
     const double u0 = (1.0/rdot_mod2);
-    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
-    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
-    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
-    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
-    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
-          && isfinite(r_im_delta_saturation))) {
+    const double r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
         return HB_NONFINITE;
     }
-    out->re_delta_geometric = r_re_delta_geometric;
-    out->im_delta_geometric = r_im_delta_geometric;
-    out->re_delta_saturation = r_re_delta_saturation;
-    out->im_delta_saturation = r_im_delta_saturation;
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
     return HB_OK;
 }
 

@@ -630,77 +630,79 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2 - t4_5*t4_6
     mu_im = cos_3Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_3Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 49 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms
     t5_0 = tau_c**2
     t5_1 = P**3
     t5_2 = J_A**2
-    t5_3 = alpha**(-2)
-    t5_4 = t5_0*t5_2*t5_3
-    t5_5 = sin_3Omega*t5_4
-    t5_6 = P**2
-    t5_7 = D*omega_c
-    t5_8 = t5_6*t5_7
-    t5_9 = F*k_t
-    t5_10 = t5_6*t5_9
-    t5_11 = cos_5Omega*t5_4
-    t5_12 = D**3*omega_c**3
-    t5_13 = cos_1Omega*t5_4
-    t5_14 = F**3
-    t5_15 = k_t**3
-    t5_16 = sin_5Omega*t5_4
-    t5_17 = 2*P*t5_7*t5_9
-    t5_18 = D**2
-    t5_19 = omega_c**2
-    t5_20 = t5_18*t5_19
-    t5_21 = cos_3Omega*t5_4
-    t5_22 = P*t5_21
-    t5_23 = F**2
-    t5_24 = k_t**2
-    t5_25 = t5_23*t5_24
-    t5_26 = P*t5_25
-    t5_27 = sin_1Omega*t5_4
-    t5_28 = t5_25*t5_7
-    t5_29 = 2*t5_28
-    t5_30 = t5_20*t5_9
-    t5_31 = 2*t5_13
-    t5_32 = k_sum**(-3)
-    t5_33 = k_t**6
-    t5_34 = k_t**5
-    t5_35 = k_sum**(-2)
-    t5_36 = 1/k_sum
-    t5_37 = k_t**4
-    t5_38 = t5_35*t5_37
-    t5_39 = P*t5_23
-    t5_40 = 2*t5_38
-    t5_41 = t5_27*t5_38
-    t5_42 = t5_23*t5_7
-    t5_43 = F*t5_24*t5_36
-    t5_44 = t5_20*t5_43
-    t5_45 = t5_14*t5_27
-    t5_46 = t5_43*t5_6
-    t5_47 = 2*t5_27
-    t5_48 = t5_15*t5_36
-    cubic_re = (2*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36
-        + 2*D*omega_c*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + 4*D*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + 2*F*cos_1Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2*F*cos_1Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
-        + F*cos_5Omega*k_t*t5_0*t5_18*t5_19*t5_2*t5_3 + F*cos_5Omega*t5_0*t5_2*t5_24*t5_3*t5_36*t5_6
-        + 2*P*cos_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 4*P*cos_3Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_32*t5_33 + 3*cos_1Omega*t5_0*t5_14*t5_2*t5_3*t5_36*t5_37
-        - cos_3Omega*t5_1*t5_4 - t5_10*t5_11 - 2*t5_10*t5_13 - t5_11*t5_44 - t5_12*t5_5 - t5_13*t5_14*t5_15
-        - 3*t5_13*t5_14*t5_34*t5_35 - t5_13*t5_26 - t5_13*t5_38*t5_39 - t5_16*t5_17 - t5_20*t5_22 - 2*t5_21*t5_26
-        - t5_22*t5_23*t5_40 - t5_27*t5_28 - t5_29*t5_5 - t5_30*t5_31 - t5_40*t5_42*t5_5 - t5_41*t5_42 - t5_5*t5_8
-        + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (2*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_24*t5_3*t5_36 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_24*t5_3
-        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37
-        + 4*D*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36 + 2*F*k_t*sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3
-        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_6 + F*k_t*sin_5Omega*t5_0*t5_2*t5_3*t5_6
-        + F*sin_5Omega*t5_0*t5_18*t5_19*t5_2*t5_24*t5_3*t5_36 + 2*P*sin_1Omega*t5_0*t5_15*t5_2*t5_23*t5_3*t5_36
-        + P*sin_3Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 2*P*sin_3Omega*t5_0*t5_2*t5_23*t5_24*t5_3
-        + 2*P*sin_3Omega*t5_0*t5_2*t5_23*t5_3*t5_35*t5_37 - 4*P*t5_23*t5_48*t5_5 + sin_1Omega*t5_0*t5_14*t5_15*t5_2*t5_3
-        + 3*sin_1Omega*t5_0*t5_14*t5_2*t5_3*t5_34*t5_35 + sin_3Omega*t5_0*t5_1*t5_2*t5_3 - t5_11*t5_17 - t5_12*t5_21
-        - t5_16*t5_30 - t5_16*t5_46 - t5_21*t5_29 - t5_21*t5_40*t5_42 - t5_21*t5_8 - t5_26*t5_27 - t5_31*t5_42*t5_48
-        - t5_32*t5_33*t5_45 - 3*t5_36*t5_37*t5_45 - t5_39*t5_41 - t5_44*t5_47 - t5_46*t5_47)
+    t5_3 = t5_0*t5_2
+    t5_4 = sin_3Omega*t5_3
+    t5_5 = P**2
+    t5_6 = D*omega_c
+    t5_7 = t5_5*t5_6
+    t5_8 = F*k_t
+    t5_9 = t5_5*t5_8
+    t5_10 = cos_5Omega*t5_3
+    t5_11 = D**3*omega_c**3
+    t5_12 = cos_1Omega*t5_3
+    t5_13 = F**3
+    t5_14 = k_t**3
+    t5_15 = sin_5Omega*t5_3
+    t5_16 = 2*P*t5_6*t5_8
+    t5_17 = D**2
+    t5_18 = omega_c**2
+    t5_19 = t5_17*t5_18
+    t5_20 = cos_3Omega*t5_3
+    t5_21 = P*t5_20
+    t5_22 = F**2
+    t5_23 = k_t**2
+    t5_24 = t5_22*t5_23
+    t5_25 = P*t5_24
+    t5_26 = sin_1Omega*t5_3
+    t5_27 = t5_24*t5_6
+    t5_28 = 2*t5_27
+    t5_29 = t5_19*t5_8
+    t5_30 = 2*t5_12
+    t5_31 = k_sum**(-3)
+    t5_32 = k_t**6
+    t5_33 = k_t**5
+    t5_34 = k_sum**(-2)
+    t5_35 = 1/k_sum
+    t5_36 = k_t**4
+    t5_37 = t5_34*t5_36
+    t5_38 = P*t5_22
+    t5_39 = 2*t5_37
+    t5_40 = t5_26*t5_37
+    t5_41 = t5_22*t5_6
+    t5_42 = F*t5_23*t5_35
+    t5_43 = t5_19*t5_42
+    t5_44 = t5_13*t5_26
+    t5_45 = t5_42*t5_5
+    t5_46 = 2*t5_26
+    t5_47 = t5_14*t5_35
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_23*t5_35 + 2*D*omega_c*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + 4*D*omega_c*sin_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 2*F*cos_1Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35
+        + 2*F*cos_1Omega*t5_0*t5_2*t5_23*t5_35*t5_5 + F*cos_5Omega*k_t*t5_0*t5_17*t5_18*t5_2
+        + F*cos_5Omega*t5_0*t5_2*t5_23*t5_35*t5_5 + 2*P*cos_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + 4*P*cos_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + cos_1Omega*t5_0*t5_13*t5_2*t5_31*t5_32
+        + 3*cos_1Omega*t5_0*t5_13*t5_2*t5_35*t5_36 - cos_3Omega*t5_1*t5_3 - t5_10*t5_43 - t5_10*t5_9 - t5_11*t5_4
+        - t5_12*t5_13*t5_14 - 3*t5_12*t5_13*t5_33*t5_34 - t5_12*t5_25 - t5_12*t5_37*t5_38 - 2*t5_12*t5_9 - t5_15*t5_16
+        - t5_19*t5_21 - 2*t5_20*t5_25 - t5_21*t5_22*t5_39 - t5_26*t5_27 - t5_28*t5_4 - t5_29*t5_30 - t5_39*t5_4*t5_41
+        - t5_4*t5_7 - t5_40*t5_41)
+    cubic_s_im = (2*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_23*t5_35 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_23
+        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_34*t5_36 + 4*D*cos_3Omega*omega_c*t5_0*t5_14*t5_2*t5_22*t5_35
+        + 2*F*k_t*sin_1Omega*t5_0*t5_17*t5_18*t5_2 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_5 + F*k_t*sin_5Omega*t5_0*t5_2*t5_5
+        + F*sin_5Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2*P*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
+        + P*sin_3Omega*t5_0*t5_17*t5_18*t5_2 + 2*P*sin_3Omega*t5_0*t5_2*t5_22*t5_23
+        + 2*P*sin_3Omega*t5_0*t5_2*t5_22*t5_34*t5_36 - 4*P*t5_22*t5_4*t5_47 + sin_1Omega*t5_0*t5_13*t5_14*t5_2
+        + 3*sin_1Omega*t5_0*t5_13*t5_2*t5_33*t5_34 + sin_3Omega*t5_0*t5_1*t5_2 - t5_10*t5_16 - t5_11*t5_20 - t5_15*t5_29
+        - t5_15*t5_45 - t5_20*t5_28 - t5_20*t5_39*t5_41 - t5_20*t5_7 - t5_25*t5_26 - t5_30*t5_41*t5_47
+        - t5_31*t5_32*t5_44 - 3*t5_35*t5_36*t5_44 - t5_38*t5_40 - t5_43*t5_46 - t5_45*t5_46)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -973,10 +975,9 @@ def delta_split() -> ca.Function:
 
     Equation: Re Delta = A + B/alpha^2.
     alpha enters only the cubic saturation term, so the split is exact;
-    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+    A = re_delta_g, B = re_delta_s (Nm^2).
 
-    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
-    im_delta_saturation.
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -1016,7 +1017,7 @@ def delta_split() -> ca.Function:
         - sin_3Omega*t3_3)
     rdot_im = (-D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_3 + 2*omega_c*tau_c
         - sin_1Omega*t3_2*t3_4*t3_5)
-    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 48 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms
     t4_0 = tau_c**2
     t4_1 = P**3
     t4_2 = J_A**2
@@ -1089,16 +1090,16 @@ def delta_split() -> ca.Function:
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
     u0 = 1/rdot_mod2
-    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
-    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
-    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
-    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
     return ca.Function(
         "delta_split",
         [p, A, omega_c, tau_c],
-        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
         ["p", "A", "omega_c", "tau_c"],
-        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
     )
 
 

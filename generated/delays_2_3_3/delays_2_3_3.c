@@ -840,18 +840,13 @@ static hb_status delays_2_3_3_hopf_coefficients_body(
     const double cos_1Omega = cos(t1_0);
     const double sin_1Omega = sin(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
     const double t2_0 = (cos_1Omega*cos_1Omega);
     const double t2_1 = (sin_1Omega*sin_1Omega);
-    const double t2_2 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const double t2_3 = (sin_1Omega*sin_1Omega*sin_1Omega);
     const double cos_2Omega = t2_0 - t2_1;
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = -3.0*cos_1Omega*t2_1 + t2_2;
-    const double sin_3Omega = 3.0*sin_1Omega*t2_0 - t2_3;
-    const double cos_4Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
-        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 6.0*t2_0*t2_1;
-    const double sin_4Omega = -4.0*cos_1Omega*t2_3 + 4.0*sin_1Omega*t2_2;
+    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
+    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const double t3_0 = (tau_c*tau_c);
@@ -878,82 +873,124 @@ static hb_status delays_2_3_3_hopf_coefficients_body(
         - t4_5*t4_6;
     const double mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 59 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
     const double t5_0 = (tau_c*tau_c);
-    const double t5_1 = (J_A*J_A);
-    const double t5_2 = (1.0/(alpha*alpha));
-    const double t5_3 = t5_0*t5_1*t5_2;
-    const double t5_4 = (P*P*P)*t5_3;
-    const double t5_5 = sin_3Omega*t5_3;
-    const double t5_6 = (P*P);
-    const double t5_7 = D*omega_c;
-    const double t5_8 = t5_6*t5_7;
-    const double t5_9 = F*t5_3;
-    const double t5_10 = k_t*t5_9;
-    const double t5_11 = t5_10*t5_6;
-    const double t5_12 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t5_13 = (k_t*k_t*k_t);
-    const double t5_14 = (F*F*F);
-    const double t5_15 = t5_14*t5_3;
-    const double t5_16 = t5_13*t5_15;
-    const double t5_17 = 2.0*t5_11;
-    const double t5_18 = 2.0*P*t5_7;
-    const double t5_19 = t5_10*t5_18;
-    const double t5_20 = (D*D);
-    const double t5_21 = (omega_c*omega_c);
+    const double t5_1 = (P*P*P);
+    const double t5_2 = (J_A*J_A);
+    const double t5_3 = t5_0*t5_2;
+    const double t5_4 = t5_1*t5_3;
+    const double t5_5 = cos_2Omega*t5_4;
+    const double t5_6 = cos_1Omega*t5_3;
+    const double t5_7 = sin_2Omega*t5_6;
+    const double t5_8 = (P*P);
+    const double t5_9 = D*omega_c;
+    const double t5_10 = t5_8*t5_9;
+    const double t5_11 = sin_1Omega*t5_3;
+    const double t5_12 = cos_2Omega*t5_11;
+    const double t5_13 = F*k_t;
+    const double t5_14 = t5_13*t5_8;
+    const double t5_15 = cos_3Omega*t5_14;
+    const double t5_16 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const double t5_17 = cos_2Omega*t5_16;
+    const double t5_18 = (F*F);
+    const double t5_19 = (k_t*k_t);
+    const double t5_20 = t5_18*t5_19;
+    const double t5_21 = P*t5_6;
     const double t5_22 = t5_20*t5_21;
-    const double t5_23 = cos_3Omega*t5_3;
-    const double t5_24 = P*t5_23;
-    const double t5_25 = (F*F);
-    const double t5_26 = (k_t*k_t);
-    const double t5_27 = t5_25*t5_26;
-    const double t5_28 = P*t5_27;
-    const double t5_29 = cos_1Omega*t5_3;
-    const double t5_30 = 2.0*t5_28;
-    const double t5_31 = t5_27*t5_7;
-    const double t5_32 = 2.0*t5_31;
-    const double t5_33 = t5_10*t5_22;
-    const double t5_34 = (1.0/(k_sum*k_sum*k_sum));
-    const double t5_35 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t5_36 = (1.0/(k_sum*k_sum));
-    const double t5_37 = (k_t*k_t*k_t*k_t*k_t)*t5_36;
-    const double t5_38 = (1.0/k_sum);
-    const double t5_39 = (k_t*k_t*k_t*k_t);
-    const double t5_40 = t5_36*t5_39;
-    const double t5_41 = P*t5_25;
-    const double t5_42 = 2.0*t5_40;
-    const double t5_43 = t5_25*t5_7;
-    const double t5_44 = sin_1Omega*t5_3;
-    const double t5_45 = t5_13*t5_38;
-    const double t5_46 = 2.0*t5_45;
-    const double t5_47 = t5_44*t5_46;
-    const double t5_48 = t5_26*t5_38*t5_9;
-    const double t5_49 = t5_22*t5_48;
-    const double t5_50 = P*t5_5;
-    const double t5_51 = 2.0*sin_2Omega;
-    const double t5_52 = sin_2Omega*t5_15;
-    const double t5_53 = 3.0*t5_52;
-    const double t5_54 = t5_48*t5_6;
-    const double t5_55 = t5_25*t5_50;
-    const double t5_56 = 4.0*t5_45;
-    const double t5_57 = t5_29*t5_43;
-    const double t5_58 = t5_23*t5_43;
-    const double cubic_re = 2.0*D*F*P*omega_c*sin_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38
-        + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_26 + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_36*t5_39
-        + 4.0*D*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + 2.0*F*cos_2Omega*t5_0*t5_1*t5_2*t5_20*t5_21*t5_26*t5_38 + 2.0*F*cos_2Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + F*cos_4Omega*k_t*t5_0*t5_1*t5_2*t5_20*t5_21 + F*cos_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + 2.0*P*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38 + 4.0*P*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_34*t5_35 + 3.0*cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_38*t5_39
-        - 3.0*cos_2Omega*t5_15*t5_37 - cos_2Omega*t5_16 - cos_2Omega*t5_17 - 2.0*cos_2Omega*t5_33 - cos_3Omega*t5_4
-        - cos_4Omega*t5_11 - cos_4Omega*t5_49 - sin_4Omega*t5_19 - t5_12*t5_5 - t5_22*t5_24 - t5_23*t5_30
-        - t5_24*t5_25*t5_42 - t5_28*t5_29 - t5_29*t5_40*t5_41 - t5_32*t5_5 - t5_42*t5_43*t5_5 - t5_43*t5_47 - t5_5*t5_8
-        + (1.0/2.0)*l*mg*t5_0/J_A;
-    const double cubic_im = cos_4Omega*t5_18*t5_48 - cos_4Omega*t5_19 + sin_2Omega*t5_16 + sin_2Omega*t5_17
-        + sin_3Omega*t5_4 + sin_4Omega*t5_11 - sin_4Omega*t5_33 + sin_4Omega*t5_49 - sin_4Omega*t5_54 - t5_12*t5_23
-        + t5_22*t5_50 - t5_23*t5_32 - t5_23*t5_8 + t5_28*t5_44 + t5_29*t5_31 + t5_30*t5_5 + t5_33*t5_51
-        - t5_34*t5_35*t5_52 + t5_37*t5_53 - t5_38*t5_39*t5_53 + t5_40*t5_41*t5_44 + t5_40*t5_57 - t5_41*t5_47
-        + t5_42*t5_55 - t5_42*t5_58 - t5_46*t5_57 - t5_49*t5_51 - t5_51*t5_54 - t5_55*t5_56 + t5_56*t5_58;
+    const double t5_23 = 2.0*t5_9;
+    const double t5_24 = t5_13*t5_23;
+    const double t5_25 = t5_21*t5_24;
+    const double t5_26 = P*t5_11;
+    const double t5_27 = t5_24*t5_26;
+    const double t5_28 = (cos_1Omega*cos_1Omega);
+    const double t5_29 = (k_t*k_t*k_t);
+    const double t5_30 = (F*F*F);
+    const double t5_31 = t5_3*t5_30;
+    const double t5_32 = t5_29*t5_31;
+    const double t5_33 = 2.0*t5_3;
+    const double t5_34 = t5_28*t5_33;
+    const double t5_35 = (sin_1Omega*sin_1Omega);
+    const double t5_36 = (D*D);
+    const double t5_37 = (omega_c*omega_c);
+    const double t5_38 = t5_36*t5_37;
+    const double t5_39 = t5_21*t5_38;
+    const double t5_40 = 2.0*t5_22;
+    const double t5_41 = t5_13*t5_38;
+    const double t5_42 = sin_3Omega*t5_11;
+    const double t5_43 = t5_18*t5_21;
+    const double t5_44 = (1.0/(k_sum*k_sum));
+    const double t5_45 = (k_t*k_t*k_t*k_t);
+    const double t5_46 = t5_44*t5_45;
+    const double t5_47 = t5_43*t5_46;
+    const double t5_48 = t5_23*t5_7;
+    const double t5_49 = t5_11*t5_20;
+    const double t5_50 = t5_49*t5_9;
+    const double t5_51 = 2.0*cos_2Omega;
+    const double t5_52 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_53 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_54 = t5_52*t5_53;
+    const double t5_55 = t5_31*t5_35;
+    const double t5_56 = (1.0/k_sum);
+    const double t5_57 = F*t5_19*t5_56;
+    const double t5_58 = t5_57*t5_8;
+    const double t5_59 = (k_t*k_t*k_t*k_t*k_t);
+    const double t5_60 = t5_44*t5_59;
+    const double t5_61 = t5_45*t5_56;
+    const double t5_62 = t5_29*t5_56;
+    const double t5_63 = 2.0*t5_18*t5_62;
+    const double t5_64 = sin_2Omega*t5_11;
+    const double t5_65 = 4.0*t5_62;
+    const double t5_66 = t5_18*t5_65;
+    const double t5_67 = t5_33*t5_35;
+    const double t5_68 = t5_18*t5_46;
+    const double t5_69 = t5_23*t5_68;
+    const double t5_70 = t5_38*t5_57;
+    const double t5_71 = P*t5_49;
+    const double t5_72 = 4.0*sin_1Omega*t5_6;
+    const double t5_73 = cos_1Omega*sin_1Omega;
+    const double t5_74 = 2.0*t5_73;
+    const double t5_75 = t5_6*t5_9;
+    const double t5_76 = t5_20*t5_75;
+    const double t5_77 = P*t5_12;
+    const double t5_78 = 2.0*sin_2Omega;
+    const double t5_79 = sin_3Omega*t5_6;
+    const double t5_80 = cos_3Omega*t5_11;
+    const double t5_81 = 6.0*t5_31*t5_73;
+    const double t5_82 = t5_68*t5_75;
+    const double t5_83 = t5_23*t5_57;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*D*F*P*cos_1Omega*omega_c*sin_3Omega*t5_0*t5_19*t5_2*t5_56
+        + 2.0*D*F*P*cos_3Omega*omega_c*sin_1Omega*t5_0*t5_19*t5_2*t5_56
+        + 4.0*D*cos_1Omega*omega_c*sin_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 4.0*D*cos_2Omega*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + D*omega_c*sin_1Omega*t5_0*t5_18*t5_19*t5_2
+        + D*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + F*cos_1Omega*cos_3Omega*k_t*t5_0*t5_2*t5_36*t5_37
+        + F*cos_1Omega*cos_3Omega*t5_0*t5_19*t5_2*t5_56*t5_8 + F*k_t*sin_1Omega*sin_3Omega*t5_0*t5_2*t5_8
+        + 2.0*F*k_t*t5_0*t5_2*t5_35*t5_36*t5_37 + 2.0*F*k_t*t5_0*t5_2*t5_35*t5_8
+        + F*sin_1Omega*sin_3Omega*t5_0*t5_19*t5_2*t5_36*t5_37*t5_56 + 2.0*F*t5_0*t5_19*t5_2*t5_28*t5_36*t5_37*t5_56
+        + 2.0*F*t5_0*t5_19*t5_2*t5_28*t5_56*t5_8 + 4.0*P*cos_1Omega*cos_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 2.0*P*cos_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + 2.0*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_19*t5_2
+        + 2.0*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + P*sin_1Omega*sin_2Omega*t5_0*t5_2*t5_36*t5_37
+        - P*t5_64*t5_66 - cos_1Omega*t5_5 - cos_2Omega*t5_39 - cos_2Omega*t5_40 - cos_3Omega*t5_27
+        - cos_3Omega*t5_6*t5_70 + sin_1Omega*sin_2Omega*t5_0*t5_1*t5_2 - sin_3Omega*t5_25
+        + 3.0*t5_0*t5_2*t5_28*t5_30*t5_45*t5_56 + t5_0*t5_2*t5_28*t5_30*t5_52*t5_53 + t5_0*t5_2*t5_29*t5_30*t5_35
+        + 3.0*t5_0*t5_2*t5_30*t5_35*t5_44*t5_59 - t5_10*t5_12 - t5_10*t5_7 - t5_11*t5_17 - t5_11*t5_63*t5_9
+        - t5_12*t5_69 - t5_14*t5_34 - t5_15*t5_6 - t5_16*t5_7 - t5_20*t5_48 - t5_22 - 3.0*t5_28*t5_31*t5_60
+        - t5_28*t5_32 - t5_34*t5_41 - t5_41*t5_42 - t5_42*t5_58 - t5_47*t5_51 - t5_47 - t5_48*t5_68 - t5_50*t5_51
+        - t5_54*t5_55 - 3.0*t5_55*t5_61 - t5_58*t5_67 - t5_67*t5_70;
+    const double cubic_s_im = cos_1Omega*sin_2Omega*t5_4 - cos_2Omega*t5_10*t5_6 + cos_2Omega*t5_66*t5_75
+        + 2.0*cos_2Omega*t5_71 + cos_3Omega*t5_21*t5_83 - cos_3Omega*t5_25 + sin_1Omega*t5_5 + sin_2Omega*t5_39
+        + sin_2Omega*t5_40 - sin_2Omega*t5_43*t5_65 + sin_3Omega*t5_14*t5_6 - sin_3Omega*t5_26*t5_83 + sin_3Omega*t5_27
+        + t5_10*t5_64 + t5_11*t5_15 + t5_14*t5_72 + t5_16*t5_64 - t5_17*t5_6 - t5_26*t5_63 + t5_26*t5_68
+        - t5_31*t5_54*t5_74 + t5_32*t5_74 + t5_38*t5_77 + t5_41*t5_72 - t5_41*t5_79 - t5_41*t5_80 + t5_47*t5_78
+        + t5_50*t5_78 - t5_51*t5_76 - t5_51*t5_82 - t5_58*t5_72 - t5_58*t5_79 - t5_58*t5_80 + t5_60*t5_81 - t5_61*t5_81
+        - t5_63*t5_75 - t5_64*t5_66*t5_9 + t5_64*t5_69 - t5_66*t5_77 + 2.0*t5_68*t5_77 - t5_70*t5_72 + t5_70*t5_79
+        + t5_70*t5_80 + t5_71 + t5_76 + t5_82;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const double t6_0 = (1.0/(alpha*alpha));
+    const double cubic_re = cubic_g_re + cubic_s_re*t6_0;
+    const double cubic_im = cubic_g_im + cubic_s_im*t6_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1348,7 +1385,7 @@ static hb_status delays_2_3_3_delta_split_body(
     const double rdot_im = -D*sin_3Omega*tau_c + 2.0*F*k_t*sin_2Omega*t3_0 + 3.0*P*sin_3Omega*t3_0 - cos_3Omega*t3_2
         + 2.0*omega_c*tau_c - sin_2Omega*t3_3*t3_4*t3_5;
 
-    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 84 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
     const double t4_0 = (tau_c*tau_c);
     const double t4_1 = (P*P*P);
     const double t4_2 = (J_A*J_A);
@@ -1467,18 +1504,17 @@ static hb_status delays_2_3_3_delta_split_body(
 
     /* output terms: 1 intermediate terms */
     const double u0 = (1.0/rdot_mod2);
-    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
-    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
-    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
-    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
-    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
-          && isfinite(r_im_delta_saturation))) {
+    const double r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
         return HB_NONFINITE;
     }
-    out->re_delta_geometric = r_re_delta_geometric;
-    out->im_delta_geometric = r_im_delta_geometric;
-    out->re_delta_saturation = r_re_delta_saturation;
-    out->im_delta_saturation = r_im_delta_saturation;
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
     return HB_OK;
 }
 

@@ -121,10 +121,10 @@ STRUCTS = {
         ("im_delta", "double"),
     ),
     "delays_2_3_3_delta_parts": (
-        ("re_delta_geometric", "double"),
-        ("im_delta_geometric", "double"),
-        ("re_delta_saturation", "double"),
-        ("im_delta_saturation", "double"),
+        ("re_delta_g", "double"),
+        ("im_delta_g", "double"),
+        ("re_delta_s", "double"),
+        ("im_delta_s", "double"),
     ),
     "delays_2_3_3_rhs_derivatives": (
         ("phi_ddot", "double"),
@@ -378,10 +378,10 @@ FUNCTIONS = {
         "delays_2_3_3_delta_parts",
         None,
         (
-            "re_delta_geometric",
-            "im_delta_geometric",
-            "re_delta_saturation",
-            "im_delta_saturation",
+            "re_delta_g",
+            "im_delta_g",
+            "re_delta_s",
+            "im_delta_s",
         ),
     ),
     "delays_2_3_3_alpha_bautin": (

@@ -608,17 +608,13 @@ def hopf_coefficients() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
     t2_0 = cos_1Omega**2
     t2_1 = sin_1Omega**2
-    t2_2 = cos_1Omega**3
-    t2_3 = sin_1Omega**3
     cos_2Omega = t2_0 - t2_1
     sin_2Omega = 2*cos_1Omega*sin_1Omega
-    cos_3Omega = -3*cos_1Omega*t2_1 + t2_2
-    sin_3Omega = 3*sin_1Omega*t2_0 - t2_3
-    cos_4Omega = cos_1Omega**4 + sin_1Omega**4 - 6*t2_0*t2_1
-    sin_4Omega = -4*cos_1Omega*t2_3 + 4*sin_1Omega*t2_2
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
     t3_0 = tau_c**2
     t3_1 = 3*t3_0
@@ -641,82 +637,123 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_2Omega*t4_4 - cos_2Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2 - t4_5*t4_6
     mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 59 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms
     t5_0 = tau_c**2
-    t5_1 = J_A**2
-    t5_2 = alpha**(-2)
-    t5_3 = t5_0*t5_1*t5_2
-    t5_4 = P**3*t5_3
-    t5_5 = sin_3Omega*t5_3
-    t5_6 = P**2
-    t5_7 = D*omega_c
-    t5_8 = t5_6*t5_7
-    t5_9 = F*t5_3
-    t5_10 = k_t*t5_9
-    t5_11 = t5_10*t5_6
-    t5_12 = D**3*omega_c**3
-    t5_13 = k_t**3
-    t5_14 = F**3
-    t5_15 = t5_14*t5_3
-    t5_16 = t5_13*t5_15
-    t5_17 = 2*t5_11
-    t5_18 = 2*P*t5_7
-    t5_19 = t5_10*t5_18
-    t5_20 = D**2
-    t5_21 = omega_c**2
+    t5_1 = P**3
+    t5_2 = J_A**2
+    t5_3 = t5_0*t5_2
+    t5_4 = t5_1*t5_3
+    t5_5 = cos_2Omega*t5_4
+    t5_6 = cos_1Omega*t5_3
+    t5_7 = sin_2Omega*t5_6
+    t5_8 = P**2
+    t5_9 = D*omega_c
+    t5_10 = t5_8*t5_9
+    t5_11 = sin_1Omega*t5_3
+    t5_12 = cos_2Omega*t5_11
+    t5_13 = F*k_t
+    t5_14 = t5_13*t5_8
+    t5_15 = cos_3Omega*t5_14
+    t5_16 = D**3*omega_c**3
+    t5_17 = cos_2Omega*t5_16
+    t5_18 = F**2
+    t5_19 = k_t**2
+    t5_20 = t5_18*t5_19
+    t5_21 = P*t5_6
     t5_22 = t5_20*t5_21
-    t5_23 = cos_3Omega*t5_3
-    t5_24 = P*t5_23
-    t5_25 = F**2
-    t5_26 = k_t**2
-    t5_27 = t5_25*t5_26
-    t5_28 = P*t5_27
-    t5_29 = cos_1Omega*t5_3
-    t5_30 = 2*t5_28
-    t5_31 = t5_27*t5_7
-    t5_32 = 2*t5_31
-    t5_33 = t5_10*t5_22
-    t5_34 = k_sum**(-3)
-    t5_35 = k_t**6
-    t5_36 = k_sum**(-2)
-    t5_37 = k_t**5*t5_36
-    t5_38 = 1/k_sum
-    t5_39 = k_t**4
-    t5_40 = t5_36*t5_39
-    t5_41 = P*t5_25
-    t5_42 = 2*t5_40
-    t5_43 = t5_25*t5_7
-    t5_44 = sin_1Omega*t5_3
-    t5_45 = t5_13*t5_38
-    t5_46 = 2*t5_45
-    t5_47 = t5_44*t5_46
-    t5_48 = t5_26*t5_38*t5_9
-    t5_49 = t5_22*t5_48
-    t5_50 = P*t5_5
-    t5_51 = 2*sin_2Omega
-    t5_52 = sin_2Omega*t5_15
-    t5_53 = 3*t5_52
-    t5_54 = t5_48*t5_6
-    t5_55 = t5_25*t5_50
-    t5_56 = 4*t5_45
-    t5_57 = t5_29*t5_43
-    t5_58 = t5_23*t5_43
-    cubic_re = (2*D*F*P*omega_c*sin_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38 + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_26
-        + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_36*t5_39
-        + 4*D*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + 2*F*cos_2Omega*t5_0*t5_1*t5_2*t5_20*t5_21*t5_26*t5_38 + 2*F*cos_2Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + F*cos_4Omega*k_t*t5_0*t5_1*t5_2*t5_20*t5_21 + F*cos_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + 2*P*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38 + 4*P*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_34*t5_35 + 3*cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_38*t5_39
-        - 3*cos_2Omega*t5_15*t5_37 - cos_2Omega*t5_16 - cos_2Omega*t5_17 - 2*cos_2Omega*t5_33 - cos_3Omega*t5_4
-        - cos_4Omega*t5_11 - cos_4Omega*t5_49 - sin_4Omega*t5_19 - t5_12*t5_5 - t5_22*t5_24 - t5_23*t5_30
-        - t5_24*t5_25*t5_42 - t5_28*t5_29 - t5_29*t5_40*t5_41 - t5_32*t5_5 - t5_42*t5_43*t5_5 - t5_43*t5_47 - t5_5*t5_8
-        + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (cos_4Omega*t5_18*t5_48 - cos_4Omega*t5_19 + sin_2Omega*t5_16 + sin_2Omega*t5_17 + sin_3Omega*t5_4
-        + sin_4Omega*t5_11 - sin_4Omega*t5_33 + sin_4Omega*t5_49 - sin_4Omega*t5_54 - t5_12*t5_23 + t5_22*t5_50
-        - t5_23*t5_32 - t5_23*t5_8 + t5_28*t5_44 + t5_29*t5_31 + t5_30*t5_5 + t5_33*t5_51 - t5_34*t5_35*t5_52
-        + t5_37*t5_53 - t5_38*t5_39*t5_53 + t5_40*t5_41*t5_44 + t5_40*t5_57 - t5_41*t5_47 + t5_42*t5_55 - t5_42*t5_58
-        - t5_46*t5_57 - t5_49*t5_51 - t5_51*t5_54 - t5_55*t5_56 + t5_56*t5_58)
+    t5_23 = 2*t5_9
+    t5_24 = t5_13*t5_23
+    t5_25 = t5_21*t5_24
+    t5_26 = P*t5_11
+    t5_27 = t5_24*t5_26
+    t5_28 = cos_1Omega**2
+    t5_29 = k_t**3
+    t5_30 = F**3
+    t5_31 = t5_3*t5_30
+    t5_32 = t5_29*t5_31
+    t5_33 = 2*t5_3
+    t5_34 = t5_28*t5_33
+    t5_35 = sin_1Omega**2
+    t5_36 = D**2
+    t5_37 = omega_c**2
+    t5_38 = t5_36*t5_37
+    t5_39 = t5_21*t5_38
+    t5_40 = 2*t5_22
+    t5_41 = t5_13*t5_38
+    t5_42 = sin_3Omega*t5_11
+    t5_43 = t5_18*t5_21
+    t5_44 = k_sum**(-2)
+    t5_45 = k_t**4
+    t5_46 = t5_44*t5_45
+    t5_47 = t5_43*t5_46
+    t5_48 = t5_23*t5_7
+    t5_49 = t5_11*t5_20
+    t5_50 = t5_49*t5_9
+    t5_51 = 2*cos_2Omega
+    t5_52 = k_t**6
+    t5_53 = k_sum**(-3)
+    t5_54 = t5_52*t5_53
+    t5_55 = t5_31*t5_35
+    t5_56 = 1/k_sum
+    t5_57 = F*t5_19*t5_56
+    t5_58 = t5_57*t5_8
+    t5_59 = k_t**5
+    t5_60 = t5_44*t5_59
+    t5_61 = t5_45*t5_56
+    t5_62 = t5_29*t5_56
+    t5_63 = 2*t5_18*t5_62
+    t5_64 = sin_2Omega*t5_11
+    t5_65 = 4*t5_62
+    t5_66 = t5_18*t5_65
+    t5_67 = t5_33*t5_35
+    t5_68 = t5_18*t5_46
+    t5_69 = t5_23*t5_68
+    t5_70 = t5_38*t5_57
+    t5_71 = P*t5_49
+    t5_72 = 4*sin_1Omega*t5_6
+    t5_73 = cos_1Omega*sin_1Omega
+    t5_74 = 2*t5_73
+    t5_75 = t5_6*t5_9
+    t5_76 = t5_20*t5_75
+    t5_77 = P*t5_12
+    t5_78 = 2*sin_2Omega
+    t5_79 = sin_3Omega*t5_6
+    t5_80 = cos_3Omega*t5_11
+    t5_81 = 6*t5_31*t5_73
+    t5_82 = t5_68*t5_75
+    t5_83 = t5_23*t5_57
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*cos_1Omega*omega_c*sin_3Omega*t5_0*t5_19*t5_2*t5_56
+        + 2*D*F*P*cos_3Omega*omega_c*sin_1Omega*t5_0*t5_19*t5_2*t5_56
+        + 4*D*cos_1Omega*omega_c*sin_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 4*D*cos_2Omega*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + D*omega_c*sin_1Omega*t5_0*t5_18*t5_19*t5_2
+        + D*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + F*cos_1Omega*cos_3Omega*k_t*t5_0*t5_2*t5_36*t5_37
+        + F*cos_1Omega*cos_3Omega*t5_0*t5_19*t5_2*t5_56*t5_8 + F*k_t*sin_1Omega*sin_3Omega*t5_0*t5_2*t5_8
+        + 2*F*k_t*t5_0*t5_2*t5_35*t5_36*t5_37 + 2*F*k_t*t5_0*t5_2*t5_35*t5_8
+        + F*sin_1Omega*sin_3Omega*t5_0*t5_19*t5_2*t5_36*t5_37*t5_56 + 2*F*t5_0*t5_19*t5_2*t5_28*t5_36*t5_37*t5_56
+        + 2*F*t5_0*t5_19*t5_2*t5_28*t5_56*t5_8 + 4*P*cos_1Omega*cos_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 2*P*cos_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + 2*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_19*t5_2
+        + 2*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + P*sin_1Omega*sin_2Omega*t5_0*t5_2*t5_36*t5_37
+        - P*t5_64*t5_66 - cos_1Omega*t5_5 - cos_2Omega*t5_39 - cos_2Omega*t5_40 - cos_3Omega*t5_27
+        - cos_3Omega*t5_6*t5_70 + sin_1Omega*sin_2Omega*t5_0*t5_1*t5_2 - sin_3Omega*t5_25
+        + 3*t5_0*t5_2*t5_28*t5_30*t5_45*t5_56 + t5_0*t5_2*t5_28*t5_30*t5_52*t5_53 + t5_0*t5_2*t5_29*t5_30*t5_35
+        + 3*t5_0*t5_2*t5_30*t5_35*t5_44*t5_59 - t5_10*t5_12 - t5_10*t5_7 - t5_11*t5_17 - t5_11*t5_63*t5_9 - t5_12*t5_69
+        - t5_14*t5_34 - t5_15*t5_6 - t5_16*t5_7 - t5_20*t5_48 - t5_22 - 3*t5_28*t5_31*t5_60 - t5_28*t5_32 - t5_34*t5_41
+        - t5_41*t5_42 - t5_42*t5_58 - t5_47*t5_51 - t5_47 - t5_48*t5_68 - t5_50*t5_51 - t5_54*t5_55 - 3*t5_55*t5_61
+        - t5_58*t5_67 - t5_67*t5_70)
+    cubic_s_im = (cos_1Omega*sin_2Omega*t5_4 - cos_2Omega*t5_10*t5_6 + cos_2Omega*t5_66*t5_75 + 2*cos_2Omega*t5_71
+        + cos_3Omega*t5_21*t5_83 - cos_3Omega*t5_25 + sin_1Omega*t5_5 + sin_2Omega*t5_39 + sin_2Omega*t5_40
+        - sin_2Omega*t5_43*t5_65 + sin_3Omega*t5_14*t5_6 - sin_3Omega*t5_26*t5_83 + sin_3Omega*t5_27 + t5_10*t5_64
+        + t5_11*t5_15 + t5_14*t5_72 + t5_16*t5_64 - t5_17*t5_6 - t5_26*t5_63 + t5_26*t5_68 - t5_31*t5_54*t5_74
+        + t5_32*t5_74 + t5_38*t5_77 + t5_41*t5_72 - t5_41*t5_79 - t5_41*t5_80 + t5_47*t5_78 + t5_50*t5_78 - t5_51*t5_76
+        - t5_51*t5_82 - t5_58*t5_72 - t5_58*t5_79 - t5_58*t5_80 + t5_60*t5_81 - t5_61*t5_81 - t5_63*t5_75
+        - t5_64*t5_66*t5_9 + t5_64*t5_69 - t5_66*t5_77 + 2*t5_68*t5_77 - t5_70*t5_72 + t5_70*t5_79 + t5_70*t5_80 + t5_71
+        + t5_76 + t5_82)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -991,10 +1028,9 @@ def delta_split() -> ca.Function:
 
     Equation: Re Delta = A + B/alpha^2.
     alpha enters only the cubic saturation term, so the split is exact;
-    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+    A = re_delta_g, B = re_delta_s (Nm^2).
 
-    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
-    im_delta_saturation.
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -1032,7 +1068,7 @@ def delta_split() -> ca.Function:
         - sin_3Omega*t3_2)
     rdot_im = (-D*sin_3Omega*tau_c + 2*F*k_t*sin_2Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_2 + 2*omega_c*tau_c
         - sin_2Omega*t3_3*t3_4*t3_5)
-    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 84 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms
     t4_0 = tau_c**2
     t4_1 = P**3
     t4_2 = J_A**2
@@ -1149,16 +1185,16 @@ def delta_split() -> ca.Function:
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
     u0 = 1/rdot_mod2
-    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
-    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
-    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
-    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
     return ca.Function(
         "delta_split",
         [p, A, omega_c, tau_c],
-        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
         ["p", "A", "omega_c", "tau_c"],
-        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
     )
 
 

@@ -600,79 +600,82 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2 - t4_5*t4_6
     mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 57 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms
     t5_0 = tau_c**2
     t5_1 = J_A**2
-    t5_2 = alpha**(-2)
-    t5_3 = t5_0*t5_1*t5_2
-    t5_4 = P**3*t5_3
-    t5_5 = sin_2Omega*t5_3
-    t5_6 = P**2
-    t5_7 = D*omega_c
-    t5_8 = t5_6*t5_7
-    t5_9 = F*t5_3
-    t5_10 = k_t*t5_9
-    t5_11 = t5_10*t5_6
-    t5_12 = D**3*omega_c**3
-    t5_13 = k_t**2
-    t5_14 = F**2
-    t5_15 = P*t5_3
-    t5_16 = t5_14*t5_15
-    t5_17 = t5_13*t5_16
-    t5_18 = k_t**3
-    t5_19 = F**3
-    t5_20 = t5_19*t5_3
-    t5_21 = t5_18*t5_20
-    t5_22 = 2*t5_11
-    t5_23 = F*t5_15*t5_7
-    t5_24 = 2*k_t
-    t5_25 = D**2
-    t5_26 = omega_c**2
-    t5_27 = t5_25*t5_26
-    t5_28 = t5_15*t5_27
-    t5_29 = 2*t5_17
-    t5_30 = k_t**4
-    t5_31 = k_sum**(-2)
-    t5_32 = t5_30*t5_31
-    t5_33 = t5_16*t5_32
-    t5_34 = t5_14*t5_7
-    t5_35 = t5_34*t5_5
-    t5_36 = 2*t5_13
-    t5_37 = t5_10*t5_27
-    t5_38 = 2*t5_37
-    t5_39 = 1/k_sum
-    t5_40 = k_sum**(-3)
-    t5_41 = k_t**6
-    t5_42 = k_t**5*t5_31
-    t5_43 = 2*t5_33
-    t5_44 = 2*t5_32
-    t5_45 = t5_13*t5_9
-    t5_46 = t5_27*t5_45
-    t5_47 = t5_39*t5_46
-    t5_48 = cos_2Omega*t5_3
-    t5_49 = cos_3Omega*t5_23
-    t5_50 = t5_3*t5_34
-    t5_51 = t5_34*t5_48
-    t5_52 = sin_1Omega*t5_20
-    t5_53 = 3*t5_52
-    t5_54 = 2*t5_39
-    t5_55 = t5_45*t5_6
-    t5_56 = 4*t5_39
-    cubic_re = (2*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39
-        + 4*D*omega_c*sin_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
-        + 2*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_26*t5_39 + 2*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
-        + F*cos_3Omega*k_t*t5_0*t5_1*t5_2*t5_25*t5_26 + F*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
-        + 4*P*cos_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39 + 2*P*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
-        + 3*cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_30*t5_39 + cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_40*t5_41
-        - 3*cos_1Omega*t5_20*t5_42 - cos_1Omega*t5_21 - cos_1Omega*t5_22 - cos_1Omega*t5_38 - cos_2Omega*t5_28
-        - cos_2Omega*t5_29 - cos_2Omega*t5_4 - cos_2Omega*t5_43 - cos_3Omega*t5_11 - cos_3Omega*t5_47
-        - sin_3Omega*t5_23*t5_24 - t5_12*t5_5 - t5_17 - t5_33 - t5_35*t5_36 - t5_35*t5_44 - t5_5*t5_8
-        + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (sin_1Omega*t5_21 + sin_1Omega*t5_22 + sin_1Omega*t5_38 - sin_1Omega*t5_46*t5_54 - sin_1Omega*t5_54*t5_55
-        - sin_2Omega*t5_16*t5_18*t5_56 + sin_2Omega*t5_28 + sin_2Omega*t5_29 + sin_2Omega*t5_4 + sin_2Omega*t5_43
-        + sin_3Omega*t5_11 - sin_3Omega*t5_37 - sin_3Omega*t5_39*t5_55 + sin_3Omega*t5_47 - t5_12*t5_48
-        + t5_13*t5_49*t5_54 + t5_13*t5_50 - t5_18*t5_50*t5_54 + t5_18*t5_51*t5_56 - t5_24*t5_49 - t5_30*t5_39*t5_53
-        + t5_32*t5_50 - t5_36*t5_51 - t5_40*t5_41*t5_52 + t5_42*t5_53 - t5_44*t5_51 - t5_48*t5_8)
+    t5_2 = t5_0*t5_1
+    t5_3 = P**3*t5_2
+    t5_4 = sin_2Omega*t5_2
+    t5_5 = P**2
+    t5_6 = D*omega_c
+    t5_7 = t5_5*t5_6
+    t5_8 = F*t5_2
+    t5_9 = k_t*t5_8
+    t5_10 = t5_5*t5_9
+    t5_11 = D**3*omega_c**3
+    t5_12 = k_t**2
+    t5_13 = F**2
+    t5_14 = P*t5_2
+    t5_15 = t5_13*t5_14
+    t5_16 = t5_12*t5_15
+    t5_17 = k_t**3
+    t5_18 = F**3
+    t5_19 = t5_18*t5_2
+    t5_20 = t5_17*t5_19
+    t5_21 = 2*t5_10
+    t5_22 = F*t5_14*t5_6
+    t5_23 = 2*k_t
+    t5_24 = D**2
+    t5_25 = omega_c**2
+    t5_26 = t5_24*t5_25
+    t5_27 = t5_14*t5_26
+    t5_28 = 2*t5_16
+    t5_29 = k_t**4
+    t5_30 = k_sum**(-2)
+    t5_31 = t5_29*t5_30
+    t5_32 = t5_15*t5_31
+    t5_33 = t5_13*t5_6
+    t5_34 = t5_33*t5_4
+    t5_35 = 2*t5_12
+    t5_36 = t5_26*t5_9
+    t5_37 = 2*t5_36
+    t5_38 = 1/k_sum
+    t5_39 = k_sum**(-3)
+    t5_40 = k_t**6
+    t5_41 = k_t**5*t5_30
+    t5_42 = 2*t5_32
+    t5_43 = 2*t5_31
+    t5_44 = t5_12*t5_8
+    t5_45 = t5_26*t5_44
+    t5_46 = t5_38*t5_45
+    t5_47 = cos_2Omega*t5_2
+    t5_48 = cos_3Omega*t5_22
+    t5_49 = t5_2*t5_33
+    t5_50 = t5_33*t5_47
+    t5_51 = sin_1Omega*t5_19
+    t5_52 = 3*t5_51
+    t5_53 = 2*t5_38
+    t5_54 = t5_44*t5_5
+    t5_55 = 4*t5_38
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_12*t5_38 + 4*D*omega_c*sin_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38
+        + 2*F*cos_1Omega*t5_0*t5_1*t5_12*t5_24*t5_25*t5_38 + 2*F*cos_1Omega*t5_0*t5_1*t5_12*t5_38*t5_5
+        + F*cos_3Omega*k_t*t5_0*t5_1*t5_24*t5_25 + F*cos_3Omega*t5_0*t5_1*t5_12*t5_38*t5_5
+        + 4*P*cos_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38 + 2*P*t5_0*t5_1*t5_13*t5_17*t5_38
+        + 3*cos_1Omega*t5_0*t5_1*t5_18*t5_29*t5_38 + cos_1Omega*t5_0*t5_1*t5_18*t5_39*t5_40 - 3*cos_1Omega*t5_19*t5_41
+        - cos_1Omega*t5_20 - cos_1Omega*t5_21 - cos_1Omega*t5_37 - cos_2Omega*t5_27 - cos_2Omega*t5_28 - cos_2Omega*t5_3
+        - cos_2Omega*t5_42 - cos_3Omega*t5_10 - cos_3Omega*t5_46 - sin_3Omega*t5_22*t5_23 - t5_11*t5_4 - t5_16 - t5_32
+        - t5_34*t5_35 - t5_34*t5_43 - t5_4*t5_7)
+    cubic_s_im = (sin_1Omega*t5_20 + sin_1Omega*t5_21 + sin_1Omega*t5_37 - sin_1Omega*t5_45*t5_53
+        - sin_1Omega*t5_53*t5_54 - sin_2Omega*t5_15*t5_17*t5_55 + sin_2Omega*t5_27 + sin_2Omega*t5_28 + sin_2Omega*t5_3
+        + sin_2Omega*t5_42 + sin_3Omega*t5_10 - sin_3Omega*t5_36 - sin_3Omega*t5_38*t5_54 + sin_3Omega*t5_46
+        - t5_11*t5_47 + t5_12*t5_48*t5_53 + t5_12*t5_49 - t5_17*t5_49*t5_53 + t5_17*t5_50*t5_55 - t5_23*t5_48
+        - t5_29*t5_38*t5_52 + t5_31*t5_49 - t5_35*t5_50 - t5_39*t5_40*t5_51 + t5_41*t5_52 - t5_43*t5_50 - t5_47*t5_7)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -905,10 +908,9 @@ def delta_split() -> ca.Function:
 
     Equation: Re Delta = A + B/alpha^2.
     alpha enters only the cubic saturation term, so the split is exact;
-    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+    A = re_delta_g, B = re_delta_s (Nm^2).
 
-    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
-    im_delta_saturation.
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -945,7 +947,7 @@ def delta_split() -> ca.Function:
     rdot_re = D*cos_2Omega*tau_c + F*cos_1Omega*t3_0*t3_4*t3_5 - 2*P*t3_1 - cos_1Omega*k_t*t3_2 - sin_2Omega*t3_0*t3_3
     rdot_im = (-D*sin_2Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 2*P*sin_2Omega*t3_0 + 2*omega_c*tau_c
         - sin_1Omega*t3_2*t3_4*t3_5 - t3_1*t3_3)
-    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 56 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms
     t4_0 = tau_c**2
     t4_1 = J_A**2
     t4_2 = t4_0*t4_1
@@ -1021,16 +1023,16 @@ def delta_split() -> ca.Function:
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
     u0 = 1/rdot_mod2
-    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
-    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
-    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
-    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
     return ca.Function(
         "delta_split",
         [p, A, omega_c, tau_c],
-        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
         ["p", "A", "omega_c", "tau_c"],
-        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
     )
 
 

@@ -874,106 +874,108 @@ static hb_status paper_acceleration_hopf_coefficients_body(
         - t4_5*t4_6;
     const double mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 63 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms */
     const double t5_0 = (tau_c*tau_c);
     const double t5_1 = (P*P*P);
     const double t5_2 = (J_A*J_A);
-    const double t5_3 = (1.0/(alpha*alpha));
-    const double t5_4 = t5_0*t5_2*t5_3;
-    const double t5_5 = sin_2Omega*t5_4;
-    const double t5_6 = D*t5_5;
-    const double t5_7 = (P*P);
-    const double t5_8 = omega_c*t5_7;
-    const double t5_9 = F*t5_4;
-    const double t5_10 = k_t*t5_9;
-    const double t5_11 = t5_10*t5_7;
-    const double t5_12 = (omega_c*omega_c*omega_c);
-    const double t5_13 = (D*D*D)*t5_12;
-    const double t5_14 = P*t5_4;
-    const double t5_15 = (F*F);
-    const double t5_16 = (k_t*k_t);
-    const double t5_17 = t5_15*t5_16;
-    const double t5_18 = (k_t*k_t*k_t);
-    const double t5_19 = (F*F*F);
-    const double t5_20 = t5_19*t5_4;
-    const double t5_21 = F*t5_14;
-    const double t5_22 = k_t*t5_21;
-    const double t5_23 = 2.0*t5_22;
-    const double t5_24 = D*omega_c;
-    const double t5_25 = (A*A*A);
-    const double t5_26 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
-    const double t5_27 = (A*A);
-    const double t5_28 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t5_27;
-    const double t5_29 = (omega_c*omega_c);
-    const double t5_30 = (D*D);
-    const double t5_31 = cos_2Omega*t5_4;
-    const double t5_32 = (omega_c*omega_c*omega_c*omega_c);
-    const double t5_33 = P*t5_31;
-    const double t5_34 = t5_27*t5_32;
-    const double t5_35 = 2.0*t5_17;
-    const double t5_36 = t5_14*t5_15;
-    const double t5_37 = (k_t*k_t*k_t*k_t);
-    const double t5_38 = (1.0/(k_sum*k_sum));
-    const double t5_39 = t5_37*t5_38;
-    const double t5_40 = 2.0*t5_10;
-    const double t5_41 = omega_c*t5_6;
-    const double t5_42 = t5_29*t5_30;
-    const double t5_43 = (1.0/k_sum);
-    const double t5_44 = (1.0/(k_sum*k_sum*k_sum));
-    const double t5_45 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t5_46 = (k_t*k_t*k_t*k_t*k_t);
-    const double t5_47 = 2.0*t5_15*t5_39;
-    const double t5_48 = A*t5_29;
-    const double t5_49 = 2.0*t5_43;
-    const double t5_50 = t5_15*t5_18*t5_4*t5_49;
-    const double t5_51 = t5_16*t5_9;
-    const double t5_52 = t5_43*t5_51;
-    const double t5_53 = t5_49*t5_51;
-    const double t5_54 = A*D*t5_12*t5_53;
-    const double t5_55 = 4.0*t5_43;
-    const double t5_56 = t5_16*t5_21;
-    const double t5_57 = t5_18*t5_55;
-    const double t5_58 = D*t5_31;
-    const double t5_59 = t5_48*t5_5;
-    const double t5_60 = sin_1Omega*t5_20;
-    const double t5_61 = t5_24*t5_31;
-    const double t5_62 = t5_51*t5_7;
-    const double cubic_re = 2.0*A*D*F*k_t*sin_3Omega*t5_0*t5_12*t5_2*t5_3 + 2.0*A*D*P*sin_2Omega*t5_0*t5_12*t5_2*t5_3
-        + 4.0*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_29*t5_3 + 2.0*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3
-        + 2.0*A*cos_2Omega*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + 2.0*A*cos_2Omega*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
-        + 3.0*A*cos_2Omega*t5_0*t5_2*t5_29*t5_3*t5_7 + A*cos_2Omega*t5_0*t5_2*t5_3*t5_30*t5_32
-        + A*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + A*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
-        + 2.0*D*F*P*omega_c*sin_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43
-        + 4.0*D*omega_c*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43
-        + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43
-        + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43 + 2.0*F*cos_1Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7
-        + F*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3*t5_30 + F*cos_3Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43
-        + F*cos_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7 + 4.0*P*cos_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43
-        + 2.0*P*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 - P*t5_29*t5_30*t5_31
-        + 3.0*cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_37*t5_43 + cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_44*t5_45
-        - 2.0*cos_1Omega*t5_11 - cos_1Omega*t5_18*t5_20 - 3.0*cos_1Omega*t5_20*t5_38*t5_46 - cos_1Omega*t5_34*t5_40
-        - cos_1Omega*t5_40*t5_42 - cos_1Omega*t5_48*t5_55*t5_56 + cos_2Omega*t5_0*t5_2*t5_25*t5_26*t5_3
-        - cos_2Omega*t5_1*t5_4 - cos_3Omega*t5_10*t5_34 - cos_3Omega*t5_11 - cos_3Omega*t5_42*t5_52
-        - cos_3Omega*t5_48*t5_49*t5_56 - sin_3Omega*t5_23*t5_24 - sin_3Omega*t5_54 - t5_13*t5_5 - t5_14*t5_17
-        - t5_15*t5_31*t5_48*t5_57 - t5_28*t5_6 - 3.0*t5_33*t5_34 - t5_33*t5_35 - t5_33*t5_47 - t5_35*t5_41
-        - t5_36*t5_39 - t5_41*t5_47 - t5_48*t5_50 - t5_6*t5_8 + (1.0/2.0)*l*mg*t5_0/J_A;
-    const double cubic_im = 2.0*A*D*F*cos_3Omega*k_t*t5_0*t5_12*t5_2*t5_3 + 2.0*A*D*P*cos_2Omega*t5_0*t5_12*t5_2*t5_3
-        + 4.0*A*F*P*sin_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43 + 2.0*A*F*P*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43
-        + 4.0*A*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_29*t5_3*t5_43 - A*t5_30*t5_32*t5_5
-        + 2.0*D*F*P*cos_3Omega*omega_c*t5_0*t5_16*t5_2*t5_3*t5_43
-        + 4.0*D*cos_2Omega*omega_c*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 + D*omega_c*t5_0*t5_15*t5_16*t5_2*t5_3
-        + D*omega_c*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_27*t5_3*t5_32
-        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_29*t5_3*t5_30 + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_7
-        + F*k_t*sin_3Omega*t5_0*t5_2*t5_27*t5_3*t5_32 + F*k_t*sin_3Omega*t5_0*t5_2*t5_3*t5_7
-        + F*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43 + 2.0*P*sin_2Omega*t5_0*t5_15*t5_16*t5_2*t5_3
-        + 2.0*P*sin_2Omega*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 3.0*P*sin_2Omega*t5_0*t5_2*t5_27*t5_3*t5_32
-        + P*sin_2Omega*t5_0*t5_2*t5_29*t5_3*t5_30 - cos_3Omega*t5_23*t5_24 - cos_3Omega*t5_54
-        + sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 3.0*sin_1Omega*t5_0*t5_19*t5_2*t5_3*t5_38*t5_46
-        - 4.0*sin_1Omega*t5_22*t5_48 - sin_1Omega*t5_34*t5_53 - sin_1Omega*t5_42*t5_53 - sin_1Omega*t5_49*t5_62
-        + sin_2Omega*t5_0*t5_1*t5_2*t5_3 - sin_2Omega*t5_36*t5_57 - sin_3Omega*t5_10*t5_42 - sin_3Omega*t5_23*t5_48
-        - sin_3Omega*t5_34*t5_52 - sin_3Omega*t5_43*t5_62 - t5_13*t5_31 - t5_24*t5_50 - t5_25*t5_26*t5_5 - t5_28*t5_58
-        - t5_35*t5_59 - t5_35*t5_61 - 3.0*t5_37*t5_43*t5_60 - t5_44*t5_45*t5_60 - t5_47*t5_59 - t5_47*t5_61
-        - t5_58*t5_8 - 3.0*t5_59*t5_7;
+    const double t5_3 = t5_0*t5_2;
+    const double t5_4 = sin_2Omega*t5_3;
+    const double t5_5 = D*t5_4;
+    const double t5_6 = (P*P);
+    const double t5_7 = omega_c*t5_6;
+    const double t5_8 = F*t5_3;
+    const double t5_9 = k_t*t5_8;
+    const double t5_10 = t5_6*t5_9;
+    const double t5_11 = (omega_c*omega_c*omega_c);
+    const double t5_12 = (D*D*D)*t5_11;
+    const double t5_13 = P*t5_3;
+    const double t5_14 = (F*F);
+    const double t5_15 = (k_t*k_t);
+    const double t5_16 = t5_14*t5_15;
+    const double t5_17 = (k_t*k_t*k_t);
+    const double t5_18 = (F*F*F);
+    const double t5_19 = t5_18*t5_3;
+    const double t5_20 = F*t5_13;
+    const double t5_21 = k_t*t5_20;
+    const double t5_22 = 2.0*t5_21;
+    const double t5_23 = D*omega_c;
+    const double t5_24 = (A*A*A);
+    const double t5_25 = (omega_c*omega_c*omega_c*omega_c*omega_c*omega_c);
+    const double t5_26 = (A*A);
+    const double t5_27 = (omega_c*omega_c*omega_c*omega_c*omega_c)*t5_26;
+    const double t5_28 = (omega_c*omega_c);
+    const double t5_29 = (D*D);
+    const double t5_30 = cos_2Omega*t5_3;
+    const double t5_31 = (omega_c*omega_c*omega_c*omega_c);
+    const double t5_32 = P*t5_30;
+    const double t5_33 = t5_26*t5_31;
+    const double t5_34 = 2.0*t5_16;
+    const double t5_35 = t5_13*t5_14;
+    const double t5_36 = (k_t*k_t*k_t*k_t);
+    const double t5_37 = (1.0/(k_sum*k_sum));
+    const double t5_38 = t5_36*t5_37;
+    const double t5_39 = 2.0*t5_9;
+    const double t5_40 = omega_c*t5_5;
+    const double t5_41 = t5_28*t5_29;
+    const double t5_42 = (1.0/k_sum);
+    const double t5_43 = (1.0/(k_sum*k_sum*k_sum));
+    const double t5_44 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const double t5_45 = (k_t*k_t*k_t*k_t*k_t);
+    const double t5_46 = 2.0*t5_14*t5_38;
+    const double t5_47 = A*t5_28;
+    const double t5_48 = 2.0*t5_42;
+    const double t5_49 = t5_14*t5_17*t5_3*t5_48;
+    const double t5_50 = t5_15*t5_8;
+    const double t5_51 = t5_42*t5_50;
+    const double t5_52 = t5_48*t5_50;
+    const double t5_53 = A*D*t5_11*t5_52;
+    const double t5_54 = 4.0*t5_42;
+    const double t5_55 = t5_15*t5_20;
+    const double t5_56 = t5_17*t5_54;
+    const double t5_57 = D*t5_30;
+    const double t5_58 = t5_4*t5_47;
+    const double t5_59 = sin_1Omega*t5_19;
+    const double t5_60 = t5_23*t5_30;
+    const double t5_61 = t5_50*t5_6;
+    const double cubic_g_re = (1.0/2.0)*l*mg*t5_0/J_A;
+    const double cubic_g_im = 0.0;
+    const double cubic_s_re = 2.0*A*D*F*k_t*sin_3Omega*t5_0*t5_11*t5_2 + 2.0*A*D*P*sin_2Omega*t5_0*t5_11*t5_2
+        + 4.0*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_28 + 2.0*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_28
+        + 2.0*A*cos_2Omega*t5_0*t5_14*t5_15*t5_2*t5_28 + 2.0*A*cos_2Omega*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37
+        + 3.0*A*cos_2Omega*t5_0*t5_2*t5_28*t5_6 + A*cos_2Omega*t5_0*t5_2*t5_29*t5_31 + A*t5_0*t5_14*t5_15*t5_2*t5_28
+        + A*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37 + 2.0*D*F*P*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_42
+        + 4.0*D*omega_c*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42 + 2.0*F*cos_1Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
+        + 2.0*F*cos_1Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42 + 2.0*F*cos_1Omega*t5_0*t5_15*t5_2*t5_42*t5_6
+        + F*cos_3Omega*k_t*t5_0*t5_2*t5_28*t5_29 + F*cos_3Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
+        + F*cos_3Omega*t5_0*t5_15*t5_2*t5_42*t5_6 + 4.0*P*cos_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42
+        + 2.0*P*t5_0*t5_14*t5_17*t5_2*t5_42 - P*t5_28*t5_29*t5_30 + 3.0*cos_1Omega*t5_0*t5_18*t5_2*t5_36*t5_42
+        + cos_1Omega*t5_0*t5_18*t5_2*t5_43*t5_44 - 2.0*cos_1Omega*t5_10 - cos_1Omega*t5_17*t5_19
+        - 3.0*cos_1Omega*t5_19*t5_37*t5_45 - cos_1Omega*t5_33*t5_39 - cos_1Omega*t5_39*t5_41
+        - cos_1Omega*t5_47*t5_54*t5_55 + cos_2Omega*t5_0*t5_2*t5_24*t5_25 - cos_2Omega*t5_1*t5_3 - cos_3Omega*t5_10
+        - cos_3Omega*t5_33*t5_9 - cos_3Omega*t5_41*t5_51 - cos_3Omega*t5_47*t5_48*t5_55 - sin_3Omega*t5_22*t5_23
+        - sin_3Omega*t5_53 - t5_12*t5_4 - t5_13*t5_16 - t5_14*t5_30*t5_47*t5_56 - t5_27*t5_5 - 3.0*t5_32*t5_33
+        - t5_32*t5_34 - t5_32*t5_46 - t5_34*t5_40 - t5_35*t5_38 - t5_40*t5_46 - t5_47*t5_49 - t5_5*t5_7;
+    const double cubic_s_im = 2.0*A*D*F*cos_3Omega*k_t*t5_0*t5_11*t5_2 + 2.0*A*D*P*cos_2Omega*t5_0*t5_11*t5_2
+        + 4.0*A*F*P*sin_1Omega*t5_0*t5_15*t5_2*t5_28*t5_42 + 2.0*A*F*P*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_42
+        + 4.0*A*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_28*t5_42 - A*t5_29*t5_31*t5_4
+        + 2.0*D*F*P*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_42 + 4.0*D*cos_2Omega*omega_c*t5_0*t5_14*t5_17*t5_2*t5_42
+        + D*omega_c*t5_0*t5_14*t5_15*t5_2 + D*omega_c*t5_0*t5_14*t5_2*t5_36*t5_37
+        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_26*t5_31 + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_28*t5_29
+        + 2.0*F*k_t*sin_1Omega*t5_0*t5_2*t5_6 + F*k_t*sin_3Omega*t5_0*t5_2*t5_26*t5_31
+        + F*k_t*sin_3Omega*t5_0*t5_2*t5_6 + F*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42
+        + 2.0*P*sin_2Omega*t5_0*t5_14*t5_15*t5_2 + 2.0*P*sin_2Omega*t5_0*t5_14*t5_2*t5_36*t5_37
+        + 3.0*P*sin_2Omega*t5_0*t5_2*t5_26*t5_31 + P*sin_2Omega*t5_0*t5_2*t5_28*t5_29 - cos_3Omega*t5_22*t5_23
+        - cos_3Omega*t5_53 + sin_1Omega*t5_0*t5_17*t5_18*t5_2 + 3.0*sin_1Omega*t5_0*t5_18*t5_2*t5_37*t5_45
+        - 4.0*sin_1Omega*t5_21*t5_47 - sin_1Omega*t5_33*t5_52 - sin_1Omega*t5_41*t5_52 - sin_1Omega*t5_48*t5_61
+        + sin_2Omega*t5_0*t5_1*t5_2 - sin_2Omega*t5_35*t5_56 - sin_3Omega*t5_22*t5_47 - sin_3Omega*t5_33*t5_51
+        - sin_3Omega*t5_41*t5_9 - sin_3Omega*t5_42*t5_61 - t5_12*t5_30 - t5_23*t5_49 - t5_24*t5_25*t5_4 - t5_27*t5_57
+        - t5_34*t5_58 - t5_34*t5_60 - 3.0*t5_36*t5_42*t5_59 - t5_43*t5_44*t5_59 - t5_46*t5_58 - t5_46*t5_60
+        - t5_57*t5_7 - 3.0*t5_58*t5_6;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const double t6_0 = (1.0/(alpha*alpha));
+    const double cubic_re = cubic_g_re + cubic_s_re*t6_0;
+    const double cubic_im = cubic_g_im + cubic_s_im*t6_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1415,7 +1417,7 @@ static hb_status paper_acceleration_delta_split_body(
     const double rdot_im = -cos_2Omega*t3_7 - sin_1Omega*t3_12 + sin_1Omega*t3_9 - sin_2Omega*t3_0 + sin_2Omega*t3_6
         + t3_10*t3_2 - t3_11*t3_3 + t3_2;
 
-    /* parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 62 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms */
     const double t4_0 = (tau_c*tau_c);
     const double t4_1 = (P*P*P);
     const double t4_2 = (J_A*J_A);
@@ -1518,18 +1520,17 @@ static hb_status paper_acceleration_delta_split_body(
 
     /* output terms: 1 intermediate terms */
     const double u0 = (1.0/rdot_mod2);
-    const double r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
-    const double r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
-    const double r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
-    const double r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
-    if (!(isfinite(r_re_delta_geometric) && isfinite(r_im_delta_geometric) && isfinite(r_re_delta_saturation)
-          && isfinite(r_im_delta_saturation))) {
+    const double r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const double r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const double r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const double r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
         return HB_NONFINITE;
     }
-    out->re_delta_geometric = r_re_delta_geometric;
-    out->im_delta_geometric = r_im_delta_geometric;
-    out->re_delta_saturation = r_re_delta_saturation;
-    out->im_delta_saturation = r_im_delta_saturation;
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
     return HB_OK;
 }
 

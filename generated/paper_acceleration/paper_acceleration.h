@@ -99,10 +99,10 @@ typedef struct paper_acceleration_hopf {
 /** Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
  * the saturation nonlinearity. */
 typedef struct paper_acceleration_delta_parts {
-    double re_delta_geometric; /**< A = Re Delta_g (geometric part) */
-    double im_delta_geometric; /**< Im Delta_g */
-    double re_delta_saturation; /**< B = Re Delta_s (saturation part times alpha^2, Nm^2) */
-    double im_delta_saturation; /**< Im Delta_s (Nm^2) */
+    double re_delta_g; /**< A = Re Delta_g (geometric part) */
+    double im_delta_g; /**< Im Delta_g */
+    double re_delta_s; /**< B = Re Delta_s (saturation part times alpha^2, Nm^2) */
+    double im_delta_s; /**< Im Delta_s (Nm^2) */
 } paper_acceleration_delta_parts;
 
 /** phi'' and its Jacobian in the current and delayed states. */
@@ -409,7 +409,7 @@ hb_status paper_acceleration_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (718 operations after CSE):
+ * Derived by SymPy (675 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -480,15 +480,15 @@ hb_status paper_acceleration_steady_amplitude(
  *
  * Paper equation Re Delta = A + B/alpha^2.
  * alpha enters only the cubic saturation term, so the split is exact;
- * A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+ * A = re_delta_g, B = re_delta_s (Nm^2).
  *
  * Derived by SymPy (638 operations after CSE):
- *   part of the R^2 Rbar coefficient from the geometric nonlinearity (sin phi) ((31)-like), derivation of model paper_acceleration
+ *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
  * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
  * @param[in] tau_c critical delay tau_c (s); must be positive
- * @param[out] out re_delta_geometric, im_delta_geometric, re_delta_saturation, im_delta_saturation (written only on success)
+ * @param[out] out re_delta_g, im_delta_g, re_delta_s, im_delta_s (written only on success)
  * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
  *         HB_NONFINITE if a result is not finite.
  */
@@ -506,7 +506,7 @@ hb_status paper_acceleration_delta_split(
  * alpha_B = sqrt(-B/A) (Nm), A and B from paper_acceleration_delta_split; it exists only where A B < 0.
  *
  * Derived by SymPy (4 operations after CSE):
- *   torque limit alpha_B = sqrt(-B/A) of the Bautin point (Nm) (Re Delta = A + B/alpha^2 = 0), derivation of model paper_acceleration
+ *   alpha_B = sqrt(-B/A) (Nm) (Re Delta = A + B/alpha^2 = 0), derivation of model paper_acceleration
  *
  * @param[in] Re_Delta_geometric A = Re Delta_geometric; must be finite
  * @param[in] Re_Delta_saturation B = Re Delta_saturation (Nm^2); must be finite

@@ -627,105 +627,106 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2 - t4_5*t4_6
     mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 63 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms
     t5_0 = tau_c**2
     t5_1 = P**3
     t5_2 = J_A**2
-    t5_3 = alpha**(-2)
-    t5_4 = t5_0*t5_2*t5_3
-    t5_5 = sin_2Omega*t5_4
-    t5_6 = D*t5_5
-    t5_7 = P**2
-    t5_8 = omega_c*t5_7
-    t5_9 = F*t5_4
-    t5_10 = k_t*t5_9
-    t5_11 = t5_10*t5_7
-    t5_12 = omega_c**3
-    t5_13 = D**3*t5_12
-    t5_14 = P*t5_4
-    t5_15 = F**2
-    t5_16 = k_t**2
-    t5_17 = t5_15*t5_16
-    t5_18 = k_t**3
-    t5_19 = F**3
-    t5_20 = t5_19*t5_4
-    t5_21 = F*t5_14
-    t5_22 = k_t*t5_21
-    t5_23 = 2*t5_22
-    t5_24 = D*omega_c
-    t5_25 = A**3
-    t5_26 = omega_c**6
-    t5_27 = A**2
-    t5_28 = omega_c**5*t5_27
-    t5_29 = omega_c**2
-    t5_30 = D**2
-    t5_31 = cos_2Omega*t5_4
-    t5_32 = omega_c**4
-    t5_33 = P*t5_31
-    t5_34 = t5_27*t5_32
-    t5_35 = 2*t5_17
-    t5_36 = t5_14*t5_15
-    t5_37 = k_t**4
-    t5_38 = k_sum**(-2)
-    t5_39 = t5_37*t5_38
-    t5_40 = 2*t5_10
-    t5_41 = omega_c*t5_6
-    t5_42 = t5_29*t5_30
-    t5_43 = 1/k_sum
-    t5_44 = k_sum**(-3)
-    t5_45 = k_t**6
-    t5_46 = k_t**5
-    t5_47 = 2*t5_15*t5_39
-    t5_48 = A*t5_29
-    t5_49 = 2*t5_43
-    t5_50 = t5_15*t5_18*t5_4*t5_49
-    t5_51 = t5_16*t5_9
-    t5_52 = t5_43*t5_51
-    t5_53 = t5_49*t5_51
-    t5_54 = A*D*t5_12*t5_53
-    t5_55 = 4*t5_43
-    t5_56 = t5_16*t5_21
-    t5_57 = t5_18*t5_55
-    t5_58 = D*t5_31
-    t5_59 = t5_48*t5_5
-    t5_60 = sin_1Omega*t5_20
-    t5_61 = t5_24*t5_31
-    t5_62 = t5_51*t5_7
-    cubic_re = (2*A*D*F*k_t*sin_3Omega*t5_0*t5_12*t5_2*t5_3 + 2*A*D*P*sin_2Omega*t5_0*t5_12*t5_2*t5_3
-        + 4*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_29*t5_3 + 2*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3
-        + 2*A*cos_2Omega*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + 2*A*cos_2Omega*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
-        + 3*A*cos_2Omega*t5_0*t5_2*t5_29*t5_3*t5_7 + A*cos_2Omega*t5_0*t5_2*t5_3*t5_30*t5_32
-        + A*t5_0*t5_15*t5_16*t5_2*t5_29*t5_3 + A*t5_0*t5_15*t5_2*t5_29*t5_3*t5_37*t5_38
-        + 2*D*F*P*omega_c*sin_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43
-        + 4*D*omega_c*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43
-        + 2*F*cos_1Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43 + 2*F*cos_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43
-        + 2*F*cos_1Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7 + F*cos_3Omega*k_t*t5_0*t5_2*t5_29*t5_3*t5_30
-        + F*cos_3Omega*t5_0*t5_16*t5_2*t5_27*t5_3*t5_32*t5_43 + F*cos_3Omega*t5_0*t5_16*t5_2*t5_3*t5_43*t5_7
-        + 4*P*cos_2Omega*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 + 2*P*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 - P*t5_29*t5_30*t5_31
-        + 3*cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_37*t5_43 + cos_1Omega*t5_0*t5_19*t5_2*t5_3*t5_44*t5_45
-        - 2*cos_1Omega*t5_11 - cos_1Omega*t5_18*t5_20 - 3*cos_1Omega*t5_20*t5_38*t5_46 - cos_1Omega*t5_34*t5_40
-        - cos_1Omega*t5_40*t5_42 - cos_1Omega*t5_48*t5_55*t5_56 + cos_2Omega*t5_0*t5_2*t5_25*t5_26*t5_3
-        - cos_2Omega*t5_1*t5_4 - cos_3Omega*t5_10*t5_34 - cos_3Omega*t5_11 - cos_3Omega*t5_42*t5_52
-        - cos_3Omega*t5_48*t5_49*t5_56 - sin_3Omega*t5_23*t5_24 - sin_3Omega*t5_54 - t5_13*t5_5 - t5_14*t5_17
-        - t5_15*t5_31*t5_48*t5_57 - t5_28*t5_6 - 3*t5_33*t5_34 - t5_33*t5_35 - t5_33*t5_47 - t5_35*t5_41 - t5_36*t5_39
-        - t5_41*t5_47 - t5_48*t5_50 - t5_6*t5_8 + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (2*A*D*F*cos_3Omega*k_t*t5_0*t5_12*t5_2*t5_3 + 2*A*D*P*cos_2Omega*t5_0*t5_12*t5_2*t5_3
-        + 4*A*F*P*sin_1Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43 + 2*A*F*P*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_43
-        + 4*A*sin_2Omega*t5_0*t5_15*t5_18*t5_2*t5_29*t5_3*t5_43 - A*t5_30*t5_32*t5_5
-        + 2*D*F*P*cos_3Omega*omega_c*t5_0*t5_16*t5_2*t5_3*t5_43
-        + 4*D*cos_2Omega*omega_c*t5_0*t5_15*t5_18*t5_2*t5_3*t5_43 + D*omega_c*t5_0*t5_15*t5_16*t5_2*t5_3
-        + D*omega_c*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_27*t5_3*t5_32
-        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_29*t5_3*t5_30 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_3*t5_7
-        + F*k_t*sin_3Omega*t5_0*t5_2*t5_27*t5_3*t5_32 + F*k_t*sin_3Omega*t5_0*t5_2*t5_3*t5_7
-        + F*sin_3Omega*t5_0*t5_16*t5_2*t5_29*t5_3*t5_30*t5_43 + 2*P*sin_2Omega*t5_0*t5_15*t5_16*t5_2*t5_3
-        + 2*P*sin_2Omega*t5_0*t5_15*t5_2*t5_3*t5_37*t5_38 + 3*P*sin_2Omega*t5_0*t5_2*t5_27*t5_3*t5_32
-        + P*sin_2Omega*t5_0*t5_2*t5_29*t5_3*t5_30 - cos_3Omega*t5_23*t5_24 - cos_3Omega*t5_54
-        + sin_1Omega*t5_0*t5_18*t5_19*t5_2*t5_3 + 3*sin_1Omega*t5_0*t5_19*t5_2*t5_3*t5_38*t5_46
-        - 4*sin_1Omega*t5_22*t5_48 - sin_1Omega*t5_34*t5_53 - sin_1Omega*t5_42*t5_53 - sin_1Omega*t5_49*t5_62
-        + sin_2Omega*t5_0*t5_1*t5_2*t5_3 - sin_2Omega*t5_36*t5_57 - sin_3Omega*t5_10*t5_42 - sin_3Omega*t5_23*t5_48
-        - sin_3Omega*t5_34*t5_52 - sin_3Omega*t5_43*t5_62 - t5_13*t5_31 - t5_24*t5_50 - t5_25*t5_26*t5_5 - t5_28*t5_58
-        - t5_35*t5_59 - t5_35*t5_61 - 3*t5_37*t5_43*t5_60 - t5_44*t5_45*t5_60 - t5_47*t5_59 - t5_47*t5_61 - t5_58*t5_8
-        - 3*t5_59*t5_7)
+    t5_3 = t5_0*t5_2
+    t5_4 = sin_2Omega*t5_3
+    t5_5 = D*t5_4
+    t5_6 = P**2
+    t5_7 = omega_c*t5_6
+    t5_8 = F*t5_3
+    t5_9 = k_t*t5_8
+    t5_10 = t5_6*t5_9
+    t5_11 = omega_c**3
+    t5_12 = D**3*t5_11
+    t5_13 = P*t5_3
+    t5_14 = F**2
+    t5_15 = k_t**2
+    t5_16 = t5_14*t5_15
+    t5_17 = k_t**3
+    t5_18 = F**3
+    t5_19 = t5_18*t5_3
+    t5_20 = F*t5_13
+    t5_21 = k_t*t5_20
+    t5_22 = 2*t5_21
+    t5_23 = D*omega_c
+    t5_24 = A**3
+    t5_25 = omega_c**6
+    t5_26 = A**2
+    t5_27 = omega_c**5*t5_26
+    t5_28 = omega_c**2
+    t5_29 = D**2
+    t5_30 = cos_2Omega*t5_3
+    t5_31 = omega_c**4
+    t5_32 = P*t5_30
+    t5_33 = t5_26*t5_31
+    t5_34 = 2*t5_16
+    t5_35 = t5_13*t5_14
+    t5_36 = k_t**4
+    t5_37 = k_sum**(-2)
+    t5_38 = t5_36*t5_37
+    t5_39 = 2*t5_9
+    t5_40 = omega_c*t5_5
+    t5_41 = t5_28*t5_29
+    t5_42 = 1/k_sum
+    t5_43 = k_sum**(-3)
+    t5_44 = k_t**6
+    t5_45 = k_t**5
+    t5_46 = 2*t5_14*t5_38
+    t5_47 = A*t5_28
+    t5_48 = 2*t5_42
+    t5_49 = t5_14*t5_17*t5_3*t5_48
+    t5_50 = t5_15*t5_8
+    t5_51 = t5_42*t5_50
+    t5_52 = t5_48*t5_50
+    t5_53 = A*D*t5_11*t5_52
+    t5_54 = 4*t5_42
+    t5_55 = t5_15*t5_20
+    t5_56 = t5_17*t5_54
+    t5_57 = D*t5_30
+    t5_58 = t5_4*t5_47
+    t5_59 = sin_1Omega*t5_19
+    t5_60 = t5_23*t5_30
+    t5_61 = t5_50*t5_6
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*A*D*F*k_t*sin_3Omega*t5_0*t5_11*t5_2 + 2*A*D*P*sin_2Omega*t5_0*t5_11*t5_2
+        + 4*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_28 + 2*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_28
+        + 2*A*cos_2Omega*t5_0*t5_14*t5_15*t5_2*t5_28 + 2*A*cos_2Omega*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37
+        + 3*A*cos_2Omega*t5_0*t5_2*t5_28*t5_6 + A*cos_2Omega*t5_0*t5_2*t5_29*t5_31 + A*t5_0*t5_14*t5_15*t5_2*t5_28
+        + A*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37 + 2*D*F*P*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_42
+        + 4*D*omega_c*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42 + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
+        + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42 + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_42*t5_6
+        + F*cos_3Omega*k_t*t5_0*t5_2*t5_28*t5_29 + F*cos_3Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
+        + F*cos_3Omega*t5_0*t5_15*t5_2*t5_42*t5_6 + 4*P*cos_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42
+        + 2*P*t5_0*t5_14*t5_17*t5_2*t5_42 - P*t5_28*t5_29*t5_30 + 3*cos_1Omega*t5_0*t5_18*t5_2*t5_36*t5_42
+        + cos_1Omega*t5_0*t5_18*t5_2*t5_43*t5_44 - 2*cos_1Omega*t5_10 - cos_1Omega*t5_17*t5_19
+        - 3*cos_1Omega*t5_19*t5_37*t5_45 - cos_1Omega*t5_33*t5_39 - cos_1Omega*t5_39*t5_41
+        - cos_1Omega*t5_47*t5_54*t5_55 + cos_2Omega*t5_0*t5_2*t5_24*t5_25 - cos_2Omega*t5_1*t5_3 - cos_3Omega*t5_10
+        - cos_3Omega*t5_33*t5_9 - cos_3Omega*t5_41*t5_51 - cos_3Omega*t5_47*t5_48*t5_55 - sin_3Omega*t5_22*t5_23
+        - sin_3Omega*t5_53 - t5_12*t5_4 - t5_13*t5_16 - t5_14*t5_30*t5_47*t5_56 - t5_27*t5_5 - 3*t5_32*t5_33
+        - t5_32*t5_34 - t5_32*t5_46 - t5_34*t5_40 - t5_35*t5_38 - t5_40*t5_46 - t5_47*t5_49 - t5_5*t5_7)
+    cubic_s_im = (2*A*D*F*cos_3Omega*k_t*t5_0*t5_11*t5_2 + 2*A*D*P*cos_2Omega*t5_0*t5_11*t5_2
+        + 4*A*F*P*sin_1Omega*t5_0*t5_15*t5_2*t5_28*t5_42 + 2*A*F*P*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_42
+        + 4*A*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_28*t5_42 - A*t5_29*t5_31*t5_4
+        + 2*D*F*P*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_42 + 4*D*cos_2Omega*omega_c*t5_0*t5_14*t5_17*t5_2*t5_42
+        + D*omega_c*t5_0*t5_14*t5_15*t5_2 + D*omega_c*t5_0*t5_14*t5_2*t5_36*t5_37
+        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_26*t5_31 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_28*t5_29
+        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_6 + F*k_t*sin_3Omega*t5_0*t5_2*t5_26*t5_31 + F*k_t*sin_3Omega*t5_0*t5_2*t5_6
+        + F*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42 + 2*P*sin_2Omega*t5_0*t5_14*t5_15*t5_2
+        + 2*P*sin_2Omega*t5_0*t5_14*t5_2*t5_36*t5_37 + 3*P*sin_2Omega*t5_0*t5_2*t5_26*t5_31
+        + P*sin_2Omega*t5_0*t5_2*t5_28*t5_29 - cos_3Omega*t5_22*t5_23 - cos_3Omega*t5_53
+        + sin_1Omega*t5_0*t5_17*t5_18*t5_2 + 3*sin_1Omega*t5_0*t5_18*t5_2*t5_37*t5_45 - 4*sin_1Omega*t5_21*t5_47
+        - sin_1Omega*t5_33*t5_52 - sin_1Omega*t5_41*t5_52 - sin_1Omega*t5_48*t5_61 + sin_2Omega*t5_0*t5_1*t5_2
+        - sin_2Omega*t5_35*t5_56 - sin_3Omega*t5_22*t5_47 - sin_3Omega*t5_33*t5_51 - sin_3Omega*t5_41*t5_9
+        - sin_3Omega*t5_42*t5_61 - t5_12*t5_30 - t5_23*t5_49 - t5_24*t5_25*t5_4 - t5_27*t5_57 - t5_34*t5_58
+        - t5_34*t5_60 - 3*t5_36*t5_42*t5_59 - t5_43*t5_44*t5_59 - t5_46*t5_58 - t5_46*t5_60 - t5_57*t5_7 - 3*t5_58*t5_6)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -1038,10 +1039,9 @@ def delta_split() -> ca.Function:
 
     Equation: Re Delta = A + B/alpha^2.
     alpha enters only the cubic saturation term, so the split is exact;
-    A = re_delta_geometric, B = re_delta_saturation (Nm^2).
+    A = re_delta_g, B = re_delta_s (Nm^2).
 
-    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_geometric, im_delta_geometric, re_delta_saturation,
-    im_delta_saturation.
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
     """
     p = ca.SX.sym("p", 9)
     A = ca.SX.sym("A")
@@ -1086,7 +1086,7 @@ def delta_split() -> ca.Function:
         + t3_2*t3_3)
     rdot_im = (-cos_2Omega*t3_7 - sin_1Omega*t3_12 + sin_1Omega*t3_9 - sin_2Omega*t3_0 + sin_2Omega*t3_6 + t3_10*t3_2
         - t3_11*t3_3 + t3_2)
-    # parts of the coefficient of R^2 conj(R): geometric (sin phi), alpha^2 times the saturation's (tanh): 62 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms
     t4_0 = tau_c**2
     t4_1 = P**3
     t4_2 = J_A**2
@@ -1186,16 +1186,16 @@ def delta_split() -> ca.Function:
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
     u0 = 1/rdot_mod2
-    r_re_delta_geometric = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
-    r_im_delta_geometric = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
-    r_re_delta_saturation = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
-    r_im_delta_saturation = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
     return ca.Function(
         "delta_split",
         [p, A, omega_c, tau_c],
-        [r_re_delta_geometric, r_im_delta_geometric, r_re_delta_saturation, r_im_delta_saturation],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
         ["p", "A", "omega_c", "tau_c"],
-        ["re_delta_geometric", "im_delta_geometric", "re_delta_saturation", "im_delta_saturation"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
     )
 
 

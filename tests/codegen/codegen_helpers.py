@@ -40,7 +40,8 @@ CLOSED_FORMS = (
     "delay_coefficients", "axis_polynomials", "characteristic_function",
     "characteristic_on_axis", "root_sensitivity",
     "zero_delay_polynomial", "static_boundary", "d_subdivision", "hopf_coefficients",
-    "hopf_coefficients_direct", "steady_amplitude", "control_torque", "foot_moment",
+    "hopf_coefficients_direct", "steady_amplitude", "delta_split", "alpha_bautin",
+    "control_torque", "foot_moment",
     "plant_acceleration", "rhs", "rhs_jacobian", "scaled_rhs", "scaled_rhs_jacobian")
 #: the runtime wiring of every model's C library
 SOLVERS = ("frequency_roots", "unstable_roots_at_zero_delay", "crossings", "critical_delay",
@@ -216,6 +217,13 @@ class References:
                                / ev("projection_denominator", P, *args))
         if function == "steady_amplitude":
             return ev("amplitude", P, *args)[:, None]
+        if function == "delta_split":
+            rdot = ev("secular_rdot", P, *args)
+            return self._split(-ev("secular_cubic_geometric", P, *args) / rdot,
+                               -ev("secular_cubic_saturation", P, *args) / rdot)
+        if function == "alpha_bautin":  # the torque limit where A + B/alpha^2 = 0
+            a, b = args
+            return np.sqrt(-b / a)[:, None]
         if function in ("control_torque", "foot_moment", "plant_acceleration", "rhs",
                         "scaled_rhs"):
             return ev(function, P, *args)[:, None]

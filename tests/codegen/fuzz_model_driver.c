@@ -98,7 +98,7 @@ typedef FN(hopf_result) hopf_result_t;
 enum {
     F_CHECK, F_DERIVED, F_FREQ_COEFFS, F_ELIM_COEFFS, F_DELAY_COEFFS, F_AXIS_POLYS, F_CHARACTERISTIC, F_ON_AXIS,
     F_SENSITIVITY, F_ZERO_DELAY, F_STATIC, F_D_SUBDIVISION, F_HOPF, F_HOPF_DIRECT, F_AMPLITUDE,
-    F_TORQUE, F_FOOT, F_PLANT, F_RHS, F_RHS_JAC, F_SCALED, F_SCALED_JAC, F_MODEL, F_FREQ_ROOTS,
+    F_DELTA_SPLIT, F_ALPHA_B, F_TORQUE, F_FOOT, F_PLANT, F_RHS, F_RHS_JAC, F_SCALED, F_SCALED_JAC, F_MODEL, F_FREQ_ROOTS,
     F_UNSTABLE, F_CROSSINGS, F_CRITICAL, F_HOPF_POINT, F_ROOT_COUNT, F_ROOT_COUNT_BATCH,
     F_HOPF_BATCH, F_MESSAGE, F_COUNT
 };
@@ -110,6 +110,7 @@ static const char *const fn_names[F_COUNT] = {
     FZ_STR(FN(root_sensitivity)), FZ_STR(FN(zero_delay_polynomial)),
     FZ_STR(FN(static_boundary)), FZ_STR(FN(d_subdivision)), FZ_STR(FN(hopf_coefficients)),
     FZ_STR(FN(hopf_coefficients_direct)), FZ_STR(FN(steady_amplitude)),
+    FZ_STR(FN(delta_split)), FZ_STR(FN(alpha_bautin)),
     FZ_STR(FN(control_torque)), FZ_STR(FN(foot_moment)), FZ_STR(FN(plant_acceleration)),
     FZ_STR(FN(rhs)), FZ_STR(FN(rhs_jacobian)), FZ_STR(FN(scaled_rhs)),
     FZ_STR(FN(scaled_rhs_jacobian)), FZ_STR(FN(model)), FZ_STR(FN(frequency_roots)),
@@ -525,6 +526,33 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         }
         closed(in, F_AMPLITUDE, st, want, DOC_AMPLITUDE, o, sizeof o);
         rejected(in, F_AMPLITUDE, FN(steady_amplitude)(1.0, -1.0, 0.2, 0.1, NULL));
+    }
+    {
+        FN(delta_parts) h;
+        memset(&h, SENTINEL, sizeof h);
+        st = FN(delta_split)(p, in->omega, in->tau, &h);
+        closed(in, F_DELTA_SPLIT, st,
+               expected(v, bad_omega || bad_tau, pl->omega && pl->tau, M_OK, DOC_CLOSED),
+               DOC_CLOSED, &h, sizeof h);
+        rejected(in, F_DELTA_SPLIT, FN(delta_split)(NULL, 1.0, 0.1, &h));
+        rejected(in, F_DELTA_SPLIT, FN(delta_split)(p, 1.0, 0.1, NULL));
+    }
+    {
+        /* alpha_B = sqrt(-B/A): no parameters; non-finite A or B an invalid argument, A B >= 0
+         * no solution (A: in->re_gamma, B: in->re_delta) */
+        double o[1];
+        unsigned want;
+        memset(o, SENTINEL, sizeof o);
+        st = FN(alpha_bautin)(in->re_gamma, in->re_delta, &o[0]);
+        if (!(isfinite(in->re_gamma) && isfinite(in->re_delta))) {
+            want = M_ARG;
+        } else if (!(in->re_gamma*in->re_delta < 0.0)) {
+            want = M_NO_SOLUTION;
+        } else {
+            want = pl->amplitude ? M_OK : (M_OK | M_NONFINITE);
+        }
+        closed(in, F_ALPHA_B, st, want, DOC_AMPLITUDE, o, sizeof o);
+        rejected(in, F_ALPHA_B, FN(alpha_bautin)(1.0, -1.0, NULL));
     }
     {
         double o[1];

@@ -47,6 +47,8 @@ TOLERANCE = {
     "hopf_coefficients": 2e-12,  # 2.4e-13
     "hopf_coefficients_direct": 2e-12,  # 1.3e-13
     "steady_amplitude": 1e-15,  # 0
+    "delta_split": 2e-12,  # as hopf_coefficients
+    "alpha_bautin": 1e-15,  # the same operations
     "control_torque": 4e-15,  # 2.4e-16
     "foot_moment": 1e-15,  # 0
     "plant_acceleration": 1e-15,  # 0
@@ -60,6 +62,7 @@ ARGUMENT_RANGES = {
     "omega": (0.5, 8.0), "tau": (0.03, 0.4), "lambda_re": (-2.0, 2.0),
     "lambda_im": (-10.0, 10.0), "x": (-1.0, 1.0), "omega_c": (2.0, 4.5), "tau_c": (0.05, 0.25),
     "Re_gamma": (0.5, 5.0), "Re_Delta": (-500.0, -10.0), "varphi": (-0.3, 0.3),
+    "Re_Delta_geometric": (1e-3, 0.1), "Re_Delta_saturation": (-1e5, -1e2),
     "Q": (-15.0, 15.0),
 }
 KIND_RANGES = {"x": (-0.3, 0.3), "phi": (-0.3, 0.3), "v": (-0.5, 0.5), "w": (-0.5, 0.5),

@@ -196,6 +196,7 @@ def test_the_fuzzed_calls_reach_every_outcome(runs, name):
             else {"OK", "NO_CROSSING"} if fn == "hopf_point_batch"
             else {"OK", "INVALID_ARGUMENT", "NONFINITE", "NO_SOLUTION"}
             if fn == "steady_amplitude"
+            else {"OK", "INVALID_ARGUMENT", "NO_SOLUTION"} if fn == "alpha_bautin"
             else {"OK", *fail, "BUFFER_TOO_SMALL", "LIMIT_REACHED"} if fn == "crossings"
             else {"OK", *fail, "NO_CROSSING", "LIMIT_REACHED"}
             if fn in ("critical_delay", "hopf_point")
