@@ -118,6 +118,12 @@ STRUCTS = {
         ("re_delta", "double"),
         ("im_delta", "double"),
     ),
+    "delays_1_1_1_delta_parts": (
+        ("re_delta_g", "double"),
+        ("im_delta_g", "double"),
+        ("re_delta_s", "double"),
+        ("im_delta_s", "double"),
+    ),
     "delays_1_1_1_rhs_derivatives": (
         ("phi_ddot", "double"),
         ("d_phi_0", "double"),
@@ -341,6 +347,33 @@ FUNCTIONS = {
         None,
         (
             "rho",
+        ),
+    ),
+    "delays_1_1_1_delta_split": (
+        True,
+        (
+            "omega_c",
+            "tau_c",
+        ),
+        "delays_1_1_1_delta_parts",
+        None,
+        (
+            "re_delta_g",
+            "im_delta_g",
+            "re_delta_s",
+            "im_delta_s",
+        ),
+    ),
+    "delays_1_1_1_alpha_bautin": (
+        False,
+        (
+            "Re_Delta_geometric",
+            "Re_Delta_saturation",
+        ),
+        None,
+        None,
+        (
+            "alpha_B",
         ),
     ),
     "delays_1_1_1_control_torque": (

@@ -608,17 +608,13 @@ def hopf_coefficients() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
     t2_0 = cos_1Omega**2
     t2_1 = sin_1Omega**2
-    t2_2 = cos_1Omega**3
-    t2_3 = sin_1Omega**3
     cos_2Omega = t2_0 - t2_1
     sin_2Omega = 2*cos_1Omega*sin_1Omega
-    cos_3Omega = -3*cos_1Omega*t2_1 + t2_2
-    sin_3Omega = 3*sin_1Omega*t2_0 - t2_3
-    cos_4Omega = cos_1Omega**4 + sin_1Omega**4 - 6*t2_0*t2_1
-    sin_4Omega = -4*cos_1Omega*t2_3 + 4*sin_1Omega*t2_2
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
     t3_0 = tau_c**2
     t3_1 = 3*t3_0
@@ -641,82 +637,123 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_2Omega*t4_4 - cos_2Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2 - t4_5*t4_6
     mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 59 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms
     t5_0 = tau_c**2
-    t5_1 = J_A**2
-    t5_2 = alpha**(-2)
-    t5_3 = t5_0*t5_1*t5_2
-    t5_4 = P**3*t5_3
-    t5_5 = sin_3Omega*t5_3
-    t5_6 = P**2
-    t5_7 = D*omega_c
-    t5_8 = t5_6*t5_7
-    t5_9 = F*t5_3
-    t5_10 = k_t*t5_9
-    t5_11 = t5_10*t5_6
-    t5_12 = D**3*omega_c**3
-    t5_13 = k_t**3
-    t5_14 = F**3
-    t5_15 = t5_14*t5_3
-    t5_16 = t5_13*t5_15
-    t5_17 = 2*t5_11
-    t5_18 = 2*P*t5_7
-    t5_19 = t5_10*t5_18
-    t5_20 = D**2
-    t5_21 = omega_c**2
+    t5_1 = P**3
+    t5_2 = J_A**2
+    t5_3 = t5_0*t5_2
+    t5_4 = t5_1*t5_3
+    t5_5 = cos_2Omega*t5_4
+    t5_6 = cos_1Omega*t5_3
+    t5_7 = sin_2Omega*t5_6
+    t5_8 = P**2
+    t5_9 = D*omega_c
+    t5_10 = t5_8*t5_9
+    t5_11 = sin_1Omega*t5_3
+    t5_12 = cos_2Omega*t5_11
+    t5_13 = F*k_t
+    t5_14 = t5_13*t5_8
+    t5_15 = cos_3Omega*t5_14
+    t5_16 = D**3*omega_c**3
+    t5_17 = cos_2Omega*t5_16
+    t5_18 = F**2
+    t5_19 = k_t**2
+    t5_20 = t5_18*t5_19
+    t5_21 = P*t5_6
     t5_22 = t5_20*t5_21
-    t5_23 = cos_3Omega*t5_3
-    t5_24 = P*t5_23
-    t5_25 = F**2
-    t5_26 = k_t**2
-    t5_27 = t5_25*t5_26
-    t5_28 = P*t5_27
-    t5_29 = cos_1Omega*t5_3
-    t5_30 = 2*t5_28
-    t5_31 = t5_27*t5_7
-    t5_32 = 2*t5_31
-    t5_33 = t5_10*t5_22
-    t5_34 = k_sum**(-3)
-    t5_35 = k_t**6
-    t5_36 = k_sum**(-2)
-    t5_37 = k_t**5*t5_36
-    t5_38 = 1/k_sum
-    t5_39 = k_t**4
-    t5_40 = t5_36*t5_39
-    t5_41 = P*t5_25
-    t5_42 = 2*t5_40
-    t5_43 = t5_25*t5_7
-    t5_44 = sin_1Omega*t5_3
-    t5_45 = t5_13*t5_38
-    t5_46 = 2*t5_45
-    t5_47 = t5_44*t5_46
-    t5_48 = t5_26*t5_38*t5_9
-    t5_49 = t5_22*t5_48
-    t5_50 = P*t5_5
-    t5_51 = 2*sin_2Omega
-    t5_52 = sin_2Omega*t5_15
-    t5_53 = 3*t5_52
-    t5_54 = t5_48*t5_6
-    t5_55 = t5_25*t5_50
-    t5_56 = 4*t5_45
-    t5_57 = t5_29*t5_43
-    t5_58 = t5_23*t5_43
-    cubic_re = (2*D*F*P*omega_c*sin_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38 + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_26
-        + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_36*t5_39
-        + 4*D*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + 2*F*cos_2Omega*t5_0*t5_1*t5_2*t5_20*t5_21*t5_26*t5_38 + 2*F*cos_2Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + F*cos_4Omega*k_t*t5_0*t5_1*t5_2*t5_20*t5_21 + F*cos_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + 2*P*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38 + 4*P*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_34*t5_35 + 3*cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_38*t5_39
-        - 3*cos_2Omega*t5_15*t5_37 - cos_2Omega*t5_16 - cos_2Omega*t5_17 - 2*cos_2Omega*t5_33 - cos_3Omega*t5_4
-        - cos_4Omega*t5_11 - cos_4Omega*t5_49 - sin_4Omega*t5_19 - t5_12*t5_5 - t5_22*t5_24 - t5_23*t5_30
-        - t5_24*t5_25*t5_42 - t5_28*t5_29 - t5_29*t5_40*t5_41 - t5_32*t5_5 - t5_42*t5_43*t5_5 - t5_43*t5_47 - t5_5*t5_8
-        + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (cos_4Omega*t5_18*t5_48 - cos_4Omega*t5_19 + sin_2Omega*t5_16 + sin_2Omega*t5_17 + sin_3Omega*t5_4
-        + sin_4Omega*t5_11 - sin_4Omega*t5_33 + sin_4Omega*t5_49 - sin_4Omega*t5_54 - t5_12*t5_23 + t5_22*t5_50
-        - t5_23*t5_32 - t5_23*t5_8 + t5_28*t5_44 + t5_29*t5_31 + t5_30*t5_5 + t5_33*t5_51 - t5_34*t5_35*t5_52
-        + t5_37*t5_53 - t5_38*t5_39*t5_53 + t5_40*t5_41*t5_44 + t5_40*t5_57 - t5_41*t5_47 + t5_42*t5_55 - t5_42*t5_58
-        - t5_46*t5_57 - t5_49*t5_51 - t5_51*t5_54 - t5_55*t5_56 + t5_56*t5_58)
+    t5_23 = 2*t5_9
+    t5_24 = t5_13*t5_23
+    t5_25 = t5_21*t5_24
+    t5_26 = P*t5_11
+    t5_27 = t5_24*t5_26
+    t5_28 = cos_1Omega**2
+    t5_29 = k_t**3
+    t5_30 = F**3
+    t5_31 = t5_3*t5_30
+    t5_32 = t5_29*t5_31
+    t5_33 = 2*t5_3
+    t5_34 = t5_28*t5_33
+    t5_35 = sin_1Omega**2
+    t5_36 = D**2
+    t5_37 = omega_c**2
+    t5_38 = t5_36*t5_37
+    t5_39 = t5_21*t5_38
+    t5_40 = 2*t5_22
+    t5_41 = t5_13*t5_38
+    t5_42 = sin_3Omega*t5_11
+    t5_43 = t5_18*t5_21
+    t5_44 = k_sum**(-2)
+    t5_45 = k_t**4
+    t5_46 = t5_44*t5_45
+    t5_47 = t5_43*t5_46
+    t5_48 = t5_23*t5_7
+    t5_49 = t5_11*t5_20
+    t5_50 = t5_49*t5_9
+    t5_51 = 2*cos_2Omega
+    t5_52 = k_t**6
+    t5_53 = k_sum**(-3)
+    t5_54 = t5_52*t5_53
+    t5_55 = t5_31*t5_35
+    t5_56 = 1/k_sum
+    t5_57 = F*t5_19*t5_56
+    t5_58 = t5_57*t5_8
+    t5_59 = k_t**5
+    t5_60 = t5_44*t5_59
+    t5_61 = t5_45*t5_56
+    t5_62 = t5_29*t5_56
+    t5_63 = 2*t5_18*t5_62
+    t5_64 = sin_2Omega*t5_11
+    t5_65 = 4*t5_62
+    t5_66 = t5_18*t5_65
+    t5_67 = t5_33*t5_35
+    t5_68 = t5_18*t5_46
+    t5_69 = t5_23*t5_68
+    t5_70 = t5_38*t5_57
+    t5_71 = P*t5_49
+    t5_72 = 4*sin_1Omega*t5_6
+    t5_73 = cos_1Omega*sin_1Omega
+    t5_74 = 2*t5_73
+    t5_75 = t5_6*t5_9
+    t5_76 = t5_20*t5_75
+    t5_77 = P*t5_12
+    t5_78 = 2*sin_2Omega
+    t5_79 = sin_3Omega*t5_6
+    t5_80 = cos_3Omega*t5_11
+    t5_81 = 6*t5_31*t5_73
+    t5_82 = t5_68*t5_75
+    t5_83 = t5_23*t5_57
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*cos_1Omega*omega_c*sin_3Omega*t5_0*t5_19*t5_2*t5_56
+        + 2*D*F*P*cos_3Omega*omega_c*sin_1Omega*t5_0*t5_19*t5_2*t5_56
+        + 4*D*cos_1Omega*omega_c*sin_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 4*D*cos_2Omega*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + D*omega_c*sin_1Omega*t5_0*t5_18*t5_19*t5_2
+        + D*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + F*cos_1Omega*cos_3Omega*k_t*t5_0*t5_2*t5_36*t5_37
+        + F*cos_1Omega*cos_3Omega*t5_0*t5_19*t5_2*t5_56*t5_8 + F*k_t*sin_1Omega*sin_3Omega*t5_0*t5_2*t5_8
+        + 2*F*k_t*t5_0*t5_2*t5_35*t5_36*t5_37 + 2*F*k_t*t5_0*t5_2*t5_35*t5_8
+        + F*sin_1Omega*sin_3Omega*t5_0*t5_19*t5_2*t5_36*t5_37*t5_56 + 2*F*t5_0*t5_19*t5_2*t5_28*t5_36*t5_37*t5_56
+        + 2*F*t5_0*t5_19*t5_2*t5_28*t5_56*t5_8 + 4*P*cos_1Omega*cos_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 2*P*cos_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + 2*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_19*t5_2
+        + 2*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + P*sin_1Omega*sin_2Omega*t5_0*t5_2*t5_36*t5_37
+        - P*t5_64*t5_66 - cos_1Omega*t5_5 - cos_2Omega*t5_39 - cos_2Omega*t5_40 - cos_3Omega*t5_27
+        - cos_3Omega*t5_6*t5_70 + sin_1Omega*sin_2Omega*t5_0*t5_1*t5_2 - sin_3Omega*t5_25
+        + 3*t5_0*t5_2*t5_28*t5_30*t5_45*t5_56 + t5_0*t5_2*t5_28*t5_30*t5_52*t5_53 + t5_0*t5_2*t5_29*t5_30*t5_35
+        + 3*t5_0*t5_2*t5_30*t5_35*t5_44*t5_59 - t5_10*t5_12 - t5_10*t5_7 - t5_11*t5_17 - t5_11*t5_63*t5_9 - t5_12*t5_69
+        - t5_14*t5_34 - t5_15*t5_6 - t5_16*t5_7 - t5_20*t5_48 - t5_22 - 3*t5_28*t5_31*t5_60 - t5_28*t5_32 - t5_34*t5_41
+        - t5_41*t5_42 - t5_42*t5_58 - t5_47*t5_51 - t5_47 - t5_48*t5_68 - t5_50*t5_51 - t5_54*t5_55 - 3*t5_55*t5_61
+        - t5_58*t5_67 - t5_67*t5_70)
+    cubic_s_im = (cos_1Omega*sin_2Omega*t5_4 - cos_2Omega*t5_10*t5_6 + cos_2Omega*t5_66*t5_75 + 2*cos_2Omega*t5_71
+        + cos_3Omega*t5_21*t5_83 - cos_3Omega*t5_25 + sin_1Omega*t5_5 + sin_2Omega*t5_39 + sin_2Omega*t5_40
+        - sin_2Omega*t5_43*t5_65 + sin_3Omega*t5_14*t5_6 - sin_3Omega*t5_26*t5_83 + sin_3Omega*t5_27 + t5_10*t5_64
+        + t5_11*t5_15 + t5_14*t5_72 + t5_16*t5_64 - t5_17*t5_6 - t5_26*t5_63 + t5_26*t5_68 - t5_31*t5_54*t5_74
+        + t5_32*t5_74 + t5_38*t5_77 + t5_41*t5_72 - t5_41*t5_79 - t5_41*t5_80 + t5_47*t5_78 + t5_50*t5_78 - t5_51*t5_76
+        - t5_51*t5_82 - t5_58*t5_72 - t5_58*t5_79 - t5_58*t5_80 + t5_60*t5_81 - t5_61*t5_81 - t5_63*t5_75
+        - t5_64*t5_66*t5_9 + t5_64*t5_69 - t5_66*t5_77 + 2*t5_68*t5_77 - t5_70*t5_72 + t5_70*t5_79 + t5_70*t5_80 + t5_71
+        + t5_76 + t5_82)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -982,6 +1019,204 @@ def steady_amplitude() -> ca.Function:
         [r_rho],
         ["Re_gamma", "Re_Delta", "tau", "tau_c"],
         ["rho"],
+    )
+
+
+def delta_split() -> ca.Function:
+    """Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+    the saturation nonlinearity.
+
+    Equation: Re Delta = A + B/alpha^2.
+    alpha enters only the cubic saturation term, so the split is exact;
+    A = re_delta_g, B = re_delta_s (Nm^2).
+
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega_c = ca.SX.sym("omega_c")
+    tau_c = ca.SX.sym("tau_c")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t2_0 = cos_1Omega**2
+    t2_1 = sin_1Omega**2
+    cos_2Omega = t2_0 - t2_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = 3*t3_0
+    t3_2 = D*omega_c*t3_1
+    t3_3 = 2*F*t3_0
+    t3_4 = 1/k_sum
+    t3_5 = k_t**2
+    rdot_re = (D*cos_3Omega*tau_c + 2*F*cos_2Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1 - cos_2Omega*k_t*t3_3
+        - sin_3Omega*t3_2)
+    rdot_im = (-D*sin_3Omega*tau_c + 2*F*k_t*sin_2Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_2 + 2*omega_c*tau_c
+        - sin_2Omega*t3_3*t3_4*t3_5)
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = P**3
+    t4_2 = J_A**2
+    t4_3 = t4_0*t4_2
+    t4_4 = t4_1*t4_3
+    t4_5 = cos_2Omega*t4_4
+    t4_6 = cos_1Omega*t4_3
+    t4_7 = sin_2Omega*t4_6
+    t4_8 = P**2
+    t4_9 = D*omega_c
+    t4_10 = t4_8*t4_9
+    t4_11 = sin_1Omega*t4_3
+    t4_12 = cos_2Omega*t4_11
+    t4_13 = F*k_t
+    t4_14 = t4_13*t4_8
+    t4_15 = cos_3Omega*t4_14
+    t4_16 = D**3*omega_c**3
+    t4_17 = cos_2Omega*t4_16
+    t4_18 = F**2
+    t4_19 = k_t**2
+    t4_20 = t4_18*t4_19
+    t4_21 = P*t4_6
+    t4_22 = t4_20*t4_21
+    t4_23 = 2*t4_9
+    t4_24 = t4_13*t4_23
+    t4_25 = t4_21*t4_24
+    t4_26 = P*t4_11
+    t4_27 = t4_24*t4_26
+    t4_28 = cos_1Omega**2
+    t4_29 = k_t**3
+    t4_30 = F**3
+    t4_31 = t4_3*t4_30
+    t4_32 = t4_29*t4_31
+    t4_33 = 2*t4_3
+    t4_34 = t4_28*t4_33
+    t4_35 = sin_1Omega**2
+    t4_36 = D**2
+    t4_37 = omega_c**2
+    t4_38 = t4_36*t4_37
+    t4_39 = t4_21*t4_38
+    t4_40 = 2*t4_22
+    t4_41 = t4_13*t4_38
+    t4_42 = sin_3Omega*t4_11
+    t4_43 = t4_18*t4_21
+    t4_44 = k_sum**(-2)
+    t4_45 = k_t**4
+    t4_46 = t4_44*t4_45
+    t4_47 = t4_43*t4_46
+    t4_48 = t4_23*t4_7
+    t4_49 = t4_11*t4_20
+    t4_50 = t4_49*t4_9
+    t4_51 = 2*cos_2Omega
+    t4_52 = k_t**6
+    t4_53 = k_sum**(-3)
+    t4_54 = t4_52*t4_53
+    t4_55 = t4_31*t4_35
+    t4_56 = 1/k_sum
+    t4_57 = F*t4_19*t4_56
+    t4_58 = t4_57*t4_8
+    t4_59 = k_t**5
+    t4_60 = t4_44*t4_59
+    t4_61 = t4_45*t4_56
+    t4_62 = t4_29*t4_56
+    t4_63 = 2*t4_18*t4_62
+    t4_64 = sin_2Omega*t4_11
+    t4_65 = 4*t4_62
+    t4_66 = t4_18*t4_65
+    t4_67 = t4_33*t4_35
+    t4_68 = t4_18*t4_46
+    t4_69 = t4_23*t4_68
+    t4_70 = t4_38*t4_57
+    t4_71 = P*t4_49
+    t4_72 = 4*sin_1Omega*t4_6
+    t4_73 = cos_1Omega*sin_1Omega
+    t4_74 = 2*t4_73
+    t4_75 = t4_6*t4_9
+    t4_76 = t4_20*t4_75
+    t4_77 = P*t4_12
+    t4_78 = 2*sin_2Omega
+    t4_79 = sin_3Omega*t4_6
+    t4_80 = cos_3Omega*t4_11
+    t4_81 = 6*t4_31*t4_73
+    t4_82 = t4_68*t4_75
+    t4_83 = t4_23*t4_57
+    cubic_g_re = (1/2)*l*mg*t4_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*cos_1Omega*omega_c*sin_3Omega*t4_0*t4_19*t4_2*t4_56
+        + 2*D*F*P*cos_3Omega*omega_c*sin_1Omega*t4_0*t4_19*t4_2*t4_56
+        + 4*D*cos_1Omega*omega_c*sin_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 4*D*cos_2Omega*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + D*omega_c*sin_1Omega*t4_0*t4_18*t4_19*t4_2
+        + D*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + F*cos_1Omega*cos_3Omega*k_t*t4_0*t4_2*t4_36*t4_37
+        + F*cos_1Omega*cos_3Omega*t4_0*t4_19*t4_2*t4_56*t4_8 + F*k_t*sin_1Omega*sin_3Omega*t4_0*t4_2*t4_8
+        + 2*F*k_t*t4_0*t4_2*t4_35*t4_36*t4_37 + 2*F*k_t*t4_0*t4_2*t4_35*t4_8
+        + F*sin_1Omega*sin_3Omega*t4_0*t4_19*t4_2*t4_36*t4_37*t4_56 + 2*F*t4_0*t4_19*t4_2*t4_28*t4_36*t4_37*t4_56
+        + 2*F*t4_0*t4_19*t4_2*t4_28*t4_56*t4_8 + 4*P*cos_1Omega*cos_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 2*P*cos_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + 2*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_19*t4_2
+        + 2*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + P*sin_1Omega*sin_2Omega*t4_0*t4_2*t4_36*t4_37
+        - P*t4_64*t4_66 - cos_1Omega*t4_5 - cos_2Omega*t4_39 - cos_2Omega*t4_40 - cos_3Omega*t4_27
+        - cos_3Omega*t4_6*t4_70 + sin_1Omega*sin_2Omega*t4_0*t4_1*t4_2 - sin_3Omega*t4_25
+        + 3*t4_0*t4_2*t4_28*t4_30*t4_45*t4_56 + t4_0*t4_2*t4_28*t4_30*t4_52*t4_53 + t4_0*t4_2*t4_29*t4_30*t4_35
+        + 3*t4_0*t4_2*t4_30*t4_35*t4_44*t4_59 - t4_10*t4_12 - t4_10*t4_7 - t4_11*t4_17 - t4_11*t4_63*t4_9 - t4_12*t4_69
+        - t4_14*t4_34 - t4_15*t4_6 - t4_16*t4_7 - t4_20*t4_48 - t4_22 - 3*t4_28*t4_31*t4_60 - t4_28*t4_32 - t4_34*t4_41
+        - t4_41*t4_42 - t4_42*t4_58 - t4_47*t4_51 - t4_47 - t4_48*t4_68 - t4_50*t4_51 - t4_54*t4_55 - 3*t4_55*t4_61
+        - t4_58*t4_67 - t4_67*t4_70)
+    cubic_s_im = (cos_1Omega*sin_2Omega*t4_4 - cos_2Omega*t4_10*t4_6 + cos_2Omega*t4_66*t4_75 + 2*cos_2Omega*t4_71
+        + cos_3Omega*t4_21*t4_83 - cos_3Omega*t4_25 + sin_1Omega*t4_5 + sin_2Omega*t4_39 + sin_2Omega*t4_40
+        - sin_2Omega*t4_43*t4_65 + sin_3Omega*t4_14*t4_6 - sin_3Omega*t4_26*t4_83 + sin_3Omega*t4_27 + t4_10*t4_64
+        + t4_11*t4_15 + t4_14*t4_72 + t4_16*t4_64 - t4_17*t4_6 - t4_26*t4_63 + t4_26*t4_68 - t4_31*t4_54*t4_74
+        + t4_32*t4_74 + t4_38*t4_77 + t4_41*t4_72 - t4_41*t4_79 - t4_41*t4_80 + t4_47*t4_78 + t4_50*t4_78 - t4_51*t4_76
+        - t4_51*t4_82 - t4_58*t4_72 - t4_58*t4_79 - t4_58*t4_80 + t4_60*t4_81 - t4_61*t4_81 - t4_63*t4_75
+        - t4_64*t4_66*t4_9 + t4_64*t4_69 - t4_66*t4_77 + 2*t4_68*t4_77 - t4_70*t4_72 + t4_70*t4_79 + t4_70*t4_80 + t4_71
+        + t4_76 + t4_82)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    return ca.Function(
+        "delta_split",
+        [p, A, omega_c, tau_c],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
+        ["p", "A", "omega_c", "tau_c"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
+    )
+
+
+def alpha_bautin() -> ca.Function:
+    """Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+    one side of it, subcritical on the other.
+
+    Equation: Re Delta = A + B/alpha^2 = 0.
+    alpha_B = sqrt(-B/A) (Nm), A and B from delays_2_3_3_delta_split; it exists only where A B < 0.
+
+    Inputs: Re_Delta_geometric, Re_Delta_saturation.  Outputs: alpha_B.
+    """
+    Re_Delta_geometric = ca.SX.sym("Re_Delta_geometric")
+    Re_Delta_saturation = ca.SX.sym("Re_Delta_saturation")
+    # output terms: 0 intermediate terms
+    r_alpha_B = ca.sqrt(-Re_Delta_saturation/Re_Delta_geometric)
+    return ca.Function(
+        "alpha_bautin",
+        [Re_Delta_geometric, Re_Delta_saturation],
+        [r_alpha_B],
+        ["Re_Delta_geometric", "Re_Delta_saturation"],
+        ["alpha_B"],
     )
 
 
@@ -1276,6 +1511,8 @@ BUILDERS = {
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "steady_amplitude": steady_amplitude,
+    "delta_split": delta_split,
+    "alpha_bautin": alpha_bautin,
     "control_torque": control_torque,
     "foot_moment": foot_moment,
     "plant_acceleration": plant_acceleration,

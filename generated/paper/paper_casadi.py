@@ -600,79 +600,82 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2 - t4_5*t4_6
     mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1
-    # coefficient of R^2 conj(R) (the cubic form): 57 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms
     t5_0 = tau_c**2
     t5_1 = J_A**2
-    t5_2 = alpha**(-2)
-    t5_3 = t5_0*t5_1*t5_2
-    t5_4 = P**3*t5_3
-    t5_5 = sin_2Omega*t5_3
-    t5_6 = P**2
-    t5_7 = D*omega_c
-    t5_8 = t5_6*t5_7
-    t5_9 = F*t5_3
-    t5_10 = k_t*t5_9
-    t5_11 = t5_10*t5_6
-    t5_12 = D**3*omega_c**3
-    t5_13 = k_t**2
-    t5_14 = F**2
-    t5_15 = P*t5_3
-    t5_16 = t5_14*t5_15
-    t5_17 = t5_13*t5_16
-    t5_18 = k_t**3
-    t5_19 = F**3
-    t5_20 = t5_19*t5_3
-    t5_21 = t5_18*t5_20
-    t5_22 = 2*t5_11
-    t5_23 = F*t5_15*t5_7
-    t5_24 = 2*k_t
-    t5_25 = D**2
-    t5_26 = omega_c**2
-    t5_27 = t5_25*t5_26
-    t5_28 = t5_15*t5_27
-    t5_29 = 2*t5_17
-    t5_30 = k_t**4
-    t5_31 = k_sum**(-2)
-    t5_32 = t5_30*t5_31
-    t5_33 = t5_16*t5_32
-    t5_34 = t5_14*t5_7
-    t5_35 = t5_34*t5_5
-    t5_36 = 2*t5_13
-    t5_37 = t5_10*t5_27
-    t5_38 = 2*t5_37
-    t5_39 = 1/k_sum
-    t5_40 = k_sum**(-3)
-    t5_41 = k_t**6
-    t5_42 = k_t**5*t5_31
-    t5_43 = 2*t5_33
-    t5_44 = 2*t5_32
-    t5_45 = t5_13*t5_9
-    t5_46 = t5_27*t5_45
-    t5_47 = t5_39*t5_46
-    t5_48 = cos_2Omega*t5_3
-    t5_49 = cos_3Omega*t5_23
-    t5_50 = t5_3*t5_34
-    t5_51 = t5_34*t5_48
-    t5_52 = sin_1Omega*t5_20
-    t5_53 = 3*t5_52
-    t5_54 = 2*t5_39
-    t5_55 = t5_45*t5_6
-    t5_56 = 4*t5_39
-    cubic_re = (2*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39
-        + 4*D*omega_c*sin_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
-        + 2*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_26*t5_39 + 2*F*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
-        + F*cos_3Omega*k_t*t5_0*t5_1*t5_2*t5_25*t5_26 + F*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_39*t5_6
-        + 4*P*cos_2Omega*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39 + 2*P*t5_0*t5_1*t5_14*t5_18*t5_2*t5_39
-        + 3*cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_30*t5_39 + cos_1Omega*t5_0*t5_1*t5_19*t5_2*t5_40*t5_41
-        - 3*cos_1Omega*t5_20*t5_42 - cos_1Omega*t5_21 - cos_1Omega*t5_22 - cos_1Omega*t5_38 - cos_2Omega*t5_28
-        - cos_2Omega*t5_29 - cos_2Omega*t5_4 - cos_2Omega*t5_43 - cos_3Omega*t5_11 - cos_3Omega*t5_47
-        - sin_3Omega*t5_23*t5_24 - t5_12*t5_5 - t5_17 - t5_33 - t5_35*t5_36 - t5_35*t5_44 - t5_5*t5_8
-        + (1/2)*l*mg*t5_0/J_A)
-    cubic_im = (sin_1Omega*t5_21 + sin_1Omega*t5_22 + sin_1Omega*t5_38 - sin_1Omega*t5_46*t5_54 - sin_1Omega*t5_54*t5_55
-        - sin_2Omega*t5_16*t5_18*t5_56 + sin_2Omega*t5_28 + sin_2Omega*t5_29 + sin_2Omega*t5_4 + sin_2Omega*t5_43
-        + sin_3Omega*t5_11 - sin_3Omega*t5_37 - sin_3Omega*t5_39*t5_55 + sin_3Omega*t5_47 - t5_12*t5_48
-        + t5_13*t5_49*t5_54 + t5_13*t5_50 - t5_18*t5_50*t5_54 + t5_18*t5_51*t5_56 - t5_24*t5_49 - t5_30*t5_39*t5_53
-        + t5_32*t5_50 - t5_36*t5_51 - t5_40*t5_41*t5_52 + t5_42*t5_53 - t5_44*t5_51 - t5_48*t5_8)
+    t5_2 = t5_0*t5_1
+    t5_3 = P**3*t5_2
+    t5_4 = sin_2Omega*t5_2
+    t5_5 = P**2
+    t5_6 = D*omega_c
+    t5_7 = t5_5*t5_6
+    t5_8 = F*t5_2
+    t5_9 = k_t*t5_8
+    t5_10 = t5_5*t5_9
+    t5_11 = D**3*omega_c**3
+    t5_12 = k_t**2
+    t5_13 = F**2
+    t5_14 = P*t5_2
+    t5_15 = t5_13*t5_14
+    t5_16 = t5_12*t5_15
+    t5_17 = k_t**3
+    t5_18 = F**3
+    t5_19 = t5_18*t5_2
+    t5_20 = t5_17*t5_19
+    t5_21 = 2*t5_10
+    t5_22 = F*t5_14*t5_6
+    t5_23 = 2*k_t
+    t5_24 = D**2
+    t5_25 = omega_c**2
+    t5_26 = t5_24*t5_25
+    t5_27 = t5_14*t5_26
+    t5_28 = 2*t5_16
+    t5_29 = k_t**4
+    t5_30 = k_sum**(-2)
+    t5_31 = t5_29*t5_30
+    t5_32 = t5_15*t5_31
+    t5_33 = t5_13*t5_6
+    t5_34 = t5_33*t5_4
+    t5_35 = 2*t5_12
+    t5_36 = t5_26*t5_9
+    t5_37 = 2*t5_36
+    t5_38 = 1/k_sum
+    t5_39 = k_sum**(-3)
+    t5_40 = k_t**6
+    t5_41 = k_t**5*t5_30
+    t5_42 = 2*t5_32
+    t5_43 = 2*t5_31
+    t5_44 = t5_12*t5_8
+    t5_45 = t5_26*t5_44
+    t5_46 = t5_38*t5_45
+    t5_47 = cos_2Omega*t5_2
+    t5_48 = cos_3Omega*t5_22
+    t5_49 = t5_2*t5_33
+    t5_50 = t5_33*t5_47
+    t5_51 = sin_1Omega*t5_19
+    t5_52 = 3*t5_51
+    t5_53 = 2*t5_38
+    t5_54 = t5_44*t5_5
+    t5_55 = 4*t5_38
+    cubic_g_re = (1/2)*l*mg*t5_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_12*t5_38 + 4*D*omega_c*sin_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38
+        + 2*F*cos_1Omega*t5_0*t5_1*t5_12*t5_24*t5_25*t5_38 + 2*F*cos_1Omega*t5_0*t5_1*t5_12*t5_38*t5_5
+        + F*cos_3Omega*k_t*t5_0*t5_1*t5_24*t5_25 + F*cos_3Omega*t5_0*t5_1*t5_12*t5_38*t5_5
+        + 4*P*cos_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38 + 2*P*t5_0*t5_1*t5_13*t5_17*t5_38
+        + 3*cos_1Omega*t5_0*t5_1*t5_18*t5_29*t5_38 + cos_1Omega*t5_0*t5_1*t5_18*t5_39*t5_40 - 3*cos_1Omega*t5_19*t5_41
+        - cos_1Omega*t5_20 - cos_1Omega*t5_21 - cos_1Omega*t5_37 - cos_2Omega*t5_27 - cos_2Omega*t5_28 - cos_2Omega*t5_3
+        - cos_2Omega*t5_42 - cos_3Omega*t5_10 - cos_3Omega*t5_46 - sin_3Omega*t5_22*t5_23 - t5_11*t5_4 - t5_16 - t5_32
+        - t5_34*t5_35 - t5_34*t5_43 - t5_4*t5_7)
+    cubic_s_im = (sin_1Omega*t5_20 + sin_1Omega*t5_21 + sin_1Omega*t5_37 - sin_1Omega*t5_45*t5_53
+        - sin_1Omega*t5_53*t5_54 - sin_2Omega*t5_15*t5_17*t5_55 + sin_2Omega*t5_27 + sin_2Omega*t5_28 + sin_2Omega*t5_3
+        + sin_2Omega*t5_42 + sin_3Omega*t5_10 - sin_3Omega*t5_36 - sin_3Omega*t5_38*t5_54 + sin_3Omega*t5_46
+        - t5_11*t5_47 + t5_12*t5_48*t5_53 + t5_12*t5_49 - t5_17*t5_49*t5_53 + t5_17*t5_50*t5_55 - t5_23*t5_48
+        - t5_29*t5_38*t5_52 + t5_31*t5_49 - t5_35*t5_50 - t5_39*t5_40*t5_51 + t5_41*t5_52 - t5_43*t5_50 - t5_47*t5_7)
+    # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
+    t6_0 = alpha**(-2)
+    cubic_re = cubic_g_re + cubic_s_re*t6_0
+    cubic_im = cubic_g_im + cubic_s_im*t6_0
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms
@@ -896,6 +899,162 @@ def steady_amplitude() -> ca.Function:
         [r_rho],
         ["Re_gamma", "Re_Delta", "tau", "tau_c"],
         ["rho"],
+    )
+
+
+def delta_split() -> ca.Function:
+    """Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+    the saturation nonlinearity.
+
+    Equation: Re Delta = A + B/alpha^2.
+    alpha enters only the cubic saturation term, so the split is exact;
+    A = re_delta_g, B = re_delta_s (Nm^2).
+
+    Inputs: p, A, omega_c, tau_c.  Outputs: re_delta_g, im_delta_g, re_delta_s, im_delta_s.
+    """
+    p = ca.SX.sym("p", 9)
+    A = ca.SX.sym("A")
+    omega_c = ca.SX.sym("omega_c")
+    tau_c = ca.SX.sym("tau_c")
+    k_t = p[0]
+    mg = p[1]
+    l = p[2]
+    J_A = p[3]
+    k_f = p[4]
+    F = p[5]
+    P = p[6]
+    D = p[7]
+    # k_sum = k_f + k_t: 0 intermediate terms
+    k_sum = k_f + k_t
+    # cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms
+    t1_0 = omega_c*tau_c
+    cos_1Omega = ca.cos(t1_0)
+    sin_1Omega = ca.sin(t1_0)
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t2_0 = cos_1Omega**2
+    t2_1 = sin_1Omega**2
+    cos_2Omega = t2_0 - t2_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
+    # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
+    t3_0 = tau_c**2
+    t3_1 = cos_2Omega*t3_0
+    t3_2 = F*t3_0
+    t3_3 = 2*D*omega_c
+    t3_4 = 1/k_sum
+    t3_5 = k_t**2
+    rdot_re = D*cos_2Omega*tau_c + F*cos_1Omega*t3_0*t3_4*t3_5 - 2*P*t3_1 - cos_1Omega*k_t*t3_2 - sin_2Omega*t3_0*t3_3
+    rdot_im = (-D*sin_2Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 2*P*sin_2Omega*t3_0 + 2*omega_c*tau_c
+        - sin_1Omega*t3_2*t3_4*t3_5 - t3_1*t3_3)
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms
+    t4_0 = tau_c**2
+    t4_1 = J_A**2
+    t4_2 = t4_0*t4_1
+    t4_3 = P**3*t4_2
+    t4_4 = sin_2Omega*t4_2
+    t4_5 = P**2
+    t4_6 = D*omega_c
+    t4_7 = t4_5*t4_6
+    t4_8 = F*t4_2
+    t4_9 = k_t*t4_8
+    t4_10 = t4_5*t4_9
+    t4_11 = D**3*omega_c**3
+    t4_12 = k_t**2
+    t4_13 = F**2
+    t4_14 = P*t4_2
+    t4_15 = t4_13*t4_14
+    t4_16 = t4_12*t4_15
+    t4_17 = k_t**3
+    t4_18 = F**3
+    t4_19 = t4_18*t4_2
+    t4_20 = t4_17*t4_19
+    t4_21 = 2*t4_10
+    t4_22 = F*t4_14*t4_6
+    t4_23 = 2*k_t
+    t4_24 = D**2
+    t4_25 = omega_c**2
+    t4_26 = t4_24*t4_25
+    t4_27 = t4_14*t4_26
+    t4_28 = 2*t4_16
+    t4_29 = k_t**4
+    t4_30 = k_sum**(-2)
+    t4_31 = t4_29*t4_30
+    t4_32 = t4_15*t4_31
+    t4_33 = t4_13*t4_6
+    t4_34 = t4_33*t4_4
+    t4_35 = 2*t4_12
+    t4_36 = t4_26*t4_9
+    t4_37 = 2*t4_36
+    t4_38 = 1/k_sum
+    t4_39 = k_sum**(-3)
+    t4_40 = k_t**6
+    t4_41 = k_t**5*t4_30
+    t4_42 = 2*t4_32
+    t4_43 = 2*t4_31
+    t4_44 = t4_12*t4_8
+    t4_45 = t4_26*t4_44
+    t4_46 = t4_38*t4_45
+    t4_47 = cos_2Omega*t4_2
+    t4_48 = cos_3Omega*t4_22
+    t4_49 = t4_2*t4_33
+    t4_50 = t4_33*t4_47
+    t4_51 = sin_1Omega*t4_19
+    t4_52 = 3*t4_51
+    t4_53 = 2*t4_38
+    t4_54 = t4_44*t4_5
+    t4_55 = 4*t4_38
+    cubic_g_re = (1/2)*l*mg*t4_0/J_A
+    cubic_g_im = 0
+    cubic_s_re = (2*D*F*P*omega_c*sin_3Omega*t4_0*t4_1*t4_12*t4_38 + 4*D*omega_c*sin_2Omega*t4_0*t4_1*t4_13*t4_17*t4_38
+        + 2*F*cos_1Omega*t4_0*t4_1*t4_12*t4_24*t4_25*t4_38 + 2*F*cos_1Omega*t4_0*t4_1*t4_12*t4_38*t4_5
+        + F*cos_3Omega*k_t*t4_0*t4_1*t4_24*t4_25 + F*cos_3Omega*t4_0*t4_1*t4_12*t4_38*t4_5
+        + 4*P*cos_2Omega*t4_0*t4_1*t4_13*t4_17*t4_38 + 2*P*t4_0*t4_1*t4_13*t4_17*t4_38
+        + 3*cos_1Omega*t4_0*t4_1*t4_18*t4_29*t4_38 + cos_1Omega*t4_0*t4_1*t4_18*t4_39*t4_40 - 3*cos_1Omega*t4_19*t4_41
+        - cos_1Omega*t4_20 - cos_1Omega*t4_21 - cos_1Omega*t4_37 - cos_2Omega*t4_27 - cos_2Omega*t4_28 - cos_2Omega*t4_3
+        - cos_2Omega*t4_42 - cos_3Omega*t4_10 - cos_3Omega*t4_46 - sin_3Omega*t4_22*t4_23 - t4_11*t4_4 - t4_16 - t4_32
+        - t4_34*t4_35 - t4_34*t4_43 - t4_4*t4_7)
+    cubic_s_im = (sin_1Omega*t4_20 + sin_1Omega*t4_21 + sin_1Omega*t4_37 - sin_1Omega*t4_45*t4_53
+        - sin_1Omega*t4_53*t4_54 - sin_2Omega*t4_15*t4_17*t4_55 + sin_2Omega*t4_27 + sin_2Omega*t4_28 + sin_2Omega*t4_3
+        + sin_2Omega*t4_42 + sin_3Omega*t4_10 - sin_3Omega*t4_36 - sin_3Omega*t4_38*t4_54 + sin_3Omega*t4_46
+        - t4_11*t4_47 + t4_12*t4_48*t4_53 + t4_12*t4_49 - t4_17*t4_49*t4_53 + t4_17*t4_50*t4_55 - t4_23*t4_48
+        - t4_29*t4_38*t4_52 + t4_31*t4_49 - t4_35*t4_50 - t4_39*t4_40*t4_51 + t4_41*t4_52 - t4_43*t4_50 - t4_47*t4_7)
+    # denominator |R' coefficient|^2: 0 intermediate terms
+    rdot_mod2 = rdot_im**2 + rdot_re**2
+    # output terms: 1 intermediate terms
+    u0 = 1/rdot_mod2
+    r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re)
+    r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im)
+    r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re)
+    r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im)
+    return ca.Function(
+        "delta_split",
+        [p, A, omega_c, tau_c],
+        [r_re_delta_g, r_im_delta_g, r_re_delta_s, r_im_delta_s],
+        ["p", "A", "omega_c", "tau_c"],
+        ["re_delta_g", "im_delta_g", "re_delta_s", "im_delta_s"],
+    )
+
+
+def alpha_bautin() -> ca.Function:
+    """Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+    one side of it, subcritical on the other.
+
+    Equation: Re Delta = A + B/alpha^2 = 0.
+    alpha_B = sqrt(-B/A) (Nm), A and B from paper_delta_split; it exists only where A B < 0.
+
+    Inputs: Re_Delta_geometric, Re_Delta_saturation.  Outputs: alpha_B.
+    """
+    Re_Delta_geometric = ca.SX.sym("Re_Delta_geometric")
+    Re_Delta_saturation = ca.SX.sym("Re_Delta_saturation")
+    # output terms: 0 intermediate terms
+    r_alpha_B = ca.sqrt(-Re_Delta_saturation/Re_Delta_geometric)
+    return ca.Function(
+        "alpha_bautin",
+        [Re_Delta_geometric, Re_Delta_saturation],
+        [r_alpha_B],
+        ["Re_Delta_geometric", "Re_Delta_saturation"],
+        ["alpha_B"],
     )
 
 
@@ -1190,6 +1349,8 @@ BUILDERS = {
     "hopf_coefficients": hopf_coefficients,
     "hopf_coefficients_direct": hopf_coefficients_direct,
     "steady_amplitude": steady_amplitude,
+    "delta_split": delta_split,
+    "alpha_bautin": alpha_bautin,
     "control_torque": control_torque,
     "foot_moment": foot_moment,
     "plant_acceleration": plant_acceleration,
