@@ -255,6 +255,76 @@ def _cmd_figures(args: argparse.Namespace) -> int:
     return 0
 
 
+def _axis(text: str):  # noqa: ANN202 - an argparse type returning derive.atlas.Axis
+    from derive.atlas import AtlasError, parse_axis
+
+    try:
+        return parse_axis(text)
+    except AtlasError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+#: the channel an axis needs in the model (its gain does nothing without it)
+_AXIS_CHANNEL = {"P": "position", "D": "velocity", "F": "foot"}
+
+
+def _cmd_atlas(args: argparse.Namespace) -> int:
+    from derive import progress
+    from derive.atlas import MAX_CELLS, AtlasError, AtlasSpec, check_output
+    from derive.models import DescriptionError, check_acceleration_gain
+    from derive.parameters import ParameterError
+
+    desc, params, accel = model_from_args(args, parameters_from_args(args))
+    x, y = args.x, args.y
+    if x.name == y.name:
+        fail(f"--x and --y both name {x.name}: the two axes need two parameters")
+    for ax in (x, y):
+        if ax.name == "A" and not desc.neutral:
+            fail(f"--{'x' if ax is x else 'y'} A: model {desc.name} has no acceleration channel")
+        signal = _AXIS_CHANNEL.get(ax.name)
+        if signal is not None and desc.delay_of(signal) is None:
+            fail(f"model {desc.name} has no {signal} channel: its gain {ax.name} does nothing")
+    if x.count * y.count > MAX_CELLS:
+        fail(f"{x.count} x {y.count} cells; at most {MAX_CELLS}")
+    spec = AtlasSpec(model=desc, params=params.as_dict(), accel=accel, tau_max=args.tau_max,
+                     x=x, y=y)
+    for xv in (x.start, x.stop):
+        for yv in (y.start, y.stop):
+            try:
+                _, a = spec.cell_parameters(xv, yv)
+                check_acceleration_gain(desc, a)
+            except (ParameterError, DescriptionError) as exc:
+                fail(f"at {x.name}={xv:g}, {y.name}={yv:g}: {exc}")
+    out = pathlib.Path(args.output)
+    png = pathlib.Path(args.png) if args.png else None
+    if png is not None and (png.suffix != ".png" or not png.parent.is_dir()):
+        fail(f"--png needs FILE.png in an existing folder, got {args.png!r}")
+    try:
+        check_output(out, spec)
+    except AtlasError as exc:
+        fail(str(exc))
+    from derive.atlas import atlas_png, run_atlas
+
+    show = progress.enabled()
+
+    def bar(stream, total):  # noqa: ANN001, ANN202
+        return progress.track(stream, "atlas cells", total=total, quiet=not show)
+
+    try:
+        summary = run_atlas(spec, out, scheduler=args.scheduler, workers=args.workers,
+                            progress=bar)
+    except AtlasError as exc:
+        fail(str(exc))
+    print(f"atlas: {summary.cells} cells, {summary.already} already written, "
+          f"{summary.computed} computed in {summary.seconds:.2f} s (run {summary.run})",
+          file=sys.stderr)
+    if png is not None:
+        _write_atomic(png, writer=lambda tmp: atlas_png(out, tmp))
+        print(f"wrote {png}")
+    print(f"wrote {out}")
+    return 0
+
+
 def _range(text: str) -> tuple[float, float]:
     from derive.cli_common import finite_float
 
@@ -345,6 +415,37 @@ def build_parser() -> argparse.ArgumentParser:
 
     register_numeric(sub)
     register_codegen(sub)
+
+    from derive.cli_common import int_in
+
+    p = sub.add_parser(
+        "atlas", help="fall atlas over two parameters: tau_c, criticality, fold, fall delay "
+        "(Zarr, on Dask)",
+        description="Per cell of a grid over two parameters (P s^-2, D s^-1, kf Nm, F "
+        "kg^-1 m^-2, alpha Nm, A): tau_c (s), omega_c (rad/s), Re gamma, Re Delta, alpha_bautin "
+        "(Nm), tau_fold (s), tau_fall (s), fall_window = tau_fall - tau_c (s) and the region, "
+        "computed on dask.distributed (a LocalCluster, or --scheduler) into an xarray Dataset "
+        "in a Zarr store; a stopped run started again computes only the missing cells.")
+    p.add_argument("--x", type=_axis, required=True, metavar="NAME=START:STOP:COUNT",
+                   help="first axis: NAME one of P, D, kf, F, alpha, A")
+    p.add_argument("--y", type=_axis, required=True, metavar="NAME=START:STOP:COUNT",
+                   help="second axis")
+    p.add_argument("--output", required=True, metavar="PATH.zarr",
+                   help="the Zarr store (created; an atlas store of the same run is resumed)")
+    add_parameter_flags(p)
+    p.add_argument("--tau-max", type=positive_float, default=1.0, metavar="S",
+                   help="largest delay searched for the loss of stability, s (default 1)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="a running Dask scheduler (e.g. tcp://127.0.0.1:8786); default: a "
+                   "LocalCluster on this machine's cores")
+    p.add_argument("--workers", type=int_in(0, 1024), default=None, metavar="N",
+                   help="LocalCluster worker processes (default: the CPUs); 0: compute in "
+                   "this process, without Dask")
+    p.add_argument("--png", default=None, metavar="FILE.png",
+                   help="also draw the maps (region, tau_c, fall window, tau_fold, Re Delta, "
+                   "alpha_B) into FILE.png")
+    add_model_flags(p)
+    p.set_defaults(func=_cmd_atlas)
 
     p = sub.add_parser(
         "figures", help="reproduce Figs. 2-8 (and the model comparison) as PNG and SVG",

@@ -159,7 +159,8 @@ def _run_continue(args: argparse.Namespace) -> int:
                         "floquet_reliable": bool(p.floquet_reliable)}
                        for p in branch.points],
             "folds": [f.as_dict() for f in branch.folds],
-            "end": branch.end.as_dict(),
+            "stability_changes": [c.as_dict() for c in branch.changes],
+            "end": _finite_end(branch.end.as_dict()),
             "resolution": None if resolution is None else {
                 k: _finite(v) if isinstance(v, float) else v
                 for k, v in resolution.as_dict().items()},
@@ -181,9 +182,15 @@ def _run_continue(args: argparse.Namespace) -> int:
     for f in branch.folds:
         print(f"fold of cycles at tau = {f.tau:.10f} s, amplitude = {f.amplitude:.8g} rad, "
               f"period = {f.period:.6g} s: " + _fold_multipliers(f))
+    for c in branch.changes:
+        print(f"{c.kind} at tau ~ {c.tau:.8f} s, amplitude ~ {c.amplitude:.6g} rad, period ~ "
+              f"{c.period:.6g} s: Floquet multiplier {c.multiplier_before:.4g} -> "
+              f"{c.multiplier_after:.4g} (|mu| {abs(c.multiplier_before):.4f} -> "
+              f"{abs(c.multiplier_after):.4f})")
     end = branch.end
-    print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s; "
-          f"{end.detail}")
+    print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s, "
+          f"amplitude = {end.amplitude:.6g} rad; {end.detail}"
+          + ("; beyond it sway becomes a fall" if end.fall else ""))
     if end.tau_blowup is not None:
         print(f"period passes {args.period_max:g} s at tau = {end.tau_blowup:.10f} s")
     if end.saddles:
@@ -195,6 +202,11 @@ def _run_continue(args: argparse.Namespace) -> int:
         print("rightmost roots at phi*: " + ", ".join(f"{z.real:+.6f}{z.imag:+.6f}i"
                                                        for z in end.saddle_roots))
     return 0
+
+
+def _finite_end(end: dict) -> dict:
+    """The branch end as JSON (a NaN amplitude as null)."""
+    return {k: _finite(v) if isinstance(v, float) else v for k, v in end.items()}
 
 
 def _fold_multipliers(f) -> str:  # noqa: ANN001 - a Fold

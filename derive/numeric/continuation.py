@@ -58,6 +58,9 @@ class ContinuationOptions:
         collocation: mesh intervals and degree.
         tau_max: stop when tau exceeds this (s); None: no bound.
         period_max: stop when the period exceeds this (s) -- the period blow-up.
+        amplitude_max: stop when the amplitude max |phi| exceeds this (rad); None: no bound.
+            Where the saturation creates no saddle equilibria the period does not diverge and
+            the orbits grow without bound: this is the end of such a branch.
         max_points: at most this many points (including the Hopf point).
         initial_step: first pseudo-arclength step (weighted norm, see ``period_weight``).
         min_step, max_step: step-size bounds.
@@ -91,6 +94,7 @@ class ContinuationOptions:
     collocation: CollocationOptions = CollocationOptions()
     tau_max: float | None = None
     period_max: float = 30.0
+    amplitude_max: float | None = None
     max_points: int = 400
     initial_step: float = 2e-4
     min_step: float = 1e-7
@@ -163,7 +167,8 @@ class BranchEnd:
     """Why the continuation stopped.
 
     Attributes:
-        reason: "tau_max reached", "period diverging", "no convergence" or "max_points".
+        reason: "tau_max reached", "period diverging", "amplitude bound", "no convergence"
+            or "max_points".
         tau: tau of the last point (s).
         period: period of the last point (s).
         tau_blowup: for "period diverging", tau (s) where the period passes ``period_max``
@@ -173,6 +178,9 @@ class BranchEnd:
         saddle_roots: the two rightmost characteristic roots (1/s) of the linearisation at
             phi* for the last tau: one unstable real root and the leading stable one.  Their
             sum (the saddle quantity) < 0 means the long-period orbits stay attracting.
+        amplitude: max |phi| of the last point (rad).
+        tau_amplitude: for "amplitude bound", tau (s) where the amplitude passes
+            ``amplitude_max`` (linear interpolation between the last two points), else None.
     """
 
     reason: str
@@ -182,10 +190,20 @@ class BranchEnd:
     saddles: tuple[float, ...]
     detail: str
     saddle_roots: tuple[complex, ...] = ()
+    amplitude: float = math.nan
+    tau_amplitude: float | None = None
+
+    @property
+    def fall(self) -> bool:
+        """The branch ends at the saddle equilibria (its period diverges): beyond this delay
+        sway becomes a fall."""
+        return self.reason == "period diverging" and bool(self.saddles)
 
     def as_dict(self) -> dict[str, object]:
         return {"reason": self.reason, "tau": self.tau, "period": self.period,
-                "tau_blowup": self.tau_blowup, "saddle_equilibria": list(self.saddles),
+                "amplitude": self.amplitude, "tau_blowup": self.tau_blowup,
+                "tau_amplitude": self.tau_amplitude, "fall": self.fall,
+                "saddle_equilibria": list(self.saddles),
                 "saddle_roots": [[z.real, z.imag] for z in self.saddle_roots],
                 "detail": self.detail}
 
@@ -239,20 +257,116 @@ class Fold:
                 "multiplier_crosses_one": self.multiplier_crosses_one}
 
 
+#: a complex multiplier counts for a torus bifurcation only if its argument is at least this
+#: (rad) at both points: a pair that has just split off a double real multiplier near +1 (as
+#: on the long branches of large alpha) is no Neimark-Sacker pair
+TORUS_MIN_ARGUMENT = 1e-2
+
+
+def _complex_json(z: complex | None) -> list[float] | None:
+    return None if z is None else [float(z.real), float(z.imag)]
+
+
+@dataclass(frozen=True)
+class StabilityChange:
+    """A Floquet multiplier crossing the unit circle elsewhere than at +1 (folds of cycles are
+    :class:`Fold`): ``kind`` "period doubling" (a real multiplier through -1) or "torus" (a
+    complex pair through |mu| = 1, Neimark-Sacker).
+
+    Found between two consecutive branch points whose multipliers are resolved
+    (``floquet_reliable``); tau, amplitude and period are interpolated linearly in |mu| - 1
+    between them (not refined by Newton: the error is of the order of the step squared).
+
+    Attributes:
+        kind: "period doubling" or "torus".
+        tau, amplitude, period: the interpolated crossing (s, rad, s).
+        index: the position in ``Branch.points`` of the point after the crossing.
+        multiplier_before, multiplier_after: the crossing multiplier at the two points.
+        destabilising: |mu| grows through 1 along the branch.
+    """
+
+    kind: str
+    tau: float
+    amplitude: float
+    period: float
+    index: int
+    multiplier_before: complex
+    multiplier_after: complex
+
+    @property
+    def destabilising(self) -> bool:
+        return abs(self.multiplier_after) > 1 > abs(self.multiplier_before)
+
+    def as_dict(self) -> dict[str, object]:
+        return {"kind": self.kind, "tau": self.tau, "amplitude": self.amplitude,
+                "period": self.period, "index": self.index,
+                "multiplier_before": _complex_json(self.multiplier_before),
+                "multiplier_after": _complex_json(self.multiplier_after),
+                "destabilising": self.destabilising}
+
+
+def _nontrivial(p: BranchPoint) -> np.ndarray:
+    mult = p.multipliers
+    if mult.size < 2:
+        return np.zeros(0, dtype=complex)
+    return np.delete(mult, int(np.argmin(np.abs(mult - 1.0))))
+
+
+def _period_doubling_multiplier(p: BranchPoint) -> complex | None:
+    """The real negative non-trivial multiplier closest to -1, or None."""
+    rest = _nontrivial(p)
+    neg = rest[(rest.imag == 0) & (rest.real < 0)]
+    return None if neg.size == 0 else complex(neg[int(np.argmin(np.abs(neg + 1.0)))])
+
+
+def _torus_multiplier(p: BranchPoint) -> complex | None:
+    """The non-real non-trivial multiplier (Im > 0, argument >= TORUS_MIN_ARGUMENT) whose
+    modulus is closest to 1, or None."""
+    rest = _nontrivial(p)
+    pair = rest[(rest.imag > 0) & (np.abs(np.angle(rest)) >= TORUS_MIN_ARGUMENT)]
+    return None if pair.size == 0 else complex(pair[int(np.argmin(np.abs(np.abs(pair) - 1)))])
+
+
+def stability_changes(points: tuple[BranchPoint, ...] | list[BranchPoint]
+                      ) -> tuple[StabilityChange, ...]:
+    """Period doublings and torus bifurcations between consecutive points with resolved
+    multipliers (the Hopf point, index 0, left out)."""
+    out: list[StabilityChange] = []
+    for i in range(2, len(points)):
+        b, a = points[i - 1], points[i]
+        if not (b.floquet_reliable and a.floquet_reliable):
+            continue
+        for kind, pick in (("period doubling", _period_doubling_multiplier),
+                           ("torus", _torus_multiplier)):
+            mb, ma = pick(b), pick(a)
+            if mb is None or ma is None or (abs(mb) - 1) * (abs(ma) - 1) >= 0:
+                continue
+            frac = (1 - abs(mb)) / (abs(ma) - abs(mb))
+            out.append(StabilityChange(
+                kind, b.tau + frac * (a.tau - b.tau),
+                b.amplitude + frac * (a.amplitude - b.amplitude),
+                b.period + frac * (a.period - b.period), i, mb, ma))
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class Branch:
-    """The Hopf point, the branch of periodic orbits, its folds of cycles and why it ended."""
+    """The Hopf point, the branch of periodic orbits, its folds of cycles, its other changes
+    of stability (period doubling, torus) and why it ended."""
 
     hopf: HopfPoint
     points: tuple[BranchPoint, ...]
     end: BranchEnd
     folds: tuple[Fold, ...] = ()
+    changes: tuple[StabilityChange, ...] = ()
 
     def as_dict(self) -> dict[str, object]:
         return {"hopf": {"tau_c": self.hopf.tau_c, "omega_c": self.hopf.omega_c,
                          "residual": self.hopf.residual},
                 "branch": [p.as_dict() for p in self.points],
-                "folds": [f.as_dict() for f in self.folds], "end": self.end.as_dict()}
+                "folds": [f.as_dict() for f in self.folds],
+                "stability_changes": [c.as_dict() for c in self.changes],
+                "end": self.end.as_dict()}
 
 
 def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
@@ -471,7 +585,12 @@ def continue_branch(model: ModelFunctions,
     shortened after every point by the turn of the tangent and the corrector's convergence
     (:func:`_step_factor`), between ``min_step`` and ``max_step``.  A change of sign of
     dtau/ds is a fold of cycles: located on the branch (:func:`_locate_fold`), reported in
-    ``Branch.folds`` with the Floquet multiplier passing +1, and passed.
+    ``Branch.folds`` with the Floquet multiplier passing +1, and passed.  Multipliers through
+    -1 (period doubling) or a complex pair through the unit circle (torus) are reported in
+    ``Branch.changes`` (:func:`stability_changes`).  The end: the period passing
+    ``period_max`` (the saddle equilibria: a fall, ``BranchEnd.fall``), or, where there are
+    no saddles, the amplitude passing ``amplitude_max``; else tau_max, max_points or a
+    corrector that fails at the minimum step.
     """
     if hopf is None:
         hopf = hopf_point(model, HopfOptions())
@@ -568,6 +687,10 @@ def continue_branch(model: ModelFunctions,
             detail = (f"period passed {options.period_max:g} s: the orbit approaches the "
                       "saddle equilibria created by the torque saturation")
             break
+        if options.amplitude_max is not None and point.amplitude > options.amplitude_max:
+            reason = "amplitude bound"
+            detail = f"amplitude passed amplitude_max={options.amplitude_max:g} rad"
+            break
         h = min(max(h * _step_factor(corr, angle, options), options.min_step), options.max_step)
     last = points[-1]
     tau_blowup = None
@@ -575,6 +698,11 @@ def continue_branch(model: ModelFunctions,
         a, b = points[-2], points[-1]
         frac = (options.period_max - a.period) / (b.period - a.period)
         tau_blowup = a.tau + frac * (b.tau - a.tau)
+    tau_amplitude = None
+    if reason == "amplitude bound" and len(points) >= 2:
+        a, b = points[-2], points[-1]
+        frac = (options.amplitude_max - a.amplitude) / (b.amplitude - a.amplitude)
+        tau_amplitude = a.tau + frac * (b.tau - a.tau)
     saddles = tuple(x for x in saddle_equilibria(model) if x > 0)
     saddle_roots: tuple[complex, ...] = ()
     if saddles:
@@ -582,8 +710,11 @@ def continue_branch(model: ModelFunctions,
         roots = rightmost_roots(model, last.tau, SpectralOptions(count=4), chi=chi)
         saddle_roots = tuple(complex(z) for z in roots[:2])
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
-                    saddles=saddles, detail=detail, saddle_roots=saddle_roots)
-    return Branch(hopf=hopf, points=tuple(points), end=end, folds=tuple(folds))
+                    saddles=saddles, detail=detail, saddle_roots=saddle_roots,
+                    amplitude=last.amplitude, tau_amplitude=tau_amplitude)
+    changes = stability_changes(points) if options.floquet else ()
+    return Branch(hopf=hopf, points=tuple(points), end=end, folds=tuple(folds),
+                  changes=changes)
 
 
 def _fold_between(before: BranchPoint, after: BranchPoint, floquet: bool) -> bool:
