@@ -65,6 +65,7 @@ audit: $(STAMP)
 ## figures: regenerate docs/figures (Figs. 2-8 and the model comparison)
 figures: $(STAMP)
 	$(PY) -m derive figures
+	mkdir -p build && rm -rf build/atlas_pd.zarr && $(PY) -m derive atlas --x P=5:40:40 --y D=1:7:4 --output build/atlas_pd.zarr --png docs/figures/atlas_pd.png
 
 ## bench: speed goals (not timed tests)
 bench: $(STAMP)
@@ -72,6 +73,7 @@ bench: $(STAMP)
 	$(PY) -m derive.bench.bench_continuation
 	$(PY) -m derive.bench.bench_charts
 	$(PY) -m derive.bench.bench_codegen
+	$(PY) -m derive.bench.bench_atlas
 
 clean-venv:
 	rm -rf $(VENV)

@@ -139,16 +139,17 @@ def parse_axis(text: str) -> Axis:
 class Numerics:
     """The continuation of every cell (:class:`derive.numeric.continuation.ContinuationOptions`).
 
-    A coarser mesh than ``continue``'s default (40 x 4) and the end at a period of 10 s keep a
-    cell at ~0.2 s; against 40 x 4 with period 30 s this moves tau_fall by ~2e-6 s at point M
-    (measured by ``derive.bench.bench_atlas``, see the README).  ``amplitude_max``: one full
-    turn; a branch without saddles is followed that far (past a fold of cycles at large
-    alpha, e.g. 4.4 rad at alpha = 2500 Nm).
+    A coarser mesh than ``continue``'s default (40 x 4) and the end at a period of 20 s keep a
+    cell at ~0.3 s; against 40 x 4 with period 30 s this moves tau_fall by +2.2e-6 s at point
+    M and -3.7e-7 s at (P, D) = (5, 1) (measured by ``derive.bench.bench_atlas``, see the
+    README; ending at 10 s instead moved it by -5.1e-5 s at (5, 1), whose saddles repel
+    slowly).  ``amplitude_max``: one full turn; a branch without saddles is followed that far
+    (past a fold of cycles at large alpha, e.g. 4.4 rad at alpha = 2500 Nm).
     """
 
     intervals: int = 20
     degree: int = 4
-    period_max: float = 10.0
+    period_max: float = 20.0
     amplitude_max: float = 2 * math.pi
     max_points: int = 200
 
@@ -483,6 +484,9 @@ def open_atlas(path: str | os.PathLike):  # noqa: ANN201 - xarray.Dataset
 
 # -- the figure --------------------------------------------------------------------------
 
+_TEX_NAMES = {"kf": "$k_f$", "alpha": "$\\alpha$"}
+_TEX_UNITS = {"s^-2": "s$^{-2}$", "s^-1": "s$^{-1}$", "kg^-1 m^-2": "kg$^{-1}$m$^{-2}$"}
+
 #: the panels of the figure: variable, scale, label
 PANELS = (("region", 1.0, "region"), ("tau_c", 1e3, "$\\tau_c$ (ms)"),
           ("fall_window", 1e3, "fall window $\\tau_{fall} - \\tau_c$ (ms)"),
@@ -507,7 +511,7 @@ def atlas_png(path: str | os.PathLike, out: Path) -> None:
     x, y = ds[xname].values, ds[yname].values
 
     def label(name: str) -> str:
-        return f"{name} ({AXES[name][0]})"
+        return f"{_TEX_NAMES.get(name, name)} ({_TEX_UNITS.get(AXES[name][0], AXES[name][0])})"
 
     codes = sorted(REGIONS)
     colors = ["#dddddd", "#b9d7ea", "#7fbf7b", "#f1a340", "#d7301f", "#555555"]
@@ -521,6 +525,14 @@ def atlas_png(path: str | os.PathLike, out: Path) -> None:
                 m = ax.pcolormesh(x, y, vals, cmap=cmap, norm=norm, shading="auto")
                 bar = fig.colorbar(m, ax=ax, ticks=codes)
                 bar.ax.set_yticklabels([REGIONS[c][0] for c in codes])
+            elif not np.any(np.isfinite(vals)):
+                ax.set_xlim(x.min() - 0.5, x.max() + 0.5) if x.size == 1 else ax.set_xlim(
+                    x.min(), x.max())
+                ax.set_ylim(y.min() - 0.5, y.max() + 0.5) if y.size == 1 else ax.set_ylim(
+                    y.min(), y.max())
+                ax.text(0.5, 0.5, "does not exist here" if name != "alpha_bautin" else
+                        "not derived yet", transform=ax.transAxes, ha="center", va="center",
+                        color="#777777")
             else:
                 shown = np.where(np.isfinite(vals), vals * scale, np.nan)
                 m = ax.pcolormesh(x, y, shown, cmap="viridis", shading="auto")

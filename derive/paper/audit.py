@@ -9,6 +9,7 @@ number formats.  Writing the file is the command line's job (``python -m derive 
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import importlib.resources
 import itertools
@@ -353,6 +354,128 @@ def _models_discussion(rows: tuple[ModelRow, ...]) -> list[str]:
     return textwrap.wrap(text, 92)
 
 
+#: the issue's author (issue 13), to check against: tau_fall at point M, the saddles, and
+#: DDE-BIFTOOL's fold of cycles at alpha = 2500 Nm
+ISSUE_TAU_FALL_M = 0.124904
+ISSUE_SADDLE_M = 0.0402648
+DDEBIFTOOL_FOLD_2500 = 0.104429
+#: the cells of the fall section: alpha at point M (Nm), and P (s^-2) along D = 3 s^-1
+FALL_ALPHAS = (15.0, 60.0, 300.0, 1000.0, 2500.0, 5000.0)
+FALL_PS = (6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0)
+
+
+def bautin_split(params, alphas: tuple[float, float] = (15.0, 30.0)):  # noqa: ANN001, ANN201
+    """(A, B, alpha_B): Re Delta = A + B / alpha^2 solved from the derived Re Delta at two
+    torque limits (alpha enters only the cubic saturation terms, so this is exact up to
+    rounding); alpha_B = sqrt(-B/A) where A B < 0, else None."""
+    a1, a2 = alphas
+    d1 = analyze(params.replace(alpha=a1)).delta.real
+    d2 = analyze(params.replace(alpha=a2)).delta.real
+    b = (d1 - d2) / (1 / a1**2 - 1 / a2**2)
+    a = d1 - b / a1**2
+    return a, b, (math.sqrt(-b / a) if a * b < 0 else None)
+
+
+def _ms(x: float) -> str:
+    return "—" if not math.isfinite(x) else f"{x * 1e3:.3f}"
+
+
+def _s(x: float) -> str:
+    return "—" if not math.isfinite(x) else f"{x:.6f}"
+
+
+def _fall_section() -> list[str]:
+    """When does sway turn into a fall: the criticality boundary, the atlas's cells along
+    alpha and along P, and the (P, D) map (drawn by ``make figures``)."""
+    from derive.atlas import REGIONS, AtlasSpec, Axis, Numerics, compute_cell
+    from derive.models import load
+
+    n = Numerics()
+    lines = [
+        "## When does sway turn into a fall",
+        "",
+        "α enters only the cubic saturation terms of Δ, so Re Δ = A + B/α² exactly: A from",
+        "the gravity term sin φ, B from tanh. The Hopf point is subcritical above",
+        "α_B = √(−B/A) (where A·B < 0). Here A and B are solved from the derived Re Δ at",
+        "α = 15 and 30 Nm (two evaluations of the analysis), and Re Δ is evaluated again at α_B:",
+        "",
+        "| point | A | B (Nm²) | α_B (Nm) | Re Δ(α_B) / Re Δ(15 Nm) | closed form `alpha_bautin` |",
+        "|---|---|---|---|---|---|",
+    ]
+    spec0 = AtlasSpec(model=load("paper"), params=POINT_M.as_dict(), accel=0.0, tau_max=1.0,
+                      x=Axis("P", 10.0, 10.0, 1), y=Axis("D", 3.0, 3.0, 1))
+    from derive.atlas import alpha_bautin_of
+
+    for label, params in (("M (P = 10, D = 3)", POINT_M),
+                          ("P = 5, D = 1", POINT_M.replace(P=5.0, D=1.0))):
+        a, b, ab = bautin_split(params)
+        closed = alpha_bautin_of(spec0, params, 0.0)
+        ratio = (analyze(params.replace(alpha=ab)).delta.real
+                 / analyze(params.replace(alpha=15.0)).delta.real) if ab else math.nan
+        lines.append(f"| {label} | {a:.6g} | {b:.6g} | {ab:.2f} | {_small(abs(ratio), 1e-12)} | "
+                     + ("not derived on this branch yet (NaN)" if math.isnan(closed)
+                        else f"{closed:.2f}") + " |")
+    lines += [
+        "",
+        "Per cell the atlas (`python -m derive atlas`, `derive/atlas.py`) continues the branch",
+        f"of periodic orbits from the Hopf point ({n.intervals} intervals × degree {n.degree},",
+        f"to a period of {n.period_max:g} s or an amplitude of {n.amplitude_max:.4g} rad where",
+        "there are no saddles) and labels the cell: "
+        + "; ".join(f"**{REGIONS[c][0]}** — {REGIONS[c][1]}" for c in sorted(REGIONS)
+                    if c >= 0) + ".",
+        "",
+        "### Along α at point M",
+        "",
+        "| α (Nm) | Re Δ | region | τ_c (s) | τ_fold (s) | τ_fall (s) | fall window (ms) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    spec = AtlasSpec(model=load("paper"), params=POINT_M.as_dict(), accel=0.0, tau_max=1.0,
+                     x=Axis("alpha", FALL_ALPHAS[0], FALL_ALPHAS[-1], 2),
+                     y=Axis("D", 3.0, 3.0, 1))
+    cells = {}
+    for alpha in FALL_ALPHAS:
+        one = dataclasses.replace(spec, x=Axis("alpha", alpha, alpha, 1))
+        cells[alpha] = c = compute_cell(one, 0, 0)[2]
+        lines.append(f"| {alpha:g} | {c['re_delta']:.4g} | {REGIONS[int(c['region'])][0]} | "
+                     f"{_s(c['tau_c'])} | {_s(c['tau_fold'])} | {_s(c['tau_fall'])} | "
+                     f"{_ms(c['fall_window'])} |")
+    m, big = cells[15.0], cells[2500.0]
+    _, _, branch = point_m_branch()
+    lines += [
+        "",
+        f"At point M the period diverges at τ_fall = {m['tau_fall']:.7f} s on the atlas mesh",
+        f"({branch.end.tau_blowup:.7f} s on 40 × 4 to a period of 30 s; the issue's author:",
+        f"{ISSUE_TAU_FALL_M} s), where the orbit reaches the saddles φ* = ±"
+        f"{branch.end.saddles[0]:.7f} rad (issue: ±{ISSUE_SADDLE_M}): the warning margin",
+        f"τ_fall − τ_c is {m['fall_window'] * 1e3:.2f} ms. At α = 2500 Nm (above α_B) the",
+        f"branch turns back to its fold of cycles at τ_fold = {big['tau_fold']:.6f} s",
+        f"(DDE-BIFTOOL {DDEBIFTOOL_FOLD_2500} s), below τ_c: between the two the upright",
+        "stance and a large sway coexist (bistable). Where the saturation creates no saddles",
+        "(α ≳ 500 Nm at point M's gains) the period does not diverge and τ_fall does not exist.",
+        "",
+        "### Along P (D = 3 s⁻¹, α = 15 Nm)",
+        "",
+        "| P (s⁻²) | τ_c (s) | τ_fall (s) | fall window (ms) | region |",
+        "|---|---|---|---|---|",
+    ]
+    for pv in FALL_PS:
+        one = dataclasses.replace(spec0, x=Axis("P", pv, pv, 1))
+        c = compute_cell(one, 0, 0)[2]
+        lines.append(f"| {pv:g} | {_s(c['tau_c'])} | {_s(c['tau_fall'])} | "
+                     f"{_ms(c['fall_window'])} | {REGIONS[int(c['region'])][0]} |")
+    lines += [
+        "",
+        "### The (P, D) map at the paper's parameters",
+        "",
+        "`make figures` runs `python -m derive atlas --x P=5:40:40 --y D=1:7:4 --output",
+        "build/atlas_pd.zarr --png docs/figures/atlas_pd.png` (on a Dask LocalCluster):",
+        "",
+        "![(P, D) fall atlas](figures/atlas_pd.png)",
+        "",
+    ]
+    return lines
+
+
 def build_report(reference: pathlib.Path = REFERENCE) -> str:
     """The whole audit as markdown."""
     comps = C.compare_all()
@@ -465,6 +588,7 @@ def build_report(reference: pathlib.Path = REFERENCE) -> str:
         *_ddebiftool(reference),
         *_continuation_section(reference),
         *_models_section(model_rows()),
+        *_fall_section(),
         "## Conventions",
         "",
         "* γ and Δ are in the scaled time T = t/τ of (22), as in Table 2; γ is per second of",

@@ -134,3 +134,71 @@ def test_branch_goes_on_beyond_the_fold(subcritical):
                         DDEBIFTOOL_FOLD_TAU)
     amp = Orbit.from_vector(p.orbit.mesh, u).amplitude
     assert abs(amp - DDEBIFTOOL_FOLD_AMPLITUDE) <= 0.005, amp
+
+
+def _synthetic(multipliers, reliable=True):
+    """Branch points at tau = 0.1, 0.2, ... with the given multipliers (trivial one first)."""
+    from derive.numeric.continuation import BranchPoint
+
+    return [BranchPoint(tau=0.1 * (k + 1), amplitude=0.01 * (k + 1), period=2.0 + k,
+                        floquet_max=float(np.max(np.abs(m[1:]))), stable=True,
+                        trivial_error=0.0, newton_iterations=0, orbit=None,
+                        floquet_reliable=reliable, multipliers=np.array(m, dtype=complex))
+            for k, m in enumerate(multipliers)]
+
+
+def test_period_doubling_and_torus_detected():
+    """A real multiplier through -1 is a period doubling, a complex pair through |mu| = 1 a
+    torus bifurcation, each at the linear interpolation of |mu| - 1 between the two points
+    (here |mu| 0.9 -> 1.1: half-way; 0.95 -> 1.05 at argument 0.5 rad: half-way)."""
+    from derive.numeric.continuation import stability_changes
+
+    pair = [0.95 * np.exp(0.5j), 0.95 * np.exp(-0.5j)]
+    out = [1.05 * np.exp(0.5j), 1.05 * np.exp(-0.5j)]
+    pts = _synthetic([[1, 0.5, 0.1], [1, -0.9, 0.1], [1, -1.1, 0.1], [1, -1.2, *pair],
+                      [1, -1.3, *out]])
+    changes = stability_changes(pts)
+    assert [c.kind for c in changes] == ["period doubling", "torus"]
+    pd, tor = changes
+    assert pd.index == 2 and abs(pd.tau - 0.25) <= 1e-12 and pd.destabilising
+    assert pd.multiplier_before == -0.9 and pd.multiplier_after == -1.1
+    assert tor.index == 4 and abs(tor.tau - 0.45) <= 1e-12 and tor.destabilising
+    assert abs(tor.amplitude - 0.045) <= 1e-12 and abs(tor.period - 4.5) <= 1e-12
+
+
+def test_no_false_stability_changes():
+    """Not a period doubling or torus: a real multiplier through +1 (a fold's), a pair that
+    has just split off the real axis near +1 (argument below 1e-2 rad), the Hopf point
+    (index 0) and points whose multipliers are not resolved."""
+    from derive.numeric.continuation import stability_changes
+
+    near_one = [[1, 0.99, 0.1], [1, 1.01, 0.1], [1, 0.995 * np.exp(0.005j),
+                                                 0.995 * np.exp(-0.005j)],
+                [1, 1.005 * np.exp(0.005j), 1.005 * np.exp(-0.005j)]]
+    assert stability_changes(_synthetic(near_one)) == ()
+    assert stability_changes(_synthetic([[1, -0.9], [1, -1.1]])) == ()  # from the Hopf point
+    assert stability_changes(_synthetic([[1, 0.5], [1, -0.9], [1, -1.1]], reliable=False)) == ()
+
+
+def test_point_m_branch_ends_in_a_fall(branch):
+    """Point M's branch ends at the saddles (the fall) with no multiplier leaving the unit
+    circle on the way (every orbit stable)."""
+    assert branch.end.fall and branch.end.reason == "period diverging"
+    assert abs(branch.end.amplitude - branch.end.saddles[0]) <= 1e-5
+    assert branch.changes == ()
+
+
+def test_branch_without_saddles_ends_at_the_amplitude_bound(subcritical):
+    """alpha = 2500 Nm has no saddle equilibria: with amplitude_max the branch ends there, past
+    its fold, where the amplitude passes the bound (interpolated between the last two
+    points); it is no fall."""
+    model, _ = subcritical
+    hopf = hopf_point(model)
+    branch = continue_branch(model, ContinuationOptions(max_points=200, amplitude_max=6.0),
+                             hopf=hopf)
+    end = branch.end
+    assert end.reason == "amplitude bound" and not end.fall and end.saddles == ()
+    a, b = branch.points[-2], branch.points[-1]
+    assert a.amplitude <= 6.0 < b.amplitude == end.amplitude
+    assert min(a.tau, b.tau) <= end.tau_amplitude <= max(a.tau, b.tau)
+    assert len(branch.folds) == 1 and branch.folds[0].index < len(branch.points) - 1
