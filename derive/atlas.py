@@ -58,8 +58,8 @@ REGIONS: dict[int, tuple[str, str]] = {
         "at tau_fall"),
     2: ("bistable", "subcritical Hopf with a fold of cycles at tau_fold < tau_c: between "
         "tau_fold and tau_c the upright stance and a large sway coexist, a push decides"),
-    3: ("fall", "subcritical Hopf without a stable cycle: past tau_c a fall with no warning "
-        "oscillation"),
+    3: ("fall", "subcritical Hopf without a stable cycle (the unstable orbits reach the "
+        "saddles or the amplitude bound): past tau_c a fall with no warning oscillation"),
     4: ("unstable", "the upright stance is unstable already at zero delay"),
 }
 
@@ -80,6 +80,10 @@ VARIABLES: dict[str, tuple[str, str]] = {
                  "(the fall); NaN where the branch ends otherwise"),
     "fall_window": ("s", "tau_fall - tau_c: the delay margin between the onset of sway and "
                     "the fall"),
+    "tau_sway_unstable": ("s", "delay where the stable sway born at a supercritical tau_c "
+                          "first loses stability before the branch ends (a fold of cycles, "
+                          "a branch point, a period doubling or a torus); NaN where it stays "
+                          "stable to the end, or where there is no supercritical sway"),
 }
 
 
@@ -152,13 +156,18 @@ class Numerics:
     period_max: float = 20.0
     amplitude_max: float = 2 * math.pi
     max_points: int = 200
+    #: a branch that stops short on the coarse mesh (the corrector fails near the saddles, or
+    #: max_points) is continued again on this many intervals (continue's default)
+    retry_intervals: int = 40
 
-    def options(self, tau_max: float):  # noqa: ANN201 - ContinuationOptions
+    def options(self, tau_max: float, retry: bool = False):  # noqa: ANN201
+        """The ContinuationOptions of a cell (``retry``: on ``retry_intervals``)."""
         from derive.numeric.collocation import CollocationOptions
         from derive.numeric.continuation import ContinuationOptions
 
+        n = self.retry_intervals if retry else self.intervals
         return ContinuationOptions(
-            collocation=CollocationOptions(intervals=self.intervals, degree=self.degree),
+            collocation=CollocationOptions(intervals=n, degree=self.degree),
             tau_max=tau_max, period_max=self.period_max, amplitude_max=self.amplitude_max,
             max_points=self.max_points)
 
@@ -259,6 +268,10 @@ def compute_cell(spec: AtlasSpec, i: int, j: int) -> tuple[int, int, dict[str, f
         model = model_functions(spec.model, params, accel)
         hopf = newton_hopf(model, result.omega_c, result.tau_c)
         branch = continue_branch(model, spec.numerics.options(spec.tau_max), hopf=hopf)
+        if (branch.end.reason in ("no convergence", "max_points")
+                and spec.numerics.retry_intervals > spec.numerics.intervals):
+            branch = continue_branch(model, spec.numerics.options(spec.tau_max, retry=True),
+                                     hopf=hopf)
     except (NoConvergence, ArithmeticError, ValueError, RuntimeError, np.linalg.LinAlgError):
         return i, j, out
     if len(branch.points) < 2:
@@ -270,10 +283,21 @@ def compute_cell(spec: AtlasSpec, i: int, j: int) -> tuple[int, int, dict[str, f
         out["fall_window"] = branch.end.tau_blowup - result.tau_c
     if result.delta.real < 0:
         out["region"] = 1
-    else:
-        regained = any(f.tau < result.tau_c and f.multiplier_crosses_one for f in branch.folds)
-        out["region"] = 2 if regained else 3
+        out["tau_sway_unstable"] = _first_loss(branch)
+    elif any(f.tau < result.tau_c and f.multiplier_crosses_one for f in branch.folds):
+        out["region"] = 2
+    elif branch.end.reason in ("amplitude bound", "period diverging"):
+        out["region"] = 3  # unstable orbits all the way to the saddles or the amplitude bound
     return i, j, out
+
+
+def _first_loss(branch) -> float:  # noqa: ANN001 - a continuation Branch
+    """tau of the first event along the branch after which its orbit is unstable: a fold
+    whose multiplier leaves the unit circle, or a destabilising stability change."""
+    events = [(f.index, f.tau) for f in branch.folds
+              if f.multiplier_crosses_one and f.multiplier_after.real > 1]
+    events += [(c.index, c.tau) for c in branch.changes if c.destabilising]
+    return min(events)[1] if events else math.nan
 
 
 # -- the store --------------------------------------------------------------------------
@@ -490,13 +514,22 @@ _TEX_UNITS = {"s^-2": "s$^{-2}$", "s^-1": "s$^{-1}$", "kg^-1 m^-2": "kg$^{-1}$m$
 #: the panels of the figure: variable, scale, label
 PANELS = (("region", 1.0, "region"), ("tau_c", 1e3, "$\\tau_c$ (ms)"),
           ("fall_window", 1e3, "fall window $\\tau_{fall} - \\tau_c$ (ms)"),
+          ("tau_fall", 1e3, "fall $\\tau_{fall}$ (ms)"),
+          ("tau_sway_unstable", 1e3, "sway unstable from (ms)"),
           ("tau_fold", 1e3, "fold of cycles $\\tau_{fold}$ (ms)"),
           ("re_delta", 1.0, "Re $\\Delta$"), ("alpha_bautin", 1.0, "$\\alpha_B$ (Nm)"))
 
 
+def _edges(v: np.ndarray) -> tuple[float, float]:
+    """The outer cell edges of a coordinate (as pcolormesh's shading="auto" draws them)."""
+    if v.size == 1:
+        return float(v[0]) - 0.5, float(v[0]) + 0.5
+    return float(v[0] - (v[1] - v[0]) / 2), float(v[-1] + (v[-1] - v[-2]) / 2)
+
+
 def atlas_png(path: str | os.PathLike, out: Path) -> None:
     """One figure of an atlas store: a map of each variable (region, tau_c, fall window,
-    tau_fold, Re Delta, alpha_B)."""
+    tau_fall, tau_sway_unstable, tau_fold, Re Delta, alpha_B)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -516,7 +549,7 @@ def atlas_png(path: str | os.PathLike, out: Path) -> None:
     codes = sorted(REGIONS)
     colors = ["#dddddd", "#b9d7ea", "#7fbf7b", "#f1a340", "#d7301f", "#555555"]
     with plt.rc_context(RC):
-        fig, axes = plt.subplots(2, 3, figsize=(12, 6.4), layout="constrained")
+        fig, axes = plt.subplots(2, 4, figsize=(16, 6.4), layout="constrained")
         for ax, (name, scale, text) in zip(axes.ravel(), PANELS, strict=True):
             vals = ds[name].values.astype(float)
             if name == "region":
@@ -526,10 +559,8 @@ def atlas_png(path: str | os.PathLike, out: Path) -> None:
                 bar = fig.colorbar(m, ax=ax, ticks=codes)
                 bar.ax.set_yticklabels([REGIONS[c][0] for c in codes])
             elif not np.any(np.isfinite(vals)):
-                ax.set_xlim(x.min() - 0.5, x.max() + 0.5) if x.size == 1 else ax.set_xlim(
-                    x.min(), x.max())
-                ax.set_ylim(y.min() - 0.5, y.max() + 0.5) if y.size == 1 else ax.set_ylim(
-                    y.min(), y.max())
+                ax.set_xlim(*_edges(x))
+                ax.set_ylim(*_edges(y))
                 ax.text(0.5, 0.5, "does not exist here" if name != "alpha_bautin" else
                         "not derived yet", transform=ax.transAxes, ha="center", va="center",
                         color="#777777")

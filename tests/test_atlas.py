@@ -73,6 +73,35 @@ def test_regions_over_alpha():
     assert np.isnan(high["tau_fall"]) and np.isnan(high["fall_window"])
 
 
+def test_fall_region_without_fold():
+    """(P, D) = (5, 1) at alpha = 600 Nm, above its Bautin value (509.42 Nm, the issue): the
+    orbits born at tau_c are unstable up to the amplitude bound, no fold of cycles: 'fall';
+    at 400 Nm (below) sway."""
+    spec = _spec(Axis("alpha", 400.0, 600.0, 2), Axis("D", 1.0, 1.0, 1), P=5.0)
+    _, _, below = compute_cell(spec, 0, 0)
+    _, _, above = compute_cell(spec, 0, 1)
+    assert below["region"] == 1 and below["re_delta"] < 0
+    assert above["region"] == 3 and above["re_delta"] > 0
+    assert np.isnan(above["tau_fold"]) and np.isnan(above["tau_fall"])
+
+
+def test_sway_that_loses_stability_before_the_fall():
+    """(P, D) = (7.6923, 7): the supercritical sway loses stability at a branch point (a real
+    multiplier through +1, tau still growing) long before the saddles; the cell's
+    tau_sway_unstable (20 x 4) agrees with the default 40 x 4 continuation's to 1e-3 s."""
+    from derive.numeric.continuation import continue_branch
+    from derive.numeric.rhs import model_functions
+
+    p = 10.0 / 1.3
+    spec = _spec(Axis("P", p, p, 1), Axis("D", 7.0, 7.0, 1))
+    _, _, cell = compute_cell(spec, 0, 0)
+    branch = continue_branch(model_functions("paper", POINT_M.replace(P=p, D=7.0)))
+    first = [c for c in branch.changes if c.destabilising][0]
+    assert first.kind == "branch point"
+    assert cell["region"] == 1 and cell["tau_c"] < cell["tau_sway_unstable"]
+    assert abs(cell["tau_sway_unstable"] - first.tau) <= 1e-3, (cell, first)
+
+
 def test_stable_and_unstable_cells():
     """A cell with no loss of stability below tau_max is 'stable' with NaN everywhere; below
     the static boundary (P < a + b - F_r) the upright is unstable at zero delay."""

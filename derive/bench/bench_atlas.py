@@ -5,7 +5,7 @@
   processes: wall time, cells per second per core, and the scaling from 1 to 2 workers
   (cluster start-up included in the wall time, and shown apart);
 * what the atlas's mesh costs in accuracy: tau_fall and tau_fold of a few cells on the atlas
-  mesh (20 x 4, period 10 s) against ``continue``'s default (40 x 4, period 30 s).
+  mesh (20 x 4, period 20 s) against ``continue``'s default (40 x 4, period 30 s).
 """
 
 from __future__ import annotations

@@ -12,6 +12,7 @@ sway becomes a fall), or Newton fails at the minimum step.  ``model`` is the
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 import warnings
 from collections.abc import Callable
@@ -269,16 +270,19 @@ def _complex_json(z: complex | None) -> list[float] | None:
 
 @dataclass(frozen=True)
 class StabilityChange:
-    """A Floquet multiplier crossing the unit circle elsewhere than at +1 (folds of cycles are
-    :class:`Fold`): ``kind`` "period doubling" (a real multiplier through -1) or "torus" (a
-    complex pair through |mu| = 1, Neimark-Sacker).
+    """A Floquet multiplier crossing the unit circle other than at a fold of cycles
+    (:class:`Fold`): ``kind`` "period doubling" (a real multiplier through -1), "torus" (a
+    complex pair through |mu| = 1, Neimark-Sacker) or "branch point" (a real multiplier
+    through +1 where tau does not turn: in these odd (Z2-symmetric) models the
+    symmetry-breaking pitchfork of the symmetric orbits, where a branch of asymmetric orbits
+    crosses; the branch followed goes on, with changed stability).
 
     Found between two consecutive branch points whose multipliers are resolved
     (``floquet_reliable``); tau, amplitude and period are interpolated linearly in |mu| - 1
     between them (not refined by Newton: the error is of the order of the step squared).
 
     Attributes:
-        kind: "period doubling" or "torus".
+        kind: "period doubling", "torus" or "branch point".
         tau, amplitude, period: the interpolated crossing (s, rad, s).
         index: the position in ``Branch.points`` of the point after the crossing.
         multiplier_before, multiplier_after: the crossing multiplier at the two points.
@@ -312,34 +316,52 @@ def _nontrivial(p: BranchPoint) -> np.ndarray:
     return np.delete(mult, int(np.argmin(np.abs(mult - 1.0))))
 
 
-def _period_doubling_multiplier(p: BranchPoint) -> complex | None:
-    """The real negative non-trivial multiplier closest to -1, or None."""
-    rest = _nontrivial(p)
-    neg = rest[(rest.imag == 0) & (rest.real < 0)]
-    return None if neg.size == 0 else complex(neg[int(np.argmin(np.abs(neg + 1.0)))])
+#: the multipliers of each kind of crossing: real negative (period doubling), non-real with
+#: an argument of at least TORUS_MIN_ARGUMENT, one of each conjugate pair (torus), real
+#: positive (branch point)
+_CLASSES: dict[str, Callable[[np.ndarray], np.ndarray]] = {
+    "period doubling": lambda m: m[(m.imag == 0) & (m.real < 0)],
+    "torus": lambda m: m[(m.imag > 0) & (np.abs(np.angle(m)) >= TORUS_MIN_ARGUMENT)],
+    "branch point": lambda m: m[(m.imag == 0) & (m.real > 0)],
+}
 
 
-def _torus_multiplier(p: BranchPoint) -> complex | None:
-    """The non-real non-trivial multiplier (Im > 0, argument >= TORUS_MIN_ARGUMENT) whose
-    modulus is closest to 1, or None."""
-    rest = _nontrivial(p)
-    pair = rest[(rest.imag > 0) & (np.abs(np.angle(rest)) >= TORUS_MIN_ARGUMENT)]
-    return None if pair.size == 0 else complex(pair[int(np.argmin(np.abs(np.abs(pair) - 1)))])
+def _outside(p: BranchPoint, kind: str) -> tuple[int, complex | None]:
+    """How many multipliers of the kind lie outside the unit circle, and the one of them
+    closest to the circle (None if the kind has none)."""
+    m = _CLASSES[kind](_nontrivial(p))
+    if m.size == 0:
+        return 0, None
+    return int(np.count_nonzero(np.abs(m) > 1)), complex(m[int(np.argmin(np.abs(np.abs(m)
+                                                                                 - 1)))])
 
 
-def stability_changes(points: tuple[BranchPoint, ...] | list[BranchPoint]
+def _turns(points: tuple[BranchPoint, ...] | list[BranchPoint], i: int) -> bool:
+    """Does tau turn at point i - 1 or point i (the steps before and after change sign)?"""
+    steps = [points[k].tau - points[k - 1].tau
+             for k in range(max(1, i - 1), min(len(points), i + 2))]
+    return any(x * y <= 0 for x, y in itertools.pairwise(steps))
+
+
+def stability_changes(points: tuple[BranchPoint, ...] | list[BranchPoint],
+                      folds: tuple[Fold, ...] | list[Fold] = ()
                       ) -> tuple[StabilityChange, ...]:
-    """Period doublings and torus bifurcations between consecutive points with resolved
-    multipliers (the Hopf point, index 0, left out)."""
+    """Period doublings, torus bifurcations and branch points between consecutive points
+    with resolved multipliers: the number of multipliers of the kind outside the unit circle
+    changes (the Hopf point, index 0, left out; a real positive multiplier counts as a branch
+    point only away from the folds and where tau does not turn).  The crossing is
+    interpolated between the multipliers of the kind closest to the circle at both points."""
+    at_fold = {f.index for f in folds}
     out: list[StabilityChange] = []
     for i in range(2, len(points)):
         b, a = points[i - 1], points[i]
         if not (b.floquet_reliable and a.floquet_reliable):
             continue
-        for kind, pick in (("period doubling", _period_doubling_multiplier),
-                           ("torus", _torus_multiplier)):
-            mb, ma = pick(b), pick(a)
-            if mb is None or ma is None or (abs(mb) - 1) * (abs(ma) - 1) >= 0:
+        for kind in _CLASSES:
+            if kind == "branch point" and ({i - 1, i} & at_fold or _turns(points, i)):
+                continue
+            (nb, mb), (na, ma) = _outside(b, kind), _outside(a, kind)
+            if mb is None or ma is None or nb == na or (abs(mb) - 1) * (abs(ma) - 1) >= 0:
                 continue
             frac = (1 - abs(mb)) / (abs(ma) - abs(mb))
             out.append(StabilityChange(
@@ -712,7 +734,7 @@ def continue_branch(model: ModelFunctions,
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
                     saddles=saddles, detail=detail, saddle_roots=saddle_roots,
                     amplitude=last.amplitude, tau_amplitude=tau_amplitude)
-    changes = stability_changes(points) if options.floquet else ()
+    changes = stability_changes(points, folds) if options.floquet else ()
     return Branch(hopf=hopf, points=tuple(points), end=end, folds=tuple(folds),
                   changes=changes)
 

@@ -362,6 +362,21 @@ DDEBIFTOOL_FOLD_2500 = 0.104429
 #: the cells of the fall section: alpha at point M (Nm), and P (s^-2) along D = 3 s^-1
 FALL_ALPHAS = (15.0, 60.0, 300.0, 1000.0, 2500.0, 5000.0)
 FALL_PS = (6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0)
+FALL_ALPHAS_51 = (15.0, 200.0, 400.0, 600.0, 1000.0)
+
+
+def saddle_limit(params, lo: float = 1.0, hi: float = 1e4) -> float:  # noqa: ANN001
+    """The torque limit alpha (Nm) below which the saturation creates saddle equilibria
+    phi* != 0 (|phi*| <= 1.5 rad), by bisection on their existence (40 halvings)."""
+    from derive.numeric.rhs import model_functions, saddle_equilibria
+
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if saddle_equilibria(model_functions("paper", params.replace(alpha=mid))):
+            lo = mid
+        else:
+            hi = mid
+    return lo
 
 
 def bautin_split(params, alphas: tuple[float, float] = (15.0, 30.0)):  # noqa: ANN001, ANN201
@@ -420,26 +435,34 @@ def _fall_section() -> list[str]:
         "Per cell the atlas (`python -m derive atlas`, `derive/atlas.py`) continues the branch",
         f"of periodic orbits from the Hopf point ({n.intervals} intervals × degree {n.degree},",
         f"to a period of {n.period_max:g} s or an amplitude of {n.amplitude_max:.4g} rad where",
-        "there are no saddles) and labels the cell: "
-        + "; ".join(f"**{REGIONS[c][0]}** — {REGIONS[c][1]}" for c in sorted(REGIONS)
-                    if c >= 0) + ".",
+        "there are no saddles) and labels the cell:",
         "",
-        "### Along α at point M",
-        "",
-        "| α (Nm) | Re Δ | region | τ_c (s) | τ_fold (s) | τ_fall (s) | fall window (ms) |",
-        "|---|---|---|---|---|---|---|",
+        *[f"* **{REGIONS[c][0]}** — {REGIONS[c][1]}" for c in sorted(REGIONS) if c >= 0],
     ]
-    spec = AtlasSpec(model=load("paper"), params=POINT_M.as_dict(), accel=0.0, tau_max=1.0,
-                     x=Axis("alpha", FALL_ALPHAS[0], FALL_ALPHAS[-1], 2),
-                     y=Axis("D", 3.0, 3.0, 1))
     cells = {}
-    for alpha in FALL_ALPHAS:
-        one = dataclasses.replace(spec, x=Axis("alpha", alpha, alpha, 1))
-        cells[alpha] = c = compute_cell(one, 0, 0)[2]
-        lines.append(f"| {alpha:g} | {c['re_delta']:.4g} | {REGIONS[int(c['region'])][0]} | "
-                     f"{_s(c['tau_c'])} | {_s(c['tau_fold'])} | {_s(c['tau_fall'])} | "
-                     f"{_ms(c['fall_window'])} |")
-    m, big = cells[15.0], cells[2500.0]
+    for (p_gain, d_gain), alphas in (((10.0, 3.0), FALL_ALPHAS), ((5.0, 1.0), FALL_ALPHAS_51)):
+        params = POINT_M.replace(P=p_gain, D=d_gain)
+        lines += [
+            "",
+            f"### Along α at (P, D) = ({p_gain:g}, {d_gain:g})"
+            + (" (point M)" if params == POINT_M else ""),
+            "",
+            f"Saddle equilibria φ* ≠ 0 exist for α below {saddle_limit(params):.2f} Nm "
+            "(bisection on their existence).",
+            "",
+            "| α (Nm) | Re Δ | region | τ_c (s) | τ_fold (s) | τ_fall (s) | fall window (ms) |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        spec = AtlasSpec(model=load("paper"), params=params.as_dict(), accel=0.0,
+                         tau_max=1.0, x=Axis("alpha", 15.0, 15.0, 1),
+                         y=Axis("D", d_gain, d_gain, 1))
+        for alpha in alphas:
+            one = dataclasses.replace(spec, x=Axis("alpha", alpha, alpha, 1))
+            cells[p_gain, alpha] = c = compute_cell(one, 0, 0)[2]
+            lines.append(f"| {alpha:g} | {c['re_delta']:.4g} | {REGIONS[int(c['region'])][0]}"
+                         f" | {_s(c['tau_c'])} | {_s(c['tau_fold'])} | {_s(c['tau_fall'])} | "
+                         f"{_ms(c['fall_window'])} |")
+    m, big = cells[10.0, 15.0], cells[10.0, 2500.0]
     _, _, branch = point_m_branch()
     lines += [
         "",
@@ -451,7 +474,10 @@ def _fall_section() -> list[str]:
         f"branch turns back to its fold of cycles at τ_fold = {big['tau_fold']:.6f} s",
         f"(DDE-BIFTOOL {DDEBIFTOOL_FOLD_2500} s), below τ_c: between the two the upright",
         "stance and a large sway coexist (bistable). Where the saturation creates no saddles",
-        "(α ≳ 500 Nm at point M's gains) the period does not diverge and τ_fall does not exist.",
+        "the period does not diverge and τ_fall does not exist; there a supercritical branch",
+        "may still fold (at (P, D) = (5, 1), α = 400 Nm, the small stable sway meets an unstable",
+        "orbit at τ_fold > τ_c), and above α_B at (5, 1) the unstable orbits grow to the",
+        "amplitude bound without a fold: a fall without warning.",
         "",
         "### Along P (D = 3 s⁻¹, α = 15 Nm)",
         "",

@@ -136,11 +136,13 @@ def test_branch_goes_on_beyond_the_fold(subcritical):
     assert abs(amp - DDEBIFTOOL_FOLD_AMPLITUDE) <= 0.005, amp
 
 
-def _synthetic(multipliers, reliable=True):
-    """Branch points at tau = 0.1, 0.2, ... with the given multipliers (trivial one first)."""
+def _synthetic(multipliers, reliable=True, taus=None):
+    """Branch points at tau = 0.1, 0.2, ... (or ``taus``) with the given multipliers (trivial
+    one first)."""
     from derive.numeric.continuation import BranchPoint
 
-    return [BranchPoint(tau=0.1 * (k + 1), amplitude=0.01 * (k + 1), period=2.0 + k,
+    taus = taus or [0.1 * (k + 1) for k in range(len(multipliers))]
+    return [BranchPoint(tau=taus[k], amplitude=0.01 * (k + 1), period=2.0 + k,
                         floquet_max=float(np.max(np.abs(m[1:]))), stable=True,
                         trivial_error=0.0, newton_iterations=0, orbit=None,
                         floquet_reliable=reliable, multipliers=np.array(m, dtype=complex))
@@ -163,21 +165,35 @@ def test_period_doubling_and_torus_detected():
     assert pd.index == 2 and abs(pd.tau - 0.25) <= 1e-12 and pd.destabilising
     assert pd.multiplier_before == -0.9 and pd.multiplier_after == -1.1
     assert tor.index == 4 and abs(tor.tau - 0.45) <= 1e-12 and tor.destabilising
-    assert abs(tor.amplitude - 0.045) <= 1e-12 and abs(tor.period - 4.5) <= 1e-12
+    assert abs(tor.amplitude - 0.045) <= 1e-12 and abs(tor.period - 5.5) <= 1e-12
 
 
 def test_no_false_stability_changes():
-    """Not a period doubling or torus: a real multiplier through +1 (a fold's), a pair that
-    has just split off the real axis near +1 (argument below 1e-2 rad), the Hopf point
-    (index 0) and points whose multipliers are not resolved."""
+    """Not a stability change of these kinds: a real multiplier through +1 where tau turns
+    (a fold's), a pair that has just split off the real axis near +1 (argument below 1e-2
+    rad), the Hopf point (index 0), points whose multipliers are not resolved, and a
+    multiplier inside the circle replaced by another inside (0.9 -> 0.01 as the closest to
+    +1 while the one outside stays outside)."""
     from derive.numeric.continuation import stability_changes
 
     near_one = [[1, 0.99, 0.1], [1, 1.01, 0.1], [1, 0.995 * np.exp(0.005j),
                                                  0.995 * np.exp(-0.005j)],
                 [1, 1.005 * np.exp(0.005j), 1.005 * np.exp(-0.005j)]]
-    assert stability_changes(_synthetic(near_one)) == ()
+    assert stability_changes(_synthetic(near_one, taus=[0.1, 0.2, 0.15, 0.1])) == ()
+    assert stability_changes(_synthetic([[1, 0.5], [1, 1.9, 0.3], [1, 5.7, 0.01]])) == ()
     assert stability_changes(_synthetic([[1, -0.9], [1, -1.1]])) == ()  # from the Hopf point
     assert stability_changes(_synthetic([[1, 0.5], [1, -0.9], [1, -1.1]], reliable=False)) == ()
+
+
+def test_branch_point_where_tau_does_not_turn():
+    """A real multiplier through +1 while tau keeps growing is a branch point (the
+    symmetry-breaking pitchfork of an odd model), interpolated at |mu| = 1."""
+    from derive.numeric.continuation import stability_changes
+
+    (c,) = stability_changes(_synthetic([[1, 0.5], [1, 0.9, 0.2], [1, 1.1, 0.1],
+                                         [1, 1.3, 0.1]]))
+    assert c.kind == "branch point" and c.index == 2 and abs(c.tau - 0.25) <= 1e-12
+    assert c.destabilising
 
 
 def test_point_m_branch_ends_in_a_fall(branch):
