@@ -6,7 +6,7 @@ with acceleration feedback), the other parameters fixed:
 * ``tau_c``, ``omega_c``, ``re_gamma``, ``re_delta`` -- the first loss of stability and the
   Hopf coefficients (:func:`derive.analysis.analyze`, through the generated C);
 * ``alpha_bautin`` -- the torque limit above which the Hopf point is subcritical (the
-  closed form of the derivation, :func:`alpha_bautin_of`);
+  closed form alpha_B = sqrt(-B/A) of the derivation, ``HopfAnalysis.alpha_bautin``);
 * ``tau_fold``, ``tau_fall`` -- from the one continuation of the periodic orbits
   (:func:`derive.numeric.continuation.continue_branch`, started at the analytic Hopf point):
   the first fold of cycles, and the delay where the period diverges as the orbit reaches the
@@ -72,8 +72,8 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "re_delta": ("1", "Re Delta (scaled time, multiple scales): < 0 supercritical, > 0 "
                  "subcritical"),
     "alpha_bautin": ("Nm", "torque limit alpha_B = sqrt(-B/A) above which the Hopf point is "
-                     "subcritical (Re Delta = A + B/alpha^2); NaN where A B >= 0 or not yet "
-                     "derived"),
+                     "subcritical (Re Delta = A + B/alpha^2, closed form of the derivation); "
+                     "NaN where A B >= 0 or without a Hopf point"),
     "tau_fold": ("s", "delay of the first fold of cycles on the branch (a Floquet multiplier "
                  "through +1); NaN without one"),
     "tau_fall": ("s", "delay where the period of the branch diverges at the saddle equilibria "
@@ -219,17 +219,6 @@ class AtlasSpec:
                 "backend": self.backend}
 
 
-def alpha_bautin_of(spec: AtlasSpec, params, accel: float) -> float:  # noqa: ANN001
-    """HOOK for the closed-form Bautin torque limit alpha_B = sqrt(-B/A) (Nm), derived on the
-    ``bautin`` branch (``alpha_bautin`` of the analysis).  Until that lands: NaN."""
-    try:
-        from derive.analysis import alpha_bautin  # type: ignore[attr-defined]
-    except ImportError:
-        return math.nan
-    value = alpha_bautin(params, model=spec.model, accel=accel)
-    return math.nan if value is None else float(value)
-
-
 def _nan_cell() -> dict[str, float]:
     return {name: math.nan for name in VARIABLES} | {"region": -1}
 
@@ -249,10 +238,8 @@ def compute_cell(spec: AtlasSpec, i: int, j: int) -> tuple[int, int, dict[str, f
                          backend=spec.backend)
     except (ArithmeticError, ValueError):
         return i, j, out
-    try:
-        out["alpha_bautin"] = alpha_bautin_of(spec, params, accel)
-    except (ArithmeticError, ValueError):
-        pass
+    if result.alpha_bautin is not None:
+        out["alpha_bautin"] = result.alpha_bautin
     if result.on_static_boundary:
         return i, j, out
     if result.tau_c is None:
@@ -561,9 +548,8 @@ def atlas_png(path: str | os.PathLike, out: Path) -> None:
             elif not np.any(np.isfinite(vals)):
                 ax.set_xlim(*_edges(x))
                 ax.set_ylim(*_edges(y))
-                ax.text(0.5, 0.5, "does not exist here" if name != "alpha_bautin" else
-                        "not derived yet", transform=ax.transAxes, ha="center", va="center",
-                        color="#777777")
+                ax.text(0.5, 0.5, "does not exist here", transform=ax.transAxes,
+                        ha="center", va="center", color="#777777")
             else:
                 shown = np.where(np.isfinite(vals), vals * scale, np.nan)
                 m = ax.pcolormesh(x, y, shown, cmap="viridis", shading="auto")

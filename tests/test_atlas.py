@@ -56,6 +56,8 @@ def test_point_m_cell_has_the_issues_fall_delay():
     assert cell["fall_window"] == cell["tau_fall"] - cell["tau_c"]
     assert cell["region"] == 1
     assert np.isnan(cell["tau_fold"])
+    # the issue: alpha_B = 1639.41 Nm at point M (the closed form of the bautin work)
+    assert abs(cell["alpha_bautin"] - 1639.41) <= 0.01, cell["alpha_bautin"]
 
 
 def test_regions_over_alpha():
@@ -68,6 +70,9 @@ def test_regions_over_alpha():
     assert low["region"] == 1 and low["fall_window"] > 0
     assert high["region"] == 2
     assert high["re_delta"] > 0
+    # alpha_B does not depend on alpha; 15 < alpha_B < 2500 as the signs of Re Delta say
+    assert abs(high["alpha_bautin"] / low["alpha_bautin"] - 1) <= 1e-12
+    assert 15.0 < low["alpha_bautin"] < 2500.0
     assert abs(high["tau_fold"] - FOLD_2500) <= 1e-4, high["tau_fold"]
     assert high["tau_fold"] < high["tau_c"]
     assert np.isnan(high["tau_fall"]) and np.isnan(high["fall_window"])
@@ -82,6 +87,7 @@ def test_fall_region_without_fold():
     _, _, above = compute_cell(spec, 0, 1)
     assert below["region"] == 1 and below["re_delta"] < 0
     assert above["region"] == 3 and above["re_delta"] > 0
+    assert abs(above["alpha_bautin"] - 509.42) <= 0.01  # the issue's value at (5, 1)
     assert np.isnan(above["tau_fold"]) and np.isnan(above["tau_fall"])
 
 

@@ -412,24 +412,24 @@ def _fall_section() -> list[str]:
         "α enters only the cubic saturation terms of Δ, so Re Δ = A + B/α² exactly: A from",
         "the gravity term sin φ, B from tanh. The Hopf point is subcritical above",
         "α_B = √(−B/A) (where A·B < 0). Here A and B are solved from the derived Re Δ at",
-        "α = 15 and 30 Nm (two evaluations of the analysis), and Re Δ is evaluated again at α_B:",
+        "α = 15 and 30 Nm (two evaluations of the analysis), Re Δ is evaluated again at α_B,",
+        "and α_B is compared with the closed form the derivation gives (`alpha_bautin`):",
         "",
         "| point | A | B (Nm²) | α_B (Nm) | Re Δ(α_B) / Re Δ(15 Nm) | closed form `alpha_bautin` |",
         "|---|---|---|---|---|---|",
     ]
     spec0 = AtlasSpec(model=load("paper"), params=POINT_M.as_dict(), accel=0.0, tau_max=1.0,
                       x=Axis("P", 10.0, 10.0, 1), y=Axis("D", 3.0, 3.0, 1))
-    from derive.atlas import alpha_bautin_of
-
     for label, params in (("M (P = 10, D = 3)", POINT_M),
                           ("P = 5, D = 1", POINT_M.replace(P=5.0, D=1.0))):
         a, b, ab = bautin_split(params)
-        closed = alpha_bautin_of(spec0, params, 0.0)
+        closed = analyze(params).alpha_bautin
         ratio = (analyze(params.replace(alpha=ab)).delta.real
                  / analyze(params.replace(alpha=15.0)).delta.real) if ab else math.nan
         lines.append(f"| {label} | {a:.6g} | {b:.6g} | {ab:.2f} | {_small(abs(ratio), 1e-12)} | "
-                     + ("not derived on this branch yet (NaN)" if math.isnan(closed)
-                        else f"{closed:.2f}") + " |")
+                     + ("none" if closed is None else
+                        f"{closed:.2f} (rel. diff. {_small(abs(closed / ab - 1), 1e-12)})")
+                     + " |")
     lines += [
         "",
         "Per cell the atlas (`python -m derive atlas`, `derive/atlas.py`) continues the branch",
