@@ -47,6 +47,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--period-max", type=positive_float, default=30.0, metavar="P",
                    help="report the branch end once the period exceeds P s (default 30; "
                         "must exceed the period at the Hopf point)")
+    p.add_argument("--amplitude-max", type=positive_float, default=None, metavar="RAD",
+                   help="end the branch once the amplitude max |phi| exceeds RAD rad (where "
+                        "there are no saddle equilibria the orbits grow without bound; "
+                        "default: no bound)")
     p.add_argument("--intervals", type=int_in(2, 2000), default=40, metavar="N",
                    help="collocation mesh intervals (default 40; intervals x degree at most "
                         f"{MAX_MESH_POINTS})")
@@ -132,7 +136,8 @@ def _run_continue(args: argparse.Namespace) -> int:
              f"{hopf.period:.6g} s (the branch starts there)")
     options = ContinuationOptions(
         collocation=CollocationOptions(intervals=args.intervals, degree=args.degree),
-        tau_max=args.tau_max, period_max=args.period_max, max_points=args.max_points)
+        tau_max=args.tau_max, period_max=args.period_max, amplitude_max=args.amplitude_max,
+        max_points=args.max_points)
     progress = _Progress(sys.stderr.isatty())
     try:
         branch = continue_branch(model, options, hopf=hopf, progress=progress)
@@ -166,6 +171,7 @@ def _run_continue(args: argparse.Namespace) -> int:
                 for k, v in resolution.as_dict().items()},
             "options": {"intervals": args.intervals, "degree": args.degree,
                         "tau_max": args.tau_max, "period_max": args.period_max,
+                        "amplitude_max": args.amplitude_max,
                         "max_points": args.max_points},
         }
         print(json.dumps(out, indent=2, allow_nan=False))

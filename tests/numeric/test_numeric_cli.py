@@ -66,8 +66,24 @@ def test_continue_json_to_tau_max(capsys, case):
     assert all(p["stable"] for p in pts[1:])
     assert np.all(np.diff([p["amplitude"] for p in pts]) > 0)
     assert data["options"] == {"intervals": 20, "degree": 4, "tau_max": tau_max,
-                               "period_max": 30.0, "max_points": 400}
+                               "period_max": 30.0, "amplitude_max": None, "max_points": 400}
     assert data["folds"] == []
+    assert data["stability_changes"] == [] and data["end"]["fall"] is False
+
+
+def test_continue_to_an_amplitude_bound(capsys):
+    """continue --alpha 2500 --amplitude-max 6: no saddles, the branch passes its fold and ends
+    where the amplitude passes 6 rad; no fall."""
+    from derive.numeric.cli import main
+
+    code = main(["continue", "--alpha", "2500", "--amplitude-max", "6", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0
+    end = data["end"]
+    assert end["reason"] == "amplitude bound" and end["fall"] is False
+    assert end["saddle_equilibria"] == [] and end["amplitude"] > 6.0
+    assert data["branch"][-2]["amplitude"] <= 6.0
+    assert len(data["folds"]) == 1 and data["options"]["amplitude_max"] == 6.0
 
 
 def test_continue_to_the_period_blowup(capsys, branch):
