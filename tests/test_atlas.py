@@ -295,3 +295,18 @@ def test_png(tmp_path):
              "--png", str(png))
     assert r.returncode == 0, r.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_other_commands_do_not_import_dask():
+    """The atlas's engines are imported only by the atlas command: ``analyze`` starts without
+    dask, distributed, xarray or zarr."""
+    code = ("import sys, contextlib, io\n"
+            "from derive.cli import main\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    main(['analyze', '--json'])\n"
+            "print(sorted(m for m in ('dask', 'distributed', 'xarray', 'zarr') "
+            "if m in sys.modules))\n")
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]", r.stdout

@@ -363,6 +363,7 @@ DDEBIFTOOL_FOLD_2500 = 0.104429
 FALL_ALPHAS = (15.0, 60.0, 300.0, 1000.0, 2500.0, 5000.0)
 FALL_PS = (6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0)
 FALL_ALPHAS_51 = (15.0, 200.0, 400.0, 600.0, 1000.0)
+FALL_PS_D7 = (5.0, 10.0 / 1.3, 10.0, 15.0)
 
 
 def saddle_limit(params, lo: float = 1.0, hi: float = 1e4) -> float:  # noqa: ANN001
@@ -489,6 +490,24 @@ def _fall_section() -> list[str]:
         c = compute_cell(one, 0, 0)[2]
         lines.append(f"| {pv:g} | {_s(c['tau_c'])} | {_s(c['tau_fall'])} | "
                      f"{_ms(c['fall_window'])} | {REGIONS[int(c['region'])][0]} |")
+    lines += [
+        "",
+        "### Along P (D = 7 s⁻¹, α = 15 Nm): sway that loses stability before the fall",
+        "",
+        "Here the small symmetric sway loses stability on the way (a real Floquet multiplier",
+        "through +1 while τ grows: a symmetry-breaking branch point of the odd model, or a fold),",
+        "so the fall window overstates the margin of stable sway:",
+        "",
+        "| P (s⁻²) | τ_c (s) | sway unstable from (s) | τ_fold (s) | τ_fall (s) | region |",
+        "|---|---|---|---|---|---|",
+    ]
+    spec7 = dataclasses.replace(spec0, y=Axis("D", 7.0, 7.0, 1))
+    for pv in FALL_PS_D7:
+        one = dataclasses.replace(spec7, x=Axis("P", pv, pv, 1))
+        c = compute_cell(one, 0, 0)[2]
+        lines.append(f"| {pv:.4g} | {_s(c['tau_c'])} | {_s(c['tau_sway_unstable'])} | "
+                     f"{_s(c['tau_fold'])} | {_s(c['tau_fall'])} | "
+                     f"{REGIONS[int(c['region'])][0]} |")
     lines += [
         "",
         "### The (P, D) map at the paper's parameters",
