@@ -410,27 +410,33 @@ def _in_process(spec: AtlasSpec, cells: list[tuple[int, int]]
         yield compute_cell(spec, i, j)
 
 
-def _distributed(spec: AtlasSpec, cells: list[tuple[int, int]], scheduler: str | None,
-                 workers: int | None) -> Iterator[tuple[int, int, dict[str, float]]]:
-    """The cells as dask.distributed computes them (in the order they finish): on the
-    cluster at ``scheduler``, else on a LocalCluster of ``workers`` processes (default: the
-    CPUs) with one thread each (the cells hold the GIL)."""
+def _connect(scheduler: str | None, workers: int | None):  # noqa: ANN202
+    """(client, cluster or None): the cluster at ``scheduler``, else a LocalCluster of
+    ``workers`` processes (default: the CPUs) with one thread each (the cells hold the GIL).
+    A scheduler that cannot be reached is an :class:`AtlasError`."""
     import logging
 
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, LocalCluster
 
     logging.getLogger("distributed").setLevel(logging.ERROR)
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, dashboard_address=None, host="127.0.0.1",
-                               silence_logs=logging.ERROR)
-        client = Client(cluster)
-    else:
+    if scheduler is not None:
         try:
-            client = Client(scheduler, timeout=10)
-        except OSError as exc:
-            raise AtlasError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
+            return Client(scheduler, timeout=5), None
+        except (OSError, TimeoutError, ValueError, TypeError) as exc:
+            reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise AtlasError(f"--scheduler {scheduler}: cannot connect ({reason})") from None
+    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                           processes=True, dashboard_address=None, host="127.0.0.1",
+                           silence_logs=logging.ERROR)
+    return Client(cluster), cluster
+
+
+def _distributed(spec: AtlasSpec, cells: list[tuple[int, int]], client, cluster  # noqa: ANN001
+                 ) -> Iterator[tuple[int, int, dict[str, float]]]:
+    """The cells as dask.distributed computes them (in the order they finish); closes the
+    client (and the LocalCluster) at the end."""
+    from distributed import as_completed
+
     try:
         spec_future = client.scatter(spec, broadcast=True)
         futures = [client.submit(compute_cell, spec_future, i, j, pure=False,
@@ -463,18 +469,29 @@ def run_atlas(spec: AtlasSpec, path: Path, *, scheduler: str | None = None,
     import zarr
 
     exists = check_output(path, spec)
-    if not exists:
-        create_store(path, spec)
-    group = zarr.open_group(str(path), mode="r+")
-    run = int(group.attrs.get("runs", 0)) + 1
-    group.attrs["runs"] = run
-    cells = pending_cells(path)
     total = spec.shape[0] * spec.shape[1]
+    cells = pending_cells(path) if exists else [
+        (i, j) for i in range(spec.shape[0]) for j in range(spec.shape[1])]
+    in_process = workers == 0 and scheduler is None
+    # the engine first: a scheduler that cannot be reached leaves no store behind
+    engine = _connect(scheduler, workers) if cells and not in_process else None
+    try:
+        if not exists:
+            create_store(path, spec)
+        group = zarr.open_group(str(path), mode="r+")
+        run = int(group.attrs.get("runs", 0)) + 1
+        group.attrs["runs"] = run
+    except BaseException:
+        if engine is not None:
+            engine[0].close()
+            if engine[1] is not None:
+                engine[1].close()
+        raise
     t0 = time.perf_counter()
     writer = _Writer(path, run)
     if cells:
-        stream = (_in_process(spec, cells) if workers == 0 and scheduler is None
-                  else _distributed(spec, cells, scheduler, workers))
+        stream = (_in_process(spec, cells) if engine is None
+                  else _distributed(spec, cells, *engine))
         if progress is not None:
             stream = progress(stream, len(cells))
         try:

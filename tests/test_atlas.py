@@ -167,6 +167,21 @@ def test_existing_outputs_refused(tmp_path):
     assert r.returncode == 2 and "another grid, model or parameters" in r.stderr, r.stderr
 
 
+def test_unreachable_scheduler_leaves_no_store(tmp_path):
+    """--scheduler at a port where nothing listens: one line, exit 2, no store written."""
+    import socket
+
+    with socket.socket() as sock:  # a free port on 127.0.0.1, closed again
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    out = tmp_path / "a.zarr"
+    r = _cli("--x", "P=10:10:1", "--y", "D=3:3:1", "--output", str(out), "--scheduler",
+             f"tcp://127.0.0.1:{port}")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.count("\n") == 1 and "cannot connect" in r.stderr, r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 def _computed(store: pathlib.Path) -> np.ndarray | None:
     import zarr
 
