@@ -47,6 +47,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--period-max", type=positive_float, default=30.0, metavar="P",
                    help="report the branch end once the period exceeds P s (default 30; "
                         "must exceed the period at the Hopf point)")
+    p.add_argument("--amplitude-max", type=positive_float, default=None, metavar="RAD",
+                   help="end the branch once the amplitude max |phi| exceeds RAD rad (where "
+                        "there are no saddle equilibria the orbits grow without bound; "
+                        "default: no bound)")
     p.add_argument("--intervals", type=int_in(2, 2000), default=40, metavar="N",
                    help="collocation mesh intervals (default 40; intervals x degree at most "
                         f"{MAX_MESH_POINTS})")
@@ -132,7 +136,8 @@ def _run_continue(args: argparse.Namespace) -> int:
              f"{hopf.period:.6g} s (the branch starts there)")
     options = ContinuationOptions(
         collocation=CollocationOptions(intervals=args.intervals, degree=args.degree),
-        tau_max=args.tau_max, period_max=args.period_max, max_points=args.max_points)
+        tau_max=args.tau_max, period_max=args.period_max, amplitude_max=args.amplitude_max,
+        max_points=args.max_points)
     progress = _Progress(sys.stderr.isatty())
     try:
         branch = continue_branch(model, options, hopf=hopf, progress=progress)
@@ -159,12 +164,14 @@ def _run_continue(args: argparse.Namespace) -> int:
                         "floquet_reliable": bool(p.floquet_reliable)}
                        for p in branch.points],
             "folds": [f.as_dict() for f in branch.folds],
-            "end": branch.end.as_dict(),
+            "stability_changes": [c.as_dict() for c in branch.changes],
+            "end": _finite_end(branch.end.as_dict()),
             "resolution": None if resolution is None else {
                 k: _finite(v) if isinstance(v, float) else v
                 for k, v in resolution.as_dict().items()},
             "options": {"intervals": args.intervals, "degree": args.degree,
                         "tau_max": args.tau_max, "period_max": args.period_max,
+                        "amplitude_max": args.amplitude_max,
                         "max_points": args.max_points},
         }
         print(json.dumps(out, indent=2, allow_nan=False))
@@ -181,9 +188,15 @@ def _run_continue(args: argparse.Namespace) -> int:
     for f in branch.folds:
         print(f"fold of cycles at tau = {f.tau:.10f} s, amplitude = {f.amplitude:.8g} rad, "
               f"period = {f.period:.6g} s: " + _fold_multipliers(f))
+    for c in branch.changes:
+        print(f"{c.kind} at tau ~ {c.tau:.8f} s, amplitude ~ {c.amplitude:.6g} rad, period ~ "
+              f"{c.period:.6g} s: Floquet multiplier {c.multiplier_before:.4g} -> "
+              f"{c.multiplier_after:.4g} (|mu| {abs(c.multiplier_before):.4f} -> "
+              f"{abs(c.multiplier_after):.4f})")
     end = branch.end
-    print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s; "
-          f"{end.detail}")
+    print(f"end: {end.reason} at tau = {end.tau:.10f} s, period = {end.period:.4f} s, "
+          f"amplitude = {end.amplitude:.6g} rad; {end.detail}"
+          + ("; beyond it sway becomes a fall" if end.fall else ""))
     if end.tau_blowup is not None:
         print(f"period passes {args.period_max:g} s at tau = {end.tau_blowup:.10f} s")
     if end.saddles:
@@ -195,6 +208,11 @@ def _run_continue(args: argparse.Namespace) -> int:
         print("rightmost roots at phi*: " + ", ".join(f"{z.real:+.6f}{z.imag:+.6f}i"
                                                        for z in end.saddle_roots))
     return 0
+
+
+def _finite_end(end: dict) -> dict:
+    """The branch end as JSON (a NaN amplitude as null)."""
+    return {k: _finite(v) if isinstance(v, float) else v for k, v in end.items()}
 
 
 def _fold_multipliers(f) -> str:  # noqa: ANN001 - a Fold
