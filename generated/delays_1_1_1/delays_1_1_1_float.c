@@ -759,58 +759,61 @@ static hb_status delays_1_1_1_float_hopf_coefficients_body(
         - t3_5*t3_6;
     const float mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 35 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
     const float t4_0 = (tau_c*tau_c);
     const float t4_1 = (P*P*P);
     const float t4_2 = (J_A*J_A);
-    const float t4_3 = (1.0f/(alpha*alpha));
-    const float t4_4 = t4_0*t4_2*t4_3;
-    const float t4_5 = (P*P);
-    const float t4_6 = sin_1Omega*t4_4;
-    const float t4_7 = t4_5*t4_6;
-    const float t4_8 = D*omega_c;
-    const float t4_9 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t4_10 = cos_1Omega*t4_4;
-    const float t4_11 = (F*F*F);
-    const float t4_12 = (k_t*k_t*k_t);
-    const float t4_13 = t4_10*t4_5;
-    const float t4_14 = F*k_t;
-    const float t4_15 = P*t4_6;
-    const float t4_16 = 2.0f*t4_14*t4_8;
-    const float t4_17 = P*t4_10;
-    const float t4_18 = (D*D);
-    const float t4_19 = (omega_c*omega_c);
-    const float t4_20 = t4_18*t4_19;
-    const float t4_21 = (F*F);
-    const float t4_22 = (k_t*k_t);
-    const float t4_23 = t4_21*t4_22;
-    const float t4_24 = t4_23*t4_8;
-    const float t4_25 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t4_26 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t4_27 = (k_t*k_t*k_t*k_t*k_t);
-    const float t4_28 = (1.0f/(k_sum*k_sum));
-    const float t4_29 = (1.0f/k_sum);
-    const float t4_30 = (k_t*k_t*k_t*k_t);
-    const float t4_31 = t4_28*t4_30;
-    const float t4_32 = t4_21*t4_31*t4_8;
-    const float t4_33 = t4_11*t4_6;
-    const float t4_34 = F*t4_22*t4_29;
-    const float cubic_re = 2.0f*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2.0f*D*omega_c*sin_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3
-        + F*cos_1Omega*t4_0*t4_18*t4_19*t4_2*t4_22*t4_29*t4_3 + 3.0f*F*cos_1Omega*t4_0*t4_2*t4_22*t4_29*t4_3*t4_5
-        + 6.0f*P*cos_1Omega*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + cos_1Omega*t4_0*t4_11*t4_2*t4_25*t4_26*t4_3
-        + 3.0f*cos_1Omega*t4_0*t4_11*t4_2*t4_29*t4_3*t4_30 - cos_1Omega*t4_1*t4_4 - t4_10*t4_11*t4_12
-        - 3.0f*t4_10*t4_11*t4_27*t4_28 - t4_10*t4_14*t4_20 - 3.0f*t4_13*t4_14 - t4_15*t4_16 - t4_17*t4_20
-        - 3.0f*t4_17*t4_21*t4_31 - 3.0f*t4_17*t4_23 - t4_24*t4_6 - t4_32*t4_6 - t4_6*t4_9 - t4_7*t4_8
-        + (1.0f/2.0f)*l*mg*t4_0/J_A;
-    const float cubic_im = 2.0f*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_29*t4_3
-        + 2.0f*D*cos_1Omega*omega_c*t4_0*t4_12*t4_2*t4_21*t4_29*t4_3 + F*k_t*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3.0f*F*k_t*sin_1Omega*t4_0*t4_2*t4_3*t4_5 + P*sin_1Omega*t4_0*t4_18*t4_19*t4_2*t4_3
-        + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_21*t4_22*t4_3 + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_21*t4_28*t4_3*t4_30
-        + sin_1Omega*t4_0*t4_1*t4_2*t4_3 + sin_1Omega*t4_0*t4_11*t4_12*t4_2*t4_3
-        + 3.0f*sin_1Omega*t4_0*t4_11*t4_2*t4_27*t4_28*t4_3 - t4_10*t4_24 - t4_10*t4_32 - t4_10*t4_9
-        - 6.0f*t4_12*t4_15*t4_21*t4_29 - t4_13*t4_8 - t4_16*t4_17 - t4_20*t4_34*t4_6 - t4_25*t4_26*t4_33
-        - 3.0f*t4_29*t4_30*t4_33 - 3.0f*t4_34*t4_7;
+    const float t4_3 = t4_0*t4_2;
+    const float t4_4 = (P*P);
+    const float t4_5 = sin_1Omega*t4_3;
+    const float t4_6 = t4_4*t4_5;
+    const float t4_7 = D*omega_c;
+    const float t4_8 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const float t4_9 = cos_1Omega*t4_3;
+    const float t4_10 = (F*F*F);
+    const float t4_11 = (k_t*k_t*k_t);
+    const float t4_12 = t4_4*t4_9;
+    const float t4_13 = F*k_t;
+    const float t4_14 = P*t4_5;
+    const float t4_15 = 2.0f*t4_13*t4_7;
+    const float t4_16 = P*t4_9;
+    const float t4_17 = (D*D);
+    const float t4_18 = (omega_c*omega_c);
+    const float t4_19 = t4_17*t4_18;
+    const float t4_20 = (F*F);
+    const float t4_21 = (k_t*k_t);
+    const float t4_22 = t4_20*t4_21;
+    const float t4_23 = t4_22*t4_7;
+    const float t4_24 = (1.0f/(k_sum*k_sum*k_sum));
+    const float t4_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const float t4_26 = (k_t*k_t*k_t*k_t*k_t);
+    const float t4_27 = (1.0f/(k_sum*k_sum));
+    const float t4_28 = (1.0f/k_sum);
+    const float t4_29 = (k_t*k_t*k_t*k_t);
+    const float t4_30 = t4_27*t4_29;
+    const float t4_31 = t4_20*t4_30*t4_7;
+    const float t4_32 = t4_10*t4_5;
+    const float t4_33 = F*t4_21*t4_28;
+    const float cubic_g_re = (1.0f/2.0f)*l*mg*t4_0/J_A;
+    const float cubic_g_im = 0.0f;
+    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_21*t4_28
+        + 2.0f*D*omega_c*sin_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28 + F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_21*t4_28
+        + 3.0f*F*cos_1Omega*t4_0*t4_2*t4_21*t4_28*t4_4 + 6.0f*P*cos_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28
+        + cos_1Omega*t4_0*t4_10*t4_2*t4_24*t4_25 + 3.0f*cos_1Omega*t4_0*t4_10*t4_2*t4_28*t4_29 - cos_1Omega*t4_1*t4_3
+        - t4_10*t4_11*t4_9 - 3.0f*t4_10*t4_26*t4_27*t4_9 - 3.0f*t4_12*t4_13 - t4_13*t4_19*t4_9 - t4_14*t4_15
+        - t4_16*t4_19 - 3.0f*t4_16*t4_20*t4_30 - 3.0f*t4_16*t4_22 - t4_23*t4_5 - t4_31*t4_5 - t4_5*t4_8 - t4_6*t4_7;
+    const float cubic_s_im = 2.0f*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_21*t4_28
+        + 2.0f*D*cos_1Omega*omega_c*t4_0*t4_11*t4_2*t4_20*t4_28 + F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2
+        + 3.0f*F*k_t*sin_1Omega*t4_0*t4_2*t4_4 + P*sin_1Omega*t4_0*t4_17*t4_18*t4_2
+        + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_20*t4_21 + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_20*t4_27*t4_29
+        + sin_1Omega*t4_0*t4_1*t4_2 + sin_1Omega*t4_0*t4_10*t4_11*t4_2 + 3.0f*sin_1Omega*t4_0*t4_10*t4_2*t4_26*t4_27
+        - 6.0f*t4_11*t4_14*t4_20*t4_28 - t4_12*t4_7 - t4_15*t4_16 - t4_19*t4_33*t4_5 - t4_23*t4_9 - t4_24*t4_25*t4_32
+        - 3.0f*t4_28*t4_29*t4_32 - t4_31*t4_9 - 3.0f*t4_33*t4_6 - t4_8*t4_9;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const float t5_0 = (1.0f/(alpha*alpha));
+    const float cubic_re = cubic_g_re + cubic_s_re*t5_0;
+    const float cubic_im = cubic_g_im + cubic_s_im*t5_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1067,6 +1070,171 @@ hb_status delays_1_1_1_float_steady_amplitude(
         return HB_INVALID_ARGUMENT;
     }
     return delays_1_1_1_float_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
+}
+
+/* delays_1_1_1_float_delta_split without its checks */
+static hb_status delays_1_1_1_float_delta_split_body(
+    const delays_1_1_1_float_params *p,
+    float omega_c,
+    float tau_c,
+    delays_1_1_1_float_delta_parts *out)
+{
+    const float k_t = p->k_t;
+    const float mg = p->mg;
+    const float l = p->l;
+    const float J_A = p->J_A;
+    const float k_f = p->k_f;
+    const float F = p->F;
+    const float P = p->P;
+    const float D = p->D;
+
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const float k_sum = k_f + k_t;
+
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
+    const float t1_0 = omega_c*tau_c;
+    const float cos_1Omega = cosf(t1_0);
+    const float sin_1Omega = sinf(t1_0);
+
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const float t2_0 = (tau_c*tau_c);
+    const float t2_1 = sin_1Omega*t2_0;
+    const float t2_2 = D*omega_c;
+    const float t2_3 = cos_1Omega*t2_0;
+    const float t2_4 = (1.0f/k_sum);
+    const float t2_5 = (k_t*k_t);
+    const float rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0 - t2_1*t2_2;
+    const float rdot_im = -D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0
+        + 2.0f*omega_c*tau_c - t2_2*t2_3;
+
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
+    const float t3_0 = (tau_c*tau_c);
+    const float t3_1 = (P*P*P);
+    const float t3_2 = (J_A*J_A);
+    const float t3_3 = t3_0*t3_2;
+    const float t3_4 = (P*P);
+    const float t3_5 = sin_1Omega*t3_3;
+    const float t3_6 = t3_4*t3_5;
+    const float t3_7 = D*omega_c;
+    const float t3_8 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const float t3_9 = cos_1Omega*t3_3;
+    const float t3_10 = (F*F*F);
+    const float t3_11 = (k_t*k_t*k_t);
+    const float t3_12 = t3_4*t3_9;
+    const float t3_13 = F*k_t;
+    const float t3_14 = P*t3_5;
+    const float t3_15 = 2.0f*t3_13*t3_7;
+    const float t3_16 = P*t3_9;
+    const float t3_17 = (D*D);
+    const float t3_18 = (omega_c*omega_c);
+    const float t3_19 = t3_17*t3_18;
+    const float t3_20 = (F*F);
+    const float t3_21 = (k_t*k_t);
+    const float t3_22 = t3_20*t3_21;
+    const float t3_23 = t3_22*t3_7;
+    const float t3_24 = (1.0f/(k_sum*k_sum*k_sum));
+    const float t3_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const float t3_26 = (k_t*k_t*k_t*k_t*k_t);
+    const float t3_27 = (1.0f/(k_sum*k_sum));
+    const float t3_28 = (1.0f/k_sum);
+    const float t3_29 = (k_t*k_t*k_t*k_t);
+    const float t3_30 = t3_27*t3_29;
+    const float t3_31 = t3_20*t3_30*t3_7;
+    const float t3_32 = t3_10*t3_5;
+    const float t3_33 = F*t3_21*t3_28;
+    const float cubic_g_re = (1.0f/2.0f)*l*mg*t3_0/J_A;
+    const float cubic_g_im = 0.0f;
+    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_1Omega*t3_0*t3_2*t3_21*t3_28
+        + 2.0f*D*omega_c*sin_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28 + F*cos_1Omega*t3_0*t3_17*t3_18*t3_2*t3_21*t3_28
+        + 3.0f*F*cos_1Omega*t3_0*t3_2*t3_21*t3_28*t3_4 + 6.0f*P*cos_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28
+        + cos_1Omega*t3_0*t3_10*t3_2*t3_24*t3_25 + 3.0f*cos_1Omega*t3_0*t3_10*t3_2*t3_28*t3_29 - cos_1Omega*t3_1*t3_3
+        - t3_10*t3_11*t3_9 - 3.0f*t3_10*t3_26*t3_27*t3_9 - 3.0f*t3_12*t3_13 - t3_13*t3_19*t3_9 - t3_14*t3_15
+        - t3_16*t3_19 - 3.0f*t3_16*t3_20*t3_30 - 3.0f*t3_16*t3_22 - t3_23*t3_5 - t3_31*t3_5 - t3_5*t3_8 - t3_6*t3_7;
+    const float cubic_s_im = 2.0f*D*F*P*cos_1Omega*omega_c*t3_0*t3_2*t3_21*t3_28
+        + 2.0f*D*cos_1Omega*omega_c*t3_0*t3_11*t3_2*t3_20*t3_28 + F*k_t*sin_1Omega*t3_0*t3_17*t3_18*t3_2
+        + 3.0f*F*k_t*sin_1Omega*t3_0*t3_2*t3_4 + P*sin_1Omega*t3_0*t3_17*t3_18*t3_2
+        + 3.0f*P*sin_1Omega*t3_0*t3_2*t3_20*t3_21 + 3.0f*P*sin_1Omega*t3_0*t3_2*t3_20*t3_27*t3_29
+        + sin_1Omega*t3_0*t3_1*t3_2 + sin_1Omega*t3_0*t3_10*t3_11*t3_2 + 3.0f*sin_1Omega*t3_0*t3_10*t3_2*t3_26*t3_27
+        - 6.0f*t3_11*t3_14*t3_20*t3_28 - t3_12*t3_7 - t3_15*t3_16 - t3_19*t3_33*t3_5 - t3_23*t3_9 - t3_24*t3_25*t3_32
+        - 3.0f*t3_28*t3_29*t3_32 - t3_31*t3_9 - 3.0f*t3_33*t3_6 - t3_8*t3_9;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const float u0 = (1.0f/rdot_mod2);
+    const float r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const float r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const float r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const float r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
+        return HB_NONFINITE;
+    }
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_float_delta_split(
+    const delays_1_1_1_float_params *p,
+    float omega_c,
+    float tau_c,
+    delays_1_1_1_float_delta_parts *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0f)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0f)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_1_1_1_float_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_1_1_1_float_delta_split_body(p, omega_c, tau_c, out);
+}
+
+/* delays_1_1_1_float_alpha_bautin without its checks */
+static hb_status delays_1_1_1_float_alpha_bautin_body(
+    float Re_Delta_geometric,
+    float Re_Delta_saturation,
+    float *alpha_B)
+{
+
+    if (!(Re_Delta_geometric*Re_Delta_saturation < 0.0f)) { /* A B >= 0: Re Delta has one sign for every alpha */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const float r_alpha_B = sqrtf(-Re_Delta_saturation/Re_Delta_geometric);
+    if (!(isfinite(r_alpha_B))) {
+        return HB_NONFINITE;
+    }
+    *alpha_B = r_alpha_B;
+    return HB_OK;
+}
+
+hb_status delays_1_1_1_float_alpha_bautin(
+    float Re_Delta_geometric,
+    float Re_Delta_saturation,
+    float *alpha_B)
+{
+    if (alpha_B == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_geometric)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_saturation)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return delays_1_1_1_float_alpha_bautin_body(Re_Delta_geometric, Re_Delta_saturation, alpha_B);
 }
 
 /* delays_1_1_1_float_control_torque without its checks */

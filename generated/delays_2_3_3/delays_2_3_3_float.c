@@ -852,18 +852,13 @@ static hb_status delays_2_3_3_float_hopf_coefficients_body(
     const float cos_1Omega = cosf(t1_0);
     const float sin_1Omega = sinf(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
     const float t2_0 = (cos_1Omega*cos_1Omega);
     const float t2_1 = (sin_1Omega*sin_1Omega);
-    const float t2_2 = (cos_1Omega*cos_1Omega*cos_1Omega);
-    const float t2_3 = (sin_1Omega*sin_1Omega*sin_1Omega);
     const float cos_2Omega = t2_0 - t2_1;
     const float sin_2Omega = 2.0f*cos_1Omega*sin_1Omega;
-    const float cos_3Omega = -3.0f*cos_1Omega*t2_1 + t2_2;
-    const float sin_3Omega = 3.0f*sin_1Omega*t2_0 - t2_3;
-    const float cos_4Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
-        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 6.0f*t2_0*t2_1;
-    const float sin_4Omega = -4.0f*cos_1Omega*t2_3 + 4.0f*sin_1Omega*t2_2;
+    const float cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0f*cos_1Omega*t2_1;
+    const float sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0f*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const float t3_0 = (tau_c*tau_c);
@@ -890,82 +885,124 @@ static hb_status delays_2_3_3_float_hopf_coefficients_body(
         - t4_5*t4_6;
     const float mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* coefficient of R^2 conj(R) (the cubic form): 59 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
     const float t5_0 = (tau_c*tau_c);
-    const float t5_1 = (J_A*J_A);
-    const float t5_2 = (1.0f/(alpha*alpha));
-    const float t5_3 = t5_0*t5_1*t5_2;
-    const float t5_4 = (P*P*P)*t5_3;
-    const float t5_5 = sin_3Omega*t5_3;
-    const float t5_6 = (P*P);
-    const float t5_7 = D*omega_c;
-    const float t5_8 = t5_6*t5_7;
-    const float t5_9 = F*t5_3;
-    const float t5_10 = k_t*t5_9;
-    const float t5_11 = t5_10*t5_6;
-    const float t5_12 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t5_13 = (k_t*k_t*k_t);
-    const float t5_14 = (F*F*F);
-    const float t5_15 = t5_14*t5_3;
-    const float t5_16 = t5_13*t5_15;
-    const float t5_17 = 2.0f*t5_11;
-    const float t5_18 = 2.0f*P*t5_7;
-    const float t5_19 = t5_10*t5_18;
-    const float t5_20 = (D*D);
-    const float t5_21 = (omega_c*omega_c);
+    const float t5_1 = (P*P*P);
+    const float t5_2 = (J_A*J_A);
+    const float t5_3 = t5_0*t5_2;
+    const float t5_4 = t5_1*t5_3;
+    const float t5_5 = cos_2Omega*t5_4;
+    const float t5_6 = cos_1Omega*t5_3;
+    const float t5_7 = sin_2Omega*t5_6;
+    const float t5_8 = (P*P);
+    const float t5_9 = D*omega_c;
+    const float t5_10 = t5_8*t5_9;
+    const float t5_11 = sin_1Omega*t5_3;
+    const float t5_12 = cos_2Omega*t5_11;
+    const float t5_13 = F*k_t;
+    const float t5_14 = t5_13*t5_8;
+    const float t5_15 = cos_3Omega*t5_14;
+    const float t5_16 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const float t5_17 = cos_2Omega*t5_16;
+    const float t5_18 = (F*F);
+    const float t5_19 = (k_t*k_t);
+    const float t5_20 = t5_18*t5_19;
+    const float t5_21 = P*t5_6;
     const float t5_22 = t5_20*t5_21;
-    const float t5_23 = cos_3Omega*t5_3;
-    const float t5_24 = P*t5_23;
-    const float t5_25 = (F*F);
-    const float t5_26 = (k_t*k_t);
-    const float t5_27 = t5_25*t5_26;
-    const float t5_28 = P*t5_27;
-    const float t5_29 = cos_1Omega*t5_3;
-    const float t5_30 = 2.0f*t5_28;
-    const float t5_31 = t5_27*t5_7;
-    const float t5_32 = 2.0f*t5_31;
-    const float t5_33 = t5_10*t5_22;
-    const float t5_34 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t5_35 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t5_36 = (1.0f/(k_sum*k_sum));
-    const float t5_37 = (k_t*k_t*k_t*k_t*k_t)*t5_36;
-    const float t5_38 = (1.0f/k_sum);
-    const float t5_39 = (k_t*k_t*k_t*k_t);
-    const float t5_40 = t5_36*t5_39;
-    const float t5_41 = P*t5_25;
-    const float t5_42 = 2.0f*t5_40;
-    const float t5_43 = t5_25*t5_7;
-    const float t5_44 = sin_1Omega*t5_3;
-    const float t5_45 = t5_13*t5_38;
-    const float t5_46 = 2.0f*t5_45;
-    const float t5_47 = t5_44*t5_46;
-    const float t5_48 = t5_26*t5_38*t5_9;
-    const float t5_49 = t5_22*t5_48;
-    const float t5_50 = P*t5_5;
-    const float t5_51 = 2.0f*sin_2Omega;
-    const float t5_52 = sin_2Omega*t5_15;
-    const float t5_53 = 3.0f*t5_52;
-    const float t5_54 = t5_48*t5_6;
-    const float t5_55 = t5_25*t5_50;
-    const float t5_56 = 4.0f*t5_45;
-    const float t5_57 = t5_29*t5_43;
-    const float t5_58 = t5_23*t5_43;
-    const float cubic_re = 2.0f*D*F*P*omega_c*sin_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38
-        + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_26 + D*omega_c*sin_1Omega*t5_0*t5_1*t5_2*t5_25*t5_36*t5_39
-        + 4.0f*D*omega_c*sin_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + 2.0f*F*cos_2Omega*t5_0*t5_1*t5_2*t5_20*t5_21*t5_26*t5_38 + 2.0f*F*cos_2Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + F*cos_4Omega*k_t*t5_0*t5_1*t5_2*t5_20*t5_21 + F*cos_4Omega*t5_0*t5_1*t5_2*t5_26*t5_38*t5_6
-        + 2.0f*P*cos_1Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38 + 4.0f*P*cos_3Omega*t5_0*t5_1*t5_13*t5_2*t5_25*t5_38
-        + cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_34*t5_35 + 3.0f*cos_2Omega*t5_0*t5_1*t5_14*t5_2*t5_38*t5_39
-        - 3.0f*cos_2Omega*t5_15*t5_37 - cos_2Omega*t5_16 - cos_2Omega*t5_17 - 2.0f*cos_2Omega*t5_33 - cos_3Omega*t5_4
-        - cos_4Omega*t5_11 - cos_4Omega*t5_49 - sin_4Omega*t5_19 - t5_12*t5_5 - t5_22*t5_24 - t5_23*t5_30
-        - t5_24*t5_25*t5_42 - t5_28*t5_29 - t5_29*t5_40*t5_41 - t5_32*t5_5 - t5_42*t5_43*t5_5 - t5_43*t5_47 - t5_5*t5_8
-        + (1.0f/2.0f)*l*mg*t5_0/J_A;
-    const float cubic_im = cos_4Omega*t5_18*t5_48 - cos_4Omega*t5_19 + sin_2Omega*t5_16 + sin_2Omega*t5_17
-        + sin_3Omega*t5_4 + sin_4Omega*t5_11 - sin_4Omega*t5_33 + sin_4Omega*t5_49 - sin_4Omega*t5_54 - t5_12*t5_23
-        + t5_22*t5_50 - t5_23*t5_32 - t5_23*t5_8 + t5_28*t5_44 + t5_29*t5_31 + t5_30*t5_5 + t5_33*t5_51
-        - t5_34*t5_35*t5_52 + t5_37*t5_53 - t5_38*t5_39*t5_53 + t5_40*t5_41*t5_44 + t5_40*t5_57 - t5_41*t5_47
-        + t5_42*t5_55 - t5_42*t5_58 - t5_46*t5_57 - t5_49*t5_51 - t5_51*t5_54 - t5_55*t5_56 + t5_56*t5_58;
+    const float t5_23 = 2.0f*t5_9;
+    const float t5_24 = t5_13*t5_23;
+    const float t5_25 = t5_21*t5_24;
+    const float t5_26 = P*t5_11;
+    const float t5_27 = t5_24*t5_26;
+    const float t5_28 = (cos_1Omega*cos_1Omega);
+    const float t5_29 = (k_t*k_t*k_t);
+    const float t5_30 = (F*F*F);
+    const float t5_31 = t5_3*t5_30;
+    const float t5_32 = t5_29*t5_31;
+    const float t5_33 = 2.0f*t5_3;
+    const float t5_34 = t5_28*t5_33;
+    const float t5_35 = (sin_1Omega*sin_1Omega);
+    const float t5_36 = (D*D);
+    const float t5_37 = (omega_c*omega_c);
+    const float t5_38 = t5_36*t5_37;
+    const float t5_39 = t5_21*t5_38;
+    const float t5_40 = 2.0f*t5_22;
+    const float t5_41 = t5_13*t5_38;
+    const float t5_42 = sin_3Omega*t5_11;
+    const float t5_43 = t5_18*t5_21;
+    const float t5_44 = (1.0f/(k_sum*k_sum));
+    const float t5_45 = (k_t*k_t*k_t*k_t);
+    const float t5_46 = t5_44*t5_45;
+    const float t5_47 = t5_43*t5_46;
+    const float t5_48 = t5_23*t5_7;
+    const float t5_49 = t5_11*t5_20;
+    const float t5_50 = t5_49*t5_9;
+    const float t5_51 = 2.0f*cos_2Omega;
+    const float t5_52 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const float t5_53 = (1.0f/(k_sum*k_sum*k_sum));
+    const float t5_54 = t5_52*t5_53;
+    const float t5_55 = t5_31*t5_35;
+    const float t5_56 = (1.0f/k_sum);
+    const float t5_57 = F*t5_19*t5_56;
+    const float t5_58 = t5_57*t5_8;
+    const float t5_59 = (k_t*k_t*k_t*k_t*k_t);
+    const float t5_60 = t5_44*t5_59;
+    const float t5_61 = t5_45*t5_56;
+    const float t5_62 = t5_29*t5_56;
+    const float t5_63 = 2.0f*t5_18*t5_62;
+    const float t5_64 = sin_2Omega*t5_11;
+    const float t5_65 = 4.0f*t5_62;
+    const float t5_66 = t5_18*t5_65;
+    const float t5_67 = t5_33*t5_35;
+    const float t5_68 = t5_18*t5_46;
+    const float t5_69 = t5_23*t5_68;
+    const float t5_70 = t5_38*t5_57;
+    const float t5_71 = P*t5_49;
+    const float t5_72 = 4.0f*sin_1Omega*t5_6;
+    const float t5_73 = cos_1Omega*sin_1Omega;
+    const float t5_74 = 2.0f*t5_73;
+    const float t5_75 = t5_6*t5_9;
+    const float t5_76 = t5_20*t5_75;
+    const float t5_77 = P*t5_12;
+    const float t5_78 = 2.0f*sin_2Omega;
+    const float t5_79 = sin_3Omega*t5_6;
+    const float t5_80 = cos_3Omega*t5_11;
+    const float t5_81 = 6.0f*t5_31*t5_73;
+    const float t5_82 = t5_68*t5_75;
+    const float t5_83 = t5_23*t5_57;
+    const float cubic_g_re = (1.0f/2.0f)*l*mg*t5_0/J_A;
+    const float cubic_g_im = 0.0f;
+    const float cubic_s_re = 2.0f*D*F*P*cos_1Omega*omega_c*sin_3Omega*t5_0*t5_19*t5_2*t5_56
+        + 2.0f*D*F*P*cos_3Omega*omega_c*sin_1Omega*t5_0*t5_19*t5_2*t5_56
+        + 4.0f*D*cos_1Omega*omega_c*sin_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 4.0f*D*cos_2Omega*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + D*omega_c*sin_1Omega*t5_0*t5_18*t5_19*t5_2
+        + D*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + F*cos_1Omega*cos_3Omega*k_t*t5_0*t5_2*t5_36*t5_37
+        + F*cos_1Omega*cos_3Omega*t5_0*t5_19*t5_2*t5_56*t5_8 + F*k_t*sin_1Omega*sin_3Omega*t5_0*t5_2*t5_8
+        + 2.0f*F*k_t*t5_0*t5_2*t5_35*t5_36*t5_37 + 2.0f*F*k_t*t5_0*t5_2*t5_35*t5_8
+        + F*sin_1Omega*sin_3Omega*t5_0*t5_19*t5_2*t5_36*t5_37*t5_56 + 2.0f*F*t5_0*t5_19*t5_2*t5_28*t5_36*t5_37*t5_56
+        + 2.0f*F*t5_0*t5_19*t5_2*t5_28*t5_56*t5_8 + 4.0f*P*cos_1Omega*cos_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
+        + 2.0f*P*cos_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + 2.0f*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_19*t5_2
+        + 2.0f*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + P*sin_1Omega*sin_2Omega*t5_0*t5_2*t5_36*t5_37
+        - P*t5_64*t5_66 - cos_1Omega*t5_5 - cos_2Omega*t5_39 - cos_2Omega*t5_40 - cos_3Omega*t5_27
+        - cos_3Omega*t5_6*t5_70 + sin_1Omega*sin_2Omega*t5_0*t5_1*t5_2 - sin_3Omega*t5_25
+        + 3.0f*t5_0*t5_2*t5_28*t5_30*t5_45*t5_56 + t5_0*t5_2*t5_28*t5_30*t5_52*t5_53 + t5_0*t5_2*t5_29*t5_30*t5_35
+        + 3.0f*t5_0*t5_2*t5_30*t5_35*t5_44*t5_59 - t5_10*t5_12 - t5_10*t5_7 - t5_11*t5_17 - t5_11*t5_63*t5_9
+        - t5_12*t5_69 - t5_14*t5_34 - t5_15*t5_6 - t5_16*t5_7 - t5_20*t5_48 - t5_22 - 3.0f*t5_28*t5_31*t5_60
+        - t5_28*t5_32 - t5_34*t5_41 - t5_41*t5_42 - t5_42*t5_58 - t5_47*t5_51 - t5_47 - t5_48*t5_68 - t5_50*t5_51
+        - t5_54*t5_55 - 3.0f*t5_55*t5_61 - t5_58*t5_67 - t5_67*t5_70;
+    const float cubic_s_im = cos_1Omega*sin_2Omega*t5_4 - cos_2Omega*t5_10*t5_6 + cos_2Omega*t5_66*t5_75
+        + 2.0f*cos_2Omega*t5_71 + cos_3Omega*t5_21*t5_83 - cos_3Omega*t5_25 + sin_1Omega*t5_5 + sin_2Omega*t5_39
+        + sin_2Omega*t5_40 - sin_2Omega*t5_43*t5_65 + sin_3Omega*t5_14*t5_6 - sin_3Omega*t5_26*t5_83 + sin_3Omega*t5_27
+        + t5_10*t5_64 + t5_11*t5_15 + t5_14*t5_72 + t5_16*t5_64 - t5_17*t5_6 - t5_26*t5_63 + t5_26*t5_68
+        - t5_31*t5_54*t5_74 + t5_32*t5_74 + t5_38*t5_77 + t5_41*t5_72 - t5_41*t5_79 - t5_41*t5_80 + t5_47*t5_78
+        + t5_50*t5_78 - t5_51*t5_76 - t5_51*t5_82 - t5_58*t5_72 - t5_58*t5_79 - t5_58*t5_80 + t5_60*t5_81 - t5_61*t5_81
+        - t5_63*t5_75 - t5_64*t5_66*t5_9 + t5_64*t5_69 - t5_66*t5_77 + 2.0f*t5_68*t5_77 - t5_70*t5_72 + t5_70*t5_79
+        + t5_70*t5_80 + t5_71 + t5_76 + t5_82;
+
+    /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
+    const float t6_0 = (1.0f/(alpha*alpha));
+    const float cubic_re = cubic_g_re + cubic_s_re*t6_0;
+    const float cubic_im = cubic_g_im + cubic_s_im*t6_0;
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
@@ -1315,6 +1352,243 @@ hb_status delays_2_3_3_float_steady_amplitude(
         return HB_INVALID_ARGUMENT;
     }
     return delays_2_3_3_float_steady_amplitude_body(Re_gamma, Re_Delta, tau, tau_c, rho);
+}
+
+/* delays_2_3_3_float_delta_split without its checks */
+static hb_status delays_2_3_3_float_delta_split_body(
+    const delays_2_3_3_float_params *p,
+    float omega_c,
+    float tau_c,
+    delays_2_3_3_float_delta_parts *out)
+{
+    const float k_t = p->k_t;
+    const float mg = p->mg;
+    const float l = p->l;
+    const float J_A = p->J_A;
+    const float k_f = p->k_f;
+    const float F = p->F;
+    const float P = p->P;
+    const float D = p->D;
+
+    /* k_sum = k_f + k_t: 0 intermediate terms */
+    const float k_sum = k_f + k_t;
+
+    /* cos Omega, sin Omega, Omega = omega_c*tau_c: 1 intermediate terms */
+    const float t1_0 = omega_c*tau_c;
+    const float cos_1Omega = cosf(t1_0);
+    const float sin_1Omega = sinf(t1_0);
+
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
+    const float t2_0 = (cos_1Omega*cos_1Omega);
+    const float t2_1 = (sin_1Omega*sin_1Omega);
+    const float cos_2Omega = t2_0 - t2_1;
+    const float sin_2Omega = 2.0f*cos_1Omega*sin_1Omega;
+    const float cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0f*cos_1Omega*t2_1;
+    const float sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0f*sin_1Omega*t2_0;
+
+    /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
+    const float t3_0 = (tau_c*tau_c);
+    const float t3_1 = 3.0f*t3_0;
+    const float t3_2 = D*omega_c*t3_1;
+    const float t3_3 = 2.0f*F*t3_0;
+    const float t3_4 = (1.0f/k_sum);
+    const float t3_5 = (k_t*k_t);
+    const float rdot_re = D*cos_3Omega*tau_c + 2.0f*F*cos_2Omega*t3_0*t3_4*t3_5 - P*cos_3Omega*t3_1
+        - cos_2Omega*k_t*t3_3 - sin_3Omega*t3_2;
+    const float rdot_im = -D*sin_3Omega*tau_c + 2.0f*F*k_t*sin_2Omega*t3_0 + 3.0f*P*sin_3Omega*t3_0 - cos_3Omega*t3_2
+        + 2.0f*omega_c*tau_c - sin_2Omega*t3_3*t3_4*t3_5;
+
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
+    const float t4_0 = (tau_c*tau_c);
+    const float t4_1 = (P*P*P);
+    const float t4_2 = (J_A*J_A);
+    const float t4_3 = t4_0*t4_2;
+    const float t4_4 = t4_1*t4_3;
+    const float t4_5 = cos_2Omega*t4_4;
+    const float t4_6 = cos_1Omega*t4_3;
+    const float t4_7 = sin_2Omega*t4_6;
+    const float t4_8 = (P*P);
+    const float t4_9 = D*omega_c;
+    const float t4_10 = t4_8*t4_9;
+    const float t4_11 = sin_1Omega*t4_3;
+    const float t4_12 = cos_2Omega*t4_11;
+    const float t4_13 = F*k_t;
+    const float t4_14 = t4_13*t4_8;
+    const float t4_15 = cos_3Omega*t4_14;
+    const float t4_16 = (D*D*D)*(omega_c*omega_c*omega_c);
+    const float t4_17 = cos_2Omega*t4_16;
+    const float t4_18 = (F*F);
+    const float t4_19 = (k_t*k_t);
+    const float t4_20 = t4_18*t4_19;
+    const float t4_21 = P*t4_6;
+    const float t4_22 = t4_20*t4_21;
+    const float t4_23 = 2.0f*t4_9;
+    const float t4_24 = t4_13*t4_23;
+    const float t4_25 = t4_21*t4_24;
+    const float t4_26 = P*t4_11;
+    const float t4_27 = t4_24*t4_26;
+    const float t4_28 = (cos_1Omega*cos_1Omega);
+    const float t4_29 = (k_t*k_t*k_t);
+    const float t4_30 = (F*F*F);
+    const float t4_31 = t4_3*t4_30;
+    const float t4_32 = t4_29*t4_31;
+    const float t4_33 = 2.0f*t4_3;
+    const float t4_34 = t4_28*t4_33;
+    const float t4_35 = (sin_1Omega*sin_1Omega);
+    const float t4_36 = (D*D);
+    const float t4_37 = (omega_c*omega_c);
+    const float t4_38 = t4_36*t4_37;
+    const float t4_39 = t4_21*t4_38;
+    const float t4_40 = 2.0f*t4_22;
+    const float t4_41 = t4_13*t4_38;
+    const float t4_42 = sin_3Omega*t4_11;
+    const float t4_43 = t4_18*t4_21;
+    const float t4_44 = (1.0f/(k_sum*k_sum));
+    const float t4_45 = (k_t*k_t*k_t*k_t);
+    const float t4_46 = t4_44*t4_45;
+    const float t4_47 = t4_43*t4_46;
+    const float t4_48 = t4_23*t4_7;
+    const float t4_49 = t4_11*t4_20;
+    const float t4_50 = t4_49*t4_9;
+    const float t4_51 = 2.0f*cos_2Omega;
+    const float t4_52 = (k_t*k_t*k_t*k_t*k_t*k_t);
+    const float t4_53 = (1.0f/(k_sum*k_sum*k_sum));
+    const float t4_54 = t4_52*t4_53;
+    const float t4_55 = t4_31*t4_35;
+    const float t4_56 = (1.0f/k_sum);
+    const float t4_57 = F*t4_19*t4_56;
+    const float t4_58 = t4_57*t4_8;
+    const float t4_59 = (k_t*k_t*k_t*k_t*k_t);
+    const float t4_60 = t4_44*t4_59;
+    const float t4_61 = t4_45*t4_56;
+    const float t4_62 = t4_29*t4_56;
+    const float t4_63 = 2.0f*t4_18*t4_62;
+    const float t4_64 = sin_2Omega*t4_11;
+    const float t4_65 = 4.0f*t4_62;
+    const float t4_66 = t4_18*t4_65;
+    const float t4_67 = t4_33*t4_35;
+    const float t4_68 = t4_18*t4_46;
+    const float t4_69 = t4_23*t4_68;
+    const float t4_70 = t4_38*t4_57;
+    const float t4_71 = P*t4_49;
+    const float t4_72 = 4.0f*sin_1Omega*t4_6;
+    const float t4_73 = cos_1Omega*sin_1Omega;
+    const float t4_74 = 2.0f*t4_73;
+    const float t4_75 = t4_6*t4_9;
+    const float t4_76 = t4_20*t4_75;
+    const float t4_77 = P*t4_12;
+    const float t4_78 = 2.0f*sin_2Omega;
+    const float t4_79 = sin_3Omega*t4_6;
+    const float t4_80 = cos_3Omega*t4_11;
+    const float t4_81 = 6.0f*t4_31*t4_73;
+    const float t4_82 = t4_68*t4_75;
+    const float t4_83 = t4_23*t4_57;
+    const float cubic_g_re = (1.0f/2.0f)*l*mg*t4_0/J_A;
+    const float cubic_g_im = 0.0f;
+    const float cubic_s_re = 2.0f*D*F*P*cos_1Omega*omega_c*sin_3Omega*t4_0*t4_19*t4_2*t4_56
+        + 2.0f*D*F*P*cos_3Omega*omega_c*sin_1Omega*t4_0*t4_19*t4_2*t4_56
+        + 4.0f*D*cos_1Omega*omega_c*sin_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 4.0f*D*cos_2Omega*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + D*omega_c*sin_1Omega*t4_0*t4_18*t4_19*t4_2
+        + D*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + F*cos_1Omega*cos_3Omega*k_t*t4_0*t4_2*t4_36*t4_37
+        + F*cos_1Omega*cos_3Omega*t4_0*t4_19*t4_2*t4_56*t4_8 + F*k_t*sin_1Omega*sin_3Omega*t4_0*t4_2*t4_8
+        + 2.0f*F*k_t*t4_0*t4_2*t4_35*t4_36*t4_37 + 2.0f*F*k_t*t4_0*t4_2*t4_35*t4_8
+        + F*sin_1Omega*sin_3Omega*t4_0*t4_19*t4_2*t4_36*t4_37*t4_56 + 2.0f*F*t4_0*t4_19*t4_2*t4_28*t4_36*t4_37*t4_56
+        + 2.0f*F*t4_0*t4_19*t4_2*t4_28*t4_56*t4_8 + 4.0f*P*cos_1Omega*cos_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
+        + 2.0f*P*cos_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + 2.0f*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_19*t4_2
+        + 2.0f*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + P*sin_1Omega*sin_2Omega*t4_0*t4_2*t4_36*t4_37
+        - P*t4_64*t4_66 - cos_1Omega*t4_5 - cos_2Omega*t4_39 - cos_2Omega*t4_40 - cos_3Omega*t4_27
+        - cos_3Omega*t4_6*t4_70 + sin_1Omega*sin_2Omega*t4_0*t4_1*t4_2 - sin_3Omega*t4_25
+        + 3.0f*t4_0*t4_2*t4_28*t4_30*t4_45*t4_56 + t4_0*t4_2*t4_28*t4_30*t4_52*t4_53 + t4_0*t4_2*t4_29*t4_30*t4_35
+        + 3.0f*t4_0*t4_2*t4_30*t4_35*t4_44*t4_59 - t4_10*t4_12 - t4_10*t4_7 - t4_11*t4_17 - t4_11*t4_63*t4_9
+        - t4_12*t4_69 - t4_14*t4_34 - t4_15*t4_6 - t4_16*t4_7 - t4_20*t4_48 - t4_22 - 3.0f*t4_28*t4_31*t4_60
+        - t4_28*t4_32 - t4_34*t4_41 - t4_41*t4_42 - t4_42*t4_58 - t4_47*t4_51 - t4_47 - t4_48*t4_68 - t4_50*t4_51
+        - t4_54*t4_55 - 3.0f*t4_55*t4_61 - t4_58*t4_67 - t4_67*t4_70;
+    const float cubic_s_im = cos_1Omega*sin_2Omega*t4_4 - cos_2Omega*t4_10*t4_6 + cos_2Omega*t4_66*t4_75
+        + 2.0f*cos_2Omega*t4_71 + cos_3Omega*t4_21*t4_83 - cos_3Omega*t4_25 + sin_1Omega*t4_5 + sin_2Omega*t4_39
+        + sin_2Omega*t4_40 - sin_2Omega*t4_43*t4_65 + sin_3Omega*t4_14*t4_6 - sin_3Omega*t4_26*t4_83 + sin_3Omega*t4_27
+        + t4_10*t4_64 + t4_11*t4_15 + t4_14*t4_72 + t4_16*t4_64 - t4_17*t4_6 - t4_26*t4_63 + t4_26*t4_68
+        - t4_31*t4_54*t4_74 + t4_32*t4_74 + t4_38*t4_77 + t4_41*t4_72 - t4_41*t4_79 - t4_41*t4_80 + t4_47*t4_78
+        + t4_50*t4_78 - t4_51*t4_76 - t4_51*t4_82 - t4_58*t4_72 - t4_58*t4_79 - t4_58*t4_80 + t4_60*t4_81 - t4_61*t4_81
+        - t4_63*t4_75 - t4_64*t4_66*t4_9 + t4_64*t4_69 - t4_66*t4_77 + 2.0f*t4_68*t4_77 - t4_70*t4_72 + t4_70*t4_79
+        + t4_70*t4_80 + t4_71 + t4_76 + t4_82;
+
+    /* denominator |R' coefficient|^2: 0 intermediate terms */
+    const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);
+
+    /* output terms: 1 intermediate terms */
+    const float u0 = (1.0f/rdot_mod2);
+    const float r_re_delta_g = u0*(-cubic_g_im*rdot_im - cubic_g_re*rdot_re);
+    const float r_im_delta_g = u0*(-cubic_g_im*rdot_re + cubic_g_re*rdot_im);
+    const float r_re_delta_s = u0*(-cubic_s_im*rdot_im - cubic_s_re*rdot_re);
+    const float r_im_delta_s = u0*(-cubic_s_im*rdot_re + cubic_s_re*rdot_im);
+    if (!(isfinite(r_re_delta_g) && isfinite(r_im_delta_g) && isfinite(r_re_delta_s) && isfinite(r_im_delta_s))) {
+        return HB_NONFINITE;
+    }
+    out->re_delta_g = r_re_delta_g;
+    out->im_delta_g = r_im_delta_g;
+    out->re_delta_s = r_re_delta_s;
+    out->im_delta_s = r_im_delta_s;
+    return HB_OK;
+}
+
+hb_status delays_2_3_3_float_delta_split(
+    const delays_2_3_3_float_params *p,
+    float omega_c,
+    float tau_c,
+    delays_2_3_3_float_delta_parts *out)
+{
+    hb_status status;
+    if (p == NULL || out == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(omega_c) && omega_c > 0.0f)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!(isfinite(tau_c) && tau_c > 0.0f)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    status = delays_2_3_3_float_check_parameters(p);
+    if (status != HB_OK) {
+        return status;
+    }
+    return delays_2_3_3_float_delta_split_body(p, omega_c, tau_c, out);
+}
+
+/* delays_2_3_3_float_alpha_bautin without its checks */
+static hb_status delays_2_3_3_float_alpha_bautin_body(
+    float Re_Delta_geometric,
+    float Re_Delta_saturation,
+    float *alpha_B)
+{
+
+    if (!(Re_Delta_geometric*Re_Delta_saturation < 0.0f)) { /* A B >= 0: Re Delta has one sign for every alpha */
+        return HB_NO_SOLUTION;
+    }
+
+    /* output terms: 0 intermediate terms */
+    const float r_alpha_B = sqrtf(-Re_Delta_saturation/Re_Delta_geometric);
+    if (!(isfinite(r_alpha_B))) {
+        return HB_NONFINITE;
+    }
+    *alpha_B = r_alpha_B;
+    return HB_OK;
+}
+
+hb_status delays_2_3_3_float_alpha_bautin(
+    float Re_Delta_geometric,
+    float Re_Delta_saturation,
+    float *alpha_B)
+{
+    if (alpha_B == NULL) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_geometric)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    if (!isfinite(Re_Delta_saturation)) {
+        return HB_INVALID_ARGUMENT;
+    }
+    return delays_2_3_3_float_alpha_bautin_body(Re_Delta_geometric, Re_Delta_saturation, alpha_B);
 }
 
 /* delays_2_3_3_float_control_torque without its checks */

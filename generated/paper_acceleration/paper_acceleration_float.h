@@ -108,6 +108,15 @@ typedef struct paper_acceleration_float_hopf {
     float im_delta; /**< Im Delta */
 } paper_acceleration_float_hopf;
 
+/** Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+ * the saturation nonlinearity. */
+typedef struct paper_acceleration_float_delta_parts {
+    float re_delta_g; /**< A = Re Delta_g (geometric part) */
+    float im_delta_g; /**< Im Delta_g */
+    float re_delta_s; /**< B = Re Delta_s (saturation part times alpha^2, Nm^2) */
+    float im_delta_s; /**< Im Delta_s (Nm^2) */
+} paper_acceleration_float_delta_parts;
+
 /** phi'' and its Jacobian in the current and delayed states. */
 typedef struct paper_acceleration_float_rhs_derivatives {
     float phi_ddot; /**< phi''(t) (rad/s^2) */
@@ -412,7 +421,7 @@ hb_status paper_acceleration_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (718 operations after CSE):
+ * Derived by SymPy (675 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_float_check_parameters)
@@ -476,6 +485,52 @@ hb_status paper_acceleration_float_steady_amplitude(
     float tau,
     float tau_c,
     float *rho);
+
+/**
+ * @brief Delta = Delta_g + Delta_s/alpha^2 (multiple scales, scaled time): the parts of the geometric and of
+ *        the saturation nonlinearity.
+ *
+ * Paper equation Re Delta = A + B/alpha^2.
+ * alpha enters only the cubic saturation term, so the split is exact;
+ * A = re_delta_g, B = re_delta_s (Nm^2).
+ *
+ * Derived by SymPy (638 operations after CSE):
+ *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper_acceleration
+ *
+ * @param[in] p physical parameters (checked by paper_acceleration_float_check_parameters)
+ * @param[in] omega_c critical frequency omega_c (rad/s); must be positive
+ * @param[in] tau_c critical delay tau_c (s); must be positive
+ * @param[out] out re_delta_g, im_delta_g, re_delta_s, im_delta_s (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER,
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_acceleration_float_delta_split(
+    const paper_acceleration_float_params *p,
+    float omega_c,
+    float tau_c,
+    paper_acceleration_float_delta_parts *out);
+
+/**
+ * @brief Torque limit alpha_B at which Re Delta vanishes (a Bautin point): the Hopf point is supercritical on
+ *        one side of it, subcritical on the other.
+ *
+ * Paper equation Re Delta = A + B/alpha^2 = 0.
+ * alpha_B = sqrt(-B/A) (Nm), A and B from paper_acceleration_delta_split; it exists only where A B < 0.
+ *
+ * Derived by SymPy (4 operations after CSE):
+ *   alpha_B = sqrt(-B/A) (Nm) (Re Delta = A + B/alpha^2 = 0), derivation of model paper_acceleration
+ *
+ * @param[in] Re_Delta_geometric A = Re Delta_geometric; must be finite
+ * @param[in] Re_Delta_saturation B = Re Delta_saturation (Nm^2); must be finite
+ * @param[out] alpha_B torque limit alpha_B (Nm) (written only on success)
+ * @return HB_OK; HB_INVALID_ARGUMENT,
+ *         HB_NO_SOLUTION (A B >= 0: Re Delta has one sign for every alpha),
+ *         HB_NONFINITE if a result is not finite.
+ */
+hb_status paper_acceleration_float_alpha_bautin(
+    float Re_Delta_geometric,
+    float Re_Delta_saturation,
+    float *alpha_B);
 
 /**
  * @brief Delayed control torque Q of the model (saturated: tanh).
