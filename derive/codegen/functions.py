@@ -791,6 +791,7 @@ def control_context(desc: ModelDescription, precision: str = "double") -> dict:
         "name": f"{lib}_controller",
         "file": f"{sp_.prefix}_control{suffix}",
         "precision": precision,
+        "runtime": "hbf" if precision == "float" else "hb",  # the runtime's names
         "real": target.real,
         "zero": target.literal("0.0"),
         "model": ctx["model"],

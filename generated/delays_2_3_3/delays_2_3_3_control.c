@@ -8,15 +8,6 @@
 
 #include <math.h>
 #include <stddef.h>
-#include <string.h>
-
-/* x is neither infinite nor NaN: its exponent bits are not all ones (survives -ffast-math) */
-static int finite_bits(double x)
-{
-    uint64_t bits;
-    (void)memcpy(&bits, &x, sizeof bits);
-    return (bits & UINT64_C(0x7ff0000000000000)) != UINT64_C(0x7ff0000000000000);
-}
 
 hb_status delays_2_3_3_controller_init(const delays_2_3_3_params *p,
     delays_2_3_3_controller *c)
@@ -25,31 +16,31 @@ hb_status delays_2_3_3_controller_init(const delays_2_3_3_params *p,
     if ((p == NULL) || (c == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (finite_bits(p->k_t) == 0) {
+    if (hb_finite_bits(p->k_t) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->mg) == 0) {
+    if (hb_finite_bits(p->mg) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->l) == 0) {
+    if (hb_finite_bits(p->l) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->J_A) == 0) {
+    if (hb_finite_bits(p->J_A) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->k_f) == 0) {
+    if (hb_finite_bits(p->k_f) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->F) == 0) {
+    if (hb_finite_bits(p->F) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->P) == 0) {
+    if (hb_finite_bits(p->P) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->D) == 0) {
+    if (hb_finite_bits(p->D) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->alpha) == 0) {
+    if (hb_finite_bits(p->alpha) == 0) {
         return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
@@ -76,12 +67,12 @@ hb_status delays_2_3_3_controller_init(const delays_2_3_3_params *p,
     k.alpha = p->alpha;
     k.inv_alpha = (1.0/p->alpha);
     k.foot_gain = p->k_f*p->k_t/(p->k_f + p->k_t);
-    if ((finite_bits(k.gain_M_f_2) == 0)
-        || (finite_bits(k.gain_phi_3) == 0)
-        || (finite_bits(k.gain_dphi_3) == 0)
-        || (finite_bits(k.alpha) == 0)
-        || (finite_bits(k.inv_alpha) == 0)
-        || (finite_bits(k.foot_gain) == 0)) {
+    if ((hb_finite_bits(k.gain_M_f_2) == 0)
+        || (hb_finite_bits(k.gain_phi_3) == 0)
+        || (hb_finite_bits(k.gain_dphi_3) == 0)
+        || (hb_finite_bits(k.alpha) == 0)
+        || (hb_finite_bits(k.inv_alpha) == 0)
+        || (hb_finite_bits(k.foot_gain) == 0)) {
         return HB_NONFINITE;
     }
     *c = k;
@@ -98,13 +89,13 @@ hb_status delays_2_3_3_controller_torque(const delays_2_3_3_controller *c,
     if ((c == NULL) || (Q == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if ((finite_bits(M_f_2) == 0)
-        || (finite_bits(phi_3) == 0)
-        || (finite_bits(dphi_3) == 0)) {
+    if ((hb_finite_bits(M_f_2) == 0)
+        || (hb_finite_bits(phi_3) == 0)
+        || (hb_finite_bits(dphi_3) == 0)) {
         return HB_INVALID_ARGUMENT;
     }
     q = c->alpha*tanh(c->inv_alpha*(M_f_2*c->gain_M_f_2 + c->gain_dphi_3*dphi_3 + c->gain_phi_3*phi_3));
-    if (finite_bits(q) == 0) {
+    if (hb_finite_bits(q) == 0) {
         return HB_NONFINITE;
     }
     *Q = q;
@@ -118,11 +109,11 @@ hb_status delays_2_3_3_controller_foot_moment(const delays_2_3_3_controller *c, 
     if ((c == NULL) || (M_f == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (finite_bits(phi) == 0) {
+    if (hb_finite_bits(phi) == 0) {
         return HB_INVALID_ARGUMENT;
     }
     m = c->foot_gain*phi;
-    if (finite_bits(m) == 0) {
+    if (hb_finite_bits(m) == 0) {
         return HB_NONFINITE;
     }
     *M_f = m;

@@ -8,15 +8,6 @@
 
 #include <math.h>
 #include <stddef.h>
-#include <string.h>
-
-/* x is neither infinite nor NaN: its exponent bits are not all ones (survives -ffast-math) */
-static int finite_bits(double x)
-{
-    uint64_t bits;
-    (void)memcpy(&bits, &x, sizeof bits);
-    return (bits & UINT64_C(0x7ff0000000000000)) != UINT64_C(0x7ff0000000000000);
-}
 
 hb_status paper_acceleration_controller_init(const paper_acceleration_params *p,
     paper_acceleration_controller *c)
@@ -25,34 +16,34 @@ hb_status paper_acceleration_controller_init(const paper_acceleration_params *p,
     if ((p == NULL) || (c == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (finite_bits(p->k_t) == 0) {
+    if (hb_finite_bits(p->k_t) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->mg) == 0) {
+    if (hb_finite_bits(p->mg) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->l) == 0) {
+    if (hb_finite_bits(p->l) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->J_A) == 0) {
+    if (hb_finite_bits(p->J_A) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->k_f) == 0) {
+    if (hb_finite_bits(p->k_f) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->F) == 0) {
+    if (hb_finite_bits(p->F) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->P) == 0) {
+    if (hb_finite_bits(p->P) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->D) == 0) {
+    if (hb_finite_bits(p->D) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->alpha) == 0) {
+    if (hb_finite_bits(p->alpha) == 0) {
         return HB_INVALID_PARAMETER;
     }
-    if (finite_bits(p->A) == 0) {
+    if (hb_finite_bits(p->A) == 0) {
         return HB_INVALID_PARAMETER;
     }
     if (!(p->J_A > 0.0)) { /* J_A > 0 */
@@ -83,13 +74,13 @@ hb_status paper_acceleration_controller_init(const paper_acceleration_params *p,
     k.alpha = p->alpha;
     k.inv_alpha = (1.0/p->alpha);
     k.foot_gain = p->k_f*p->k_t/(p->k_f + p->k_t);
-    if ((finite_bits(k.gain_M_f_1) == 0)
-        || (finite_bits(k.gain_phi_2) == 0)
-        || (finite_bits(k.gain_dphi_2) == 0)
-        || (finite_bits(k.gain_ddphi_2) == 0)
-        || (finite_bits(k.alpha) == 0)
-        || (finite_bits(k.inv_alpha) == 0)
-        || (finite_bits(k.foot_gain) == 0)) {
+    if ((hb_finite_bits(k.gain_M_f_1) == 0)
+        || (hb_finite_bits(k.gain_phi_2) == 0)
+        || (hb_finite_bits(k.gain_dphi_2) == 0)
+        || (hb_finite_bits(k.gain_ddphi_2) == 0)
+        || (hb_finite_bits(k.alpha) == 0)
+        || (hb_finite_bits(k.inv_alpha) == 0)
+        || (hb_finite_bits(k.foot_gain) == 0)) {
         return HB_NONFINITE;
     }
     *c = k;
@@ -107,15 +98,15 @@ hb_status paper_acceleration_controller_torque(const paper_acceleration_controll
     if ((c == NULL) || (Q == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if ((finite_bits(M_f_1) == 0)
-        || (finite_bits(phi_2) == 0)
-        || (finite_bits(dphi_2) == 0)
-        || (finite_bits(ddphi_2) == 0)) {
+    if ((hb_finite_bits(M_f_1) == 0)
+        || (hb_finite_bits(phi_2) == 0)
+        || (hb_finite_bits(dphi_2) == 0)
+        || (hb_finite_bits(ddphi_2) == 0)) {
         return HB_INVALID_ARGUMENT;
     }
     q = c->alpha*tanh(c->inv_alpha*(M_f_1*c->gain_M_f_1 + c->gain_ddphi_2*ddphi_2 + c->gain_dphi_2*dphi_2
     + c->gain_phi_2*phi_2));
-    if (finite_bits(q) == 0) {
+    if (hb_finite_bits(q) == 0) {
         return HB_NONFINITE;
     }
     *Q = q;
@@ -129,11 +120,11 @@ hb_status paper_acceleration_controller_foot_moment(const paper_acceleration_con
     if ((c == NULL) || (M_f == NULL)) {
         return HB_INVALID_ARGUMENT;
     }
-    if (finite_bits(phi) == 0) {
+    if (hb_finite_bits(phi) == 0) {
         return HB_INVALID_ARGUMENT;
     }
     m = c->foot_gain*phi;
-    if (finite_bits(m) == 0) {
+    if (hb_finite_bits(m) == 0) {
         return HB_NONFINITE;
     }
     *M_f = m;

@@ -55,6 +55,7 @@
 #define HB_RUNTIME_H
 
 #include <stdint.h>
+#include <string.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -145,6 +146,25 @@ typedef int32_t hb_status;
 #include "hb_runtime_api.h"
 #undef HB_REAL_T
 #undef HB_ID
+
+/** @brief x is neither infinite nor NaN: its exponent bits are not all ones.  A test on the
+ *  bits (memcpy into an integer of the same size), which -ffast-math cannot remove, for the
+ *  code that must stay correct under it (the delay line, the control fast path).
+ *  @return 1 if finite, 0 if not.  Reentrant, constant time, fit for an ISR. */
+static inline int hb_finite_bits(double x)
+{
+    uint64_t bits;
+    (void)memcpy(&bits, &x, sizeof bits);
+    return (bits & UINT64_C(0x7ff0000000000000)) != UINT64_C(0x7ff0000000000000);
+}
+
+/** @brief hb_finite_bits for a float. */
+static inline int hbf_finite_bits(float x)
+{
+    uint32_t bits;
+    (void)memcpy(&bits, &x, sizeof bits);
+    return (bits & UINT32_C(0x7f800000)) != UINT32_C(0x7f800000);
+}
 
 #ifdef __cplusplus
 }

@@ -80,7 +80,8 @@ def test_every_deviation_names_a_misra_rule_and_a_shipped_file_and_gives_a_ratio
     for suppression, rationale in lines:
         m = re.fullmatch(r"misra-c2012-(\d+\.\d+):([^:]+)(?::(\d+))?", suppression)
         assert m is not None, suppression
-        files = [f for f in sources() if fnmatch(str(f.relative_to(ROOT)), m.group(2))]
+        shipped = [*sources(), *sorted((GENERATED / "runtime").glob("*.h"))]  # headers too
+        files = [f for f in shipped if fnmatch(str(f.relative_to(ROOT)), m.group(2))]
         assert files, f"{suppression}: no such file"
         assert len(rationale.split()) >= 5, f"{suppression}: no rationale"
     # each deviation is needed: without the file the finding is there (checked below)

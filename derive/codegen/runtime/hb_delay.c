@@ -11,7 +11,6 @@
 #include "hb_runtime.h"
 
 #include <stddef.h>
-#include <string.h>
 
 #if (HB_MAX_DELAY_SAMPLES < 1) || (HB_MAX_DELAY_SAMPLES > 1073741824)
 #error "HB_MAX_DELAY_SAMPLES must be in 1 ... 2^30"
@@ -20,25 +19,9 @@
 #if defined(HB_FLOAT) && (HB_FLOAT != 0)
 typedef float hb_sample;
 #define HB_ID(name) hbf_##name
-
-/* x is neither infinite nor NaN: its exponent bits are not all ones */
-static int is_finite_bits(float x)
-{
-    uint32_t bits;
-    (void)memcpy(&bits, &x, sizeof bits);
-    return (bits & UINT32_C(0x7f800000)) != UINT32_C(0x7f800000);
-}
 #else
 typedef double hb_sample;
 #define HB_ID(name) hb_##name
-
-/* x is neither infinite nor NaN: its exponent bits are not all ones */
-static int is_finite_bits(double x)
-{
-    uint64_t bits;
-    (void)memcpy(&bits, &x, sizeof bits);
-    return (bits & UINT64_C(0x7ff0000000000000)) != UINT64_C(0x7ff0000000000000);
-}
 #endif
 
 hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_sample *storage, int32_t capacity,
@@ -46,7 +29,7 @@ hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_sample *storage, int32_t ca
 {
     int32_t i;
     if ((d == NULL) || (storage == NULL) || (capacity < 1) || (capacity > HB_MAX_DELAY_SAMPLES)
-        || (is_finite_bits(initial) == 0)) {
+        || (HB_ID(finite_bits)(initial) == 0)) {
         return HB_INVALID_ARGUMENT;
     }
     for (i = 0; i < capacity; ++i) {
@@ -61,7 +44,7 @@ hb_status HB_ID(delay_init)(HB_ID(delay_line) *d, hb_sample *storage, int32_t ca
 hb_status HB_ID(delay_push)(HB_ID(delay_line) *d, hb_sample x)
 {
     int32_t next;
-    if ((d == NULL) || (is_finite_bits(x) == 0)) {
+    if ((d == NULL) || (HB_ID(finite_bits)(x) == 0)) {
         return HB_INVALID_ARGUMENT;
     }
     next = d->newest + 1;
