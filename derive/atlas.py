@@ -110,7 +110,9 @@ class Axis:
 
 def parse_axis(text: str) -> Axis:
     """``NAME=START:STOP:COUNT`` -> :class:`Axis`; raises :class:`AtlasError`."""
-    from derive.cli_common import NUMBER
+    import argparse
+
+    from derive.cli_common import finite_float
 
     name, sep, rest = text.partition("=")
     name = name.strip()
@@ -122,14 +124,13 @@ def parse_axis(text: str) -> Axis:
     if len(parts) != 3:
         raise AtlasError(f"{name}: expected START:STOP:COUNT, got {rest!r}")
     a, b, n = (p.strip() for p in parts)
-    for v in (a, b):
-        if not (v.isascii() and NUMBER.fullmatch(v)):
-            raise AtlasError(f"{name}: not a number: {v!r}")
+    try:  # the command line's one number parser (ASCII decimal, finite)
+        start, stop = finite_float(a), finite_float(b)
+    except argparse.ArgumentTypeError as exc:
+        raise AtlasError(f"{name}: {exc}") from None
     if not (n.isascii() and n.isdigit()):
         raise AtlasError(f"{name}: COUNT must be a whole number, got {n!r}")
-    start, stop, count = float(a), float(b), int(n)
-    if not (math.isfinite(start) and math.isfinite(stop)):
-        raise AtlasError(f"{name}: START and STOP must be finite")
+    count = int(n)
     if count < 1:
         raise AtlasError(f"{name}: COUNT must be at least 1, got {count}")
     if count == 1 and start != stop:

@@ -29,6 +29,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from derive.backends.build import STRICT_FLAGS
+
 ROOT = Path(__file__).resolve().parents[2]
 GENERATED = ROOT / "generated"
 EMBEDDED = ROOT / "embedded"
@@ -40,7 +42,7 @@ QEMU = "qemu-system-arm"
 #: 5.4e9 instructions)
 ICOUNT_SHIFT = 5
 #: flags of the host build of the driver (the library's strict flags)
-HOST_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-fno-math-errno")
+HOST_FLAGS = (*STRICT_FLAGS, "-fno-math-errno")
 #: seconds one image may run in QEMU
 QEMU_TIMEOUT = 120
 
