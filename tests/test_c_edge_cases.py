@@ -80,11 +80,32 @@ def test_item_10_huge_delay_on_the_command_line(cli):
 def test_item_22_crossing_lists_are_in_increasing_tau(driver):
     """3000 random parameter sets (zeros, tiny, huge and plausible values), tau_max up to
     20.5 s: every crossing list of the C is in increasing tau (item 22 saw two lists out of
-    order by 1 ulp in 1e7 calls; the walk now takes each tau_k from one formula)."""
+    order by 1 ulp in 1e7 calls; on the runtime of 87c9597 this test finds one, see
+    ITEM_22_SET)."""
     res = run(driver, "order", "3000", "22")
     assert not any(m in res.stderr for m in SANITIZER_MARKS), res.stderr[:4000]
     assert res.returncode == 0 and "order checked 3000 breaches 0" in res.stdout, \
         res.stdout[-3000:]
+
+
+#: item 22 reproduced: the first set of ``edge_driver order 3000 22`` out of order on the
+#: runtime of 87c9597 (k_t = 0, D = 0; %a): crossings 1 and 2 of 15, 2.5198914588397985 then
+#: 2.519891458839798 s.  That walk chose the next crossing by the unpolished
+#: tau_k = (theta + 2 pi k)/omega of each branch and stored the tau Newton polished after the
+#: choice; two branches 1 ulp apart swapped.  Since 7a1c363 every branch is polished once
+#: (theta from the polished point) and the walk stores the very tau it compared: a merge of
+#: non-decreasing sequences, in order by construction.
+ITEM_22_SET = ("0x0p+0", "0x1.8527bb0d16946p+9", "0x1.b5a960fcff12ap-1", "0x1.cadb6976deb48p+5",
+               "0x1.665857bcaee32p+10", "0x1.4d16bc5b293dbp-6", "0x1.1d10b026bd775p+4",
+               "0x0p+0", "0x1.ep+3", "0x1.adaba3f1d9957p+3")
+
+
+def test_item_22_the_reproduced_inversion_is_in_order(driver):
+    """The set that gave a 1-ulp inversion on the old walk (ITEM_22_SET): its crossing list
+    is in non-decreasing tau (exactly: the driver compares the doubles)."""
+    res = run(driver, "one", *ITEM_22_SET)
+    assert not any(m in res.stderr for m in SANITIZER_MARKS), res.stderr[:4000]
+    assert res.returncode == 0 and "out of order" not in res.stdout, res.stdout[-3000:]
 
 
 def test_item_22_the_c_backend_crossings_are_sorted():

@@ -64,6 +64,7 @@ typedef double real;
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define FZ_PASTE_(a, b) a##_##b
 #define FZ_PASTE(a, b) FZ_PASTE_(a, b)
@@ -99,10 +100,12 @@ typedef FN(hopf_result) hopf_result_t;
 #define BIG_CAPACITY 256
 /* A crossing walk with omega_max tau_max above LONG_WALK (about 1600 crossings per phase;
  * plausible inputs have below 50) mostly ends in HB_LIMIT_REACHED after HB_MAX_CROSSINGS
- * candidates, some 50 ms under the sanitizers: such input sets (about 2 % of the fuzzed ones,
- * from huge gains) are given to the root solvers once in LONG_WALK_SAMPLE. */
+ * candidates, some 20 ms under the sanitizers, 3000 times a plausible set's walk: such root
+ * sets (about 3 % of them, from huge gains) are walked to their tau_max once in
+ * LONG_WALK_SAMPLE (counted: "long walks"); the others get a tau_max drawn in
+ * (0, LONG_WALK / omega_max], the same parameters on a walk of plausible length. */
 #define LONG_WALK 1e4
-#define LONG_WALK_SAMPLE 16
+#define LONG_WALK_SAMPLE 64
 /* the byte every output is filled with before a call ("written only on success") */
 #define SENTINEL 0xA5
 
@@ -277,12 +280,16 @@ static int all_finite(const real *v, size_t n)
     return 1;
 }
 
+/* a block of SENTINEL bytes (set in main) to compare outputs with */
+static unsigned char sentinels[1024];
+
 static int untouched(const void *mem, size_t size)
 {
     const unsigned char *b = (const unsigned char *)mem;
     size_t k;
-    for (k = 0; k < size; ++k) {
-        if (b[k] != SENTINEL) {
+    for (k = 0; k < size; k += sizeof sentinels) {
+        const size_t part = size - k < sizeof sentinels ? size - k : sizeof sentinels;
+        if (memcmp(b + k, sentinels, part) != 0) {
             return 0;
         }
     }
@@ -750,8 +757,9 @@ static void check_crossing_list(const input *in, const RT(crossing) *c, int n)
             breach(in, F_CROSSINGS, "crossing outside 0 < tau <= tau_max or omega <= 0", 0);
         } else if (x->direction != sign || x->branch < 0) {
             breach(in, F_CROSSINGS, "direction is not the sign of Re dlambda/dtau, or k < 0", 0);
-        } else if (k > 0 && x->tau < c[k - 1].tau * (1.0 - 1e-9)) {
-            breach(in, F_CROSSINGS, "crossings not sorted by tau", 0);
+        } else if (k > 0 && !(x->tau >= c[k - 1].tau)) {
+            /* exactly: the walk stores the tau it ordered by (issue 14, item 22) */
+            breach(in, F_CROSSINGS, "crossings not in non-decreasing tau", 0);
         }
     }
 }
@@ -1119,11 +1127,15 @@ int main(int argc, char **argv)
     const long n = argc > 1 ? atol(argv[1]) : 100000;
     const long n_roots = argc > 2 ? atol(argv[2]) : 20000;
     const long stride = n_roots > 0 ? (n + n_roots - 1) / n_roots : n + 1;
-    long i, valid = 0, root_sets = 0, pending = 0, walks = 0, long_walks = 0;
+    long i, valid = 0, root_sets = 0, walks = 0, long_walks = 0, fuzzed = 0;
+    /* processor time of the closed forms, of the root solvers on sets of plausible walks and
+     * on the long walks */
+    clock_t t_closed = 0, t_roots = 0, t_long = 0;
     int k;
     if (argc > 3) {
         state ^= (unsigned long long)atoll(argv[3]) * 0x9E3779B97F4A7C15ULL;
     }
+    memset(sentinels, SENTINEL, sizeof sentinels);
     printf("model %s\n", FZ_STR(FUZZ_MODEL));
     /* status messages: never NULL, also for values outside the enum */
     for (k = -1; k <= HB_LIMIT_REACHED + 1; ++k) {
@@ -1135,10 +1147,9 @@ int main(int argc, char **argv)
             printf("status %d %s\n", k, msg);
         }
     }
-    /* the closed forms on every input set (at least n); the root solvers on one set in
-     * stride, deferred to the next set when the walk would be a long one that is sampled
-     * only once in LONG_WALK_SAMPLE */
-    for (i = 0; i < n || pending > 0; ++i) {
+    /* the closed forms on every input set; the root solvers on one set in stride, a long
+     * walk to its tau_max once in LONG_WALK_SAMPLE (see LONG_WALK) */
+    for (i = 0; i < n; ++i) {
         input in;
         params_t copy;
         verdict v;
@@ -1146,6 +1157,7 @@ int main(int argc, char **argv)
         int pp = 1, p_tm = 1, p_tq = 1, n0 = -1;
         real omega_max = 0.0;
         hb_status st, st_n0 = HB_OK;
+        clock_t t0 = clock(), t1;
 
         memset(&in, 0, sizeof in);
         memset(&pl, 0, sizeof pl);
@@ -1208,18 +1220,23 @@ int main(int argc, char **argv)
         valid += v.params_valid;
 
         fuzz_closed(&in, &v, &pl, &n0, &st_n0, &omega_max);
-        if (i < n && i % stride == 0) {
-            ++pending;
-        }
-        if (pending > 0) {
+        t1 = clock();
+        t_closed += t1 - t0;
+        if (i % stride == 0) {
             const int long_walk = omega_max * in.tau_max > LONG_WALK;
-            if (!long_walk || long_walks++ % LONG_WALK_SAMPLE == 0) {
-                /* the Hopf batch on every other root set, of 1 and 2 entries in turn */
-                fuzz_roots(&in, &v, p_tm, p_tq, n0, st_n0,
-                           root_sets % 2 == 0 ? 1 + (int)(root_sets % 4 == 0) : 0);
-                --pending;
-                ++root_sets;
-                walks += long_walk;
+            const int sampled = long_walk && long_walks++ % LONG_WALK_SAMPLE == 0;
+            if (long_walk && !sampled) {
+                in.tau_max = (real)(LONG_WALK / omega_max * (1.0 - uniform()));
+            }
+            /* the Hopf batch on every other root set, of 1 and 2 entries in turn */
+            fuzz_roots(&in, &v, p_tm, p_tq, n0, st_n0,
+                       root_sets % 2 == 0 ? 1 + (int)(root_sets % 4 == 0) : 0);
+            ++root_sets;
+            walks += sampled;
+            if (sampled) {
+                t_long += clock() - t1;
+            } else {
+                t_roots += clock() - t1;
             }
         }
         if (memcmp(&copy, &in.p, sizeof copy) != 0) {
@@ -1232,10 +1249,15 @@ int main(int argc, char **argv)
         printf("calls %s %ld statuses", fn_names[k], ncalls[k]);
         for (s = 0; s < N_STATUS; ++s) {
             printf(" %ld", nstatus[k][s]);
+            fuzzed += nstatus[k][s];
         }
         printf("\n");
     }
     printf("negative unstable-root counts %ld\n", negative_counts);
+    printf("seconds closed forms %.2f root solvers %.2f long walks %.2f\n",
+           (double)t_closed / CLOCKS_PER_SEC, (double)t_roots / CLOCKS_PER_SEC,
+           (double)t_long / CLOCKS_PER_SEC);
+    printf("fuzzed calls %ld\n", fuzzed);
     printf("inputs %ld root-solver inputs %ld (long walks %ld of %ld) valid-parameter sets "
            "%ld breaches %ld\n", i, root_sets, walks, long_walks, valid, breaches);
     return breaches == 0 ? 0 : 1;

@@ -14,8 +14,14 @@ function.  The driver checks each status against the header's documented set and
 class, finite outputs on HB_OK and untouched outputs otherwise, and the consistency of the root
 solvers (see its head comment).  The models build and run in parallel threads, each in both
 precisions: the double library and the float one (``<name>_float.c`` with the runtime built
-with -DHB_FLOAT=1, the driver with -DFUZZ_FLOAT=1: the same 10^5 inputs, float special
-values).
+with -DHB_FLOAT=1, the driver with -DFUZZ_FLOAT=1: the same inputs, float special values).
+
+Size and time (issue 14: >= 10^6 calls per library in CI-sized time): 10^6 input sets per
+library, each through every closed form (the test checks >= 10^6 fuzzed calls of each), the
+root solvers on 10^5 of them; the long crossing walks of huge gains (LONG_WALK in the
+driver, 20 ms each, 3000 plausible walks) walked to their end on a counted sample, the others
+on a shortened tau_max.  Built with -O1 (the sanitizers' usual level: the build at -O2 took
+longer than the run), the runtime compiled once per precision for all models.
 """
 
 from __future__ import annotations
@@ -31,7 +37,7 @@ from pathlib import Path
 import pytest
 from codegen_helpers import GENERATED, HAVE_CC, MODELS, PUBLIC_API, SOLVERS, compile_c, library
 
-from derive.backends.build import SANITIZE_FLAGS, STRICT_FLAGS, generated_module
+from derive.backends.build import SANITIZE_FLAGS, STRICT_FLAGS, compiler, generated_module
 from derive.codegen.functions import STATUSES
 from derive.models import load
 
@@ -41,9 +47,14 @@ DRIVER = HERE / "fuzz_model_driver.c"
 pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler")
 
 #: fuzzed input sets per model: closed forms (every set) and root solvers (a subset)
-N_CLOSED, N_ROOTS = 100_000, 20_000
+N_CLOSED, N_ROOTS = 1_000_000, 100_000
+#: the build: the strict flags with -O1 after their -O2 (the last -O counts), and the sanitizers
+FLAGS = [*STRICT_FLAGS, "-O1", "-g", *SANITIZE_FLAGS]
 SEED = 20261212
-#: seconds one model's run may take (it takes 3 to 6 s)
+#: issue 14: at least 10^6 fuzzed calls of every closed form per library (independent of
+#: N_CLOSED: lowering N_CLOSED below it fails the test)
+CALLS_PER_LIBRARY = 10**6
+#: seconds one model's run may take (it takes 8 to 15 s)
 TIMEOUT = 300
 #: point M of the driver (Table 1, A = 0.1) against the python backend: relative difference
 #: of tau_c and omega_c (measured 2.2e-16 over the five models)
@@ -87,14 +98,25 @@ def defines(name: str, precision: str = "double") -> list[str]:
             f"-DFUZZ_SATURATED={int(desc.saturation == 'tanh')}"]
 
 
-def build_and_run(name: str, precision: str, out_dir: Path) -> Run:
+def build_runtime(precision: str, out_dir: Path) -> tuple[Path, subprocess.CompletedProcess]:
+    """generated/runtime/hb_runtime.c compiled once for every model of ``precision``."""
+    obj = out_dir / f"hb_runtime_{precision}.o"
+    runtime = GENERATED / "runtime"
+    cmd = [compiler(), *FLAGS, *(["-DHB_FLOAT=1"] if precision == "float" else []),
+           f"-I{runtime}", "-c", str(runtime / "hb_runtime.c"), "-o", str(obj)]
+    return obj, subprocess.run(cmd, capture_output=True, text=True, check=False)
+
+
+def build_and_run(name: str, precision: str, out_dir: Path,
+                  runtime_obj: tuple[Path, subprocess.CompletedProcess]) -> Run:
     folder, runtime = GENERATED / name, GENERATED / "runtime"
     exe = out_dir / f"fuzz_{name}_{precision}"
     start = time.perf_counter()
-    build = compile_c([folder / f"{prefix_of(name, precision)}.c", runtime / "hb_runtime.c",
-                       DRIVER],
-                      [folder, runtime], exe, flags=[*STRICT_FLAGS, "-g", *SANITIZE_FLAGS],
-                      extra=defines(name, precision))
+    obj, rt_build = runtime_obj
+    if rt_build.returncode != 0:
+        return Run(list(rt_build.args), rt_build, None, time.perf_counter() - start)
+    build = compile_c([folder / f"{prefix_of(name, precision)}.c", obj, DRIVER],
+                      [folder, runtime], exe, flags=FLAGS, extra=defines(name, precision))
     run = None
     if build.returncode == 0:
         args = [str(exe), str(N_CLOSED), str(N_ROOTS), str(SEED)]
@@ -115,7 +137,9 @@ def runs(tmp_path_factory) -> dict[tuple[str, str], Run]:
     core."""
     out_dir = tmp_path_factory.mktemp("model_fuzz")
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        futures = {c: pool.submit(build_and_run, *c, out_dir) for c in CASES}
+        objs = {pr: pool.submit(build_runtime, pr, out_dir) for pr in ("double", "float")}
+        objs = {pr: f.result() for pr, f in objs.items()}
+        futures = {c: pool.submit(build_and_run, *c, out_dir, objs[c[1]]) for c in CASES}
         return {c: f.result() for c, f in futures.items()}
 
 
@@ -176,26 +200,34 @@ def test_fuzz_under_address_and_undefined_sanitizers(runs, name, precision):
     assert not any(s in run.stderr for s in SANITIZER_MARKS), (
         f"{name}: sanitizer report (rerun: {' '.join(runs[(name, precision)].command)}; "
         f"then the executable {N_CLOSED} {N_ROOTS} {SEED}):\n{report}")
-    summary = re.search(r"^inputs (\d+) root-solver inputs (\d+) .* breaches (\d+)$",
-                        run.stdout, re.M)
+    summary = re.search(r"^inputs (\d+) root-solver inputs (\d+) \(long walks (\d+) of "
+                        r"(\d+)\) .* breaches (\d+)$", run.stdout, re.M)
     assert summary is not None, f"{name}: no summary (exit {run.returncode}):\n{report}"
-    closed, roots, breaches = map(int, summary.groups())
+    closed, roots, long_walks, long_sets, breaches = map(int, summary.groups())
     assert breaches == 0 and run.returncode == 0, (
         f"{name}: {breaches} breaches of the documented contract (exit {run.returncode}); "
         f"the first ones with their inputs:\n{report}")
-    assert closed >= N_CLOSED and roots == N_ROOTS, summary.group(0)
+    assert closed >= max(N_CLOSED, CALLS_PER_LIBRARY) and roots == N_ROOTS, summary.group(0)
+    # the long walks of huge gains: some walked to their end, the rest shortened
+    assert 0 < long_walks < long_sets, summary.group(0)
+    fuzzed = re.search(r"^fuzzed calls (\d+)$", run.stdout, re.M)
+    assert fuzzed and int(fuzzed.group(1)) >= CALLS_PER_LIBRARY, run.stdout[-2000:]
 
 
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_every_public_function_is_fuzzed(runs, name, precision):
     run = ran(runs, name, precision)
     public = header_functions(name, precision)
-    n_calls = {fn: n for fn, (n, _) in calls(run, prefix_of(name, precision)).items()
+    # fuzzed calls (the statuses tallied; NULL-pointer calls not included); <prefix>_model
+    # returns no status: all its calls
+    n_calls = {fn: (n if fn == "model" else sum(counts))
+               for fn, (n, counts) in calls(run, prefix_of(name, precision)).items()
                if fn != "hb_status_message"}
     assert set(n_calls) == public, (f"not fuzzed: {sorted(public - set(n_calls))}; "
                                     f"not in the header: {sorted(set(n_calls) - public)}")
     for fn, n in n_calls.items():
-        least = N_ROOTS if fn in ROOT_SET_FUNCTIONS else N_CLOSED
+        least = (N_ROOTS // 2 if fn == "hopf_point_batch"  # on every other root set
+                 else N_ROOTS if fn in ROOT_SET_FUNCTIONS else max(N_CLOSED, CALLS_PER_LIBRARY))
         assert n >= least, f"{name}_{fn} called {n} times, fewer than {least}"
     assert set(SOLVERS) <= public
 
