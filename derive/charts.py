@@ -3,13 +3,16 @@
 * (P, D) plane at a fixed delay (Figs. 2, 3): the static boundary (12), the D-subdivision
   curves (13), (14) as functions of omega (the model's analogues, from its derivation), and the
   number of unstable roots on a grid, counted by the model's generated C (the runtime's
-  n(tau) = n(0+) + 2 sum of the directions of the crossings below tau) in one batch call.
+  n(tau) = n(0+) + 2 sum of the directions of the crossings below tau) in batch calls, one
+  per CPU.
 * Critical delay and frequency against k_f (Fig. 4) and against F (Fig. 5).
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Iterable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,25 +58,48 @@ def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
     return w, cp, cd
 
 
+#: grid points per thread below which the batch runs in the calling thread alone
+MIN_POINTS_PER_THREAD = 20_000
+
+
+def _cores() -> int:
+    """The CPUs this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
 def unstable_root_counts(params: PhysicalParameters, tau: float, P: np.ndarray,
                          D: np.ndarray, model: str | ModelDescription = "paper",
-                         accel: float = 0.0) -> np.ndarray:
+                         accel: float = 0.0, threads: int | None = None) -> np.ndarray:
     """Unstable roots at delay tau on a (P, D) grid through the model's generated C (-1 where
-    it reports a failure), in one batch call."""
+    it reports a failure): batch calls on consecutive slices of the grid, one per thread
+    (``threads``, default: the CPUs, at least MIN_POINTS_PER_THREAD points each).  The C
+    library is reentrant and ctypes releases the GIL during the call; every point is computed
+    alone, so the counts do not depend on the slicing."""
     lib = get_backend("c", _model(model)).lib
     p = params
     arr = np.tile([p.kt, p.mg, p.l, p.JA, p.kf, p.F, 0.0, 0.0, p.alpha], (P.size, 1))
     arr[:, 6], arr[:, 7] = np.ravel(P), np.ravel(D)
-    status, flat = lib.unstable_root_counts(arr, tau, accel)
+    n = max(1, min(threads or _cores(), arr.shape[0] // MIN_POINTS_PER_THREAD))
+    if n == 1:
+        status, flat = lib.unstable_root_counts(arr, tau, accel)
+    else:
+        with ThreadPoolExecutor(max_workers=n) as pool:
+            parts = list(pool.map(lambda a: lib.unstable_root_counts(a, tau, accel),
+                                  np.array_split(arr, n)))
+        status = np.concatenate([s for s, _ in parts])
+        flat = np.concatenate([c for _, c in parts])
     return np.where(status == 0, flat, -1).reshape(np.shape(P))
 
 
 def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float] = (0, 40),
              d_range: tuple[float, float] = (0, 15), resolution: int = 200,
              omega_max: float = 40.0, model: str | ModelDescription = "paper",
-             accel: float = 0.0) -> PDChart:
+             accel: float = 0.0, threads: int | None = None) -> PDChart:
     """The (P, D) stability chart of Figs. 2, 3 at delay tau (s) of a model (acceleration gain
-    ``accel`` for a neutral one)."""
+    ``accel`` for a neutral one; ``threads``: see unstable_root_counts)."""
     desc = _model(model)
     if desc.delay_of("position") is None or desc.delay_of("velocity") is None:
         raise ValueError(f"model {desc.name} lacks a position or velocity channel: no (P, D) "
@@ -85,7 +111,7 @@ def pd_chart(params: PhysicalParameters, tau: float, p_range: tuple[float, float
     P = np.linspace(*p_range, resolution)
     D = np.linspace(*d_range, resolution)
     PP, DD = np.meshgrid(P, D)
-    counts = unstable_root_counts(params, tau, PP, DD, desc, accel)
+    counts = unstable_root_counts(params, tau, PP, DD, desc, accel, threads)
     w, cp, cd = d_subdivision(params, tau, omega_max, model=desc, accel=accel)
     static = float(get_backend("python", desc).evaluate("static_boundary_P", params, accel))
     return PDChart(params, tau, P, D, counts, static, w, cp, cd)

@@ -20,6 +20,17 @@ DOCS = pathlib.Path(__file__).resolve().parents[1] / "docs" / "figures"
 
 
 
+def test_the_counts_do_not_depend_on_the_threads():
+    """The grid cut into slices, one batch call per thread: the same counts, in grid order,
+    as one call (a slice out of place or dropped changes them: the grid's rows differ)."""
+    P, D = np.meshgrid(np.linspace(0, 40, 230), np.linspace(0, 15, 260))
+    one = charts.unstable_root_counts(POINT_M, 0.1, P, D, threads=1)
+    assert one.shape == P.shape and len(np.unique(one)) >= 3
+    for threads in (2, 3):
+        assert np.array_equal(charts.unstable_root_counts(POINT_M, 0.1, P, D, threads=threads),
+                              one), threads
+
+
 def test_pd_chart_point_m_is_stable_and_one_real_root_crosses_the_static_boundary():
     c = charts.pd_chart(POINT_M, 0.1, resolution=81)
     i = np.argmin(abs(c.D - POINT_M.D))
