@@ -53,6 +53,8 @@ STATUSES: tuple[tuple[str, int, str], ...] = (
     ("NO_CROSSING", 5, "no loss of stability for 0 < tau <= tau_max"),
     ("BUFFER_TOO_SMALL", 6, "more crossings than the buffer holds (count says how many)"),
     ("LIMIT_REACHED", 7, "more than HB_MAX_CROSSINGS crossings below tau_max"),
+    ("PRECISION_LOST", 8, "the precision does not resolve the crossing frequencies here (float: "
+     "clustered roots); a crossing may have been missed, use the double library"),
 )
 #: the acceleration gain as a parameter-struct field (models with an acceleration channel)
 ACCELERATION_FIELD = ("A", A_gain, "acceleration gain A = K_a/J_A (dimensionless), |A| < 1")

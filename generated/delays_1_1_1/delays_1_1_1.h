@@ -690,6 +690,10 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
  * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
 /**
@@ -719,7 +723,7 @@ hb_status delays_1_1_1_unstable_roots_at_zero_delay(const delays_1_1_1_params *p
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
  *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
     hb_crossing *out, int capacity, int *count);
@@ -729,7 +733,7 @@ hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_max,
     hb_crossing *critical);
@@ -740,7 +744,7 @@ hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_m
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
     delays_1_1_1_hopf_result *out);
@@ -752,7 +756,8 @@ hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_unstable_root_count(const delays_1_1_1_params *p, double tau, int *count);
 

@@ -37,6 +37,10 @@ STATUSES = {
         "LIMIT_REACHED",
         "more than HB_MAX_CROSSINGS crossings below tau_max",
     ),
+    8: (
+        "PRECISION_LOST",
+        "the precision does not resolve the crossing frequencies here (float: clustered roots); a crossing may have been missed, use the double library",
+    ),
 }
 
 PARAMETER_FIELDS = (

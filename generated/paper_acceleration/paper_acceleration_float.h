@@ -734,6 +734,10 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
  * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
 /**
@@ -763,7 +767,7 @@ hb_status paper_acceleration_float_unstable_roots_at_zero_delay(const paper_acce
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
  *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_crossings(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *out, int capacity, int *count);
@@ -773,7 +777,7 @@ hb_status paper_acceleration_float_crossings(const paper_acceleration_float_para
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_critical_delay(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *critical);
@@ -784,7 +788,7 @@ hb_status paper_acceleration_float_critical_delay(const paper_acceleration_float
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_hopf_point(const paper_acceleration_float_params *p, float tau_max,
     paper_acceleration_float_hopf_result *out);
@@ -796,7 +800,8 @@ hb_status paper_acceleration_float_hopf_point(const paper_acceleration_float_par
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_unstable_root_count(const paper_acceleration_float_params *p, float tau, int *count);
 

@@ -7,7 +7,7 @@
  *        every hbf_* is the same function in float.
  */
 /** @brief A short English description of a status.
- *  @param status any value, also one outside HB_OK ... HB_LIMIT_REACHED
+ *  @param status any value, also one outside HB_OK ... HB_PRECISION_LOST
  *  @return a static string, never NULL ("unknown status" outside the codes)
  *  Reentrant, constant time, fit for an ISR. */
 const char *HB_ID(status_message)(hb_status status);
@@ -187,8 +187,14 @@ hb_status HB_ID(unstable_roots_at_zero_delay)(const HB_ID(model) *m, int *count)
  *         if HB_MAX_CROSSINGS candidates (accepted or rejected) were scanned and more remain
  *         below tau_max; ::HB_INVALID_ARGUMENT (also for NaN, infinite or non-positive
  *         tau_max); ::HB_INVALID_PARAMETER, ::HB_NONFINITE from the zero-delay count or the
- *         frequency roots; ::HB_NONFINITE if a root sensitivity is not finite; a callback's
- *         status if frequency_coefficients, zero_delay or root_sensitivity fails.
+ *         frequency roots; ::HB_NONFINITE if a root sensitivity is not finite;
+ *         ::HB_PRECISION_LOST (float runtime only) if the branches do not explain the changes
+ *         of the number of zeros of the delay polynomial inside the unit circle over omega
+ *         (counted by Schur-Cohn below the lowest, between consecutive and above the highest
+ *         crossing frequency) and bisection on that count cannot recover the crossing
+ *         frequency missed (clustered roots of the frequency polynomial, which float does
+ *         not resolve); a callback's status if frequency_coefficients, zero_delay or
+ *         root_sensitivity fails.
  */
 hb_status HB_ID(crossings)(const HB_ID(model) *m, HB_REAL_T tau_max, HB_ID(crossing) *out,
                            int capacity, int *count);
@@ -241,8 +247,9 @@ hb_status HB_ID(first_instability)(const HB_ID(model) *m, HB_REAL_T tau_max,
  *         crossings up to tau or the count would overflow an int; ::HB_NO_SOLUTION if the
  *         count comes out negative (a crossing frequency was missed); ::HB_INVALID_ARGUMENT
  *         (also for NaN, infinite or non-positive tau); ::HB_NONFINITE if a root sensitivity
- *         is not finite; the statuses of hb_unstable_roots_at_zero_delay() and
- *         hb_frequency_roots(); a callback's status if root_sensitivity fails.
+ *         is not finite; ::HB_PRECISION_LOST (float runtime only, as hb_crossings());
+ *         the statuses of hb_unstable_roots_at_zero_delay() and hb_frequency_roots(); a
+ *         callback's status if root_sensitivity fails.
  */
 hb_status HB_ID(unstable_root_count)(const HB_ID(model) *m, HB_REAL_T tau, int *count);
 

@@ -131,7 +131,7 @@ static const char *const fn_names[F_COUNT] = {
     FZ_STR(FN(unstable_root_count_batch)), FZ_STR(FN(hopf_point_batch)), "hb_status_message"};
 static long ncalls[F_COUNT];
 /* statuses of the fuzzed calls (NULL-pointer calls not included), per function */
-#define N_STATUS (HB_LIMIT_REACHED + 2)
+#define N_STATUS (HB_PRECISION_LOST + 2)
 static long nstatus[F_COUNT][N_STATUS];
 
 static void tally(int fn, int st)
@@ -150,14 +150,15 @@ static void tally(int fn, int st)
 #define M_NO_CROSSING BIT(HB_NO_CROSSING)
 #define M_SMALL BIT(HB_BUFFER_TOO_SMALL)
 #define M_LIMIT BIT(HB_LIMIT_REACHED)
+#define M_LOST BIT(HB_PRECISION_LOST) /* the float runtime's crossing-frequency check */
 /* closed forms, frequency_roots, unstable_roots_at_zero_delay: "@return HB_OK;
  * HB_INVALID_ARGUMENT, HB_INVALID_PARAMETER, HB_NONFINITE" */
 #define DOC_CLOSED (M_OK | M_ARG | M_PAR | M_NONFINITE)
 #define DOC_AMPLITUDE (DOC_CLOSED | M_NO_SOLUTION)
 #define DOC_CHECK (M_OK | M_ARG | M_PAR)
-#define DOC_CROSSINGS (DOC_CLOSED | M_SMALL | M_LIMIT)
-#define DOC_CRITICAL (DOC_CLOSED | M_NO_CROSSING | M_LIMIT)
-#define DOC_ROOT_COUNT (DOC_CLOSED | M_LIMIT | M_NO_SOLUTION)
+#define DOC_CROSSINGS (DOC_CLOSED | M_SMALL | M_LIMIT | M_LOST)
+#define DOC_CRITICAL (DOC_CLOSED | M_NO_CROSSING | M_LIMIT | M_LOST)
+#define DOC_ROOT_COUNT (DOC_CLOSED | M_LIMIT | M_NO_SOLUTION | M_LOST)
 #define DOC_COUNT_BATCH (M_OK | M_ARG | M_PAR)
 #define DOC_HOPF_BATCH (M_OK | M_ARG | M_NO_CROSSING)
 

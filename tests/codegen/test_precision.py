@@ -45,14 +45,15 @@ RTOL_COEFF = 10 * RTOL_ROOT
 N_SETS = 10_000
 LOW = np.array([300.0, 500.0, 0.8, 40.0, 200.0, 0.0, 5.0, 1.0, 5.0])
 HIGH = np.array([600.0, 900.0, 1.2, 90.0, 800.0, 0.02, 30.0, 10.0, 50.0])
-#: the models of degree-12 frequency polynomials: for about 1 % of the sets the float library
-#: misses a crossing (a later tau_c, or HB_NO_CROSSING) that the double one finds -- clustered
-#: crossing frequencies, or frequency-polynomial coefficients that lose their digits to
-#: cancellation in float.  A known, unfixed limit of the float build (the README says it):
-#: measured by test_float_misses_on_degree_12_models, excluded from the agreement test.
-CLUSTERED = {"delays_1_3_3", "delays_2_3_3"}
-#: the miss rate measured on the N_SETS sets (1.0 % and 0.9 %), guarded against growing
-MISS_RATE = 0.02
+#: HB_PRECISION_LOST: the float runtime's check of its crossing frequencies against the zeros of
+#: the delay polynomial inside the unit circle found a change it could not explain (or not
+#: recover by bisection): the float build says so instead of returning a later tau_c (the old
+#: float library of the degree-12 models did that for 104 and 91 of the 10^4 sets)
+PRECISION_LOST = 8
+#: the largest fraction of sets a model's float library may give up on (PRECISION_LOST): a
+#: requirement on its usefulness, not a measured figure -- a controller designer who must fall
+#: back to the double library for more than one parameter set in twenty has no float library
+LOST_RATE = 0.05
 #: libm routines in double: the float objects must reference none of them
 DOUBLE_LIBM = {"sin", "cos", "tan", "tanh", "exp", "log", "sqrt", "fabs", "atan2", "hypot",
                "frexp", "ldexp", "floor", "copysign", "pow", "sincos", "atan", "fmax", "fmin"}
@@ -136,13 +137,12 @@ def test_float_agrees_with_double_on_random_parameter_sets(name):
     rows = _rows()
     sd, hd = libd.hopf_point_batch(rows, 10.0, A=0.1)
     sf, hf = libf.hopf_point_batch(rows, 10.0, A=0.1)
+    lost = sf == PRECISION_LOST
     ok = (sd == 0) & (sf == 0)
     assert ok.sum() >= 0.9 * N_SETS, f"{name}: only {ok.sum()} sets with a Hopf point"
-    if name in CLUSTERED:
-        close = np.abs(hf["tau_c"] / np.where(ok, hd["tau_c"], 1.0) - 1) <= RTOL_ROOT
-        ok &= close  # the others: test_float_misses_only_clustered_frequencies
-    else:
-        assert (sd == sf).all(), f"{name}: statuses differ for {(sd != sf).sum()} sets"
+    assert (sd[~lost] == sf[~lost]).all(), \
+        f"{name}: statuses differ for {(sd[~lost] != sf[~lost]).sum()} sets"
+    assert lost.sum() <= LOST_RATE * N_SETS, (name, lost.sum())
     worst = {}
     for f in ("tau_c", "omega_c"):
         err = np.abs(hf[f][ok].astype(np.float64) / hd[f][ok] - 1)
@@ -162,27 +162,37 @@ def test_float_agrees_with_double_on_random_parameter_sets(name):
     s1, c1 = libd.unstable_root_counts(rows, taus, A=0.1)
     s2, c2 = libf.unstable_root_counts(rows, taus.astype(np.float32), A=0.1)
     both = ok & (s1 == 0) & (s2 == 0)
+    counted = ok & (s2 != PRECISION_LOST)
     assert both.sum() >= 0.9 * ok.sum()
-    assert (s1[ok] == s2[ok]).all() and (c1[both] == c2[both]).all(), name
-    print(f"{name}: {ok.sum()} sets, worst relative differences "
+    assert (s1[counted] == s2[counted]).all() and (c1[both] == c2[both]).all(), name
+    print(f"{name}: {ok.sum()} sets, {lost.sum()} PRECISION_LOST in float, "
+          f"{(ok & (s2 == PRECISION_LOST)).sum()} root counts lost; worst relative differences "
           + ", ".join(f"{k} {v:.2g}" for k, v in worst.items()))
 
 
-@pytest.mark.parametrize("name", sorted(CLUSTERED))
-def test_float_misses_on_degree_12_models(name):
-    """The known limit of float on the degree-12 models, measured: the sets where the float
-    Hopf point differs from the double one stay below MISS_RATE, and float never reports a
-    crossing earlier than double (it misses crossings, it does not invent them)."""
+@pytest.mark.parametrize("name", MODELS)
+def test_float_never_returns_a_wrong_first_crossing(name):
+    """Every float result with HB_OK has the double library's first crossing (tau_c, omega_c
+    within RTOL_ROOT) and double's HB_OK; float's HB_NO_CROSSING is double's; every other
+    disagreement is HB_PRECISION_LOST, counted, at most LOST_RATE of the sets.  The old float
+    library of delays_1_3_3 and delays_2_3_3 returned HB_OK with a later tau_c (or
+    HB_NO_CROSSING) for about 1 % of the sets."""
     libd, libf = _libs(name)
     rows = _rows()
     sd, hd = libd.hopf_point_batch(rows, 10.0, A=0.1)
     sf, hf = libf.hopf_point_batch(rows, 10.0, A=0.1)
-    ok = (sd == 0) & (sf == 0)
-    rel = np.where(ok, hf["tau_c"] / np.where(ok, hd["tau_c"], 1.0) - 1, 0.0)
-    differ = (sd != sf) | (np.abs(rel) > RTOL_ROOT)
-    print(f"{name}: float differs from double for {differ.sum()} of {N_SETS} sets")
-    assert differ.sum() <= MISS_RATE * N_SETS, (name, differ.sum())
-    assert not (rel < -RTOL_ROOT).any(), (name, np.flatnonzero(rel < -RTOL_ROOT)[:10])
+    fok = sf == 0
+    assert (sd[fok] == 0).all(), (name, np.flatnonzero(fok & (sd != 0))[:10])
+    for f in ("tau_c", "omega_c"):
+        rel = np.abs(hf[f][fok].astype(np.float64) / hd[f][fok] - 1)
+        assert (rel <= RTOL_ROOT).all(), (name, f, np.flatnonzero(fok)[rel > RTOL_ROOT][:10])
+    none = sf == 5  # HB_NO_CROSSING
+    assert (sd[none] == 5).all(), (name, np.flatnonzero(none & (sd != 5))[:10])
+    lost = sf == PRECISION_LOST
+    assert (fok | none | lost | (sf == sd)).all()
+    print(f"{name}: float PRECISION_LOST for {lost.sum()} of {N_SETS} sets "
+          f"({(lost & (sd == 0)).sum()} with a double Hopf point)")
+    assert lost.sum() <= LOST_RATE * N_SETS, (name, lost.sum())
 
 
 # --- the control fast path --------------------------------------------------------------------

@@ -1300,7 +1300,7 @@ static void test_messages(void)
 {
     int i;
     int distinct = 1;
-    for (i = 0; i <= 7; ++i) {
+    for (i = 0; i <= 8; ++i) {
         const char *s = hb_status_message((hb_status)i);
         int j;
         CHECK(s != NULL && s[0] != '\0');
@@ -1309,7 +1309,7 @@ static void test_messages(void)
         }
     }
     CHECK(distinct);
-    CHECK(strcmp(hb_status_message((hb_status)8), "unknown status") == 0);
+    CHECK(strcmp(hb_status_message((hb_status)9), "unknown status") == 0);
     CHECK(strcmp(hb_status_message((hb_status)-1), "unknown status") == 0);
 }
 

@@ -90,6 +90,18 @@ typedef float hb_real;
 #define HB_TOUCH 1e-5f
 /* 3 sqrt(eps): rounding splits a double root by about sqrt(eps) */
 #define HB_TOUCH_NEAR 1e-3f
+/* the largest step of the crossing polish (relative): clustered roots of the frequency
+ * polynomial are found only to about 1e-2 in float (rounding errors of the coefficients of
+ * their size), while the crossing on D is well conditioned */
+#define HB_POLISH_STEP 2e-2f
+/* whether the branches are checked against the zeros of the delay polynomial inside the unit
+ * circle (check_frequencies()) */
+#define HB_CHECK_FREQUENCIES 1
+/* relative distance from a branch frequency at which the delay polynomial's zeros inside the
+ * unit circle are counted, and the width to which a missed crossing frequency is bisected */
+#define HB_SEPARATE 1e-3f
+/* 64 eps: the rounding level of |a_0|^2 - |a_N|^2 in a Schur-Cohn step of the count */
+#define HB_COUNT_ROUNDING 8e-6f
 #else
 typedef double hb_real;
 #define HB_ID(name) hb_##name
@@ -136,6 +148,13 @@ typedef double hb_real;
 #define HB_TOUCH 1e-10
 /* ... unless a root lies within this relative distance of it already */
 #define HB_TOUCH_NEAR 1e-6
+/* the largest step of the crossing polish (relative) */
+#define HB_POLISH_STEP 1e-3
+/* the double runtime does not check its branches against the delay polynomial (the check
+ * is the float build's; in double it is off, so that the double results stay as they were) */
+#define HB_CHECK_FREQUENCIES 0
+#define HB_SEPARATE 1e-8
+#define HB_COUNT_ROUNDING 1e-14
 #endif
 
 #define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
@@ -148,8 +167,6 @@ typedef double hb_real;
 /* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
  * guards rounding), and half-width of E1's interval around [-1, 1] */
 #define HB_ROOT_MARGIN HB_K(1.0625)
-/* the largest step of the crossing polish (relative) */
-#define HB_POLISH_STEP HB_K(1e-3)
 
 /* ------------------------------------------------------------------------------------ */
 /* small helpers                                                                          */
@@ -216,7 +233,10 @@ const char *HB_ID(status_message)(hb_status status)
         message = "more results than the buffer holds (count says how many)";
         break;
     case HB_LIMIT_REACHED:
-        message = "more than HB_MAX_CROSSINGS crossings to scan";
+        message = "a compile-time work cap was reached before the answer";
+        break;
+    case HB_PRECISION_LOST:
+        message = "the precision does not resolve the crossing frequencies here";
         break;
     default:
         message = "unknown status";
@@ -574,8 +594,9 @@ static void touching_roots(const hb_real *c, int deg, const hb_real *crit, int n
 }
 
 /* The positive roots omega of the model (valid) into omega[0 .. *count - 1] (room for
- * HB_MAX_DEGREE), ascending; written on HB_OK. */
-static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *count)
+ * HB_MAX_DEGREE), ascending, and *top, an omega above every positive root (the square root
+ * of the bound times HB_ROOT_MARGIN; 0 if there is no positive root); written on HB_OK. */
+static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *count, hb_real *top)
 {
     hb_real c[2 * HB_MAX_DEGREE + 1];
     hb_real s[HB_MAX_DEGREE + 1];
@@ -659,6 +680,7 @@ static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *cou
         }
         touching_roots(s, deg, crit, ncrit, u, &n);
     }
+    *top = ((deg > 0) && have_bound) ? HB_SQRT(HB_ROOT_MARGIN * bound) : HB_K(0.0);
     for (i = 0; i < n; ++i) {
         const hb_real w = HB_SQRT(u[i] * bound);
         if ((w > HB_K(0.0)) && isfinite(w) && ((found == 0) || (w > omega[found - 1]))) {
@@ -673,6 +695,7 @@ static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *cou
 hb_status HB_ID(frequency_roots)(const HB_ID(model) *m, hb_real *omega, int capacity, int *count)
 {
     hb_real w[HB_MAX_DEGREE];
+    hb_real top = HB_K(0.0);
     hb_status status;
     int i;
     int n = 0;
@@ -680,7 +703,7 @@ hb_status HB_ID(frequency_roots)(const HB_ID(model) *m, hb_real *omega, int capa
         || ((omega == NULL) && (capacity > 0))) {
         return HB_INVALID_ARGUMENT;
     }
-    status = frequency_roots(m, w, &n);
+    status = frequency_roots(m, w, &n, &top);
     if (status != HB_OK) {
         return status;
     }
@@ -979,6 +1002,97 @@ static hb_real size_of(hb_real re, hb_real im)
     return HB_FABS(re) + HB_FABS(im);
 }
 
+/* One Schur-Cohn reduction of A(z) = sum_{k <= n} (re[k] + i im[k]) z^k (n >= 1) in place:
+ * T(z) = conj(a_0) A(z) - a_n A*(z), A*(z) = z^n conj(A(1/conj z)), of degree n - 1, written
+ * to re, im [0 .. n - 1] divided by big, the largest |T_k| (|re| + |im|), which is returned
+ * (the coefficients are left unscaled if it is not positive and finite); *scale is the
+ * largest size of the products each T_k is the difference of, *t0 = T_0 = |a_0|^2 - |a_n|^2
+ * before the division (real; if t0 is not NULL) and *t0_scale = |a_0|^2 + |a_n|^2 (sizes). */
+static hb_real schur_cohn_reduce(hb_real *re, hb_real *im, int n, hb_real *scale, hb_real *t0,
+                                 hb_real *t0_scale)
+{
+    hb_real tr[HB_MAX_DEGREE];
+    hb_real ti[HB_MAX_DEGREE];
+    hb_real big = HB_K(0.0);
+    int k;
+    *scale = HB_K(0.0);
+    for (k = 0; k < n; ++k) {
+        /* conj(a_0) a_k - a_N conj(a_(N - k)) */
+        const hb_real pr = re[0] * re[k] + im[0] * im[k];
+        const hb_real pi = re[0] * im[k] - im[0] * re[k];
+        const hb_real qr = re[n] * re[n - k] + im[n] * im[n - k];
+        const hb_real qi = im[n] * re[n - k] - re[n] * im[n - k];
+        const hb_real terms = size_of(re[0], im[0]) * size_of(re[k], im[k])
+                             + size_of(re[n], im[n]) * size_of(re[n - k], im[n - k]);
+        tr[k] = pr - qr;
+        ti[k] = pi - qi;
+        big = (size_of(tr[k], ti[k]) > big) ? size_of(tr[k], ti[k]) : big;
+        *scale = (terms > *scale) ? terms : *scale;
+    }
+    if (t0 != NULL) {
+        *t0 = tr[0];
+        *t0_scale = size_of(re[0], im[0]) * size_of(re[0], im[0])
+                    + size_of(re[n], im[n]) * size_of(re[n], im[n]);
+    }
+    if ((big > HB_K(0.0)) && isfinite(big)) {
+        for (k = 0; k < n; ++k) { /* normalised: no overflow over the reductions */
+            re[k] = tr[k] / big;
+            im[k] = ti[k] / big;
+        }
+    }
+    return big;
+}
+
+/* schur_cohn_reduce() without T_0 */
+static hb_real schur_cohn_step(hb_real *re, hb_real *im, int n, hb_real *scale)
+{
+    return schur_cohn_reduce(re, im, n, scale, NULL, NULL);
+}
+
+/* The number of zeros of the delay polynomial A(z) = D(i omega) = sum a_n(omega) z^n inside
+ * the unit circle, by Schur-Cohn: T = conj(a_0) A - a_N A* has as many zeros inside as A if
+ * |a_0| > |a_N|, and N minus as many if |a_0| < |a_N| (Rouche on the circle, where |A*| =
+ * |A|), down to degree 0.  Written to *inside and true if every step is decided (|T_0| above
+ * HB_DEGENERATE times |a_0|^2 + |a_N|^2: no root on or within rounding of the circle);
+ * false if undecided or the callback fails or gives non-finite coefficients. */
+static bool inside_count(const HB_ID(model) *m, hb_real omega, int *inside)
+{
+    hb_real a[2 * HB_MAX_DEGREE + 2];
+    hb_real re[HB_MAX_DEGREE + 1];
+    hb_real im[HB_MAX_DEGREE + 1];
+    int n = m->delay_degree;
+    int offset = 0; /* zeros inside = offset + sign * (zeros inside of the reduced one) */
+    int sign = 1;
+    int i;
+    if (m->delay_coefficients(m->params, omega, a) != HB_OK) {
+        return false;
+    }
+    for (i = 0; i <= n; ++i) {
+        const int j = 2 * i;
+        re[i] = a[j];
+        im[i] = a[j + 1];
+        if (!(isfinite(re[i]) && isfinite(im[i]))) {
+            return false;
+        }
+    }
+    for (; n >= 1; --n) {
+        hb_real scale = HB_K(0.0);
+        hb_real t0 = HB_K(0.0);
+        hb_real t0_scale = HB_K(0.0);
+        const hb_real big = schur_cohn_reduce(re, im, n, &scale, &t0, &t0_scale);
+        if (!(HB_FABS(t0) > HB_COUNT_ROUNDING * t0_scale) || !(big > HB_K(0.0))
+            || !isfinite(big)) {
+            return false;
+        }
+        if (t0 < HB_K(0.0)) {
+            offset += sign * n;
+            sign = -sign;
+        }
+    }
+    *inside = offset;
+    return true;
+}
+
 /* The phase at the frequency omega from the model's delay polynomial D(i omega) = sum_n a_n
  * z^n, z = e^{-i theta}: the Schur-Cohn reduction T(z) = conj(a_0) A(z) - a_N A*(z), A*(z) =
  * z^N conj(A(1/conj z)), has degree N - 1 and vanishes at every root of A on the unit circle
@@ -1012,31 +1126,12 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
         }
     }
     while (n > 1) {
-        hb_real tr[HB_MAX_DEGREE];
-        hb_real ti[HB_MAX_DEGREE];
-        hb_real big = HB_K(0.0);
         hb_real scale = HB_K(0.0);
-        for (k = 0; k < n; ++k) {
-            /* conj(a_0) a_k - a_N conj(a_(N - k)) */
-            const hb_real pr = re[0] * re[k] + im[0] * im[k];
-            const hb_real pi = re[0] * im[k] - im[0] * re[k];
-            const hb_real qr = re[n] * re[n - k] + im[n] * im[n - k];
-            const hb_real qi = im[n] * re[n - k] - re[n] * im[n - k];
-            const hb_real terms = size_of(re[0], im[0]) * size_of(re[k], im[k])
-                                 + size_of(re[n], im[n]) * size_of(re[n - k], im[n - k]);
-            tr[k] = pr - qr;
-            ti[k] = pi - qi;
-            big = (size_of(tr[k], ti[k]) > big) ? size_of(tr[k], ti[k]) : big;
-            scale = (terms > scale) ? terms : scale;
-        }
+        const hb_real big = schur_cohn_step(re, im, n, &scale);
         if (!(big > HB_DEGENERATE * scale) || !isfinite(big)) {
             return false; /* two or more roots on the circle (or none resolved) */
         }
         --n;
-        for (k = 0; k <= n; ++k) { /* normalised: no overflow over the reductions */
-            re[k] = tr[k] / big;
-            im[k] = ti[k] / big;
-        }
     }
     den = re[1] * re[1] + im[1] * im[1];
     if (!(den > HB_K(0.0)) || !isfinite(den)) {
@@ -1067,6 +1162,172 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
     return add_branch(m, omega, HB_ATAN2(-zi, zr), false, exact, b, nb);
 }
 
+/* An interval (lo, hi) of frequencies with no branch inside at whose ends the number of
+ * zeros of the delay polynomial inside the unit circle differs (n_lo, n_hi): it holds a
+ * crossing frequency that was missed. */
+typedef struct missed_interval {
+    hb_real lo;
+    hb_real hi;
+    int n_lo;
+    int n_hi;
+} missed_interval;
+
+/* inside_count() at x, or if that is undecided at x2 */
+static bool count_at(const HB_ID(model) *m, hb_real x, hb_real x2, int *inside)
+{
+    return inside_count(m, x, inside) || inside_count(m, x2, inside);
+}
+
+/* Were all crossing frequencies found?  The number of zeros of the delay polynomial inside
+ * the unit circle changes with omega only where one crosses it, by one for each (one branch
+ * each, transversal): so across a frequency with c branches it changes by at most c and by c
+ * modulo 2, and between branch frequencies not at all.  The samples: half the lowest
+ * frequency (a root of the frequency polynomial or a branch), the midpoints between
+ * consecutive distinct branch frequencies, and top (above every root).  HB_OK with
+ * missed->lo = 0 if every change is explained; HB_OK with *missed an interval with no branch
+ * frequency inside over which the count changes (a crossing frequency missed: the roots of
+ * the frequency polynomial were not resolved in this precision; recover_frequencies()), found
+ * by counting also within HB_SEPARATE of the branch frequency of an unexplained gap;
+ * HB_PRECISION_LOST if the change within HB_SEPARATE of a branch frequency is not explained
+ * or a count is undecided (a root within rounding of the circle at two points). */
+static hb_status check_frequencies(const HB_ID(model) *m, hb_real lowest, hb_real top,
+                                   const branch_state *b, int nb, missed_interval *missed)
+{
+    hb_real f[HB_MAX_BRANCHES];
+    int mult[HB_MAX_BRANCHES];
+    int nf = 0;
+    int i;
+    int j;
+    int before = 0;
+    int after = 0;
+    hb_real lo;
+    hb_real left;
+    missed->lo = HB_K(0.0);
+    for (i = 0; i < nb; ++i) { /* the distinct branch frequencies, ascending, with multiplicity */
+        bool same = false;
+        for (j = 0; j < nf; ++j) {
+            if (HB_FABS(f[j] - b[i].omega) <= HB_DUPLICATE * f[j]) {
+                ++mult[j];
+                same = true;
+            }
+        }
+        if (!same) {
+            j = nf;
+            while ((j > 0) && (f[j - 1] > b[i].omega)) {
+                f[j] = f[j - 1];
+                mult[j] = mult[j - 1];
+                --j;
+            }
+            f[j] = b[i].omega;
+            mult[j] = 1;
+            ++nf;
+        }
+    }
+    lo = lowest;
+    if ((nf > 0) && (f[0] < lo)) {
+        lo = f[0];
+    }
+    left = HB_K(0.5) * lo;
+    if (!(top > lo) || !count_at(m, left, HB_K(0.25) * lo, &before)) {
+        return HB_PRECISION_LOST;
+    }
+    for (j = 0; j <= nf; ++j) {
+        /* the gap (left, right) holds f[j - 1] (none for j == 0) */
+        const bool last = (j == nf);
+        const hb_real right = last ? top : (HB_K(0.5) * (f[j] + ((j > 0) ? f[j - 1] : left)));
+        const hb_real right2 = last ? (HB_K(1.5) * top)
+                                    : (HB_K(0.7) * f[j] + HB_K(0.3) * ((j > 0) ? f[j - 1] : left));
+        const int c = (j > 0) ? mult[j - 1] : 0;
+        int change;
+        if (!count_at(m, right, right2, &after)) {
+            return HB_PRECISION_LOST;
+        }
+        change = after - before;
+        if ((change > c) || (change < -c) || (((change + c) % 2) != 0)) {
+            int below = before;
+            int above = after;
+            if (j > 0) {
+                const hb_real fl = f[j - 1] * (HB_K(1.0) - HB_SEPARATE);
+                const hb_real fh = f[j - 1] * (HB_K(1.0) + HB_SEPARATE);
+                if (!((fl > left) && (fh < right) && inside_count(m, fl, &below)
+                      && inside_count(m, fh, &above))) {
+                    return HB_PRECISION_LOST;
+                }
+                change = above - below;
+                if ((change > c) || (change < -c) || (((change + c) % 2) != 0)) {
+                    return HB_PRECISION_LOST; /* within HB_SEPARATE of a branch frequency */
+                }
+                if (below == before) {
+                    left = fh;
+                    before = above;
+                } else {
+                    after = below;
+                    missed->hi = fl;
+                    missed->lo = left;
+                    missed->n_lo = before;
+                    missed->n_hi = below;
+                    return HB_OK;
+                }
+            }
+            missed->lo = left;
+            missed->hi = right;
+            missed->n_lo = before;
+            missed->n_hi = after;
+            return HB_OK;
+        }
+        left = right;
+        before = after;
+    }
+    return HB_OK;
+}
+
+/* Find the crossing frequencies check_frequencies() says were missed: bisection on the
+ * number of zeros of the delay polynomial inside the unit circle down to a relative width of
+ * 8 epsilon (or to a point where the count is undecided: a root within rounding of the
+ * circle), then the phase there from the delay polynomial (delay_phase(), polished on D);
+ * at most HB_MAX_DEGREE of them.  HB_PRECISION_LOST if one cannot be found (undecided counts,
+ * no unique root on the circle, or the polish fails). */
+static hb_status recover_frequencies(const HB_ID(model) *m, hb_real lowest, hb_real top,
+                                     branch_state *b, int *nb)
+{
+    int round;
+    hb_status status = HB_OK;
+    if (!HB_CHECK_FREQUENCIES || (m->delay_coefficients == NULL) || !(top > HB_K(0.0))
+        || !(lowest > HB_K(0.0))) {
+        return HB_OK;
+    }
+    for (round = 0; round <= HB_MAX_DEGREE; ++round) {
+        missed_interval g;
+        int it;
+        int before = *nb;
+        status = check_frequencies(m, lowest, top, b, *nb, &g);
+        if ((status != HB_OK) || !(g.lo > HB_K(0.0))) {
+            return status;
+        }
+        if (round == HB_MAX_DEGREE) {
+            break;
+        }
+        for (it = 0; (it < HB_BRACKET_ITERATIONS) && (g.hi - g.lo > HB_K(8.0) * HB_EPSILON * g.hi);
+             ++it) {
+            const hb_real mid = HB_K(0.5) * (g.lo + g.hi);
+            int n_mid = 0;
+            if (!inside_count(m, mid, &n_mid)) {
+                g.lo = mid; /* a root within rounding of the circle: the crossing is here */
+                g.hi = mid;
+            } else if (n_mid != g.n_lo) {
+                g.hi = mid;
+                g.n_hi = n_mid;
+            } else {
+                g.lo = mid;
+            }
+        }
+        if (!delay_phase(m, HB_K(0.5) * (g.lo + g.hi), b, nb) || (*nb == before)) {
+            return HB_PRECISION_LOST;
+        }
+    }
+    return HB_PRECISION_LOST;
+}
+
 /* The phases theta of each frequency at which D(i omega) = 0: the unique root of the delay
  * polynomial on the unit circle (delay_phase()) where there is one; otherwise x = cos theta
  * a real root of E1(x; omega) in [-1, 1], sin theta = +-sqrt(1 - x^2), kept if D itself
@@ -1075,11 +1336,12 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
 static hb_status branches(const HB_ID(model) *m, branch_state *b, int *nb)
 {
     hb_real w[HB_MAX_DEGREE];
+    hb_real top = HB_K(0.0);
     const int degree = m->elimination_degree;
     int i;
     int n = 0;
     int found = 0;
-    hb_status status = frequency_roots(m, w, &n);
+    hb_status status = frequency_roots(m, w, &n, &top);
     for (i = 0; (i < n) && (status == HB_OK); ++i) {
         hb_real e[HB_MAX_DEGREE + 1];
         hb_real x[HB_MAX_DEGREE];
@@ -1121,6 +1383,9 @@ static hb_status branches(const HB_ID(model) *m, branch_state *b, int *nb)
         for (j = 0; (j < nx) && (status == HB_OK); ++j) {
             add_phases(m, w[i], x[j], b, &found);
         }
+    }
+    if ((status == HB_OK) && (n > 0)) {
+        status = recover_frequencies(m, w[0], top, b, &found);
     }
     if (status == HB_OK) {
         *nb = found;

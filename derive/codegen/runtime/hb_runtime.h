@@ -80,6 +80,10 @@ typedef int32_t hb_status;
                                                  says how many) */
 #define HB_LIMIT_REACHED ((hb_status)7)     /**< a compile-time work cap (HB_MAX_CROSSINGS)
                                                  was reached before the answer */
+#define HB_PRECISION_LOST ((hb_status)8)    /**< the precision does not resolve the crossing
+                                                 frequencies here (clustered roots of the
+                                                 frequency polynomial): a crossing may have
+                                                 been missed; use the double library */
 
 #ifndef HB_MAX_CROSSINGS
 /** Upper bound on the candidate crossings scanned (accepted or rejected) by one call of
