@@ -52,7 +52,8 @@ STATUSES: tuple[tuple[str, int, str], ...] = (
     ("NO_SOLUTION", 4, "the requested quantity does not exist here (e.g. (36) below tau_c)"),
     ("NO_CROSSING", 5, "no loss of stability for 0 < tau <= tau_max"),
     ("BUFFER_TOO_SMALL", 6, "more crossings than the buffer holds (count says how many)"),
-    ("LIMIT_REACHED", 7, "more than HB_MAX_CROSSINGS crossings below tau_max"),
+    ("LIMIT_REACHED", 7, "a compile-time work cap was reached before the answer (more than "
+     "HB_MAX_CROSSINGS crossings below tau_max, or HB_BRACKET_ITERATIONS/HB_POLISH_ITERATIONS)"),
     ("PRECISION_LOST", 8, "the precision does not resolve the crossing frequencies here (float: "
      "clustered roots); a crossing may have been missed, use the double library"),
 )

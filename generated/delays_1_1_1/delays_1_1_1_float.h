@@ -697,9 +697,12 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  * The root solvers below check the parameters (delays_1_1_1_float_check_parameters: HB_INVALID_PARAMETER
  * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
  * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
- * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
- * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
- * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT).  The
+ * walk of _crossings ends when its buffer is full (the rest is counted, not walked: its work
+ * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
+ * stability, or once the system is unstable with no stabilising crossing left below tau_max,
+ * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).  They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
  * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
  * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
@@ -713,7 +716,8 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  * @param[out] omega room for DELAYS_1_1_1_FLOAT_MAX_FREQUENCIES values, omega[0 .. *count - 1]
  * @param[out] count number of roots (0 ... DELAYS_1_1_1_FLOAT_MAX_FREQUENCIES)
  * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
- *         overflowed).  Outputs written only on HB_OK.
+ *         overflowed); HB_LIMIT_REACHED (a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps, e.g. |D| = 1e20).  Outputs written only on HB_OK.
  */
 hb_status delays_1_1_1_float_frequency_roots(const delays_1_1_1_float_params *p,
     float omega[DELAYS_1_1_1_FLOAT_MAX_FREQUENCIES], int *count);
@@ -733,7 +737,8 @@ hb_status delays_1_1_1_float_unstable_roots_at_zero_delay(const delays_1_1_1_flo
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
- *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
+ *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
+ *         holds the first ones; or an iteration cap);
  *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_float_crossings(const delays_1_1_1_float_params *p, float tau_max,

@@ -35,7 +35,7 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "more than HB_MAX_CROSSINGS crossings below tau_max",
+        "a compile-time work cap was reached before the answer (more than HB_MAX_CROSSINGS crossings below tau_max, or HB_BRACKET_ITERATIONS/HB_POLISH_ITERATIONS)",
     ),
     8: (
         "PRECISION_LOST",

@@ -92,7 +92,8 @@ typedef struct HB_ID(model) {
  * @param[out] count number of roots (0 ... n), written only on ::HB_OK
  * @return ::HB_OK; ::HB_INVALID_ARGUMENT for a NULL pointer, n out of range, c[0] == 0, a
  *         non-finite coefficient or end, or !(lo < hi); ::HB_NONFINITE if evaluating the
- *         polynomial overflowed.
+ *         polynomial overflowed; ::HB_LIMIT_REACHED if a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps.
  */
 hb_status HB_ID(real_roots)(const HB_REAL_T *c, int n, HB_REAL_T lo, HB_REAL_T hi,
                             HB_REAL_T *roots, int *count);
@@ -119,7 +120,8 @@ hb_status HB_ID(real_roots)(const HB_REAL_T *c, int n, HB_REAL_T lo, HB_REAL_T h
  * @param[out] count number of roots, written on ::HB_OK and ::HB_BUFFER_TOO_SMALL
  * @return ::HB_OK; ::HB_BUFFER_TOO_SMALL if there are more than capacity roots;
  *         ::HB_INVALID_ARGUMENT; ::HB_NONFINITE if a coefficient is not finite, c[0] == 0
- *         or the bound overflows; the callback's status if it fails.
+ *         or the bound overflows; ::HB_LIMIT_REACHED if a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps; the callback's status if it fails.
  */
 hb_status HB_ID(frequency_roots)(const HB_ID(model) *m, HB_REAL_T *omega, int capacity,
                                  int *count);
@@ -183,10 +185,14 @@ hb_status HB_ID(unstable_roots_at_zero_delay)(const HB_ID(model) *m, int *count)
  * @param[out] count number of crossings found (may exceed capacity), written only on
  *             ::HB_OK, ::HB_BUFFER_TOO_SMALL and ::HB_LIMIT_REACHED (then: the number found
  *             before the limit)
- * @return ::HB_OK; ::HB_BUFFER_TOO_SMALL if more than capacity crossings; ::HB_LIMIT_REACHED
- *         if HB_MAX_CROSSINGS candidates (accepted or rejected) were scanned and more remain
- *         below tau_max; ::HB_INVALID_ARGUMENT (also for NaN, infinite or non-positive
- *         tau_max); ::HB_INVALID_PARAMETER, ::HB_NONFINITE from the zero-delay count or the
+ * @return ::HB_OK; ::HB_BUFFER_TOO_SMALL if more than capacity crossings (only the first
+ *         capacity are walked and evaluated, the rest counted per branch without a walk:
+ *         the work grows with capacity, not with tau_max; a callback failure beyond them is
+ *         not seen); ::HB_LIMIT_REACHED if there are more than HB_MAX_CROSSINGS crossings
+ *         below tau_max (count = HB_MAX_CROSSINGS), or a root or polish reached
+ *         HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging;
+ *         ::HB_INVALID_ARGUMENT (also for NaN, infinite or non-positive tau_max);
+ *         ::HB_INVALID_PARAMETER, ::HB_NONFINITE from the zero-delay count or the
  *         frequency roots; ::HB_NONFINITE if a root sensitivity is not finite;
  *         ::HB_PRECISION_LOST (float runtime only) if the branches do not explain the changes
  *         of the number of zeros of the delay polynomial inside the unit circle over omega
@@ -210,8 +216,10 @@ hb_status HB_ID(crossings)(const HB_ID(model) *m, HB_REAL_T tau_max, HB_ID(cross
  * @param[in] tau_max finite, > 0
  * @param[out] critical that crossing, written only on ::HB_OK
  * @return ::HB_OK; ::HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max (also
- *         when the system is already unstable at tau = 0+ and stays so); ::HB_LIMIT_REACHED
- *         if HB_MAX_CROSSINGS candidates were scanned first; the other statuses of
+ *         when the system is already unstable at tau = 0+ and stays so: the walk stops as soon
+ *         as the system is unstable with no stabilising crossing left below tau_max);
+ *         ::HB_LIMIT_REACHED if HB_MAX_CROSSINGS candidates were scanned first, or a cap of
+ *         HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS was reached; the other statuses of
  *         hb_crossings() except ::HB_BUFFER_TOO_SMALL.
  */
 hb_status HB_ID(critical_delay)(const HB_ID(model) *m, HB_REAL_T tau_max,
@@ -244,7 +252,8 @@ hb_status HB_ID(first_instability)(const HB_ID(model) *m, HB_REAL_T tau_max,
  * @param[in] tau finite, > 0
  * @param[out] count the number of unstable roots, written only on ::HB_OK
  * @return ::HB_OK; ::HB_LIMIT_REACHED if one branch has more than HB_MAX_CROSSINGS
- *         crossings up to tau or the count would overflow an int; ::HB_NO_SOLUTION if the
+ *         crossings up to tau, the count would overflow an int, or a cap of
+ *         HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS was reached; ::HB_NO_SOLUTION if the
  *         count comes out negative (a crossing frequency was missed); ::HB_INVALID_ARGUMENT
  *         (also for NaN, infinite or non-positive tau); ::HB_NONFINITE if a root sensitivity
  *         is not finite; ::HB_PRECISION_LOST (float runtime only, as hb_crossings());

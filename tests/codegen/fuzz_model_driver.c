@@ -654,9 +654,9 @@ static void fuzz_closed(const input *in, const verdict *v, const plain_flags *pl
         memset(&count, SENTINEL, sizeof count);
         st = FN(frequency_roots)(p, w, &count);
         tally(F_FREQ_ROOTS, st);
-        if (!in_set(st, DOC_CLOSED)) {
+        if (!in_set(st, DOC_CLOSED | M_LIMIT)) { /* LIMIT: HB_BRACKET_ITERATIONS */
             breach(in, F_FREQ_ROOTS, "undocumented status", st);
-        } else if (!in_set(st, expected(v, 0, 1, M_OK, DOC_CLOSED))) {
+        } else if (!in_set(st, expected(v, 0, 1, M_OK, DOC_CLOSED | M_LIMIT))) {
             breach(in, F_FREQ_ROOTS, "unexpected status", st);
         }
         *omega_max = st == HB_OK && count > 0 && count <= UP(MAX_FREQUENCIES) ? w[count - 1]
@@ -1127,7 +1127,7 @@ int main(int argc, char **argv)
     }
     printf("model %s\n", FZ_STR(FUZZ_MODEL));
     /* status messages: never NULL, also for values outside the enum */
-    for (k = -1; k <= HB_LIMIT_REACHED + 1; ++k) {
+    for (k = -1; k <= HB_PRECISION_LOST + 1; ++k) {
         const char *msg = RT(status_message)((hb_status)k);
         ++ncalls[F_MESSAGE];
         if (msg == NULL || msg[0] == '\0') {

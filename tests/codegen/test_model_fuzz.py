@@ -219,8 +219,9 @@ def test_the_fuzzed_calls_reach_every_outcome(runs, name, precision):
             if fn == "steady_amplitude"
             else {"OK", "INVALID_ARGUMENT", "NO_SOLUTION"} if fn == "alpha_bautin"
             else {"OK", *fail, "BUFFER_TOO_SMALL", "LIMIT_REACHED"} if fn == "crossings"
-            else {"OK", *fail, "NO_CROSSING", "LIMIT_REACHED"}
-            if fn in ("critical_delay", "hopf_point")
+            # no LIMIT_REACHED required: the walk ends once the system is unstable with no
+            # stabilising crossing left, where it used to run into HB_MAX_CROSSINGS
+            else {"OK", *fail, "NO_CROSSING"} if fn in ("critical_delay", "hopf_point")
             else {"OK", *fail, "LIMIT_REACHED"} if fn == "unstable_root_count"
             else {"OK", *fail})
         if precision == "float":

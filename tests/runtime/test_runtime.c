@@ -112,6 +112,8 @@ enum {
 
 /* calls of cb_elimination (the E1 route) since the last reset */
 static long g_elimination_calls = 0;
+/* calls of cb_sensitivity since the last reset (one per crossing walked) */
+static long g_sensitivity_calls = 0;
 
 typedef struct test_params {
     double m2, c, a, b;   /* D = m2 lambda^2 + c lambda + a + b e^{-lambda tau} */
@@ -294,6 +296,7 @@ static hb_status cb_sensitivity(const void *params, double tau, double lr, doubl
 {
     const test_params *p = (const test_params *)params;
     const double mag = exp(-lr * tau);
+    ++g_sensitivity_calls;
     const double er = mag * cos(li * tau);
     const double ei = -mag * sin(li * tau);
     /* numerator b lambda E */
@@ -1265,12 +1268,30 @@ static void test_limits(void)
         CHECK_INT(count, n);
         CHECK_NEAR(g_got[n - 1].tau, g_want[n - 1].tau, 1e-11);
     }
-    /* C never loses stability: with a huge tau_max the walk hits the limit */
+    /* a full buffer ends the walk: the rest is counted per branch, not walked (the old walk
+     * went on to tau_max, or to HB_MAX_CROSSINGS) */
+    {
+        const int n = exact_crossings(&pa, 1e3, g_want, MAX_EXPECTED);
+        fill_crossings(g_got, 17);
+        count = SENTINEL_INT;
+        g_sensitivity_calls = 0;
+        CHECK_STATUS(hb_crossings(&m, 1e3, g_got, 16, &count), HB_BUFFER_TOO_SMALL);
+        CHECK(n > 100);
+        CHECK_INT(count, n);
+        CHECK(g_sensitivity_calls <= 16 + 8);
+        CHECK_NEAR(g_got[15].tau, g_want[15].tau, 1e-11);
+        CHECK(is_sentinel(&g_got[16]));
+    }
+    /* C is unstable from tau = 0+ on and every crossing destabilises: it never loses
+     * stability, and the walk stops at once (the old one went on to HB_MAX_CROSSINGS and
+     * returned HB_LIMIT_REACHED) */
     {
         test_params v = params_of(2.0, 0.3, 1.0, -3.0);
         const hb_model mv = model_of(&v);
         fill_crossings(&x, 1);
-        CHECK_STATUS(hb_critical_delay(&mv, 1e9, &x), HB_LIMIT_REACHED);
+        g_sensitivity_calls = 0;
+        CHECK_STATUS(hb_critical_delay(&mv, 1e9, &x), HB_NO_CROSSING);
+        CHECK(g_sensitivity_calls < 100);
         CHECK(is_sentinel(&x));
         /* but a crossing found early ends the walk long before */
         CHECK_STATUS(hb_critical_delay(&m, 1e9, &x), HB_OK);

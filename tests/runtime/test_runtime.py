@@ -188,3 +188,47 @@ def test_source_rules():
         if line.startswith("static") and not re.match(r"static [^=;]*\(", line):
             pytest.fail(f"file-scope static data: {line}")
         assert not re.match(r"(const )?(double|int|hb_\w+) \w+( =|;|\[)", line), line
+
+
+#: (define, model, precision): a cap of one step, and a library in which it bites -- a bracket
+#: of one Newton/bisection step converges for no root of the frequency polynomial; a polish of
+#: one Newton step leaves some of the float library's poor candidates of the degree-12 models
+#: (found to about 1e-3 only) unconverged
+CAPS = [("-DHB_BRACKET_ITERATIONS=1", "paper", "double"),
+        ("-DHB_BRACKET_ITERATIONS=1", "paper", "float"),
+        ("-DHB_POLISH_ITERATIONS=1", "delays_1_3_3", "float")]
+
+
+@pytest.mark.parametrize(("define", "name", "precision"), CAPS,
+                         ids=[f"{d[2:].split('=')[0]}-{n}-{p}" for d, n, p in CAPS])
+def test_iteration_caps_give_a_status(define, name, precision):
+    """Reaching HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without convergence is
+    HB_LIMIT_REACHED (the old runtime bounded the error silently and returned HB_OK, or
+    rejected the crossing and returned a later tau_c): over 2000 random parameter sets the
+    capped library returns LIMIT_REACHED for some, and where it returns OK its tau_c is the
+    default library's (to the precision's root tolerance)."""
+    import numpy as np
+
+    from derive.backends.build import STRICT_FLAGS, shared_library
+    from derive.backends.c import ModelLibrary
+    from derive.models import load
+
+    desc = load(name)
+    rng = np.random.default_rng(13)
+    low = np.array([300.0, 500.0, 0.8, 40.0, 200.0, 0.0, 5.0, 1.0, 5.0])
+    high = np.array([600.0, 900.0, 1.2, 90.0, 800.0, 0.02, 30.0, 10.0, 50.0])
+    rows = (low + (high - low) * rng.random((2000, 9))).astype(np.float32).astype(np.float64)
+    default = ModelLibrary(desc, shared_library(desc, precision=precision), precision)
+    capped = ModelLibrary(desc, shared_library(desc, flags=(*STRICT_FLAGS, define),
+                                               precision=precision), precision)
+    s0, h0 = default.hopf_point_batch(rows, 10.0, A=0.1)
+    s1, h1 = capped.hopf_point_batch(rows, 10.0, A=0.1)
+    limit = 7  # HB_LIMIT_REACHED
+    assert (s0 != limit).all()
+    assert (s1 == limit).sum() > 0, (name, precision, define)
+    both = (s0 == 0) & (s1 == 0)
+    rtol = 1.2e-4 if precision == "float" else 1e-12
+    rel = np.abs(h1["tau_c"][both].astype(np.float64) / h0["tau_c"][both] - 1)
+    assert (rel <= rtol).all(), (name, float(rel.max()))
+    print(f"{name} {precision} {define}: LIMIT_REACHED for {(s1 == limit).sum()} of "
+          f"{len(rows)} sets, OK for {(s1 == 0).sum()} (default OK {(s0 == 0).sum()})")

@@ -158,8 +158,8 @@ typedef double hb_real;
 #endif
 
 #define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
-#if (HB_BRACKET_ITERATIONS < 64) || (HB_BRACKET_ITERATIONS > 100000)
-#error "HB_BRACKET_ITERATIONS must be in 64 ... 100000"
+#if (HB_BRACKET_ITERATIONS < 1) || (HB_BRACKET_ITERATIONS > 100000)
+#error "HB_BRACKET_ITERATIONS must be in 1 ... 100000"
 #endif
 #if (HB_POLISH_ITERATIONS < 1) || (HB_POLISH_ITERATIONS > 1000)
 #error "HB_POLISH_ITERATIONS must be in 1 ... 1000"
@@ -298,7 +298,8 @@ static hb_real poly_eval_d(const hb_real *c, int n, hb_real x, hb_real *dv)
 
 /* The root of c in (lo, hi), where c(lo) = flo and c(hi) = fhi have opposite signs: Newton
  * steps kept inside the bracket, bisection otherwise.  *root is written on HB_OK;
- * HB_NONFINITE if the polynomial or its derivative overflowed. */
+ * HB_NONFINITE if the polynomial or its derivative overflowed; HB_LIMIT_REACHED if
+ * HB_BRACKET_ITERATIONS steps did not converge. */
 static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_real piece_hi,
                                 hb_real f_piece_lo, hb_real f_piece_hi, hb_real *root)
 {
@@ -353,6 +354,9 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
                 x = xn;
             }
         }
+    }
+    if ((status == HB_OK) && !done) {
+        status = HB_LIMIT_REACHED; /* HB_BRACKET_ITERATIONS steps without convergence */
     }
     if (status == HB_OK) {
         *root = x;
@@ -802,7 +806,8 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count)
  * an on_axis failure ends the polish.  Returns |D| at the last point evaluated, an upper
  * bound of |D| at the point returned (a last Newton step below 1e-8 relative is taken
  * without evaluating D again: it only lowers |D|); -1 if D could not be evaluated. */
-static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *tau)
+static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *tau,
+                               bool *capped)
 {
     HB_ID(on_axis) ch;
     HB_ID(on_axis) cn;
@@ -854,6 +859,7 @@ static hb_real polish_crossing(const HB_ID(model) *m, hb_real *omega, hb_real *t
             }
         }
     }
+    *capped = !done && (it == HB_POLISH_ITERATIONS);
     *omega = w;
     *tau = t;
     return best;
@@ -874,20 +880,26 @@ static bool near_root(const HB_ID(model) *m, hb_real omega, hb_real tau)
 }
 
 /* Polish (omega, tau) and say whether it is a root of D (|D| small): by the polish's own
- * bound, else by D at the polished point. */
-static bool polished_root(const HB_ID(model) *m, hb_real *omega, hb_real *tau)
+ * bound, else by D at the polished point.  *status = HB_LIMIT_REACHED if it is not, and the
+ * polish was still converging when it reached HB_POLISH_ITERATIONS steps. */
+static bool polished_root(const HB_ID(model) *m, hb_real *omega, hb_real *tau,
+                          hb_status *status)
 {
-    const hb_real residual = polish_crossing(m, omega, tau);
+    bool capped = false;
+    const hb_real residual = polish_crossing(m, omega, tau, &capped);
     const hb_real limit = HB_RESIDUAL * (HB_K(1.0) + *omega * *omega);
     HB_ID(on_axis) ch;
+    bool root;
     if (residual < HB_K(0.0)) {
         return false;
     }
-    if (residual <= limit) {
-        return true;
+    root = (residual <= limit)
+           || ((m->on_axis(m->params, *omega, *tau, &ch) == HB_OK)
+               && (modulus(ch.value_re, ch.value_im) <= limit));
+    if (!root && capped) {
+        *status = HB_LIMIT_REACHED;
     }
-    return (m->on_axis(m->params, *omega, *tau, &ch) == HB_OK)
-           && (modulus(ch.value_re, ch.value_im) <= limit);
+    return root;
 }
 
 /* One crossing frequency and phase: theta = omega tau mod 2 pi in [0, 2 pi), next branch k. */
@@ -910,7 +922,7 @@ static hb_real branch_tau(const branch_state *b, int k)
  * HB_MAX_BRANCHES) unless it duplicates one of b[0 .. *nb - 1].  Returns whether the branch
  * is a root of D. */
 static bool add_branch(const HB_ID(model) *m, hb_real omega, hb_real theta_in, bool check_near,
-                       bool exact, branch_state *b, int *nb)
+                       bool exact, branch_state *b, int *nb, hb_status *status)
 {
     hb_real theta = theta_in;
     hb_real wp = omega;
@@ -931,7 +943,7 @@ static bool add_branch(const HB_ID(model) *m, hb_real omega, hb_real theta_in, b
         k = 0;
     }
     tp = (theta + HB_TWO_PI * (hb_real)k) / wp;
-    if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp))) {
+    if (!exact && ((check_near && !near_root(m, wp, tp)) || !polished_root(m, &wp, &tp, status))) {
         return false; /* a root of the elimination only, not of D */
     }
     if (!exact) {
@@ -966,7 +978,8 @@ static bool add_branch(const HB_ID(model) *m, hb_real omega, hb_real theta_in, b
  * -I0/I1, the larger denominator), kept if x^2 + y^2 = 1; where R1 = I1 = 0 (D does not
  * depend on y there) both signs of y = +-sqrt(1 - x^2) are tried, each only if D nearly
  * vanishes (HB_CANDIDATE).  Each phase goes through add_branch(). */
-static void add_phases(const HB_ID(model) *m, hb_real omega, hb_real x, branch_state *b, int *nb)
+static void add_phases(const HB_ID(model) *m, hb_real omega, hb_real x, branch_state *b, int *nb,
+                       hb_status *status)
 {
     const hb_real xc = (x > HB_K(1.0)) ? HB_K(1.0) : ((x < -HB_K(1.0)) ? -HB_K(1.0) : x);
     hb_real parts[4];
@@ -992,7 +1005,7 @@ static void add_phases(const HB_ID(model) *m, hb_real omega, hb_real x, branch_s
         return; /* a root of the elimination only: no phase on the unit circle */
     }
     for (sgn = 0; sgn < signs; ++sgn) {
-        (void)add_branch(m, omega, HB_ATAN2(ys[sgn], xc), signs == 2, false, b, nb);
+        (void)add_branch(m, omega, HB_ATAN2(ys[sgn], xc), signs == 2, false, b, nb, status);
     }
 }
 
@@ -1100,7 +1113,8 @@ static bool inside_count(const HB_ID(model) *m, hb_real omega, int *inside)
  * degenerate (HB_DEGENERATE: a unique root on the circle) and |z| = 1 (HB_COSINE_SLACK),
  * goes through add_branch().  Returns whether it gave a root of D; false also without the
  * callback, or if it fails or gives non-finite coefficients. */
-static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, int *nb)
+static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, int *nb,
+                        hb_status *status)
 {
     hb_real a[2 * HB_MAX_DEGREE + 2];
     hb_real re[HB_MAX_DEGREE + 1];
@@ -1159,7 +1173,7 @@ static bool delay_phase(const HB_ID(model) *m, hb_real omega, branch_state *b, i
         }
         exact = size_of(vr, vi) <= HB_ROUNDING * size;
     }
-    return add_branch(m, omega, HB_ATAN2(-zi, zr), false, exact, b, nb);
+    return add_branch(m, omega, HB_ATAN2(-zi, zr), false, exact, b, nb, status);
 }
 
 /* An interval (lo, hi) of frequencies with no branch inside at whose ends the number of
@@ -1321,8 +1335,8 @@ static hb_status recover_frequencies(const HB_ID(model) *m, hb_real lowest, hb_r
                 g.lo = mid;
             }
         }
-        if (!delay_phase(m, HB_K(0.5) * (g.lo + g.hi), b, nb) || (*nb == before)) {
-            return HB_PRECISION_LOST;
+        if (!delay_phase(m, HB_K(0.5) * (g.lo + g.hi), b, nb, &status) || (*nb == before)) {
+            return (status != HB_OK) ? status : HB_PRECISION_LOST;
         }
     }
     return HB_PRECISION_LOST;
@@ -1351,8 +1365,8 @@ static hb_status branches(const HB_ID(model) *m, branch_state *b, int *nb)
         int first = 0;
         int deg = degree;
         bool finite = true;
-        if (delay_phase(m, w[i], b, &found)) {
-            continue; /* the unique phase on the unit circle */
+        if (delay_phase(m, w[i], b, &found, &status) || (status != HB_OK)) {
+            continue; /* the unique phase on the unit circle (or a cap reached: the end) */
         }
         if (m->elimination_coefficients(m->params, w[i], e) != HB_OK) {
             continue; /* E1 undefined at this omega: no crossing frequency */
@@ -1381,7 +1395,7 @@ static hb_status branches(const HB_ID(model) *m, branch_state *b, int *nb)
         status = real_roots_in(&e[first], deg, -HB_ROOT_MARGIN, HB_ROOT_MARGIN, x, &nx, NULL,
                                NULL);
         for (j = 0; (j < nx) && (status == HB_OK); ++j) {
-            add_phases(m, w[i], x[j], b, &found);
+            add_phases(m, w[i], x[j], b, &found, &status);
         }
     }
     if ((status == HB_OK) && (n > 0)) {
@@ -1408,10 +1422,58 @@ static hb_status sensitivity(const HB_ID(model) *m, hb_real omega, hb_real tau, 
     return status;
 }
 
+static hb_status branch_count(const branch_state *b, hb_real tau, hb_real *n);
+
+/* The crossings of every branch from its next one b[i].k up to tau_max, counted without a walk
+ * (branch_count()), added to *total; HB_LIMIT_REACHED (with *total = HB_MAX_CROSSINGS) if
+ * the sum exceeds HB_MAX_CROSSINGS: exactly the count and status of a walk over them. */
+static hb_status count_rest(const branch_state *b, int nb, hb_real tau_max, int *total)
+{
+    hb_real sum = (hb_real)*total;
+    int i;
+    for (i = 0; i < nb; ++i) {
+        hb_real n = HB_K(0.0);
+        if (!(branch_tau(&b[i], b[i].k) <= tau_max)) {
+            continue;
+        }
+        if ((branch_count(&b[i], tau_max, &n) != HB_OK) || (sum + n > (hb_real)HB_MAX_CROSSINGS)) {
+            *total = HB_MAX_CROSSINGS;
+            return HB_LIMIT_REACHED;
+        }
+        sum += n;
+    }
+    *total = (int)sum;
+    return HB_OK;
+}
+
+/* Can the number of unstable roots still go down: has a branch of direction -1 (constant
+ * along a branch) a crossing left below tau_max?  Written to *can on HB_OK. */
+static hb_status can_stabilise(const HB_ID(model) *m, const branch_state *b, int nb,
+                               hb_real tau_max, bool *can)
+{
+    int i;
+    *can = false;
+    for (i = 0; (i < nb) && !*can; ++i) {
+        const hb_real t = branch_tau(&b[i], b[i].k);
+        hb_real re = HB_K(0.0);
+        if (t <= tau_max) {
+            const hb_status status = sensitivity(m, b[i].omega, t, &re);
+            if (status != HB_OK) {
+                return status;
+            }
+            *can = re < HB_K(0.0);
+        }
+    }
+    return HB_OK;
+}
+
 /* Walk the crossings in order of tau up to tau_max (merging the branches of every phase).
- * Stores up to capacity of them in buf; stops at the first loss of stability if critical is
- * not NULL (then *critical and *found are set).  *count is written on HB_OK and
- * HB_LIMIT_REACHED.  At most HB_MAX_CROSSINGS candidates are scanned. */
+ * Stores up to capacity of them in buf and counts the rest without walking them
+ * (count_rest()) if critical is NULL; stops at the first loss of stability if critical is
+ * not NULL (then *critical and *found are set), or as soon as the system is unstable with
+ * no stabilising crossing left below tau_max (can_stabilise()).  *count is written on HB_OK
+ * and HB_LIMIT_REACHED.  At most min(capacity, HB_MAX_CROSSINGS) candidates are walked
+ * (HB_MAX_CROSSINGS with critical). */
 static hb_status scan(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *buf, int capacity,
                       int *count, HB_ID(crossing) *critical, bool *found, int *at_zero)
 {
@@ -1421,6 +1483,7 @@ static hb_status scan(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *b
     int n_unstable = 0;
     int scanned;
     bool stop = false;
+    bool checked = false;
     hb_status status;
     if (!(isfinite(tau_max) && (tau_max > HB_K(0.0)))) {
         return HB_INVALID_ARGUMENT;
@@ -1443,6 +1506,24 @@ static hb_status scan(const HB_ID(model) *m, hb_real tau_max, HB_ID(crossing) *b
         hb_real re = HB_K(0.0);
         int i;
         int best = -1;
+        if ((critical == NULL) && (total >= capacity)) {
+            /* the buffer is full: the rest is counted, not walked (nor evaluated) */
+            status = count_rest(b, nb, tau_max, &total);
+            *count = total;
+            return status;
+        }
+        if ((critical != NULL) && (n_unstable > 0) && !checked) {
+            /* unstable: stability can be lost again only after a stabilising crossing */
+            bool can = false;
+            checked = true;
+            status = can_stabilise(m, b, nb, tau_max, &can);
+            if (status != HB_OK) {
+                return status;
+            }
+            if (!can) {
+                break; /* unstable up to tau_max: no loss of stability to find */
+            }
+        }
         for (i = 0; i < nb; ++i) {
             const hb_real t = branch_tau(&b[i], b[i].k);
             if ((t <= tau_max) && ((best < 0) || (t < tau))) {

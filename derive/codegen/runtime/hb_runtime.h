@@ -40,7 +40,8 @@
  * Non-physical gains: the runtime has no notion of physical ranges; a model's generated
  * check_parameters decides which parameter sets are refused (the paper's models accept
  * negative gains P, D, F: the quasi-polynomial is well defined).  Whatever the parameters,
- * the crossing walk stops after HB_MAX_CROSSINGS candidates (HB_LIMIT_REACHED).
+ * the crossing walk stops after HB_MAX_CROSSINGS candidates (HB_LIMIT_REACHED), after
+ * capacity ones in hb_crossings() (the rest counted, not walked).
  *
  * Conventions of every function:
  *  - Pointer inputs are read only.  A NULL pointer where an object is required, a model
@@ -78,7 +79,8 @@ typedef int32_t hb_status;
 #define HB_NO_CROSSING ((hb_status)5)       /**< no loss of stability for 0 < tau <= tau_max */
 #define HB_BUFFER_TOO_SMALL ((hb_status)6)  /**< more results than the buffer holds (count
                                                  says how many) */
-#define HB_LIMIT_REACHED ((hb_status)7)     /**< a compile-time work cap (HB_MAX_CROSSINGS)
+#define HB_LIMIT_REACHED ((hb_status)7)     /**< a compile-time work cap (HB_MAX_CROSSINGS,
+                                                 HB_BRACKET_ITERATIONS, HB_POLISH_ITERATIONS)
                                                  was reached before the answer */
 #define HB_PRECISION_LOST ((hb_status)8)    /**< the precision does not resolve the crossing
                                                  frequencies here (clustered roots of the
@@ -86,9 +88,15 @@ typedef int32_t hb_status;
                                                  been missed; use the double library */
 
 #ifndef HB_MAX_CROSSINGS
-/** Upper bound on the candidate crossings scanned (accepted or rejected) by one call of
- *  hb_crossings() or hb_critical_delay(), and on the crossings of one branch counted by
- *  hb_unstable_root_count(): on reaching it these return ::HB_LIMIT_REACHED.  Overridable
+/** Upper bound on the crossings counted by one call of hb_crossings() and walked by
+ *  hb_critical_delay(), and on the crossings of one branch counted by
+ *  hb_unstable_root_count(): on reaching it these return ::HB_LIMIT_REACHED.  The walk of
+ *  hb_crossings() stops when its buffer is full (the rest is counted per branch in closed
+ *  form, no walk), so its work grows with capacity, not with tau_max; hb_critical_delay()
+ *  stops at the first loss of stability, or as soon as the system is unstable with no
+ *  stabilising crossing left below tau_max; hb_unstable_root_count() has no walk.  What
+ *  remains bounded by this cap is the walk of hb_critical_delay() across crossings that
+ *  alternate between stabilising and destabilising without losing stability.  Overridable
  *  at compile time (1 ... 1000000000; the float runtime 1 ... 2^24); the library and its
  *  callers should agree on it.  Cost: one root_sensitivity call and a minimum over the
  *  branches per candidate, about 440 instructions on x86-64 for the paper's model (measured
@@ -108,18 +116,20 @@ typedef int32_t hb_status;
 
 #ifndef HB_BRACKET_ITERATIONS
 /** Cap on the Newton/bisection steps of one real root inside its bracket (hb_real_roots(),
- *  the frequency roots, E1's roots); overridable (64 ... 100000).  Every step at least
- *  halves the bracket or takes a Newton step inside it, so 64 more than suffice for a
- *  bracket of any finite width in the usual ranges; on reaching the cap the root is the
- *  current point of the bracket (a bounded error, no status: the root is still bracketed,
- *  and every crossing made from it is verified on D). */
+ *  the frequency roots, E1's roots) and of the float runtime's bisection of a missed crossing
+ *  frequency; overridable (1 ... 100000).  Every step at least halves the bracket or takes
+ *  a Newton step inside it, so 64 more than suffice for a bracket of any finite width in the
+ *  usual ranges; reaching the cap without convergence gives ::HB_LIMIT_REACHED (from
+ *  hb_real_roots(), hb_frequency_roots() and every crossing function). */
 #define HB_BRACKET_ITERATIONS 300
 #endif
 
 #ifndef HB_POLISH_ITERATIONS
 /** Cap on the Newton steps of the polish of one crossing on D(i omega; tau) = 0; overridable
- *  (1 ... 1000).  Newton converges quadratically from a candidate within 1e-5: 8 steps;
- *  a crossing not polished within the cap is rejected by its residual test (no status). */
+ *  (1 ... 1000).  Newton converges quadratically from a candidate within 1e-5: 8 steps.  A
+ *  candidate still converging (|D| decreasing, steps within bounds) at the cap whose residual
+ *  test fails gives ::HB_LIMIT_REACHED from every crossing function; one the polish
+ *  abandons earlier (|D| not decreasing, a step too large) is not a crossing (no status). */
 #define HB_POLISH_ITERATIONS 8
 #endif
 
