@@ -12,7 +12,10 @@ point M plus the driver's edge cases, and prints per function
     and the deepest stack measured by painting, everything included.
 
 Every image's outputs are also compared with the host build (as make qemu-test).  Markdown
-tables on stdout (``--json`` for JSON).  Skips, saying why, without the cross tools.
+tables on stdout (``--json`` for JSON).  ``--write-costs`` also writes the worst cases of the
+Cortex-M4F (float) and Cortex-M7 (double) runs into derive/codegen/embedded_costs.py, which
+``make derive`` renders into every model's header (regenerate after writing it).  Skips,
+saying why, without the cross tools.
 """
 
 from __future__ import annotations
@@ -23,6 +26,12 @@ import sys
 from collections.abc import Sequence
 
 from derive.bench import embedded as E
+
+#: the data module of the generated headers' cost tables
+COSTS_MODULE = E.ROOT / "derive" / "codegen" / "embedded_costs.py"
+#: the targets whose worst cases go into the headers: the float library on the M4F, the
+#: double one on the M7
+HEADER_TARGETS = ("m4f", "m7")
 
 #: the functions of the per-model summary table
 SUMMARY = ("control_torque", "foot_moment", "rhs", "hopf_coefficients", "frequency_roots",
@@ -70,6 +79,26 @@ def tables(runs: Sequence[E.Run], detail_model: str = "paper") -> str:
     return "\n".join(out)
 
 
+def costs_module(runs: Sequence[E.Run], cases: int) -> str:
+    """The text of derive/codegen/embedded_costs.py: (model, target, function) -> (worst
+    instructions, worst painted stack in bytes) of the HEADER_TARGETS runs, in the driver's
+    order."""
+    lines = ['"""Worst case of one call of every public function on emulated Cortex-M, measured by',
+             "``python -m derive.bench.bench_embedded --write-costs`` (QEMU -icount executed",
+             "instructions; deepest painted stack in bytes) and rendered into the generated",
+             'headers by ``make derive``.  Written by the benchmark: do not edit by hand."""',
+             "", "#: random parameter sets of the measurement (plus the driver's edge cases)",
+             f"CASES = {cases}", "#: (model, target, function) -> (instructions, stack bytes)",
+             "COSTS: dict[tuple[str, str, str], tuple[int, int]] = {"]
+    for r in sorted(runs, key=lambda r: (r.model, r.target.name)):
+        if r.target.name not in HEADER_TARGETS:
+            continue
+        for name, (insns, stack, _) in r.measured.items():
+            lines.append(f'    ("{r.model}", "{r.target.name}", "{name}"): ({insns}, {stack}),')
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive.bench.bench_embedded",
                                  description=__doc__.split("\n\n")[0])
@@ -77,7 +106,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--models", default=",".join(E.models()))
     ap.add_argument("--targets", default=",".join(E.TARGETS))
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--write-costs", action="store_true",
+                    help="write derive/codegen/embedded_costs.py (needs the m4f and m7 targets)")
     args = ap.parse_args(argv)
+    if args.write_costs and not set(HEADER_TARGETS) <= set(args.targets.split(",")):
+        print(f"error: --write-costs needs the targets {', '.join(HEADER_TARGETS)}",
+              file=sys.stderr)
+        return 2
     if missing := E.missing_tools():
         print(f"bench_embedded: skipped, not installed: {' '.join(missing)} (Debian packages)")
         return 0
@@ -97,6 +132,9 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"{max(r.comparison.max_rel for r in runs):.2e}; mismatches: {len(bad)}")
     for b in bad[:20]:
         print(f"  {b}", file=sys.stderr)
+    if args.write_costs and not bad:
+        COSTS_MODULE.write_text(costs_module(runs, args.cases))
+        print(f"wrote {COSTS_MODULE} (run make derive)", file=sys.stderr)
     return 1 if bad else 0
 
 

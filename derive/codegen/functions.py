@@ -654,6 +654,24 @@ def _in_precision(code: str, precision: str) -> str:
     return re.sub(r"\b(\d+\.\d+)\b", r"\1f", code).replace("fabs(", "fabsf(")
 
 
+def header_costs(name: str, prefix: str, precision: str) -> dict | None:
+    """The measured worst cases of a model's public functions for its header
+    (derive/codegen/embedded_costs.py, written by derive.bench.bench_embedded): the float
+    library on the Cortex-M4F, the double one on the Cortex-M7; None for a model not
+    measured.  The control fast path's functions are left to its own header."""
+    from derive.codegen.embedded_costs import CASES, COSTS
+
+    target = "m4f" if precision == "float" else "m7"
+    rows = [{"name": f"{prefix}_{fn}", "instructions": f"{insns:,}", "stack": f"{stack:,}"}
+            for (model, tgt, fn), (insns, stack) in COSTS.items()
+            if model == name and tgt == target
+            and not (fn.startswith("controller_") or fn == "control_tick")]
+    if not rows:
+        return None
+    cpu = "Cortex-M4F (float)" if precision == "float" else "Cortex-M7 (double)"
+    return {"cpu": cpu, "cases": CASES, "rows": rows}
+
+
 def c_context(desc: ModelDescription, precision: str = "double") -> dict:
     """Plain data for templates/model/*: statuses, parameters, structs, functions (CSE done,
     printed, wrapped), the sizes the runtime needs; in ``precision`` ("double": prefix
@@ -723,6 +741,7 @@ def c_context(desc: ModelDescription, precision: str = "double") -> dict:
         "states": [a["name"] for a in by_name[f"{prefix}_scaled_rhs"]["arguments"][:-1]],
         "rhs_inputs": [a["name"] for a in by_name[f"{prefix}_rhs"]["arguments"]],
         "control_inputs": [a["name"] for a in by_name[f"{prefix}_control_torque"]["arguments"]],
+        "costs": header_costs(desc.name, prefix, precision),
     }
 
 

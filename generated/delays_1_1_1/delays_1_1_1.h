@@ -699,6 +699,48 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_1_1_1_check_parameters                            79          32
+ *   delays_1_1_1_derived_parameters                         127          32
+ *   delays_1_1_1_frequency_coefficients                     135          32
+ *   delays_1_1_1_elimination_coefficients                   149          32
+ *   delays_1_1_1_delay_coefficients                         144          32
+ *   delays_1_1_1_axis_polynomials                           157          32
+ *   delays_1_1_1_characteristic_function                    517         216
+ *   delays_1_1_1_characteristic_on_axis                     417         136
+ *   delays_1_1_1_root_sensitivity                           420         136
+ *   delays_1_1_1_zero_delay_polynomial                      124          32
+ *   delays_1_1_1_static_boundary                            110          32
+ *   delays_1_1_1_d_subdivision                              362         112
+ *   delays_1_1_1_hopf_coefficients                          735         304
+ *   delays_1_1_1_hopf_coefficients_direct                   701         352
+ *   delays_1_1_1_steady_amplitude                            49          32
+ *   delays_1_1_1_control_torque                             247         104
+ *   delays_1_1_1_foot_moment                                105          32
+ *   delays_1_1_1_plant_acceleration                         159          52
+ *   delays_1_1_1_rhs                                        310         168
+ *   delays_1_1_1_rhs_jacobian                               391         200
+ *   delays_1_1_1_scaled_rhs                                 320         160
+ *   delays_1_1_1_scaled_rhs_jacobian                        452         264
+ *   delays_1_1_1_frequency_roots                            841       3,804
+ *   delays_1_1_1_unstable_roots_at_zero_delay               271         200
+ *   delays_1_1_1_crossings                               28,561      11,188
+ *   delays_1_1_1_critical_delay                           1,807      11,244
+ *   delays_1_1_1_hopf_point                               2,422      11,308
+ *   delays_1_1_1_unstable_root_count                      1,759      11,132
+ *   delays_1_1_1_unstable_root_count_batch                3,296      11,156
+ *   delays_1_1_1_hopf_point_batch                         4,887      11,348
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

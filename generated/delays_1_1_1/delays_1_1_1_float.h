@@ -710,6 +710,48 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_1_1_1_float_check_parameters                      78          32
+ *   delays_1_1_1_float_derived_parameters                   126          32
+ *   delays_1_1_1_float_frequency_coefficients               136          32
+ *   delays_1_1_1_float_elimination_coefficients             146          32
+ *   delays_1_1_1_float_delay_coefficients                   140          32
+ *   delays_1_1_1_float_axis_polynomials                     156          32
+ *   delays_1_1_1_float_characteristic_function              493         120
+ *   delays_1_1_1_float_characteristic_on_axis               410          72
+ *   delays_1_1_1_float_root_sensitivity                     438          72
+ *   delays_1_1_1_float_zero_delay_polynomial                125          32
+ *   delays_1_1_1_float_static_boundary                      111          32
+ *   delays_1_1_1_float_d_subdivision                        360          80
+ *   delays_1_1_1_float_hopf_coefficients                    681         152
+ *   delays_1_1_1_float_hopf_coefficients_direct             645         168
+ *   delays_1_1_1_float_steady_amplitude                      50          32
+ *   delays_1_1_1_float_control_torque                       238          36
+ *   delays_1_1_1_float_foot_moment                          100          32
+ *   delays_1_1_1_float_plant_acceleration                   161          44
+ *   delays_1_1_1_float_rhs                                  296          84
+ *   delays_1_1_1_float_rhs_jacobian                         370         100
+ *   delays_1_1_1_float_scaled_rhs                           309          84
+ *   delays_1_1_1_float_scaled_rhs_jacobian                  430         132
+ *   delays_1_1_1_float_frequency_roots                      814       2,028
+ *   delays_1_1_1_float_unstable_roots_at_zero_delay          460         176
+ *   delays_1_1_1_float_crossings                        144,035       7,452
+ *   delays_1_1_1_float_critical_delay                     2,664       7,484
+ *   delays_1_1_1_float_hopf_point                         3,246       7,532
+ *   delays_1_1_1_float_unstable_root_count                2,671       7,380
+ *   delays_1_1_1_float_unstable_root_count_batch          5,219       7,412
+ *   delays_1_1_1_float_hopf_point_batch                   6,534       7,572
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

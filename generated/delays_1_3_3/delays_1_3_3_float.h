@@ -736,6 +736,48 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_1_3_3_float_check_parameters                      78          32
+ *   delays_1_3_3_float_derived_parameters                   126          32
+ *   delays_1_3_3_float_frequency_coefficients               281          72
+ *   delays_1_3_3_float_elimination_coefficients             180          32
+ *   delays_1_3_3_float_delay_coefficients                   146          32
+ *   delays_1_3_3_float_axis_polynomials                     170          32
+ *   delays_1_3_3_float_characteristic_function              779         144
+ *   delays_1_3_3_float_characteristic_on_axis               438          72
+ *   delays_1_3_3_float_root_sensitivity                     474          72
+ *   delays_1_3_3_float_zero_delay_polynomial                125          32
+ *   delays_1_3_3_float_static_boundary                      111          32
+ *   delays_1_3_3_float_d_subdivision                        575          96
+ *   delays_1_3_3_float_hopf_coefficients                    826         168
+ *   delays_1_3_3_float_hopf_coefficients_direct           1,183         304
+ *   delays_1_3_3_float_steady_amplitude                      50          32
+ *   delays_1_3_3_float_control_torque                       238          36
+ *   delays_1_3_3_float_foot_moment                          100          32
+ *   delays_1_3_3_float_plant_acceleration                   161          44
+ *   delays_1_3_3_float_rhs                                  301          84
+ *   delays_1_3_3_float_rhs_jacobian                         389         100
+ *   delays_1_3_3_float_scaled_rhs                           319          84
+ *   delays_1_3_3_float_scaled_rhs_jacobian                  445         124
+ *   delays_1_3_3_float_frequency_roots                   11,460       2,036
+ *   delays_1_3_3_float_unstable_roots_at_zero_delay          498         176
+ *   delays_1_3_3_float_crossings                         57,204       7,452
+ *   delays_1_3_3_float_critical_delay                    55,314       7,484
+ *   delays_1_3_3_float_hopf_point                        55,945       7,532
+ *   delays_1_3_3_float_unstable_root_count               55,314       7,380
+ *   delays_1_3_3_float_unstable_root_count_batch        110,298       7,412
+ *   delays_1_3_3_float_hopf_point_batch                 111,930       7,572
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

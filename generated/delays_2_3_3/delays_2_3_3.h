@@ -725,6 +725,48 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_2_3_3_check_parameters                            79          32
+ *   delays_2_3_3_derived_parameters                         127          32
+ *   delays_2_3_3_frequency_coefficients                     307         192
+ *   delays_2_3_3_elimination_coefficients                   190          72
+ *   delays_2_3_3_delay_coefficients                         150          32
+ *   delays_2_3_3_axis_polynomials                           171          40
+ *   delays_2_3_3_characteristic_function                    824         248
+ *   delays_2_3_3_characteristic_on_axis                     451         168
+ *   delays_2_3_3_root_sensitivity                           444         136
+ *   delays_2_3_3_zero_delay_polynomial                      124          32
+ *   delays_2_3_3_static_boundary                            110          32
+ *   delays_2_3_3_d_subdivision                              575         136
+ *   delays_2_3_3_hopf_coefficients                        1,109         512
+ *   delays_2_3_3_hopf_coefficients_direct                 1,385         632
+ *   delays_2_3_3_steady_amplitude                            49          32
+ *   delays_2_3_3_control_torque                             245         104
+ *   delays_2_3_3_foot_moment                                102          32
+ *   delays_2_3_3_plant_acceleration                         157          52
+ *   delays_2_3_3_rhs                                        315         176
+ *   delays_2_3_3_rhs_jacobian                               407         200
+ *   delays_2_3_3_scaled_rhs                                 330         168
+ *   delays_2_3_3_scaled_rhs_jacobian                        475         256
+ *   delays_2_3_3_frequency_roots                         14,072       3,864
+ *   delays_2_3_3_unstable_roots_at_zero_delay               271         192
+ *   delays_2_3_3_crossings                               80,090      11,248
+ *   delays_2_3_3_critical_delay                          52,185      11,296
+ *   delays_2_3_3_hopf_point                              53,077      11,368
+ *   delays_2_3_3_unstable_root_count                     52,141      11,184
+ *   delays_2_3_3_unstable_root_count_batch              104,304      11,216
+ *   delays_2_3_3_hopf_point_batch                       106,199      11,408
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

@@ -736,6 +736,48 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_2_3_3_float_check_parameters                      78          32
+ *   delays_2_3_3_float_derived_parameters                   126          32
+ *   delays_2_3_3_float_frequency_coefficients               284          72
+ *   delays_2_3_3_float_elimination_coefficients             190          32
+ *   delays_2_3_3_float_delay_coefficients                   146          32
+ *   delays_2_3_3_float_axis_polynomials                     174          32
+ *   delays_2_3_3_float_characteristic_function              786         152
+ *   delays_2_3_3_float_characteristic_on_axis               439          72
+ *   delays_2_3_3_float_root_sensitivity                     466          72
+ *   delays_2_3_3_float_zero_delay_polynomial                125          32
+ *   delays_2_3_3_float_static_boundary                      111          32
+ *   delays_2_3_3_float_d_subdivision                        570          96
+ *   delays_2_3_3_float_hopf_coefficients                    974         232
+ *   delays_2_3_3_float_hopf_coefficients_direct           1,204         296
+ *   delays_2_3_3_float_steady_amplitude                      50          32
+ *   delays_2_3_3_float_control_torque                       238          36
+ *   delays_2_3_3_float_foot_moment                          100          32
+ *   delays_2_3_3_float_plant_acceleration                   161          44
+ *   delays_2_3_3_float_rhs                                  301          84
+ *   delays_2_3_3_float_rhs_jacobian                         389         100
+ *   delays_2_3_3_float_scaled_rhs                           319          84
+ *   delays_2_3_3_float_scaled_rhs_jacobian                  445         124
+ *   delays_2_3_3_float_frequency_roots                   11,891       2,036
+ *   delays_2_3_3_float_unstable_roots_at_zero_delay          490         176
+ *   delays_2_3_3_float_crossings                         52,580       7,452
+ *   delays_2_3_3_float_critical_delay                    52,575       7,484
+ *   delays_2_3_3_float_hopf_point                        52,584       7,532
+ *   delays_2_3_3_float_unstable_root_count               52,555       7,380
+ *   delays_2_3_3_float_unstable_root_count_batch        105,138       7,412
+ *   delays_2_3_3_float_hopf_point_batch                 105,210       7,572
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

@@ -711,6 +711,48 @@ void paper_model(const paper_params *p, hb_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_check_parameters                                   79          32
+ *   paper_derived_parameters                                127          32
+ *   paper_frequency_coefficients                            176          72
+ *   paper_elimination_coefficients                          164          56
+ *   paper_delay_coefficients                                149          32
+ *   paper_axis_polynomials                                  161          32
+ *   paper_characteristic_function                           811         248
+ *   paper_characteristic_on_axis                            436         144
+ *   paper_root_sensitivity                                  446         168
+ *   paper_zero_delay_polynomial                             124          32
+ *   paper_static_boundary                                   110          32
+ *   paper_d_subdivision                                     485         136
+ *   paper_hopf_coefficients                                 836         392
+ *   paper_hopf_coefficients_direct                        1,114         552
+ *   paper_steady_amplitude                                   49          32
+ *   paper_control_torque                                    245         104
+ *   paper_foot_moment                                       102          32
+ *   paper_plant_acceleration                                157          52
+ *   paper_rhs                                               315         176
+ *   paper_rhs_jacobian                                      407         200
+ *   paper_scaled_rhs                                        330         168
+ *   paper_scaled_rhs_jacobian                               475         256
+ *   paper_frequency_roots                                 5,637       3,864
+ *   paper_unstable_roots_at_zero_delay                      271         192
+ *   paper_crossings                                      42,581      11,248
+ *   paper_critical_delay                                 13,710      11,296
+ *   paper_hopf_point                                     14,330      11,368
+ *   paper_unstable_root_count                            14,092      11,184
+ *   paper_unstable_root_count_batch                      28,207      11,216
+ *   paper_hopf_point_batch                               28,702      11,408
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

@@ -723,6 +723,48 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_float_check_parameters                             78          32
+ *   paper_float_derived_parameters                          126          32
+ *   paper_float_frequency_coefficients                      185          32
+ *   paper_float_elimination_coefficients                    165          32
+ *   paper_float_delay_coefficients                          145          32
+ *   paper_float_axis_polynomials                            161          32
+ *   paper_float_characteristic_function                     780         136
+ *   paper_float_characteristic_on_axis                      429          72
+ *   paper_float_root_sensitivity                            461          72
+ *   paper_float_zero_delay_polynomial                       125          32
+ *   paper_float_static_boundary                             111          32
+ *   paper_float_d_subdivision                               480          96
+ *   paper_float_hopf_coefficients                           745         184
+ *   paper_float_hopf_coefficients_direct                    970         256
+ *   paper_float_steady_amplitude                             50          32
+ *   paper_float_control_torque                              238          36
+ *   paper_float_foot_moment                                 100          32
+ *   paper_float_plant_acceleration                          161          44
+ *   paper_float_rhs                                         301          84
+ *   paper_float_rhs_jacobian                                389         100
+ *   paper_float_scaled_rhs                                  319          84
+ *   paper_float_scaled_rhs_jacobian                         445         124
+ *   paper_float_frequency_roots                           3,761       2,036
+ *   paper_float_unstable_roots_at_zero_delay                485         176
+ *   paper_float_crossings                                60,523       7,452
+ *   paper_float_critical_delay                            8,900       7,484
+ *   paper_float_hopf_point                                9,450       7,532
+ *   paper_float_unstable_root_count                       8,908       7,380
+ *   paper_float_unstable_root_count_batch                17,500       7,412
+ *   paper_float_hopf_point_batch                         18,941       7,572
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

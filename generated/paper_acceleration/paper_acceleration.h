@@ -737,6 +737,48 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_acceleration_check_parameters                      89          32
+ *   paper_acceleration_derived_parameters                   137          32
+ *   paper_acceleration_frequency_coefficients               230          96
+ *   paper_acceleration_elimination_coefficients             210          96
+ *   paper_acceleration_delay_coefficients                   162          32
+ *   paper_acceleration_axis_polynomials                     180          48
+ *   paper_acceleration_characteristic_function              865         288
+ *   paper_acceleration_characteristic_on_axis               482         184
+ *   paper_acceleration_root_sensitivity                     485         176
+ *   paper_acceleration_zero_delay_polynomial                139          32
+ *   paper_acceleration_static_boundary                      120          32
+ *   paper_acceleration_d_subdivision                        499         136
+ *   paper_acceleration_hopf_coefficients                  1,195         472
+ *   paper_acceleration_hopf_coefficients_direct           1,240         720
+ *   paper_acceleration_steady_amplitude                      49          32
+ *   paper_acceleration_control_torque                       262         112
+ *   paper_acceleration_foot_moment                          112          32
+ *   paper_acceleration_plant_acceleration                   167          52
+ *   paper_acceleration_rhs                                  335         184
+ *   paper_acceleration_rhs_jacobian                         431         200
+ *   paper_acceleration_scaled_rhs                           352         176
+ *   paper_acceleration_scaled_rhs_jacobian                  519         264
+ *   paper_acceleration_frequency_roots                    5,761       3,864
+ *   paper_acceleration_unstable_roots_at_zero_delay          285         192
+ *   paper_acceleration_crossings                         44,840      11,248
+ *   paper_acceleration_critical_delay                    14,141      11,296
+ *   paper_acceleration_hopf_point                        15,111      11,368
+ *   paper_acceleration_unstable_root_count               14,554      11,184
+ *   paper_acceleration_unstable_root_count_batch         29,129      11,216
+ *   paper_acceleration_hopf_point_batch                  30,265      11,408
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

@@ -743,6 +743,48 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  * frequency polynomial), instead of a later tau_c: use the double library there.
  */
 
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_acceleration_float_check_parameters                88          32
+ *   paper_acceleration_float_derived_parameters             136          32
+ *   paper_acceleration_float_frequency_coefficients          240          32
+ *   paper_acceleration_float_elimination_coefficients          205          32
+ *   paper_acceleration_float_delay_coefficients             160          32
+ *   paper_acceleration_float_axis_polynomials               183          32
+ *   paper_acceleration_float_characteristic_function          829         144
+ *   paper_acceleration_float_characteristic_on_axis          468          80
+ *   paper_acceleration_float_root_sensitivity               495          72
+ *   paper_acceleration_float_zero_delay_polynomial          140          32
+ *   paper_acceleration_float_static_boundary                121          32
+ *   paper_acceleration_float_d_subdivision                  494          96
+ *   paper_acceleration_float_hopf_coefficients            1,063         208
+ *   paper_acceleration_float_hopf_coefficients_direct        1,165         344
+ *   paper_acceleration_float_steady_amplitude                50          32
+ *   paper_acceleration_float_control_torque                 255          36
+ *   paper_acceleration_float_foot_moment                    110          32
+ *   paper_acceleration_float_plant_acceleration             171          44
+ *   paper_acceleration_float_rhs                            320          84
+ *   paper_acceleration_float_rhs_jacobian                   418         100
+ *   paper_acceleration_float_scaled_rhs                     341          92
+ *   paper_acceleration_float_scaled_rhs_jacobian            490         140
+ *   paper_acceleration_float_frequency_roots              3,923       2,036
+ *   paper_acceleration_float_unstable_roots_at_zero_delay          526         176
+ *   paper_acceleration_float_crossings                   62,149       7,452
+ *   paper_acceleration_float_critical_delay               9,028       7,484
+ *   paper_acceleration_float_hopf_point                   9,883       7,532
+ *   paper_acceleration_float_unstable_root_count          9,034       7,380
+ *   paper_acceleration_float_unstable_root_count_batch       17,729       7,412
+ *   paper_acceleration_float_hopf_point_batch            19,808       7,572
+ */
+
 /**
  * @brief Positive roots omega of the frequency polynomial, ascending (rad/s).
  * @param[in] p parameters

@@ -150,3 +150,41 @@ def test_the_control_tick_takes_at_most_400_instructions_on_the_m4f_in_float(run
         if "control_tick" not in m:
             continue
         assert m["control_tick"][0] <= 400, (model, m["control_tick"])
+
+
+#: a fresh measurement may exceed the header's figure by this fraction plus HEADER_SLACK
+#: instructions: the image reads QEMU's instruction count from the boards' 25 MHz timer (0.8
+#: instructions a tick) and calibrates it on a loop, so one call's count is exact only to a few
+#: instructions; the vectors of this test are the first 24 of the benchmark's 100 (the same
+#: seeded generator) and -icount is deterministic, so the same code never measures more
+HEADER_MARGIN = 0.01
+HEADER_SLACK = 16
+#: painted stack: the same code and inputs write the same stack; 8 bytes for the paint's
+#: granularity
+STACK_SLACK = 8
+_COST_ROW = re.compile(r"^ \*   (\w+) +([\d,]+) +([\d,]+)$", re.M)
+
+
+@pytest.mark.parametrize("target", TESTED)
+def test_header_worst_cases_bound_a_fresh_measurement(runs, target):
+    """Every model's generated header (float on the M4F, double on the M7) states the
+    benchmark's worst-case instructions and stack of each public function
+    (derive/codegen/embedded_costs.py); this test's own measurement on its vectors stays
+    within them (HEADER_MARGIN, HEADER_SLACK, STACK_SLACK), and every function measured has
+    its figure.  A change of the code that costs more fails here until the benchmark is run
+    again (python -m derive.bench.bench_embedded --write-costs; make derive)."""
+    for model in E.models():
+        r = runs[target, model]
+        header = (E.ROOT / "generated" / model / f"{r.library.prefix}.h").read_text()
+        figures = {name: (int(i.replace(",", "")), int(s.replace(",", "")))
+                   for name, i, s in _COST_ROW.findall(header)}
+        assert figures, f"{model}: no cost table in {r.library.prefix}.h"
+        for name, (insns, stack, _) in r.measured.items():
+            full = f"{r.library.prefix}_{name}"
+            if name.startswith("controller_") or name == "control_tick":
+                continue  # in the control fast path's header
+            assert full in figures, (model, full)
+            h_insns, h_stack = figures[full]
+            assert insns <= h_insns * (1 + HEADER_MARGIN) + HEADER_SLACK, \
+                (target, full, insns, h_insns)
+            assert stack <= h_stack + STACK_SLACK, (target, full, stack, h_stack)
