@@ -52,10 +52,8 @@ STATUSES: tuple[tuple[str, int, str], ...] = (
     ("NO_SOLUTION", 4, "the requested quantity does not exist here (e.g. (36) below tau_c)"),
     ("NO_CROSSING", 5, "no loss of stability for 0 < tau <= tau_max"),
     ("BUFFER_TOO_SMALL", 6, "more crossings than the buffer holds (count says how many)"),
-    ("LIMIT_REACHED", 7, "a compile-time work cap was reached before the answer (more than "
-     "HB_MAX_CROSSINGS crossings below tau_max, or HB_BRACKET_ITERATIONS/HB_POLISH_ITERATIONS)"),
-    ("PRECISION_LOST", 8, "the precision does not resolve the crossing frequencies here (float: "
-     "clustered roots); a crossing may have been missed, use the double library"),
+    ("LIMIT_REACHED", 7, "a work cap (crossings, bracket or polish steps) reached first"),
+    ("PRECISION_LOST", 8, "float: crossing frequencies not resolved; use the double library"),
 )
 #: the acceleration gain as a parameter-struct field (models with an acceleration channel)
 ACCELERATION_FIELD = ("A", A_gain, "acceleration gain A = K_a/J_A (dimensionless), |A| < 1")

@@ -35,11 +35,11 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "a compile-time work cap was reached before the answer (more than HB_MAX_CROSSINGS crossings below tau_max, or HB_BRACKET_ITERATIONS/HB_POLISH_ITERATIONS)",
+        "a work cap (crossings, bracket or polish steps) reached first",
     ),
     8: (
         "PRECISION_LOST",
-        "the precision does not resolve the crossing frequencies here (float: clustered roots); a crossing may have been missed, use the double library",
+        "float: crossing frequencies not resolved; use the double library",
     ),
 }
 

@@ -717,7 +717,8 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
  * stability, or once the system is unstable with no stabilising crossing left below tau_max,
  * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
- * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).  They are reentrant (no global state) but not for an ISR: up to
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
+ * They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
  * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
  * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
