@@ -686,10 +686,60 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  * The root solvers below check the parameters (delays_1_1_1_check_parameters: HB_INVALID_PARAMETER
  * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
  * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
- * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
- * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
- * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT).  The
+ * walk of _crossings ends when its buffer is full (the rest is counted, not walked: its work
+ * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
+ * stability, or once the system is unstable with no stabilising crossing left below tau_max,
+ * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
+ * They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
+ */
+
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   delays_1_1_1_check_parameters                            79          32
+ *   delays_1_1_1_derived_parameters                         127          32
+ *   delays_1_1_1_frequency_coefficients                     135          32
+ *   delays_1_1_1_elimination_coefficients                   149          32
+ *   delays_1_1_1_delay_coefficients                         144          32
+ *   delays_1_1_1_axis_polynomials                           157          32
+ *   delays_1_1_1_characteristic_function                    517         216
+ *   delays_1_1_1_characteristic_on_axis                     417         136
+ *   delays_1_1_1_root_sensitivity                           420         136
+ *   delays_1_1_1_zero_delay_polynomial                      124          32
+ *   delays_1_1_1_static_boundary                            110          32
+ *   delays_1_1_1_d_subdivision                              362         112
+ *   delays_1_1_1_hopf_coefficients                          735         304
+ *   delays_1_1_1_hopf_coefficients_direct                   701         352
+ *   delays_1_1_1_steady_amplitude                            49          32
+ *   delays_1_1_1_control_torque                             247         104
+ *   delays_1_1_1_foot_moment                                105          32
+ *   delays_1_1_1_plant_acceleration                         159          52
+ *   delays_1_1_1_rhs                                        310         168
+ *   delays_1_1_1_rhs_jacobian                               391         200
+ *   delays_1_1_1_scaled_rhs                                 320         160
+ *   delays_1_1_1_scaled_rhs_jacobian                        452         264
+ *   delays_1_1_1_frequency_roots                            841       3,804
+ *   delays_1_1_1_unstable_roots_at_zero_delay               271         200
+ *   delays_1_1_1_crossings                               28,561      11,188
+ *   delays_1_1_1_critical_delay                           1,807      11,244
+ *   delays_1_1_1_hopf_point                               2,422      11,308
+ *   delays_1_1_1_unstable_root_count                      1,759      11,132
+ *   delays_1_1_1_unstable_root_count_batch                3,296      11,156
+ *   delays_1_1_1_hopf_point_batch                         4,887      11,348
  */
 
 /**
@@ -698,7 +748,8 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  * @param[out] omega room for DELAYS_1_1_1_MAX_FREQUENCIES values, omega[0 .. *count - 1]
  * @param[out] count number of roots (0 ... DELAYS_1_1_1_MAX_FREQUENCIES)
  * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
- *         overflowed).  Outputs written only on HB_OK.
+ *         overflowed); HB_LIMIT_REACHED (a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps, e.g. |D| = 1e20).  Outputs written only on HB_OK.
  */
 hb_status delays_1_1_1_frequency_roots(const delays_1_1_1_params *p,
     double omega[DELAYS_1_1_1_MAX_FREQUENCIES], int *count);
@@ -718,8 +769,9 @@ hb_status delays_1_1_1_unstable_roots_at_zero_delay(const delays_1_1_1_params *p
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
- *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
+ *         holds the first ones; or an iteration cap);
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
     hb_crossing *out, int capacity, int *count);
@@ -729,7 +781,7 @@ hb_status delays_1_1_1_crossings(const delays_1_1_1_params *p, double tau_max,
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_max,
     hb_crossing *critical);
@@ -740,7 +792,7 @@ hb_status delays_1_1_1_critical_delay(const delays_1_1_1_params *p, double tau_m
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
     delays_1_1_1_hopf_result *out);
@@ -752,7 +804,8 @@ hb_status delays_1_1_1_hopf_point(const delays_1_1_1_params *p, double tau_max,
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status delays_1_1_1_unstable_root_count(const delays_1_1_1_params *p, double tau, int *count);
 

@@ -35,7 +35,11 @@ STATUSES = {
     ),
     7: (
         "LIMIT_REACHED",
-        "more than HB_MAX_CROSSINGS crossings below tau_max",
+        "a work cap (crossings, bracket or polish steps) reached first",
+    ),
+    8: (
+        "PRECISION_LOST",
+        "float: crossing frequencies not resolved; use the double library",
     ),
 }
 

@@ -710,10 +710,60 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  * The root solvers below check the parameters (paper_float_check_parameters: HB_INVALID_PARAMETER
  * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
  * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
- * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
- * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
- * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT).  The
+ * walk of _crossings ends when its buffer is full (the rest is counted, not walked: its work
+ * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
+ * stability, or once the system is unstable with no stabilising crossing left below tau_max,
+ * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
+ * They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
+ */
+
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_float_check_parameters                             78          32
+ *   paper_float_derived_parameters                          126          32
+ *   paper_float_frequency_coefficients                      185          32
+ *   paper_float_elimination_coefficients                    165          32
+ *   paper_float_delay_coefficients                          145          32
+ *   paper_float_axis_polynomials                            161          32
+ *   paper_float_characteristic_function                     780         136
+ *   paper_float_characteristic_on_axis                      429          72
+ *   paper_float_root_sensitivity                            461          72
+ *   paper_float_zero_delay_polynomial                       125          32
+ *   paper_float_static_boundary                             111          32
+ *   paper_float_d_subdivision                               480          96
+ *   paper_float_hopf_coefficients                           745         184
+ *   paper_float_hopf_coefficients_direct                    970         256
+ *   paper_float_steady_amplitude                             50          32
+ *   paper_float_control_torque                              238          36
+ *   paper_float_foot_moment                                 100          32
+ *   paper_float_plant_acceleration                          161          44
+ *   paper_float_rhs                                         301          84
+ *   paper_float_rhs_jacobian                                389         100
+ *   paper_float_scaled_rhs                                  319          84
+ *   paper_float_scaled_rhs_jacobian                         445         124
+ *   paper_float_frequency_roots                           3,761       2,036
+ *   paper_float_unstable_roots_at_zero_delay                485         176
+ *   paper_float_crossings                                60,523       7,452
+ *   paper_float_critical_delay                            8,900       7,484
+ *   paper_float_hopf_point                                9,450       7,532
+ *   paper_float_unstable_root_count                       8,908       7,380
+ *   paper_float_unstable_root_count_batch                17,500       7,412
+ *   paper_float_hopf_point_batch                         18,941       7,572
  */
 
 /**
@@ -722,7 +772,8 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  * @param[out] omega room for PAPER_FLOAT_MAX_FREQUENCIES values, omega[0 .. *count - 1]
  * @param[out] count number of roots (0 ... PAPER_FLOAT_MAX_FREQUENCIES)
  * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
- *         overflowed).  Outputs written only on HB_OK.
+ *         overflowed); HB_LIMIT_REACHED (a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps, e.g. |D| = 1e20).  Outputs written only on HB_OK.
  */
 hb_status paper_float_frequency_roots(const paper_float_params *p,
     float omega[PAPER_FLOAT_MAX_FREQUENCIES], int *count);
@@ -742,8 +793,9 @@ hb_status paper_float_unstable_roots_at_zero_delay(const paper_float_params *p, 
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
- *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
+ *         holds the first ones; or an iteration cap);
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_float_crossings(const paper_float_params *p, float tau_max,
     hbf_crossing *out, int capacity, int *count);
@@ -753,7 +805,7 @@ hb_status paper_float_crossings(const paper_float_params *p, float tau_max,
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_float_critical_delay(const paper_float_params *p, float tau_max,
     hbf_crossing *critical);
@@ -764,7 +816,7 @@ hb_status paper_float_critical_delay(const paper_float_params *p, float tau_max,
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_float_hopf_point(const paper_float_params *p, float tau_max,
     paper_float_hopf_result *out);
@@ -776,7 +828,8 @@ hb_status paper_float_hopf_point(const paper_float_params *p, float tau_max,
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_float_unstable_root_count(const paper_float_params *p, float tau, int *count);
 

@@ -724,10 +724,60 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  * The root solvers below check the parameters (paper_acceleration_check_parameters: HB_INVALID_PARAMETER
  * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
  * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
- * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
- * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
- * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT).  The
+ * walk of _crossings ends when its buffer is full (the rest is counted, not walked: its work
+ * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
+ * stability, or once the system is unstable with no stabilising crossing left below tau_max,
+ * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
+ * They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
+ */
+
+/*
+ * Worst case of one call measured on the emulated Cortex-M7 (double): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_acceleration_check_parameters                      89          32
+ *   paper_acceleration_derived_parameters                   137          32
+ *   paper_acceleration_frequency_coefficients               230          96
+ *   paper_acceleration_elimination_coefficients             210          96
+ *   paper_acceleration_delay_coefficients                   162          32
+ *   paper_acceleration_axis_polynomials                     180          48
+ *   paper_acceleration_characteristic_function              865         288
+ *   paper_acceleration_characteristic_on_axis               482         184
+ *   paper_acceleration_root_sensitivity                     485         176
+ *   paper_acceleration_zero_delay_polynomial                139          32
+ *   paper_acceleration_static_boundary                      120          32
+ *   paper_acceleration_d_subdivision                        499         136
+ *   paper_acceleration_hopf_coefficients                  1,195         472
+ *   paper_acceleration_hopf_coefficients_direct           1,240         720
+ *   paper_acceleration_steady_amplitude                      49          32
+ *   paper_acceleration_control_torque                       262         112
+ *   paper_acceleration_foot_moment                          112          32
+ *   paper_acceleration_plant_acceleration                   167          52
+ *   paper_acceleration_rhs                                  335         184
+ *   paper_acceleration_rhs_jacobian                         431         200
+ *   paper_acceleration_scaled_rhs                           352         176
+ *   paper_acceleration_scaled_rhs_jacobian                  519         264
+ *   paper_acceleration_frequency_roots                    5,761       3,864
+ *   paper_acceleration_unstable_roots_at_zero_delay          285         192
+ *   paper_acceleration_crossings                         44,840      11,248
+ *   paper_acceleration_critical_delay                    14,141      11,296
+ *   paper_acceleration_hopf_point                        15,111      11,368
+ *   paper_acceleration_unstable_root_count               14,554      11,184
+ *   paper_acceleration_unstable_root_count_batch         29,129      11,216
+ *   paper_acceleration_hopf_point_batch                  30,265      11,408
  */
 
 /**
@@ -736,7 +786,8 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  * @param[out] omega room for PAPER_ACCELERATION_MAX_FREQUENCIES values, omega[0 .. *count - 1]
  * @param[out] count number of roots (0 ... PAPER_ACCELERATION_MAX_FREQUENCIES)
  * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
- *         overflowed).  Outputs written only on HB_OK.
+ *         overflowed); HB_LIMIT_REACHED (a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps, e.g. |D| = 1e20).  Outputs written only on HB_OK.
  */
 hb_status paper_acceleration_frequency_roots(const paper_acceleration_params *p,
     double omega[PAPER_ACCELERATION_MAX_FREQUENCIES], int *count);
@@ -756,8 +807,9 @@ hb_status paper_acceleration_unstable_roots_at_zero_delay(const paper_accelerati
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
- *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
+ *         holds the first ones; or an iteration cap);
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_crossings(const paper_acceleration_params *p, double tau_max,
     hb_crossing *out, int capacity, int *count);
@@ -767,7 +819,7 @@ hb_status paper_acceleration_crossings(const paper_acceleration_params *p, doubl
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_critical_delay(const paper_acceleration_params *p, double tau_max,
     hb_crossing *critical);
@@ -778,7 +830,7 @@ hb_status paper_acceleration_critical_delay(const paper_acceleration_params *p, 
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, double tau_max,
     paper_acceleration_hopf_result *out);
@@ -790,7 +842,8 @@ hb_status paper_acceleration_hopf_point(const paper_acceleration_params *p, doub
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_unstable_root_count(const paper_acceleration_params *p, double tau, int *count);
 

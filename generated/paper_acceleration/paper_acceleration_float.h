@@ -730,10 +730,60 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  * The root solvers below check the parameters (paper_acceleration_float_check_parameters: HB_INVALID_PARAMETER
  * when it fails; negative gains P, D, F are accepted, the crossing walk stays bounded) and their
  * pointers (HB_INVALID_ARGUMENT) first.  Delays are in seconds: tau_max is the upper end of the
- * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT); the
- * work grows with tau_max times the largest crossing frequency, and stops after HB_MAX_CROSSINGS
- * candidates (HB_LIMIT_REACHED).  They are reentrant (no global state) but not for an ISR: up to
+ * scan, finite and > 0 (a NaN, infinite or non-positive tau_max gives HB_INVALID_ARGUMENT).  The
+ * walk of _crossings ends when its buffer is full (the rest is counted, not walked: its work
+ * grows with capacity, not tau_max); _critical_delay and _hopf_point end at the first loss of
+ * stability, or once the system is unstable with no stabilising crossing left below tau_max,
+ * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
+ * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
+ * They are reentrant (no global state) but not for an ISR: up to
  * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
+ * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
+ * missed one by bisection, and returns this status where it cannot (clustered roots of the
+ * frequency polynomial), instead of a later tau_c: use the double library there.
+ */
+
+/*
+ * Worst case of one call measured on the emulated Cortex-M4F (float): QEMU -icount executed
+ * instructions (not cycles) and the deepest stack written (bytes, painted), over 100
+ * random parameter sets around point M and the edge cases of embedded/qemu_driver.c (D = -1,
+ * P = 1e6 and 1e12 with tau_max = 10 s, tau_max near FLT_MAX, ...), gcc -O2, newlib
+ * (derive/bench/bench_embedded.py --write-costs; tests/embedded/test_qemu.py checks that a
+ * fresh measurement stays within these).  The root solvers' figures hold for the capacity the
+ * driver passes (64 crossings): the walk of _crossings grows with its capacity.
+ *
+ *   function                                       instructions   stack (B)
+ *   paper_acceleration_float_check_parameters                88          32
+ *   paper_acceleration_float_derived_parameters             136          32
+ *   paper_acceleration_float_frequency_coefficients          240          32
+ *   paper_acceleration_float_elimination_coefficients          205          32
+ *   paper_acceleration_float_delay_coefficients             160          32
+ *   paper_acceleration_float_axis_polynomials               183          32
+ *   paper_acceleration_float_characteristic_function          829         144
+ *   paper_acceleration_float_characteristic_on_axis          468          80
+ *   paper_acceleration_float_root_sensitivity               495          72
+ *   paper_acceleration_float_zero_delay_polynomial          140          32
+ *   paper_acceleration_float_static_boundary                121          32
+ *   paper_acceleration_float_d_subdivision                  494          96
+ *   paper_acceleration_float_hopf_coefficients            1,063         208
+ *   paper_acceleration_float_hopf_coefficients_direct        1,165         344
+ *   paper_acceleration_float_steady_amplitude                50          32
+ *   paper_acceleration_float_control_torque                 255          36
+ *   paper_acceleration_float_foot_moment                    110          32
+ *   paper_acceleration_float_plant_acceleration             171          44
+ *   paper_acceleration_float_rhs                            320          84
+ *   paper_acceleration_float_rhs_jacobian                   418         100
+ *   paper_acceleration_float_scaled_rhs                     341          92
+ *   paper_acceleration_float_scaled_rhs_jacobian            490         140
+ *   paper_acceleration_float_frequency_roots              3,923       2,036
+ *   paper_acceleration_float_unstable_roots_at_zero_delay          526         176
+ *   paper_acceleration_float_crossings                   62,149       7,452
+ *   paper_acceleration_float_critical_delay               9,028       7,484
+ *   paper_acceleration_float_hopf_point                   9,883       7,532
+ *   paper_acceleration_float_unstable_root_count          9,034       7,380
+ *   paper_acceleration_float_unstable_root_count_batch       17,729       7,412
+ *   paper_acceleration_float_hopf_point_batch            19,808       7,572
  */
 
 /**
@@ -742,7 +792,8 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  * @param[out] omega room for PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES values, omega[0 .. *count - 1]
  * @param[out] count number of roots (0 ... PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES)
  * @return HB_OK; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE (a coefficient
- *         overflowed).  Outputs written only on HB_OK.
+ *         overflowed); HB_LIMIT_REACHED (a root did not converge within
+ *         HB_BRACKET_ITERATIONS steps, e.g. |D| = 1e20).  Outputs written only on HB_OK.
  */
 hb_status paper_acceleration_float_frequency_roots(const paper_acceleration_float_params *p,
     float omega[PAPER_ACCELERATION_FLOAT_MAX_FREQUENCIES], int *count);
@@ -762,8 +813,9 @@ hb_status paper_acceleration_float_unstable_roots_at_zero_delay(const paper_acce
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
  * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
- *         HB_LIMIT_REACHED (HB_MAX_CROSSINGS candidates scanned; out and count hold those found);
- *         HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
+ *         holds the first ones; or an iteration cap);
+ *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_crossings(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *out, int capacity, int *count);
@@ -773,7 +825,7 @@ hb_status paper_acceleration_float_crossings(const paper_acceleration_float_para
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] critical the crossing, written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING (stable up to tau_max, or unstable from tau = 0+ on);
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_critical_delay(const paper_acceleration_float_params *p, float tau_max,
     hbf_crossing *critical);
@@ -784,7 +836,7 @@ hb_status paper_acceleration_float_critical_delay(const paper_acceleration_float
  * @param[in] tau_max upper end of the scan (s), finite, > 0
  * @param[out] out written only on HB_OK
  * @return HB_OK; HB_NO_CROSSING if stability is not lost for 0 < tau <= tau_max;
- *         HB_LIMIT_REACHED; HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         HB_LIMIT_REACHED; HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_hopf_point(const paper_acceleration_float_params *p, float tau_max,
     paper_acceleration_float_hopf_result *out);
@@ -796,7 +848,8 @@ hb_status paper_acceleration_float_hopf_point(const paper_acceleration_float_par
  *            wrapped integer
  * @param[out] count the number of unstable roots (>= 0), written only on HB_OK
  * @return HB_OK; HB_LIMIT_REACHED; HB_NO_SOLUTION (a crossing frequency was missed: the
- *         count would be negative); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.
+ *         count would be negative); HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT;
+ *         HB_INVALID_PARAMETER; HB_NONFINITE.
  */
 hb_status paper_acceleration_float_unstable_root_count(const paper_acceleration_float_params *p, float tau, int *count);
 
