@@ -806,7 +806,10 @@ hb_status paper_acceleration_unstable_roots_at_zero_delay(const paper_accelerati
  * @param[out] out room for capacity crossings (may be NULL if capacity == 0)
  * @param[in] capacity entries of out, >= 0
  * @param[out] count crossings found (may exceed capacity)
- * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many);
+ * @return HB_OK; HB_BUFFER_TOO_SMALL (out holds the first capacity, count says how many:
+ *         the crossings past capacity are counted per branch, not computed, so a call with
+ *         room for count may still end in HB_NONFINITE, HB_LIMIT_REACHED or
+ *         HB_PRECISION_LOST on one of them);
  *         HB_LIMIT_REACHED (more than HB_MAX_CROSSINGS crossings: count = HB_MAX_CROSSINGS, out
  *         holds the first ones; or an iteration cap);
  *         HB_PRECISION_LOST (float); HB_INVALID_ARGUMENT; HB_INVALID_PARAMETER; HB_NONFINITE.

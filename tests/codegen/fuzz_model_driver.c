@@ -973,6 +973,15 @@ static void fuzz_roots(input *in, const verdict *v, int tm_plain, int tq_plain, 
                 }
             }
         }
+    } else if ((st_small == HB_BUFFER_TOO_SMALL)
+               && (st_big == HB_NONFINITE || st_big == HB_PRECISION_LOST
+                   || (st_big == HB_LIMIT_REACHED && n_big < HB_MAX_CROSSINGS))) {
+        /* documented: the crossings past capacity are counted, not computed; computing one
+         * of them (the big buffer) may fail, on an overflow or an iteration cap */
+        if (n_small <= cap) {
+            breach(in, F_CROSSINGS, "HB_BUFFER_TOO_SMALL with a count the buffer holds",
+                   st_small);
+        }
     } else if (st_small != st_big || (st_big == HB_LIMIT_REACHED && n_small != n_big)) {
         breach(in, F_CROSSINGS, "a tiny buffer changes the status", st_small);
     }
