@@ -414,9 +414,12 @@ class CollocationSystem:
         res, jac, _ = self.linearisation(u, extra_rows)
         return res, jac
 
-    def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = ()
+    def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = (),
+                      solver_order: bool = False
                       ) -> tuple[np.ndarray, sps.csc_matrix, np.ndarray]:
-        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m))."""
+        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m)); with
+        ``solver_order`` the Jacobian's rows and columns are in the order of
+        :attr:`solver_order` (for :func:`sparse_lu`)."""
         n = self.mesh.size
         phi, psi, period, tau = self._split(u)
         c0, w0, dw0 = self._stencil0
@@ -440,13 +443,26 @@ class CollocationSystem:
         blocks = (dw0.ravel(), (-period * w0).ravel(), dw0.ravel(),
                   (-period * grads[:, :, None] * st["w"]).ravel(), -ps0, dr1_dT, dr1_dtau,
                   *extra_rows)
-        jac = self._assemble(st, np.concatenate(blocks), len(extra_rows))
+        jac = self._assemble(st, np.concatenate(blocks), len(extra_rows), solver_order)
         return np.concatenate([r0, r1]), jac, grads
 
-    def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int
-                  ) -> sps.csc_matrix:
+    @functools.cached_property
+    def solver_order(self) -> np.ndarray:
+        """The position of each unknown (and of the equation of the same index) in the order
+        the sparse LU factorises: interval by interval, the phi then the psi values of its
+        points; T_p, tau (and the extra rows) last.  In this order the collocation rows of an
+        interval act on its own points and, through the delays, on earlier ones: apart from
+        the periodic wrap and the border the matrix is block lower triangular, so SuperLU's
+        natural ordering keeps the fill low and costs no ordering (the variational system of
+        the Floquet multipliers, which has no wrap, is block lower triangular)."""
+        n, m = self.mesh.size, self.mesh.degree
+        comp, q = np.divmod(np.arange(2 * n), n)
+        return np.concatenate([(q // m) * 2 * m + comp * m + q % m, [2 * n, 2 * n + 1]])
+
+    def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int,
+                  solver_order: bool = False) -> sps.csc_matrix:
         """The CSC matrix of the COO values ``data`` (order of :meth:`_pattern`)."""
-        indices, indptr, slots, nnz = self._pattern(st, extra)
+        indices, indptr, slots, nnz = self._pattern(st, extra, solver_order)
         n2 = 2 * self.mesh.size
         mat = sps.csc_matrix((n2 + extra, n2 + 2))
         mat.data = np.bincount(slots, weights=data, minlength=nnz)
@@ -454,10 +470,11 @@ class CollocationSystem:
         mat.indptr = indptr
         return mat
 
-    def _pattern(self, st: dict[str, np.ndarray], extra: int
+    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st``."""
-        key = (st["interval"].tobytes(), extra)
+        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
+        columns permuted to :attr:`solver_order` if asked)."""
+        key = (st["interval"].tobytes(), extra, solver_order)
         cache = self.__dict__.setdefault("_pattern_cache", {})
         if key in cache:
             return cache[key]
@@ -475,6 +492,10 @@ class CollocationSystem:
                                 (comp[:, None, None] * n + st["cols"]).ravel(),
                                 np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
                                + [np.arange(2 * n + 2)] * extra)
+        if solver_order:
+            order = self.solver_order
+            r_all = np.concatenate([order[:2 * n], 2 * n + np.arange(extra)])[r_all]
+            c_all = order[c_all]
         nrows = 2 * n + extra
         lin = c_all.astype(np.int64) * nrows + r_all
         uniq, slots = np.unique(lin, return_inverse=True)
@@ -518,7 +539,10 @@ class CollocationSystem:
         first -= first % m
         nh = n + 1 - first
         unknown = ext > n
-        ucol = cpart[unknown] * n + ext[unknown] - n - 1
+        # rows and unknowns in the solver order (block lower triangular: no ordering needed)
+        order = self.solver_order
+        r_all = order[r_all]
+        ucol = order[cpart[unknown] * n + ext[unknown] - n - 1]
         lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
         uniq, slots = np.unique(lin, return_inverse=True)
         pattern = ((uniq % (2 * n)).astype(np.int32),
@@ -551,6 +575,21 @@ class CollocationSystem:
         return out
 
 
+class OrderedLU:
+    """The sparse LU (SuperLU, natural ordering, threshold partial pivoting at 0.1) of a
+    matrix assembled in a permuted order (rows ``row_order``, columns ``col_order``: the
+    position of each original row and column), solving in the original order."""
+
+    def __init__(self, mat: sps.csc_matrix, row_order: np.ndarray, col_order: np.ndarray
+                 ) -> None:
+        self.lu = spla.splu(mat, permc_spec="NATURAL", diag_pivot_thresh=0.1)
+        self._rows = np.argsort(row_order)
+        self._cols = col_order
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        return self.lu.solve(rhs[self._rows])[self._cols]
+
+
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
                         grads: np.ndarray | None = None) -> np.ndarray:
     """Floquet multipliers of a periodic orbit from the collocation system (monodromy).
@@ -581,14 +620,16 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     a_u.indices, a_u.indptr = indices, indptr
     a_h = np.bincount(hflat, weights=d_all[~unknown],
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
-    sol = spla.splu(a_u, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1).solve(-a_h)
+    # a_u and the rows of a_h are in the solver order (block lower triangular)
+    sol = spla.splu(a_u, permc_spec="NATURAL", diag_pivot_thresh=0.1).solve(-a_h)
+    order = system.solver_order
     # new state = values at the history points shifted by one period: point p -> p + n; the
     # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
     shifted = np.arange(first, n + 1) + n  # extended indices n + first .. 2n
     monodromy = np.zeros((2 * nh, 2 * nh))
     later = shifted > n
     for c in range(2):
-        monodromy[c * nh + np.nonzero(later)[0]] = sol[c * n + shifted[later] - n - 1]
+        monodromy[c * nh + np.nonzero(later)[0]] = sol[order[c * n + shifted[later] - n - 1]]
         monodromy[c * nh + np.nonzero(~later)[0], c * nh + nh - 1] = 1.0
     mult = np.linalg.eigvals(monodromy)
     return mult[np.argsort(-np.abs(mult))]

@@ -28,6 +28,7 @@ from derive.numeric.collocation import (
     FloquetSummary,
     Mesh,
     Orbit,
+    OrderedLU,
     adapted_mesh,
     floquet_multipliers,
     remesh_vector,
@@ -81,8 +82,10 @@ class ContinuationOptions:
             most fold_iterations regula-falsi corrections, until |dtau/ds| <= fold_tol.
         floquet: compute Floquet multipliers of every point.
         floquet_trust: multipliers count as resolved while |trivial multiplier - 1| is below
-            this and, on the adapted (long-period) part, a mesh with twice the intervals gives
-            the same stability and max |mu| to within 10 floquet_trust.
+            this and, on the adapted (long-period) part at the two points of a fold of cycles
+            or of a change of stability, a mesh with twice the intervals gives the same
+            stability and max |mu| to within 10 floquet_trust (the check is run only there:
+            elsewhere no result depends on it).
         adapt_every: re-distribute the mesh (same N, m) after every this many points, as
             DDE-BIFTOOL does; 0 keeps the uniform mesh.
         adapt_above: adapt only once the period exceeds this multiple of the Hopf period
@@ -129,8 +132,10 @@ class BranchPoint:
         trivial_error: |trivial multiplier - 1|.
         newton_iterations: iterations of the correction.
         orbit: the discrete solution.
-        floquet_reliable: trivial_error <= ContinuationOptions.floquet_trust; near the
-            heteroclinic end (long periods) a fixed mesh no longer resolves the multipliers.
+        floquet_reliable: trivial_error <= ContinuationOptions.floquet_trust (and, beside a
+            fold or a change of stability on the adapted part, confirmed on the mesh with
+            twice the intervals); near the heteroclinic end (long periods) a fixed mesh no
+            longer resolves the multipliers.
         multipliers: the leading Floquet multipliers (largest modulus first).
     """
 
@@ -397,15 +402,15 @@ def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
                            [period_weight**2, 1.0]])
 
 
-def _factor(mat: sps.csc_matrix) -> object:
-    """Sparse LU (SuperLU, minimum-degree ordering on A^T + A, which keeps the fill of the
-    bordered collocation matrix lowest, and threshold partial pivoting at 0.1, which keeps
-    the ordering's sparsity: 30 % less fill than strict partial pivoting, same accuracy); a
-    singular matrix raises :class:`NoConvergence`."""
+def _factor(system: CollocationSystem, mat: sps.csc_matrix) -> OrderedLU:
+    """Sparse LU of a bordered Jacobian assembled in the system's solver order (SuperLU,
+    natural ordering of that nearly block-triangular order, threshold partial pivoting at
+    0.1); a singular matrix raises :class:`NoConvergence`."""
+    order = system.solver_order
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
-            return spla.splu(mat, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1)
+            return OrderedLU(mat, order, order)
         except (spla.MatrixRankWarning, RuntimeError) as exc:
             raise NoConvergence(f"singular Jacobian ({exc})") from None
 
@@ -415,11 +420,6 @@ def _back(lu: object, rhs: np.ndarray) -> np.ndarray:
     if not np.all(np.isfinite(x)):
         raise NoConvergence("singular Jacobian")
     return x
-
-
-def _solve(mat: object, rhs: np.ndarray) -> np.ndarray:
-    """Sparse LU solve; a singular matrix raises :class:`NoConvergence` (no warning spam)."""
-    return _back(_factor(mat), rhs)
 
 
 @dataclass
@@ -464,8 +464,8 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
     res = None
     for it in range(1, maxiter + 1):
         if lu is None:
-            res, mat, _ = system.linearisation(u, (phase, extra_row))
-            lu = _factor(mat)
+            res, mat, _ = system.linearisation(u, (phase, extra_row), solver_order=True)
+            lu = _factor(system, mat)
             nfact += 1
         elif res is None:
             res = system.residual(u)
@@ -508,10 +508,10 @@ def tangent(system: CollocationSystem, u: np.ndarray, phase_ref: np.ndarray,
             previous: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """Unit tangent (weighted norm) of the branch at u, oriented along ``previous``."""
     phase = system.phase_row(phase_ref)
-    _, mat, _ = system.linearisation(u, (phase, weights * previous))
+    _, mat, _ = system.linearisation(u, (phase, weights * previous), solver_order=True)
     rhs = np.zeros(mat.shape[0])
     rhs[-1] = 1.0
-    t = _solve(mat, rhs)
+    t = _back(_factor(system, mat), rhs)
     return t / math.sqrt(float(np.sum(weights * t * t)))
 
 
@@ -542,8 +542,50 @@ def hopf_start(mesh: Mesh, hopf: HopfPoint) -> tuple[np.ndarray, np.ndarray]:
 _KEEP_MULTIPLIERS = 8
 
 
+class _Unconfirmed:
+    """The points of a branch whose multipliers still wait for the cross-check on the mesh
+    with twice the intervals (:func:`_floquet_confirmed`: on the adapted, long-period part).
+    The check is run only where a result depends on it: at a candidate fold of cycles and
+    at the two points of a candidate change of stability (:func:`stability_changes`);
+    elsewhere a point's ``floquet_reliable`` rests on its trivial multiplier alone."""
+
+    def __init__(self, model: ModelFunctions, trust: float) -> None:
+        self.model = model
+        self.trust = trust
+        self.ids: set[int] = set()
+
+    def add(self, point: BranchPoint) -> BranchPoint:
+        if point.floquet_reliable:
+            self.ids.add(id(point))
+        return point
+
+    def confirm(self, point: BranchPoint) -> BranchPoint:
+        """The point, its ``floquet_reliable`` cleared if the finer mesh disagrees."""
+        if id(point) not in self.ids:
+            return point
+        self.ids.discard(id(point))
+        system = CollocationSystem(self.model, point.orbit.mesh)
+        summ = FloquetSummary(point.trivial_error, point.floquet_max, point.stable)
+        if _floquet_confirmed(system, point.orbit.vector(), summ, self.trust):
+            return point
+        return dataclasses.replace(point, floquet_reliable=False)
+
+    def changes(self, points: list[BranchPoint], folds: list[Fold]
+                ) -> tuple[StabilityChange, ...]:
+        """:func:`stability_changes` with the points on both sides of each candidate change
+        confirmed first (in ``points``); a check can only clear a flag, so no new candidate
+        appears."""
+        for c in stability_changes(points, folds):
+            for j in (c.index - 1, c.index):
+                points[j] = self.confirm(points[j])
+        return stability_changes(points, folds)
+
+
 def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
-           floquet: bool, trust: float = 1e-2, cross_check: bool = False) -> BranchPoint:
+           floquet: bool, trust: float = 1e-2, unconfirmed: _Unconfirmed | None = None
+           ) -> BranchPoint:
+    """A branch point with its Floquet multipliers; with ``unconfirmed``, the point waits
+    there for the refined-mesh cross-check of its multipliers."""
     orbit = Orbit.from_vector(system.mesh, u)
     reliable = False
     mult = np.zeros(0, dtype=complex)
@@ -556,14 +598,13 @@ def _point(system: CollocationSystem, u: np.ndarray, iterations: int,
     if summ is not None:
         fmax, stable, terr = summ.max_nontrivial, summ.stable, summ.trivial_error
         reliable = bool(terr <= trust)
-        if reliable and cross_check:
-            reliable = _floquet_confirmed(system, u, summ, trust)
     else:
         fmax, stable, terr = float("nan"), False, float("nan")
-    return BranchPoint(tau=orbit.tau, amplitude=orbit.amplitude, period=orbit.period,
-                       floquet_max=fmax, stable=stable, trivial_error=terr,
-                       newton_iterations=iterations, orbit=orbit, floquet_reliable=reliable,
-                       multipliers=mult[:_KEEP_MULTIPLIERS])
+    point = BranchPoint(tau=orbit.tau, amplitude=orbit.amplitude, period=orbit.period,
+                        floquet_max=fmax, stable=stable, trivial_error=terr,
+                        newton_iterations=iterations, orbit=orbit, floquet_reliable=reliable,
+                        multipliers=mult[:_KEEP_MULTIPLIERS])
+    return unconfirmed.add(point) if unconfirmed is not None else point
 
 
 def _floquet_confirmed(system: CollocationSystem, u: np.ndarray, summ: FloquetSummary,
@@ -624,6 +665,11 @@ def continue_branch(model: ModelFunctions,
     ref = t.copy()  # phase reference for the first step: the eigenfunction
     points = [_point(system, u, 0, options.floquet, options.floquet_trust)]
     folds: list[Fold] = []
+    unconfirmed = _Unconfirmed(model, options.floquet_trust)
+
+    def checked(period: float) -> _Unconfirmed | None:
+        return unconfirmed if period > options.adapt_above * hopf.period else None
+
     if progress:
         progress(points[-1])
     h = options.initial_step
@@ -657,7 +703,8 @@ def continue_branch(model: ModelFunctions,
                 if u[-2] > options.adapt_above * hopf.period:
                     # near the homoclinic orbit tau hardly moves: step in the period instead
                     more, reason, detail = _period_steps(system, u, options, hopf, progress,
-                                                         options.max_points - len(points))
+                                                         options.max_points - len(points),
+                                                         unconfirmed)
                     points += more
                 break
             continue
@@ -670,7 +717,7 @@ def continue_branch(model: ModelFunctions,
             except (NoConvergence, RuntimeError, ValueError):
                 pass
             points.append(_point(system, new, its, options.floquet, options.floquet_trust,
-                                 new[-2] > options.adapt_above * hopf.period))
+                                 checked(new[-2])))
             if progress:
                 progress(points[-1])
             reason, detail = "tau_max reached", f"tau reached tau_max={options.tau_max:g} s"
@@ -680,7 +727,10 @@ def continue_branch(model: ModelFunctions,
         turned = t[-1] * t_new[-1] < 0 and len(points) > 1
         before = points[-1]
         point = _point(system, new, its, options.floquet, options.floquet_trust,
-                       new[-2] > options.adapt_above * hopf.period)
+                       checked(new[-2]))
+        if turned and _fold_between(before, point, options.floquet):
+            before, point = unconfirmed.confirm(before), unconfirmed.confirm(point)
+            points[-1] = before
         if turned and _fold_between(before, point, options.floquet):
             fold = _locate_fold(system, u, t, new, w, options)
             if fold is not None:
@@ -734,7 +784,7 @@ def continue_branch(model: ModelFunctions,
     end = BranchEnd(reason=reason, tau=last.tau, period=last.period, tau_blowup=tau_blowup,
                     saddles=saddles, detail=detail, saddle_roots=saddle_roots,
                     amplitude=last.amplitude, tau_amplitude=tau_amplitude)
-    changes = stability_changes(points, folds) if options.floquet else ()
+    changes = unconfirmed.changes(points, folds) if options.floquet else ()
     return Branch(hopf=hopf, points=tuple(points), end=end, folds=tuple(folds),
                   changes=changes)
 
@@ -825,7 +875,8 @@ def _adapted(system: CollocationSystem, u: np.ndarray, tol: float, change: float
 
 def _period_steps(system: CollocationSystem, u: np.ndarray, options: ContinuationOptions,
                   hopf: HopfPoint, progress: Callable[[BranchPoint], None] | None,
-                  budget: int) -> tuple[list[BranchPoint], str, str]:
+                  budget: int, unconfirmed: _Unconfirmed | None = None
+                  ) -> tuple[list[BranchPoint], str, str]:
     """Continue with the period as the parameter (tau free) once the arclength steps stall
     near the homoclinic orbit, where tau is nearly constant and the period grows without
     bound; the mesh is re-adapted at every point.  Returns (points, end reason, detail)."""
@@ -851,7 +902,8 @@ def _period_steps(system: CollocationSystem, u: np.ndarray, options: Continuatio
                     f"period={u[-2]:.6g} s")
             continue
         system, u = _adapted(system, new, options.newton_tol)
-        points.append(_point(system, u, its, options.floquet, options.floquet_trust, True))
+        points.append(_point(system, u, its, options.floquet, options.floquet_trust,
+                             unconfirmed))
         if progress:
             progress(points[-1])
         if u[-2] > options.period_max:
