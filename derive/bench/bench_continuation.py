@@ -61,18 +61,26 @@ def _met(ok: bool) -> str:
     return "met" if ok else "NOT met"
 
 
-def _cli_seconds(repeats: int = 5) -> float:
-    """Best wall time of ``python -m derive continue`` (default: point M, 40 x 4)."""
+def _cli_seconds(repeats: int = 5) -> tuple[float, float]:
+    """Best wall time and best CPU time (user + system of the child) of ``python -m derive
+    continue`` (default: point M, 40 x 4); the CPU time is the steadier figure on a shared
+    machine."""
+    import resource
+
     env = dict(os.environ)
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
-    best = float("inf")
+    best, best_cpu = float("inf"), float("inf")
     for _ in range(repeats):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "derive", "continue"], check=True, env=env,
                        stdout=subprocess.DEVNULL)
         best = min(best, time.perf_counter() - t0)
-    return best
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        best_cpu = min(best_cpu, after.ru_utime - before.ru_utime
+                       + after.ru_stime - before.ru_stime)
+    return best, best_cpu
 
 
 def _ddebiftool_branch_seconds() -> tuple[float, str]:
@@ -106,11 +114,15 @@ def main() -> int:
           f"{t_branch / n * 1e3:.2f} ms/point]")
     print(f"    end: {branch.end.reason}, period passes {options.period_max:g} s at "
           f"tau={branch.end.tau_blowup:.9f} s, saddles phi*=+-{branch.end.saddles[0]:.10f} rad")
-    t_cli = _cli_seconds()
+    t_cli, cpu_cli = _cli_seconds()
     print(f"  command line `python -m derive continue`: {t_cli:6.3f} s  goal DDE-BIFTOOL "
           f"x{GOAL_CLI_RATIO:.0f} (<= {ref_s / GOAL_CLI_RATIO:.3f} s) "
           f"{_met(ref_s / t_cli >= GOAL_CLI_RATIO)}; DDE-BIFTOOL x{ref_s / t_cli:.0f}  "
           "[fresh interpreter: start-up, imports, CasADi construction, Hopf point, branch]")
+    print(f"    CPU time of that process (best): {cpu_cli:6.3f} s (x{ref_s / cpu_cli:.0f}); "
+          + ("PYTHONDONTWRITEBYTECODE is set: a module without a cached .pyc is compiled "
+             "on every start" if os.environ.get("PYTHONDONTWRITEBYTECODE") else
+             "bytecode cached"))
     _fold()
     _models(options)
     return 0

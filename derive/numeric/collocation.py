@@ -248,31 +248,43 @@ def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
     return best
 
 
-def mesh_evaluators(model: ModelFunctions, n: int) -> tuple[object, object]:
+def mesh_evaluators(model: ModelFunctions, n: int, expand: bool = True
+                    ) -> tuple[object, object]:
     """(g, g with gradient) of the model over n points as CasADi functions of one
     (k + 1) x n matrix (the k inputs and tau as rows): one call, one conversion each way.
-    Cached on the model (its ``_maps``)."""
+    With ``expand`` the expression is expanded over the n points (fastest to evaluate, some
+    10 ms to build at n = 160); without, a CasADi map of the one-point function (built at
+    once: for meshes that serve a few checks only).  Cached on the model (its ``_maps``)."""
     maps = model._maps
-    key = ("mesh", n)
+    key = ("mesh", n, expand)
     if key not in maps:
         import casadi as ca
 
-        x = ca.SX.sym("x", len(model.layout) + 1, n)
-        rows = ca.vertsplit(x)
-        maps[key] = (ca.Function("g_mesh", [x], [model.accel.map(n)(*rows)]),
-                     ca.Function("g_jac_mesh", [x], [model.jac_map(n)(*rows)]))
+        if expand:
+            x = ca.SX.sym("x", len(model.layout) + 1, n)
+            rows = ca.vertsplit(x)
+            maps[key] = (ca.Function("g_mesh", [x], [model.accel.map(n)(*rows)]),
+                         ca.Function("g_jac_mesh", [x], [model.jac_map(n)(*rows)]))
+        else:
+            z = ca.SX.sym("z", len(model.layout) + 1)
+            parts = ca.vertsplit(z)
+            maps[key] = (ca.Function("g_point", [z], [model.accel(*parts)]).map(n),
+                         ca.Function("g_jac_point", [z], [model.accel_jac(*parts)]).map(n))
     return maps[key]
 
 
-def _powers(c: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _powers(c: np.ndarray, m: int, second: bool = True
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """c^k, d/dc c^k and d^2/dc^2 c^k (k = 0..m) at local coordinates c of any shape: three
-    arrays of shape c.shape + (m + 1,)."""
+    arrays of shape c.shape + (m + 1,) (the last None without ``second``)."""
     k = np.arange(m + 1)
     p = np.ones((*c.shape, m + 1))
     for j in range(1, m + 1):
         p[..., j] = p[..., j - 1] * c
     dp = np.zeros_like(p)
     dp[..., 1:] = p[..., :-1] * k[1:]
+    if not second:
+        return p, dp, None
     ddp = np.zeros_like(p)
     if m >= 2:
         ddp[..., 2:] = p[..., :-2] * (k[2:] * (k[2:] - 1))
@@ -295,6 +307,8 @@ class CollocationSystem:
 
     model: ModelFunctions
     mesh: Mesh
+    #: expand the model over the mesh for its evaluation (:func:`mesh_evaluators`)
+    expand: bool = True
 
     def _split(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
         n = self.mesh.size
@@ -334,7 +348,8 @@ class CollocationSystem:
         point indices), ``raw`` (unreduced, 0..N m), ``back`` (periods shifted back, (k, n)),
         ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
         and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
-        differentiated once and divided by T_p), and ``d`` the delays.
+        differentiated once and divided by T_p; ``ddw`` None when no input is neutral), and
+        ``d`` the delays.
         """
         key = (period, tau)
         cache = self.__dict__.setdefault("_stencil_cache", {})
@@ -354,12 +369,13 @@ class CollocationSystem:
         h = mesh.widths[i]
         c = (sigma - mesh.breaks[i]) / h
         coef, _, _ = _reference_basis(m)
-        p, dp, ddp = _powers(c, m)
+        # second derivatives only for a neutral input (psi'(s - d) and its slope)
+        p, dp, ddp = _powers(c, m, bool(neutral.any()))
         w = (p @ coef)[which]
         dw = ((dp @ coef) / h[..., None])[which]
-        ddw = ((ddp @ coef) / (h * h)[..., None])[which]
+        ddw = None if ddp is None else ((ddp @ coef) / (h * h)[..., None])[which]
         i, shift = i[which], shift[which]
-        if neutral.any():
+        if ddw is not None:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
@@ -382,7 +398,7 @@ class CollocationSystem:
     def _evaluators(self) -> tuple[object, object]:
         """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
         with its gradient ((k + 2) x (N m)); built once per model and mesh size."""
-        return mesh_evaluators(self.model, self.mesh.size)
+        return mesh_evaluators(self.model, self.mesh.size, self.expand)
 
     def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
         x = np.empty((values.shape[0] + 1, values.shape[1]))
@@ -556,10 +572,11 @@ class CollocationSystem:
 
     @functools.cached_property
     def refined(self) -> CollocationSystem:
-        """The same problem on the mesh with every interval halved (built once)."""
+        """The same problem on the mesh with every interval halved (built once; it serves a
+        few checks, so its model evaluators are not expanded over the mesh)."""
         b = self.mesh.breaks
         fine = Mesh(np.sort(np.concatenate([b, 0.5 * (b[1:] + b[:-1])])), self.mesh.degree)
-        return CollocationSystem(self.model, fine)
+        return CollocationSystem(self.model, fine, expand=False)
 
     def phase_row(self, reference: np.ndarray) -> np.ndarray:
         """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi): the

@@ -218,3 +218,34 @@ def test_branch_without_saddles_ends_at_the_amplitude_bound(subcritical):
     assert a.amplitude <= 6.0 < b.amplitude == end.amplitude
     assert min(a.tau, b.tau) <= end.tau_amplitude <= max(a.tau, b.tau)
     assert len(branch.folds) == 1 and branch.folds[0].index < len(branch.points) - 1
+
+
+def test_refined_mesh_checks_run_only_where_a_result_depends_on_them(model, branch,
+                                                                   monkeypatch):
+    """The cross-check of the multipliers on the mesh with twice the intervals (adapted part,
+    periods above 3 Hopf periods) runs only beside a candidate fold or change of stability
+    (issue 12: it was ~16 % of the branch): point M's branch has neither there, so its
+    continuation runs none (main ran 9), and checking every such point eagerly clears no
+    flag that the branch reports as resolved."""
+    from derive.numeric import continuation as C
+    from derive.numeric.collocation import FloquetSummary
+
+    calls = []
+    checked = C._floquet_confirmed
+
+    def counting(*args, **kwargs):
+        calls.append(args[1][-2])
+        return checked(*args, **kwargs)
+
+    monkeypatch.setattr(C, "_floquet_confirmed", counting)
+    again = continue_branch(model, ContinuationOptions(), hopf=branch.hopf)
+    assert calls == []
+    assert [p.floquet_reliable for p in again.points] == \
+        [p.floquet_reliable for p in branch.points]
+    long = [p for p in branch.points
+            if p.period > 3 * branch.hopf.period and p.floquet_reliable]
+    assert len(long) >= 5
+    for p in long:
+        summ = FloquetSummary(p.trivial_error, p.floquet_max, p.stable)
+        assert checked(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(), summ,
+                       ContinuationOptions().floquet_trust), p.period
