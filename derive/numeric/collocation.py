@@ -337,6 +337,12 @@ class CollocationSystem:
         return c0 % self.mesh.size, w0, dw0
 
     @functools.cached_property
+    def _stencil0_unreduced(self) -> np.ndarray:
+        """The point indices of the undelayed stencils, not reduced modulo N m."""
+        s, _, _ = self.mesh.collocation
+        return self.mesh.stencil(s)[0]
+
+    @functools.cached_property
     def _rows(self) -> np.ndarray:
         n = self.mesh.size
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
@@ -395,17 +401,29 @@ class CollocationSystem:
         return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
 
     @functools.cached_property
-    def _evaluators(self) -> tuple[object, object]:
+    def _evaluators(self) -> tuple[object, object, object]:
         """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
-        with its gradient ((k + 2) x (N m)); built once per model and mesh size."""
-        return mesh_evaluators(self.model, self.mesh.size, self.expand)
+        with its gradient ((k + 2) x (N m)), built once per model and mesh size; and the
+        dense sparsity of their argument."""
+        import casadi as ca
+
+        g, jac = mesh_evaluators(self.model, self.mesh.size, self.expand)
+        return g, jac, ca.Sparsity.dense(len(self.model.layout) + 1, self.mesh.size)
 
     def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
-        x = np.empty((values.shape[0] + 1, values.shape[1]))
-        x[:-1] = values
-        x[-1] = tau
-        g, jac = self._evaluators
-        return (jac if gradient else g)(x).full()
+        """g (1 x N m) or g with its gradient ((k + 2) x N m) at the inputs ``values`` (k x
+        N m).  The argument goes to CasADi as the list of its column-major values and the
+        result comes back as the list of its nonzeros (both half the cost of CasADi's
+        numpy conversions)."""
+        import casadi as ca
+
+        k, n = values.shape
+        x = np.empty((n, k + 1))  # column-major (k + 1) x n
+        x[:, :-1] = values.T
+        x[:, -1] = tau
+        g, jac, sparsity = self._evaluators
+        out = (jac if gradient else g)(ca.DM(sparsity, x.ravel().tolist()))
+        return np.array(out.nonzeros()).reshape(n, -1).T
 
     def residual(self, u: np.ndarray) -> np.ndarray:
         """The 2 N m collocation equations at u (no Jacobian)."""
@@ -475,6 +493,11 @@ class CollocationSystem:
         comp, q = np.divmod(np.arange(2 * n), n)
         return np.concatenate([(q // m) * 2 * m + comp * m + q % m, [2 * n, 2 * n + 1]])
 
+    @functools.cached_property
+    def solver_inverse(self) -> np.ndarray:
+        """The unknown at each position of :attr:`solver_order`."""
+        return np.argsort(self.solver_order)
+
     def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int,
                   solver_order: bool = False) -> sps.csc_matrix:
         """The CSC matrix of the COO values ``data`` (order of :meth:`_pattern`)."""
@@ -534,8 +557,7 @@ class CollocationSystem:
             return cache[key]
         n = self.mesh.size
         m = self.mesh.degree
-        s, _, _ = self.mesh.collocation
-        c0 = self.mesh.stencil(s)[0]  # unreduced: the last interval ends at point n (s = 1)
+        c0 = self._stencil0_unreduced  # the last interval ends at point n (s = 1)
         _, comp, _ = self._layout
         # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
         # a column is comp * nz + extended index
@@ -594,17 +616,17 @@ class CollocationSystem:
 
 class OrderedLU:
     """The sparse LU (SuperLU, natural ordering, threshold partial pivoting at 0.1) of a
-    matrix assembled in a permuted order (rows ``row_order``, columns ``col_order``: the
-    position of each original row and column), solving in the original order."""
+    square matrix assembled in a permuted order (``order``: the position of each original
+    row and column; ``inverse``: the original index at each position), solving in the
+    original order."""
 
-    def __init__(self, mat: sps.csc_matrix, row_order: np.ndarray, col_order: np.ndarray
-                 ) -> None:
+    def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray) -> None:
         self.lu = spla.splu(mat, permc_spec="NATURAL", diag_pivot_thresh=0.1)
-        self._rows = np.argsort(row_order)
-        self._cols = col_order
+        self._order = order
+        self._inverse = inverse
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        return self.lu.solve(rhs[self._rows])[self._cols]
+        return self.lu.solve(rhs[self._inverse])[self._order]
 
 
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,

@@ -406,11 +406,10 @@ def _factor(system: CollocationSystem, mat: sps.csc_matrix) -> OrderedLU:
     """Sparse LU of a bordered Jacobian assembled in the system's solver order (SuperLU,
     natural ordering of that nearly block-triangular order, threshold partial pivoting at
     0.1); a singular matrix raises :class:`NoConvergence`."""
-    order = system.solver_order
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
-            return OrderedLU(mat, order, order)
+            return OrderedLU(mat, system.solver_order, system.solver_inverse)
         except (spla.MatrixRankWarning, RuntimeError) as exc:
             raise NoConvergence(f"singular Jacobian ({exc})") from None
 
