@@ -371,7 +371,9 @@ class CollocationSystem:
         raw = s[None, :] - (uniq * tau / period)[:, None]
         shift = np.floor(raw)
         sigma = raw - shift
-        i = np.clip(np.searchsorted(mesh.breaks, sigma, side="right") - 1, 0, mesh.intervals - 1)
+        # sigma in [0, 1] (1 only by rounding): the interval index is at least 0
+        i = np.minimum(np.searchsorted(mesh.breaks, sigma, side="right") - 1,
+                       mesh.intervals - 1)
         h = mesh.widths[i]
         c = (sigma - mesh.breaks[i]) / h
         coef, _, _ = _reference_basis(m)

@@ -225,9 +225,17 @@ def saddle_equilibria(mf: ModelFunctions, phi_max: float = 1.5,
     They exist because the torque saturation alpha tanh caps the restoring moment while the
     gravity moment mgl sin(phi) keeps growing; found by sign changes on (0, phi_max] (the
     residual on the whole grid in one mapped CasADi call) and bisection to the last bit,
-    returned with their mirror images -phi* (the model is odd).
+    returned with their mirror images -phi* (the model is odd).  Cached on the model (its
+    ``_maps``).
     """
+    key = ("saddles", phi_max, samples)
+    if key not in mf._maps:
+        mf._maps[key] = _saddle_equilibria(mf, phi_max, samples)
+    return mf._maps[key]
 
+
+def _saddle_equilibria(mf: ModelFunctions, phi_max: float, samples: int
+                       ) -> tuple[float, ...]:
     def res(x: float) -> float:
         return equilibrium_residual(mf, x)
 
