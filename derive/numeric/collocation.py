@@ -72,6 +72,17 @@ def _reference_basis(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return coef, 0.5 * (g + 1.0), 0.5 * w
 
 
+@functools.lru_cache(maxsize=16)
+def _derivative_basis(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The Lagrange basis on xi_j = j/m and its first and second derivatives as matrices
+    acting on the powers c^0 .. c^m, c^0 .. c^(m-1) and c^0 .. c^(m-2): (m+1, m+1),
+    (m, m+1) and (m-1, m+1) arrays (L_j(c) = sum_k coef[k, j] c^k, L_j'(c) = sum_k
+    dcoef[k, j] c^k, ...)."""
+    coef, _, _ = _reference_basis(m)
+    k = np.arange(m + 1, dtype=float)[:, None]
+    return coef, (k * coef)[1:], (k * (k - 1) * coef)[2:]
+
+
 def _basis(m: int, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lagrange basis values, first and second c-derivatives at local coordinates c: three
     (n, m+1) arrays."""
@@ -273,24 +284,6 @@ def mesh_evaluators(model: ModelFunctions, n: int, expand: bool = True
     return maps[key]
 
 
-def _powers(c: np.ndarray, m: int, second: bool = True
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-    """c^k, d/dc c^k and d^2/dc^2 c^k (k = 0..m) at local coordinates c of any shape: three
-    arrays of shape c.shape + (m + 1,) (the last None without ``second``)."""
-    k = np.arange(m + 1)
-    p = np.ones((*c.shape, m + 1))
-    for j in range(1, m + 1):
-        p[..., j] = p[..., j - 1] * c
-    dp = np.zeros_like(p)
-    dp[..., 1:] = p[..., :-1] * k[1:]
-    if not second:
-        return p, dp, None
-    ddp = np.zeros_like(p)
-    if m >= 2:
-        ddp[..., 2:] = p[..., :-2] * (k[2:] * (k[2:] - 1))
-    return p, dp, ddp
-
-
 @dataclass(eq=False)
 class CollocationSystem:
     """Residual and exact sparse Jacobian of the periodic collocation problem.
@@ -376,12 +369,17 @@ class CollocationSystem:
                        mesh.intervals - 1)
         h = mesh.widths[i]
         c = (sigma - mesh.breaks[i]) / h
-        coef, _, _ = _reference_basis(m)
-        # second derivatives only for a neutral input (psi'(s - d) and its slope)
-        p, dp, ddp = _powers(c, m, bool(neutral.any()))
+        coef, dcoef, ddcoef = _derivative_basis(m)
+        # c^0 .. c^m by one running product
+        p = np.empty((*c.shape, m + 1))
+        p[..., 0] = 1.0
+        p[..., 1:] = c[..., None]
+        np.cumprod(p, axis=-1, out=p)
         w = (p @ coef)[which]
-        dw = ((dp @ coef) / h[..., None])[which]
-        ddw = None if ddp is None else ((ddp @ coef) / (h * h)[..., None])[which]
+        dw = ((p[..., :m] @ dcoef) / h[..., None])[which]
+        # second derivatives only for a neutral input (psi'(s - d) and its slope)
+        ddw = (((p[..., :m - 1] @ ddcoef) / (h * h)[..., None])[which] if neutral.any()
+               else None)
         i, shift = i[which], shift[which]
         if ddw is not None:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
