@@ -52,6 +52,40 @@ def test_jacobian_is_exact(case):
     assert worst <= 5e-9 * np.abs(jac).max(), worst / np.abs(jac).max()
 
 
+def test_solver_order_is_a_symmetric_permutation_and_nearly_block_triangular(model, branch):
+    """The Jacobian assembled in the solver order (issue 12: SuperLU's natural ordering of
+    it replaces a minimum-degree ordering per factorisation) is the Jacobian with rows and
+    columns permuted alike; apart from the periodic wrap (delayed arguments s - d < 0, at most
+    the delays' share of the period back from s = 1), the border and each interval's end point
+    (the first point of the next interval's block), no entry lies above the diagonal blocks of
+    the intervals; and its LU solves the bordered system as a dense solve does."""
+    from derive.numeric.collocation import OrderedLU
+
+    orbit = _orbit_near(branch, 0.118)
+    system = CollocationSystem(model, orbit.mesh)
+    u = orbit.vector()
+    rows = (system.phase_row(u), np.eye(u.size)[-1])
+    _, natural, _ = system.linearisation(u, rows)
+    _, ordered, _ = system.linearisation(u, rows, solver_order=True)
+    order = system.solver_order
+    assert sorted(order) == list(range(u.size))
+    dense = natural.toarray()
+    permuted = np.zeros_like(dense)
+    permuted[np.ix_(order, order)] = dense
+    assert np.array_equal(ordered.toarray(), permuted)
+    n, m = system.mesh.size, system.mesh.degree
+    coo = ordered[:2 * n, :2 * n].tocoo()
+    block_row, block_col = coo.row // (2 * m), coo.col // (2 * m)
+    end_point = (block_col == block_row + 1) & (coo.col % (2 * m) % m == 0)
+    above = (block_col > block_row) & ~end_point
+    d_max = 2 * u[-1] / u[-2]  # the longest delay, 2 tau, as a share of the period
+    wrap_cols = np.ceil(d_max * system.mesh.intervals + 1) * 2 * m
+    assert above.any() and np.all(coo.col[above] >= 2 * n - wrap_cols)
+    rhs = np.linspace(-1.0, 1.0, u.size)
+    x = OrderedLU(ordered.tocsc(), order, system.solver_inverse).solve(rhs)
+    assert np.allclose(x, np.linalg.solve(dense, rhs), rtol=1e-9, atol=1e-12)
+
+
 def test_newton_converges_quadratically(model, branch):
     orbit = _orbit_near(branch, 0.118)
     mesh = Mesh.uniform(CollocationOptions(40, 4))
