@@ -445,17 +445,14 @@ class Correction:
 def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
             extra_row: np.ndarray, extra_rhs: float, weights: np.ndarray,
             tol: float = 1e-11, maxiter: int = 10, chord: bool = True,
-            refactor_above: float = 0.2, estimate: bool = False) -> Correction:
+            refactor_above: float = 0.2) -> Correction:
     """Newton on [collocation; phase . u = 0; extra_row . u = extra_rhs].
 
     With ``chord`` the Jacobian is factorised at the guess and kept while the steps shrink by
     at least ``refactor_above`` per iteration (a good predictor gives a few cheap iterations:
     residual and back-substitution only); otherwise, and whenever the contraction is poorer,
     it is refactorised at the current iterate (Newton).  Stops when the weighted step is below
-    ``tol`` or stagnates at rounding level, and with ``estimate`` (for a well-conditioned
-    Jacobian: near the Hopf point, where rounding does not disturb the contraction) as soon
-    as the chord's contraction bounds the steps still to come by ``tol``; raises
-    :class:`NoConvergence`.
+    ``tol`` or stagnates at rounding level; raises :class:`NoConvergence`.
     """
     u = guess.copy()
     sqrt_w = np.sqrt(weights)
@@ -492,9 +489,6 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
             worst = max(worst, rate)
         if not chord or (rate > refactor_above and not noise):
             lu = None
-        elif estimate and it >= 2 and rate < 0.5 and size * rate / (1.0 - rate) <= tol:
-            # the steps still to come sum to at most size rate / (1 - rate) (a residual saved)
-            return Correction(u, it, nfact, lu, worst)
         prev = size
     raise NoConvergence(f"no convergence in {maxiter} Newton iterations")
 
@@ -684,8 +678,7 @@ def continue_branch(model: ModelFunctions,
         phase = system.phase_row(ref)
         try:
             corr = correct(system, pred, phase, w * t, float((w * t) @ pred), w,
-                           options.newton_tol, options.newton_maxiter,
-                           estimate=bool(u[-2] <= options.adapt_above * hopf.period))
+                           options.newton_tol, options.newton_maxiter)
             new, its = corr.u, corr.iterations
             # the corrector must stay near the predictor: no jump to another solution (the
             # zero solution solves the collocation equations for every period)
