@@ -544,9 +544,10 @@ _KEEP_MULTIPLIERS = 8
 class _Unconfirmed:
     """The points of a branch whose multipliers still wait for the cross-check on the mesh
     with twice the intervals (:func:`_floquet_confirmed`: on the adapted, long-period part).
-    The check is run only where a result depends on it: at a candidate fold of cycles and
-    at the two points of a candidate change of stability (:func:`stability_changes`);
-    elsewhere a point's ``floquet_reliable`` rests on its trivial multiplier alone."""
+    The check is run only where a result depends on it: at a candidate fold of cycles, at
+    the two points of a candidate change of stability (:func:`stability_changes`) and at a
+    point whose stability differs from the last resolved point before it; elsewhere (a point
+    that agrees with that one) ``floquet_reliable`` rests on its trivial multiplier alone."""
 
     def __init__(self, model: ModelFunctions, trust: float) -> None:
         self.model = model
@@ -572,8 +573,19 @@ class _Unconfirmed:
     def changes(self, points: list[BranchPoint], folds: list[Fold]
                 ) -> tuple[StabilityChange, ...]:
         """:func:`stability_changes` with the points on both sides of each candidate change
-        confirmed first (in ``points``); a check can only clear a flag, so no new candidate
-        appears."""
+        confirmed first (in ``points``; a check can only clear a flag, so no new candidate
+        appears), and every waiting point confirmed whose stability (stable, and the number
+        of multipliers of each kind outside the unit circle) differs from the last resolved
+        point before it: a point is left unchecked only where it agrees with that one."""
+        last = None
+        for j, p in enumerate(points):
+            if not p.floquet_reliable:
+                continue
+            sign = (p.stable, *(_outside(p, kind)[0] for kind in _CLASSES))
+            if last is not None and sign != last:
+                points[j] = p = self.confirm(p)
+            if p.floquet_reliable:
+                last = sign
         for c in stability_changes(points, folds):
             for j in (c.index - 1, c.index):
                 points[j] = self.confirm(points[j])

@@ -223,10 +223,11 @@ def test_branch_without_saddles_ends_at_the_amplitude_bound(subcritical):
 def test_refined_mesh_checks_run_only_where_a_result_depends_on_them(model, branch,
                                                                    monkeypatch):
     """The cross-check of the multipliers on the mesh with twice the intervals (adapted part,
-    periods above 3 Hopf periods) runs only beside a candidate fold or change of stability
-    (issue 12: it was ~16 % of the branch): point M's branch has neither there, so its
-    continuation runs none (main ran 9), and checking every such point eagerly clears no
-    flag that the branch reports as resolved."""
+    periods above 3 Hopf periods) runs only beside a candidate fold or change of stability,
+    or where a point's stability differs from the last resolved point (issue 12: it ran on
+    every such point, ~15 % of the branch): on point M's branch at most 2 checks (measured 1,
+    at T = 29.8 s, where huge multipliers happen to include one at 1; main ran 9), and
+    checking every adapted point eagerly gives the flags the branch reports."""
     from derive.numeric import continuation as C
     from derive.numeric.collocation import FloquetSummary
 
@@ -239,13 +240,15 @@ def test_refined_mesh_checks_run_only_where_a_result_depends_on_them(model, bran
 
     monkeypatch.setattr(C, "_floquet_confirmed", counting)
     again = continue_branch(model, ContinuationOptions(), hopf=branch.hopf)
-    assert calls == []
-    assert [p.floquet_reliable for p in again.points] == \
-        [p.floquet_reliable for p in branch.points]
-    long = [p for p in branch.points
-            if p.period > 3 * branch.hopf.period and p.floquet_reliable]
-    assert len(long) >= 5
-    for p in long:
-        summ = FloquetSummary(p.trivial_error, p.floquet_max, p.stable)
-        assert checked(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(), summ,
-                       ContinuationOptions().floquet_trust), p.period
+    assert len(calls) <= 2, calls
+    limit = 3 * branch.hopf.period
+    eager = []
+    for p in again.points:
+        ok = bool(p.trivial_error <= ContinuationOptions().floquet_trust)
+        if ok and p.period > limit:
+            summ = FloquetSummary(p.trivial_error, p.floquet_max, p.stable)
+            ok = checked(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(), summ,
+                         ContinuationOptions().floquet_trust)
+        eager.append(ok)
+    assert sum(1 for p in again.points if p.period > limit and p.floquet_reliable) >= 5
+    assert [p.floquet_reliable for p in again.points] == eager
