@@ -615,13 +615,14 @@ class CollocationSystem:
 
 
 class OrderedLU:
-    """The sparse LU (SuperLU, natural ordering, threshold partial pivoting at 0.1) of a
-    square matrix assembled in a permuted order (``order``: the position of each original
-    row and column; ``inverse``: the original index at each position), solving in the
-    original order."""
+    """The sparse LU (SuperLU, threshold partial pivoting at 0.1; column ordering
+    ``permc_spec``) of a square matrix assembled in a permuted order (``order``: the position
+    of each original row and column; ``inverse``: the original index at each position),
+    solving in the original order."""
 
-    def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray) -> None:
-        self.lu = spla.splu(mat, permc_spec="NATURAL", diag_pivot_thresh=0.1)
+    def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray,
+                 permc_spec: str = "NATURAL") -> None:
+        self.lu = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
         self._order = order
         self._inverse = inverse
 

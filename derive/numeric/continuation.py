@@ -403,13 +403,17 @@ def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
 
 
 def _factor(system: CollocationSystem, mat: sps.csc_matrix) -> OrderedLU:
-    """Sparse LU of a bordered Jacobian assembled in the system's solver order (SuperLU,
-    natural ordering of that nearly block-triangular order, threshold partial pivoting at
-    0.1); a singular matrix raises :class:`NoConvergence`."""
+    """Sparse LU of a bordered Jacobian (SuperLU, minimum degree on A^T + A, threshold
+    partial pivoting at 0.1); a singular matrix raises :class:`NoConvergence`.  The natural
+    ordering of the system's solver order would save the ordering, but near the saddles
+    (long periods, an ill-conditioned Jacobian) it let the corrector fail short of the period
+    bound on two shipped descriptions (delays_1_3_3, delays_2_3_3), where minimum degree
+    reaches it."""
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
-            return OrderedLU(mat, system.solver_order, system.solver_inverse)
+            return OrderedLU(mat, system.solver_order, system.solver_inverse,
+                             permc_spec="MMD_AT_PLUS_A")
         except (spla.MatrixRankWarning, RuntimeError) as exc:
             raise NoConvergence(f"singular Jacobian ({exc})") from None
 
