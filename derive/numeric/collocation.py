@@ -486,9 +486,11 @@ class CollocationSystem:
         the sparse LU factorises: interval by interval, the phi then the psi values of its
         points; T_p, tau (and the extra rows) last.  In this order the collocation rows of an
         interval act on its own points and, through the delays, on earlier ones: apart from
-        the periodic wrap and the border the matrix is block lower triangular, so SuperLU's
-        natural ordering keeps the fill low and costs no ordering (the variational system of
-        the Floquet multipliers, which has no wrap, is block lower triangular)."""
+        the periodic wrap and the border the matrix is block lower triangular, and the
+        variational system of the Floquet multipliers, which has no wrap, is block lower
+        triangular, so SuperLU factorises it in its natural order without fill outside the
+        diagonal blocks and without an ordering (the bordered Jacobian is still ordered by
+        minimum degree: see :func:`derive.numeric.continuation._factor`)."""
         n, m = self.mesh.size, self.mesh.degree
         comp, q = np.divmod(np.arange(2 * n), n)
         return np.concatenate([(q // m) * 2 * m + comp * m + q % m, [2 * n, 2 * n + 1]])
