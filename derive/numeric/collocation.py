@@ -72,6 +72,17 @@ def _reference_basis(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return coef, 0.5 * (g + 1.0), 0.5 * w
 
 
+@functools.lru_cache(maxsize=16)
+def _derivative_basis(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The Lagrange basis on xi_j = j/m and its first and second derivatives as matrices
+    acting on the powers c^0 .. c^m, c^0 .. c^(m-1) and c^0 .. c^(m-2): (m+1, m+1),
+    (m, m+1) and (m-1, m+1) arrays (L_j(c) = sum_k coef[k, j] c^k, L_j'(c) = sum_k
+    dcoef[k, j] c^k, ...)."""
+    coef, _, _ = _reference_basis(m)
+    k = np.arange(m + 1, dtype=float)[:, None]
+    return coef, (k * coef)[1:], (k * (k - 1) * coef)[2:]
+
+
 def _basis(m: int, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lagrange basis values, first and second c-derivatives at local coordinates c: three
     (n, m+1) arrays."""
@@ -248,35 +259,29 @@ def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
     return best
 
 
-def mesh_evaluators(model: ModelFunctions, n: int) -> tuple[object, object]:
+def mesh_evaluators(model: ModelFunctions, n: int, expand: bool = True
+                    ) -> tuple[object, object]:
     """(g, g with gradient) of the model over n points as CasADi functions of one
     (k + 1) x n matrix (the k inputs and tau as rows): one call, one conversion each way.
-    Cached on the model (its ``_maps``)."""
+    With ``expand`` the expression is expanded over the n points (fastest to evaluate, some
+    10 ms to build at n = 160); without, a CasADi map of the one-point function (built at
+    once: for meshes that serve a few checks only).  Cached on the model (its ``_maps``)."""
     maps = model._maps
-    key = ("mesh", n)
+    key = ("mesh", n, expand)
     if key not in maps:
         import casadi as ca
 
-        x = ca.SX.sym("x", len(model.layout) + 1, n)
-        rows = ca.vertsplit(x)
-        maps[key] = (ca.Function("g_mesh", [x], [model.accel.map(n)(*rows)]),
-                     ca.Function("g_jac_mesh", [x], [model.jac_map(n)(*rows)]))
+        if expand:
+            x = ca.SX.sym("x", len(model.layout) + 1, n)
+            rows = ca.vertsplit(x)
+            maps[key] = (ca.Function("g_mesh", [x], [model.accel.map(n)(*rows)]),
+                         ca.Function("g_jac_mesh", [x], [model.jac_map(n)(*rows)]))
+        else:
+            z = ca.SX.sym("z", len(model.layout) + 1)
+            parts = ca.vertsplit(z)
+            maps[key] = (ca.Function("g_point", [z], [model.accel(*parts)]).map(n),
+                         ca.Function("g_jac_point", [z], [model.accel_jac(*parts)]).map(n))
     return maps[key]
-
-
-def _powers(c: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """c^k, d/dc c^k and d^2/dc^2 c^k (k = 0..m) at local coordinates c of any shape: three
-    arrays of shape c.shape + (m + 1,)."""
-    k = np.arange(m + 1)
-    p = np.ones((*c.shape, m + 1))
-    for j in range(1, m + 1):
-        p[..., j] = p[..., j - 1] * c
-    dp = np.zeros_like(p)
-    dp[..., 1:] = p[..., :-1] * k[1:]
-    ddp = np.zeros_like(p)
-    if m >= 2:
-        ddp[..., 2:] = p[..., :-2] * (k[2:] * (k[2:] - 1))
-    return p, dp, ddp
 
 
 @dataclass(eq=False)
@@ -295,6 +300,8 @@ class CollocationSystem:
 
     model: ModelFunctions
     mesh: Mesh
+    #: expand the model over the mesh for its evaluation (:func:`mesh_evaluators`)
+    expand: bool = True
 
     def _split(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
         n = self.mesh.size
@@ -323,6 +330,12 @@ class CollocationSystem:
         return c0 % self.mesh.size, w0, dw0
 
     @functools.cached_property
+    def _stencil0_unreduced(self) -> np.ndarray:
+        """The point indices of the undelayed stencils, not reduced modulo N m."""
+        s, _, _ = self.mesh.collocation
+        return self.mesh.stencil(s)[0]
+
+    @functools.cached_property
     def _rows(self) -> np.ndarray:
         n = self.mesh.size
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
@@ -334,7 +347,8 @@ class CollocationSystem:
         point indices), ``raw`` (unreduced, 0..N m), ``back`` (periods shifted back, (k, n)),
         ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
         and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
-        differentiated once and divided by T_p), and ``d`` the delays.
+        differentiated once and divided by T_p; ``ddw`` None when no input is neutral), and
+        ``d`` the delays.
         """
         key = (period, tau)
         cache = self.__dict__.setdefault("_stencil_cache", {})
@@ -350,16 +364,24 @@ class CollocationSystem:
         raw = s[None, :] - (uniq * tau / period)[:, None]
         shift = np.floor(raw)
         sigma = raw - shift
-        i = np.clip(np.searchsorted(mesh.breaks, sigma, side="right") - 1, 0, mesh.intervals - 1)
+        # sigma in [0, 1] (1 only by rounding): the interval index is at least 0
+        i = np.minimum(np.searchsorted(mesh.breaks, sigma, side="right") - 1,
+                       mesh.intervals - 1)
         h = mesh.widths[i]
         c = (sigma - mesh.breaks[i]) / h
-        coef, _, _ = _reference_basis(m)
-        p, dp, ddp = _powers(c, m)
+        coef, dcoef, ddcoef = _derivative_basis(m)
+        # c^0 .. c^m by one running product
+        p = np.empty((*c.shape, m + 1))
+        p[..., 0] = 1.0
+        p[..., 1:] = c[..., None]
+        np.cumprod(p, axis=-1, out=p)
         w = (p @ coef)[which]
-        dw = ((dp @ coef) / h[..., None])[which]
-        ddw = ((ddp @ coef) / (h * h)[..., None])[which]
+        dw = ((p[..., :m] @ dcoef) / h[..., None])[which]
+        # second derivatives only for a neutral input (psi'(s - d) and its slope)
+        ddw = (((p[..., :m - 1] @ ddcoef) / (h * h)[..., None])[which] if neutral.any()
+               else None)
         i, shift = i[which], shift[which]
-        if neutral.any():
+        if ddw is not None:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
@@ -379,17 +401,29 @@ class CollocationSystem:
         return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
 
     @functools.cached_property
-    def _evaluators(self) -> tuple[object, object]:
+    def _evaluators(self) -> tuple[object, object, object]:
         """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
-        with its gradient ((k + 2) x (N m)); built once per model and mesh size."""
-        return mesh_evaluators(self.model, self.mesh.size)
+        with its gradient ((k + 2) x (N m)), built once per model and mesh size; and the
+        dense sparsity of their argument."""
+        import casadi as ca
+
+        g, jac = mesh_evaluators(self.model, self.mesh.size, self.expand)
+        return g, jac, ca.Sparsity.dense(len(self.model.layout) + 1, self.mesh.size)
 
     def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
-        x = np.empty((values.shape[0] + 1, values.shape[1]))
-        x[:-1] = values
-        x[-1] = tau
-        g, jac = self._evaluators
-        return (jac if gradient else g)(x).full()
+        """g (1 x N m) or g with its gradient ((k + 2) x N m) at the inputs ``values`` (k x
+        N m).  The argument goes to CasADi as the list of its column-major values and the
+        result comes back as the list of its nonzeros (both half the cost of CasADi's
+        numpy conversions)."""
+        import casadi as ca
+
+        k, n = values.shape
+        x = np.empty((n, k + 1))  # column-major (k + 1) x n
+        x[:, :-1] = values.T
+        x[:, -1] = tau
+        g, jac, sparsity = self._evaluators
+        out = (jac if gradient else g)(ca.DM(sparsity, x.ravel().tolist()))
+        return np.array(out.nonzeros()).reshape(n, -1).T
 
     def residual(self, u: np.ndarray) -> np.ndarray:
         """The 2 N m collocation equations at u (no Jacobian)."""
@@ -414,9 +448,12 @@ class CollocationSystem:
         res, jac, _ = self.linearisation(u, extra_rows)
         return res, jac
 
-    def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = ()
+    def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = (),
+                      solver_order: bool = False
                       ) -> tuple[np.ndarray, sps.csc_matrix, np.ndarray]:
-        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m))."""
+        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m)); with
+        ``solver_order`` the Jacobian's rows and columns are in the order of
+        :attr:`solver_order` (for :func:`sparse_lu`)."""
         n = self.mesh.size
         phi, psi, period, tau = self._split(u)
         c0, w0, dw0 = self._stencil0
@@ -440,13 +477,33 @@ class CollocationSystem:
         blocks = (dw0.ravel(), (-period * w0).ravel(), dw0.ravel(),
                   (-period * grads[:, :, None] * st["w"]).ravel(), -ps0, dr1_dT, dr1_dtau,
                   *extra_rows)
-        jac = self._assemble(st, np.concatenate(blocks), len(extra_rows))
+        jac = self._assemble(st, np.concatenate(blocks), len(extra_rows), solver_order)
         return np.concatenate([r0, r1]), jac, grads
 
-    def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int
-                  ) -> sps.csc_matrix:
+    @functools.cached_property
+    def solver_order(self) -> np.ndarray:
+        """The position of each unknown (and of the equation of the same index) in the order
+        the sparse LU factorises: interval by interval, the phi then the psi values of its
+        points; T_p, tau (and the extra rows) last.  In this order the collocation rows of an
+        interval act on its own points and, through the delays, on earlier ones: apart from
+        the periodic wrap and the border the matrix is block lower triangular, and the
+        variational system of the Floquet multipliers, which has no wrap, is block lower
+        triangular, so SuperLU factorises it in its natural order without fill outside the
+        diagonal blocks and without an ordering (the bordered Jacobian is still ordered by
+        minimum degree: see :func:`derive.numeric.continuation._factor`)."""
+        n, m = self.mesh.size, self.mesh.degree
+        comp, q = np.divmod(np.arange(2 * n), n)
+        return np.concatenate([(q // m) * 2 * m + comp * m + q % m, [2 * n, 2 * n + 1]])
+
+    @functools.cached_property
+    def solver_inverse(self) -> np.ndarray:
+        """The unknown at each position of :attr:`solver_order`."""
+        return np.argsort(self.solver_order)
+
+    def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int,
+                  solver_order: bool = False) -> sps.csc_matrix:
         """The CSC matrix of the COO values ``data`` (order of :meth:`_pattern`)."""
-        indices, indptr, slots, nnz = self._pattern(st, extra)
+        indices, indptr, slots, nnz = self._pattern(st, extra, solver_order)
         n2 = 2 * self.mesh.size
         mat = sps.csc_matrix((n2 + extra, n2 + 2))
         mat.data = np.bincount(slots, weights=data, minlength=nnz)
@@ -454,10 +511,11 @@ class CollocationSystem:
         mat.indptr = indptr
         return mat
 
-    def _pattern(self, st: dict[str, np.ndarray], extra: int
+    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st``."""
-        key = (st["interval"].tobytes(), extra)
+        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
+        columns permuted to :attr:`solver_order` if asked)."""
+        key = (st["interval"].tobytes(), extra, solver_order)
         cache = self.__dict__.setdefault("_pattern_cache", {})
         if key in cache:
             return cache[key]
@@ -475,6 +533,10 @@ class CollocationSystem:
                                 (comp[:, None, None] * n + st["cols"]).ravel(),
                                 np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
                                + [np.arange(2 * n + 2)] * extra)
+        if solver_order:
+            order = self.solver_order
+            r_all = np.concatenate([order[:2 * n], 2 * n + np.arange(extra)])[r_all]
+            c_all = order[c_all]
         nrows = 2 * n + extra
         lin = c_all.astype(np.int64) * nrows + r_all
         uniq, slots = np.unique(lin, return_inverse=True)
@@ -497,8 +559,7 @@ class CollocationSystem:
             return cache[key]
         n = self.mesh.size
         m = self.mesh.degree
-        s, _, _ = self.mesh.collocation
-        c0 = self.mesh.stencil(s)[0]  # unreduced: the last interval ends at point n (s = 1)
+        c0 = self._stencil0_unreduced  # the last interval ends at point n (s = 1)
         _, comp, _ = self._layout
         # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
         # a column is comp * nz + extended index
@@ -518,7 +579,10 @@ class CollocationSystem:
         first -= first % m
         nh = n + 1 - first
         unknown = ext > n
-        ucol = cpart[unknown] * n + ext[unknown] - n - 1
+        # rows and unknowns in the solver order (block lower triangular: no ordering needed)
+        order = self.solver_order
+        r_all = order[r_all]
+        ucol = order[cpart[unknown] * n + ext[unknown] - n - 1]
         lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
         uniq, slots = np.unique(lin, return_inverse=True)
         pattern = ((uniq % (2 * n)).astype(np.int32),
@@ -532,10 +596,11 @@ class CollocationSystem:
 
     @functools.cached_property
     def refined(self) -> CollocationSystem:
-        """The same problem on the mesh with every interval halved (built once)."""
+        """The same problem on the mesh with every interval halved (built once; it serves a
+        few checks, so its model evaluators are not expanded over the mesh)."""
         b = self.mesh.breaks
         fine = Mesh(np.sort(np.concatenate([b, 0.5 * (b[1:] + b[:-1])])), self.mesh.degree)
-        return CollocationSystem(self.model, fine)
+        return CollocationSystem(self.model, fine, expand=False)
 
     def phase_row(self, reference: np.ndarray) -> np.ndarray:
         """Row of the integral phase condition int <y, y_ref'> ds (weights on phi, psi): the
@@ -549,6 +614,22 @@ class CollocationSystem:
             out[k * n:(k + 1) * n] = np.bincount(c0.ravel(), weights=(w0 * (q * slope)[:, None]
                                                                       ).ravel(), minlength=n)
         return out
+
+
+class OrderedLU:
+    """The sparse LU (SuperLU, threshold partial pivoting at 0.1; column ordering
+    ``permc_spec``) of a square matrix assembled in a permuted order (``order``: the position
+    of each original row and column; ``inverse``: the original index at each position),
+    solving in the original order."""
+
+    def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray,
+                 permc_spec: str = "NATURAL") -> None:
+        self.lu = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+        self._order = order
+        self._inverse = inverse
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        return self.lu.solve(rhs[self._inverse])[self._order]
 
 
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
@@ -581,14 +662,16 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     a_u.indices, a_u.indptr = indices, indptr
     a_h = np.bincount(hflat, weights=d_all[~unknown],
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
-    sol = spla.splu(a_u, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1).solve(-a_h)
+    # a_u and the rows of a_h are in the solver order (block lower triangular)
+    sol = spla.splu(a_u, permc_spec="NATURAL", diag_pivot_thresh=0.1).solve(-a_h)
+    order = system.solver_order
     # new state = values at the history points shifted by one period: point p -> p + n; the
     # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
     shifted = np.arange(first, n + 1) + n  # extended indices n + first .. 2n
     monodromy = np.zeros((2 * nh, 2 * nh))
     later = shifted > n
     for c in range(2):
-        monodromy[c * nh + np.nonzero(later)[0]] = sol[c * n + shifted[later] - n - 1]
+        monodromy[c * nh + np.nonzero(later)[0]] = sol[order[c * n + shifted[later] - n - 1]]
         monodromy[c * nh + np.nonzero(~later)[0], c * nh + nh - 1] = 1.0
     mult = np.linalg.eigvals(monodromy)
     return mult[np.argsort(-np.abs(mult))]

@@ -218,3 +218,37 @@ def test_branch_without_saddles_ends_at_the_amplitude_bound(subcritical):
     assert a.amplitude <= 6.0 < b.amplitude == end.amplitude
     assert min(a.tau, b.tau) <= end.tau_amplitude <= max(a.tau, b.tau)
     assert len(branch.folds) == 1 and branch.folds[0].index < len(branch.points) - 1
+
+
+def test_refined_mesh_checks_run_only_where_a_result_depends_on_them(model, branch,
+                                                                   monkeypatch):
+    """The cross-check of the multipliers on the mesh with twice the intervals (adapted part,
+    periods above 3 Hopf periods) runs only beside a candidate fold or change of stability,
+    or where a point's stability differs from the last resolved point (issue 12: it ran on
+    every such point, ~15 % of the branch): on point M's branch at most 2 checks (measured 1,
+    at T = 29.8 s, where huge multipliers happen to include one at 1; main ran 9), and
+    checking every adapted point eagerly gives the flags the branch reports."""
+    from derive.numeric import continuation as C
+    from derive.numeric.collocation import FloquetSummary
+
+    calls = []
+    checked = C._floquet_confirmed
+
+    def counting(*args, **kwargs):
+        calls.append(args[1][-2])
+        return checked(*args, **kwargs)
+
+    monkeypatch.setattr(C, "_floquet_confirmed", counting)
+    again = continue_branch(model, ContinuationOptions(), hopf=branch.hopf)
+    assert len(calls) <= 2, calls
+    limit = 3 * branch.hopf.period
+    eager = []
+    for p in again.points:
+        ok = bool(p.trivial_error <= ContinuationOptions().floquet_trust)
+        if ok and p.period > limit:
+            summ = FloquetSummary(p.trivial_error, p.floquet_max, p.stable)
+            ok = checked(CollocationSystem(model, p.orbit.mesh), p.orbit.vector(), summ,
+                         ContinuationOptions().floquet_trust)
+        eager.append(ok)
+    assert sum(1 for p in again.points if p.period > limit and p.floquet_reliable) >= 5
+    assert [p.floquet_reliable for p in again.points] == eager
