@@ -416,6 +416,22 @@ static void emit_hopf(int which, const char *name, hb_status st, const FN(hopf_r
     }
 }
 
+/* The delay of unstable_root_count for case which: 0.1 s + 0.01 s a case, the edge cases
+ * numbered from 0 after the QD_CASES random ones (so that a run with fewer random cases
+ * measures a subset of a run with more: the benchmark's worst cases bound the test's), the
+ * fourth edge case at 3e38 s */
+static real count_delay(int which)
+{
+    const int edge = which - QD_CASES;
+    real tau = (real)0.1f + (real)which * (real)0.01f;
+    if (edge == 3) {
+        tau = (real)3.0e38f;
+    } else if (edge >= 0) {
+        tau = (real)0.1f + (real)edge * (real)0.01f;
+    }
+    return tau;
+}
+
 static void solvers(int which, const params_t *p, real tau_max)
 {
     hb_status st;
@@ -452,8 +468,7 @@ static void solvers(int which, const params_t *p, real tau_max)
         MEASURE("hopf_point", st, FN(hopf_point)(p, tau_max, &h));
         emit_hopf(which, "hopf_point", st, &h);
         MEASURE("unstable_root_count", st,
-                FN(unstable_root_count)(p, which == QD_CASES + 3 ? (real)3.0e38f
-                                        : (real)0.1f + (real)which * (real)0.01f, &count));
+                FN(unstable_root_count)(p, count_delay(which), &count));
         emit_int("unstable_root_count", which, st, count);
         ps[0] = *p;
         ps[1] = *p;

@@ -743,14 +743,14 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  *   delays_1_1_1_float_rhs_jacobian                         370         100
  *   delays_1_1_1_float_scaled_rhs                           309          84
  *   delays_1_1_1_float_scaled_rhs_jacobian                  430         132
- *   delays_1_1_1_float_frequency_roots                      814       2,028
+ *   delays_1_1_1_float_frequency_roots                      819       2,036
  *   delays_1_1_1_float_unstable_roots_at_zero_delay          460         176
- *   delays_1_1_1_float_crossings                        144,035       7,452
- *   delays_1_1_1_float_critical_delay                     2,664       7,484
- *   delays_1_1_1_float_hopf_point                         3,246       7,532
- *   delays_1_1_1_float_unstable_root_count                2,671       7,380
- *   delays_1_1_1_float_unstable_root_count_batch          5,219       7,412
- *   delays_1_1_1_float_hopf_point_batch                   6,534       7,572
+ *   delays_1_1_1_float_crossings                        144,040       7,460
+ *   delays_1_1_1_float_critical_delay                     2,669       7,492
+ *   delays_1_1_1_float_hopf_point                         3,253       7,540
+ *   delays_1_1_1_float_unstable_root_count                2,681       7,388
+ *   delays_1_1_1_float_unstable_root_count_batch          5,230       7,420
+ *   delays_1_1_1_float_hopf_point_batch                   6,546       7,580
  */
 
 /**

@@ -758,7 +758,7 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_root_sensitivity                     474          72
  *   delays_1_3_3_float_zero_delay_polynomial                125          32
  *   delays_1_3_3_float_static_boundary                      111          32
- *   delays_1_3_3_float_d_subdivision                        575          96
+ *   delays_1_3_3_float_d_subdivision                        576          96
  *   delays_1_3_3_float_hopf_coefficients                    826         168
  *   delays_1_3_3_float_hopf_coefficients_direct           1,183         304
  *   delays_1_3_3_float_steady_amplitude                      50          32
@@ -769,14 +769,14 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_rhs_jacobian                         389         100
  *   delays_1_3_3_float_scaled_rhs                           319          84
  *   delays_1_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_1_3_3_float_frequency_roots                   11,460       2,036
+ *   delays_1_3_3_float_frequency_roots                    7,696       2,044
  *   delays_1_3_3_float_unstable_roots_at_zero_delay          498         176
- *   delays_1_3_3_float_crossings                         57,204       7,452
- *   delays_1_3_3_float_critical_delay                    55,314       7,484
- *   delays_1_3_3_float_hopf_point                        55,945       7,532
- *   delays_1_3_3_float_unstable_root_count               55,314       7,380
- *   delays_1_3_3_float_unstable_root_count_batch        110,298       7,412
- *   delays_1_3_3_float_hopf_point_batch                 111,930       7,572
+ *   delays_1_3_3_float_crossings                         49,425       7,460
+ *   delays_1_3_3_float_critical_delay                    47,875       7,492
+ *   delays_1_3_3_float_hopf_point                        48,505       7,540
+ *   delays_1_3_3_float_unstable_root_count               47,879       7,388
+ *   delays_1_3_3_float_unstable_root_count_batch         95,420       7,420
+ *   delays_1_3_3_float_hopf_point_batch                  97,053       7,580
  */
 
 /**

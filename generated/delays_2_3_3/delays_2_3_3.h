@@ -748,7 +748,7 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_zero_delay_polynomial                      124          32
  *   delays_2_3_3_static_boundary                            110          32
  *   delays_2_3_3_d_subdivision                              575         136
- *   delays_2_3_3_hopf_coefficients                        1,109         512
+ *   delays_2_3_3_hopf_coefficients                        1,110         512
  *   delays_2_3_3_hopf_coefficients_direct                 1,385         632
  *   delays_2_3_3_steady_amplitude                            49          32
  *   delays_2_3_3_control_torque                             245         104
@@ -758,14 +758,14 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_rhs_jacobian                               407         200
  *   delays_2_3_3_scaled_rhs                                 330         168
  *   delays_2_3_3_scaled_rhs_jacobian                        475         256
- *   delays_2_3_3_frequency_roots                         14,072       3,864
+ *   delays_2_3_3_frequency_roots                         11,257       3,880
  *   delays_2_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_2_3_3_crossings                               80,090      11,248
- *   delays_2_3_3_critical_delay                          52,185      11,296
- *   delays_2_3_3_hopf_point                              53,077      11,368
- *   delays_2_3_3_unstable_root_count                     52,141      11,184
- *   delays_2_3_3_unstable_root_count_batch              104,304      11,216
- *   delays_2_3_3_hopf_point_batch                       106,199      11,408
+ *   delays_2_3_3_crossings                               58,732      11,264
+ *   delays_2_3_3_critical_delay                          30,829      11,312
+ *   delays_2_3_3_hopf_point                              31,721      11,384
+ *   delays_2_3_3_unstable_root_count                     30,787      11,200
+ *   delays_2_3_3_unstable_root_count_batch               61,589      11,232
+ *   delays_2_3_3_hopf_point_batch                        63,484      11,424
  */
 
 /**

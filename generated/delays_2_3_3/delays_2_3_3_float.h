@@ -754,7 +754,7 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_delay_coefficients                   146          32
  *   delays_2_3_3_float_axis_polynomials                     174          32
  *   delays_2_3_3_float_characteristic_function              786         152
- *   delays_2_3_3_float_characteristic_on_axis               439          72
+ *   delays_2_3_3_float_characteristic_on_axis               440          72
  *   delays_2_3_3_float_root_sensitivity                     466          72
  *   delays_2_3_3_float_zero_delay_polynomial                125          32
  *   delays_2_3_3_float_static_boundary                      111          32
@@ -769,14 +769,14 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_rhs_jacobian                         389         100
  *   delays_2_3_3_float_scaled_rhs                           319          84
  *   delays_2_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_2_3_3_float_frequency_roots                   11,891       2,036
+ *   delays_2_3_3_float_frequency_roots                    7,325       2,044
  *   delays_2_3_3_float_unstable_roots_at_zero_delay          490         176
- *   delays_2_3_3_float_crossings                         52,580       7,452
- *   delays_2_3_3_float_critical_delay                    52,575       7,484
- *   delays_2_3_3_float_hopf_point                        52,584       7,532
- *   delays_2_3_3_float_unstable_root_count               52,555       7,380
- *   delays_2_3_3_float_unstable_root_count_batch        105,138       7,412
- *   delays_2_3_3_float_hopf_point_batch                 105,210       7,572
+ *   delays_2_3_3_float_crossings                         45,558       7,460
+ *   delays_2_3_3_float_critical_delay                    41,280       7,492
+ *   delays_2_3_3_float_hopf_point                        42,056       7,540
+ *   delays_2_3_3_float_unstable_root_count               41,764       7,388
+ *   delays_2_3_3_float_unstable_root_count_batch         82,238       7,420
+ *   delays_2_3_3_float_hopf_point_batch                  84,156       7,580
  */
 
 /**

@@ -735,7 +735,7 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_static_boundary                                   110          32
  *   paper_d_subdivision                                     485         136
  *   paper_hopf_coefficients                                 836         392
- *   paper_hopf_coefficients_direct                        1,114         552
+ *   paper_hopf_coefficients_direct                        1,115         552
  *   paper_steady_amplitude                                   49          32
  *   paper_control_torque                                    245         104
  *   paper_foot_moment                                       102          32
@@ -744,14 +744,14 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_rhs_jacobian                                      407         200
  *   paper_scaled_rhs                                        330         168
  *   paper_scaled_rhs_jacobian                               475         256
- *   paper_frequency_roots                                 5,637       3,864
+ *   paper_frequency_roots                                 3,706       3,880
  *   paper_unstable_roots_at_zero_delay                      271         192
- *   paper_crossings                                      42,581      11,248
- *   paper_critical_delay                                 13,710      11,296
- *   paper_hopf_point                                     14,330      11,368
- *   paper_unstable_root_count                            14,092      11,184
- *   paper_unstable_root_count_batch                      28,207      11,216
- *   paper_hopf_point_batch                               28,702      11,408
+ *   paper_crossings                                      40,959      11,264
+ *   paper_critical_delay                                 11,364      11,312
+ *   paper_hopf_point                                     11,984      11,384
+ *   paper_unstable_root_count                            11,749      11,200
+ *   paper_unstable_root_count_batch                      23,514      11,232
+ *   paper_hopf_point_batch                               24,007      11,424
  */
 
 /**

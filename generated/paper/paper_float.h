@@ -756,14 +756,14 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_rhs_jacobian                                389         100
  *   paper_float_scaled_rhs                                  319          84
  *   paper_float_scaled_rhs_jacobian                         445         124
- *   paper_float_frequency_roots                           3,761       2,036
- *   paper_float_unstable_roots_at_zero_delay                485         176
- *   paper_float_crossings                                60,523       7,452
- *   paper_float_critical_delay                            8,900       7,484
- *   paper_float_hopf_point                                9,450       7,532
- *   paper_float_unstable_root_count                       8,908       7,380
- *   paper_float_unstable_root_count_batch                17,500       7,412
- *   paper_float_hopf_point_batch                         18,941       7,572
+ *   paper_float_frequency_roots                           3,166       2,044
+ *   paper_float_unstable_roots_at_zero_delay                486         176
+ *   paper_float_crossings                                60,113       7,460
+ *   paper_float_critical_delay                            8,306       7,492
+ *   paper_float_hopf_point                                8,855       7,540
+ *   paper_float_unstable_root_count                       8,316       7,388
+ *   paper_float_unstable_root_count_batch                16,310       7,420
+ *   paper_float_hopf_point_batch                         17,753       7,580
  */
 
 /**

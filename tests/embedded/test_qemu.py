@@ -156,7 +156,9 @@ def test_the_control_tick_takes_at_most_400_instructions_on_the_m4f_in_float(run
 #: instructions: the image reads QEMU's instruction count from the boards' 25 MHz timer (0.8
 #: instructions a tick) and calibrates it on a loop, so one call's count is exact only to a few
 #: instructions; the vectors of this test are the first 24 of the benchmark's 100 (the same
-#: seeded generator) and -icount is deterministic, so the same code never measures more
+#: seeded generator; the edge cases' delays do not depend on the number of random cases, and
+#: the last two of the 24, made invalid and zero-state, take early exits) and -icount is
+#: deterministic, so the same code never measures more
 HEADER_MARGIN = 0.01
 HEADER_SLACK = 16
 #: painted stack: the same code and inputs write the same stack; 8 bytes for the paint's

@@ -301,18 +301,23 @@ static hb_real poly_eval_d(const hb_real *c, int n, hb_real x, hb_real *dv)
  * HB_NONFINITE if the polynomial or its derivative overflowed; HB_LIMIT_REACHED if
  * HB_BRACKET_ITERATIONS steps did not converge. */
 static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_real piece_hi,
-                                hb_real f_piece_lo, hb_real f_piece_hi, hb_real *root)
+                                hb_real f_piece_lo, hb_real f_piece_hi, bool has_start,
+                                hb_real start, hb_real *root)
 {
     /* the bracket [lo, hi], flo = c(lo), shrinks inside the piece; the last Newton
      * correction must not leave the piece */
     hb_real lo = piece_lo;
     hb_real hi = piece_hi;
     hb_real flo = f_piece_lo;
-    /* start from the secant through the bracket ends (no worse than bisection) */
-    hb_real x = lo - flo * (hi - lo) / (f_piece_hi - flo);
+    /* start from start if it lies in the piece, else from the secant through the bracket
+     * ends (no worse than bisection) */
+    hb_real x = start;
     hb_status status = HB_OK;
     int it;
     bool done = false;
+    if (!has_start || !((x > lo) && (x < hi))) {
+        x = lo - flo * (hi - lo) / (f_piece_hi - flo);
+    }
     if (!((x > lo) && (x < hi))) {
         x = HB_K(0.5) * (lo + hi);
     }
@@ -410,20 +415,42 @@ static int quadratic_roots(const hb_real *c, hb_real lo, hb_real hi, hb_real *ro
     return count;
 }
 
-/* The roots of the degree-n polynomial c in (pts[0], pts[ncrit + 1]), where pts[1 .. ncrit]
- * are the real roots of its derivative there (ascending): c is monotone on every piece
- * [pts[i], pts[i + 1]], which holds a root iff c changes sign over it.  roots (room for
- * ncrit + 1) and *count are written on HB_OK. */
-static hb_status monotone_pieces(const hb_real *c, int n, const hb_real *pts, int ncrit,
-                                 hb_real *roots, int *count)
+/* A start *start for the root of c next to its critical point x (c'(x) = 0, c(x) = fx != 0),
+ * on the side dir (+1 above x, -1 below), from c'' (the coefficients second, of degree
+ * n - 2 >= 1): the root of the quadratic model c(x) + c''(x) t^2 / 2, x + dir sqrt(-2 fx /
+ * c''(x)); false where the model has no root.  Near a critical point the secant through the
+ * piece's ends starts far from such a root, and Newton's steps then shrink the distance
+ * slowly (about ten steps). */
+static bool critical_start(const hb_real *second, int n, hb_real x, hb_real fx, hb_real dir,
+                           hb_real *start)
+{
+    const hb_real dd = poly_eval(second, n - 2, x);
+    bool found = false;
+    if ((fx < HB_K(0.0)) != (dd < HB_K(0.0))) {
+        const hb_real t2 = (HB_K(-2.0) * fx) / dd;
+        if (isfinite(t2) && (t2 > HB_K(0.0))) {
+            *start = x + (dir * HB_SQRT(t2));
+            found = true;
+        }
+    }
+    return found;
+}
+
+/* The roots of the degree-n (n >= 3) polynomial c in (pts[0], pts[ncrit + 1]), where
+ * pts[1 .. ncrit] are the real roots of its derivative there (ascending): c is monotone on
+ * every piece [pts[i], pts[i + 1]], which holds a root iff c changes sign over it; second is
+ * c'' (degree n - 2), for the start next to a critical end.  roots (room for ncrit + 1) and
+ * *count are written on HB_OK. */
+static hb_status monotone_pieces(const hb_real *c, const hb_real *second, int n,
+                                 const hb_real *pts, int ncrit, hb_real *roots, int *count)
 {
     hb_status status = HB_OK;
     int i;
     int m = 0;
+    hb_real fu = poly_eval(c, n, pts[0]);
     for (i = 0; (i <= ncrit) && (status == HB_OK); ++i) {
         const hb_real u = pts[i];
         const hb_real v = pts[i + 1];
-        const hb_real fu = poly_eval(c, n, u);
         const hb_real fv = poly_eval(c, n, v);
         if (!(isfinite(fu) && isfinite(fv))) {
             status = HB_NONFINITE;
@@ -433,12 +460,24 @@ static hb_status monotone_pieces(const hb_real *c, int n, const hb_real *pts, in
                 ++m;
             }
         } else if (!is_zero(fv) && ((fu < HB_K(0.0)) != (fv < HB_K(0.0)))) {
-            status = bracketed_root(c, n, u, v, fu, fv, &roots[m]);
+            /* from the critical end with the smaller |c| (the root is nearer to it) */
+            const bool from_u = (i > 0) && ((i == ncrit) || (HB_FABS(fu) <= HB_FABS(fv)));
+            hb_real start = u;
+            bool has_start = false; /* none: the secant */
+            if (from_u) {
+                has_start = critical_start(second, n, u, fu, HB_K(1.0), &start);
+            } else if (i < ncrit) {
+                has_start = critical_start(second, n, v, fv, HB_K(-1.0), &start);
+            } else {
+                /* no critical end: the secant */
+            }
+            status = bracketed_root(c, n, u, v, fu, fv, has_start, start, &roots[m]);
             ++m;
         } else {
             /* no sign change: no root on this piece; or fv == 0: the next piece (or hi,
              * excluded) has it */
         }
+        fu = fv;
     }
     if (status == HB_OK) {
         *count = m;
@@ -467,7 +506,8 @@ static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, 
     for (i = 0; i <= n; ++i) {
         level[n][i] = c[i];
     }
-    for (k = n; k > 2; --k) {
+    /* down to level[1], the second derivative of level[3], where monotone_pieces needs it */
+    for (k = n; k > ((n >= 3) ? 1 : 2); --k) {
         for (i = 0; i < k; ++i) {
             const int power = k - i; /* the exponent of x in level[k][i] */
             level[k - 1][i] = (hb_real)power * level[k][i];
@@ -489,7 +529,7 @@ static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, 
         }
         pts[nfound + 1] = hi;
         nprev = nfound;
-        status = monotone_pieces(level[k], k, pts, nfound, found, &nfound);
+        status = monotone_pieces(level[k], level[k - 2], k, pts, nfound, found, &nfound);
     }
     if (status == HB_OK) {
         for (i = 0; i < nfound; ++i) {
