@@ -730,7 +730,8 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  * and after HB_MAX_CROSSINGS candidates at most (HB_LIMIT_REACHED, also when a root or a
  * polish reaches HB_BRACKET_ITERATIONS or HB_POLISH_ITERATIONS without converging).
  * They are reentrant (no global state) but not for an ISR: up to
- * HB_MAX_CROSSINGS candidates and about 10 KiB of stack.  HB_OK means every output is finite.
+ * HB_MAX_CROSSINGS candidates and several KiB of stack (measured: the table below).  HB_OK
+ * means every output is finite.
  * HB_PRECISION_LOST (the float library only): the float runtime checks its crossing
  * frequencies against the zeros of the delay polynomial inside the unit circle, recovers a
  * missed one by bisection, and returns this status where it cannot (clustered roots of the
