@@ -10,7 +10,6 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -19,6 +18,7 @@ import numpy as np
 
 from derive.analysis import analyze
 from derive.backends import get_backend
+from derive.codegen.cli import default_jobs
 from derive.models import ModelDescription
 from derive.models import load as load_model
 from derive.parameters import PhysicalParameters
@@ -62,14 +62,6 @@ def d_subdivision(params: PhysicalParameters, tau: float, omega_max: float,
 MIN_POINTS_PER_THREAD = 20_000
 
 
-def _cores() -> int:
-    """The CPUs this process may run on."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        return os.cpu_count() or 1
-
-
 def unstable_root_counts(params: PhysicalParameters, tau: float, P: np.ndarray,
                          D: np.ndarray, model: str | ModelDescription = "paper",
                          accel: float = 0.0, threads: int | None = None) -> np.ndarray:
@@ -82,7 +74,7 @@ def unstable_root_counts(params: PhysicalParameters, tau: float, P: np.ndarray,
     p = params
     arr = np.tile([p.kt, p.mg, p.l, p.JA, p.kf, p.F, 0.0, 0.0, p.alpha], (P.size, 1))
     arr[:, 6], arr[:, 7] = np.ravel(P), np.ravel(D)
-    n = max(1, min(threads or _cores(), arr.shape[0] // MIN_POINTS_PER_THREAD))
+    n = max(1, min(threads or default_jobs(), arr.shape[0] // MIN_POINTS_PER_THREAD))
     if n == 1:
         status, flat = lib.unstable_root_counts(arr, tau, accel)
     else:

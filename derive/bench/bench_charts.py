@@ -10,10 +10,11 @@ import time
 
 def main() -> int:
     from derive import charts
+    from derive.codegen.cli import default_jobs
     from derive.models import load, shipped_models
     from derive.parameters import POINT_M
 
-    cores = charts._cores()
+    cores = default_jobs()
     for name in shipped_models():
         desc = load(name)
         accel = desc.default_values().get("A", 0.0)
