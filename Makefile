@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: derive test lint bench audit figures setup clean-venv c check-generated embedded qemu-test \
+.PHONY: derive test test-slow test-all lint bench audit figures setup clean-venv c check-generated embedded qemu-test \
 	.arm-cc-check
 
 C_STRICT := -std=c99 -Wall -Wextra -Werror -pedantic -O2
@@ -117,9 +117,19 @@ $(foreach t,$(EMBEDDED_TARGETS),$(foreach m,$(MODELS),$(eval $(call EMBEDDED_LIB
 qemu-test: $(STAMP) embedded
 	$(PY) -m derive.bench.embedded --build $(EMBEDDED_BUILD)
 
-## test: the whole test suite
+## test: the test suite but for the long reference runs (marked slow), on every CPU
+## (pytest-xdist, one test file per worker: a file's module fixtures are built once)
+## test-slow: the long reference runs alone; CI (.ci/run) runs both; test-all: the two at once
+TEST_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+PYTEST := $(PY) -m pytest -n $(TEST_JOBS) --dist loadfile
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PYTEST) -m "not slow"
+
+test-slow: $(STAMP)
+	$(PYTEST) -m slow
+
+test-all: $(STAMP)
+	$(PYTEST)
 
 lint: $(STAMP)
 	$(PY) -m ruff check derive tests

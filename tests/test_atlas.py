@@ -194,6 +194,7 @@ def _computed(store: pathlib.Path) -> np.ndarray | None:
 GRID = ["--x", "P=9:14:4", "--y", "D=2.5:3.5:2"]
 
 
+@pytest.mark.slow
 def test_killed_run_resumes(tmp_path):
     """Kill a run (SIGKILL) once some cells are written; the restarted run computes only the
     others (they carry run number 2, the first run's cells keep 1 and their values), and the
@@ -253,6 +254,7 @@ def _wait_for(path: pathlib.Path, proc: subprocess.Popen, seconds: float = 60) -
         time.sleep(0.1)
 
 
+@pytest.mark.slow
 def test_scheduler_and_worker_processes(tmp_path):
     """A Dask scheduler and a worker started from the venv as separate processes on
     127.0.0.1; the atlas through --scheduler equals the cells computed in this process (every

@@ -3,11 +3,14 @@
 import difflib
 import pathlib
 
+import pytest
+
 from derive.paper.audit import build_report
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
+@pytest.mark.slow
 def test_audit_report_is_current():
     fresh = build_report()
     committed = (ROOT / "docs" / "audit.md").read_text()

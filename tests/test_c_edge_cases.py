@@ -119,6 +119,7 @@ def test_item_22_the_c_backend_crossings_are_sorted():
 DEGENERATE_SETS = {"F_zero": {"F": 0.0}, "kt_zero": {"kt": 0.0}, "kf_tiny": {"kf": 1e-3}}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(DEGENERATE_SETS))
 def test_items_05_06_c_counts_equal_spectral_counts(case):
     """The C unstable-root counts of the chart (one batch call) against the spectral method

@@ -1,6 +1,7 @@
 """The on-disk derivation cache gives back exactly the derived expressions, ignores entries it
 cannot read, and keeps every file inside its folder."""
 
+import pytest
 import sympy as sp
 
 from derive import cache
@@ -28,6 +29,7 @@ def test_round_trip(tmp_path, monkeypatch):
     assert loaded["f"].args == first["f"].args
 
 
+@pytest.mark.slow
 def test_model_derivation_round_trip(tmp_path, monkeypatch):
     """A whole model's derivation survives the JSON (srepr) round trip unchanged."""
     from derive.models import derivation

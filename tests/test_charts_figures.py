@@ -93,6 +93,7 @@ def _drawn(path: pathlib.Path) -> bytes:
                   lambda m: ids.setdefault(m.group(0), b"clip%d" % len(ids)), data)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("number", ["2", "3", "4", "5", "6", "7", "8"])
 def test_committed_figures_are_what_the_code_draws(number, tmp_path):
     """Every figure of the paper redrawn equals the committed docs/figures (PNG byte for byte,

@@ -16,6 +16,7 @@ import math
 
 import pytest
 
+pytestmark = pytest.mark.slow
 hypothesis = pytest.importorskip(
     "hypothesis", reason="hypothesis (a pinned dev dependency: make setup) is not installed")
 from hypothesis import HealthCheck, assume, example, given, settings  # noqa: E402

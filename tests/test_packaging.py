@@ -18,7 +18,8 @@ from derive.backends.build import STRICT_FLAGS, compiler
 
 ROOT = Path(__file__).resolve().parents[1]
 
-pytestmark = pytest.mark.skipif(shutil.which(compiler()) is None, reason="no C compiler")
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(shutil.which(compiler()) is None, reason="no C compiler")]
 
 
 def _run(cmd, **kw):

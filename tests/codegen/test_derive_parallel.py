@@ -42,6 +42,7 @@ LINE = re.compile(r"\[(\d)/2\] (parallel_[ab]): derived \(.*\) in \d+\.\d s, "
                   r"code in \d+\.\d s \(10 files\)")
 
 
+@pytest.mark.slow
 def test_workers_derive_from_cold_the_bytes_of_one_process(tmp_path, monkeypatch):
     monkeypatch.delenv("DERIVE_NO_CACHE", raising=False)
     runs = {}

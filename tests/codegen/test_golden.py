@@ -89,7 +89,7 @@ def fresh_run(fresh_process) -> tuple[int, str, str, Path]:
     return proc.returncode, stdout, stderr, out
 
 
-def test_generated_equals_a_fresh_rendering(fresh_process, rendered):
+def test_generated_equals_a_fresh_rendering(rendered):
     problems = differences(rendered, tree(GENERATED), "generated")
     assert not problems, "\n".join(problems) + f"\n\ngenerated/ is stale; run: {UPDATE}"
 
@@ -135,7 +135,9 @@ def test_every_generated_file_has_the_banner_and_nothing_that_changes(rendered):
             assert path not in text, f"{rel}: a local path {path}"
 
 
-def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_run, rendered):
+@pytest.mark.slow
+def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_process, rendered,
+                                                               fresh_run):
     """The fresh process derives in two worker processes: the same bytes as this process,
     which renders the models one after the other."""
     code, _, stderr, out = fresh_run
@@ -143,6 +145,7 @@ def test_reproducible_in_a_fresh_process_with_another_hash_seed(fresh_run, rende
     assert not differences(rendered, tree(out), "fresh")
 
 
+@pytest.mark.slow
 def test_derive_says_what_each_model_took_in_one_line(fresh_run):
     """One progress line per shipped model on stderr, counted as they finish: the model,
     whether it was derived or read from the cache, what was derived, the seconds of the

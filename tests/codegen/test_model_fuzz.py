@@ -186,6 +186,7 @@ def test_the_status_codes_are_the_runtime_codes_everywhere():
         assert {n: v for v, (n, _) in abi.STATUSES.items()} == enum, name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_driver_builds_without_warnings(runs, name, precision):
     r = runs[(name, precision)]
@@ -193,6 +194,7 @@ def test_driver_builds_without_warnings(runs, name, precision):
     assert r.build.stderr == "", r.build.stderr  # no warnings at all
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_fuzz_under_address_and_undefined_sanitizers(runs, name, precision):
     run = ran(runs, name, precision)
@@ -214,6 +216,7 @@ def test_fuzz_under_address_and_undefined_sanitizers(runs, name, precision):
     assert fuzzed and int(fuzzed.group(1)) >= CALLS_PER_LIBRARY, run.stdout[-2000:]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_every_public_function_is_fuzzed(runs, name, precision):
     run = ran(runs, name, precision)
@@ -232,6 +235,7 @@ def test_every_public_function_is_fuzzed(runs, name, precision):
     assert set(SOLVERS) <= public
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_the_fuzzed_calls_reach_every_outcome(runs, name, precision):
     """Every function succeeds and fails on the fuzzed sets in the documented ways; the
@@ -264,6 +268,7 @@ def test_the_fuzzed_calls_reach_every_outcome(runs, name, precision):
         assert counts[-1] == 0, f"{name}_{fn}: returned a value outside the enumeration"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_status_messages(runs, name, precision):
     run = ran(runs, name, precision)
@@ -274,6 +279,7 @@ def test_status_messages(runs, name, precision):
     assert messages[-1] == messages[len(STATUSES)] == "unknown status"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("name", "precision"), CASES, ids=CASE_IDS)
 def test_point_m_hopf_point_is_the_python_backends(runs, name, precision):
     from derive.analysis import analyze
@@ -291,6 +297,7 @@ def test_point_m_hopf_point_is_the_python_backends(runs, name, precision):
     assert int(m.group(5)) == (ref.criticality == "supercritical")
 
 
+@pytest.mark.slow
 def test_the_unstable_root_count_is_never_negative(runs):
     negative = {}
     for name, precision in CASES:

@@ -121,6 +121,7 @@ def test_cppcheck_takes_the_deviations_file_as_its_suppressions_list(tmp_path):
 
 
 @needs_cppcheck
+@pytest.mark.slow
 def test_no_required_or_mandatory_misra_finding_outside_the_deviations(findings):
     lines = deviation_lines()
     bad = [str(f) for f in findings if f.category != "advisory" and not deviated(f, lines)]
@@ -128,6 +129,7 @@ def test_no_required_or_mandatory_misra_finding_outside_the_deviations(findings)
 
 
 @needs_cppcheck
+@pytest.mark.slow
 def test_every_deviation_is_used(findings):
     """A deviation that suppresses nothing is stale: without the deviations file, each one
     matches a finding."""

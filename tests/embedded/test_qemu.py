@@ -16,8 +16,9 @@ import pytest
 from derive.bench import embedded as E
 
 MISSING = E.missing_tools()
-pytestmark = pytest.mark.skipif(bool(MISSING), reason=f"not installed: {' '.join(MISSING)} "
-                                "(Debian packages; .ci/run installs them)")
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(bool(MISSING), reason=f"not installed: {' '.join(MISSING)} "
+                                 "(Debian packages; .ci/run installs them)")]
 
 
 TESTED = ["m4f", "m7"]
