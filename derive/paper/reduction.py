@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import pathlib
 from functools import cache
 
 import sympy as sp
 
 from derive import symbols as S
+from derive.cache import cached, derivation_sources
 from derive.models import body as B
 from derive.paper import model as M
 
@@ -54,6 +56,15 @@ v_0 = sp.Symbol("v_0", real=True)  # dphi/dT (T)
 v_2 = sp.Symbol("v_2", real=True)  # dphi/dT (T - 2)
 
 
+def _scaled_acceleration() -> sp.Expr:
+    acc = angular_acceleration_in_phi().subs(M.gain_normalisation())
+    acc = acc.subs(
+        {M.phi: x_0, phi_tau3: x_1, M.phi_tau1: x_2, M.phi_dot_tau2: v_2 / S.tau},
+        simultaneous=True,
+    )
+    return sp.simplify(S.tau**2 * acc)
+
+
 @cache
 def scaled_acceleration() -> sp.Expr:
     """d^2 phi / dT^2 of the full model (3) + (5) in scaled time T = t/tau (22).
@@ -61,10 +72,16 @@ def scaled_acceleration() -> sp.Expr:
     With phi' = (dphi/dT)/tau and phi'' = (d^2phi/dT^2)/tau^2 the delays become 1 (foot
     pressure) and 2 (position and velocity); gains are the normalised P, D, F of (7).
     Expressed in x_0, x_1, x_2, v_2 and the physical parameters (exact: sin and tanh kept).
+    The one costly stage of the audit (sp.solve of (3) + (5), then one simplify: seconds),
+    so kept in the derivation cache like a model's derivation (:func:`derive.cache.cached`,
+    keyed by the sources of the derivation and of this package, and SymPy's version).
     """
-    acc = angular_acceleration_in_phi().subs(M.gain_normalisation())
-    acc = acc.subs(
-        {M.phi: x_0, phi_tau3: x_1, M.phi_tau1: x_2, M.phi_dot_tau2: v_2 / S.tau},
-        simultaneous=True,
-    )
-    return sp.simplify(S.tau**2 * acc)
+    from derive.models.derivation import Quantity
+
+    def build() -> dict:
+        return {"scaled_acceleration": Quantity(_scaled_acceleration(), (), "(22)",
+                                                "d^2 phi/dT^2 of (3) + (5)")}
+
+    sources = [*derivation_sources(), *sorted(pathlib.Path(__file__).parent.glob("*.py"))]
+    return cached("paper-scaled-acceleration", build, sources, Quantity)[
+        "scaled_acceleration"].expr

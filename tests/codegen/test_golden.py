@@ -89,6 +89,7 @@ def fresh_run(fresh_process) -> tuple[int, str, str, Path]:
     return proc.returncode, stdout, stderr, out
 
 
+@pytest.mark.slow
 def test_generated_equals_a_fresh_rendering(rendered):
     problems = differences(rendered, tree(GENERATED), "generated")
     assert not problems, "\n".join(problems) + f"\n\ngenerated/ is stale; run: {UPDATE}"
@@ -109,7 +110,9 @@ def test_runtime_copies_are_the_hand_written_runtime():
     assert tree(GENERATED / "runtime") == hand_written
 
 
-def test_every_generated_file_has_the_banner_and_nothing_that_changes(rendered):
+def test_every_generated_file_has_the_banner_and_nothing_that_changes():
+    """On the committed generated/ (the slow test above shows it is a fresh rendering)."""
+    rendered = tree(GENERATED)
     versions = [importlib.metadata.version(d) for d in ("sympy", "jinja2", "casadi")]
     models = [rel for rel in rendered if not rel.startswith("runtime/")]
     assert len(models) == len(MODELS) * len(SUFFIXES)
@@ -168,6 +171,7 @@ def test_derive_says_what_each_model_took_in_one_line(fresh_run):
                                    f"{out}/ ({', '.join(sorted([*MODELS, 'runtime']))})"]
 
 
+@pytest.mark.slow
 def test_check_reports_a_stale_tree_and_a_stale_model_folder(tmp_path, rendered, capsys):
     write_files({rel: data.decode("utf-8") for rel, data in rendered.items()}, tmp_path)
     out = str(tmp_path)

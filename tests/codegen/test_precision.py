@@ -61,6 +61,11 @@ FLOAT_FLAGS = [*STRICT_FLAGS, "-DHB_FLOAT=1", "-Wdouble-promotion", "-Wfloat-equ
                "-Wconversion"]
 
 
+#: (compiler, runtime source) whose object passed its checks: the runtime is the same for
+#: every model, so the per-model tests below compile it once
+_PASSED: set[tuple[str, Path]] = set()
+
+
 def _libs(name: str) -> tuple[ModelLibrary, ModelLibrary]:
     desc = load(name)
     return (ModelLibrary(desc, shared_library(desc), "double"),
@@ -86,6 +91,8 @@ def test_float_library_builds_strict_and_calls_no_double_routine(name, tmp_path)
     sources = [folder / f"{name}_float.c", folder / f"{name}_control_float.c",
                RUNTIME / "hb_runtime.c", RUNTIME / "hb_delay.c"]
     for src in sources:
+        if ("host", src) in _PASSED:  # the runtime, model-independent, passed for another model
+            continue
         obj = tmp_path / f"{src.stem}.o"
         cmd = [compiler(), *FLOAT_FLAGS, f"-I{folder}", f"-I{RUNTIME}", "-c", str(src), "-o",
                str(obj)]
@@ -94,6 +101,8 @@ def test_float_library_builds_strict_and_calls_no_double_routine(name, tmp_path)
         undefined = _undefined(obj)
         assert not undefined & DOUBLE_LIBM, (src.name, sorted(undefined & DOUBLE_LIBM))
         assert not {s for s in undefined if s.startswith("hb_")}, (src.name, undefined)
+        if src.parent == RUNTIME:
+            _PASSED.add(("host", src))
 
 
 def test_both_precisions_link_into_one_program(tmp_path):
@@ -397,6 +406,8 @@ def test_float_objects_for_cortex_m4f_call_no_double_helper(name, tmp_path):
                           "extern hb_status_is_4_bytes *use;\n")
     for src in (folder / f"{name}_float.c", folder / f"{name}_control_float.c",
                 RUNTIME / "hb_runtime.c", RUNTIME / "hb_delay.c", size_check):
+        if ("arm", src) in _PASSED:  # the runtime, model-independent, passed for another model
+            continue
         obj = tmp_path / f"{src.stem}.o"
         cmd = [ARM_CC, *FLOAT_FLAGS, *ARM_M4F, f"-I{folder}", f"-I{RUNTIME}", "-c", str(src),
                "-o", str(obj)]
@@ -407,3 +418,5 @@ def test_float_objects_for_cortex_m4f_call_no_double_helper(name, tmp_path):
         undefined = {ln.split()[-1] for ln in nm.stdout.splitlines() if ln.strip()}
         assert not {s for s in undefined if s.startswith("__aeabi_d")}, (src.name, undefined)
         assert not undefined & DOUBLE_LIBM, (src.name, sorted(undefined & DOUBLE_LIBM))
+        if src.parent == RUNTIME:
+            _PASSED.add(("arm", src))

@@ -2,19 +2,18 @@
 own check is tests/codegen/test_misra.py): cppcheck's MISRA addon over every model's generated
 C and the runtime leaves no required or mandatory finding outside docs/misra-deviations.txt
 (cppcheck's suppressions-list format, every line with its rationale); clang-tidy's bugprone-*
-and cert-* checks are clean on the library; the library compiles with -Wfloat-equal.  Each
+and cert-* checks are clean on the library (that the library compiles with -Wfloat-equal, in
+both precisions, is tests/codegen/test_misra.py's test_no_float_equal_comparison).  Each
 tool is first shown to find a planted violation (so that a silent tool cannot pass)."""
 
 from __future__ import annotations
 
 import re
 import shutil
-import subprocess
 from fnmatch import fnmatch
 
 import pytest
 
-from derive.backends.build import STRICT_FLAGS, compiler
 from derive.bench.misra import (
     DEVIATIONS,
     GENERATED,
@@ -150,19 +149,6 @@ def test_clang_tidy_finds_a_planted_defect(tmp_path):
 def test_clang_tidy_bugprone_and_cert_are_clean_on_the_library():
     warnings = [w.replace(f"{ROOT}/", "") for w in run_clang_tidy(sources(), checks=TIDY_CHECKS)]
     assert not warnings, "\n".join(warnings)
-
-
-@pytest.mark.skipif(shutil.which(compiler()) is None, reason="no C compiler")
-def test_the_library_compiles_with_float_equal_warnings_as_errors(tmp_path):
-    """No exact floating comparison (-Wfloat-equal) in the generated code or the runtime."""
-    for src in sources():
-        res = subprocess.run([compiler(), *STRICT_FLAGS, "-Wfloat-equal", "-c", str(src),
-                              f"-I{GENERATED / 'runtime'}", f"-I{src.parent}",
-                              "-o", str(tmp_path / f"{src.stem}.o")],
-                             capture_output=True, text=True, check=False)
-        sites = res.stderr.count("[-Werror=float-equal]")
-        assert res.returncode == 0, f"{src.relative_to(ROOT)}: {sites} -Wfloat-equal sites\n" \
-                                    f"{res.stderr[:2000]}"
 
 
 def test_the_deviations_file_exists():
