@@ -151,6 +151,7 @@ bench: $(STAMP)
 	$(PY) -m derive.bench.bench_codegen
 	$(PY) -m derive.bench.bench_embedded
 	$(PY) -m derive.bench.bench_atlas
+	$(PY) -m derive.bench.bench_tests
 
 clean-venv:
 	rm -rf $(VENV)
