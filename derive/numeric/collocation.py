@@ -401,29 +401,35 @@ class CollocationSystem:
         return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
 
     @functools.cached_property
-    def _evaluators(self) -> tuple[object, object, object]:
-        """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
-        with its gradient ((k + 2) x (N m)), built once per model and mesh size; and the
-        dense sparsity of their argument."""
-        import casadi as ca
-
-        g, jac = mesh_evaluators(self.model, self.mesh.size, self.expand)
-        return g, jac, ca.Sparsity.dense(len(self.model.layout) + 1, self.mesh.size)
+    def _evaluators(self) -> tuple[tuple[object, np.ndarray, np.ndarray], ...]:
+        """The CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau) over the
+        mesh (:func:`mesh_evaluators`: g, and g with its gradient, (k + 2) x (N m)), each as
+        (the evaluation of its buffer, its argument array, its result array): CasADi reads
+        and writes these numpy arrays in place (no conversion either way).  One per system,
+        so two systems never share a buffer."""
+        out = []
+        for f in mesh_evaluators(self.model, self.mesh.size, self.expand):
+            if not (f.sparsity_in(0).is_dense() and f.sparsity_out(0).is_dense()):
+                raise ValueError("mesh evaluator with a sparse argument or result")
+            buf, evaluate = f.buffer()
+            arg = np.empty(f.nnz_in(0))
+            res = np.empty(f.nnz_out(0))
+            buf.set_arg(0, memoryview(arg))
+            buf.set_res(0, memoryview(res))
+            out.append((evaluate, arg, res, buf))
+        return tuple(out)
 
     def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
         """g (1 x N m) or g with its gradient ((k + 2) x N m) at the inputs ``values`` (k x
-        N m).  The argument goes to CasADi as the list of its column-major values and the
-        result comes back as the list of its nonzeros (both half the cost of CasADi's
-        numpy conversions)."""
-        import casadi as ca
-
+        N m), a new array.  CasADi evaluates in place on the buffers of
+        :attr:`_evaluators` (column-major: point by point)."""
         k, n = values.shape
-        x = np.empty((n, k + 1))  # column-major (k + 1) x n
+        evaluate, arg, res, _ = self._evaluators[1 if gradient else 0]
+        x = arg.reshape(n, k + 1)
         x[:, :-1] = values.T
         x[:, -1] = tau
-        g, jac, sparsity = self._evaluators
-        out = (jac if gradient else g)(ca.DM(sparsity, x.ravel().tolist()))
-        return np.array(out.nonzeros()).reshape(n, -1).T
+        evaluate()
+        return res.reshape(n, -1).T.copy()
 
     def residual(self, u: np.ndarray) -> np.ndarray:
         """The 2 N m collocation equations at u (no Jacobian)."""
