@@ -340,6 +340,20 @@ class CollocationSystem:
         n = self.mesh.size
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
 
+    @functools.cached_property
+    def _interval_points(self) -> tuple[np.ndarray, np.ndarray]:
+        """The point indices of each interval's m + 1 points, (N, m + 1): unreduced (0..N m)
+        and on the periodic mesh (N m -> 0)."""
+        m = self.mesh.degree
+        raw = np.arange(self.mesh.intervals)[:, None] * m + np.arange(m + 1)
+        return raw, raw % self.mesh.size
+
+    @functools.cached_property
+    def _input_offsets(self) -> np.ndarray:
+        """Per input, the offset of its component's values in u (0: phi, N m: psi), (k, 1, 1)."""
+        _, comp, _ = self._layout
+        return (comp * self.mesh.size)[:, None, None]
+
     def _stencils(self, period: float, tau: float) -> dict[str, np.ndarray]:
         """Interpolation of every input at s - d_j, d_j = n_j tau / T_p, in one pass.
 
@@ -348,7 +362,7 @@ class CollocationSystem:
         ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
         and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
         differentiated once and divided by T_p; ``ddw`` None when no input is neutral), and
-        ``d`` the delays.
+        ``d`` the delays; ``flat`` the indices in u of the values each stencil combines.
         """
         key = (period, tau)
         cache = self.__dict__.setdefault("_stencil_cache", {})
@@ -370,11 +384,12 @@ class CollocationSystem:
         h = mesh.widths[i]
         c = (sigma - mesh.breaks[i]) / h
         coef, dcoef, ddcoef = _derivative_basis(m)
-        # c^0 .. c^m by one running product
+        # c^0 .. c^m by a running product
         p = np.empty((*c.shape, m + 1))
         p[..., 0] = 1.0
-        p[..., 1:] = c[..., None]
-        np.cumprod(p, axis=-1, out=p)
+        p[..., 1] = c
+        for j in range(2, m + 1):
+            np.multiply(p[..., j - 1], c, out=p[..., j])
         w = (p @ coef)[which]
         dw = ((p[..., :m] @ dcoef) / h[..., None])[which]
         # second derivatives only for a neutral input (psi'(s - d) and its slope)
@@ -385,9 +400,11 @@ class CollocationSystem:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
-        rawcols = (i * m)[..., None] + np.arange(m + 1)
-        out = {"cols": rawcols % mesh.size, "raw": rawcols, "back": (-shift).astype(int),
-               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d}
+        raw_table, cols_table = self._interval_points
+        cols = cols_table[i]
+        out = {"cols": cols, "raw": raw_table[i], "back": (-shift).astype(int),
+               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d,
+               "flat": cols + self._input_offsets}
         if len(cache) > 8:
             cache.clear()
         cache[key] = out
@@ -395,10 +412,7 @@ class CollocationSystem:
 
     def _inputs(self, u: np.ndarray, st: dict[str, np.ndarray]) -> np.ndarray:
         """Values of the k inputs at the collocation points: (k, N m)."""
-        n = self.mesh.size
-        _, comp, _ = self._layout
-        y = u[:2 * n].reshape(2, n)
-        return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
+        return np.einsum("kij,kij->ki", u[st["flat"]], st["w"])
 
     @functools.cached_property
     def _evaluators(self) -> tuple[tuple[object, np.ndarray, np.ndarray], ...]:
@@ -460,12 +474,12 @@ class CollocationSystem:
         """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m)); with
         ``solver_order`` the Jacobian's rows and columns are in the order of
         :attr:`solver_order` (for :func:`sparse_lu`)."""
-        n = self.mesh.size
         phi, psi, period, tau = self._split(u)
         c0, w0, dw0 = self._stencil0
         mult, comp, neutral = self._layout
         st = self._stencils(period, tau)
-        values = self._inputs(u, st)
+        stencil_values = u[st["flat"]]
+        values = np.einsum("kij,kij->ki", stencil_values, st["w"])
         out = self._model_values(values, tau, True)
         g, grads, gt = out[0], out[1:-1], out[-1]
         ps0 = np.einsum("ij,ij->i", psi[c0], w0)
@@ -473,8 +487,7 @@ class CollocationSystem:
         r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
         # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
         # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
-        y = u[:2 * n].reshape(2, n)
-        slope = np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["dw"])
+        slope = np.einsum("kij,kij->ki", stencil_values, st["dw"])
         d = st["d"][:, None]
         dv_dT = slope * d / period - np.where(neutral[:, None], values / period, 0.0)
         dv_dtau = -slope * d / tau

@@ -12,6 +12,7 @@ sway becomes a fall), or Newton fails at the minimum step.  ``model`` is the
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import math
 import warnings
@@ -150,6 +151,12 @@ class BranchPoint:
     floquet_reliable: bool = True
     multipliers: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=complex),
                                     repr=False, compare=False)
+
+    @functools.cached_property
+    def crossings(self) -> dict[str, tuple[int, complex | None]]:
+        """Per kind of crossing (period doubling, torus, branch point): how many non-trivial
+        multipliers of the kind lie outside the unit circle, and the one closest to it."""
+        return _crossings(self)
 
     @property
     def critical_multiplier(self) -> complex | None:
@@ -333,12 +340,23 @@ _CLASSES: dict[str, Callable[[np.ndarray], np.ndarray]] = {
 
 def _outside(p: BranchPoint, kind: str) -> tuple[int, complex | None]:
     """How many multipliers of the kind lie outside the unit circle, and the one of them
-    closest to the circle (None if the kind has none)."""
-    m = _CLASSES[kind](_nontrivial(p))
-    if m.size == 0:
-        return 0, None
-    return int(np.count_nonzero(np.abs(m) > 1)), complex(m[int(np.argmin(np.abs(np.abs(m)
-                                                                                 - 1)))])
+    closest to the circle (None if the kind has none); computed once per point
+    (:attr:`BranchPoint.crossings`)."""
+    return p.crossings[kind]
+
+
+def _crossings(p: BranchPoint) -> dict[str, tuple[int, complex | None]]:
+    """:func:`_outside` for every kind of crossing."""
+    rest = _nontrivial(p)
+    out: dict[str, tuple[int, complex | None]] = {}
+    for kind, select in _CLASSES.items():
+        m = select(rest)
+        if m.size == 0:
+            out[kind] = (0, None)
+        else:
+            out[kind] = (int(np.count_nonzero(np.abs(m) > 1)),
+                         complex(m[int(np.argmin(np.abs(np.abs(m) - 1)))]))
+    return out
 
 
 def _turns(points: tuple[BranchPoint, ...] | list[BranchPoint], i: int) -> bool:

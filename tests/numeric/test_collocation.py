@@ -177,3 +177,34 @@ def test_branch_ends_at_the_saddles(case, model_branch):
     lam_u, lam_s = branch.end.saddle_roots
     assert lam_u.imag == 0 and lam_s.imag == 0 and lam_u.real > 0 > lam_s.real
     assert lam_u.real + lam_s.real < 0
+
+
+def test_model_values_through_the_buffers_are_casadis_own_and_each_call_its_own(model,
+                                                                                 branch):
+    """The mesh evaluators run on CasADi buffers bound to numpy arrays (issue 12): g and its
+    gradient at the inputs of an orbit equal CasADi's own call of the same functions bit for
+    bit; a result is a new array (a later evaluation, of this system or of another system of
+    the same model and mesh size, leaves it as it was)."""
+    import casadi as ca
+
+    from derive.numeric.collocation import mesh_evaluators
+
+    orbit = _orbit_near(branch, 0.118)
+    system = CollocationSystem(model, orbit.mesh)
+    other = CollocationSystem(model, orbit.mesh)
+    u = orbit.vector()
+    st = system._stencils(u[-2], u[-1])
+    values = system._inputs(u, st)
+    g_fn, jac_fn = mesh_evaluators(model, system.mesh.size)
+    arg = ca.DM(np.vstack([values, np.full((1, values.shape[1]), u[-1])]))
+    for gradient, fn in ((False, g_fn), (True, jac_fn)):
+        own = np.asarray(fn(arg))
+        got = system._model_values(values, u[-1], gradient)
+        assert got.shape == own.shape
+        assert np.array_equal(got, own)
+        kept = got.copy()
+        system._model_values(2.0 * values, 1.1 * u[-1], gradient)
+        other._model_values(0.5 * values, 0.9 * u[-1], gradient)
+        assert np.array_equal(got, kept)
+    assert np.array_equal(other._model_values(values, u[-1], True),
+                          system._model_values(values, u[-1], True))
