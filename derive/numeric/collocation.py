@@ -530,14 +530,17 @@ class CollocationSystem:
         mat.indptr = indptr
         return mat
 
-    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
-        columns permuted to :attr:`solver_order` if asked)."""
-        key = (st["interval"].tobytes(), extra, solver_order)
-        cache = self.__dict__.setdefault("_pattern_cache", {})
-        if key in cache:
-            return cache[key]
+    def _pattern_fixed(self, extra: int, solver_order: bool) -> tuple[np.ndarray, ...]:
+        """The parts of :meth:`_pattern` that do not depend on the delays (cached on the
+        system): the COO rows (in the solver order if asked), the linear CSC indices (column
+        x rows) of the undelayed entries before and after the delayed block, and the column
+        map (the solver order, or None)."""
+        cache = self.__dict__.setdefault("_pattern_fixed_cache", {})
+        if (extra, solver_order) not in cache:
+            cache[extra, solver_order] = self._pattern_fixed_parts(extra, solver_order)
+        return cache[extra, solver_order]
+
+    def _pattern_fixed_parts(self, extra: int, solver_order: bool) -> tuple[np.ndarray, ...]:
         n = self.mesh.size
         c0, _, _ = self._stencil0
         _, comp, _ = self._layout
@@ -548,23 +551,57 @@ class CollocationSystem:
                                 np.broadcast_to(n + rows, (k, *rows.shape)).ravel(),
                                 ar, n + ar[:n]]
                                + [np.full(2 * n + 2, 2 * n + j) for j in range(extra)])
-        c_all = np.concatenate([c0.ravel(), (n + c0).ravel(), (n + c0).ravel(),
-                                (comp[:, None, None] * n + st["cols"]).ravel(),
-                                np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
-                               + [np.arange(2 * n + 2)] * extra)
+        head = np.concatenate([c0.ravel(), (n + c0).ravel(), (n + c0).ravel()])
+        tail = np.concatenate([np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
+                              + [np.arange(2 * n + 2)] * extra)
+        order = None
         if solver_order:
             order = self.solver_order
             r_all = np.concatenate([order[:2 * n], 2 * n + np.arange(extra)])[r_all]
-            c_all = order[c_all]
+            head, tail = order[head], order[tail]
         nrows = 2 * n + extra
-        lin = c_all.astype(np.int64) * nrows + r_all
+        return r_all, head.astype(np.int64) * nrows, tail.astype(np.int64) * nrows, order
+
+    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
+        columns permuted to :attr:`solver_order` if asked)."""
+        key = (st["interval"].tobytes(), extra, solver_order)
+        cache = self.__dict__.setdefault("_pattern_cache", {})
+        if key in cache:
+            return cache[key]
+        n = self.mesh.size
+        r_all, head, tail, order = self._pattern_fixed(extra, solver_order)
+        nrows = 2 * n + extra
+        delayed = st["flat"].ravel()
+        if order is not None:
+            delayed = order[delayed]
+        lin = np.concatenate([head, delayed.astype(np.int64) * nrows, tail])
+        lin += r_all
         uniq, slots = np.unique(lin, return_inverse=True)
-        indices = (uniq % nrows).astype(np.int32)
-        indptr = np.searchsorted(uniq // nrows, np.arange(2 * n + 3)).astype(np.int32)
+        col, row = np.divmod(uniq, nrows)
+        indices = row.astype(np.int32)
+        indptr = np.searchsorted(col, np.arange(2 * n + 3)).astype(np.int32)
         if len(cache) > 32:
             cache.clear()
         cache[key] = (indices, indptr, slots, uniq.size)
         return cache[key]
+
+    @functools.cached_property
+    def _floquet_fixed(self) -> tuple[np.ndarray, ...]:
+        """The parts of :meth:`_floquet_structure` that do not depend on the delays: the
+        extended point indices of the undelayed entries, the component of every COO entry
+        and its row in the solver order."""
+        n = self.mesh.size
+        m = self.mesh.degree
+        e0 = (self._stencil0_unreduced + n).ravel()
+        _, comp, _ = self._layout
+        rows = np.repeat(np.arange(n), m + 1)
+        k = comp.size
+        r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
+        cpart = np.concatenate([np.zeros(e0.size, int), np.ones(e0.size, int),
+                                np.repeat(comp, n * (m + 1)), np.ones(e0.size, int)])
+        return e0, cpart, self.solver_order[r_all]
 
     def _floquet_structure(self, st: dict[str, np.ndarray]) -> tuple:
         """Index structure of the variational system of :func:`floquet_multipliers` for the
@@ -578,35 +615,25 @@ class CollocationSystem:
             return cache[key]
         n = self.mesh.size
         m = self.mesh.degree
-        c0 = self._stencil0_unreduced  # the last interval ends at point n (s = 1)
-        _, comp, _ = self._layout
-        # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
-        # a column is comp * nz + extended index
-        nz = 2 * n + 1
-        e0 = c0 + n
-        ed = st["raw"] + n * (1 - st["back"])[..., None]
-        rows = np.repeat(np.arange(n), m + 1)
-        k = comp.size
-        r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
-        c_all = np.concatenate([e0.ravel(), nz + e0.ravel(),
-                                (comp[:, None, None] * nz + ed).ravel(), nz + e0.ravel()])
-        ext = c_all % nz
-        cpart = c_all // nz
+        # extended point index: previous period 0..n, current period n..2n (n shared: s = 0;
+        # the undelayed stencils' last interval ends at point n, s = 1)
+        e0, cpart, r_all = self._floquet_fixed
+        ext = np.concatenate([e0, e0, (st["raw"] + n * (1 - st["back"])[..., None]).ravel(),
+                              e0])
+        unknown = ext > n
         # history points: from the first referenced previous-period interval start to point n
-        hist_used = ext[ext <= n]
+        hist_used = ext[~unknown]
         first = int(hist_used.min()) if hist_used.size else n
         first -= first % m
         nh = n + 1 - first
-        unknown = ext > n
         # rows and unknowns in the solver order (block lower triangular: no ordering needed)
         order = self.solver_order
-        r_all = order[r_all]
         ucol = order[cpart[unknown] * n + ext[unknown] - n - 1]
         lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
         uniq, slots = np.unique(lin, return_inverse=True)
-        pattern = ((uniq % (2 * n)).astype(np.int32),
-                   np.searchsorted(uniq // (2 * n), np.arange(2 * n + 1)).astype(np.int32),
-                   slots, uniq.size)
+        col, row = np.divmod(uniq, 2 * n)
+        pattern = (row.astype(np.int32),
+                   np.searchsorted(col, np.arange(2 * n + 1)).astype(np.int32), slots, uniq.size)
         hflat = r_all[~unknown] * (2 * nh) + cpart[~unknown] * nh + ext[~unknown] - first
         if len(cache) > 32:
             cache.clear()
