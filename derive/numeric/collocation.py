@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
+from scipy.sparse.linalg._dsolve import _superlu
 
 from derive.numeric.rhs import ModelFunctions
 
@@ -662,6 +663,24 @@ class CollocationSystem:
         return out
 
 
+def superlu(mat: sps.csc_matrix, permc_spec: str) -> object:
+    """SuperLU of a square CSC matrix in canonical form (sorted, unique int32 indices;
+    float64 values) as :func:`scipy.sparse.linalg.splu` with threshold partial pivoting at
+    0.1 computes it (the same call of SuperLU with the same options), without splu's
+    checks and conversions of its argument (~30 us of the ~150 us of a Floquet system
+    here).  The matrices assembled here are canonical by construction (their patterns come
+    from np.unique); scipy is pinned (constraints.txt).  Any other matrix goes to splu."""
+    if not (mat.indices.dtype == mat.indptr.dtype == np.intc and mat.data.dtype == np.float64
+            and mat.data.flags.c_contiguous):
+        return spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+    options = {"DiagPivotThresh": 0.1, "ColPerm": permc_spec, "PanelSize": None,
+               "Relax": None}
+    if permc_spec == "NATURAL":
+        options["SymmetricMode"] = True  # as splu sets it for the natural ordering
+    return _superlu.gstrf(mat.shape[0], mat.data.size, mat.data, mat.indices, mat.indptr,
+                          csc_construct_func=sps.csc_array, ilu=False, options=options)
+
+
 class OrderedLU:
     """The sparse LU (SuperLU, threshold partial pivoting at 0.1; column ordering
     ``permc_spec``) of a square matrix assembled in a permuted order (``order``: the position
@@ -670,7 +689,7 @@ class OrderedLU:
 
     def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray,
                  permc_spec: str = "NATURAL") -> None:
-        self.lu = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+        self.lu = superlu(mat, permc_spec)
         self._order = order
         self._inverse = inverse
 
@@ -709,7 +728,7 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     a_h = np.bincount(hflat, weights=d_all[~unknown],
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
     # a_u and the rows of a_h are in the solver order (block lower triangular)
-    sol = spla.splu(a_u, permc_spec="NATURAL", diag_pivot_thresh=0.1).solve(-a_h)
+    sol = superlu(a_u, "NATURAL").solve(-a_h)
     order = system.solver_order
     # new state = values at the history points shifted by one period: point p -> p + n; the
     # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
