@@ -391,19 +391,20 @@ class CollocationSystem:
         p[..., 1] = c
         for j in range(2, m + 1):
             np.multiply(p[..., j - 1], c, out=p[..., j])
-        w = (p @ coef)[which]
-        dw = ((p[..., :m] @ dcoef) / h[..., None])[which]
+        w = (p @ coef).take(which, axis=0)
+        dw = ((p[..., :m] @ dcoef) / h[..., None]).take(which, axis=0)
         # second derivatives only for a neutral input (psi'(s - d) and its slope)
         ddw = (((p[..., :m - 1] @ ddcoef) / (h * h)[..., None])[which] if neutral.any()
                else None)
-        i, shift = i[which], shift[which]
+        i, shift = i.take(which, axis=0), shift.take(which, axis=0)
         if ddw is not None:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
         raw_table, cols_table = self._interval_points
-        cols = cols_table[i]
-        out = {"cols": cols, "raw": raw_table[i], "back": (-shift).astype(int),
+        # (np.take: a plain gather, several times faster than fancy indexing here)
+        cols = cols_table.take(i, axis=0)
+        out = {"cols": cols, "raw": raw_table.take(i, axis=0), "back": (-shift).astype(int),
                "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d,
                "flat": cols + self._input_offsets}
         if len(cache) > 8:
@@ -413,7 +414,7 @@ class CollocationSystem:
 
     def _inputs(self, u: np.ndarray, st: dict[str, np.ndarray]) -> np.ndarray:
         """Values of the k inputs at the collocation points: (k, N m)."""
-        return np.einsum("kij,kij->ki", u[st["flat"]], st["w"])
+        return np.einsum("kij,kij->ki", u.take(st["flat"]), st["w"])
 
     @functools.cached_property
     def _evaluators(self) -> tuple[tuple[object, np.ndarray, np.ndarray], ...]:
@@ -452,8 +453,9 @@ class CollocationSystem:
         c0, w0, dw0 = self._stencil0
         st = self._stencils(period, tau)
         g = self._model_values(self._inputs(u, st), tau, False)[0]
-        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * np.einsum("ij,ij->i", psi[c0], w0)
-        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        phi0, psi0 = phi.take(c0), psi.take(c0)
+        r0 = np.einsum("ij,ij->i", phi0, dw0) - period * np.einsum("ij,ij->i", psi0, w0)
+        r1 = np.einsum("ij,ij->i", psi0, dw0) - period * g
         return np.concatenate([r0, r1])
 
     def collocation(self, u: np.ndarray, jacobian: bool = True,
@@ -479,13 +481,14 @@ class CollocationSystem:
         c0, w0, dw0 = self._stencil0
         mult, comp, neutral = self._layout
         st = self._stencils(period, tau)
-        stencil_values = u[st["flat"]]
+        stencil_values = u.take(st["flat"])
         values = np.einsum("kij,kij->ki", stencil_values, st["w"])
         out = self._model_values(values, tau, True)
         g, grads, gt = out[0], out[1:-1], out[-1]
-        ps0 = np.einsum("ij,ij->i", psi[c0], w0)
-        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * ps0
-        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        phi0, psi0 = phi.take(c0), psi.take(c0)
+        ps0 = np.einsum("ij,ij->i", psi0, w0)
+        r0 = np.einsum("ij,ij->i", phi0, dw0) - period * ps0
+        r1 = np.einsum("ij,ij->i", psi0, dw0) - period * g
         # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
         # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
         slope = np.einsum("kij,kij->ki", stencil_values, st["dw"])
