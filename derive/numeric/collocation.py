@@ -609,8 +609,9 @@ class CollocationSystem:
 
     def _floquet_structure(self, st: dict[str, np.ndarray]) -> tuple:
         """Index structure of the variational system of :func:`floquet_multipliers` for the
-        delayed intervals in ``st`` (cached like :meth:`_pattern`): which COO entries act on
-        the unknown profile on (0, 1], the first history point, the number of history points
+        delayed intervals in ``st`` (cached like :meth:`_pattern`): the COO entries that act
+        on the unknown profile on (0, 1] and those that act on the history (index arrays),
+        the first history point, the number of history points
         per component, the CSC pattern of the profile block and the flat indices of the dense
         history block."""
         key = ("floquet", st["interval"].tobytes(), st["back"].tobytes())
@@ -641,7 +642,8 @@ class CollocationSystem:
         hflat = r_all[~unknown] * (2 * nh) + cpart[~unknown] * nh + ext[~unknown] - first
         if len(cache) > 32:
             cache.clear()
-        cache[key] = (unknown, first, nh, pattern, hflat)
+        cache[key] = (np.flatnonzero(unknown), np.flatnonzero(~unknown), first, nh, pattern,
+                      hflat)
         return cache[key]
 
     @functools.cached_property
@@ -697,7 +699,7 @@ class OrderedLU:
         self._inverse = inverse
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        return self.lu.solve(rhs[self._inverse])[self._order]
+        return self.lu.solve(rhs.take(self._inverse, axis=0)).take(self._order, axis=0)
 
 
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
@@ -724,11 +726,11 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     parts = system._floquet_structure(st)
     d_all = np.concatenate([dw0.ravel(), -period * w0.ravel(),
                             (-period * grads[:, :, None] * st["w"]).ravel(), dw0.ravel()])
-    unknown, first, nh, (indices, indptr, slots, nnz), hflat = parts
+    unknown, history, first, nh, (indices, indptr, slots, nnz), hflat = parts
     a_u = sps.csc_matrix((2 * n, 2 * n))
-    a_u.data = np.bincount(slots, weights=d_all[unknown], minlength=nnz)
+    a_u.data = np.bincount(slots, weights=d_all.take(unknown), minlength=nnz)
     a_u.indices, a_u.indptr = indices, indptr
-    a_h = np.bincount(hflat, weights=d_all[~unknown],
+    a_h = np.bincount(hflat, weights=d_all.take(history),
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
     # a_u and the rows of a_h are in the solver order (block lower triangular)
     sol = superlu(a_u, "NATURAL").solve(-a_h)
