@@ -127,6 +127,14 @@ class Mesh:
         return np.diff(self.breaks)
 
     @functools.cached_property
+    def interval_points(self) -> tuple[np.ndarray, np.ndarray]:
+        """The point indices of each interval's m + 1 points, (N, m + 1): unreduced (0..N m)
+        and on the periodic mesh (N m -> 0)."""
+        m = self.degree
+        raw = np.arange(self.intervals)[:, None] * m + np.arange(m + 1)
+        return raw, raw % self.size
+
+    @functools.cached_property
     def points(self) -> np.ndarray:
         """s of the N m + 1 points (including s = 1)."""
         m = self.degree
@@ -224,8 +232,7 @@ def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
     all candidate intervals at once as the eigenvalues of their companion matrices)."""
     m = mesh.degree
     coef, _, _ = _reference_basis(m)
-    idx = np.arange(mesh.intervals)[:, None] * m + np.arange(m + 1)[None, :]
-    samples = values[idx % mesh.size]  # (N, m+1)
+    samples = values.take(mesh.interval_points[1])  # (N, m+1)
     best = float(np.abs(samples).max())
     if m == 1 or best == 0.0:
         return best  # linear pieces: the maximum is at a mesh point
@@ -342,14 +349,6 @@ class CollocationSystem:
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
 
     @functools.cached_property
-    def _interval_points(self) -> tuple[np.ndarray, np.ndarray]:
-        """The point indices of each interval's m + 1 points, (N, m + 1): unreduced (0..N m)
-        and on the periodic mesh (N m -> 0)."""
-        m = self.mesh.degree
-        raw = np.arange(self.mesh.intervals)[:, None] * m + np.arange(m + 1)
-        return raw, raw % self.mesh.size
-
-    @functools.cached_property
     def _input_offsets(self) -> np.ndarray:
         """Per input, the offset of its component's values in u (0: phi, N m: psi), (k, 1, 1)."""
         _, comp, _ = self._layout
@@ -401,7 +400,7 @@ class CollocationSystem:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
-        raw_table, cols_table = self._interval_points
+        raw_table, cols_table = mesh.interval_points
         # (np.take: a plain gather, several times faster than fancy indexing here)
         cols = cols_table.take(i, axis=0)
         out = {"cols": cols, "raw": raw_table.take(i, axis=0), "back": (-shift).astype(int),
@@ -662,7 +661,7 @@ class CollocationSystem:
         _, _, q = self.mesh.collocation
         out = np.zeros(2 * n + 2)
         for k in range(2):
-            slope = np.einsum("ij,ij->i", reference[k * n:(k + 1) * n][c0], dw0)
+            slope = np.einsum("ij,ij->i", reference[k * n:(k + 1) * n].take(c0), dw0)
             out[k * n:(k + 1) * n] = np.bincount(c0.ravel(), weights=(w0 * (q * slope)[:, None]
                                                                       ).ravel(), minlength=n)
         return out
@@ -781,11 +780,11 @@ def adapted_mesh(mesh: Mesh, phi: np.ndarray, psi: np.ndarray, omega: float,
     m = mesh.degree
     n_int = mesh.intervals
     coef, _, _ = _reference_basis(m)
-    idx = np.arange(n_int)[:, None] * m + np.arange(m + 1)[None, :]
+    idx = mesh.interval_points[1]
     h = mesh.widths
     dm = []
     for vals in (phi, psi / omega):
-        lead = (vals[idx % mesh.size] @ coef.T)[:, m]
+        lead = (vals.take(idx) @ coef.T)[:, m]
         dm.append(math.factorial(m) * lead / h**m)
     dm = np.array(dm)  # (2, N)
     jump = (np.roll(dm, -1, axis=1) - dm) / (0.5 * (h + np.roll(h, -1)))  # at right ends
