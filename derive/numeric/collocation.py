@@ -381,8 +381,8 @@ class CollocationSystem:
         # sigma in [0, 1] (1 only by rounding): the interval index is at least 0
         i = np.minimum(np.searchsorted(mesh.breaks, sigma, side="right") - 1,
                        mesh.intervals - 1)
-        h = mesh.widths[i]
-        c = (sigma - mesh.breaks[i]) / h
+        h = mesh.widths.take(i)
+        c = (sigma - mesh.breaks.take(i)) / h
         coef, dcoef, ddcoef = _derivative_basis(m)
         # c^0 .. c^m by a running product
         p = np.empty((*c.shape, m + 1))
@@ -578,7 +578,7 @@ class CollocationSystem:
         nrows = 2 * n + extra
         delayed = st["flat"].ravel()
         if order is not None:
-            delayed = order[delayed]
+            delayed = order.take(delayed)
         lin = np.concatenate([head, delayed.astype(np.int64) * nrows, tail])
         lin += r_all
         uniq, slots = np.unique(lin, return_inverse=True)
@@ -624,25 +624,25 @@ class CollocationSystem:
         e0, cpart, r_all = self._floquet_fixed
         ext = np.concatenate([e0, e0, (st["raw"] + n * (1 - st["back"])[..., None]).ravel(),
                               e0])
-        unknown = ext > n
+        unknown = np.flatnonzero(ext > n)
+        history = np.flatnonzero(ext <= n)
         # history points: from the first referenced previous-period interval start to point n
-        hist_used = ext[~unknown]
+        hist_used = ext.take(history)
         first = int(hist_used.min()) if hist_used.size else n
         first -= first % m
         nh = n + 1 - first
         # rows and unknowns in the solver order (block lower triangular: no ordering needed)
         order = self.solver_order
-        ucol = order[cpart[unknown] * n + ext[unknown] - n - 1]
-        lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
+        ucol = order.take(cpart.take(unknown) * n + ext.take(unknown) - n - 1)
+        lin = ucol.astype(np.int64) * (2 * n) + r_all.take(unknown)
         uniq, slots = np.unique(lin, return_inverse=True)
         col, row = np.divmod(uniq, 2 * n)
         pattern = (row.astype(np.int32),
                    np.searchsorted(col, np.arange(2 * n + 1)).astype(np.int32), slots, uniq.size)
-        hflat = r_all[~unknown] * (2 * nh) + cpart[~unknown] * nh + ext[~unknown] - first
+        hflat = r_all.take(history) * (2 * nh) + cpart.take(history) * nh + hist_used - first
         if len(cache) > 32:
             cache.clear()
-        cache[key] = (np.flatnonzero(unknown), np.flatnonzero(~unknown), first, nh, pattern,
-                      hflat)
+        cache[key] = (unknown, history, first, nh, pattern, hflat)
         return cache[key]
 
     @functools.cached_property
