@@ -208,3 +208,30 @@ def test_model_values_through_the_buffers_are_casadis_own_and_each_call_its_own(
         assert np.array_equal(got, kept)
     assert np.array_equal(other._model_values(values, u[-1], True),
                           system._model_values(values, u[-1], True))
+
+
+@pytest.mark.parametrize("permc_spec", ["NATURAL", "MMD_AT_PLUS_A"])
+def test_superlu_is_splus_own_factorisation(model, branch, permc_spec):
+    """collocation.superlu calls SuperLU as scipy's splu does (issue 12: without splu's
+    checks): on a bordered Jacobian of the branch, in the solver order, the same
+    permutations and bit for bit the same solution; a matrix not in the canonical int32 form
+    goes through splu itself."""
+    import scipy.sparse as sps
+    import scipy.sparse.linalg as spla
+
+    from derive.numeric.collocation import superlu
+
+    orbit = _orbit_near(branch, 0.118)
+    system = CollocationSystem(model, orbit.mesh)
+    u = orbit.vector()
+    rows = (system.phase_row(u), np.linspace(0.5, 1.5, u.size))
+    _, mat, _ = system.linearisation(u, rows, solver_order=True)
+    rhs = np.linspace(-1.0, 1.0, u.size)
+    own = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+    lu = superlu(mat, permc_spec)
+    assert np.array_equal(lu.perm_c, own.perm_c) and np.array_equal(lu.perm_r, own.perm_r)
+    assert np.array_equal(lu.solve(rhs), own.solve(rhs))
+    wide = sps.csc_matrix(mat)
+    wide.indices = wide.indices.astype(np.int64)  # (the constructor would narrow them)
+    wide.indptr = wide.indptr.astype(np.int64)
+    assert np.array_equal(superlu(wide, permc_spec).solve(rhs), own.solve(rhs))
