@@ -25,3 +25,28 @@ def test_numerics_start_without_sympy_or_jinja2():
     runs = [subprocess.run([sys.executable, "-c", CHECK], capture_output=True, text=True,
                            check=True).stdout.split() for _ in range(2)]
     assert runs[1] == ["none"], f"imported on the numerics' path: {' '.join(runs[1][:8])} ..."
+
+
+BLAS = textwrap.dedent("""
+    import os, runpy, sys
+    sys.argv = ["derive", "roots", "--tau", "0.1"]
+    try:
+        runpy.run_module("derive", run_name="__main__")
+    except SystemExit:
+        pass
+    print(os.environ.get("OPENBLAS_NUM_THREADS"))
+""")
+
+
+def test_command_line_uses_one_blas_thread_unless_told_otherwise():
+    """`python -m derive` sets OPENBLAS_NUM_THREADS=1 before NumPy loads (its linear algebra is
+    small: the thread pool only costs), and keeps a value the user set."""
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    unset = subprocess.run([sys.executable, "-c", BLAS], capture_output=True, text=True,
+                           check=True, env=env).stdout.split()
+    chosen = subprocess.run([sys.executable, "-c", BLAS], capture_output=True, text=True,
+                            check=True, env={**env, "OPENBLAS_NUM_THREADS": "2"}).stdout.split()
+    assert unset[-1] == "1"
+    assert chosen[-1] == "2"
