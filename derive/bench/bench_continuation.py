@@ -27,11 +27,15 @@ import subprocess
 import sys
 import time
 
-from derive.numeric.collocation import CollocationOptions
-from derive.numeric.continuation import ContinuationOptions, continue_branch
-from derive.numeric.linear import hopf_point
-from derive.numeric.rhs import model_functions
-from derive.parameters import POINT_M
+# one OpenBLAS thread unless set, as the command line runs (derive/__main__.py), before NumPy
+# loads: the in-process figures are then those of the command line's configuration
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from derive.numeric.collocation import CollocationOptions  # noqa: E402
+from derive.numeric.continuation import ContinuationOptions, continue_branch  # noqa: E402
+from derive.numeric.linear import hopf_point  # noqa: E402
+from derive.numeric.rhs import model_functions  # noqa: E402
+from derive.parameters import POINT_M  # noqa: E402
 
 #: DDE-BIFTOOL on Octave, same machine kind (derive/paper/reference/ddebiftool_point_M.json)
 DDEBIFTOOL_BRANCH_S = 67.1141
@@ -102,7 +106,8 @@ def main() -> int:
     ref_s, ref_how = _ddebiftool_branch_seconds()
     n = len(branch.points)
     print("point M, 40 intervals x degree 4 "
-          f"(DDE-BIFTOOL: {ref_s:.1f} s for its {DDEBIFTOOL_POINTS} points, {ref_how})")
+          f"(DDE-BIFTOOL: {ref_s:.1f} s for its {DDEBIFTOOL_POINTS} points, {ref_how}; "
+          f"OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']})")
     print(f"  CasADi functions (generated, once):  {t_setup:8.3f} s")
     print(f"  Hopf point:                          {t_hopf * 1e3:8.2f} ms  goal <= "
           f"{GOAL_HOPF_S * 1e3:.0f} ms {_met(t_hopf <= GOAL_HOPF_S)}; DDE-BIFTOOL "
