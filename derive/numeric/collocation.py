@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
+from scipy.sparse.linalg._dsolve import _superlu
 
 from derive.numeric.rhs import ModelFunctions
 
@@ -124,6 +125,14 @@ class Mesh:
     @functools.cached_property
     def widths(self) -> np.ndarray:
         return np.diff(self.breaks)
+
+    @functools.cached_property
+    def interval_points(self) -> tuple[np.ndarray, np.ndarray]:
+        """The point indices of each interval's m + 1 points, (N, m + 1): unreduced (0..N m)
+        and on the periodic mesh (N m -> 0)."""
+        m = self.degree
+        raw = np.arange(self.intervals)[:, None] * m + np.arange(m + 1)
+        return raw, raw % self.size
 
     @functools.cached_property
     def points(self) -> np.ndarray:
@@ -223,8 +232,7 @@ def profile_max_abs(mesh: Mesh, values: np.ndarray) -> float:
     all candidate intervals at once as the eigenvalues of their companion matrices)."""
     m = mesh.degree
     coef, _, _ = _reference_basis(m)
-    idx = np.arange(mesh.intervals)[:, None] * m + np.arange(m + 1)[None, :]
-    samples = values[idx % mesh.size]  # (N, m+1)
+    samples = values.take(mesh.interval_points[1])  # (N, m+1)
     best = float(np.abs(samples).max())
     if m == 1 or best == 0.0:
         return best  # linear pieces: the maximum is at a mesh point
@@ -340,6 +348,12 @@ class CollocationSystem:
         n = self.mesh.size
         return np.repeat(np.arange(n), self.mesh.degree + 1).reshape(n, self.mesh.degree + 1)
 
+    @functools.cached_property
+    def _input_offsets(self) -> np.ndarray:
+        """Per input, the offset of its component's values in u (0: phi, N m: psi), (k, 1, 1)."""
+        _, comp, _ = self._layout
+        return (comp * self.mesh.size)[:, None, None]
+
     def _stencils(self, period: float, tau: float) -> dict[str, np.ndarray]:
         """Interpolation of every input at s - d_j, d_j = n_j tau / T_p, in one pass.
 
@@ -348,7 +362,7 @@ class CollocationSystem:
         ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
         and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
         differentiated once and divided by T_p; ``ddw`` None when no input is neutral), and
-        ``d`` the delays.
+        ``d`` the delays; ``flat`` the indices in u of the values each stencil combines.
         """
         key = (period, tau)
         cache = self.__dict__.setdefault("_stencil_cache", {})
@@ -367,27 +381,31 @@ class CollocationSystem:
         # sigma in [0, 1] (1 only by rounding): the interval index is at least 0
         i = np.minimum(np.searchsorted(mesh.breaks, sigma, side="right") - 1,
                        mesh.intervals - 1)
-        h = mesh.widths[i]
-        c = (sigma - mesh.breaks[i]) / h
+        h = mesh.widths.take(i)
+        c = (sigma - mesh.breaks.take(i)) / h
         coef, dcoef, ddcoef = _derivative_basis(m)
-        # c^0 .. c^m by one running product
+        # c^0 .. c^m by a running product
         p = np.empty((*c.shape, m + 1))
         p[..., 0] = 1.0
-        p[..., 1:] = c[..., None]
-        np.cumprod(p, axis=-1, out=p)
-        w = (p @ coef)[which]
-        dw = ((p[..., :m] @ dcoef) / h[..., None])[which]
+        p[..., 1] = c
+        for j in range(2, m + 1):
+            np.multiply(p[..., j - 1], c, out=p[..., j])
+        w = (p @ coef).take(which, axis=0)
+        dw = ((p[..., :m] @ dcoef) / h[..., None]).take(which, axis=0)
         # second derivatives only for a neutral input (psi'(s - d) and its slope)
         ddw = (((p[..., :m - 1] @ ddcoef) / (h * h)[..., None])[which] if neutral.any()
                else None)
-        i, shift = i[which], shift[which]
+        i, shift = i.take(which, axis=0), shift.take(which, axis=0)
         if ddw is not None:
             # psi'(s - d)/T_p: value weights dw/T_p, derivative weights ddw/T_p
             w = np.where(neutral[:, None, None], dw / period, w)
             dw = np.where(neutral[:, None, None], ddw / period, dw)
-        rawcols = (i * m)[..., None] + np.arange(m + 1)
-        out = {"cols": rawcols % mesh.size, "raw": rawcols, "back": (-shift).astype(int),
-               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d}
+        raw_table, cols_table = mesh.interval_points
+        # (np.take: a plain gather, several times faster than fancy indexing here)
+        cols = cols_table.take(i, axis=0)
+        out = {"cols": cols, "raw": raw_table.take(i, axis=0), "back": (-shift).astype(int),
+               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d,
+               "flat": cols + self._input_offsets}
         if len(cache) > 8:
             cache.clear()
         cache[key] = out
@@ -395,35 +413,38 @@ class CollocationSystem:
 
     def _inputs(self, u: np.ndarray, st: dict[str, np.ndarray]) -> np.ndarray:
         """Values of the k inputs at the collocation points: (k, N m)."""
-        n = self.mesh.size
-        _, comp, _ = self._layout
-        y = u[:2 * n].reshape(2, n)
-        return np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["w"])
+        return np.einsum("kij,kij->ki", u.take(st["flat"]), st["w"])
 
     @functools.cached_property
-    def _evaluators(self) -> tuple[object, object, object]:
-        """CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau): g, and g
-        with its gradient ((k + 2) x (N m)), built once per model and mesh size; and the
-        dense sparsity of their argument."""
-        import casadi as ca
-
-        g, jac = mesh_evaluators(self.model, self.mesh.size, self.expand)
-        return g, jac, ca.Sparsity.dense(len(self.model.layout) + 1, self.mesh.size)
+    def _evaluators(self) -> tuple[tuple[object, np.ndarray, np.ndarray], ...]:
+        """The CasADi functions of one (k + 1) x (N m) matrix (the inputs and tau) over the
+        mesh (:func:`mesh_evaluators`: g, and g with its gradient, (k + 2) x (N m)), each as
+        (the evaluation of its buffer, its argument array, its result array): CasADi reads
+        and writes these numpy arrays in place (no conversion either way).  One per system,
+        so two systems never share a buffer."""
+        out = []
+        for f in mesh_evaluators(self.model, self.mesh.size, self.expand):
+            if not (f.sparsity_in(0).is_dense() and f.sparsity_out(0).is_dense()):
+                raise ValueError("mesh evaluator with a sparse argument or result")
+            buf, evaluate = f.buffer()
+            arg = np.empty(f.nnz_in(0))
+            res = np.empty(f.nnz_out(0))
+            buf.set_arg(0, memoryview(arg))
+            buf.set_res(0, memoryview(res))
+            out.append((evaluate, arg, res, buf))
+        return tuple(out)
 
     def _model_values(self, values: np.ndarray, tau: float, gradient: bool) -> np.ndarray:
         """g (1 x N m) or g with its gradient ((k + 2) x N m) at the inputs ``values`` (k x
-        N m).  The argument goes to CasADi as the list of its column-major values and the
-        result comes back as the list of its nonzeros (both half the cost of CasADi's
-        numpy conversions)."""
-        import casadi as ca
-
+        N m), a new array.  CasADi evaluates in place on the buffers of
+        :attr:`_evaluators` (column-major: point by point)."""
         k, n = values.shape
-        x = np.empty((n, k + 1))  # column-major (k + 1) x n
+        evaluate, arg, res, _ = self._evaluators[1 if gradient else 0]
+        x = arg.reshape(n, k + 1)
         x[:, :-1] = values.T
         x[:, -1] = tau
-        g, jac, sparsity = self._evaluators
-        out = (jac if gradient else g)(ca.DM(sparsity, x.ravel().tolist()))
-        return np.array(out.nonzeros()).reshape(n, -1).T
+        evaluate()
+        return res.reshape(n, -1).T.copy()
 
     def residual(self, u: np.ndarray) -> np.ndarray:
         """The 2 N m collocation equations at u (no Jacobian)."""
@@ -431,8 +452,9 @@ class CollocationSystem:
         c0, w0, dw0 = self._stencil0
         st = self._stencils(period, tau)
         g = self._model_values(self._inputs(u, st), tau, False)[0]
-        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * np.einsum("ij,ij->i", psi[c0], w0)
-        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        phi0, psi0 = phi.take(c0), psi.take(c0)
+        r0 = np.einsum("ij,ij->i", phi0, dw0) - period * np.einsum("ij,ij->i", psi0, w0)
+        r1 = np.einsum("ij,ij->i", psi0, dw0) - period * g
         return np.concatenate([r0, r1])
 
     def collocation(self, u: np.ndarray, jacobian: bool = True,
@@ -454,21 +476,21 @@ class CollocationSystem:
         """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m)); with
         ``solver_order`` the Jacobian's rows and columns are in the order of
         :attr:`solver_order` (for :func:`sparse_lu`)."""
-        n = self.mesh.size
         phi, psi, period, tau = self._split(u)
         c0, w0, dw0 = self._stencil0
         mult, comp, neutral = self._layout
         st = self._stencils(period, tau)
-        values = self._inputs(u, st)
+        stencil_values = u.take(st["flat"])
+        values = np.einsum("kij,kij->ki", stencil_values, st["w"])
         out = self._model_values(values, tau, True)
         g, grads, gt = out[0], out[1:-1], out[-1]
-        ps0 = np.einsum("ij,ij->i", psi[c0], w0)
-        r0 = np.einsum("ij,ij->i", phi[c0], dw0) - period * ps0
-        r1 = np.einsum("ij,ij->i", psi[c0], dw0) - period * g
+        phi0, psi0 = phi.take(c0), psi.take(c0)
+        ps0 = np.einsum("ij,ij->i", psi0, w0)
+        r0 = np.einsum("ij,ij->i", phi0, dw0) - period * ps0
+        r1 = np.einsum("ij,ij->i", psi0, dw0) - period * g
         # an input V = y(s - d), d = n tau / T_p: dV/dT_p = y'(s - d) d / T_p and
         # dV/dtau = -y'(s - d) d / tau; an input V = psi'(s - d)/T_p has the extra -V/T_p
-        y = u[:2 * n].reshape(2, n)
-        slope = np.einsum("kij,kij->ki", y[comp[:, None, None], st["cols"]], st["dw"])
+        slope = np.einsum("kij,kij->ki", stencil_values, st["dw"])
         d = st["d"][:, None]
         dv_dT = slope * d / period - np.where(neutral[:, None], values / period, 0.0)
         dv_dtau = -slope * d / tau
@@ -511,14 +533,17 @@ class CollocationSystem:
         mat.indptr = indptr
         return mat
 
-    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
-        columns permuted to :attr:`solver_order` if asked)."""
-        key = (st["interval"].tobytes(), extra, solver_order)
-        cache = self.__dict__.setdefault("_pattern_cache", {})
-        if key in cache:
-            return cache[key]
+    def _pattern_fixed(self, extra: int, solver_order: bool) -> tuple[np.ndarray, ...]:
+        """The parts of :meth:`_pattern` that do not depend on the delays (cached on the
+        system): the COO rows (in the solver order if asked), the linear CSC indices (column
+        x rows) of the undelayed entries before and after the delayed block, and the column
+        map (the solver order, or None)."""
+        cache = self.__dict__.setdefault("_pattern_fixed_cache", {})
+        if (extra, solver_order) not in cache:
+            cache[extra, solver_order] = self._pattern_fixed_parts(extra, solver_order)
+        return cache[extra, solver_order]
+
+    def _pattern_fixed_parts(self, extra: int, solver_order: bool) -> tuple[np.ndarray, ...]:
         n = self.mesh.size
         c0, _, _ = self._stencil0
         _, comp, _ = self._layout
@@ -529,28 +554,63 @@ class CollocationSystem:
                                 np.broadcast_to(n + rows, (k, *rows.shape)).ravel(),
                                 ar, n + ar[:n]]
                                + [np.full(2 * n + 2, 2 * n + j) for j in range(extra)])
-        c_all = np.concatenate([c0.ravel(), (n + c0).ravel(), (n + c0).ravel(),
-                                (comp[:, None, None] * n + st["cols"]).ravel(),
-                                np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
-                               + [np.arange(2 * n + 2)] * extra)
+        head = np.concatenate([c0.ravel(), (n + c0).ravel(), (n + c0).ravel()])
+        tail = np.concatenate([np.full(2 * n, 2 * n), np.full(n, 2 * n + 1)]
+                              + [np.arange(2 * n + 2)] * extra)
+        order = None
         if solver_order:
             order = self.solver_order
             r_all = np.concatenate([order[:2 * n], 2 * n + np.arange(extra)])[r_all]
-            c_all = order[c_all]
+            head, tail = order[head], order[tail]
         nrows = 2 * n + extra
-        lin = c_all.astype(np.int64) * nrows + r_all
+        return r_all, head.astype(np.int64) * nrows, tail.astype(np.int64) * nrows, order
+
+    def _pattern(self, st: dict[str, np.ndarray], extra: int, solver_order: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        """CSC pattern and COO -> CSC slot map for the delayed intervals in ``st`` (rows and
+        columns permuted to :attr:`solver_order` if asked)."""
+        key = (st["interval"].tobytes(), extra, solver_order)
+        cache = self.__dict__.setdefault("_pattern_cache", {})
+        if key in cache:
+            return cache[key]
+        n = self.mesh.size
+        r_all, head, tail, order = self._pattern_fixed(extra, solver_order)
+        nrows = 2 * n + extra
+        delayed = st["flat"].ravel()
+        if order is not None:
+            delayed = order.take(delayed)
+        lin = np.concatenate([head, delayed.astype(np.int64) * nrows, tail])
+        lin += r_all
         uniq, slots = np.unique(lin, return_inverse=True)
-        indices = (uniq % nrows).astype(np.int32)
-        indptr = np.searchsorted(uniq // nrows, np.arange(2 * n + 3)).astype(np.int32)
+        col, row = np.divmod(uniq, nrows)
+        indices = row.astype(np.int32)
+        indptr = np.searchsorted(col, np.arange(2 * n + 3)).astype(np.int32)
         if len(cache) > 32:
             cache.clear()
         cache[key] = (indices, indptr, slots, uniq.size)
         return cache[key]
 
+    @functools.cached_property
+    def _floquet_fixed(self) -> tuple[np.ndarray, ...]:
+        """The parts of :meth:`_floquet_structure` that do not depend on the delays: the
+        extended point indices of the undelayed entries, the component of every COO entry
+        and its row in the solver order."""
+        n = self.mesh.size
+        m = self.mesh.degree
+        e0 = (self._stencil0_unreduced + n).ravel()
+        _, comp, _ = self._layout
+        rows = np.repeat(np.arange(n), m + 1)
+        k = comp.size
+        r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
+        cpart = np.concatenate([np.zeros(e0.size, int), np.ones(e0.size, int),
+                                np.repeat(comp, n * (m + 1)), np.ones(e0.size, int)])
+        return e0, cpart, self.solver_order[r_all]
+
     def _floquet_structure(self, st: dict[str, np.ndarray]) -> tuple:
         """Index structure of the variational system of :func:`floquet_multipliers` for the
-        delayed intervals in ``st`` (cached like :meth:`_pattern`): which COO entries act on
-        the unknown profile on (0, 1], the first history point, the number of history points
+        delayed intervals in ``st`` (cached like :meth:`_pattern`): the COO entries that act
+        on the unknown profile on (0, 1] and those that act on the history (index arrays),
+        the first history point, the number of history points
         per component, the CSC pattern of the profile block and the flat indices of the dense
         history block."""
         key = ("floquet", st["interval"].tobytes(), st["back"].tobytes())
@@ -559,39 +619,30 @@ class CollocationSystem:
             return cache[key]
         n = self.mesh.size
         m = self.mesh.degree
-        c0 = self._stencil0_unreduced  # the last interval ends at point n (s = 1)
-        _, comp, _ = self._layout
-        # extended point index: previous period 0..n, current period n..2n (n shared: s = 0);
-        # a column is comp * nz + extended index
-        nz = 2 * n + 1
-        e0 = c0 + n
-        ed = st["raw"] + n * (1 - st["back"])[..., None]
-        rows = np.repeat(np.arange(n), m + 1)
-        k = comp.size
-        r_all = np.concatenate([rows, rows, np.tile(n + rows, k), n + rows])
-        c_all = np.concatenate([e0.ravel(), nz + e0.ravel(),
-                                (comp[:, None, None] * nz + ed).ravel(), nz + e0.ravel()])
-        ext = c_all % nz
-        cpart = c_all // nz
+        # extended point index: previous period 0..n, current period n..2n (n shared: s = 0;
+        # the undelayed stencils' last interval ends at point n, s = 1)
+        e0, cpart, r_all = self._floquet_fixed
+        ext = np.concatenate([e0, e0, (st["raw"] + n * (1 - st["back"])[..., None]).ravel(),
+                              e0])
+        unknown = np.flatnonzero(ext > n)
+        history = np.flatnonzero(ext <= n)
         # history points: from the first referenced previous-period interval start to point n
-        hist_used = ext[ext <= n]
+        hist_used = ext.take(history)
         first = int(hist_used.min()) if hist_used.size else n
         first -= first % m
         nh = n + 1 - first
-        unknown = ext > n
         # rows and unknowns in the solver order (block lower triangular: no ordering needed)
         order = self.solver_order
-        r_all = order[r_all]
-        ucol = order[cpart[unknown] * n + ext[unknown] - n - 1]
-        lin = ucol.astype(np.int64) * (2 * n) + r_all[unknown]
+        ucol = order.take(cpart.take(unknown) * n + ext.take(unknown) - n - 1)
+        lin = ucol.astype(np.int64) * (2 * n) + r_all.take(unknown)
         uniq, slots = np.unique(lin, return_inverse=True)
-        pattern = ((uniq % (2 * n)).astype(np.int32),
-                   np.searchsorted(uniq // (2 * n), np.arange(2 * n + 1)).astype(np.int32),
-                   slots, uniq.size)
-        hflat = r_all[~unknown] * (2 * nh) + cpart[~unknown] * nh + ext[~unknown] - first
+        col, row = np.divmod(uniq, 2 * n)
+        pattern = (row.astype(np.int32),
+                   np.searchsorted(col, np.arange(2 * n + 1)).astype(np.int32), slots, uniq.size)
+        hflat = r_all.take(history) * (2 * nh) + cpart.take(history) * nh + hist_used - first
         if len(cache) > 32:
             cache.clear()
-        cache[key] = (unknown, first, nh, pattern, hflat)
+        cache[key] = (unknown, history, first, nh, pattern, hflat)
         return cache[key]
 
     @functools.cached_property
@@ -610,10 +661,28 @@ class CollocationSystem:
         _, _, q = self.mesh.collocation
         out = np.zeros(2 * n + 2)
         for k in range(2):
-            slope = np.einsum("ij,ij->i", reference[k * n:(k + 1) * n][c0], dw0)
+            slope = np.einsum("ij,ij->i", reference[k * n:(k + 1) * n].take(c0), dw0)
             out[k * n:(k + 1) * n] = np.bincount(c0.ravel(), weights=(w0 * (q * slope)[:, None]
                                                                       ).ravel(), minlength=n)
         return out
+
+
+def superlu(mat: sps.csc_matrix, permc_spec: str) -> object:
+    """SuperLU of a square CSC matrix in canonical form (sorted, unique int32 indices;
+    float64 values) as :func:`scipy.sparse.linalg.splu` with threshold partial pivoting at
+    0.1 computes it (the same call of SuperLU with the same options), without splu's
+    checks and conversions of its argument (~30 us of the ~150 us of a Floquet system
+    here).  The matrices assembled here are canonical by construction (their patterns come
+    from np.unique); scipy is pinned (constraints.txt).  Any other matrix goes to splu."""
+    if not (mat.indices.dtype == mat.indptr.dtype == np.intc and mat.data.dtype == np.float64
+            and mat.data.flags.c_contiguous):
+        return spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+    options = {"DiagPivotThresh": 0.1, "ColPerm": permc_spec, "PanelSize": None,
+               "Relax": None}
+    if permc_spec == "NATURAL":
+        options["SymmetricMode"] = True  # as splu sets it for the natural ordering
+    return _superlu.gstrf(mat.shape[0], mat.data.size, mat.data, mat.indices, mat.indptr,
+                          csc_construct_func=sps.csc_array, ilu=False, options=options)
 
 
 class OrderedLU:
@@ -624,12 +693,12 @@ class OrderedLU:
 
     def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray,
                  permc_spec: str = "NATURAL") -> None:
-        self.lu = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+        self.lu = superlu(mat, permc_spec)
         self._order = order
         self._inverse = inverse
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        return self.lu.solve(rhs[self._inverse])[self._order]
+        return self.lu.solve(rhs.take(self._inverse, axis=0)).take(self._order, axis=0)
 
 
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
@@ -656,14 +725,14 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     parts = system._floquet_structure(st)
     d_all = np.concatenate([dw0.ravel(), -period * w0.ravel(),
                             (-period * grads[:, :, None] * st["w"]).ravel(), dw0.ravel()])
-    unknown, first, nh, (indices, indptr, slots, nnz), hflat = parts
+    unknown, history, first, nh, (indices, indptr, slots, nnz), hflat = parts
     a_u = sps.csc_matrix((2 * n, 2 * n))
-    a_u.data = np.bincount(slots, weights=d_all[unknown], minlength=nnz)
+    a_u.data = np.bincount(slots, weights=d_all.take(unknown), minlength=nnz)
     a_u.indices, a_u.indptr = indices, indptr
-    a_h = np.bincount(hflat, weights=d_all[~unknown],
+    a_h = np.bincount(hflat, weights=d_all.take(history),
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
     # a_u and the rows of a_h are in the solver order (block lower triangular)
-    sol = spla.splu(a_u, permc_spec="NATURAL", diag_pivot_thresh=0.1).solve(-a_h)
+    sol = superlu(a_u, "NATURAL").solve(-a_h)
     order = system.solver_order
     # new state = values at the history points shifted by one period: point p -> p + n; the
     # point s = 0 itself (p = first + nh - 1 -> n) belongs to the history
@@ -711,11 +780,11 @@ def adapted_mesh(mesh: Mesh, phi: np.ndarray, psi: np.ndarray, omega: float,
     m = mesh.degree
     n_int = mesh.intervals
     coef, _, _ = _reference_basis(m)
-    idx = np.arange(n_int)[:, None] * m + np.arange(m + 1)[None, :]
+    idx = mesh.interval_points[1]
     h = mesh.widths
     dm = []
     for vals in (phi, psi / omega):
-        lead = (vals[idx % mesh.size] @ coef.T)[:, m]
+        lead = (vals.take(idx) @ coef.T)[:, m]
         dm.append(math.factorial(m) * lead / h**m)
     dm = np.array(dm)  # (2, N)
     jump = (np.roll(dm, -1, axis=1) - dm) / (0.5 * (h + np.roll(h, -1)))  # at right ends
