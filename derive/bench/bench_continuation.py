@@ -65,15 +65,21 @@ def _met(ok: bool) -> str:
     return "met" if ok else "NOT met"
 
 
-def _cli_seconds(repeats: int = 5) -> tuple[float, float]:
+def _cli_seconds(repeats: int = 5, bytecode: bool = True) -> tuple[float, float]:
     """Best wall time and best CPU time (user + system of the child) of ``python -m derive
     continue`` (default: point M, 40 x 4); the CPU time is the steadier figure on a shared
-    machine."""
+    machine.  ``bytecode``: as Python runs by default, the compiled modules cached
+    (PYTHONDONTWRITEBYTECODE removed from the environment; a first run, not timed, writes
+    them); else with this process's environment as it is."""
     import resource
 
     env = dict(os.environ)
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+    if bytecode:
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        subprocess.run([sys.executable, "-m", "derive", "continue"], check=True, env=env,
+                       stdout=subprocess.DEVNULL)
     best, best_cpu = float("inf"), float("inf")
     for _ in range(repeats):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -125,9 +131,12 @@ def main() -> int:
           f"{_met(ref_s / t_cli >= GOAL_CLI_RATIO)}; DDE-BIFTOOL x{ref_s / t_cli:.0f}  "
           "[fresh interpreter: start-up, imports, CasADi construction, Hopf point, branch]")
     print(f"    CPU time of that process (best): {cpu_cli:6.3f} s (x{ref_s / cpu_cli:.0f}); "
-          + ("PYTHONDONTWRITEBYTECODE is set: a module without a cached .pyc is compiled "
-             "on every start" if os.environ.get("PYTHONDONTWRITEBYTECODE") else
-             "bytecode cached"))
+          "bytecode cached, as Python runs by default")
+    if os.environ.get("PYTHONDONTWRITEBYTECODE"):
+        t_nb, cpu_nb = _cli_seconds(bytecode=False)
+        print(f"    with PYTHONDONTWRITEBYTECODE, set here (a module without a cached .pyc is "
+              f"compiled on every start): {t_nb:6.3f} s wall, {cpu_nb:6.3f} s CPU "
+              f"(x{ref_s / t_nb:.0f})")
     _fold()
     _models(options)
     return 0
