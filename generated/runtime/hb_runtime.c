@@ -72,6 +72,12 @@ typedef float hb_real;
 /* a Newton step below this (relative) ends the iteration: 3 sqrt(FLT_EPSILON), its square
  * is below the rounding */
 #define HB_NEWTON_STEP 1e-3f
+/* a Halley step below this (relative) ends the root isolation's iteration: its cube, 1.2e-7,
+ * is at the rounding, and the last Newton correction takes it below */
+#define HB_HALLEY_STEP 5e-3f
+/* the same for the roots of the derivatives (the ends of the monotone pieces): its cube, 1e-6,
+ * times the step is below the rounding after the last correction */
+#define HB_CRITICAL_STEP 1e-2f
 /* 8400 eps: |x| above 1 + this is no cosine (and |z| = 1 within it) */
 #define HB_COSINE_SLACK 1e-3f
 /* 84 eps: the same branch */
@@ -122,6 +128,14 @@ typedef double hb_real;
 #define HB_RESIDUAL 1e-9
 /* a Newton step below this (relative) leaves an error of order its square */
 #define HB_NEWTON_STEP 1e-8
+/* a Halley step below this (relative) leaves an error of order its cube (1e-15), which the
+ * last Newton correction of the root isolation takes below the rounding */
+#define HB_HALLEY_STEP 1e-5
+/* the same for the roots of the derivatives, the ends of the monotone pieces of the
+ * polynomial: its cube times this (about 1e-12 relative after the last correction) moves the
+ * value of the polynomial at such a critical point c by about c''(c) 1e-24 c^2, below its
+ * rounding; every root is still found to full precision from its piece */
+#define HB_CRITICAL_STEP 1e-3
 /* a root x of E1 with |x| above 1 + this is no cosine */
 #define HB_COSINE_SLACK 1e-6
 /* branches closer than this (relative in omega, absolute in theta) are one */
@@ -251,58 +265,79 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count);
 /* real roots of a polynomial                                                             */
 /* ------------------------------------------------------------------------------------ */
 
-/* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule */
+/* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule (written out for the degrees 1 to 4
+ * of the usual frequency polynomials and their derivatives: the same operations in the same
+ * order as the loop) */
 static hb_real poly_eval(const hb_real *c, int n, hb_real x)
 {
     hb_real v = c[0];
     int i;
-    for (i = 1; i <= n; ++i) {
-        v = v * x + c[i];
+    if (n == 4) {
+        v = (((v * x + c[1]) * x + c[2]) * x + c[3]) * x + c[4];
+    } else if (n == 3) {
+        v = ((v * x + c[1]) * x + c[2]) * x + c[3];
+    } else if (n == 2) {
+        v = (v * x + c[1]) * x + c[2];
+    } else if (n == 1) {
+        v = v * x + c[1];
+    } else {
+        for (i = 1; i <= n; ++i) {
+            v = v * x + c[i];
+        }
     }
     return v;
 }
 
-/* c(x) and c'(x) together (Horner's rule for the value and the derivative; written out for
- * the degrees 3 and 4 of the usual frequency polynomials and their derivatives, the same
- * operations in the same order as the loop) */
-static hb_real poly_eval_d(const hb_real *c, int n, hb_real x, hb_real *dv)
+/* c(x), c'(x) and c''(x)/2 together (Horner's rule for the value and the first two
+ * Taylor coefficients at x; written out for the degrees 3 and 4 of the usual frequency
+ * polynomials and their derivatives, the same operations in the same order as the loop) */
+static hb_real poly_eval_d2(const hb_real *c, int n, hb_real x, hb_real *dv, hb_real *hv)
 {
     hb_real v = c[0];
     hb_real d = HB_K(0.0);
+    hb_real h = HB_K(0.0);
     int i;
     if (n == 4) {
         d = v;
         v = v * x + c[1];
+        h = d;
         d = d * x + v;
         v = v * x + c[2];
+        h = h * x + d;
         d = d * x + v;
         v = v * x + c[3];
+        h = h * x + d;
         d = d * x + v;
         v = v * x + c[4];
     } else if (n == 3) {
         d = v;
         v = v * x + c[1];
+        h = d;
         d = d * x + v;
         v = v * x + c[2];
+        h = h * x + d;
         d = d * x + v;
         v = v * x + c[3];
     } else {
         for (i = 1; i <= n; ++i) {
+            h = h * x + d;
             d = d * x + v;
             v = v * x + c[i];
         }
     }
     *dv = d;
+    *hv = h;
     return v;
 }
 
-/* The root of c in (lo, hi), where c(lo) = flo and c(hi) = fhi have opposite signs: Newton
- * steps kept inside the bracket, bisection otherwise.  *root is written on HB_OK;
+/* The root of c in (lo, hi), where c(lo) = flo and c(hi) = fhi have opposite signs: Halley
+ * steps (Newton far from the root) kept inside the bracket,
+ * bisection otherwise.  *root is written on HB_OK;
  * HB_NONFINITE if the polynomial or its derivative overflowed; HB_LIMIT_REACHED if
  * HB_BRACKET_ITERATIONS steps did not converge. */
 static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_real piece_hi,
                                 hb_real f_piece_lo, hb_real f_piece_hi, bool has_start,
-                                hb_real start, hb_real *root)
+                                hb_real start, hb_real halley_step, hb_real *root)
 {
     /* the bracket [lo, hi], flo = c(lo), shrinks inside the piece; the last Newton
      * correction must not leave the piece */
@@ -323,9 +358,11 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
     }
     for (it = 0; (it < HB_BRACKET_ITERATIONS) && !done; ++it) {
         hb_real dfx;
+        hb_real hfx;
         hb_real xn;
-        const hb_real fx = poly_eval_d(c, n, x, &dfx);
-        if (!(isfinite(fx) && isfinite(dfx))) {
+        hb_real tol;
+        const hb_real fx = poly_eval_d2(c, n, x, &dfx, &hfx);
+        if (!(isfinite(fx) && isfinite(dfx) && isfinite(hfx))) {
             status = HB_NONFINITE;
             done = true;
         } else if (is_zero(fx)) {
@@ -337,13 +374,29 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
             } else {
                 hi = x;
             }
-            xn = (!is_zero(dfx)) ? (x - fx / dfx) : lo;
+            {
+                /* Halley: x - f f' / (f'^2 - f f''/2), cubically convergent, where its
+                 * correction of Newton's denominator is at most half of it (near the root);
+                 * elsewhere Newton, whose overshooting steps the bracket turns into
+                 * bisections (Halley's steps there can be small and many: x^n - 1 from
+                 * near 0 grows x by a factor 1 + 2/(n - 1) a step) */
+                const hb_real fh = fx * hfx;
+                const hb_real den = dfx * dfx - fh;
+                if (HB_FABS(fh) <= HB_K(0.5) * dfx * dfx) {
+                    xn = x - (fx * dfx) / den;
+                    tol = halley_step;
+                } else {
+                    xn = (!is_zero(dfx)) ? (x - fx / dfx) : lo;
+                    tol = HB_NEWTON_STEP;
+                }
+            }
             if (!((xn > lo) && (xn < hi))) {
                 xn = HB_K(0.5) * (lo + hi);
             }
-            /* a Newton step below 1e-8 relative leaves an error of order its square (the
-             * bracket-width test, as in the template, only ever fires for hi > 0) */
-            if ((HB_FABS(xn - x) <= HB_NEWTON_STEP * HB_FABS(xn))
+            /* a Halley step below halley_step relative leaves an error of order its cube, a Newton
+             * step below 1e-8 one of order its square (the bracket-width test, as in the
+             * template, only ever fires for hi > 0) */
+            if ((HB_FABS(xn - x) <= tol * HB_FABS(xn))
                 || (hi - lo <= HB_K(2.0) * HB_EPSILON * hi)) {
                 x = xn;
                 if (!is_zero(dfx) && (xn > lo) && (xn < hi)) {
@@ -439,10 +492,11 @@ static bool critical_start(const hb_real *second, int n, hb_real x, hb_real fx, 
 /* The roots of the degree-n (n >= 3) polynomial c in (pts[0], pts[ncrit + 1]), where
  * pts[1 .. ncrit] are the real roots of its derivative there (ascending): c is monotone on
  * every piece [pts[i], pts[i + 1]], which holds a root iff c changes sign over it; second is
- * c'' (degree n - 2), for the start next to a critical end.  roots (room for ncrit + 1) and
- * *count are written on HB_OK. */
+ * c'' (degree n - 2), for the start next to a critical end; halley_step ends the iteration
+ * (bracketed_root()).  roots (room for ncrit + 1) and *count are written on HB_OK. */
 static hb_status monotone_pieces(const hb_real *c, const hb_real *second, int n,
-                                 const hb_real *pts, int ncrit, hb_real *roots, int *count)
+                                 const hb_real *pts, int ncrit, hb_real halley_step,
+                                 hb_real *roots, int *count)
 {
     hb_status status = HB_OK;
     int i;
@@ -471,7 +525,8 @@ static hb_status monotone_pieces(const hb_real *c, const hb_real *second, int n,
             } else {
                 /* no critical end: the secant */
             }
-            status = bracketed_root(c, n, u, v, fu, fv, has_start, start, &roots[m]);
+            status = bracketed_root(c, n, u, v, fu, fv, has_start, start, halley_step,
+                                    &roots[m]);
             ++m;
         } else {
             /* no sign change: no root on this piece; or fv == 0: the next piece (or hi,
@@ -529,7 +584,10 @@ static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, 
         }
         pts[nfound + 1] = hi;
         nprev = nfound;
-        status = monotone_pieces(level[k], level[k - 2], k, pts, nfound, found, &nfound);
+        /* the roots of c to full precision; those of its derivatives, the ends of the
+         * pieces, to HB_CRITICAL_STEP */
+        status = monotone_pieces(level[k], level[k - 2], k, pts, nfound,
+                                 (k == n) ? HB_HALLEY_STEP : HB_CRITICAL_STEP, found, &nfound);
     }
     if (status == HB_OK) {
         for (i = 0; i < nfound; ++i) {

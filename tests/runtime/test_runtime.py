@@ -232,3 +232,43 @@ def test_iteration_caps_give_a_status(define, name, precision):
     assert (rel <= rtol).all(), (name, float(rel.max()))
     print(f"{name} {precision} {define}: LIMIT_REACHED for {(s1 == limit).sum()} of "
           f"{len(rows)} sets, OK for {(s1 == 0).sum()} (default OK {(s0 == 0).sum()})")
+
+
+#: (model, precision) of the step-count test below
+STEP_MODELS = [(n, p) for n in ("paper", "paper_acceleration", "delays_1_3_3",
+                                "delays_2_3_3") for p in ("double", "float")]
+
+
+@pytest.mark.parametrize(("name", "precision"), STEP_MODELS,
+                         ids=[f"{n}-{p}" for n, p in STEP_MODELS])
+def test_root_isolation_converges_in_few_steps(name, precision):
+    """The root isolation's bracketed iteration (Halley near the root, Newton and bisection
+    elsewhere) converges in at most 16 steps on every root of the frequency polynomial and its
+    derivatives over 2000 random parameter sets of the benchmark's ranges: the library capped
+    at HB_BRACKET_ITERATIONS=16 returns what the default one returns, status for status and
+    bit for bit (measured over 200000 sets in double: at most 9 steps for the paper, 15 for
+    delays_1_3_3; Newton from the same starts took up to 37 and 38)."""
+    import numpy as np
+
+    from derive.backends.build import STRICT_FLAGS, shared_library
+    from derive.backends.c import ModelLibrary
+    from derive.bench.bench_codegen import points
+    from derive.models import load
+
+    desc = load(name)
+    rows = points(2000, seed=3)
+    if precision == "float":
+        rows = rows.astype(np.float32).astype(np.float64)
+    default = ModelLibrary(desc, shared_library(desc, precision=precision), precision)
+    capped = ModelLibrary(desc, shared_library(
+        desc, flags=(*STRICT_FLAGS, "-DHB_BRACKET_ITERATIONS=16"), precision=precision),
+        precision)
+    s0, h0 = default.hopf_point_batch(rows, 1.0, A=0.1)
+    s1, h1 = capped.hopf_point_batch(rows, 1.0, A=0.1)
+    assert (s0 == 0).sum() > 1000, (name, precision)
+    limit = 7  # HB_LIMIT_REACHED
+    assert (s1 != limit).all(), (name, precision, int((s1 == limit).sum()))
+    assert (s1 == s0).all()
+    ok = s0 == 0
+    for field in ("tau_c", "omega_c", "re_delta"):
+        assert np.array_equal(h1[field][ok], h0[field][ok]), (name, precision, field)
