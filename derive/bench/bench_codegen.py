@@ -5,7 +5,7 @@ coefficients, both routes) over random physical parameter points near the paper'
   * the generated C of a model (<name>_hopf_point over a batch, one call through ctypes, one
     core: the runtime's root isolation and crossing walk on the generated closed forms);
   * per-point Python (derive.analysis.analyze, the python backend of ``analyze``).
-Goal: <= 1 us per point in C.  Prints a table (``--json`` for JSON).
+Goal (issue 12, goal 3): <= 200 ns per point in C.  Prints a table (``--json`` for JSON).
 """
 
 from __future__ import annotations
@@ -23,6 +23,8 @@ import numpy as np
 RANGES = ((300.0, 650.0), (400.0, 900.0), (0.8, 1.2), (40.0, 90.0), (100.0, 6000.0),
           (0.002, 0.02), (5.0, 25.0), (1.0, 6.0), (5.0, 50.0))
 TAU_MAX = 1.0
+#: the goal of issue 12 (goal 3) for the generated C, ns per point
+GOAL_NS = 200.0
 
 
 def points(n: int, seed: int = 1) -> np.ndarray:
@@ -73,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     report = {
         "model": desc.name, "points": len(pts), "points_with_hopf": int(ok.sum()),
         "python_points": len(sub), "ns_per_point": ns, "python_over_c": ns["python"] / ns["c"],
-        "goal_c_le_1us": ns["c"] <= 1000.0, "python_vs_c_max_rel_tau_c": agree,
+        "goal_ns": GOAL_NS, "goal_met": ns["c"] <= GOAL_NS, "python_vs_c_max_rel_tau_c": agree,
         "setup_s": {"c_render_build_and_load": t_build},
     }
     if args.json:
@@ -81,8 +83,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     print(f"{desc.name}: tau_c + gamma + Delta over {len(pts)} random points ({int(ok.sum())} "
           f"with a Hopf point below tau_max = {TAU_MAX} s)")
-    print(f"  generated C (batch, 1 core) {ns['c']:12.0f} ns/point  (goal <= 1000: "
-          f"{'met' if report['goal_c_le_1us'] else 'NOT met'})")
+    print(f"  generated C (batch, 1 core) {ns['c']:12.0f} ns/point  (issue 12 goal <= "
+          f"{GOAL_NS:.0f}: {'met' if report['goal_met'] else 'NOT met'})")
     print(f"  per-point Python (analyze)  {ns['python']:12.0f} ns/point  "
           f"({ns['python'] / ns['c']:.0f}x C, {len(sub)} points)")
     print(f"  Python vs C: max rel. difference of tau_c {agree:.1e}")

@@ -744,14 +744,14 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  *   delays_1_1_1_float_rhs_jacobian                         370         100
  *   delays_1_1_1_float_scaled_rhs                           309          84
  *   delays_1_1_1_float_scaled_rhs_jacobian                  430         132
- *   delays_1_1_1_float_frequency_roots                      819       2,036
+ *   delays_1_1_1_float_frequency_roots                      819       2,052
  *   delays_1_1_1_float_unstable_roots_at_zero_delay          460         176
- *   delays_1_1_1_float_crossings                        144,040       7,460
- *   delays_1_1_1_float_critical_delay                     2,669       7,492
- *   delays_1_1_1_float_hopf_point                         3,253       7,540
- *   delays_1_1_1_float_unstable_root_count                2,681       7,388
- *   delays_1_1_1_float_unstable_root_count_batch          5,230       7,420
- *   delays_1_1_1_float_hopf_point_batch                   6,546       7,580
+ *   delays_1_1_1_float_crossings                        144,041       7,476
+ *   delays_1_1_1_float_critical_delay                     2,670       7,508
+ *   delays_1_1_1_float_hopf_point                         3,254       7,556
+ *   delays_1_1_1_float_unstable_root_count                2,683       7,404
+ *   delays_1_1_1_float_unstable_root_count_batch          5,230       7,436
+ *   delays_1_1_1_float_hopf_point_batch                   6,548       7,596
  */
 
 /**

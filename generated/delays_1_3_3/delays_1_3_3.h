@@ -759,14 +759,14 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_rhs_jacobian                               407         200
  *   delays_1_3_3_scaled_rhs                                 330         168
  *   delays_1_3_3_scaled_rhs_jacobian                        475         256
- *   delays_1_3_3_frequency_roots                         10,595       3,880
+ *   delays_1_3_3_frequency_roots                          7,762       3,896
  *   delays_1_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_1_3_3_crossings                               59,750      11,264
- *   delays_1_3_3_critical_delay                          31,026      11,312
- *   delays_1_3_3_hopf_point                              31,740      11,384
- *   delays_1_3_3_unstable_root_count                     30,985      11,200
- *   delays_1_3_3_unstable_root_count_batch               61,985      11,232
- *   delays_1_3_3_hopf_point_batch                        63,521      11,424
+ *   delays_1_3_3_crossings                               55,855      11,280
+ *   delays_1_3_3_critical_delay                          27,130      11,328
+ *   delays_1_3_3_hopf_point                              27,845      11,400
+ *   delays_1_3_3_unstable_root_count                     27,090      11,216
+ *   delays_1_3_3_unstable_root_count_batch               54,195      11,248
+ *   delays_1_3_3_hopf_point_batch                        55,731      11,440
  */
 
 /**

@@ -759,7 +759,7 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_root_sensitivity                     474          72
  *   delays_1_3_3_float_zero_delay_polynomial                125          32
  *   delays_1_3_3_float_static_boundary                      111          32
- *   delays_1_3_3_float_d_subdivision                        576          96
+ *   delays_1_3_3_float_d_subdivision                        575          96
  *   delays_1_3_3_float_hopf_coefficients                    826         168
  *   delays_1_3_3_float_hopf_coefficients_direct           1,183         304
  *   delays_1_3_3_float_steady_amplitude                      50          32
@@ -770,14 +770,14 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_rhs_jacobian                         389         100
  *   delays_1_3_3_float_scaled_rhs                           319          84
  *   delays_1_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_1_3_3_float_frequency_roots                    7,696       2,044
+ *   delays_1_3_3_float_frequency_roots                    7,421       2,060
  *   delays_1_3_3_float_unstable_roots_at_zero_delay          498         176
- *   delays_1_3_3_float_crossings                         49,425       7,460
- *   delays_1_3_3_float_critical_delay                    47,875       7,492
- *   delays_1_3_3_float_hopf_point                        48,505       7,540
- *   delays_1_3_3_float_unstable_root_count               47,879       7,388
- *   delays_1_3_3_float_unstable_root_count_batch         95,420       7,420
- *   delays_1_3_3_float_hopf_point_batch                  97,053       7,580
+ *   delays_1_3_3_float_crossings                         48,085       7,476
+ *   delays_1_3_3_float_critical_delay                    46,535       7,508
+ *   delays_1_3_3_float_hopf_point                        47,165       7,556
+ *   delays_1_3_3_float_unstable_root_count               46,538       7,404
+ *   delays_1_3_3_float_unstable_root_count_batch         92,740       7,436
+ *   delays_1_3_3_float_hopf_point_batch                  94,371       7,596
  */
 
 /**

@@ -729,7 +729,7 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_elimination_coefficients                          164          56
  *   paper_delay_coefficients                                149          32
  *   paper_axis_polynomials                                  161          32
- *   paper_characteristic_function                           811         248
+ *   paper_characteristic_function                           812         248
  *   paper_characteristic_on_axis                            436         144
  *   paper_root_sensitivity                                  446         168
  *   paper_zero_delay_polynomial                             124          32
@@ -745,14 +745,14 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_rhs_jacobian                                      407         200
  *   paper_scaled_rhs                                        330         168
  *   paper_scaled_rhs_jacobian                               475         256
- *   paper_frequency_roots                                 3,706       3,880
+ *   paper_frequency_roots                                 3,310       3,896
  *   paper_unstable_roots_at_zero_delay                      271         192
- *   paper_crossings                                      40,959      11,264
- *   paper_critical_delay                                 11,364      11,312
- *   paper_hopf_point                                     11,984      11,384
- *   paper_unstable_root_count                            11,749      11,200
- *   paper_unstable_root_count_batch                      23,514      11,232
- *   paper_hopf_point_batch                               24,007      11,424
+ *   paper_crossings                                      40,791      11,280
+ *   paper_critical_delay                                 10,722      11,328
+ *   paper_hopf_point                                     11,344      11,400
+ *   paper_unstable_root_count                            11,109      11,216
+ *   paper_unstable_root_count_batch                      22,232      11,248
+ *   paper_hopf_point_batch                               22,727      11,440
  */
 
 /**

@@ -757,14 +757,14 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_rhs_jacobian                                389         100
  *   paper_float_scaled_rhs                                  319          84
  *   paper_float_scaled_rhs_jacobian                         445         124
- *   paper_float_frequency_roots                           3,166       2,044
- *   paper_float_unstable_roots_at_zero_delay                486         176
- *   paper_float_crossings                                60,113       7,460
- *   paper_float_critical_delay                            8,306       7,492
- *   paper_float_hopf_point                                8,855       7,540
- *   paper_float_unstable_root_count                       8,316       7,388
- *   paper_float_unstable_root_count_batch                16,310       7,420
- *   paper_float_hopf_point_batch                         17,753       7,580
+ *   paper_float_frequency_roots                           3,069       2,060
+ *   paper_float_unstable_roots_at_zero_delay                485         176
+ *   paper_float_crossings                                60,006       7,476
+ *   paper_float_critical_delay                            8,220       7,508
+ *   paper_float_hopf_point                                8,768       7,556
+ *   paper_float_unstable_root_count                       8,223       7,404
+ *   paper_float_unstable_root_count_batch                16,120       7,436
+ *   paper_float_hopf_point_batch                         17,578       7,596
  */
 
 /**

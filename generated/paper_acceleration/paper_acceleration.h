@@ -760,7 +760,7 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  *   paper_acceleration_root_sensitivity                     485         176
  *   paper_acceleration_zero_delay_polynomial                139          32
  *   paper_acceleration_static_boundary                      120          32
- *   paper_acceleration_d_subdivision                        497         136
+ *   paper_acceleration_d_subdivision                        499         136
  *   paper_acceleration_hopf_coefficients                  1,195         472
  *   paper_acceleration_hopf_coefficients_direct           1,240         720
  *   paper_acceleration_steady_amplitude                      49          32
@@ -771,14 +771,14 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  *   paper_acceleration_rhs_jacobian                         431         200
  *   paper_acceleration_scaled_rhs                           352         176
  *   paper_acceleration_scaled_rhs_jacobian                  519         264
- *   paper_acceleration_frequency_roots                    4,921       3,880
+ *   paper_acceleration_frequency_roots                    3,367       3,896
  *   paper_acceleration_unstable_roots_at_zero_delay          285         192
- *   paper_acceleration_crossings                         43,296      11,264
- *   paper_acceleration_critical_delay                    11,401      11,312
- *   paper_acceleration_hopf_point                        12,370      11,384
- *   paper_acceleration_unstable_root_count               11,816      11,200
- *   paper_acceleration_unstable_root_count_batch         23,646      11,232
- *   paper_acceleration_hopf_point_batch                  24,782      11,424
+ *   paper_acceleration_crossings                         43,130      11,280
+ *   paper_acceleration_critical_delay                    11,449      11,328
+ *   paper_acceleration_hopf_point                        12,419      11,400
+ *   paper_acceleration_unstable_root_count               11,865      11,216
+ *   paper_acceleration_unstable_root_count_batch         23,742      11,248
+ *   paper_acceleration_hopf_point_batch                  24,877      11,440
  */
 
 /**

@@ -761,7 +761,7 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  *   paper_acceleration_float_elimination_coefficients          205          32
  *   paper_acceleration_float_delay_coefficients             160          32
  *   paper_acceleration_float_axis_polynomials               183          32
- *   paper_acceleration_float_characteristic_function          828         144
+ *   paper_acceleration_float_characteristic_function          829         144
  *   paper_acceleration_float_characteristic_on_axis          468          80
  *   paper_acceleration_float_root_sensitivity               495          72
  *   paper_acceleration_float_zero_delay_polynomial          140          32
@@ -777,14 +777,14 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  *   paper_acceleration_float_rhs_jacobian                   418         100
  *   paper_acceleration_float_scaled_rhs                     341          92
  *   paper_acceleration_float_scaled_rhs_jacobian            490         140
- *   paper_acceleration_float_frequency_roots              3,220       2,044
+ *   paper_acceleration_float_frequency_roots              3,124       2,060
  *   paper_acceleration_float_unstable_roots_at_zero_delay          526         176
- *   paper_acceleration_float_crossings                   61,740       7,460
- *   paper_acceleration_float_critical_delay               8,431       7,492
- *   paper_acceleration_float_hopf_point                   9,289       7,540
- *   paper_acceleration_float_unstable_root_count          8,443       7,388
- *   paper_acceleration_float_unstable_root_count_batch       16,579       7,420
- *   paper_acceleration_float_hopf_point_batch            18,618       7,580
+ *   paper_acceleration_float_crossings                   61,635       7,476
+ *   paper_acceleration_float_critical_delay               8,335       7,508
+ *   paper_acceleration_float_hopf_point                   9,191       7,556
+ *   paper_acceleration_float_unstable_root_count          8,346       7,404
+ *   paper_acceleration_float_unstable_root_count_batch       16,345       7,436
+ *   paper_acceleration_float_hopf_point_batch            18,424       7,596
  */
 
 /**

@@ -265,32 +265,20 @@ static hb_status zero_delay_count(const HB_ID(model) *m, int *count);
 /* real roots of a polynomial                                                             */
 /* ------------------------------------------------------------------------------------ */
 
-/* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule (written out for the degrees 1 to 4
- * of the usual frequency polynomials and their derivatives: the same operations in the same
- * order as the loop) */
+/* c[0] x^n + c[1] x^(n-1) + ... + c[n] by Horner's rule */
 static hb_real poly_eval(const hb_real *c, int n, hb_real x)
 {
     hb_real v = c[0];
     int i;
-    if (n == 4) {
-        v = (((v * x + c[1]) * x + c[2]) * x + c[3]) * x + c[4];
-    } else if (n == 3) {
-        v = ((v * x + c[1]) * x + c[2]) * x + c[3];
-    } else if (n == 2) {
-        v = (v * x + c[1]) * x + c[2];
-    } else if (n == 1) {
-        v = v * x + c[1];
-    } else {
-        for (i = 1; i <= n; ++i) {
-            v = v * x + c[i];
-        }
+    for (i = 1; i <= n; ++i) {
+        v = v * x + c[i];
     }
     return v;
 }
 
-/* c(x), c'(x) and c''(x)/2 together (Horner's rule for the value and the first two
- * Taylor coefficients at x; written out for the degrees 3 and 4 of the usual frequency
- * polynomials and their derivatives, the same operations in the same order as the loop) */
+/* c(x), c'(x) and c''(x)/2 together: Horner's rule for the value and the first two Taylor
+ * coefficients at x (written out for the degrees 3 and 4 of the usual frequency polynomials
+ * and their derivatives, the same operations in the same order as the loop) */
 static hb_real poly_eval_d2(const hb_real *c, int n, hb_real x, hb_real *dv, hb_real *hv)
 {
     hb_real v = c[0];
@@ -337,7 +325,7 @@ static hb_real poly_eval_d2(const hb_real *c, int n, hb_real x, hb_real *dv, hb_
  * HB_BRACKET_ITERATIONS steps did not converge. */
 static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_real piece_hi,
                                 hb_real f_piece_lo, hb_real f_piece_hi, bool has_start,
-                                hb_real start, hb_real halley_step, hb_real *root)
+                                hb_real start, bool critical, hb_real *root)
 {
     /* the bracket [lo, hi], flo = c(lo), shrinks inside the piece; the last Newton
      * correction must not leave the piece */
@@ -362,7 +350,7 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
         hb_real xn;
         hb_real tol;
         const hb_real fx = poly_eval_d2(c, n, x, &dfx, &hfx);
-        if (!(isfinite(fx) && isfinite(dfx) && isfinite(hfx))) {
+        if (!(isfinite(fx) && isfinite(dfx))) { /* a non-finite hfx: Newton's step below */
             status = HB_NONFINITE;
             done = true;
         } else if (is_zero(fx)) {
@@ -384,7 +372,7 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
                 const hb_real den = dfx * dfx - fh;
                 if (HB_FABS(fh) <= HB_K(0.5) * dfx * dfx) {
                     xn = x - (fx * dfx) / den;
-                    tol = halley_step;
+                    tol = critical ? HB_CRITICAL_STEP : HB_HALLEY_STEP;
                 } else {
                     xn = (!is_zero(dfx)) ? (x - fx / dfx) : lo;
                     tol = HB_NEWTON_STEP;
@@ -393,7 +381,7 @@ static hb_status bracketed_root(const hb_real *c, int n, hb_real piece_lo, hb_re
             if (!((xn > lo) && (xn < hi))) {
                 xn = HB_K(0.5) * (lo + hi);
             }
-            /* a Halley step below halley_step relative leaves an error of order its cube, a Newton
+            /* a Halley step below its tolerance leaves an error of order its cube, a Newton
              * step below 1e-8 one of order its square (the bracket-width test, as in the
              * template, only ever fires for hi > 0) */
             if ((HB_FABS(xn - x) <= tol * HB_FABS(xn))
@@ -492,10 +480,11 @@ static bool critical_start(const hb_real *second, int n, hb_real x, hb_real fx, 
 /* The roots of the degree-n (n >= 3) polynomial c in (pts[0], pts[ncrit + 1]), where
  * pts[1 .. ncrit] are the real roots of its derivative there (ascending): c is monotone on
  * every piece [pts[i], pts[i + 1]], which holds a root iff c changes sign over it; second is
- * c'' (degree n - 2), for the start next to a critical end; halley_step ends the iteration
- * (bracketed_root()).  roots (room for ncrit + 1) and *count are written on HB_OK. */
+ * c'' (degree n - 2), for the start next to a critical end; critical: the roots are the
+ * ends of the pieces of the next level (bracketed_root()).  roots (room for ncrit + 1) and
+ * *count are written on HB_OK. */
 static hb_status monotone_pieces(const hb_real *c, const hb_real *second, int n,
-                                 const hb_real *pts, int ncrit, hb_real halley_step,
+                                 const hb_real *pts, int ncrit, bool critical,
                                  hb_real *roots, int *count)
 {
     hb_status status = HB_OK;
@@ -525,7 +514,7 @@ static hb_status monotone_pieces(const hb_real *c, const hb_real *second, int n,
             } else {
                 /* no critical end: the secant */
             }
-            status = bracketed_root(c, n, u, v, fu, fv, has_start, start, halley_step,
+            status = bracketed_root(c, n, u, v, fu, fv, has_start, start, critical,
                                     &roots[m]);
             ++m;
         } else {
@@ -587,7 +576,7 @@ static hb_status real_roots_in(const hb_real *c, int n, hb_real lo, hb_real hi, 
         /* the roots of c to full precision; those of its derivatives, the ends of the
          * pieces, to HB_CRITICAL_STEP */
         status = monotone_pieces(level[k], level[k - 2], k, pts, nfound,
-                                 (k == n) ? HB_HALLEY_STEP : HB_CRITICAL_STEP, found, &nfound);
+                                 k < n, found, &nfound);
     }
     if (status == HB_OK) {
         for (i = 0; i < nfound; ++i) {
