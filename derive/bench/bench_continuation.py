@@ -31,6 +31,7 @@ import time
 # loads: the in-process figures are then those of the command line's configuration
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+from derive.bench import children_cpu  # noqa: E402
 from derive.numeric.collocation import CollocationOptions  # noqa: E402
 from derive.numeric.continuation import ContinuationOptions, continue_branch  # noqa: E402
 from derive.numeric.linear import hopf_point  # noqa: E402
@@ -71,8 +72,6 @@ def _cli_seconds(repeats: int = 5, bytecode: bool = True) -> tuple[float, float]
     machine.  ``bytecode``: as Python runs by default, the compiled modules cached
     (PYTHONDONTWRITEBYTECODE removed from the environment; a first run, not timed, writes
     them); else with this process's environment as it is."""
-    import resource
-
     env = dict(os.environ)
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
@@ -82,14 +81,12 @@ def _cli_seconds(repeats: int = 5, bytecode: bool = True) -> tuple[float, float]
                        stdout=subprocess.DEVNULL)
     best, best_cpu = float("inf"), float("inf")
     for _ in range(repeats):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu0 = children_cpu()
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "derive", "continue"], check=True, env=env,
                        stdout=subprocess.DEVNULL)
         best = min(best, time.perf_counter() - t0)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        best_cpu = min(best_cpu, after.ru_utime - before.ru_utime
-                       + after.ru_stime - before.ru_stime)
+        best_cpu = min(best_cpu, children_cpu() - cpu0)
     return best, best_cpu
 
 

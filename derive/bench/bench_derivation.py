@@ -12,23 +12,19 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from derive.bench import children_cpu
+
 COLD = ("from derive.models import load; from derive.models.derivation import quantities; "
         "quantities(load('paper'))")
 #: ``make derive`` from cold before issue 12 (the tree at 9cf6e71), measured on this machine
 BEFORE = ("9cf6e71", 118.7)
 GOAL = 30.0
-
-
-def _children_cpu() -> float:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
 
 
 def cold_make_derive(pythonpath: Path | None = None) -> tuple[float, float]:
@@ -44,11 +40,11 @@ def cold_make_derive(pythonpath: Path | None = None) -> tuple[float, float]:
             env["PYTHONPATH"] = str(pythonpath)
         out = Path(tmp) / "generated"
         out.mkdir()
-        t0, c0 = time.perf_counter(), _children_cpu()
+        t0, c0 = time.perf_counter(), children_cpu()
         for command in (["derive", "--output", str(out)], ["analyze"]):
             subprocess.run([sys.executable, "-m", "derive", *command], check=True, env=env,
                            cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        return time.perf_counter() - t0, _children_cpu() - c0
+        return time.perf_counter() - t0, children_cpu() - c0
 
 
 def _tree_at(revision: str, into: Path) -> Path:

@@ -14,20 +14,16 @@ from __future__ import annotations
 import argparse
 import os
 import re
-import resource
 import subprocess
 import sys
 import time
 from pathlib import Path
 
+from derive.bench import children_cpu
+
 ROOT = Path(__file__).resolve().parents[2]
 #: issue 12, goal 5: make test on the 2-core machine
 GOAL_S = 180.0
-
-
-def _children_cpu() -> float:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
 
 
 def run(marker: str, jobs: int) -> tuple[float, float, str, int]:
@@ -35,9 +31,9 @@ def run(marker: str, jobs: int) -> tuple[float, float, str, int]:
     ``-m marker`` on ``jobs`` workers."""
     cmd = [sys.executable, "-m", "pytest", "-n", str(jobs), "--dist", "loadfile", "-m", marker,
            "-p", "no:cacheprovider"]
-    cpu0, t0 = _children_cpu(), time.perf_counter()
+    cpu0, t0 = children_cpu(), time.perf_counter()
     res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False)
-    wall, cpu = time.perf_counter() - t0, _children_cpu() - cpu0
+    wall, cpu = time.perf_counter() - t0, children_cpu() - cpu0
     lines = [ln for ln in res.stdout.splitlines() if re.search(r"\d+ (passed|failed)", ln)]
     return wall, cpu, (lines[-1].strip("= ") if lines else res.stdout[-300:]), res.returncode
 
