@@ -5,7 +5,9 @@ Everything the package keeps between runs lives under :func:`cache_root`
 ``~/.cache/hopf-balance``), never inside the source tree:
 
 * ``derivation/``: the SymPy derivation of each model (about 10 s to 1 min per model), so a
-  command does not redo it; keyed by a hash of the derivation's sources and the SymPy version;
+  command does not redo it; keyed by a hash of the derivation's sources and the SymPy version
+  (also the audit's costliest stage: the paper's scaled acceleration,
+  :mod:`derive.paper.reduction`);
 * ``render/``: generated code rendered for a model description (:mod:`derive.codegen`);
 * ``c/``: compiled C libraries (:mod:`derive.backends.build`).
 
