@@ -357,12 +357,13 @@ class CollocationSystem:
     def _stencils(self, period: float, tau: float) -> dict[str, np.ndarray]:
         """Interpolation of every input at s - d_j, d_j = n_j tau / T_p, in one pass.
 
-        Returns arrays over (input j, collocation point i, stencil point): ``cols`` (periodic
-        point indices), ``raw`` (unreduced, 0..N m), ``back`` (periods shifted back, (k, n)),
+        Returns arrays over (input j, collocation point i, stencil point): ``flat`` (the
+        indices in u of the values each stencil combines), ``raw`` (the point indices,
+        unreduced, 0..N m), ``back`` (periods shifted back, (k, n)),
         ``interval`` ((k, n)), ``w``/``dw``/``ddw`` the weights of the value, s-derivative
         and second s-derivative of the input (an input psi'(s - d)/T_p: the psi weights
         differentiated once and divided by T_p; ``ddw`` None when no input is neutral), and
-        ``d`` the delays; ``flat`` the indices in u of the values each stencil combines.
+        ``d`` the delays.
         """
         key = (period, tau)
         cache = self.__dict__.setdefault("_stencil_cache", {})
@@ -402,10 +403,9 @@ class CollocationSystem:
             dw = np.where(neutral[:, None, None], ddw / period, dw)
         raw_table, cols_table = mesh.interval_points
         # (np.take: a plain gather, several times faster than fancy indexing here)
-        cols = cols_table.take(i, axis=0)
-        out = {"cols": cols, "raw": raw_table.take(i, axis=0), "back": (-shift).astype(int),
-               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d,
-               "flat": cols + self._input_offsets}
+        out = {"flat": cols_table.take(i, axis=0) + self._input_offsets,
+               "raw": raw_table.take(i, axis=0), "back": (-shift).astype(int),
+               "interval": i, "w": w, "dw": dw, "ddw": ddw, "d": d}
         if len(cache) > 8:
             cache.clear()
         cache[key] = out
