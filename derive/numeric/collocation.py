@@ -581,7 +581,7 @@ class CollocationSystem:
             delayed = order.take(delayed)
         lin = np.concatenate([head, delayed.astype(np.int64) * nrows, tail])
         lin += r_all
-        uniq, slots = np.unique(lin, return_inverse=True)
+        uniq, slots = _unique_inverse(lin, (2 * n + 2) * nrows)
         col, row = np.divmod(uniq, nrows)
         indices = row.astype(np.int32)
         indptr = np.searchsorted(col, np.arange(2 * n + 3)).astype(np.int32)
@@ -635,7 +635,7 @@ class CollocationSystem:
         order = self.solver_order
         ucol = order.take(cpart.take(unknown) * n + ext.take(unknown) - n - 1)
         lin = ucol.astype(np.int64) * (2 * n) + r_all.take(unknown)
-        uniq, slots = np.unique(lin, return_inverse=True)
+        uniq, slots = _unique_inverse(lin, 4 * n * n)
         col, row = np.divmod(uniq, 2 * n)
         pattern = (row.astype(np.int32),
                    np.searchsorted(col, np.arange(2 * n + 1)).astype(np.int32), slots, uniq.size)
@@ -665,6 +665,19 @@ class CollocationSystem:
             out[k * n:(k + 1) * n] = np.bincount(c0.ravel(), weights=(w0 * (q * slope)[:, None]
                                                                       ).ravel(), minlength=n)
         return out
+
+
+def _unique_inverse(lin: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
+    """``np.unique(lin, return_inverse=True)`` for integers in 0 .. size - 1 (the linear CSC
+    indices of a pattern, size = columns x rows): the sorted distinct values from a mark
+    array and the inverse from a table of their positions, without np.unique's sort (the
+    patterns change with the delays, and a sort of their ~10^4 entries took ~0.2 ms)."""
+    mark = np.zeros(size, dtype=bool)
+    mark[lin] = True
+    uniq = np.flatnonzero(mark)
+    position = np.empty(size, dtype=np.intp)
+    position[uniq] = np.arange(uniq.size)
+    return uniq, position.take(lin)
 
 
 def superlu(mat: sps.csc_matrix, permc_spec: str) -> object:

@@ -77,7 +77,8 @@ class ContinuationOptions:
             the Jacobian, shortens it (to 0.6).
         period_weight: weight (1/s) of the period in the arclength norm; the profile is
             measured by its rms value (phi in rad, phi'/omega_c in rad) and tau in s.
-        newton_tol: Newton stops when the weighted step is below this.
+        newton_tol: Newton stops when the weighted error left (the step, or what the chord's
+            contraction leaves after it) is below this.
         newton_maxiter: Newton iterations per correction.
         fold_iterations, fold_tol: a fold of cycles (dtau/ds changing sign) is located by at
             most fold_iterations regula-falsi corrections, until |dtau/ds| <= fold_tol.
@@ -473,8 +474,11 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
     With ``chord`` the Jacobian is factorised at the guess and kept while the steps shrink by
     at least ``refactor_above`` per iteration (a good predictor gives a few cheap iterations:
     residual and back-substitution only); otherwise, and whenever the contraction is poorer,
-    it is refactorised at the current iterate (Newton).  Stops when the weighted step is below
-    ``tol`` or stagnates at rounding level; raises :class:`NoConvergence`.
+    it is refactorised at the current iterate (Newton).  Stops when the weighted error left
+    is below ``tol``: the step itself, or the error a contraction at rate theta <= 1/2 (the
+    ratio of the last two steps with one factorisation) leaves after a step s, at most
+    theta s / (1 - theta); or when the steps stagnate at rounding level; raises
+    :class:`NoConvergence`.
     """
     u = guess.copy()
     sqrt_w = np.sqrt(weights)
@@ -484,6 +488,7 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
     nfact = 0
     res = None
     for it in range(1, maxiter + 1):
+        same_lu = lu is not None  # this step and the last one with the same factorisation
         if lu is None:
             res, mat, _ = system.linearisation(u, (phase, extra_row), solver_order=True)
             lu = _factor(system, mat)
@@ -499,13 +504,15 @@ def correct(system: CollocationSystem, guess: np.ndarray, phase: np.ndarray,
         size = float(np.linalg.norm(sqrt_w * step))
         if not math.isfinite(size):
             raise NoConvergence("non-finite Newton step")
-        if size <= tol or (it >= 3 and size <= 1e3 * tol
-                           and (size > 0.3 * prev or np.abs(full).max() <= RESIDUAL_FLOOR)):
-            # converged; or at rounding level: the steps no longer shrink, or the equations
-            # hold to rounding while an ill-conditioned Jacobian (long periods) still turns
-            # rounding into steps of 1e-13 .. 1e-10
-            return Correction(u, it, nfact, lu, worst)
         rate = size / prev
+        if (size <= tol or (same_lu and rate <= 0.5 and size * rate <= tol * (1.0 - rate))
+                or (it >= 3 and size <= 1e3 * tol
+                    and (size > 0.3 * prev or np.abs(full).max() <= RESIDUAL_FLOOR))):
+            # converged (the step, or the error the contraction leaves after it, below tol);
+            # or at rounding level: the steps no longer shrink, or the equations hold to
+            # rounding while an ill-conditioned Jacobian (long periods) still turns rounding
+            # into steps of 1e-13 .. 1e-10
+            return Correction(u, it, nfact, lu, worst)
         noise = size <= 1e3 * tol  # at the rounding level of an ill-conditioned orbit
         if math.isfinite(rate) and not noise:
             worst = max(worst, rate)
@@ -721,9 +728,13 @@ def continue_branch(model: ModelFunctions,
                 raise NoConvergence(f"corrector jumped by {jump:.3g} for a step {h:.3g}")
             t_new = _tangent_from(corr.lu, new.size, w)
             angle = math.acos(min(1.0, abs(float(np.sum(w * t * t_new)))))
-            if angle > options.max_angle:
-                # the factorisation was made at the predictor: far from the branch (or near
-                # the Hopf point of a coarse mesh) its kernel is no tangent; take the exact one
+            if (angle > 2.5 * options.max_angle or corr.factorisations > 1
+                    or corr.contraction > options.easy_contraction):
+                # the factorisation was made at the predictor: where the corrector found the
+                # predictor far from the branch (a poor contraction, a refactorisation) its
+                # kernel is no tangent, and a turn above the retry bound must be the exact
+                # tangent's; take the exact one.  (Otherwise the kernel at the predictor is
+                # the tangent to about the contraction: a few 1e-3 rad.)
                 t_new = tangent(system, new, ref, t, w)
                 angle = math.acos(min(1.0, abs(float(np.sum(w * t * t_new)))))
             if angle > 2.5 * options.max_angle and h > options.min_step:
