@@ -1,8 +1,9 @@
 """Start-up of the numerics (issue 12, the command line's share of the branch benchmark):
 following a branch of a model whose generated code is already rendered in the cache imports
 neither SymPy nor Jinja2 (together ~0.3 s of the 1.1 s that `python -m derive continue`
-took).  Two fresh interpreters on the user's cache: the first may render, the second must not
-need to."""
+took) nor SciPy's sparse package (~0.24 s with scipy.sparse.linalg: SuperLU's own module is
+loaded, derive/numeric/sparse_lu.py).  Two fresh interpreters on the user's cache: the first
+may render, the second must not need to."""
 
 from __future__ import annotations
 
@@ -16,12 +17,14 @@ CHECK = textwrap.dedent("""
     from derive.numeric.continuation import ContinuationOptions, continue_branch
     from derive.numeric.rhs import model_functions
     continue_branch(model_functions("paper"), ContinuationOptions(max_points=3))
-    heavy = sorted(n for n in sys.modules if n.split(".")[0] in ("sympy", "jinja2"))
+    heavy = sorted(n for n in sys.modules if n.split(".")[0] in ("sympy", "jinja2")
+                   or n.startswith("scipy.sparse.") and not n.endswith("._superlu")
+                   or n == "scipy.sparse")
     print(" ".join(heavy) or "none")
 """)
 
 
-def test_numerics_start_without_sympy_or_jinja2():
+def test_numerics_start_without_sympy_jinja2_or_scipy_sparse():
     runs = [subprocess.run([sys.executable, "-c", CHECK], capture_output=True, text=True,
                            check=True).stdout.split() for _ in range(2)]
     assert runs[1] == ["none"], f"imported on the numerics' path: {' '.join(runs[1][:8])} ..."

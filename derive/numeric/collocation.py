@@ -32,13 +32,15 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sps
-import scipy.sparse.linalg as spla
-from scipy.sparse.linalg._dsolve import _superlu
 
 from derive.numeric.rhs import ModelFunctions
+from derive.numeric.sparse_lu import CSCMatrix, superlu
+
+if TYPE_CHECKING:
+    import scipy.sparse as sps
 
 
 @dataclass(frozen=True)
@@ -179,6 +181,8 @@ class Mesh:
 
     def periodic_matrix(self, cols: np.ndarray, weights: np.ndarray) -> sps.csr_matrix:
         """Sparse (n, N m) matrix of a stencil on the periodic mesh."""
+        import scipy.sparse as sps
+
         n = cols.shape[0]
         rows = np.repeat(np.arange(n), cols.shape[1])
         return sps.csr_matrix((weights.ravel(), (rows, (cols % self.size).ravel())),
@@ -462,20 +466,22 @@ class CollocationSystem:
                     ) -> tuple[np.ndarray, sps.csc_matrix | None]:
         """Collocation residual (2 N m) and its exact Jacobian w.r.t. u.
 
-        The Jacobian has 2 N m + len(extra_rows) rows (the given dense rows appended: phase
-        condition, arclength or fixed-tau equation) and 2 N m + 2 columns.
+        The Jacobian, a ``scipy.sparse.csc_matrix``, has 2 N m + len(extra_rows) rows (the
+        given dense rows appended: phase condition, arclength or fixed-tau equation) and
+        2 N m + 2 columns.
         """
         if not jacobian:
             return self.residual(u), None
         res, jac, _ = self.linearisation(u, extra_rows)
-        return res, jac
+        return res, jac.tocsc()
 
     def linearisation(self, u: np.ndarray, extra_rows: tuple[np.ndarray, ...] = (),
                       solver_order: bool = False
-                      ) -> tuple[np.ndarray, sps.csc_matrix, np.ndarray]:
-        """(residual, Jacobian as in :meth:`collocation`, model gradient (k, N m)); with
+                      ) -> tuple[np.ndarray, CSCMatrix, np.ndarray]:
+        """(residual, Jacobian as in :meth:`collocation` but a
+        :class:`~derive.numeric.sparse_lu.CSCMatrix`, model gradient (k, N m)); with
         ``solver_order`` the Jacobian's rows and columns are in the order of
-        :attr:`solver_order` (for :func:`sparse_lu`)."""
+        :attr:`solver_order` (for :class:`~derive.numeric.sparse_lu.OrderedLU`)."""
         phi, psi, period, tau = self._split(u)
         c0, w0, dw0 = self._stencil0
         mult, comp, neutral = self._layout
@@ -523,15 +529,12 @@ class CollocationSystem:
         return np.argsort(self.solver_order)
 
     def _assemble(self, st: dict[str, np.ndarray], data: np.ndarray, extra: int,
-                  solver_order: bool = False) -> sps.csc_matrix:
+                  solver_order: bool = False) -> CSCMatrix:
         """The CSC matrix of the COO values ``data`` (order of :meth:`_pattern`)."""
         indices, indptr, slots, nnz = self._pattern(st, extra, solver_order)
         n2 = 2 * self.mesh.size
-        mat = sps.csc_matrix((n2 + extra, n2 + 2))
-        mat.data = np.bincount(slots, weights=data, minlength=nnz)
-        mat.indices = indices
-        mat.indptr = indptr
-        return mat
+        return CSCMatrix(np.bincount(slots, weights=data, minlength=nnz), indices, indptr,
+                         (n2 + extra, n2 + 2))
 
     def _pattern_fixed(self, extra: int, solver_order: bool) -> tuple[np.ndarray, ...]:
         """The parts of :meth:`_pattern` that do not depend on the delays (cached on the
@@ -680,40 +683,6 @@ def _unique_inverse(lin: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]
     return uniq, position.take(lin)
 
 
-def superlu(mat: sps.csc_matrix, permc_spec: str) -> object:
-    """SuperLU of a square CSC matrix in canonical form (sorted, unique int32 indices;
-    float64 values) as :func:`scipy.sparse.linalg.splu` with threshold partial pivoting at
-    0.1 computes it (the same call of SuperLU with the same options), without splu's
-    checks and conversions of its argument (~30 us of the ~150 us of a Floquet system
-    here).  The matrices assembled here are canonical by construction (their patterns come
-    from np.unique); scipy is pinned (constraints.txt).  Any other matrix goes to splu."""
-    if not (mat.indices.dtype == mat.indptr.dtype == np.intc and mat.data.dtype == np.float64
-            and mat.data.flags.c_contiguous):
-        return spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
-    options = {"DiagPivotThresh": 0.1, "ColPerm": permc_spec, "PanelSize": None,
-               "Relax": None}
-    if permc_spec == "NATURAL":
-        options["SymmetricMode"] = True  # as splu sets it for the natural ordering
-    return _superlu.gstrf(mat.shape[0], mat.data.size, mat.data, mat.indices, mat.indptr,
-                          csc_construct_func=sps.csc_array, ilu=False, options=options)
-
-
-class OrderedLU:
-    """The sparse LU (SuperLU, threshold partial pivoting at 0.1; column ordering
-    ``permc_spec``) of a square matrix assembled in a permuted order (``order``: the position
-    of each original row and column; ``inverse``: the original index at each position),
-    solving in the original order."""
-
-    def __init__(self, mat: sps.csc_matrix, order: np.ndarray, inverse: np.ndarray,
-                 permc_spec: str = "NATURAL") -> None:
-        self.lu = superlu(mat, permc_spec)
-        self._order = order
-        self._inverse = inverse
-
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        return self.lu.solve(rhs.take(self._inverse, axis=0)).take(self._order, axis=0)
-
-
 def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
                         grads: np.ndarray | None = None) -> np.ndarray:
     """Floquet multipliers of a periodic orbit from the collocation system (monodromy).
@@ -739,9 +708,8 @@ def floquet_multipliers(system: CollocationSystem, u: np.ndarray,
     d_all = np.concatenate([dw0.ravel(), -period * w0.ravel(),
                             (-period * grads[:, :, None] * st["w"]).ravel(), dw0.ravel()])
     unknown, history, first, nh, (indices, indptr, slots, nnz), hflat = parts
-    a_u = sps.csc_matrix((2 * n, 2 * n))
-    a_u.data = np.bincount(slots, weights=d_all.take(unknown), minlength=nnz)
-    a_u.indices, a_u.indptr = indices, indptr
+    a_u = CSCMatrix(np.bincount(slots, weights=d_all.take(unknown), minlength=nnz), indices,
+                    indptr, (2 * n, 2 * n))
     a_h = np.bincount(hflat, weights=d_all.take(history),
                       minlength=2 * n * 2 * nh).reshape(2 * n, 2 * nh)
     # a_u and the rows of a_h are in the solver order (block lower triangular)

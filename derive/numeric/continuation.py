@@ -15,13 +15,10 @@ import dataclasses
 import functools
 import itertools
 import math
-import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sps
-import scipy.sparse.linalg as spla
 
 from derive.numeric.collocation import (
     CollocationOptions,
@@ -29,7 +26,6 @@ from derive.numeric.collocation import (
     FloquetSummary,
     Mesh,
     Orbit,
-    OrderedLU,
     adapted_mesh,
     floquet_multipliers,
     remesh_vector,
@@ -44,6 +40,7 @@ from derive.numeric.linear import (
     rightmost_roots,
 )
 from derive.numeric.rhs import ModelFunctions, saddle_equilibria
+from derive.numeric.sparse_lu import CSCMatrix, OrderedLU
 
 #: the size of the collocation residual (max norm) that counts as rounding level
 RESIDUAL_FLOOR = 1e-12
@@ -421,20 +418,18 @@ def _weights(mesh: Mesh, omega: float, period_weight: float) -> np.ndarray:
                            [period_weight**2, 1.0]])
 
 
-def _factor(system: CollocationSystem, mat: sps.csc_matrix) -> OrderedLU:
+def _factor(system: CollocationSystem, mat: CSCMatrix) -> OrderedLU:
     """Sparse LU of a bordered Jacobian (SuperLU, minimum degree on A^T + A, threshold
     partial pivoting at 0.1); a singular matrix raises :class:`NoConvergence`.  The natural
     ordering of the system's solver order would save the ordering, but near the saddles
     (long periods, an ill-conditioned Jacobian) it let the corrector fail short of the period
     bound on two shipped descriptions (delays_1_3_3, delays_2_3_3), where minimum degree
     reaches it."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", spla.MatrixRankWarning)
-        try:
-            return OrderedLU(mat, system.solver_order, system.solver_inverse,
-                             permc_spec="MMD_AT_PLUS_A")
-        except (spla.MatrixRankWarning, RuntimeError) as exc:
-            raise NoConvergence(f"singular Jacobian ({exc})") from None
+    try:
+        return OrderedLU(mat, system.solver_order, system.solver_inverse,
+                         permc_spec="MMD_AT_PLUS_A")
+    except RuntimeError as exc:  # SuperLU: "Factor is exactly singular"
+        raise NoConvergence(f"singular Jacobian ({exc})") from None
 
 
 def _back(lu: object, rhs: np.ndarray) -> np.ndarray:

@@ -59,7 +59,7 @@ def test_solver_order_is_a_symmetric_permutation_and_nearly_block_triangular(mod
     the delays' share of the period back from s = 1), the border and each interval's end point
     (the first point of the next interval's block), no entry lies above the diagonal blocks of
     the intervals; and its LU solves the bordered system as a dense solve does."""
-    from derive.numeric.collocation import OrderedLU
+    from derive.numeric.sparse_lu import OrderedLU
 
     orbit = _orbit_near(branch, 0.118)
     system = CollocationSystem(model, orbit.mesh)
@@ -74,7 +74,7 @@ def test_solver_order_is_a_symmetric_permutation_and_nearly_block_triangular(mod
     permuted[np.ix_(order, order)] = dense
     assert np.array_equal(ordered.toarray(), permuted)
     n, m = system.mesh.size, system.mesh.degree
-    coo = ordered[:2 * n, :2 * n].tocoo()
+    coo = ordered.tocsc()[:2 * n, :2 * n].tocoo()
     block_row, block_col = coo.row // (2 * m), coo.col // (2 * m)
     end_point = (block_col == block_row + 1) & (coo.col % (2 * m) % m == 0)
     above = (block_col > block_row) & ~end_point
@@ -210,16 +210,28 @@ def test_model_values_through_the_buffers_are_casadis_own_and_each_call_its_own(
                           system._model_values(values, u[-1], True))
 
 
+def test_superlu_of_a_singular_matrix_raises():
+    """A singular matrix: RuntimeError, as splu raises it (the corrector's "singular
+    Jacobian")."""
+    from derive.numeric.sparse_lu import CSCMatrix, superlu
+
+    mat = CSCMatrix(np.array([1.0, 2.0, 2.0, 4.0]), np.array([0, 1, 0, 1], dtype=np.intc),
+                    np.array([0, 2, 4], dtype=np.intc), (2, 2))
+    with pytest.raises(RuntimeError, match="singular"):
+        superlu(mat, "NATURAL")
+
+
 @pytest.mark.parametrize("permc_spec", ["NATURAL", "MMD_AT_PLUS_A"])
 def test_superlu_is_splus_own_factorisation(model, branch, permc_spec):
-    """collocation.superlu calls SuperLU as scipy's splu does (issue 12: without splu's
-    checks): on a bordered Jacobian of the branch, in the solver order, the same
-    permutations and bit for bit the same solution; a matrix not in the canonical int32 form
-    goes through splu itself."""
-    import scipy.sparse as sps
+    """sparse_lu.superlu calls SuperLU as scipy's splu does (issue 12: without splu's
+    checks, and without importing scipy.sparse): on a bordered Jacobian of the branch, in the
+    solver order, the same permutations and bit for bit the same solution; a matrix not in
+    the canonical int32 form goes through splu itself; SuperLU's module is the one scipy's
+    own import uses."""
     import scipy.sparse.linalg as spla
+    from scipy.sparse.linalg._dsolve import _superlu
 
-    from derive.numeric.collocation import superlu
+    from derive.numeric.sparse_lu import superlu, superlu_module
 
     orbit = _orbit_near(branch, 0.118)
     system = CollocationSystem(model, orbit.mesh)
@@ -227,11 +239,13 @@ def test_superlu_is_splus_own_factorisation(model, branch, permc_spec):
     rows = (system.phase_row(u), np.linspace(0.5, 1.5, u.size))
     _, mat, _ = system.linearisation(u, rows, solver_order=True)
     rhs = np.linspace(-1.0, 1.0, u.size)
-    own = spla.splu(mat, permc_spec=permc_spec, diag_pivot_thresh=0.1)
+    own = spla.splu(mat.tocsc(), permc_spec=permc_spec, diag_pivot_thresh=0.1)
     lu = superlu(mat, permc_spec)
+    assert superlu_module() is _superlu
     assert np.array_equal(lu.perm_c, own.perm_c) and np.array_equal(lu.perm_r, own.perm_r)
     assert np.array_equal(lu.solve(rhs), own.solve(rhs))
-    wide = sps.csc_matrix(mat)
+    assert np.array_equal(mat.toarray(), mat.tocsc().toarray())
+    wide = mat.tocsc()
     wide.indices = wide.indices.astype(np.int64)  # (the constructor would narrow them)
     wide.indptr = wide.indptr.astype(np.int64)
     assert np.array_equal(superlu(wide, permc_spec).solve(rhs), own.solve(rhs))
