@@ -145,10 +145,9 @@ class Numerics:
     """The continuation of every cell (:class:`derive.numeric.continuation.ContinuationOptions`).
 
     A coarser mesh than ``continue``'s default (40 x 4) and the end at a period of 20 s keep a
-    cell at ~0.3 s; against 40 x 4 with period 30 s this moves tau_fall by -1.0e-7 s at point
-    M (whose 20 x 4 branch stops short and is continued again on 40 intervals) and -3.7e-7 s
-    at (P, D) = (5, 1) (measured by ``derive.bench.bench_atlas``, see the README; ending at
-    10 s instead moved it by -5.1e-5 s at (5, 1), whose saddles repel
+    cell at ~0.3 s; against 40 x 4 with period 30 s this moves tau_fall by +3.6e-6 s at point
+    M and -3.7e-7 s at (P, D) = (5, 1) (measured by ``derive.bench.bench_atlas``, see the
+    README; ending at 10 s instead moved it by -5.1e-5 s at (5, 1), whose saddles repel
     slowly).  ``amplitude_max``: one full turn; a branch without saddles is followed that far
     (past a fold of cycles at large alpha, e.g. 4.4 rad at alpha = 2500 Nm).
     """
