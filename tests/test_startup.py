@@ -41,6 +41,28 @@ BLAS = textwrap.dedent("""
 """)
 
 
+LATER_SCIPY = textwrap.dedent("""
+    import numpy as np
+    from derive.numeric.sparse_lu import CSCMatrix, superlu, superlu_module
+    mat = CSCMatrix(np.array([4.0, 1.0, 1.0, 3.0]), np.array([0, 1, 0, 1], dtype=np.intc),
+                    np.array([0, 2, 4], dtype=np.intc), (2, 2))
+    x = superlu(mat, "NATURAL").solve(np.array([1.0, 2.0]))
+    import scipy.sparse.linalg as spla
+    from scipy.sparse.linalg._dsolve import _superlu
+    y = spla.splu(mat.tocsc(), permc_spec="NATURAL", diag_pivot_thresh=0.1).solve(
+        np.array([1.0, 2.0]))
+    print(_superlu is superlu_module(), bool(np.array_equal(x, y)))
+""")
+
+
+def test_scipy_imported_after_the_loaded_superlu_uses_that_module():
+    """SuperLU's module loaded from its file (no scipy.sparse yet) is the one a later import of
+    scipy.sparse.linalg uses (one module, not two), and splu through it solves alike."""
+    out = subprocess.run([sys.executable, "-c", LATER_SCIPY], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert out == ["True", "True"], out
+
+
 def test_command_line_uses_one_blas_thread_unless_told_otherwise():
     """`python -m derive` sets OPENBLAS_NUM_THREADS=1 before NumPy loads (its linear algebra is
     small: the thread pool only costs), and keeps a value the user set."""
