@@ -50,13 +50,6 @@ class CSCMatrix:
 
         return sps.csc_matrix((self.data, self.indices, self.indptr), shape=self.shape)
 
-    def toarray(self) -> np.ndarray:
-        """The dense matrix."""
-        out = np.zeros(self.shape)
-        cols = np.repeat(np.arange(self.shape[1]), np.diff(self.indptr))
-        out[self.indices, cols] = self.data
-        return out
-
 
 @functools.cache
 def superlu_module() -> ModuleType:
