@@ -18,6 +18,7 @@ walk) are the hand-written runtime's (``runtime/hb_runtime.c``), which the gener
 
 from __future__ import annotations
 
+import copy
 import re
 from functools import cache
 
@@ -673,7 +674,14 @@ def header_costs(name: str, prefix: str, precision: str) -> dict | None:
 def c_context(desc: ModelDescription, precision: str = "double") -> dict:
     """Plain data for templates/model/*: statuses, parameters, structs, functions (CSE done,
     printed, wrapped), the sizes the runtime needs; in ``precision`` ("double": prefix
-    <name>, runtime hb_*; "float": prefix <name>_float, runtime hbf_*)."""
+    <name>, runtime hb_*; "float": prefix <name>_float, runtime hbf_*).  Computed once per
+    description and precision (a model's rendering asks for it eight times: the header, the
+    source, the ABI, the CasADi and control contexts); each call returns a copy of its own."""
+    return copy.deepcopy(_c_context(desc, precision))
+
+
+@cache
+def _c_context(desc: ModelDescription, precision: str) -> dict:
     sp_ = specs(desc)
     base = sp_.prefix
     suffix, rt = PRECISION_NAMES[precision]
