@@ -107,7 +107,8 @@ enum {
     FORCE_DESTABILISING = 2048,
     WITH_DELAY_POLYNOMIAL = 4096, /* the model has delay_coefficients */
     FAIL_DELAY = 8192,
-    NAN_DELAY = 16384
+    NAN_DELAY = 16384,
+    QUARTIC_FREQUENCY = 32768 /* the frequency polynomial is quartic[] in s (degree 8) */
 };
 
 /* calls of cb_elimination (the E1 route) since the last reset */
@@ -126,6 +127,7 @@ typedef struct test_params {
     double reject_above;  /* > 0: D is off by 1 for tau > this (every candidate fails) */
     int flags;            /* FAIL_* and NAN_* */
     hb_status fail_status;
+    double quartic[5];    /* with QUARTIC_FREQUENCY: the frequency polynomial in s */
 } test_params;
 
 static test_params params_of(double m2, double c, double a, double b)
@@ -151,6 +153,15 @@ static hb_status cb_frequency(const void *params, double *c)
     int i;
     if ((p->flags & FAIL_FREQUENCY) != 0) {
         return p->fail_status;
+    }
+    if ((p->flags & QUARTIC_FREQUENCY) != 0) {
+        for (i = 0; i <= 4; ++i) {
+            c[2 * i] = p->quartic[i];
+            if (i < 4) {
+                c[2 * i + 1] = 0.0;
+            }
+        }
+        return HB_OK;
     }
     if (p->s_spurious > 0.0) {
         /* (s^2 + lin s + con)(s - s_spurious), in omega: degree 6 */
@@ -183,6 +194,9 @@ static hb_status cb_frequency(const void *params, double *c)
 
 static int frequency_degree_of(const test_params *p)
 {
+    if ((p->flags & QUARTIC_FREQUENCY) != 0) {
+        return 8;
+    }
     return p->s_spurious > 0.0 ? 6 : 4;
 }
 
@@ -820,6 +834,159 @@ static void test_frequency_roots(void)
     CHECK(w[0] == SENTINEL_DOUBLE && count == SENTINEL_INT);
 }
 
+/* The frequency roots of quartics in s (the closed form of the runtime, and the general
+ * isolation where that does not decide) against their known roots: 4 real roots, 2 real and
+ * a complex pair, two complex pairs, with random signs and sizes spread over six orders of
+ * magnitude, scaled from 1e-8 to 1e8; close pairs (relative distance 1e-1 ... 1e-9, real or
+ * complex) and exact double roots.  Each positive root at least 1e-6 (relative) from the
+ * others found, its omega within 64 eps times its condition number (computed from the
+ * polynomial as rounded); closer pairs may show as two roots, one candidate or none
+ * (rounding decides), but nothing is found away from a root. */
+static double condition_of(const double *c, double r)
+{
+    double size = 0.0;
+    double d = 0.0;
+    int i;
+    for (i = 0; i <= 4; ++i) {
+        size = size * fabs(r) + fabs(c[i]);
+    }
+    for (i = 0; i < 4; ++i) {
+        d = d * r + (double)(4 - i) * c[i];
+    }
+    return size / (fabs(r * d) + DBL_MIN);
+}
+
+static void test_quartic_frequency_roots(void)
+{
+    static const double gaps[] = {1e-1, 1e-2, 1e-3, 1e-4, 1e-6, 1e-9, 0.0};
+    int t;
+    int failures_before = g_fail;
+    for (t = 0; t < 6000; ++t) {
+        test_params p = params_of(1.0, 0.5, 4.0, 1.0);
+        hb_model m;
+        double re[4];
+        double im[4]; /* im[k] > 0: re[k] +- i im[k] is a complex pair (k, k + 1) */
+        double want[4];
+        double w[8];
+        const int kind = t % 3;              /* 0: 4 real, 1: 2 real + pair, 2: two pairs */
+        const int close = (t / 3) % 9;       /* < 7: roots 0, 1 are a pair gaps[close] apart */
+        const double scale = pow(10.0, -8.0 + 16.0 * uniform());
+        double gap = 1.0;
+        int nwant = 0;
+        int count = SENTINEL_INT;
+        int i;
+        int j;
+        for (i = 0; i < 4; ++i) {
+            re[i] = scale * pow(10.0, 3.0 * (2.0 * uniform() - 1.0))
+                    * (uniform() < 0.6 ? 1.0 : -1.0);
+            im[i] = 0.0;
+        }
+        if (kind >= 1) {
+            im[2] = fabs(re[2]) * (0.05 + 2.0 * uniform());
+        }
+        if (kind == 2) {
+            im[0] = fabs(re[0]) * (0.05 + 2.0 * uniform());
+        }
+        if (close < 7) {
+            gap = gaps[close];
+            if (im[0] > 0.0) {
+                im[0] = fabs(re[0]) * gap; /* a pair as close to the real axis */
+            } else {
+                re[1] = re[0] * (1.0 + gap);
+            }
+        }
+        /* coefficients: (s - re0)(s - re1) or the pair's s^2 - 2 re0 s + re0^2 + im0^2, times
+         * the same for roots 2, 3 */
+        {
+            double a[3];
+            double b[3];
+            a[0] = 1.0;
+            a[1] = (im[0] > 0.0) ? -2.0 * re[0] : -(re[0] + re[1]);
+            a[2] = (im[0] > 0.0) ? re[0] * re[0] + im[0] * im[0] : re[0] * re[1];
+            b[0] = 1.0;
+            b[1] = (im[2] > 0.0) ? -2.0 * re[2] : -(re[2] + re[3]);
+            b[2] = (im[2] > 0.0) ? re[2] * re[2] + im[2] * im[2] : re[2] * re[3];
+            p.quartic[0] = 1.0;
+            p.quartic[1] = a[1] + b[1];
+            p.quartic[2] = a[2] + a[1] * b[1] + b[2];
+            p.quartic[3] = a[1] * b[2] + a[2] * b[1];
+            p.quartic[4] = a[2] * b[2];
+        }
+        for (i = 0; i < 4; ++i) {
+            const int real = (i < 2) ? !(im[0] > 0.0) : !(im[2] > 0.0);
+            if (real && re[i] > 0.0) {
+                want[nwant] = re[i];
+                ++nwant;
+            }
+        }
+        for (i = 1; i < nwant; ++i) { /* ascending */
+            for (j = i; j > 0 && want[j - 1] > want[j]; --j) {
+                const double x = want[j];
+                want[j] = want[j - 1];
+                want[j - 1] = x;
+            }
+        }
+        p.flags = QUARTIC_FREQUENCY;
+        m = model_of(&p);
+        if (hb_frequency_roots(&m, w, 8, &count) != HB_OK) {
+            CHECK(0 && "hb_frequency_roots of a quartic");
+            continue;
+        }
+        {
+            /* every positive real root at least 1e-6 (relative) from every other root found
+             * to 64 eps times its condition number; every omega found near a root: within
+             * that tolerance, or, where the root has another within a relative distance g,
+             * within 2 g (a candidate double root of a close pair, touching_roots()) */
+            double zr[4];
+            double zi[4];
+            double near[4]; /* relative distance of root i to its nearest other root */
+            for (i = 0; i < 4; i += 2) {
+                zr[i] = re[i];
+                zi[i] = im[i];
+                zr[i + 1] = (im[i] > 0.0) ? re[i] : re[i + 1];
+                zi[i + 1] = -im[i];
+            }
+            for (i = 0; i < 4; ++i) {
+                near[i] = HUGE_VAL;
+                for (j = 0; j < 4; ++j) {
+                    if (j != i) {
+                        near[i] = fmin(near[i], hypot(zr[i] - zr[j], zi[i] - zi[j])
+                                                    / hypot(zr[i], zi[i]));
+                    }
+                }
+            }
+            for (i = 0; i < 4; ++i) {
+                if (zi[i] == 0.0 && zr[i] > 0.0 && near[i] >= 1e-6) {
+                    const double tol = 64.0 * DBL_EPSILON * condition_of(p.quartic, zr[i])
+                                       + 4.0 * DBL_EPSILON;
+                    int found = 0;
+                    for (j = 0; j < count; ++j) {
+                        found = found || (fabs(w[j] / sqrt(zr[i]) - 1.0) <= tol);
+                    }
+                    check(found, "quartic: a separated positive root found", __LINE__);
+                }
+            }
+            for (j = 0; j < count; ++j) {
+                int explained = 0;
+                for (i = 0; i < 4; ++i) {
+                    const double z = hypot(zr[i], zi[i]);
+                    const double tol = 64.0 * DBL_EPSILON * condition_of(p.quartic, z)
+                                       + 4.0 * DBL_EPSILON;
+                    const double dist = hypot(w[j] * w[j] - zr[i], zi[i]) / z;
+                    explained = explained || (dist <= fmax(2.0 * tol, 2.0 * near[i]));
+                }
+                check(explained, "quartic: every omega found near a root", __LINE__);
+                if (j > 0) {
+                    check(w[j] > w[j - 1], "quartic: omega ascending", __LINE__);
+                }
+            }
+        }
+        if (g_fail > failures_before + 20) {
+            break; /* enough lines */
+        }
+    }
+}
+
 static void test_zero_delay(void)
 {
     static const double cases[][4] = {
@@ -1339,6 +1506,7 @@ int main(void)
     test_messages();
     test_real_roots();
     test_frequency_roots();
+    test_quartic_frequency_roots();
     test_zero_delay();
     test_crossings();
     test_delay_polynomial();

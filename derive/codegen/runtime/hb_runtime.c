@@ -61,6 +61,9 @@ typedef float hb_real;
 #define HB_LDEXP(x, e) ldexpf((x), (e))
 #define HB_FLOOR(x) floorf(x)
 #define HB_ATAN2(y, x) atan2f((y), (x))
+#define HB_CBRT(x) cbrtf(x)
+#define HB_ACOS(x) acosf(x)
+#define HB_COS(x) cosf(x)
 #define HB_REAL_MIN FLT_MIN
 #define HB_REAL_MAX FLT_MAX
 #define HB_EPSILON FLT_EPSILON
@@ -108,6 +111,15 @@ typedef float hb_real;
 #define HB_SEPARATE 1e-3f
 /* 64 eps: the rounding level of |a_0|^2 - |a_N|^2 in a Schur-Cohn step of the count */
 #define HB_COUNT_ROUNDING 8e-6f
+/* the closed-form quartic (quartic_roots()) decides only where the discriminant of each
+ * quadratic factor is above this times its size (real roots apart by about 3 % of their
+ * size, a complex pair as far from the real axis), where the resolvent's root is as far from
+ * zero and from a double root (HB_QUARTIC_WELL), and where shifting the quartic to its
+ * centroid cancels less than HB_QUARTIC_CANCEL (one digit of the float's seven): the errors
+ * of the factors, about 1e-6, stay far inside the separation */
+#define HB_QUARTIC_SEPARATE 1e-3f
+#define HB_QUARTIC_WELL 1e-3f
+#define HB_QUARTIC_CANCEL 1e1f
 #else
 typedef double hb_real;
 #define HB_ID(name) hb_##name
@@ -120,6 +132,9 @@ typedef double hb_real;
 #define HB_LDEXP(x, e) ldexp((x), (e))
 #define HB_FLOOR(x) floor(x)
 #define HB_ATAN2(y, x) atan2((y), (x))
+#define HB_CBRT(x) cbrt(x)
+#define HB_ACOS(x) acos(x)
+#define HB_COS(x) cos(x)
 #define HB_REAL_MIN DBL_MIN
 #define HB_REAL_MAX DBL_MAX
 #define HB_EPSILON DBL_EPSILON
@@ -169,6 +184,17 @@ typedef double hb_real;
 #define HB_CHECK_FREQUENCIES 0
 #define HB_SEPARATE 1e-8
 #define HB_COUNT_ROUNDING 1e-14
+/* the closed-form quartic (quartic_roots()) decides only where the discriminant of each
+ * quadratic factor is above this times its size (real roots apart by about 3e-4 of their
+ * size, a complex pair as far from the real axis: three orders of magnitude above the
+ * double roots that touching_roots() looks for, which stay the general isolation's), where
+ * the resolvent's root is at least HB_QUARTIC_WELL (relative) from zero and from a double
+ * root (its error then at most 1e-12), and where shifting the quartic to its centroid cancels
+ * less than HB_QUARTIC_CANCEL (five digits of the sixteen): the factors are then known to
+ * about 1e-11, four orders of magnitude inside the separation */
+#define HB_QUARTIC_SEPARATE 1e-7
+#define HB_QUARTIC_WELL 1e-3
+#define HB_QUARTIC_CANCEL 1e5
 #endif
 
 #define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
@@ -181,6 +207,9 @@ typedef double hb_real;
 /* upper end of the scaled frequency polynomial's interval (roots have |u| <= 1; the margin
  * guards rounding), and half-width of E1's interval around [-1, 1] */
 #define HB_ROOT_MARGIN HB_K(1.0625)
+/* Newton steps of the closed-form quartic's polish of one root (quadratic convergence from
+ * an estimate within 1e-4: three steps; more, and the general isolation decides) */
+#define HB_QUARTIC_NEWTON 6
 
 /* ------------------------------------------------------------------------------------ */
 /* small helpers                                                                          */
@@ -629,6 +658,216 @@ hb_status HB_ID(real_roots)(const hb_real *c, int n, hb_real lo, hb_real hi, hb_
 /* frequencies and the zero-delay count                                                   */
 /* ------------------------------------------------------------------------------------ */
 
+/* ------------------------------------------------------------------------------------ */
+/* the closed-form quartic                                                                */
+/* ------------------------------------------------------------------------------------ */
+
+/* The largest real root of the monic cubic z^3 + a z^2 + b z + c, by the closed form of its
+ * depressed cubic (Cardano's with one real root, the trigonometric form with three), then
+ * two Newton steps; *slope is the cubic's derivative there. */
+static hb_real largest_cubic_root(hb_real a, hb_real b, hb_real c, hb_real *slope)
+{
+    const hb_real third = a / HB_K(3.0);
+    const hb_real pp = b - a * third;                           /* w^3 + pp w + qq, z = w - a/3 */
+    const hb_real half_q = HB_K(0.5) * (third * (HB_K(2.0) * third * third - b) + c);
+    const hb_real pp3 = pp / HB_K(3.0);
+    const hb_real disc = half_q * half_q + pp3 * pp3 * pp3;
+    hb_real w;
+    hb_real z;
+    hb_real dz = HB_K(0.0);
+    int it;
+    if (disc > HB_K(0.0)) { /* one real root: the sum of the cube roots, the larger first */
+        const hb_real big = HB_CBRT(-half_q - HB_COPYSIGN(HB_SQRT(disc), half_q));
+        w = is_zero(big) ? HB_K(0.0) : (big - pp3 / big);
+    } else { /* three real roots (pp3 <= 0): the largest is 2 m cos(phi/3) */
+        const hb_real m = HB_SQRT(-pp3);
+        hb_real cosine = is_zero(m) ? HB_K(0.0) : (-half_q / (m * m * m));
+        cosine = (cosine > HB_K(1.0)) ? HB_K(1.0) : ((cosine < HB_K(-1.0)) ? HB_K(-1.0) : cosine);
+        w = HB_K(2.0) * m * HB_COS(HB_ACOS(cosine) / HB_K(3.0));
+    }
+    z = w - third;
+    for (it = 0; it < 2; ++it) {
+        const hb_real gz = ((z + a) * z + b) * z + c;
+        dz = (HB_K(3.0) * z + HB_K(2.0) * a) * z + b;
+        if (dz > HB_K(0.0)) {
+            z -= gz / dz;
+        }
+    }
+    *slope = dz;
+    return z;
+}
+
+/* Newton's iteration on the monic quartic c from x: true, with *root, once a step is below
+ * HB_NEWTON_STEP relative (the error is then of the order of its square); false if that
+ * takes more than HB_QUARTIC_NEWTON steps or a value is not finite. */
+static bool quartic_newton(const hb_real *c, hb_real x, hb_real *root)
+{
+    hb_real u = x;
+    bool done = false;
+    bool ok = true;
+    int it;
+    for (it = 0; (it < HB_QUARTIC_NEWTON) && !done && ok; ++it) {
+        const hb_real f = (((u + c[1]) * u + c[2]) * u + c[3]) * u + c[4];
+        const hb_real d = ((HB_K(4.0) * u + HB_K(3.0) * c[1]) * u + HB_K(2.0) * c[2]) * u + c[3];
+        const hb_real step = f / d;
+        if (isfinite(step)) {
+            u -= step;
+            done = HB_FABS(step) <= HB_NEWTON_STEP * HB_FABS(u);
+        } else {
+            ok = false;
+        }
+    }
+    if (done) {
+        *root = u;
+    }
+    return done;
+}
+
+/* The two roots of y^2 + s y + t minus the shift h into (zr[0], zi[0]), (zr[1], zi[1]): real
+ * ones polished on the quartic c (zi = 0), a complex pair as it is (zi = +-Im); false if the
+ * discriminant is within HB_QUARTIC_SEPARATE of zero (a double root or a close pair, whose
+ * realness rounding may decide) or a polish fails. */
+static bool factor_roots(const hb_real *c, hb_real s, hb_real t, hb_real h, hb_real *zr,
+                         hb_real *zi)
+{
+    const hb_real disc = s * s - HB_K(4.0) * t;
+    bool ok = HB_FABS(disc) > HB_QUARTIC_SEPARATE * (s * s + HB_K(4.0) * HB_FABS(t));
+    if (ok && (disc > HB_K(0.0))) {
+        /* the root of larger modulus without cancellation, the other from the product t */
+        const hb_real big = HB_K(-0.5) * (s + HB_COPYSIGN(HB_SQRT(disc), s));
+        zi[0] = HB_K(0.0);
+        zi[1] = HB_K(0.0);
+        ok = quartic_newton(c, big - h, &zr[0]) && quartic_newton(c, t / big - h, &zr[1]);
+    } else if (ok) {
+        zr[0] = HB_K(-0.5) * s - h;
+        zr[1] = zr[0];
+        zi[0] = HB_K(0.5) * HB_SQRT(-disc);
+        zi[1] = -zi[0];
+    } else {
+        /* not decided here */
+    }
+    return ok;
+}
+
+/* The real roots of the monic quartic u^4 + c[1] u^3 + c[2] u^2 + c[3] u + c[4] in (0, hi),
+ * ascending, into roots and *count, by Ferrari's factorisation of the depressed quartic
+ * y^4 + p y^2 + q y + r (u = y - c[1]/4) into (y^2 + s y + t)(y^2 - s y + v), s^2 the largest
+ * root of the resolvent cubic z^3 + 2 p z^2 + (p^2 - 4 r) z - q^2 (at least 0, as the cubic
+ * is -q^2 at z = 0); each real root of the two quadratics then polished by Newton on the
+ * quartic itself, to full precision.  A fraction of the work of the general isolation
+ * (real_roots_in() and touching_roots()), which decides instead (false, nothing written)
+ * wherever the closed form might misjudge which roots are real, or where touching_roots()
+ * could add a candidate double root:
+ *  - a factor's discriminant within HB_QUARTIC_SEPARATE of zero (two roots about 3e-4 of
+ *    their size apart in double, 3 % in float), a resolvent root near zero or at a
+ *    near-double root of the resolvent (HB_QUARTIC_WELL: s and the factors then
+ *    imprecise), a shift to the centroid that cancels more than HB_QUARTIC_CANCEL;
+ *  - a critical point x of the quartic where |c(x)| might be within 4 times HB_TOUCH times
+ *    the size bound of touching_roots(): with z_n the root nearest to x (complex ones
+ *    included), D_n its distance to the nearest other root and d_ni to root i, c'/c =
+ *    sum 1/(x - z_i) = 0 puts x at least D_n/4 from z_n, and |x - z_i| >= max(|x - z_n|,
+ *    d_ni - |x - z_n|) >= d_ni/2, so |c(x)| >= min over n of (D_n/4) prod (d_ni/2);
+ *  - a polish that does not converge, two roots that polish to one, or a count of roots in
+ *    (0, hi) whose parity disagrees with the signs at 0 and hi. */
+static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *count)
+{
+    hb_real in[4];
+    hb_real zr[4];
+    hb_real zi[4];
+    const hb_real h = HB_K(0.25) * c[1];
+    const hb_real h2 = h * h;
+    const hb_real p = c[2] - HB_K(6.0) * h2;
+    const hb_real q = (c[3] - HB_K(2.0) * c[2] * h) + HB_K(8.0) * h2 * h;
+    const hb_real r = ((c[4] - c[3] * h) + c[2] * h2) - HB_K(3.0) * h2 * h2;
+    /* the sizes of the terms of p, q, r, against the squared size of the roots y */
+    const hb_real p_size = HB_FABS(c[2]) + HB_K(6.0) * h2;
+    const hb_real q_size = HB_FABS(c[3]) + HB_FABS(HB_K(2.0) * c[2] * h)
+                           + HB_FABS(HB_K(8.0) * h2 * h);
+    const hb_real r_size = HB_FABS(c[4]) + HB_FABS(c[3] * h) + (HB_FABS(c[2]) * h2)
+                           + (HB_K(3.0) * h2 * h2);
+    hb_real slope = HB_K(0.0);
+    const hb_real z = largest_cubic_root(HB_K(2.0) * p, p * p - HB_K(4.0) * r, -(q * q), &slope);
+    const hb_real y2 = z + HB_FABS(p) + HB_SQRT(HB_FABS(r));
+    int m = 0;
+    int i;
+    int j;
+    bool ok = isfinite(z) && isfinite(y2) && isfinite(p_size + q_size + r_size)
+              && (z > HB_QUARTIC_WELL * y2)
+              && (slope > HB_QUARTIC_WELL * ((HB_K(3.0) * z + HB_K(4.0) * HB_FABS(p)) * z
+                                             + HB_FABS(p * p - HB_K(4.0) * r)))
+              && (p_size <= HB_QUARTIC_CANCEL * y2)
+              && (q_size * q_size <= HB_QUARTIC_CANCEL * HB_QUARTIC_CANCEL * (y2 * y2 * y2))
+              && (r_size <= HB_QUARTIC_CANCEL * (y2 * y2));
+    if (ok) {
+        const hb_real s = HB_SQRT(z);
+        const hb_real half_sum = HB_K(0.5) * (p + z); /* (t + v)/2 ... */
+        const hb_real half_diff = HB_K(0.5) * q / s;  /* ... and (v - t)/2 */
+        /* the larger of t, v from the sum, the other from the product t v = r */
+        const bool negative = half_sum < HB_K(0.0);
+        const hb_real big = negative ? (half_sum - HB_FABS(half_diff))
+                                     : (half_sum + HB_FABS(half_diff));
+        const bool big_is_v = negative == (half_diff < HB_K(0.0));
+        const hb_real small = r / big;
+        ok = isfinite(small) && factor_roots(c, s, big_is_v ? small : big, h, zr, zi)
+             && factor_roots(c, -s, big_is_v ? big : small, h, &zr[2], &zi[2]);
+    }
+    if (ok) { /* the bound on |c| at the critical points, squared, against (4 HB_TOUCH size)^2 */
+        hb_real size_bound = HB_K(1.0);
+        hb_real d2[6]; /* squared distances of the roots 01, 02, 03, 12, 13, 23 */
+        hb_real bound = HB_REAL_MAX;
+        int k = 0;
+        for (i = 1; i <= 4; ++i) {
+            size_bound = size_bound * hi + HB_FABS(c[i]);
+        }
+        for (i = 0; i < 4; ++i) {
+            for (j = i + 1; j < 4; ++j) {
+                const hb_real dr = zr[i] - zr[j];
+                const hb_real di = zi[i] - zi[j];
+                d2[k] = dr * dr + di * di;
+                ++k;
+            }
+        }
+        for (i = 0; i < 4; ++i) { /* root i the nearest to the critical point: its pairs */
+            static const int pairs[4][3] = {{0, 1, 2}, {0, 3, 4}, {1, 3, 5}, {2, 4, 5}};
+            const hb_real da = d2[pairs[i][0]];
+            const hb_real db = d2[pairs[i][1]];
+            const hb_real de = d2[pairs[i][2]];
+            const hb_real nearest_ab = (da < db) ? da : db;
+            const hb_real nearest = (nearest_ab < de) ? nearest_ab : de;
+            const hb_real term = (nearest / HB_K(16.0)) * ((da * db) * (de / HB_K(64.0)));
+            bound = (term < bound) ? term : bound;
+        }
+        size_bound *= HB_K(4.0) * HB_TOUCH;
+        ok = isfinite(bound) && (bound > size_bound * size_bound);
+    }
+    for (i = 0; (i < 4) && ok; ++i) { /* the real ones in (0, hi), ascending (insertion) */
+        const hb_real x = zr[i];
+        if (is_zero(zi[i]) && (x > HB_K(0.0)) && (x < hi)) {
+            j = m;
+            while ((j > 0) && (in[j - 1] > x)) {
+                in[j] = in[j - 1];
+                --j;
+            }
+            in[j] = x;
+            ++m;
+        }
+    }
+    for (i = 1; (i < m) && ok; ++i) {
+        ok = in[i] > in[i - 1];
+    }
+    if (ok) {
+        const hb_real f_hi = (((hi + c[1]) * hi + c[2]) * hi + c[3]) * hi + c[4];
+        ok = !is_zero(f_hi) && (((m % 2) == 1) == ((f_hi < HB_K(0.0)) != (c[4] < HB_K(0.0))));
+    }
+    if (ok) {
+        for (i = 0; i < m; ++i) {
+            roots[i] = in[i];
+        }
+        *count = m;
+    }
+    return ok;
+}
+
 /* Add to the ascending roots u[0 .. *n - 1] of the degree-deg polynomial c (in (0,
  * HB_ROOT_MARGIN)) its critical points crit[0 .. ncrit - 1] there at which it nearly vanishes
  * without a root nearby (HB_TOUCH, HB_TOUCH_NEAR), keeping the order; at most deg values in
@@ -765,11 +1004,14 @@ static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *cou
                 s[i] = HB_LDEXP(s[i], -i * bound_exponent);
             }
         }
-        status = real_roots_in(s, deg, HB_K(0.0), HB_ROOT_MARGIN, u, &n, crit, &ncrit);
-        if (status != HB_OK) {
-            return status;
+        /* a quartic in s (the paper's models) in closed form where that decides robustly */
+        if (!((deg == 4) && quartic_roots(s, HB_ROOT_MARGIN, u, &n))) {
+            status = real_roots_in(s, deg, HB_K(0.0), HB_ROOT_MARGIN, u, &n, crit, &ncrit);
+            if (status != HB_OK) {
+                return status;
+            }
+            touching_roots(s, deg, crit, ncrit, u, &n);
         }
-        touching_roots(s, deg, crit, ncrit, u, &n);
     }
     *top = ((deg > 0) && have_bound) ? HB_SQRT(HB_ROOT_MARGIN * bound) : HB_K(0.0);
     for (i = 0; i < n; ++i) {
