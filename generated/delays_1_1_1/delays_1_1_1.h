@@ -719,7 +719,7 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_axis_polynomials                           157          32
  *   delays_1_1_1_characteristic_function                    517         216
  *   delays_1_1_1_characteristic_on_axis                     417         136
- *   delays_1_1_1_root_sensitivity                           420         136
+ *   delays_1_1_1_root_sensitivity                           419         136
  *   delays_1_1_1_zero_delay_polynomial                      124          32
  *   delays_1_1_1_static_boundary                            110          32
  *   delays_1_1_1_d_subdivision                              362         112
@@ -733,14 +733,14 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_rhs_jacobian                               391         200
  *   delays_1_1_1_scaled_rhs                                 320         160
  *   delays_1_1_1_scaled_rhs_jacobian                        452         264
- *   delays_1_1_1_frequency_roots                            847       3,856
+ *   delays_1_1_1_frequency_roots                            852       4,040
  *   delays_1_1_1_unstable_roots_at_zero_delay               271         200
- *   delays_1_1_1_crossings                               28,566      11,240
- *   delays_1_1_1_critical_delay                           1,814      11,296
- *   delays_1_1_1_hopf_point                               2,429      11,360
- *   delays_1_1_1_unstable_root_count                      1,769      11,184
- *   delays_1_1_1_unstable_root_count_batch                3,309      11,208
- *   delays_1_1_1_hopf_point_batch                         4,900      11,400
+ *   delays_1_1_1_crossings                               28,570      11,424
+ *   delays_1_1_1_critical_delay                           1,819      11,480
+ *   delays_1_1_1_hopf_point                               2,434      11,544
+ *   delays_1_1_1_unstable_root_count                      1,772      11,368
+ *   delays_1_1_1_unstable_root_count_batch                3,320      11,392
+ *   delays_1_1_1_hopf_point_batch                         4,910      11,584
  */
 
 /**

@@ -748,7 +748,7 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_root_sensitivity                           456         160
  *   delays_1_3_3_zero_delay_polynomial                      124          32
  *   delays_1_3_3_static_boundary                            110          32
- *   delays_1_3_3_d_subdivision                              581         136
+ *   delays_1_3_3_d_subdivision                              582         136
  *   delays_1_3_3_hopf_coefficients                          930         360
  *   delays_1_3_3_hopf_coefficients_direct                 1,355         632
  *   delays_1_3_3_steady_amplitude                            49          32
@@ -759,14 +759,14 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_rhs_jacobian                               407         200
  *   delays_1_3_3_scaled_rhs                                 330         168
  *   delays_1_3_3_scaled_rhs_jacobian                        475         256
- *   delays_1_3_3_frequency_roots                          7,762       3,896
+ *   delays_1_3_3_frequency_roots                          7,761       4,080
  *   delays_1_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_1_3_3_crossings                               55,855      11,280
- *   delays_1_3_3_critical_delay                          27,130      11,328
- *   delays_1_3_3_hopf_point                              27,845      11,400
- *   delays_1_3_3_unstable_root_count                     27,090      11,216
- *   delays_1_3_3_unstable_root_count_batch               54,195      11,248
- *   delays_1_3_3_hopf_point_batch                        55,731      11,440
+ *   delays_1_3_3_crossings                               55,852      11,464
+ *   delays_1_3_3_critical_delay                          27,130      11,512
+ *   delays_1_3_3_hopf_point                              27,842      11,584
+ *   delays_1_3_3_unstable_root_count                     27,087      11,400
+ *   delays_1_3_3_unstable_root_count_batch               54,191      11,432
+ *   delays_1_3_3_hopf_point_batch                        55,729      11,624
  */
 
 /**

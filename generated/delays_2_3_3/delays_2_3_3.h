@@ -749,7 +749,7 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_zero_delay_polynomial                      124          32
  *   delays_2_3_3_static_boundary                            110          32
  *   delays_2_3_3_d_subdivision                              575         136
- *   delays_2_3_3_hopf_coefficients                        1,109         512
+ *   delays_2_3_3_hopf_coefficients                        1,110         512
  *   delays_2_3_3_hopf_coefficients_direct                 1,385         632
  *   delays_2_3_3_steady_amplitude                            49          32
  *   delays_2_3_3_control_torque                             245         104
@@ -759,14 +759,14 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_rhs_jacobian                               407         200
  *   delays_2_3_3_scaled_rhs                                 330         168
  *   delays_2_3_3_scaled_rhs_jacobian                        475         256
- *   delays_2_3_3_frequency_roots                          7,522       3,896
+ *   delays_2_3_3_frequency_roots                          7,526       4,080
  *   delays_2_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_2_3_3_crossings                               55,109      11,280
- *   delays_2_3_3_critical_delay                          27,202      11,328
- *   delays_2_3_3_hopf_point                              28,096      11,400
- *   delays_2_3_3_unstable_root_count                     27,161      11,216
- *   delays_2_3_3_unstable_root_count_batch               54,339      11,248
- *   delays_2_3_3_hopf_point_batch                        56,234      11,440
+ *   delays_2_3_3_crossings                               55,106      11,464
+ *   delays_2_3_3_critical_delay                          27,201      11,512
+ *   delays_2_3_3_hopf_point                              28,094      11,584
+ *   delays_2_3_3_unstable_root_count                     27,160      11,400
+ *   delays_2_3_3_unstable_root_count_batch               54,335      11,432
+ *   delays_2_3_3_hopf_point_batch                        56,230      11,624
  */
 
 /**

@@ -745,14 +745,14 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_rhs_jacobian                                      407         200
  *   paper_scaled_rhs                                        330         168
  *   paper_scaled_rhs_jacobian                               475         256
- *   paper_frequency_roots                                 3,310       3,896
+ *   paper_frequency_roots                                 2,942       4,080
  *   paper_unstable_roots_at_zero_delay                      271         192
- *   paper_crossings                                      40,791      11,280
- *   paper_critical_delay                                 10,722      11,328
- *   paper_hopf_point                                     11,344      11,400
- *   paper_unstable_root_count                            11,109      11,216
- *   paper_unstable_root_count_batch                      22,232      11,248
- *   paper_hopf_point_batch                               22,727      11,440
+ *   paper_crossings                                      41,107      11,464
+ *   paper_critical_delay                                 11,039      11,512
+ *   paper_hopf_point                                     11,659      11,584
+ *   paper_unstable_root_count                            11,425      11,400
+ *   paper_unstable_root_count_batch                      22,865      11,432
+ *   paper_hopf_point_batch                               23,360      11,624
  */
 
 /**

@@ -18,7 +18,7 @@
  * Properties: C99, no heap, no global or static mutable state, no I/O, no recursion, every
  * loop bounded by a compile-time cap (HB_MAX_CROSSINGS, HB_BRACKET_ITERATIONS,
  * HB_POLISH_ITERATIONS) or by a degree (HB_MAX_DEGREE, HB_MAX_BRANCHES).  Stack: the
- * deepest call chain takes about 10.4 KiB at the defaults (gcc 12, x86-64), mostly the branch
+ * deepest call chain takes about 11.3 KiB at the defaults (gcc 12, x86-64), mostly the branch
  * table of the crossing functions.
  *
  * Reentrancy and interrupts: every function is reentrant and thread-safe as long as the

@@ -39,7 +39,7 @@ SANITIZE = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer",
 #: the test program's polynomials go up to degree 32 and its models to 2 * 32^2 branches
 TEST_LIMITS = ["-DHB_MAX_DEGREE=32", "-DHB_MAX_BRANCHES=2048"]
 #: stack of the deepest call chain at the default HB_MAX_DEGREE = 16, HB_MAX_BRANCHES = 256
-#: (measured with gcc 12 on x86-64: 10576 bytes at -O0, 10368 at -O2)
+#: (measured with gcc 12 on x86-64: 8432 bytes at -O0, 11616 at -O2, 2026-12-24)
 STACK_BUDGET = 12 * 1024
 
 pytestmark = pytest.mark.skipif(shutil.which(CC) is None, reason=f"no C compiler ({CC!r})")

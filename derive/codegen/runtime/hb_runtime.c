@@ -120,6 +120,10 @@ typedef float hb_real;
 #define HB_QUARTIC_SEPARATE 1e-3f
 #define HB_QUARTIC_WELL 1e-3f
 #define HB_QUARTIC_CANCEL 1e1f
+/* whether a quartic frequency polynomial is solved in closed form first: not in float, where
+ * the closed form decides too few of the paper's points (12 % of the benchmark's: its
+ * separation and the touching bound at FLT_EPSILON) to pay for its attempts */
+#define HB_QUARTIC_CLOSED_FORM 0
 #else
 typedef double hb_real;
 #define HB_ID(name) hb_##name
@@ -195,6 +199,8 @@ typedef double hb_real;
 #define HB_QUARTIC_SEPARATE 1e-7
 #define HB_QUARTIC_WELL 1e-3
 #define HB_QUARTIC_CANCEL 1e5
+/* whether a quartic frequency polynomial is solved in closed form first (quartic_roots()) */
+#define HB_QUARTIC_CLOSED_FORM 1
 #endif
 
 #define HB_TWO_PI HB_K(6.28318530717958647692528676655900577)
@@ -658,6 +664,7 @@ hb_status HB_ID(real_roots)(const hb_real *c, int n, hb_real lo, hb_real hi, hb_
 /* frequencies and the zero-delay count                                                   */
 /* ------------------------------------------------------------------------------------ */
 
+#if HB_QUARTIC_CLOSED_FORM
 /* ------------------------------------------------------------------------------------ */
 /* the closed-form quartic                                                                */
 /* ------------------------------------------------------------------------------------ */
@@ -710,11 +717,11 @@ static bool quartic_newton(const hb_real *c, hb_real x, hb_real *root)
         const hb_real f = (((u + c[1]) * u + c[2]) * u + c[3]) * u + c[4];
         const hb_real d = ((HB_K(4.0) * u + HB_K(3.0) * c[1]) * u + HB_K(2.0) * c[2]) * u + c[3];
         const hb_real step = f / d;
-        if (isfinite(step)) {
+        if (!isfinite(step)) {
+            ok = false;
+        } else {
             u -= step;
             done = HB_FABS(step) <= HB_NEWTON_STEP * HB_FABS(u);
-        } else {
-            ok = false;
         }
     }
     if (done) {
@@ -723,21 +730,21 @@ static bool quartic_newton(const hb_real *c, hb_real x, hb_real *root)
     return done;
 }
 
-/* The two roots of y^2 + s y + t minus the shift h into (zr[0], zi[0]), (zr[1], zi[1]): real
- * ones polished on the quartic c (zi = 0), a complex pair as it is (zi = +-Im); false if the
- * discriminant is within HB_QUARTIC_SEPARATE of zero (a double root or a close pair, whose
- * realness rounding may decide) or a polish fails. */
-static bool factor_roots(const hb_real *c, hb_real s, hb_real t, hb_real h, hb_real *zr,
-                         hb_real *zi)
+/* The two roots of y^2 + s y + t minus the shift h into (zr[0], zi[0]), (zr[1], zi[1]) (real
+ * ones with zi = 0, a complex pair with zi = +-Im); false if the discriminant is within
+ * HB_QUARTIC_SEPARATE of zero (a double root or a close pair, whose realness rounding may
+ * decide). */
+static bool factor_roots(hb_real s, hb_real t, hb_real h, hb_real *zr, hb_real *zi)
 {
     const hb_real disc = s * s - HB_K(4.0) * t;
-    bool ok = HB_FABS(disc) > HB_QUARTIC_SEPARATE * (s * s + HB_K(4.0) * HB_FABS(t));
+    const bool ok = HB_FABS(disc) > HB_QUARTIC_SEPARATE * (s * s + HB_K(4.0) * HB_FABS(t));
     if (ok && (disc > HB_K(0.0))) {
         /* the root of larger modulus without cancellation, the other from the product t */
         const hb_real big = HB_K(-0.5) * (s + HB_COPYSIGN(HB_SQRT(disc), s));
+        zr[0] = big - h;
+        zr[1] = t / big - h;
         zi[0] = HB_K(0.0);
         zi[1] = HB_K(0.0);
-        ok = quartic_newton(c, big - h, &zr[0]) && quartic_newton(c, t / big - h, &zr[1]);
     } else if (ok) {
         zr[0] = HB_K(-0.5) * s - h;
         zr[1] = zr[0];
@@ -753,13 +760,15 @@ static bool factor_roots(const hb_real *c, hb_real s, hb_real t, hb_real h, hb_r
  * ascending, into roots and *count, by Ferrari's factorisation of the depressed quartic
  * y^4 + p y^2 + q y + r (u = y - c[1]/4) into (y^2 + s y + t)(y^2 - s y + v), s^2 the largest
  * root of the resolvent cubic z^3 + 2 p z^2 + (p^2 - 4 r) z - q^2 (at least 0, as the cubic
- * is -q^2 at z = 0); each real root of the two quadratics then polished by Newton on the
- * quartic itself, to full precision.  A fraction of the work of the general isolation
- * (real_roots_in() and touching_roots()), which decides instead (false, nothing written)
- * wherever the closed form might misjudge which roots are real, or where touching_roots()
- * could add a candidate double root:
+ * is -q^2 at z = 0); each real root of the two quadratics near (0, hi) then polished by
+ * Newton on the quartic itself, to full precision.  About half the work of the general
+ * isolation (real_roots_in() and touching_roots(): 1.0k against 1.9k instructions per point
+ * of the paper's benchmark, x86-64), which decides instead (false, nothing written) wherever
+ * the closed form might misjudge which roots are real, or where touching_roots() could add a
+ * candidate double root:
  *  - a factor's discriminant within HB_QUARTIC_SEPARATE of zero (two roots about 3e-4 of
- *    their size apart in double, 3 % in float), a resolvent root near zero or at a
+ *    their size apart in double; the float build does not use the closed form,
+ *    HB_QUARTIC_CLOSED_FORM), a resolvent root near zero or at a
  *    near-double root of the resolvent (HB_QUARTIC_WELL: s and the factors then
  *    imprecise), a shift to the centroid that cancels more than HB_QUARTIC_CANCEL;
  *  - a critical point x of the quartic where |c(x)| might be within 4 times HB_TOUCH times
@@ -806,10 +815,10 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
         const bool negative = half_sum < HB_K(0.0);
         const hb_real big = negative ? (half_sum - HB_FABS(half_diff))
                                      : (half_sum + HB_FABS(half_diff));
-        const bool big_is_v = negative == (half_diff < HB_K(0.0));
+        const bool big_is_v = (half_sum < HB_K(0.0)) == (half_diff < HB_K(0.0));
         const hb_real small = r / big;
-        ok = isfinite(small) && factor_roots(c, s, big_is_v ? small : big, h, zr, zi)
-             && factor_roots(c, -s, big_is_v ? big : small, h, &zr[2], &zi[2]);
+        ok = isfinite(small) && factor_roots(s, big_is_v ? small : big, h, zr, zi)
+             && factor_roots(-s, big_is_v ? big : small, h, &zr[2], &zi[2]);
     }
     if (ok) { /* the bound on |c| at the critical points, squared, against (4 HB_TOUCH size)^2 */
         hb_real size_bound = HB_K(1.0);
@@ -840,9 +849,15 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
         size_bound *= HB_K(4.0) * HB_TOUCH;
         ok = isfinite(bound) && (bound > size_bound * size_bound);
     }
-    for (i = 0; (i < 4) && ok; ++i) { /* the real ones in (0, hi), ascending (insertion) */
-        const hb_real x = zr[i];
-        if (is_zero(zi[i]) && (x > HB_K(0.0)) && (x < hi)) {
+    for (i = 0; (i < 4) && ok; ++i) { /* the real ones in (0, hi), polished, ascending */
+        hb_real x = zr[i];
+        /* those estimated well outside (0, hi) are not (the estimates are within about
+         * 1e-11 of the size of the roots) */
+        const hb_real slack = HB_QUARTIC_WELL * (HB_FABS(x) + HB_SQRT(y2));
+        if (is_zero(zi[i]) && (x > -slack) && (x < hi + slack)) {
+            ok = quartic_newton(c, x, &x);
+        }
+        if (ok && is_zero(zi[i]) && (x > HB_K(0.0)) && (x < hi)) {
             j = m;
             while ((j > 0) && (in[j - 1] > x)) {
                 in[j] = in[j - 1];
@@ -857,7 +872,8 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
     }
     if (ok) {
         const hb_real f_hi = (((hi + c[1]) * hi + c[2]) * hi + c[3]) * hi + c[4];
-        ok = !is_zero(f_hi) && (((m % 2) == 1) == ((f_hi < HB_K(0.0)) != (c[4] < HB_K(0.0))));
+        const bool sign_change = (f_hi < HB_K(0.0)) != (c[4] < HB_K(0.0));
+        ok = !is_zero(f_hi) && (sign_change ? ((m % 2) == 1) : ((m % 2) == 0));
     }
     if (ok) {
         for (i = 0; i < m; ++i) {
@@ -867,6 +883,8 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
     }
     return ok;
 }
+
+#endif /* HB_QUARTIC_CLOSED_FORM */
 
 /* Add to the ascending roots u[0 .. *n - 1] of the degree-deg polynomial c (in (0,
  * HB_ROOT_MARGIN)) its critical points crit[0 .. ncrit - 1] there at which it nearly vanishes
@@ -1005,7 +1023,10 @@ static hb_status frequency_roots(const HB_ID(model) *m, hb_real *omega, int *cou
             }
         }
         /* a quartic in s (the paper's models) in closed form where that decides robustly */
-        if (!((deg == 4) && quartic_roots(s, HB_ROOT_MARGIN, u, &n))) {
+#if HB_QUARTIC_CLOSED_FORM
+        if (!((deg == 4) && quartic_roots(s, HB_ROOT_MARGIN, u, &n)))
+#endif
+        {
             status = real_roots_in(s, deg, HB_K(0.0), HB_ROOT_MARGIN, u, &n, crit, &ncrit);
             if (status != HB_OK) {
                 return status;

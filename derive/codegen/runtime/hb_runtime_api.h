@@ -108,7 +108,13 @@ hb_status HB_ID(real_roots)(const HB_REAL_T *c, int n, HB_REAL_T lo, HB_REAL_T h
  * numerics, together with its critical points there at which it nearly vanishes (|p| <=
  * 1e-10 sum |p_i u^i|) with no root within 1e-6: HB_REAL_T roots, which rounding may show as no
  * sign change (a perfect square, as without foot-pressure feedback).  These are candidates:
- * the crossing walk keeps an omega only where D itself vanishes.  omega = sqrt(u bound),
+ * the crossing walk keeps an omega only where D itself vanishes.  A quartic in s (F = 8, the
+ * paper's models) is first solved in closed form in the double library (Ferrari's
+ * factorisation, each real root polished by Newton on the quartic), which stands wherever it
+ * decides robustly: roots at least about 3e-4 of their size apart (complex ones included)
+ * and no critical point at which the polynomial could be as small as the candidates above
+ * (a bound from the distances of the roots); otherwise the isolation above decides.  The
+ * same roots to rounding in about half the instructions.  omega = sqrt(u bound),
  * kept if positive, finite and above the previous one (ascending, no duplicates).  At most
  * F/2 roots.
  *
