@@ -47,12 +47,12 @@ def _render_in_worker(name: str) -> float:
     return time.perf_counter() - t0
 
 
-def prefill_cache(jobs: int) -> tuple[int, float]:
+def prefill_cache(jobs: int) -> tuple[int, float, float]:
     """Derive and render every shipped model into the user's cache, up to ``jobs`` models at
     once (the longest first), so that the test workers find them there instead of each doing
     the same derivations and renderings at the same time (a cold run, as on a fresh machine);
     with the cache filled it only finds them.  A model that fails is left to its tests to
-    report.  Returns (models, seconds)."""
+    report.  Returns (models, seconds, the seconds of the tasks added up)."""
     import multiprocessing
     import time
     from concurrent.futures import ProcessPoolExecutor
@@ -66,12 +66,13 @@ def prefill_cache(jobs: int) -> tuple[int, float]:
     with ProcessPoolExecutor(min(jobs, len(names)),
                              mp_context=multiprocessing.get_context(method)) as pool:
         futures = [pool.submit(_render_in_worker, n) for n in names]
+        busy = 0.0
         for future in futures:
             try:
-                future.result()
+                busy += future.result()
             except Exception:  # noqa: BLE001, S110 - the model's own tests report it
                 pass
-    return len(names), time.perf_counter() - t0
+    return len(names), time.perf_counter() - t0, busy
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
@@ -83,8 +84,8 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     jobs = getattr(config.option, "numprocesses", None)
     if not isinstance(jobs, int) or jobs < 2 or os.environ.get("DERIVE_NO_CACHE") == "1":
         return
-    n, seconds = prefill_cache(jobs)
+    n, seconds, busy = prefill_cache(jobs)
     reporter = config.pluginmanager.get_plugin("terminalreporter")
     if reporter is not None:
         reporter.write_line(f"cache prefilled: {n} shipped models derived and rendered, "
-                            f"or found, in {seconds:.1f} s")
+                            f"or found, in {seconds:.1f} s ({busy:.1f} s of work)")
