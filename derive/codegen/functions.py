@@ -172,18 +172,22 @@ k_sum = sp.Symbol("k_sum", positive=True)
 STIFFNESS_SUM = Stage("k_sum = k_f + k_t", ((k_sum, S.k_f + S.k_t),))
 
 
-def _in_stiffness_sum(e: sp.Expr) -> sp.Expr:
-    """``e`` with k_f = k_sum - k_t, expanded (no exponentials of sums in ``e``)."""
-    return sp.expand(e.subs(S.k_f, k_sum - S.k_t))
+def _in_stiffness_sum(e: sp.Expr, expand: bool = True) -> sp.Expr:
+    """``e`` with k_f = k_sum - k_t, expanded (no exponentials of sums in ``e``) unless not
+    ``expand`` (a factored form kept as it is)."""
+    e = e.subs(S.k_f, k_sum - S.k_t)
+    return sp.expand(e) if expand else e
 
 
-def _complex_stage(comment: str, named: list[tuple[str, sp.Expr]]
+def _complex_stage(comment: str, named: list[tuple[str, sp.Expr]], expand: bool = True
                    ) -> tuple[Stage, dict[str, tuple[sp.Symbol, sp.Symbol]]]:
-    """A stage holding Re and Im of complex expressions, and the symbols naming them."""
+    """A stage holding Re and Im of complex expressions, and the symbols naming them; the
+    expressions expanded first unless not ``expand`` (a product of sums is then lowered as
+    complex products of its factors)."""
     low = ComplexLowering("c")
     values, syms = [], {}
     for name, e in named:
-        re_, im_ = low.split(sp.expand(e))
+        re_, im_ = low.split(sp.expand(e) if expand else e)
         s_re, s_im = sp.symbols(f"{name}_re {name}_im", real=True)
         values += [(s_re, low.resolve(re_)), (s_im, low.resolve(im_))]
         syms[name] = (s_re, s_im)
@@ -401,10 +405,13 @@ class ModelSpecs:
         keys = {"rdot": "secular_rdot", "mu": "secular_mu",
                 "cubic_g": "secular_cubic_geometric", "cubic_s": "secular_cubic_saturation"}
         harm, exprs = _harmonics([self._q(k) for k in keys.values()])
-        e = dict(zip(keys, map(_in_stiffness_sum, exprs), strict=True))
+        # the saturation part is factored (J_A^3 b U^2 Ubar of one linear form U, see
+        # derive.models.derivation.saturation_cubic): lowered as it stands, not expanded
+        e = {k: _in_stiffness_sum(x, expand=k != "cubic_s")
+             for k, x in zip(keys, exprs, strict=True)}
         split, names = _complex_stage(
             "R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part",
-            [("cubic_g", e["cubic_g"]), ("cubic_s", e["cubic_s"])])
+            [("cubic_g", e["cubic_g"]), ("cubic_s", e["cubic_s"])], expand=False)
         c_re, c_im = sp.symbols("cubic_re cubic_im", real=True)
         (g_re, g_im), (s_re, s_im) = names["cubic_g"], names["cubic_s"]
         cubic = Stage("coefficient of R^2 conj(R) (the cubic form): geometric + saturation "

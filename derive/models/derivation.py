@@ -482,6 +482,57 @@ def hopf_coefficients_multiple_scales(desc: ModelDescription) -> tuple[sp.Expr, 
     return -mu / rdot, -cubic / rdot
 
 
+def _same_at_random_points(a: sp.Expr, b: sp.Expr, points: int = 3) -> bool:
+    """a and b agree to 30 digits at seeded random values (in [0.5, 2]) of their symbols, in
+    40-digit arithmetic: the two forms of one expression, one of them too large to simplify."""
+    import mpmath as mp
+
+    syms = sorted(a.free_symbols | b.free_symbols, key=str)
+    fa, fb = (sp.lambdify(syms, e, modules="mpmath") for e in (a, b))
+    rng = np.random.default_rng(1)
+    with mp.workdps(40):
+        for _ in range(points):
+            vals = [mp.mpf(float(v)) for v in rng.uniform(0.5, 2.0, len(syms))]
+            va, vb = mp.mpc(fa(*vals)), mp.mpc(fb(*vals))
+            if not abs(va - vb) <= mp.mpf(10) ** -30 * (abs(va) + abs(vb)):
+                return False
+    return True
+
+
+@cache
+def saturation_cubic(desc: ModelDescription) -> sp.Expr:
+    """The alpha^2 R^2 Rbar coefficient of the saturation in the secular terms (31), built in
+    factored form: the torque enters the scaled acceleration as b Q (b free of the states),
+    alpha tanh(v/alpha) has the cubic term -v^3/(3 alpha^2) with v = J_A u linear in the
+    states, u = sum a_s s (:func:`control_input`), and each state is up_s e^{i Omega T_0} +
+    down_s e^{-i Omega T_0} at first order (:func:`derive.models.two_scale.state_expansion`):
+    the resonant part of -epsilon b (-(J_A u)^3/3) is epsilon b J_A^3 U^2 Ubar R^2 Rbar, U =
+    sum a_s up_s/R, Ubar = sum a_s down_s/Rbar, at tau = tau_c.  The same coefficient as the
+    expanded one of :func:`secular_coefficients` (checked by :func:`secular_cubic_split`), in
+    a few products instead of hundreds of terms: the generated Hopf coefficients evaluate it
+    as it stands."""
+    w0 = state("w", 0)
+    eq = B.reduced_equation().subs({B.phi: state("x", 0), B.phi_ddot: w0 / S.tau**2},
+                                   simultaneous=True)
+    (acc,) = sp.solve(eq, w0)
+    b = sp.diff(acc, B.Q)
+    if b.has(B.Q, *[x for x in b.free_symbols if x.name[:2] in ("x_", "v_", "w_")]):
+        raise ArithmeticError(f"model {desc.name}: the torque does not enter linearly")
+    u = control_input(desc)
+    up = down = sp.Integer(0)
+    for term in sp.Add.make_args(sp.expand(u)):
+        sts = [x for x in term.free_symbols if x.name[:2] in ("x_", "v_", "w_")]
+        if len(sts) != 1:
+            raise ArithmeticError(f"model {desc.name}: u is not linear in the states")
+        (st,) = sts
+        a = term / st
+        e_up, e_down, _ = TS.state_expansion(st.name[0], int(st.name[2:]))
+        up += a * e_up / TS.R
+        down += a * e_down / TS.Rb
+    at_c = {S.tau: S.tau_c}
+    return sp.cancel(b * S.J_A**3).subs(at_c) * up.subs(at_c) ** 2 * down.subs(at_c)
+
+
 @cache
 def secular_cubic_split(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
     """(c_g, c_s): the coefficient of R^2 Rbar in the secular terms (31) is c_g + c_s/alpha^2
@@ -503,6 +554,12 @@ def secular_cubic_split(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
     geometric, saturation = (sp.Add(*parts.get(sp.Integer(k), [])) for k in (0, -2))
     if desc.saturation != "tanh" and saturation != 0:
         raise ArithmeticError(f"model {desc.name}: an alpha^-2 part without saturation")
+    if desc.saturation == "tanh":  # the factored form, where it is the same coefficient
+        factored = saturation_cubic(desc)
+        if not _same_at_random_points(factored, saturation):
+            raise ArithmeticError(f"model {desc.name}: the factored saturation cubic differs "
+                                  "from the expanded secular coefficient")
+        saturation = factored
     return geometric, saturation
 
 

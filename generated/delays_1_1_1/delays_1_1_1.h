@@ -398,7 +398,7 @@ hb_status delays_1_1_1_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (335 operations after CSE):
+ * Derived by SymPy (138 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)
@@ -471,7 +471,7 @@ hb_status delays_1_1_1_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (298 operations after CSE):
+ * Derived by SymPy (101 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_check_parameters)
@@ -723,7 +723,7 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_zero_delay_polynomial                      124          32
  *   delays_1_1_1_static_boundary                            110          32
  *   delays_1_1_1_d_subdivision                              362         112
- *   delays_1_1_1_hopf_coefficients                          735         304
+ *   delays_1_1_1_hopf_coefficients                          500         208
  *   delays_1_1_1_hopf_coefficients_direct                   701         352
  *   delays_1_1_1_steady_amplitude                            49          32
  *   delays_1_1_1_control_torque                             247         104
@@ -733,14 +733,14 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_rhs_jacobian                               391         200
  *   delays_1_1_1_scaled_rhs                                 320         160
  *   delays_1_1_1_scaled_rhs_jacobian                        452         264
- *   delays_1_1_1_frequency_roots                            852       4,040
+ *   delays_1_1_1_frequency_roots                            851       4,040
  *   delays_1_1_1_unstable_roots_at_zero_delay               271         200
- *   delays_1_1_1_crossings                               28,570      11,424
+ *   delays_1_1_1_crossings                               28,569      11,424
  *   delays_1_1_1_critical_delay                           1,819      11,480
- *   delays_1_1_1_hopf_point                               2,434      11,544
+ *   delays_1_1_1_hopf_point                               2,199      11,544
  *   delays_1_1_1_unstable_root_count                      1,772      11,368
- *   delays_1_1_1_unstable_root_count_batch                3,320      11,392
- *   delays_1_1_1_hopf_point_batch                         4,910      11,584
+ *   delays_1_1_1_unstable_root_count_batch                3,319      11,392
+ *   delays_1_1_1_hopf_point_batch                         4,440      11,584
  */
 
 /**

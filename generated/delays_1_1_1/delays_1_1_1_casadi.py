@@ -534,56 +534,19 @@ def hopf_coefficients() -> ca.Function:
     t3_7 = t3_3*t3_6
     mu_re = cos_1Omega*t3_1 + cos_1Omega*t3_4 - cos_1Omega*t3_7 + k_t*t3_5 - l*mg*t3_5 + sin_1Omega*t3_2 - t3_5*t3_6
     mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 8 intermediate terms
     t4_0 = tau_c**2
-    t4_1 = P**3
-    t4_2 = J_A**2
-    t4_3 = t4_0*t4_2
-    t4_4 = P**2
-    t4_5 = sin_1Omega*t4_3
-    t4_6 = t4_4*t4_5
-    t4_7 = D*omega_c
-    t4_8 = D**3*omega_c**3
-    t4_9 = cos_1Omega*t4_3
-    t4_10 = F**3
-    t4_11 = k_t**3
-    t4_12 = t4_4*t4_9
-    t4_13 = F*k_t
-    t4_14 = P*t4_5
-    t4_15 = 2*t4_13*t4_7
-    t4_16 = P*t4_9
-    t4_17 = D**2
-    t4_18 = omega_c**2
-    t4_19 = t4_17*t4_18
-    t4_20 = F**2
-    t4_21 = k_t**2
-    t4_22 = t4_20*t4_21
-    t4_23 = t4_22*t4_7
-    t4_24 = k_sum**(-3)
-    t4_25 = k_t**6
-    t4_26 = k_t**5
-    t4_27 = k_sum**(-2)
-    t4_28 = 1/k_sum
-    t4_29 = k_t**4
-    t4_30 = t4_27*t4_29
-    t4_31 = t4_20*t4_30*t4_7
-    t4_32 = t4_10*t4_5
-    t4_33 = F*t4_21*t4_28
+    t4_1 = F*k_t*(k_sum - k_t)/k_sum + P
+    t4_2 = D*omega_c
+    t4_3 = 2*t4_1*t4_2
+    t4_4 = -D**2*omega_c**2 + t4_1**2
+    t4_5 = cos_1Omega*t4_3 - sin_1Omega*t4_4
+    t4_6 = cos_1Omega*t4_4 + sin_1Omega*t4_3
+    t4_7 = J_A**2*t4_0
     cubic_g_re = (1/2)*l*mg*t4_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_21*t4_28 + 2*D*omega_c*sin_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28
-        + F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_21*t4_28 + 3*F*cos_1Omega*t4_0*t4_2*t4_21*t4_28*t4_4
-        + 6*P*cos_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28 + cos_1Omega*t4_0*t4_10*t4_2*t4_24*t4_25
-        + 3*cos_1Omega*t4_0*t4_10*t4_2*t4_28*t4_29 - cos_1Omega*t4_1*t4_3 - t4_10*t4_11*t4_9 - 3*t4_10*t4_26*t4_27*t4_9
-        - 3*t4_12*t4_13 - t4_13*t4_19*t4_9 - t4_14*t4_15 - t4_16*t4_19 - 3*t4_16*t4_20*t4_30 - 3*t4_16*t4_22
-        - t4_23*t4_5 - t4_31*t4_5 - t4_5*t4_8 - t4_6*t4_7)
-    cubic_s_im = (2*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_21*t4_28 + 2*D*cos_1Omega*omega_c*t4_0*t4_11*t4_2*t4_20*t4_28
-        + F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3*F*k_t*sin_1Omega*t4_0*t4_2*t4_4
-        + P*sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3*P*sin_1Omega*t4_0*t4_2*t4_20*t4_21
-        + 3*P*sin_1Omega*t4_0*t4_2*t4_20*t4_27*t4_29 + sin_1Omega*t4_0*t4_1*t4_2 + sin_1Omega*t4_0*t4_10*t4_11*t4_2
-        + 3*sin_1Omega*t4_0*t4_10*t4_2*t4_26*t4_27 - 6*t4_11*t4_14*t4_20*t4_28 - t4_12*t4_7 - t4_15*t4_16
-        - t4_19*t4_33*t4_5 - t4_23*t4_9 - t4_24*t4_25*t4_32 - 3*t4_28*t4_29*t4_32 - t4_31*t4_9 - 3*t4_33*t4_6
-        - t4_8*t4_9)
+    cubic_s_re = -t4_7*(t4_1*t4_6 + t4_2*t4_5)
+    cubic_s_im = -t4_7*(t4_1*t4_5 - t4_2*t4_6)
     # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
     t5_0 = alpha**(-2)
     cubic_re = cubic_g_re + cubic_s_re*t5_0
@@ -802,56 +765,19 @@ def delta_split() -> ca.Function:
     rdot_re = D*cos_1Omega*tau_c + F*cos_1Omega*t2_0*t2_4*t2_5 - F*k_t*t2_3 - P*cos_1Omega*t2_0 - t2_1*t2_2
     rdot_im = (-D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0 + 2*omega_c*tau_c
         - t2_2*t2_3)
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 8 intermediate terms
     t3_0 = tau_c**2
-    t3_1 = P**3
-    t3_2 = J_A**2
-    t3_3 = t3_0*t3_2
-    t3_4 = P**2
-    t3_5 = sin_1Omega*t3_3
-    t3_6 = t3_4*t3_5
-    t3_7 = D*omega_c
-    t3_8 = D**3*omega_c**3
-    t3_9 = cos_1Omega*t3_3
-    t3_10 = F**3
-    t3_11 = k_t**3
-    t3_12 = t3_4*t3_9
-    t3_13 = F*k_t
-    t3_14 = P*t3_5
-    t3_15 = 2*t3_13*t3_7
-    t3_16 = P*t3_9
-    t3_17 = D**2
-    t3_18 = omega_c**2
-    t3_19 = t3_17*t3_18
-    t3_20 = F**2
-    t3_21 = k_t**2
-    t3_22 = t3_20*t3_21
-    t3_23 = t3_22*t3_7
-    t3_24 = k_sum**(-3)
-    t3_25 = k_t**6
-    t3_26 = k_t**5
-    t3_27 = k_sum**(-2)
-    t3_28 = 1/k_sum
-    t3_29 = k_t**4
-    t3_30 = t3_27*t3_29
-    t3_31 = t3_20*t3_30*t3_7
-    t3_32 = t3_10*t3_5
-    t3_33 = F*t3_21*t3_28
+    t3_1 = F*k_t*(k_sum - k_t)/k_sum + P
+    t3_2 = D*omega_c
+    t3_3 = 2*t3_1*t3_2
+    t3_4 = -D**2*omega_c**2 + t3_1**2
+    t3_5 = cos_1Omega*t3_3 - sin_1Omega*t3_4
+    t3_6 = cos_1Omega*t3_4 + sin_1Omega*t3_3
+    t3_7 = J_A**2*t3_0
     cubic_g_re = (1/2)*l*mg*t3_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*D*F*P*omega_c*sin_1Omega*t3_0*t3_2*t3_21*t3_28 + 2*D*omega_c*sin_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28
-        + F*cos_1Omega*t3_0*t3_17*t3_18*t3_2*t3_21*t3_28 + 3*F*cos_1Omega*t3_0*t3_2*t3_21*t3_28*t3_4
-        + 6*P*cos_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28 + cos_1Omega*t3_0*t3_10*t3_2*t3_24*t3_25
-        + 3*cos_1Omega*t3_0*t3_10*t3_2*t3_28*t3_29 - cos_1Omega*t3_1*t3_3 - t3_10*t3_11*t3_9 - 3*t3_10*t3_26*t3_27*t3_9
-        - 3*t3_12*t3_13 - t3_13*t3_19*t3_9 - t3_14*t3_15 - t3_16*t3_19 - 3*t3_16*t3_20*t3_30 - 3*t3_16*t3_22
-        - t3_23*t3_5 - t3_31*t3_5 - t3_5*t3_8 - t3_6*t3_7)
-    cubic_s_im = (2*D*F*P*cos_1Omega*omega_c*t3_0*t3_2*t3_21*t3_28 + 2*D*cos_1Omega*omega_c*t3_0*t3_11*t3_2*t3_20*t3_28
-        + F*k_t*sin_1Omega*t3_0*t3_17*t3_18*t3_2 + 3*F*k_t*sin_1Omega*t3_0*t3_2*t3_4
-        + P*sin_1Omega*t3_0*t3_17*t3_18*t3_2 + 3*P*sin_1Omega*t3_0*t3_2*t3_20*t3_21
-        + 3*P*sin_1Omega*t3_0*t3_2*t3_20*t3_27*t3_29 + sin_1Omega*t3_0*t3_1*t3_2 + sin_1Omega*t3_0*t3_10*t3_11*t3_2
-        + 3*sin_1Omega*t3_0*t3_10*t3_2*t3_26*t3_27 - 6*t3_11*t3_14*t3_20*t3_28 - t3_12*t3_7 - t3_15*t3_16
-        - t3_19*t3_33*t3_5 - t3_23*t3_9 - t3_24*t3_25*t3_32 - 3*t3_28*t3_29*t3_32 - t3_31*t3_9 - 3*t3_33*t3_6
-        - t3_8*t3_9)
+    cubic_s_re = -t3_7*(t3_1*t3_6 + t3_2*t3_5)
+    cubic_s_im = -t3_7*(t3_1*t3_5 - t3_2*t3_6)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms

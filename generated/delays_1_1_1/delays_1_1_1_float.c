@@ -759,56 +759,19 @@ static hb_status delays_1_1_1_float_hopf_coefficients_body(
         - t3_5*t3_6;
     const float mu_im = cos_1Omega*t3_2 - sin_1Omega*t3_1 - sin_1Omega*t3_4 + sin_1Omega*t3_7;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 8 intermediate terms */
     const float t4_0 = (tau_c*tau_c);
-    const float t4_1 = (P*P*P);
-    const float t4_2 = (J_A*J_A);
-    const float t4_3 = t4_0*t4_2;
-    const float t4_4 = (P*P);
-    const float t4_5 = sin_1Omega*t4_3;
-    const float t4_6 = t4_4*t4_5;
-    const float t4_7 = D*omega_c;
-    const float t4_8 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t4_9 = cos_1Omega*t4_3;
-    const float t4_10 = (F*F*F);
-    const float t4_11 = (k_t*k_t*k_t);
-    const float t4_12 = t4_4*t4_9;
-    const float t4_13 = F*k_t;
-    const float t4_14 = P*t4_5;
-    const float t4_15 = 2.0f*t4_13*t4_7;
-    const float t4_16 = P*t4_9;
-    const float t4_17 = (D*D);
-    const float t4_18 = (omega_c*omega_c);
-    const float t4_19 = t4_17*t4_18;
-    const float t4_20 = (F*F);
-    const float t4_21 = (k_t*k_t);
-    const float t4_22 = t4_20*t4_21;
-    const float t4_23 = t4_22*t4_7;
-    const float t4_24 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t4_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t4_26 = (k_t*k_t*k_t*k_t*k_t);
-    const float t4_27 = (1.0f/(k_sum*k_sum));
-    const float t4_28 = (1.0f/k_sum);
-    const float t4_29 = (k_t*k_t*k_t*k_t);
-    const float t4_30 = t4_27*t4_29;
-    const float t4_31 = t4_20*t4_30*t4_7;
-    const float t4_32 = t4_10*t4_5;
-    const float t4_33 = F*t4_21*t4_28;
+    const float t4_1 = F*k_t*(k_sum - k_t)/k_sum + P;
+    const float t4_2 = D*omega_c;
+    const float t4_3 = 2.0f*t4_1*t4_2;
+    const float t4_4 = -(D*D)*(omega_c*omega_c) + (t4_1*t4_1);
+    const float t4_5 = cos_1Omega*t4_3 - sin_1Omega*t4_4;
+    const float t4_6 = cos_1Omega*t4_4 + sin_1Omega*t4_3;
+    const float t4_7 = (J_A*J_A)*t4_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t4_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_1Omega*t4_0*t4_2*t4_21*t4_28
-        + 2.0f*D*omega_c*sin_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28 + F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_21*t4_28
-        + 3.0f*F*cos_1Omega*t4_0*t4_2*t4_21*t4_28*t4_4 + 6.0f*P*cos_1Omega*t4_0*t4_11*t4_2*t4_20*t4_28
-        + cos_1Omega*t4_0*t4_10*t4_2*t4_24*t4_25 + 3.0f*cos_1Omega*t4_0*t4_10*t4_2*t4_28*t4_29 - cos_1Omega*t4_1*t4_3
-        - t4_10*t4_11*t4_9 - 3.0f*t4_10*t4_26*t4_27*t4_9 - 3.0f*t4_12*t4_13 - t4_13*t4_19*t4_9 - t4_14*t4_15
-        - t4_16*t4_19 - 3.0f*t4_16*t4_20*t4_30 - 3.0f*t4_16*t4_22 - t4_23*t4_5 - t4_31*t4_5 - t4_5*t4_8 - t4_6*t4_7;
-    const float cubic_s_im = 2.0f*D*F*P*cos_1Omega*omega_c*t4_0*t4_2*t4_21*t4_28
-        + 2.0f*D*cos_1Omega*omega_c*t4_0*t4_11*t4_2*t4_20*t4_28 + F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2
-        + 3.0f*F*k_t*sin_1Omega*t4_0*t4_2*t4_4 + P*sin_1Omega*t4_0*t4_17*t4_18*t4_2
-        + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_20*t4_21 + 3.0f*P*sin_1Omega*t4_0*t4_2*t4_20*t4_27*t4_29
-        + sin_1Omega*t4_0*t4_1*t4_2 + sin_1Omega*t4_0*t4_10*t4_11*t4_2 + 3.0f*sin_1Omega*t4_0*t4_10*t4_2*t4_26*t4_27
-        - 6.0f*t4_11*t4_14*t4_20*t4_28 - t4_12*t4_7 - t4_15*t4_16 - t4_19*t4_33*t4_5 - t4_23*t4_9 - t4_24*t4_25*t4_32
-        - 3.0f*t4_28*t4_29*t4_32 - t4_31*t4_9 - 3.0f*t4_33*t4_6 - t4_8*t4_9;
+    const float cubic_s_re = -t4_7*(t4_1*t4_6 + t4_2*t4_5);
+    const float cubic_s_im = -t4_7*(t4_1*t4_5 - t4_2*t4_6);
 
     /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
     const float t5_0 = (1.0f/(alpha*alpha));
@@ -1107,56 +1070,19 @@ static hb_status delays_1_1_1_float_delta_split_body(
     const float rdot_im = -D*sin_1Omega*tau_c + F*k_t*sin_1Omega*t2_0 - F*t2_1*t2_4*t2_5 + P*sin_1Omega*t2_0
         + 2.0f*omega_c*tau_c - t2_2*t2_3;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 34 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 8 intermediate terms */
     const float t3_0 = (tau_c*tau_c);
-    const float t3_1 = (P*P*P);
-    const float t3_2 = (J_A*J_A);
-    const float t3_3 = t3_0*t3_2;
-    const float t3_4 = (P*P);
-    const float t3_5 = sin_1Omega*t3_3;
-    const float t3_6 = t3_4*t3_5;
-    const float t3_7 = D*omega_c;
-    const float t3_8 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t3_9 = cos_1Omega*t3_3;
-    const float t3_10 = (F*F*F);
-    const float t3_11 = (k_t*k_t*k_t);
-    const float t3_12 = t3_4*t3_9;
-    const float t3_13 = F*k_t;
-    const float t3_14 = P*t3_5;
-    const float t3_15 = 2.0f*t3_13*t3_7;
-    const float t3_16 = P*t3_9;
-    const float t3_17 = (D*D);
-    const float t3_18 = (omega_c*omega_c);
-    const float t3_19 = t3_17*t3_18;
-    const float t3_20 = (F*F);
-    const float t3_21 = (k_t*k_t);
-    const float t3_22 = t3_20*t3_21;
-    const float t3_23 = t3_22*t3_7;
-    const float t3_24 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t3_25 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t3_26 = (k_t*k_t*k_t*k_t*k_t);
-    const float t3_27 = (1.0f/(k_sum*k_sum));
-    const float t3_28 = (1.0f/k_sum);
-    const float t3_29 = (k_t*k_t*k_t*k_t);
-    const float t3_30 = t3_27*t3_29;
-    const float t3_31 = t3_20*t3_30*t3_7;
-    const float t3_32 = t3_10*t3_5;
-    const float t3_33 = F*t3_21*t3_28;
+    const float t3_1 = F*k_t*(k_sum - k_t)/k_sum + P;
+    const float t3_2 = D*omega_c;
+    const float t3_3 = 2.0f*t3_1*t3_2;
+    const float t3_4 = -(D*D)*(omega_c*omega_c) + (t3_1*t3_1);
+    const float t3_5 = cos_1Omega*t3_3 - sin_1Omega*t3_4;
+    const float t3_6 = cos_1Omega*t3_4 + sin_1Omega*t3_3;
+    const float t3_7 = (J_A*J_A)*t3_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t3_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_1Omega*t3_0*t3_2*t3_21*t3_28
-        + 2.0f*D*omega_c*sin_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28 + F*cos_1Omega*t3_0*t3_17*t3_18*t3_2*t3_21*t3_28
-        + 3.0f*F*cos_1Omega*t3_0*t3_2*t3_21*t3_28*t3_4 + 6.0f*P*cos_1Omega*t3_0*t3_11*t3_2*t3_20*t3_28
-        + cos_1Omega*t3_0*t3_10*t3_2*t3_24*t3_25 + 3.0f*cos_1Omega*t3_0*t3_10*t3_2*t3_28*t3_29 - cos_1Omega*t3_1*t3_3
-        - t3_10*t3_11*t3_9 - 3.0f*t3_10*t3_26*t3_27*t3_9 - 3.0f*t3_12*t3_13 - t3_13*t3_19*t3_9 - t3_14*t3_15
-        - t3_16*t3_19 - 3.0f*t3_16*t3_20*t3_30 - 3.0f*t3_16*t3_22 - t3_23*t3_5 - t3_31*t3_5 - t3_5*t3_8 - t3_6*t3_7;
-    const float cubic_s_im = 2.0f*D*F*P*cos_1Omega*omega_c*t3_0*t3_2*t3_21*t3_28
-        + 2.0f*D*cos_1Omega*omega_c*t3_0*t3_11*t3_2*t3_20*t3_28 + F*k_t*sin_1Omega*t3_0*t3_17*t3_18*t3_2
-        + 3.0f*F*k_t*sin_1Omega*t3_0*t3_2*t3_4 + P*sin_1Omega*t3_0*t3_17*t3_18*t3_2
-        + 3.0f*P*sin_1Omega*t3_0*t3_2*t3_20*t3_21 + 3.0f*P*sin_1Omega*t3_0*t3_2*t3_20*t3_27*t3_29
-        + sin_1Omega*t3_0*t3_1*t3_2 + sin_1Omega*t3_0*t3_10*t3_11*t3_2 + 3.0f*sin_1Omega*t3_0*t3_10*t3_2*t3_26*t3_27
-        - 6.0f*t3_11*t3_14*t3_20*t3_28 - t3_12*t3_7 - t3_15*t3_16 - t3_19*t3_33*t3_5 - t3_23*t3_9 - t3_24*t3_25*t3_32
-        - 3.0f*t3_28*t3_29*t3_32 - t3_31*t3_9 - 3.0f*t3_33*t3_6 - t3_8*t3_9;
+    const float cubic_s_re = -t3_7*(t3_1*t3_6 + t3_2*t3_5);
+    const float cubic_s_im = -t3_7*(t3_1*t3_5 - t3_2*t3_6);
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);

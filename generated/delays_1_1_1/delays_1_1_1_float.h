@@ -406,7 +406,7 @@ hb_status delays_1_1_1_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (335 operations after CSE):
+ * Derived by SymPy (138 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_float_check_parameters)
@@ -479,7 +479,7 @@ hb_status delays_1_1_1_float_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (298 operations after CSE):
+ * Derived by SymPy (101 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_1_1_1
  *
  * @param[in] p physical parameters (checked by delays_1_1_1_float_check_parameters)
@@ -728,13 +728,13 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  *   delays_1_1_1_float_elimination_coefficients             146          32
  *   delays_1_1_1_float_delay_coefficients                   140          32
  *   delays_1_1_1_float_axis_polynomials                     156          32
- *   delays_1_1_1_float_characteristic_function              493         120
+ *   delays_1_1_1_float_characteristic_function              494         120
  *   delays_1_1_1_float_characteristic_on_axis               410          72
  *   delays_1_1_1_float_root_sensitivity                     438          72
  *   delays_1_1_1_float_zero_delay_polynomial                125          32
  *   delays_1_1_1_float_static_boundary                      111          32
  *   delays_1_1_1_float_d_subdivision                        360          80
- *   delays_1_1_1_float_hopf_coefficients                    681         152
+ *   delays_1_1_1_float_hopf_coefficients                    479          88
  *   delays_1_1_1_float_hopf_coefficients_direct             645         168
  *   delays_1_1_1_float_steady_amplitude                      50          32
  *   delays_1_1_1_float_control_torque                       238          36
@@ -744,14 +744,14 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  *   delays_1_1_1_float_rhs_jacobian                         370         100
  *   delays_1_1_1_float_scaled_rhs                           309          84
  *   delays_1_1_1_float_scaled_rhs_jacobian                  430         132
- *   delays_1_1_1_float_frequency_roots                      819       2,052
+ *   delays_1_1_1_float_frequency_roots                      820       2,052
  *   delays_1_1_1_float_unstable_roots_at_zero_delay          460         176
  *   delays_1_1_1_float_crossings                        144,041       7,476
  *   delays_1_1_1_float_critical_delay                     2,670       7,508
- *   delays_1_1_1_float_hopf_point                         3,254       7,556
- *   delays_1_1_1_float_unstable_root_count                2,683       7,404
+ *   delays_1_1_1_float_hopf_point                         3,051       7,556
+ *   delays_1_1_1_float_unstable_root_count                2,684       7,404
  *   delays_1_1_1_float_unstable_root_count_batch          5,230       7,436
- *   delays_1_1_1_float_hopf_point_batch                   6,548       7,596
+ *   delays_1_1_1_float_hopf_point_batch                   6,145       7,596
  */
 
 /**

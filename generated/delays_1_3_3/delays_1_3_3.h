@@ -416,7 +416,7 @@ hb_status delays_1_3_3_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (469 operations after CSE):
+ * Derived by SymPy (158 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
@@ -489,7 +489,7 @@ hb_status delays_1_3_3_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (432 operations after CSE):
+ * Derived by SymPy (121 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_check_parameters)
@@ -749,7 +749,7 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_zero_delay_polynomial                      124          32
  *   delays_1_3_3_static_boundary                            110          32
  *   delays_1_3_3_d_subdivision                              582         136
- *   delays_1_3_3_hopf_coefficients                          930         360
+ *   delays_1_3_3_hopf_coefficients                          521         232
  *   delays_1_3_3_hopf_coefficients_direct                 1,355         632
  *   delays_1_3_3_steady_amplitude                            49          32
  *   delays_1_3_3_control_torque                             245         104
@@ -759,14 +759,14 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_rhs_jacobian                               407         200
  *   delays_1_3_3_scaled_rhs                                 330         168
  *   delays_1_3_3_scaled_rhs_jacobian                        475         256
- *   delays_1_3_3_frequency_roots                          7,761       4,080
+ *   delays_1_3_3_frequency_roots                          7,760       4,080
  *   delays_1_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_1_3_3_crossings                               55,852      11,464
- *   delays_1_3_3_critical_delay                          27,130      11,512
- *   delays_1_3_3_hopf_point                              27,842      11,584
+ *   delays_1_3_3_crossings                               55,854      11,464
+ *   delays_1_3_3_critical_delay                          27,129      11,512
+ *   delays_1_3_3_hopf_point                              27,434      11,584
  *   delays_1_3_3_unstable_root_count                     27,087      11,400
- *   delays_1_3_3_unstable_root_count_batch               54,191      11,432
- *   delays_1_3_3_hopf_point_batch                        55,729      11,624
+ *   delays_1_3_3_unstable_root_count_batch               54,190      11,432
+ *   delays_1_3_3_hopf_point_batch                        54,910      11,624
  */
 
 /**

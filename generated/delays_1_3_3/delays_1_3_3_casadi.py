@@ -599,15 +599,13 @@ def hopf_coefficients() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
-    t2_0 = cos_1Omega**3
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t2_0 = cos_1Omega**2
     t2_1 = sin_1Omega**2
-    t2_2 = sin_1Omega**3
-    t2_3 = cos_1Omega**2
-    cos_3Omega = -3*cos_1Omega*t2_1 + t2_0
-    sin_3Omega = 3*sin_1Omega*t2_3 - t2_2
-    cos_5Omega = cos_1Omega**5 + 5*cos_1Omega*sin_1Omega**4 - 10*t2_0*t2_1
-    sin_5Omega = 5*cos_1Omega**4*sin_1Omega + sin_1Omega**5 - 10*t2_2*t2_3
+    cos_2Omega = t2_0 - t2_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
     t3_0 = tau_c**2
     t3_1 = 3*t3_0
@@ -630,75 +628,21 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_3Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_3Omega*t4_2 - t4_5*t4_6
     mu_im = cos_3Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_3Omega*t4_1
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms
     t5_0 = tau_c**2
-    t5_1 = P**3
-    t5_2 = J_A**2
-    t5_3 = t5_0*t5_2
-    t5_4 = sin_3Omega*t5_3
-    t5_5 = P**2
-    t5_6 = D*omega_c
-    t5_7 = t5_5*t5_6
-    t5_8 = F*k_t
-    t5_9 = t5_5*t5_8
-    t5_10 = cos_5Omega*t5_3
-    t5_11 = D**3*omega_c**3
-    t5_12 = cos_1Omega*t5_3
-    t5_13 = F**3
-    t5_14 = k_t**3
-    t5_15 = sin_5Omega*t5_3
-    t5_16 = 2*P*t5_6*t5_8
-    t5_17 = D**2
-    t5_18 = omega_c**2
-    t5_19 = t5_17*t5_18
-    t5_20 = cos_3Omega*t5_3
-    t5_21 = P*t5_20
-    t5_22 = F**2
-    t5_23 = k_t**2
-    t5_24 = t5_22*t5_23
-    t5_25 = P*t5_24
-    t5_26 = sin_1Omega*t5_3
-    t5_27 = t5_24*t5_6
-    t5_28 = 2*t5_27
-    t5_29 = t5_19*t5_8
-    t5_30 = 2*t5_12
-    t5_31 = k_sum**(-3)
-    t5_32 = k_t**6
-    t5_33 = k_t**5
-    t5_34 = k_sum**(-2)
-    t5_35 = 1/k_sum
-    t5_36 = k_t**4
-    t5_37 = t5_34*t5_36
-    t5_38 = P*t5_22
-    t5_39 = 2*t5_37
-    t5_40 = t5_26*t5_37
-    t5_41 = t5_22*t5_6
-    t5_42 = F*t5_23*t5_35
-    t5_43 = t5_19*t5_42
-    t5_44 = t5_13*t5_26
-    t5_45 = t5_42*t5_5
-    t5_46 = 2*t5_26
-    t5_47 = t5_14*t5_35
+    t5_1 = D*omega_c
+    t5_2 = -P*sin_2Omega + cos_2Omega*t5_1
+    t5_3 = -t5_2
+    t5_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_2Omega + sin_2Omega*t5_1
+    t5_5 = 2*t5_2*t5_4
+    t5_6 = -t5_2**2 + t5_4**2
+    t5_7 = cos_1Omega*t5_5 - sin_1Omega*t5_6
+    t5_8 = cos_1Omega*t5_6 + sin_1Omega*t5_5
+    t5_9 = J_A**2*t5_0
     cubic_g_re = (1/2)*l*mg*t5_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_23*t5_35 + 2*D*omega_c*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + 4*D*omega_c*sin_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 2*F*cos_1Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35
-        + 2*F*cos_1Omega*t5_0*t5_2*t5_23*t5_35*t5_5 + F*cos_5Omega*k_t*t5_0*t5_17*t5_18*t5_2
-        + F*cos_5Omega*t5_0*t5_2*t5_23*t5_35*t5_5 + 2*P*cos_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + 4*P*cos_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + cos_1Omega*t5_0*t5_13*t5_2*t5_31*t5_32
-        + 3*cos_1Omega*t5_0*t5_13*t5_2*t5_35*t5_36 - cos_3Omega*t5_1*t5_3 - t5_10*t5_43 - t5_10*t5_9 - t5_11*t5_4
-        - t5_12*t5_13*t5_14 - 3*t5_12*t5_13*t5_33*t5_34 - t5_12*t5_25 - t5_12*t5_37*t5_38 - 2*t5_12*t5_9 - t5_15*t5_16
-        - t5_19*t5_21 - 2*t5_20*t5_25 - t5_21*t5_22*t5_39 - t5_26*t5_27 - t5_28*t5_4 - t5_29*t5_30 - t5_39*t5_4*t5_41
-        - t5_4*t5_7 - t5_40*t5_41)
-    cubic_s_im = (2*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_23*t5_35 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_23
-        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_34*t5_36 + 4*D*cos_3Omega*omega_c*t5_0*t5_14*t5_2*t5_22*t5_35
-        + 2*F*k_t*sin_1Omega*t5_0*t5_17*t5_18*t5_2 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_5 + F*k_t*sin_5Omega*t5_0*t5_2*t5_5
-        + F*sin_5Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2*P*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + P*sin_3Omega*t5_0*t5_17*t5_18*t5_2 + 2*P*sin_3Omega*t5_0*t5_2*t5_22*t5_23
-        + 2*P*sin_3Omega*t5_0*t5_2*t5_22*t5_34*t5_36 - 4*P*t5_22*t5_4*t5_47 + sin_1Omega*t5_0*t5_13*t5_14*t5_2
-        + 3*sin_1Omega*t5_0*t5_13*t5_2*t5_33*t5_34 + sin_3Omega*t5_0*t5_1*t5_2 - t5_10*t5_16 - t5_11*t5_20 - t5_15*t5_29
-        - t5_15*t5_45 - t5_20*t5_28 - t5_20*t5_39*t5_41 - t5_20*t5_7 - t5_25*t5_26 - t5_30*t5_41*t5_47
-        - t5_31*t5_32*t5_44 - 3*t5_35*t5_36*t5_44 - t5_38*t5_40 - t5_43*t5_46 - t5_45*t5_46)
+    cubic_s_re = -t5_9*(-t5_3*t5_7 + t5_4*t5_8)
+    cubic_s_im = -t5_9*(t5_3*t5_8 + t5_4*t5_7)
     # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
     t6_0 = alpha**(-2)
     cubic_re = cubic_g_re + cubic_s_re*t6_0
@@ -997,15 +941,13 @@ def delta_split() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms
-    t2_0 = cos_1Omega**3
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
+    t2_0 = cos_1Omega**2
     t2_1 = sin_1Omega**2
-    t2_2 = sin_1Omega**3
-    t2_3 = cos_1Omega**2
-    cos_3Omega = -3*cos_1Omega*t2_1 + t2_0
-    sin_3Omega = 3*sin_1Omega*t2_3 - t2_2
-    cos_5Omega = cos_1Omega**5 + 5*cos_1Omega*sin_1Omega**4 - 10*t2_0*t2_1
-    sin_5Omega = 5*cos_1Omega**4*sin_1Omega + sin_1Omega**5 - 10*t2_2*t2_3
+    cos_2Omega = t2_0 - t2_1
+    sin_2Omega = 2*cos_1Omega*sin_1Omega
+    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
+    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms
     t3_0 = tau_c**2
     t3_1 = 3*t3_0
@@ -1017,75 +959,21 @@ def delta_split() -> ca.Function:
         - sin_3Omega*t3_3)
     rdot_im = (-D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3*P*sin_3Omega*t3_0 - cos_3Omega*t3_3 + 2*omega_c*tau_c
         - sin_1Omega*t3_2*t3_4*t3_5)
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms
     t4_0 = tau_c**2
-    t4_1 = P**3
-    t4_2 = J_A**2
-    t4_3 = t4_0*t4_2
-    t4_4 = sin_3Omega*t4_3
-    t4_5 = P**2
-    t4_6 = D*omega_c
-    t4_7 = t4_5*t4_6
-    t4_8 = F*k_t
-    t4_9 = t4_5*t4_8
-    t4_10 = cos_5Omega*t4_3
-    t4_11 = D**3*omega_c**3
-    t4_12 = cos_1Omega*t4_3
-    t4_13 = F**3
-    t4_14 = k_t**3
-    t4_15 = sin_5Omega*t4_3
-    t4_16 = 2*P*t4_6*t4_8
-    t4_17 = D**2
-    t4_18 = omega_c**2
-    t4_19 = t4_17*t4_18
-    t4_20 = cos_3Omega*t4_3
-    t4_21 = P*t4_20
-    t4_22 = F**2
-    t4_23 = k_t**2
-    t4_24 = t4_22*t4_23
-    t4_25 = P*t4_24
-    t4_26 = sin_1Omega*t4_3
-    t4_27 = t4_24*t4_6
-    t4_28 = 2*t4_27
-    t4_29 = t4_19*t4_8
-    t4_30 = 2*t4_12
-    t4_31 = k_sum**(-3)
-    t4_32 = k_t**6
-    t4_33 = k_t**5
-    t4_34 = k_sum**(-2)
-    t4_35 = 1/k_sum
-    t4_36 = k_t**4
-    t4_37 = t4_34*t4_36
-    t4_38 = P*t4_22
-    t4_39 = 2*t4_37
-    t4_40 = t4_26*t4_37
-    t4_41 = t4_22*t4_6
-    t4_42 = F*t4_23*t4_35
-    t4_43 = t4_19*t4_42
-    t4_44 = t4_13*t4_26
-    t4_45 = t4_42*t4_5
-    t4_46 = 2*t4_26
-    t4_47 = t4_14*t4_35
+    t4_1 = D*omega_c
+    t4_2 = -P*sin_2Omega + cos_2Omega*t4_1
+    t4_3 = -t4_2
+    t4_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_2Omega + sin_2Omega*t4_1
+    t4_5 = 2*t4_2*t4_4
+    t4_6 = -t4_2**2 + t4_4**2
+    t4_7 = cos_1Omega*t4_5 - sin_1Omega*t4_6
+    t4_8 = cos_1Omega*t4_6 + sin_1Omega*t4_5
+    t4_9 = J_A**2*t4_0
     cubic_g_re = (1/2)*l*mg*t4_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*D*F*P*omega_c*sin_5Omega*t4_0*t4_2*t4_23*t4_35 + 2*D*omega_c*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + 4*D*omega_c*sin_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + 2*F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35
-        + 2*F*cos_1Omega*t4_0*t4_2*t4_23*t4_35*t4_5 + F*cos_5Omega*k_t*t4_0*t4_17*t4_18*t4_2
-        + F*cos_5Omega*t4_0*t4_2*t4_23*t4_35*t4_5 + 2*P*cos_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + 4*P*cos_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + cos_1Omega*t4_0*t4_13*t4_2*t4_31*t4_32
-        + 3*cos_1Omega*t4_0*t4_13*t4_2*t4_35*t4_36 - cos_3Omega*t4_1*t4_3 - t4_10*t4_43 - t4_10*t4_9 - t4_11*t4_4
-        - t4_12*t4_13*t4_14 - 3*t4_12*t4_13*t4_33*t4_34 - t4_12*t4_25 - t4_12*t4_37*t4_38 - 2*t4_12*t4_9 - t4_15*t4_16
-        - t4_19*t4_21 - 2*t4_20*t4_25 - t4_21*t4_22*t4_39 - t4_26*t4_27 - t4_28*t4_4 - t4_29*t4_30 - t4_39*t4_4*t4_41
-        - t4_4*t4_7 - t4_40*t4_41)
-    cubic_s_im = (2*D*F*P*cos_5Omega*omega_c*t4_0*t4_2*t4_23*t4_35 + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_23
-        + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_34*t4_36 + 4*D*cos_3Omega*omega_c*t4_0*t4_14*t4_2*t4_22*t4_35
-        + 2*F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 2*F*k_t*sin_1Omega*t4_0*t4_2*t4_5 + F*k_t*sin_5Omega*t4_0*t4_2*t4_5
-        + F*sin_5Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35 + 2*P*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + P*sin_3Omega*t4_0*t4_17*t4_18*t4_2 + 2*P*sin_3Omega*t4_0*t4_2*t4_22*t4_23
-        + 2*P*sin_3Omega*t4_0*t4_2*t4_22*t4_34*t4_36 - 4*P*t4_22*t4_4*t4_47 + sin_1Omega*t4_0*t4_13*t4_14*t4_2
-        + 3*sin_1Omega*t4_0*t4_13*t4_2*t4_33*t4_34 + sin_3Omega*t4_0*t4_1*t4_2 - t4_10*t4_16 - t4_11*t4_20 - t4_15*t4_29
-        - t4_15*t4_45 - t4_20*t4_28 - t4_20*t4_39*t4_41 - t4_20*t4_7 - t4_25*t4_26 - t4_30*t4_41*t4_47
-        - t4_31*t4_32*t4_44 - 3*t4_35*t4_36*t4_44 - t4_38*t4_40 - t4_43*t4_46 - t4_45*t4_46)
+    cubic_s_re = -t4_9*(-t4_3*t4_7 + t4_4*t4_8)
+    cubic_s_im = -t4_9*(t4_3*t4_8 + t4_4*t4_7)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms

@@ -842,17 +842,13 @@ static hb_status delays_1_3_3_float_hopf_coefficients_body(
     const float cos_1Omega = cosf(t1_0);
     const float sin_1Omega = sinf(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
-    const float t2_0 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
+    const float t2_0 = (cos_1Omega*cos_1Omega);
     const float t2_1 = (sin_1Omega*sin_1Omega);
-    const float t2_2 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const float t2_3 = (cos_1Omega*cos_1Omega);
-    const float cos_3Omega = -3.0f*cos_1Omega*t2_1 + t2_0;
-    const float sin_3Omega = 3.0f*sin_1Omega*t2_3 - t2_2;
-    const float cos_5Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
-        + 5.0f*cos_1Omega*(sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0f*t2_0*t2_1;
-    const float sin_5Omega = 5.0f*(cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)*sin_1Omega
-        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0f*t2_2*t2_3;
+    const float cos_2Omega = t2_0 - t2_1;
+    const float sin_2Omega = 2.0f*cos_1Omega*sin_1Omega;
+    const float cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0f*cos_1Omega*t2_1;
+    const float sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0f*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const float t3_0 = (tau_c*tau_c);
@@ -879,76 +875,21 @@ static hb_status delays_1_3_3_float_hopf_coefficients_body(
         - t4_5*t4_6;
     const float mu_im = cos_3Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const float t5_0 = (tau_c*tau_c);
-    const float t5_1 = (P*P*P);
-    const float t5_2 = (J_A*J_A);
-    const float t5_3 = t5_0*t5_2;
-    const float t5_4 = sin_3Omega*t5_3;
-    const float t5_5 = (P*P);
-    const float t5_6 = D*omega_c;
-    const float t5_7 = t5_5*t5_6;
-    const float t5_8 = F*k_t;
-    const float t5_9 = t5_5*t5_8;
-    const float t5_10 = cos_5Omega*t5_3;
-    const float t5_11 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t5_12 = cos_1Omega*t5_3;
-    const float t5_13 = (F*F*F);
-    const float t5_14 = (k_t*k_t*k_t);
-    const float t5_15 = sin_5Omega*t5_3;
-    const float t5_16 = 2.0f*P*t5_6*t5_8;
-    const float t5_17 = (D*D);
-    const float t5_18 = (omega_c*omega_c);
-    const float t5_19 = t5_17*t5_18;
-    const float t5_20 = cos_3Omega*t5_3;
-    const float t5_21 = P*t5_20;
-    const float t5_22 = (F*F);
-    const float t5_23 = (k_t*k_t);
-    const float t5_24 = t5_22*t5_23;
-    const float t5_25 = P*t5_24;
-    const float t5_26 = sin_1Omega*t5_3;
-    const float t5_27 = t5_24*t5_6;
-    const float t5_28 = 2.0f*t5_27;
-    const float t5_29 = t5_19*t5_8;
-    const float t5_30 = 2.0f*t5_12;
-    const float t5_31 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t5_32 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t5_33 = (k_t*k_t*k_t*k_t*k_t);
-    const float t5_34 = (1.0f/(k_sum*k_sum));
-    const float t5_35 = (1.0f/k_sum);
-    const float t5_36 = (k_t*k_t*k_t*k_t);
-    const float t5_37 = t5_34*t5_36;
-    const float t5_38 = P*t5_22;
-    const float t5_39 = 2.0f*t5_37;
-    const float t5_40 = t5_26*t5_37;
-    const float t5_41 = t5_22*t5_6;
-    const float t5_42 = F*t5_23*t5_35;
-    const float t5_43 = t5_19*t5_42;
-    const float t5_44 = t5_13*t5_26;
-    const float t5_45 = t5_42*t5_5;
-    const float t5_46 = 2.0f*t5_26;
-    const float t5_47 = t5_14*t5_35;
+    const float t5_1 = D*omega_c;
+    const float t5_2 = -P*sin_2Omega + cos_2Omega*t5_1;
+    const float t5_3 = -t5_2;
+    const float t5_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_2Omega + sin_2Omega*t5_1;
+    const float t5_5 = 2.0f*t5_2*t5_4;
+    const float t5_6 = -(t5_2*t5_2) + (t5_4*t5_4);
+    const float t5_7 = cos_1Omega*t5_5 - sin_1Omega*t5_6;
+    const float t5_8 = cos_1Omega*t5_6 + sin_1Omega*t5_5;
+    const float t5_9 = (J_A*J_A)*t5_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t5_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_5Omega*t5_0*t5_2*t5_23*t5_35
-        + 2.0f*D*omega_c*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 4.0f*D*omega_c*sin_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + 2.0f*F*cos_1Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2.0f*F*cos_1Omega*t5_0*t5_2*t5_23*t5_35*t5_5
-        + F*cos_5Omega*k_t*t5_0*t5_17*t5_18*t5_2 + F*cos_5Omega*t5_0*t5_2*t5_23*t5_35*t5_5
-        + 2.0f*P*cos_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35 + 4.0f*P*cos_3Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + cos_1Omega*t5_0*t5_13*t5_2*t5_31*t5_32 + 3.0f*cos_1Omega*t5_0*t5_13*t5_2*t5_35*t5_36 - cos_3Omega*t5_1*t5_3
-        - t5_10*t5_43 - t5_10*t5_9 - t5_11*t5_4 - t5_12*t5_13*t5_14 - 3.0f*t5_12*t5_13*t5_33*t5_34 - t5_12*t5_25
-        - t5_12*t5_37*t5_38 - 2.0f*t5_12*t5_9 - t5_15*t5_16 - t5_19*t5_21 - 2.0f*t5_20*t5_25 - t5_21*t5_22*t5_39
-        - t5_26*t5_27 - t5_28*t5_4 - t5_29*t5_30 - t5_39*t5_4*t5_41 - t5_4*t5_7 - t5_40*t5_41;
-    const float cubic_s_im = 2.0f*D*F*P*cos_5Omega*omega_c*t5_0*t5_2*t5_23*t5_35
-        + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_23 + D*cos_1Omega*omega_c*t5_0*t5_2*t5_22*t5_34*t5_36
-        + 4.0f*D*cos_3Omega*omega_c*t5_0*t5_14*t5_2*t5_22*t5_35 + 2.0f*F*k_t*sin_1Omega*t5_0*t5_17*t5_18*t5_2
-        + 2.0f*F*k_t*sin_1Omega*t5_0*t5_2*t5_5 + F*k_t*sin_5Omega*t5_0*t5_2*t5_5
-        + F*sin_5Omega*t5_0*t5_17*t5_18*t5_2*t5_23*t5_35 + 2.0f*P*sin_1Omega*t5_0*t5_14*t5_2*t5_22*t5_35
-        + P*sin_3Omega*t5_0*t5_17*t5_18*t5_2 + 2.0f*P*sin_3Omega*t5_0*t5_2*t5_22*t5_23
-        + 2.0f*P*sin_3Omega*t5_0*t5_2*t5_22*t5_34*t5_36 - 4.0f*P*t5_22*t5_4*t5_47 + sin_1Omega*t5_0*t5_13*t5_14*t5_2
-        + 3.0f*sin_1Omega*t5_0*t5_13*t5_2*t5_33*t5_34 + sin_3Omega*t5_0*t5_1*t5_2 - t5_10*t5_16 - t5_11*t5_20
-        - t5_15*t5_29 - t5_15*t5_45 - t5_20*t5_28 - t5_20*t5_39*t5_41 - t5_20*t5_7 - t5_25*t5_26 - t5_30*t5_41*t5_47
-        - t5_31*t5_32*t5_44 - 3.0f*t5_35*t5_36*t5_44 - t5_38*t5_40 - t5_43*t5_46 - t5_45*t5_46;
+    const float cubic_s_re = -t5_9*(-t5_3*t5_7 + t5_4*t5_8);
+    const float cubic_s_im = -t5_9*(t5_3*t5_8 + t5_4*t5_7);
 
     /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
     const float t6_0 = (1.0f/(alpha*alpha));
@@ -1327,17 +1268,13 @@ static hb_status delays_1_3_3_float_delta_split_body(
     const float cos_1Omega = cosf(t1_0);
     const float sin_1Omega = sinf(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 4 intermediate terms */
-    const float t2_0 = (cos_1Omega*cos_1Omega*cos_1Omega);
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
+    const float t2_0 = (cos_1Omega*cos_1Omega);
     const float t2_1 = (sin_1Omega*sin_1Omega);
-    const float t2_2 = (sin_1Omega*sin_1Omega*sin_1Omega);
-    const float t2_3 = (cos_1Omega*cos_1Omega);
-    const float cos_3Omega = -3.0f*cos_1Omega*t2_1 + t2_0;
-    const float sin_3Omega = 3.0f*sin_1Omega*t2_3 - t2_2;
-    const float cos_5Omega = (cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)
-        + 5.0f*cos_1Omega*(sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0f*t2_0*t2_1;
-    const float sin_5Omega = 5.0f*(cos_1Omega*cos_1Omega*cos_1Omega*cos_1Omega)*sin_1Omega
-        + (sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega*sin_1Omega) - 10.0f*t2_2*t2_3;
+    const float cos_2Omega = t2_0 - t2_1;
+    const float sin_2Omega = 2.0f*cos_1Omega*sin_1Omega;
+    const float cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0f*cos_1Omega*t2_1;
+    const float sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0f*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const float t3_0 = (tau_c*tau_c);
@@ -1351,76 +1288,21 @@ static hb_status delays_1_3_3_float_delta_split_body(
     const float rdot_im = -D*sin_3Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 3.0f*P*sin_3Omega*t3_0 - cos_3Omega*t3_3
         + 2.0f*omega_c*tau_c - sin_1Omega*t3_2*t3_4*t3_5;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 48 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const float t4_0 = (tau_c*tau_c);
-    const float t4_1 = (P*P*P);
-    const float t4_2 = (J_A*J_A);
-    const float t4_3 = t4_0*t4_2;
-    const float t4_4 = sin_3Omega*t4_3;
-    const float t4_5 = (P*P);
-    const float t4_6 = D*omega_c;
-    const float t4_7 = t4_5*t4_6;
-    const float t4_8 = F*k_t;
-    const float t4_9 = t4_5*t4_8;
-    const float t4_10 = cos_5Omega*t4_3;
-    const float t4_11 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t4_12 = cos_1Omega*t4_3;
-    const float t4_13 = (F*F*F);
-    const float t4_14 = (k_t*k_t*k_t);
-    const float t4_15 = sin_5Omega*t4_3;
-    const float t4_16 = 2.0f*P*t4_6*t4_8;
-    const float t4_17 = (D*D);
-    const float t4_18 = (omega_c*omega_c);
-    const float t4_19 = t4_17*t4_18;
-    const float t4_20 = cos_3Omega*t4_3;
-    const float t4_21 = P*t4_20;
-    const float t4_22 = (F*F);
-    const float t4_23 = (k_t*k_t);
-    const float t4_24 = t4_22*t4_23;
-    const float t4_25 = P*t4_24;
-    const float t4_26 = sin_1Omega*t4_3;
-    const float t4_27 = t4_24*t4_6;
-    const float t4_28 = 2.0f*t4_27;
-    const float t4_29 = t4_19*t4_8;
-    const float t4_30 = 2.0f*t4_12;
-    const float t4_31 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t4_32 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t4_33 = (k_t*k_t*k_t*k_t*k_t);
-    const float t4_34 = (1.0f/(k_sum*k_sum));
-    const float t4_35 = (1.0f/k_sum);
-    const float t4_36 = (k_t*k_t*k_t*k_t);
-    const float t4_37 = t4_34*t4_36;
-    const float t4_38 = P*t4_22;
-    const float t4_39 = 2.0f*t4_37;
-    const float t4_40 = t4_26*t4_37;
-    const float t4_41 = t4_22*t4_6;
-    const float t4_42 = F*t4_23*t4_35;
-    const float t4_43 = t4_19*t4_42;
-    const float t4_44 = t4_13*t4_26;
-    const float t4_45 = t4_42*t4_5;
-    const float t4_46 = 2.0f*t4_26;
-    const float t4_47 = t4_14*t4_35;
+    const float t4_1 = D*omega_c;
+    const float t4_2 = -P*sin_2Omega + cos_2Omega*t4_1;
+    const float t4_3 = -t4_2;
+    const float t4_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_2Omega + sin_2Omega*t4_1;
+    const float t4_5 = 2.0f*t4_2*t4_4;
+    const float t4_6 = -(t4_2*t4_2) + (t4_4*t4_4);
+    const float t4_7 = cos_1Omega*t4_5 - sin_1Omega*t4_6;
+    const float t4_8 = cos_1Omega*t4_6 + sin_1Omega*t4_5;
+    const float t4_9 = (J_A*J_A)*t4_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t4_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*omega_c*sin_5Omega*t4_0*t4_2*t4_23*t4_35
-        + 2.0f*D*omega_c*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + 4.0f*D*omega_c*sin_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + 2.0f*F*cos_1Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35 + 2.0f*F*cos_1Omega*t4_0*t4_2*t4_23*t4_35*t4_5
-        + F*cos_5Omega*k_t*t4_0*t4_17*t4_18*t4_2 + F*cos_5Omega*t4_0*t4_2*t4_23*t4_35*t4_5
-        + 2.0f*P*cos_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35 + 4.0f*P*cos_3Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + cos_1Omega*t4_0*t4_13*t4_2*t4_31*t4_32 + 3.0f*cos_1Omega*t4_0*t4_13*t4_2*t4_35*t4_36 - cos_3Omega*t4_1*t4_3
-        - t4_10*t4_43 - t4_10*t4_9 - t4_11*t4_4 - t4_12*t4_13*t4_14 - 3.0f*t4_12*t4_13*t4_33*t4_34 - t4_12*t4_25
-        - t4_12*t4_37*t4_38 - 2.0f*t4_12*t4_9 - t4_15*t4_16 - t4_19*t4_21 - 2.0f*t4_20*t4_25 - t4_21*t4_22*t4_39
-        - t4_26*t4_27 - t4_28*t4_4 - t4_29*t4_30 - t4_39*t4_4*t4_41 - t4_4*t4_7 - t4_40*t4_41;
-    const float cubic_s_im = 2.0f*D*F*P*cos_5Omega*omega_c*t4_0*t4_2*t4_23*t4_35
-        + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_23 + D*cos_1Omega*omega_c*t4_0*t4_2*t4_22*t4_34*t4_36
-        + 4.0f*D*cos_3Omega*omega_c*t4_0*t4_14*t4_2*t4_22*t4_35 + 2.0f*F*k_t*sin_1Omega*t4_0*t4_17*t4_18*t4_2
-        + 2.0f*F*k_t*sin_1Omega*t4_0*t4_2*t4_5 + F*k_t*sin_5Omega*t4_0*t4_2*t4_5
-        + F*sin_5Omega*t4_0*t4_17*t4_18*t4_2*t4_23*t4_35 + 2.0f*P*sin_1Omega*t4_0*t4_14*t4_2*t4_22*t4_35
-        + P*sin_3Omega*t4_0*t4_17*t4_18*t4_2 + 2.0f*P*sin_3Omega*t4_0*t4_2*t4_22*t4_23
-        + 2.0f*P*sin_3Omega*t4_0*t4_2*t4_22*t4_34*t4_36 - 4.0f*P*t4_22*t4_4*t4_47 + sin_1Omega*t4_0*t4_13*t4_14*t4_2
-        + 3.0f*sin_1Omega*t4_0*t4_13*t4_2*t4_33*t4_34 + sin_3Omega*t4_0*t4_1*t4_2 - t4_10*t4_16 - t4_11*t4_20
-        - t4_15*t4_29 - t4_15*t4_45 - t4_20*t4_28 - t4_20*t4_39*t4_41 - t4_20*t4_7 - t4_25*t4_26 - t4_30*t4_41*t4_47
-        - t4_31*t4_32*t4_44 - 3.0f*t4_35*t4_36*t4_44 - t4_38*t4_40 - t4_43*t4_46 - t4_45*t4_46;
+    const float cubic_s_re = -t4_9*(-t4_3*t4_7 + t4_4*t4_8);
+    const float cubic_s_im = -t4_9*(t4_3*t4_8 + t4_4*t4_7);
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);

@@ -424,7 +424,7 @@ hb_status delays_1_3_3_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (469 operations after CSE):
+ * Derived by SymPy (158 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_float_check_parameters)
@@ -497,7 +497,7 @@ hb_status delays_1_3_3_float_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (432 operations after CSE):
+ * Derived by SymPy (121 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_1_3_3
  *
  * @param[in] p physical parameters (checked by delays_1_3_3_float_check_parameters)
@@ -754,13 +754,13 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_elimination_coefficients             180          32
  *   delays_1_3_3_float_delay_coefficients                   146          32
  *   delays_1_3_3_float_axis_polynomials                     170          32
- *   delays_1_3_3_float_characteristic_function              779         144
+ *   delays_1_3_3_float_characteristic_function              778         144
  *   delays_1_3_3_float_characteristic_on_axis               438          72
  *   delays_1_3_3_float_root_sensitivity                     474          72
  *   delays_1_3_3_float_zero_delay_polynomial                125          32
  *   delays_1_3_3_float_static_boundary                      111          32
- *   delays_1_3_3_float_d_subdivision                        575          96
- *   delays_1_3_3_float_hopf_coefficients                    826         168
+ *   delays_1_3_3_float_d_subdivision                        576          96
+ *   delays_1_3_3_float_hopf_coefficients                    500         104
  *   delays_1_3_3_float_hopf_coefficients_direct           1,183         304
  *   delays_1_3_3_float_steady_amplitude                      50          32
  *   delays_1_3_3_float_control_torque                       238          36
@@ -770,14 +770,14 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_rhs_jacobian                         389         100
  *   delays_1_3_3_float_scaled_rhs                           319          84
  *   delays_1_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_1_3_3_float_frequency_roots                    7,421       2,060
+ *   delays_1_3_3_float_frequency_roots                    7,420       2,060
  *   delays_1_3_3_float_unstable_roots_at_zero_delay          498         176
  *   delays_1_3_3_float_crossings                         48,085       7,476
  *   delays_1_3_3_float_critical_delay                    46,535       7,508
- *   delays_1_3_3_float_hopf_point                        47,165       7,556
- *   delays_1_3_3_float_unstable_root_count               46,538       7,404
+ *   delays_1_3_3_float_hopf_point                        46,839       7,556
+ *   delays_1_3_3_float_unstable_root_count               46,539       7,404
  *   delays_1_3_3_float_unstable_root_count_batch         92,740       7,436
- *   delays_1_3_3_float_hopf_point_batch                  94,371       7,596
+ *   delays_1_3_3_float_hopf_point_batch                  93,720       7,596
  */
 
 /**

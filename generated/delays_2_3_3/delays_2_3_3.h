@@ -416,7 +416,7 @@ hb_status delays_2_3_3_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (570 operations after CSE):
+ * Derived by SymPy (161 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_check_parameters)
@@ -489,7 +489,7 @@ hb_status delays_2_3_3_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (533 operations after CSE):
+ * Derived by SymPy (124 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_check_parameters)
@@ -745,11 +745,11 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_axis_polynomials                           171          40
  *   delays_2_3_3_characteristic_function                    824         248
  *   delays_2_3_3_characteristic_on_axis                     451         168
- *   delays_2_3_3_root_sensitivity                           444         136
+ *   delays_2_3_3_root_sensitivity                           442         136
  *   delays_2_3_3_zero_delay_polynomial                      124          32
  *   delays_2_3_3_static_boundary                            110          32
  *   delays_2_3_3_d_subdivision                              575         136
- *   delays_2_3_3_hopf_coefficients                        1,110         512
+ *   delays_2_3_3_hopf_coefficients                          524         240
  *   delays_2_3_3_hopf_coefficients_direct                 1,385         632
  *   delays_2_3_3_steady_amplitude                            49          32
  *   delays_2_3_3_control_torque                             245         104
@@ -763,10 +763,10 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_unstable_roots_at_zero_delay               271         192
  *   delays_2_3_3_crossings                               55,106      11,464
  *   delays_2_3_3_critical_delay                          27,201      11,512
- *   delays_2_3_3_hopf_point                              28,094      11,584
+ *   delays_2_3_3_hopf_point                              27,507      11,584
  *   delays_2_3_3_unstable_root_count                     27,160      11,400
  *   delays_2_3_3_unstable_root_count_batch               54,335      11,432
- *   delays_2_3_3_hopf_point_batch                        56,230      11,624
+ *   delays_2_3_3_hopf_point_batch                        55,057      11,624
  */
 
 /**

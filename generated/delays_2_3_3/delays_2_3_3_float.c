@@ -885,119 +885,21 @@ static hb_status delays_2_3_3_float_hopf_coefficients_body(
         - t4_5*t4_6;
     const float mu_im = cos_3Omega*t4_2 - sin_2Omega*t4_4 + sin_2Omega*t4_7 - sin_3Omega*t4_1;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const float t5_0 = (tau_c*tau_c);
-    const float t5_1 = (P*P*P);
-    const float t5_2 = (J_A*J_A);
-    const float t5_3 = t5_0*t5_2;
-    const float t5_4 = t5_1*t5_3;
-    const float t5_5 = cos_2Omega*t5_4;
-    const float t5_6 = cos_1Omega*t5_3;
-    const float t5_7 = sin_2Omega*t5_6;
-    const float t5_8 = (P*P);
-    const float t5_9 = D*omega_c;
-    const float t5_10 = t5_8*t5_9;
-    const float t5_11 = sin_1Omega*t5_3;
-    const float t5_12 = cos_2Omega*t5_11;
-    const float t5_13 = F*k_t;
-    const float t5_14 = t5_13*t5_8;
-    const float t5_15 = cos_3Omega*t5_14;
-    const float t5_16 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t5_17 = cos_2Omega*t5_16;
-    const float t5_18 = (F*F);
-    const float t5_19 = (k_t*k_t);
-    const float t5_20 = t5_18*t5_19;
-    const float t5_21 = P*t5_6;
-    const float t5_22 = t5_20*t5_21;
-    const float t5_23 = 2.0f*t5_9;
-    const float t5_24 = t5_13*t5_23;
-    const float t5_25 = t5_21*t5_24;
-    const float t5_26 = P*t5_11;
-    const float t5_27 = t5_24*t5_26;
-    const float t5_28 = (cos_1Omega*cos_1Omega);
-    const float t5_29 = (k_t*k_t*k_t);
-    const float t5_30 = (F*F*F);
-    const float t5_31 = t5_3*t5_30;
-    const float t5_32 = t5_29*t5_31;
-    const float t5_33 = 2.0f*t5_3;
-    const float t5_34 = t5_28*t5_33;
-    const float t5_35 = (sin_1Omega*sin_1Omega);
-    const float t5_36 = (D*D);
-    const float t5_37 = (omega_c*omega_c);
-    const float t5_38 = t5_36*t5_37;
-    const float t5_39 = t5_21*t5_38;
-    const float t5_40 = 2.0f*t5_22;
-    const float t5_41 = t5_13*t5_38;
-    const float t5_42 = sin_3Omega*t5_11;
-    const float t5_43 = t5_18*t5_21;
-    const float t5_44 = (1.0f/(k_sum*k_sum));
-    const float t5_45 = (k_t*k_t*k_t*k_t);
-    const float t5_46 = t5_44*t5_45;
-    const float t5_47 = t5_43*t5_46;
-    const float t5_48 = t5_23*t5_7;
-    const float t5_49 = t5_11*t5_20;
-    const float t5_50 = t5_49*t5_9;
-    const float t5_51 = 2.0f*cos_2Omega;
-    const float t5_52 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t5_53 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t5_54 = t5_52*t5_53;
-    const float t5_55 = t5_31*t5_35;
-    const float t5_56 = (1.0f/k_sum);
-    const float t5_57 = F*t5_19*t5_56;
-    const float t5_58 = t5_57*t5_8;
-    const float t5_59 = (k_t*k_t*k_t*k_t*k_t);
-    const float t5_60 = t5_44*t5_59;
-    const float t5_61 = t5_45*t5_56;
-    const float t5_62 = t5_29*t5_56;
-    const float t5_63 = 2.0f*t5_18*t5_62;
-    const float t5_64 = sin_2Omega*t5_11;
-    const float t5_65 = 4.0f*t5_62;
-    const float t5_66 = t5_18*t5_65;
-    const float t5_67 = t5_33*t5_35;
-    const float t5_68 = t5_18*t5_46;
-    const float t5_69 = t5_23*t5_68;
-    const float t5_70 = t5_38*t5_57;
-    const float t5_71 = P*t5_49;
-    const float t5_72 = 4.0f*sin_1Omega*t5_6;
-    const float t5_73 = cos_1Omega*sin_1Omega;
-    const float t5_74 = 2.0f*t5_73;
-    const float t5_75 = t5_6*t5_9;
-    const float t5_76 = t5_20*t5_75;
-    const float t5_77 = P*t5_12;
-    const float t5_78 = 2.0f*sin_2Omega;
-    const float t5_79 = sin_3Omega*t5_6;
-    const float t5_80 = cos_3Omega*t5_11;
-    const float t5_81 = 6.0f*t5_31*t5_73;
-    const float t5_82 = t5_68*t5_75;
-    const float t5_83 = t5_23*t5_57;
+    const float t5_1 = D*omega_c;
+    const float t5_2 = -P*sin_1Omega + cos_1Omega*t5_1;
+    const float t5_3 = -t5_2;
+    const float t5_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega + sin_1Omega*t5_1;
+    const float t5_5 = 2.0f*t5_2*t5_4;
+    const float t5_6 = -(t5_2*t5_2) + (t5_4*t5_4);
+    const float t5_7 = cos_2Omega*t5_5 - sin_2Omega*t5_6;
+    const float t5_8 = cos_2Omega*t5_6 + sin_2Omega*t5_5;
+    const float t5_9 = (J_A*J_A)*t5_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t5_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*cos_1Omega*omega_c*sin_3Omega*t5_0*t5_19*t5_2*t5_56
-        + 2.0f*D*F*P*cos_3Omega*omega_c*sin_1Omega*t5_0*t5_19*t5_2*t5_56
-        + 4.0f*D*cos_1Omega*omega_c*sin_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
-        + 4.0f*D*cos_2Omega*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + D*omega_c*sin_1Omega*t5_0*t5_18*t5_19*t5_2
-        + D*omega_c*sin_1Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + F*cos_1Omega*cos_3Omega*k_t*t5_0*t5_2*t5_36*t5_37
-        + F*cos_1Omega*cos_3Omega*t5_0*t5_19*t5_2*t5_56*t5_8 + F*k_t*sin_1Omega*sin_3Omega*t5_0*t5_2*t5_8
-        + 2.0f*F*k_t*t5_0*t5_2*t5_35*t5_36*t5_37 + 2.0f*F*k_t*t5_0*t5_2*t5_35*t5_8
-        + F*sin_1Omega*sin_3Omega*t5_0*t5_19*t5_2*t5_36*t5_37*t5_56 + 2.0f*F*t5_0*t5_19*t5_2*t5_28*t5_36*t5_37*t5_56
-        + 2.0f*F*t5_0*t5_19*t5_2*t5_28*t5_56*t5_8 + 4.0f*P*cos_1Omega*cos_2Omega*t5_0*t5_18*t5_2*t5_29*t5_56
-        + 2.0f*P*cos_1Omega*t5_0*t5_18*t5_2*t5_29*t5_56 + 2.0f*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_19*t5_2
-        + 2.0f*P*sin_1Omega*sin_2Omega*t5_0*t5_18*t5_2*t5_44*t5_45 + P*sin_1Omega*sin_2Omega*t5_0*t5_2*t5_36*t5_37
-        - P*t5_64*t5_66 - cos_1Omega*t5_5 - cos_2Omega*t5_39 - cos_2Omega*t5_40 - cos_3Omega*t5_27
-        - cos_3Omega*t5_6*t5_70 + sin_1Omega*sin_2Omega*t5_0*t5_1*t5_2 - sin_3Omega*t5_25
-        + 3.0f*t5_0*t5_2*t5_28*t5_30*t5_45*t5_56 + t5_0*t5_2*t5_28*t5_30*t5_52*t5_53 + t5_0*t5_2*t5_29*t5_30*t5_35
-        + 3.0f*t5_0*t5_2*t5_30*t5_35*t5_44*t5_59 - t5_10*t5_12 - t5_10*t5_7 - t5_11*t5_17 - t5_11*t5_63*t5_9
-        - t5_12*t5_69 - t5_14*t5_34 - t5_15*t5_6 - t5_16*t5_7 - t5_20*t5_48 - t5_22 - 3.0f*t5_28*t5_31*t5_60
-        - t5_28*t5_32 - t5_34*t5_41 - t5_41*t5_42 - t5_42*t5_58 - t5_47*t5_51 - t5_47 - t5_48*t5_68 - t5_50*t5_51
-        - t5_54*t5_55 - 3.0f*t5_55*t5_61 - t5_58*t5_67 - t5_67*t5_70;
-    const float cubic_s_im = cos_1Omega*sin_2Omega*t5_4 - cos_2Omega*t5_10*t5_6 + cos_2Omega*t5_66*t5_75
-        + 2.0f*cos_2Omega*t5_71 + cos_3Omega*t5_21*t5_83 - cos_3Omega*t5_25 + sin_1Omega*t5_5 + sin_2Omega*t5_39
-        + sin_2Omega*t5_40 - sin_2Omega*t5_43*t5_65 + sin_3Omega*t5_14*t5_6 - sin_3Omega*t5_26*t5_83 + sin_3Omega*t5_27
-        + t5_10*t5_64 + t5_11*t5_15 + t5_14*t5_72 + t5_16*t5_64 - t5_17*t5_6 - t5_26*t5_63 + t5_26*t5_68
-        - t5_31*t5_54*t5_74 + t5_32*t5_74 + t5_38*t5_77 + t5_41*t5_72 - t5_41*t5_79 - t5_41*t5_80 + t5_47*t5_78
-        + t5_50*t5_78 - t5_51*t5_76 - t5_51*t5_82 - t5_58*t5_72 - t5_58*t5_79 - t5_58*t5_80 + t5_60*t5_81 - t5_61*t5_81
-        - t5_63*t5_75 - t5_64*t5_66*t5_9 + t5_64*t5_69 - t5_66*t5_77 + 2.0f*t5_68*t5_77 - t5_70*t5_72 + t5_70*t5_79
-        + t5_70*t5_80 + t5_71 + t5_76 + t5_82;
+    const float cubic_s_re = -t5_9*(-t5_3*t5_7 + t5_4*t5_8);
+    const float cubic_s_im = -t5_9*(t5_3*t5_8 + t5_4*t5_7);
 
     /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
     const float t6_0 = (1.0f/(alpha*alpha));
@@ -1398,119 +1300,21 @@ static hb_status delays_2_3_3_float_delta_split_body(
     const float rdot_im = -D*sin_3Omega*tau_c + 2.0f*F*k_t*sin_2Omega*t3_0 + 3.0f*P*sin_3Omega*t3_0 - cos_3Omega*t3_2
         + 2.0f*omega_c*tau_c - sin_2Omega*t3_3*t3_4*t3_5;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 84 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const float t4_0 = (tau_c*tau_c);
-    const float t4_1 = (P*P*P);
-    const float t4_2 = (J_A*J_A);
-    const float t4_3 = t4_0*t4_2;
-    const float t4_4 = t4_1*t4_3;
-    const float t4_5 = cos_2Omega*t4_4;
-    const float t4_6 = cos_1Omega*t4_3;
-    const float t4_7 = sin_2Omega*t4_6;
-    const float t4_8 = (P*P);
-    const float t4_9 = D*omega_c;
-    const float t4_10 = t4_8*t4_9;
-    const float t4_11 = sin_1Omega*t4_3;
-    const float t4_12 = cos_2Omega*t4_11;
-    const float t4_13 = F*k_t;
-    const float t4_14 = t4_13*t4_8;
-    const float t4_15 = cos_3Omega*t4_14;
-    const float t4_16 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const float t4_17 = cos_2Omega*t4_16;
-    const float t4_18 = (F*F);
-    const float t4_19 = (k_t*k_t);
-    const float t4_20 = t4_18*t4_19;
-    const float t4_21 = P*t4_6;
-    const float t4_22 = t4_20*t4_21;
-    const float t4_23 = 2.0f*t4_9;
-    const float t4_24 = t4_13*t4_23;
-    const float t4_25 = t4_21*t4_24;
-    const float t4_26 = P*t4_11;
-    const float t4_27 = t4_24*t4_26;
-    const float t4_28 = (cos_1Omega*cos_1Omega);
-    const float t4_29 = (k_t*k_t*k_t);
-    const float t4_30 = (F*F*F);
-    const float t4_31 = t4_3*t4_30;
-    const float t4_32 = t4_29*t4_31;
-    const float t4_33 = 2.0f*t4_3;
-    const float t4_34 = t4_28*t4_33;
-    const float t4_35 = (sin_1Omega*sin_1Omega);
-    const float t4_36 = (D*D);
-    const float t4_37 = (omega_c*omega_c);
-    const float t4_38 = t4_36*t4_37;
-    const float t4_39 = t4_21*t4_38;
-    const float t4_40 = 2.0f*t4_22;
-    const float t4_41 = t4_13*t4_38;
-    const float t4_42 = sin_3Omega*t4_11;
-    const float t4_43 = t4_18*t4_21;
-    const float t4_44 = (1.0f/(k_sum*k_sum));
-    const float t4_45 = (k_t*k_t*k_t*k_t);
-    const float t4_46 = t4_44*t4_45;
-    const float t4_47 = t4_43*t4_46;
-    const float t4_48 = t4_23*t4_7;
-    const float t4_49 = t4_11*t4_20;
-    const float t4_50 = t4_49*t4_9;
-    const float t4_51 = 2.0f*cos_2Omega;
-    const float t4_52 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const float t4_53 = (1.0f/(k_sum*k_sum*k_sum));
-    const float t4_54 = t4_52*t4_53;
-    const float t4_55 = t4_31*t4_35;
-    const float t4_56 = (1.0f/k_sum);
-    const float t4_57 = F*t4_19*t4_56;
-    const float t4_58 = t4_57*t4_8;
-    const float t4_59 = (k_t*k_t*k_t*k_t*k_t);
-    const float t4_60 = t4_44*t4_59;
-    const float t4_61 = t4_45*t4_56;
-    const float t4_62 = t4_29*t4_56;
-    const float t4_63 = 2.0f*t4_18*t4_62;
-    const float t4_64 = sin_2Omega*t4_11;
-    const float t4_65 = 4.0f*t4_62;
-    const float t4_66 = t4_18*t4_65;
-    const float t4_67 = t4_33*t4_35;
-    const float t4_68 = t4_18*t4_46;
-    const float t4_69 = t4_23*t4_68;
-    const float t4_70 = t4_38*t4_57;
-    const float t4_71 = P*t4_49;
-    const float t4_72 = 4.0f*sin_1Omega*t4_6;
-    const float t4_73 = cos_1Omega*sin_1Omega;
-    const float t4_74 = 2.0f*t4_73;
-    const float t4_75 = t4_6*t4_9;
-    const float t4_76 = t4_20*t4_75;
-    const float t4_77 = P*t4_12;
-    const float t4_78 = 2.0f*sin_2Omega;
-    const float t4_79 = sin_3Omega*t4_6;
-    const float t4_80 = cos_3Omega*t4_11;
-    const float t4_81 = 6.0f*t4_31*t4_73;
-    const float t4_82 = t4_68*t4_75;
-    const float t4_83 = t4_23*t4_57;
+    const float t4_1 = D*omega_c;
+    const float t4_2 = -P*sin_1Omega + cos_1Omega*t4_1;
+    const float t4_3 = -t4_2;
+    const float t4_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega + sin_1Omega*t4_1;
+    const float t4_5 = 2.0f*t4_2*t4_4;
+    const float t4_6 = -(t4_2*t4_2) + (t4_4*t4_4);
+    const float t4_7 = cos_2Omega*t4_5 - sin_2Omega*t4_6;
+    const float t4_8 = cos_2Omega*t4_6 + sin_2Omega*t4_5;
+    const float t4_9 = (J_A*J_A)*t4_0;
     const float cubic_g_re = (1.0f/2.0f)*l*mg*t4_0/J_A;
     const float cubic_g_im = 0.0f;
-    const float cubic_s_re = 2.0f*D*F*P*cos_1Omega*omega_c*sin_3Omega*t4_0*t4_19*t4_2*t4_56
-        + 2.0f*D*F*P*cos_3Omega*omega_c*sin_1Omega*t4_0*t4_19*t4_2*t4_56
-        + 4.0f*D*cos_1Omega*omega_c*sin_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
-        + 4.0f*D*cos_2Omega*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + D*omega_c*sin_1Omega*t4_0*t4_18*t4_19*t4_2
-        + D*omega_c*sin_1Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + F*cos_1Omega*cos_3Omega*k_t*t4_0*t4_2*t4_36*t4_37
-        + F*cos_1Omega*cos_3Omega*t4_0*t4_19*t4_2*t4_56*t4_8 + F*k_t*sin_1Omega*sin_3Omega*t4_0*t4_2*t4_8
-        + 2.0f*F*k_t*t4_0*t4_2*t4_35*t4_36*t4_37 + 2.0f*F*k_t*t4_0*t4_2*t4_35*t4_8
-        + F*sin_1Omega*sin_3Omega*t4_0*t4_19*t4_2*t4_36*t4_37*t4_56 + 2.0f*F*t4_0*t4_19*t4_2*t4_28*t4_36*t4_37*t4_56
-        + 2.0f*F*t4_0*t4_19*t4_2*t4_28*t4_56*t4_8 + 4.0f*P*cos_1Omega*cos_2Omega*t4_0*t4_18*t4_2*t4_29*t4_56
-        + 2.0f*P*cos_1Omega*t4_0*t4_18*t4_2*t4_29*t4_56 + 2.0f*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_19*t4_2
-        + 2.0f*P*sin_1Omega*sin_2Omega*t4_0*t4_18*t4_2*t4_44*t4_45 + P*sin_1Omega*sin_2Omega*t4_0*t4_2*t4_36*t4_37
-        - P*t4_64*t4_66 - cos_1Omega*t4_5 - cos_2Omega*t4_39 - cos_2Omega*t4_40 - cos_3Omega*t4_27
-        - cos_3Omega*t4_6*t4_70 + sin_1Omega*sin_2Omega*t4_0*t4_1*t4_2 - sin_3Omega*t4_25
-        + 3.0f*t4_0*t4_2*t4_28*t4_30*t4_45*t4_56 + t4_0*t4_2*t4_28*t4_30*t4_52*t4_53 + t4_0*t4_2*t4_29*t4_30*t4_35
-        + 3.0f*t4_0*t4_2*t4_30*t4_35*t4_44*t4_59 - t4_10*t4_12 - t4_10*t4_7 - t4_11*t4_17 - t4_11*t4_63*t4_9
-        - t4_12*t4_69 - t4_14*t4_34 - t4_15*t4_6 - t4_16*t4_7 - t4_20*t4_48 - t4_22 - 3.0f*t4_28*t4_31*t4_60
-        - t4_28*t4_32 - t4_34*t4_41 - t4_41*t4_42 - t4_42*t4_58 - t4_47*t4_51 - t4_47 - t4_48*t4_68 - t4_50*t4_51
-        - t4_54*t4_55 - 3.0f*t4_55*t4_61 - t4_58*t4_67 - t4_67*t4_70;
-    const float cubic_s_im = cos_1Omega*sin_2Omega*t4_4 - cos_2Omega*t4_10*t4_6 + cos_2Omega*t4_66*t4_75
-        + 2.0f*cos_2Omega*t4_71 + cos_3Omega*t4_21*t4_83 - cos_3Omega*t4_25 + sin_1Omega*t4_5 + sin_2Omega*t4_39
-        + sin_2Omega*t4_40 - sin_2Omega*t4_43*t4_65 + sin_3Omega*t4_14*t4_6 - sin_3Omega*t4_26*t4_83 + sin_3Omega*t4_27
-        + t4_10*t4_64 + t4_11*t4_15 + t4_14*t4_72 + t4_16*t4_64 - t4_17*t4_6 - t4_26*t4_63 + t4_26*t4_68
-        - t4_31*t4_54*t4_74 + t4_32*t4_74 + t4_38*t4_77 + t4_41*t4_72 - t4_41*t4_79 - t4_41*t4_80 + t4_47*t4_78
-        + t4_50*t4_78 - t4_51*t4_76 - t4_51*t4_82 - t4_58*t4_72 - t4_58*t4_79 - t4_58*t4_80 + t4_60*t4_81 - t4_61*t4_81
-        - t4_63*t4_75 - t4_64*t4_66*t4_9 + t4_64*t4_69 - t4_66*t4_77 + 2.0f*t4_68*t4_77 - t4_70*t4_72 + t4_70*t4_79
-        + t4_70*t4_80 + t4_71 + t4_76 + t4_82;
+    const float cubic_s_re = -t4_9*(-t4_3*t4_7 + t4_4*t4_8);
+    const float cubic_s_im = -t4_9*(t4_3*t4_8 + t4_4*t4_7);
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const float rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);

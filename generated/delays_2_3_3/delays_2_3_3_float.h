@@ -424,7 +424,7 @@ hb_status delays_2_3_3_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (570 operations after CSE):
+ * Derived by SymPy (161 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_float_check_parameters)
@@ -497,7 +497,7 @@ hb_status delays_2_3_3_float_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (533 operations after CSE):
+ * Derived by SymPy (124 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model delays_2_3_3
  *
  * @param[in] p physical parameters (checked by delays_2_3_3_float_check_parameters)
@@ -760,7 +760,7 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_zero_delay_polynomial                125          32
  *   delays_2_3_3_float_static_boundary                      111          32
  *   delays_2_3_3_float_d_subdivision                        569          96
- *   delays_2_3_3_float_hopf_coefficients                    973         232
+ *   delays_2_3_3_float_hopf_coefficients                    503          96
  *   delays_2_3_3_float_hopf_coefficients_direct           1,203         296
  *   delays_2_3_3_float_steady_amplitude                      50          32
  *   delays_2_3_3_float_control_torque                       238          36
@@ -771,13 +771,13 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_scaled_rhs                           319          84
  *   delays_2_3_3_float_scaled_rhs_jacobian                  445         124
  *   delays_2_3_3_float_frequency_roots                    7,043       2,060
- *   delays_2_3_3_float_unstable_roots_at_zero_delay          490         176
- *   delays_2_3_3_float_crossings                         45,691       7,476
+ *   delays_2_3_3_float_unstable_roots_at_zero_delay          491         176
+ *   delays_2_3_3_float_crossings                         45,693       7,476
  *   delays_2_3_3_float_critical_delay                    40,101       7,508
- *   delays_2_3_3_float_hopf_point                        40,879       7,556
+ *   delays_2_3_3_float_hopf_point                        40,408       7,556
  *   delays_2_3_3_float_unstable_root_count               40,585       7,404
  *   delays_2_3_3_float_unstable_root_count_batch         79,881       7,436
- *   delays_2_3_3_float_hopf_point_batch                  81,800       7,596
+ *   delays_2_3_3_float_hopf_point_batch                  80,858       7,596
  */
 
 /**

@@ -788,13 +788,9 @@ static hb_status paper_hopf_coefficients_body(
     const double cos_1Omega = cos(t1_0);
     const double sin_1Omega = sin(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
-    const double t2_0 = (cos_1Omega*cos_1Omega);
-    const double t2_1 = (sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t2_0 - t2_1;
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms */
+    const double cos_2Omega = (cos_1Omega*cos_1Omega) - (sin_1Omega*sin_1Omega);
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
-    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const double t3_0 = (tau_c*tau_c);
@@ -821,79 +817,21 @@ static hb_status paper_hopf_coefficients_body(
         - t4_5*t4_6;
     const double mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const double t5_0 = (tau_c*tau_c);
-    const double t5_1 = (J_A*J_A);
-    const double t5_2 = t5_0*t5_1;
-    const double t5_3 = (P*P*P)*t5_2;
-    const double t5_4 = sin_2Omega*t5_2;
-    const double t5_5 = (P*P);
-    const double t5_6 = D*omega_c;
-    const double t5_7 = t5_5*t5_6;
-    const double t5_8 = F*t5_2;
-    const double t5_9 = k_t*t5_8;
-    const double t5_10 = t5_5*t5_9;
-    const double t5_11 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t5_12 = (k_t*k_t);
-    const double t5_13 = (F*F);
-    const double t5_14 = P*t5_2;
-    const double t5_15 = t5_13*t5_14;
-    const double t5_16 = t5_12*t5_15;
-    const double t5_17 = (k_t*k_t*k_t);
-    const double t5_18 = (F*F*F);
-    const double t5_19 = t5_18*t5_2;
-    const double t5_20 = t5_17*t5_19;
-    const double t5_21 = 2.0*t5_10;
-    const double t5_22 = F*t5_14*t5_6;
-    const double t5_23 = 2.0*k_t;
-    const double t5_24 = (D*D);
-    const double t5_25 = (omega_c*omega_c);
-    const double t5_26 = t5_24*t5_25;
-    const double t5_27 = t5_14*t5_26;
-    const double t5_28 = 2.0*t5_16;
-    const double t5_29 = (k_t*k_t*k_t*k_t);
-    const double t5_30 = (1.0/(k_sum*k_sum));
-    const double t5_31 = t5_29*t5_30;
-    const double t5_32 = t5_15*t5_31;
-    const double t5_33 = t5_13*t5_6;
-    const double t5_34 = t5_33*t5_4;
-    const double t5_35 = 2.0*t5_12;
-    const double t5_36 = t5_26*t5_9;
-    const double t5_37 = 2.0*t5_36;
-    const double t5_38 = (1.0/k_sum);
-    const double t5_39 = (1.0/(k_sum*k_sum*k_sum));
-    const double t5_40 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t5_41 = (k_t*k_t*k_t*k_t*k_t)*t5_30;
-    const double t5_42 = 2.0*t5_32;
-    const double t5_43 = 2.0*t5_31;
-    const double t5_44 = t5_12*t5_8;
-    const double t5_45 = t5_26*t5_44;
-    const double t5_46 = t5_38*t5_45;
-    const double t5_47 = cos_2Omega*t5_2;
-    const double t5_48 = cos_3Omega*t5_22;
-    const double t5_49 = t5_2*t5_33;
-    const double t5_50 = t5_33*t5_47;
-    const double t5_51 = sin_1Omega*t5_19;
-    const double t5_52 = 3.0*t5_51;
-    const double t5_53 = 2.0*t5_38;
-    const double t5_54 = t5_44*t5_5;
-    const double t5_55 = 4.0*t5_38;
+    const double t5_1 = D*omega_c;
+    const double t5_2 = -P*sin_1Omega + cos_1Omega*t5_1;
+    const double t5_3 = -t5_2;
+    const double t5_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega + sin_1Omega*t5_1;
+    const double t5_5 = 2.0*t5_2*t5_4;
+    const double t5_6 = -(t5_2*t5_2) + (t5_4*t5_4);
+    const double t5_7 = cos_1Omega*t5_5 - sin_1Omega*t5_6;
+    const double t5_8 = cos_1Omega*t5_6 + sin_1Omega*t5_5;
+    const double t5_9 = (J_A*J_A)*t5_0;
     const double cubic_g_re = (1.0/2.0)*l*mg*t5_0/J_A;
     const double cubic_g_im = 0.0;
-    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_3Omega*t5_0*t5_1*t5_12*t5_38
-        + 4.0*D*omega_c*sin_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38 + 2.0*F*cos_1Omega*t5_0*t5_1*t5_12*t5_24*t5_25*t5_38
-        + 2.0*F*cos_1Omega*t5_0*t5_1*t5_12*t5_38*t5_5 + F*cos_3Omega*k_t*t5_0*t5_1*t5_24*t5_25
-        + F*cos_3Omega*t5_0*t5_1*t5_12*t5_38*t5_5 + 4.0*P*cos_2Omega*t5_0*t5_1*t5_13*t5_17*t5_38
-        + 2.0*P*t5_0*t5_1*t5_13*t5_17*t5_38 + 3.0*cos_1Omega*t5_0*t5_1*t5_18*t5_29*t5_38
-        + cos_1Omega*t5_0*t5_1*t5_18*t5_39*t5_40 - 3.0*cos_1Omega*t5_19*t5_41 - cos_1Omega*t5_20 - cos_1Omega*t5_21
-        - cos_1Omega*t5_37 - cos_2Omega*t5_27 - cos_2Omega*t5_28 - cos_2Omega*t5_3 - cos_2Omega*t5_42
-        - cos_3Omega*t5_10 - cos_3Omega*t5_46 - sin_3Omega*t5_22*t5_23 - t5_11*t5_4 - t5_16 - t5_32 - t5_34*t5_35
-        - t5_34*t5_43 - t5_4*t5_7;
-    const double cubic_s_im = sin_1Omega*t5_20 + sin_1Omega*t5_21 + sin_1Omega*t5_37 - sin_1Omega*t5_45*t5_53
-        - sin_1Omega*t5_53*t5_54 - sin_2Omega*t5_15*t5_17*t5_55 + sin_2Omega*t5_27 + sin_2Omega*t5_28 + sin_2Omega*t5_3
-        + sin_2Omega*t5_42 + sin_3Omega*t5_10 - sin_3Omega*t5_36 - sin_3Omega*t5_38*t5_54 + sin_3Omega*t5_46
-        - t5_11*t5_47 + t5_12*t5_48*t5_53 + t5_12*t5_49 - t5_17*t5_49*t5_53 + t5_17*t5_50*t5_55 - t5_23*t5_48
-        - t5_29*t5_38*t5_52 + t5_31*t5_49 - t5_35*t5_50 - t5_39*t5_40*t5_51 + t5_41*t5_52 - t5_43*t5_50 - t5_47*t5_7;
+    const double cubic_s_re = -t5_9*(-t5_3*t5_7 + t5_4*t5_8);
+    const double cubic_s_im = -t5_9*(t5_3*t5_8 + t5_4*t5_7);
 
     /* coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms */
     const double t6_0 = (1.0/(alpha*alpha));
@@ -1232,13 +1170,9 @@ static hb_status paper_delta_split_body(
     const double cos_1Omega = cos(t1_0);
     const double sin_1Omega = sin(t1_0);
 
-    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms */
-    const double t2_0 = (cos_1Omega*cos_1Omega);
-    const double t2_1 = (sin_1Omega*sin_1Omega);
-    const double cos_2Omega = t2_0 - t2_1;
+    /* harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms */
+    const double cos_2Omega = (cos_1Omega*cos_1Omega) - (sin_1Omega*sin_1Omega);
     const double sin_2Omega = 2.0*cos_1Omega*sin_1Omega;
-    const double cos_3Omega = (cos_1Omega*cos_1Omega*cos_1Omega) - 3.0*cos_1Omega*t2_1;
-    const double sin_3Omega = -(sin_1Omega*sin_1Omega*sin_1Omega) + 3.0*sin_1Omega*t2_0;
 
     /* coefficient of R'(T_1) in the secular terms (31): 6 intermediate terms */
     const double t3_0 = (tau_c*tau_c);
@@ -1252,79 +1186,21 @@ static hb_status paper_delta_split_body(
     const double rdot_im = -D*sin_2Omega*tau_c + F*k_t*sin_1Omega*t3_0 + 2.0*P*sin_2Omega*t3_0 + 2.0*omega_c*tau_c
         - sin_1Omega*t3_2*t3_4*t3_5 - t3_1*t3_3;
 
-    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 56 intermediate terms */
+    /* R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 10 intermediate terms */
     const double t4_0 = (tau_c*tau_c);
-    const double t4_1 = (J_A*J_A);
-    const double t4_2 = t4_0*t4_1;
-    const double t4_3 = (P*P*P)*t4_2;
-    const double t4_4 = sin_2Omega*t4_2;
-    const double t4_5 = (P*P);
-    const double t4_6 = D*omega_c;
-    const double t4_7 = t4_5*t4_6;
-    const double t4_8 = F*t4_2;
-    const double t4_9 = k_t*t4_8;
-    const double t4_10 = t4_5*t4_9;
-    const double t4_11 = (D*D*D)*(omega_c*omega_c*omega_c);
-    const double t4_12 = (k_t*k_t);
-    const double t4_13 = (F*F);
-    const double t4_14 = P*t4_2;
-    const double t4_15 = t4_13*t4_14;
-    const double t4_16 = t4_12*t4_15;
-    const double t4_17 = (k_t*k_t*k_t);
-    const double t4_18 = (F*F*F);
-    const double t4_19 = t4_18*t4_2;
-    const double t4_20 = t4_17*t4_19;
-    const double t4_21 = 2.0*t4_10;
-    const double t4_22 = F*t4_14*t4_6;
-    const double t4_23 = 2.0*k_t;
-    const double t4_24 = (D*D);
-    const double t4_25 = (omega_c*omega_c);
-    const double t4_26 = t4_24*t4_25;
-    const double t4_27 = t4_14*t4_26;
-    const double t4_28 = 2.0*t4_16;
-    const double t4_29 = (k_t*k_t*k_t*k_t);
-    const double t4_30 = (1.0/(k_sum*k_sum));
-    const double t4_31 = t4_29*t4_30;
-    const double t4_32 = t4_15*t4_31;
-    const double t4_33 = t4_13*t4_6;
-    const double t4_34 = t4_33*t4_4;
-    const double t4_35 = 2.0*t4_12;
-    const double t4_36 = t4_26*t4_9;
-    const double t4_37 = 2.0*t4_36;
-    const double t4_38 = (1.0/k_sum);
-    const double t4_39 = (1.0/(k_sum*k_sum*k_sum));
-    const double t4_40 = (k_t*k_t*k_t*k_t*k_t*k_t);
-    const double t4_41 = (k_t*k_t*k_t*k_t*k_t)*t4_30;
-    const double t4_42 = 2.0*t4_32;
-    const double t4_43 = 2.0*t4_31;
-    const double t4_44 = t4_12*t4_8;
-    const double t4_45 = t4_26*t4_44;
-    const double t4_46 = t4_38*t4_45;
-    const double t4_47 = cos_2Omega*t4_2;
-    const double t4_48 = cos_3Omega*t4_22;
-    const double t4_49 = t4_2*t4_33;
-    const double t4_50 = t4_33*t4_47;
-    const double t4_51 = sin_1Omega*t4_19;
-    const double t4_52 = 3.0*t4_51;
-    const double t4_53 = 2.0*t4_38;
-    const double t4_54 = t4_44*t4_5;
-    const double t4_55 = 4.0*t4_38;
+    const double t4_1 = D*omega_c;
+    const double t4_2 = -P*sin_1Omega + cos_1Omega*t4_1;
+    const double t4_3 = -t4_2;
+    const double t4_4 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega + sin_1Omega*t4_1;
+    const double t4_5 = 2.0*t4_2*t4_4;
+    const double t4_6 = -(t4_2*t4_2) + (t4_4*t4_4);
+    const double t4_7 = cos_1Omega*t4_5 - sin_1Omega*t4_6;
+    const double t4_8 = cos_1Omega*t4_6 + sin_1Omega*t4_5;
+    const double t4_9 = (J_A*J_A)*t4_0;
     const double cubic_g_re = (1.0/2.0)*l*mg*t4_0/J_A;
     const double cubic_g_im = 0.0;
-    const double cubic_s_re = 2.0*D*F*P*omega_c*sin_3Omega*t4_0*t4_1*t4_12*t4_38
-        + 4.0*D*omega_c*sin_2Omega*t4_0*t4_1*t4_13*t4_17*t4_38 + 2.0*F*cos_1Omega*t4_0*t4_1*t4_12*t4_24*t4_25*t4_38
-        + 2.0*F*cos_1Omega*t4_0*t4_1*t4_12*t4_38*t4_5 + F*cos_3Omega*k_t*t4_0*t4_1*t4_24*t4_25
-        + F*cos_3Omega*t4_0*t4_1*t4_12*t4_38*t4_5 + 4.0*P*cos_2Omega*t4_0*t4_1*t4_13*t4_17*t4_38
-        + 2.0*P*t4_0*t4_1*t4_13*t4_17*t4_38 + 3.0*cos_1Omega*t4_0*t4_1*t4_18*t4_29*t4_38
-        + cos_1Omega*t4_0*t4_1*t4_18*t4_39*t4_40 - 3.0*cos_1Omega*t4_19*t4_41 - cos_1Omega*t4_20 - cos_1Omega*t4_21
-        - cos_1Omega*t4_37 - cos_2Omega*t4_27 - cos_2Omega*t4_28 - cos_2Omega*t4_3 - cos_2Omega*t4_42
-        - cos_3Omega*t4_10 - cos_3Omega*t4_46 - sin_3Omega*t4_22*t4_23 - t4_11*t4_4 - t4_16 - t4_32 - t4_34*t4_35
-        - t4_34*t4_43 - t4_4*t4_7;
-    const double cubic_s_im = sin_1Omega*t4_20 + sin_1Omega*t4_21 + sin_1Omega*t4_37 - sin_1Omega*t4_45*t4_53
-        - sin_1Omega*t4_53*t4_54 - sin_2Omega*t4_15*t4_17*t4_55 + sin_2Omega*t4_27 + sin_2Omega*t4_28 + sin_2Omega*t4_3
-        + sin_2Omega*t4_42 + sin_3Omega*t4_10 - sin_3Omega*t4_36 - sin_3Omega*t4_38*t4_54 + sin_3Omega*t4_46
-        - t4_11*t4_47 + t4_12*t4_48*t4_53 + t4_12*t4_49 - t4_17*t4_49*t4_53 + t4_17*t4_50*t4_55 - t4_23*t4_48
-        - t4_29*t4_38*t4_52 + t4_31*t4_49 - t4_35*t4_50 - t4_39*t4_40*t4_51 + t4_41*t4_52 - t4_43*t4_50 - t4_47*t4_7;
+    const double cubic_s_re = -t4_9*(-t4_3*t4_7 + t4_4*t4_8);
+    const double cubic_s_im = -t4_9*(t4_3*t4_8 + t4_4*t4_7);
 
     /* denominator |R' coefficient|^2: 0 intermediate terms */
     const double rdot_mod2 = (rdot_im*rdot_im) + (rdot_re*rdot_re);

@@ -402,7 +402,7 @@ hb_status paper_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (360 operations after CSE):
+ * Derived by SymPy (151 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -475,7 +475,7 @@ hb_status paper_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (323 operations after CSE):
+ * Derived by SymPy (114 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_check_parameters)
@@ -735,8 +735,8 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_zero_delay_polynomial                             124          32
  *   paper_static_boundary                                   110          32
  *   paper_d_subdivision                                     485         136
- *   paper_hopf_coefficients                                 836         392
- *   paper_hopf_coefficients_direct                        1,115         552
+ *   paper_hopf_coefficients                                 515         224
+ *   paper_hopf_coefficients_direct                        1,114         552
  *   paper_steady_amplitude                                   49          32
  *   paper_control_torque                                    245         104
  *   paper_foot_moment                                       102          32
@@ -747,12 +747,12 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_scaled_rhs_jacobian                               475         256
  *   paper_frequency_roots                                 2,942       4,080
  *   paper_unstable_roots_at_zero_delay                      271         192
- *   paper_crossings                                      41,107      11,464
- *   paper_critical_delay                                 11,039      11,512
- *   paper_hopf_point                                     11,659      11,584
+ *   paper_crossings                                      41,106      11,464
+ *   paper_critical_delay                                 11,040      11,512
+ *   paper_hopf_point                                     11,337      11,584
  *   paper_unstable_root_count                            11,425      11,400
  *   paper_unstable_root_count_batch                      22,865      11,432
- *   paper_hopf_point_batch                               23,360      11,624
+ *   paper_hopf_point_batch                               22,719      11,624
  */
 
 /**

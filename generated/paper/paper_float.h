@@ -414,7 +414,7 @@ hb_status paper_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (360 operations after CSE):
+ * Derived by SymPy (151 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_float_check_parameters)
@@ -487,7 +487,7 @@ hb_status paper_float_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (323 operations after CSE):
+ * Derived by SymPy (114 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper
  *
  * @param[in] p physical parameters (checked by paper_float_check_parameters)
@@ -742,12 +742,12 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_delay_coefficients                          145          32
  *   paper_float_axis_polynomials                            161          32
  *   paper_float_characteristic_function                     780         136
- *   paper_float_characteristic_on_axis                      429          72
+ *   paper_float_characteristic_on_axis                      428          72
  *   paper_float_root_sensitivity                            461          72
  *   paper_float_zero_delay_polynomial                       125          32
  *   paper_float_static_boundary                             111          32
  *   paper_float_d_subdivision                               480          96
- *   paper_float_hopf_coefficients                           745         184
+ *   paper_float_hopf_coefficients                           493          88
  *   paper_float_hopf_coefficients_direct                    970         256
  *   paper_float_steady_amplitude                             50          32
  *   paper_float_control_torque                              238          36
@@ -758,13 +758,13 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_scaled_rhs                                  319          84
  *   paper_float_scaled_rhs_jacobian                         445         124
  *   paper_float_frequency_roots                           3,069       2,060
- *   paper_float_unstable_roots_at_zero_delay                485         176
- *   paper_float_crossings                                60,006       7,476
- *   paper_float_critical_delay                            8,220       7,508
- *   paper_float_hopf_point                                8,768       7,556
+ *   paper_float_unstable_roots_at_zero_delay                486         176
+ *   paper_float_crossings                                60,008       7,476
+ *   paper_float_critical_delay                            8,219       7,508
+ *   paper_float_hopf_point                                8,515       7,556
  *   paper_float_unstable_root_count                       8,223       7,404
  *   paper_float_unstable_root_count_batch                16,120       7,436
- *   paper_float_hopf_point_batch                         17,578       7,596
+ *   paper_float_hopf_point_batch                         17,071       7,596
  */
 
 /**

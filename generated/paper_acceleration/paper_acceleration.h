@@ -415,7 +415,7 @@ hb_status paper_acceleration_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (675 operations after CSE):
+ * Derived by SymPy (159 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -488,7 +488,7 @@ hb_status paper_acceleration_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (638 operations after CSE):
+ * Derived by SymPy (122 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_check_parameters)
@@ -761,7 +761,7 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  *   paper_acceleration_zero_delay_polynomial                139          32
  *   paper_acceleration_static_boundary                      120          32
  *   paper_acceleration_d_subdivision                        499         136
- *   paper_acceleration_hopf_coefficients                  1,195         472
+ *   paper_acceleration_hopf_coefficients                    520         208
  *   paper_acceleration_hopf_coefficients_direct           1,240         720
  *   paper_acceleration_steady_amplitude                      49          32
  *   paper_acceleration_control_torque                       262         112
@@ -773,12 +773,12 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  *   paper_acceleration_scaled_rhs_jacobian                  519         264
  *   paper_acceleration_frequency_roots                    2,915       4,080
  *   paper_acceleration_unstable_roots_at_zero_delay          285         192
- *   paper_acceleration_crossings                         43,482      11,464
+ *   paper_acceleration_crossings                         43,484      11,464
  *   paper_acceleration_critical_delay                    11,755      11,512
- *   paper_acceleration_hopf_point                        12,724      11,584
+ *   paper_acceleration_hopf_point                        12,049      11,584
  *   paper_acceleration_unstable_root_count               12,170      11,400
  *   paper_acceleration_unstable_root_count_batch         24,355      11,432
- *   paper_acceleration_hopf_point_batch                  25,490      11,624
+ *   paper_acceleration_hopf_point_batch                  24,137      11,624
  */
 
 /**

@@ -591,13 +591,9 @@ def hopf_coefficients() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
-    t2_0 = cos_1Omega**2
-    t2_1 = sin_1Omega**2
-    cos_2Omega = t2_0 - t2_1
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms
+    cos_2Omega = cos_1Omega**2 - sin_1Omega**2
     sin_2Omega = 2*cos_1Omega*sin_1Omega
-    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
-    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 13 intermediate terms
     t3_0 = D*tau_c
     t3_1 = 2*omega_c
@@ -627,102 +623,22 @@ def hopf_coefficients() -> ca.Function:
     t4_7 = t4_3*t4_6
     mu_re = cos_1Omega*t4_4 - cos_1Omega*t4_7 + cos_2Omega*t4_1 + k_t*t4_5 - l*mg*t4_5 + sin_2Omega*t4_2 - t4_5*t4_6
     mu_im = cos_2Omega*t4_2 - sin_1Omega*t4_4 + sin_1Omega*t4_7 - sin_2Omega*t4_1
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 11 intermediate terms
     t5_0 = tau_c**2
-    t5_1 = P**3
-    t5_2 = J_A**2
-    t5_3 = t5_0*t5_2
-    t5_4 = sin_2Omega*t5_3
-    t5_5 = D*t5_4
-    t5_6 = P**2
-    t5_7 = omega_c*t5_6
-    t5_8 = F*t5_3
-    t5_9 = k_t*t5_8
-    t5_10 = t5_6*t5_9
-    t5_11 = omega_c**3
-    t5_12 = D**3*t5_11
-    t5_13 = P*t5_3
-    t5_14 = F**2
-    t5_15 = k_t**2
-    t5_16 = t5_14*t5_15
-    t5_17 = k_t**3
-    t5_18 = F**3
-    t5_19 = t5_18*t5_3
-    t5_20 = F*t5_13
-    t5_21 = k_t*t5_20
-    t5_22 = 2*t5_21
-    t5_23 = D*omega_c
-    t5_24 = A**3
-    t5_25 = omega_c**6
-    t5_26 = A**2
-    t5_27 = omega_c**5*t5_26
-    t5_28 = omega_c**2
-    t5_29 = D**2
-    t5_30 = cos_2Omega*t5_3
-    t5_31 = omega_c**4
-    t5_32 = P*t5_30
-    t5_33 = t5_26*t5_31
-    t5_34 = 2*t5_16
-    t5_35 = t5_13*t5_14
-    t5_36 = k_t**4
-    t5_37 = k_sum**(-2)
-    t5_38 = t5_36*t5_37
-    t5_39 = 2*t5_9
-    t5_40 = omega_c*t5_5
-    t5_41 = t5_28*t5_29
-    t5_42 = 1/k_sum
-    t5_43 = k_sum**(-3)
-    t5_44 = k_t**6
-    t5_45 = k_t**5
-    t5_46 = 2*t5_14*t5_38
-    t5_47 = A*t5_28
-    t5_48 = 2*t5_42
-    t5_49 = t5_14*t5_17*t5_3*t5_48
-    t5_50 = t5_15*t5_8
-    t5_51 = t5_42*t5_50
-    t5_52 = t5_48*t5_50
-    t5_53 = A*D*t5_11*t5_52
-    t5_54 = 4*t5_42
-    t5_55 = t5_15*t5_20
-    t5_56 = t5_17*t5_54
-    t5_57 = D*t5_30
-    t5_58 = t5_4*t5_47
-    t5_59 = sin_1Omega*t5_19
-    t5_60 = t5_23*t5_30
-    t5_61 = t5_50*t5_6
+    t5_1 = D*omega_c
+    t5_2 = A*omega_c**2
+    t5_3 = -P*sin_1Omega + cos_1Omega*t5_1 + sin_1Omega*t5_2
+    t5_4 = -t5_3
+    t5_5 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega - cos_1Omega*t5_2 + sin_1Omega*t5_1
+    t5_6 = 2*t5_3*t5_5
+    t5_7 = -t5_3**2 + t5_5**2
+    t5_8 = cos_1Omega*t5_6 - sin_1Omega*t5_7
+    t5_9 = cos_1Omega*t5_7 + sin_1Omega*t5_6
+    t5_10 = J_A**2*t5_0
     cubic_g_re = (1/2)*l*mg*t5_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*A*D*F*k_t*sin_3Omega*t5_0*t5_11*t5_2 + 2*A*D*P*sin_2Omega*t5_0*t5_11*t5_2
-        + 4*A*F*P*cos_1Omega*k_t*t5_0*t5_2*t5_28 + 2*A*F*P*cos_3Omega*k_t*t5_0*t5_2*t5_28
-        + 2*A*cos_2Omega*t5_0*t5_14*t5_15*t5_2*t5_28 + 2*A*cos_2Omega*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37
-        + 3*A*cos_2Omega*t5_0*t5_2*t5_28*t5_6 + A*cos_2Omega*t5_0*t5_2*t5_29*t5_31 + A*t5_0*t5_14*t5_15*t5_2*t5_28
-        + A*t5_0*t5_14*t5_2*t5_28*t5_36*t5_37 + 2*D*F*P*omega_c*sin_3Omega*t5_0*t5_15*t5_2*t5_42
-        + 4*D*omega_c*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42 + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
-        + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42 + 2*F*cos_1Omega*t5_0*t5_15*t5_2*t5_42*t5_6
-        + F*cos_3Omega*k_t*t5_0*t5_2*t5_28*t5_29 + F*cos_3Omega*t5_0*t5_15*t5_2*t5_26*t5_31*t5_42
-        + F*cos_3Omega*t5_0*t5_15*t5_2*t5_42*t5_6 + 4*P*cos_2Omega*t5_0*t5_14*t5_17*t5_2*t5_42
-        + 2*P*t5_0*t5_14*t5_17*t5_2*t5_42 - P*t5_28*t5_29*t5_30 + 3*cos_1Omega*t5_0*t5_18*t5_2*t5_36*t5_42
-        + cos_1Omega*t5_0*t5_18*t5_2*t5_43*t5_44 - 2*cos_1Omega*t5_10 - cos_1Omega*t5_17*t5_19
-        - 3*cos_1Omega*t5_19*t5_37*t5_45 - cos_1Omega*t5_33*t5_39 - cos_1Omega*t5_39*t5_41
-        - cos_1Omega*t5_47*t5_54*t5_55 + cos_2Omega*t5_0*t5_2*t5_24*t5_25 - cos_2Omega*t5_1*t5_3 - cos_3Omega*t5_10
-        - cos_3Omega*t5_33*t5_9 - cos_3Omega*t5_41*t5_51 - cos_3Omega*t5_47*t5_48*t5_55 - sin_3Omega*t5_22*t5_23
-        - sin_3Omega*t5_53 - t5_12*t5_4 - t5_13*t5_16 - t5_14*t5_30*t5_47*t5_56 - t5_27*t5_5 - 3*t5_32*t5_33
-        - t5_32*t5_34 - t5_32*t5_46 - t5_34*t5_40 - t5_35*t5_38 - t5_40*t5_46 - t5_47*t5_49 - t5_5*t5_7)
-    cubic_s_im = (2*A*D*F*cos_3Omega*k_t*t5_0*t5_11*t5_2 + 2*A*D*P*cos_2Omega*t5_0*t5_11*t5_2
-        + 4*A*F*P*sin_1Omega*t5_0*t5_15*t5_2*t5_28*t5_42 + 2*A*F*P*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_42
-        + 4*A*sin_2Omega*t5_0*t5_14*t5_17*t5_2*t5_28*t5_42 - A*t5_29*t5_31*t5_4
-        + 2*D*F*P*cos_3Omega*omega_c*t5_0*t5_15*t5_2*t5_42 + 4*D*cos_2Omega*omega_c*t5_0*t5_14*t5_17*t5_2*t5_42
-        + D*omega_c*t5_0*t5_14*t5_15*t5_2 + D*omega_c*t5_0*t5_14*t5_2*t5_36*t5_37
-        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_26*t5_31 + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_28*t5_29
-        + 2*F*k_t*sin_1Omega*t5_0*t5_2*t5_6 + F*k_t*sin_3Omega*t5_0*t5_2*t5_26*t5_31 + F*k_t*sin_3Omega*t5_0*t5_2*t5_6
-        + F*sin_3Omega*t5_0*t5_15*t5_2*t5_28*t5_29*t5_42 + 2*P*sin_2Omega*t5_0*t5_14*t5_15*t5_2
-        + 2*P*sin_2Omega*t5_0*t5_14*t5_2*t5_36*t5_37 + 3*P*sin_2Omega*t5_0*t5_2*t5_26*t5_31
-        + P*sin_2Omega*t5_0*t5_2*t5_28*t5_29 - cos_3Omega*t5_22*t5_23 - cos_3Omega*t5_53
-        + sin_1Omega*t5_0*t5_17*t5_18*t5_2 + 3*sin_1Omega*t5_0*t5_18*t5_2*t5_37*t5_45 - 4*sin_1Omega*t5_21*t5_47
-        - sin_1Omega*t5_33*t5_52 - sin_1Omega*t5_41*t5_52 - sin_1Omega*t5_48*t5_61 + sin_2Omega*t5_0*t5_1*t5_2
-        - sin_2Omega*t5_35*t5_56 - sin_3Omega*t5_22*t5_47 - sin_3Omega*t5_33*t5_51 - sin_3Omega*t5_41*t5_9
-        - sin_3Omega*t5_42*t5_61 - t5_12*t5_30 - t5_23*t5_49 - t5_24*t5_25*t5_4 - t5_27*t5_57 - t5_34*t5_58
-        - t5_34*t5_60 - 3*t5_36*t5_42*t5_59 - t5_43*t5_44*t5_59 - t5_46*t5_58 - t5_46*t5_60 - t5_57*t5_7 - 3*t5_58*t5_6)
+    cubic_s_re = -t5_10*(-t5_4*t5_8 + t5_5*t5_9)
+    cubic_s_im = -t5_10*(t5_4*t5_9 + t5_5*t5_8)
     # coefficient of R^2 conj(R) (the cubic form): geometric + saturation / alpha^2: 1 intermediate terms
     t6_0 = alpha**(-2)
     cubic_re = cubic_g_re + cubic_s_re*t6_0
@@ -1061,13 +977,9 @@ def delta_split() -> ca.Function:
     t1_0 = omega_c*tau_c
     cos_1Omega = ca.cos(t1_0)
     sin_1Omega = ca.sin(t1_0)
-    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 2 intermediate terms
-    t2_0 = cos_1Omega**2
-    t2_1 = sin_1Omega**2
-    cos_2Omega = t2_0 - t2_1
+    # harmonics cos(k Omega), sin(k Omega): parts of (cos Omega + i sin Omega)^k: 0 intermediate terms
+    cos_2Omega = cos_1Omega**2 - sin_1Omega**2
     sin_2Omega = 2*cos_1Omega*sin_1Omega
-    cos_3Omega = cos_1Omega**3 - 3*cos_1Omega*t2_1
-    sin_3Omega = -sin_1Omega**3 + 3*sin_1Omega*t2_0
     # coefficient of R'(T_1) in the secular terms (31): 13 intermediate terms
     t3_0 = D*tau_c
     t3_1 = 2*omega_c
@@ -1086,102 +998,22 @@ def delta_split() -> ca.Function:
         + t3_2*t3_3)
     rdot_im = (-cos_2Omega*t3_7 - sin_1Omega*t3_12 + sin_1Omega*t3_9 - sin_2Omega*t3_0 + sin_2Omega*t3_6 + t3_10*t3_2
         - t3_11*t3_3 + t3_2)
-    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 62 intermediate terms
+    # R^2 conj(R) coefficient: sin phi part, alpha^2 times the tanh part: 11 intermediate terms
     t4_0 = tau_c**2
-    t4_1 = P**3
-    t4_2 = J_A**2
-    t4_3 = t4_0*t4_2
-    t4_4 = sin_2Omega*t4_3
-    t4_5 = D*t4_4
-    t4_6 = P**2
-    t4_7 = omega_c*t4_6
-    t4_8 = F*t4_3
-    t4_9 = k_t*t4_8
-    t4_10 = t4_6*t4_9
-    t4_11 = omega_c**3
-    t4_12 = D**3*t4_11
-    t4_13 = P*t4_3
-    t4_14 = F**2
-    t4_15 = k_t**2
-    t4_16 = t4_14*t4_15
-    t4_17 = k_t**3
-    t4_18 = F**3
-    t4_19 = t4_18*t4_3
-    t4_20 = F*t4_13
-    t4_21 = k_t*t4_20
-    t4_22 = 2*t4_21
-    t4_23 = D*omega_c
-    t4_24 = A**3
-    t4_25 = omega_c**6
-    t4_26 = A**2
-    t4_27 = omega_c**5*t4_26
-    t4_28 = omega_c**2
-    t4_29 = D**2
-    t4_30 = cos_2Omega*t4_3
-    t4_31 = omega_c**4
-    t4_32 = P*t4_30
-    t4_33 = t4_26*t4_31
-    t4_34 = 2*t4_16
-    t4_35 = t4_13*t4_14
-    t4_36 = k_t**4
-    t4_37 = k_sum**(-2)
-    t4_38 = t4_36*t4_37
-    t4_39 = 2*t4_9
-    t4_40 = omega_c*t4_5
-    t4_41 = t4_28*t4_29
-    t4_42 = 1/k_sum
-    t4_43 = k_sum**(-3)
-    t4_44 = k_t**6
-    t4_45 = k_t**5
-    t4_46 = 2*t4_14*t4_38
-    t4_47 = A*t4_28
-    t4_48 = 2*t4_42
-    t4_49 = t4_14*t4_17*t4_3*t4_48
-    t4_50 = t4_15*t4_8
-    t4_51 = t4_42*t4_50
-    t4_52 = t4_48*t4_50
-    t4_53 = A*D*t4_11*t4_52
-    t4_54 = 4*t4_42
-    t4_55 = t4_15*t4_20
-    t4_56 = t4_17*t4_54
-    t4_57 = D*t4_30
-    t4_58 = t4_4*t4_47
-    t4_59 = sin_1Omega*t4_19
-    t4_60 = t4_23*t4_30
-    t4_61 = t4_50*t4_6
+    t4_1 = D*omega_c
+    t4_2 = A*omega_c**2
+    t4_3 = -P*sin_1Omega + cos_1Omega*t4_1 + sin_1Omega*t4_2
+    t4_4 = -t4_3
+    t4_5 = F*k_t*(k_sum - k_t)/k_sum + P*cos_1Omega - cos_1Omega*t4_2 + sin_1Omega*t4_1
+    t4_6 = 2*t4_3*t4_5
+    t4_7 = -t4_3**2 + t4_5**2
+    t4_8 = cos_1Omega*t4_6 - sin_1Omega*t4_7
+    t4_9 = cos_1Omega*t4_7 + sin_1Omega*t4_6
+    t4_10 = J_A**2*t4_0
     cubic_g_re = (1/2)*l*mg*t4_0/J_A
     cubic_g_im = 0
-    cubic_s_re = (2*A*D*F*k_t*sin_3Omega*t4_0*t4_11*t4_2 + 2*A*D*P*sin_2Omega*t4_0*t4_11*t4_2
-        + 4*A*F*P*cos_1Omega*k_t*t4_0*t4_2*t4_28 + 2*A*F*P*cos_3Omega*k_t*t4_0*t4_2*t4_28
-        + 2*A*cos_2Omega*t4_0*t4_14*t4_15*t4_2*t4_28 + 2*A*cos_2Omega*t4_0*t4_14*t4_2*t4_28*t4_36*t4_37
-        + 3*A*cos_2Omega*t4_0*t4_2*t4_28*t4_6 + A*cos_2Omega*t4_0*t4_2*t4_29*t4_31 + A*t4_0*t4_14*t4_15*t4_2*t4_28
-        + A*t4_0*t4_14*t4_2*t4_28*t4_36*t4_37 + 2*D*F*P*omega_c*sin_3Omega*t4_0*t4_15*t4_2*t4_42
-        + 4*D*omega_c*sin_2Omega*t4_0*t4_14*t4_17*t4_2*t4_42 + 2*F*cos_1Omega*t4_0*t4_15*t4_2*t4_26*t4_31*t4_42
-        + 2*F*cos_1Omega*t4_0*t4_15*t4_2*t4_28*t4_29*t4_42 + 2*F*cos_1Omega*t4_0*t4_15*t4_2*t4_42*t4_6
-        + F*cos_3Omega*k_t*t4_0*t4_2*t4_28*t4_29 + F*cos_3Omega*t4_0*t4_15*t4_2*t4_26*t4_31*t4_42
-        + F*cos_3Omega*t4_0*t4_15*t4_2*t4_42*t4_6 + 4*P*cos_2Omega*t4_0*t4_14*t4_17*t4_2*t4_42
-        + 2*P*t4_0*t4_14*t4_17*t4_2*t4_42 - P*t4_28*t4_29*t4_30 + 3*cos_1Omega*t4_0*t4_18*t4_2*t4_36*t4_42
-        + cos_1Omega*t4_0*t4_18*t4_2*t4_43*t4_44 - 2*cos_1Omega*t4_10 - cos_1Omega*t4_17*t4_19
-        - 3*cos_1Omega*t4_19*t4_37*t4_45 - cos_1Omega*t4_33*t4_39 - cos_1Omega*t4_39*t4_41
-        - cos_1Omega*t4_47*t4_54*t4_55 + cos_2Omega*t4_0*t4_2*t4_24*t4_25 - cos_2Omega*t4_1*t4_3 - cos_3Omega*t4_10
-        - cos_3Omega*t4_33*t4_9 - cos_3Omega*t4_41*t4_51 - cos_3Omega*t4_47*t4_48*t4_55 - sin_3Omega*t4_22*t4_23
-        - sin_3Omega*t4_53 - t4_12*t4_4 - t4_13*t4_16 - t4_14*t4_30*t4_47*t4_56 - t4_27*t4_5 - 3*t4_32*t4_33
-        - t4_32*t4_34 - t4_32*t4_46 - t4_34*t4_40 - t4_35*t4_38 - t4_40*t4_46 - t4_47*t4_49 - t4_5*t4_7)
-    cubic_s_im = (2*A*D*F*cos_3Omega*k_t*t4_0*t4_11*t4_2 + 2*A*D*P*cos_2Omega*t4_0*t4_11*t4_2
-        + 4*A*F*P*sin_1Omega*t4_0*t4_15*t4_2*t4_28*t4_42 + 2*A*F*P*sin_3Omega*t4_0*t4_15*t4_2*t4_28*t4_42
-        + 4*A*sin_2Omega*t4_0*t4_14*t4_17*t4_2*t4_28*t4_42 - A*t4_29*t4_31*t4_4
-        + 2*D*F*P*cos_3Omega*omega_c*t4_0*t4_15*t4_2*t4_42 + 4*D*cos_2Omega*omega_c*t4_0*t4_14*t4_17*t4_2*t4_42
-        + D*omega_c*t4_0*t4_14*t4_15*t4_2 + D*omega_c*t4_0*t4_14*t4_2*t4_36*t4_37
-        + 2*F*k_t*sin_1Omega*t4_0*t4_2*t4_26*t4_31 + 2*F*k_t*sin_1Omega*t4_0*t4_2*t4_28*t4_29
-        + 2*F*k_t*sin_1Omega*t4_0*t4_2*t4_6 + F*k_t*sin_3Omega*t4_0*t4_2*t4_26*t4_31 + F*k_t*sin_3Omega*t4_0*t4_2*t4_6
-        + F*sin_3Omega*t4_0*t4_15*t4_2*t4_28*t4_29*t4_42 + 2*P*sin_2Omega*t4_0*t4_14*t4_15*t4_2
-        + 2*P*sin_2Omega*t4_0*t4_14*t4_2*t4_36*t4_37 + 3*P*sin_2Omega*t4_0*t4_2*t4_26*t4_31
-        + P*sin_2Omega*t4_0*t4_2*t4_28*t4_29 - cos_3Omega*t4_22*t4_23 - cos_3Omega*t4_53
-        + sin_1Omega*t4_0*t4_17*t4_18*t4_2 + 3*sin_1Omega*t4_0*t4_18*t4_2*t4_37*t4_45 - 4*sin_1Omega*t4_21*t4_47
-        - sin_1Omega*t4_33*t4_52 - sin_1Omega*t4_41*t4_52 - sin_1Omega*t4_48*t4_61 + sin_2Omega*t4_0*t4_1*t4_2
-        - sin_2Omega*t4_35*t4_56 - sin_3Omega*t4_22*t4_47 - sin_3Omega*t4_33*t4_51 - sin_3Omega*t4_41*t4_9
-        - sin_3Omega*t4_42*t4_61 - t4_12*t4_30 - t4_23*t4_49 - t4_24*t4_25*t4_4 - t4_27*t4_57 - t4_34*t4_58
-        - t4_34*t4_60 - 3*t4_36*t4_42*t4_59 - t4_43*t4_44*t4_59 - t4_46*t4_58 - t4_46*t4_60 - t4_57*t4_7 - 3*t4_58*t4_6)
+    cubic_s_re = -t4_10*(-t4_4*t4_8 + t4_5*t4_9)
+    cubic_s_im = -t4_10*(t4_4*t4_9 + t4_5*t4_8)
     # denominator |R' coefficient|^2: 0 intermediate terms
     rdot_mod2 = rdot_im**2 + rdot_re**2
     # output terms: 1 intermediate terms

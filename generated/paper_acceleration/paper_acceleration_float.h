@@ -421,7 +421,7 @@ hb_status paper_acceleration_float_d_subdivision(
  * Paper equation analogue of (32), (33).
  * R'(T_1) = gamma R mu_1 + Delta R^2 conj(R); Re Delta < 0: supercritical.
  *
- * Derived by SymPy (675 operations after CSE):
+ * Derived by SymPy (159 operations after CSE):
  *   coefficient of R'(T_1) ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_float_check_parameters)
@@ -494,7 +494,7 @@ hb_status paper_acceleration_float_steady_amplitude(
  * alpha enters only the cubic saturation term, so the split is exact;
  * A = re_delta_g, B = re_delta_s (Nm^2).
  *
- * Derived by SymPy (638 operations after CSE):
+ * Derived by SymPy (122 operations after CSE):
  *   R^2 Rbar coefficient, sin phi part ((31)-like), derivation of model paper_acceleration
  *
  * @param[in] p physical parameters (checked by paper_acceleration_float_check_parameters)
@@ -767,7 +767,7 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  *   paper_acceleration_float_zero_delay_polynomial          140          32
  *   paper_acceleration_float_static_boundary                121          32
  *   paper_acceleration_float_d_subdivision                  494          96
- *   paper_acceleration_float_hopf_coefficients            1,063         208
+ *   paper_acceleration_float_hopf_coefficients              513          88
  *   paper_acceleration_float_hopf_coefficients_direct        1,165         344
  *   paper_acceleration_float_steady_amplitude                50          32
  *   paper_acceleration_float_control_torque                 255          36
@@ -779,12 +779,12 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  *   paper_acceleration_float_scaled_rhs_jacobian            490         140
  *   paper_acceleration_float_frequency_roots              3,124       2,060
  *   paper_acceleration_float_unstable_roots_at_zero_delay          526         176
- *   paper_acceleration_float_crossings                   61,635       7,476
+ *   paper_acceleration_float_crossings                   61,634       7,476
  *   paper_acceleration_float_critical_delay               8,335       7,508
- *   paper_acceleration_float_hopf_point                   9,191       7,556
+ *   paper_acceleration_float_hopf_point                   8,641       7,556
  *   paper_acceleration_float_unstable_root_count          8,346       7,404
  *   paper_acceleration_float_unstable_root_count_batch       16,345       7,436
- *   paper_acceleration_float_hopf_point_batch            18,424       7,596
+ *   paper_acceleration_float_hopf_point_batch            17,324       7,596
  */
 
 /**
