@@ -232,3 +232,23 @@ def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():
     # not of that form: a term of the O(1) part that is not linear in the states; not expanded
     assert TS.secular_terms_of_polynomial(eq + st["x1"] * st["x2"], states) is None
     assert TS.secular_terms_of_polynomial(st["w0"] + (1 + S.epsilon) * st["x1"], states) is None
+
+
+def test_factored_saturation_cubic_is_the_expanded_secular_coefficient():
+    """The saturation part of the R^2 Rbar coefficient of (31) as the Hopf stages evaluate it,
+    J_A^3 b U^2 Ubar (derivation.saturation_cubic, a few products), is the alpha^-2 part of
+    the expanded secular coefficient: to 30 digits at 20 random points in 40-digit arithmetic
+    (a rational function in the parameters and e^{i Omega}: a polynomial identity test), and
+    the random-point check that secular_cubic_split makes sees a relative change of 1e-20.
+    The paper's model here; every derivation of every model makes the same check."""
+    import sympy as sp
+
+    desc = Dm.load("paper")
+    _, _, cubic = G.secular_coefficients(desc)
+    expanded = sp.Add(*[c for c, e in (t.as_coeff_exponent(S.alpha)
+                                       for t in sp.Add.make_args(sp.expand(cubic))) if e == -2])
+    factored = G.saturation_cubic(desc)
+    assert G.secular_cubic_split(desc)[1] == factored
+    assert sp.count_ops(factored) < sp.count_ops(expanded) / 10
+    assert G._same_at_random_points(factored, expanded, points=20)
+    assert not G._same_at_random_points(factored * (1 + sp.Rational(1, 10**20)), expanded)
