@@ -243,12 +243,14 @@ def test_factored_saturation_cubic_is_the_expanded_secular_coefficient():
     The paper's model here; every derivation of every model makes the same check."""
     import sympy as sp
 
+    from derive.cache import model_quantities
+
     desc = Dm.load("paper")
-    _, _, cubic = G.secular_coefficients(desc)
-    expanded = sp.Add(*[c for c, e in (t.as_coeff_exponent(S.alpha)
-                                       for t in sp.Add.make_args(sp.expand(cubic))) if e == -2])
+    q = model_quantities(desc)  # the derivation (cached): its expanded R^2 Rbar coefficient
+    expanded = sp.Add(*[c for c, e in (t.as_coeff_exponent(S.alpha) for t in sp.Add.make_args(
+        sp.expand(q["secular_cubic"].expr))) if e == -2])
     factored = G.saturation_cubic(desc)
-    assert G.secular_cubic_split(desc)[1] == factored
+    assert q["secular_cubic_saturation"].expr == factored
     assert sp.count_ops(factored) < sp.count_ops(expanded) / 10
     assert G._same_at_random_points(factored, expanded, points=20)
     assert not G._same_at_random_points(factored * (1 + sp.Rational(1, 10**20)), expanded)
