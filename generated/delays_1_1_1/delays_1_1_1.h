@@ -719,10 +719,10 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_axis_polynomials                           157          32
  *   delays_1_1_1_characteristic_function                    517         216
  *   delays_1_1_1_characteristic_on_axis                     417         136
- *   delays_1_1_1_root_sensitivity                           419         136
+ *   delays_1_1_1_root_sensitivity                           420         136
  *   delays_1_1_1_zero_delay_polynomial                      124          32
  *   delays_1_1_1_static_boundary                            110          32
- *   delays_1_1_1_d_subdivision                              362         112
+ *   delays_1_1_1_d_subdivision                              361         112
  *   delays_1_1_1_hopf_coefficients                          500         208
  *   delays_1_1_1_hopf_coefficients_direct                   701         352
  *   delays_1_1_1_steady_amplitude                            49          32
@@ -733,14 +733,14 @@ void delays_1_1_1_model(const delays_1_1_1_params *p, hb_model *m);
  *   delays_1_1_1_rhs_jacobian                               391         200
  *   delays_1_1_1_scaled_rhs                                 320         160
  *   delays_1_1_1_scaled_rhs_jacobian                        452         264
- *   delays_1_1_1_frequency_roots                            851       4,040
+ *   delays_1_1_1_frequency_roots                            842       4,040
  *   delays_1_1_1_unstable_roots_at_zero_delay               271         200
- *   delays_1_1_1_crossings                               28,569      11,424
- *   delays_1_1_1_critical_delay                           1,819      11,480
- *   delays_1_1_1_hopf_point                               2,199      11,544
- *   delays_1_1_1_unstable_root_count                      1,772      11,368
- *   delays_1_1_1_unstable_root_count_batch                3,319      11,392
- *   delays_1_1_1_hopf_point_batch                         4,440      11,584
+ *   delays_1_1_1_crossings                               28,561      11,424
+ *   delays_1_1_1_critical_delay                           1,810      11,480
+ *   delays_1_1_1_hopf_point                               2,190      11,544
+ *   delays_1_1_1_unstable_root_count                      1,764      11,368
+ *   delays_1_1_1_unstable_root_count_batch                3,301      11,392
+ *   delays_1_1_1_hopf_point_batch                         4,421      11,584
  */
 
 /**

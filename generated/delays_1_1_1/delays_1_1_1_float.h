@@ -744,14 +744,14 @@ void delays_1_1_1_float_model(const delays_1_1_1_float_params *p, hbf_model *m);
  *   delays_1_1_1_float_rhs_jacobian                         370         100
  *   delays_1_1_1_float_scaled_rhs                           309          84
  *   delays_1_1_1_float_scaled_rhs_jacobian                  430         132
- *   delays_1_1_1_float_frequency_roots                      820       2,052
+ *   delays_1_1_1_float_frequency_roots                      814       2,052
  *   delays_1_1_1_float_unstable_roots_at_zero_delay          460         176
- *   delays_1_1_1_float_crossings                        144,041       7,476
- *   delays_1_1_1_float_critical_delay                     2,670       7,508
- *   delays_1_1_1_float_hopf_point                         3,051       7,556
- *   delays_1_1_1_float_unstable_root_count                2,684       7,404
- *   delays_1_1_1_float_unstable_root_count_batch          5,230       7,436
- *   delays_1_1_1_float_hopf_point_batch                   6,145       7,596
+ *   delays_1_1_1_float_crossings                        144,035       7,476
+ *   delays_1_1_1_float_critical_delay                     2,663       7,508
+ *   delays_1_1_1_float_hopf_point                         3,044       7,556
+ *   delays_1_1_1_float_unstable_root_count                2,676       7,404
+ *   delays_1_1_1_float_unstable_root_count_batch          5,218       7,436
+ *   delays_1_1_1_float_hopf_point_batch                   6,130       7,596
  */
 
 /**

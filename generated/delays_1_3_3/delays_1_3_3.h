@@ -759,14 +759,14 @@ void delays_1_3_3_model(const delays_1_3_3_params *p, hb_model *m);
  *   delays_1_3_3_rhs_jacobian                               407         200
  *   delays_1_3_3_scaled_rhs                                 330         168
  *   delays_1_3_3_scaled_rhs_jacobian                        475         256
- *   delays_1_3_3_frequency_roots                          7,760       4,080
+ *   delays_1_3_3_frequency_roots                          7,737       4,080
  *   delays_1_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_1_3_3_crossings                               55,854      11,464
- *   delays_1_3_3_critical_delay                          27,129      11,512
- *   delays_1_3_3_hopf_point                              27,434      11,584
- *   delays_1_3_3_unstable_root_count                     27,087      11,400
- *   delays_1_3_3_unstable_root_count_batch               54,190      11,432
- *   delays_1_3_3_hopf_point_batch                        54,910      11,624
+ *   delays_1_3_3_crossings                               55,830      11,464
+ *   delays_1_3_3_critical_delay                          27,106      11,512
+ *   delays_1_3_3_hopf_point                              27,411      11,584
+ *   delays_1_3_3_unstable_root_count                     27,065      11,400
+ *   delays_1_3_3_unstable_root_count_batch               54,145      11,432
+ *   delays_1_3_3_hopf_point_batch                        54,864      11,624
  */
 
 /**

@@ -754,7 +754,7 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_elimination_coefficients             180          32
  *   delays_1_3_3_float_delay_coefficients                   146          32
  *   delays_1_3_3_float_axis_polynomials                     170          32
- *   delays_1_3_3_float_characteristic_function              778         144
+ *   delays_1_3_3_float_characteristic_function              779         144
  *   delays_1_3_3_float_characteristic_on_axis               438          72
  *   delays_1_3_3_float_root_sensitivity                     474          72
  *   delays_1_3_3_float_zero_delay_polynomial                125          32
@@ -770,14 +770,14 @@ void delays_1_3_3_float_model(const delays_1_3_3_float_params *p, hbf_model *m);
  *   delays_1_3_3_float_rhs_jacobian                         389         100
  *   delays_1_3_3_float_scaled_rhs                           319          84
  *   delays_1_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_1_3_3_float_frequency_roots                    7,420       2,060
+ *   delays_1_3_3_float_frequency_roots                    7,400       2,060
  *   delays_1_3_3_float_unstable_roots_at_zero_delay          498         176
- *   delays_1_3_3_float_crossings                         48,085       7,476
- *   delays_1_3_3_float_critical_delay                    46,535       7,508
- *   delays_1_3_3_float_hopf_point                        46,839       7,556
- *   delays_1_3_3_float_unstable_root_count               46,539       7,404
- *   delays_1_3_3_float_unstable_root_count_batch         92,740       7,436
- *   delays_1_3_3_float_hopf_point_batch                  93,720       7,596
+ *   delays_1_3_3_float_crossings                         48,058       7,476
+ *   delays_1_3_3_float_critical_delay                    46,508       7,508
+ *   delays_1_3_3_float_hopf_point                        46,811       7,556
+ *   delays_1_3_3_float_unstable_root_count               46,510       7,404
+ *   delays_1_3_3_float_unstable_root_count_batch         92,684       7,436
+ *   delays_1_3_3_float_hopf_point_batch                  93,664       7,596
  */
 
 /**

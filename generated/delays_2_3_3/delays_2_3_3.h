@@ -743,9 +743,9 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_elimination_coefficients                   190          72
  *   delays_2_3_3_delay_coefficients                         150          32
  *   delays_2_3_3_axis_polynomials                           171          40
- *   delays_2_3_3_characteristic_function                    824         248
+ *   delays_2_3_3_characteristic_function                    825         248
  *   delays_2_3_3_characteristic_on_axis                     451         168
- *   delays_2_3_3_root_sensitivity                           442         136
+ *   delays_2_3_3_root_sensitivity                           444         136
  *   delays_2_3_3_zero_delay_polynomial                      124          32
  *   delays_2_3_3_static_boundary                            110          32
  *   delays_2_3_3_d_subdivision                              575         136
@@ -759,14 +759,14 @@ void delays_2_3_3_model(const delays_2_3_3_params *p, hb_model *m);
  *   delays_2_3_3_rhs_jacobian                               407         200
  *   delays_2_3_3_scaled_rhs                                 330         168
  *   delays_2_3_3_scaled_rhs_jacobian                        475         256
- *   delays_2_3_3_frequency_roots                          7,526       4,080
+ *   delays_2_3_3_frequency_roots                          7,517       4,080
  *   delays_2_3_3_unstable_roots_at_zero_delay               271         192
- *   delays_2_3_3_crossings                               55,106      11,464
- *   delays_2_3_3_critical_delay                          27,201      11,512
- *   delays_2_3_3_hopf_point                              27,507      11,584
- *   delays_2_3_3_unstable_root_count                     27,160      11,400
- *   delays_2_3_3_unstable_root_count_batch               54,335      11,432
- *   delays_2_3_3_hopf_point_batch                        55,057      11,624
+ *   delays_2_3_3_crossings                               55,084      11,464
+ *   delays_2_3_3_critical_delay                          27,177      11,512
+ *   delays_2_3_3_hopf_point                              27,485      11,584
+ *   delays_2_3_3_unstable_root_count                     27,136      11,400
+ *   delays_2_3_3_unstable_root_count_batch               54,289      11,432
+ *   delays_2_3_3_hopf_point_batch                        55,012      11,624
  */
 
 /**

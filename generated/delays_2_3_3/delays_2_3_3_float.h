@@ -754,14 +754,14 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_elimination_coefficients             190          32
  *   delays_2_3_3_float_delay_coefficients                   146          32
  *   delays_2_3_3_float_axis_polynomials                     174          32
- *   delays_2_3_3_float_characteristic_function              788         152
+ *   delays_2_3_3_float_characteristic_function              786         152
  *   delays_2_3_3_float_characteristic_on_axis               440          72
  *   delays_2_3_3_float_root_sensitivity                     466          72
  *   delays_2_3_3_float_zero_delay_polynomial                125          32
  *   delays_2_3_3_float_static_boundary                      111          32
- *   delays_2_3_3_float_d_subdivision                        569          96
+ *   delays_2_3_3_float_d_subdivision                        570          96
  *   delays_2_3_3_float_hopf_coefficients                    503          96
- *   delays_2_3_3_float_hopf_coefficients_direct           1,203         296
+ *   delays_2_3_3_float_hopf_coefficients_direct           1,204         296
  *   delays_2_3_3_float_steady_amplitude                      50          32
  *   delays_2_3_3_float_control_torque                       238          36
  *   delays_2_3_3_float_foot_moment                          100          32
@@ -770,14 +770,14 @@ void delays_2_3_3_float_model(const delays_2_3_3_float_params *p, hbf_model *m);
  *   delays_2_3_3_float_rhs_jacobian                         389         100
  *   delays_2_3_3_float_scaled_rhs                           319          84
  *   delays_2_3_3_float_scaled_rhs_jacobian                  445         124
- *   delays_2_3_3_float_frequency_roots                    7,043       2,060
+ *   delays_2_3_3_float_frequency_roots                    7,015       2,060
  *   delays_2_3_3_float_unstable_roots_at_zero_delay          491         176
- *   delays_2_3_3_float_crossings                         45,693       7,476
- *   delays_2_3_3_float_critical_delay                    40,101       7,508
- *   delays_2_3_3_float_hopf_point                        40,408       7,556
- *   delays_2_3_3_float_unstable_root_count               40,585       7,404
- *   delays_2_3_3_float_unstable_root_count_batch         79,881       7,436
- *   delays_2_3_3_float_hopf_point_batch                  80,858       7,596
+ *   delays_2_3_3_float_crossings                         45,678       7,476
+ *   delays_2_3_3_float_critical_delay                    40,074       7,508
+ *   delays_2_3_3_float_hopf_point                        40,380       7,556
+ *   delays_2_3_3_float_unstable_root_count               40,559       7,404
+ *   delays_2_3_3_float_unstable_root_count_batch         79,825       7,436
+ *   delays_2_3_3_float_hopf_point_batch                  80,803       7,596
  */
 
 /**

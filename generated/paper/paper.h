@@ -729,14 +729,14 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_elimination_coefficients                          164          56
  *   paper_delay_coefficients                                149          32
  *   paper_axis_polynomials                                  161          32
- *   paper_characteristic_function                           812         248
+ *   paper_characteristic_function                           811         248
  *   paper_characteristic_on_axis                            436         144
  *   paper_root_sensitivity                                  446         168
  *   paper_zero_delay_polynomial                             124          32
  *   paper_static_boundary                                   110          32
  *   paper_d_subdivision                                     485         136
  *   paper_hopf_coefficients                                 515         224
- *   paper_hopf_coefficients_direct                        1,114         552
+ *   paper_hopf_coefficients_direct                        1,115         552
  *   paper_steady_amplitude                                   49          32
  *   paper_control_torque                                    245         104
  *   paper_foot_moment                                       102          32
@@ -745,14 +745,14 @@ void paper_model(const paper_params *p, hb_model *m);
  *   paper_rhs_jacobian                                      407         200
  *   paper_scaled_rhs                                        330         168
  *   paper_scaled_rhs_jacobian                               475         256
- *   paper_frequency_roots                                 2,942       4,080
+ *   paper_frequency_roots                                 2,927       4,080
  *   paper_unstable_roots_at_zero_delay                      271         192
- *   paper_crossings                                      41,106      11,464
- *   paper_critical_delay                                 11,040      11,512
- *   paper_hopf_point                                     11,337      11,584
- *   paper_unstable_root_count                            11,425      11,400
- *   paper_unstable_root_count_batch                      22,865      11,432
- *   paper_hopf_point_batch                               22,719      11,624
+ *   paper_crossings                                      41,056      11,464
+ *   paper_critical_delay                                 10,989      11,512
+ *   paper_hopf_point                                     11,287      11,584
+ *   paper_unstable_root_count                            11,374      11,400
+ *   paper_unstable_root_count_batch                      22,764      11,432
+ *   paper_hopf_point_batch                               22,616      11,624
  */
 
 /**

@@ -742,7 +742,7 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_delay_coefficients                          145          32
  *   paper_float_axis_polynomials                            161          32
  *   paper_float_characteristic_function                     780         136
- *   paper_float_characteristic_on_axis                      428          72
+ *   paper_float_characteristic_on_axis                      429          72
  *   paper_float_root_sensitivity                            461          72
  *   paper_float_zero_delay_polynomial                       125          32
  *   paper_float_static_boundary                             111          32
@@ -757,14 +757,14 @@ void paper_float_model(const paper_float_params *p, hbf_model *m);
  *   paper_float_rhs_jacobian                                389         100
  *   paper_float_scaled_rhs                                  319          84
  *   paper_float_scaled_rhs_jacobian                         445         124
- *   paper_float_frequency_roots                           3,069       2,060
+ *   paper_float_frequency_roots                           3,061       2,060
  *   paper_float_unstable_roots_at_zero_delay                486         176
- *   paper_float_crossings                                60,008       7,476
- *   paper_float_critical_delay                            8,219       7,508
- *   paper_float_hopf_point                                8,515       7,556
- *   paper_float_unstable_root_count                       8,223       7,404
- *   paper_float_unstable_root_count_batch                16,120       7,436
- *   paper_float_hopf_point_batch                         17,071       7,596
+ *   paper_float_crossings                                60,000       7,476
+ *   paper_float_critical_delay                            8,213       7,508
+ *   paper_float_hopf_point                                8,509       7,556
+ *   paper_float_unstable_root_count                       8,215       7,404
+ *   paper_float_unstable_root_count_batch                16,106       7,436
+ *   paper_float_hopf_point_batch                         17,059       7,596
  */
 
 /**

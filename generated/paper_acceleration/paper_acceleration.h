@@ -771,14 +771,14 @@ void paper_acceleration_model(const paper_acceleration_params *p, hb_model *m);
  *   paper_acceleration_rhs_jacobian                         431         200
  *   paper_acceleration_scaled_rhs                           352         176
  *   paper_acceleration_scaled_rhs_jacobian                  519         264
- *   paper_acceleration_frequency_roots                    2,915       4,080
+ *   paper_acceleration_frequency_roots                    2,900       4,080
  *   paper_acceleration_unstable_roots_at_zero_delay          285         192
- *   paper_acceleration_crossings                         43,484      11,464
- *   paper_acceleration_critical_delay                    11,755      11,512
- *   paper_acceleration_hopf_point                        12,049      11,584
- *   paper_acceleration_unstable_root_count               12,170      11,400
- *   paper_acceleration_unstable_root_count_batch         24,355      11,432
- *   paper_acceleration_hopf_point_batch                  24,137      11,624
+ *   paper_acceleration_crossings                         43,431      11,464
+ *   paper_acceleration_critical_delay                    11,734      11,512
+ *   paper_acceleration_hopf_point                        12,026      11,584
+ *   paper_acceleration_unstable_root_count               12,149      11,400
+ *   paper_acceleration_unstable_root_count_batch         24,311      11,432
+ *   paper_acceleration_hopf_point_batch                  24,094      11,624
  */
 
 /**

@@ -777,14 +777,14 @@ void paper_acceleration_float_model(const paper_acceleration_float_params *p, hb
  *   paper_acceleration_float_rhs_jacobian                   418         100
  *   paper_acceleration_float_scaled_rhs                     341          92
  *   paper_acceleration_float_scaled_rhs_jacobian            490         140
- *   paper_acceleration_float_frequency_roots              3,124       2,060
+ *   paper_acceleration_float_frequency_roots              3,118       2,060
  *   paper_acceleration_float_unstable_roots_at_zero_delay          526         176
- *   paper_acceleration_float_crossings                   61,634       7,476
- *   paper_acceleration_float_critical_delay               8,335       7,508
- *   paper_acceleration_float_hopf_point                   8,641       7,556
- *   paper_acceleration_float_unstable_root_count          8,346       7,404
- *   paper_acceleration_float_unstable_root_count_batch       16,345       7,436
- *   paper_acceleration_float_hopf_point_batch            17,324       7,596
+ *   paper_acceleration_float_crossings                   61,628       7,476
+ *   paper_acceleration_float_critical_delay               8,329       7,508
+ *   paper_acceleration_float_hopf_point                   8,634       7,556
+ *   paper_acceleration_float_unstable_root_count          8,339       7,404
+ *   paper_acceleration_float_unstable_root_count_batch       16,330       7,436
+ *   paper_acceleration_float_hopf_point_batch            17,310       7,596
  */
 
 /**

@@ -311,6 +311,18 @@ static hb_real poly_eval(const hb_real *c, int n, hb_real x)
     return v;
 }
 
+/* |c[0]| x^n + |c[1]| x^(n-1) + ... + |c[n]| by Horner's rule: the size of the terms of c at
+ * x >= 0, against which its value is judged */
+static hb_real poly_size(const hb_real *c, int n, hb_real x)
+{
+    hb_real v = HB_FABS(c[0]);
+    int i;
+    for (i = 1; i <= n; ++i) {
+        v = v * x + HB_FABS(c[i]);
+    }
+    return v;
+}
+
 /* c(x), c'(x) and c''(x)/2 together: Horner's rule for the value and the first two Taylor
  * coefficients at x (written out for the degrees 3 and 4 of the usual frequency polynomials
  * and their derivatives, the same operations in the same order as the loop) */
@@ -674,6 +686,7 @@ hb_status HB_ID(real_roots)(const hb_real *c, int n, hb_real lo, hb_real hi, hb_
  * two Newton steps; *slope is the cubic's derivative there. */
 static hb_real largest_cubic_root(hb_real a, hb_real b, hb_real c, hb_real *slope)
 {
+    const hb_real cubic[4] = {HB_K(1.0), a, b, c};
     const hb_real third = a / HB_K(3.0);
     const hb_real pp = b - a * third;                           /* w^3 + pp w + qq, z = w - a/3 */
     const hb_real half_q = HB_K(0.5) * (third * (HB_K(2.0) * third * third - b) + c);
@@ -694,8 +707,8 @@ static hb_real largest_cubic_root(hb_real a, hb_real b, hb_real c, hb_real *slop
     }
     z = w - third;
     for (it = 0; it < 2; ++it) {
-        const hb_real gz = ((z + a) * z + b) * z + c;
-        dz = (HB_K(3.0) * z + HB_K(2.0) * a) * z + b;
+        hb_real half_second;
+        const hb_real gz = poly_eval_d2(cubic, 3, z, &dz, &half_second);
         if (dz > HB_K(0.0)) {
             z -= gz / dz;
         }
@@ -714,8 +727,9 @@ static bool quartic_newton(const hb_real *c, hb_real x, hb_real *root)
     bool ok = true;
     int it;
     for (it = 0; (it < HB_QUARTIC_NEWTON) && !done && ok; ++it) {
-        const hb_real f = (((u + c[1]) * u + c[2]) * u + c[3]) * u + c[4];
-        const hb_real d = ((HB_K(4.0) * u + HB_K(3.0) * c[1]) * u + HB_K(2.0) * c[2]) * u + c[3];
+        hb_real d;
+        hb_real half_second;
+        const hb_real f = poly_eval_d2(c, 4, u, &d, &half_second);
         const hb_real step = f / d;
         if (!isfinite(step)) {
             ok = false;
@@ -821,13 +835,10 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
              && factor_roots(-s, big_is_v ? big : small, h, &zr[2], &zi[2]);
     }
     if (ok) { /* the bound on |c| at the critical points, squared, against (4 HB_TOUCH size)^2 */
-        hb_real size_bound = HB_K(1.0);
+        hb_real size_bound = poly_size(c, 4, hi);
         hb_real d2[6]; /* squared distances of the roots 01, 02, 03, 12, 13, 23 */
         hb_real bound = HB_REAL_MAX;
         int k = 0;
-        for (i = 1; i <= 4; ++i) {
-            size_bound = size_bound * hi + HB_FABS(c[i]);
-        }
         for (i = 0; i < 4; ++i) {
             for (j = i + 1; j < 4; ++j) {
                 const hb_real dr = zr[i] - zr[j];
@@ -871,7 +882,7 @@ static bool quartic_roots(const hb_real *c, hb_real hi, hb_real *roots, int *cou
         ok = in[i] > in[i - 1];
     }
     if (ok) {
-        const hb_real f_hi = (((hi + c[1]) * hi + c[2]) * hi + c[3]) * hi + c[4];
+        const hb_real f_hi = poly_eval(c, 4, hi);
         const bool sign_change = (f_hi < HB_K(0.0)) != (c[4] < HB_K(0.0));
         ok = !is_zero(f_hi) && (sign_change ? ((m % 2) == 1) : ((m % 2) == 0));
     }
@@ -899,28 +910,19 @@ static void touching_roots(const hb_real *c, int deg, const hb_real *crit, int n
     int j;
     int k = 0;
     int m = 0;
-    hb_real size_bound = HB_K(0.0); /* sum |c_i| x^i <= this for 0 < x < HB_ROOT_MARGIN */
-    for (i = 0; i <= deg; ++i) {
-        size_bound = size_bound * HB_ROOT_MARGIN + HB_FABS(c[i]);
-    }
+    /* sum |c_i| x^i <= this for 0 < x < HB_ROOT_MARGIN */
+    const hb_real size_bound = poly_size(c, deg, HB_ROOT_MARGIN);
     for (j = 0; j < ncrit; ++j) {
         const hb_real x = crit[j];
-        hb_real size = HB_K(0.0);
-        hb_real value = c[0];
+        const hb_real value = poly_eval(c, deg, x);
         bool near = false;
-        for (i = 1; i <= deg; ++i) {
-            value = value * x + c[i];
-        }
         if (!(HB_FABS(value) <= HB_TOUCH * size_bound)) {
             continue; /* far from zero: no double root here */
-        }
-        for (i = 0; i <= deg; ++i) {
-            size = size * x + HB_FABS(c[i]);
         }
         for (i = 0; i < *n; ++i) {
             near = near || (HB_FABS(u[i] - x) <= HB_TOUCH_NEAR * x);
         }
-        if (near || !(HB_FABS(value) <= HB_TOUCH * size) || (*n + m >= deg)) {
+        if (near || !(HB_FABS(value) <= HB_TOUCH * poly_size(c, deg, x)) || (*n + m >= deg)) {
             continue;
         }
         while ((k < *n) && (u[k] < x)) { /* merge: the roots below x first */
