@@ -3,7 +3,6 @@ another tool, shipped with the audit: derive/paper/reference/, nothing outside t
 
 import json
 import os
-import sys
 
 import pytest
 
@@ -35,44 +34,24 @@ def cli(capsys):
     return run
 
 
-def _render_in_worker(name: str) -> float:
-    """Derive and render one shipped model into the cache (a prefill worker's task)."""
-    import time
-
-    from derive.codegen.generate import model_folder
-    from derive.models import load
-
-    t0 = time.perf_counter()
-    model_folder(load(name))
-    return time.perf_counter() - t0
-
-
-def prefill_cache(jobs: int) -> tuple[int, float, float]:
+def prefill_cache(jobs: int) -> tuple[int, float]:
     """Derive and render every shipped model into the user's cache, up to ``jobs`` models at
-    once (the longest first), so that the test workers find them there instead of each doing
-    the same derivations and renderings at the same time (a cold run, as on a fresh machine);
-    with the cache filled it only finds them.  A model that fails is left to its tests to
-    report.  Returns (models, seconds, the seconds of the tasks added up)."""
-    import multiprocessing
+    once (``make derive``'s pool, :func:`derive.codegen.cli.rendered_models`: the longest
+    first), so that the test workers find them there instead of each doing the same
+    derivations and renderings at the same time (a cold run, as on a fresh machine); with the
+    cache filled it only finds them.  A model that fails is left to its tests to report.
+    Returns (models, seconds)."""
     import time
-    from concurrent.futures import ProcessPoolExecutor
 
-    from derive.codegen.cli import _cost
+    from derive.codegen.cli import rendered_models
     from derive.models import load
 
     t0 = time.perf_counter()
-    names = sorted(MODELS, key=lambda n: -_cost(load(n)))
-    method = "fork" if sys.platform == "linux" else "spawn"
-    with ProcessPoolExecutor(min(jobs, len(names)),
-                             mp_context=multiprocessing.get_context(method)) as pool:
-        futures = [pool.submit(_render_in_worker, n) for n in names]
-        busy = 0.0
-        for future in futures:
-            try:
-                busy += future.result()
-            except Exception:  # noqa: BLE001, S110 - the model's own tests report it
-                pass
-    return len(names), time.perf_counter() - t0, busy
+    try:
+        rendered_models([load(n) for n in MODELS], jobs)
+    except ValueError:  # a model that fails: its own tests say so
+        pass
+    return len(MODELS), time.perf_counter() - t0
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
@@ -84,8 +63,8 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     jobs = getattr(config.option, "numprocesses", None)
     if not isinstance(jobs, int) or jobs < 2 or os.environ.get("DERIVE_NO_CACHE") == "1":
         return
-    n, seconds, busy = prefill_cache(jobs)
+    n, seconds = prefill_cache(jobs)
     reporter = config.pluginmanager.get_plugin("terminalreporter")
     if reporter is not None:
         reporter.write_line(f"cache prefilled: {n} shipped models derived and rendered, "
-                            f"or found, in {seconds:.1f} s ({busy:.1f} s of work)")
+                            f"or found, in {seconds:.1f} s")

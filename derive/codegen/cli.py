@@ -87,13 +87,19 @@ def _derivation(desc) -> tuple[dict, float, str]:  # noqa: ANN001 - a ModelDescr
 
 
 def _code(desc) -> tuple[dict[str, str], str]:  # noqa: ANN001 - a ModelDescription
-    """(files, what the code took) of one model whose quantities this process has."""
+    """(files, what the code took) of one model whose quantities this process has; the
+    rendering is also kept in the cache (the folder the backends build from), unless the cache
+    cannot take it (a full disk: the command's own output is what matters)."""
     import time
 
-    from derive.codegen.generate import model_files
+    from derive.codegen.generate import model_files, model_folder
 
     t0 = time.perf_counter()
     files = model_files(desc)
+    try:
+        model_folder(desc)  # the same files (model_files is cached in this process)
+    except OSError:
+        pass
     return files, f"code in {time.perf_counter() - t0:.1f} s ({len(files)} files)"
 
 
