@@ -187,22 +187,23 @@ def test_axis_polynomials_are_d_on_the_imaginary_axis(name):
 
 # --- the faster derivation steps give what the direct ones give (issue 12, goal 4) ----------
 def test_resultant_factors_are_those_of_factoring_the_whole_resultant():
-    """Res_x(E1, E2) by the Sylvester determinant is SymPy's resultant, and its factors found
-    by dividing out the factors of the leading coefficients first are, in order and sign,
-    those of ``factor_list`` of the whole resultant (delays_1_1_1 has a square factor)."""
+    """The factors of Res_x(E1, E2) from FLINT are, in order and sign, those of SymPy's
+    ``factor_list`` of SymPy's resultant (delays_1_1_1 has a square factor), and with their
+    multiplicities they multiply to that resultant up to a constant."""
     import sympy as sp
     import sympy.core.random as sympy_random
 
     d = Dm.load("delays_1_1_1")
     e1, e2 = G.elimination_polynomials(d)
     res = sp.resultant(e1, e2, G.x_cos)
-    assert sp.expand(G._sylvester_resultant(e1, e2).as_expr() - res) == 0
     sympy_random.rng.seed(0)
     _, whole = sp.factor_list(res, S.omega)
     assert max(k for _, k in whole) >= 2
     expected = [sp.expand(f) for f, _ in whole if f.has(S.omega)]
     assert [sp.srepr(f) for f in G.frequency_resultant_factors(d)] == \
         [sp.srepr(f) for f in expected]
+    product = sp.Mul(*[f.as_expr() ** k for f, k in G._resultant_factors(e1, e2)])
+    assert sp.cancel(res / product).is_Number
 
 
 def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():

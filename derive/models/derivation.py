@@ -27,10 +27,9 @@ import math
 from functools import cache
 from typing import NamedTuple
 
+import flint
 import numpy as np
 import sympy as sp
-import sympy.core.random as sympy_random
-from sympy.polys.matrices import DomainMatrix
 
 from derive import symbols as S
 from derive.models import body as B
@@ -93,11 +92,30 @@ def scaled_acceleration(desc: ModelDescription) -> sp.Expr:
     eq = B.reduced_equation().subs(B.Q, torque)
     eq = eq.subs({B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2},
                  simultaneous=True)
-    # w_0 is already d^2 phi / dT^2.  sp.solve simplifies its solution (sp.simplify, about
-    # 3 s here, most of it trigsimp on sin and tanh); simplifying it a second time gave the
-    # same expression for every shipped model and doubled the cost, so it is not repeated.
-    (acc,) = sp.solve(eq, state("w", 0))
-    return acc
+    # w_0 is already d^2 phi / dT^2.  The equation is linear in it (J_A w_0 / tau^2 + ...).
+    w_0 = state("w", 0)
+    coefficients = sp.Poly(eq, w_0).all_coeffs()
+    if len(coefficients) != 2:
+        raise ArithmeticError(f"the equation of motion of {desc.name} is not linear in "
+                              f"phi'': {eq}")
+    return _simplified_rational(sp.cancel(-coefficients[1] / coefficients[0]))
+
+
+def _simplified_rational(expr: sp.Expr) -> sp.Expr:
+    """``expr`` (one fraction) simplified as a rational function of its function values (sin,
+    tanh), each value's arguments simplified on their own, the sign drawn out of the numerator.
+
+    This is the form ``sp.solve`` gave for every shipped model (checked byte for byte by the
+    regenerated output), at a tenth of the cost: sp.solve's ``sp.simplify`` spends 4-9 s per
+    model in trigsimp and exptrigsimp, which find nothing to do between independent
+    function values."""
+    values = sorted(expr.atoms(sp.Function), key=sp.default_sort_key)
+    as_symbols = {value: sp.Dummy() for value in values}
+    back = {symbol: value.func(*[sp.simplify(a) for a in value.args])
+            for value, symbol in as_symbols.items()}
+    simplified = sp.simplify(expr.xreplace(as_symbols)).xreplace(back)
+    numerator, denominator = sp.fraction(simplified)
+    return sp.signsimp(-numerator / (-denominator))
 
 
 def states(desc: ModelDescription) -> tuple[sp.Symbol, ...]:
@@ -196,25 +214,46 @@ def elimination_polynomials(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
             sp.expand((r1**2 + i1**2) * (1 - x_cos**2) - (r0**2 + i0**2)))
 
 
-def _sylvester_resultant(e1: sp.Expr, e2: sp.Expr) -> sp.Poly:
-    """Res_x(E1, E2) as a polynomial in omega over the integer polynomials in the other
-    symbols: the determinant of the Sylvester matrix by fraction-free elimination (Bareiss),
-    the same polynomial as ``sp.resultant`` (by definition) in a fraction of its time (its
-    subresultant sequence multiplies huge coefficients: 4-8 s against < 1 s here)."""
+def _resultant_factors(e1: sp.Expr, e2: sp.Expr) -> list[tuple[sp.Poly, int]]:
+    """The irreducible factors of Res_x(E1, E2) with their multiplicities, each a polynomial
+    in omega over the integer polynomials in the other symbols the resultant has, with a
+    positive leading coefficient (lex order: omega, then those symbols), as SymPy's
+    ``factor_list`` normalises them; the constant content is dropped.
+
+    FLINT (python-flint) computes the resultant and factors it: 0.04 s for delays_2_3_3,
+    against 3.8 s for SymPy's fraction-free Sylvester determinant and Wang's factorisation
+    (and minutes for an unlucky random draw of the latter).  The factors are unique, so they
+    are those of SymPy's ``factor_list`` of ``sp.resultant`` (a test compares the two)."""
     p1, p2 = sp.Poly(e1, x_cos), sp.Poly(e2, x_cos)
     ring = p1.domain.unify(p2.domain)
-    c1 = [ring.convert(c) for c in p1.set_domain(ring).all_coeffs()]
-    c2 = [ring.convert(c) for c in p2.set_domain(ring).all_coeffs()]
-    m, n = len(c1) - 1, len(c2) - 1
-    gens = getattr(ring, "symbols", ())
-    if m < 1 or n < 1 or not gens or gens[-1] != S.omega:
-        return sp.Poly(sp.resultant(e1, e2, x_cos), S.omega)
-    zero = ring.zero
-    rows = [[zero] * i + c1 + [zero] * (n - 1 - i) for i in range(n)]
-    rows += [[zero] * i + c2 + [zero] * (m - 1 - i) for i in range(m)]
-    det = DomainMatrix(rows, (m + n, m + n), ring).to_dense().det()
-    poly = sp.Poly.from_dict(dict(det), *gens, domain=sp.ZZ)
-    return poly.eject(*gens[:-1]) if len(gens) > 1 else poly
+    symbols = tuple(getattr(ring, "symbols", ()))
+    if S.omega not in symbols:
+        raise ArithmeticError(f"E1, E2 are not polynomials in omega: {ring}")
+    gens = (x_cos, *symbols)
+    context = flint.fmpz_mpoly_ctx.get(tuple(f"g{i}" for i in range(len(gens))), "lex")
+
+    def to_flint(e: sp.Expr) -> flint.fmpz_mpoly:
+        poly = sp.Poly(e, *gens)
+        if not poly.domain.is_QQ and not poly.domain.is_ZZ:
+            raise ArithmeticError(f"E1, E2 have coefficients that are not rational: {poly}")
+        _, integral = poly.clear_denoms(convert=True)
+        return context.from_dict({m: int(c) for m, c in integral.terms()})
+
+    res = to_flint(e1).resultant(to_flint(e2), "g0")
+    # the ring of the symbols the resultant has, as factor_list builds it (the factor order
+    # compares polynomials of that ring)
+    used = res.degrees()
+    present = tuple(g for g, d in zip(gens, used, strict=True) if d > 0 and g != S.omega)
+    domain = sp.ZZ[present] if present else sp.ZZ
+    out = []
+    for factor, k in res.factor()[1]:
+        expr = sp.Add(*[int(c) * sp.Mul(*[g**e for g, e in zip(gens, m, strict=True)])
+                        for m, c in factor.terms()])
+        poly = sp.Poly(expr, S.omega, *present)
+        if poly.LC() < 0:
+            poly = -poly
+        out.append((sp.Poly(poly.as_expr(), S.omega, domain=domain), k))
+    return out
 
 
 def _factor_key(item: tuple[sp.Poly, int]) -> tuple:
@@ -227,52 +266,8 @@ def _factor_key(item: tuple[sp.Poly, int]) -> tuple:
 @cache
 def frequency_resultant_factors(desc: ModelDescription) -> tuple[sp.Expr, ...]:
     """The distinct factors, depending on omega, of Res_x(E1, E2) (in c_ab and F_r), in the
-    order of ``sp.factor_list(Res_x(E1, E2), omega)``.
-
-    The resultant carries high powers of the factors of the leading coefficients of E1, E2 in
-    x (e.g. (P^2 + D^2 omega^2)^6), which make its square-free decomposition and Wang's
-    factorisation slow (7-9 s).  Those factors are found by factoring the (small) leading
-    coefficients and dividing them out exactly; the quotient is factored.  By unique
-    factorisation the result is that of factoring the resultant whole, only faster.
-    """
-    e1, e2 = elimination_polynomials(desc)
-    res = _sylvester_resultant(e1, e2)
-    # the ring of the symbols the resultant has, as factor_list builds it (the factor order
-    # compares polynomials of that ring)
-    gens = tuple(getattr(res.domain, "symbols", ()))
-    whole = res.inject() if gens else res
-    present = tuple(g for g in gens if whole.degree(g) > 0)
-    if present != gens:
-        res = res.set_domain(sp.ZZ[present] if present else sp.ZZ)
-    # Wang's multivariate factorisation draws random evaluation points from SymPy's global
-    # generator, seeded from the OS: a rare unlucky draw took minutes instead of seconds
-    # (paper: once > 7 min against 0.6 s).  A fixed seed makes the time reproducible; the
-    # generator's state is restored for everyone else.
-    state = sympy_random.rng.getstate()
-    sympy_random.rng.seed(0)
-    try:
-        found: list[tuple[sp.Poly, int]] = []
-        rest = res
-        for e in (e1, e2):
-            try:
-                lc = sp.Poly(sp.Poly(e, x_cos).LC(), S.omega, domain=res.domain)
-            except sp.polys.polyerrors.CoercionFailed:  # a symbol the resultant has not
-                continue
-            for g, _ in lc.factor_list()[1]:
-                if g.degree() < 1 or any(g == f for f, _ in found):
-                    continue
-                k = 0
-                while True:
-                    quo, rem = rest.div(g)
-                    if not rem.is_zero:
-                        break
-                    rest, k = quo, k + 1
-                if k:
-                    found.append((g, k))
-        found += rest.factor_list()[1]
-    finally:
-        sympy_random.rng.setstate(state)
-    factors = sorted(found, key=_factor_key)
+    order of ``sp.factor_list(Res_x(E1, E2), omega)`` (:func:`_resultant_factors`)."""
+    factors = sorted(_resultant_factors(*elimination_polynomials(desc)), key=_factor_key)
     return tuple(sp.expand(f.as_expr()) for f, _ in factors if f.as_expr().has(S.omega))
 
 
