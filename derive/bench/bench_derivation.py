@@ -27,17 +27,21 @@ BEFORE = ("9cf6e71", 118.7)
 GOAL = 30.0
 
 
-def cold_make_derive(pythonpath: Path | None = None) -> tuple[float, float]:
+def cold_make_derive(pythonpath: Path | None = None, ground_types: str | None = None
+                     ) -> tuple[float, float]:
     """(wall, CPU) seconds of ``python -m derive derive`` (into a temporary folder, not
     generated/) and ``python -m derive analyze`` with an empty cache, the two commands of
-    ``make derive``; ``pythonpath``: the tree to import ``derive`` from (default: this one).
-    The CPU seconds (every process, workers included) say how much of the wall time a
-    shared machine took away."""
+    ``make derive``; ``pythonpath``: the tree to import ``derive`` from (default: this one);
+    ``ground_types``: SymPy's SYMPY_GROUND_TYPES (default: SymPy's choice).  The CPU seconds
+    (every process, workers included) say how much of the wall time a shared machine took
+    away."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "HOPF_BALANCE_CACHE": str(Path(tmp) / "cache")}
         env.pop("DERIVE_NO_CACHE", None)
         if pythonpath is not None:
             env["PYTHONPATH"] = str(pythonpath)
+        if ground_types is not None:
+            env["SYMPY_GROUND_TYPES"] = ground_types
         out = Path(tmp) / "generated"
         out.mkdir()
         t0, c0 = time.perf_counter(), children_cpu()
@@ -45,6 +49,15 @@ def cold_make_derive(pythonpath: Path | None = None) -> tuple[float, float]:
             subprocess.run([sys.executable, "-m", "derive", *command], check=True, env=env,
                            cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         return time.perf_counter() - t0, children_cpu() - c0
+
+
+def _ground_types_at(revision: str) -> str | None:
+    """"python" for a revision that did not depend on python-flint (SymPy's own integers then,
+    as in that tree's environment: with python-flint installed SymPy uses FLINT's)."""
+    root = Path(__file__).resolve().parents[2]
+    pyproject = subprocess.run(["git", "-C", str(root), "show", f"{revision}:pyproject.toml"],
+                               check=True, capture_output=True, text=True).stdout
+    return None if "python-flint" in pyproject else "python"
 
 
 def _tree_at(revision: str, into: Path) -> Path:
@@ -65,10 +78,11 @@ def main(argv: list[str] | None = None) -> int:
 
     with tempfile.TemporaryDirectory() as tmp:
         before_tree = _tree_at(args.before, Path(tmp)) if args.before else None
+        before_types = _ground_types_at(args.before) if args.before else None
         now, before = [], []
         for _ in range(args.repeat):
             if before_tree is not None:
-                before.append(cold_make_derive(before_tree))
+                before.append(cold_make_derive(before_tree, before_types))
             now.append(cold_make_derive())
     best = min(t for t, _ in now)
     print(f"make derive from cold (every shipped model, empty cache, then analyze): {best:.1f} s "
