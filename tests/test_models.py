@@ -255,3 +255,37 @@ def test_factored_saturation_cubic_is_the_expanded_secular_coefficient():
     assert sp.count_ops(factored) < sp.count_ops(expanded) / 10
     assert G._same_at_random_points(factored, expanded, points=20)
     assert not G._same_at_random_points(factored * (1 + sp.Rational(1, 10**20)), expanded)
+
+
+@pytest.mark.parametrize("name", Dm.shipped_models())
+def test_scaled_acceleration_solves_the_equation_of_motion(name):
+    """The scaled acceleration (the linear equation of motion solved for phi'', simplified as a
+    rational function of its sin and tanh values) is -(the rest of the equation) tau^2 / J_A,
+    to 30 digits at random points in 40-digit arithmetic; a change of 1e-20 is seen."""
+    import sympy as sp
+
+    from derive.models import body as B
+
+    desc = Dm.load(name)
+    w0 = G.state("w", 0)
+    u = S.J_A * G.control_input(desc)
+    torque = S.alpha * sp.tanh(u / S.alpha) if desc.saturation == "tanh" else u
+    eq = B.reduced_equation().subs(B.Q, torque).subs(
+        {B.phi: G.state("x", 0), B.phi_ddot: w0 / S.tau**2}, simultaneous=True)
+    direct = -eq.subs(w0, 0) * S.tau**2 / S.J_A
+    acc = G.scaled_acceleration(desc)
+    assert not acc.has(w0)
+    assert G._same_at_random_points(acc, direct, points=5)
+    assert not G._same_at_random_points(acc * (1 + sp.Rational(1, 10**20)), direct)
+
+
+def test_characteristic_function_check_refuses_a_wrong_linearisation(monkeypatch):
+    """characteristic_function raises unless D(lambda) is chi(lambda tau)/tau^2 of the full
+    model's linearisation: a chi with one coefficient changed is refused."""
+    desc = Dm.load("paper")
+    chi = G.scaled_characteristic_function(desc)
+    assert G.characteristic_function.__wrapped__(desc) == G.characteristic_function(desc)
+    monkeypatch.setattr(G, "scaled_characteristic_function",
+                        lambda d: chi + S.tau**2 * S.P / 1000)
+    with pytest.raises(ArithmeticError, match="disagrees"):
+        G.characteristic_function.__wrapped__(desc)

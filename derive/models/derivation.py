@@ -141,7 +141,9 @@ def characteristic_function(desc: ModelDescription) -> sp.Expr:
     d = S.lam**2 - (S.a + S.b) + sp.Add(*[
         c.gain * sigma[c.signal] * sp.exp(-c.delay * S.lam * S.tau) for c in desc.channels])
     chi = scaled_characteristic_function(desc).subs(_s, S.lam * S.tau) / S.tau**2
-    diff = sp.simplify(sp.expand(chi - d.subs(dict(B.derived_parameters()))))
+    diff = sp.cancel(sp.expand(chi - d.subs(dict(B.derived_parameters()))))
+    if diff != 0:  # cancel leaves what only simplify can show to vanish (0.07 against 0.24 s)
+        diff = sp.simplify(diff)
     if diff != 0:
         raise ArithmeticError(f"characteristic function of {desc.name} disagrees: {diff}")
     return d
