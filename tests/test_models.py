@@ -204,6 +204,9 @@ def test_resultant_factors_are_those_of_factoring_the_whole_resultant():
         [sp.srepr(f) for f in expected]
     product = sp.Mul(*[f.as_expr() ** k for f, k in G._resultant_factors(e1, e2)])
     assert sp.cancel(res / product).is_Number
+    x = G.x_cos
+    with pytest.raises(ArithmeticError, match="common factor"):
+        G._resultant_factors(x * (x + S.omega), x * (x - S.omega) * S.P)
 
 
 def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():

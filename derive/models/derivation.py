@@ -242,6 +242,8 @@ def _resultant_factors(e1: sp.Expr, e2: sp.Expr) -> list[tuple[sp.Poly, int]]:
         return context.from_dict({m: int(c) for m, c in integral.terms()})
 
     res = to_flint(e1).resultant(to_flint(e2), "g0")
+    if res.is_zero():
+        raise ArithmeticError("E1 and E2 have a common factor in x: their resultant vanishes")
     # the ring of the symbols the resultant has, as factor_list builds it (the factor order
     # compares polynomials of that ring)
     used = res.degrees()
