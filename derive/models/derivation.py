@@ -85,20 +85,30 @@ def control_input(desc: ModelDescription) -> sp.Expr:
 
 
 @cache
+def scaled_plant_equation() -> sp.Expr:
+    """(3) in scaled time T = t/tau, = 0, with phi = x_0, phi'' = w_0 / tau^2 and the torque Q
+    a symbol (every model's: the description only chooses Q)."""
+    scaled = {B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2}
+    return B.reduced_equation().subs(scaled, simultaneous=True)
+
+
+def _scaled_acceleration_of(eq: sp.Expr, model: str) -> sp.Expr:
+    """w_0 (= d^2 phi / dT^2) from an equation of motion ``eq`` = 0 linear in it (J_A w_0 /
+    tau^2 + ...), as one fraction; raises if it is not linear."""
+    w_0 = state("w", 0)
+    coefficients = sp.Poly(eq, w_0).all_coeffs()
+    if len(coefficients) != 2:
+        raise ArithmeticError(f"the equation of motion of {model} is not linear in phi'': {eq}")
+    return sp.cancel(-coefficients[1] / coefficients[0])
+
+
+@cache
 def scaled_acceleration(desc: ModelDescription) -> sp.Expr:
     """d^2 phi/dT^2 of the full model of the description in scaled time T = t/tau."""
     u = S.J_A * control_input(desc)
     torque = S.alpha * sp.tanh(u / S.alpha) if desc.saturation == "tanh" else u
-    eq = B.reduced_equation().subs(B.Q, torque)
-    eq = eq.subs({B.phi: state("x", 0), B.phi_ddot: state("w", 0) / S.tau**2},
-                 simultaneous=True)
-    # w_0 is already d^2 phi / dT^2.  The equation is linear in it (J_A w_0 / tau^2 + ...).
-    w_0 = state("w", 0)
-    coefficients = sp.Poly(eq, w_0).all_coeffs()
-    if len(coefficients) != 2:
-        raise ArithmeticError(f"the equation of motion of {desc.name} is not linear in "
-                              f"phi'': {eq}")
-    return _simplified_rational(sp.cancel(-coefficients[1] / coefficients[0]))
+    eq = scaled_plant_equation().subs(B.Q, torque)
+    return _simplified_rational(_scaled_acceleration_of(eq, desc.name))
 
 
 def _simplified_rational(expr: sp.Expr) -> sp.Expr:
@@ -510,11 +520,7 @@ def saturation_cubic(desc: ModelDescription) -> sp.Expr:
     expanded one of :func:`secular_coefficients` (checked by :func:`secular_cubic_split`), in
     a few products instead of hundreds of terms: the generated Hopf coefficients evaluate it
     as it stands."""
-    w0 = state("w", 0)
-    eq = B.reduced_equation().subs({B.phi: state("x", 0), B.phi_ddot: w0 / S.tau**2},
-                                   simultaneous=True)
-    (acc,) = sp.solve(eq, w0)
-    b = sp.diff(acc, B.Q)
+    b = sp.diff(_scaled_acceleration_of(scaled_plant_equation(), desc.name), B.Q)
     if b.has(B.Q, *[x for x in b.free_symbols if x.name[:2] in ("x_", "v_", "w_")]):
         raise ArithmeticError(f"model {desc.name}: the torque does not enter linearly")
     u = control_input(desc)
