@@ -25,6 +25,8 @@ COLD = ("from derive.models import load; from derive.models.derivation import qu
 #: ``make derive`` from cold before issue 12 (the tree at 9cf6e71), measured on this machine
 BEFORE = ("9cf6e71", 118.7)
 GOAL = 30.0
+#: the repository (the trees of --before come from its git history)
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def cold_make_derive(pythonpath: Path | None = None, ground_types: str | None = None
@@ -54,15 +56,13 @@ def cold_make_derive(pythonpath: Path | None = None, ground_types: str | None = 
 def _ground_types_at(revision: str) -> str | None:
     """"python" for a revision that did not depend on python-flint (SymPy's own integers then,
     as in that tree's environment: with python-flint installed SymPy uses FLINT's)."""
-    root = Path(__file__).resolve().parents[2]
-    pyproject = subprocess.run(["git", "-C", str(root), "show", f"{revision}:pyproject.toml"],
+    pyproject = subprocess.run(["git", "-C", str(ROOT), "show", f"{revision}:pyproject.toml"],
                                check=True, capture_output=True, text=True).stdout
     return None if "python-flint" in pyproject else "python"
 
 
 def _tree_at(revision: str, into: Path) -> Path:
-    root = Path(__file__).resolve().parents[2]
-    archive = subprocess.run(["git", "-C", str(root), "archive", revision, "derive"],
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", revision, "derive"],
                              check=True, capture_output=True).stdout
     subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
     return into
