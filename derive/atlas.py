@@ -144,22 +144,25 @@ def parse_axis(text: str) -> Axis:
 class Numerics:
     """The continuation of every cell (:class:`derive.numeric.continuation.ContinuationOptions`).
 
-    A coarser mesh than ``continue``'s default (40 x 4) and the end at a period of 20 s keep a
-    cell at ~0.3 s; against 40 x 4 with period 30 s this moves tau_fall by +3.6e-6 s at point
-    M and -3.7e-7 s at (P, D) = (5, 1) (measured by ``derive.bench.bench_atlas``, see the
-    README; ending at 10 s instead moved it by -5.1e-5 s at (5, 1), whose saddles repel
-    slowly).  ``amplitude_max``: one full turn; a branch without saddles is followed that far
-    (past a fold of cycles at large alpha, e.g. 4.4 rad at alpha = 2500 Nm).
+    ``continue``'s mesh (40 x 4), ended at a period of 20 s instead of 30 s.  A coarser mesh
+    (20 x 4, the earlier default) is cheaper on an easy cell but resolves the long-period
+    orbits near the saddles poorly: there its branch crawls (100-200 points, some stopping at
+    max_points and continued again on 40 intervals) and it missed 4 of the 4 folds of cycles
+    of the 160-cell (P, D) map of ``make figures`` and reported one that 40 x 4 does not;
+    on 40 x 4 that map takes 12-14 % less time, and tau_fall moves by a median 7e-8 s from
+    the 30-s end (measured, see the README).  ``amplitude_max``: one full turn; a branch
+    without saddles is followed that far (past a fold of cycles at large alpha, e.g. 4.4 rad
+    at alpha = 2500 Nm).
     """
 
-    intervals: int = 20
+    intervals: int = 40
     degree: int = 4
     period_max: float = 20.0
     amplitude_max: float = 2 * math.pi
     max_points: int = 200
-    #: a branch that stops short on the coarse mesh (the corrector fails near the saddles, or
-    #: max_points) is continued again on this many intervals (continue's default)
-    retry_intervals: int = 40
+    #: a branch that stops short (the corrector fails near the saddles, or max_points) is
+    #: continued again on this many intervals, if more than ``intervals``
+    retry_intervals: int = 80
 
     def options(self, tau_max: float, retry: bool = False):  # noqa: ANN201
         """The ContinuationOptions of a cell (``retry``: on ``retry_intervals``)."""

@@ -41,9 +41,10 @@ def _spec(x: Axis, y: Axis, **params: float) -> AtlasSpec:
 
 def test_point_m_cell_has_the_issues_fall_delay():
     """The cell at point M: tau_c, omega_c, gamma, Delta equal the analysis (python backend,
-    another evaluation than the atlas's C) to 1e-12; tau_fall at the issue's 0.124904 s to
-    1e-5 s (the atlas's 20 x 4 mesh, period 20 s: measured 0.1249066, 2.2e-6 above the
-    40 x 4 branch's 0.1249045); sway region; no fold."""
+    another evaluation than the atlas's C) to 1e-12; tau_fall at the issue's 0.124904 s (six
+    digits) to 1e-6 s (the atlas's 40 x 4 mesh, period 20 s: measured 0.1249043, 4e-8 below
+    the branch to a period of 30 s; the 20 x 4 mesh it had before gave 0.1249080); sway
+    region; no fold."""
     spec = _spec(Axis("P", 10.0, 10.0, 1), Axis("D", 3.0, 3.0, 1))
     _, _, cell = compute_cell(spec, 0, 0)
     ref = analyze(POINT_M, 1.0)
@@ -52,12 +53,41 @@ def test_point_m_cell_has_the_issues_fall_delay():
     assert abs(cell["re_gamma"] / ref.gamma.real - 1) <= 1e-12
     assert abs(cell["re_delta"] / ref.delta.real - 1) <= 1e-12
     assert abs(cell["tau_c"] - TAU_C_M) <= 1e-6
-    assert abs(cell["tau_fall"] - TAU_FALL_M) <= 1e-5, cell["tau_fall"]
+    assert abs(cell["tau_fall"] - TAU_FALL_M) <= 1e-6, cell["tau_fall"]
     assert cell["fall_window"] == cell["tau_fall"] - cell["tau_c"]
     assert cell["region"] == 1
     assert np.isnan(cell["tau_fold"])
     # the issue: alpha_B = 1639.41 Nm at point M (the closed form of the bautin work)
     assert abs(cell["alpha_bautin"] - 1639.41) <= 0.01, cell["alpha_bautin"]
+
+
+def test_a_branch_that_stops_short_is_continued_again_on_the_finer_mesh(monkeypatch):
+    """Numerics.retry_intervals: a cell's branch that ends at max_points (or with a corrector
+    failure) is continued again, once, on retry_intervals; the default mesh is continue's
+    (40 x 4) and the default retry twice as fine; no retry where retry_intervals is not
+    finer."""
+    import dataclasses
+
+    import derive.numeric.continuation as continuation
+    from derive.atlas import Numerics
+
+    meshes = []
+    original = continuation.continue_branch
+
+    def recorded(model, options, **kw):  # noqa: ANN001, ANN202
+        meshes.append(options.collocation.intervals)
+        return original(model, options, **kw)
+
+    monkeypatch.setattr(continuation, "continue_branch", recorded)
+    assert (Numerics().intervals, Numerics().retry_intervals) == (40, 80)
+    spec = _spec(Axis("P", 10.0, 10.0, 1), Axis("D", 3.0, 3.0, 1))
+    short = Numerics(intervals=8, max_points=5, retry_intervals=12)
+    compute_cell(dataclasses.replace(spec, numerics=short), 0, 0)
+    assert meshes == [8, 12]
+    meshes.clear()
+    compute_cell(dataclasses.replace(spec, numerics=dataclasses.replace(
+        short, retry_intervals=8)), 0, 0)
+    assert meshes == [8]
 
 
 def test_regions_over_alpha():
@@ -94,7 +124,9 @@ def test_fall_region_without_fold():
 def test_sway_that_loses_stability_before_the_fall():
     """(P, D) = (7.6923, 7): the supercritical sway loses stability at a branch point (a real
     multiplier through +1, tau still growing) long before the saddles; the cell's
-    tau_sway_unstable (20 x 4) agrees with the default 40 x 4 continuation's to 1e-3 s."""
+    tau_sway_unstable agrees with the default continuation's (the same 40 x 4 mesh, another
+    start: the analytic Hopf point) to 1e-9 s (measured 2.2e-13 s; the 20 x 4 mesh the atlas
+    had before was 1e-3 s off)."""
     from derive.numeric.continuation import continue_branch
     from derive.numeric.rhs import model_functions
 
@@ -105,7 +137,7 @@ def test_sway_that_loses_stability_before_the_fall():
     first = [c for c in branch.changes if c.destabilising][0]
     assert first.kind == "branch point"
     assert cell["region"] == 1 and cell["tau_c"] < cell["tau_sway_unstable"]
-    assert abs(cell["tau_sway_unstable"] - first.tau) <= 1e-3, (cell, first)
+    assert abs(cell["tau_sway_unstable"] - first.tau) <= 1e-9, (cell, first)
 
 
 def test_stable_and_unstable_cells():

@@ -4,12 +4,14 @@
   D = 1, 3, 5, 7 s^-1), in this process (no Dask) and on a LocalCluster of 1 and of 2 worker
   processes: wall time, cells per second per core, and the scaling from 1 to 2 workers
   (cluster start-up included in the wall time, and shown apart);
-* what the atlas's mesh costs in accuracy: tau_fall and tau_fold of a few cells on the atlas
-  mesh (20 x 4, period 20 s) against ``continue``'s default (40 x 4, period 30 s).
+* what the atlas's end at a period of 20 s costs in accuracy: tau_fall and tau_fold of a few
+  cells against ``continue``'s default end at 30 s (both on ``continue``'s 40 x 4 mesh), and
+  what the coarser 20 x 4 mesh (the atlas's before 2026-12-24) would cost and save there.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import shutil
 import sys
@@ -59,27 +61,34 @@ def _timed_run(workers: int) -> tuple[float, float]:
 
 
 def _accuracy() -> None:
-    default = Numerics(intervals=40, degree=4, period_max=30.0)
+    default = dataclasses.replace(ATLAS_MESH, period_max=30.0)
+    # the atlas's mesh before 2026-12-24: 20 x 4, a branch that stopped short again on 40
+    coarse = dataclasses.replace(ATLAS_MESH, intervals=20, retry_intervals=40)
     cells = [("point M", {}, 10.0, 3.0), ("P=5, D=1", {}, 5.0, 1.0),
              ("P=40, D=7", {}, 40.0, 7.0), ("P=20, D=5", {}, 20.0, 5.0),
+             # a cell of the map where the 20 x 4 branch crawls near the saddles to max_points
+             ("P=15.77, D=5", {}, float(X.values[12]), 5.0),
              ("alpha=2500 Nm (fold)", {"alpha": 2500.0}, 10.0, 3.0)]
-    print("accuracy of the atlas mesh (20 x 4, period 20 s) against 40 x 4, period 30 s:")
+    print(f"accuracy of the atlas's cells ({ATLAS_MESH.intervals} x {ATLAS_MESH.degree}, period "
+          f"{ATLAS_MESH.period_max:g} s) against the end at a period of 30 s, and of a coarser "
+          f"{coarse.intervals} x {coarse.degree} mesh:")
     for label, params, p, d in cells:
         out = []
-        for numerics in (Numerics(), default):
+        for numerics in (ATLAS_MESH, default, coarse):
             spec = _spec(numerics, Axis("P", p, p, 1), Axis("D", d, d, 1), **params)
             t0 = time.perf_counter()
             _, _, cell = compute_cell(spec, 0, 0)
             out.append((cell, time.perf_counter() - t0))
-        (a, ta), (b, tb) = out
+        (a, ta), (b, tb), (c, tc) = out
 
-        def diff(name: str, a: dict = a, b: dict = b) -> str:
-            if math.isnan(a[name]) and math.isnan(b[name]):
+        def diff(name: str, a: dict = a, b: dict = b, c: dict = c) -> str:
+            if math.isnan(a[name]) and math.isnan(b[name]) and math.isnan(c[name]):
                 return f"{name} none"
-            return f"{name} {b[name]:.9f} s, atlas mesh {a[name] - b[name]:+.1e} s"
+            return (f"{name} {b[name]:.9f} s, atlas {a[name] - b[name]:+.1e} s, "
+                    f"{coarse.intervals} x {coarse.degree} {c[name] - b[name]:+.1e} s")
 
-        print(f"  {label:22s} {diff('tau_fall')}; {diff('tau_fold')}  (cell {ta:.3f} s vs "
-              f"{tb:.3f} s)")
+        print(f"  {label:22s} {diff('tau_fall')}; {diff('tau_fold')}  (cell {ta:.3f} s; "
+              f"30 s end {tb:.3f} s; {coarse.intervals} x {coarse.degree} {tc:.3f} s)")
 
 
 def main() -> int:

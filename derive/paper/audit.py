@@ -467,8 +467,9 @@ def _fall_section() -> list[str]:
     _, _, branch = point_m_branch()
     lines += [
         "",
-        f"At point M the period diverges at τ_fall = {m['tau_fall']:.7f} s on the atlas mesh",
-        f"({branch.end.tau_blowup:.7f} s on 40 × 4 to a period of 30 s; the issue's author:",
+        f"At point M the period diverges at τ_fall = {m['tau_fall']:.7f} s in the atlas's cell",
+        f"(to a period of {n.period_max:g} s; {branch.end.tau_blowup:.7f} s on 40 × 4 to a period"
+        " of 30 s; the issue's author:",
         f"{ISSUE_TAU_FALL_M} s), where the orbit reaches the saddles φ* = ±"
         f"{branch.end.saddles[0]:.7f} rad (issue: ±{ISSUE_SADDLE_M}): the warning margin",
         f"τ_fall − τ_c is {m['fall_window'] * 1e3:.2f} ms. At α = 2500 Nm (above α_B) the",
