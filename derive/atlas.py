@@ -414,6 +414,31 @@ def _in_process(spec: AtlasSpec, cells: list[tuple[int, int]]
         yield compute_cell(spec, i, j)
 
 
+def _refused(scheduler: str) -> str | None:
+    """Why a TCP scheduler address refuses connections at once (nothing listens there), or
+    None: Dask's Client retries a refused connection until its timeout (5 s), so a wrong port
+    would only be reported after it.  Any other outcome (a listener, a slow or filtered
+    network, another scheme, an address Dask parses differently) is left to the Client."""
+    import socket
+    from urllib.parse import urlsplit
+
+    address = scheduler if "://" in scheduler else "tcp://" + scheduler
+    try:
+        parts = urlsplit(address)
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        return None
+    if parts.scheme != "tcp" or host is None or port is None:
+        return None
+    try:
+        with socket.create_connection((host, port), timeout=1.0):
+            return None
+    except ConnectionRefusedError as exc:
+        return exc.strerror or "connection refused"
+    except OSError:
+        return None
+
+
 def _connect(scheduler: str | None, workers: int | None):  # noqa: ANN202
     """(client, cluster or None): the cluster at ``scheduler``, else a LocalCluster of
     ``workers`` processes (default: the CPUs) with one thread each (the cells hold the GIL).
@@ -424,6 +449,9 @@ def _connect(scheduler: str | None, workers: int | None):  # noqa: ANN202
 
     logging.getLogger("distributed").setLevel(logging.ERROR)
     if scheduler is not None:
+        refused = _refused(scheduler)
+        if refused is not None:
+            raise AtlasError(f"--scheduler {scheduler}: cannot connect ({refused})")
         try:
             return Client(scheduler, timeout=5), None
         except (OSError, TimeoutError, ValueError, TypeError) as exc:

@@ -200,7 +200,8 @@ def test_existing_outputs_refused(tmp_path):
 
 
 def test_unreachable_scheduler_leaves_no_store(tmp_path):
-    """--scheduler at a port where nothing listens: one line, exit 2, no store written."""
+    """--scheduler at a port where nothing listens: one line, exit 2, no store written (at
+    once: the refused connection is not retried for the Client's 5-s timeout)."""
     import socket
 
     with socket.socket() as sock:  # a free port on 127.0.0.1, closed again
