@@ -238,6 +238,22 @@ def test_secular_terms_by_state_expansions_equal_the_two_scale_substitution():
     assert TS.secular_terms_of_polynomial(st["w0"] + (1 + S.epsilon) * st["x1"], states) is None
 
 
+def test_secular_coefficients_refuse_any_other_term():
+    """(31) split into its R', mu_1 R and R^2 Rbar coefficients; a term of any other monomial
+    (R' R, R Rbar, R^3, mu_1 R^2 Rbar, R inside a function) is refused, not dropped."""
+    import sympy as sp
+
+    from derive.models import two_scale as TS
+
+    a, b, c = sp.symbols("a b c")
+    good = a * TS.Rdot + b * S.mu_1 * TS.R + c * TS.R**2 * TS.Rb + 2 * TS.Rdot
+    assert TS.secular_coefficients(good) == (a + 2, b, c)
+    for extra in (TS.Rdot * TS.R, TS.R * TS.Rb, TS.R**3, S.mu_1 * TS.R**2 * TS.Rb,
+                  a * sp.exp(TS.R) * TS.Rdot):
+        with pytest.raises(ArithmeticError, match="terms beyond"):
+            TS.secular_coefficients(good + extra)
+
+
 def test_factored_saturation_cubic_is_the_expanded_secular_coefficient():
     """The saturation part of the R^2 Rbar coefficient of (31) as the Hopf stages evaluate it,
     J_A^3 b U^2 Ubar (derivation.saturation_cubic, a few products), is the alpha^-2 part of

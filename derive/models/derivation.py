@@ -449,11 +449,14 @@ def small_amplitude_equation(desc: ModelDescription) -> sp.Expr:
     f = scaled_acceleration(desc)
     sts = [x for x in states(desc) if x != state("w", 0)]
     scaled = f.subs({x: _eps_h * x for x in sts}, simultaneous=True)
-    lin = sp.expand(sp.diff(scaled, _eps_h).subs(_eps_h, 0))
-    quad = sp.simplify(sp.diff(scaled, _eps_h, 2).subs(_eps_h, 0))
+    # each derivative from the one before (not three from scratch: the same expressions)
+    d1 = sp.diff(scaled, _eps_h)
+    d2 = sp.diff(d1, _eps_h)
+    lin = sp.expand(d1.subs(_eps_h, 0))
+    quad = sp.simplify(d2.subs(_eps_h, 0))
     if quad != 0:
         raise ArithmeticError(f"model {desc.name}: unexpected quadratic terms")
-    cub = sp.expand(sp.diff(scaled, _eps_h, 3).subs(_eps_h, 0) / 6)
+    cub = sp.expand(sp.diff(d2, _eps_h).subs(_eps_h, 0) / 6)
     at_c = {S.tau: S.tau_c}
     return sp.expand(state("w", 0) - lin.subs(at_c)
                      - S.epsilon * S.mu_1 * sp.diff(lin, S.tau).subs(at_c)

@@ -154,10 +154,28 @@ def secular_coefficients(secular: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     rdot = sec.coeff(Rdot)
     mu = sec.coeff(S.mu_1).coeff(R)
     cubic = sec.coeff(R, 2).coeff(Rb)
-    rest = sp.expand(sec - rdot * Rdot - mu * S.mu_1 * R - cubic * R**2 * Rb)
-    if rest != 0:
-        raise ArithmeticError(f"(31) has terms beyond R', mu_1 R and R^2 Rbar: {rest}")
+    # every term of the expanded sum is one of the three monomials times a factor free of
+    # R', mu_1, R and Rbar (term by term: expanding sec minus the three products again took
+    # as long as the expansion itself)
+    rest = [t for t in sp.Add.make_args(sec) if _secular_monomial(t) not in _SECULAR_MONOMIALS]
+    if rest:
+        raise ArithmeticError(f"(31) has terms beyond R', mu_1 R and R^2 Rbar: {sp.Add(*rest)}")
     return rdot, mu, cubic
+
+
+#: the powers of (R', mu_1, R, Rbar) of the terms of (31): R', mu_1 R, R^2 Rbar
+_SECULAR_MONOMIALS = {(1, 0, 0, 0), (0, 1, 1, 0), (0, 0, 2, 1)}
+
+
+def _secular_monomial(term: sp.Expr) -> tuple[object, ...] | None:
+    """The powers of (R', mu_1, R, Rbar) in one term of an expanded sum; None if they also
+    occur in another factor (inside a function, say)."""
+    syms = (Rdot, S.mu_1, R, Rb)
+    powers = term.as_powers_dict()
+    mono = tuple(powers.get(x, 0) for x in syms)
+    if (term / sp.Mul(*[x**p for x, p in zip(syms, mono, strict=True)])).has(*syms):
+        return None
+    return mono
 
 
 # --- (34)-(36) ------------------------------------------------------------------------------
