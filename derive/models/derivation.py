@@ -551,7 +551,9 @@ def secular_cubic_split(desc: ModelDescription) -> tuple[sp.Expr, sp.Expr]:
     coefficient has any other power of alpha."""
     _, _, cubic = secular_coefficients(desc)
     parts: dict[sp.Expr, list[sp.Expr]] = {}
-    for term in sp.Add.make_args(sp.expand(cubic)):
+    # cubic is a coefficient of the expanded (31): already expanded (expanding it again took
+    # 0.13-0.35 s a model and changed nothing)
+    for term in sp.Add.make_args(cubic):
         coeff, power = term.as_coeff_exponent(S.alpha)
         if coeff.has(S.alpha):
             raise ArithmeticError(f"model {desc.name}: alpha not a power in {term}")
