@@ -417,18 +417,19 @@ def _in_process(spec: AtlasSpec, cells: list[tuple[int, int]]
 def _refused(scheduler: str) -> str | None:
     """Why a TCP scheduler address refuses connections at once (nothing listens there), or
     None: Dask's Client retries a refused connection until its timeout (5 s), so a wrong port
-    would only be reported after it.  Any other outcome (a listener, a slow or filtered
-    network, another scheme, an address Dask parses differently) is left to the Client."""
+    would only be reported after it.  The address is read by Dask's own parser; any other
+    outcome (a listener, a slow or filtered network, another scheme, no port) is left to the
+    Client."""
     import socket
-    from urllib.parse import urlsplit
 
-    address = scheduler if "://" in scheduler else "tcp://" + scheduler
+    from distributed.comm.addressing import parse_address, parse_host_port
+
     try:
-        parts = urlsplit(address)
-        host, port = parts.hostname, parts.port
+        scheme, location = parse_address(scheduler)
+        if scheme != "tcp":
+            return None
+        host, port = parse_host_port(location)
     except ValueError:
-        return None
-    if parts.scheme != "tcp" or host is None or port is None:
         return None
     try:
         with socket.create_connection((host, port), timeout=1.0):
