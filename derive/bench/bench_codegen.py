@@ -5,16 +5,24 @@ coefficients, both routes) over random physical parameter points near the paper'
   * the generated C of a model (<name>_hopf_point over a batch, one call through ctypes, one
     core: the runtime's root isolation and crossing walk on the generated closed forms);
   * per-point Python (derive.analysis.analyze, the python backend of ``analyze``).
-Goal (issue 12, goal 3): <= 200 ns per point in C.  Prints a table (``--json`` for JSON).
+Goal (issue 12, goal 3): <= 200 ns per point in C.  Then where the C's time goes, over the
+same points (derive/bench/hopf_point_parts.c, compiled with the model's generated C): the
+roots of the frequency polynomial, the zero-delay count, and the floor, what no root finder
+removes (the parameter check, the generated bodies, one atan2 per crossing frequency).
+Prints a table (``--json`` for JSON).
 """
 
 from __future__ import annotations
 
 import argparse
+import ctypes
 import json
 import math
+import subprocess
+import tempfile
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -39,6 +47,66 @@ def best_of(repeats: int, fn: Callable[[], Any]) -> tuple[float, Any]:
         out = fn()
         best = min(best, time.perf_counter() - t0)
     return best, out
+
+
+#: room for crossing frequencies per point in the parts' arrays (every shipped model has fewer)
+PARTS_CAPACITY = 16
+
+
+def parts_driver(desc: Any) -> ctypes.CDLL:
+    """derive/bench/hopf_point_parts.c compiled with the model's generated C and the runtime
+    (the strict flags of every build; in a temporary folder, loaded before it is removed)."""
+    from derive.backends.build import STRICT_FLAGS, compiler, model_folder
+    from derive.codegen import c_prefix
+
+    prefix = c_prefix(desc)
+    folder = model_folder(desc)
+    driver = Path(__file__).with_name("hopf_point_parts.c")
+    with tempfile.TemporaryDirectory() as tmp:
+        so = Path(tmp) / "libparts.so"
+        cmd = [compiler(), *STRICT_FLAGS, "-fPIC", "-shared", f'-DMODEL_C="{prefix}.c"',
+               f"-DPFX(x)={prefix}_##x", f"-I{folder / prefix}", f"-I{folder / 'runtime'}",
+               str(driver), str(folder / "runtime" / "hb_runtime.c"), "-o", str(so), "-lm"]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if res.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)}\n{res.stdout}{res.stderr}")
+        lib = ctypes.CDLL(str(so))
+    ptr = ctypes.c_void_p
+    signatures = {"part_frequency_roots": [ptr, ctypes.c_int, ptr, ctypes.c_int, ptr],
+                  "part_zero_delay": [ptr, ctypes.c_int],
+                  "part_phases": [ptr, ctypes.c_int, ptr, ctypes.c_int, ptr, ptr, ptr],
+                  "part_floor": [ptr, ctypes.c_int, ptr, ctypes.c_int, ptr, ptr, ptr, ptr,
+                                 ptr]}
+    for name, argtypes in signatures.items():
+        fn = lib[f"{prefix}_{name}"]
+        fn.argtypes = argtypes
+        fn.restype = ctypes.c_int if name == "part_phases" else ctypes.c_double
+        setattr(lib, name, fn)
+    return lib
+
+
+def parts(desc: Any, lib: Any, pts: np.ndarray, accel: float, status: np.ndarray,
+          critical: np.ndarray) -> dict[str, float]:
+    """ns per point of the parts of hopf_point (module docstring), best of 5, and the crossing
+    frequencies per point; ``lib`` the model's C library, ``status``, ``critical``:
+    hopf_point_batch's result on ``pts``."""
+    c = parts_driver(desc)
+    arr, _ = lib.params_array(pts, accel)
+    n = arr.shape[0]
+    omega = np.zeros(n * PARTS_CAPACITY)
+    count = np.zeros(n, dtype=np.intc)
+    status = np.ascontiguousarray(status, dtype=np.intc)
+    critical = np.ascontiguousarray(critical)
+    sine, cosine = np.zeros(n * PARTS_CAPACITY), np.ones(n * PARTS_CAPACITY)
+    p, w, k, sn, cs, cr, st = (a.ctypes.data_as(ctypes.c_void_p) for a in (
+        arr, omega, count, sine, cosine, critical, status))
+    t_roots, _ = best_of(5, lambda: c.part_frequency_roots(p, n, w, PARTS_CAPACITY, k))
+    missing = c.part_phases(p, n, w, PARTS_CAPACITY, k, sn, cs)
+    t_zero, _ = best_of(5, lambda: c.part_zero_delay(p, n))
+    t_floor, _ = best_of(5, lambda: c.part_floor(p, n, w, PARTS_CAPACITY, k, sn, cs, cr, st))
+    return {"frequency_roots": t_roots / n * 1e9, "zero_delay_count": t_zero / n * 1e9,
+            "floor": t_floor / n * 1e9, "crossing_frequencies_per_point": float(count.mean()),
+            "phases_not_found": int(missing)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -72,11 +140,12 @@ def main(argv: list[str] | None = None) -> int:
                 if ok[i] and r.tau_c is not None)
 
     ns = {"c": t_c / len(pts) * 1e9, "python": t_py / len(sub) * 1e9}
+    split = parts(desc, lib, pts, accel, st, res)
     report = {
         "model": desc.name, "points": len(pts), "points_with_hopf": int(ok.sum()),
         "python_points": len(sub), "ns_per_point": ns, "python_over_c": ns["python"] / ns["c"],
         "goal_ns": GOAL_NS, "goal_met": ns["c"] <= GOAL_NS, "python_vs_c_max_rel_tau_c": agree,
-        "setup_s": {"c_render_build_and_load": t_build},
+        "setup_s": {"c_render_build_and_load": t_build}, "c_parts_ns_per_point": split,
     }
     if args.json:
         print(json.dumps(report, indent=2))
@@ -88,6 +157,18 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  per-point Python (analyze)  {ns['python']:12.0f} ns/point  "
           f"({ns['python'] / ns['c']:.0f}x C, {len(sub)} points)")
     print(f"  Python vs C: max rel. difference of tau_c {agree:.1e}")
+    print("  of the C (derive/bench/hopf_point_parts.c, the same points, best of 5):")
+    print(f"    frequency_roots              {split['frequency_roots']:8.0f} ns/point  (the "
+          "roots of the frequency polynomial, with the parameter check)")
+    print(f"    zero-delay count             {split['zero_delay_count']:8.0f} ns/point")
+    print(f"    floor                        {split['floor']:8.0f} ns/point  (parameter check, "
+          "generated bodies, one atan2 per crossing frequency: "
+          f"{split['crossing_frequencies_per_point']:.2f} a point, phases of "
+          f"{split['phases_not_found']} not found; no root finding, no phase logic, no walk)")
+    left = GOAL_NS - split["floor"] - split["zero_delay_count"]
+    print(f"    the goal leaves {left:.0f} ns/point beside the floor and the zero-delay count for "
+          f"the root finding, the phases and the walk (the root finding alone: "
+          f"{split['frequency_roots']:.0f})")
     print(f"  setup: C render + build + load {t_build:.2f} s")
     return 0
 
