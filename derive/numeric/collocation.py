@@ -189,16 +189,22 @@ class Mesh:
                               shape=(n, self.size))
 
     @functools.cached_property
+    def collocation_stencil(self) -> tuple[np.ndarray, ...]:
+        """:meth:`stencil` at the collocation points (undelayed), computed once."""
+        s, _, _ = self.collocation
+        return self.stencil(s)
+
+    @functools.cached_property
     def operators(self) -> tuple[sps.csr_matrix, sps.csr_matrix]:
         """(E0, Dm): value and s-derivative at the collocation points, sparse (N m, N m)."""
-        s, _, _ = self.collocation
-        cols, w, dw, _ = self.stencil(s)
+        cols, w, dw, _ = self.collocation_stencil
         return self.periodic_matrix(cols, w), self.periodic_matrix(cols, dw)
 
     def evaluate(self, values: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """Profile (values at the N m points) evaluated at s (periodic)."""
+        """Profile (values at the N m points; or profiles, one a row) evaluated at s
+        (periodic)."""
         cols, w, _, _ = self.stencil(np.asarray(s, dtype=float))
-        return np.sum(values[cols % self.size] * w, axis=1)
+        return np.sum(values[..., cols % self.size] * w, axis=-1)
 
 
 @dataclass(frozen=True)
@@ -337,15 +343,13 @@ class CollocationSystem:
 
     @functools.cached_property
     def _stencil0(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        s, _, _ = self.mesh.collocation
-        c0, w0, dw0, _ = self.mesh.stencil(s)
+        c0, w0, dw0, _ = self.mesh.collocation_stencil
         return c0 % self.mesh.size, w0, dw0
 
-    @functools.cached_property
+    @property
     def _stencil0_unreduced(self) -> np.ndarray:
         """The point indices of the undelayed stencils, not reduced modulo N m."""
-        s, _, _ = self.mesh.collocation
-        return self.mesh.stencil(s)[0]
+        return self.mesh.collocation_stencil[0]
 
     @functools.cached_property
     def _rows(self) -> np.ndarray:
@@ -784,6 +788,14 @@ def adapted_mesh(mesh: Mesh, phi: np.ndarray, psi: np.ndarray, omega: float,
 
 def remesh_vector(old: Mesh, new: Mesh, u: np.ndarray) -> np.ndarray:
     """An orbit (or tangent) vector on ``old`` re-interpolated onto ``new``."""
+    return remesh_vectors(old, new, u)[0]
+
+
+def remesh_vectors(old: Mesh, new: Mesh, *vectors: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Orbit or tangent vectors on ``old`` re-interpolated onto ``new`` (one interpolation
+    stencil for all their profiles)."""
     n = old.size
-    s = new.points[:-1]
-    return np.concatenate([old.evaluate(u[:n], s), old.evaluate(u[n:2 * n], s), u[2 * n:]])
+    profiles = old.evaluate(np.array([v[k * n:(k + 1) * n] for v in vectors for k in (0, 1)]),
+                            new.points[:-1])
+    return tuple(np.concatenate([profiles[2 * i], profiles[2 * i + 1], v[2 * n:]])
+                 for i, v in enumerate(vectors))

@@ -29,6 +29,7 @@ from derive.numeric.collocation import (
     adapted_mesh,
     floquet_multipliers,
     remesh_vector,
+    remesh_vectors,
     summarise_multipliers,
 )
 from derive.numeric.linear import (
@@ -788,8 +789,7 @@ def continue_branch(model: ModelFunctions,
             o = point.orbit
             mesh = adapted_mesh(system.mesh, o.phi, o.psi, 2 * np.pi / o.period)
             if _mesh_change(system.mesh, mesh) > options.adapt_change:
-                u = remesh_vector(system.mesh, mesh, u)
-                t = remesh_vector(system.mesh, mesh, t)
+                u, t = remesh_vectors(system.mesh, mesh, u, t)
                 t /= math.sqrt(float(np.sum(w * t * t)))
                 system = CollocationSystem(model, mesh)
         ref = u
