@@ -56,17 +56,18 @@ PARTS_CAPACITY = 16
 def parts_driver(desc: Any) -> ctypes.CDLL:
     """derive/bench/hopf_point_parts.c compiled with the model's generated C and the runtime
     (the strict flags of every build; in a temporary folder, loaded before it is removed)."""
-    from derive.backends.build import STRICT_FLAGS, compiler, model_folder
+    from derive.backends.build import STRICT_FLAGS, compiler, model_folder, sources
     from derive.codegen import c_prefix
 
     prefix = c_prefix(desc)
-    folder = model_folder(desc)
+    # the library's own sources: the model's C (included by the driver) and the runtime
+    (model_c, runtime), includes = sources(model_folder(desc), prefix)
     driver = Path(__file__).with_name("hopf_point_parts.c")
     with tempfile.TemporaryDirectory() as tmp:
         so = Path(tmp) / "libparts.so"
-        cmd = [compiler(), *STRICT_FLAGS, "-fPIC", "-shared", f'-DMODEL_C="{prefix}.c"',
-               f"-DPFX(x)={prefix}_##x", f"-I{folder / prefix}", f"-I{folder / 'runtime'}",
-               str(driver), str(folder / "runtime" / "hb_runtime.c"), "-o", str(so), "-lm"]
+        cmd = [compiler(), *STRICT_FLAGS, "-fPIC", "-shared", f'-DMODEL_C="{model_c.name}"',
+               f"-DPFX(x)={prefix}_##x", *(f"-I{d}" for d in includes), str(driver),
+               str(runtime), "-o", str(so), "-lm"]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)}\n{res.stdout}{res.stderr}")
